@@ -4,7 +4,8 @@ Every piece is parametrised by :math:`t \in [0, 1]`; it knows its point :math:`x
 derivative :math:`x'(t)`, its reverse, and where it meets a real interval (used to find cut
 crossings). Pieces compose with ``+``, which checks that the end of one is the start of the next.
 Coordinates are mpmath numbers at the precision in force when they are evaluated; the
-defining data are stored as given.
+defining data are stored as given (``"0.3"`` stays exact; a complex point may be given as
+``("0.2", "0.3")`` for 0.2 + 0.3i).
 """
 
 from __future__ import annotations
@@ -22,6 +23,8 @@ from .errors import DomainError
 def _c(z: Any) -> Any:
     if isinstance(z, Fraction):
         return mpmath.mpf(z.numerator) / z.denominator
+    if isinstance(z, tuple):  # (re, im), each exact as given
+        return mpmath.mpc(_c(z[0]), _c(z[1]))
     return mpmath.mpmathify(z)
 
 
@@ -98,7 +101,7 @@ class Segment(Piece):
         return Segment(self.z1, self.z0)
 
     def real_axis_crossings(self, lo: Any, hi: Any) -> list[Any]:
-        z0, z1 = mpmath.mpc(self.z0), mpmath.mpc(self.z1)
+        z0, z1 = mpmath.mpc(_c(self.z0)), mpmath.mpc(_c(self.z1))
         y0, y1 = z0.imag, z1.imag
         if y0 == y1 or (y0 > 0) == (y1 > 0) or y0 == 0 or y1 == 0:
             return []
@@ -176,7 +179,7 @@ class Arc(Piece):
         return _c(self.start) + t * self.sweep
 
     def real_axis_crossings(self, lo: Any, hi: Any) -> list[Any]:
-        zc, rho = mpmath.mpc(self.center), _c(self.radius)
+        zc, rho = mpmath.mpc(_c(self.center)), _c(self.radius)
         sn = -zc.imag / rho  # sin(theta) at a crossing of Im x = 0
         if not -1 < sn < 1:
             return []

@@ -62,7 +62,8 @@ class Result:
         }
 
     def __str__(self) -> str:
-        return f"{mpmath.nstr(self.value, self.dps)} (+/- {mpmath.nstr(self.error, 3)}, {self.method})"
+        v, e = mpmath.nstr(self.value, self.dps), mpmath.nstr(self.error, 3)
+        return f"{v} (+/- {e}, {self.method})"
 
     def _repr_latex_(self) -> str:
         return f"${mpmath.nstr(self.value, self.dps)} \\pm {mpmath.nstr(self.error, 2)}$"

@@ -79,6 +79,12 @@ def sheet_pieces(
         # Separatrix: beta and 0 have merged into a pole of omega, which no path may touch.
         points = [pt for pt in points if pt != 0]
         poles = (*poles, mpmath.mpf(0))
+    for z in (path.start_point, path.end_point):
+        if on_cut(p, z, beta) and _is_branch(z, points, tol) is None:
+            raise DomainError(
+                f"the path starts or ends at x = {mpmath.nstr(z, 8)}, inside a cut, where the "
+                "sheet is ambiguous; start and end paths off the cuts (or at a branch point)"
+            )
     out: list[SheetedPiece] = []
     n = len(path.pieces)
     for i, piece in enumerate(path.pieces):
@@ -101,15 +107,32 @@ def sheet_pieces(
                 SheetedPiece(
                     part,
                     sheet,
-                    singular_start=(i == 0 and j == 0 and _is_branch(part.start_point, points, tol)),
+                    singular_start=(
+                        _is_branch(part.start_point, points, tol) if i == j == 0 else None
+                    ),
                     singular_end=(
-                        i == n - 1 and j == len(parts) - 1 and _is_branch(part.end_point, points, tol)
+                        _is_branch(part.end_point, points, tol)
+                        if i == n - 1 and j == len(parts) - 1
+                        else None
                     ),
                 )
             )
             if j < len(parts) - 1:
                 sheet = -sheet
     return out
+
+
+def on_cut(p: Parameters, z: Any, beta: Any = None) -> bool:
+    """Whether ``z`` lies on one of the cuts (end points included)."""
+    beta = p.beta if beta is None else mpmath.mpmathify(beta)
+    z = mpmath.mpc(z)
+    tol = mpmath.mpf(10) ** (-(mpmath.mp.dps - 5))
+    if abs(z.imag) <= tol and (z.real <= p.alpha or z.real >= 1):
+        return True
+    if beta == 0:
+        return False
+    w = z * mpmath.conj(beta) / abs(beta)  # rotate the cut [0, beta] onto [0, |beta|]
+    return bool(abs(w.imag) <= tol * max(1, abs(z)) and 0 <= w.real <= abs(beta))
 
 
 def _is_branch(z: Any, points: list[Any], tol: Any) -> Any:

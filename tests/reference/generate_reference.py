@@ -3,16 +3,19 @@
 Run:  python tests/reference/generate_reference.py   (writes reference_values.json here)
 
 Method (deliberately independent of any Carlson / closed-form elliptic evaluation):
-everything is a direct tanh-sinh quadrature (mpmath.quad) in the *angle* variable of
-Eq. (2) of the paper, never in the x-plane and never via elliprf/elliprj/ellippi/flint.
+everything is a direct tanh-sinh quadrature (mpmath.quad); F(u) and Delta phi are integrated
+in the *angle* variable of Eq. (2) of the paper, not in the x-plane, and nothing uses
+elliprf/elliprj/ellippi/python-flint (mpmath.ellipk only in the Landau-Lifshitz period).
 
 With x = cos^2(psi) and phi = pi/2 - psi (so x = sin^2 phi) one has
     omega = (1/b)(1-bx) dx / sqrt(x(x-beta)(1-x)(x-alpha)),  alpha=-a/b, beta=-c/b,
     int_u^1 omega = 2 int_0^{arccos sqrt u} g(psi) dpsi = 2 int_{arcsin sqrt u}^{pi/2} g dphi,
     g = (1 - b sin^2 phi) / sqrt((a + b sin^2 phi)(c + b sin^2 phi)).
 (Because dx = -2 sqrt(x(1-x)) dpsi and (x-beta)(x-alpha) = (c+bx)(a+bx)/b^2.)  This identity
-is checked numerically against a plain x-plane tanh-sinh integral at 20 digits
-(key "x_plane_check" in the JSON).
+was verified numerically against a plain x-plane tanh-sinh integral at 40 working digits:
+agreement to 22-23 digits (key "x_plane_check"; plain tanh-sinh over a 1/sqrt endpoint
+singularity only reaches ~sqrt(eps) because of rounded nodes, which is why every integrand
+used below is free of endpoint singularities).
 
 F(u) is computed by two different substitutions / splittings:
   A  hyperbolic substitution sin(phi) = k sinh(tau) (c>0) or k cosh(tau) (c<0), k = sqrt(|c|/b),
@@ -29,7 +32,10 @@ trapezoidal rule.  eps_S: Newton (mpmath.findroot) in s = ln u, checked by bisec
 The rigid-body period uses Landau-Lifshitz Sec. 37 with mpmath.ellipk, checked by an
 independent quadrature of dt = dM2/|dM2/dt| and by integrating Euler's equations.
 """
-import json, math, os, time
+import json
+import os
+import time
+
 import mpmath as mp
 from mpmath import mpf
 
@@ -194,20 +200,26 @@ def eps_case(a, b, c):
         s90, s70 = res[90], res[70]
         A, B, C = P(a), P(b), P(c)
         sab = mp.sqrt(A * B)
-        mth = 2 * mp.sqrt(2) * mp.log(1 + mp.sqrt(2)) + 2 * mp.log(2)   # m = M(1/2)
         uS = mp.exp(s90)
         epsS = mp.asin(mp.sqrt(uS))
-        ag = {"newton70_vs_newton90": round(agree(s90, s70), 1),
-              "bisection60_FB_vs_newton90": round(agree(s90, s_bis), 1)}
+        mth = 2 * mp.sqrt(2) * mp.log(1 + mp.sqrt(2)) + 2 * mp.log(2)   # m = M(1/2)
+        lo_b = mp.asin(mp.sqrt(abs(C) / B))
+        up_main = mp.asin(mp.exp(-mp.pi * sab - mth / 2))
+        up_sup = mp.asin(min(1, mp.exp(-mp.pi * sab + mth / 2)))
+        ag = {"newton70_vs_newton90": round(agree(uS, mp.exp(s70)), 1),
+              "bisection60_FB_vs_newton90": round(agree(uS, mp.exp(s_bis)), 1)}
         out.update({
             "solution": "TRE region |beta| < u_S < 1 (unique: F strictly decreasing)",
             "eps_S": mp.nstr(epsS, NDIG), "u_S": mp.nstr(uS, NDIG), "ln_u_S": mp.nstr(s90, NDIG),
-            "digits_verified": int(min(min(ag.values()), NDIG)), "agreement_ln_u": ag,
+            "digits_verified": int(min(min(ag.values()), NDIG)), "agreement_u_S": ag,
             "u0_start": mp.nstr(mp.exp(-2 * mp.pi * sab), 20),
             "theorem_hypothesis_|c|<b*exp(-2pi*sqrt(ab)-m)": bool(abs(C) < B * mp.exp(-2 * mp.pi * sab - mth)),
-            "arcsin_sqrt_abs_c_over_b": mp.nstr(mp.asin(mp.sqrt(abs(C) / B)), 20),
-            "arcsin_exp(-pi*sqrt(ab)-m/2)": mp.nstr(mp.asin(mp.exp(-mp.pi * sab - mth / 2)), 20),
-            "arcsin_exp(-pi*sqrt(ab)+m/2)": mp.nstr(mp.asin(min(1, mp.exp(-mp.pi * sab + mth / 2))), 20),
+            "arcsin_sqrt_abs_c_over_b": mp.nstr(lo_b, 20),
+            "arcsin_exp(-pi*sqrt(ab)-m/2)": mp.nstr(up_main, 20),
+            "arcsin_exp(-pi*sqrt(ab)+m/2)": mp.nstr(up_sup, 20),
+            "within_main_text_bounds_Eq_eqth": bool(lo_b < epsS < up_main),
+            "within_supplement_bounds_(|c/b|<u_S<exp(-2pi*sqrt(ab)+m))": bool(lo_b < epsS < up_sup),
+            "above_exp(-pi*sqrt(ab)-m/2)": bool(epsS > up_main),
             "provenance": "Newton in s=ln u on F_A at 70/90 digits from s0=-2pi sqrt(ab); "
                           "bisection in s on F_B at 60 digits"})
     return out
@@ -242,8 +254,16 @@ def period_case(I, J):
                        "k^2=(I2-I1)(2E I3-M^2)/((I3-I2)(M^2-2E I1)); else suffixes 1<->3 swapped: "
                        "T=4K(k) sqrt(I1I2I3/((I2-I1)(2E I3-M^2))), k^2=(I3-I2)(M^2-2E I1)/((I2-I1)(2E I3-M^2)); "
                        "K=mpmath.ellipk(k^2)",
-            "branch": None,
+            "branch": branch(I, J),
             "provenance": "A: ellipk formula; B: quadrature of dt = dM2/(K13|M1 M3|) with M2=M2max sin(theta)"}
+
+
+def branch(I, J):
+    (Ix, Iy, Iz), (Jx, Jy, Jz) = [[mpf(v) for v in t] for t in (I, J)]
+    MM, E2 = Jx**2 + Jy**2 + Jz**2, Jx**2 / Ix + Jy**2 / Iy + Jz**2 / Iz
+    if MM > E2 * Iy:
+        return "M^2 > 2E*I2: L&L formula as printed (orbit around the largest-moment axis x; paper's c<0)"
+    return "M^2 < 2E*I2: L&L suffixes 1<->3 interchanged (orbit around the smallest-moment axis z; paper's c>0)"
 
 
 def ode_period(I, J, Tref):
@@ -253,10 +273,10 @@ def ode_period(I, J, Tref):
     J0 = np.array([float(s) for s in J])
     rhs = lambda t, y: np.cross(y, y / Iv)
     v0 = rhs(0, J0)
-    ev = lambda t, y: float(np.dot(y - J0, v0)) if t > 1e-3 else -1.0
+    ev = lambda t, y: float(np.dot(y - J0, v0))   # = 0 at t=0, first upward crossing at t=T
     ev.direction = 1
     sol = solve_ivp(rhs, (0, 3 * float(Tref)), J0, method="DOP853", rtol=1e-13, atol=1e-15, events=ev)
-    T_scipy = sol.t_events[0][0]
+    T_scipy = min(t for t in sol.t_events[0] if t > 1e-6)   # skip the trivial root at t=0
     with mp.workdps(30):  # Taylor-series ODE solver, then root of (J(t)-J0).J'(0)
         Ivm = [P(s) for s in I]
         J0m = [P(s) for s in J]
@@ -274,12 +294,14 @@ def ode_period(I, J, Tref):
 
 
 def x_plane_check(a, b, c, u):
-    with mp.workdps(30):  # low-precision sanity check of the x <-> psi identity
+    # low-precision sanity check of the x <-> psi identity.  Plain tanh-sinh in x only reaches
+    # ~sqrt(eps) because of the 1/sqrt endpoint singularities (rounded nodes), hence dps 40.
+    with mp.workdps(40):
         A, B, C, U = P(a), P(b), P(c), P(u)
         al, be = -A / B, -C / B
         v = mp.quad(lambda x: (1 - B * x) / (B * mp.sqrt(x * (x - be) * (1 - x) * (x - al))), [U, 1])
         w = F_A(A, B, C, U)
-        return {"a": a, "b": b, "c": c, "u": u, "x_plane_dps30": mp.nstr(v, 25), "psi_2int_dps30": mp.nstr(w, 25),
+        return {"a": a, "b": b, "c": c, "u": u, "x_plane_dps40": mp.nstr(v, 30), "psi_2int_dps40": mp.nstr(w, 30),
                 "digits_agree": round(agree(w, v), 1)}
 
 
@@ -325,9 +347,7 @@ def main():
         cs["eps_S"].append(eps_case(a, b, c))
     for I, J in PER_CASES:
         cs["period"].append(period_case(I, J))
-    out["x_plane_check"] = [x_plane_check("2.92", "0.0972", "0.01", "0.5"),
-                            x_plane_check("1.11", "0.31", "-0.2", "0.9"),
-                            x_plane_check("12.54", "0.06", "-1e-3", "0.3")]
+    out["x_plane_check"] = [x_plane_check(*F_CASES[i]) for i in (0, 3, 4, 6, 7)]
     out["run_time_seconds"] = round(time.time() - t_start, 1)
     with open(os.path.join(HERE, "reference_values.json"), "w") as fh:
         json.dump(out, fh, indent=1)

@@ -1,0 +1,147 @@
+r"""Periods of :math:`\omega` over the cycles of :mod:`riemann_tre.cycles`.
+
+Three independent routes to the period over :math:`\delta`:
+
+* path integration of the chain (tanh-sinh, :func:`riemann_tre.integrate.integrate`);
+* the periodic trapezoidal rule on the circle (:func:`circle_period_trapezoid`), which converges
+  exponentially because the integrand is analytic and periodic in the angle;
+* the closed form :math:`\oint_\delta\omega = 2i\,S` with :math:`S` the Carlson half period over
+  the gap between :math:`\beta` and 0 (:func:`riemann_tre.elliptic.gap_half_period`).
+
+As :math:`c \to 0` the gap closes on the pole and :math:`\oint_\delta\omega \to 2\pi i/\sqrt{ab}`
+(:func:`delta_period_limit`); :math:`k = \frac{1}{2\pi i}\oint_\delta\omega` is the coefficient of
+:math:`-\ln u` in :math:`F` (Sup. Sec. III).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import mpmath
+
+from ._precision import resolve_dps, working_dps
+from .curve import omega_numerator, principal_y
+from .cycles import Chain, delta, sigma
+from .elliptic import F, gap_half_period
+from .errors import ConvergenceError, DomainError
+from .integrate import integrate, omega
+from .params import Parameters
+from .paths import Arc
+from .result import Result
+from .surface import sheet_pieces
+
+
+def chain_period(p: Parameters, chain: Chain, *, dps: int | None = None,
+                 beta: Any = None) -> Result:
+    """:math:`\\int_{chain}\\omega` by path integration of every piece."""
+    dps = resolve_dps(dps)
+    with working_dps(dps):
+        total, err = mpmath.mpf(0), mpmath.mpf(0)
+        for path, sheet in chain.pieces:
+            r = integrate(p, omega(p), path, sheet, dps=dps, beta=beta)
+            total += r.value
+            err += r.error
+        return Result(+total, +err, dps, "tanh-sinh path integral", False,
+                      {"cycle": chain.name})
+
+
+def circle_period_trapezoid(p: Parameters, radius: Any, turns: int = 1, *,
+                            dps: int | None = None, beta: Any = None) -> Result:
+    r"""The integral of :math:`\omega` over ``turns`` turns of :math:`|x| = r` from the upper
+    sheet at :math:`x = r`, by the periodic trapezoidal (midpoint) rule.
+
+    The sheet flips at each cut crossing; the lifted integrand is analytic and periodic over
+    the closed loop, so the rule converges exponentially. ``N`` doubles until two levels agree;
+    the error is their difference.
+    """
+    dps = resolve_dps(dps)
+    with working_dps(dps) as work:
+        b = p.beta if beta is None else mpmath.mpmathify(beta)
+        arc = Arc(0, radius, 0, turns)
+        parts = sheet_pieces(p, arc, 1, b)
+        if parts[-1].sheet != 1:
+            raise DomainError(
+                f"{turns} turn(s) of |x| = {radius} end on the other sheet: not a closed cycle, "
+                "so the periodic trapezoidal rule does not apply (use an even number of turns)"
+            )
+        cross = []  # parameter intervals and their sheets
+        acc = mpmath.mpf(0)
+        for sp in parts:
+            length = abs(mpmath.mpmathify(sp.piece.sweep)) / abs(mpmath.mpf(turns))
+            cross.append((acc, acc + length, sp.sheet))
+            acc += length
+        r = mpmath.mpmathify(radius)
+        tol = mpmath.mpf(10) ** (-work + 3)
+
+        def rule(n: int) -> Any:
+            s = mpmath.mpf(0)
+            for j in range(n):
+                t = (mpmath.mpf(j) + mpmath.mpf(1) / 2) / n
+                sheet = next(sh for lo, hi, sh in cross if lo <= t <= hi)
+                z = r * mpmath.expjpi(2 * turns * t)
+                s += omega_numerator(p, z) * z / (sheet * principal_y(p, z, b))
+            return s * 2j * mpmath.pi * turns / n
+
+        n, prev = 16 * turns, None
+        while n <= 2**20:
+            cur = rule(n)
+            if prev is not None and abs(cur - prev) <= tol * max(1, abs(cur)):
+                err = abs(cur - prev) + tol * max(1, abs(cur))
+                return Result(+cur, +err, dps, "periodic trapezoid", False, {"nodes": n})
+            prev, n = cur, 2 * n
+        raise ConvergenceError(f"trapezoid on |x| = {radius} did not converge with 2^20 nodes")
+
+
+def delta_period(p: Parameters, *, dps: int | None = None) -> Result:
+    r"""Closed form :math:`\oint_\delta\omega = 2i\,S` (Carlson, rigorous); ``c = 0`` gives the
+    residue value :math:`2\pi i/\sqrt{ab}`."""
+    s = gap_half_period(p, dps=dps)
+    with working_dps(s.dps):
+        return Result(2j * s.value, 2 * s.error, s.dps, "2i S, carlson-arb", True)
+
+
+def sigma_period(p: Parameters, *, dps: int | None = None) -> Result:
+    r""":math:`\oint_\sigma\omega = 2\int_{\max(0,\beta)}^1 \omega = 2F(\max(0,\beta))`."""
+    if p.regime == "separatrix":
+        raise DomainError("sigma is not defined on the separatrix c = 0")
+    lower = 0 if p.regime == "rotating" else _beta_exact(p)
+    f = F(p, lower, dps=dps)
+    with working_dps(f.dps):
+        return Result(2 * f.value, 2 * f.error, f.dps, "2 F(max(0, beta)), carlson-arb", True)
+
+
+def _beta_exact(p: Parameters) -> Any:
+    from .elliptic import to_arb
+
+    a, b, c = (to_arb(v) for v in (p.a_in, p.b_in, p.c_in))
+    return -c / b  # an Arb ball; F accepts it
+
+
+def k_coefficient(p: Parameters, *, dps: int | None = None) -> Result:
+    r""":math:`k = \frac{1}{2\pi i}\oint_\delta\omega = S/\pi` (Sup. Sec. III)."""
+    s = gap_half_period(p, dps=dps)
+    with working_dps(s.dps):
+        return Result(s.value / mpmath.pi, s.error / mpmath.pi, s.dps, "S/pi, carlson-arb", True)
+
+
+def delta_period_limit(p: Parameters, *, dps: int | None = None) -> dict[str, Any]:
+    r"""Compare :math:`\oint_\delta\omega` with its ``c -> 0`` limit :math:`2\pi i/\sqrt{ab}`.
+
+    Returns the period, the limit, their difference and ``difference / |c|`` (the rate).
+    """
+    per = delta_period(p, dps=dps)
+    with working_dps(per.dps):
+        lim = 2j * mpmath.pi / p.sqrt_ab
+        diff = per.value - lim
+        rate = abs(diff) / abs(p.c) if p.c != 0 else mpmath.mpf(0)
+        return {"period": per, "limit": lim, "difference": diff, "rate": rate}
+
+
+def delta_period_by_path(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
+    """:math:`\\oint_\\delta\\omega` by tanh-sinh path integration on the circle of radius ``u``."""
+    return chain_period(p, delta(p, u), dps=dps)
+
+
+def sigma_period_by_path(p: Parameters, *, dps: int | None = None) -> Result:
+    """:math:`\\oint_\\sigma\\omega` by path integration along the segment and back."""
+    return chain_period(p, sigma(p), dps=dps)
