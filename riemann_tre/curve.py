@@ -56,24 +56,28 @@ def principal_y(
 ) -> Any:
     """The upper-sheet branch :math:`Y(x)` of the module docstring (not on a cut).
 
-    ``near = (e, d)`` gives the exact offset ``d = x - e`` from a branch point ``e``: the factor
-    that vanishes at ``e`` is then formed from ``d`` rather than from the rounded ``x - e``, which
-    keeps every digit at the integrable endpoint singularities.
+    ``near = (kind, d)`` gives the exact offset ``d = x - e`` from the branch point ``e`` named
+    by ``kind`` (one of :data:`BRANCH_KINDS`): the factor that vanishes at ``e`` is then formed
+    from ``d`` rather than from the rounded ``x - e``, which keeps every digit at the
+    integrable endpoint singularities. (A name, not a value: quadrature raises the precision
+    internally, and a value comparison would then silently fail.)
     """
     beta = p.beta if beta is None else beta
     alpha = p.alpha
     x = mpmath.mpmathify(x)
     f0, fb, fa, f1 = x, x - beta, x - alpha, 1 - x
     if near is not None:
-        e, d = near
-        if e == 0:
+        kind, d = near
+        if kind == "zero":
             f0 = d
-        if e == beta:
+        elif kind == "beta":
             fb = d
-        if e == alpha:
+        elif kind == "alpha":
             fa = d
-        if e == 1:
+        elif kind == "one":
             f1 = -d
+        else:
+            raise ValueError(f"unknown branch point kind {kind!r}")
     return f0 * mpmath.sqrt(fb / f0) * mpmath.sqrt(fa) * mpmath.sqrt(f1)
 
 
@@ -88,6 +92,10 @@ def omega_numerator(p: Parameters, x: Any) -> Any:
     r"""The numerator :math:`(1 - b x)/b` of :math:`\omega = \frac{(1 - bx)}{b}\frac{dx}{y}`."""
     b = p.b
     return (1 - b * x) / b
+
+
+#: Names of the finite branch points, in the order of :func:`finite_branch_points`.
+BRANCH_KINDS = ("alpha", "beta", "zero", "one")
 
 
 def finite_branch_points(p: Parameters, beta: Any = None) -> list[Any]:

@@ -97,13 +97,23 @@ def params_arb(p: Parameters) -> tuple[flint.arb, flint.arb, flint.arb]:
     return to_arb(p.a_in), to_arb(p.b_in), to_arb(p.c_in)
 
 
+#: Pass as ``u`` to mean exactly :math:`u = \beta` (then :math:`q_\beta = 0` exactly; a ball
+#: around :math:`\beta` would lose half its digits to the square-root singularity there).
+BETA = "beta"
+
+
 def F_arb(p: Parameters, u: Any) -> flint.arb:
-    """:math:`F(u)` as an Arb ball at the current flint precision (Eq. :eq:`F-carlson`)."""
+    """:math:`F(u)` as an Arb ball at the current flint precision (Eq. :eq:`F-carlson`).
+
+    ``u`` may be :data:`BETA` for the complete integral from the branch point :math:`\beta`.
+    """
     a, b, c = params_arb(p)
-    u = to_arb(u)
     alpha, beta = -a / b, -c / b
+    at_beta = isinstance(u, str) and u == BETA
+    u = beta if at_beta else to_arb(u)
     one_u = 1 - u
-    q0, qb, qa = u, (u - beta) / (1 - beta), (u - alpha) / (1 - alpha)
+    q0, qa = u, (u - alpha) / (1 - alpha)
+    qb = arb(0) if at_beta else (u - beta) / (1 - beta)
     C = (one_u / ((1 - beta) * (1 - alpha))).sqrt()
     return C * (2 * (1 - b) / b * _rf(q0, qb, qa) + 2 * one_u / 3 * _rj(q0, qb, qa, arb(1)))
 
@@ -136,6 +146,10 @@ def _lower_end(p: Parameters) -> mpmath.mpf:
 
 def check_u(p: Parameters, u: Any) -> None:
     """Raise :class:`DomainError` unless ``max(0, beta) <= u <= 1`` (``u > 0`` when ``c = 0``)."""
+    if isinstance(u, str) and u == BETA:
+        if p.regime == "separatrix":
+            raise DomainError("u = beta = 0 is the pole of omega on the separatrix")
+        return
     with mpmath.workdps(60):
         uu = to_mpf(u, "u")
         lo = _lower_end(p)
@@ -166,8 +180,9 @@ def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     Parameters
     ----------
     p : Parameters
-    u : number
-        ``max(0, beta) <= u <= 1``; exact decimal strings are honoured.
+    u : number or BETA
+        ``max(0, beta) <= u <= 1``; exact decimal strings are honoured; :data:`BETA` means
+        the branch point :math:`\beta` itself (the complete integral).
     dps : int, optional
 
     Returns

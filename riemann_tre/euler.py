@@ -17,7 +17,7 @@ with :math:`\Omega_k = J_k/I_k` and :math:`I_x > I_y > I_z`. In the body frame
 
     \frac{d\mathbf J}{dt} = \mathbf J \times \boldsymbol\Omega ,
 
-and the Euler angles obey the system (S1) of Sup. Sec. II
+and the Euler angles obey the system of Sup. Sec. II
 
 .. math::
     :label: euler-angles

@@ -22,7 +22,7 @@ from typing import Any
 import mpmath
 
 from ._precision import resolve_dps, working_dps
-from .curve import UPPER, omega_numerator, principal_y
+from .curve import UPPER, finite_branch_points, omega_numerator, principal_y
 from .errors import PrecisionError
 from .params import Parameters
 from .paths import Arc, Path, Piece
@@ -78,6 +78,8 @@ def _integrate_piece(
     p: Parameters, form: Form, sp: SheetedPiece, beta: Any
 ) -> tuple[Any, Any]:
     piece = sp.piece
+    others = [*finite_branch_points(p, beta), *form.poles]
+    x_start, x_end = piece.start_point, piece.end_point
     e0, e1 = sp.singular_start, sp.singular_end
     sub = _substitution(e0 is not None, e1 is not None)
 
@@ -86,10 +88,10 @@ def _integrate_piece(
         near = None
         if e0 is not None and (e1 is None or t <= s):
             d = piece.delta_start(t)
-            x, near = e0 + d, (e0, d)
+            x, near = x_start + d, (e0, d)
         elif e1 is not None:
             d = piece.delta_end(s)
-            x, near = e1 + d, (e1, d)
+            x, near = x_end + d, (e1, d)
         else:
             x = piece.point(t)
         val = form.R(x) * piece.derivative(t) * dt
@@ -102,8 +104,34 @@ def _integrate_piece(
     if isinstance(piece, Arc):
         n = max(1, int(mpmath.ceil(abs(piece.winding) * 4)))
         knots = [mpmath.mpf(k) / n for k in range(n + 1)]
+    knots = _graded(knots, piece, e0, e1, others, sub)
     value, err = mpmath.quad(f, knots, method="tanh-sinh", error=True)
     return value, err
+
+
+def _graded(knots: list[Any], piece: Piece, e0: Any, e1: Any, others: list[Any],
+            sub: Callable[[Any], tuple[Any, Any, Any]]) -> list[Any]:
+    """Add knots graded geometrically towards a singular end that has another branch point
+    nearby: the substitution brings that point to a distance ~ sqrt(r) of the end (r = its
+    distance relative to the piece length), where tanh-sinh needs the interval split."""
+    length = abs(piece.end_point - piece.start_point)
+    if isinstance(piece, Arc):
+        length = abs(2 * mpmath.pi * mpmath.mpmathify(piece.radius) * piece.sweep)
+    extra: list[Any] = []
+    for kind, e, at_start in ((e0, piece.start_point, True), (e1, piece.end_point, False)):
+        if kind is None:
+            continue
+        near = [abs(o - e) for o in others if abs(o - e) > abs(e) * mpmath.eps * 100]
+        if not near or length == 0:
+            continue
+        r = min(near) / length
+        if r >= mpmath.mpf(1) / 4:
+            continue
+        tau = mpmath.sqrt(r) / 2 if (e0 is None or e1 is None) else mpmath.sqrt(r) / 4
+        while tau < mpmath.mpf(1) / 4:
+            extra.append(tau if at_start else 1 - tau)
+            tau *= 2
+    return sorted(set(knots) | set(extra))
 
 
 def integrate(

@@ -22,7 +22,7 @@ import mpmath
 from ._precision import resolve_dps, working_dps
 from .curve import omega_numerator, principal_y
 from .cycles import Chain, delta, sigma
-from .elliptic import F, gap_half_period
+from .elliptic import BETA, F, gap_half_period
 from .errors import ConvergenceError, DomainError
 from .integrate import integrate, omega
 from .params import Parameters
@@ -104,17 +104,10 @@ def sigma_period(p: Parameters, *, dps: int | None = None) -> Result:
     r""":math:`\oint_\sigma\omega = 2\int_{\max(0,\beta)}^1 \omega = 2F(\max(0,\beta))`."""
     if p.regime == "separatrix":
         raise DomainError("sigma is not defined on the separatrix c = 0")
-    lower = 0 if p.regime == "rotating" else _beta_exact(p)
+    lower = 0 if p.regime == "rotating" else BETA
     f = F(p, lower, dps=dps)
     with working_dps(f.dps):
         return Result(2 * f.value, 2 * f.error, f.dps, "2 F(max(0, beta)), carlson-arb", True)
-
-
-def _beta_exact(p: Parameters) -> Any:
-    from .elliptic import to_arb
-
-    a, b, c = (to_arb(v) for v in (p.a_in, p.b_in, p.c_in))
-    return -c / b  # an Arb ball; F accepts it
 
 
 def k_coefficient(p: Parameters, *, dps: int | None = None) -> Result:
@@ -144,4 +137,6 @@ def delta_period_by_path(p: Parameters, u: Any, *, dps: int | None = None) -> Re
 
 def sigma_period_by_path(p: Parameters, *, dps: int | None = None) -> Result:
     """:math:`\\oint_\\sigma\\omega` by path integration along the segment and back."""
-    return chain_period(p, sigma(p), dps=dps)
+    with working_dps(dps):  # beta, an end point of sigma, is rounded at the working precision
+        chain = sigma(p)
+    return chain_period(p, chain, dps=dps)

@@ -17,7 +17,7 @@ from typing import Any
 
 import mpmath
 
-from .curve import UPPER, finite_branch_points, principal_y, quartic
+from .curve import BRANCH_KINDS, UPPER, finite_branch_points, principal_y, quartic
 from .errors import BranchPointError, DomainError
 from .params import Parameters
 from .paths import Path, Piece, as_path
@@ -29,8 +29,8 @@ class SheetedPiece:
 
     piece: Piece
     sheet: int
-    singular_start: Any = None  # the branch point at the start, if any
-    singular_end: Any = None  # the branch point at the end, if any
+    singular_start: str | None = None  # kind of the branch point at the start, if any
+    singular_end: str | None = None  # kind of the branch point at the end, if any
 
 
 def _near_tolerance() -> Any:
@@ -73,14 +73,15 @@ def sheet_pieces(
     """
     beta = p.beta if beta is None else mpmath.mpmathify(beta)
     path = as_path(path)
-    points = finite_branch_points(p, beta)
+    named = list(zip(BRANCH_KINDS, finite_branch_points(p, beta)))
     tol = _near_tolerance()
     if beta == 0:
         # Separatrix: beta and 0 have merged into a pole of omega, which no path may touch.
-        points = [pt for pt in points if pt != 0]
+        named = [(k, v) for k, v in named if k not in ("beta", "zero")]
         poles = (*poles, mpmath.mpf(0))
+    points = [v for _, v in named]
     for z in (path.start_point, path.end_point):
-        if on_cut(p, z, beta) and _is_branch(z, points, tol) is None:
+        if on_cut(p, z, beta) and _is_branch(z, named, tol) is None:
             raise DomainError(
                 f"the path starts or ends at x = {mpmath.nstr(z, 8)}, inside a cut, where the "
                 "sheet is ambiguous; start and end paths off the cuts (or at a branch point)"
@@ -108,10 +109,10 @@ def sheet_pieces(
                     part,
                     sheet,
                     singular_start=(
-                        _is_branch(part.start_point, points, tol) if i == j == 0 else None
+                        _is_branch(part.start_point, named, tol) if i == j == 0 else None
                     ),
                     singular_end=(
-                        _is_branch(part.end_point, points, tol)
+                        _is_branch(part.end_point, named, tol)
                         if i == n - 1 and j == len(parts) - 1
                         else None
                     ),
@@ -135,10 +136,10 @@ def on_cut(p: Parameters, z: Any, beta: Any = None) -> bool:
     return bool(abs(w.imag) <= tol * max(1, abs(z)) and 0 <= w.real <= abs(beta))
 
 
-def _is_branch(z: Any, points: list[Any], tol: Any) -> Any:
-    for e in points:
+def _is_branch(z: Any, points: list[tuple[str, Any]], tol: Any) -> str | None:
+    for kind, e in points:
         if abs(z - e) <= tol:
-            return e
+            return kind
     return None
 
 

@@ -24,7 +24,7 @@ import flint
 import mpmath
 
 from ._precision import resolve_dps, working_dps
-from .elliptic import F, F_arb, arb_to_mpf, to_arb
+from .elliptic import BETA, F, F_arb, arb_to_mpf, to_arb
 from .errors import NoSolutionError
 from .params import Parameters
 from .result import Result
@@ -98,8 +98,8 @@ def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> T
     with working_dps(20):
         beta = p.beta
         absb = abs(beta)
-        Fmax_ball = F_arb(p, 0 if p.regime != "oscillating" else to_arb(p.c_in) / -to_arb(p.b_in)) \
-            if p.regime != "separatrix" else None
+        Fmax_ball = (F_arb(p, 0 if p.regime == "rotating" else BETA)
+                     if p.regime != "separatrix" else None)
         two_pi = _two_pi()
         if Fmax_ball is not None and not Fmax_ball > two_pi:
             fm = arb_to_mpf(Fmax_ball)[0]

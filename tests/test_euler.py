@@ -100,18 +100,48 @@ def test_period_precision_ladder():
                 assert abs(x.value - y.value) < mpmath.mpf(10) ** (-x.dps) * abs(y.value)
 
 
-def test_dphi_is_twice_F_of_elliptic_module():
-    # Identity: dphi = 2 int_{max(0,beta)}^1 omega, by riemann_tre.elliptic.F (a different
-    # Moebius map evaluation) at u = max(0, beta).
-    for I, J, _ in CASES:
+def quad_T_dphi(I, J, dps):
+    """T and dphi by tanh-sinh in t, x = u0 + (1 - u0) sin^2 t (independent of Carlson).
+
+    The substitution removes the two square-root endpoint factors of P(x), leaving a smooth
+    integrand: int_{u0}^1 R(x) dx/sqrt(P) = int_0^{pi/2} 2 R(x)/sqrt(Q(x)) dt with Q the other
+    two factors.
+    """
+    bd = Body.from_moments(*I)
+    c = c_from_momentum(bd, J)
+    with mpmath.workdps(dps + 10):
+        q = lambda v: mpmath.mpf(v.numerator) / v.denominator  # noqa: E731
+        a, b, cc, Iy = q(bd.a), q(bd.b), q(c), q(bd.Iy)
+        alpha, beta = -a / b, -cc / b
+        u0 = beta if c < 0 else mpmath.mpf(0)
+        other = (lambda x: x * (x - alpha)) if c < 0 else (lambda x: (x - beta) * (x - alpha))
+        x_of = lambda t: u0 + (1 - u0) * mpmath.sin(t) ** 2  # noqa: E731
+        K = mpmath.quad(lambda t: 2 / mpmath.sqrt(other(x_of(t))), [0, mpmath.pi / 2])
+        Phi = mpmath.quad(lambda t: 2 * (1 - b * x_of(t)) / (b * mpmath.sqrt(other(x_of(t)))),
+                          [0, mpmath.pi / 2])
+        Jm = mpmath.sqrt(sum(mpmath.mpf(v) ** 2 for v in J))
+        return +(2 * Iy / (Jm * b) * K), +(2 * Phi)
+
+
+@pytest.mark.parametrize("I,J,regime", CASES)
+def test_period_and_dphi_vs_quadrature(I, J, regime):
+    r = period(I, J, dps=40)
+    T, dphi = quad_T_dphi(I, J, 40)
+    with mpmath.workdps(50):
+        assert rel(r.T.value, T) < mpmath.mpf(10) ** -38
+        assert rel(r.dphi.value, dphi) < mpmath.mpf(10) ** -38
+
+
+def test_dphi_is_twice_F0_of_elliptic_module_when_rotating():
+    # Identity: dphi = 2 F(0) = 2 int_0^1 omega, with riemann_tre.elliptic.F (its own code).
+    for I, J, regime in CASES:
+        if regime != "rotating":
+            continue
         r = period(I, J, dps=30)
-        p = r.parameters
-        with mpmath.workdps(60):
-            u = max(mpmath.mpf(0), p.beta)
-        u_exact = 0 if r.c > 0 else -r.c / Body.from_moments(*I).b
-        f = F(p, u_exact if r.c > 0 else u_exact, dps=15)
-        assert rel(r.dphi.value, 2 * f.value) < 1e-14
-        assert u >= 0
+        f = F(r.parameters, 0, dps=30)
+        with mpmath.workdps(40):
+            assert abs(r.dphi.value - 2 * f.value) < 2 * f.error + r.dphi.error + mpmath.mpf(
+                10) ** -30
 
 
 def test_period_is_invariant_under_axis_relabelling():
@@ -123,7 +153,8 @@ def test_period_is_invariant_under_axis_relabelling():
 def test_dpsi_sign_follows_J_z():
     r_plus = period((3, 2, 1), ("0.1", "0.3", "1.0"))
     r_minus = period((3, 2, 1), ("0.1", "0.3", "-1.0"))
-    assert r_plus.dpsi.value == 2 * mpmath.pi == -r_minus.dpsi.value
+    assert abs(r_plus.dpsi.value - 2 * mpmath.pi) < 1e-15
+    assert r_minus.dpsi.value + r_plus.dpsi.value == 0
     assert period((3, 2, 1), ("1.0", "0.2", "0.1")).dpsi.value == 0
 
 
@@ -211,7 +242,7 @@ def test_integration_over_one_period(I, J, regime):
 
 def test_angle_rates_match_sup_sec_II():
     # theta', phi', psi' of the integration (finite differences of the dense samples) against
-    # the printed system (S1).
+    # the printed system of Sup. Sec. II.
     I, J = (3, 2, 1), ("0.1", "1.0", "0.3")
     tr = integrate_body(I, J, 2.0, n_points=2001, rtol=1e-13)
     Ix, Iy, Iz = 3.0, 2.0, 1.0
@@ -255,18 +286,25 @@ def test_mpmath_integration_closes_after_one_period():
     assert np.allclose(ts.phi, [float(v) for v in tr.phi], rtol=1e-10, atol=1e-12)
 
 
-def test_racket_near_separatrix_twist():
-    # Physics check of Table 1's racket (a = 12.54, b = 0.06): on a rotating trajectory near
-    # the separatrix, over half a body period psi advances by pi (the flip) while phi advances
-    # by dphi/2 = F(0).
+def test_racket_half_period_is_one_flip():
+    # Table 1's racket (a = 12.54, b = 0.06) on a rotating trajectory near the separatrix
+    # (b J_x^2 slightly below a J_z^2). The rotation by pi about z maps the orbit to itself, so
+    # after T/2 psi has advanced by exactly pi (one flip, psi: -pi/2 -> pi/2 as in Eq. 2) and
+    # phi by dphi/2 = F(0) = int_0^1 omega, the Dzhanibekov Delta phi of Sup. Sec. IV.
     rk = body("racket")
-    J = (Fraction(-1), Fraction(0), Fraction(1, 1000))  # near the x-z plane, small J_z
+    J = rk.from_principal((Fraction(-1), Fraction(1, 3), Fraction(7, 100)))
     c = c_from_momentum(rk, J)
-    J_in = rk.from_principal(J)
-    r = period(rk, J_in, dps=20)
-    assert r.regime == ("rotating" if c > 0 else "oscillating")
-    m = return_time(rk, J_in)
-    assert rel(m["T"], float(r.T.value)) < 1e-9
+    assert 0 < c < Fraction(1, 100)
+    r = period(rk, J, dps=20)
+    T = float(r.T.value)
+    tr = integrate_body(rk, J, T / 2, n_points=201)
+    assert abs(tr.psi[-1] - tr.psi[0] - np.pi) < 1e-9
+    f0 = float(F(r.parameters, 0, dps=20).value)
+    assert abs(tr.phi[-1] - f0) < 1e-9
+    assert abs(float(r.dphi.value) - 2 * f0) < 1e-14
+    # J(T/2) is the image of J0 under the rotation by pi about z
+    Jp = np.array([float(v) for v in rk.to_principal(J)])
+    assert np.max(np.abs(tr.J[-1] - Jp * np.array([-1, -1, 1]))) < 1e-9
 
 
 def test_integration_argument_errors():

@@ -43,7 +43,7 @@ def test_path_through_a_branch_point_is_refused_but_may_end_there():
     with pytest.raises(BranchPointError, match="passes within"):
         sheet_pieces(p, Segment("-0.5", "0.5"))  # through 0 and beta
     parts = sheet_pieces(p, Segment("0.5", 1))
-    assert parts[-1].singular_end == 1
+    assert parts[-1].singular_end == "one"
 
 
 def test_separatrix_pole_may_not_be_touched():
@@ -98,4 +98,4 @@ def test_continuation_agrees_with_stepwise_root_chasing(a, b, cfrac, r_in, start
         circle = Arc(0, radius, start, start + 1)
         expected = UPPER if inside == 2 else LOWER
         assert end_sheet(p, circle) == expected
-        assert continue_stepwise(p, circle, steps=300)[1] == expected
+        assert continue_stepwise(p, circle, steps=2000)[1] == expected

@@ -1,0 +1,93 @@
+r"""The Monster flip (Eq. 8, Sup. Sec. V): the twist :math:`\epsilon` of a skateboard turned
+once about its transverse axis.
+
+.. math::
+
+    \tilde F(u) = \int_{x_i}^{u}\omega = F(x_i) - F(u), \qquad
+    x_i = \cos^2\psi_i = \begin{cases} 0 & c > 0 \text{ (rotating)}\\ |\beta| & c < 0
+    \text{ (oscillating)}\end{cases}
+
+and :math:`\epsilon` solves :math:`\tilde F(\sin^2\epsilon) = 2\pi`. :math:`\tilde F` increases,
+so the solution is unique when :math:`F(x_i) > 2\pi`. Two regions (``c > 0``): below
+:math:`|\beta|` (:math:`\epsilon \simeq \pi\sqrt{ac}`, Sup. Eq. epsi1) and above
+(:math:`\epsilon \simeq \frac{\sqrt{|\beta|}}{2}e^{\pi\sqrt{ab}}`, Sup. Eq. epsi2).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import flint
+import mpmath
+
+from ._precision import resolve_dps, working_dps
+from .elliptic import BETA, F_arb, arb_to_mpf, to_arb
+from .errors import DomainError, NoSolutionError
+from .params import Parameters
+from .result import Result
+from .roots import solve_F
+
+#: The printed constraint of Sup. Sec. V for the region u < |beta|: ab <= (ln(1 + sqrt 2)/pi)^2.
+def ab_bound_below(*, dps: int | None = None) -> mpmath.mpf:
+    with working_dps(dps):
+        return (mpmath.log(1 + mpmath.sqrt(2)) / mpmath.pi) ** 2
+
+
+@dataclass(frozen=True)
+class MonsterSolution:
+    epsilon: Result
+    u: Result
+    region: str  # "u < |beta|" or "u > |beta|"
+    approx: mpmath.mpf  # the paper's approximation for this region
+
+
+def _start(p: Parameters) -> Any:
+    return 0 if p.regime == "rotating" else BETA
+
+
+def monster_flip(p: Parameters, *, dps: int | None = None) -> MonsterSolution:
+    r"""Solve :math:`\tilde F(\sin^2\epsilon) = 2\pi` (Eq. 8) and give the paper's approximation.
+
+    Raises
+    ------
+    DomainError
+        On the separatrix (:math:`\tilde F` diverges at :math:`x_i = 0`).
+    NoSolutionError
+        When :math:`F(x_i) \le 2\pi`.
+    """
+    if p.regime == "separatrix":
+        raise DomainError("the Monster flip integral diverges on the separatrix c = 0")
+    dps = resolve_dps(dps)
+    with working_dps(20):
+        Fi = F_arb(p, _start(p))
+        if not Fi > 2 * flint.arb.pi():
+            raise NoSolutionError(
+                f"no Monster flip: the largest precession F(x_i) = "
+                f"{mpmath.nstr(arb_to_mpf(Fi)[0], 8)} <= 2 pi for a = {p.a_in}, b = {p.b_in}, "
+                f"c = {p.c_in}"
+            )
+        absb = abs(p.beta)
+
+        def target() -> flint.arb:
+            return F_arb(p, _start(p)) - 2 * flint.arb.pi()
+
+        below = p.regime == "rotating" and F_arb(p, to_arb(p.c_in) / to_arb(p.b_in)) < target()
+    if below:
+        root = solve_F(p, target, 0, absb, "sqrt", dps=dps)
+        region = "u < |beta|"
+    else:
+        with working_dps(20):
+            lo = absb * (1 + mpmath.mpf(10) ** -15)
+        root = solve_F(p, target, lo, 1, "log", dps=dps)
+        region = "u > |beta|"
+    with working_dps(dps):
+        u = root.u.value
+        eps = mpmath.asin(mpmath.sqrt(u))
+        err = root.u.error / (2 * mpmath.sqrt(u * (1 - u))) * (1 + mpmath.mpf(10) ** -5)
+        if region == "u < |beta|":
+            approx = mpmath.pi * mpmath.sqrt(p.a * p.c)
+        else:
+            approx = mpmath.sqrt(abs(p.beta)) / 2 * mpmath.exp(mpmath.pi * p.sqrt_ab)
+        return MonsterSolution(Result(eps, err, dps, root.u.method, True), root.u, region,
+                               approx)
