@@ -88,7 +88,9 @@ def _flatten(d: dict[str, Any]) -> list[tuple[str, Any]]:
     out = []
     for k, v in d.items():
         if isinstance(v, dict) and set(v) == {"re", "im"}:
-            out.append((k, f"{v['re']} + {v['im']}j"))
+            im = v["im"]
+            sign, mag = ("-", im[1:]) if im.startswith("-") else ("+", im)
+            out.append((k, f"{v['re']} {sign} {mag}j"))
         elif isinstance(v, dict | list):
             out.append((k, json.dumps(v)))
         else:
@@ -148,9 +150,26 @@ def _register_more() -> None:
     from . import cli_commands  # noqa: F401
 
 
+def _join_negative_values(argv: Sequence[str]) -> list[str]:
+    """``--c -1e-12`` -> ``--c=-1e-12``: argparse takes ``-1e-12`` for an option otherwise."""
+    out: list[str] = []
+    for tok in argv:
+        if out and out[-1].startswith("--") and "=" not in out[-1] and tok.startswith("-"):
+            try:
+                float(tok)
+            except ValueError:
+                pass
+            else:
+                out[-1] = f"{out[-1]}={tok}"
+                continue
+        out.append(tok)
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     _register_more()
     parser = build_parser()
+    argv = _join_negative_values(sys.argv[1:] if argv is None else argv)
     try:
         ns = parser.parse_args(argv)
         if ns.command is None:
@@ -164,11 +183,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except RiemannTREError as exc:
         print(f"riemann-tre {getattr(ns, 'command', '')}: {exc}", file=sys.stderr)
         return 2
-    if isinstance(data, dict) and "_exit" in data:
-        code = int(data.pop("_exit"))
-    else:
-        code = 0
-    print(json.dumps(data, indent=2) if ns.json else text)
+    code = int(data.pop("_exit", 0))
+    raw = data.pop("_text", None)  # a command that formats its own output (check)
+    print(raw if raw is not None else (json.dumps(data, indent=2) if ns.json else text))
     return code
 
 

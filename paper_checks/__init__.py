@@ -1,0 +1,22 @@
+"""The paper: its printed values and one claim function per statement.
+
+``REGISTRY`` holds every claim of "Geometric Origin of the Tennis Racket Effect" that the
+toolkit checks; ``riemann-tre check`` runs it. Importing this package registers the claims of
+each module below, in the order of the paper.
+"""
+
+from __future__ import annotations
+
+from riemann_tre.claims import Registry
+
+REGISTRY = Registry()
+
+from . import (  # noqa: E402,F401  (registration order = order of the paper)
+    claims_model,
+    claims_surface,
+    claims_tre,
+    claims_flip,
+    claims_monster,
+)
+
+__all__ = ["REGISTRY"]

@@ -1,0 +1,30 @@
+"""Small helpers shared by the claim modules."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import mpmath
+
+from riemann_tre.claims import Verdict
+
+
+def s(x: Any, n: int = 10) -> str:
+    """A number as a short decimal string."""
+    return mpmath.nstr(mpmath.mpmathify(x), n)
+
+
+def from_symbolic(check: Any, printed: str | None = None) -> Verdict:
+    """Map a sympy check (proven / not proven / undecided) to a verdict, never coercing."""
+    verdict = {"proven": "holds", "not proven": "fails", "undecided": "undecided"}[check.outcome]
+    return Verdict(verdict, printed=printed, computed=f"sympy: {check.outcome}",
+                   tolerance="exact (symbolic)", details=check.details[:1500])
+
+
+def agree_digits(x: Any, y: Any) -> int:
+    """Number of significant digits on which ``x`` and ``y`` agree."""
+    with mpmath.workdps(1100):
+        x, y = mpmath.mpmathify(x), mpmath.mpmathify(y)
+        if x == y:
+            return 1000
+        return max(0, int(mpmath.floor(-mpmath.log10(abs(x - y) / abs(y)))))

@@ -1,0 +1,144 @@
+"""The Dzhanibekov effect: main text Eq. (7) (the paper's own numbering), Sup. Sec. IV and VI."""
+
+from __future__ import annotations
+
+import mpmath
+
+from riemann_tre import Parameters
+from riemann_tre import symbolic as sym
+from riemann_tre.claims import Verdict
+from riemann_tre.dzhanibekov import flip_precession, log_constant, paper_approximation
+
+from . import REGISTRY, printed
+from ._util import from_symbolic, s
+
+claim = REGISTRY.claim
+WING = (printed.FIG_DZH["a"], printed.FIG_DZH["b"])
+C_LADDER = ("1e-1", "1e-2", "1e-4", "1e-6", "1e-8", "1e-12", "1e-16")
+
+
+def _g(a: mpmath.mpf, b: mpmath.mpf, c: mpmath.mpf) -> mpmath.mpf:
+    return 2 * mpmath.log((mpmath.sqrt(b) + mpmath.sqrt(b + c)) / mpmath.sqrt(c))
+
+
+@claim("sup4.g_closed_form", "Sup. Sec. IV",
+       "g(c) = int_0^1 dx/sqrt(x(x - beta)) = 2 ln((sqrt b + sqrt(b + c))/sqrt c).")
+def g_closed(dps: int) -> Verdict:
+    return from_symbolic(sym.check_dzhanibekov_g())
+
+
+@claim("eq7.dzhanibekov_form", "Main text, Eq. (7); Sup. Sec. IV",
+       "Delta phi = (1/sqrt(ab)) [h_{a,b}(c) - ln c] with h_{a,b} bounded as c -> 0.")
+def form(dps: int) -> Verdict:
+    rows, hs = [], []
+    L = log_constant(*WING, dps=dps)
+    for c in C_LADDER:
+        p = Parameters(*WING, c)
+        d = flip_precession(p, dps=dps)
+        with mpmath.workdps(dps + 10):
+            h = p.sqrt_ab * d.value + mpmath.log(p.c)
+        hs.append(h)
+        rows.append(f"c={c}: h = {s(h, 10)}")
+    with mpmath.workdps(dps + 10):
+        conv = abs(hs[-1] - L.value)
+        ok = conv < mpmath.mpf("1e-12") and max(abs(x) for x in hs) < 10
+    return Verdict("holds" if ok else "fails", computed="; ".join(rows) +
+                   f"; limit L = ln(4b) + h0 = {s(L.value, dps)}", digits=L.digits,
+                   tolerance="h(c) converges to the exact constant L (|h(1e-16) - L| < 1e-12)",
+                   details="Wing nut of the Dzhanibekov figure. L from the separatrix "
+                           "(dzhanibekov.log_constant), independent of the c ladder.",
+                   evidence={"L": L.value})
+
+
+@claim("sup4.h_bound", "Sup. Sec. IV",
+       "|h(c)| <= 2 ln 2 for ab large enough, where Delta phi = (1/sqrt(ab))[h(c) + g(c)].")
+def h_bound(dps: int) -> Verdict:
+    rows, bad = [], []
+    bodies = [("2.92", "0.0972"), ("12.54", "0.06"), ("2.97", "0.198"), ("1.11", "0.31"),
+              ("200", "0.5"), ("2000", "0.9")]
+    for a, b in bodies:
+        worst = mpmath.mpf(0)
+        for c in C_LADDER:
+            p = Parameters(a, b, c)
+            if not p.c < p.a:
+                continue
+            d = flip_precession(p, dps=20)
+            with mpmath.workdps(30):
+                h = p.sqrt_ab * d.value - _g(p.a, p.b, p.c)
+                worst = max(worst, abs(h))
+        with mpmath.workdps(30):
+            ok = worst <= 2 * mpmath.log(2)
+        rows.append(f"(a,b)=({a},{b}) ab={s(mpmath.mpf(a) * mpmath.mpf(b), 3)}: max|h| = "
+                    f"{s(worst, 6)}")
+        if not ok:
+            bad.append((a, b))
+    return Verdict("fails" if bad else "holds", printed="|h(c)| <= 2 ln 2 = 1.386294",
+                   computed="; ".join(rows),
+                   tolerance="exact comparison at 30 digits over c in " + ", ".join(C_LADDER),
+                   details=f"violations: {bad}")
+
+
+@claim("sup4.h_definition", "Sup. Sec. IV",
+       "h(c) = (1/sqrt(ab)) int_0^1 (1/sqrt(x(x-beta))) ((1-bx)/sqrt((1-x)(1-x/alpha)) - 1) dx, "
+       "so that Delta phi = (1/sqrt(ab)) [h(c) + g(c)] (as printed).")
+def h_definition(dps: int) -> Verdict:
+    p = Parameters(*WING, "1e-4")
+    d = flip_precession(p, dps=dps)
+    with mpmath.workdps(dps + 10):
+        a, b, c = p.a, p.b, p.c
+        beta, alpha = p.beta, p.alpha
+
+        def integrand(t: mpmath.mpf) -> mpmath.mpf:  # x = t^2 near 0, 1 - x = ... split below
+            x = t * t
+            return 2 * t / mpmath.sqrt(x * (x - beta)) * (
+                (1 - b * x) / mpmath.sqrt((1 - x) * (1 - x / alpha)) - 1)
+
+        inner = mpmath.quad(integrand, [0, mpmath.sqrt(mpmath.mpf(1) / 2)]) + mpmath.quad(
+            lambda v: 2 * v / mpmath.sqrt((1 - v * v) * (1 - v * v - beta)) * (
+                (1 - b * (1 - v * v)) / (v * mpmath.sqrt(1 - (1 - v * v) / alpha)) - 1),
+            [0, mpmath.sqrt(mpmath.mpf(1) / 2)])
+        h_printed = inner / p.sqrt_ab
+        lhs = d.value
+        rhs = (h_printed + _g(a, b, c)) / p.sqrt_ab
+        rhs_fixed = (inner + _g(a, b, c)) / p.sqrt_ab
+        ok = abs(lhs - rhs) < mpmath.mpf(10) ** (-dps // 2)
+        fixed_ok = abs(lhs - rhs_fixed) < mpmath.mpf(10) ** (-dps // 2)
+    return Verdict("holds" if ok else "fails",
+                   computed=f"Delta phi = {s(lhs, 12)}; with the printed h: {s(rhs, 12)}; "
+                            f"without the factor 1/sqrt(ab) in h: {s(rhs_fixed, 12)} "
+                            f"(agrees: {fixed_ok})",
+                   tolerance=f"{dps // 2} digits", details="Wing nut, c = 1e-4.",
+                   corrected="h(c) = int_0^1 (1/sqrt(x(x-beta))) ((1-bx)/sqrt((1-x)(1-x/alpha))"
+                             " - 1) dx, without the prefactor 1/sqrt(ab).")
+
+
+@claim("sup6.dzhanibekov_approximation", "Sup. Sec. IV and VI, Eq. (phiapp), Dzhanibekov figure",
+       "Delta phi ~ (1/sqrt(ab)) [2 ln 2 + ln(4b/c)] approximates Delta phi 'with a good "
+       "accuracy' (a = 2.92, b = 0.097).")
+def approximation(dps: int) -> Verdict:
+    rows, worst = [], mpmath.mpf(0)
+    L = log_constant(*WING, dps=dps)
+    for c in C_LADDER:
+        p = Parameters(*WING, c)
+        d = flip_precession(p, dps=dps)
+        with mpmath.workdps(dps + 10):
+            ap = paper_approximation(p, dps=dps)
+            rel = abs(ap - d.value) / d.value
+            worst = max(worst, rel)
+        rows.append(f"c={c}: exact {s(d.value, 8)}, approx {s(ap, 8)}, rel. err. {s(rel, 3)}")
+    with mpmath.workdps(dps + 10):
+        p = Parameters(*WING, "1e-16")
+        offset = (mpmath.log(4 * p.b) + 2 * mpmath.log(2) - L.value) / p.sqrt_ab
+        ok = worst < mpmath.mpf("0.05")
+    return Verdict(
+        "holds" if ok else "fails", printed="'a good accuracy'",
+        computed="; ".join(rows) + f"; asymptotic offset (approx - exact) = {s(offset, 8)} rad",
+        tolerance="'good accuracy' made a number: relative error below 5% over c in "
+                  "[1e-16, 1e-1] (curves that are visibly distinct on the figure's scale "
+                  "differ by more)",
+        details=f"The approximation replaces the exact constant L = {s(L.value, 12)} by "
+                f"ln(4b) + 2 ln 2; the error tends to a constant offset, so the relative error "
+                "tends to 0 like 1/|ln c|.",
+        corrected=f"Delta phi = (1/sqrt(ab)) [L - ln c] + O(c ln c) with L = {s(L.value, 12)} "
+                  "for a = 2.92, b = 0.097.",
+        evidence={"max_relative_error": worst, "offset": offset})

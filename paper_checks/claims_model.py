@@ -1,0 +1,163 @@
+"""Sup. Sec. I and II: the bodies of Table 1 and Euler's equations (Eq. 1)."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import mpmath
+
+from riemann_tre import body as bodies
+from riemann_tre.claims import Verdict
+
+from . import REGISTRY, printed
+from ._util import from_symbolic, s
+
+claim = REGISTRY.claim
+
+
+@claim("table1.ab", "Sup. Sec. I, Table 1",
+       "The column ab of Table 1 is the product of the printed a and b (two decimals).")
+def table1_ab(dps: int) -> Verdict:
+    rows, bad = [], []
+    for key, row in bodies.TABLE1.items():
+        prod = row.ab()
+        rounded = round(prod, 2)
+        ok = rounded == Fraction(row.printed_ab)
+        rows.append(f"{key}: {row.a} x {row.b} = {float(prod):.4f} -> {float(rounded):.2f} "
+                    f"(printed {row.printed_ab})")
+        if not ok:
+            bad.append(key)
+    return Verdict("fails" if bad else "holds", printed="; ".join(
+        f"{k} {r.printed_ab}" for k, r in bodies.TABLE1.items()),
+        computed="; ".join(rows), digits=None,
+        tolerance="exact product of the printed decimals, rounded half-even to 2 decimals",
+        details="Exact rational arithmetic on the printed strings." + (
+            f" Mismatch: {bad}" if bad else ""))
+
+
+@claim("table1.skateboard_moments", "Sup. Sec. I",
+       "The skateboard moments I_x = 0.123, I_y = 0.113, I_z = 0.012 kg m^2 give the "
+       "Table 1 values a = 8.82, b = 0.078.")
+def skateboard_moments(dps: int) -> Verdict:
+    sk = bodies.skateboard_from_moments()
+    a, b = sk.a, sk.b
+    row = bodies.TABLE1["skateboard"]
+    ok_a = round(a, 2) == Fraction(row.a)
+    ok_b = round(b, 3) == Fraction(row.b)
+    rng = bodies.ab_from_rounded_moments(*bodies.SKATEBOARD_MOMENTS)
+    return Verdict(
+        "holds" if ok_a and ok_b else "fails",
+        printed=f"a = {row.a}, b = {row.b}",
+        computed=f"a = I_y/I_z - 1 = {a} = {float(a):.4f}, b = 1 - I_y/I_x = {b} = {float(b):.4f}",
+        tolerance="the printed number of decimals (a to 0.01, b to 0.001)",
+        details=("From the printed moments as exact decimals. Intervals allowed by the "
+                 f"rounding of the printed moments: {rng}. The two-significant-digit I_z = "
+                 "0.012 leaves a uncertain by about +/- 0.4, so Table 1 is not reproduced by "
+                 "the printed moments, though not excluded by them."),
+        corrected=f"With the printed moments: a = {float(a):.2f}, b = {float(b):.4f}, "
+                  f"ab = {float(a * b):.2f}.",
+    )
+
+
+@claim("sup2.racket_parameters", "Sup. Sec. II vs Table 1",
+       "For a standard tennis racket a = 12.53 and b = 0.063 (Sup. Sec. II), consistent with "
+       "Table 1 (a = 12.54, b = 0.06, ab = 0.75).")
+def racket_consistency(dps: int) -> Verdict:
+    a2, b2 = Fraction(printed.SUP2_RACKET["a"]), Fraction(printed.SUP2_RACKET["b"])
+    t = bodies.TABLE1["racket"]
+    ab2 = a2 * b2
+    ok = round(ab2, 2) == Fraction(t.printed_ab) and round(a2, 2) == Fraction(t.a)
+    return Verdict(
+        "holds" if ok else "fails",
+        printed=f"Sup. II: a = {a2}, b = {float(b2)}; Table 1: a = {t.a}, b = {t.b}, "
+                f"ab = {t.printed_ab}",
+        computed=f"Sup. II gives ab = {float(ab2):.4f}; Table 1 gives ab = {float(t.ab()):.4f}",
+        tolerance="the printed decimals",
+        details="The two printed parameter sets for the racket differ in a by 0.01 and in ab "
+                "by 0.04 (0.063 rounds to 0.06, but 12.53 * 0.063 = 0.79, not 0.75).",
+        corrected="Table 1 uses the rounded b = 0.06; with b = 0.063, ab = 0.79.")
+
+
+@claim("sup1.cuboid", "Sup. Sec. I",
+       "For a homogeneous cuboid h < l < L: a = (L^2 - l^2)/(h^2 + l^2) and "
+       "b = (l^2 - h^2)/(L^2 + l^2).")
+def cuboid(dps: int) -> Verdict:
+    import sympy as sp
+
+    h, l, L, m = sp.symbols("h l L m", positive=True)
+    Ix = m * (L**2 + l**2) / 12
+    Iy = m * (L**2 + h**2) / 12
+    Iz = m * (h**2 + l**2) / 12
+    a_moments, b_moments = Iy / Iz - 1, 1 - Iy / Ix
+    da = sp.simplify(a_moments - (L**2 - l**2) / (h**2 + l**2))
+    db = sp.simplify(b_moments - (l**2 - h**2) / (L**2 + l**2))
+    # and the library's route (from the moments) on a concrete cuboid
+    cb = bodies.Body.from_cuboid("0.02", "0.15", "0.21")
+    direct = Fraction("0.21") ** 2 - Fraction("0.15") ** 2, Fraction("0.02") ** 2 + Fraction("0.15") ** 2
+    ok = da == 0 and db == 0 and cb.a == direct[0] / direct[1]
+    return Verdict("holds" if ok else "fails", printed="a = (L^2-l^2)/(h^2+l^2), "
+                   "b = (l^2-h^2)/(L^2+l^2)",
+                   computed=f"sympy differences: {da}, {db}; book-like cuboid a = {cb.a}",
+                   tolerance="exact (symbolic)",
+                   details="The moments of inertia of Sup. Sec. I substituted into a = I_y/I_z - 1"
+                           ", b = 1 - I_y/I_x; the difference simplifies to 0.")
+
+
+@claim("eq1.euler", "Sup. Sec. II, Eq. (1)",
+       "From Euler's equations in (theta, phi, psi): dpsi/dphi = ± sqrt((a + b cos^2 psi)"
+       "(c + b cos^2 psi))/(1 - b cos^2 psi), with c = a - sin^2 theta (a + b cos^2 psi).")
+def eq1(dps: int) -> Verdict:
+    from riemann_tre.euler import derive_eq1
+    from riemann_tre.symbolic import check_euler_reduction
+
+    d = derive_eq1()
+    sym = check_euler_reduction()
+    v = from_symbolic(sym)
+    if not d.verified:
+        v.verdict = "undecided" if v.verdict == "holds" else v.verdict
+    v.details = (f"Two independent sympy derivations: euler.derive_eq1 ({len(d.checks)} "
+                 f"differences, all zero: {d.verified}) and symbolic.euler_reduction "
+                 f"({sym.outcome}). " + v.details[:600])
+    return v
+
+
+@claim("sup2.c_range", "Sup. Sec. II",
+       "c = 2 I_y H / J^2 - 1 satisfies -b < c < a (c = -b, a only on the stable axes).")
+def c_range(dps: int) -> Verdict:
+    # c = a - sin^2 theta (a + b cos^2 psi): extreme values over theta, psi, exactly.
+    import sympy as sp
+
+    a, b = sp.symbols("a b", positive=True)
+    s2, x = sp.symbols("s2 x", nonnegative=True)  # sin^2 theta, cos^2 psi in [0, 1]
+    c = a - s2 * (a + b * x)
+    cmin = sp.simplify(c.subs({s2: 1, x: 1}))
+    cmax = sp.simplify(c.subs({s2: 0}))
+    monotone = sp.simplify(sp.diff(c, s2)) , sp.simplify(sp.diff(c, x))
+    ok = cmin == -b and cmax == a
+    # numeric spot check with the physics layer
+    rk = bodies.body("racket")
+    cs = [bodies.c_from_momentum(rk, J) for J in ((1, 0, 0), (0, 0, 1), (1, 1, 1))]
+    return Verdict("holds" if ok else "fails", printed="-b < c < a",
+                   computed=f"min c = {cmin} (J along x), max c = {cmax} (J along z); "
+                            f"racket samples c = {[float(q) for q in cs]}",
+                   tolerance="exact",
+                   details=f"c is decreasing in sin^2 theta and cos^2 psi ({monotone}); the "
+                           "extremes are reached only for J along a principal axis.")
+
+
+@claim("captions.wingnut_b", "Sup. Sec. VI, Dzhanibekov figure vs Table 1",
+       "The wing nut of the Dzhanibekov figure (a = 2.92, b = 0.097) is the wing nut of Table 1 "
+       "(a = 2.92, b = 0.0972).")
+def wingnut_b(dps: int) -> Verdict:
+    t = bodies.TABLE1["wingnut"]
+    same = Fraction(printed.FIG_DZH["b"]) == Fraction(t.b)
+    rel = abs(Fraction(printed.FIG_DZH["b"]) / Fraction(t.b) - 1)
+    return Verdict("holds" if round(Fraction(t.b), 3) == Fraction(printed.FIG_DZH["b"])
+                   else "fails", printed=f"caption b = {printed.FIG_DZH['b']}, Table 1 b = {t.b}",
+                   computed=f"identical: {same}; relative difference {float(rel):.2%}",
+                   tolerance="rounding of the Table 1 value to three decimals",
+                   details="The caption uses b rounded to three decimals; the figures are "
+                           "computed here with the caption's value.")
+
+
+_ = mpmath, s  # shared imports of the claim modules

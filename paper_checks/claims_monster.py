@@ -1,0 +1,239 @@
+"""The Monster flip: main text Eq. (8) (label monstereq) and Sup. Sec. V and VI."""
+
+from __future__ import annotations
+
+import mpmath
+
+from riemann_tre import Parameters
+from riemann_tre import symbolic as sym
+from riemann_tre.claims import Verdict
+from riemann_tre.elliptic import BETA, F
+from riemann_tre.errors import NoSolutionError
+from riemann_tre.monster import ab_bound_below, monster_flip
+
+from . import REGISTRY, printed
+from ._util import agree_digits, from_symbolic, s
+
+claim = REGISTRY.claim
+SKATE = ("8.82", "0.078")
+
+
+def _eq8_psi(p: Parameters, eps: str, dps: int) -> mpmath.mpf:
+    """Eq. (8) as printed: 2 int_{psi_i}^{pi/2 + eps} g(psi) dpsi, by quadrature in psi."""
+    with mpmath.workdps(dps + 15):
+        a, b, c = p.a, p.b, p.c
+        psi_i = mpmath.pi / 2 + (mpmath.asin(mpmath.sqrt(-c / b)) if c < 0 else 0)
+        psi_f = mpmath.pi / 2 + mpmath.mpf(eps)
+        L = psi_f - psi_i
+
+        def g(t: mpmath.mpf) -> mpmath.mpf:  # psi = psi_i + L t^2: flattens 1/sqrt at psi_i
+            psi = psi_i + L * t * t
+            cos2 = mpmath.cos(psi) ** 2
+            if c < 0:  # c + b cos^2 psi_i = 0 exactly: keep only b (cos^2 psi - cos^2 psi_i)
+                inner = -b * mpmath.sin(L * t * t) * mpmath.sin(2 * psi_i + L * t * t)
+            else:
+                inner = c + b * cos2
+            return (1 - b * cos2) / mpmath.sqrt((a + b * cos2) * inner) * 2 * L * t
+
+        return 2 * mpmath.quad(g, [0, mpmath.mpf(1) / 2, 1])
+
+
+@claim("eq8.monster_integral", "Main text, Eq. (8)",
+       "tilde Delta phi(eps) = 2 int_{psi_i}^{pi/2 + eps} (1 - b cos^2)/sqrt((a + b cos^2)"
+       "(c + b cos^2)) dpsi equals int_{cos^2 psi_i}^{sin^2 eps} omega.")
+def eq8(dps: int) -> Verdict:
+    rows, worst = [], 10**9
+    for c, eps in (("0.001", "0.3"), ("-0.001", "0.3"), ("0.01", "0.05")):
+        p = Parameters(*SKATE, c)
+        with mpmath.workdps(dps + 10):
+            u = mpmath.sin(mpmath.mpf(eps)) ** 2
+        start = F(p, 0 if p.regime == "rotating" else BETA, dps=dps).value
+        with mpmath.workdps(dps + 10):
+            omega_int = start - F(p, u, dps=dps).value
+        psi = _eq8_psi(p, eps, dps)
+        d = agree_digits(psi, omega_int)
+        worst = min(worst, d)
+        rows.append(f"c={c}, eps={eps}: {s(omega_int, 12)} ({d} digits)")
+    return Verdict("holds" if worst >= dps else "fails", computed="; ".join(rows), digits=worst,
+                   tolerance=f"{dps} digits between psi quadrature and Carlson/Arb",
+                   details="Skateboard parameters; both signs of c.")
+
+
+@claim("sup5.two_branch_integral", "Sup. Sec. V",
+       "int_0^u dx/sqrt(x(x - beta)) = 2 ln(sqrt(1 + u/|beta|) + sqrt(u/|beta|)) (beta < 0).")
+def two_branch(dps: int) -> Verdict:
+    return from_symbolic(sym.check_monster_flip_integral())
+
+
+@claim("sup5.ab_bound_value", "Sup. Sec. V",
+       "The bound [ln(1 + sqrt 2)]^2/pi^2 on ab is of the order of 0.079.")
+def ab_value(dps: int) -> Verdict:
+    v = ab_bound_below(dps=dps)
+    ok = mpmath.nstr(v, 2) == mpmath.nstr(mpmath.mpf(printed.AB_BOUND_MONSTER), 2)
+    return Verdict("holds" if ok else "fails", printed=printed.AB_BOUND_MONSTER, computed=s(v, dps),
+                   digits=dps, tolerance="two significant digits ('of the order of')")
+
+
+def _threshold_ab(b: str, c_over_b: str) -> mpmath.mpf:
+    """Largest ab for which a solution exists below |beta| (F(0) - F(|beta|) >= 2 pi)."""
+    with mpmath.workdps(30):
+        bb = mpmath.mpf(b)
+
+        def excess(ab: mpmath.mpf) -> mpmath.mpf:
+            p = Parameters(mpmath.nstr(ab / bb, 25), b, mpmath.nstr(mpmath.mpf(c_over_b) * bb, 25))
+            top = F(p, 0, dps=20).value
+            mid = F(p, mpmath.nstr(mpmath.mpf(c_over_b), 25), dps=20).value
+            return top - mid - 2 * mpmath.pi
+
+        lo, hi = mpmath.mpf("0.01"), mpmath.mpf("0.5")
+        for _ in range(45):
+            m = (lo + hi) / 2
+            lo, hi = (m, hi) if excess(m) > 0 else (lo, m)
+        return (lo + hi) / 2
+
+
+@claim("sup5.region_below_needs_small_ab", "Sup. Sec. V",
+       "A Monster flip with u < |beta| requires ab <= [ln(1 + sqrt 2)]^2/pi^2.")
+def region_below(dps: int) -> Verdict:
+    bound = ab_bound_below(dps=20)
+    rows, worst = [], mpmath.mpf(0)
+    for b in ("0.0012", "0.05"):
+        for cb in ("1e-6", "1e-10"):
+            t = _threshold_ab(b, cb)
+            with mpmath.workdps(30):
+                rel = abs(t / bound - 1)
+                worst = max(worst, rel)
+            rows.append(f"b={b}, |beta|={cb}: largest ab with a solution below |beta| = {s(t, 8)}")
+    ok = worst < mpmath.mpf("1e-2")
+    return Verdict("holds" if ok else "fails", printed="ab <= 0.0787",
+                   computed="; ".join(rows) + f" (bound {s(bound, 8)})",
+                   tolerance="exact threshold within 1% of the printed bound (an asymptotic "
+                             "statement for |beta| -> 0)",
+                   details="Threshold by bisection on ab of F(0) - F(|beta|) - 2 pi (Carlson).",
+                   evidence={"max_relative_deviation": worst})
+
+
+@claim("main.monster_no_region_below", "Main text, Monster flip (last sentence)",
+       "As illustrated in Sup. Sec. V, MFE cannot be realized in the second region u < |beta|.")
+def no_region_below(dps: int) -> Verdict:
+    p = Parameters(printed.FIG9["a"], printed.FIG9["b"], "1e-6")
+    sol = monster_flip(p, dps=20)
+    skate = []
+    for c in ("1e-3", "1e-6"):
+        try:
+            skate.append(monster_flip(Parameters(*SKATE, c), dps=20).region)
+        except NoSolutionError:
+            skate.append("none")
+    ok = sol.region != "u < |beta|"
+    return Verdict("holds" if ok else "fails",
+                   computed=f"Fig. 9 body (a=12.65, b=0.0012, c=1e-6): eps = "
+                            f"{s(sol.epsilon.value, 8)} in region {sol.region}; skateboard "
+                            f"regions: {skate}",
+                   tolerance="existence of a certified solution with u < |beta|",
+                   details="Sup. Sec. V itself gives such solutions for ab <= 0.079 (Fig. 9).",
+                   corrected="MFE cannot be realized in the region u < |beta| when ab > "
+                             "[ln(1 + sqrt 2)/pi]^2 ~ 0.0787 (e.g. the skateboard, ab = 0.69).")
+
+
+def _approx_ladder(a: str, b: str, cs: tuple[str, ...]) -> tuple[list[str], mpmath.mpf, set]:
+    rows, worst, regions = [], mpmath.mpf(0), set()
+    for c in cs:
+        sol = monster_flip(Parameters(a, b, c), dps=20)
+        with mpmath.workdps(30):
+            rel = abs(sol.approx / sol.epsilon.value - 1)
+            worst = max(worst, rel)
+        regions.add(sol.region)
+        rows.append(f"c={c}: eps = {s(sol.epsilon.value, 8)}, approx {s(sol.approx, 8)} "
+                    f"({s(rel, 3)})")
+    return rows, worst, regions
+
+
+@claim("sup5.eps_approx_below", "Sup. Sec. V, Eq. (epsi1), Fig. 9",
+       "In the region eps < eps0, eps ~ pi sqrt(ac) gives a very good estimate "
+       "(a = 12.65, b = 0.0012).")
+def approx_below(dps: int) -> Verdict:
+    rows, worst, regions = _approx_ladder(printed.FIG9["a"], printed.FIG9["b"],
+                                          ("1e-8", "1e-7", "1e-6", "1e-5"))
+    ok = worst < mpmath.mpf("0.05") and regions == {"u < |beta|"}
+    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
+                   tolerance="'very good estimate' made a number: relative error below 5%",
+                   details=f"regions: {regions}. The leading correction is the factor "
+                           "sinh(pi sqrt(ab))/(pi sqrt(ab)) from the exact two-branch integral.",
+                   evidence={"max_relative_error": worst})
+
+
+@claim("sup5.eps_approx_above", "Sup. Sec. V, Eq. (epsi2), Fig. 10; main text",
+       "In the region eps > eps0 (u/|beta| >> 1), eps ~ (sqrt|beta|/2) exp(pi sqrt(ab)) gives a "
+       "very good estimate (a = 8.82, b = 0.0078).")
+def approx_above(dps: int) -> Verdict:
+    rows, worst, regions = _approx_ladder(printed.FIG10["a"], printed.FIG10["b"],
+                                          ("1e-6", "1e-7", "1e-8", "-1e-8", "-1e-6"))
+    ok = worst < mpmath.mpf("0.05") and regions == {"u > |beta|"}
+    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
+                   tolerance="relative error below 5%", details=f"regions: {regions}",
+                   evidence={"max_relative_error": worst})
+
+
+@claim("main.skateboard_30_degrees", "Main text, Monster flip",
+       "For an angle eps of 30 degrees this leads, for a standard skate board, to c ~ 1e-3.")
+def skate30(dps: int) -> Verdict:
+    target = mpmath.pi / 6
+    found = {}
+    for sign in (1, -1):
+        with mpmath.workdps(30):
+            lo, hi = mpmath.mpf("1e-8"), mpmath.mpf("0.07")
+
+            def eps(cm: mpmath.mpf) -> mpmath.mpf:
+                return monster_flip(Parameters(*SKATE, mpmath.nstr(sign * cm, 20)),
+                                    dps=20).epsilon.value
+
+            for _ in range(60):
+                m = mpmath.sqrt(lo * hi)
+                lo, hi = (m, hi) if eps(m) < target else (lo, m)
+            found[sign] = sign * mpmath.sqrt(lo * hi)
+    with mpmath.workdps(30):
+        ok = all(abs(mpmath.log10(abs(c) / mpmath.mpf(printed.MONSTER_SKATE["c"]))) < 0.5
+                 for c in found.values())
+    return Verdict("holds" if ok else "fails", printed="c ~ 1e-3",
+                   computed=f"eps = 30 deg at c = {s(found[1], 6)} (c > 0) and "
+                            f"c = {s(found[-1], 6)} (c < 0)",
+                   tolerance="same order of magnitude: |log10(c / 1e-3)| < 0.5",
+                   details="Bisection in c of the certified Monster-flip solution; skateboard "
+                           "a = 8.82, b = 0.078.")
+
+
+@claim("main.skateboard_c_max", "Main text, Monster flip",
+       "For a standard skate board the maximum value of c is of the order of 10.")
+def cmax(dps: int) -> Verdict:
+    a = mpmath.mpf(SKATE[0])
+    ok = 10 ** 0.5 <= a < 10 ** 1.5
+    return Verdict("holds" if ok else "fails", printed="order of 10",
+                   computed=f"c < a = {SKATE[0]}", tolerance="order of magnitude",
+                   details="c ranges over (-b, a) (Sup. Sec. II).")
+
+
+@claim("main.monster_eps_ge_sqrt_beta", "Main text, Monster flip",
+       "For a body with ab >= 1 the Monster flip is constrained by eps >= sqrt|beta|.")
+def eps_ge(dps: int) -> Verdict:
+    rows, ok = [], True
+    for a, b in (("20", "0.05"), ("100", "0.5"), ("12.54", "0.1")):
+        for c in ("1e-4", "-1e-4", "1e-8"):
+            try:
+                sol = monster_flip(Parameters(a, b, c), dps=20)
+            except NoSolutionError:
+                continue
+            with mpmath.workdps(30):
+                bound = mpmath.sqrt(abs(mpmath.mpf(c)) / mpmath.mpf(b))
+                good = sol.epsilon.value >= bound
+            ok &= bool(good)
+            rows.append(f"(a,b,c)=({a},{b},{c}): eps = {s(sol.epsilon.value, 6)} vs sqrt|beta| "
+                        f"= {s(bound, 6)}")
+    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
+                   tolerance="exact comparison of certified values")
+
+
+@claim("fig9.ab", "Sup. Sec. VI, Fig. 9 caption", "a = 12.65 and b = 0.0012: ab < 0.079.")
+def fig9_ab(dps: int) -> Verdict:
+    ab = mpmath.mpf(printed.FIG9["a"]) * mpmath.mpf(printed.FIG9["b"])
+    return Verdict("holds" if ab < mpmath.mpf("0.079") else "fails", printed="ab < 0.079",
+                   computed=f"ab = {s(ab, 6)}", tolerance="exact")

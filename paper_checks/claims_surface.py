@@ -1,0 +1,198 @@
+"""Main text from Eq. (2) to Eq. (5) and Sup. Sec. III: the surface, its cycles and residues."""
+
+from __future__ import annotations
+
+import mpmath
+
+from riemann_tre import Parameters
+from riemann_tre import symbolic as sym
+from riemann_tre.claims import Verdict
+from riemann_tre.deltaphi import delta_phi, delta_phi_eq2
+from riemann_tre.integrate import dx_over_x, integrate, omega
+from riemann_tre.monodromy import c_loop, u_loop
+from riemann_tre.paths import Circle
+from riemann_tre.periods import chain_period, delta_period
+from riemann_tre.cycles import delta_tilde
+from riemann_tre.residues import residue_at_pole, residue_at_pole_exact
+
+from . import REGISTRY
+from ._util import agree_digits, from_symbolic, s
+
+claim = REGISTRY.claim
+RACKET = ("12.54", "0.06")
+
+
+@claim("eq3.change_of_variables", "Main text, Eq. (2)-(3)",
+       "With x = cos^2 psi, Delta phi(eps) of Eq. (2) equals int_{sin^2 eps}^1 omega.")
+def eq2_eq3(dps: int) -> Verdict:
+    cases = [(*RACKET, c, e) for c in ("-0.001", "0.001") for e in ("0.2", "0.6")] + [
+        ("2.92", "0.0972", "0.01", "0.05"), ("1.11", "0.31", "-0.2", "1.2")]
+    worst, rows = 10**9, []
+    for a, b, c, e in cases:
+        p = Parameters(a, b, c)
+        x = delta_phi(p, e, dps=dps)
+        y = delta_phi_eq2(p, e, dps=dps)
+        d = agree_digits(x.value, y.value)
+        worst = min(worst, d)
+        rows.append(f"(a,b,c,eps)=({a},{b},{c},{e}): {s(x.value, 12)}, {d} digits")
+    symb = sym.check_change_of_variables()
+    ok = worst >= dps and symb.outcome == "proven"
+    return Verdict("holds" if ok else "fails", computed="; ".join(rows), digits=worst,
+                   tolerance=f"agreement to the requested {dps} digits of two independent "
+                             "methods (psi quadrature of Eq. 2; Carlson/Arb for Eq. 3) and the "
+                             "sympy change of variables",
+                   details=f"sympy: {symb.outcome}. Both signs of c.")
+
+
+@claim("main.residue", "Main text, after Fig. 3",
+       "In the limit c -> 0, beta and 0 merge into a pole of omega whose residue gives the "
+       "logarithm: Res_{x=0} omega = 1/sqrt(ab).")
+def residue(dps: int) -> Verdict:
+    exact = residue_at_pole_exact()
+    rows, worst = [], 10**9
+    for a, b in (RACKET, ("2.92", "0.0972"), ("100", "0.5")):
+        p = Parameters(a, b, 0)
+        r = residue_at_pole(p, dps=dps)
+        with mpmath.workdps(dps + 10):
+            ref = 1 / p.sqrt_ab
+            d = agree_digits(mpmath.re(r.value), ref)
+            worst = min(worst, d)
+        rows.append(f"(a,b)=({a},{b}): {s(mpmath.re(r.value), 15)} vs 1/sqrt(ab), {d} digits")
+    ok = str(exact) == "1/(sqrt(a)*sqrt(b))" and worst >= dps
+    return Verdict("holds" if ok else "fails", printed="1/sqrt(ab)",
+                   computed=f"sympy: {exact}; numeric: " + "; ".join(rows), digits=worst,
+                   tolerance=f"{dps} digits of the circle integral (periodic trapezoid)",
+                   details="Upper sheet: the branch with sqrt((1-x)(x-alpha)) > 0 at 0.")
+
+
+@claim("main.two_branch_antiderivative", "Main text, heuristic proof of Theorem 1",
+       "int_u^1 dx/sqrt(x(x - beta)) = 2 ln(sqrt(x - beta) + sqrt(x)) |_{x=u}^1.")
+def two_branch_antiderivative(dps: int) -> Verdict:
+    return from_symbolic(sym.check_antiderivative())
+
+
+@claim("main.two_branch_identity", "Main text and Sup. Sec. III",
+       "int_u^1 [1/sqrt(x(x-beta)) - 1/x] dx = 2 ln((1 + sqrt(1-beta))/(1 + sqrt(1-beta/u))), "
+       "a bounded function of u for |beta| < u < 1.")
+def two_branch_identity(dps: int) -> Verdict:
+    return from_symbolic(sym.check_two_branch_identity())
+
+
+@claim("main.dx_over_x_period", "Main text, heuristic proof",
+       "Using the pole at infinity, (1/(2 pi i)) int_delta dx/x = 1.")
+def dx_over_x_period(dps: int) -> Verdict:
+    p = Parameters(*RACKET, "0.001")
+    r = integrate(p, dx_over_x(), Circle(0, "0.5"), dps=dps)
+    with mpmath.workdps(dps + 10):
+        v = r.value / (2j * mpmath.pi)
+        d = agree_digits(mpmath.re(v), 1)
+    return Verdict("holds" if d >= dps and abs(mpmath.im(v)) < mpmath.mpf(10) ** -dps else
+                   "fails", printed="1", computed=s(v, 15), digits=d,
+                   tolerance=f"{dps} digits (tanh-sinh on the circle |x| = 1/2)",
+                   details="delta: counter-clockwise circle around beta and 0.")
+
+
+@claim("main.picard_lefschetz_u_loop", "Main text, after Fig. 3; Sup. Sec. III",
+       "When x = u performs a loop along delta, gamma is deformed to itself plus delta "
+       "(Picard-Lefschetz); F + k ln u with k = (1/(2 pi i)) int_delta omega is single-valued.")
+def pl_u_loop(dps: int) -> Verdict:
+    rows, worst = [], 10**9
+    for c, r in (("0.001", "0.3"), ("-0.001", "0.3"), ("1e-8", "0.01")):
+        p = Parameters(*RACKET, c)
+        out = u_loop(p, r, dps=dps)
+        with mpmath.workdps(dps + 10):
+            per = out["period"]
+            d = agree_digits(-out["jump"], per)
+            lr = abs(out["log_return"])
+        worst = min(worst, d)
+        rows.append(f"c={c}, r={r}: jump = {s(out['jump'], 12)}, -period = {s(-per, 12)} "
+                    f"({d} digits), |F + k ln u return| = {s(lr, 3)}")
+    return Verdict("holds" if worst >= dps - 2 else "fails",
+                   computed="; ".join(rows), digits=worst,
+                   tolerance=f"{dps - 2} digits between the loop integral (tanh-sinh with sheet "
+                             "tracking) and the closed-form period (Carlson 2iS)",
+                   details="F(u e^{2 pi i}) - F(u) = -int_delta omega for the counter-clockwise "
+                           "delta, i.e. gamma -> gamma + delta with delta oriented clockwise "
+                           "(the text does not fix the orientation).")
+
+
+@claim("main.delta_tilde_zero", "Main text and Sup. Sec. III, Lemma",
+       "For u < |beta| the cycle delta-tilde winds twice around x = 0 only and "
+       "int_{delta-tilde} omega = 0.")
+def delta_tilde_zero(dps: int) -> Verdict:
+    rows, worst = [], mpmath.mpf(0)
+    for a, b, c, u in ((*RACKET, "0.01", "0.05"), ("2.92", "0.0972", "0.05", "0.2")):
+        p = Parameters(a, b, c)
+        r = chain_period(p, delta_tilde(p, u), dps=dps)
+        one = integrate(p, omega(p), Circle(0, u), dps=dps)
+        with mpmath.workdps(dps + 10):
+            worst = max(worst, abs(r.value) / abs(one.value))
+        rows.append(f"({a},{b},{c}), u={u}: two turns {s(abs(r.value), 3)}, one turn "
+                    f"{s(one.value, 10)} (ends on sheet {one.extra['end_sheet']})")
+    ok = worst < mpmath.mpf(10) ** (-dps)
+    return Verdict("holds" if ok else "fails", printed="0", computed="; ".join(rows),
+                   tolerance=f"|two-turn integral| < 1e-{dps} x |one-turn integral|",
+                   details="One turn ends on the lower sheet (not closed); two turns close.")
+
+
+@claim("sup3.lemma", "Sup. Sec. III, Lemma",
+       "For u < |beta| (c > 0), F(v^2) = k(v) is holomorphic on |v| < sqrt|beta|: no logarithmic "
+       "jump, k(v e^{2 pi i}) = k(v), and k(0) = int_0^1 omega is finite.")
+def lemma(dps: int) -> Verdict:
+    p = Parameters(*RACKET, "0.01")
+    rows, ok = [], True
+    one = u_loop(p, "0.05", turns=1, dps=dps)
+    two = u_loop(p, "0.05", turns=2, dps=dps)
+    small = u_loop(p, "0.0005", turns=1, dps=dps)
+    with mpmath.workdps(dps + 10):
+        ok &= agree_digits(one["jump"], one["closed_form"]) >= dps - 2
+        ok &= abs(two["jump"]) < mpmath.mpf(10) ** (-dps + 2)
+        ratio = abs(small["jump"]) / abs(one["jump"])
+        ok &= ratio < mpmath.mpf("0.2")  # jump -> 0 like sqrt(r): no constant log jump
+    rows.append(f"one turn (r=0.05): jump {s(one['jump'], 12)} = 2(F(0) - F(r)) "
+                f"{s(one['closed_form'], 12)}; two turns: {s(abs(two['jump']), 3)}; "
+                f"one turn at r = 0.0005: {s(small['jump'], 6)} (ratio {s(ratio, 4)}, "
+                f"sqrt(1/100) = 0.1)")
+    return Verdict("holds" if ok else "fails", computed=" ".join(rows),
+                   tolerance=f"{dps - 2} digits against closed forms; one-turn jump shrinking "
+                             "like sqrt(r) (ratio < 0.2 for r / 100)",
+                   details="k(v) = F(v^2): v once round <=> u twice round, which returns.")
+
+
+@claim("main.period_limit", "Main text, after Fig. 3",
+       "As c -> 0 the period int_delta omega tends to 2 pi i / sqrt(ab) (residue formula).")
+def period_limit(dps: int) -> Verdict:
+    rows, rates = [], []
+    for c in ("1e-2", "1e-4", "1e-8", "1e-16"):
+        p = Parameters(*RACKET, c)
+        per = delta_period(p, dps=dps)
+        with mpmath.workdps(dps + 10):
+            lim = 2j * mpmath.pi / p.sqrt_ab
+            diff = abs(per.value - lim)
+            rates.append(diff / p.c)
+        rows.append(f"c={c}: |diff| = {s(diff, 4)}, |diff|/c = {s(rates[-1], 6)}")
+    with mpmath.workdps(30):
+        ok = abs(rates[-1] / rates[-2] - 1) < mpmath.mpf("1e-3") and rates[-1] < 100
+    return Verdict("holds" if ok else "fails", printed="2 pi i/sqrt(ab)", computed="; ".join(rows),
+                   tolerance="|period - limit| = O(c): the ratio |diff|/c settles to a constant",
+                   details="Closed form 2iS (Carlson/Arb); the approach is linear in c.")
+
+
+@claim("ext.picard_lefschetz_c_loop", "Main text, Picard-Lefschetz (extension)",
+       "Turning c once around 0 acts on the periods (delta, sigma) by an integer matrix given "
+       "by the Picard-Lefschetz formula with the intersection numbers of the cycles.")
+def pl_c_loop(dps: int) -> Verdict:
+    rows, ok = [], True
+    for c in ("0.001", "-0.001"):
+        out = c_loop(Parameters(*RACKET, c), steps=8, dps=min(dps, 20))
+        ok &= out["matrix"] == out["predicted"] and out["residual"] < 1e-10
+        rows.append(f"c0={c}: M = {out['matrix']}, predicted {out['predicted']}, residual "
+                    f"{s(out['residual'], 3)}, <sigma,delta> = {out['intersection_sigma_delta']}"
+                    f", max step {s(out['max_step'], 3)}")
+    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
+                   tolerance="integer entries within 1e-10",
+                   details="A full turn of c is two half-twists of the merging pair beta, 0: "
+                           "T^2(gamma) = gamma - 2 <gamma, delta> delta (Arnold-Gusein-Zade-"
+                           "Varchenko sign (-1)^{n(n+1)/2} = -1 for curves). The paper's "
+                           "'Var(gamma) = <gamma, delta> delta' carries the opposite sign in "
+                           "this orientation convention.")

@@ -1,0 +1,295 @@
+"""Theorem 1, Proposition 1 and the statements around Fig. 8 (main text; Sup. Sec. III, VI)."""
+
+from __future__ import annotations
+
+from collections import defaultdict
+
+import mpmath
+
+from riemann_tre import Parameters
+from riemann_tre import symbolic as sym
+from riemann_tre.claims import Verdict
+from riemann_tre.errors import NoSolutionError
+from riemann_tre.tre import M, twist_defect
+
+from . import REGISTRY, printed
+from ._util import agree_digits, from_symbolic, s
+from .grids import AB_LADDER, C_FACTORS, OUTSIDE_FACTORS, bodies, c_string, solve, threshold
+
+claim = REGISTRY.claim
+GRID_DPS = 20  # bounds are inequalities far from equality; 20 certified digits decide them
+
+
+def _grid(factors: tuple[str, ...] = C_FACTORS) -> list[tuple[str, str, str, str, object]]:
+    out = []
+    for b, ab, a in bodies():
+        for f in factors:
+            c = c_string(a, b, f)
+            out.append((b, ab, a, c, solve(a, b, c, GRID_DPS)))
+    return out
+
+
+def _by_ab(key: str) -> tuple[list[str], dict[str, bool]]:
+    per_ab: dict[str, bool] = defaultdict(lambda: True)
+    for b, ab, a, c, sol in _grid():
+        ok = sol is not None and sol.bounds[key]["holds"]
+        per_ab[ab] = per_ab[ab] and bool(ok)
+    return list(AB_LADDER), per_ab
+
+
+@claim("main.m_value", "Main text, before Theorem 1",
+       "m = M(1/2) = 2 ln(1 + sqrt 2)/sqrt(1/2) + 2 ln 2 ~ 3.879.")
+def m_value(dps: int) -> Verdict:
+    with mpmath.workdps(dps + 10):
+        m = M("0.5")
+        ok = mpmath.nstr(m, 4) == printed.M_HALF
+    return Verdict("holds" if ok else "fails", printed=printed.M_HALF, computed=s(m, dps),
+                   digits=dps, tolerance="the printed 4 significant digits")
+
+
+@claim("thm1.existence_uniqueness", "Main text, Theorem 1; Sup. Sec. III, Proposition 1",
+       "For |c| < b exp(-2 pi sqrt(ab) - m) and ab large enough, Delta phi(eps) = 2 pi has a "
+       "unique solution eps_S, with u_S = sin^2 eps_S in (|c/b|, u0).")
+def existence(dps: int) -> Verdict:
+    rows: dict[str, bool] = defaultdict(lambda: True)
+    missing = []
+    for b, ab, a, c, sol in _grid():
+        ok = sol is not None and sol.bounds["proposition1_interval"]["holds"]
+        rows[ab] = rows[ab] and ok
+        if not ok:
+            missing.append(f"(b={b}, ab={ab}, c={c})")
+    thr = threshold([(ab, rows[ab]) for ab in AB_LADDER])
+    return Verdict(
+        "holds" if thr is not None else "fails",
+        computed=f"solution in (|c/b|, 1/2) for every grid point with ab >= {thr}",
+        tolerance="certified root (Arb sign change); uniqueness from F' = -omega < 0",
+        details=f"grid: b in {{0.06, 0.5, 0.9}}, ab in {AB_LADDER}, c/c_h in {C_FACTORS}. "
+                "Uniqueness holds for every c with a solution because F is strictly decreasing "
+                "on (max(0, beta), 1]. Failures below the threshold: "
+                + (", ".join(missing[:6]) or "none"),
+        evidence={"threshold_ab": thr})
+
+
+@claim("thm1.lower_bound", "Main text, Theorem 1, Eq. (4)",
+       "arcsin sqrt|c/b| < eps_S (as printed).")
+def lower(dps: int) -> Verdict:
+    ladder, ok = _by_ab("theorem1_lower")
+    thr = threshold([(ab, ok[ab]) for ab in ladder])
+    return Verdict("holds" if thr == ladder[0] else ("fails" if thr is None else "holds"),
+                   computed=f"holds on the grid for ab >= {thr}",
+                   tolerance="exact comparison of certified values",
+                   details="Grid of grids.py (inside the hypothesis).",
+                   evidence={"threshold_ab": thr})
+
+
+@claim("thm1.upper_bound", "Main text, Theorem 1, Eq. (4)",
+       "eps_S < arcsin[exp(-pi sqrt(ab) - m/2)] (as printed).")
+def upper(dps: int) -> Verdict:
+    ladder, ok = _by_ab("theorem1_upper")
+    thr = threshold([(ab, ok[ab]) for ab in ladder])
+    # the ratio sin(eps_S) / exp(-pi sqrt(ab)) shows which sign of m/2 is right
+    ratios = []
+    for b, ab, a, c, sol in _grid(("0",)):
+        if sol is not None:
+            with mpmath.workdps(30):
+                r = mpmath.sin(sol.epsilon.value) * mpmath.exp(mpmath.pi * mpmath.sqrt(
+                    mpmath.mpf(a) * mpmath.mpf(b)))
+            ratios.append(r)
+    with mpmath.workdps(30):
+        m = M("0.5")
+        lo, hi = min(ratios), max(ratios)
+        corrected_ok = all(mpmath.exp(-m / 2) < r < mpmath.exp(m / 2) for r in ratios)
+    symb = sym.check_theorem1_upper_bound()
+    return Verdict(
+        "fails" if thr is None else "holds",
+        printed="eps_S < arcsin exp(-pi sqrt(ab) - m/2)",
+        computed=f"violated at every grid point (threshold: {thr}); sin(eps_S) e^(pi sqrt(ab)) "
+                 f"ranges over [{s(lo, 5)}, {s(hi, 5)}] while e^(-m/2) = {s(mpmath.exp(-m/2), 5)}",
+        tolerance="exact comparison of certified values",
+        details="Proposition 1 gives u_S < exp(-2 pi sqrt(ab) + M), i.e. sin eps_S < "
+                "exp(-pi sqrt(ab) + M/2): the sign of m/2 in Theorem 1 is inverted. "
+                f"sympy: {symb.outcome}. Corrected bound holds on the whole c = 0 column: "
+                f"{corrected_ok}.",
+        corrected="arcsin sqrt|c/b| < eps_S < arcsin[exp(-pi sqrt(ab) + m/2)]",
+        evidence={"ratio_min": lo, "ratio_max": hi})
+
+
+@claim("prop1.bounds", "Sup. Sec. III, Proposition 1",
+       "|c/b| < u_S < exp(-2 pi sqrt(ab) + M(u0)) (u0 = 1/2).")
+def prop_bounds(dps: int) -> Verdict:
+    ladder, ok_lo = _by_ab("proposition1_lower")
+    _, ok_hi = _by_ab("proposition1_upper")
+    thr = threshold([(ab, ok_lo[ab] and ok_hi[ab]) for ab in ladder])
+    return Verdict("holds" if thr is not None else "fails",
+                   computed=f"both bounds hold on the grid for ab >= {thr}",
+                   tolerance="exact comparison of certified values",
+                   details="Grid of grids.py.", evidence={"threshold_ab": thr})
+
+
+@claim("prop1.fixed_point_inequality", "Sup. Sec. III, proof of Proposition 1, (inequality)",
+       "exp(-2 pi sqrt(ab) - M(u0)) < f(u) < exp(-2 pi sqrt(ab) + M(u0)); in particular u_S "
+       "lies in that interval.")
+def fixed_point(dps: int) -> Verdict:
+    worst_lo, worst_hi, bad = mpmath.inf, mpmath.inf, []
+    for b, ab, a, c, sol in _grid():
+        if sol is None:
+            continue
+        with mpmath.workdps(30):
+            sab = mpmath.sqrt(mpmath.mpf(a) * mpmath.mpf(b))
+            h = mpmath.log(sol.u.value) + 2 * mpmath.pi * sab  # u_S = f(u_S) = e^{-2pi sab + h}
+            Mv = M("0.5")
+            worst_lo, worst_hi = min(worst_lo, h + Mv), min(worst_hi, Mv - h)
+            if not -Mv < h < Mv:
+                bad.append((b, ab, c))
+    return Verdict("holds" if not bad else "fails",
+                   computed=f"h(u_S) = ln u_S + 2 pi sqrt(ab) in (-M, M): margins "
+                            f"{s(worst_lo, 4)} (lower), {s(worst_hi, 4)} (upper)",
+                   tolerance="exact comparison", details=f"violations: {bad[:5]}")
+
+
+@claim("prop1.proof_hprime_le_minus_half", "Sup. Sec. III, proof of Proposition 1 (c <= 0)",
+       "For c <= 0, h'(u) <= (1/u)(1 - (1-bu)/sqrt((1-u)(1+ub/a))) <= t(u), hence h'(u) <= -1/2 "
+       "on (|c/b|, u0).")
+def hprime(dps: int) -> Verdict:
+    symb = sym.check_h_prime_t_bound()
+    rows = []
+    worst = None
+    for a, b in (("12.54", "0.06"), ("200", "0.5"), ("2000", "0.5")):
+        with mpmath.workdps(30):
+            aa, bb = mpmath.mpf(a), mpmath.mpf(b)
+            lim = bb - mpmath.mpf(1) / 2 + bb / (2 * aa)  # h'(0+) for c = 0 (exact limit)
+            u = mpmath.mpf("1e-12")
+            K = (1 - bb * u) / mpmath.sqrt((1 - u) * (1 + u * bb / aa))
+            hp = (1 - K) / u  # h' for c = 0
+        rows.append(f"(a,b)=({a},{b}), c=0: h'(1e-12) = {s(hp, 8)} (limit b - 1/2 + b/2a = "
+                    f"{s(lim, 8)})")
+        worst = hp if worst is None else max(worst, hp)
+    fails = worst is not None and worst > -mpmath.mpf(1) / 2
+    return Verdict("fails" if fails or symb.outcome == "not proven" else "holds",
+                   printed="h'(u) <= -1/2", computed="; ".join(rows),
+                   tolerance="sign of h'(u) + 1/2 at 30 digits",
+                   details=f"sympy on the middle inequality: {symb.outcome}. The step "
+                           "(1/u)(1 - K) <= t(u) is reversed: K < (1-u)^(-1/2). "
+                           "Uniqueness survives: F is strictly decreasing (see "
+                           "prop1.uniqueness).",
+                   corrected="h'(u) <= b - 1/2 + b/(2a) + O(u) near 0; uniqueness follows from "
+                             "F' = -omega < 0 instead.")
+
+
+@claim("prop1.uniqueness", "Sup. Sec. III, Proposition 1 (uniqueness, c <= 0 and c > 0)",
+       "The solution u_S of F(u) = 2 pi in (|c/b|, u0) is unique (c <= 0 and c > 0).")
+def uniqueness(dps: int) -> Verdict:
+    # F is strictly decreasing; check the sign of F' = -omega on a log grid of every body.
+    worst = mpmath.inf
+    from riemann_tre.elliptic import arb_to_mpf, omega_density_arb
+    from riemann_tre._precision import working_dps
+
+    count = 0
+    for b, ab, a, c, sol in _grid():
+        if sol is None:
+            continue
+        p = Parameters(a, b, c)
+        with working_dps(20):
+            lo = max(abs(p.beta), mpmath.mpf(10) ** -300)
+            for k in range(1, 40):
+                u = lo * (mpmath.mpf("0.5") / lo) ** (mpmath.mpf(k) / 40)
+                d = arb_to_mpf(omega_density_arb(p, u))[0]
+                worst = min(worst, d)
+                count += 1
+    return Verdict("holds" if worst > 0 else "fails",
+                   computed=f"min of the omega density over {count} grid points: {s(worst, 5)} "
+                            "> 0",
+                   tolerance="positivity", details="F' = -(1-bu)/(b sqrt(P(u))) < 0 on "
+                   "(max(0, beta), 1) since 1 - bu > 0 and P > 0 there: strict monotonicity "
+                   "gives uniqueness directly.")
+
+
+@claim("thm1.limit", "Main text, Theorem 1",
+       "lim_{ab -> infinity} eps_S(a, b, c) = 0; the twist defect evolves as "
+       "eps ~ exp(-sqrt(ab) Delta phi / 2) = exp(-pi sqrt(ab)).")
+def limit(dps: int) -> Verdict:
+    rows, ok = [], True
+    for bv in ("0.06", "0.5"):
+        prev = None
+        for ab in AB_LADDER:
+            with mpmath.workdps(40):
+                a = mpmath.nstr(mpmath.mpf(ab) / mpmath.mpf(bv), 30)
+            sol = solve(a, bv, "0", GRID_DPS)
+            assert sol is not None
+            with mpmath.workdps(30):
+                e = sol.epsilon.value
+                scaled = mpmath.sin(e) * mpmath.exp(mpmath.pi * mpmath.sqrt(mpmath.mpf(ab)))
+            if prev is not None:
+                ok &= e < prev
+            prev = e
+            rows.append(f"b={bv}, ab={ab}: eps_S = {s(e, 6)}, sin(eps_S) e^(pi sqrt ab) = "
+                        f"{s(scaled, 6)}")
+    return Verdict("holds" if ok else "fails", computed="; ".join(rows[-4:]),
+                   tolerance="strict decrease along the ladder; bounded scaled defect",
+                   details="c = 0. " + " | ".join(rows))
+
+
+@claim("fig8.decrease", "Sup. Sec. VI, Fig. 8",
+       "For c = 1e-9 and b = 0.0629, eps goes to zero when a increases.")
+def fig8_decrease(dps: int) -> Verdict:
+    vals, none = [], []
+    for a in ("10", "20", "40", "80", "120", "160", "200", "240"):
+        try:
+            sol = twist_defect(Parameters(a, printed.FIG8["b"], printed.FIG8["c"]), dps=GRID_DPS)
+        except NoSolutionError:
+            none.append(a)
+            continue
+        vals.append((a, sol.epsilon.value, sol.region))
+    dec = all(x[1] > y[1] for x, y in zip(vals, vals[1:]))
+    return Verdict("holds" if dec else "fails",
+                   computed=", ".join(f"a={a}: {s(e, 5)} ({r})" for a, e, r in vals)
+                   + (f"; no solution at a = {', '.join(none)}" if none else ""),
+                   tolerance="strict decrease of certified values",
+                   details="For c > 0 the largest precession F(0) decreases like "
+                           "ln(4b/c)/sqrt(ab); beyond some a no symmetric twist reaches 2 pi, "
+                           "so the curve of Fig. 8 ends there.")
+
+
+@claim("fig8.eps0", "Sup. Sec. VI, Fig. 8 caption",
+       "c = 1e-9 and b = 0.0629 give eps0 = arcsin sqrt|c/b| = 1.26e-4.")
+def fig8_eps0(dps: int) -> Verdict:
+    with mpmath.workdps(dps + 10):
+        e0 = mpmath.asin(mpmath.sqrt(mpmath.mpf(printed.FIG8["c"]) / mpmath.mpf(printed.FIG8["b"])))
+    ok = mpmath.nstr(e0, 3) == mpmath.nstr(mpmath.mpf(printed.FIG8["eps0"]), 3)
+    return Verdict("holds" if ok else "fails", printed=printed.FIG8["eps0"], computed=s(e0, dps),
+                   digits=dps, tolerance="the 3 printed significant digits")
+
+
+@claim("fig8.eps_above_eps0", "Sup. Sec. VI, text of Fig. 8",
+       "For c = 1e-9, b = 0.0629: eps > eps0 for a <= 120.")
+def fig8_above(dps: int) -> Verdict:
+    b, c = printed.FIG8["b"], printed.FIG8["c"]
+
+    def margin(a: mpmath.mpf) -> mpmath.mpf:
+        try:
+            sol = twist_defect(Parameters(mpmath.nstr(a, 25), b, c), dps=GRID_DPS)
+        except NoSolutionError:
+            return mpmath.mpf(-1)  # no twist at all: certainly not eps > eps0
+        with mpmath.workdps(30):
+            return sol.u.value - mpmath.mpf(c) / mpmath.mpf(b)
+
+    with mpmath.workdps(30):
+        grid = [mpmath.mpf(x) for x in ("5", "10", "30", "60", "90", "120")]
+        ok = all(margin(a) > 0 for a in grid)
+        lo, hi = mpmath.mpf(120), mpmath.mpf(1000)
+        if margin(hi) < 0 < margin(lo):
+            for _ in range(40):
+                mid = (lo + hi) / 2
+                lo, hi = (mid, hi) if margin(mid) > 0 else (lo, mid)
+            crossing = s((lo + hi) / 2, 8)
+        else:
+            crossing = "not in (120, 1000)"
+    return Verdict("holds" if ok else "fails", printed="eps > eps0 for a <= 120",
+                   computed=f"eps > eps0 on a in {{5, ..., 120}}: {ok}; eps = eps0 at a = "
+                            f"{crossing}",
+                   tolerance="sign of the certified u_S - |c/b|",
+                   details="Bisection on a of the region of the certified solution.",
+                   evidence={"crossing_a": crossing})
+
+
+_ = agree_digits, from_symbolic, OUTSIDE_FACTORS

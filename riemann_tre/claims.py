@@ -1,0 +1,287 @@
+"""Claims and verdicts: a paper-agnostic registry of checkable statements and its reports.
+
+A claim is a plain function returning a :class:`Verdict`. The registry runs them (with a
+progress bar on a terminal), turns crashes into ``crashed`` entries instead of stopping, and
+renders the results as a table, JSON or Markdown. The statements and their checks live in
+``paper_checks``; this module knows nothing of the paper.
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import json
+import sys
+import time
+import traceback
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+VerdictKind = Literal["holds", "fails", "undecided"]
+VERDICTS: tuple[str, ...] = ("holds", "fails", "undecided")
+
+
+@dataclass
+class Verdict:
+    """The outcome of one claim.
+
+    Attributes
+    ----------
+    verdict : {"holds", "fails", "undecided"}
+    printed : str or None
+        The value or statement as printed in the paper.
+    computed : str or None
+        What the computation gives (with its verified digits where it is a number).
+    digits : int or None
+        Verified significant digits of ``computed`` (second method or higher precision).
+    tolerance : str
+        The tolerance used and why.
+    details : str
+        The evidence in words: grid, numbers, method.
+    corrected : str or None
+        For a failing claim, the corrected statement where one can be derived.
+    evidence : dict
+        Machine-readable numbers behind the verdict.
+    """
+
+    verdict: VerdictKind
+    printed: str | None = None
+    computed: str | None = None
+    digits: int | None = None
+    tolerance: str = ""
+    details: str = ""
+    corrected: str | None = None
+    evidence: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.verdict not in VERDICTS:
+            raise ValueError(f"verdict must be one of {VERDICTS}, got {self.verdict!r}")
+
+
+@dataclass(frozen=True)
+class Claim:
+    id: str
+    section: str
+    statement: str
+    check: Callable[[int], Verdict]
+
+
+@dataclass
+class ClaimResult:
+    claim: Claim
+    verdict: Verdict | None
+    seconds: float
+    error: str | None = None  # traceback text when the check crashed
+
+    @property
+    def status(self) -> str:
+        return "crashed" if self.verdict is None else self.verdict.verdict
+
+    def to_json(self) -> dict[str, Any]:
+        v = self.verdict
+        out: dict[str, Any] = {
+            "id": self.claim.id,
+            "section": self.claim.section,
+            "statement": self.claim.statement,
+            "verdict": self.status,
+            "printed": v.printed if v else None,
+            "computed": v.computed if v else None,
+            "digits": v.digits if v else None,
+            "tolerance": v.tolerance if v else None,
+            "details": v.details if v else self.error,
+            "corrected": v.corrected if v else None,
+            "evidence": _jsonable(v.evidence) if v else {},
+            "seconds": round(self.seconds, 3),
+        }
+        return out
+
+
+def _jsonable(x: Any) -> Any:
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, bool | int | str) or x is None:
+        return x
+    if isinstance(x, float):
+        return x
+    try:
+        import mpmath
+
+        if isinstance(x, mpmath.mpc):
+            return {"re": mpmath.nstr(x.real, 15), "im": mpmath.nstr(x.imag, 15)}
+        return mpmath.nstr(mpmath.mpmathify(x), 15)
+    except (TypeError, ValueError):
+        return str(x)
+
+
+class Registry:
+    """An ordered collection of claims with unique ids."""
+
+    def __init__(self) -> None:
+        self._claims: dict[str, Claim] = {}
+
+    def claim(self, id: str, section: str, statement: str) -> Callable[
+        [Callable[[int], Verdict]], Callable[[int], Verdict]
+    ]:
+        """Decorator registering ``check(dps) -> Verdict`` under ``id``."""
+
+        def deco(fn: Callable[[int], Verdict]) -> Callable[[int], Verdict]:
+            if id in self._claims:
+                raise ValueError(f"duplicate claim id {id!r}")
+            self._claims[id] = Claim(id, section, statement, fn)
+            return fn
+
+        return deco
+
+    def __iter__(self) -> Any:
+        return iter(self._claims.values())
+
+    def __len__(self) -> int:
+        return len(self._claims)
+
+    def __getitem__(self, id: str) -> Claim:
+        return self._claims[id]
+
+    def ids(self) -> list[str]:
+        return list(self._claims)
+
+    def select(self, pattern: str | None) -> list[Claim]:
+        """Claims whose id matches a glob (or contains the text) ``pattern``."""
+        if not pattern:
+            return list(self)
+        return [c for c in self if fnmatch.fnmatch(c.id, pattern) or pattern in c.id]
+
+    def run(self, dps: int, pattern: str | None = None, progress: bool = False) -> Report:
+        claims = self.select(pattern)
+        results = []
+        for i, c in enumerate(claims):
+            if progress:
+                _progress(i, len(claims), c.id)
+            t0 = time.perf_counter()
+            try:
+                v = c.check(dps)
+                results.append(ClaimResult(c, v, time.perf_counter() - t0))
+            except Exception:  # a crash is reported, never hidden
+                results.append(
+                    ClaimResult(c, None, time.perf_counter() - t0, traceback.format_exc())
+                )
+        if progress:
+            _progress(len(claims), len(claims), "done")
+            print(file=sys.stderr)
+        return Report(dps, results)
+
+
+def _progress(i: int, n: int, label: str) -> None:
+    width = 30
+    filled = int(width * i / max(n, 1))
+    bar = "#" * filled + "-" * (width - filled)
+    print(f"\r[{bar}] {i}/{n} {label[:40]:<40}", end="", file=sys.stderr, flush=True)
+
+
+@dataclass
+class Report:
+    dps: int
+    results: list[ClaimResult]
+
+    def counts(self) -> dict[str, int]:
+        out = {k: 0 for k in (*VERDICTS, "crashed")}
+        for r in self.results:
+            out[r.status] += 1
+        return out
+
+    @property
+    def crashed(self) -> bool:
+        return any(r.verdict is None for r in self.results)
+
+    @property
+    def any_fails(self) -> bool:
+        return any(r.status == "fails" for r in self.results)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"dps": self.dps, "counts": self.counts(),
+                "claims": [r.to_json() for r in self.results]}
+
+    def to_table(self, width: int = 60) -> str:
+        rows = [("id", "verdict", "statement / key numbers")]
+        for r in self.results:
+            v = r.verdict
+            key = v.computed if v and v.computed else (r.error or "").strip().splitlines()[-1:]
+            key_s = key if isinstance(key, str) else " ".join(key)
+            text = _short(r.claim.statement, width)
+            rows.append((r.claim.id, r.status.upper() if r.status != "holds" else "holds",
+                         f"{text} | {_short(key_s, 70)}"))
+        w0 = max(len(a) for a, _, _ in rows)
+        w1 = max(len(b) for _, b, _ in rows)
+        lines = [f"{a.ljust(w0)}  {b.ljust(w1)}  {c}" for a, b, c in rows]
+        c = self.counts()
+        lines.append("")
+        lines.append(", ".join(f"{n} {k}" for k, n in c.items()) + f"  (dps = {self.dps})")
+        return "\n".join(lines)
+
+    def to_markdown(self) -> str:
+        out = [f"# Verification report (dps = {self.dps})", ""]
+        c = self.counts()
+        out.append(", ".join(f"**{n}** {k}" for k, n in c.items()))
+        out += ["", "| id | section | verdict | printed | computed |", "|---|---|---|---|---|"]
+        for r in self.results:
+            v = r.verdict
+            out.append(f"| `{r.claim.id}` | {r.claim.section} | **{r.status}** | "
+                       f"{_md(v.printed if v else '')} | {_md(v.computed if v else '')} |")
+        out.append("")
+        for r in self.results:
+            v = r.verdict
+            out += [f"## `{r.claim.id}` — {r.status}", "", f"*{r.claim.section}.* "
+                    f"{r.claim.statement}", ""]
+            if v is None:
+                out += ["```", r.error or "", "```", ""]
+                continue
+            for label, val in (("Printed", v.printed), ("Computed", v.computed),
+                               ("Verified digits", v.digits), ("Tolerance", v.tolerance),
+                               ("Evidence", v.details), ("Corrected statement", v.corrected)):
+                if val not in (None, ""):
+                    out.append(f"- **{label}:** {val}")
+            out.append("")
+        return "\n".join(out)
+
+    def write(self, directory: str) -> list[str]:
+        """Write ``report.json`` and ``report.md`` into ``directory``; return the paths."""
+        import os
+
+        os.makedirs(directory, exist_ok=True)
+        pj, pm = os.path.join(directory, "report.json"), os.path.join(directory, "report.md")
+        with open(pj, "w") as fh:
+            json.dump(self.to_json(), fh, indent=2)
+        with open(pm, "w") as fh:
+            fh.write(self.to_markdown())
+        return [pj, pm]
+
+    def _repr_html_(self) -> str:
+        rows = "".join(
+            f"<tr><td><code>{r.claim.id}</code></td><td><b>{r.status}</b></td>"
+            f"<td>{_html(r.claim.statement)}</td>"
+            f"<td>{_html(r.verdict.computed if r.verdict else '')}</td></tr>"
+            for r in self.results
+        )
+        return ("<table><tr><th>id</th><th>verdict</th><th>statement</th><th>computed</th>"
+                f"</tr>{rows}</table>")
+
+
+def _short(s: str, n: int) -> str:
+    s = " ".join(str(s).split())
+    return s if len(s) <= n else s[: n - 1] + "…"
+
+
+def _md(s: Any) -> str:
+    return "" if s is None else str(s).replace("|", "\\|").replace("\n", " ")
+
+
+def _html(s: Any) -> str:
+    import html
+
+    return html.escape("" if s is None else str(s))
+
+
+def summarize(results: Iterable[ClaimResult]) -> dict[str, str]:
+    """``{id: verdict}`` (used by tests that pin verdicts)."""
+    return {r.claim.id: r.status for r in results}
