@@ -293,3 +293,43 @@ def fig8_above(dps: int) -> Verdict:
 
 
 _ = agree_digits, from_symbolic, OUTSIDE_FACTORS
+
+
+@claim("sup3.h2_majorant_integral", "Sup. Sec. III",
+       "int_u^1 (1 - sqrt(1-x))/(x sqrt(1-x)) dx = 2 ln(1 + sqrt(1-u)) <= 2 ln 2.")
+def h2_majorant(dps: int) -> Verdict:
+    return from_symbolic(sym.check_h2_majorant_integral())
+
+
+@claim("sup3.h_prime_formula", "Sup. Sec. III",
+       "h'(u) = 1/u - (1/sqrt(u(u + c/b))) (1 - bu)/sqrt((1-u)(1 + ub/a)).")
+def h_prime_formula(dps: int) -> Verdict:
+    return from_symbolic(sym.check_h_prime_formula())
+
+
+@claim("sup3.t_function", "Sup. Sec. III, proof of Proposition 1",
+       "t(u) = (1/u)(1 - (1-u)^(-1/2)) tends to -1/2 as u -> 0 and is strictly decreasing.")
+def t_function(dps: int) -> Verdict:
+    return from_symbolic(sym.check_t_limit_and_monotone())
+
+
+@claim("sup3.r_equivalence", "Sup. Sec. III, proof of Proposition 1 (c > 0)",
+       "r(u) = 1/u - 1/(sqrt(u(u + |c/b|)) sqrt(1-u)) satisfies r(u) <= 0 <=> "
+       "u^2 + |c/b| u - |c/b| > 0 (as printed).")
+def r_equivalence(dps: int) -> Verdict:
+    v = from_symbolic(sym.check_r_sign_equivalence())
+    if v.verdict == "fails":
+        v.corrected = "r(u) <= 0 <=> u^2 + |c/b| u - |c/b| >= 0 (r < 0 <=> > 0)"
+    return v
+
+
+@claim("sup3.h1_intermediate_bound", "Sup. Sec. III (bound of h1)",
+       "|int_u^1 (1/sqrt(x(x-beta)) - 1/x) dx| <= 2 ln((1 + sqrt(1+|beta|))/(1 + sqrt(1-|beta|))) "
+       "<= 2 ln(1 + sqrt 2) for |beta| < u <= u0.")
+def h1_intermediate(dps: int) -> Verdict:
+    v = from_symbolic(sym.check_h1_intermediate_bound())
+    if v.verdict == "fails":
+        v.corrected = ("sup = 2 ln(1 + sqrt(1 - beta)) for beta > 0 and "
+                       "2 ln((1 + sqrt 2)/(1 + sqrt(1 + |beta|))) for beta < 0; both are "
+                       "below 2 ln(1 + sqrt 2), so the final bound survives.")
+    return v

@@ -90,8 +90,8 @@ def exact(x: Any, name: str = "value") -> Fraction:
         if isinstance(x, mpmath.mpf):
             if not mpmath.isfinite(x):
                 raise ParameterError(f"{name} must be finite, got {x!r}")
-            man, exp = x.man_exp
-            return Fraction(int(man)) * Fraction(2) ** int(exp)
+            num, den = mpmath.libmp.to_rational(x._mpf_)  # man_exp would drop the sign
+            return Fraction(int(num), int(den))
         if isinstance(x, (complex, mpmath.mpc)):
             raise ParameterError(f"{name} must be real, got {x!r}")
         f = float(x)  # numpy scalars and other real numbers

@@ -67,14 +67,17 @@ def to_arb(x: Any) -> flint.arb:
         return arb(x.strip())
     if isinstance(x, int):
         return arb(x)
-    if isinstance(x, float):
-        m, e = mpmath.mpf(x).man_exp
-        return arb((int(m), int(e)))
-    if hasattr(x, "numerator") and hasattr(x, "denominator"):
+    if hasattr(x, "numerator") and hasattr(x, "denominator") and not isinstance(x, float):
         return arb(int(x.numerator)) / int(x.denominator)
-    v = to_mpf(x)
-    m, e = v.man_exp
-    return arb((int(m), int(e)))
+    return _mpf_to_arb(to_mpf(x))
+
+
+def _mpf_to_arb(v: mpmath.mpf) -> flint.arb:
+    """Exact conversion (``mpf.man_exp`` drops the sign, so read the raw tuple)."""
+    sign, man, exp, _ = v._mpf_
+    if not man:
+        return arb(0)
+    return arb((-int(man) if sign else int(man), int(exp)))
 
 
 def arb_to_mpf(x: flint.arb) -> tuple[mpmath.mpf, mpmath.mpf]:

@@ -1,0 +1,113 @@
+"""One parametrised test over the claims registry: every claim runs, and its verdict is pinned,
+so that a change of verdict (a fix, a regression, a new finding) is noticed and explained."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from paper_checks import REGISTRY
+from riemann_tre.claims import Verdict
+
+# The verdicts as computed (not as hoped): a failing claim is a statement of the paper that the
+# numbers contradict; its Verdict carries the evidence and the corrected statement.
+PINNED = {
+    "table1.ab": "holds",
+    "table1.skateboard_moments": "fails",
+    "sup2.racket_parameters": "fails",
+    "sup1.cuboid": "holds",
+    "eq1.euler": "holds",
+    "sup2.c_range": "holds",
+    "captions.wingnut_b": "holds",
+    "eq3.change_of_variables": "holds",
+    "main.residue": "holds",
+    "main.two_branch_antiderivative": "holds",
+    "main.two_branch_identity": "holds",
+    "main.dx_over_x_period": "holds",
+    "main.picard_lefschetz_u_loop": "holds",
+    "main.delta_tilde_zero": "holds",
+    "sup3.lemma": "holds",
+    "main.period_limit": "holds",
+    "ext.picard_lefschetz_c_loop": "holds",
+    "main.m_value": "holds",
+    "thm1.existence_uniqueness": "holds",
+    "thm1.lower_bound": "holds",
+    "thm1.upper_bound": "fails",
+    "prop1.bounds": "holds",
+    "prop1.fixed_point_inequality": "holds",
+    "prop1.proof_hprime_le_minus_half": "fails",
+    "prop1.uniqueness": "holds",
+    "thm1.limit": "holds",
+    "fig8.decrease": "holds",
+    "fig8.eps0": "holds",
+    "fig8.eps_above_eps0": "holds",
+    "sup3.h2_majorant_integral": "holds",
+    "sup3.h_prime_formula": "holds",
+    "sup3.t_function": "holds",
+    "sup3.r_equivalence": "fails",
+    "sup3.h1_intermediate_bound": "fails",
+    "sup4.g_closed_form": "holds",
+    "eq7.dzhanibekov_form": "holds",
+    "sup4.h_bound": "holds",
+    "sup4.h_definition": "fails",
+    "sup6.dzhanibekov_approximation": "fails",
+    "eq8.monster_integral": "holds",
+    "sup5.two_branch_integral": "holds",
+    "sup5.ab_bound_value": "holds",
+    "sup5.region_below_needs_small_ab": "holds",
+    "main.monster_no_region_below": "fails",
+    "sup5.eps_approx_below": "holds",
+    "sup5.eps_approx_above": "fails",
+    "main.skateboard_30_degrees": "holds",
+    "main.skateboard_c_max": "holds",
+    "main.monster_eps_ge_sqrt_beta": "holds",
+    "fig9.ab": "holds",
+}
+
+
+@pytest.fixture(scope="module")
+def report():
+    return REGISTRY.run(30)
+
+
+def test_every_claim_is_pinned():
+    assert set(REGISTRY.ids()) == set(PINNED)
+
+
+@pytest.mark.parametrize("claim_id", list(PINNED))
+def test_claim_verdict_is_pinned(report, claim_id):
+    (res,) = [r for r in report.results if r.claim.id == claim_id]
+    assert res.verdict is not None, res.error
+    assert isinstance(res.verdict, Verdict)
+    assert res.status == PINNED[claim_id], res.verdict.computed
+    if res.status == "fails":
+        assert res.verdict.computed, "a failing claim must show its numbers"
+    assert res.verdict.tolerance, "every claim states its tolerance"
+
+
+def test_report_json_schema(report):
+    data = json.loads(json.dumps(report.to_json()))
+    assert data["dps"] == 30
+    keys = {"id", "section", "statement", "verdict", "printed", "computed", "digits", "details"}
+    for c in data["claims"]:
+        assert keys <= set(c)
+        assert c["verdict"] in ("holds", "fails", "undecided")
+    md = report.to_markdown()
+    assert "# Verification report" in md and "thm1.upper_bound" in md
+
+
+def test_crash_is_reported_not_raised():
+    from riemann_tre.claims import Registry
+
+    reg = Registry()
+
+    @reg.claim("x.boom", "nowhere", "a check that crashes")
+    def boom(dps: int) -> Verdict:
+        raise RuntimeError("boom")
+
+    rep = reg.run(15)
+    assert rep.crashed and rep.results[0].status == "crashed"
+    assert "RuntimeError: boom" in (rep.results[0].error or "")
+    with pytest.raises(ValueError, match="verdict must be"):
+        Verdict("maybe")

@@ -1,0 +1,347 @@
+"""h = h1 + h2 (Eq. 6, Sup. Sec. III), h', M(u0) and the numerical check of the bounds.
+
+Three kinds of tests: identities between independent routes (h1 + h2 by quadrature against h
+by Carlson; h' in closed form against a numerical derivative of h; h(0+) against the separatrix
+constant of the Dzhanibekov module), known answers (M(1/2) in closed form and as printed),
+and pinned scan results, each with a comment on what it says about the paper.
+"""
+
+from __future__ import annotations
+
+import time
+from fractions import Fraction
+
+import mpmath
+import pytest
+from helpers import agree
+
+from riemann_tre import DomainError, Parameters, ParameterError
+from riemann_tre.dzhanibekov import h0
+from riemann_tre.hfunction import (
+    M,
+    bound_h1,
+    bound_h1_corrected,
+    bound_h2,
+    h,
+    h1,
+    h2,
+    h2_majorant_check,
+    h_limit_zero,
+    h_prime,
+    h_prime_sup,
+    kernel_integral,
+    m,
+    paper_kernel_bound,
+    scan_bounds,
+    theorem_c,
+    threshold_ab,
+)
+
+RACKET = ("12.54", "0.06")
+#: c of Theorem 1's hypothesis for the racket, |c| = b exp(-2 pi sqrt(ab) - m)/10 ~ 5.3e-7.
+C_THM = theorem_c("0.06")(Fraction("12.54") * Fraction("0.06"))
+
+
+def _mp(x):
+    with mpmath.workdps(60):
+        return mpmath.mpf(x)
+
+
+# ------------------------------------------------------------------------------------------
+# h1 + h2 = h: quadrature of the split integrands against Carlson, precision ladder
+# ------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("dps", [15, 30, 60])
+@pytest.mark.parametrize(
+    "abc,u",
+    [
+        (("12.54", "0.06", "-0.001"), "0.3"),
+        (("12.54", "0.06", "-0.001"), "0.0166666666666666666666666666666666666666666666666666666"
+                                      "6666666666666666666666666667"),  # u -> beta+ (c < 0)
+        (("12.54", "0.06", "0.001"), "0.02"),
+        (("12.54", "0.06", "0.001"), "0.00001"),  # u < |beta| (c > 0): h1 still defined
+        (("12.54", "0.06", "0"), "0.99999"),
+        (("1", "0.5", "-0.3"), "0.6"),  # u = beta exactly, beta not small
+        (("500", "0.5", "-1e-60"), "4e-60"),  # beta tiny: the scale of Theorem 1
+    ],
+)
+def test_h1_plus_h2_equals_h(abc, u, dps):
+    """Two independent routes: tanh-sinh on h1, h2 (substitutions x = 1 - s^2, v, w) and
+    sqrt(ab) F + ln u with F by Carlson R_F, R_J in Arb. Tolerance 10^-dps, scaled."""
+    p = Parameters(*abc)
+    r1, r2, rh = h1(p, u, dps=dps), h2(p, u, dps=dps), h(p, u, dps=dps)
+    with mpmath.workdps(dps + 30):
+        diff = abs(r1.value + r2.value - rh.value)
+        tol = mpmath.mpf(10) ** (-dps) * max(1, abs(rh.value))
+    assert diff < tol
+    assert r1.error < tol and r2.error < tol and rh.error < tol
+    assert rh.rigorous and not r2.rigorous and rh.method == "carlson-arb"
+
+
+def test_h1_vanishes_on_the_separatrix():
+    p = Parameters(*RACKET, 0)
+    r = h1(p, "0.25")
+    assert r.value == 0 and r.error == 0 and r.rigorous
+
+
+def test_negative_float_c_is_handled():
+    """A negative float c must mean the oscillating body (elliptic.to_arb drops the sign of
+    floats; hfunction passes exact rationals to it)."""
+    p_float, p_str = Parameters(*RACKET, -0.001), Parameters(*RACKET, "-0.001")
+    v = h(p_float, "0.3", dps=20).value
+    q = h1(p_float, "0.3", dps=20).value + h2(p_float, "0.3", dps=20).value
+    assert agree(v, q, 19)
+    assert agree(v, h(p_str, "0.3", dps=20).value, 14)  # -0.001 vs its double: ~1e-16 apart
+
+
+# ------------------------------------------------------------------------------------------
+# h(0+) on the separatrix
+# ------------------------------------------------------------------------------------------
+def test_h_limit_zero_is_h2_at_0_and_matches_carlson():
+    """h(0+) = h2(0) by quadrature equals the Dzhanibekov constant h0 (Carlson at tiny u with
+    the first-order correction) and sqrt(ab) F(u) + ln u at u = 1e-25."""
+    p = Parameters(*RACKET, 0)
+    r = h_limit_zero(p, dps=30)
+    assert agree(r.value, h0(*RACKET, dps=30).value, 28)
+    assert abs(r.value - h(p, "1e-25", dps=30).value) < mpmath.mpf(10) ** -24
+    # Known answer (this code, 30 digits; pinned): racket h(0+) = 1.26171192235989...
+    assert mpmath.nstr(r.value, 15) == "1.26171192235989"
+
+
+@pytest.mark.parametrize("b", ["0.06", "0.01", "0.001"])
+def test_h_limit_zero_tends_to_2ln2_for_small_b(b):
+    """h(0+) = 2 ln 2 - O(b): the b -> 0 majorant of Sup. Sec. III is attained in the limit.
+    Measured: 2 ln 2 - h(0+) = 0.1246, 0.0208, 0.00208 for b = 0.06, 0.01, 0.001 (a = 12.54)."""
+    r = h_limit_zero(Parameters("12.54", b, 0), dps=20)
+    gap = 2 * mpmath.log(2) - r.value
+    assert 0 < gap < 2.2 * float(b)
+
+
+def test_h_limit_zero_needs_the_separatrix():
+    with pytest.raises(DomainError):
+        h_limit_zero(Parameters(*RACKET, "0.001"))
+
+
+# ------------------------------------------------------------------------------------------
+# h'
+# ------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("c", ["-0.001", "0.001", "0"])
+@pytest.mark.parametrize("u", ["0.0167", "0.05", "0.3", "0.7"])
+def test_h_prime_matches_numerical_derivative(c, u):
+    """Sup. III's h'(u) = 1/u - (1-bu)/(sqrt(u(u+c/b)) sqrt((1-u)(1+ub/a))) against mpmath.diff
+    of h = sqrt(ab) F + ln u evaluated at 60 digits."""
+    p = Parameters(*RACKET, c)
+    hp = h_prime(p, u, dps=30)
+    with mpmath.workdps(40):
+        nd = mpmath.diff(lambda x: h(p, x, dps=60).value, mpmath.mpf(u))
+    assert agree(hp.value, nd, 25)
+
+
+def test_h_prime_le_minus_half_is_contradicted():
+    """Proof of Proposition 1 claims h'(u) <= -1/2 on ]|c/b|, u0[ for c <= 0. Its step
+    (1/u)(1 - g(u)) <= t(u) = (1/u)(1 - (1-u)^(-1/2)) needs g(u) >= (1-u)^(-1/2), but
+    g(u) = (1-bu)/sqrt((1-u)(1+bu/a)) < (1-u)^(-1/2). Measured: on c = 0 the sup is
+    h'(0+) = b + b/(2a) - 1/2 (= -0.43761 for the racket, +0.125 for a = 2, b = 0.5), and for
+    c = -1e-8 the sup is -0.44168 at u ~ 0.0078: both > -1/2. (For c = -1e-3 it is -0.689.)"""
+    s0 = h_prime_sup(Parameters(*RACKET, 0), "0.5")
+    with mpmath.workdps(30):
+        expected = mpmath.mpf("0.06") * (1 + 1 / (2 * mpmath.mpf("12.54"))) - mpmath.mpf(1) / 2
+    assert s0.where == "lower end" and not s0.attained
+    assert agree(s0.value, expected, 12)
+    s1 = h_prime_sup(Parameters(*RACKET, "-1e-8"), "0.5")
+    assert s1.where == "interior" and -0.4417 < s1.value < -0.4416
+    assert h_prime_sup(Parameters("2", "0.5", 0), "0.5").value > 0
+    assert h_prime_sup(Parameters(*RACKET, "-0.001"), "0.5").value < -0.5
+
+
+def test_h_prime_domain():
+    p = Parameters(*RACKET, "-0.001")
+    with pytest.raises(DomainError):
+        h_prime(p, "0.01")  # below beta
+    with pytest.raises(DomainError):
+        h_prime(p, 1)
+
+
+# ------------------------------------------------------------------------------------------
+# M(u0), m and the two bounds
+# ------------------------------------------------------------------------------------------
+def test_M_half_closed_form_and_printed_value():
+    """m = M(1/2) = 2 sqrt2 ln(1 + sqrt2) + 2 ln 2; the paper prints m ~ 3.879."""
+    with mpmath.workdps(60):
+        closed = 2 * mpmath.log(1 + mpmath.sqrt(2)) * mpmath.sqrt(2) + 2 * mpmath.log(2)
+    r = M("0.5", dps=50)
+    assert agree(r.value, closed, 50) and r.rigorous
+    assert agree(m(dps=50).value, closed, 50)
+    assert mpmath.nstr(m(dps=10).value, 4) == "3.879"
+    with mpmath.workdps(60):
+        assert agree(bound_h1("0.5", dps=50).value + bound_h2("0.5", dps=50).value, closed, 50)
+        assert agree(bound_h2(dps=50).value, 2 * mpmath.log(2), 50)
+        assert agree(M("0.75", dps=40).value,
+                     4 * mpmath.log(1 + mpmath.sqrt(2)) + 2 * mpmath.log(2), 40)
+
+
+@pytest.mark.parametrize("u0", [0, 1, "-0.1", "1.5"])
+def test_M_domain(u0):
+    with pytest.raises(DomainError):
+        M(u0)
+    with pytest.raises(DomainError):
+        bound_h1(u0)
+
+
+def test_M_bad_input():
+    with pytest.raises(ParameterError):
+        M("abc")
+    with pytest.raises(ParameterError):
+        M("0.5", dps=3)
+
+
+def test_kernel_integral_closed_form_and_paper_intermediate_bound():
+    """int_u^1 (1/sqrt(x(x-beta)) - 1/x) dx = 2 ln((1+sqrt(1-beta))/(1+sqrt(1-beta/u))) against
+    direct quadrature; and the paper's intermediate bound
+    2 ln((1+sqrt(1+|beta|))/(1+sqrt(1-|beta|))) is FALSE for c < 0: at u = beta the integral
+    is 2 ln(1 + sqrt(1-beta)) = 1.3779 against the bound 0.01667 (racket, c = -1e-3). The final
+    bound 2 ln(1 + sqrt2) = 1.7627 holds."""
+    p = Parameters(*RACKET, "-0.001")
+    with mpmath.workdps(40):
+        beta = mpmath.mpf("0.001") / mpmath.mpf("0.06")
+        quad = mpmath.quad(lambda x: 1 / mpmath.sqrt(x * (x - beta)) - 1 / x, [0.3, 1])
+    assert agree(kernel_integral(p, "0.3", dps=30).value, quad, 28)
+    at_beta = kernel_integral(p, "0.01666666666666666666666666666666666666666666667", dps=20)
+    paper = paper_kernel_bound(p, dps=20)
+    assert mpmath.nstr(at_beta.value, 5) == "1.3779"
+    assert mpmath.nstr(paper.value, 4) == "0.01667"
+    assert at_beta.value > paper.value  # the intermediate inequality fails
+    assert at_beta.value < 2 * mpmath.log(1 + mpmath.sqrt(2))  # the final one holds
+
+
+# ------------------------------------------------------------------------------------------
+# Scans of the bounds (pinned results)
+# ------------------------------------------------------------------------------------------
+def test_scan_racket_theorem_c_negative():
+    """Racket at Theorem 1's c = -b e^(-2 pi sqrt(ab) - m)/10 = -5.33e-7, u0 = 1/2: all three
+    bounds hold with margin. Every sup is the limit at the open lower end u -> |beta|+:
+    |h| -> 2.648030 (= h1 + h2 there: 1.386322 + 1.261708) < m = 3.879;
+    |h1| -> 1.386322 ~ 2 ln 2 < 2.4929; |h2| -> 1.261708 < 2 ln 2 = 1.3863."""
+    t0 = time.perf_counter()
+    s = scan_bounds(Parameters(*RACKET, C_THM), "0.5", grid=9)
+    assert time.perf_counter() - t0 < 5
+    assert s.holds_h and s.holds_h1 and s.holds_h2
+    for w, val in (("h", "2.648030106"), ("h1", "1.386322068"), ("h2", "1.261708037")):
+        sup = s.sup(w)
+        assert sup is not None and sup.where == "lower end" and not sup.attained
+        assert mpmath.nstr(sup.value, 10) == val
+    with mpmath.workdps(30):
+        assert abs(s.sup_h.value - s.sup_h1.value - s.sup_h2.value) < 1e-15  # two routes
+    # The corrected (proven) h1 bound is below the paper's for this small |beta|.
+    assert s.sup_h1.value < s.bound_h1_corrected < s.bound_h1
+    assert mpmath.nstr(s.bound_h1_corrected, 6) == "1.96053"
+
+
+def test_scan_racket_rotating_interior_sup():
+    """c = +5.33e-7 (rotating): sup|h| = 1.258912 is interior (u ~ 0.00318), because h1 < 0
+    rises and h2 > 0 falls; |h1| -> 0.376475 and |h2| -> 1.261708 at u -> |beta|+."""
+    s = scan_bounds(Parameters(*RACKET, -C_THM), "0.5", grid=9)
+    assert s.holds_h and s.holds_h1 and s.holds_h2
+    assert s.sup_h.where == "interior" and s.sup_h.attained
+    assert mpmath.nstr(s.sup_h.value, 7) == "1.258912"
+    assert 0.0030 < s.sup_h.at < 0.0034
+    assert mpmath.nstr(s.sup_h1.value, 6) == "0.376475" and s.sup_h1.signed < 0
+
+
+def test_scan_separatrix_sup_is_the_limit_at_zero():
+    """c = 0: h1 = 0 and sup|h| = sup|h2| = h(0+) = 1.261712 (limit at u -> 0+)."""
+    s = scan_bounds(Parameters(*RACKET, 0), "0.5", grid=9, which=("h", "h2"))
+    assert s.sup_h1 is None and s.holds_h1 is None
+    assert s.sup_h.where == "lower end" and s.sup_h.at == 0
+    assert mpmath.nstr(s.sup_h.value, 9) == "1.26171192"
+    assert agree(s.sup_h.value, s.sup_h2.value, 15)
+
+
+def test_threshold_b_half_family_holds_from_the_start():
+    """b = 0.5, ab from 0.5 to 1000, c per Theorem 1 (negative) and c = 0: |h| <= m holds at
+    every grid point, so "ab large enough" is at most 0.5 here (threshold = first grid point).
+    sup|h| grows from 1.4967 (ab = 0.5) to 1.7724 (ab = 1000) -> 2 ln 2 + (2 ln 2 - 1) for c < 0;
+    on c = 0, sup|h| = sup|h2| from 0.2031 to 0.3861 -> 2 ln 2 - 1."""
+    grid = ["0.5", 5, 50, 1000]
+    t = threshold_ab("0.5", theorem_c("0.5"), "0.5", "h", grid, grid=9)
+    assert t.threshold == "0.5" and t.holds_everywhere
+    sups = [mpmath.nstr(r.sup, 5) for r in t.rows]
+    assert sups == ["1.4967", "1.74", "1.7693", "1.7724"]
+    t0 = threshold_ab("0.5", lambda ab: 0, "0.5", "h2", grid, grid=9)
+    assert t0.threshold == "0.5" and t0.holds_everywhere
+    assert [mpmath.nstr(r.sup, 4) for r in t0.rows] == ["0.2031", "0.3559", "0.383", "0.3861"]
+
+
+def test_threshold_h2_bound_fails_for_small_ab():
+    """The h2 bound 2 ln 2 is "valid for ab large enough": for b = 0.5, c = 0 it fails at
+    ab = 0.02 (sup|h2| = h2(0+) = 1.5827 > 1.3863) and holds from ab = 0.05 (0.9199)."""
+    t = threshold_ab("0.5", lambda ab: 0, "0.5", "h2", ["0.01", "0.02", "0.05", "0.1"], grid=5)
+    assert t.threshold == "0.05"
+    assert [r.holds for r in t.rows] == [False, False, True, True]
+    assert mpmath.nstr(t.rows[1].sup, 5) == "1.5827" and t.rows[1].where == "lower end"
+
+
+def test_threshold_M_bound_fails_for_very_small_ab():
+    """Even |h| <= m needs ab large enough: b = 0.9, Theorem 1's c, sup|h| = 4.1462 > m at
+    ab = 0.002 (interior), 3.5365 < m at ab = 0.005."""
+    t = threshold_ab("0.9", theorem_c("0.9"), "0.5", "h", ["0.002", "0.005"], grid=17)
+    assert [r.holds for r in t.rows] == [False, True] and t.threshold == "0.005"
+    assert mpmath.nstr(t.rows[0].sup, 5) == "4.1462"
+
+
+def test_h2_majorant_needs_a_ge_b_over_2_1_minus_b():
+    """The pointwise majorant |g - 1| <= (1-x)^(-1/2) - 1 of the h2 bound holds iff
+    1 - b - b/(2a) >= 0 (its slope at x = 0), i.e. a >= b/(2(1-b)): not "ab large" uniformly.
+    For b = 0.99, a = 10 (ab = 9.9) it fails, yet the bound |h2| <= 2 ln 2 itself holds there."""
+    ok, x, slope = h2_majorant_check(Parameters("1", "0.5", 0))
+    assert ok and x == 0 and abs(slope - 0.25) < 1e-12
+    bad = Parameters("10", "0.99", 0)
+    ok, x, slope = h2_majorant_check(bad)
+    assert not ok and x == 0 and abs(slope - (1 - 0.99 - 0.99 / 20)) < 1e-12
+    s = scan_bounds(bad, "0.5", grid=5, which=("h2",))
+    assert s.holds_h2 and mpmath.nstr(s.sup_h2.value, 4) == "0.7914"
+
+
+def test_theorem_c_is_inside_the_hypothesis():
+    for ab in (Fraction(1, 2), 10, 1000):
+        c = theorem_c("0.5")(ab)
+        assert isinstance(c, Fraction) and c < 0
+        with mpmath.workdps(40):
+            lim = mpmath.mpf("0.5") * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(ab)
+                                                 - M("0.5", dps=30).value)
+            assert abs(c) < lim and agree(abs(c), lim / 10, 30)
+
+
+# ------------------------------------------------------------------------------------------
+# Bad input
+# ------------------------------------------------------------------------------------------
+def test_bad_input_errors():
+    p = Parameters(*RACKET, "-0.001")
+    with pytest.raises(DomainError):
+        h(p, "0.01")  # below beta
+    with pytest.raises(DomainError):
+        h(p, "1.1")
+    with pytest.raises(DomainError):
+        h(Parameters(*RACKET, 0), 0)  # ln 0: use h_limit_zero
+    with pytest.raises(DomainError):
+        h1(p, "0.01")
+    with pytest.raises(DomainError):
+        h1(Parameters(*RACKET, "0.001"), 0)  # h1 -> -inf as u -> 0 for c > 0
+    with pytest.raises(DomainError):
+        h2(p, "-0.1")
+    with pytest.raises(ParameterError):
+        h2(p, "0.3", dps=2)
+    with pytest.raises(DomainError):
+        scan_bounds(Parameters(*RACKET, "-0.05"), "0.5")  # |beta| = 0.83 >= u0
+    with pytest.raises(DomainError):
+        scan_bounds(p, 1)
+    with pytest.raises(ParameterError):
+        scan_bounds(p, "0.5", grid=2)
+    with pytest.raises(ParameterError):
+        scan_bounds(p, "0.5", which=("h3",))
+    with pytest.raises(ParameterError):
+        threshold_ab("0.5", lambda ab: 0, "0.5", "h", [])
+    with pytest.raises(ParameterError):
+        threshold_ab("0.5", lambda ab: 0, "0.5", "M", [1])
+    with pytest.raises(DomainError):
+        bound_h1_corrected(Parameters(*RACKET, "-0.05"), "0.5")
+    assert _mp(h2(p, 1).value) == 0

@@ -1,0 +1,137 @@
+"""Periods, residues, intersection numbers and monodromy (the geometric core)."""
+
+from __future__ import annotations
+
+import mpmath
+import pytest
+from helpers import agree
+
+from riemann_tre import DomainError, Parameters
+from riemann_tre.curve import LOWER, UPPER
+from riemann_tre.cycles import delta, delta_tilde, homology_basis, intersection_number, sigma
+from riemann_tre.monodromy import c_loop, u_loop
+from riemann_tre.periods import (
+    chain_period,
+    circle_period_trapezoid,
+    delta_period,
+    delta_period_by_path,
+    k_coefficient,
+    sigma_period,
+    sigma_period_by_path,
+)
+from riemann_tre.residues import (
+    residue_at_infinity,
+    residue_at_infinity_exact,
+    residue_at_pole,
+    residue_sum,
+)
+from riemann_tre.symbolic import k_series
+
+RACKET = ("12.54", "0.06")
+
+
+@pytest.mark.parametrize("dps", [15, 30, 60])
+@pytest.mark.parametrize("c", ["0.001", "-0.001", "1e-9"])
+def test_three_routes_to_the_delta_period_agree(dps, c):
+    """tanh-sinh on the circle, periodic trapezoid, Carlson 2iS: three independent methods."""
+    p = Parameters(*RACKET, c)
+    closed = delta_period(p, dps=dps).value
+    trap = circle_period_trapezoid(p, "0.2", dps=dps).value
+    path = delta_period_by_path(p, "0.2", dps=dps).value
+    assert agree(trap, closed, dps) and agree(path, closed, dps)
+
+
+@pytest.mark.parametrize("c", ["0.001", "-0.001"])
+def test_sigma_period_two_ways(c):
+    p = Parameters(*RACKET, c)
+    assert agree(sigma_period_by_path(p, dps=40).value, sigma_period(p, dps=40).value, 40)
+
+
+def test_delta_tilde_integral_vanishes_and_one_turn_does_not():
+    p = Parameters(*RACKET, "0.01")
+    two = chain_period(p, delta_tilde(p, "0.05"), dps=30).value
+    one = circle_period_trapezoid  # a single turn is not closed: the trapezoid refuses it
+    with pytest.raises(DomainError, match="other sheet"):
+        one(p, "0.05", turns=1, dps=30)
+    assert abs(two) < 1e-30
+
+
+def test_period_tends_to_residue_value_linearly_in_c():
+    diffs = []
+    for c in ("1e-6", "1e-8", "1e-10"):
+        p = Parameters(*RACKET, c)
+        with mpmath.workdps(40):
+            diffs.append(abs(delta_period(p, dps=30).value - 2j * mpmath.pi / p.sqrt_ab) / p.c)
+    with mpmath.workdps(30):
+        assert abs(diffs[-1] / diffs[-2] - 1) < 1e-3  # O(c) with a fixed constant
+
+
+def test_k_against_symbolic_series():
+    """k = period/(2 pi i) against the Laurent-series residue (symbolic coefficients)."""
+    p = Parameters(*RACKET, "0.001")
+    k = k_coefficient(p, dps=30).value
+    series = k_series("12.54", "0.06", "0.001", 40, 30)
+    assert agree(k, series, 25)
+
+
+def test_intersection_numbers_from_geometry():
+    for c in ("0.001", "-0.001"):
+        p = Parameters(*RACKET, c)
+        d, s = homology_basis(p)
+        assert intersection_number(p, s, d) == 1
+        assert intersection_number(p, d, s) == -1
+        assert intersection_number(p, d, d) == 0
+        assert d.is_closed(p) and s.is_closed(p)
+    q = Parameters(*RACKET, "0.01")
+    assert intersection_number(q, delta_tilde(q, "0.05"), sigma(q)) == 0
+
+
+def test_cycle_radius_errors():
+    p = Parameters(*RACKET, "0.01")
+    with pytest.raises(DomainError, match="enclose beta"):
+        delta(p, "0.1")
+    with pytest.raises(DomainError, match="not beta"):
+        delta_tilde(p, "0.5")
+    with pytest.raises(DomainError, match="c > 0"):
+        delta_tilde(Parameters(*RACKET, "-0.01"), "0.05")
+
+
+def test_residues_at_pole_and_infinity_and_their_sum():
+    p = Parameters(*RACKET, "0")
+    r0 = residue_at_pole(p, UPPER, dps=30).value
+    with mpmath.workdps(40):
+        assert agree(mpmath.re(r0), 1 / p.sqrt_ab, 30)  # closed form 1/sqrt(ab)
+    with mpmath.workdps(40):  # (negation rounds to the working precision)
+        assert agree(residue_at_pole(p, LOWER, dps=30).value, -r0, 29)
+    for branch in (1, -1):
+        v = residue_at_infinity(p, branch, dps=30).value
+        assert abs(v - residue_at_infinity_exact(branch)) < 1e-30
+    assert abs(residue_sum(p, dps=20)["sum"]) < 1e-20
+    q = Parameters(*RACKET, "0.001")  # off the separatrix only the two points at infinity
+    assert abs(residue_sum(q, dps=20)["sum"]) < 1e-20
+    with pytest.raises(DomainError, match="separatrix"):
+        residue_at_pole(q)
+
+
+def test_u_loop_jump_is_minus_the_period_and_log_corrected_F_returns():
+    p = Parameters(*RACKET, "0.001")
+    out = u_loop(p, "0.3", dps=30)
+    assert abs(out["difference"]) < 1e-28 and abs(out["log_return"]) < 1e-28
+    assert out["end_sheet"] == UPPER
+
+
+def test_u_loop_inside_beta_needs_two_turns():
+    p = Parameters(*RACKET, "0.01")
+    one = u_loop(p, "0.05", turns=1, dps=30)
+    two = u_loop(p, "0.05", turns=2, dps=30)
+    assert one["end_sheet"] == LOWER and abs(one["difference"]) < 1e-28
+    assert abs(one["jump"]) > 1
+    assert two["end_sheet"] == UPPER and abs(two["jump"]) < 1e-28
+
+
+@pytest.mark.parametrize("c", ["0.001", "-0.002"])
+def test_c_loop_monodromy_is_the_squared_picard_lefschetz_twist(c):
+    out = c_loop(Parameters(*RACKET, c), steps=8, dps=15)
+    assert out["matrix"] == out["predicted"] == [[1, 0], [-2, 1]]
+    assert out["residual"] < 1e-12
+    assert out["max_step"] < 0.5  # no step jumped by a whole period
