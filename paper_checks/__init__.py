@@ -12,11 +12,11 @@ from riemann_tre.claims import Registry
 REGISTRY = Registry()
 
 from . import (  # noqa: E402,F401  (registration order = order of the paper)
+    claims_flip,
     claims_model,
+    claims_monster,
     claims_surface,
     claims_tre,
-    claims_flip,
-    claims_monster,
 )
 
 __all__ = ["REGISTRY"]

@@ -6,7 +6,7 @@ from typing import Any
 
 import mpmath
 
-from riemann_tre.claims import Verdict
+from riemann_tre.claims import Verdict, VerdictKind
 
 
 def s(x: Any, n: int = 10) -> str:
@@ -16,7 +16,8 @@ def s(x: Any, n: int = 10) -> str:
 
 def from_symbolic(check: Any, printed: str | None = None) -> Verdict:
     """Map a sympy check (proven / not proven / undecided) to a verdict, never coercing."""
-    verdict = {"proven": "holds", "not proven": "fails", "undecided": "undecided"}[check.outcome]
+    verdict: VerdictKind = {"proven": "holds", "not proven": "fails",
+                            "undecided": "undecided"}[check.outcome]  # type: ignore[assignment]
     return Verdict(verdict, printed=printed, computed=f"sympy: {check.outcome}",
                    tolerance="exact (symbolic)", details=check.details[:1500])
 

@@ -93,7 +93,8 @@ def cuboid(dps: int) -> Verdict:
     db = sp.simplify(b_moments - (l**2 - h**2) / (L**2 + l**2))
     # and the library's route (from the moments) on a concrete cuboid
     cb = bodies.Body.from_cuboid("0.02", "0.15", "0.21")
-    direct = Fraction("0.21") ** 2 - Fraction("0.15") ** 2, Fraction("0.02") ** 2 + Fraction("0.15") ** 2
+    direct = (Fraction("0.21") ** 2 - Fraction("0.15") ** 2,
+              Fraction("0.02") ** 2 + Fraction("0.15") ** 2)
     ok = da == 0 and db == 0 and cb.a == direct[0] / direct[1]
     return Verdict("holds" if ok else "fails", printed="a = (L^2-l^2)/(h^2+l^2), "
                    "b = (l^2-h^2)/(L^2+l^2)",

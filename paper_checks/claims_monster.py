@@ -183,7 +183,7 @@ def skate30(dps: int) -> Verdict:
         with mpmath.workdps(30):
             lo, hi = mpmath.mpf("1e-8"), mpmath.mpf("0.07")
 
-            def eps(cm: mpmath.mpf) -> mpmath.mpf:
+            def eps(cm: mpmath.mpf, sign: int = sign) -> mpmath.mpf:
                 return monster_flip(Parameters(*SKATE, mpmath.nstr(sign * cm, 20)),
                                     dps=20).epsilon.value
 

@@ -7,12 +7,12 @@ import mpmath
 from riemann_tre import Parameters
 from riemann_tre import symbolic as sym
 from riemann_tre.claims import Verdict
+from riemann_tre.cycles import delta_tilde
 from riemann_tre.deltaphi import delta_phi, delta_phi_eq2
 from riemann_tre.integrate import dx_over_x, integrate, omega
 from riemann_tre.monodromy import c_loop, u_loop
 from riemann_tre.paths import Circle
 from riemann_tre.periods import chain_period, delta_period
-from riemann_tre.cycles import delta_tilde
 from riemann_tre.residues import residue_at_pole, residue_at_pole_exact
 
 from . import REGISTRY

@@ -10,7 +10,7 @@ from riemann_tre import Parameters
 from riemann_tre import symbolic as sym
 from riemann_tre.claims import Verdict
 from riemann_tre.errors import NoSolutionError
-from riemann_tre.tre import M, twist_defect
+from riemann_tre.tre import M, TwistSolution, twist_defect
 
 from . import REGISTRY, printed
 from ._util import agree_digits, from_symbolic, s
@@ -20,7 +20,9 @@ claim = REGISTRY.claim
 GRID_DPS = 20  # bounds are inequalities far from equality; 20 certified digits decide them
 
 
-def _grid(factors: tuple[str, ...] = C_FACTORS) -> list[tuple[str, str, str, str, object]]:
+def _grid(
+    factors: tuple[str, ...] = C_FACTORS,
+) -> list[tuple[str, str, str, str, TwistSolution | None]]:
     out = []
     for b, ab, a in bodies():
         for f in factors:
@@ -31,7 +33,7 @@ def _grid(factors: tuple[str, ...] = C_FACTORS) -> list[tuple[str, str, str, str
 
 def _by_ab(key: str) -> tuple[list[str], dict[str, bool]]:
     per_ab: dict[str, bool] = defaultdict(lambda: True)
-    for b, ab, a, c, sol in _grid():
+    for _b, ab, _a, _c, sol in _grid():
         ok = sol is not None and sol.bounds[key]["holds"]
         per_ab[ab] = per_ab[ab] and bool(ok)
     return list(AB_LADDER), per_ab
@@ -53,7 +55,7 @@ def m_value(dps: int) -> Verdict:
 def existence(dps: int) -> Verdict:
     rows: dict[str, bool] = defaultdict(lambda: True)
     missing = []
-    for b, ab, a, c, sol in _grid():
+    for b, ab, _a, c, sol in _grid():
         ok = sol is not None and sol.bounds["proposition1_interval"]["holds"]
         rows[ab] = rows[ab] and ok
         if not ok:
@@ -89,7 +91,7 @@ def upper(dps: int) -> Verdict:
     thr = threshold([(ab, ok[ab]) for ab in ladder])
     # the ratio sin(eps_S) / exp(-pi sqrt(ab)) shows which sign of m/2 is right
     ratios = []
-    for b, ab, a, c, sol in _grid(("0",)):
+    for b, _ab, a, _c, sol in _grid(("0",)):
         if sol is not None:
             with mpmath.workdps(30):
                 r = mpmath.sin(sol.epsilon.value) * mpmath.exp(mpmath.pi * mpmath.sqrt(
@@ -181,11 +183,11 @@ def hprime(dps: int) -> Verdict:
 def uniqueness(dps: int) -> Verdict:
     # F is strictly decreasing; check the sign of F' = -omega on a log grid of every body.
     worst = mpmath.inf
-    from riemann_tre.elliptic import arb_to_mpf, omega_density_arb
     from riemann_tre._precision import working_dps
+    from riemann_tre.elliptic import arb_to_mpf, omega_density_arb
 
     count = 0
-    for b, ab, a, c, sol in _grid():
+    for b, _ab, a, c, sol in _grid():
         if sol is None:
             continue
         p = Parameters(a, b, c)

@@ -14,7 +14,7 @@ statement holds at every larger ladder point.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from functools import lru_cache
+from functools import cache
 from typing import Any
 
 import mpmath
@@ -52,7 +52,7 @@ def c_string(a: str, b: str, factor: str) -> str:
         return mpmath.nstr(mpmath.mpf(factor) * c_hypothesis(a, b), 25)
 
 
-@lru_cache(maxsize=None)
+@cache
 def solve(a: str, b: str, c: str, dps: int) -> TwistSolution | None:
     """Cached symmetric twist solution (``None`` when none exists)."""
     try:

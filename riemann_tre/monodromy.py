@@ -30,9 +30,10 @@ clockwise along :math:`|x| = \rho` back to angle 0, then along :math:`[\rho, 1]`
 The Picard-Lefschetz formula for a curve (complex dimension :math:`n = 1`; Arnold, Gusein-Zade,
 Varchenko) is :math:`T(\gamma) = \gamma + (-1)^{n(n+1)/2}\langle\gamma,\delta\rangle\delta
 = \gamma - \langle\gamma,\delta\rangle\delta` for one simple loop of a Morse parameter. One turn
-of ``c`` about 0 is a *full* twist of the colliding pair :math:`\beta, 0` (the local model
-:math:`y^2 = x(x-\beta)` has :math:`\beta^2`-type parameter :math:`\varepsilon = \beta^2/4`, which
-turns twice), so the prediction is :math:`T^2(\gamma) = \gamma - 2\langle\gamma,\delta\rangle\delta`.
+of ``c`` about 0 is a *full* twist of the colliding pair :math:`\beta, 0`: the local model
+:math:`y^2 = x(x-\beta) = (x - \beta/2)^2 - \beta^2/4` has the Morse parameter
+:math:`\varepsilon = \beta^2/4`, which turns twice. The prediction is therefore
+:math:`T^2(\gamma) = \gamma - 2\langle\gamma,\delta\rangle\delta`.
 """
 
 from __future__ import annotations

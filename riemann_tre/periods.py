@@ -67,6 +67,7 @@ def circle_period_trapezoid(p: Parameters, radius: Any, turns: int = 1, *,
         cross = []  # parameter intervals and their sheets
         acc = mpmath.mpf(0)
         for sp in parts:
+            assert isinstance(sp.piece, Arc)
             length = abs(mpmath.mpmathify(sp.piece.sweep)) / abs(mpmath.mpf(turns))
             cross.append((acc, acc + length, sp.sheet))
             acc += length

@@ -45,7 +45,9 @@ def residue_at_pole(p: Parameters, sheet: int = UPPER, *, dps: int | None = None
     r"""Numeric residue at the pole ``x = 0`` (``c = 0`` only): :math:`\frac{1}{2\pi i}\oint`
     over a small circle, by the periodic trapezoidal rule."""
     if p.regime != "separatrix":
-        raise DomainError(f"x = 0 is a pole of omega only on the separatrix c = 0 (got c = {p.c_in})")
+        raise DomainError(
+            f"x = 0 is a pole of omega only on the separatrix c = 0 (got c = {p.c_in})"
+        )
     dps = resolve_dps(dps)
     from .periods import circle_period_trapezoid
 
