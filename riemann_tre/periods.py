@@ -17,18 +17,20 @@ from __future__ import annotations
 
 from typing import Any
 
+import flint
 import mpmath
 
 from ._precision import resolve_dps, working_dps
-from .curve import omega_numerator, principal_y
 from .cycles import Chain, delta, sigma
-from .elliptic import BETA, F, gap_half_period
+from .elliptic import BETA, F, arb_to_mpf, gap_half_period, to_arb
 from .errors import ConvergenceError, DomainError
 from .integrate import integrate, omega
 from .params import Parameters
 from .paths import Arc
 from .result import Result
 from .surface import sheet_pieces
+
+acb = flint.acb
 
 
 def chain_period(p: Parameters, chain: Chain, *, dps: int | None = None,
@@ -48,11 +50,15 @@ def chain_period(p: Parameters, chain: Chain, *, dps: int | None = None,
 def circle_period_trapezoid(p: Parameters, radius: Any, turns: int = 1, *,
                             dps: int | None = None, beta: Any = None) -> Result:
     r"""The integral of :math:`\omega` over ``turns`` turns of :math:`|x| = r` from the upper
-    sheet at :math:`x = r`, by the periodic trapezoidal (midpoint) rule.
+    sheet at :math:`x = r`, by the periodic trapezoidal rule.
 
     The sheet flips at each cut crossing; the lifted integrand is analytic and periodic over
-    the closed loop, so the rule converges exponentially. ``N`` doubles until two levels agree;
-    the error is their difference.
+    the closed loop, so the rule converges exponentially (like :math:`\rho^{-N}` with
+    :math:`\rho` the ratio of the circle to the nearest branch point, inside or out). Nodes sit
+    at the angles :math:`2\pi\,turns\,(1/3 + j)/N`: never on a cut, and each doubling of ``N``
+    reuses the previous nodes. ``N`` doubles until two levels agree; the error is their
+    difference. The node values are computed in python-flint (Arb), which is several times
+    faster than mpmath at high precision.
     """
     dps = resolve_dps(dps)
     with working_dps(dps) as work:
@@ -71,26 +77,53 @@ def circle_period_trapezoid(p: Parameters, radius: Any, turns: int = 1, *,
             length = abs(mpmath.mpmathify(sp.piece.sweep)) / abs(mpmath.mpf(turns))
             cross.append((acc, acc + length, sp.sheet))
             acc += length
-        r = mpmath.mpmathify(radius)
         tol = mpmath.mpf(10) ** (-work + 3)
+        A, B, Bt = (to_arb(v) for v in (p.a_in, p.b_in, p.c_in))
+        alpha = acb(-A / B)
+        beta_a = acb(-Bt / B) if beta is None else _to_acb(b)
+        r_a = acb(to_arb(radius))
+        b_a = acb(B)
+        n0 = 16 * turns
+        offset = flint.fmpq(1, 3 * n0)  # s0 * N is never an integer: no node on a crossing
 
-        def rule(n: int) -> Any:
-            s = mpmath.mpf(0)
-            for j in range(n):
-                t = (mpmath.mpf(j) + mpmath.mpf(1) / 2) / n
-                sheet = next(sh for lo, hi, sh in cross if lo <= t <= hi)
-                z = r * mpmath.expjpi(2 * turns * t)
-                s += omega_numerator(p, z) * z / (sheet * principal_y(p, z, b))
-            return s * 2j * mpmath.pi * turns / n
+        def node(t: flint.fmpq) -> flint.acb:  # t in units of the whole loop, mod 1
+            if t >= 1:
+                t -= 1
+            tm = mpmath.mpf(int(t.p)) / int(t.q)
+            sheet = next(sh for lo, hi, sh in cross if lo <= tm <= hi)
+            z = r_a * acb(2 * turns * t).exp_pi_i()
+            y = z * (1 - beta_a / z).sqrt() * (z - alpha).sqrt() * (1 - z).sqrt()
+            val = (1 - b_a * z) / b_a * z / y
+            return val if sheet == 1 else -val
 
-        n, prev = 16 * turns, None
+        n = n0
+        total = sum((node(offset + flint.fmpq(j, n)) for j in range(n)), acb(0))
+        prev = None
+        factor = 2 * acb.pi() * acb(0, 1) * turns
         while n <= 2**20:
-            cur = rule(n)
+            cur = _acb_to_mpc(total * factor / n)
             if prev is not None and abs(cur - prev) <= tol * max(1, abs(cur)):
                 err = abs(cur - prev) + tol * max(1, abs(cur))
-                return Result(+cur, +err, dps, "periodic trapezoid", False, {"nodes": n})
-            prev, n = cur, 2 * n
+                return Result(+cur, +err, dps, "periodic trapezoid (Arb nodes)", False,
+                              {"nodes": n})
+            prev = cur
+            # level 2n = level n plus the midpoints
+            total += sum((node(offset + flint.fmpq(2 * j + 1, 2 * n)) for j in range(n)), acb(0))
+            n *= 2
         raise ConvergenceError(f"trapezoid on |x| = {radius} did not converge with 2^20 nodes")
+
+
+def _to_acb(z: Any) -> flint.acb:
+    z = mpmath.mpmathify(z)
+    if isinstance(z, mpmath.mpc):
+        return acb(to_arb(z.real), to_arb(z.imag))
+    return acb(to_arb(z))
+
+
+def _acb_to_mpc(z: flint.acb) -> Any:
+    re, _ = arb_to_mpf(z.real)
+    im, _ = arb_to_mpf(z.imag)
+    return mpmath.mpc(re, im)
 
 
 def delta_period(p: Parameters, *, dps: int | None = None) -> Result:
