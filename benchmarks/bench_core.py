@@ -106,13 +106,13 @@ def main(argv: list[str] | None = None) -> int:
     section("F(u)")
     for dps in ns.dps:
         ref = F(P, U, dps=dps + 60).value
-        t_raw = median_time(lambda: raw_flint_F(dps))
-        t_lib = median_time(lambda: F(P, U, dps=dps))
+        t_raw = median_time(lambda dps=dps: raw_flint_F(dps))
+        t_lib = median_time(lambda dps=dps: F(P, U, dps=dps))
         row(dps, "raw python-flint closed form", t_raw, t_raw, digits(
             raw_flint_F(dps).mid().str(dps + 5, radius=False), ref))
         row(dps, "riemann_tre.elliptic.F", t_lib, t_raw, digits(F(P, U, dps=dps).value, ref))
         if not (ns.quick and dps > 100):
-            t_q = median_time(lambda: plain_quad_F(dps), budget=0.2, max_runs=3)
+            t_q = median_time(lambda dps=dps: plain_quad_F(dps), budget=0.2, max_runs=3)
             row(dps, "plain mpmath.quad (raw integrand)", t_q, t_raw,
                 digits(plain_quad_F(dps), ref))
             print(f"{'':>5} -> F is {t_q / t_lib:.0f}x faster than plain mpmath.quad")
@@ -122,24 +122,24 @@ def main(argv: list[str] | None = None) -> int:
     section(f"period over delta (circle of radius {radius})")
     for dps in ns.dps:
         ref = delta_period(P, dps=dps + 60).value
-        t_c = median_time(lambda: delta_period(P, dps=dps))
+        t_c = median_time(lambda dps=dps: delta_period(P, dps=dps))
         row(dps, "closed form 2iS (Carlson/Arb)", t_c, t_c, digits(delta_period(P, dps=dps).value,
                                                                    ref))
         if dps <= 300 or not ns.quick:
-            t_t = median_time(lambda: circle_period_trapezoid(P, radius, dps=dps), budget=0.3,
+            t_t = median_time(lambda dps=dps: circle_period_trapezoid(P, radius, dps=dps), budget=0.3,
                               max_runs=5)
             row(dps, "path integral, periodic trapezoid", t_t, t_c,
                 digits(circle_period_trapezoid(P, radius, dps=dps).value, ref))
         if not (ns.quick and dps > 100):
-            t_q = median_time(lambda: plain_quad_period(dps, radius), budget=0.2, max_runs=3)
-            row(dps, "plain mpmath.quad on the circle", t_q, t_c, digits(plain_quad_period(dps, radius),
-                                                                         ref))
+            t_q = median_time(lambda dps=dps: plain_quad_period(dps, radius), budget=0.2, max_runs=3)
+            got = plain_quad_period(dps, radius)
+            row(dps, "plain mpmath.quad on the circle", t_q, t_c, digits(got, ref))
 
     section("eps_S (Theorem 1), a = 20, b = 0.5, c = -1e-12")
     q = Parameters("20", "0.5", "-1e-12")
     for dps in ns.dps:
         ref = twist_defect(q, dps=dps + 60).epsilon.value
-        t_e = median_time(lambda: twist_defect(q, dps=dps))
+        t_e = median_time(lambda dps=dps: twist_defect(q, dps=dps))
         row(dps, "riemann_tre.tre.twist_defect", t_e, t_e,
             digits(twist_defect(q, dps=dps).epsilon.value, ref))
     return 0
