@@ -126,12 +126,13 @@ def main(argv: list[str] | None = None) -> int:
         row(dps, "closed form 2iS (Carlson/Arb)", t_c, t_c, digits(delta_period(P, dps=dps).value,
                                                                    ref))
         if dps <= 300 or not ns.quick:
-            t_t = median_time(lambda dps=dps: circle_period_trapezoid(P, radius, dps=dps), budget=0.3,
-                              max_runs=5)
+            t_t = median_time(lambda dps=dps: circle_period_trapezoid(P, radius, dps=dps),
+                              budget=0.3, max_runs=5)
             row(dps, "path integral, periodic trapezoid", t_t, t_c,
                 digits(circle_period_trapezoid(P, radius, dps=dps).value, ref))
         if not (ns.quick and dps > 100):
-            t_q = median_time(lambda dps=dps: plain_quad_period(dps, radius), budget=0.2, max_runs=3)
+            t_q = median_time(lambda dps=dps: plain_quad_period(dps, radius), budget=0.2,
+                              max_runs=3)
             got = plain_quad_period(dps, radius)
             row(dps, "plain mpmath.quad on the circle", t_q, t_c, digits(got, ref))
 
