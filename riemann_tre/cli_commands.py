@@ -6,7 +6,7 @@ import argparse
 from fractions import Fraction
 from typing import Any
 
-from .cli import _abc, _dps, _flatten, _number, _params, _table, command
+from .cli import _abc, _flatten, _number, _params, _table, command
 from .result import json_number
 
 

@@ -28,8 +28,9 @@ from .params import Parameters
 from .result import Result
 from .roots import solve_F
 
-#: The printed constraint of Sup. Sec. V for the region u < |beta|: ab <= (ln(1 + sqrt 2)/pi)^2.
 def ab_bound_below(*, dps: int | None = None) -> mpmath.mpf:
+    r"""The printed constraint of Sup. Sec. V for the region :math:`u < |\beta|`:
+    :math:`ab \le [\ln(1 + \sqrt 2)/\pi]^2 \approx 0.0787`."""
     with working_dps(dps):
         return (mpmath.log(1 + mpmath.sqrt(2)) / mpmath.pi) ** 2
 
