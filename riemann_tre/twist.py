@@ -122,8 +122,8 @@ def initial_c(a: Any, b: Any, psi0: Any, v0: Any) -> np.ndarray:
 
     Examples
     --------
-    >>> float(initial_c(12, 0.05, np.pi / 2, 0.0))  # the saddle lies on the separatrix
-    0.0
+    >>> bool(abs(initial_c(12, 0.05, np.pi / 2, 0.0)) < 1e-30)  # the saddle: on the separatrix
+    True
     """
     A, B = _ab(a, b)
     x0 = np.cos(np.asarray(psi0, dtype=float)) ** 2
@@ -195,7 +195,13 @@ def flight_time(a: Any, b: Any, c: Any, psi: Any) -> np.ndarray:
     """
     A, B = _ab(a, b)
     psi = np.asarray(psi, dtype=float)
-    return 0.5 * np.sign(psi) * F_double(A, B, c, np.cos(psi) ** 2)
+    return 0.5 * np.sign(psi) * _F(A, B, c, np.cos(psi) ** 2)
+
+
+def _F(a: float, b: float, c: Any, u: Any) -> np.ndarray:
+    # F_double, quiet where it returns NaN (the centres, beta = 1; handled by the callers)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return F_double(a, b, c, u)
 
 
 # --- the vectorised inversion -------------------------------------------------------------
@@ -227,7 +233,7 @@ def _solve_half(A: float, B: float, c: np.ndarray, beta: np.ndarray, t: np.ndarr
             return out
         cy2 = np.cos(y) ** 2
         u = np.clip(beta + (1 - beta) * cy2, beta, 1.0) if osc else cy2
-        f = 0.5 * F_double(A, B, c, u) - t
+        f = 0.5 * _F(A, B, c, u) - t
         with np.errstate(divide="ignore", invalid="ignore"):
             if osc:
                 d = (1 - B * u) / np.sqrt(B * u * (A + B * u))
@@ -313,8 +319,8 @@ def twist_grid(a: Any, b: Any, psi0: Any, v0: Any, dphi: float = 2 * np.pi, *,
     if np.any(rot):
         cr, rr, vr = c[rot], r0[rot], v0[rot]
         fixed = (cr == 0) & (vr == 0)  # the saddle
-        H = 0.5 * F_double(A, B, cr, 0.0)  # inf on the separatrix
-        tau0 = 0.5 * np.sign(rr) * F_double(A, B, cr, np.cos(rr) ** 2)
+        H = 0.5 * _F(A, B, cr, 0.0)  # inf on the separatrix
+        tau0 = 0.5 * np.sign(rr) * _F(A, B, cr, np.cos(rr) ** 2)
         tau_f = tau0 + np.sign(vr) * dphi
         with np.errstate(invalid="ignore", divide="ignore"):
             k = np.where(np.isfinite(H), np.round(tau_f / (2 * H)), 0.0)
@@ -334,8 +340,8 @@ def twist_grid(a: Any, b: Any, psi0: Any, v0: Any, dphi: float = 2 * np.pi, *,
             s_chi0 = np.clip(np.where(centre, 0.0, np.sin(ro) / st), -1.0, 1.0)
         chi0 = np.arcsin(s_chi0)
         u0 = np.clip(beta + omb * np.cos(chi0) ** 2, beta, 1.0)
-        Q = 0.5 * F_double(A, B, co, beta)
-        phi0 = 0.5 * np.sign(chi0) * F_double(A, B, co, u0)
+        Q = 0.5 * _F(A, B, co, beta)
+        phi0 = 0.5 * np.sign(chi0) * _F(A, B, co, u0)
         s = np.where(vo != 0, np.sign(vo), -np.sign(ro))
         tau0 = np.where(s > 0, phi0, 2 * Q - phi0)
         with np.errstate(invalid="ignore"):
@@ -378,8 +384,8 @@ def twist_ode(a: Any, b: Any, psi0: float, v0: float, dphi: float = 2 * np.pi,
 
     Examples
     --------
-    >>> round(twist_ode(12.54, 0.06, 0.0, 0.0), 12)  # a centre does not move
-    0.0
+    >>> abs(twist_ode(12.54, 0.06, 0.0, 0.0)) < 1e-12  # a centre does not move
+    True
     """
     from scipy.integrate import solve_ivp
 

@@ -15,7 +15,7 @@ import mpmath
 import pytest
 from helpers import agree
 
-from riemann_tre import DomainError, Parameters, ParameterError
+from riemann_tre import DomainError, ParameterError, Parameters
 from riemann_tre.dzhanibekov import h0
 from riemann_tre.hfunction import (
     M,
@@ -88,8 +88,9 @@ def test_negative_float_c_is_handled():
     floats; hfunction passes exact rationals to it)."""
     p_float, p_str = Parameters(*RACKET, -0.001), Parameters(*RACKET, "-0.001")
     v = h(p_float, "0.3", dps=20).value
-    q = h1(p_float, "0.3", dps=20).value + h2(p_float, "0.3", dps=20).value
-    assert agree(v, q, 19)
+    q1, q2 = h1(p_float, "0.3", dps=20).value, h2(p_float, "0.3", dps=20).value
+    with mpmath.workdps(40):
+        assert agree(v, q1 + q2, 19)
     assert agree(v, h(p_str, "0.3", dps=20).value, 14)  # -0.001 vs its double: ~1e-16 apart
 
 
@@ -203,7 +204,8 @@ def test_kernel_integral_closed_form_and_paper_intermediate_bound():
     p = Parameters(*RACKET, "-0.001")
     with mpmath.workdps(40):
         beta = mpmath.mpf("0.001") / mpmath.mpf("0.06")
-        quad = mpmath.quad(lambda x: 1 / mpmath.sqrt(x * (x - beta)) - 1 / x, [0.3, 1])
+        quad = mpmath.quad(lambda x: 1 / mpmath.sqrt(x * (x - beta)) - 1 / x,
+                           [mpmath.mpf("0.3"), 1])
     assert agree(kernel_integral(p, "0.3", dps=30).value, quad, 28)
     at_beta = kernel_integral(p, "0.01666666666666666666666666666666666666666666667", dps=20)
     paper = paper_kernel_bound(p, dps=20)
@@ -291,14 +293,16 @@ def test_threshold_M_bound_fails_for_very_small_ab():
 def test_h2_majorant_needs_a_ge_b_over_2_1_minus_b():
     """The pointwise majorant |g - 1| <= (1-x)^(-1/2) - 1 of the h2 bound holds iff
     1 - b - b/(2a) >= 0 (its slope at x = 0), i.e. a >= b/(2(1-b)): not "ab large" uniformly.
-    For b = 0.99, a = 10 (ab = 9.9) it fails, yet the bound |h2| <= 2 ln 2 itself holds there."""
+    For b = 0.99, a = 10 (ab = 9.9) it fails, yet the bound |h2| <= 2 ln 2 itself holds there
+    (sup|h2| = 0.6264, reached as u -> 0+, where h2 < 0)."""
     ok, x, slope = h2_majorant_check(Parameters("1", "0.5", 0))
     assert ok and x == 0 and abs(slope - 0.25) < 1e-12
     bad = Parameters("10", "0.99", 0)
     ok, x, slope = h2_majorant_check(bad)
     assert not ok and x == 0 and abs(slope - (1 - 0.99 - 0.99 / 20)) < 1e-12
     s = scan_bounds(bad, "0.5", grid=5, which=("h2",))
-    assert s.holds_h2 and mpmath.nstr(s.sup_h2.value, 4) == "0.7914"
+    assert s.holds_h2 and mpmath.nstr(s.sup_h2.value, 4) == "0.6264"
+    assert s.sup_h2.where == "lower end" and s.sup_h2.signed < 0
 
 
 def test_theorem_c_is_inside_the_hypothesis():
@@ -308,7 +312,8 @@ def test_theorem_c_is_inside_the_hypothesis():
         with mpmath.workdps(40):
             lim = mpmath.mpf("0.5") * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(ab)
                                                  - M("0.5", dps=30).value)
-            assert abs(c) < lim and agree(abs(c), lim / 10, 30)
+            cm = mpmath.mpf(c.numerator) / c.denominator
+            assert abs(cm) < lim and agree(abs(cm), lim / 10, 30)
 
 
 # ------------------------------------------------------------------------------------------

@@ -1,0 +1,247 @@
+"""The figure renderers (riemann_tre.plotting): each figure renders, with the right structure."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import mpmath  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.path import Path as MplPath  # noqa: E402
+
+from riemann_tre import DomainError, ParameterError, Parameters  # noqa: E402
+from riemann_tre import plotting as pl  # noqa: E402
+from riemann_tre.curve import LOWER, UPPER, principal_y  # noqa: E402
+from riemann_tre.plotting import (  # noqa: E402
+    DisplayScale,
+    plot_domain_coloring,
+    plot_fig3,
+    plot_fig7,
+    plot_phase_space,
+    plot_riemann_surface,
+    plot_sheets_3d,
+    plot_twist_map,
+    save_figure,
+)
+
+P_POSSIBLE = Parameters("12.54", "0.06", "-1e-3")  # oscillating, beta = 1/60
+P_IMPOSSIBLE = Parameters("12.54", "0.06", "0.01")  # rotating, beta = -1/6
+LABELS = {"alpha": r"$\alpha$", "beta": r"$\beta$", "zero": "$0$", "one": "$1$"}
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def _by_gid(ax, prefix: str) -> list:
+    return [a for a in ax.findobj() if (a.get_gid() or "").startswith(prefix)]
+
+
+def _one(ax, gid: str):
+    found = [a for a in ax.findobj() if a.get_gid() == gid]
+    assert len(found) == 1, (gid, found)
+    return found[0]
+
+
+def _xy(artist) -> np.ndarray:
+    return np.column_stack([artist.get_xdata(), artist.get_ydata()]).astype(float)
+
+
+def test_all_is_pinned():
+    assert sorted(pl.__all__) == sorted(
+        ["OKABE_ITO", "DisplayScale", "paper_style", "plot_domain_coloring", "plot_fig3",
+         "plot_fig7", "plot_phase_space", "plot_riemann_surface", "plot_sheets_3d",
+         "plot_twist_map", "save_figure"]
+    )
+
+
+def test_backend_is_non_interactive():
+    assert matplotlib.get_backend().lower() == "agg"
+
+
+# --- the display coordinate ---------------------------------------------------------------
+def test_display_scale_is_monotone_and_invertible():
+    pts = [-209.0, -1e-9, 0.0, 1e-4, 1.0]
+    s = DisplayScale.from_points(pts)
+    assert np.allclose(s(np.array(pts)), np.arange(5))
+    x = np.concatenate([-np.logspace(-12, 4, 300)[::-1], [0.0], np.logspace(-12, 1, 300)])
+    d = s(x)
+    assert np.all(np.diff(d) > 0)
+    assert np.allclose(s.inverse(d), x, rtol=1e-9, atol=1e-15)
+    y = np.linspace(-3, 3, 41)
+    assert np.allclose(s.im(-y), -s.im(y))
+    assert np.allclose(s.im_inverse(s.im(y)), y, rtol=1e-6, atol=1e-12)
+
+
+def test_y_grid_is_the_curve_convention():
+    # The vectorised sampling of plotting agrees with curve.principal_y (the one convention).
+    p = P_POSSIBLE
+    s = DisplayScale.from_points([float(p.alpha), float(p.beta), 0.0, 1.0])
+    rng = np.random.default_rng(3)
+    dre = rng.uniform(-0.5, 3.5, 30)
+    dim = rng.uniform(0.05, 1.5, 30) * rng.choice([-1, 1], 30)
+    got = pl._y_grid(p, s, dre, dim, UPPER)
+    x = s.to_x(dre, dim)
+    want = np.array([complex(principal_y(p, mpmath.mpc(z))) for z in x])
+    assert np.allclose(got, want, rtol=1e-10)
+    assert np.allclose(pl._y_grid(p, s, dre, dim, LOWER), -want, rtol=1e-10)
+
+
+# --- Fig. 3 ----------------------------------------------------------------------------
+def test_fig3_possible_structure():
+    ax = plot_riemann_surface(P_POSSIBLE, "0.3")
+    for sheet in ("upper", "lower"):
+        markers = _by_gid(ax, "branch-point:")
+        keys = sorted(m.get_gid().split(":")[1] for m in markers if m.get_gid().endswith(sheet))
+        assert keys == sorted(LABELS)  # four branch points on each sheet
+        for key, text in LABELS.items():
+            assert _one(ax, f"label:{key}:{sheet}").get_text() == text
+        assert len(_by_gid(ax, "cut:")) == 6  # [0, beta] and two rays, on both sheets
+        assert _one(ax, f"sheet:{sheet}") is not None
+    assert len(_by_gid(ax, "connector:")) == 4
+    # delta lies on the upper sheet only, drawn on that sheet's layer
+    parts = _by_gid(ax, "cycle:")
+    assert parts and all(a.get_gid().startswith("cycle:delta:upper") for a in parts)
+    upper, lower = _one(ax, "sheet:upper"), _one(ax, "sheet:lower")
+    poly = MplPath(upper.get_xy())
+    for a in parts:
+        assert np.all(poly.contains_points(_xy(a)))
+        assert a.get_zorder() > upper.get_zorder() > lower.get_zorder()
+    # delta encloses the display images of beta and 0, not alpha or 1
+    loop = MplPath(np.concatenate([_xy(a) for a in parts]))
+    for key, inside in [("beta", True), ("zero", True), ("alpha", False), ("one", False)]:
+        pt = _xy(_one(ax, f"branch-point:{key}:upper"))
+        assert bool(loop.contains_points(pt)[0]) is inside
+    g = _one(ax, "gamma")
+    assert matplotlib.colors.to_hex(g.get_color()) == pl.OKABE_ITO["green"].lower()
+    assert _one(ax, "u-marker").get_marker() == "x"
+    assert not _by_gid(ax, "pole")
+
+
+def test_fig3_vertical_has_alpha_at_bottom_and_horizontal_upper_sheet_on_top():
+    ax = plot_riemann_surface(P_POSSIBLE, "0.3")
+    ys = [float(_xy(_one(ax, f"branch-point:{k}:upper"))[0, 1])
+          for k in ("alpha", "zero", "beta", "one")]
+    assert ys == sorted(ys)  # alpha < 0 < beta < 1 from bottom to top
+    ax = plot_riemann_surface(P_POSSIBLE, "0.3", orientation="horizontal")
+    xs = [float(_xy(_one(ax, f"branch-point:{k}:lower"))[0, 0])
+          for k in ("alpha", "zero", "beta", "one")]
+    assert xs == sorted(xs)
+    up = _one(ax, "sheet:upper").get_xy()[:, 1].mean()
+    lo = _one(ax, "sheet:lower").get_xy()[:, 1].mean()
+    assert up > lo
+    with pytest.raises(ParameterError):
+        plot_riemann_surface(P_POSSIBLE, "0.3", orientation="diagonal")
+
+
+def test_fig3_impossible_delta_tilde_visits_both_sheets():
+    ax = plot_riemann_surface(P_IMPOSSIBLE, "0.05")
+    parts = _by_gid(ax, "cycle:")
+    sheets = [a.get_gid().split(":")[2] for a in parts]
+    assert all(a.get_gid().startswith("cycle:delta-tilde:") for a in parts)
+    assert sheets == ["upper", "lower", "upper"]  # one sheet change per turn round 0
+    assert _one(ax, "label:delta-tilde").get_text() == r"$\tilde{\delta}$"
+    for a in parts:
+        poly = MplPath(_one(ax, f"sheet:{a.get_gid().split(':')[2]}").get_xy())
+        assert np.all(poly.contains_points(_xy(a)))
+
+
+def test_fig3_tiny_beta_keeps_four_points_apart():
+    ax = plot_riemann_surface(Parameters("12.54", "0.06", "-6e-11"), "1e-4")  # beta = 1e-9
+    ys = sorted(float(_xy(_one(ax, f"branch-point:{k}:upper"))[0, 1])
+                for k in ("alpha", "zero", "beta", "one"))
+    assert min(np.diff(ys)) > 0.5  # display units: all visibly separated
+
+
+def test_fig3_separatrix_shows_the_pole():
+    ax = plot_riemann_surface(Parameters("12.54", "0.06", "0"), "0.3")
+    assert len(_by_gid(ax, "pole:")) == 2
+    assert not _by_gid(ax, "branch-point:beta")
+    assert len(_by_gid(ax, "branch-point:")) == 4  # alpha and 1 on both sheets
+
+
+def test_fig3_bad_u():
+    with pytest.raises(DomainError):
+        plot_riemann_surface(P_POSSIBLE, "0.01")  # inside the cut [0, beta]
+    with pytest.raises(DomainError):
+        plot_riemann_surface(P_POSSIBLE, "1.5")
+
+
+def test_plot_fig3_two_panels():
+    fig = plot_fig3(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
+    assert len(fig.axes) == 2
+    assert "possible" in fig.axes[0].get_title() and "impossible" in fig.axes[1].get_title()
+    assert _by_gid(fig.axes[0], "cycle:delta:") and _by_gid(fig.axes[1], "cycle:delta-tilde:")
+
+
+# --- companions ----------------------------------------------------------------------------
+@pytest.mark.parametrize("part", ["re", "im"])
+def test_sheets_3d(part):
+    ax = plot_sheets_3d(P_POSSIBLE, part, n=15)
+    assert ax.name == "3d"
+    assert len(_by_gid(ax, "surface:")) == 2
+    assert len(_by_gid(ax, "seam:")) == 6
+    with pytest.raises(ParameterError):
+        plot_sheets_3d(P_POSSIBLE, "abs")
+
+
+def test_domain_coloring():
+    ax = plot_domain_coloring(P_IMPOSSIBLE, LOWER, n=40)
+    im = _one(ax, "domain-coloring:lower")
+    arr = im.get_array()
+    assert arr.shape == (40, 40, 3) and np.all(np.isfinite(arr))
+    assert len(_by_gid(ax, "branch-point:")) == 4
+    with pytest.raises(ParameterError):
+        plot_domain_coloring(P_IMPOSSIBLE, 0)
+
+
+# --- Fig. 2 --------------------------------------------------------------------------------
+def test_phase_space():
+    ax = plot_phase_space()
+    sep = _by_gid(ax, "separatrix")
+    assert len(sep) == 2
+    assert matplotlib.colors.to_hex(sep[0].get_color()) == pl.OKABE_ITO["vermillion"].lower()
+    osc = _by_gid(ax, "trajectory:oscillating")
+    rot = _by_gid(ax, "trajectory:rotating")
+    assert osc and rot
+    assert all(matplotlib.colors.to_hex(a.get_color()) == pl.OKABE_ITO["blue"].lower()
+               for a in osc)
+    assert all(matplotlib.colors.to_hex(a.get_color()) == "#000000" for a in rot)
+    assert ax.get_xlabel() == r"$\psi$" and ax.get_ylabel() == r"$d\psi/d\phi$"
+
+
+# --- Fig. 7 --------------------------------------------------------------------------------
+def test_twist_map_levels():
+    for levels in (5, 12):
+        ax = plot_twist_map(n=30, levels=levels)
+        cs = _one(ax, "twist-contours")
+        assert len(cs.levels) == levels + 1
+        assert cs.levels[0] == 0.0
+    with pytest.raises(ParameterError):
+        plot_twist_map(n=10, levels=0)
+
+
+def test_fig7_zoom():
+    zoom = ((-1.9, -1.2), (0.0, 0.3))
+    fig = plot_fig7(n=30, levels=8, zoom=zoom)
+    main, zoomed = fig.axes[0], fig.axes[1]  # then the two colour bars
+    rect = _one(main, "zoom-rectangle")
+    assert np.allclose(rect.get_xy(), (-1.9, 0.0))
+    assert np.isclose(rect.get_width(), 0.7) and np.isclose(rect.get_height(), 0.3)
+    assert np.allclose(zoomed.get_xlim(), zoom[0]) and np.allclose(zoomed.get_ylim(), zoom[1])
+    assert len(_one(zoomed, "twist-contours").levels) == 9
+
+
+# --- saving --------------------------------------------------------------------------------
+@pytest.mark.parametrize("suffix", ["png", "pdf", "svg"])
+def test_save_figure_is_deterministic(tmp_path, suffix):
+    fig = plot_fig3(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
+    p1 = save_figure(fig, tmp_path / f"a.{suffix}", dpi=50)
+    p2 = save_figure(fig, tmp_path / f"b.{suffix}", dpi=50)
+    assert p1.read_bytes() == p2.read_bytes()
+    assert p1.stat().st_size > 1000
