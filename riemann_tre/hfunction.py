@@ -135,19 +135,6 @@ def _exact(x: Any) -> Fraction:
     return Fraction(int(num), int(den))
 
 
-def _safe(p: Parameters) -> Parameters:
-    """``p`` with float / mpmath inputs replaced by exact rationals.
-
-    Workaround: ``elliptic.to_arb`` reads ``mpf.man_exp``, whose mantissa is unsigned, so a
-    negative ``float`` or ``mpf`` ``c`` would enter the Arb computations with the wrong sign.
-    Decimal strings, ints and Fractions are passed through unchanged.
-    """
-    if all(isinstance(v, int | str | Fraction) for v in (p.a_in, p.b_in, p.c_in)):
-        return p
-    return Parameters(*(v if isinstance(v, int | str | Fraction) else _exact(v)
-                        for v in (p.a_in, p.b_in, p.c_in)))
-
-
 # ----------------------------------------------------------------------------------------
 # Bounds: M(u0), m, bound_h1, bound_h2
 # ----------------------------------------------------------------------------------------
@@ -263,7 +250,6 @@ def bound_h1_corrected(p: Parameters, u0: Any, *, dps: int | None = None) -> Res
     though its proof is not.
     """
     dps = resolve_dps(dps)
-    p = _safe(p)
     u0b = _u0_arb(u0)
     with working_dps(dps):
         a, b, c = params_arb(p)
@@ -295,7 +281,6 @@ def kernel_integral(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     '0.019989116843158'
     """
     dps = resolve_dps(dps)
-    p = _safe(p)
     _check_h_domain(p, u, allow_zero=False)
     r = _kernel_integral(p, u, dps, dps)
     if r.error > mpmath.mpf(10) ** (-dps) * max(1, abs(r.value)):
@@ -329,7 +314,6 @@ def paper_kernel_bound(p: Parameters, *, dps: int | None = None) -> Result:
     \to 2\ln 2`: this intermediate inequality is false (the final :math:`2\ln(1+\sqrt2)` is true).
     """
     dps = resolve_dps(dps)
-    p = _safe(p)
     with working_dps(dps):
         a, b, c = params_arb(p)
         ab = abs(c / b)
@@ -409,7 +393,6 @@ def h(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     '1.14455191692223'
     """
     dps = resolve_dps(dps)
-    p = _safe(p)
     _check_h_domain(p, u, allow_zero=False)
     check_u(p, u)
     at_beta = p.regime == "oscillating" and _exact(u) == -_exact(p.c_in) / _exact(p.b_in)
@@ -447,7 +430,6 @@ def h_prime(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     '-0.02056568826'
     """
     dps = resolve_dps(dps)
-    p = _safe(p)
     _check_h_domain(p, u, allow_zero=False)
     with working_dps(60):
         uu = to_mpf(u)
@@ -843,7 +825,6 @@ def scan_bounds(
     (True, '2.64801', 'lower end')
     """
     dps = SCAN_DPS if dps is None else resolve_dps(dps)
-    p = _safe(p)
     whiches = _check_which(which)
     if isinstance(grid, bool) or not isinstance(grid, int) or grid < 3:
         raise ParameterError(f"grid must be an integer >= 3, got {grid!r}")
@@ -927,7 +908,6 @@ def h_prime_sup(
     is close to that value.
     """
     dps = SCAN_DPS if dps is None else resolve_dps(dps)
-    p = _safe(p)
     _u0_arb(u0)
     with working_dps(dps):
         u0m = to_mpf(u0, "u0")
