@@ -17,6 +17,7 @@ from . import (  # noqa: E402,F401  (registration order = order of the paper)
     claims_monster,
     claims_surface,
     claims_tre,
+    claims_hbounds,
 )
 
 __all__ = ["REGISTRY"]

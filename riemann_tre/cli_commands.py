@@ -265,6 +265,34 @@ def _run_monodromy(ns: argparse.Namespace) -> tuple[dict[str, Any], str]:
 _cmd_monodromy.run = _run_monodromy  # type: ignore[attr-defined]
 
 
+@command("hbound", "sup of |h|, |h1|, |h2| over (|beta|, u0) against the bounds of Sup. Sec. III")
+def _cmd_hbound(sp: argparse.ArgumentParser) -> None:
+    _abc(sp)
+    sp.add_argument("--u0", type=_number, default="0.5", help="u0 in (0, 1) (default 1/2)")
+    sp.add_argument("--grid", type=int, default=33, help="log-grid points before refinement")
+
+
+def _run_hbound(ns: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from .hfunction import scan_bounds
+
+    scan = scan_bounds(_params(ns), ns.u0, dps=min(ns.dps, 30), grid=ns.grid)
+    d: dict[str, Any] = {"u0": ns.u0, "dps": scan.dps}
+    for w in ("h", "h1", "h2"):
+        sup = scan.sup(w)  # type: ignore[arg-type]
+        assert sup is not None
+        d[f"max_{w}"] = _num(sup.value, 12)
+        d[f"u_{w}"] = _num(sup.at, 12)
+        d[f"where_{w}"] = sup.where
+    d["M"] = _num(scan.bound_h, 12)
+    d["bound_h1"] = _num(scan.bound_h1, 12)
+    d["bound_h2"] = _num(scan.bound_h2, 12)
+    d["holds"] = {"h": scan.holds_h, "h1": scan.holds_h1, "h2": scan.holds_h2}
+    return d, _table(_flatten(d))
+
+
+_cmd_hbound.run = _run_hbound  # type: ignore[attr-defined]
+
+
 # --- check ----------------------------------------------------------------------------------
 @command("check", "the verification report of the paper: every claim, with its verdict")
 def _cmd_check(sp: argparse.ArgumentParser) -> None:

@@ -83,3 +83,12 @@ def test_check_command_runs_as_a_process(tmp_path):
 def test_commands_give_their_keys(capsys, args, key):
     assert main([*args, "--json"]) == 0
     assert key in json.loads(capsys.readouterr().out)
+
+
+def test_hbound_keys(capsys):
+    assert main(["hbound", "--a", "12.54", "--b", "0.06", "--c", "-5e-7", "--u0", "0.5",
+                 "--grid", "9", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    for k in ("max_h", "max_h1", "max_h2", "u_h", "M", "bound_h1", "bound_h2", "holds"):
+        assert k in d
+    assert d["M"].startswith("3.8791953")  # 2 sqrt2 ln(1 + sqrt2) + 2 ln 2
