@@ -13,11 +13,11 @@ REGISTRY = Registry()
 
 from . import (  # noqa: E402,F401  (registration order = order of the paper)
     claims_flip,
+    claims_hbounds,
     claims_model,
     claims_monster,
     claims_surface,
     claims_tre,
-    claims_hbounds,
 )
 
 __all__ = ["REGISTRY"]
