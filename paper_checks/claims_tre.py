@@ -335,3 +335,82 @@ def h1_intermediate(dps: int) -> Verdict:
                        "2 ln((1 + sqrt 2)/(1 + sqrt(1 + |beta|))) for beta < 0; both are "
                        "below 2 ln(1 + sqrt 2), so the final bound survives.")
     return v
+
+
+@claim("fig2.saddles_pi_apart", "Main text, Fig. 2",
+       "In the reduced phase space two consecutive unstable fixed points are separated by pi "
+       "(not 2 pi as for the pendulum); the separatrix c = 0 connects them.")
+def saddles(dps: int) -> Verdict:
+    import numpy as np
+
+    from riemann_tre.phase_space import fixed_points, separatrix
+
+    a, b = printed.FIG2["a"], printed.FIG2["b"]
+    fps = fixed_points(float(a), float(b), -2 * np.pi, 2 * np.pi)
+    sad = [f.psi for f in fps if f.kind == "saddle"]
+    gaps = np.diff(sad)
+    v_end = separatrix(float(a), float(b), np.array(sad))
+    ok = bool(np.allclose(gaps, np.pi, atol=1e-12) and np.allclose(v_end, 0, atol=1e-12))
+    return Verdict("holds" if ok else "fails", printed="pi",
+                   computed=f"saddles at {[round(x, 6) for x in sad]}, gaps {gaps.tolist()}, "
+                            f"separatrix dpsi/dphi there {v_end.tolist()}",
+                   tolerance="1e-12 (double precision)",
+                   details="Fixed points of Eq. (1): dpsi/dphi = 0 with c = 0 at psi = pi/2 + k pi.")
+
+
+@claim("sup6.symmetry_not_restrictive", "Main text before Eq. (2); Sup. Sec. VI, Fig. 7",
+       "The symmetry hypothesis psi0 = -pi/2 + eps is not restrictive: a twist |Delta psi| = pi "
+       "after Delta phi = 2 pi is reached from non-symmetric initial conditions too.")
+def symmetry(dps: int) -> Verdict:
+    import numpy as np
+
+    from riemann_tre.twist import twist_grid
+
+    a, b = 12.54, 0.06
+    rows, ok = [], True
+    v = np.linspace(1e-4, 4.0, 40001)
+    for psi0 in (-np.pi / 2 + 0.05, -np.pi / 2 + 0.3, -1.0, -0.5, 0.0):
+        d = np.abs(twist_grid(a, b, np.full_like(v, psi0), v)) - np.pi
+        crossings = np.nonzero(np.sign(d[:-1]) * np.sign(d[1:]) < 0)[0]
+        found = len(crossings) > 0
+        ok &= found
+        if found:
+            i = crossings[0]
+            rows.append(f"psi0 = {psi0:.4f}: |Delta psi| - pi changes sign at dpsi/dphi(0) in "
+                        f"[{v[i]:.5f}, {v[i + 1]:.5f}]")
+        else:
+            rows.append(f"psi0 = {psi0:.4f}: no exact half-turn for dpsi/dphi(0) in (0, 4]")
+    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
+                   tolerance="a sign change of |Delta psi| - pi along the initial rate (the twist"
+                             " is continuous in it, so an exact half-turn exists in between)",
+                   details="Racket (a = 12.54, b = 0.06), vectorised twist map (riemann_tre.twist,"
+                           " checked against DOP853 in its tests).")
+
+
+@claim("thm1.general_u0", "Main text after Theorem 1",
+       "The statement holds for any u0 in ]0, 1[ with m replaced by M(u0).")
+def general_u0(dps: int) -> Verdict:
+    from riemann_tre.tre import paper_bounds
+
+    rows, bad = [], []
+    for u0 in ("0.1", "0.9"):
+        for b, ab, a, c, sol in _grid():
+            if sol is None:
+                continue
+            p = Parameters(a, b, c)
+            with mpmath.workdps(30):
+                bd = paper_bounds(p, sol.u.value, sol.epsilon.value, u0)
+            if bd["proposition1_hypothesis"]["holds"]:
+                for key in ("proposition1_lower", "proposition1_upper", "proposition1_interval"):
+                    if not bd[key]["holds"]:
+                        bad.append((u0, b, ab, key))
+        rows.append(f"u0 = {u0}: {sum(1 for x in bad if x[0] == u0)} violations")
+    worst = max((float(x[2]) for x in bad), default=None)
+    thr = threshold([(ab, worst is None or float(ab) > worst) for ab in AB_LADDER])
+    return Verdict("holds" if thr is not None else "fails",
+                   computed="; ".join(rows) + f"; all bounds hold for ab >= {thr}",
+                   tolerance="exact comparison of certified values",
+                   details="Proposition 1's bounds with M(u0) for u0 = 0.1 and 0.9 on the grid of "
+                           "grids.py (points inside the hypothesis |c| < b e^{-2 pi sqrt(ab) - "
+                           "M(u0)}); violations only below the threshold.",
+                   evidence={"violations": bad[:10]})
