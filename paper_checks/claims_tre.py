@@ -355,7 +355,8 @@ def saddles(dps: int) -> Verdict:
                    computed=f"saddles at {[round(x, 6) for x in sad]}, gaps {gaps.tolist()}, "
                             f"separatrix dpsi/dphi there {v_end.tolist()}",
                    tolerance="1e-12 (double precision)",
-                   details="Fixed points of Eq. (1): dpsi/dphi = 0 with c = 0 at psi = pi/2 + k pi.")
+                   details="Fixed points of Eq. (1): dpsi/dphi = 0 with c = 0 at "
+                           "psi = pi/2 + k pi.")
 
 
 @claim("sup6.symmetry_not_restrictive", "Main text before Eq. (2); Sup. Sec. VI, Fig. 7",

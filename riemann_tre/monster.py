@@ -28,6 +28,7 @@ from .params import Parameters
 from .result import Result
 from .roots import solve_F
 
+
 def ab_bound_below(*, dps: int | None = None) -> mpmath.mpf:
     r"""The printed constraint of Sup. Sec. V for the region :math:`u < |\beta|`:
     :math:`ab \le [\ln(1 + \sqrt 2)/\pi]^2 \approx 0.0787`."""
