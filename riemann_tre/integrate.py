@@ -178,8 +178,8 @@ def integrate(
     >>> from riemann_tre.paths import Segment
     >>> p = Parameters("12.54", "0.06", "-0.001")
     >>> r = integrate(p, omega(p), Segment("0.3", 1), dps=20)
-    >>> print(mpmath.nstr(r.value, 15))
-    0.951565496036298
+    >>> print(mpmath.nstr(r.value, 20))  # the same F(0.3) as the Carlson closed form
+    2.7075141973906628493
     """
     dps = resolve_dps(dps)
     with working_dps(dps) as work:

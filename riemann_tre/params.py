@@ -63,7 +63,7 @@ class Parameters:
     >>> import mpmath
     >>> with mpmath.workdps(20):
     ...     print(p.alpha, p.beta)
-    -209.0 0.0166666666666666666667
+    -209.0 0.016666666666666666667
     """
 
     a_in: Any
