@@ -2,22 +2,21 @@
 
 ``REGISTRY`` holds every claim of "Geometric Origin of the Tennis Racket Effect" that the
 toolkit checks; ``riemann-tre check`` runs it. Importing this package registers the claims of
-each module below, in the order of the paper.
+each module of :data:`PAPER_ORDER`, in the order of the paper.
 """
 
 from __future__ import annotations
+
+import importlib
 
 from riemann_tre.claims import Registry
 
 REGISTRY = Registry()
 
-from . import (  # noqa: E402,F401  (registration order = order of the paper)
-    claims_flip,
-    claims_hbounds,
-    claims_model,
-    claims_monster,
-    claims_surface,
-    claims_tre,
-)
+#: Claim modules in the order of the paper (the registry keeps registration order).
+PAPER_ORDER = ("claims_model", "claims_surface", "claims_tre", "claims_hbounds", "claims_flip",
+               "claims_monster")
+for _name in PAPER_ORDER:
+    importlib.import_module(f"{__name__}.{_name}")
 
-__all__ = ["REGISTRY"]
+__all__ = ["REGISTRY", "PAPER_ORDER"]

@@ -237,3 +237,20 @@ def fig9_ab(dps: int) -> Verdict:
     ab = mpmath.mpf(printed.FIG9["a"]) * mpmath.mpf(printed.FIG9["b"])
     return Verdict("holds" if ab < mpmath.mpf("0.079") else "fails", printed="ab < 0.079",
                    computed=f"ab = {s(ab, 6)}", tolerance="exact")
+
+
+@claim("captions.fig10_b", "Sup. Sec. VI, Fig. 10 caption",
+       "Fig. 10 (Monster flip, region eps > eps0) uses a = 8.82 and b = 0.0078.")
+def fig10_b(dps: int) -> Verdict:
+    skate_b = "0.078"
+    ab_caption = mpmath.mpf(printed.FIG10["a"]) * mpmath.mpf(printed.FIG10["b"])
+    ab_skate = mpmath.mpf(printed.FIG10["a"]) * mpmath.mpf(skate_b)
+    return Verdict(
+        "undecided", printed=f"a = {printed.FIG10['a']}, b = {printed.FIG10['b']}",
+        computed=f"ab = {s(ab_caption, 4)} with the caption's b; the skate board of Table 1 "
+                 f"(a = 8.82) has b = {skate_b}, ab = {s(ab_skate, 4)}",
+        tolerance="a consistency question, not a number to match",
+        details="a = 8.82 is the skate board's value, b is ten times smaller; the caption may be "
+                "a typo for b = 0.078 or a deliberate choice. Both are computed here: the "
+                "approximation of Eq. (epsi2) is checked with the caption's values "
+                "(sup5.eps_approx_above).")

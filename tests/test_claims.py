@@ -71,6 +71,7 @@ PINNED = {
     "main.skateboard_c_max": "holds",
     "main.monster_eps_ge_sqrt_beta": "holds",
     "fig9.ab": "holds",
+    "captions.fig10_b": "undecided",
 }
 
 
