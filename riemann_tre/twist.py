@@ -90,6 +90,7 @@ import numpy as np
 
 from .elliptic import F_double
 from .errors import ConvergenceError, ParameterError
+from .phase_space import _ab
 
 __all__ = [
     "flight_time",
@@ -101,18 +102,6 @@ __all__ = [
 ]
 
 _HALF_PI = 0.5 * np.pi
-
-
-def _ab(a: Any, b: Any) -> tuple[float, float]:
-    try:
-        A, B = float(a), float(b)
-    except (TypeError, ValueError) as exc:
-        raise ParameterError(f"a and b must be real numbers, got a = {a!r}, b = {b!r}") from exc
-    if not (np.isfinite(A) and A > 0):
-        raise ParameterError(f"a must be > 0 (a = I_y/I_z - 1), got a = {a}")
-    if not (np.isfinite(B) and 0 < B < 1):
-        raise ParameterError(f"b must satisfy 0 < b < 1 (b = 1 - I_y/I_x), got b = {b}")
-    return A, B
 
 
 def initial_c(a: Any, b: Any, psi0: Any, v0: Any) -> np.ndarray:
