@@ -77,7 +77,7 @@ def existence(dps: int) -> Verdict:
 def lower(dps: int) -> Verdict:
     ladder, ok = _by_ab("theorem1_lower")
     thr = threshold([(ab, ok[ab]) for ab in ladder])
-    return Verdict("holds" if thr == ladder[0] else ("fails" if thr is None else "holds"),
+    return Verdict("holds" if thr is not None else "fails",
                    computed=f"holds on the grid for ab >= {thr}",
                    tolerance="exact comparison of certified values",
                    details="Grid of grids.py (inside the hypothesis).",
