@@ -147,7 +147,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _register_more() -> None:
     # Commands defined in other modules register themselves on import.
-    from . import cli_commands  # noqa: F401
+    from . import cli_commands, cli_figures  # noqa: F401
 
 
 def _join_negative_values(argv: Sequence[str]) -> list[str]:

@@ -12,6 +12,21 @@ Figures
   :func:`plot_fig3`; companions :func:`plot_sheets_3d` and :func:`plot_domain_coloring`.
 * Fig. 2 (reduced phase space): :func:`plot_phase_space`.
 * Fig. 7 (twist map): :func:`plot_twist_map`, :func:`plot_fig7`.
+* Fig. 8 (twist defect against a): :func:`twist_curve`, :func:`plot_twist_curve`,
+  :func:`fig8`.
+* The Dzhanibekov figure (Sup. Sec. VI): :func:`flip_curve`, :func:`plot_flip_curve`,
+  :func:`fig_dzhanibekov`.
+* Figs. 9 and 10 (Monster flip): :func:`monster_curve`, :func:`plot_monster_curves`,
+  :func:`fig9`, :func:`fig10`.
+
+The ``*_curve`` functions compute (they call :mod:`riemann_tre.tre`,
+:mod:`riemann_tre.dzhanibekov`, :mod:`riemann_tre.monster`); the ``plot_*`` functions only
+draw; the ``fig*`` recipes combine the two with the captions' parameters and return a
+``Figure``. :data:`FIGURES` maps the file names of ``riemann-tre figures`` to the recipes.
+
+Notebook display: :class:`SurfaceView` (``_repr_png_`` of Fig. 3 for given ``p, u``),
+:func:`show` (any figure as PNG, exactly once) and :func:`show_result` (a ``Result`` as an HTML
+table).
 
 The display coordinate of the :math:`x`-plane
 ---------------------------------------------
@@ -36,7 +51,7 @@ from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from functools import cached_property
@@ -70,17 +85,42 @@ from .paths import Arc  # noqa: E402
 from .twist import phase_curve, separatrix_v, twist_grid  # noqa: E402
 
 __all__ = [
+    "FIGURES",
     "OKABE_ITO",
     "DisplayScale",
+    "FigureView",
+    "FlipCurve",
+    "MonsterCurve",
+    "ResultView",
+    "SurfaceView",
+    "TwistCurve",
+    "fig2",
+    "fig3",
+    "fig3_3d",
+    "fig3_domain",
+    "fig7",
+    "fig8",
+    "fig9",
+    "fig10",
+    "fig_dzhanibekov",
+    "figure_png",
+    "flip_curve",
+    "monster_curve",
     "paper_style",
     "plot_domain_coloring",
     "plot_fig3",
     "plot_fig7",
+    "plot_flip_curve",
+    "plot_monster_curves",
     "plot_phase_space",
     "plot_riemann_surface",
     "plot_sheets_3d",
+    "plot_twist_curve",
     "plot_twist_map",
     "save_figure",
+    "show",
+    "show_result",
+    "twist_curve",
 ]
 
 #: The Okabe-Ito colour-blind-safe palette.
@@ -1008,3 +1048,762 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], *, dpi: int = 200,
     with plt.rc_context({"svg.hashsalt": "riemann_tre", "pdf.compression": 6}):
         fig.savefig(path, dpi=dpi, format=fmt or None, **kw)
     return path
+
+
+# ============================================================================================
+# Fig. 8: the twist defect against a (Sup. Sec. VI)
+# ============================================================================================
+def _dec(x: Any) -> str:
+    """A float as the decimal string of its shortest repr (what :class:`Parameters` keeps)."""
+    return repr(float(x))
+
+
+def _sci(x: float, digits: int = 3) -> str:
+    """Mathtext scientific notation, e.g. ``1.26\\times 10^{-4}``."""
+    return _num(float(f"{x:.{digits}g}"))
+
+
+@dataclass(frozen=True)
+class TwistCurve:
+    r"""Samples of the symmetric twist defect :math:`\epsilon_S(a)` at fixed ``b``, ``c``
+    (Fig. 8), from :func:`riemann_tre.tre.twist_defect`.
+
+    Attributes
+    ----------
+    b, c : str
+        The fixed parameters, as given.
+    a : ndarray
+        Increasing sample values of ``a``.
+    eps : ndarray
+        :math:`\epsilon_S`; NaN where there is no solution (:class:`NoSolutionError`).
+    region : tuple of str
+        ``"above |beta|"`` (Theorem 1's region), ``"below |beta|"`` or ``"none"``.
+    upper : ndarray
+        Theorem 1's upper bound as printed, :math:`\arcsin\exp(-\pi\sqrt{ab} - m/2)` (from
+        :func:`riemann_tre.tre.paper_bounds`; NaN where there is no solution).
+    upper_corrected : ndarray
+        The bound that Proposition 1 implies, :math:`\arcsin\sqrt{\min(1, e^{-2\pi\sqrt{ab}
+        + m})} = \arcsin\min(1, e^{-\pi\sqrt{ab} + m/2})` (Proposition 1's
+        :math:`u_S < e^{-2\pi\sqrt{ab} + M(1/2)}` from :func:`riemann_tre.tre.paper_bounds`).
+    eps0 : float
+        :math:`\epsilon_0 = \arcsin\sqrt{|c/b|}`, Theorem 1's lower bound.
+    a_switch : float or None
+        For ``c > 0``: the ``a`` with :math:`F(|\beta|) = 2\pi`, where :math:`u_S` crosses
+        :math:`|\beta|` (``None`` if not bracketed by the samples).
+    a_max : float or None
+        For ``c > 0``: the ``a`` with :math:`F(0) = 2\pi`, beyond which no symmetric twist
+        exists (``None`` if not bracketed).
+    """
+
+    b: str
+    c: str
+    a: np.ndarray
+    eps: np.ndarray
+    region: tuple[str, ...]
+    upper: np.ndarray
+    upper_corrected: np.ndarray
+    eps0: float
+    a_switch: float | None
+    a_max: float | None
+
+
+def _twist_point(a: float, b: str, c: str, dps: int) -> tuple[float, str, float, float]:
+    from .errors import NoSolutionError
+    from .tre import twist_defect
+
+    nan = float("nan")
+    try:
+        sol = twist_defect(Parameters(_dec(a), b, c), dps=dps)
+    except NoSolutionError:
+        return nan, "none", nan, nan
+    u_hi = float(sol.bounds["proposition1_upper"]["bound"])
+    return (float(sol.epsilon.value), sol.region, float(sol.bounds["theorem1_upper"]["bound"]),
+            float(np.arcsin(np.sqrt(min(1.0, u_hi)))))
+
+
+def _crossing(a: np.ndarray, flag: np.ndarray, f: Any) -> float | None:
+    """Root of ``f`` between the last sample with ``flag`` and the next one, if bracketed."""
+    from scipy.optimize import brentq
+
+    idx = np.flatnonzero(flag[:-1] & ~flag[1:])
+    if idx.size == 0:
+        return None
+    lo, hi = float(a[idx[0]]), float(a[idx[0] + 1])
+    flo, fhi = f(lo), f(hi)
+    if not (np.isfinite(flo) and np.isfinite(fhi)) or flo * fhi > 0:
+        return None
+    return float(brentq(f, lo, hi, xtol=1e-12 * max(1.0, hi), rtol=1e-14))
+
+
+def twist_curve(
+    b: str = "0.0629",
+    c: str = "1e-9",
+    a_values: Sequence[float] | np.ndarray | None = None,
+    *,
+    n: int = 48,
+    dps: int = 15,
+    a_range: tuple[float, float] = (2.0, 200.0),
+) -> TwistCurve:
+    r"""Sample :math:`\epsilon_S(a)` for Fig. 8 (defaults: the caption's ``b = 0.0629``,
+    ``c = 1e-9``).
+
+    Each point is :func:`riemann_tre.tre.twist_defect` at ``dps`` digits. For ``c > 0`` the two
+    transitions are then located between the samples that bracket them, with the double
+    precision :func:`riemann_tre.elliptic.F_double` and Brent's method:
+    :math:`F_{a,b,c}(|\beta|) = 2\pi` (``a_switch``: the solution passes below :math:`|\beta|`,
+    leaving the region of Theorem 1) and :math:`F_{a,b,c}(0) = 2\pi` (``a_max``: beyond it
+    :math:`\Delta\phi < 2\pi` for every :math:`\epsilon`). Three extra samples approach
+    ``a_max`` (where :math:`\epsilon_S \to 0`), and the point ``(a_switch, eps0)``, where
+    :math:`u_S = |\beta|` exactly, joins the two branches.
+
+    Parameters
+    ----------
+    b, c : str
+        Decimal strings (kept exact by :class:`Parameters`).
+    a_values : sequence of float, optional
+        Default: ``n`` points evenly spaced over ``a_range``.
+    n : int
+    dps : int
+        Digits of each solution (15 is plenty for a picture).
+    a_range : (float, float)
+    """
+    from .elliptic import F_double
+
+    if a_values is None:
+        if not (isinstance(n, int) and n >= 3):
+            raise ParameterError(f"n must be an integer >= 3, got {n!r}")
+        a_values = np.linspace(a_range[0], a_range[1], n)
+    a = np.unique(np.asarray(a_values, dtype=float))
+    pts = {float(x): _twist_point(float(x), b, c, dps) for x in a}
+    bf, cf = float(b), float(c)
+    a_switch = a_max = None
+    if cf > 0:
+        reg = np.array([pts[float(x)][1] for x in a])
+
+        def f_switch(x: float) -> float:
+            return float(F_double(x, bf, cf, cf / bf)) - 2 * np.pi
+
+        def f_max(x: float) -> float:
+            return float(F_double(x, bf, cf, 0.0)) - 2 * np.pi
+
+        a_switch = _crossing(a, reg == "above |beta|", f_switch)
+        a_max = _crossing(a, reg != "none", f_max)
+        if a_max is not None:
+            prev = float(a[a < a_max].max())
+            for frac in (0.5, 0.2, 0.05):
+                x = a_max - frac * (a_max - prev)
+                pts[x] = _twist_point(x, b, c, dps)
+    eps0 = float(np.arcsin(np.sqrt(abs(cf) / bf)))
+    if a_switch is not None:
+        pts[a_switch] = (eps0, "switch", float("nan"), float("nan"))
+    keys = sorted(pts)
+    return TwistCurve(
+        b, c, np.array(keys), np.array([pts[k][0] for k in keys]),
+        tuple(pts[k][1] for k in keys), np.array([pts[k][2] for k in keys]),
+        np.array([pts[k][3] for k in keys]), eps0, a_switch, a_max,
+    )
+
+
+def plot_twist_curve(curve: TwistCurve, ax: Axes | None = None, *,
+                     show_upper: bool = True) -> Axes:
+    r"""Fig. 8: :math:`\epsilon_S` against :math:`a` (log scale), drawn from a
+    :class:`TwistCurve`.
+
+    The branch in Theorem 1's region (:math:`u_S > |\beta|`) is solid black; the branch below
+    :math:`|\beta|` (``c > 0`` only, where :math:`F(v^2)` is holomorphic in :math:`v` and the
+    theorem says nothing) is dashed vermillion; :math:`\epsilon_0 = \arcsin\sqrt{|c/b|}` is the
+    blue line. Theorem 1's upper bound as printed (grey dotted) lies *below*
+    :math:`\epsilon_S`; the bound Proposition 1 implies (grey dash-dot, the sign of
+    :math:`m/2` reversed) holds. Beyond ``a_max`` no symmetric twist exists (grey band):
+    :math:`\epsilon_S \to 0` there and the curve leaves the axes.
+
+    gids: ``"eps:above"``, ``"eps:below"``, ``"eps0"``, ``"theorem1-upper"``,
+    ``"proposition1-upper"``,
+    ``"a-switch"``, ``"a-max"``, ``"no-solution"``.
+    """
+    with paper_style():
+        ax = _new_axes(ax, (7.0, 4.6))
+        reg = np.array(curve.region)
+        branches: list[tuple[str, str, Any, str]] = [
+            ("above |beta|", "k", "-", r"$\epsilon_S$, $u_S > |\beta|$ (Theorem 1 region)"),
+            ("below |beta|", _RED, (0, (5, 2)),
+             r"$\epsilon_S$, $u_S < |\beta|$ (no pole: outside Theorem 1)"),
+        ]
+        for key, colour, ls, label in branches:
+            mask = (reg == key) | (reg == "switch")
+            if not np.any(reg == key):
+                continue
+            (ln,) = ax.plot(curve.a[mask], curve.eps[mask], label=label, zorder=5,
+                            color=colour, lw=1.7, ls=ls)
+            ln.set_gid("eps:" + key.split()[0])
+        ln0 = ax.axhline(curve.eps0, color=_BLUE, lw=1.3, zorder=4,
+                         label=rf"$\epsilon_0 = \arcsin\sqrt{{|c/b|}} = {_sci(curve.eps0)}$")
+        ln0.set_gid("eps0")
+        if show_upper:
+            ok = np.isfinite(curve.upper)
+            (lu,) = ax.plot(curve.a[ok], curve.upper[ok], color="0.45", lw=1.1, ls=":",
+                            zorder=3, label=r"Theorem 1 as printed: $\arcsin e^{-\pi\sqrt{ab}"
+                            r" - m/2}$ (violated)")
+            lu.set_gid("theorem1-upper")
+            ok = np.isfinite(curve.upper_corrected)
+            (lc,) = ax.plot(curve.a[ok], curve.upper_corrected[ok], color="0.45", lw=1.1,
+                            ls="-.", zorder=3, label=r"Proposition 1: $\arcsin e^{-\pi\sqrt{ab}"
+                            r" + m/2}$")
+            lc.set_gid("proposition1-upper")
+        lo_a, hi_a = float(curve.a.min()), float(curve.a.max())
+        fin = curve.eps[np.isfinite(curve.eps) & (curve.eps > 0)]
+        top = float(fin.max()) * 2.5 if fin.size else 1.0
+        bottom = curve.eps0 / 40 if curve.eps0 > 0 else (float(fin.min()) / 3 if fin.size
+                                                         else 1e-6)
+        ax.set_yscale("log")
+        ax.set_ylim(bottom, top)
+        ax.set_xlim(lo_a, hi_a)
+        if curve.a_switch is not None:
+            vs = ax.axvline(curve.a_switch, color="0.3", lw=0.9, ls=(0, (1, 2)), zorder=2)
+            vs.set_gid("a-switch")
+            ax.annotate(rf"$a \approx {curve.a_switch:.1f}$:" + "\n" + r"$u_S = |\beta|$",
+                        (curve.a_switch, top), xytext=(-4, -6), textcoords="offset points",
+                        ha="right", va="top", fontsize=9)
+        if curve.a_max is not None:
+            vm = ax.axvline(curve.a_max, color="0.3", lw=0.9, ls="-.", zorder=2)
+            vm.set_gid("a-max")
+            band = ax.axvspan(curve.a_max, hi_a, color="0.88", zorder=0, lw=0)
+            band.set_gid("no-solution")
+            ax.annotate(rf"$a > {curve.a_max:.1f}$:" + "\n" + r"$F(0) < 2\pi$," + "\n"
+                        + "no twist", (0.5 * (curve.a_max + hi_a), top), xytext=(0, -6),
+                        textcoords="offset points", ha="center", va="top", fontsize=9)
+        ax.set_xlabel(r"$a = I_y/I_z - 1$")
+        ax.set_ylabel(r"twist defect $\epsilon_S$")
+        ax.set_title(rf"$\epsilon_S(a)$ for $b = {curve.b}$, $c = {_num(float(curve.c))}$")
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=9,
+                  frameon=False)
+    return ax
+
+
+def fig8(*, n: int = 48, dps: int = 15, b: str = "0.0629", c: str = "1e-9",
+         a_range: tuple[float, float] = (2.0, 200.0)) -> Figure:
+    r"""Fig. 8 (Sup. Sec. VI): :math:`\epsilon_S(a)` in the TRE case, ``c = 1e-9``,
+    ``b = 0.0629`` (:func:`twist_curve` then :func:`plot_twist_curve`).
+
+    The caption's :math:`\epsilon_0 = 1.26\times 10^{-4}` and the text's
+    ":math:`\epsilon > \epsilon_0` for :math:`a \le 120`" are visible; so is what the caption
+    does not say: :math:`u_S` drops below :math:`|\beta|` at :math:`a \approx 143` and no
+    symmetric twist exists beyond :math:`a \approx 171`.
+    """
+    with paper_style():
+        fig, ax = plt.subplots(figsize=(8.0, 5.8))
+        plot_twist_curve(twist_curve(b, c, n=n, dps=dps, a_range=a_range), ax)
+        fig.tight_layout()
+    return fig
+
+
+# ============================================================================================
+# The Dzhanibekov figure (Sup. Sec. IV and VI)
+# ============================================================================================
+@dataclass(frozen=True)
+class FlipCurve:
+    r"""Samples of the Dzhanibekov precession :math:`\Delta\phi(c) = F(0)` (Eq. 7) with the
+    paper's approximation and the exact asymptote.
+
+    Attributes
+    ----------
+    a, b : str
+    c : ndarray
+        Increasing positive values of ``c``.
+    dphi : ndarray
+        :func:`riemann_tre.dzhanibekov.flip_precession`.
+    approx : ndarray
+        :func:`riemann_tre.dzhanibekov.paper_approximation`,
+        :math:`\frac{1}{\sqrt{ab}}[\ln(4b/c) + 2\ln 2]`.
+    asymptote : ndarray
+        :math:`\frac{1}{\sqrt{ab}}[L_{a,b} - \ln c]` with
+        :math:`L_{a,b}` = :func:`riemann_tre.dzhanibekov.log_constant`.
+    L : float
+    sqrt_ab : float
+    """
+
+    a: str
+    b: str
+    c: np.ndarray
+    dphi: np.ndarray
+    approx: np.ndarray
+    asymptote: np.ndarray
+    L: float
+    sqrt_ab: float
+
+    @property
+    def offset(self) -> float:
+        r"""The constant error of the approximation as :math:`c \to 0`:
+        :math:`[\ln 4b + 2\ln 2 - L_{a,b}]/\sqrt{ab}` (approximation minus asymptote)."""
+        return float(np.median(self.approx - self.asymptote))
+
+
+def flip_curve(a: str = "2.92", b: str = "0.097",
+               c_values: Sequence[float] | np.ndarray | None = None,
+               *, n: int = 40, dps: int = 15,
+               c_range: tuple[float, float] = (1e-12, 1e-1)) -> FlipCurve:
+    r"""Sample the Dzhanibekov figure (defaults: the caption's wing nut ``a = 2.92``,
+    ``b = 0.097``; ``n`` log-spaced ``c`` over ``c_range``)."""
+    import mpmath
+
+    from .dzhanibekov import flip_precession, log_constant, paper_approximation
+
+    if c_values is None:
+        if not (isinstance(n, int) and n >= 2):
+            raise ParameterError(f"n must be an integer >= 2, got {n!r}")
+        cs = np.logspace(np.log10(c_range[0]), np.log10(c_range[1]), n)
+    else:
+        cs = np.unique(np.asarray(c_values, dtype=float))
+    if not np.all(cs > 0):
+        raise DomainError("the Dzhanibekov flip needs rotating trajectories, c > 0")
+    dphi, approx = [], []
+    for cv in cs:
+        p = Parameters(a, b, _dec(cv))
+        dphi.append(float(flip_precession(p, dps=dps).value))
+        approx.append(float(paper_approximation(p, dps=dps)))
+    L = float(log_constant(a, b, dps=dps).value)
+    with working_dps(dps):
+        sab = float(mpmath.sqrt(mpmath.mpf(a) * mpmath.mpf(b)))
+    asym = (L - np.log(cs)) / sab
+    return FlipCurve(a, b, cs, np.array(dphi), np.array(approx), asym, L, sab)
+
+
+def _rad_to_turns(y: Any) -> Any:
+    return np.asarray(y, dtype=float) / (2 * np.pi)
+
+
+def _turns_to_rad(t: Any) -> Any:
+    return np.asarray(t, dtype=float) * (2 * np.pi)
+
+
+def plot_flip_curve(curve: FlipCurve, ax: Axes | None = None,
+                    residual_ax: Axes | None = None) -> Axes:
+    r"""The Dzhanibekov figure: :math:`\Delta\phi` against ``c`` (log axis), exact (black), the
+    paper's approximation (red) and the exact asymptote (dashed); a right axis counts the turns
+    :math:`\Delta\phi/2\pi` before the flip. With ``residual_ax``, the two errors
+    :math:`\text{approximation} - \Delta\phi` and :math:`\text{asymptote} - \Delta\phi` are drawn
+    there: the first tends to the constant :attr:`FlipCurve.offset`, the second to 0.
+
+    gids: ``"dphi"``, ``"approximation"``, ``"asymptote"``, ``"error:approximation"``,
+    ``"error:asymptote"``.
+    """
+    with paper_style():
+        ax = _new_axes(ax, (7.0, 4.6))
+        (l1,) = ax.plot(curve.c, curve.dphi, color="k", lw=1.8, zorder=5,
+                        label=r"$\Delta\phi = \int_0^1\omega$ (exact)")
+        l1.set_gid("dphi")
+        (l2,) = ax.plot(curve.c, curve.approx, color=_RED, lw=1.5, zorder=4,
+                        label=r"paper: $[\ln(4b/c) + 2\ln 2]\,/\sqrt{ab}$")
+        l2.set_gid("approximation")
+        (l3,) = ax.plot(curve.c, curve.asymptote, color=_BLUE, lw=1.3, ls=(0, (5, 3)),
+                        zorder=6, label=rf"exact asymptote $[L - \ln c]\,/\sqrt{{ab}}$, "
+                        rf"$L = {curve.L:.4f}$")
+        l3.set_gid("asymptote")
+        ax.set_xscale("log")
+        ax.set_xlim(float(curve.c.min()), float(curve.c.max()))
+        ax.set_ylim(0, None)
+        ax.set_ylabel(r"$\Delta\phi$ before the flip (rad)")
+        sec = ax.secondary_yaxis("right", functions=(_rad_to_turns, _turns_to_rad))
+        sec.set_ylabel(r"turns $\Delta\phi / 2\pi$")
+        ax.set_title(rf"Dzhanibekov effect, $a = {curve.a}$, $b = {curve.b}$")
+        ax.legend(loc="upper right", framealpha=0.92, fontsize=9)
+        if residual_ax is None:
+            ax.set_xlabel(r"$c = 2I_yH/J^2 - 1$")
+        else:
+            r = residual_ax
+            (e1,) = r.plot(curve.c, curve.approx - curve.dphi, color=_RED, lw=1.5,
+                           label="paper approximation")
+            e1.set_gid("error:approximation")
+            (e2,) = r.plot(curve.c, curve.asymptote - curve.dphi, color=_BLUE, lw=1.3,
+                           ls=(0, (5, 3)), label="exact asymptote")
+            e2.set_gid("error:asymptote")
+            r.axhline(0, color="0.6", lw=0.7, zorder=0)
+            r.axhline(curve.offset, color=_RED, lw=0.7, ls=":", zorder=0)
+            r.annotate(rf"$[\ln 4b + 2\ln 2 - L]/\sqrt{{ab}} = {curve.offset:.3f}$",
+                       (float(curve.c.min()), curve.offset), xytext=(6, -5),
+                       textcoords="offset points", fontsize=9, color=_RED, va="top")
+            r.set_xscale("log")
+            r.set_xlim(ax.get_xlim())
+            r.set_xlabel(r"$c = 2I_yH/J^2 - 1$")
+            r.set_ylabel(r"error (rad)")
+            r.legend(loc="center right", fontsize=9, framealpha=0.92)
+    return ax
+
+
+def fig_dzhanibekov(*, n: int = 40, dps: int = 15, a: str = "2.92", b: str = "0.097",
+                    c_range: tuple[float, float] = (1e-12, 1e-1)) -> Figure:
+    r"""The Dzhanibekov figure of Sup. Sec. VI (wing nut, ``a = 2.92``, ``b = 0.097``), with a
+    lower panel of the errors (:func:`flip_curve` then :func:`plot_flip_curve`).
+
+    The paper's approximation replaces :math:`h_0` by :math:`2\ln 2`; for the wing nut it is
+    parallel to the exact curve but off by a constant :math:`\approx 0.42` rad, while the exact
+    asymptote :math:`[L - \ln c]/\sqrt{ab}` converges to it.
+    """
+    with paper_style():
+        fig, (ax, r) = plt.subplots(2, 1, figsize=(7.0, 6.2), sharex=True,
+                                    gridspec_kw={"height_ratios": [3, 1.25]})
+        plot_flip_curve(flip_curve(a, b, n=n, dps=dps, c_range=c_range), ax, r)
+        fig.tight_layout()
+    return fig
+
+
+# ============================================================================================
+# Figs. 9 and 10: the Monster flip (Sup. Sec. V and VI)
+# ============================================================================================
+@dataclass(frozen=True)
+class MonsterCurve:
+    r"""Samples of the Monster-flip twist :math:`\epsilon(c)` (Eq. 8) with the paper's
+    approximation of its region and :math:`\epsilon_0 = \arcsin\sqrt{|c/b|}`.
+
+    Attributes
+    ----------
+    a, b : str
+    c : ndarray
+        Signed values of ``c`` (one sign per curve), increasing in :math:`|c|`.
+    eps : ndarray
+        :func:`riemann_tre.monster.monster_flip` (NaN where no solution exists).
+    approx : ndarray
+        ``MonsterSolution.approx``: :math:`\pi\sqrt{ac}` (region :math:`u < |\beta|`, Sup.
+        Eq. epsi1) or :math:`\frac{\sqrt{|\beta|}}{2}e^{\pi\sqrt{ab}}` (:math:`u > |\beta|`,
+        Sup. Eq. epsi2), whichever region the solution is in.
+    eps0 : ndarray
+    region : tuple of str
+        ``"u < |beta|"``, ``"u > |beta|"`` or ``"none"``.
+    c_limit : float or None
+        The :math:`|c|` where :math:`F(x_i) = 2\pi` (beyond it no Monster flip exists), when
+        bracketed by the samples.
+    """
+
+    a: str
+    b: str
+    c: np.ndarray
+    eps: np.ndarray
+    approx: np.ndarray
+    eps0: np.ndarray
+    region: tuple[str, ...]
+    c_limit: float | None = None
+
+    @property
+    def sign(self) -> int:
+        return 1 if float(self.c[0]) > 0 else -1
+
+
+def monster_curve(a: str, b: str, c_values: Sequence[float] | np.ndarray, *,
+                  dps: int = 15) -> MonsterCurve:
+    r"""Sample :math:`\epsilon(c)` of the Monster flip for ``c`` of one sign,
+    :math:`|c| < b` (so that :math:`|\beta| < 1` and :math:`\epsilon_0` exists)."""
+    from .elliptic import F_double
+    from .errors import NoSolutionError
+    from .monster import monster_flip
+
+    cs = np.asarray(c_values, dtype=float)
+    cs = cs[np.argsort(np.abs(cs))]
+    if cs.size == 0 or not (np.all(cs > 0) or np.all(cs < 0)):
+        raise ParameterError("c_values must be non-empty and of one sign")
+    bf = float(b)
+    if np.any(np.abs(cs) >= bf):
+        raise DomainError(f"|c| must stay below b = {b} (|beta| < 1, where eps0 exists)")
+    eps, approx, region = [], [], []
+    for cv in cs:
+        try:
+            sol = monster_flip(Parameters(a, b, _dec(cv)), dps=dps)
+        except NoSolutionError:
+            eps.append(np.nan)
+            approx.append(np.nan)
+            region.append("none")
+            continue
+        eps.append(float(sol.epsilon.value))
+        approx.append(float(sol.approx))
+        region.append(sol.region)
+    eps0 = np.arcsin(np.sqrt(np.abs(cs) / bf))
+    af, sgn = float(a), float(np.sign(cs[0]))
+
+    def f_limit(x: float) -> float:  # F(x_i) - 2 pi at c = sgn * x (x_i = 0 or |beta|)
+        return float(F_double(af, bf, sgn * x, 0.0 if sgn > 0 else x / bf)) - 2 * np.pi
+
+    limit = _crossing(np.abs(cs), np.array(region) != "none", f_limit)
+    return MonsterCurve(a, b, cs, np.array(eps), np.array(approx), eps0, tuple(region), limit)
+
+
+def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, *,
+                        title: str | None = None) -> Axes:
+    r"""Figs. 9 and 10: :math:`\epsilon` against :math:`|c|` (log-log) for one or two
+    :class:`MonsterCurve` (``c > 0`` solid, ``c < 0`` dashed), the paper's approximation (red,
+    Sup. Eq. epsi1 or epsi2 according to the region of each point) and
+    :math:`\epsilon_0 = \arcsin\sqrt{|c|/b}` (blue), as in the captions.
+
+    Where no solution exists (:math:`\tilde F(1) \le 2\pi`) a grey band is drawn.
+
+    gids: ``"eps:c>0"``, ``"eps:c<0"``, ``"approx:c>0"``, ``"approx:c<0"``, ``"eps0"``,
+    ``"no-solution"``.
+    """
+    with paper_style():
+        ax = _new_axes(ax, (7.0, 4.6))
+        formula = {"u < |beta|": r"$\pi\sqrt{ac}$",
+                   "u > |beta|": r"$\sqrt{|\beta|}\,e^{\pi\sqrt{ab}}/2$"}
+        for cur in curves:
+            key = "c>0" if cur.sign > 0 else "c<0"
+            sign_tex = "c > 0" if cur.sign > 0 else "c < 0"
+            ls: Any = "-" if cur.sign > 0 else (0, (5, 2.5))
+            x = np.abs(cur.c)
+            regs = sorted({r for r in cur.region if r != "none"})
+            where = ", ".join(r.replace("|beta|", r"|\beta|") for r in regs)
+            (le,) = ax.plot(x, cur.eps, color="k", lw=1.7, ls=ls, zorder=5,
+                            label=rf"$\epsilon$, ${sign_tex}$" + (f": ${where}$" if where else ""))
+            le.set_gid(f"eps:{key}")
+            lab = " / ".join(formula[r] for r in regs if r in formula)
+            (la,) = ax.plot(x, cur.approx, color=_RED, lw=1.3, ls=ls, zorder=4,
+                            label=f"approximation {lab}, ${sign_tex}$")
+            la.set_gid(f"approx:{key}")
+        gaps = [cur.c_limit if cur.c_limit is not None else
+                float(np.abs(cur.c)[np.array(cur.region) == "none"].min())
+                for cur in curves if "none" in cur.region]
+        xs = np.concatenate([np.abs(cur.c) for cur in curves])
+        if gaps:
+            band = ax.axvspan(min(gaps), float(xs.max()), color="0.9", zorder=0, lw=0)
+            band.set_gid("no-solution")
+            ax.annotate(rf"$|c| > {_sci(min(gaps), 2)}$: no flip," + "\n"
+                        + r"$F(x_i) \leq 2\pi$", (float(xs.max()), 0.04),
+                        xycoords=("data", "axes fraction"), xytext=(-4, 0),
+                        textcoords="offset points", fontsize=9, va="bottom", ha="right")
+        ref = curves[0]
+        (l0,) = ax.plot(np.abs(ref.c), ref.eps0, color=_BLUE, lw=1.5, zorder=3,
+                        label=r"$\epsilon_0 = \arcsin\sqrt{|c|/b}$")
+        l0.set_gid("eps0")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel(r"$|c|$")
+        ax.set_ylabel(r"Monster-flip twist $\epsilon$")
+        ax.set_xlim(float(xs.min()), float(xs.max()))
+        ab = float(ref.a) * float(ref.b)
+        ax.set_title(title if title is not None else
+                     rf"$a = {ref.a}$, $b = {ref.b}$ ($ab = {ab:.3g}$)")
+        ax.legend(loc="upper left", framealpha=0.92, fontsize=9)
+    return ax
+
+
+def fig9(*, n: int = 40, dps: int = 15, a: str = "12.65", b: str = "0.0012",
+         c_min: float = 1e-8, c_max_over_b: float = 0.9) -> Figure:
+    r"""Fig. 9 (Sup. Sec. VI): the Monster flip in the region :math:`\epsilon < \epsilon_0`,
+    ``a = 12.65``, ``b = 0.0012`` (:math:`ab = 0.0152 < 0.079`), ``c > 0`` up to
+    ``c_max_over_b * b`` (:math:`|\beta| < 1`), with :math:`\pi\sqrt{ac}` (Sup. Eq. epsi1)."""
+    cs = np.logspace(np.log10(c_min), np.log10(c_max_over_b * float(b)), n)
+    with paper_style():
+        fig, ax = plt.subplots(figsize=(7.0, 4.6))
+        plot_monster_curves([monster_curve(a, b, cs, dps=dps)], ax,
+                            title=rf"Monster flip, $\epsilon < \epsilon_0$: $a = {a}$, "
+                                  rf"$b = {b}$ ($ab = {float(a) * float(b):.3g} < 0.079$)")
+        fig.tight_layout()
+    return fig
+
+
+def fig10(*, n: int = 30, dps: int = 15, a: str = "8.82",
+          b_values: Sequence[str] = ("0.0078", "0.078"), c_min: float = 1e-10,
+          c_max_over_b: float = 0.5) -> Figure:
+    r"""Fig. 10 (Sup. Sec. VI): the Monster flip in the region :math:`\epsilon > \epsilon_0`
+    with :math:`\frac{\sqrt{|\beta|}}{2}e^{\pi\sqrt{ab}}` (Sup. Eq. epsi2), ``a = 8.82``, both
+    signs of ``c``, one panel per ``b``.
+
+    The caption prints ``b = 0.0078``; then :math:`ab = 0.069 < 0.079` and for ``c > 0`` the
+    solution lies in the *other* region (:math:`\epsilon < \epsilon_0`, left panel), only
+    ``c < 0`` (where :math:`u > |\beta|` by construction) gives :math:`\epsilon > \epsilon_0`,
+    and the approximation is about 16% off. The right panel uses the skateboard's
+    ``b = 0.078`` (Table 1, Sup. Sec. II), where both signs lie above :math:`\epsilon_0` and the
+    approximation agrees to about 1% for :math:`|c| \lesssim 10^{-4}` -- the caption's 0.0078
+    is probably a misprint of 0.078.
+    """
+    bs = list(b_values)
+    with paper_style():
+        fig, axes = plt.subplots(1, len(bs), figsize=(6.4 * len(bs), 4.8), squeeze=False)
+        for ax, b in zip(axes[0], bs):
+            cs = np.logspace(np.log10(c_min), np.log10(c_max_over_b * float(b)), n)
+            curves = [monster_curve(a, b, cs, dps=dps), monster_curve(a, b, -cs, dps=dps)]
+            tag = " (caption)" if b == "0.0078" else (" (Table 1)" if b == "0.078" else "")
+            plot_monster_curves(curves, ax, title=rf"$a = {a}$, $b = {b}${tag}, "
+                                rf"$ab = {float(a) * float(b):.3g}$")
+        fig.tight_layout()
+    return fig
+
+
+# ============================================================================================
+# Recipes of the paper's figures (one Figure each) and notebook display helpers
+# ============================================================================================
+#: The two surfaces of Fig. 3 (racket of Table 1, b = 0.06): twist possible / impossible.
+FIG3_POSSIBLE = (Parameters("12.54", "0.06", "-1e-3"), "0.3")
+FIG3_IMPOSSIBLE = (Parameters("12.54", "0.06", "0.01"), "0.05")
+
+
+def fig2(*, a: float = 12.0, b: float = 0.05) -> Figure:
+    """Fig. 2: the reduced phase space (``a = 12``, ``b = 0.05`` as in the caption)."""
+    return _figure_of(plot_phase_space(a, b))
+
+
+def fig3(*, n_samples: int = 160) -> Figure:
+    r"""Fig. 3: the Riemann surface of :math:`\omega`, twist possible (:math:`\delta`, ``c < 0``,
+    ``u = 0.3``) and impossible (:math:`\tilde\delta`, ``c > 0``, ``u = 0.05``)."""
+    (p1, u1), (p2, u2) = FIG3_POSSIBLE, FIG3_IMPOSSIBLE
+    with paper_style():
+        fig, axes = plt.subplots(1, 2, figsize=(11.5, 8.6))
+        plot_riemann_surface(p1, u1, axes[0], title=r"twist possible: $|\beta| < u$, "
+                             r"cycle $\delta$", n_samples=n_samples)
+        plot_riemann_surface(p2, u2, axes[1], title=r"twist impossible: $u < |\beta|$, "
+                             r"cycle $\tilde{\delta}$", n_samples=n_samples)
+        fig.tight_layout()
+    return fig
+
+
+def fig3_3d(*, n: int = 61) -> Figure:
+    r"""Companion of Fig. 3: :math:`\mathrm{Re}\,y` and :math:`\mathrm{Im}\,y` over the
+    :math:`x`-plane on both sheets (the possible case of :func:`fig3`)."""
+    p = FIG3_POSSIBLE[0]
+    with paper_style():
+        fig = plt.figure(figsize=(13.0, 5.6))
+        for k, part in enumerate(("re", "im")):
+            ax = fig.add_subplot(1, 2, k + 1, projection="3d")
+            plot_sheets_3d(p, part, ax, n=n)  # type: ignore[arg-type]
+            ax.set_title(("Re" if part == "re" else "Im") + r"$\,y$: upper sheet (blue), "
+                         "lower (orange)", fontsize=11)
+        fig.subplots_adjust(left=0.02, right=0.96, wspace=0.12)
+    return fig
+
+
+def fig3_domain(*, n: int = 300) -> Figure:
+    r"""Companion of Fig. 3: domain colouring of :math:`y` on the upper and lower sheets
+    (the impossible case of :func:`fig3`, :math:`\beta < 0`)."""
+    p = FIG3_IMPOSSIBLE[0]
+    with paper_style():
+        fig, axes = plt.subplots(2, 1, figsize=(7.5, 8.4))
+        plot_domain_coloring(p, UPPER, axes[0], n=n)
+        plot_domain_coloring(p, LOWER, axes[1], n=n)
+        fig.tight_layout()
+    return fig
+
+
+def fig7(*, n: int = 300, levels: int = 16) -> Figure:
+    """Fig. 7: the twist map and its zoom (racket, ``a = 12.54``, ``b = 0.06``)."""
+    return plot_fig7(n=n, levels=levels)
+
+
+def _figure_of(ax: Axes) -> Figure:
+    fig = ax.figure
+    assert isinstance(fig, Figure)
+    with paper_style():
+        fig.tight_layout()
+    return fig
+
+
+#: name -> recipe returning a :class:`~matplotlib.figure.Figure` (the files written by
+#: ``riemann-tre figures`` are named after the keys).
+FIGURES: dict[str, Callable[..., Figure]] = {
+    "fig2": fig2,
+    "fig3": fig3,
+    "fig3_3d": fig3_3d,
+    "fig3_domain": fig3_domain,
+    "fig7": fig7,
+    "fig8": fig8,
+    "fig_dzhanibekov": fig_dzhanibekov,
+    "fig9": fig9,
+    "fig10": fig10,
+}
+
+
+def figure_png(fig: Figure, *, dpi: int = 110) -> bytes:
+    """PNG bytes of ``fig`` (deterministic, as :func:`save_figure`)."""
+    import io
+
+    buf = io.BytesIO()
+    with plt.rc_context({"svg.hashsalt": "riemann_tre"}):
+        fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None},
+                    bbox_inches="tight")
+    return buf.getvalue()
+
+
+class FigureView:
+    """A figure for rich display: Jupyter shows it through :meth:`_repr_png_`, once,
+    whatever the matplotlib backend (the figure is detached from pyplot)."""
+
+    def __init__(self, fig: Figure, dpi: int = 110) -> None:
+        self.figure = fig
+        self.dpi = dpi
+        plt.close(fig)
+
+    def _repr_png_(self) -> bytes:
+        return figure_png(self.figure, dpi=self.dpi)
+
+    def __repr__(self) -> str:
+        return f"<FigureView of {self.figure!r}>"
+
+
+def show(fig: Figure | Axes, dpi: int = 110) -> FigureView:
+    """Wrap a figure (or the figure of an axes) for display in a notebook: the last expression
+    of a cell ``show(fig)`` renders it as PNG, exactly once."""
+    f = fig.figure if isinstance(fig, Axes) else fig
+    assert isinstance(f, Figure)
+    return FigureView(f, dpi)
+
+
+class SurfaceView:
+    r"""The Riemann surface of Fig. 3 for given parameters and ``u``, for rich display.
+
+    ``SurfaceView(p, u)`` as the last expression of a notebook cell shows
+    :func:`plot_riemann_surface` (``_repr_png_``); :meth:`figure` returns a fresh Figure.
+
+    Examples
+    --------
+    >>> v = SurfaceView(Parameters("12.54", "0.06", "-1e-3"), "0.3")
+    >>> v._repr_png_()[:8] == b"\x89PNG\r\n\x1a\n"
+    True
+    """
+
+    def __init__(self, p: Parameters, u: Any, *,
+                 orientation: Literal["vertical", "horizontal"] = "horizontal",
+                 dpi: int = 90) -> None:
+        self.params = p
+        self.u = u
+        self.orientation: Literal["vertical", "horizontal"] = orientation
+        self.dpi = dpi
+
+    def figure(self) -> Figure:
+        ax = plot_riemann_surface(self.params, self.u, orientation=self.orientation)
+        return _figure_of(ax)
+
+    def _repr_png_(self) -> bytes:
+        fig = self.figure()
+        try:
+            return figure_png(fig, dpi=self.dpi)
+        finally:
+            plt.close(fig)
+
+    def __repr__(self) -> str:
+        return f"SurfaceView({self.params}, u={self.u})"
+
+
+class ResultView:
+    """HTML display of a :class:`~riemann_tre.result.Result` (value, error, digits, method)."""
+
+    def __init__(self, result: Any, label: str | None = None) -> None:
+        self.result = result
+        self.label = label
+
+    def _repr_html_(self) -> str:
+        import html
+
+        import mpmath
+
+        r = self.result
+        kind = "rigorous bound" if r.rigorous else "estimate"
+        rows = [("value", mpmath.nstr(r.value, r.dps)), ("error", f"{mpmath.nstr(r.error, 3)}"
+                                                         f" ({kind})"),
+                ("digits", str(r.digits)), ("method", r.method)]
+        head = f"<caption>{html.escape(self.label)}</caption>" if self.label else ""
+        body = "".join(f"<tr><th style='text-align:left'>{k}</th><td><code>{html.escape(v)}"
+                       f"</code></td></tr>" for k, v in rows)
+        return f"<table>{head}{body}</table>"
+
+    def __repr__(self) -> str:
+        return (f"{self.label}: " if self.label else "") + str(self.result)
+
+
+def show_result(result: Any, label: str | None = None) -> ResultView:
+    """Wrap a :class:`~riemann_tre.result.Result` for an HTML table in a notebook."""
+    return ResultView(result, label)

@@ -56,7 +56,13 @@ def test_all_is_pinned():
     assert sorted(pl.__all__) == sorted(
         ["OKABE_ITO", "DisplayScale", "paper_style", "plot_domain_coloring", "plot_fig3",
          "plot_fig7", "plot_phase_space", "plot_riemann_surface", "plot_sheets_3d",
-         "plot_twist_map", "save_figure"]
+         "plot_twist_map", "save_figure",
+         # Figs. 8-10, the Dzhanibekov figure, the recipes and the notebook helpers
+         "FIGURES", "FigureView", "FlipCurve", "MonsterCurve", "ResultView", "SurfaceView",
+         "TwistCurve", "fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig9",
+         "fig10", "fig_dzhanibekov", "figure_png", "flip_curve", "monster_curve",
+         "plot_flip_curve", "plot_monster_curves", "plot_twist_curve", "show", "show_result",
+         "twist_curve"]
     )
 
 

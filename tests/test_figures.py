@@ -1,0 +1,301 @@
+"""The paper's figures (plotting.FIGURES), the figures/animate CLI and the TRE animation."""
+
+from __future__ import annotations
+
+import functools
+import json
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+from PIL import Image  # noqa: E402
+
+from riemann_tre import DomainError, ParameterError, Parameters  # noqa: E402
+from riemann_tre import plotting as pl  # noqa: E402
+from riemann_tre.animation import animate, euler_rotation, throw  # noqa: E402
+from riemann_tre.cli import main  # noqa: E402
+from riemann_tre.cli_figures import selected_names  # noqa: E402
+
+NAMES = ["fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig_dzhanibekov", "fig9",
+         "fig10"]
+#: small sample counts that keep every figure fast in the tests
+FAST = {"fig2": {}, "fig3": {"n_samples": 30}, "fig3_3d": {"n": 12}, "fig3_domain": {"n": 30},
+        "fig7": {"n": 30, "levels": 8}, "fig8": {"n": 12}, "fig_dzhanibekov": {"n": 8},
+        "fig9": {"n": 8}, "fig10": {"n": 6}}
+RED = pl.OKABE_ITO["vermillion"].lower()
+BLUE = pl.OKABE_ITO["blue"].lower()
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def _gid(fig_or_ax, gid: str) -> list:
+    return [a for a in fig_or_ax.findobj() if a.get_gid() == gid]
+
+
+def _one(ax, gid: str):
+    found = _gid(ax, gid)
+    assert len(found) == 1, (gid, found)
+    return found[0]
+
+
+def _hex(artist) -> str:
+    return matplotlib.colors.to_hex(artist.get_color())
+
+
+# --- every figure ----------------------------------------------------------------------------
+def test_figure_names():
+    assert list(pl.FIGURES) == NAMES
+    assert set(FAST) == set(NAMES)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_every_figure_renders(name):
+    fig = pl.FIGURES[name](**FAST[name])
+    assert isinstance(fig, Figure)
+    assert fig.axes
+    png = pl.figure_png(fig, dpi=40)
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+# --- Fig. 8 ----------------------------------------------------------------------------------
+def test_fig8_structure():
+    fig = pl.FIGURES["fig8"](**FAST["fig8"])
+    ax = fig.axes[0]
+    assert ax.get_yscale() == "log"
+    eps0 = _one(ax, "eps0")
+    assert np.allclose(eps0.get_ydata(), 1.26e-4, rtol=2e-3)  # the caption's eps0
+    assert _hex(eps0) == BLUE
+    above, below = _one(ax, "eps:above"), _one(ax, "eps:below")  # at least two curves
+    assert len(ax.get_lines()) >= 3
+    a_sw = float(_one(ax, "a-switch").get_xdata()[0])
+    a_max = float(_one(ax, "a-max").get_xdata()[0])
+    assert 142 < a_sw < 144 and 170 < a_max < 172
+    assert _one(ax, "no-solution") is not None
+    ya, yb = np.asarray(above.get_ydata()), np.asarray(below.get_ydata())
+    assert np.all(ya >= 1.26e-4 * (1 - 1e-3)) and np.all(yb <= 1.26e-4 * (1 + 1e-3))
+    assert np.all(np.asarray(above.get_xdata()) <= a_sw + 1e-9)
+    assert np.all(np.asarray(below.get_xdata()) >= a_sw - 1e-9)
+    assert _one(ax, "theorem1-upper") is not None and _one(ax, "proposition1-upper") is not None
+
+
+def test_twist_curve_data():
+    cur = pl.twist_curve(a_values=[5, 60, 120, 150, 185])
+    # the two transitions are located, three points approach a_max
+    assert cur.region == ("above |beta|",) * 3 + ("switch",) + ("below |beta|",) * 4 + ("none",)
+    assert 142 < cur.a_switch < 144 and 170 < cur.a_max < 172
+    fin = np.isfinite(cur.eps)
+    assert np.all(np.diff(cur.eps[fin]) < 0)  # eps goes to zero when a increases
+    a120 = cur.a <= 120
+    assert np.all(cur.eps[a120] > cur.eps0)  # "eps > eps0 for a <= 120" (Sup. Sec. VI)
+    # in Theorem 1's region the printed upper bound is violated and Proposition 1's holds
+    th1 = np.array(cur.region) == "above |beta|"
+    assert np.all(cur.eps[th1] > cur.upper[th1])
+    ok = np.isfinite(cur.upper_corrected)
+    assert np.all(cur.eps[ok] < cur.upper_corrected[ok])
+
+
+# --- the Dzhanibekov figure -----------------------------------------------------------------
+def test_dzhanibekov_structure():
+    fig = pl.FIGURES["fig_dzhanibekov"](**FAST["fig_dzhanibekov"])
+    ax, res = fig.axes[0], fig.axes[1]
+    assert ax.get_xscale() == "log"
+    approx = _one(ax, "approximation")
+    assert _hex(approx) == RED  # the paper's red
+    asym = _one(ax, "asymptote")
+    assert asym.get_linestyle() not in ("-", "solid")  # dashed
+    exact = _one(ax, "dphi")
+    c = np.asarray(exact.get_xdata())
+    assert c.min() == pytest.approx(1e-12) and np.all(np.diff(exact.get_ydata()) < 0)
+    e_app = np.asarray(_one(res, "error:approximation").get_ydata())
+    e_asy = np.asarray(_one(res, "error:asymptote").get_ydata())
+    assert abs(e_asy[0]) < 1e-6  # the exact asymptote converges as c -> 0
+    assert e_app[0] == pytest.approx(0.4221, abs=2e-3)  # the paper's approximation does not
+
+
+def test_flip_curve_offset():
+    cur = pl.flip_curve(c_values=[1e-14, 1e-12])
+    assert cur.offset == pytest.approx(
+        (np.log(4 * 0.097) + 2 * np.log(2) - cur.L) / np.sqrt(2.92 * 0.097), rel=1e-9)
+    assert np.allclose(cur.dphi, cur.asymptote, rtol=1e-9)
+
+
+# --- Figs. 9 and 10 --------------------------------------------------------------------------
+def test_fig9_region_below():
+    fig = pl.FIGURES["fig9"](**FAST["fig9"])
+    ax = fig.axes[0]
+    assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
+    eps, approx, eps0 = _one(ax, "eps:c>0"), _one(ax, "approx:c>0"), _one(ax, "eps0")
+    assert _hex(eps) == "#000000" and _hex(approx) == RED and _hex(eps0) == BLUE
+    assert np.all(np.asarray(eps.get_ydata()) < np.asarray(eps0.get_ydata()))  # eps < eps0
+    cur = pl.monster_curve("12.65", "0.0012", [1e-8, 1e-6])
+    assert set(cur.region) == {"u < |beta|"}
+    assert np.allclose(cur.approx, np.pi * np.sqrt(12.65 * cur.c), rtol=1e-12)
+    assert np.all(np.abs(cur.approx / cur.eps - 1) < 0.05)
+
+
+def test_fig10_regions():
+    fig = pl.FIGURES["fig10"](**FAST["fig10"])
+    left, right = fig.axes
+    for ax in (left, right):
+        for gid in ("eps:c>0", "eps:c<0", "approx:c>0", "approx:c<0", "eps0"):
+            assert _one(ax, gid) is not None
+    # b = 0.078 (Table 1): both signs in the region eps > eps0
+    for ax in (right,):
+        e0 = np.asarray(_one(ax, "eps0").get_ydata())
+        for key in ("c>0", "c<0"):
+            y = np.asarray(_one(ax, f"eps:{key}").get_ydata())
+            fin = np.isfinite(y)
+            assert np.all(y[fin] > e0[fin])
+    assert _one(right, "no-solution") is not None
+    # b = 0.0078 (the caption): c > 0 lands in the other region
+    cpos = pl.monster_curve("8.82", "0.0078", [1e-8, 1e-6])
+    cneg = pl.monster_curve("8.82", "0.0078", [-1e-8, -1e-6])
+    assert set(cpos.region) == {"u < |beta|"} and np.all(cpos.eps < cpos.eps0)
+    assert set(cneg.region) == {"u > |beta|"} and np.all(cneg.eps > cneg.eps0)
+    sk = pl.monster_curve("8.82", "0.078", [1e-8])
+    assert set(sk.region) == {"u > |beta|"}
+    assert abs(float(sk.approx[0] / sk.eps[0]) - 1) < 0.01
+
+
+def test_monster_curve_rejects_bad_c():
+    with pytest.raises(ParameterError):
+        pl.monster_curve("8.82", "0.078", [1e-6, -1e-6])
+    with pytest.raises(DomainError):
+        pl.monster_curve("12.65", "0.0012", [2e-3])
+
+
+# --- saving ----------------------------------------------------------------------------------
+def test_png_bytes_are_deterministic(tmp_path):
+    paths = []
+    for k in range(2):  # two independent renders and saves
+        fig = pl.FIGURES["fig8"](**FAST["fig8"])
+        paths.append(pl.save_figure(fig, tmp_path / f"f{k}.png", dpi=60))
+        plt.close(fig)
+    assert paths[0].read_bytes() == paths[1].read_bytes()
+
+
+# --- notebook display helpers ----------------------------------------------------------------
+def test_display_helpers():
+    v = pl.SurfaceView(Parameters("12.54", "0.06", "-1e-3"), "0.3", dpi=40)
+    assert v._repr_png_()[:4] == b"\x89PNG"
+    assert "SurfaceView" in repr(v)
+    fig = pl.fig2()
+    view = pl.show(fig, dpi=40)
+    assert view._repr_png_()[:4] == b"\x89PNG"
+    assert fig.number not in plt.get_fignums()  # detached from pyplot: displayed once
+    from riemann_tre.elliptic import F
+
+    r = F(Parameters("12.54", "0.06", "-1e-3"), "0.3", dps=15)
+    html = pl.show_result(r, "F(0.3)")._repr_html_()
+    assert "F(0.3)" in html and r.method in html and "rigorous" in html
+
+
+# --- the figures CLI -------------------------------------------------------------------------
+@pytest.fixture
+def fast_figures(monkeypatch):
+    for name in NAMES:
+        monkeypatch.setitem(pl.FIGURES, name, functools.partial(pl.FIGURES[name], **FAST[name]))
+
+
+def test_cli_figures_writes_all(tmp_path, capsys, fast_figures):
+    out = tmp_path / "figs"
+    assert main(["figures", "--out", str(out), "--dpi", "40", "--dps", "15", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    want = [str(out / f"{n}.png") for n in NAMES]
+    assert data == {"files": want}
+    assert sorted(p.name for p in out.iterdir()) == sorted(f"{n}.png" for n in NAMES)
+    for p in out.iterdir():
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 1000
+
+
+def test_cli_figures_svg(tmp_path, capsys, fast_figures):
+    assert main(["figures", "--out", str(tmp_path), "--select", "fig2, fig8", "--format",
+                 "svg", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data == {"files": [str(tmp_path / "fig2.svg"), str(tmp_path / "fig8.svg")]}
+    assert b"<svg" in (tmp_path / "fig8.svg").read_bytes()[:1000]
+
+
+def test_cli_figures_select(tmp_path, capsys, fast_figures):
+    assert main(["figures", "--out", str(tmp_path), "--select", "fig9,fig2", "--format", "pdf",
+                 "--dpi", "40"]) == 0
+    lines = capsys.readouterr().out.split()
+    assert lines == [str(tmp_path / "fig9.pdf"), str(tmp_path / "fig2.pdf")]
+    assert (tmp_path / "fig9.pdf").read_bytes()[:4] == b"%PDF"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig2.pdf", "fig9.pdf"]
+
+
+def test_cli_figures_unknown_name(tmp_path, capsys):
+    assert main(["figures", "--out", str(tmp_path), "--select", "fig11"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "fig11" in err and all(n in err for n in NAMES)
+    assert not list(tmp_path.iterdir())
+    with pytest.raises(ParameterError):
+        selected_names("fig2,nope")
+    assert selected_names(None) == NAMES
+    assert main(["figures", "--format", "jpg"]) == 2
+
+
+# --- the animation ---------------------------------------------------------------------------
+def test_throw_is_the_symmetric_tre():
+    th = throw("racket", "0", 9)
+    assert th.psi[0] == pytest.approx(-np.pi / 2 + th.epsilon, abs=1e-12)
+    assert th.psi[-1] == pytest.approx(np.pi / 2 - th.epsilon, abs=1e-8)  # Delta psi = pi - 2eps
+    assert th.phi[-1] == pytest.approx(2 * np.pi, abs=1e-9)  # one turn of the handle
+    assert th.twist == pytest.approx(np.pi - 2 * th.epsilon, abs=1e-8)
+    # Z is along J: R^T e_Z = J / |J| in the body axes
+    Jb = np.einsum("nji,j->ni", th.R, [0.0, 0.0, 1.0])
+    assert np.allclose(Jb, th.J / np.linalg.norm(th.J, axis=1)[:, None], atol=1e-9)
+    assert max(th.drift.values()) < 1e-9
+
+
+def test_rotation_has_the_body_angular_velocity():
+    th = throw("racket", "-1e-3", 801)
+    dt = th.t[1] - th.t[0]
+    Rdot = (th.R[2:] - th.R[:-2]) / (2 * dt)
+    Om = th.J[1:-1] / np.array([float(v) for v in th.body.moments])
+    S = np.einsum("nji,njk->nik", th.R[1:-1], Rdot)  # R^T Rdot = [Omega]_x
+    got = np.stack([S[:, 2, 1], S[:, 0, 2], S[:, 1, 0]], axis=1)
+    assert np.allclose(got, Om, atol=1e-4 * np.abs(Om).max())
+    assert np.allclose(S + np.transpose(S, (0, 2, 1)), 0, atol=1e-4)
+    R = euler_rotation(th.phi, th.theta, th.psi)
+    assert np.allclose(np.einsum("nij,nkj->nik", R, R), np.eye(3), atol=1e-12)
+
+
+def test_animate_writes_the_frames(tmp_path):
+    out = animate("racket", tmp_path / "tre.gif", frames=5, fps=10, dpi=30, size=3)
+    with Image.open(out) as im:
+        assert im.format == "GIF" and im.n_frames == 5
+        assert im.info.get("duration") == 100
+
+
+def test_animate_other_body_and_errors(tmp_path):
+    out = animate("book", tmp_path / "book.gif", frames=3, dpi=25, size=2.5)
+    with Image.open(out) as im:
+        assert im.n_frames == 3
+    with pytest.raises(ParameterError):
+        animate("racket", tmp_path / "x.png", frames=3)
+    with pytest.raises(ParameterError):
+        throw("racket", "0", 1)
+    with pytest.raises(ParameterError):
+        throw("teapot")
+
+
+def test_cli_animate(tmp_path, capsys):
+    out = tmp_path / "a.gif"
+    assert main(["animate", "--out", str(out), "--frames", "3", "--dps", "15", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["files"] == [str(out)] and data["frames"] == 3
+    with Image.open(out) as im:
+        assert im.n_frames == 3
+    assert main(["animate", "--body", "teapot", "--out", str(tmp_path / "b.gif")]) == 2
+    assert "teapot" in capsys.readouterr().err

@@ -1,0 +1,54 @@
+"""The notebooks in notebooks/ run top to bottom without errors (small settings), and are stored
+without outputs."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+nbformat = pytest.importorskip("nbformat")
+nbclient = pytest.importorskip("nbclient")
+
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+NAMES = ["01_surface_and_cycles", "02_periods_residues_monodromy",
+         "03_h_function_and_theorem1", "04_dzhanibekov_and_monster", "05_verification_report"]
+
+
+def test_the_five_notebooks_exist():
+    assert [p.stem for p in NOTEBOOKS] == NAMES
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_stored_without_outputs(path):
+    nb = nbformat.read(path, as_version=4)
+    nbformat.validate(nb)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            assert cell.outputs == [] and cell.execution_count is None, path.name
+    src = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
+    assert "RIEMANN_TRE_FAST" in src
+
+
+@pytest.fixture
+def kernel_env(monkeypatch):
+    """The kernel inherits the environment: small settings, Agg, and the checkout on the path."""
+    monkeypatch.setenv("RIEMANN_TRE_FAST", "1")
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    path = os.environ.get("PYTHONPATH", "")
+    parts = [str(ROOT)] + [str(Path(p).resolve()) for p in path.split(os.pathsep) if p]
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join(dict.fromkeys(parts)))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_notebook_runs(path, kernel_env):
+    nb = nbformat.read(path, as_version=4)
+    client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
+                                     resources={"metadata": {"path": str(path.parent)}})
+    client.execute()  # raises CellExecutionError on the first failing cell
+    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
+              if o.get("output_type") == "error"]
+    assert not errors
