@@ -8,8 +8,6 @@ precision of both mpmath and python-flint on exit, so that nothing leaks between
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
-from contextlib import contextmanager
 
 import flint
 import mpmath
@@ -36,21 +34,103 @@ def resolve_dps(dps: int | None) -> int:
     return dps
 
 
-@contextmanager
-def working_dps(dps: int | None, guard: int = GUARD_DIGITS) -> Iterator[int]:
+class working_dps:  # noqa: N801 -- used like a function: ``with working_dps(dps) as work:``
     """Run the block at ``dps + guard`` digits in mpmath and python-flint.
 
     Yields the working precision in digits. Both libraries' previous precisions are restored
     on exit, even when the block raises.
+
+    A small class rather than a generator-based context manager: it is entered several times
+    per numerical call, and this form costs about a microsecond (``mpmath.workdps`` plus
+    ``contextlib.contextmanager`` cost four).
     """
-    work = resolve_dps(dps) + guard
-    old_flint = flint.ctx.prec
-    with mpmath.workdps(work):
-        flint.ctx.prec = mpmath.mp.prec
-        try:
-            yield work
-        finally:
-            flint.ctx.prec = old_flint
+
+    __slots__ = ("work", "_old_mp", "_old_flint")
+
+    def __init__(self, dps: int | None, guard: int = GUARD_DIGITS) -> None:
+        self.work = resolve_dps(dps) + guard
+
+    def __enter__(self) -> int:
+        ctx = mpmath.mp
+        self._old_mp = _save(ctx)
+        self._old_flint = flint.ctx.prec
+        _set_bits(ctx, _bits_of_dps(self.work), self.work)
+        flint.ctx.prec = ctx.prec
+        return self.work
+
+    def __exit__(self, *exc: object) -> None:
+        _restore(mpmath.mp, self._old_mp)
+        flint.ctx.prec = self._old_flint
+
+
+# mpmath's ``prec``/``dps`` setters recompute the other one with float arithmetic (a
+# microsecond each); these helpers set and restore the context's exact state instead
+# (``prec``, ``dps`` and the rounding pair), with the public setters as the fallback.
+_FAST_CTX = all(hasattr(mpmath.mp, n) for n in ("_prec", "_dps", "_prec_rounding"))
+_BITS: dict[int, int] = {}
+
+
+def _bits_of_dps(dps: int) -> int:
+    got = _BITS.get(dps)
+    if got is None:
+        got = _BITS[dps] = int(mpmath.libmp.dps_to_prec(dps))
+    return got
+
+
+def _save(ctx: object) -> tuple[int, int]:
+    if _FAST_CTX:
+        return ctx._prec, ctx._dps  # type: ignore[attr-defined]
+    return ctx.prec, ctx.dps  # type: ignore[attr-defined]
+
+
+def _set_bits(ctx: object, bits: int, dps: int) -> None:
+    """Set ``prec = bits`` and ``dps = dps`` (exactly what ``ctx.dps = dps`` does when ``bits``
+    is ``dps_to_prec(dps)``)."""
+    if _FAST_CTX:
+        ctx._prec = ctx._prec_rounding[0] = bits  # type: ignore[attr-defined]
+        ctx._dps = dps  # type: ignore[attr-defined]
+    else:
+        ctx.prec = bits  # type: ignore[attr-defined]
+        if bits == _bits_of_dps(dps):
+            ctx.dps = dps  # type: ignore[attr-defined]
+
+
+def _restore(ctx: object, state: tuple[int, int]) -> None:
+    if _FAST_CTX:
+        ctx._prec = ctx._prec_rounding[0] = state[0]  # type: ignore[attr-defined]
+        ctx._dps = state[1]  # type: ignore[attr-defined]
+    else:
+        ctx.prec = state[0]  # type: ignore[attr-defined]
+
+
+class working_prec:  # noqa: N801 -- used like a function, as working_dps
+    """Run the block at exactly ``bits`` bits in mpmath and python-flint (no guard added).
+
+    For the precision ladders of the root finders (:mod:`riemann_tre.roots`), whose stages are
+    counted in bits; restores both previous precisions on exit.
+    """
+
+    __slots__ = ("bits", "_old_mp", "_old_flint")
+
+    def __init__(self, bits: int) -> None:
+        self.bits = max(int(bits), 2)
+
+    def __enter__(self) -> int:
+        ctx = mpmath.mp
+        self._old_mp = _save(ctx)
+        self._old_flint = flint.ctx.prec
+        _set_bits(ctx, self.bits, int(mpmath.libmp.prec_to_dps(self.bits)))
+        flint.ctx.prec = self.bits
+        return self.bits
+
+    def __exit__(self, *exc: object) -> None:
+        _restore(mpmath.mp, self._old_mp)
+        flint.ctx.prec = self._old_flint
+
+
+def dps_to_bits(dps: int) -> int:
+    """The binary precision mpmath uses for ``dps`` decimal digits."""
+    return _bits_of_dps(dps)
 
 
 def digits_from_error(value: object, error: object) -> int:

@@ -278,7 +278,7 @@ def _run_hbound(ns: argparse.Namespace) -> tuple[dict[str, Any], str]:
     scan = scan_bounds(_params(ns), ns.u0, dps=min(ns.dps, 30), grid=ns.grid)
     d: dict[str, Any] = {"u0": ns.u0, "dps": scan.dps}
     for w in ("h", "h1", "h2"):
-        sup = scan.sup(w)  # type: ignore[arg-type]
+        sup = scan.sup(w)
         assert sup is not None
         d[f"max_{w}"] = _num(sup.value, 12)
         d[f"u_{w}"] = _num(sup.at, 12)

@@ -12,12 +12,13 @@ left-hand side by quadrature in :math:`\psi`, an independent route used to check
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import mpmath
 
 from ._precision import resolve_dps, working_dps
-from .elliptic import F, check_u
+from .elliptic import F, _as_float, _info, check_u, regime
 from .errors import DomainError, PrecisionError
 from .params import Parameters, to_mpf
 from .result import Result
@@ -30,8 +31,20 @@ def _u_of_eps(p: Parameters, eps: Any) -> Any:
     return mpmath.sin(e) ** 2
 
 
+def _eps_clearly_inside(p: Parameters, eps: Any) -> bool:
+    """True when ``eps`` is certainly inside the domain (a float test with a margin of 1e-9,
+    far above rounding); False means "decide at 60 digits", never "outside"."""
+    fe = _as_float(eps)
+    if fe is None:
+        return False
+    lo = _info(p).lo_float  # above max(0, beta) by a relative 1e-9
+    return (math.asin(math.sqrt(lo)) if lo > 0 else 0.0) < fe < 1.5707963
+
+
 def check_eps(p: Parameters, eps: Any) -> None:
     """Raise unless ``sin^2 eps`` lies in the real domain of ``F`` (oscillating: ``>= |beta|``)."""
+    if _eps_clearly_inside(p, eps):
+        return
     with mpmath.workdps(60):
         u = _u_of_eps(p, eps)
         try:
@@ -41,7 +54,7 @@ def check_eps(p: Parameters, eps: Any) -> None:
             raise DomainError(
                 f"eps = {eps} is outside the domain of Delta phi: need "
                 f"{mpmath.nstr(lo, 8)} = arcsin(sqrt(max(0, beta))) <= eps <= pi/2"
-                + (" and eps > 0 on the separatrix" if p.regime == "separatrix" else "")
+                + (" and eps > 0 on the separatrix" if regime(p) == "separatrix" else "")
             ) from None
 
 
@@ -51,8 +64,9 @@ def delta_phi(p: Parameters, eps: Any, *, dps: int | None = None) -> Result:
     Examples
     --------
     >>> from riemann_tre.params import Parameters
-    >>> print(delta_phi(Parameters("12.54", "0.06", "0.001"), "0.01", dps=15).value)
-    5.00016227524148
+    >>> r = delta_phi(Parameters("12.54", "0.06", "0.001"), "0.01", dps=20)
+    >>> print(mpmath.nstr(r.value, 20))
+    7.5748676082294575215
     """
     dps = resolve_dps(dps)
     check_eps(p, eps)

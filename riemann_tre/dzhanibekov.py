@@ -27,7 +27,7 @@ from typing import Any
 import mpmath
 
 from ._precision import resolve_dps, working_dps
-from .elliptic import F
+from .elliptic import F, regime
 from .errors import DomainError
 from .params import Parameters
 from .result import Result
@@ -35,7 +35,7 @@ from .result import Result
 
 def flip_precession(p: Parameters, *, dps: int | None = None) -> Result:
     r""":math:`\Delta\phi(c) = F(0) = \int_0^1\omega` for ``c > 0`` (rigorous, Carlson/Arb)."""
-    if p.regime != "rotating":
+    if regime(p) != "rotating":
         raise DomainError(
             f"the Dzhanibekov flip needs a rotating trajectory, c > 0 (got c = {p.c_in})"
         )

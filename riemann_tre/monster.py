@@ -15,18 +15,19 @@ so the solution is unique when :math:`F(x_i) > 2\pi`. Two regions (``c > 0``): b
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
 import flint
 import mpmath
 
-from ._precision import resolve_dps, working_dps
-from .elliptic import BETA, F_arb, arb_to_mpf, to_arb
+from ._precision import GUARD_DIGITS, dps_to_bits, resolve_dps, working_dps, working_prec
+from .elliptic import BETA, F_arb, _consts, arb_to_mpf, regime, to_arb
 from .errors import DomainError, NoSolutionError
 from .params import Parameters
 from .result import Result
-from .roots import solve_F
+from .roots import Root, _Double, _Fail, _solve_fast, solve_F
 
 
 def ab_bound_below(*, dps: int | None = None) -> mpmath.mpf:
@@ -45,22 +46,12 @@ class MonsterSolution:
 
 
 def _start(p: Parameters) -> Any:
-    return 0 if p.regime == "rotating" else BETA
+    return 0 if regime(p) == "rotating" else BETA
 
 
-def monster_flip(p: Parameters, *, dps: int | None = None) -> MonsterSolution:
-    r"""Solve :math:`\tilde F(\sin^2\epsilon) = 2\pi` (Eq. 8) and give the paper's approximation.
-
-    Raises
-    ------
-    DomainError
-        On the separatrix (:math:`\tilde F` diverges at :math:`x_i = 0`).
-    NoSolutionError
-        When :math:`F(x_i) \le 2\pi`.
-    """
-    if p.regime == "separatrix":
-        raise DomainError("the Monster flip integral diverges on the separatrix c = 0")
-    dps = resolve_dps(dps)
+def _monster_reference(p: Parameters, dps: int) -> tuple[Root, str]:
+    """The original solution: existence and region decided in Arb at 20 digits, then
+    :func:`riemann_tre.roots.solve_F`. Raises :class:`NoSolutionError`."""
     with working_dps(20):
         Fi = F_arb(p, _start(p))
         if not Fi > 2 * flint.arb.pi():
@@ -83,6 +74,56 @@ def monster_flip(p: Parameters, *, dps: int | None = None) -> MonsterSolution:
             lo = absb * (1 + mpmath.mpf(10) ** -15)
         root = solve_F(p, target, lo, 1, "log", dps=dps)
         region = "u > |beta|"
+    return root, region
+
+
+def _monster_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
+    r"""The target :math:`F(x_i) - 2\pi` once at the working precision, the region from
+    double precision, and a certified root (:func:`roots._solve_fast`); ``None`` defers to
+    :func:`_monster_reference`. A certified root proves existence and region (as in
+    :func:`riemann_tre.tre._twist_fast`)."""
+    with working_prec(dps_to_bits(dps + GUARD_DIGITS)):
+        yb = F_arb(p, _start(p)) - 2 * flint.arb.pi()
+        if not (yb.is_finite() and yb > 0):
+            return None
+        yf = float(yb.mid())
+    try:
+        G = _Double(p, yf, "sqrt")
+        below, v0 = False, None
+        if regime(p) == "rotating":
+            Fb = G.F(abs(G.beta))
+            if not (math.isfinite(Fb) and abs(Fb - yf) > 1e-6):
+                return None
+            below = Fb < yf
+            # the paper's approximation eps ~ pi sqrt(ac) (Sup. Eq. epsi1) as the start
+            v0 = min(math.pi * math.sqrt(G.a * G.c), 0.9 * math.sqrt(abs(G.beta)))
+    except (_Fail, ValueError, ZeroDivisionError, OverflowError):
+        return None
+    with working_prec(64):
+        absb = abs(_consts(p).beta)
+        lo = absb * (1 + flint.arb(2) ** -50)
+    if below:
+        root = _solve_fast(p, yb, 0, absb, "sqrt", dps, v0)
+        return None if root is None else (root, "u < |beta|")
+    root = _solve_fast(p, yb, lo, 1, "log", dps)
+    return None if root is None else (root, "u > |beta|")
+
+
+def monster_flip(p: Parameters, *, dps: int | None = None) -> MonsterSolution:
+    r"""Solve :math:`\tilde F(\sin^2\epsilon) = 2\pi` (Eq. 8) and give the paper's approximation.
+
+    Raises
+    ------
+    DomainError
+        On the separatrix (:math:`\tilde F` diverges at :math:`x_i = 0`).
+    NoSolutionError
+        When :math:`F(x_i) \le 2\pi`.
+    """
+    if regime(p) == "separatrix":
+        raise DomainError("the Monster flip integral diverges on the separatrix c = 0")
+    dps = resolve_dps(dps)
+    fast = _monster_fast(p, dps)
+    root, region = fast if fast is not None else _monster_reference(p, dps)
     with working_dps(dps):
         u = root.u.value
         eps = mpmath.asin(mpmath.sqrt(u))

@@ -22,7 +22,7 @@ import mpmath
 
 from ._precision import resolve_dps, working_dps
 from .cycles import Chain, delta, sigma
-from .elliptic import BETA, F, arb_to_mpf, gap_half_period, to_arb
+from .elliptic import BETA, F, arb_to_mpf, gap_half_period, regime, to_arb
 from .errors import ConvergenceError, DomainError
 from .integrate import integrate, omega
 from .params import Parameters
@@ -136,9 +136,9 @@ def delta_period(p: Parameters, *, dps: int | None = None) -> Result:
 
 def sigma_period(p: Parameters, *, dps: int | None = None) -> Result:
     r""":math:`\oint_\sigma\omega = 2\int_{\max(0,\beta)}^1 \omega = 2F(\max(0,\beta))`."""
-    if p.regime == "separatrix":
+    if regime(p) == "separatrix":
         raise DomainError("sigma is not defined on the separatrix c = 0")
-    lower = 0 if p.regime == "rotating" else BETA
+    lower = 0 if regime(p) == "rotating" else BETA
     f = F(p, lower, dps=dps)
     with working_dps(f.dps):
         return Result(2 * f.value, 2 * f.error, f.dps, "2 F(max(0, beta)), carlson-arb", True)
