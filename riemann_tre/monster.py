@@ -65,9 +65,11 @@ def _monster_reference(p: Parameters, dps: int) -> tuple[Root, str]:
         def target() -> flint.arb:
             return F_arb(p, _start(p)) - 2 * flint.arb.pi()
 
-        below = p.regime == "rotating" and F_arb(p, to_arb(p.c_in) / to_arb(p.b_in)) < target()
+        # for |beta| >= 1 (c >= b) the whole interval (0, 1) lies below |beta|
+        below = p.regime == "rotating" and (
+            absb >= 1 or F_arb(p, to_arb(p.c_in) / to_arb(p.b_in)) < target())
     if below:
-        root = solve_F(p, target, 0, absb, "sqrt", dps=dps)
+        root = solve_F(p, target, 0, min(absb, mpmath.mpf(1)), "sqrt", dps=dps)
         region = "u < |beta|"
     else:
         with working_dps(20):
@@ -90,7 +92,10 @@ def _monster_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
     try:
         G = _Double(p, yf, "sqrt")
         below, v0 = False, None
-        if regime(p) == "rotating":
+        if regime(p) == "rotating" and abs(G.beta) >= 1:
+            below = True  # c >= b: the whole interval (0, 1) lies below |beta|
+            v0 = min(math.pi * math.sqrt(G.a * G.c), 0.9)
+        elif regime(p) == "rotating":
             Fb = G.F(abs(G.beta))
             if not (math.isfinite(Fb) and abs(Fb - yf) > 1e-6):
                 return None
@@ -103,7 +108,8 @@ def _monster_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
         absb = abs(_consts(p).beta)
         lo = absb * (1 + flint.arb(2) ** -50)
     if below:
-        root = _solve_fast(p, yb, 0, absb, "sqrt", dps, v0)
+        hi = absb if absb < 1 else flint.arb(1)
+        root = _solve_fast(p, yb, 0, hi, "sqrt", dps, v0)
         return None if root is None else (root, "u < |beta|")
     root = _solve_fast(p, yb, lo, 1, "log", dps)
     return None if root is None else (root, "u > |beta|")

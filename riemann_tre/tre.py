@@ -149,8 +149,8 @@ def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
                 f" <= 2 pi for a = {p.a_in}, b = {p.b_in}, c = {p.c_in}"
             )
         above = True
-        if p.regime == "rotating":
-            above = F_arb(p, to_arb(p.c_in) / to_arb(p.b_in)) > two_pi  # F(|beta|) > 2 pi
+        if p.regime == "rotating":  # F(|beta|) > 2 pi; for |beta| >= 1 all of (0, 1) is below
+            above = absb < 1 and F_arb(p, to_arb(p.c_in) / to_arb(p.b_in)) > two_pi
         if above:
             lo = absb * (1 + mpmath.mpf(10) ** -15) if p.regime != "separatrix" else None
             if lo is None or lo == 0:
@@ -160,7 +160,7 @@ def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
             root = solve_F(p, _two_pi, lo, 1, "log", dps=dps)
             region = "above |beta|"
         else:
-            root = solve_F(p, _two_pi, 0, absb, "sqrt", dps=dps)
+            root = solve_F(p, _two_pi, 0, min(absb, mpmath.mpf(1)), "sqrt", dps=dps)
             region = "below |beta|"
     return root, region
 
@@ -179,7 +179,9 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
     try:
         G = _Double(p, 2 * math.pi, "log")
         above = True
-        if reg == "rotating":
+        if reg == "rotating" and abs(G.beta) >= 1:
+            above = False  # c >= b: the whole interval (0, 1) lies below |beta|
+        elif reg == "rotating":
             Fb = G.F(abs(G.beta))
             if not (math.isfinite(Fb) and abs(Fb - 2 * math.pi) > 1e-6):
                 return None
@@ -197,7 +199,8 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
     if above:
         root = _solve_fast(p, _two_pi, lo, 1, "log", dps)
         return None if root is None else (root, "above |beta|")
-    root = _solve_fast(p, _two_pi, 0, lo, "sqrt", dps)
+    hi = lo if lo < 1 else flint.arb(1)
+    root = _solve_fast(p, _two_pi, 0, hi, "sqrt", dps)
     return None if root is None else (root, "below |beta|")
 
 
@@ -219,7 +222,8 @@ def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> dict[str, 
         two_pi_sab = -2 * pi * sab
         vals = [absc, absc_b,
                 ((-pi * sab - m_half / 2).exp()).asin(),  # theorem 1, upper
-                absc_b.sqrt().asin(),  # theorem 1, lower
+                # theorem 1, lower: arcsin sqrt|c/b|, capped at pi/2 when |beta| >= 1
+                (absc_b.sqrt().asin() if absc_b < 1 else pi / 2),
                 k.b * (two_pi_sab - m_half).exp(),  # theorem 1, hypothesis
                 k.b * (two_pi_sab - Mu0).exp(),  # proposition 1, hypothesis
                 (two_pi_sab + Mu0).exp(),  # proposition 1, upper

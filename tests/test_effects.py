@@ -131,3 +131,23 @@ def test_M_closed_form():
     with mpmath.workdps(40):
         ref = 2 * mpmath.sqrt(2) * mpmath.asinh(1) + 2 * mpmath.log(2)
         assert abs(M("0.5") - ref) < 1e-38
+
+
+@pytest.mark.parametrize("a,b,c", [("12.65", "0.0012", "0.0015"), ("0.2", "0.01", "0.02")])
+def test_solutions_when_beta_is_below_minus_one(a, b, c):
+    """Regression: c >= b puts |beta| >= 1, so all of (0, 1) lies below |beta| (this crashed).
+    The twist is checked by the independent psi quadrature of Eq. (2)."""
+    from riemann_tre.deltaphi import delta_phi_eq2
+
+    p = Parameters(a, b, c)
+    s = twist_defect(p, dps=20)
+    assert s.region == "below |beta|"
+    with mpmath.workdps(30):
+        assert abs(delta_phi_eq2(p, s.epsilon.value, dps=20).value - 2 * mpmath.pi) < 1e-18
+    assert s.bounds["theorem1_lower"]["holds"] is False  # eps0 does not exist for |beta| > 1
+
+
+def test_monster_when_beta_is_below_minus_one():
+    sol = monster_flip(Parameters("12.65", "0.0012", "0.0015"), dps=20)
+    assert sol.region == "u < |beta|"
+    assert agree(sol.epsilon.value, _eq8_bisection("12.65", "0.0012", "0.0015"), 11)
