@@ -507,6 +507,11 @@ def complete_integrals_arb(a: Fraction, b: Fraction, c: Fraction) -> tuple[flint
     r"""Arb balls of :math:`K = \int_{u_0}^1 dx/\sqrt{P}` and :math:`\Phi = \int_{u_0}^1\omega`,
     :math:`u_0 = \max(0, \beta)`, at the current flint precision, from exact ``a, b, c``
     (:math:`c \ne 0`). The vanishing Moebius argument is an exact 0.
+
+    This repeats the reduction of :func:`riemann_tre.elliptic.F_arb` on purpose: the Moebius
+    arguments are formed in exact rational arithmetic (e.g. :math:`q_\alpha = (a-c)/(a+b)`),
+    which keeps every digit near the stable axis :math:`c \to -b`, where the Arb route loses
+    them to the cancellation in :math:`1 - \beta` (tests/test_euler.py, small oscillations).
     """
     if c > 0:  # u0 = 0
         u = Fraction(0)
