@@ -87,7 +87,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from ._precision import GUARD_DIGITS, resolve_dps, working_dps
-from .elliptic import F_arb, arb_to_mpf, check_u, params_arb, to_arb
+from .elliptic import F_arb, arb_to_mpf, check_u, params_arb, pow10_neg, regime, to_arb
 from .errors import DomainError, ParameterError, PrecisionError
 from .params import Parameters, to_mpf
 from .result import Result
@@ -393,15 +393,40 @@ def h(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     '1.14455191692223'
     """
     dps = resolve_dps(dps)
-    _check_h_domain(p, u, allow_zero=False)
-    check_u(p, u)
-    at_beta = p.regime == "oscillating" and _exact(u) == -_exact(p.c_in) / _exact(p.b_in)
-    ball = _h_at_beta(p, dps) if at_beta else _h_ball(p, u, dps)
+    check_u(p, u)  # the domain of F (cached regime, float fast path), then u > 0 for ln u
+    if _is_zero(u):
+        raise DomainError("u = 0 is not allowed here (ln u); see h_limit_zero for c = 0")
+    at_beta = (regime(p) == "oscillating" and _maybe_beta(p, u)
+               and _exact(u) == -_exact(p.c_in) / _exact(p.b_in))
+    if at_beta:
+        ball = _h_at_beta(p, dps)
+    else:
+        with working_dps(dps):
+            ball = _h_arb(p, u)
+            mid, rad = arb_to_mpf(ball)
+        if not (ball.is_finite() and rad <= pow10_neg(dps) * max(1, abs(mid))):
+            ball = _h_ball(p, u, dps)  # next to beta: redo at twice the precision
     with working_dps(dps):
         mid, rad = arb_to_mpf(ball)
-        if not ball.is_finite() or rad > mpmath.mpf(10) ** (-dps) * max(1, abs(mid)):
+        if not ball.is_finite() or rad > pow10_neg(dps) * max(1, abs(mid)):
             raise PrecisionError(f"h: Arb radius {mpmath.nstr(rad, 3)} too large for {dps} digits")
         return Result(+mid, rad, dps, "carlson-arb", True)
+
+
+def _maybe_beta(p: Parameters, u: Any) -> bool:
+    """A cheap float test before the exact one: can ``u`` be exactly beta?"""
+    try:
+        fu, fb = float(u), -float(p.c_in) / float(p.b_in)
+    except (TypeError, ValueError):
+        return True
+    return abs(fu - fb) <= 1e-12 * abs(fb)
+
+
+def _is_zero(u: Any) -> bool:
+    if isinstance(u, int | float | Fraction):
+        return u == 0
+    with working_dps(15):
+        return bool(to_mpf(u, "u") == 0)
 
 
 def h_limit_zero(p: Parameters, *, dps: int | None = None) -> Result:
