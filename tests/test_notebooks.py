@@ -4,6 +4,8 @@ without outputs."""
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -42,13 +44,25 @@ def kernel_env(monkeypatch):
     monkeypatch.setenv("PYTHONPATH", os.pathsep.join(dict.fromkeys(parts)))
 
 
+_RUNNER = """
+import sys, nbformat, nbclient
+path = sys.argv[1]
+nb = nbformat.read(path, as_version=4)
+client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
+                                 resources={"metadata": {"path": sys.argv[2]}})
+client.execute()  # raises CellExecutionError on the first failing cell
+errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
+          if o.get("output_type") == "error"]
+if errors:
+    raise SystemExit("error outputs: %r" % errors)
+"""
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
 def test_notebook_runs(path, kernel_env):
-    nb = nbformat.read(path, as_version=4)
-    client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
-                                     resources={"metadata": {"path": str(path.parent)}})
-    client.execute()  # raises CellExecutionError on the first failing cell
-    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
-              if o.get("output_type") == "error"]
-    assert not errors
+    # In a child process with a hard timeout: the kernel client then shares no event loop or
+    # ZMQ state with the rest of the test session (in-process, one run hung after other tests).
+    r = subprocess.run([sys.executable, "-c", _RUNNER, str(path), str(path.parent)],
+                       capture_output=True, text=True, timeout=600, stdin=subprocess.DEVNULL)
+    assert r.returncode == 0, r.stderr[-3000:]
