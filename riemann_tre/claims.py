@@ -13,7 +13,7 @@ import json
 import sys
 import time
 import traceback
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -280,8 +280,3 @@ def _html(s: Any) -> str:
     import html
 
     return html.escape("" if s is None else str(s))
-
-
-def summarize(results: Iterable[ClaimResult]) -> dict[str, str]:
-    """``{id: verdict}`` (used by tests that pin verdicts)."""
-    return {r.claim.id: r.status for r in results}

@@ -25,7 +25,7 @@ import flint
 import mpmath
 
 from ._precision import resolve_dps, working_dps, working_prec
-from .elliptic import BETA, F, F_arb, _consts, arb_to_mpf, regime, to_arb
+from .elliptic import BETA, F_arb, _consts, arb_to_mpf, regime, to_arb
 from .errors import NoSolutionError
 from .params import Parameters
 from .result import Result
@@ -269,13 +269,6 @@ def _M_arb(u0: Any) -> flint.arb:
     return got
 
 
-def delta_phi_at(p: Parameters, eps: Any, *, dps: int | None = None) -> Result:
-    """:math:`\\Delta\\phi(\\epsilon) = F(\\sin^2\\epsilon)` (re-exported for convenience)."""
-    from .deltaphi import delta_phi
-
-    return delta_phi(p, eps, dps=dps)
-
-
 
 
 # ----------------------------------------------------------------------------------------
@@ -434,5 +427,4 @@ def twist_defect_double(a: Any, b: Any, c: Any) -> np.ndarray:
     return out if out.ndim else out[()]
 
 
-__all__ = ["M", "TwistSolution", "twist_defect", "twist_defect_double", "paper_bounds",
-           "delta_phi_at", "F"]
+__all__ = ["M", "TwistSolution", "twist_defect", "twist_defect_double", "paper_bounds"]

@@ -50,9 +50,8 @@ def test_sigma_period_two_ways(c):
 def test_delta_tilde_integral_vanishes_and_one_turn_does_not():
     p = Parameters(*RACKET, "0.01")
     two = chain_period(p, delta_tilde(p, "0.05"), dps=30).value
-    one = circle_period_trapezoid  # a single turn is not closed: the trapezoid refuses it
-    with pytest.raises(DomainError, match="other sheet"):
-        one(p, "0.05", turns=1, dps=30)
+    with pytest.raises(DomainError, match="other sheet"):  # one turn is not a closed cycle
+        circle_period_trapezoid(p, "0.05", turns=1, dps=30)
     assert abs(two) < 1e-30
 
 

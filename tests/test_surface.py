@@ -99,3 +99,18 @@ def test_continuation_agrees_with_stepwise_root_chasing(a, b, cfrac, r_in, start
         expected = UPPER if inside == 2 else LOWER
         assert end_sheet(p, circle) == expected
         assert continue_stepwise(p, circle, steps=2000)[1] == expected
+
+
+def test_sympy_curve_is_the_numeric_quartic():
+    """The exact representation (sympy) and the numeric one (mpmath) are the same polynomial."""
+    from riemann_tre.curve import sympy_curve
+
+    cur = sympy_curve()
+    p = Parameters("12.54", "0.06", "-0.001")
+    import sympy as sp
+
+    vals = {cur["a"]: sp.Rational("12.54"), cur["b"]: sp.Rational("0.06"),
+            cur["c"]: sp.Rational("-0.001"), cur["x"]: sp.Rational(3, 10)}
+    exact = sp.N(cur["P"].subs(vals), 40)
+    with mpmath.workdps(40):
+        assert abs(mpmath.mpf(str(exact)) - quartic(p, mpmath.mpf("0.3"))) < 1e-35
