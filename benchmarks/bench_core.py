@@ -4,11 +4,13 @@ Run:  python benchmarks/bench_core.py [--dps 15 50 100 300 1000] [--quick]
 
 For each precision it times, next to each other,
 
-* F(u)             -- riemann_tre.elliptic.F (Carlson R_F, R_J in Arb) vs the raw python-flint
+* F(u)             -- riemann_tre.integrals.carlson.F (Carlson R_F, R_J in Arb) vs the raw
+python-flint
                       evaluation of the same closed form vs plain mpmath.quad on the raw integrand;
-* period over delta -- closed form (riemann_tre.periods.delta_period), the general path integral
+* period over delta -- closed form (riemann_tre.integrals.periods.delta_period), the general path
+integral
                       by the periodic trapezoid rule, and plain mpmath.quad around the circle;
-* eps_S            -- riemann_tre.tre.twist_defect vs mpmath.findroot on mpmath.quad;
+* eps_S            -- riemann_tre.effects.tre.twist_defect vs mpmath.findroot on mpmath.quad;
 
 and reports medians, ratios, and the digits that are right (against a 60-digits-higher run of
 the closed form). No number here is asserted by the test suite.
@@ -27,10 +29,10 @@ import flint
 import mpmath
 
 from riemann_tre import Parameters
-from riemann_tre.cycles import default_delta_radius
-from riemann_tre.elliptic import F, F_arb
-from riemann_tre.periods import circle_period_trapezoid, delta_period
-from riemann_tre.tre import twist_defect
+from riemann_tre.effects.tre import twist_defect
+from riemann_tre.geometry.cycles import default_delta_radius
+from riemann_tre.integrals.carlson import F, F_arb
+from riemann_tre.integrals.periods import circle_period_trapezoid, delta_period
 
 P = Parameters("12.54", "0.06", "-0.001")
 U = "0.3"
@@ -73,7 +75,7 @@ def plain_quad_F(dps: int) -> Any:
 
 
 def plain_quad_period(dps: int, radius: str) -> Any:
-    from riemann_tre.curve import principal_y
+    from riemann_tre.geometry.curve import principal_y
 
     with mpmath.workdps(dps):
         b = P.b
@@ -110,7 +112,8 @@ def main(argv: list[str] | None = None) -> int:
         t_lib = median_time(lambda dps=dps: F(P, U, dps=dps))
         row(dps, "raw python-flint closed form", t_raw, t_raw, digits(
             raw_flint_F(dps).mid().str(dps + 5, radius=False), ref))
-        row(dps, "riemann_tre.elliptic.F", t_lib, t_raw, digits(F(P, U, dps=dps).value, ref))
+        row(dps, "riemann_tre.integrals.carlson.F", t_lib, t_raw,
+            digits(F(P, U, dps=dps).value, ref))
         if not (ns.quick and dps > 100):
             t_q = median_time(lambda dps=dps: plain_quad_F(dps), budget=0.2, max_runs=3)
             row(dps, "plain mpmath.quad (raw integrand)", t_q, t_raw,
@@ -141,7 +144,7 @@ def main(argv: list[str] | None = None) -> int:
     for dps in ns.dps:
         ref = twist_defect(q, dps=dps + 60).epsilon.value
         t_e = median_time(lambda dps=dps: twist_defect(q, dps=dps))
-        row(dps, "riemann_tre.tre.twist_defect", t_e, t_e,
+        row(dps, "riemann_tre.effects.tre.twist_defect", t_e, t_e,
             digits(twist_defect(q, dps=dps).epsilon.value, ref))
     return 0
 

@@ -1,7 +1,7 @@
 """Benchmark of the twist map of Fig. 7: the vectorised grid against per-trajectory ODEs.
 
-Times :func:`riemann_tre.twist.twist_grid` on an ``n x n`` grid of initial conditions
-``(psi0, dpsi/dphi|0)`` (racket, Table S1) and :func:`riemann_tre.twist.twist_ode`
+Times :func:`riemann_tre.mechanics.twist_map.twist_grid` on an ``n x n`` grid of initial conditions
+``(psi0, dpsi/dphi|0)`` (racket, Table S1) and :func:`riemann_tre.mechanics.twist_map.twist_ode`
 (``solve_ivp``, DOP853, ``rtol = 1e-10``) on a random subset of the grid points, extrapolates
 the ODE cost to the whole grid and prints the speed ratio and the largest difference on the
 subset. With ``--reference`` the subset is also integrated at ``rtol = 1e-13``, which shows
@@ -19,7 +19,7 @@ import time
 
 import numpy as np
 
-from riemann_tre.twist import initial_c, twist_grid, twist_ode
+from riemann_tre.mechanics.twist_map import initial_c, twist_grid, twist_ode
 
 
 def main(argv: list[str] | None = None) -> None:

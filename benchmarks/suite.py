@@ -56,14 +56,14 @@ from flint import acb, arb  # noqa: E402
 from scipy.special import elliprf, elliprj  # noqa: E402
 
 from riemann_tre import Parameters  # noqa: E402
-from riemann_tre.deltaphi import delta_phi  # noqa: E402
-from riemann_tre.dzhanibekov import flip_precession  # noqa: E402
-from riemann_tre.elliptic import F, F_double, delta_phi_double  # noqa: E402
+from riemann_tre.effects.deltaphi import delta_phi  # noqa: E402
+from riemann_tre.effects.dzhanibekov import flip_precession  # noqa: E402
+from riemann_tre.effects.monster import monster_flip  # noqa: E402
+from riemann_tre.effects.tre import twist_defect, twist_defect_double  # noqa: E402
 from riemann_tre.hfunction import h  # noqa: E402
-from riemann_tre.monster import monster_flip  # noqa: E402
-from riemann_tre.periods import delta_period, k_coefficient, sigma_period  # noqa: E402
-from riemann_tre.tre import twist_defect, twist_defect_double  # noqa: E402
-from riemann_tre.twist import twist_grid  # noqa: E402
+from riemann_tre.integrals.carlson import F, F_double, delta_phi_double  # noqa: E402
+from riemann_tre.integrals.periods import delta_period, k_coefficient, sigma_period  # noqa: E402
+from riemann_tre.mechanics.twist_map import twist_grid  # noqa: E402
 
 # --- the cases ------------------------------------------------------------------------------
 #: (a, b, c) of the racket-like oscillating trajectory used for F, Delta phi, the periods, h.
@@ -86,7 +86,7 @@ def bits(dps: int) -> int:
 
 # --- raw python-flint: the closed forms, hand-written -----------------------------------------
 def _raw_F_ball(A: arb, B: arb, C: arb, u: arb, at_beta: bool = False) -> arb:
-    """Eq. F-carlson of riemann_tre.elliptic, written out."""
+    """Eq. F-carlson of riemann_tre.integrals.carlson, written out."""
     al, be = -A / B, -C / B
     one_u = 1 - u
     q0, qa = acb(u), acb((u - al) / (1 - al))
@@ -641,7 +641,7 @@ def run_cli(check: bool, repeat: int) -> dict[str, Any]:
                       "0.001", "--u", "0.3"], repeat)
     t_tw, _, _ = _run([py, "-m", "riemann_tre", "twist", "--a", "20", "--b", "0.5", "--c",
                        "-1e-12", "--dps", "1000"], repeat)
-    probe = ("import sys; from riemann_tre.cli import main; import io, contextlib; "
+    probe = ("import sys; from riemann_tre.cli.main import main; import io, contextlib; "
              "contextlib.redirect_stdout(io.StringIO()).__enter__(); "
              "main(['twist', '--a', '20', '--b', '0.5', '--c', '-1e-12', '--dps', '1000']); "
              "sys.stderr.write(' '.join(sorted({m.split('.')[0] for m in sys.modules} & "

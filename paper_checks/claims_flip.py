@@ -5,9 +5,9 @@ from __future__ import annotations
 import mpmath
 
 from riemann_tre import Parameters
-from riemann_tre import symbolic as sym
 from riemann_tre.claims import Verdict
-from riemann_tre.dzhanibekov import flip_precession, log_constant, paper_approximation
+from riemann_tre.effects.dzhanibekov import flip_precession, log_constant, paper_approximation
+from riemann_tre.symbolic import prover as sym
 
 from . import REGISTRY, printed
 from ._util import from_symbolic, s

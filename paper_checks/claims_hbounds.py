@@ -12,8 +12,8 @@ from fractions import Fraction
 import mpmath
 
 from riemann_tre import Parameters
-from riemann_tre import hfunction as hf
 from riemann_tre.claims import Verdict
+from riemann_tre.hfunction import h as hf
 
 from . import REGISTRY
 from ._util import s

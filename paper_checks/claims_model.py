@@ -6,8 +6,8 @@ from fractions import Fraction
 
 import mpmath
 
-from riemann_tre import body as bodies
 from riemann_tre.claims import Verdict
+from riemann_tre.mechanics import body as bodies
 
 from . import REGISTRY, printed
 from ._util import from_symbolic, s
@@ -108,8 +108,8 @@ def cuboid(dps: int) -> Verdict:
        "From Euler's equations in (theta, phi, psi): dpsi/dphi = ± sqrt((a + b cos^2 psi)"
        "(c + b cos^2 psi))/(1 - b cos^2 psi), with c = a - sin^2 theta (a + b cos^2 psi).")
 def eq1(dps: int) -> Verdict:
-    from riemann_tre.euler import derive_eq1
-    from riemann_tre.symbolic import check_euler_reduction
+    from riemann_tre.mechanics.euler import derive_eq1
+    from riemann_tre.symbolic.prover import check_euler_reduction
 
     d = derive_eq1()
     sym = check_euler_reduction()

@@ -5,11 +5,11 @@ from __future__ import annotations
 import mpmath
 
 from riemann_tre import Parameters
-from riemann_tre import symbolic as sym
 from riemann_tre.claims import Verdict
-from riemann_tre.elliptic import BETA, F
-from riemann_tre.errors import NoSolutionError
-from riemann_tre.monster import ab_bound_below, monster_flip
+from riemann_tre.core.errors import NoSolutionError
+from riemann_tre.effects.monster import ab_bound_below, monster_flip
+from riemann_tre.integrals.carlson import BETA, F
+from riemann_tre.symbolic import prover as sym
 
 from . import REGISTRY, printed
 from ._util import agree_digits, from_symbolic, s

@@ -5,15 +5,15 @@ from __future__ import annotations
 import mpmath
 
 from riemann_tre import Parameters
-from riemann_tre import symbolic as sym
 from riemann_tre.claims import Verdict
-from riemann_tre.cycles import delta_tilde
-from riemann_tre.deltaphi import delta_phi, delta_phi_eq2
-from riemann_tre.integrate import dx_over_x, integrate, omega
-from riemann_tre.monodromy import c_loop, u_loop
-from riemann_tre.paths import Circle
-from riemann_tre.periods import chain_period, delta_period
-from riemann_tre.residues import residue_at_pole, residue_at_pole_exact
+from riemann_tre.effects.deltaphi import delta_phi, delta_phi_eq2
+from riemann_tre.geometry.cycles import delta_tilde
+from riemann_tre.geometry.paths import Circle
+from riemann_tre.integrals.monodromy import c_loop, u_loop
+from riemann_tre.integrals.periods import chain_period, delta_period
+from riemann_tre.integrals.quadrature import dx_over_x, integrate, omega
+from riemann_tre.integrals.residues import residue_at_pole, residue_at_pole_exact
+from riemann_tre.symbolic import prover as sym
 
 from . import REGISTRY
 from ._util import agree_digits, from_symbolic, s

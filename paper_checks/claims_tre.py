@@ -7,10 +7,10 @@ from collections import defaultdict
 import mpmath
 
 from riemann_tre import Parameters
-from riemann_tre import symbolic as sym
 from riemann_tre.claims import Verdict
-from riemann_tre.errors import NoSolutionError
-from riemann_tre.tre import M, TwistSolution, twist_defect
+from riemann_tre.core.errors import NoSolutionError
+from riemann_tre.effects.tre import M, TwistSolution, twist_defect
+from riemann_tre.symbolic import prover as sym
 
 from . import REGISTRY, printed
 from ._util import agree_digits, from_symbolic, s
@@ -183,8 +183,8 @@ def hprime(dps: int) -> Verdict:
 def uniqueness(dps: int) -> Verdict:
     # F is strictly decreasing; check the sign of F' = -omega on a log grid of every body.
     worst = mpmath.inf
-    from riemann_tre._precision import working_dps
-    from riemann_tre.elliptic import arb_to_mpf, omega_density_arb
+    from riemann_tre.core.precision import working_dps
+    from riemann_tre.integrals.carlson import arb_to_mpf, omega_density_arb
 
     count = 0
     for b, _ab, a, c, sol in _grid():
@@ -343,7 +343,7 @@ def h1_intermediate(dps: int) -> Verdict:
 def saddles(dps: int) -> Verdict:
     import numpy as np
 
-    from riemann_tre.phase_space import fixed_points, separatrix
+    from riemann_tre.mechanics.phase_space import fixed_points, separatrix
 
     a, b = printed.FIG2["a"], printed.FIG2["b"]
     fps = fixed_points(float(a), float(b), -2 * np.pi, 2 * np.pi)
@@ -365,7 +365,7 @@ def saddles(dps: int) -> Verdict:
 def symmetry(dps: int) -> Verdict:
     import numpy as np
 
-    from riemann_tre.twist import twist_grid
+    from riemann_tre.mechanics.twist_map import twist_grid
 
     a, b = 12.54, 0.06
     rows, ok = [], True
@@ -384,14 +384,15 @@ def symmetry(dps: int) -> Verdict:
     return Verdict("holds" if ok else "fails", computed="; ".join(rows),
                    tolerance="a sign change of |Delta psi| - pi along the initial rate (the twist"
                              " is continuous in it, so an exact half-turn exists in between)",
-                   details="Racket (a = 12.54, b = 0.06), vectorised twist map (riemann_tre.twist,"
+                   details="Racket (a = 12.54, b = 0.06), vectorised twist map"
+                           " (riemann_tre.mechanics.twist_map,"
                            " checked against DOP853 in its tests).")
 
 
 @claim("thm1.general_u0", "Main text after Theorem 1",
        "The statement holds for any u0 in ]0, 1[ with m replaced by M(u0).")
 def general_u0(dps: int) -> Verdict:
-    from riemann_tre.tre import paper_bounds
+    from riemann_tre.effects.tre import paper_bounds
 
     rows, bad = [], []
     for u0 in ("0.1", "0.9"):

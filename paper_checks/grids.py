@@ -20,8 +20,8 @@ from typing import Any
 import mpmath
 
 from riemann_tre import Parameters
-from riemann_tre.errors import NoSolutionError
-from riemann_tre.tre import M, TwistSolution, twist_defect
+from riemann_tre.core.errors import NoSolutionError
+from riemann_tre.effects.tre import M, TwistSolution, twist_defect
 
 B_VALUES = ("0.06", "0.5", "0.9")
 AB_LADDER = ("0.1", "0.3", "0.75", "2", "5", "10", "30", "100", "300", "1000")

@@ -8,7 +8,7 @@ h-function bounds and the three effects. See ``docs/architecture.md`` for the la
 
 from __future__ import annotations
 
-from .errors import (
+from riemann_tre.core.errors import (
     BranchPointError,
     ConvergenceError,
     DomainError,
@@ -17,8 +17,8 @@ from .errors import (
     PrecisionError,
     RiemannTREError,
 )
-from .params import Parameters
-from .result import Result
+from riemann_tre.core.result import Result
+from riemann_tre.geometry.params import Parameters
 
 __version__ = "0.1.0"
 

@@ -11,8 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from riemann_tre import ParameterError, Parameters
-from riemann_tre import body as bodymod
-from riemann_tre.body import (
+from riemann_tre.mechanics import body as bodymod
+from riemann_tre.mechanics.body import (
     SKATEBOARD_MOMENTS,
     TABLE1,
     Body,

@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from riemann_tre.cli import main
+from riemann_tre.cli.main import main
 
 
 def run(*args: str) -> subprocess.CompletedProcess:

@@ -12,7 +12,7 @@ import pytest
 
 import riemann_tre
 
-MODULES = sorted(m.name for m in pkgutil.iter_modules(riemann_tre.__path__, "riemann_tre.")
+MODULES = sorted(m.name for m in pkgutil.walk_packages(riemann_tre.__path__, "riemann_tre.")
                  if m.name not in ("riemann_tre.__main__",))
 
 

@@ -12,10 +12,10 @@ import pytest
 from helpers import agree
 
 from riemann_tre import DomainError, NoSolutionError, Parameters
-from riemann_tre.dzhanibekov import flip_precession, h0, log_constant, paper_approximation
-from riemann_tre.euler import integrate_body
-from riemann_tre.monster import monster_flip
-from riemann_tre.tre import M, twist_defect
+from riemann_tre.effects.dzhanibekov import flip_precession, h0, log_constant, paper_approximation
+from riemann_tre.effects.monster import monster_flip
+from riemann_tre.effects.tre import M, twist_defect
+from riemann_tre.mechanics.euler import integrate_body
 
 REF = json.loads((Path(__file__).parent / "reference" / "reference_values.json").read_text())
 
@@ -137,7 +137,7 @@ def test_M_closed_form():
 def test_solutions_when_beta_is_below_minus_one(a, b, c):
     """Regression: c >= b puts |beta| >= 1, so all of (0, 1) lies below |beta| (this crashed).
     The twist is checked by the independent psi quadrature of Eq. (2)."""
-    from riemann_tre.deltaphi import delta_phi_eq2
+    from riemann_tre.effects.deltaphi import delta_phi_eq2
 
     p = Parameters(a, b, c)
     s = twist_defect(p, dps=20)

@@ -13,7 +13,7 @@ import pytest
 from helpers import agree
 
 from riemann_tre import DomainError, Parameters
-from riemann_tre.elliptic import BETA, F, F_double, gap_half_period
+from riemann_tre.integrals.carlson import BETA, F, F_double, gap_half_period
 
 REF = json.loads((Path(__file__).parent / "reference" / "reference_values.json").read_text())
 

@@ -12,10 +12,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from riemann_tre import DomainError, ParameterError
-from riemann_tre import euler as eulermod
-from riemann_tre.body import Body, body, c_from_momentum
-from riemann_tre.elliptic import F
-from riemann_tre.euler import derive_eq1, integrate_body, period, return_time
+from riemann_tre.integrals.carlson import F
+from riemann_tre.mechanics import euler as eulermod
+from riemann_tre.mechanics.body import Body, body, c_from_momentum
+from riemann_tre.mechanics.euler import derive_eq1, integrate_body, period, return_time
 
 # (moments in input order, J0 in the same order, regime): both regimes, a permuted input order
 # and the skateboard of Sup. Sec. I. The first two are tests/reference/generate_reference.py's
@@ -133,7 +133,8 @@ def test_period_and_dphi_vs_quadrature(I, J, regime):
 
 
 def test_dphi_is_twice_F0_of_elliptic_module_when_rotating():
-    # Identity: dphi = 2 F(0) = 2 int_0^1 omega, with riemann_tre.elliptic.F (its own code).
+    # Identity: dphi = 2 F(0) = 2 int_0^1 omega, with riemann_tre.integrals.carlson.F (its own
+    # code).
     for I, J, regime in CASES:
         if regime != "rotating":
             continue

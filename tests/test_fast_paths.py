@@ -29,14 +29,14 @@ import pytest
 from helpers import agree, rel_diff
 
 from riemann_tre import DomainError, NoSolutionError, ParameterError, Parameters
-from riemann_tre import elliptic as E
-from riemann_tre import monster as MO
-from riemann_tre import roots as R
-from riemann_tre import tre as T
-from riemann_tre._precision import working_dps, working_prec
-from riemann_tre.deltaphi import check_eps, delta_phi
-from riemann_tre.elliptic import BETA, F, delta_phi_double
-from riemann_tre.tre import twist_defect, twist_defect_double
+from riemann_tre.core.precision import working_dps, working_prec
+from riemann_tre.effects import monster as MO
+from riemann_tre.effects import tre as T
+from riemann_tre.effects.deltaphi import check_eps, delta_phi
+from riemann_tre.effects.tre import twist_defect, twist_defect_double
+from riemann_tre.integrals import carlson as E
+from riemann_tre.integrals import roots as R
+from riemann_tre.integrals.carlson import BETA, F, delta_phi_double
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -114,7 +114,7 @@ def test_domain_precheck_decides_as_the_60_digit_check(u, c):
                                  "1e-9", Fraction(1, 7), "3"])
 def test_eps_precheck_only_accepts_what_the_60_digit_check_accepts(eps):
     p = Parameters("12.54", "0.06", "-0.001")  # arcsin sqrt(beta) = 0.12940...
-    from riemann_tre.deltaphi import _eps_clearly_inside
+    from riemann_tre.effects.deltaphi import _eps_clearly_inside
 
     with mpmath.workdps(60):
         e = E.to_mpf(eps)
@@ -402,7 +402,7 @@ def test_F_at_beta_and_the_fast_check_still_reject_the_separatrix_pole():
                                    "200"]])
 def test_cli_imports_no_heavy_package(args):
     code = ("import sys, io, contextlib\n"
-            "from riemann_tre.cli import main\n"
+            "from riemann_tre.cli.main import main\n"
             "with contextlib.redirect_stdout(io.StringIO()):\n"
             f"    assert main({args!r}) == 0\n"
             "heavy = {m.split('.')[0] for m in sys.modules} & "

@@ -16,10 +16,10 @@ from matplotlib.figure import Figure  # noqa: E402
 from PIL import Image  # noqa: E402
 
 from riemann_tre import DomainError, ParameterError, Parameters  # noqa: E402
-from riemann_tre import plotting as pl  # noqa: E402
-from riemann_tre.animation import animate, euler_rotation, throw  # noqa: E402
-from riemann_tre.cli import main  # noqa: E402
-from riemann_tre.cli_figures import selected_names  # noqa: E402
+from riemann_tre.cli.figures import selected_names  # noqa: E402
+from riemann_tre.cli.main import main  # noqa: E402
+from riemann_tre.figures import plotting as pl  # noqa: E402
+from riemann_tre.figures.animation import animate, euler_rotation, throw  # noqa: E402
 
 NAMES = ["fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig_dzhanibekov", "fig9",
          "fig10"]
@@ -192,7 +192,7 @@ def test_display_helpers():
     view = pl.show(fig, dpi=40)
     assert view._repr_png_()[:4] == b"\x89PNG"
     assert fig.number not in plt.get_fignums()  # detached from pyplot: displayed once
-    from riemann_tre.elliptic import F
+    from riemann_tre.integrals.carlson import F
 
     r = F(Parameters("12.54", "0.06", "-1e-3"), "0.3", dps=15)
     html = pl.show_result(r, "F(0.3)")._repr_html_()

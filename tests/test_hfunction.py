@@ -16,8 +16,8 @@ import pytest
 from helpers import agree
 
 from riemann_tre import DomainError, ParameterError, Parameters
-from riemann_tre.dzhanibekov import h0
-from riemann_tre.hfunction import (
+from riemann_tre.effects.dzhanibekov import h0
+from riemann_tre.hfunction.h import (
     M,
     bound_h1,
     bound_h1_corrected,

@@ -7,9 +7,9 @@ import pytest
 from helpers import agree
 
 from riemann_tre import Parameters, PrecisionError
-from riemann_tre.elliptic import F, gap_half_period
-from riemann_tre.integrate import Form, dx_over_x, integrate, omega
-from riemann_tre.paths import Circle, Segment
+from riemann_tre.geometry.paths import Circle, Segment
+from riemann_tre.integrals.carlson import F, gap_half_period
+from riemann_tre.integrals.quadrature import Form, dx_over_x, integrate, omega
 
 
 @pytest.mark.parametrize("dps", [15, 30, 60])

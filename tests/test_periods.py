@@ -7,10 +7,16 @@ import pytest
 from helpers import agree
 
 from riemann_tre import DomainError, Parameters
-from riemann_tre.curve import LOWER, UPPER
-from riemann_tre.cycles import delta, delta_tilde, homology_basis, intersection_number, sigma
-from riemann_tre.monodromy import c_loop, u_loop
-from riemann_tre.periods import (
+from riemann_tre.geometry.curve import LOWER, UPPER
+from riemann_tre.geometry.cycles import (
+    delta,
+    delta_tilde,
+    homology_basis,
+    intersection_number,
+    sigma,
+)
+from riemann_tre.integrals.monodromy import c_loop, u_loop
+from riemann_tre.integrals.periods import (
     chain_period,
     circle_period_trapezoid,
     delta_period,
@@ -19,13 +25,13 @@ from riemann_tre.periods import (
     sigma_period,
     sigma_period_by_path,
 )
-from riemann_tre.residues import (
+from riemann_tre.integrals.residues import (
     residue_at_infinity,
     residue_at_infinity_exact,
     residue_at_pole,
     residue_sum,
 )
-from riemann_tre.symbolic import k_series
+from riemann_tre.symbolic.prover import k_series
 
 RACKET = ("12.54", "0.06")
 

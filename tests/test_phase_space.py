@@ -8,10 +8,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from riemann_tre import ParameterError, Parameters
-from riemann_tre import phase_space as ps
-from riemann_tre.body import Body, c_from_momentum
-from riemann_tre.euler import integrate_body, period
-from riemann_tre.phase_space import (
+from riemann_tre.mechanics import phase_space as ps
+from riemann_tre.mechanics.body import Body, c_from_momentum
+from riemann_tre.mechanics.euler import integrate_body, period
+from riemann_tre.mechanics.phase_space import (
     boundary,
     c_from_point,
     dpsi_dphi,

@@ -1,4 +1,5 @@
-"""The figure renderers (riemann_tre.plotting): each figure renders, with the right structure."""
+"""The figure renderers (riemann_tre.figures.plotting): each figure renders, with the right
+structure."""
 
 from __future__ import annotations
 
@@ -13,9 +14,8 @@ import pytest  # noqa: E402
 from matplotlib.path import Path as MplPath  # noqa: E402
 
 from riemann_tre import DomainError, ParameterError, Parameters  # noqa: E402
-from riemann_tre import plotting as pl  # noqa: E402
-from riemann_tre.curve import LOWER, UPPER, principal_y  # noqa: E402
-from riemann_tre.plotting import (  # noqa: E402
+from riemann_tre.figures import plotting as pl  # noqa: E402
+from riemann_tre.figures.plotting import (  # noqa: E402
     DisplayScale,
     plot_domain_coloring,
     plot_fig3,
@@ -26,6 +26,7 @@ from riemann_tre.plotting import (  # noqa: E402
     plot_twist_map,
     save_figure,
 )
+from riemann_tre.geometry.curve import LOWER, UPPER, principal_y  # noqa: E402
 
 P_POSSIBLE = Parameters("12.54", "0.06", "-1e-3")  # oscillating, beta = 1/60
 P_IMPOSSIBLE = Parameters("12.54", "0.06", "0.01")  # rotating, beta = -1/6

@@ -1,4 +1,4 @@
-"""Paths and continuation of y with sheet tracking (convention of riemann_tre.curve)."""
+"""Paths and continuation of y with sheet tracking (convention of riemann_tre.geometry.curve)."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from riemann_tre import BranchPointError, DomainError, Parameters
-from riemann_tre.curve import LOWER, UPPER, lift, principal_y, quartic
-from riemann_tre.paths import Arc, Circle, Path, Segment
-from riemann_tre.surface import continue_stepwise, end_sheet, sheet_pieces
+from riemann_tre.geometry.curve import LOWER, UPPER, lift, principal_y, quartic
+from riemann_tre.geometry.paths import Arc, Circle, Path, Segment
+from riemann_tre.geometry.sheets import continue_stepwise, end_sheet, sheet_pieces
 
 
 def test_upper_sheet_is_positive_on_the_integration_interval():
@@ -103,7 +103,7 @@ def test_continuation_agrees_with_stepwise_root_chasing(a, b, cfrac, r_in, start
 
 def test_sympy_curve_is_the_numeric_quartic():
     """The exact representation (sympy) and the numeric one (mpmath) are the same polynomial."""
-    from riemann_tre.curve import sympy_curve
+    from riemann_tre.geometry.curve import sympy_curve
 
     cur = sympy_curve()
     p = Parameters("12.54", "0.06", "-0.001")

@@ -1,4 +1,4 @@
-"""Tests of riemann_tre.symbolic: exact sympy checks of the paper's closed-form identities.
+"""Tests of riemann_tre.symbolic.prover: exact sympy checks of the paper's closed-form identities.
 
 Every check is pinned to the outcome sympy actually reaches.  Outcomes other than "proven"
 are explained next to the test.  Deliberately wrong variants are pushed through the same
@@ -13,8 +13,20 @@ import mpmath
 import pytest
 import sympy as sp
 
-from riemann_tre import symbolic as S
-from riemann_tre.symbolic import NOT_PROVEN, OUTCOMES, PROVEN, UNDECIDED, a, b, beta, c, s, u, x
+from riemann_tre.symbolic import prover as S
+from riemann_tre.symbolic.prover import (
+    NOT_PROVEN,
+    OUTCOMES,
+    PROVEN,
+    UNDECIDED,
+    a,
+    b,
+    beta,
+    c,
+    s,
+    u,
+    x,
+)
 
 # ---------------------------------------------------------------------------------------
 # one test per check, pinned outcome

@@ -1,4 +1,5 @@
-"""The twist map of Fig. 7 (riemann_tre.twist): elliptic-integral grid against the Euler ODE."""
+"""The twist map of Fig. 7 (riemann_tre.mechanics.twist_map): elliptic-integral grid against the
+Euler ODE."""
 
 from __future__ import annotations
 
@@ -9,9 +10,9 @@ from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from riemann_tre import ParameterError
-from riemann_tre import twist as tw
-from riemann_tre.elliptic import F_double
-from riemann_tre.twist import (
+from riemann_tre.integrals.carlson import F_double
+from riemann_tre.mechanics import twist_map as tw
+from riemann_tre.mechanics.twist_map import (
     flight_time,
     initial_c,
     phase_curve,

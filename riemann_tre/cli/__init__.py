@@ -1,0 +1,1 @@
+"""The ``riemann-tre`` command line."""

@@ -1,0 +1,1 @@
+"""The foundation: precision, number conversion, results and errors."""

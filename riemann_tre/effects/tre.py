@@ -1,0 +1,431 @@
+r"""The tennis racket effect: the symmetric twist defect :math:`\epsilon_S` (Theorem 1,
+Proposition 1, Eq. 2-3).
+
+:math:`\epsilon_S` solves :math:`\Delta\phi_{a,b,c}(\epsilon) = F(\sin^2\epsilon) = 2\pi`.
+Because :math:`F` is strictly decreasing on :math:`(\max(0, \beta), 1]`, a solution exists iff
+:math:`F(\max(0,\beta)) > 2\pi` (always for ``c = 0``, where :math:`F(0^+) = +\infty`) and is
+then unique. For ``c > 0`` it may lie above :math:`|\beta|` (the region of Theorem 1, where the
+pole governs :math:`F`) or below it (where :math:`F(v^2)` is holomorphic in ``v`` and the
+theorem says nothing).
+
+The bounds of the paper, *exactly as printed*, are reported next to the solution:
+
+* Theorem 1: :math:`\arcsin\sqrt{|c/b|} < \epsilon_S < \arcsin\exp(-\pi\sqrt{ab} - m/2)`,
+  under :math:`|c| < b\exp(-2\pi\sqrt{ab} - m)`, :math:`m = M(1/2)`;
+* Proposition 1: :math:`|c/b| < u_S < \exp(-2\pi\sqrt{ab} + M(u_0))`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import flint
+import mpmath
+
+from riemann_tre.core.errors import NoSolutionError
+from riemann_tre.core.precision import resolve_dps, working_dps, working_prec
+from riemann_tre.core.result import Result
+from riemann_tre.geometry.params import Parameters
+from riemann_tre.integrals.carlson import BETA, F_arb, _consts, arb_to_mpf, regime, to_arb
+from riemann_tre.integrals.roots import Root, _Double, _Fail, _solve_fast, solve_F
+
+if TYPE_CHECKING:
+    import numpy as np
+
+_M_CACHE: dict[tuple[Any, ...], mpmath.mpf] = {}
+
+
+def M(u0: Any = "0.5") -> mpmath.mpf:
+    r""":math:`M(u_0) = \frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}} + 2\ln 2` (main text, before Th. 1).
+
+    At the current mpmath precision; the value is remembered per (``u0``, precision).
+    """
+    try:
+        key: tuple[Any, ...] | None = (type(u0), u0, mpmath.mp.prec)
+        got = _M_CACHE.get(key)  # type: ignore[arg-type]
+    except TypeError:  # an unhashable u0
+        key, got = None, None
+    if got is not None:
+        return got
+    v = mpmath.mpmathify(u0)
+    val = 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(1 - v) + 2 * mpmath.log(2)
+    if key is not None:
+        if len(_M_CACHE) > 256:
+            _M_CACHE.clear()
+        _M_CACHE[key] = val
+    return val
+
+
+def _two_pi() -> flint.arb:
+    return 2 * flint.arb.pi()
+
+
+@dataclass(frozen=True)
+class TwistSolution:
+    """The symmetric TRE solution and the paper's bounds evaluated at it."""
+
+    params: Parameters
+    epsilon: Result
+    u: Result
+    region: str  # "above |beta|" (Theorem 1's region) or "below |beta|"
+    bounds: dict[str, dict[str, Any]] = field(default_factory=dict)
+    evidence: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self, dps: int) -> dict[str, Any]:
+        from riemann_tre.core.result import json_number
+
+        return {
+            "epsilon": json_number(self.epsilon.value, dps),
+            "epsilon_error": mpmath.nstr(self.epsilon.error, 3),
+            "u": json_number(self.u.value, dps),
+            "u_error": mpmath.nstr(self.u.error, 3),
+            "region": self.region,
+            "bounds": {k: {kk: (json_number(vv, 12) if isinstance(vv, mpmath.mpf) else vv)
+                           for kk, vv in v.items()} for k, v in self.bounds.items()},
+            "evidence": {k: (json_number(v, 12) if isinstance(v, mpmath.mpf) else v)
+                         for k, v in self.evidence.items()},
+            "dps": dps,
+        }
+
+
+def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> TwistSolution:
+    r"""The symmetric twist defect :math:`\epsilon_S` with :math:`\Delta\phi(\epsilon_S) = 2\pi`.
+
+    Parameters
+    ----------
+    p : Parameters
+    dps : int, optional
+        Digits of :math:`\epsilon_S` (relative: the precision follows the size of the answer,
+        so :math:`\epsilon_S \approx 10^{-137}` still gets ``dps`` significant digits).
+    u0 : number
+        The :math:`u_0` of Proposition 1 (default 1/2, as in Theorem 1).
+
+    Raises
+    ------
+    NoSolutionError
+        When :math:`F(\max(0,\beta)) \le 2\pi`: even the largest twist leaves the handle short of
+        a full turn.
+
+    Examples
+    --------
+    >>> from riemann_tre.geometry.params import Parameters
+    >>> s = twist_defect(Parameters("20", "0.5", "-1e-12"), dps=20)
+    >>> print(mpmath.nstr(s.epsilon.value, 15))
+    5.83217712202431e-5
+    """
+    dps = resolve_dps(dps)
+    fast = _twist_fast(p, dps)
+    if fast is not None:
+        root, region = fast
+    else:
+        root, region = _twist_reference(p, dps)
+    with working_dps(dps):
+        u = root.u.value
+        eps = mpmath.asin(mpmath.sqrt(u))
+        # d eps / d u = 1 / (2 sqrt(u (1 - u))): propagate the enclosure radius
+        eps_err = root.u.error / (2 * mpmath.sqrt(u * (1 - u))) * (1 + mpmath.mpf(10) ** -5)
+        eps_r = Result(eps, eps_err, dps, root.u.method, True)
+        bounds = paper_bounds(p, u, eps, u0)
+    return TwistSolution(p, eps_r, root.u, region, bounds,
+                         {"F(max(0,beta)) > 2 pi": True, "monotone": "F' = -omega < 0 on the "
+                          "interval, so the solution is unique", "iterations": root.iterations})
+
+
+def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
+    """The original solution: existence and region decided in Arb at 20 digits, then
+    :func:`riemann_tre.integrals.roots.solve_F`. Raises :class:`NoSolutionError`."""
+    with working_dps(20):
+        beta = p.beta
+        absb = abs(beta)
+        Fmax_ball = (F_arb(p, 0 if p.regime == "rotating" else BETA)
+                     if p.regime != "separatrix" else None)
+        two_pi = _two_pi()
+        if Fmax_ball is not None and not Fmax_ball > two_pi:
+            fm = arb_to_mpf(Fmax_ball)[0]
+            raise NoSolutionError(
+                f"no symmetric twist: Delta phi is at most F(max(0, beta)) = {mpmath.nstr(fm, 8)}"
+                f" <= 2 pi for a = {p.a_in}, b = {p.b_in}, c = {p.c_in}"
+            )
+        above = True
+        if p.regime == "rotating":  # F(|beta|) > 2 pi; for |beta| >= 1 all of (0, 1) is below
+            above = absb < 1 and F_arb(p, to_arb(p.c_in) / to_arb(p.b_in)) > two_pi
+        if above:
+            lo = absb * (1 + mpmath.mpf(10) ** -15) if p.regime != "separatrix" else None
+            if lo is None or lo == 0:
+                lo = mpmath.exp(-4 * mpmath.pi * p.sqrt_ab - 50)
+                while not F_arb(p, lo) > two_pi:
+                    lo = lo**2
+            root = solve_F(p, _two_pi, lo, 1, "log", dps=dps)
+            region = "above |beta|"
+        else:
+            root = solve_F(p, _two_pi, 0, min(absb, mpmath.mpf(1)), "sqrt", dps=dps)
+            region = "below |beta|"
+    return root, region
+
+
+def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
+    r"""The region from double precision and a certified root (:func:`roots._solve_fast`).
+
+    ``None`` whenever the double-precision decision is not clear-cut or the fast root finder
+    defers; then :func:`_twist_reference` decides (and raises when there is no solution). A
+    certified root in the bracket proves existence and region by itself: :math:`F`
+    decreases, so :math:`F(u_S) = 2\pi` with :math:`u_S > |\beta|` means
+    :math:`F(|\beta|) > 2\pi`, and :math:`u_S > \max(0, \beta)` means
+    :math:`F(\max(0, \beta)) > 2\pi`.
+    """
+    reg = regime(p)
+    try:
+        G = _Double(p, 2 * math.pi, "log")
+        above = True
+        if reg == "rotating" and abs(G.beta) >= 1:
+            above = False  # c >= b: the whole interval (0, 1) lies below |beta|
+        elif reg == "rotating":
+            Fb = G.F(abs(G.beta))
+            if not (math.isfinite(Fb) and abs(Fb - 2 * math.pi) > 1e-6):
+                return None
+            above = Fb > 2 * math.pi
+    except (_Fail, ValueError, ZeroDivisionError, OverflowError):
+        return None
+    with working_prec(64):
+        k = _consts(p)
+        if reg == "separatrix":
+            lo = (-4 * flint.arb.pi() * (k.a * k.b).sqrt() - 50).exp()
+        else:
+            lo = abs(k.beta)
+            if above:  # as the reference: just above |beta|
+                lo = lo * (1 + flint.arb(2) ** -50)
+    if above:
+        root = _solve_fast(p, _two_pi, lo, 1, "log", dps)
+        return None if root is None else (root, "above |beta|")
+    hi = lo if lo < 1 else flint.arb(1)
+    root = _solve_fast(p, _two_pi, 0, hi, "sqrt", dps)
+    return None if root is None else (root, "below |beta|")
+
+
+def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> dict[str, dict[str, Any]]:
+    """Each bound of Theorem 1 and Proposition 1, as printed, evaluated at a solution.
+
+    The bounds are evaluated in Arb at the current mpmath precision (each transcendental
+    once, a few times faster than mpmath) and returned as mpmath numbers rounded from the
+    ball midpoints; the comparisons are made between those numbers, as before."""
+    u, eps = mpmath.mpmathify(u), mpmath.mpmathify(eps)
+    with working_prec(mpmath.mp.prec):
+        k = _consts(p)
+        pi = flint.arb.pi()
+        sab = (k.a * k.b).sqrt()
+        absc = abs(k.c)
+        absc_b = absc / k.b
+        m_half = _M_arb("0.5")
+        Mu0 = m_half if isinstance(u0, str) and u0 == "0.5" else _M_arb(u0)
+        two_pi_sab = -2 * pi * sab
+        vals = [absc, absc_b,
+                ((-pi * sab - m_half / 2).exp()).asin(),  # theorem 1, upper
+                # theorem 1, lower: arcsin sqrt|c/b|, capped at pi/2 when |beta| >= 1
+                (absc_b.sqrt().asin() if absc_b < 1 else pi / 2),
+                k.b * (two_pi_sab - m_half).exp(),  # theorem 1, hypothesis
+                k.b * (two_pi_sab - Mu0).exp(),  # proposition 1, hypothesis
+                (two_pi_sab + Mu0).exp(),  # proposition 1, upper
+                to_arb(u0)]
+        absc, absc_b, th1_upper, th1_lower, th1_bound, prop_bound, prop_upper, u0_m = (
+            arb_to_mpf(v)[0] for v in vals)
+    return {
+        "theorem1_hypothesis": {"statement": "|c| < b exp(-2 pi sqrt(ab) - m)",
+                                "holds": absc < th1_bound, "value": absc, "bound": th1_bound},
+        "theorem1_lower": {"statement": "arcsin sqrt|c/b| < eps_S", "holds": th1_lower < eps,
+                           "value": eps, "bound": th1_lower},
+        "theorem1_upper": {"statement": "eps_S < arcsin exp(-pi sqrt(ab) - m/2)",
+                           "holds": eps < th1_upper, "value": eps, "bound": th1_upper},
+        "proposition1_hypothesis": {"statement": "|c| < b exp(-2 pi sqrt(ab) - M(u0))",
+                                    "holds": absc < prop_bound, "value": absc,
+                                    "bound": prop_bound},
+        "proposition1_lower": {"statement": "|c/b| < u_S", "holds": absc_b < u,
+                               "value": u, "bound": absc_b},
+        "proposition1_upper": {"statement": "u_S < exp(-2 pi sqrt(ab) + M(u0))",
+                               "holds": u < prop_upper, "value": u, "bound": prop_upper},
+        "proposition1_interval": {"statement": "u_S in (|c/b|, u0)", "holds":
+                                  absc_b < u < u0_m, "value": u, "bound": u0_m},
+    }
+
+
+_M_ARB: dict[tuple[Any, ...], flint.arb] = {}
+
+
+def _M_arb(u0: Any) -> flint.arb:
+    """:func:`M` as an Arb ball at the current flint precision (remembered per precision)."""
+    try:
+        key: tuple[Any, ...] | None = (type(u0), u0, flint.ctx.prec)
+        got = _M_ARB.get(key)  # type: ignore[arg-type]
+    except TypeError:
+        key, got = None, None
+    if got is None:
+        two = flint.arb(2)
+        got = 2 * (1 + two.sqrt()).log() / (1 - to_arb(u0)).sqrt() + 2 * two.log()
+        if key is not None:
+            if len(_M_ARB) > 256:
+                _M_ARB.clear()
+            _M_ARB[key] = got
+    return got
+
+
+
+
+# ----------------------------------------------------------------------------------------
+# Vectorised double precision (plots and sweeps)
+# ----------------------------------------------------------------------------------------
+def _F_asym_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, t: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray]:
+    r""":math:`F \simeq (h_0 + K(u) - \ln u)/\sqrt{ab}` and its ``t``-derivative at
+    :math:`t = \ln u` for :math:`|\beta| \le u < 10^{-100}` (as
+    :meth:`riemann_tre.integrals.roots._Double._F_asym`); ``t = -inf`` gives the limit ``u ->
+    0``."""
+    import numpy as np
+
+    from riemann_tre.integrals.carlson import F_double
+
+    sab = np.sqrt(a * b)
+    h0 = sab * F_double(a, b, 0.0, 1e-30) + np.log(1e-30)
+    beta = -c / b
+    lb = np.log(np.abs(beta))
+    r = np.where(beta == 0, 0.0, np.sign(beta) * np.exp(lb - t))
+    w = np.sqrt(1 - r)
+    Kt = 2 * np.log((1 + np.sqrt(1 - beta)) / (1 + w)) - t
+    # u -> 0 (c > 0): K - ln u -> 2 ln(1 + sqrt(1 - beta)) - ln|beta|
+    Kt = np.where(np.isneginf(t), 2 * np.log(1 + np.sqrt(1 - beta)) - lb, Kt)
+    return (h0 + Kt) / sab, (-r / (w * (1 + w)) - 1) / sab
+
+
+def _F_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """:func:`riemann_tre.integrals.carlson.F_double`, with the asymptotic form below ``1e-100``."""
+    import numpy as np
+
+    from riemann_tre.integrals.carlson import F_double
+    from riemann_tre.integrals.roots import TINY_U
+
+    out = F_double(a, b, c, u)
+    k = np.flatnonzero(u < TINY_U)
+    if k.size:
+        out[k] = _F_asym_vec(a[k], b[k], c[k], np.log(u[k]))[0]
+    return out
+
+
+def _G_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, t: np.ndarray, log: bool
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    r"""``(G, G', G''/G')`` of :math:`G(t) = F(u(t)) - 2\pi` over arrays (as
+    :class:`riemann_tre.integrals.roots._Double`, with the asymptotic form below ``u = 1e-100``)."""
+    import numpy as np
+
+    from riemann_tre.integrals.carlson import F_double
+    from riemann_tre.integrals.roots import TINY_T
+
+    alpha, beta = -a / b, -c / b
+    if log:
+        asym = t < TINY_T
+        u = np.exp(np.where(asym, 0.5, t))
+    else:
+        u = t * t
+    Q = (u - beta) * (1 - u) * (u - alpha)
+    g = F_double(a, b, c, u) - 2 * np.pi
+    one_bu = 1 - b * u
+    if log:
+        d1 = -one_bu / b * np.sqrt(u / Q)
+        R = 1 - u * b / one_bu - 0.5 * (1 + u / (u - beta) - u / (1 - u) + u / (u - alpha))
+        k = np.flatnonzero(asym)
+        if k.size:
+            Fa, dFa = _F_asym_vec(a[k], b[k], c[k], t[k])
+            g[k], d1[k], R[k] = Fa - 2 * np.pi, dFa, 0.0
+    else:
+        d1 = -2 * one_bu / (b * np.sqrt(Q))
+        R = 2 * t * (-b / one_bu - 0.5 * (1 / (u - beta) - 1 / (1 - u) + 1 / (u - alpha)))
+    return g, d1, R
+
+
+def _halley_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, lo: np.ndarray, hi: np.ndarray,
+                t: np.ndarray, log: bool, scale: np.ndarray) -> np.ndarray:
+    """Vectorised safeguarded Halley iteration for the decreasing ``G`` on ``(lo, hi)``:
+    bisection wherever a step would leave the (shrinking) bracket. NaN where it fails."""
+    import numpy as np
+
+    lo, hi, t = lo.copy(), hi.copy(), t.copy()
+    active = np.ones(t.shape, dtype=bool)
+    for _ in range(200):
+        k = np.flatnonzero(active)
+        if k.size == 0:
+            break
+        tk = t[k]
+        g, d1, R = _G_vec(a[k], b[k], c[k], tk, log)
+        bad = ~(np.isfinite(g) & np.isfinite(d1) & (d1 < 0))
+        lo[k] = np.where(g > 0, tk, lo[k])
+        hi[k] = np.where(g < 0, tk, hi[k])
+        xn = -g / d1
+        den = 1 + 0.5 * xn * R
+        tn = tk + np.where(np.isfinite(R) & (den > 0.5), xn / den, xn)
+        out = ~((tn > lo[k]) & (tn < hi[k]))
+        tn = np.where(out, 0.5 * (lo[k] + hi[k]), tn)
+        step = np.abs(tn - tk)
+        t[k] = np.where(g == 0, tk, tn)
+        done = (g == 0) | (step <= 1e-9 * scale[k])
+        t[k[bad]] = np.nan
+        collapsed = (hi[k] - lo[k]) <= 1e-15 * np.maximum(scale[k], np.abs(tn))
+        t[k[collapsed & ~done]] = np.nan  # the bracket shrank to a point: no root inside
+        active[k[done | bad | collapsed]] = False
+    t[active] = np.nan
+    return t
+
+
+def twist_defect_double(a: Any, b: Any, c: Any) -> np.ndarray:
+    r"""Vectorised double-precision :math:`\epsilon_S` (:math:`\Delta\phi(\epsilon_S) = 2\pi`).
+
+    Arguments broadcast as numpy arrays. The same regions as :func:`twist_defect`: above
+    :math:`|\beta|` a safeguarded Halley iteration in :math:`\ln u` on
+    :func:`riemann_tre.integrals.carlson.F_double` (its asymptotic form where ``u`` underflows, so
+    :math:`\epsilon_S \approx 10^{-300}` is still found), below :math:`|\beta|` in
+    :math:`\sqrt u`. NaN where there is no solution (:math:`F(\max(0,\beta)) \le 2\pi`) or
+    the parameters are not admissible. Agrees with :func:`twist_defect` to about
+    :math:`10^{-15}\sqrt{ab}` relative (``tests/test_fast_paths.py``).
+
+    Examples
+    --------
+    >>> print(f"{float(twist_defect_double(20, 0.5, -1e-12)):.12e}")
+    5.832177122024e-05
+    >>> twist_defect_double([12.54, 1.0, 1.0], [0.06, 0.06, 0.5], [-1e-3, 0.05, 0.4])
+    array([0.15793656, 0.55701666,        nan])
+    """
+    import numpy as np
+
+    a, b, c = (np.array(v, dtype=float) for v in np.broadcast_arrays(a, b, c))
+    shape = a.shape
+    a, b, c = a.ravel(), b.ravel(), c.ravel()
+    out = np.full(a.shape, np.nan)
+    with np.errstate(all="ignore"):
+        ok = (a > 0) & (b > 0) & (b < 1) & (c > -b) & (c < a)
+        beta = -c / b
+        absb = np.abs(beta)
+        two_pi = 2 * np.pi
+        osc, rot, sep = ok & (c < 0), ok & (c > 0), ok & (c == 0)
+        F_lo = _F_vec(a, b, c, np.where(osc, beta, 0.0))
+        F_absb = _F_vec(a, b, c, absb)
+        exists = sep | ((osc | rot) & (F_lo > two_pi))
+        below = exists & rot & ~(F_absb > two_pi)
+        above = exists & ~below
+        sab = np.sqrt(a * b)
+        k = np.flatnonzero(above)
+        if k.size:
+            lo = np.where(sep[k], -4 * np.pi * sab[k] - 50, np.log(absb[k]) + 1e-15)
+            hi = np.zeros(k.size)
+            t0 = np.clip(1.386 - two_pi * sab[k], lo, hi)
+            t0 = np.where((t0 > lo) & (t0 < hi), t0, 0.5 * (lo + hi))
+            t = _halley_vec(a[k], b[k], c[k], lo, hi, t0, True, np.ones(k.size))
+            out[k] = np.arcsin(np.exp(t / 2))
+        k = np.flatnonzero(below)
+        if k.size:
+            hi = np.sqrt(absb[k])
+            lo = np.zeros(k.size)
+            v = _halley_vec(a[k], b[k], c[k], lo, hi, 0.5 * hi, False, hi)
+            out[k] = np.arcsin(v)
+    out = out.reshape(shape)
+    return out if out.ndim else out[()]
+
+
+__all__ = ["M", "TwistSolution", "twist_defect", "twist_defect_double", "paper_bounds"]

@@ -1,0 +1,1 @@
+"""Figures in the paper's style, notebook views and the animation."""

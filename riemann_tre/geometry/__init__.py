@@ -1,0 +1,1 @@
+"""The two-sheet Riemann surface of omega: parameters, curve, paths, sheets, cycles."""

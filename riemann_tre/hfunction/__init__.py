@@ -1,0 +1,1 @@
+"""The h-function of Sup. Sec. III and its bounds."""

@@ -1,0 +1,1 @@
+"""Integrals of omega: quadrature, Carlson/AGM closed forms, periods, residues, monodromy, roots."""

@@ -1,0 +1,464 @@
+r"""Closed forms of the integrals of :math:`\omega` through Carlson's :math:`R_F` and :math:`R_J`.
+
+Reduction of :math:`F(u) = \int_u^1 \omega` (Eq. 5)
+-----------------------------------------------------
+The Moebius map :math:`x = (u + s)/(1 + s)` sends :math:`s \in [0, \infty)` onto
+:math:`x \in [u, 1)`. With :math:`q_r = (u - r)/(1 - r)` for the three other branch points
+:math:`r \in \{0, \beta, \alpha\}`,
+
+.. math::
+
+    1 - x = \frac{1-u}{1+s},\qquad x - r = (1 - r)\frac{s + q_r}{1 + s},\qquad
+    \frac{dx}{y} = C\,\frac{ds}{\sqrt{(s+q_0)(s+q_\beta)(s+q_\alpha)}},\quad
+    C = \sqrt{\frac{1-u}{(1-\beta)(1-\alpha)}},
+
+and :math:`x = 1 - (1-u)/(1+s)`. With
+:math:`R_F(x,y,z) = \tfrac12\int_0^\infty \frac{dt}{\sqrt{(t+x)(t+y)(t+z)}}` and
+:math:`R_J(x,y,z,p) = \tfrac32\int_0^\infty \frac{dt}{(t+p)\sqrt{(t+x)(t+y)(t+z)}}`:
+
+.. math::
+    :label: F-carlson
+
+    F(u) = C\left[\frac{2(1-b)}{b} R_F(q_0, q_\beta, q_\alpha)
+                 + \frac{2}{3}(1-u)\, R_J(q_0, q_\beta, q_\alpha, 1)\right].
+
+Half period over the gap between :math:`\beta` and 0
+-----------------------------------------------------
+For adjacent roots :math:`r_1 < r_2` (:math:`\{r_1, r_2\} = \{0, \beta\}`) the map
+:math:`x = (r_1 + r_2 s)/(1+s)` gives, with :math:`D = \sqrt{(1-r_2)(r_2-\alpha)}`,
+:math:`p_\alpha = (r_1-\alpha)/(r_2-\alpha)`, :math:`p_1 = (1-r_1)/(1-r_2)`,
+
+.. math::
+    :label: S-carlson
+
+    S = \int_{r_1}^{r_2}\frac{1}{b}\frac{1-bx}{\sqrt{|P(x)|}}dx
+      = \frac{2(1 - b r_2)}{b D} R_F(0, p_\alpha, p_1)
+        + \frac{2(r_2 - r_1)}{3 D} R_J(0, p_\alpha, p_1, 1),
+
+which tends to :math:`\pi/\sqrt{ab}` as :math:`c \to 0` (:math:`R_F(0,1,1) = \pi/2`).
+
+The arbitrary-precision evaluation runs in Arb balls (python-flint) from the exact decimal
+inputs, so the returned error is a rigorous bound. Complete integrals (:math:`S`, and
+:math:`F` from a branch point: :math:`F(\beta)`, :math:`F(0)` for ``c > 0``) use one
+arithmetic-geometric mean for both :math:`R_F` and :math:`R_J` (:func:`complete_rf_rj`).
+:func:`F_double` evaluates :eq:`F-carlson` with scipy over numpy arrays.
+"""
+
+from __future__ import annotations
+
+import re
+from fractions import Fraction
+from typing import TYPE_CHECKING, Any
+
+import flint
+import mpmath
+from mpmath.libmp import from_man_exp
+
+from riemann_tre.core.errors import DomainError, PrecisionError
+from riemann_tre.core.precision import resolve_dps, working_dps
+from riemann_tre.core.result import Result
+from riemann_tre.geometry.params import Parameters, to_mpf
+
+if TYPE_CHECKING:  # numpy is imported by the double-precision functions only (CLI start-up)
+    import numpy as np
+
+arb = flint.arb
+acb = flint.acb
+
+
+def to_arb(x: Any) -> flint.arb:
+    """An Arb ball containing the exact value of ``x`` (decimal strings are enclosed exactly)."""
+    if isinstance(x, flint.arb):
+        return x
+    if isinstance(x, str):
+        return arb(x.strip())
+    if isinstance(x, int):
+        return arb(x)
+    if hasattr(x, "numerator") and hasattr(x, "denominator") and not isinstance(x, float):
+        return arb(int(x.numerator)) / int(x.denominator)
+    return _mpf_to_arb(to_mpf(x))
+
+
+def _mpf_to_arb(v: mpmath.mpf) -> flint.arb:
+    """Exact conversion (``mpf.man_exp`` drops the sign, so read the raw tuple)."""
+    sign, man, exp, _ = v._mpf_
+    if not man:
+        return arb(0)
+    return arb((-int(man) if sign else int(man), int(exp)))
+
+
+def arb_to_mpf(x: flint.arb) -> tuple[mpmath.mpf, mpmath.mpf]:
+    """The midpoint and radius of a ball as mpmath numbers."""
+    m, e = x.mid().man_exp()
+    rm, re_ = x.rad().man_exp()
+    # = mpmath.ldexp(int(m), int(e)) (round to nearest at the current precision), 3x cheaper
+    pr = mpmath.mp._prec_rounding
+    make = mpmath.mp.make_mpf
+    return (make(from_man_exp(int(m), int(e), *pr)), make(from_man_exp(int(rm), int(re_), *pr)))
+
+
+def _rf(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
+    return acb.elliptic_rf(acb(x), acb(y), acb(z)).real
+
+
+def _rj(x: flint.arb, y: flint.arb, z: flint.arb, p: flint.arb) -> flint.arb:
+    return acb.elliptic_rj(acb(x), acb(y), acb(z), acb(p)).real
+
+
+def _param_key(p: Parameters) -> tuple[Any, ...] | None:
+    """A hashable key for the exact inputs of ``p`` (``None`` if they are not hashable)."""
+    key = (type(p.a_in), p.a_in, type(p.b_in), p.b_in, type(p.c_in), p.c_in)
+    try:
+        hash(key)
+    except TypeError:
+        return None
+    return key
+
+
+_CACHE_MAX = 512
+
+
+def _remember(cache: dict[Any, Any], key: Any, value: Any) -> Any:
+    if len(cache) >= _CACHE_MAX:
+        cache.clear()
+    cache[key] = value
+    return value
+
+
+class _Consts:
+    """The Arb balls of ``a, b, c`` and of the parameter-only pieces of Eq. :eq:`F-carlson` at
+    one precision. Built once per (parameters, precision) by :func:`_consts`: parsing three
+    decimal strings and the five operations below cost as much as an elliptic integral at low
+    precision. Each ball is the result of exactly the operations :func:`F_arb` used to repeat
+    at every call, so the values are bit for bit the same."""
+
+    __slots__ = ("a", "b", "c", "alpha", "beta", "one_alpha", "one_beta", "prod", "k1")
+
+    def __init__(self, p: Parameters) -> None:
+        a, b, c = to_arb(p.a_in), to_arb(p.b_in), to_arb(p.c_in)
+        self.a, self.b, self.c = a, b, c
+        self.alpha, self.beta = -a / b, -c / b
+        self.one_alpha, self.one_beta = 1 - self.alpha, 1 - self.beta
+        self.prod = self.one_beta * self.one_alpha
+        self.k1 = 2 * (1 - b) / b
+
+
+_CONSTS: dict[Any, _Consts] = {}
+
+
+def _consts(p: Parameters) -> _Consts:
+    """:class:`_Consts` of ``p`` at the current flint (and mpmath) precision, cached."""
+    pk = _param_key(p)
+    if pk is None:
+        return _Consts(p)
+    # mpmath's precision is part of the key: to_arb rounds mpmath inputs at mpmath's precision
+    key = (pk, flint.ctx.prec, mpmath.mp.prec)
+    got = _CONSTS.get(key)
+    if got is None:
+        got = _remember(_CONSTS, key, _Consts(p))
+    return got
+
+
+def params_arb(p: Parameters) -> tuple[flint.arb, flint.arb, flint.arb]:
+    """``(a, b, c)`` as Arb balls from the exact inputs."""
+    k = _consts(p)
+    return k.a, k.b, k.c
+
+
+#: Pass as ``u`` to mean exactly :math:`u = \beta` (then :math:`q_\beta = 0` exactly; a ball
+#: around :math:`\beta` would lose half its digits to the square-root singularity there).
+BETA = "beta"
+
+
+def F_arb(p: Parameters, u: Any) -> flint.arb:
+    r""":math:`F(u)` as an Arb ball at the current flint precision (Eq. :eq:`F-carlson`).
+
+    ``u`` may be :data:`BETA` for the complete integral from the branch point :math:`\beta`.
+    """
+    k = _consts(p)
+    at_beta = isinstance(u, str) and u == BETA
+    u = k.beta if at_beta else to_arb(u)
+    return _F_ball(k, u, at_beta)
+
+
+_ONE = acb(1)
+
+
+def _F_ball(k: _Consts, u: flint.arb, at_beta: bool = False) -> flint.arb:
+    """Eq. :eq:`F-carlson` at the ball ``u`` (``at_beta``: ``u`` is beta, ``q_beta = 0``).
+
+    From a branch point (``u = beta`` or an exact ``u = 0``) the integral is complete and
+    :func:`complete_rf_rj` (one AGM iteration) replaces Carlson's duplication."""
+    one_u = 1 - u
+    qa = (u - k.alpha) / k.one_alpha
+    C = (one_u / k.prod).sqrt()
+    if at_beta or u.is_zero():
+        # R_F(q0, 0, qa) with q0 = beta, or R_F(0, qb, qa) at u = 0 (symmetric functions)
+        y = u if at_beta else (u - k.beta) / k.one_beta
+        got = complete_rf_rj(y, qa, arb(1))
+        if got is not None:
+            return C * (k.k1 * got[0] + 2 * one_u / 3 * got[1])
+    q0, qb = acb(u), acb(0) if at_beta else acb((u - k.beta) / k.one_beta)
+    return C * (k.k1 * acb.elliptic_rf(q0, qb, acb(qa)).real
+                + 2 * one_u / 3 * acb.elliptic_rj(q0, qb, acb(qa), _ONE).real)
+
+
+def complete_rf_rj(y: flint.arb, z: flint.arb, p: flint.arb
+                   ) -> tuple[flint.arb, flint.arb] | None:
+    r"""The complete Carlson integrals :math:`R_F(0, y, z)` and :math:`R_J(0, y, z, p)` by one
+    arithmetic-geometric mean, rigorously; ``None`` unless ``y, z, p > 0`` for certain.
+
+    With :math:`a_0 = \sqrt z`, :math:`g_0 = \sqrt y`, :math:`p_0 = \sqrt p`, :math:`Q_0 = 1`
+    and (DLMF 19.8.6-19.8.8, homogeneous form)
+
+    .. math::
+
+        a_{n+1} = \tfrac12(a_n + g_n),\quad g_{n+1} = \sqrt{a_ng_n},\quad
+        p_{n+1} = \frac{p_n^2 + a_ng_n}{2p_n},\quad
+        \varepsilon_n = \frac{p_n^2 - a_ng_n}{p_n^2 + a_ng_n},\quad
+        Q_{n+1} = \tfrac12 Q_n\varepsilon_n,
+
+    :math:`R_F(0,y,z) = \pi/(2M)` and :math:`R_J(0,y,z,p) = 3\pi\sum_n Q_n/(4pM)`,
+    :math:`M = \lim a_n = \lim g_n`. Both converge quadratically: about 12 steps at 1000
+    digits, where this is 20-30 times faster than Arb's :math:`R_J`. Enclosures:
+    :math:`g_n \le M \le a_n` (:math:`n \ge 1`), and since :math:`|\varepsilon_n| < 1`
+    (all :math:`p_n, a_ng_n > 0`), :math:`|Q_{n+1}| \le |Q_n|/2`, so the tail of the sum is
+    at most the last term.
+    """
+    if not (y > 0 and z > 0 and p > 0):
+        return None
+    tol = arb((1, -flint.ctx.prec))
+    a, g, pn = z.sqrt(), y.sqrt(), p.sqrt()
+    Q, S = arb(1), arb(1)
+    for _ in range(4 * flint.ctx.prec.bit_length() + 64):
+        ag = a * g
+        p2 = pn * pn
+        den = p2 + ag
+        Q = Q * ((p2 - ag) / den) / 2
+        pn = den / (2 * pn)
+        S = S + Q
+        a, g = (a + g) / 2, ag.sqrt()
+        if abs((a - g).mid()) <= tol * a.mid() and abs(Q.mid()) <= tol * abs(S.mid()):
+            break
+    else:
+        return None
+    M = a.union(g)
+    pi = arb.pi()
+    return pi / (2 * M), 3 * pi * (S + arb(0, abs(Q).upper())) / (4 * p * M)
+
+
+def _density_ball(k: _Consts, u: flint.arb) -> flint.arb:
+    """``(1 - b u) / (b sqrt(P(u)))``, as :func:`omega_density_arb`, from :class:`_Consts`."""
+    P = u * (u - k.beta) * (1 - u) * (u - k.alpha)
+    return (1 - k.b * u) / (k.b * P.sqrt())
+
+
+def omega_density_arb(p: Parameters, u: Any) -> flint.arb:
+    r"""The density :math:`(1 - bu)/(b\sqrt{P(u)})` of :math:`\omega` at real ``u`` in the
+    interval where :math:`P > 0`; :math:`F'(u) = -` this."""
+    return _density_ball(_consts(p), to_arb(u))
+
+
+def gap_half_period_arb(p: Parameters) -> flint.arb:
+    """The half period :math:`S` over the gap between :math:`\\beta` and 0 (Eq. :eq:`S-carlson`)."""
+    k = _consts(p)
+    b, alpha, beta = k.b, k.alpha, k.beta
+    zero = arb(0)
+    r1, r2 = (beta, zero) if regime(p) == "rotating" else (zero, beta)
+    D = ((1 - r2) * (r2 - alpha)).sqrt()
+    pa, p1 = (r1 - alpha) / (r2 - alpha), (1 - r1) / (1 - r2)
+    got = complete_rf_rj(pa, p1, arb(1))
+    rf, rj = got if got is not None else (_rf(zero, pa, p1), _rj(zero, pa, p1, arb(1)))
+    return 2 * (1 - b * r2) / (b * D) * rf + 2 * (r2 - r1) / (3 * D) * rj
+
+
+def _lower_end(p: Parameters) -> mpmath.mpf:
+    return max(mpmath.mpf(0), p.beta)
+
+
+class _Info:
+    """Precision-independent facts about ``p``, computed once (at 60 digits, as before)."""
+
+    __slots__ = ("regime", "lo", "lo_float")
+
+    def __init__(self, p: Parameters) -> None:
+        with mpmath.workdps(60):
+            self.regime = p.regime
+            self.lo = _lower_end(p)
+        # a float strictly above the lower end (0.0 when the lower end is 0; kept away from
+        # the subnormal range, where float() loses its relative accuracy)
+        self.lo_float = max(float(self.lo) * (1 + 1e-9), 1e-290) if self.lo > 0 else 0.0
+
+
+_INFO: dict[Any, _Info] = {}
+
+
+def _info(p: Parameters) -> _Info:
+    pk = _param_key(p)
+    if pk is None:
+        return _Info(p)
+    got = _INFO.get(pk)
+    if got is None:
+        got = _remember(_INFO, pk, _Info(p))
+    return got
+
+
+def regime(p: Parameters) -> str:
+    """``p.regime``, cached (the property converts ``c`` at 60 digits at every call)."""
+    return _info(p).regime
+
+
+#: Decimal literals that ``float`` and ``mpmath.mpf`` read the same way.
+_DECIMAL = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+
+
+def _as_float(x: Any) -> float | None:
+    """``float(x)`` for the inputs that ``to_mpf`` reads the same way, else ``None``."""
+    if isinstance(x, bool):
+        return None
+    if isinstance(x, str):
+        return float(x) if _DECIMAL.fullmatch(x) is not None else None
+    if isinstance(x, int | float | Fraction | mpmath.mpf):
+        try:
+            return float(x)
+        except OverflowError:
+            return None
+    return None
+
+
+def _clearly_inside(info: _Info, u: Any) -> bool:
+    """True when ``u`` is certainly in ``(max(0, beta), 1)`` (a float test with a margin far
+    above rounding); False means "decide at 60 digits", never "outside"."""
+    if isinstance(u, int) and not isinstance(u, bool):
+        return u == 1 or (u == 0 and info.regime == "rotating")
+    fu = _as_float(u)
+    # float() rounds monotonically: fu > lo_float >= lo(1 + 1e-9) > lo and fu < 1 imply u < 1
+    return fu is not None and info.lo_float < fu < 1.0
+
+
+def check_u(p: Parameters, u: Any) -> None:
+    """Raise :class:`DomainError` unless ``max(0, beta) <= u <= 1`` (``u > 0`` when ``c = 0``)."""
+    if isinstance(u, str) and u == BETA:
+        if regime(p) == "separatrix":
+            raise DomainError("u = beta = 0 is the pole of omega on the separatrix")
+        return
+    info = _info(p)
+    if _clearly_inside(info, u):
+        return
+    with mpmath.workdps(60):
+        uu = to_mpf(u, "u")
+        lo = info.lo
+        ok = lo <= uu <= 1 and not (info.regime == "separatrix" and uu == 0)
+    if not ok:
+        lo_s = "0" if info.regime != "oscillating" else f"|beta| = {mpmath.nstr(lo, 8)}"
+        raise DomainError(
+            f"u = {u} is outside the real domain of F: need {lo_s} <= u <= 1"
+            + (" and u > 0 on the separatrix c = 0" if info.regime == "separatrix" else "")
+        )
+
+
+_POW10: dict[tuple[int, int], mpmath.mpf] = {}
+
+
+def pow10_neg(dps: int) -> mpmath.mpf:
+    """``mpmath.mpf(10) ** -dps`` at the current mpmath precision (cached: it is the tolerance
+    of every result)."""
+    key = (dps, mpmath.mp.prec)
+    got = _POW10.get(key)
+    if got is None:
+        got = _remember(_POW10, key, mpmath.mpf(10) ** (-dps))
+    return got
+
+
+def _ball_result(ball: flint.arb, dps: int, method: str) -> Result:
+    mid, rad = arb_to_mpf(ball)
+    if not ball.is_finite():
+        raise PrecisionError(f"{method}: the Arb enclosure is not finite")
+    tol = pow10_neg(dps) * max(1, abs(mid))
+    if rad > tol:
+        raise PrecisionError(
+            f"{method}: Arb radius {mpmath.nstr(rad, 3)} exceeds the tolerance for {dps} digits"
+        )
+    return Result(mid, rad, dps, method, True)
+
+
+def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
+    r""":math:`F_{a,b,c}(u) = \int_u^1 \omega` for real ``u`` (Eq. 5), rigorous.
+
+    Parameters
+    ----------
+    p : Parameters
+    u : number or BETA
+        ``max(0, beta) <= u <= 1``; exact decimal strings are honoured; :data:`BETA` means
+        the branch point :math:`\beta` itself (the complete integral).
+    dps : int, optional
+
+    Returns
+    -------
+    Result
+        ``value`` with a rigorous ``error`` (Arb radius), ``method="carlson-arb"``.
+
+    Examples
+    --------
+    >>> from riemann_tre.geometry.params import Parameters
+    >>> r = F(Parameters("12.54", "0.06", "-0.001"), "0.3", dps=20)
+    >>> print(mpmath.nstr(r.value, 20), r.rigorous)
+    2.7075141973906628493 True
+    """
+    dps = resolve_dps(dps)
+    check_u(p, u)
+    with working_dps(dps):
+        return _ball_result(F_arb(p, u), dps, "carlson-arb")
+
+
+def gap_half_period(p: Parameters, *, dps: int | None = None) -> Result:
+    r"""The half period :math:`S` over the gap between :math:`\beta` and 0, rigorous.
+
+    Also defined at :math:`c = 0`, where it is :math:`\pi/\sqrt{ab}` (the residue limit).
+    """
+    dps = resolve_dps(dps)
+    with working_dps(dps):
+        return _ball_result(gap_half_period_arb(p), dps, "carlson-arb")
+
+
+def F_double(a: Any, b: Any, c: Any, u: Any) -> np.ndarray:
+    """Vectorised double-precision :math:`F(u)` (Eq. :eq:`F-carlson`) with scipy's Carlson
+    functions; arguments broadcast as numpy arrays. No domain checks: NaN outside."""
+    import numpy as np
+    from scipy.special import elliprf, elliprj
+
+    a, b, c, u = (np.asarray(v, dtype=float) for v in (a, b, c, u))
+    alpha, beta = -a / b, -c / b
+    q0, qb, qa = u, (u - beta) / (1 - beta), (u - alpha) / (1 - alpha)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        C = np.sqrt((1 - u) / ((1 - beta) * (1 - alpha)))
+        return C * (2 * (1 - b) / b * elliprf(q0, qb, qa)
+                    + 2 * (1 - u) / 3 * elliprj(q0, qb, qa, 1.0))
+
+
+
+
+def delta_phi_double(a: Any, b: Any, c: Any, eps: Any) -> np.ndarray:
+    r"""Vectorised double-precision :math:`\Delta\phi(\epsilon) = F(\sin^2\epsilon)` (Eq. 3).
+
+    Arguments broadcast as numpy arrays (as :func:`F_double`). NaN where
+    :math:`\epsilon` is outside the domain of :func:`riemann_tre.effects.deltaphi.delta_phi`:
+    :math:`\arcsin\sqrt{\max(0,\beta)} \le \epsilon \le \pi/2`, and :math:`\epsilon > 0` on the
+    separatrix.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> print(np.round(delta_phi_double(12.54, 0.06, 0.001, [0.01, 0.1]), 8))
+    [7.57486761 6.11009355]
+    """
+    import numpy as np
+
+    a, b, c, eps = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (a, b, c, eps)))
+    u = np.sin(eps) ** 2
+    beta = -c / b
+    ok = (eps >= 0) & (eps <= np.pi / 2) & (u >= np.maximum(beta, 0)) & ~((c == 0) & (u == 0))
+    out = np.full(u.shape, np.nan)
+    if ok.any():
+        out[ok] = F_double(a[ok], b[ok], c[ok], u[ok])
+    return out if out.ndim else out[()]

@@ -1,0 +1,164 @@
+r"""Monodromy: continuation of :math:`F(u)` around loops in ``u`` and of the periods around a
+loop of the parameter ``c`` (Picard-Lefschetz).
+
+u-loop (main text after Fig. 3; Sup. Sec. III)
+----------------------------------------------
+Continue :math:`F(u) = \int_u^1\omega` while :math:`u = r e^{2\pi i t}`. Since
+:math:`dF/du = -\omega/du`, the jump after the loop is :math:`-\int_{\text{loop}}\omega`, computed
+by integrating along the loop with sheet tracking. For :math:`|\beta| < r < 1` the loop is the
+cycle :math:`\delta`: the jump is :math:`-\oint_\delta\omega = -2\pi i k`, so
+:math:`F(u) + k\ln u` returns (Picard-Lefschetz: :math:`\gamma \mapsto \gamma - \delta` for the
+counter-clockwise :math:`\delta`, i.e. :math:`\gamma + \delta` for the clockwise one). For
+:math:`r < |\beta|` (``c > 0``) one turn ends on the other sheet, with jump
+:math:`2(F(0) - F(r))` that vanishes as :math:`r \to 0` (no logarithm); two turns give
+:math:`-\oint_{\tilde\delta}\omega = 0`, so :math:`F(v^2)` is single-valued in ``v`` (Lemma,
+Sup. Sec. III).
+
+c-loop
+------
+Let :math:`c(t) = c_0 e^{2\pi i t}`, so :math:`\beta(t)` circles 0 once. The period over
+:math:`\delta` (a circle of radius :math:`\rho`, :math:`|\beta| < \rho < \min(1,|\alpha|)`) is
+continued trivially. The path of :math:`\sigma` from the branch point :math:`e(t)`
+(:math:`0` for :math:`c_0 > 0`, :math:`\beta(t)` for :math:`c_0 < 0`) to 1 is deformed
+continuously so that it never meets a cut: along the ray of angle :math:`t` turns (opposite to
+:math:`\beta` when :math:`c_0 > 0`, through it when :math:`c_0 < 0`) out to radius :math:`\rho`,
+clockwise along :math:`|x| = \rho` back to angle 0, then along :math:`[\rho, 1]`. At
+:math:`t = 1` the path has gained one clockwise turn round :math:`\delta`. The monodromy matrix
+``M`` (on the period vector :math:`(\Pi_\delta, \Pi_\sigma)`) is recovered by solving
+:math:`\Pi(1) = M\,\Pi(0)` over the integers.
+
+The Picard-Lefschetz formula for a curve (complex dimension :math:`n = 1`; Arnold, Gusein-Zade,
+Varchenko) is :math:`T(\gamma) = \gamma + (-1)^{n(n+1)/2}\langle\gamma,\delta\rangle\delta
+= \gamma - \langle\gamma,\delta\rangle\delta` for one simple loop of a Morse parameter. One turn
+of ``c`` about 0 is a *full* twist of the colliding pair :math:`\beta, 0`: the local model
+:math:`y^2 = x(x-\beta) = (x - \beta/2)^2 - \beta^2/4` has the Morse parameter
+:math:`\varepsilon = \beta^2/4`, which turns twice. The prediction is therefore
+:math:`T^2(\gamma) = \gamma - 2\langle\gamma,\delta\rangle\delta`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import mpmath
+
+from riemann_tre.core.errors import DomainError
+from riemann_tre.core.precision import resolve_dps, working_dps
+from riemann_tre.geometry.cycles import default_delta_radius, delta, intersection_number, sigma
+from riemann_tre.geometry.params import Parameters
+from riemann_tre.geometry.paths import Arc, Path, Segment
+from riemann_tre.integrals.carlson import F
+from riemann_tre.integrals.periods import circle_period_trapezoid, delta_period
+from riemann_tre.integrals.quadrature import integrate, omega
+
+
+def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None) -> dict[str, Any]:
+    r"""Continue :math:`F` once (or ``turns`` times) round :math:`|u| = r` from :math:`u = r`.
+
+    Returns ``jump`` (:math:`F(re^{2\pi i\,turns}) - F(r)` by integration along the loop),
+    ``end_sheet``, and for :math:`r > |\beta|`: ``period`` (closed form
+    :math:`\oint_\delta\omega`), ``difference`` = jump + turns * period (0 by Picard-Lefschetz)
+    and ``log_return`` = :math:`[F + k\ln u]_{\text{end}} - [F + k\ln u]_{\text{start}}`; for
+    :math:`r < |\beta|`: ``closed_form`` = :math:`2(F(0) - F(r))` (one turn) or 0 (two turns).
+    """
+    dps = resolve_dps(dps)
+    with working_dps(dps):
+        r = mpmath.mpmathify(radius)
+        if not 0 < r < min(mpmath.mpf(1), abs(p.alpha)):
+            raise DomainError(f"the loop radius must satisfy 0 < r < min(1, |alpha|), got {radius}")
+        if abs(abs(p.beta) - r) < mpmath.mpf(10) ** (-dps // 2):
+            raise DomainError(f"the loop |u| = {radius} passes through the branch point beta")
+    loop = Arc(0, radius, 0, turns)
+    along = integrate(p, omega(p), loop, dps=dps)
+    out: dict[str, Any] = {"radius": radius, "turns": turns}
+    with working_dps(dps):
+        jump = -along.value
+        out["jump"], out["error"], out["end_sheet"] = jump, along.error, along.extra["end_sheet"]
+        if r > abs(p.beta):
+            per = delta_period(p, dps=dps)
+            k = per.value / (2j * mpmath.pi)
+            out["period"] = per.value
+            out["difference"] = jump + turns * per.value
+            out["log_return"] = jump + k * 2j * mpmath.pi * turns
+        else:
+            if p.regime != "rotating":
+                raise DomainError("inside |beta| the loop is defined for c > 0 only")
+            # One turn collapses onto [0, r] travelled on both sheets: jump = 2 (F(0) - F(r));
+            # an even number of turns is a multiple of delta-tilde, whose period is 0.
+            if turns == 1:
+                out["closed_form"] = 2 * (F(p, 0, dps=dps).value - F(p, radius, dps=dps).value)
+            elif turns % 2 == 0:
+                out["closed_form"] = mpmath.mpf(0)
+            if "closed_form" in out:
+                out["difference"] = jump - out["closed_form"]
+    return out
+
+
+def _sigma_path(p: Parameters, beta_t: Any, t: Any, rho: Any, rotating: bool) -> Path:
+    """The deformed half of sigma at parameter ``t`` of the c-loop (module docstring)."""
+    direction = mpmath.expjpi(2 * t)
+    start = 0 if rotating else beta_t
+    r0 = 0 if rotating else abs(beta_t)
+    pieces: list[Any] = [Segment(start, rho * direction)] if r0 < rho else []
+    if t != 0:
+        pieces.append(Arc(0, rho, t, 0))
+    pieces.append(Segment(rho, 1))
+    return Path(pieces)
+
+
+def c_loop(p: Parameters, steps: int = 12, *, dps: int | None = None,
+           radius: Any = None) -> dict[str, Any]:
+    r"""Continue :math:`(\Pi_\delta, \Pi_\sigma)` while :math:`c` turns once round 0.
+
+    Returns ``matrix`` (the integer monodromy matrix), ``raw`` (the real solution before
+    rounding), ``residual`` (max distance to the nearest integers), ``predicted`` (from the
+    intersection numbers and Picard-Lefschetz, squared for the full twist), ``max_step`` (the
+    largest change of a period between consecutive steps, relative to :math:`|\Pi_\delta|`:
+    small values show the continuation never jumped by a period) and the periods.
+    """
+    if p.regime == "separatrix":
+        raise DomainError("the c-loop needs c != 0 (it turns c around 0 at radius |c|)")
+    dps = resolve_dps(dps)
+    rotating = p.regime == "rotating"
+    with working_dps(dps):
+        rho = mpmath.mpmathify(radius) if radius is not None else default_delta_radius(p)
+        if not abs(p.beta) < rho < min(1, abs(p.alpha)):
+            raise DomainError(
+                f"the radius must separate the branch points: |beta| < rho < min(1, |alpha|), "
+                f"got {radius}"
+            )
+        beta0 = p.beta
+    history = []
+    for j in range(steps + 1):
+        with working_dps(dps):
+            t = mpmath.mpf(j) / steps
+            beta_t = beta0 * mpmath.expjpi(2 * t)
+        pd = circle_period_trapezoid(p, rho, dps=dps, beta=beta_t).value
+        half = integrate(p, omega(p), _sigma_path(p, beta_t, t, rho, rotating), dps=dps,
+                         beta=beta_t).value
+        with working_dps(dps):
+            history.append((t, pd, 2 * half))
+    with working_dps(dps):
+        (_, d0, s0), (_, d1, s1) = history[0], history[-1]
+        A = mpmath.matrix([[mpmath.re(d0), mpmath.re(s0)], [mpmath.im(d0), mpmath.im(s0)]])
+        raw = []
+        for target in (d1, s1):
+            sol = mpmath.lu_solve(A, mpmath.matrix([mpmath.re(target), mpmath.im(target)]))
+            raw.append([sol[0], sol[1]])
+        matrix = [[int(mpmath.nint(v)) for v in row] for row in raw]
+        residual = max(abs(v - mpmath.nint(v)) for row in raw for v in row)
+        scale = abs(d0)
+        max_step = max(
+            max(abs(h2[1] - h1[1]), abs(h2[2] - h1[2])) / scale
+            for h1, h2 in zip(history, history[1:])
+        )
+        # Prediction: T^2(gamma) = gamma - 2 <gamma, delta> delta, with <.,.> from geometry.
+        dl, sg = delta(p, rho), sigma(p)
+        n_sd = intersection_number(p, sg, dl)
+        n_dd = intersection_number(p, dl, dl)
+        predicted = [[1 - 2 * n_dd, 0], [-2 * n_sd, 1]]
+        return {
+            "matrix": matrix, "raw": raw, "residual": residual, "predicted": predicted,
+            "intersection_sigma_delta": n_sd, "max_step": max_step, "steps": steps,
+            "radius": rho, "periods_start": (d0, s0), "periods_end": (d1, s1),
+        }

@@ -1,0 +1,201 @@
+r"""Integration of forms along paths on the surface, at arbitrary precision.
+
+A form is :math:`R(x)\,dx/y` or :math:`R(x)\,dx` with :math:`R` rational; :math:`\omega` is
+:math:`R = (1 - b x)/b` over :math:`y`. The path is split into parts on one sheet
+(:func:`riemann_tre.geometry.sheets.sheet_pieces`), and each part is integrated by tanh-sinh
+quadrature in its own parameter.
+
+An end at a branch point :math:`e` gives the integrable singularity
+:math:`|x - e|^{-1/2}`. It is removed by a change of variables: :math:`t = \tau^2` (start),
+:math:`t = 1 - (1-\tau)^2` (end), :math:`t = \sin^2(\pi\tau/2)` (both), after which the
+integrand is analytic on :math:`[0, 1]` and tanh-sinh gets every digit. Without it, tanh-sinh on
+the raw integrand loses about half of the digits (the rounding of :math:`1 - x` at the
+endpoint) and its own error estimate does not show it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import mpmath
+
+from riemann_tre.core.errors import PrecisionError
+from riemann_tre.core.precision import resolve_dps, working_dps
+from riemann_tre.core.result import Result
+from riemann_tre.geometry.curve import UPPER, finite_branch_points, omega_numerator, principal_y
+from riemann_tre.geometry.params import Parameters
+from riemann_tre.geometry.paths import Arc, Path, Piece
+from riemann_tre.geometry.sheets import SheetedPiece, sheet_pieces
+
+
+@dataclass(frozen=True)
+class Form:
+    r"""A form :math:`R(x)\,dx/y` (``over_y=True``) or :math:`R(x)\,dx`.
+
+    ``R`` is evaluated at the working precision; ``poles`` lists the finite poles of ``R`` that
+    a path must avoid.
+    """
+
+    R: Callable[[Any], Any]
+    over_y: bool = True
+    poles: tuple[Any, ...] = field(default_factory=tuple)
+    name: str = "form"
+
+
+def omega(p: Parameters) -> Form:
+    r""":math:`\omega = \frac{1}{b}\frac{1 - bx}{y}dx` (Eq. 4)."""
+    return Form(lambda x: omega_numerator(p, x), True, (), "omega")
+
+
+def dx_over_x() -> Form:
+    r""":math:`dx/x`, whose integral :math:`-\int_u^1 dx/x = \ln u` is split off in Eq. (5)."""
+    return Form(lambda x: 1 / x, False, (mpmath.mpf(0),), "dx/x")
+
+
+def dx_over_y() -> Form:
+    r""":math:`dx/y`, the first-kind differential (the time element of the body motion)."""
+    return Form(lambda x: mpmath.mpf(1), True, (), "dx/y")
+
+
+def _substitution(s0: bool, s1: bool) -> Callable[[Any], tuple[Any, Any, Any]]:
+    """Map tau -> (t, 1 - t, dt/dtau), flattening square-root singularities at flagged ends.
+
+    ``1 - t`` is returned computed from ``tau``, not from ``t``, so it keeps its digits near 1.
+    """
+    if s0 and s1:
+        return lambda u: (mpmath.sin(mpmath.pi * u / 2) ** 2, mpmath.cos(mpmath.pi * u / 2) ** 2,
+                          mpmath.pi / 2 * mpmath.sin(mpmath.pi * u))
+    if s0:
+        return lambda u: (u * u, 1 - u * u, 2 * u)
+    if s1:
+        return lambda u: (1 - (1 - u) ** 2, (1 - u) ** 2, 2 * (1 - u))
+    return lambda u: (u, 1 - u, mpmath.mpf(1))
+
+
+def _integrate_piece(
+    p: Parameters, form: Form, sp: SheetedPiece, beta: Any
+) -> tuple[Any, Any]:
+    piece = sp.piece
+    others = [*finite_branch_points(p, beta), *form.poles]
+    x_start, x_end = piece.start_point, piece.end_point
+    e0, e1 = sp.singular_start, sp.singular_end
+    sub = _substitution(e0 is not None, e1 is not None)
+
+    def f(u: Any) -> Any:
+        t, s, dt = sub(u)
+        near = None
+        if e0 is not None and (e1 is None or t <= s):
+            d = piece.delta_start(t)
+            x, near = x_start + d, (e0, d)
+        elif e1 is not None:
+            d = piece.delta_end(s)
+            x, near = x_end + d, (e1, d)
+        else:
+            x = piece.point(t)
+        val = form.R(x) * piece.derivative(t) * dt
+        if form.over_y:
+            val /= sp.sheet * principal_y(p, x, beta, near)
+        return val
+
+    # Several knots per turn for arcs: tanh-sinh likes intervals of modest curvature.
+    knots = [mpmath.mpf(0), mpmath.mpf(1)]
+    if isinstance(piece, Arc):
+        n = max(1, int(mpmath.ceil(abs(piece.winding) * 4)))
+        knots = [mpmath.mpf(k) / n for k in range(n + 1)]
+    knots = _graded(knots, piece, e0, e1, others, sub)
+    value, err = mpmath.quad(f, knots, method="tanh-sinh", error=True)
+    return value, err
+
+
+def _graded(knots: list[Any], piece: Piece, e0: Any, e1: Any, others: list[Any],
+            sub: Callable[[Any], tuple[Any, Any, Any]]) -> list[Any]:
+    """Add knots graded geometrically towards a singular end that has another branch point
+    nearby: the substitution brings that point to a distance ~ sqrt(r) of the end (r = its
+    distance relative to the piece length), where tanh-sinh needs the interval split."""
+    length = abs(piece.end_point - piece.start_point)
+    if isinstance(piece, Arc):
+        length = abs(2 * mpmath.pi * mpmath.mpmathify(piece.radius) * piece.sweep)
+    extra: list[Any] = []
+    for kind, e, at_start in ((e0, piece.start_point, True), (e1, piece.end_point, False)):
+        if kind is None:
+            continue
+        near = [abs(o - e) for o in others if abs(o - e) > abs(e) * mpmath.eps * 100]
+        if not near or length == 0:
+            continue
+        r = min(near) / length
+        if r >= mpmath.mpf(1) / 4:
+            continue
+        tau = mpmath.sqrt(r) / 2 if (e0 is None or e1 is None) else mpmath.sqrt(r) / 4
+        while tau < mpmath.mpf(1) / 4:
+            extra.append(tau if at_start else 1 - tau)
+            tau *= 2
+    return sorted(set(knots) | set(extra))
+
+
+def integrate(
+    p: Parameters,
+    form: Form,
+    path: Path | Piece,
+    sheet: int = UPPER,
+    *,
+    dps: int | None = None,
+    beta: Any = None,
+) -> Result:
+    r"""Integrate ``form`` along ``path`` lifted to the surface from ``sheet``.
+
+    Parameters
+    ----------
+    p : Parameters
+    form : Form
+        For instance :func:`omega` ``(p)``.
+    path : Path or Piece
+        May start and end at branch points; may not pass through one.
+    sheet : {+1, -1}
+        Sheet at the start (convention of :mod:`riemann_tre.geometry.curve`).
+    dps : int, optional
+        Digits wanted (default 30).
+    beta : complex, optional
+        Override :math:`\beta` (for loops of the parameter ``c``).
+
+    Returns
+    -------
+    Result
+        ``value``, ``error`` (an estimate: 10 times the tanh-sinh level difference plus the
+        rounding level), ``extra["end_sheet"]``.
+
+    Raises
+    ------
+    BranchPointError
+        For a path through a branch point or a pole of the form.
+    PrecisionError
+        If the error estimate is not below ``10**-dps`` relative to the size of the parts.
+
+    Examples
+    --------
+    >>> from riemann_tre.geometry.params import Parameters
+    >>> from riemann_tre.geometry.paths import Segment
+    >>> p = Parameters("12.54", "0.06", "-0.001")
+    >>> r = integrate(p, omega(p), Segment("0.3", 1), dps=20)
+    >>> print(mpmath.nstr(r.value, 20))  # the same F(0.3) as the Carlson closed form
+    2.7075141973906628493
+    """
+    dps = resolve_dps(dps)
+    with working_dps(dps) as work:
+        b = None if beta is None else mpmath.mpmathify(beta)
+        parts = sheet_pieces(p, path, sheet, b, poles=form.poles)
+        total, err, scale = mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)
+        for sp in parts:
+            v, e = _integrate_piece(p, form, sp, b)
+            total += v
+            err += 10 * e + abs(v) * mpmath.mpf(10) ** (-work + 2)
+            scale += abs(v)
+        tol = mpmath.mpf(10) ** (-dps) * max(scale, abs(total), mpmath.mpf(10) ** (-dps))
+        if err > tol:
+            raise PrecisionError(
+                f"integral of {form.name}: error estimate {mpmath.nstr(err, 3)} exceeds the "
+                f"tolerance {mpmath.nstr(tol, 3)} for {dps} digits"
+            )
+        return Result(+total, +err, dps, "tanh-sinh path integral", False,
+                      {"end_sheet": parts[-1].sheet, "parts": len(parts)})

@@ -1,0 +1,1 @@
+"""The free rigid body: bodies, Euler's equations, the reduced phase space, the twist map."""

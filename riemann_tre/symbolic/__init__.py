@@ -1,0 +1,1 @@
+"""Symbolic (sympy) reductions and series."""
