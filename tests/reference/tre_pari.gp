@@ -1,0 +1,62 @@
+\\ PARI/GP peer for riemann_tre: F(u) by intnum and the periods of dx/y, x dx/y and omega on
+\\ the Weierstrass model. Used by tests/test_known_pari.py (through cypari2); also runs in gp:
+\\     gp -q tests/reference/tre_pari.gp
+\\ then e.g.  \p 70   tre_F(6/100, -209, 1/60, 3/10, 0, 3/10 - 1/60)   tre_periods(6/100, -209, 1/60)
+\\
+\\ Paper, Eq. (3)/(4): omega = (1/b)(1 - b x) dx / y,  y^2 = P(x) = x (x - be) (1 - x) (x - al),
+\\ al = -a/b, be = -c/b. Nothing here uses Carlson's functions.
+
+\\ The density of omega on the real interval where P > 0.
+tre_f(x, b, al, be) = (1 - b*x) / (b * sqrt(x*(x - be)*(1 - x)*(x - al)));
+
+\\ int_u^1 g(x) dx for a density g with a square-root singularity at the branch point x = 1
+\\ (marker [1, -1/2]) and, if sing != 0, at the lower end u too (marker [u, -1/2]). The
+\\ nearest other singular point is d away from u, so the interval is cut at u + d 4^k (k >= 0)
+\\ up to 1/2, which keeps every piece's length comparable to its distance from that point.
+tre_int(g, u, sing, d) =
+{
+  my(lo = if(sing, [u, -1/2], u), t = u + d, s, t2);
+  if(t >= 1/2, return(intnum(x = lo, [1, -1/2], g(x))));
+  s = intnum(x = lo, t, g(x));
+  while((t2 = u + 4*(t - u)) < 1/2,
+    s += intnum(x = t, t2, g(x));
+    t = t2);
+  s + intnum(x = t, [1, -1/2], g(x));
+}
+
+\\ F(u) = int_u^1 omega (u = max(0, be) with sing = 1 is the complete integral).
+tre_F(b, al, be, u, sing, d) = tre_int(x -> tre_f(x, b, al, be), u, sing, d);
+
+\\ int x^k dx / sqrt(P) over the real cycle's interval [max(0, be), 1] (k = 0, 1).
+tre_seg(al, be, k) =
+  tre_int(x -> x^k / sqrt(x*(x - be)*(1 - x)*(x - al)), max(0, be), 1, abs(be));
+
+\\ The gap integral of |P|^(-1/2) (k = 0) or x |P|^(-1/2) (k = 1) between the roots r1 < r2
+\\ (both ends markers; the gap is tiny, so no grid is needed).
+tre_gap(al, be, r1, r2, k) =
+  intnum(x = [r1, -1/2], [r2, -1/2], x^k / sqrt(-x*(x - be)*(1 - x)*(x - al)));
+
+\\ Weierstrass model. The root x = 0 goes to infinity:  m = al*be,
+\\     x = m/T,  y = m H / T^2,   H^2 = (T - m)(T - al)(T - be)
+\\ (the roots x = 1, be, al go to T = m, al, be), so that
+\\     dx/y = -dT/H,   x dx/y = -m dT/(T H).
+\\ E = ellinit([0, a2, 0, a4, a6]) is that cubic; PARI's lattice variable z has dz = dT/(2H),
+\\ T = wp(z) - a2/3, H = wp'(z)/2. The pole T = 0 of x dx/y (the two points x = infinity) is
+\\ the point (0, H0), H0 = i |m|, with elliptic logarithm z0. From
+\\     1/(wp(z) - wp(z0)) = (zeta(z - z0) - zeta(z + z0) + 2 zeta(z0)) / wp'(z0)
+\\ and zeta(z + W) = zeta(z) + eta(W) (Legendre), along a cycle of lattice period W:
+\\     int dx/y   = -2 W,
+\\     int x dx/y = -(2 m / H0) (zeta(z0) W - eta(W) z0)    (mod 2 pi, the residues at x = oo),
+\\     int omega  = (1/b) int dx/y - int x dx/y.
+\\ Returns [[int dx/y, int x dx/y, int omega] for W = E.omega[1], the same for E.omega[2]].
+tre_periods(b, al, be) =
+{
+  my(m = al*be, E, w, eta, H0, z0, zt, res = vector(2));
+  E = ellinit([0, -(m + al + be), 0, m*(al + be) + m, -m^2]);
+  w = E.omega; eta = elleta(E);
+  H0 = I*abs(m); z0 = ellpointtoz(E, [0, H0]); zt = ellzeta(E, z0);
+  for(j = 1, 2,
+    my(dxy = -2*w[j], xdxy = -(2*m/H0)*(zt*w[j] - eta[j]*z0));
+    res[j] = [dxy, xdxy, dxy/b - xdxy]);
+  res;
+}
