@@ -118,7 +118,11 @@ def test_dzhanibekov_structure():
     e_app = np.asarray(_one(res, "error:approximation").get_ydata())
     e_asy = np.asarray(_one(res, "error:asymptote").get_ydata())
     assert abs(e_asy[0]) < 1e-6  # the exact asymptote converges as c -> 0
-    assert e_app[0] == pytest.approx(0.4221, abs=2e-3)  # the paper's approximation does not
+    # the paper's approximation does not: it tends to (2 ln 2 - h0)/sqrt(ab), with h0 in closed
+    # form ln(4a/(a+b)) - 2 sqrt(ab) arctan sqrt(b/a) (a = 2.92, b = 0.097: 0.421969)
+    a, b = 2.92, 0.097
+    h0 = np.log(4 * a / (a + b)) - 2 * np.sqrt(a * b) * np.arctan(np.sqrt(b / a))
+    assert e_app[0] == pytest.approx((2 * np.log(2) - h0) / np.sqrt(a * b), abs=1e-8)
 
 
 def test_flip_curve_offset():

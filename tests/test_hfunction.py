@@ -2,14 +2,17 @@
 
 Three kinds of tests: identities between independent routes (h1 + h2 by quadrature against h
 by Carlson; h' in closed form against a numerical derivative of h; h(0+) against the separatrix
-constant of the Dzhanibekov module), known answers (M(1/2) in closed form and as printed),
-and pinned scan results, each with a comment on what it says about the paper.
+constant of the Dzhanibekov module), known answers (M(1/2) and h(0+) in closed form), and
+scan results against PARI/GP (tests/reference/pari_reference.json), each with a comment on
+what it says about the paper.
 """
 
 from __future__ import annotations
 
+import json
 import time
 from fractions import Fraction
+from pathlib import Path
 
 import mpmath
 import pytest
@@ -45,6 +48,32 @@ C_THM = theorem_c("0.06")(Fraction("12.54") * Fraction("0.06"))
 def _mp(x):
     with mpmath.workdps(60):
         return mpmath.mpf(x)
+
+
+#: Suprema computed by PARI/GP (tests/reference/generate_pari_reference.py: intnum for h, h1,
+#: h2 and the zeros of their closed-form derivatives; no riemann_tre numerics).
+PARI = {case["name"]: case for case in json.loads(
+    (Path(__file__).parent / "reference" / "pari_reference.json").read_text())["cases"]}
+
+
+def _pari_sup(name, which, c):
+    """PARI's sup |which| for the case ``name`` (whose c must be ours) and where it is."""
+    case = PARI[name]
+    assert Fraction(case["c"]) == Fraction(c), "the reference was made for another c"
+    s = case["sups"][which]
+    return _mp(s["sup"]), s["where"]
+
+
+def _h0_closed(a, b):
+    """h(0+) on the separatrix in closed form. At c = 0, omega = (1-bx) dx/(b x sqrt(Q)),
+    Q = (1-x)(x + A), A = a/b, and the elementary integrals (Gradshteyn-Ryzhik 2.266, 2.261)
+    int_u^1 dx/(x sqrt Q) = (ln((2A + (1-A)u + 2 sqrt(A Q(u)))/u) - ln(1 + A))/sqrt A and
+    int_0^1 dx/sqrt Q = pi/2 + arcsin((1-A)/(1+A)) = 2 arctan(sqrt(b/a)) give
+    h(0+) = lim sqrt(ab) F(u) + ln u = ln(4a/(a+b)) - 2 sqrt(ab) arctan(sqrt(b/a))."""
+    with mpmath.workdps(60):
+        a, b = mpmath.mpf(a), mpmath.mpf(b)
+        return (mpmath.log(4 * a / (a + b))
+                - 2 * mpmath.sqrt(a * b) * mpmath.atan(mpmath.sqrt(b / a)))
 
 
 # ------------------------------------------------------------------------------------------
@@ -104,8 +133,7 @@ def test_h_limit_zero_is_h2_at_0_and_matches_carlson():
     r = h_limit_zero(p, dps=30)
     assert agree(r.value, h0(*RACKET, dps=30).value, 28)
     assert abs(r.value - h(p, "1e-25", dps=30).value) < mpmath.mpf(10) ** -24
-    # Known answer (this code, 30 digits; pinned): racket h(0+) = 1.26171192235989...
-    assert mpmath.nstr(r.value, 15) == "1.26171192235989"
+    assert agree(r.value, _h0_closed(*RACKET), 28)  # closed form: 1.26171192235988848...
 
 
 @pytest.mark.parametrize("b", ["0.06", "0.01", "0.001"])
@@ -172,7 +200,7 @@ def test_M_half_closed_form_and_printed_value():
     r = M("0.5", dps=50)
     assert agree(r.value, closed, 50) and r.rigorous
     assert agree(m(dps=50).value, closed, 50)
-    assert mpmath.nstr(m(dps=10).value, 4) == "3.879"
+    # (the printed m ~ 3.879 is compared in paper_checks, not here)
     with mpmath.workdps(60):
         assert agree(bound_h1("0.5", dps=50).value + bound_h2("0.5", dps=50).value, closed, 50)
         assert agree(bound_h2(dps=50).value, 2 * mpmath.log(2), 50)
@@ -209,14 +237,18 @@ def test_kernel_integral_closed_form_and_paper_intermediate_bound():
     assert agree(kernel_integral(p, "0.3", dps=30).value, quad, 28)
     at_beta = kernel_integral(p, "0.01666666666666666666666666666666666666666666667", dps=20)
     paper = paper_kernel_bound(p, dps=20)
-    assert mpmath.nstr(at_beta.value, 5) == "1.3779"
-    assert mpmath.nstr(paper.value, 4) == "0.01667"
+    with mpmath.workdps(40):  # int_beta^1 d by quadrature in x = beta + t^2 (no singularity)
+        at_beta_quad = mpmath.quad(lambda t: 2 / mpmath.sqrt(beta + t * t) - 2 * t / (beta + t * t),
+                                   [0, mpmath.sqrt(1 - beta)])
+        paper_cf = 2 * mpmath.log((1 + mpmath.sqrt(1 + beta)) / (1 + mpmath.sqrt(1 - beta)))
+    assert agree(at_beta.value, at_beta_quad, 19)  # u is beta + 3e-49: 1.3779...
+    assert agree(paper.value, paper_cf, 19)  # = beta + O(beta^3) = 0.01667
     assert at_beta.value > paper.value  # the intermediate inequality fails
     assert at_beta.value < 2 * mpmath.log(1 + mpmath.sqrt(2))  # the final one holds
 
 
 # ------------------------------------------------------------------------------------------
-# Scans of the bounds (pinned results)
+# Scans of the bounds (against PARI/GP's suprema)
 # ------------------------------------------------------------------------------------------
 def test_scan_racket_theorem_c_negative():
     """Racket at Theorem 1's c = -b e^(-2 pi sqrt(ab) - m)/10 = -5.33e-7, u0 = 1/2: all three
@@ -227,15 +259,22 @@ def test_scan_racket_theorem_c_negative():
     s = scan_bounds(Parameters(*RACKET, C_THM), "0.5", grid=9)
     assert time.perf_counter() - t0 < 5
     assert s.holds_h and s.holds_h1 and s.holds_h2
-    for w, val in (("h", "2.648030106"), ("h1", "1.386322068"), ("h2", "1.261708037")):
+    for w in ("h", "h1", "h2"):
         sup = s.sup(w)
         assert sup is not None and sup.where == "lower end" and not sup.attained
-        assert mpmath.nstr(sup.value, 10) == val
+        ref, where = _pari_sup("racket_theorem_c", w, C_THM)
+        assert where == "lower end" and agree(sup.value, ref, 15)  # 2.648030, 1.386322, 1.261708
     with mpmath.workdps(30):
         assert abs(s.sup_h.value - s.sup_h1.value - s.sup_h2.value) < 1e-15  # two routes
     # The corrected (proven) h1 bound is below the paper's for this small |beta|.
     assert s.sup_h1.value < s.bound_h1_corrected < s.bound_h1
-    assert mpmath.nstr(s.bound_h1_corrected, 6) == "1.96053"
+    with mpmath.workdps(40):  # the split-at-u0 formula of bound_h1_corrected, c < 0: 1.96053
+        cq = Fraction(C_THM)
+        beta, u0 = -mpmath.mpf(cq.numerator) / cq.denominator / _mp("0.06"), mpmath.mpf(1) / 2
+        sq = mpmath.sqrt(1 - beta / u0)
+        d_u0 = 1 / mpmath.sqrt(u0 * (u0 - beta)) - 1 / u0
+        b1c = 2 * mpmath.log(1 + sq) / mpmath.sqrt(1 - u0) + 2 * mpmath.sqrt(1 - u0) * d_u0
+    assert agree(s.bound_h1_corrected, b1c, 18)
 
 
 def test_scan_racket_rotating_interior_sup():
@@ -244,9 +283,11 @@ def test_scan_racket_rotating_interior_sup():
     s = scan_bounds(Parameters(*RACKET, -C_THM), "0.5", grid=9)
     assert s.holds_h and s.holds_h1 and s.holds_h2
     assert s.sup_h.where == "interior" and s.sup_h.attained
-    assert mpmath.nstr(s.sup_h.value, 7) == "1.258912"
+    ref, where = _pari_sup("racket_minus_theorem_c", "h", -C_THM)
+    assert where == "interior" and agree(s.sup_h.value, ref, 9)  # 1.258912
     assert 0.0030 < s.sup_h.at < 0.0034
-    assert mpmath.nstr(s.sup_h1.value, 6) == "0.376475" and s.sup_h1.signed < 0
+    ref, where = _pari_sup("racket_minus_theorem_c", "h1", -C_THM)  # h1 < 0 increases to 0
+    assert where == "lower end" and agree(s.sup_h1.value, ref, 15) and s.sup_h1.signed < 0
 
 
 def test_scan_separatrix_sup_is_the_limit_at_zero():
@@ -254,7 +295,7 @@ def test_scan_separatrix_sup_is_the_limit_at_zero():
     s = scan_bounds(Parameters(*RACKET, 0), "0.5", grid=9, which=("h", "h2"))
     assert s.sup_h1 is None and s.holds_h1 is None
     assert s.sup_h.where == "lower end" and s.sup_h.at == 0
-    assert mpmath.nstr(s.sup_h.value, 9) == "1.26171192"
+    assert agree(s.sup_h.value, _h0_closed(*RACKET), 15)
     assert agree(s.sup_h.value, s.sup_h2.value, 15)
 
 
@@ -266,11 +307,14 @@ def test_threshold_b_half_family_holds_from_the_start():
     grid = ["0.5", 5, 50, 1000]
     t = threshold_ab("0.5", theorem_c("0.5"), "0.5", "h", grid, grid=9)
     assert t.threshold == "0.5" and t.holds_everywhere
-    sups = [mpmath.nstr(r.sup, 5) for r in t.rows]
-    assert sups == ["1.4967", "1.74", "1.7693", "1.7724"]
+    for r in t.rows:  # 1.4967, 1.74, 1.7693, 1.7724
+        ref, where = _pari_sup(f"b_half_theorem_c_ab{r.ab}", "h", r.c)
+        assert agree(r.sup, ref, 9) and r.where == where
     t0 = threshold_ab("0.5", lambda ab: 0, "0.5", "h2", grid, grid=9)
     assert t0.threshold == "0.5" and t0.holds_everywhere
-    assert [mpmath.nstr(r.sup, 4) for r in t0.rows] == ["0.2031", "0.3559", "0.383", "0.3861"]
+    for r in t0.rows:  # 0.2031 (at u0), 0.3559, 0.383, 0.3861 (interior, at u = 2/(a + 2))
+        ref, where = _pari_sup(f"b_half_separatrix_ab{r.ab}", "h2", 0)
+        assert agree(r.sup, ref, 9) and r.where == where
 
 
 def test_threshold_h2_bound_fails_for_small_ab():
@@ -279,7 +323,8 @@ def test_threshold_h2_bound_fails_for_small_ab():
     t = threshold_ab("0.5", lambda ab: 0, "0.5", "h2", ["0.01", "0.02", "0.05", "0.1"], grid=5)
     assert t.threshold == "0.05"
     assert [r.holds for r in t.rows] == [False, False, True, True]
-    assert mpmath.nstr(t.rows[1].sup, 5) == "1.5827" and t.rows[1].where == "lower end"
+    assert agree(t.rows[1].sup, abs(_h0_closed("0.04", "0.5")), 15)  # |h2(0+)| = 1.5827
+    assert t.rows[1].where == "lower end"
 
 
 def test_threshold_M_bound_fails_for_very_small_ab():
@@ -287,7 +332,8 @@ def test_threshold_M_bound_fails_for_very_small_ab():
     ab = 0.002 (interior), 3.5365 < m at ab = 0.005."""
     t = threshold_ab("0.9", theorem_c("0.9"), "0.5", "h", ["0.002", "0.005"], grid=17)
     assert [r.holds for r in t.rows] == [False, True] and t.threshold == "0.005"
-    assert mpmath.nstr(t.rows[0].sup, 5) == "4.1462"
+    ref, where = _pari_sup("b_0.9_theorem_c_ab0.002", "h", t.rows[0].c)
+    assert where == "interior" and agree(t.rows[0].sup, ref, 9)  # 4.1462
 
 
 def test_h2_majorant_needs_a_ge_b_over_2_1_minus_b():
@@ -301,7 +347,7 @@ def test_h2_majorant_needs_a_ge_b_over_2_1_minus_b():
     ok, x, slope = h2_majorant_check(bad)
     assert not ok and x == 0 and abs(slope - (1 - 0.99 - 0.99 / 20)) < 1e-12
     s = scan_bounds(bad, "0.5", grid=5, which=("h2",))
-    assert s.holds_h2 and mpmath.nstr(s.sup_h2.value, 4) == "0.6264"
+    assert s.holds_h2 and agree(s.sup_h2.value, abs(_h0_closed("10", "0.99")), 15)  # 0.6264
     assert s.sup_h2.where == "lower end" and s.sup_h2.signed < 0
 
 

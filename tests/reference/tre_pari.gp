@@ -60,3 +60,64 @@ tre_periods(b, al, be) =
     res[j] = [dxy, xdxy, dxy/b - xdxy]);
   res;
 }
+
+\\ ---------------------------------------------------------------------------------------
+\\ h = h1 + h2 of Eq. (5) and Sup. Sec. III (used by generate_pari_reference.py):
+\\     h(u) = sqrt(ab) F(u) + ln u,   g(x) = (1 - b x)/sqrt((1 - x)(1 + b x/a)),
+\\     d(x) = 1/sqrt(x (x - be)) - 1/x,   h1(u) = int_u^1 d g dx,   h2(u) = int_u^1 (g - 1)/x dx.
+\\ d is written without cancellation: d = (r/x)/(s (1 + s)), r = be/x, s = sqrt(1 - r).
+\\ ---------------------------------------------------------------------------------------
+tre_g(x, a, b) = (1 - b*x) / sqrt((1 - x)*(1 + b*x/a));
+tre_d(x, be) = my(r = be/x, s = sqrt(1 - r)); r / (x*s*(1 + s));
+
+\\ The lower end of the domain of h1 and h (u = max(0, be)); h2 is defined down to u = 0.
+tre_lo(be) = max(0, be);
+
+tre_h(a, b, c, u) =
+{
+  my(al = -a/b, be = -c/b, lo = tre_lo(be));
+  sqrt(a*b) * tre_F(b, al, be, u, u == lo, if(u == lo, abs(be), u - lo)) + log(u);
+}
+tre_h1(a, b, c, u) =
+{
+  my(be = -c/b);
+  if(c == 0, return(0));
+  tre_int(x -> tre_d(x, be) * tre_g(x, a, b), u, u == be, if(u == be, be, abs(u - tre_lo(be)) + abs(be)));
+}
+tre_h2(a, b, u) = tre_int(x -> (tre_g(x, a, b) - 1)/x, u, 0, if(u == 0, 1/4, u));
+
+\\ Their derivatives in closed form: h' = 1/u - sqrt(ab) times the density of omega,
+\\ h1' = -d g, h2' = -(g - 1)/u.
+tre_dh(w, a, b, c, u) =
+{
+  my(al = -a/b, be = -c/b);
+  if(w == "h", 1/u - sqrt(a*b) * tre_f(u, b, al, be),
+     w == "h1", -tre_d(u, be) * tre_g(u, a, b),
+     -(tre_g(u, a, b) - 1)/u);
+}
+tre_val(w, a, b, c, u) =
+{
+  if(w == "h", if(c == 0 && u == 0, tre_h2(a, b, 0), tre_h(a, b, c, u)),
+     w == "h1", tre_h1(a, b, c, u), tre_h2(a, b, u));
+}
+
+\\ sup |w| over the interval with ends lo = |be| (0 on c = 0) and u0, ends included as limits:
+\\ the candidates are the two ends and the zeros of w' (closed form), found as sign changes on
+\\ n points u = lo + (u0 - lo) t, t log-spaced in [1e-15, 1], then solve(). Returns
+\\ [sup, signed value, location, kind] with kind 0 = lower end, 1 = interior, 2 = upper end.
+tre_sup(w, a, b, c, u0, n) =
+{
+  my(be = -c/b, lo = abs(be), cand, ts, us, ds, best, v, r);
+  cand = List([[lo, 0], [u0, 2]]);
+  us = vector(n, i, lo + (u0 - lo) * 10^(-15 + 15*(i - 1)/(n - 1)));
+  ds = vector(n, i, tre_dh(w, a, b, c, us[i]));
+  for(i = 1, n - 1,
+    if(sign(ds[i]) * sign(ds[i + 1]) < 0,
+      r = solve(u = us[i], us[i + 1], tre_dh(w, a, b, c, u));
+      listput(cand, [r, 1])));
+  best = [-1, 0, 0, 0];
+  for(j = 1, #cand,
+    v = tre_val(w, a, b, c, cand[j][1]);
+    if(abs(v) > best[1], best = [abs(v), v, cand[j][1], cand[j][2]]));
+  best;
+}
