@@ -177,7 +177,8 @@ def test_h_prime_le_minus_half_is_contradicted():
     assert s0.where == "lower end" and not s0.attained
     assert agree(s0.value, expected, 12)
     s1 = h_prime_sup(Parameters(*RACKET, "-1e-8"), "0.5")
-    assert s1.where == "interior" and -0.4417 < s1.value < -0.4416
+    ref, where = _pari_sup("racket_h_prime_c-1e-8", "h'", "-1e-8")  # -0.441683 at u = 0.00782
+    assert s1.where == where == "interior" and agree(s1.value, ref, 13)
     assert h_prime_sup(Parameters("2", "0.5", 0), "0.5").value > 0
     assert h_prime_sup(Parameters(*RACKET, "-0.001"), "0.5").value < -0.5
 
@@ -263,7 +264,7 @@ def test_scan_racket_theorem_c_negative():
         sup = s.sup(w)
         assert sup is not None and sup.where == "lower end" and not sup.attained
         ref, where = _pari_sup("racket_theorem_c", w, C_THM)
-        assert where == "lower end" and agree(sup.value, ref, 15)  # 2.648030, 1.386322, 1.261708
+        assert where == "lower end" and agree(sup.value, ref, 18)  # 2.648030, 1.386322, 1.261708
     with mpmath.workdps(30):
         assert abs(s.sup_h.value - s.sup_h1.value - s.sup_h2.value) < 1e-15  # two routes
     # The corrected (proven) h1 bound is below the paper's for this small |beta|.
@@ -284,10 +285,10 @@ def test_scan_racket_rotating_interior_sup():
     assert s.holds_h and s.holds_h1 and s.holds_h2
     assert s.sup_h.where == "interior" and s.sup_h.attained
     ref, where = _pari_sup("racket_minus_theorem_c", "h", -C_THM)
-    assert where == "interior" and agree(s.sup_h.value, ref, 9)  # 1.258912
+    assert where == "interior" and agree(s.sup_h.value, ref, 13)  # 1.258912
     assert 0.0030 < s.sup_h.at < 0.0034
     ref, where = _pari_sup("racket_minus_theorem_c", "h1", -C_THM)  # h1 < 0 increases to 0
-    assert where == "lower end" and agree(s.sup_h1.value, ref, 15) and s.sup_h1.signed < 0
+    assert where == "lower end" and agree(s.sup_h1.value, ref, 18) and s.sup_h1.signed < 0
 
 
 def test_scan_separatrix_sup_is_the_limit_at_zero():
@@ -309,12 +310,12 @@ def test_threshold_b_half_family_holds_from_the_start():
     assert t.threshold == "0.5" and t.holds_everywhere
     for r in t.rows:  # 1.4967, 1.74, 1.7693, 1.7724
         ref, where = _pari_sup(f"b_half_theorem_c_ab{r.ab}", "h", r.c)
-        assert agree(r.sup, ref, 9) and r.where == where
+        assert agree(r.sup, ref, 13) and r.where == where
     t0 = threshold_ab("0.5", lambda ab: 0, "0.5", "h2", grid, grid=9)
     assert t0.threshold == "0.5" and t0.holds_everywhere
     for r in t0.rows:  # 0.2031 (at u0), 0.3559, 0.383, 0.3861 (interior, at u = 2/(a + 2))
         ref, where = _pari_sup(f"b_half_separatrix_ab{r.ab}", "h2", 0)
-        assert agree(r.sup, ref, 9) and r.where == where
+        assert agree(r.sup, ref, 13) and r.where == where
 
 
 def test_threshold_h2_bound_fails_for_small_ab():
@@ -333,7 +334,7 @@ def test_threshold_M_bound_fails_for_very_small_ab():
     t = threshold_ab("0.9", theorem_c("0.9"), "0.5", "h", ["0.002", "0.005"], grid=17)
     assert [r.holds for r in t.rows] == [False, True] and t.threshold == "0.005"
     ref, where = _pari_sup("b_0.9_theorem_c_ab0.002", "h", t.rows[0].c)
-    assert where == "interior" and agree(t.rows[0].sup, ref, 9)  # 4.1462
+    assert where == "interior" and agree(t.rows[0].sup, ref, 13)  # 4.1462
 
 
 def test_h2_majorant_needs_a_ge_b_over_2_1_minus_b():

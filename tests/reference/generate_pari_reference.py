@@ -7,7 +7,8 @@ F by ``intnum`` (endpoint markers [x, -1/2], graded grid), h1 and h2 by ``intnum
 integrands (Sup. Sec. III), and each supremum over the interval ]|beta|, u0[ (ends taken as
 limits) by its own locator: the candidates are the ends and the zeros of the closed-form
 derivative (h' = 1/u - sqrt(ab) (1 - bu)/(b sqrt(P(u))), h1' = -d g, h2' = -(g - 1)/u),
-found as sign changes on a fine grid and refined with ``solve``. Nothing here calls
+found as sign changes on a fine grid and refined with ``solve`` (for the sup of h' itself,
+the zeros of its ``derivnum``). Nothing here calls
 riemann_tre's integrals, Carlson functions or scans.
 
 Only the *inputs* come from riemann_tre: the family c(ab) = -b e^(-2 pi sqrt(ab) - m)/10 of
@@ -67,6 +68,14 @@ def main() -> None:
         b9 = Fraction("0.9")
         cases.append(case(f"b_0.9_theorem_c_ab{ab}", Fraction(ab) / b9, b9,
                           theorem_c("0.9")(ab), ("h",)))
+    # sup of h'(u) (closed form, signed) for the racket at c = -1e-8 over ]beta, 1/2]
+    a, b, c = a_r, b_r, Fraction("-1e-8")
+    m, at, kind = pari(f"tre_maxf(u -> tre_dh(\"h\", {_q(a)}, {_q(b)}, {_q(c)}, u), "
+                       f"{_q(-c / b)}, 1/2, 0, {GRID})")
+    cases.append({"name": "racket_h_prime_c-1e-8", "a": _q(a), "b": _q(b), "c": _q(c),
+                  "u0": "1/2", "sups": {"h'": {"which": "h'", "sup": str(m), "signed": str(m),
+                                               "at": str(at), "where": ["lower end", "interior",
+                                                                        "upper end"][int(kind)]}}})
     out = {
         "generator": "tests/reference/generate_pari_reference.py (PARI/GP "
                      f"{pari.version()} through cypari2, tre_pari.gp)",

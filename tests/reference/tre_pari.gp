@@ -121,3 +121,20 @@ tre_sup(w, a, b, c, u0, n) =
     if(abs(v) > best[1], best = [abs(v), v, cand[j][1], cand[j][2]]));
   best;
 }
+
+\\ max of f (signed) over [lo, hi]: the ends (lo only if lo_ok) and the zeros of f' (derivnum)
+\\ found as sign changes on n points lo + (hi - lo) t, t log-spaced in [1e-15, 1], then solve().
+\\ Returns [max, location, kind] with kind as in tre_sup.
+tre_maxf(f, lo, hi, lo_ok, n) =
+{
+  my(us, ds, cand = List([[hi, 2]]), best = [-oo, 0, 0], v, r);
+  if(lo_ok, listput(cand, [lo, 0]));
+  us = vector(n, i, lo + (hi - lo) * 10^(-15 + 15*(i - 1)/(n - 1)));
+  ds = vector(n, i, derivnum(x = us[i], f(x)));
+  for(i = 1, n - 1,
+    if(sign(ds[i]) > 0 && sign(ds[i + 1]) < 0,
+      r = solve(u = us[i], us[i + 1], derivnum(x = u, f(x)));
+      listput(cand, [r, 1])));
+  for(j = 1, #cand, v = f(cand[j][1]); if(v > best[1], best = [v, cand[j][1], cand[j][2]]));
+  best;
+}
