@@ -21,6 +21,7 @@ def test_F_json_contract(capsys):
                  "40", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["dps"] == 40 and d["rigorous"] is True
+    # psi-quadrature reference, tests/reference/reference_values.json (F, c = -1e-3, u = 0.3)
     assert d["value"].startswith("2.707514197390662849308423558688076895591")
     assert float(d["error"]) < 1e-40
 
