@@ -16,7 +16,8 @@ and the two standard integrals (e.g. Gradshteyn-Ryzhik 2.266 and 2.261; the disc
         - \ln(1+A)\Big],\qquad
     \int_u^1\frac{dx}{\sqrt Q} = \frac\pi2 - \arcsin\frac{2u - 1 + A}{1 + A}
 
-give :math:`F(u)` (Eq. 5) in closed form. Since :math:`\sqrt{ab}/(b\sqrt A) = 1`, the limit
+give :math:`F(u) = \int_u^1\omega` (Eqs. 2-3) in closed form. Since
+:math:`\sqrt{ab}/(b\sqrt A) = 1`, the limit
 :math:`h(0^+) = \lim_{u\to0}[\sqrt{ab}F(u) + \ln u]` (Sup. Sec. III and IV, the constant
 :math:`h_0` of the Dzhanibekov asymptote) is
 

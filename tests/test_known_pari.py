@@ -3,7 +3,7 @@ r"""PARI/GP as a peer: F(u) and the periods of :math:`\omega` at 50 digits.
 The GP code is tests/reference/tre_pari.gp (read here through cypari2; it also runs in ``gp``)
 and uses nothing of riemann_tre and no Carlson function:
 
-* :math:`F(u) = \int_u^1\omega` (Eq. 3 and 5 of the paper) by ``intnum`` with the
+* :math:`F(u) = \int_u^1\omega` (Eqs. 2-3 of the paper) by ``intnum`` with the
   endpoint-singularity markers ``[1, -1/2]`` (and ``[u, -1/2]`` when ``u`` is the branch point
   :math:`\max(0, \beta)`), on a grid graded geometrically away from the lower end;
 * the periods of :math:`dx/y` and :math:`x\,dx/y` on the Weierstrass model of

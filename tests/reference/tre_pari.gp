@@ -3,7 +3,7 @@
 \\     gp -q tests/reference/tre_pari.gp
 \\ then e.g.  \p 70   tre_F(6/100, -209, 1/60, 3/10, 0, 3/10 - 1/60)   tre_periods(6/100, -209, 1/60)
 \\
-\\ Paper, Eq. (3)/(4): omega = (1/b)(1 - b x) dx / y,  y^2 = P(x) = x (x - be) (1 - x) (x - al),
+\\ Paper, Eq. (3): omega = (1/b)(1 - b x) dx / y,  y^2 = P(x) = x (x - be) (1 - x) (x - al),
 \\ al = -a/b, be = -c/b. Nothing here uses Carlson's functions.
 
 \\ The density of omega on the real interval where P > 0.
