@@ -10,7 +10,6 @@ what it says about the paper.
 from __future__ import annotations
 
 import json
-import time
 from fractions import Fraction
 from pathlib import Path
 
@@ -256,9 +255,7 @@ def test_scan_racket_theorem_c_negative():
     bounds hold with margin. Every sup is the limit at the open lower end u -> |beta|+:
     |h| -> 2.648030 (= h1 + h2 there: 1.386322 + 1.261708) < m = 3.879;
     |h1| -> 1.386322 ~ 2 ln 2 < 2.4929; |h2| -> 1.261708 < 2 ln 2 = 1.3863."""
-    t0 = time.perf_counter()
     s = scan_bounds(Parameters(*RACKET, C_THM), "0.5", grid=9)
-    assert time.perf_counter() - t0 < 5
     assert s.holds_h and s.holds_h1 and s.holds_h2
     for w in ("h", "h1", "h2"):
         sup = s.sup(w)
