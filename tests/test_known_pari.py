@@ -204,3 +204,14 @@ def test_dx_over_y_delta_period_by_path_matches_pari(gp, abc):
         for path, sheet in delta(p, "0.3").pieces:
             total += integrate(p, dx_over_y(), path, sheet, dps=30).value
         assert agree(total, ref, 28)
+
+
+@pytest.mark.parametrize("abc,u", [(("1", "0.5", "0.25"), "lo"), (("0.5", "0.5", "-1/6"), "0.6")],
+                         ids=["rotating", "oscillating"])
+def test_F_at_the_carlson_table_parameters(gp, abc, u):
+    """The two parameter sets of tests/test_known_carlson.py whose reduction lands on
+    Carlson's table (F(0) and F(3/5)): at 50 digits against intnum."""
+    p = Parameters(*(v if "/" not in v else Fraction(v) for v in abc))
+    with mpmath.workdps(GP_DIGITS):
+        ref = _F_gp(gp, *abc, u)
+        assert agree(F(p, _lower(p) if u == "lo" else u, dps=DIGITS).value, ref, DIGITS)
