@@ -1,0 +1,195 @@
+r"""Run a sweep: chunks of points as tasks on Dask (``dask.distributed``), or serially.
+
+With no address a :class:`~distributed.LocalCluster` sized to the machine is started (one
+single-threaded worker process per core: the kernels hold the GIL, and mpmath's context is not
+thread-safe); ``scheduler="tcp://HOST:PORT"`` or ``client=Client(...)`` runs on an existing
+cluster. Each task evaluates one chunk and returns it; the client writes the chunk's region of
+the Zarr store and marks it done, so that a sweep that is interrupted, or loses a worker (Dask
+re-runs the lost tasks), resumes where it stopped.
+
+Examples
+--------
+>>> import tempfile, os
+>>> from riemann_tre.sweep import Grid, run_sweep
+>>> store = os.path.join(tempfile.mkdtemp(), "eps.zarr")
+>>> rep = run_sweep("eps_S", Grid.parse(["a=10,100", "b=0.5", "c=-1e-12"]), store,
+...                 dps=20, engine="serial", progress=False)
+>>> rep.computed, rep.skipped
+(1, 0)
+>>> pt = rep.dataset.sel(a=10.0, b=0.5, c=-1e-12)
+>>> print(pt["text"].item(), pt["label"].item())
+0.0010616085101017669593 above |beta|
+>>> print(rep.dataset["message"].sel(a=100.0, b=0.5, c=-1e-12).item()[:40])
+no symmetric twist: Delta phi is at most
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from riemann_tre.core.errors import ParameterError
+from riemann_tre.core.precision import resolve_dps
+from riemann_tre.sweep import store as st
+from riemann_tre.sweep.grid import Grid
+from riemann_tre.sweep.quantities import QUANTITIES, ChunkResult, check_axes, params_of
+
+#: Points per task when the caller does not say: enough that Dask's per-task cost (about a
+#: millisecond) and the store's per-chunk write (tens of milliseconds: one zarr chunk per
+#: variable) are small against the points' own cost, few enough to balance the workers.
+MIN_CHUNK, MAX_CHUNK = 64, 4096
+
+
+@dataclass
+class SweepReport:
+    """What a run did: the dataset, how many chunks it computed and skipped, where it ran."""
+
+    dataset: Any
+    computed: int
+    skipped: int
+    dashboard: str | None
+    store: str
+
+
+def compute_chunk(quantity: str, cols: dict[str, Any], dps: int) -> ChunkResult:
+    """Evaluate one chunk (the task a worker runs)."""
+    return QUANTITIES[quantity].evaluate(cols, dps)
+
+
+def validate(quantity: str, grid: Grid, dps: int) -> None:
+    """Refuse a bad sweep before any work: unknown quantity, wrong axes, a point outside the
+    parameter domain (``a > 0``, ``0 < b < 1``, ``-b < c < a``)."""
+    if quantity not in QUANTITIES:
+        raise ParameterError(f"unknown quantity {quantity!r}; allowed: {', '.join(QUANTITIES)}")
+    q = QUANTITIES[quantity]
+    check_axes(q, grid.names)
+    body = [n for n in ("a", "b", "c", "c_norm") if n in grid.names]
+    # The domain is a product of intervals in a and b and an interval in c for each (a, b):
+    # checking the corners of the grid's box is checking every point.
+    ranges = {n: (grid.axis(n).values[0], grid.axis(n).values[-1]) for n in body}
+    for a in ranges.get("a", (1.0, 1.0)):
+        for b in ranges.get("b", (0.5, 0.5)):
+            for c_name in ("c", "c_norm"):
+                if c_name not in ranges:
+                    continue
+                for c in ranges[c_name]:
+                    try:
+                        params_of({"a": a, "b": b, c_name: c}, dps)
+                    except ParameterError as exc:
+                        raise ParameterError(f"grid point (a={a}, b={b}, {c_name}={c}) is "
+                                             f"outside the domain: {exc}") from None
+            if not any(n in ranges for n in ("c", "c_norm")):
+                params_of({"a": a, "b": b, "c": 0.0}, dps)
+
+
+def default_chunk(n_points: int, workers: int) -> int:
+    return max(MIN_CHUNK, min(MAX_CHUNK, math.ceil(n_points / (8 * max(1, workers)))))
+
+
+def _chunks(grid: Grid, chunk: int, todo: list[int]) -> Iterator[tuple[int, dict[str, Any]]]:
+    n = len(grid)
+    for i in todo:
+        yield i, grid.columns(i * chunk, min(n, (i + 1) * chunk))
+
+
+def run_sweep(quantity: str, grid: Grid, store: str | Path, *, dps: int | None = None,
+              engine: str = "dask", client: Any = None, scheduler: str | None = None,
+              workers: int | None = None, chunk: int | None = None, progress: bool = True,
+              max_chunks: int | None = None) -> SweepReport:
+    """Compute ``quantity`` on every point of ``grid`` at ``dps`` digits into the Zarr ``store``.
+
+    Parameters
+    ----------
+    quantity : str
+        A key of :data:`riemann_tre.sweep.quantities.QUANTITIES`.
+    grid : Grid
+    store : path
+        A Zarr folder. If it holds this very sweep (same quantity, grid, dps and chunk size),
+        only the chunks not yet done are computed; otherwise a store that exists is refused.
+    engine : {"dask", "serial"}
+    client, scheduler, workers
+        A ``distributed.Client`` to use; or the address of a running scheduler; or the number
+        of local worker processes (default: the number of cores).
+    chunk : int, optional
+        Points per task (default :func:`default_chunk`).
+    progress : bool
+        A progress bar (``tqdm.auto``: the terminal or Jupyter).
+    max_chunks : int, optional
+        Stop after this many chunks (an interruption on purpose; rerun to finish).
+    """
+    dps = resolve_dps(dps)
+    validate(quantity, grid, dps)
+    if engine not in ("dask", "serial"):
+        raise ParameterError(f"engine must be 'dask' or 'serial', got {engine!r}")
+    n_workers = workers if workers is not None else (os.cpu_count() or 1)
+    if n_workers < 1:
+        raise ParameterError(f"workers must be >= 1, got {n_workers}")
+    if chunk is None:
+        chunk = default_chunk(len(grid), n_workers)
+    if chunk < 1:
+        raise ParameterError(f"chunk must be >= 1, got {chunk}")
+    path = Path(store)
+    if path.exists():
+        if not st.matches(path, quantity, grid, dps, chunk):
+            raise ParameterError(f"{path} holds another sweep; choose a new store or remove it")
+    else:
+        st.create(path, quantity, grid, dps, chunk)
+    done = st.done_chunks(path)
+    todo = [i for i, d in enumerate(done) if not d]
+    skipped = len(done) - len(todo)
+    if max_chunks is not None:
+        todo = todo[:max_chunks]
+    bar = _bar(len(todo), progress, quantity)
+    fields = QUANTITIES[quantity].fields
+    dashboard = None
+    try:
+        if engine == "serial" or not todo:
+            for i, cols in _chunks(grid, chunk, todo):
+                st.write_chunk(path, i, chunk, compute_chunk(quantity, cols, dps), dps, fields)
+                bar.update(1)
+        else:
+            dashboard = _run_dask(quantity, grid, path, chunk, dps, todo, bar, client,
+                                  scheduler, n_workers)
+    finally:
+        bar.close()
+    return SweepReport(st.open_sweep(path), len(todo), skipped, dashboard, str(path))
+
+
+def _bar(total: int, enabled: bool, desc: str) -> Any:
+    from tqdm.auto import tqdm
+
+    return tqdm(total=total, disable=not enabled, desc=desc, unit="chunk")
+
+
+def _run_dask(quantity: str, grid: Grid, path: Path, chunk: int, dps: int, todo: list[int],
+              bar: Any, client: Any, scheduler: str | None, n_workers: int) -> str | None:
+    from distributed import Client, LocalCluster, as_completed
+
+    own_cluster = own_client = None
+    if client is None:
+        if scheduler is not None:
+            client = own_client = Client(scheduler)
+        else:
+            own_cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1,
+                                       processes=True, dashboard_address=":0")
+            client = own_client = Client(own_cluster)
+    try:
+        futures = {}
+        for i, cols in _chunks(grid, chunk, todo):
+            fut = client.submit(compute_chunk, quantity, cols, dps, pure=False,
+                                key=f"sweep-{quantity}-{path.name}-{i}-{os.getpid()}")
+            futures[fut] = i
+        for fut in as_completed(futures):
+            st.write_chunk(path, futures[fut], chunk, fut.result(), dps,
+                           QUANTITIES[quantity].fields)
+            bar.update(1)
+        return getattr(client, "dashboard_link", None)
+    finally:
+        if own_client is not None:
+            own_client.close()
+        if own_cluster is not None:
+            own_cluster.close()

@@ -1,0 +1,234 @@
+r"""The quantities a sweep can compute, one registry entry each.
+
+A quantity names the axes it needs, its definition (stored with the data) and a function that
+evaluates one *chunk* of points (one array per axis) at ``dps`` digits. Every point gets a value,
+an error and a status, so that a point without a solution or outside a function's domain never
+stops the sweep:
+
+========  =================================================================================
+status    meaning
+========  =================================================================================
+0  ok     ``value`` is the quantity, ``error`` bounds its absolute error (see ``rigorous``)
+1  none   the equation has no solution at this point (:class:`~riemann_tre.NoSolutionError`)
+2  refused the library refused the point (outside the quantity's domain, precision not met);
+          the message says why
+-1        not computed yet (only in a store whose sweep was interrupted)
+========  =================================================================================
+
+The axis ``c_norm`` may replace ``c``: :math:`c = c_\mathrm{norm}\, b\, e^{-2\pi\sqrt{ab} - m}`,
+:math:`m = M(1/2)`, the hypothesis of Theorem 1 being :math:`|c_\mathrm{norm}| < 1`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import mpmath
+import numpy as np
+
+from riemann_tre.core.errors import NoSolutionError, RiemannTREError
+from riemann_tre.core.precision import working_dps
+from riemann_tre.core.result import Result
+from riemann_tre.geometry.params import Parameters
+
+OK, NO_SOLUTION, REFUSED, MISSING = 0, 1, 2, -1
+STATUS_NAMES = {OK: "ok", NO_SOLUTION: "no solution", REFUSED: "refused", MISSING: "missing"}
+#: Characters kept of a refusal message in the store.
+MESSAGE_CHARS = 160
+
+
+@dataclass
+class ChunkResult:
+    """The results of one chunk, one entry per point."""
+
+    value: np.ndarray  # float64 (NaN where not ok)
+    text: list[str]  # the value as a decimal string with the digits its error supports
+    error: np.ndarray  # float64
+    status: np.ndarray  # int8
+    label: list[str]  # a region or other tag ("" if none)
+    message: list[str]
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A sweepable quantity."""
+
+    name: str
+    axes: tuple[str, ...]  # required axes ("c" may be given as "c_norm")
+    definition: str
+    rigorous: bool
+    evaluate: Callable[[dict[str, np.ndarray], int], ChunkResult]
+    #: The stored variables: a double-precision map keeps no decimal text, label or message
+    #: (a 2000 x 2000 grid of 160-character messages would take 2.5 GB).
+    fields: tuple[str, ...] = ("value", "text", "error", "status", "label", "message")
+
+
+def c_max(a: Any, b: Any, dps: int) -> mpmath.mpf:
+    r""":math:`b\,e^{-2\pi\sqrt{ab} - M(1/2)}`, the bound of Theorem 1's hypothesis on ``|c|``."""
+    from riemann_tre.effects.tre import M
+
+    with working_dps(dps + 10):
+        a, b = mpmath.mpf(a), mpmath.mpf(b)
+        return b * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(a * b) - M("0.5"))
+
+
+def _c_of(pt: dict[str, float], dps: int) -> Any:
+    if "c" in pt:
+        return pt["c"]
+    if "c_norm" in pt:
+        if pt["c_norm"] == 0:
+            return 0
+        with working_dps(dps + 10):
+            return mpmath.mpf(pt["c_norm"]) * c_max(pt["a"], pt["b"], dps)
+    return 0
+
+
+def params_of(pt: dict[str, float], dps: int) -> Parameters:
+    """The :class:`Parameters` of a point (``c`` from ``c`` or ``c_norm``)."""
+    return Parameters(pt["a"], pt["b"], _c_of(pt, dps))
+
+
+def _text(r: Result) -> str:
+    """The value with the digits its error supports (at least one)."""
+    with working_dps(r.dps):
+        return mpmath.nstr(r.value, max(1, r.digits))
+
+
+def _pointwise(fn: Callable[[dict[str, float], int], tuple[Result, str]]
+               ) -> Callable[[dict[str, np.ndarray], int], ChunkResult]:
+    """Evaluate ``fn`` point by point, mapping the library's refusals to a status."""
+
+    def evaluate(cols: dict[str, np.ndarray], dps: int) -> ChunkResult:
+        n = len(next(iter(cols.values())))
+        out = ChunkResult(np.full(n, np.nan), [""] * n, np.full(n, np.nan),
+                          np.zeros(n, dtype=np.int8), [""] * n, [""] * n)
+        for i in range(n):
+            pt = {k: float(v[i]) for k, v in cols.items()}
+            try:
+                r, label = fn(pt, dps)
+            except NoSolutionError as exc:
+                out.status[i], out.message[i] = NO_SOLUTION, str(exc)[:MESSAGE_CHARS]
+                continue
+            except RiemannTREError as exc:
+                out.status[i], out.message[i] = REFUSED, str(exc)[:MESSAGE_CHARS]
+                continue
+            out.value[i], out.error[i] = float(r.value), float(r.error)
+            out.text[i], out.label[i] = _text(r), label
+        return out
+
+    return evaluate
+
+
+def _eps_s(pt: dict[str, float], dps: int) -> tuple[Result, str]:
+    from riemann_tre.effects.tre import twist_defect
+
+    s = twist_defect(params_of(pt, dps), dps=dps)
+    return s.epsilon, s.region
+
+
+def _u_s(pt: dict[str, float], dps: int) -> tuple[Result, str]:
+    from riemann_tre.effects.tre import twist_defect
+
+    s = twist_defect(params_of(pt, dps), dps=dps)
+    return s.u, s.region
+
+
+def _dphi(pt: dict[str, float], dps: int) -> tuple[Result, str]:
+    from riemann_tre.effects.deltaphi import delta_phi
+
+    return delta_phi(params_of(pt, dps), pt["eps"], dps=dps), ""
+
+
+def _dzh_dphi(pt: dict[str, float], dps: int) -> tuple[Result, str]:
+    from riemann_tre.effects.dzhanibekov import flip_precession
+
+    return flip_precession(params_of(pt, dps), dps=dps), ""
+
+
+def _dzh_L(pt: dict[str, float], dps: int) -> tuple[Result, str]:
+    from riemann_tre.effects.dzhanibekov import log_constant
+
+    Parameters(pt["a"], pt["b"], 0)  # validates (a, b)
+    return log_constant(pt["a"], pt["b"], dps=dps), ""
+
+
+def _monster_eps(pt: dict[str, float], dps: int) -> tuple[Result, str]:
+    from riemann_tre.effects.monster import monster_flip
+
+    s = monster_flip(params_of(pt, dps), dps=dps)
+    return s.epsilon, s.region
+
+
+def _h_margin(pt: dict[str, float], dps: int) -> tuple[Result, str]:
+    from riemann_tre.hfunction.h import h
+
+    p = params_of(pt, dps)
+    r = h(p, pt["u"], dps=dps)
+    from riemann_tre.effects.tre import M
+
+    with working_dps(dps):
+        # M(1/2) is rounded once at dps + 10 digits: its error joins h's.
+        err = r.error + abs(M("0.5")) * mpmath.mpf(10) ** -(dps + 9)
+        return Result(M("0.5") - abs(r.value), err, dps, "M(1/2) - |h(u)|", r.rigorous), ""
+
+
+def _twist_psi(cols: dict[str, np.ndarray], dps: int) -> ChunkResult:
+    from riemann_tre.mechanics.twist_map import twist_grid
+
+    a, b = cols["a"], cols["b"]
+    n = len(a)
+    out = ChunkResult(np.full(n, np.nan), [""] * n, np.full(n, np.nan),
+                      np.zeros(n, dtype=np.int8), [""] * n, [""] * n)
+    # twist_grid is vectorised over the initial conditions of one body: group by (a, b).
+    for ab in {(float(x), float(y)) for x, y in zip(a, b)}:
+        sel = (a == ab[0]) & (b == ab[1])
+        try:
+            Parameters(ab[0], ab[1], 0)
+        except RiemannTREError as exc:
+            out.status[sel] = REFUSED
+            for i in np.flatnonzero(sel):
+                out.message[i] = str(exc)[:MESSAGE_CHARS]
+            continue
+        v = twist_grid(ab[0], ab[1], cols["psi0"][sel], cols["v0"][sel])
+        out.value[sel] = v
+    bad = ~np.isfinite(out.value) & (out.status == OK)
+    out.status[bad] = REFUSED
+    return out
+
+
+QUANTITIES: dict[str, Quantity] = {q.name: q for q in (
+    Quantity("eps_S", ("a", "b", "c"), "symmetric twist defect eps_S: Delta phi(eps_S) = 2 pi "
+             "(Eq. 2, Theorem 1), radians", True, _pointwise(_eps_s)),
+    Quantity("u_S", ("a", "b", "c"), "u_S = sin^2 eps_S: F(u_S) = 2 pi (Proposition 1)", True,
+             _pointwise(_u_s)),
+    Quantity("dphi", ("a", "b", "c", "eps"), "Delta phi(eps) = F(sin^2 eps) (Eq. 2-3), radians",
+             True, _pointwise(_dphi)),
+    Quantity("dzh_dphi", ("a", "b", "c"), "Dzhanibekov Delta phi(c) = F(0), c > 0 (Eq. 7), "
+             "radians", True, _pointwise(_dzh_dphi)),
+    Quantity("dzh_L", ("a", "b"), "L = ln 4b + h0, the exact constant of the Dzhanibekov "
+             "asymptote sqrt(ab) Delta phi = L - ln c + o(1)", False, _pointwise(_dzh_L)),
+    Quantity("monster_eps", ("a", "b", "c"), "Monster-flip eps: F~(sin^2 eps) = 2 pi (Eq. 8), "
+             "radians", True, _pointwise(_monster_eps)),
+    Quantity("h_margin", ("a", "b", "c", "u"), "M(1/2) - |h(u)|, h = sqrt(ab) F(u) + ln u "
+             "(Eq. 5, Sup. Sec. III): >= 0 where the bound of Theorem 1 holds", True,
+             _pointwise(_h_margin)),
+    Quantity("twist_psi", ("a", "b", "psi0", "v0"), "Delta psi after Delta phi = 2 pi from "
+             "(psi0, dpsi/dphi = v0) (Fig. 7), radians; double precision, error not bounded "
+             "(about 1e-13 away from the separatrix)", False, _twist_psi,
+             fields=("value", "error", "status")),
+)}
+
+
+def check_axes(q: Quantity, names: tuple[str, ...]) -> None:
+    """Raise :class:`~riemann_tre.ParameterError` unless ``names`` are exactly ``q``'s axes."""
+    from riemann_tre.core.errors import ParameterError
+
+    want = set(q.axes)
+    got = set(names)
+    if "c" in want and "c_norm" in got:
+        got = (got - {"c_norm"}) | {"c"}
+    if got != want or ("c" in names and "c_norm" in names):
+        raise ParameterError(f"quantity {q.name} needs the axes {', '.join(q.axes)} (c may be "
+                             f"given as c_norm), got {', '.join(names)}")
