@@ -5,11 +5,11 @@ Run:  python benchmarks/bench_core.py [--dps 15 50 100 300 1000] [--quick]
 For each precision it times, next to each other,
 
 * F(u)             -- riemann_tre.integrals.carlson.F (Carlson R_F, R_J in Arb) vs the raw
-python-flint
-                      evaluation of the same closed form vs plain mpmath.quad on the raw integrand;
-* period over delta -- closed form (riemann_tre.integrals.periods.delta_period), the general path
-integral
-                      by the periodic trapezoid rule, and plain mpmath.quad around the circle;
+                      python-flint evaluation of the same closed form vs plain mpmath.quad on
+                      the raw integrand;
+* period over delta -- closed form (riemann_tre.integrals.periods.delta_period), the general
+                      path integral by the periodic trapezoid rule, and plain mpmath.quad
+                      around the circle;
 * eps_S            -- riemann_tre.effects.tre.twist_defect vs mpmath.findroot on mpmath.quad;
 
 and reports medians, ratios, and the digits that are right (against a 60-digits-higher run of

@@ -7,9 +7,9 @@ the ODE cost to the whole grid and prints the speed ratio and the largest differ
 subset. With ``--reference`` the subset is also integrated at ``rtol = 1e-13``, which shows
 whether the difference is the ODE's error or the grid's.
 
-Run::
+Run from a checkout with the project installed (``pip install -e .``)::
 
-    cd /work/main && PYTHONPATH=. /tmp/venv/bin/python benchmarks/bench_twist.py [--reference]
+    python benchmarks/bench_twist.py [--reference]
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 Run::
 
-    cd /work/main && PYTHONPATH=. /tmp/venv/bin/python benchmarks/suite.py [--quick] [--full]
+    python benchmarks/suite.py [--quick] [--full]
         [--dps 15 50 100 300 1000] [--budget 0.4] [--only TEXT] [--no-double] [--no-cli]
         [--no-check] [--json FILE]
 
