@@ -21,6 +21,9 @@ DEFAULT_DPS = 30
 GUARD_DIGITS = 10
 #: The smallest precision a user may ask for.
 MIN_DPS = 5
+#: Digits at which exact inputs are validated and compared (domain and regime decisions:
+#: ``c < 0``, ``-b < c < a``, ``max(0, beta) <= u <= 1``), whatever precision the caller asked.
+VALIDATION_DPS = 60
 
 
 def resolve_dps(dps: int | None) -> int:
@@ -127,6 +130,31 @@ class working_prec:  # noqa: N801 -- used like a function, as working_dps
     def __exit__(self, *exc: object) -> None:
         _restore(mpmath.mp, self._old_mp)
         flint.ctx.prec = self._old_flint
+
+
+# ----------------------------------------------------------------------------------------
+# Named closeness tolerances (at the precision in force), one per purpose
+# ----------------------------------------------------------------------------------------
+def same_point_tolerance() -> mpmath.mpf:
+    r"""Two points (of a path, a chain) are the same point: closer than
+    :math:`10^{-(\mathrm{dps} - G)}` at the current working precision, i.e. to the digits the
+    caller asked for (``G`` = :data:`GUARD_DIGITS`)."""
+    return mpmath.mpf(10) ** (-(mpmath.mp.dps - GUARD_DIGITS))
+
+
+def branch_clearance() -> mpmath.mpf:
+    r"""How close a path may come to a branch point: :math:`10^{-\lfloor\mathrm{dps}/3\rfloor}`
+    at the current precision. Closer, tanh-sinh cannot resolve the :math:`1/\sqrt{x}`
+    singularity at the working precision, so the path is refused rather than integrated to
+    wrong digits."""
+    return mpmath.mpf(10) ** (-(mpmath.mp.dps // 3))
+
+
+def loop_clearance(dps: int) -> mpmath.mpf:
+    r"""How close a loop :math:`|u| = r` may pass to a branch point when it is continued at
+    ``dps`` digits: :math:`10^{\lfloor -\mathrm{dps}/2\rfloor}` (half the digits: the
+    continuation near a branch point loses about half of them)."""
+    return mpmath.mpf(10) ** (-dps // 2)
 
 
 def dps_to_bits(dps: int) -> int:

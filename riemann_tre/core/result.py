@@ -62,11 +62,44 @@ class Result:
         }
 
     def __str__(self) -> str:
-        v, e = mpmath.nstr(self.value, self.dps), mpmath.nstr(self.error, 3)
+        """The value at its correct :attr:`digits` (at least one), the error, the method.
+
+        >>> print(Result(mpmath.mpf(2) / 3, mpmath.mpf("2e-9"), 30, "example"))
+        0.66666667 (+/- 2.0e-9, example)
+        """
+        v, e = mpmath.nstr(self.value, max(1, self.digits)), mpmath.nstr(self.error, 3)
         return f"{v} (+/- {e}, {self.method})"
 
     def _repr_latex_(self) -> str:
-        return f"${mpmath.nstr(self.value, self.dps)} \\pm {mpmath.nstr(self.error, 2)}$"
+        r"""LaTeX for Jupyter: the value at its :attr:`digits`, exponents as
+        :math:`\times 10^{n}`.
+
+        >>> from riemann_tre.core.precision import working_dps
+        >>> with working_dps(30):
+        ...     r = Result(mpmath.mpf(1) / 3, mpmath.mpf("1.5e-30"), 30, "example")
+        >>> print(r._repr_latex_())
+        $0.33333333333333333333333333333 \pm 1.5 \times 10^{-30}$
+        """
+        v = latex_number(self.value, max(1, self.digits))
+        return f"${v} \\pm {latex_number(self.error, 2)}$"
+
+
+def latex_number(x: Any, n: int) -> str:
+    r"""``x`` with ``n`` significant digits in LaTeX: ``1.5 \times 10^{-30}``, not ``1.5e-30``;
+    a complex number as ``re + im\,i``.
+
+    >>> latex_number(mpmath.mpc(1, "-2e-40"), 3)
+    '1.0 - 2.0 \\times 10^{-40}\\,i'
+    """
+    x = mpmath.mpmathify(x)
+    if isinstance(x, mpmath.mpc):
+        re_, im = latex_number(x.real, n), latex_number(abs(x.imag), n)
+        return f"{re_} {'-' if x.imag < 0 else '+'} {im}\\,i"
+    s = mpmath.nstr(x, n)
+    if "e" not in s:
+        return s
+    mant, exp = s.split("e")
+    return f"{mant} \\times 10^{{{int(exp)}}}"
 
 
 def json_number(x: Any, dps: int) -> Any:

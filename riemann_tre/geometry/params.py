@@ -16,37 +16,54 @@ number) and converted at the precision in force when they are read, so ``"12.54"
 from __future__ import annotations
 
 from dataclasses import dataclass
-from fractions import Fraction
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import mpmath
 
 from riemann_tre.core.errors import ParameterError
+from riemann_tre.core.numbers import Number, exact_float, to_arb, to_mpf
+from riemann_tre.core.precision import VALIDATION_DPS, working_dps
 
-Number = int | float | str | Fraction | mpmath.mpf
+if TYPE_CHECKING:
+    import flint
+
 Regime = Literal["oscillating", "separatrix", "rotating"]
 
+__all__ = ["Number", "Parameters", "Regime", "alpha_beta", "regime_of", "to_mpf"]
 
-def to_mpf(x: Any, name: str = "value") -> mpmath.mpf:
-    """Convert an exact-ish input to an mpmath real at the current precision."""
-    if isinstance(x, bool):
-        raise ParameterError(f"{name} must be a real number, got {x!r}")
-    try:
-        if isinstance(x, Fraction):
-            return mpmath.mpf(x.numerator) / x.denominator
-        if isinstance(x, mpmath.mpc) or isinstance(x, complex):
-            raise ParameterError(f"{name} must be real, got {x!r}")
-        v = mpmath.mpf(x)
-    except (TypeError, ValueError) as exc:
-        raise ParameterError(f"{name} must be a real number, got {x!r}") from exc
-    if not mpmath.isfinite(v):
-        raise ParameterError(f"{name} must be finite, got {x!r}")
-    return v
+
+def alpha_beta(a: Any, b: Any, c: Any) -> tuple[Any, Any]:
+    r""":math:`(\alpha, \beta) = (-a/b, -c/b)` (Eq. 4) in the number system of the inputs.
+
+    The one definition of the two branch points, for every number system the library uses:
+    mpmath reals, Arb balls, floats, numpy arrays (elementwise) or fractions.
+
+    >>> from fractions import Fraction
+    >>> alpha_beta(Fraction(1254, 100), Fraction(6, 100), Fraction(-1, 1000))
+    (Fraction(-209, 1), Fraction(1, 60))
+    >>> alpha_beta(12.54, 0.06, 0.001)
+    (-209.0, -0.016666666666666666)
+    """
+    return -a / b, -c / b
+
+
+def regime_of(c: Any) -> Regime:
+    """The regime from the sign of ``c`` (any ordered number: float, mpf, Fraction, exact
+    Arb ball): ``c < 0`` oscillating, ``c > 0`` rotating, ``c = 0`` the separatrix.
+
+    >>> regime_of(-1e-3), regime_of(0), regime_of(2)
+    ('oscillating', 'separatrix', 'rotating')
+    """
+    if c < 0:
+        return "oscillating"
+    if c > 0:
+        return "rotating"
+    return "separatrix"
 
 
 def _check_number(x: Any, name: str) -> Any:
     # Validate once at high precision so that string inputs are compared exactly enough.
-    with mpmath.workdps(60):
+    with working_dps(VALIDATION_DPS, guard=0):
         to_mpf(x, name)
     return x
 
@@ -60,8 +77,8 @@ class Parameters:
     >>> p = Parameters("12.54", "0.06", "-1e-3")
     >>> p.regime
     'oscillating'
-    >>> import mpmath
-    >>> with mpmath.workdps(20):
+    >>> from riemann_tre.core.precision import working_dps
+    >>> with working_dps(20, guard=0):
     ...     print(p.alpha, p.beta)
     -209.0 0.016666666666666666667
     """
@@ -73,7 +90,7 @@ class Parameters:
     def __post_init__(self) -> None:
         for name, v in (("a", self.a_in), ("b", self.b_in), ("c", self.c_in)):
             _check_number(v, name)
-        with mpmath.workdps(60):
+        with working_dps(VALIDATION_DPS, guard=0):
             a, b, c = self.a, self.b, self.c
             if not a > 0:
                 raise ParameterError(f"a must be > 0 (a = I_y/I_z - 1), got a = {self.a_in}")
@@ -101,13 +118,32 @@ class Parameters:
 
     @property
     def alpha(self) -> mpmath.mpf:
-        r""":math:`\alpha = -a/b`, the branch point far to the left."""
-        return -self.a / self.b
+        r""":math:`\alpha = -a/b`, the branch point far to the left (:func:`alpha_beta`)."""
+        return alpha_beta(self.a, self.b, self.c)[0]
 
     @property
     def beta(self) -> mpmath.mpf:
-        r""":math:`\beta = -c/b`, the branch point that meets 0 on the separatrix."""
-        return -self.c / self.b
+        r""":math:`\beta = -c/b`, the branch point that meets 0 on the separatrix
+        (:func:`alpha_beta`)."""
+        return -self.c / self.b  # = alpha_beta(a, b, c)[1], without converting a
+
+    # The same in the other number systems --------------------------------------------
+    def arb(self) -> tuple[flint.arb, flint.arb, flint.arb]:
+        """``(a, b, c)`` as Arb balls enclosing the exact inputs (at flint's precision)."""
+        return to_arb(self.a_in), to_arb(self.b_in), to_arb(self.c_in)
+
+    def floats(self) -> tuple[float, float, float]:
+        """``(a, b, c)`` as the nearest doubles (decimal strings read as ``float`` reads them)."""
+        out = []
+        for v in (self.a_in, self.b_in, self.c_in):
+            f = exact_float(v)
+            out.append(float(v) if f is None else f)
+        return out[0], out[1], out[2]
+
+    def alpha_beta_float(self) -> tuple[float, float]:
+        """:math:`(\alpha, \beta)` in double precision (:func:`alpha_beta` of :meth:`floats`)."""
+        a, b, c = self.floats()
+        return alpha_beta(a, b, c)
 
     @property
     def ab(self) -> mpmath.mpf:
@@ -119,13 +155,10 @@ class Parameters:
 
     @property
     def regime(self) -> Regime:
-        with mpmath.workdps(60):
+        """:func:`regime_of` the exact ``c`` (compared at :data:`VALIDATION_DPS` digits)."""
+        with working_dps(VALIDATION_DPS, guard=0):
             c = self.c
-        if c < 0:
-            return "oscillating"
-        if c > 0:
-            return "rotating"
-        return "separatrix"
+        return regime_of(c)
 
     def branch_points(self) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf, mpmath.mpf]:
         r"""The four finite branch points in increasing order: :math:`\alpha < m_1 \le m_2 < 1`.

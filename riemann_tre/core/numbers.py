@@ -1,0 +1,205 @@
+r"""Conversions between the three number systems of the library, and THE ball check.
+
+The library keeps parameters *exact* (``int``, decimal ``str``, ``Fraction``, ``float``,
+mpmath numbers, as the user gave them) and converts them where they are used:
+
+* :func:`to_mpf` -- an mpmath real at the current mpmath precision;
+* :func:`to_arb` -- an Arb ball (python-flint) that *contains* the exact value (a decimal
+  string such as ``"0.06"`` is enclosed exactly, not rounded to the nearest double);
+* :func:`exact_float` -- ``float(x)`` for the inputs that ``to_mpf`` reads the same way;
+* :func:`arb_to_mpf` -- the midpoint and radius of a ball as mpmath numbers.
+
+:func:`ball_result` is the one place where an Arb enclosure becomes a :class:`Result`: it
+checks that the radius meets the tolerance of ``dps`` digits,
+:math:`r \le 10^{-\mathrm{dps}}\max(1, |m|)` (absolute for small values, relative for large
+ones), and raises :class:`~riemann_tre.core.errors.PrecisionError` otherwise.
+
+Examples
+--------
+>>> import mpmath
+>>> from riemann_tre.core.precision import working_dps
+>>> with working_dps(20):
+...     ball = to_arb("0.06")   # encloses 6/100 exactly
+...     print(ball.contains(to_arb("0.06")), arb_to_mpf(ball)[0])
+True 0.06
+>>> with working_dps(20):
+...     print(ball_result(to_arb(2).sqrt(), 20, "sqrt"))
+1.4142135623730950488 (+/- 1.97e-31, sqrt)
+"""
+
+from __future__ import annotations
+
+import re
+from fractions import Fraction
+from typing import Any
+
+import flint
+import mpmath
+from mpmath.libmp import from_man_exp
+
+from riemann_tre.core.errors import ParameterError, PrecisionError
+from riemann_tre.core.result import Result
+
+arb = flint.arb
+
+__all__ = [
+    "Number",
+    "arb_to_mpf",
+    "ball_meets_tolerance",
+    "ball_result",
+    "exact_float",
+    "mpf_to_arb",
+    "pow10_neg",
+    "remember",
+    "to_arb",
+    "to_mpf",
+]
+
+Number = int | float | str | Fraction | mpmath.mpf
+
+
+def to_mpf(x: Any, name: str = "value") -> mpmath.mpf:
+    """Convert an exact-ish input to an mpmath real at the current precision.
+
+    Raises :class:`ParameterError` (naming ``name``) for booleans, complex numbers, strings
+    that are not numbers, and non-finite values.
+    """
+    if isinstance(x, bool):
+        raise ParameterError(f"{name} must be a real number, got {x!r}")
+    try:
+        if isinstance(x, Fraction):
+            return mpmath.mpf(x.numerator) / x.denominator
+        if isinstance(x, mpmath.mpc) or isinstance(x, complex):
+            raise ParameterError(f"{name} must be real, got {x!r}")
+        v = mpmath.mpf(x)
+    except (TypeError, ValueError) as exc:
+        raise ParameterError(f"{name} must be a real number, got {x!r}") from exc
+    if not mpmath.isfinite(v):
+        raise ParameterError(f"{name} must be finite, got {x!r}")
+    return v
+
+
+def to_arb(x: Any) -> flint.arb:
+    """An Arb ball containing the exact value of ``x`` (decimal strings are enclosed exactly).
+
+    ``int``, ``str`` and ``Fraction`` are exact; floats and mpmath numbers are converted
+    exactly from their binary value (a float is read at mpmath's precision first, which
+    loses nothing at 53 bits or more).
+    """
+    if isinstance(x, flint.arb):
+        return x
+    if isinstance(x, str):
+        return arb(x.strip())
+    if isinstance(x, int):
+        return arb(x)
+    if hasattr(x, "numerator") and hasattr(x, "denominator") and not isinstance(x, float):
+        return arb(int(x.numerator)) / int(x.denominator)
+    return mpf_to_arb(to_mpf(x))
+
+
+def mpf_to_arb(v: mpmath.mpf) -> flint.arb:
+    """The exact ball (radius 0) of an mpmath real (``mpf.man_exp`` drops the sign, so this
+    reads the raw tuple)."""
+    sign, man, exp, _ = v._mpf_
+    if not man:
+        return arb(0)
+    return arb((-int(man) if sign else int(man), int(exp)))
+
+
+def arb_to_mpf(x: flint.arb) -> tuple[mpmath.mpf, mpmath.mpf]:
+    """The midpoint and radius of a ball as mpmath numbers, rounded at mpmath's precision."""
+    m, e = x.mid().man_exp()
+    rm, re_ = x.rad().man_exp()
+    # = mpmath.ldexp(int(m), int(e)) (round to nearest at the current precision), 3x cheaper
+    pr = mpmath.mp._prec_rounding
+    make = mpmath.mp.make_mpf
+    return (make(from_man_exp(int(m), int(e), *pr)), make(from_man_exp(int(rm), int(re_), *pr)))
+
+
+#: Decimal literals that ``float`` and ``mpmath.mpf`` read the same way.
+_DECIMAL = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+
+
+def exact_float(x: Any) -> float | None:
+    """``float(x)`` for the inputs that :func:`to_mpf` reads the same way, else ``None``.
+
+    For quick decisions in double precision that are then confirmed (or deferred to
+    high precision) by the caller.
+
+    >>> exact_float("1e-3"), exact_float("pi"), exact_float(True)
+    (0.001, None, None)
+    """
+    if isinstance(x, bool):
+        return None
+    if isinstance(x, str):
+        return float(x) if _DECIMAL.fullmatch(x) is not None else None
+    if isinstance(x, int | float | Fraction | mpmath.mpf):
+        try:
+            return float(x)
+        except OverflowError:
+            return None
+    return None
+
+
+#: The most entries a :func:`remember` cache keeps before it starts afresh.
+CACHE_MAX = 512
+
+
+def remember(cache: dict[Any, Any], key: Any, value: Any) -> Any:
+    """Store ``value`` under ``key`` in a bounded cache (cleared when full); return ``value``."""
+    if len(cache) >= CACHE_MAX:
+        cache.clear()
+    cache[key] = value
+    return value
+
+
+_POW10: dict[tuple[int, int], mpmath.mpf] = {}
+
+
+def pow10_neg(dps: int) -> mpmath.mpf:
+    """``mpmath.mpf(10) ** -dps`` at the current mpmath precision (cached: it is the tolerance
+    of every result)."""
+    key = (dps, mpmath.mp.prec)
+    got = _POW10.get(key)
+    if got is None:
+        got = remember(_POW10, key, mpmath.mpf(10) ** (-dps))
+    return got
+
+
+def ball_meets_tolerance(ball: flint.arb, dps: int) -> bool:
+    r"""Whether a ball is finite with radius :math:`\le 10^{-\mathrm{dps}}\max(1, |m|)`
+    (compared at the current mpmath precision)."""
+    if not ball.is_finite():
+        return False
+    mid, rad = arb_to_mpf(ball)
+    return bool(rad <= pow10_neg(dps) * max(1, abs(mid)))
+
+
+def ball_result(ball: flint.arb, dps: int, method: str,
+                extra: dict[str, Any] | None = None) -> Result:
+    r"""The :class:`Result` of an Arb enclosure: midpoint, radius (a rigorous error bound).
+
+    Parameters
+    ----------
+    ball : flint.arb
+        The enclosure, computed at the working precision of ``dps``.
+    dps : int
+        Digits asked for: the radius must satisfy :math:`r \le 10^{-\mathrm{dps}}\max(1,|m|)`.
+    method : str
+        Recorded in the result (and named in the error message).
+    extra : dict, optional
+        Method-specific details for :attr:`Result.extra`.
+
+    Raises
+    ------
+    PrecisionError
+        When the ball is not finite or its radius exceeds the tolerance (digits were lost).
+    """
+    if not ball.is_finite():
+        raise PrecisionError(f"{method}: the Arb enclosure is not finite")
+    mid, rad = arb_to_mpf(ball)
+    if rad > pow10_neg(dps) * max(1, abs(mid)):
+        raise PrecisionError(
+            f"{method}: Arb radius {mpmath.nstr(rad, 3)} exceeds the tolerance for {dps} digits"
+        )
+    return Result(mid, rad, dps, method, True, extra or {})
