@@ -29,12 +29,14 @@ import pytest
 from helpers import agree, rel_diff
 
 from riemann_tre import DomainError, NoSolutionError, ParameterError, Parameters
+from riemann_tre.core import numbers as N
 from riemann_tre.core.precision import working_dps, working_prec
 from riemann_tre.effects import monster as MO
 from riemann_tre.effects import tre as T
 from riemann_tre.effects.deltaphi import check_eps, delta_phi
 from riemann_tre.effects.tre import twist_defect, twist_defect_double
 from riemann_tre.integrals import carlson as E
+from riemann_tre.integrals import gfunction as G_
 from riemann_tre.integrals import roots as R
 from riemann_tre.integrals.carlson import BETA, F, delta_phi_double
 
@@ -45,15 +47,15 @@ ROOT = Path(__file__).resolve().parent.parent
 def reference_only(monkeypatch):
     """Inside the test, ``solve_F`` runs the original iteration only (the references below
     must not use the fast path they check)."""
-    monkeypatch.setattr(R, "_solve_fast", lambda *args, **kwargs: None)
+    monkeypatch.setattr(R, "solve_F_fast", lambda *args, **kwargs: None)
 
 
 # --- elliptic: caches and the domain pre-check ------------------------------------------------
 def _F_uncached(p: Parameters, u: str) -> flint.arb:
     """Eq. F-carlson written out from fresh balls (what F_arb did before the cache)."""
-    a, b, c = E.to_arb(p.a_in), E.to_arb(p.b_in), E.to_arb(p.c_in)
+    a, b, c = N.to_arb(p.a_in), N.to_arb(p.b_in), N.to_arb(p.c_in)
     alpha, beta = -a / b, -c / b
-    uu = E.to_arb(u)
+    uu = N.to_arb(u)
     one_u = 1 - uu
     q0, qa, qb = uu, (uu - alpha) / (1 - alpha), (uu - beta) / (1 - beta)
     C = (one_u / ((1 - beta) * (1 - alpha))).sqrt()
@@ -89,12 +91,12 @@ def test_cache_distinguishes_precisions_and_inputs():
 def test_domain_precheck_decides_as_the_60_digit_check(u, c):
     """The float pre-check only ever accepts; whatever it accepts, the exact check accepts."""
     p = Parameters("12.54", "0.06", c)
-    info = E._info(p)
+    info = E.domain_info(p)
 
     def slow() -> object:
         with mpmath.workdps(60):
             try:
-                uu = E.to_mpf(u, "u")
+                uu = N.to_mpf(u, "u")
             except ParameterError:
                 return ParameterError
             ok = info.lo <= uu <= 1 and not (info.regime == "separatrix" and uu == 0)
@@ -117,7 +119,7 @@ def test_eps_precheck_only_accepts_what_the_60_digit_check_accepts(eps):
     from riemann_tre.effects.deltaphi import _eps_clearly_inside
 
     with mpmath.workdps(60):
-        e = E.to_mpf(eps)
+        e = N.to_mpf(eps)
         ok = bool((0 <= e <= mpmath.pi / 2) and mpmath.sin(e) ** 2 >= p.beta)
     if _eps_clearly_inside(p, eps):
         assert ok
@@ -168,7 +170,7 @@ def test_complete_closed_forms_agree_with_carlson(abc, dps):
     p = Parameters(*abc)
     k_reg = E.regime(p)
     with working_dps(dps):
-        k = E._consts(p)
+        k = E.carlson_constants(p)
         zero, one = flint.arb(0), flint.arb(1)
         r1, r2 = (k.beta, zero) if k_reg == "rotating" else (zero, k.beta)
         D = ((1 - r2) * (r2 - k.alpha)).sqrt()
@@ -207,7 +209,7 @@ def _y(spec: str) -> object:
 def test_fast_root_finder_agrees_with_the_reference(case, dps):
     a, b, c, lo, hi, var, y = case
     p = Parameters(a, b, c)
-    fast = R._solve_fast(p, _y(y), lo, hi, var, dps)
+    fast = R.solve_F_fast(p, _y(y), lo, hi, var, dps)
     assert fast is not None, "the fast path deferred"
     ref = R._solve_reference(p, _y(y), lo, hi, var, dps)
     assert agree(fast.u.value, ref.u.value, dps + 1)
@@ -217,7 +219,7 @@ def test_fast_root_finder_agrees_with_the_reference(case, dps):
     assert lo_b < ref.u.value < hi_b
     # the bracket holds the root: F - y changes sign across it (at a higher precision)
     with working_dps(dps + 20):
-        yb = _y(y)() if callable(_y(y)) else E.to_arb(y)
+        yb = _y(y)() if callable(_y(y)) else N.to_arb(y)
         assert E.F_arb(p, lo_b) - yb > 0 > E.F_arb(p, hi_b) - yb
 
 
@@ -269,7 +271,7 @@ def test_twist_without_scipy_gives_the_same_digits(abc, monkeypatch):
     p = Parameters(*abc)
     with_scipy = twist_defect(p, dps=80)
     monkeypatch.setitem(sys.modules, "scipy.special", None)
-    G = R._Double(p, 2 * math.pi, "log")
+    G = G_.DoubleG(p, 2 * math.pi, "log")
     assert G._rf is None
     without = twist_defect(p, dps=80)
     assert agree(with_scipy.epsilon.value, without.epsilon.value, 81)

@@ -18,10 +18,11 @@ from typing import Any
 import mpmath
 
 from riemann_tre.core.errors import DomainError, PrecisionError
-from riemann_tre.core.precision import resolve_dps, working_dps
+from riemann_tre.core.numbers import exact_float, to_mpf
+from riemann_tre.core.precision import VALIDATION_DPS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
-from riemann_tre.geometry.params import Parameters, to_mpf
-from riemann_tre.integrals.carlson import F, _as_float, _info, check_u, regime
+from riemann_tre.geometry.params import Parameters
+from riemann_tre.integrals.carlson import F, check_u, domain_info, regime
 
 
 def _u_of_eps(p: Parameters, eps: Any) -> Any:
@@ -34,10 +35,10 @@ def _u_of_eps(p: Parameters, eps: Any) -> Any:
 def _eps_clearly_inside(p: Parameters, eps: Any) -> bool:
     """True when ``eps`` is certainly inside the domain (a float test with a margin of 1e-9,
     far above rounding); False means "decide at 60 digits", never "outside"."""
-    fe = _as_float(eps)
+    fe = exact_float(eps)
     if fe is None:
         return False
-    lo = _info(p).lo_float  # above max(0, beta) by a relative 1e-9
+    lo = domain_info(p).lo_float  # above max(0, beta) by a relative 1e-9
     return (math.asin(math.sqrt(lo)) if lo > 0 else 0.0) < fe < 1.5707963
 
 
@@ -45,7 +46,7 @@ def check_eps(p: Parameters, eps: Any) -> None:
     """Raise unless ``sin^2 eps`` lies in the real domain of ``F`` (oscillating: ``>= |beta|``)."""
     if _eps_clearly_inside(p, eps):
         return
-    with mpmath.workdps(60):
+    with working_dps(VALIDATION_DPS, guard=0):
         u = _u_of_eps(p, eps)
         try:
             check_u(p, u)

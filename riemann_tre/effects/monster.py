@@ -23,6 +23,7 @@ import flint
 import mpmath
 
 from riemann_tre.core.errors import DomainError, NoSolutionError
+from riemann_tre.core.numbers import arb_to_mpf, to_arb
 from riemann_tre.core.precision import (
     GUARD_DIGITS,
     dps_to_bits,
@@ -32,8 +33,9 @@ from riemann_tre.core.precision import (
 )
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
-from riemann_tre.integrals.carlson import BETA, F_arb, _consts, arb_to_mpf, regime, to_arb
-from riemann_tre.integrals.roots import Root, _Double, _Fail, _solve_fast, solve_F
+from riemann_tre.integrals.carlson import BETA, F_arb, carlson_constants, regime
+from riemann_tre.integrals.gfunction import DoubleG, FastPathDeferred
+from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast
 
 
 def ab_bound_below(*, dps: int | None = None) -> mpmath.mpf:
@@ -87,7 +89,7 @@ def _monster_reference(p: Parameters, dps: int) -> tuple[Root, str]:
 
 def _monster_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
     r"""The target :math:`F(x_i) - 2\pi` once at the working precision, the region from
-    double precision, and a certified root (:func:`roots._solve_fast`); ``None`` defers to
+    double precision, and a certified root (:func:`roots.solve_F_fast`); ``None`` defers to
     :func:`_monster_reference`. A certified root proves existence and region (as in
     :func:`riemann_tre.effects.tre._twist_fast`)."""
     with working_prec(dps_to_bits(dps + GUARD_DIGITS)):
@@ -96,7 +98,7 @@ def _monster_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
             return None
         yf = float(yb.mid())
     try:
-        G = _Double(p, yf, "sqrt")
+        G = DoubleG(p, yf, "sqrt")
         below, v0 = False, None
         if regime(p) == "rotating" and abs(G.beta) >= 1:
             below = True  # c >= b: the whole interval (0, 1) lies below |beta|
@@ -108,16 +110,16 @@ def _monster_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
             below = Fb < yf
             # the paper's approximation eps ~ pi sqrt(ac) (Sup. Eq. epsi1) as the start
             v0 = min(math.pi * math.sqrt(G.a * G.c), 0.9 * math.sqrt(abs(G.beta)))
-    except (_Fail, ValueError, ZeroDivisionError, OverflowError):
+    except (FastPathDeferred, ValueError, ZeroDivisionError, OverflowError):
         return None
     with working_prec(64):
-        absb = abs(_consts(p).beta)
+        absb = abs(carlson_constants(p).beta)
         lo = absb * (1 + flint.arb(2) ** -50)
     if below:
         hi = absb if absb < 1 else flint.arb(1)
-        root = _solve_fast(p, yb, 0, hi, "sqrt", dps, v0)
+        root = solve_F_fast(p, yb, 0, hi, "sqrt", dps, v0)
         return None if root is None else (root, "u < |beta|")
-    root = _solve_fast(p, yb, lo, 1, "log", dps)
+    root = solve_F_fast(p, yb, lo, 1, "log", dps)
     return None if root is None else (root, "u > |beta|")
 
 

@@ -25,11 +25,13 @@ import flint
 import mpmath
 
 from riemann_tre.core.errors import NoSolutionError
+from riemann_tre.core.numbers import arb_to_mpf, to_arb
 from riemann_tre.core.precision import resolve_dps, working_dps, working_prec
 from riemann_tre.core.result import Result
-from riemann_tre.geometry.params import Parameters
-from riemann_tre.integrals.carlson import BETA, F_arb, _consts, arb_to_mpf, regime, to_arb
-from riemann_tre.integrals.roots import Root, _Double, _Fail, _solve_fast, solve_F
+from riemann_tre.geometry.params import Parameters, alpha_beta
+from riemann_tre.integrals.carlson import BETA, F_arb, carlson_constants, regime
+from riemann_tre.integrals.gfunction import DoubleG, FastPathDeferred
+from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast
 
 if TYPE_CHECKING:
     import numpy as np
@@ -110,7 +112,7 @@ def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> T
 
     Examples
     --------
-    >>> from riemann_tre.geometry.params import Parameters
+    >>> from riemann_tre.geometry.params import Parameters, alpha_beta
     >>> s = twist_defect(Parameters("20", "0.5", "-1e-12"), dps=20)
     >>> print(mpmath.nstr(s.epsilon.value, 15))
     5.83217712202431e-5
@@ -166,7 +168,7 @@ def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
 
 
 def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
-    r"""The region from double precision and a certified root (:func:`roots._solve_fast`).
+    r"""The region from double precision and a certified root (:func:`roots.solve_F_fast`).
 
     ``None`` whenever the double-precision decision is not clear-cut or the fast root finder
     defers; then :func:`_twist_reference` decides (and raises when there is no solution). A
@@ -177,7 +179,7 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
     """
     reg = regime(p)
     try:
-        G = _Double(p, 2 * math.pi, "log")
+        G = DoubleG(p, 2 * math.pi, "log")
         above = True
         if reg == "rotating" and abs(G.beta) >= 1:
             above = False  # c >= b: the whole interval (0, 1) lies below |beta|
@@ -186,10 +188,10 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
             if not (math.isfinite(Fb) and abs(Fb - 2 * math.pi) > 1e-6):
                 return None
             above = Fb > 2 * math.pi
-    except (_Fail, ValueError, ZeroDivisionError, OverflowError):
+    except (FastPathDeferred, ValueError, ZeroDivisionError, OverflowError):
         return None
     with working_prec(64):
-        k = _consts(p)
+        k = carlson_constants(p)
         if reg == "separatrix":
             lo = (-4 * flint.arb.pi() * (k.a * k.b).sqrt() - 50).exp()
         else:
@@ -197,10 +199,10 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
             if above:  # as the reference: just above |beta|
                 lo = lo * (1 + flint.arb(2) ** -50)
     if above:
-        root = _solve_fast(p, _two_pi, lo, 1, "log", dps)
+        root = solve_F_fast(p, _two_pi, lo, 1, "log", dps)
         return None if root is None else (root, "above |beta|")
     hi = lo if lo < 1 else flint.arb(1)
-    root = _solve_fast(p, _two_pi, 0, hi, "sqrt", dps)
+    root = solve_F_fast(p, _two_pi, 0, hi, "sqrt", dps)
     return None if root is None else (root, "below |beta|")
 
 
@@ -212,7 +214,7 @@ def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> dict[str, 
     ball midpoints; the comparisons are made between those numbers, as before."""
     u, eps = mpmath.mpmathify(u), mpmath.mpmathify(eps)
     with working_prec(mpmath.mp.prec):
-        k = _consts(p)
+        k = carlson_constants(p)
         pi = flint.arb.pi()
         sab = (k.a * k.b).sqrt()
         absc = abs(k.c)
@@ -274,106 +276,6 @@ def _M_arb(u0: Any) -> flint.arb:
 # ----------------------------------------------------------------------------------------
 # Vectorised double precision (plots and sweeps)
 # ----------------------------------------------------------------------------------------
-def _F_asym_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, t: np.ndarray
-                ) -> tuple[np.ndarray, np.ndarray]:
-    r""":math:`F \simeq (h_0 + K(u) - \ln u)/\sqrt{ab}` and its ``t``-derivative at
-    :math:`t = \ln u` for :math:`|\beta| \le u < 10^{-100}` (as
-    :meth:`riemann_tre.integrals.roots._Double._F_asym`); ``t = -inf`` gives the limit ``u ->
-    0``."""
-    import numpy as np
-
-    from riemann_tre.integrals.carlson import F_double
-
-    sab = np.sqrt(a * b)
-    h0 = sab * F_double(a, b, 0.0, 1e-30) + np.log(1e-30)
-    beta = -c / b
-    lb = np.log(np.abs(beta))
-    r = np.where(beta == 0, 0.0, np.sign(beta) * np.exp(lb - t))
-    w = np.sqrt(1 - r)
-    Kt = 2 * np.log((1 + np.sqrt(1 - beta)) / (1 + w)) - t
-    # u -> 0 (c > 0): K - ln u -> 2 ln(1 + sqrt(1 - beta)) - ln|beta|
-    Kt = np.where(np.isneginf(t), 2 * np.log(1 + np.sqrt(1 - beta)) - lb, Kt)
-    return (h0 + Kt) / sab, (-r / (w * (1 + w)) - 1) / sab
-
-
-def _F_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """:func:`riemann_tre.integrals.carlson.F_double`, with the asymptotic form below ``1e-100``."""
-    import numpy as np
-
-    from riemann_tre.integrals.carlson import F_double
-    from riemann_tre.integrals.roots import TINY_U
-
-    out = F_double(a, b, c, u)
-    k = np.flatnonzero(u < TINY_U)
-    if k.size:
-        out[k] = _F_asym_vec(a[k], b[k], c[k], np.log(u[k]))[0]
-    return out
-
-
-def _G_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, t: np.ndarray, log: bool
-           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    r"""``(G, G', G''/G')`` of :math:`G(t) = F(u(t)) - 2\pi` over arrays (as
-    :class:`riemann_tre.integrals.roots._Double`, with the asymptotic form below ``u = 1e-100``)."""
-    import numpy as np
-
-    from riemann_tre.integrals.carlson import F_double
-    from riemann_tre.integrals.roots import TINY_T
-
-    alpha, beta = -a / b, -c / b
-    if log:
-        asym = t < TINY_T
-        u = np.exp(np.where(asym, 0.5, t))
-    else:
-        u = t * t
-    Q = (u - beta) * (1 - u) * (u - alpha)
-    g = F_double(a, b, c, u) - 2 * np.pi
-    one_bu = 1 - b * u
-    if log:
-        d1 = -one_bu / b * np.sqrt(u / Q)
-        R = 1 - u * b / one_bu - 0.5 * (1 + u / (u - beta) - u / (1 - u) + u / (u - alpha))
-        k = np.flatnonzero(asym)
-        if k.size:
-            Fa, dFa = _F_asym_vec(a[k], b[k], c[k], t[k])
-            g[k], d1[k], R[k] = Fa - 2 * np.pi, dFa, 0.0
-    else:
-        d1 = -2 * one_bu / (b * np.sqrt(Q))
-        R = 2 * t * (-b / one_bu - 0.5 * (1 / (u - beta) - 1 / (1 - u) + 1 / (u - alpha)))
-    return g, d1, R
-
-
-def _halley_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, lo: np.ndarray, hi: np.ndarray,
-                t: np.ndarray, log: bool, scale: np.ndarray) -> np.ndarray:
-    """Vectorised safeguarded Halley iteration for the decreasing ``G`` on ``(lo, hi)``:
-    bisection wherever a step would leave the (shrinking) bracket. NaN where it fails."""
-    import numpy as np
-
-    lo, hi, t = lo.copy(), hi.copy(), t.copy()
-    active = np.ones(t.shape, dtype=bool)
-    for _ in range(200):
-        k = np.flatnonzero(active)
-        if k.size == 0:
-            break
-        tk = t[k]
-        g, d1, R = _G_vec(a[k], b[k], c[k], tk, log)
-        bad = ~(np.isfinite(g) & np.isfinite(d1) & (d1 < 0))
-        lo[k] = np.where(g > 0, tk, lo[k])
-        hi[k] = np.where(g < 0, tk, hi[k])
-        xn = -g / d1
-        den = 1 + 0.5 * xn * R
-        tn = tk + np.where(np.isfinite(R) & (den > 0.5), xn / den, xn)
-        out = ~((tn > lo[k]) & (tn < hi[k]))
-        tn = np.where(out, 0.5 * (lo[k] + hi[k]), tn)
-        step = np.abs(tn - tk)
-        t[k] = np.where(g == 0, tk, tn)
-        done = (g == 0) | (step <= 1e-9 * scale[k])
-        t[k[bad]] = np.nan
-        collapsed = (hi[k] - lo[k]) <= 1e-15 * np.maximum(scale[k], np.abs(tn))
-        t[k[collapsed & ~done]] = np.nan  # the bracket shrank to a point: no root inside
-        active[k[done | bad | collapsed]] = False
-    t[active] = np.nan
-    return t
-
-
 def twist_defect_double(a: Any, b: Any, c: Any) -> np.ndarray:
     r"""Vectorised double-precision :math:`\epsilon_S` (:math:`\Delta\phi(\epsilon_S) = 2\pi`).
 
@@ -394,18 +296,21 @@ def twist_defect_double(a: Any, b: Any, c: Any) -> np.ndarray:
     """
     import numpy as np
 
+    from riemann_tre.integrals.gfunction import F_vectorised
+    from riemann_tre.integrals.roots import halley_vectorised
+
     a, b, c = (np.array(v, dtype=float) for v in np.broadcast_arrays(a, b, c))
     shape = a.shape
     a, b, c = a.ravel(), b.ravel(), c.ravel()
     out = np.full(a.shape, np.nan)
     with np.errstate(all="ignore"):
         ok = (a > 0) & (b > 0) & (b < 1) & (c > -b) & (c < a)
-        beta = -c / b
+        beta = alpha_beta(a, b, c)[1]
         absb = np.abs(beta)
         two_pi = 2 * np.pi
         osc, rot, sep = ok & (c < 0), ok & (c > 0), ok & (c == 0)
-        F_lo = _F_vec(a, b, c, np.where(osc, beta, 0.0))
-        F_absb = _F_vec(a, b, c, absb)
+        F_lo = F_vectorised(a, b, c, np.where(osc, beta, 0.0))
+        F_absb = F_vectorised(a, b, c, absb)
         exists = sep | ((osc | rot) & (F_lo > two_pi))
         below = exists & rot & ~(F_absb > two_pi)
         above = exists & ~below
@@ -416,13 +321,13 @@ def twist_defect_double(a: Any, b: Any, c: Any) -> np.ndarray:
             hi = np.zeros(k.size)
             t0 = np.clip(1.386 - two_pi * sab[k], lo, hi)
             t0 = np.where((t0 > lo) & (t0 < hi), t0, 0.5 * (lo + hi))
-            t = _halley_vec(a[k], b[k], c[k], lo, hi, t0, True, np.ones(k.size))
+            t = halley_vectorised(a[k], b[k], c[k], lo, hi, t0, True, np.ones(k.size))
             out[k] = np.arcsin(np.exp(t / 2))
         k = np.flatnonzero(below)
         if k.size:
             hi = np.sqrt(absb[k])
             lo = np.zeros(k.size)
-            v = _halley_vec(a[k], b[k], c[k], lo, hi, 0.5 * hi, False, hi)
+            v = halley_vectorised(a[k], b[k], c[k], lo, hi, 0.5 * hi, False, hi)
             out[k] = np.arcsin(v)
     out = out.reshape(shape)
     return out if out.ndim else out[()]

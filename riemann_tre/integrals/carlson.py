@@ -46,55 +46,30 @@ arithmetic-geometric mean for both :math:`R_F` and :math:`R_J` (:func:`complete_
 
 from __future__ import annotations
 
-import re
-from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
 import flint
 import mpmath
-from mpmath.libmp import from_man_exp
 
-from riemann_tre.core.errors import DomainError, PrecisionError
-from riemann_tre.core.precision import resolve_dps, working_dps
+from riemann_tre.core.errors import DomainError
+from riemann_tre.core.numbers import (  # arb_to_mpf, pow10_neg, to_arb: re-exported
+    arb_to_mpf,
+    ball_result,
+    exact_float,
+    pow10_neg,
+    remember,
+    to_arb,
+    to_mpf,
+)
+from riemann_tre.core.precision import VALIDATION_DPS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
-from riemann_tre.geometry.params import Parameters, to_mpf
+from riemann_tre.geometry.params import Parameters, alpha_beta
 
 if TYPE_CHECKING:  # numpy is imported by the double-precision functions only (CLI start-up)
     import numpy as np
 
 arb = flint.arb
 acb = flint.acb
-
-
-def to_arb(x: Any) -> flint.arb:
-    """An Arb ball containing the exact value of ``x`` (decimal strings are enclosed exactly)."""
-    if isinstance(x, flint.arb):
-        return x
-    if isinstance(x, str):
-        return arb(x.strip())
-    if isinstance(x, int):
-        return arb(x)
-    if hasattr(x, "numerator") and hasattr(x, "denominator") and not isinstance(x, float):
-        return arb(int(x.numerator)) / int(x.denominator)
-    return _mpf_to_arb(to_mpf(x))
-
-
-def _mpf_to_arb(v: mpmath.mpf) -> flint.arb:
-    """Exact conversion (``mpf.man_exp`` drops the sign, so read the raw tuple)."""
-    sign, man, exp, _ = v._mpf_
-    if not man:
-        return arb(0)
-    return arb((-int(man) if sign else int(man), int(exp)))
-
-
-def arb_to_mpf(x: flint.arb) -> tuple[mpmath.mpf, mpmath.mpf]:
-    """The midpoint and radius of a ball as mpmath numbers."""
-    m, e = x.mid().man_exp()
-    rm, re_ = x.rad().man_exp()
-    # = mpmath.ldexp(int(m), int(e)) (round to nearest at the current precision), 3x cheaper
-    pr = mpmath.mp._prec_rounding
-    make = mpmath.mp.make_mpf
-    return (make(from_man_exp(int(m), int(e), *pr)), make(from_man_exp(int(rm), int(re_), *pr)))
 
 
 def _rf(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
@@ -115,53 +90,43 @@ def _param_key(p: Parameters) -> tuple[Any, ...] | None:
     return key
 
 
-_CACHE_MAX = 512
-
-
-def _remember(cache: dict[Any, Any], key: Any, value: Any) -> Any:
-    if len(cache) >= _CACHE_MAX:
-        cache.clear()
-    cache[key] = value
-    return value
-
-
-class _Consts:
+class CarlsonConstants:
     """The Arb balls of ``a, b, c`` and of the parameter-only pieces of Eq. :eq:`F-carlson` at
-    one precision. Built once per (parameters, precision) by :func:`_consts`: parsing three
-    decimal strings and the five operations below cost as much as an elliptic integral at low
-    precision. Each ball is the result of exactly the operations :func:`F_arb` used to repeat
-    at every call, so the values are bit for bit the same."""
+    one precision. Built once per (parameters, precision) by :func:`carlson_constants`:
+    parsing three decimal strings and the five operations below cost as much as an elliptic
+    integral at low precision. Each ball is the result of exactly the operations
+    :func:`F_arb` used to repeat at every call, so the values are bit for bit the same."""
 
     __slots__ = ("a", "b", "c", "alpha", "beta", "one_alpha", "one_beta", "prod", "k1")
 
     def __init__(self, p: Parameters) -> None:
-        a, b, c = to_arb(p.a_in), to_arb(p.b_in), to_arb(p.c_in)
+        a, b, c = p.arb()
         self.a, self.b, self.c = a, b, c
-        self.alpha, self.beta = -a / b, -c / b
+        self.alpha, self.beta = alpha_beta(a, b, c)
         self.one_alpha, self.one_beta = 1 - self.alpha, 1 - self.beta
         self.prod = self.one_beta * self.one_alpha
         self.k1 = 2 * (1 - b) / b
 
 
-_CONSTS: dict[Any, _Consts] = {}
+_CONSTS: dict[Any, CarlsonConstants] = {}
 
 
-def _consts(p: Parameters) -> _Consts:
-    """:class:`_Consts` of ``p`` at the current flint (and mpmath) precision, cached."""
+def carlson_constants(p: Parameters) -> CarlsonConstants:
+    """:class:`CarlsonConstants` of ``p`` at the current flint (and mpmath) precision, cached."""
     pk = _param_key(p)
     if pk is None:
-        return _Consts(p)
+        return CarlsonConstants(p)
     # mpmath's precision is part of the key: to_arb rounds mpmath inputs at mpmath's precision
     key = (pk, flint.ctx.prec, mpmath.mp.prec)
     got = _CONSTS.get(key)
     if got is None:
-        got = _remember(_CONSTS, key, _Consts(p))
+        got = remember(_CONSTS, key, CarlsonConstants(p))
     return got
 
 
 def params_arb(p: Parameters) -> tuple[flint.arb, flint.arb, flint.arb]:
     """``(a, b, c)`` as Arb balls from the exact inputs."""
-    k = _consts(p)
+    k = carlson_constants(p)
     return k.a, k.b, k.c
 
 
@@ -175,16 +140,16 @@ def F_arb(p: Parameters, u: Any) -> flint.arb:
 
     ``u`` may be :data:`BETA` for the complete integral from the branch point :math:`\beta`.
     """
-    k = _consts(p)
+    k = carlson_constants(p)
     at_beta = isinstance(u, str) and u == BETA
     u = k.beta if at_beta else to_arb(u)
-    return _F_ball(k, u, at_beta)
+    return F_ball(k, u, at_beta)
 
 
 _ONE = acb(1)
 
 
-def _F_ball(k: _Consts, u: flint.arb, at_beta: bool = False) -> flint.arb:
+def F_ball(k: CarlsonConstants, u: flint.arb, at_beta: bool = False) -> flint.arb:
     """Eq. :eq:`F-carlson` at the ball ``u`` (``at_beta``: ``u`` is beta, ``q_beta = 0``).
 
     From a branch point (``u = beta`` or an exact ``u = 0``) the integral is complete and
@@ -247,8 +212,9 @@ def complete_rf_rj(y: flint.arb, z: flint.arb, p: flint.arb
     return pi / (2 * M), 3 * pi * (S + arb(0, abs(Q).upper())) / (4 * p * M)
 
 
-def _density_ball(k: _Consts, u: flint.arb) -> flint.arb:
-    """``(1 - b u) / (b sqrt(P(u)))``, as :func:`omega_density_arb`, from :class:`_Consts`."""
+def _density_ball(k: CarlsonConstants, u: flint.arb) -> flint.arb:
+    """``(1 - b u) / (b sqrt(P(u)))``, as :func:`omega_density_arb`, from
+    :class:`CarlsonConstants`."""
     P = u * (u - k.beta) * (1 - u) * (u - k.alpha)
     return (1 - k.b * u) / (k.b * P.sqrt())
 
@@ -256,12 +222,12 @@ def _density_ball(k: _Consts, u: flint.arb) -> flint.arb:
 def omega_density_arb(p: Parameters, u: Any) -> flint.arb:
     r"""The density :math:`(1 - bu)/(b\sqrt{P(u)})` of :math:`\omega` at real ``u`` in the
     interval where :math:`P > 0`; :math:`F'(u) = -` this."""
-    return _density_ball(_consts(p), to_arb(u))
+    return _density_ball(carlson_constants(p), to_arb(u))
 
 
 def gap_half_period_arb(p: Parameters) -> flint.arb:
     """The half period :math:`S` over the gap between :math:`\\beta` and 0 (Eq. :eq:`S-carlson`)."""
-    k = _consts(p)
+    k = carlson_constants(p)
     b, alpha, beta = k.b, k.alpha, k.beta
     zero = arb(0)
     r1, r2 = (beta, zero) if regime(p) == "rotating" else (zero, beta)
@@ -276,13 +242,15 @@ def _lower_end(p: Parameters) -> mpmath.mpf:
     return max(mpmath.mpf(0), p.beta)
 
 
-class _Info:
-    """Precision-independent facts about ``p``, computed once (at 60 digits, as before)."""
+class DomainInfo:
+    """Precision-independent facts about ``p``, computed once at
+    :data:`~riemann_tre.core.precision.VALIDATION_DPS` digits: its regime, the lower end
+    ``lo = max(0, beta)`` of the real domain of F, and a float just above ``lo``."""
 
     __slots__ = ("regime", "lo", "lo_float")
 
     def __init__(self, p: Parameters) -> None:
-        with mpmath.workdps(60):
+        with working_dps(VALIDATION_DPS, guard=0):
             self.regime = p.regime
             self.lo = _lower_end(p)
         # a float strictly above the lower end (0.0 when the lower end is 0; kept away from
@@ -290,48 +258,32 @@ class _Info:
         self.lo_float = max(float(self.lo) * (1 + 1e-9), 1e-290) if self.lo > 0 else 0.0
 
 
-_INFO: dict[Any, _Info] = {}
+_INFO: dict[Any, DomainInfo] = {}
 
 
-def _info(p: Parameters) -> _Info:
+def domain_info(p: Parameters) -> DomainInfo:
+    """:class:`DomainInfo` of ``p``, cached per exact inputs."""
     pk = _param_key(p)
     if pk is None:
-        return _Info(p)
+        return DomainInfo(p)
     got = _INFO.get(pk)
     if got is None:
-        got = _remember(_INFO, pk, _Info(p))
+        got = remember(_INFO, pk, DomainInfo(p))
     return got
 
 
 def regime(p: Parameters) -> str:
-    """``p.regime``, cached (the property converts ``c`` at 60 digits at every call)."""
-    return _info(p).regime
+    """``p.regime``, cached (the property converts ``c`` at
+    :data:`~riemann_tre.core.precision.VALIDATION_DPS` digits at every call)."""
+    return domain_info(p).regime
 
 
-#: Decimal literals that ``float`` and ``mpmath.mpf`` read the same way.
-_DECIMAL = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
-
-
-def _as_float(x: Any) -> float | None:
-    """``float(x)`` for the inputs that ``to_mpf`` reads the same way, else ``None``."""
-    if isinstance(x, bool):
-        return None
-    if isinstance(x, str):
-        return float(x) if _DECIMAL.fullmatch(x) is not None else None
-    if isinstance(x, int | float | Fraction | mpmath.mpf):
-        try:
-            return float(x)
-        except OverflowError:
-            return None
-    return None
-
-
-def _clearly_inside(info: _Info, u: Any) -> bool:
+def _clearly_inside(info: DomainInfo, u: Any) -> bool:
     """True when ``u`` is certainly in ``(max(0, beta), 1)`` (a float test with a margin far
     above rounding); False means "decide at 60 digits", never "outside"."""
     if isinstance(u, int) and not isinstance(u, bool):
         return u == 1 or (u == 0 and info.regime == "rotating")
-    fu = _as_float(u)
+    fu = exact_float(u)
     # float() rounds monotonically: fu > lo_float >= lo(1 + 1e-9) > lo and fu < 1 imply u < 1
     return fu is not None and info.lo_float < fu < 1.0
 
@@ -342,10 +294,10 @@ def check_u(p: Parameters, u: Any) -> None:
         if regime(p) == "separatrix":
             raise DomainError("u = beta = 0 is the pole of omega on the separatrix")
         return
-    info = _info(p)
+    info = domain_info(p)
     if _clearly_inside(info, u):
         return
-    with mpmath.workdps(60):
+    with working_dps(VALIDATION_DPS, guard=0):
         uu = to_mpf(u, "u")
         lo = info.lo
         ok = lo <= uu <= 1 and not (info.regime == "separatrix" and uu == 0)
@@ -355,31 +307,6 @@ def check_u(p: Parameters, u: Any) -> None:
             f"u = {u} is outside the real domain of F: need {lo_s} <= u <= 1"
             + (" and u > 0 on the separatrix c = 0" if info.regime == "separatrix" else "")
         )
-
-
-_POW10: dict[tuple[int, int], mpmath.mpf] = {}
-
-
-def pow10_neg(dps: int) -> mpmath.mpf:
-    """``mpmath.mpf(10) ** -dps`` at the current mpmath precision (cached: it is the tolerance
-    of every result)."""
-    key = (dps, mpmath.mp.prec)
-    got = _POW10.get(key)
-    if got is None:
-        got = _remember(_POW10, key, mpmath.mpf(10) ** (-dps))
-    return got
-
-
-def _ball_result(ball: flint.arb, dps: int, method: str) -> Result:
-    mid, rad = arb_to_mpf(ball)
-    if not ball.is_finite():
-        raise PrecisionError(f"{method}: the Arb enclosure is not finite")
-    tol = pow10_neg(dps) * max(1, abs(mid))
-    if rad > tol:
-        raise PrecisionError(
-            f"{method}: Arb radius {mpmath.nstr(rad, 3)} exceeds the tolerance for {dps} digits"
-        )
-    return Result(mid, rad, dps, method, True)
 
 
 def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
@@ -408,7 +335,7 @@ def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     dps = resolve_dps(dps)
     check_u(p, u)
     with working_dps(dps):
-        return _ball_result(F_arb(p, u), dps, "carlson-arb")
+        return ball_result(F_arb(p, u), dps, "carlson-arb")
 
 
 def gap_half_period(p: Parameters, *, dps: int | None = None) -> Result:
@@ -418,7 +345,7 @@ def gap_half_period(p: Parameters, *, dps: int | None = None) -> Result:
     """
     dps = resolve_dps(dps)
     with working_dps(dps):
-        return _ball_result(gap_half_period_arb(p), dps, "carlson-arb")
+        return ball_result(gap_half_period_arb(p), dps, "carlson-arb")
 
 
 def F_double(a: Any, b: Any, c: Any, u: Any) -> np.ndarray:
@@ -428,7 +355,7 @@ def F_double(a: Any, b: Any, c: Any, u: Any) -> np.ndarray:
     from scipy.special import elliprf, elliprj
 
     a, b, c, u = (np.asarray(v, dtype=float) for v in (a, b, c, u))
-    alpha, beta = -a / b, -c / b
+    alpha, beta = alpha_beta(a, b, c)
     q0, qb, qa = u, (u - beta) / (1 - beta), (u - alpha) / (1 - alpha)
     with np.errstate(invalid="ignore", divide="ignore"):
         C = np.sqrt((1 - u) / ((1 - beta) * (1 - alpha)))
@@ -456,9 +383,18 @@ def delta_phi_double(a: Any, b: Any, c: Any, eps: Any) -> np.ndarray:
 
     a, b, c, eps = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (a, b, c, eps)))
     u = np.sin(eps) ** 2
-    beta = -c / b
+    beta = alpha_beta(a, b, c)[1]
     ok = (eps >= 0) & (eps <= np.pi / 2) & (u >= np.maximum(beta, 0)) & ~((c == 0) & (u == 0))
     out = np.full(u.shape, np.nan)
     if ok.any():
         out[ok] = F_double(a[ok], b[ok], c[ok], u[ok])
     return out if out.ndim else out[()]
+
+
+__all__ = [
+    "BETA", "CarlsonConstants", "DomainInfo", "F", "F_arb", "F_ball", "F_double",
+    "carlson_constants", "check_u", "complete_rf_rj", "delta_phi_double", "domain_info",
+    "gap_half_period", "gap_half_period_arb", "omega_density_arb", "params_arb", "regime",
+    # re-exported from riemann_tre.core.numbers for existing importers (new code: import there)
+    "arb_to_mpf", "pow10_neg", "to_arb",
+]

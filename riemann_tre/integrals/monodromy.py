@@ -43,7 +43,7 @@ from typing import Any
 import mpmath
 
 from riemann_tre.core.errors import DomainError
-from riemann_tre.core.precision import resolve_dps, working_dps
+from riemann_tre.core.precision import loop_clearance, resolve_dps, working_dps
 from riemann_tre.geometry.cycles import default_delta_radius, delta, intersection_number, sigma
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.geometry.paths import Arc, Path, Segment
@@ -66,7 +66,7 @@ def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None
         r = mpmath.mpmathify(radius)
         if not 0 < r < min(mpmath.mpf(1), abs(p.alpha)):
             raise DomainError(f"the loop radius must satisfy 0 < r < min(1, |alpha|), got {radius}")
-        if abs(abs(p.beta) - r) < mpmath.mpf(10) ** (-dps // 2):
+        if abs(abs(p.beta) - r) < loop_clearance(dps):
             raise DomainError(f"the loop |u| = {radius} passes through the branch point beta")
     loop = Arc(0, radius, 0, turns)
     along = integrate(p, omega(p), loop, dps=dps)

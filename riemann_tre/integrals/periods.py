@@ -21,13 +21,14 @@ import flint
 import mpmath
 
 from riemann_tre.core.errors import ConvergenceError, DomainError
+from riemann_tre.core.numbers import arb_to_mpf, to_arb
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.cycles import Chain, delta, sigma
-from riemann_tre.geometry.params import Parameters
+from riemann_tre.geometry.params import Parameters, alpha_beta
 from riemann_tre.geometry.paths import Arc
 from riemann_tre.geometry.sheets import sheet_pieces
-from riemann_tre.integrals.carlson import BETA, F, arb_to_mpf, gap_half_period, regime, to_arb
+from riemann_tre.integrals.carlson import BETA, F, gap_half_period, regime
 from riemann_tre.integrals.quadrature import integrate, omega
 
 acb = flint.acb
@@ -78,9 +79,10 @@ def circle_period_trapezoid(p: Parameters, radius: Any, turns: int = 1, *,
             cross.append((acc, acc + length, sp.sheet))
             acc += length
         tol = mpmath.mpf(10) ** (-work + 3)
-        A, B, Bt = (to_arb(v) for v in (p.a_in, p.b_in, p.c_in))
-        alpha = acb(-A / B)
-        beta_a = acb(-Bt / B) if beta is None else _to_acb(b)
+        A, B, Bt = p.arb()
+        alpha_b, beta_b = alpha_beta(A, B, Bt)
+        alpha = acb(alpha_b)
+        beta_a = acb(beta_b) if beta is None else _to_acb(b)
         r_a = acb(to_arb(radius))
         b_a = acb(B)
         n0 = 16 * turns

@@ -12,7 +12,7 @@ variable that makes :math:`F` smooth:
 The answer is then *certified*: Arb proves that a small interval around it contains the
 root, so the returned error is a rigorous enclosure radius.
 
-Fast path (:func:`_solve_fast`)
+Fast path (:func:`solve_F_fast`)
 -------------------------------
 Every evaluation of :math:`F` costs a Carlson :math:`R_J` (milliseconds at 1000 digits),
 while :math:`G(t) = F(u(t)) - y` has algebraic derivatives :math:`G'`, :math:`G''` (no
@@ -40,15 +40,15 @@ gives the same result more slowly; a fast answer is never an uncertified one.
 from __future__ import annotations
 
 import math
-import sys
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import flint
 import mpmath
 
 from riemann_tre.core.errors import ConvergenceError, NoSolutionError, PrecisionError
+from riemann_tre.core.numbers import arb_to_mpf, pow10_neg, to_arb
 from riemann_tre.core.precision import (
     GUARD_DIGITS,
     dps_to_bits,
@@ -59,15 +59,16 @@ from riemann_tre.core.precision import (
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.integrals.carlson import (
+    CarlsonConstants,
     F_arb,
-    _Consts,
-    _consts,
-    _F_ball,
-    arb_to_mpf,
+    F_ball,
+    carlson_constants,
     omega_density_arb,
-    pow10_neg,
-    to_arb,
 )
+from riemann_tre.integrals.gfunction import DoubleG, FastPathDeferred, g_ratio, g_slope
+
+if TYPE_CHECKING:
+    import numpy as np
 
 
 @dataclass(frozen=True)
@@ -118,7 +119,7 @@ def solve_F(
     dps = resolve_dps(dps)
     if variable not in ("log", "sqrt"):
         raise ValueError("variable must be 'log' or 'sqrt'")
-    root = _solve_fast(p, y, lo, hi, variable, dps)
+    root = solve_F_fast(p, y, lo, hi, variable, dps)
     if root is not None:
         return root
     return _solve_reference(p, y, lo, hi, variable, dps)
@@ -135,123 +136,7 @@ _RUNG_GUARD = 4.0
 #: Double-precision iterations stop after a step below this (relative to the scale): the
 #: error is then about its cube, at the rounding level.
 _DOUBLE_STOP = 1e-5
-#: Below this ``u`` (``ln u < TINY_T``) scipy's Carlson functions lose digits (products of
-#: the arguments underflow) and the double-precision start uses the asymptotic form of F,
-#: whose neglected terms are ``O(u + |beta| ln u)``.
-TINY_U = 1e-100
-TINY_T = math.log(TINY_U)
-
-
-class _Fail(Exception):
-    """The fast path defers to the reference iteration."""
-
-
-class _Double:
-    r""":math:`G(t) = F(u(t)) - y` in double precision, with :math:`G'` and :math:`G''/G'`.
-
-    :math:`F` comes from scipy's Carlson functions when scipy is already imported (a few
-    microseconds) and otherwise from Arb at 53 bits (tens of microseconds, but no 0.3 s
-    import of scipy in a command-line call). Below :data:`TINY_U`, where scipy loses
-    digits and ``u`` eventually underflows, it is the asymptotic form
-    :math:`F = (h_0 + K(u) - \ln u)/\sqrt{ab}` with
-    :math:`K(u) = 2\ln\frac{1 + \sqrt{1-\beta}}{1 + \sqrt{1 - \beta/u}}` (the kernel integral
-    of :mod:`riemann_tre.hfunction.h`; the neglected terms are :math:`O(u + |\beta|\ln u)`).
-    Only the *start* of the iteration depends on which one is used.
-    """
-
-    def __init__(self, p: Parameters, y: float, variable: str) -> None:
-        self.p, self.y, self.log = p, y, variable == "log"
-        self.a, self.b, self.c = float(p.a_in), float(p.b_in), float(p.c_in)
-        if not all(math.isfinite(v) for v in (self.a, self.b, self.c)) or self.b <= 0:
-            raise _Fail("parameters out of double range")
-        self.alpha, self.beta = -self.a / self.b, -self.c / self.b
-        self.sqrt_ab = math.sqrt(self.a * self.b)
-        special = sys.modules.get("scipy.special")
-        self._rf = getattr(special, "elliprf", None)
-        self._rj = getattr(special, "elliprj", None)
-        self._h0: float | None = None
-        self._ln_abs_beta: float | None = None
-        self.evaluations = 0
-
-    @property
-    def ln_abs_beta(self) -> float:
-        """:math:`\\ln|\\beta|` from the exact inputs (``-inf`` on the separatrix)."""
-        if self._ln_abs_beta is None:
-            if self.c != 0:
-                self._ln_abs_beta = math.log(abs(self.beta))
-            else:
-                with mpmath.workdps(20):
-                    beta = self.p.beta
-                    self._ln_abs_beta = float(mpmath.log(abs(beta))) if beta else -math.inf
-        return self._ln_abs_beta
-
-    def F(self, u: float) -> float:
-        """:math:`F(u)` in double precision (Eq. :eq:`F-carlson` of :mod:`.elliptic`; the
-        asymptotic form below :data:`TINY_U`)."""
-        if u < TINY_U:
-            return self._F_asym(u)[0]
-        self.evaluations += 1
-        if self._rf is not None and self._rj is not None:
-            alpha, beta, b = self.alpha, self.beta, self.b
-            q0, qb, qa = u, (u - beta) / (1 - beta), (u - alpha) / (1 - alpha)
-            C = math.sqrt((1 - u) / ((1 - beta) * (1 - alpha)))
-            return C * (2 * (1 - b) / b * float(self._rf(q0, qb, qa))
-                        + 2 * (1 - u) / 3 * float(self._rj(q0, qb, qa, 1.0)))
-        with working_prec(53):
-            ball = _F_ball(_consts(self.p), flint.arb(u))
-        return float(ball.mid())
-
-    def h0(self) -> float:
-        r""":math:`h(0^+) = \lim_{u \to 0} [\sqrt{ab} F_{a,b,0}(u) + \ln u]`, in double."""
-        if self._h0 is None:
-            u = 1e-30
-            sep = _Double(Parameters(self.p.a_in, self.p.b_in, 0), 0.0, "log")
-            self._h0 = self.sqrt_ab * sep.F(u) + math.log(u)
-        return self._h0
-
-    def _F_asym(self, u: float, t: float | None = None) -> tuple[float, float]:
-        r"""The asymptotic :math:`F` and :math:`dF/d\ln u` for tiny ``u >= |beta|`` (``t``:
-        :math:`\ln u`, for ``u`` below the double range; ``u = 0``: the limit, c > 0)."""
-        beta, lb = self.beta, self.ln_abs_beta
-        if t is None:
-            if u == 0:  # K(u) - ln u -> 2 ln(1 + sqrt(1 - beta)) - ln|beta| (rotating)
-                v = (self.h0() + 2 * math.log(1 + math.sqrt(1 - beta)) - lb) / self.sqrt_ab
-                return (v if lb > -math.inf else math.inf), 0.0
-            t = math.log(u)
-        r = 0.0 if lb == -math.inf else math.copysign(math.exp(lb - t), beta)
-        if r > 1:
-            return math.nan, math.nan
-        w = math.sqrt(1 - r)
-        K = 2 * math.log((1 + math.sqrt(1 - beta)) / (1 + w))
-        dK = -r / (w * (1 + w)) if w > 0 else -math.inf
-        return (self.h0() + K - t) / self.sqrt_ab, (dK - 1) / self.sqrt_ab
-
-    def __call__(self, t: float) -> tuple[float, float, float]:
-        """``(G, G', G''/G')`` at ``t``; NaN outside the domain."""
-        b, alpha, beta = self.b, self.alpha, self.beta
-        nan = (math.nan, math.nan, math.nan)
-        if self.log:
-            if t < TINY_T:  # the asymptotic form
-                Fa, dFa = self._F_asym(0.0, t)
-                return Fa - self.y, dFa, 0.0
-            u = math.exp(t)
-        else:
-            u = t * t
-        Q = (u - beta) * (1 - u) * (u - alpha)
-        if not (Q > 0 and 0 <= u < 1):
-            return nan
-        g = self.F(u) - self.y
-        one_bu = 1 - b * u
-        if self.log:
-            d1 = -one_bu / b * math.sqrt(u / Q)
-            R = 1 - u * b / one_bu - 0.5 * (1 + u / (u - beta) - u / (1 - u) + u / (u - alpha))
-        else:
-            d1 = -2 * one_bu / (b * math.sqrt(Q))
-            R = 2 * t * (-b / one_bu - 0.5 * (1 / (u - beta) - 1 / (1 - u) + 1 / (u - alpha)))
-        return g, d1, R
-
-
-def _halley_double(G: _Double, t_lo: float, t_hi: float, t0: float | None,
+def halley_double(G: DoubleG, t_lo: float, t_hi: float, t0: float | None,
                    scale: float) -> tuple[float, float, float]:
     """Safeguarded Halley iteration for the decreasing ``G`` on ``(t_lo, t_hi)`` in double.
 
@@ -260,12 +145,12 @@ def _halley_double(G: _Double, t_lo: float, t_hi: float, t0: float | None,
     ``(t, G'(t), |last step|)``.
     """
     if not (math.isfinite(t_lo) and math.isfinite(t_hi) and t_lo < t_hi):
-        raise _Fail("no finite double-precision bracket")
+        raise FastPathDeferred("no finite double-precision bracket")
     t = t0 if t0 is not None and t_lo < t0 < t_hi else 0.5 * (t_lo + t_hi)
     for _ in range(200):
         g, d1, R = G(t)
         if not (math.isfinite(g) and math.isfinite(d1) and d1 < 0):
-            raise _Fail("double-precision G is not finite")
+            raise FastPathDeferred("double-precision G is not finite")
         if g > 0:
             t_lo = t
         elif g < 0:
@@ -281,11 +166,51 @@ def _halley_double(G: _Double, t_lo: float, t_hi: float, t0: float | None,
         if step <= _DOUBLE_STOP * scale:
             return t, d1, step
         if t_hi - t_lo <= 1e-15 * max(scale, abs(t)):
-            raise _Fail("double-precision bracket collapsed: no root inside?")
-    raise _Fail("double-precision iteration did not converge")
+            raise FastPathDeferred("double-precision bracket collapsed: no root inside?")
+    raise FastPathDeferred("double-precision iteration did not converge")
 
 
-def _dG_ball(k: _Consts, t: flint.arb, u: flint.arb, log: bool
+def halley_vectorised(a: np.ndarray, b: np.ndarray, c: np.ndarray, lo: np.ndarray,
+                      hi: np.ndarray, t: np.ndarray, log: bool, scale: np.ndarray) -> np.ndarray:
+    r"""Vectorised safeguarded Halley iteration for :math:`G(t) = F(u(t)) - 2\pi` (decreasing)
+    on ``(lo, hi)``, one parameter set ``(a, b, c)`` per element: bisection wherever a step
+    would leave the (shrinking) bracket, as :func:`halley_double`. NaN where it fails.
+
+    ``G`` is :func:`riemann_tre.integrals.gfunction.G_vectorised`; ``scale``: the size of
+    ``t`` against which the stopping step ``1e-9 scale`` counts.
+    """
+    import numpy as np
+
+    from riemann_tre.integrals.gfunction import G_vectorised
+
+    lo, hi, t = lo.copy(), hi.copy(), t.copy()
+    active = np.ones(t.shape, dtype=bool)
+    for _ in range(200):
+        k = np.flatnonzero(active)
+        if k.size == 0:
+            break
+        tk = t[k]
+        g, d1, R = G_vectorised(a[k], b[k], c[k], tk, log)
+        bad = ~(np.isfinite(g) & np.isfinite(d1) & (d1 < 0))
+        lo[k] = np.where(g > 0, tk, lo[k])
+        hi[k] = np.where(g < 0, tk, hi[k])
+        xn = -g / d1
+        den = 1 + 0.5 * xn * R
+        tn = tk + np.where(np.isfinite(R) & (den > 0.5), xn / den, xn)
+        out = ~((tn > lo[k]) & (tn < hi[k]))
+        tn = np.where(out, 0.5 * (lo[k] + hi[k]), tn)
+        step = np.abs(tn - tk)
+        t[k] = np.where(g == 0, tk, tn)
+        done = (g == 0) | (step <= 1e-9 * scale[k])
+        t[k[bad]] = np.nan
+        collapsed = (hi[k] - lo[k]) <= 1e-15 * np.maximum(scale[k], np.abs(tn))
+        t[k[collapsed & ~done]] = np.nan  # the bracket shrank to a point: no root inside
+        active[k[done | bad | collapsed]] = False
+    t[active] = np.nan
+    return t
+
+
+def _dG_ball(k: CarlsonConstants, t: flint.arb, u: flint.arb, log: bool
              ) -> tuple[flint.arb, flint.arb]:
     """``(G'(t), G''(t)/G'(t))`` at the ball ``t`` (``u = u(t)``): algebraic, no integral.
 
@@ -297,21 +222,18 @@ def _dG_ball(k: _Consts, t: flint.arb, u: flint.arb, log: bool
     """
     b, alpha, beta = k.b, k.alpha, k.beta
     Q = (u - beta) * (1 - u) * (u - alpha)
-    one_bu = 1 - b * u
-    if log:
-        d1 = -one_bu / b * (u / Q).sqrt()
-        R = 1 - u * b / one_bu - (1 + u / (u - beta) - u / (1 - u) + u / (u - alpha)) / 2
-    else:
-        d1 = -2 * one_bu / (b * Q.sqrt())
-        R = 2 * t * (-b / one_bu - (1 / (u - beta) - 1 / (1 - u) + 1 / (u - alpha)) / 2)
-    return d1, R
+    return g_slope(u, Q, b, log, _ball_sqrt), g_ratio(t, u, b, alpha, beta, log)
 
 
-def _G_ball(k: _Consts, y: flint.arb, t: flint.arb, log: bool
+def _ball_sqrt(x: Any) -> Any:
+    return x.sqrt()
+
+
+def _G_ball(k: CarlsonConstants, y: flint.arb, t: flint.arb, log: bool
             ) -> tuple[flint.arb, flint.arb, flint.arb]:
     """``(G(t), G'(t), G''(t)/G'(t))`` as balls at the current precision (one F)."""
     u = t.exp() if log else t * t
-    return (_F_ball(k, u) - y, *_dG_ball(k, t, u, log))
+    return (F_ball(k, u) - y, *_dG_ball(k, t, u, log))
 
 
 def _halley_point(tm: flint.arb, g: flint.arb, d1: flint.arb, R: flint.arb) -> flint.arb:
@@ -336,7 +258,7 @@ def _pow10_ball(log10: float) -> flint.arb:
     return flint.arb((1, math.ceil(log10 / _LOG10_2)))
 
 
-def _solve_fast(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps: int,
+def solve_F_fast(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps: int,
                 t_start: float | None = None) -> Root | None:
     """The certified root of :math:`F(u) = y` on ``(lo, hi)`` (module docstring), or
     ``None`` to defer to :func:`_solve_reference`. ``t_start``: a double-precision guess."""
@@ -356,15 +278,15 @@ def _solve_fast(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps: int
             if not (yb.is_finite() and t_lo.is_finite() and t_hi.is_finite()):
                 return None
             yf, t_lo_f, t_hi_f = float(yb.mid()), float(t_lo.mid()), float(t_hi.mid())
-        G = _Double(p, yf, variable)
+        G = DoubleG(p, yf, variable)
         if log:
             t0 = t_start if t_start is not None else 1.386 - G.sqrt_ab * yf  # F ~ (h - s)/sqrt(ab)
-            t, d1, last = _halley_double(G, t_lo_f, t_hi_f, t0, 1.0)
+            t, d1, last = halley_double(G, t_lo_f, t_hi_f, t0, 1.0)
             # distance to the nearest singularity (u = 1, u = beta) and the need, in t = ln u
             ell = min(1.0, abs(t), abs(t - G.ln_abs_beta))
             log10_need = -(dps + 4.0)
         else:
-            t, d1, last = _halley_double(G, t_lo_f, t_hi_f, t_start, t_hi_f)
+            t, d1, last = halley_double(G, t_lo_f, t_hi_f, t_start, t_hi_f)
             ell = min(math.sqrt(abs(G.beta)) if G.beta else 1.0, 1 - t)
             log10_need = math.log10(t) - (dps + 4.0) - _LOG10_2
         ell = max(ell, 1e-300)
@@ -376,7 +298,7 @@ def _solve_fast(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps: int
         # to ell) by three (closed form) or five (with power series), each Halley rung by three
         L = math.log10(ell) - log10_e0
         if L < 3:
-            raise _Fail("the double-precision start is too poor")
+            raise FastPathDeferred("the double-precision start is too poor")
         L_need = math.log10(ell) - log10_need + _HALLEY_LOSS
         order = 3 if L >= L_need / 3 else 5
         req = L_need / order
@@ -389,30 +311,28 @@ def _solve_fast(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps: int
             tm = flint.arb(t)
         for rung in reversed(reqs):
             with working_prec(min(W, math.ceil((rung + extra) / _LOG10_2) + 8)):
-                g, d1b, R = _G_ball(_consts(p), yb, tm, log)
+                g, d1b, R = _G_ball(carlson_constants(p), yb, tm, log)
                 evaluations += 1
                 tn = _halley_point(tm, g, d1b, R)
                 if not (tn.is_finite() and t_lo < tn < t_hi):
-                    raise _Fail("a rung left the bracket")
+                    raise FastPathDeferred("a rung left the bracket")
                 tm = tn
             # cubic convergence, up to what the rung's precision can carry
             L = min(3 * L - _HALLEY_LOSS, rung + _RUNG_GUARD - 1)
         return _certify(p, yb, tm, math.log10(ell) - L, ell, t_lo, t_hi, log, variable, dps,
                         W, evaluations, order, log10_need)
-    except (_Fail, ValueError, ZeroDivisionError, OverflowError):
+    except (FastPathDeferred, ValueError, ZeroDivisionError, OverflowError):
         return None
 
 
-def _series_dG(k: _Consts, t0: flint.arb, n: int, log: bool) -> list[flint.arb]:
+def _series_dG(k: CarlsonConstants, t0: flint.arb, n: int, log: bool) -> list[flint.arb]:
     """The Taylor coefficients of :math:`G'(t_0 + x)` up to :math:`x^{n-1}` (Arb power
     series of the algebraic :math:`G'`; for a ball ``t0`` each coefficient encloses the
     coefficients at all points of the ball)."""
     X = flint.arb_series([t0, 1], prec=n)
     U = X.exp() if log else X * X
     Q = (U - k.beta) * (1 - U) * (U - k.alpha)
-    one_bu = 1 - k.b * U
-    S = -one_bu / k.b * (U / Q).sqrt() if log else -2 * one_bu / (k.b * Q.sqrt())
-    c = S.coeffs()
+    c = g_slope(U, Q, k.b, log, _ball_sqrt).coeffs()
     return c + [flint.arb(0)] * (n - len(c))
 
 
@@ -439,7 +359,7 @@ def _certify(p: Parameters, yb: flint.arb, tm: flint.arb, log10_err: float, ell:
     for _ in range(3):
         log10_r = log10_err + 1  # r >= 10 x the estimated distance to the root
         with working_prec(W):
-            k = _consts(p)
+            k = carlson_constants(p)
             r = _pow10_ball(log10_r)
             T = flint.arb(tm, r)
             g0, c0, R = _G_ball(k, yb, tm, log)
@@ -454,9 +374,9 @@ def _certify(p: Parameters, yb: flint.arb, tm: flint.arb, log10_err: float, ell:
             bits_c2 = min(W, max(64, _bits(math.log10(ell) + 3 * lr - log10_need + 4)))
             bits_c3 = min(W, max(64, _bits(math.log10(ell) + 4 * lr - log10_need + 4)))
             with working_prec(bits_c2):
-                c2 = _series_dG(_consts(p), tm, 3, log)[2]
+                c2 = _series_dG(carlson_constants(p), tm, 3, log)[2]
             with working_prec(bits_c3):
-                C3 = _series_dG(_consts(p), T, 4, log)[3]
+                C3 = _series_dG(carlson_constants(p), T, 4, log)[3]
         with working_prec(W):
             if order != 3:
                 m1, m2, m3 = c0 * R / 2, c2 / 3, C3 / 4

@@ -76,11 +76,11 @@ import mpmath
 import numpy as np
 import sympy as sp
 
-from riemann_tre.core.errors import ConvergenceError, DomainError, ParameterError, PrecisionError
+from riemann_tre.core.errors import ConvergenceError, DomainError, ParameterError
+from riemann_tre.core.numbers import ball_result
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
-from riemann_tre.integrals.carlson import arb_to_mpf
 from riemann_tre.mechanics.body import Body, c_from_momentum, exact
 
 __all__ = [
@@ -492,17 +492,6 @@ def _rj(x: flint.arb, y: flint.arb, z: flint.arb, p: flint.arb) -> flint.arb:
     return acb.elliptic_rj(acb(x), acb(y), acb(z), acb(p)).real
 
 
-def _checked(ball: flint.arb, dps: int, method: str, extra: dict[str, Any] | None = None) -> Result:
-    if not ball.is_finite():
-        raise PrecisionError(f"{method}: the Arb enclosure is not finite")
-    mid, rad = arb_to_mpf(ball)
-    if rad > mpmath.mpf(10) ** (-dps) * max(1, abs(mid)):
-        raise PrecisionError(
-            f"{method}: Arb radius {mpmath.nstr(rad, 3)} exceeds the tolerance for {dps} digits"
-        )
-    return Result(mid, rad, dps, method, True, extra or {})
-
-
 def complete_integrals_arb(a: Fraction, b: Fraction, c: Fraction) -> tuple[flint.arb, flint.arb]:
     r"""Arb balls of :math:`K = \int_{u_0}^1 dx/\sqrt{P}` and :math:`\Phi = \int_{u_0}^1\omega`,
     :math:`u_0 = \max(0, \beta)`, at the current flint precision, from exact ``a, b, c``
@@ -579,8 +568,8 @@ def period(body_or_moments: Body | Sequence[Any], J0_vector: Sequence[Any], *,
     with working_dps(dps):
         K, Phi = complete_integrals_arb(a, b, c)
         T = 2 * _farb(body.Iy / b) * K / _farb(J2).sqrt()
-        res_T = _checked(T, dps, "carlson-arb", {"formula": "T = 2 I_y/(J b) int dx/sqrt(P)"})
-        res_phi = _checked(2 * Phi, dps, "carlson-arb", {"formula": "dphi = 2 F(max(0, beta))"})
+        res_T = ball_result(T, dps, "carlson-arb", {"formula": "T = 2 I_y/(J b) int dx/sqrt(P)"})
+        res_phi = ball_result(2 * Phi, dps, "carlson-arb", {"formula": "dphi = 2 F(max(0, beta))"})
         if c > 0:
             sign = 1 if Jz > 0 else -1
             dpsi = Result(sign * 2 * mpmath.pi, mpmath.mpf(0), dps, "exact", True,

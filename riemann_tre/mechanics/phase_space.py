@@ -44,7 +44,7 @@ from typing import Any
 import numpy as np
 
 from riemann_tre.core.errors import ParameterError
-from riemann_tre.geometry.params import Parameters
+from riemann_tre.geometry.params import Parameters, regime_of
 
 __all__ = [
     "FixedPoint",
@@ -58,7 +58,8 @@ __all__ = [
 ]
 
 
-def _ab(a: Any, b: Any) -> tuple[float, float]:
+def ab_floats(a: Any, b: Any) -> tuple[float, float]:
+    """``(a, b)`` as floats, validated: ``a > 0`` and ``0 < b < 1`` (else ParameterError)."""
     try:
         A, B = float(a), float(b)
     except (TypeError, ValueError) as exc:
@@ -80,7 +81,7 @@ def dpsi_dphi(a: Any, b: Any, c: Any, psi: Any, sign: int = 1) -> np.ndarray:
     >>> round(float(dpsi_dphi(12, 0.05, 0.0, 0.0)), 6)  # separatrix, psi = 0: sqrt((a+b)b)/(1-b)
     0.817062
     """
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     if sign not in (1, -1):
         raise ParameterError(f"sign must be +1 or -1, got {sign!r}")
     C2 = np.cos(np.asarray(psi, dtype=float)) ** 2
@@ -112,7 +113,7 @@ def c_from_point(a: Any, b: Any, psi0: Any, v0: Any, *, strict: bool = True) -> 
     >>> round(float(c_from_point(12, 0.05, 0.0, 0.5)), 6)  # inside the separatrix loop
     -0.031276
     """
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     C2 = np.cos(np.asarray(psi0, dtype=float)) ** 2
     v = np.asarray(v0, dtype=float)
     c = v * v * (1 - B * C2) ** 2 / (A + B * C2) - B * C2
@@ -126,10 +127,6 @@ def c_from_point(a: Any, b: Any, psi0: Any, v0: Any, *, strict: bool = True) -> 
             )
         c = np.where(bad, np.nan, c)
     return c[()] if c.ndim == 0 else c
-
-
-def _regime(c: float) -> str:
-    return "oscillating" if c < 0 else ("rotating" if c > 0 else "separatrix")
 
 
 @dataclass(frozen=True)
@@ -231,7 +228,7 @@ def phase_trajectory(
                 "c is already fixed by the Parameters; to start from a point (psi0, dpsi/dphi) "
                 "pass p = (a, b)"
             )
-        A, B = _ab(p.a, p.b)
+        A, B = ab_floats(p.a, p.b)
         c = float(p.c)
         branch = 1
         if psi is not None:
@@ -243,14 +240,14 @@ def phase_trajectory(
             a, b = p
         except (TypeError, ValueError) as exc:
             raise ParameterError(f"p must be Parameters or a pair (a, b), got {p!r}") from exc
-        A, B = _ab(a, b)
+        A, B = ab_floats(a, b)
         if psi is None or dpsi_dphi is None:
             raise ParameterError("with p = (a, b) give the initial point psi and dpsi_dphi")
         psi0, v0 = float(psi), float(dpsi_dphi)
         c = float(c_from_point(A, B, psi0, v0))
         center = float(np.pi * np.round(psi0 / np.pi))
         branch = 1 if v0 >= 0 else -1
-    regime = _regime(c)
+    regime = regime_of(c)
     if regime == "oscillating":
         grid, v = _loop(A, B, c, center, n)
         branch = 0
@@ -279,7 +276,7 @@ def separatrix(a: Any, b: Any, psi: Any) -> np.ndarray:
     >>> bool(abs(v[0] / 1e-6 - np.sqrt(12 * 0.05)) < 1e-6)  # slope sqrt(ab) at the saddle
     True
     """
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     C2 = np.cos(np.asarray(psi, dtype=float)) ** 2
     return np.sqrt(C2) * np.sqrt(B * (A + B * C2)) / (1 - B * C2)
 
@@ -287,7 +284,7 @@ def separatrix(a: Any, b: Any, psi: Any) -> np.ndarray:
 def boundary(a: Any, b: Any, psi: Any) -> np.ndarray:
     r"""The upper boundary :math:`c = a` of the phase space,
     :math:`v = (a + b\cos^2\psi)/(1 - b\cos^2\psi)` (rotation about the z-axis)."""
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     C2 = np.cos(np.asarray(psi, dtype=float)) ** 2
     return (A + B * C2) / (1 - B * C2)
 
@@ -332,7 +329,7 @@ def fixed_points(
     >>> [(round(f.psi, 4), f.kind) for f in fixed_points(12, 0.05, -2, 2)]
     [(-1.5708, 'saddle'), (0.0, 'centre'), (1.5708, 'saddle')]
     """
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     if not psi_min <= psi_max:
         raise ParameterError(f"need psi_min <= psi_max, got [{psi_min}, {psi_max}]")
     out = []

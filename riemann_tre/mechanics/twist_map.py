@@ -89,8 +89,9 @@ from typing import Any
 import numpy as np
 
 from riemann_tre.core.errors import ConvergenceError, ParameterError
+from riemann_tre.geometry.params import alpha_beta
 from riemann_tre.integrals.carlson import F_double
-from riemann_tre.mechanics.phase_space import _ab
+from riemann_tre.mechanics.phase_space import ab_floats
 
 __all__ = [
     "flight_time",
@@ -114,7 +115,7 @@ def initial_c(a: Any, b: Any, psi0: Any, v0: Any) -> np.ndarray:
     >>> bool(abs(initial_c(12, 0.05, np.pi / 2, 0.0)) < 1e-30)  # the saddle: on the separatrix
     True
     """
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     x0 = np.cos(np.asarray(psi0, dtype=float)) ** 2
     v = np.asarray(v0, dtype=float)
     return v * v * (1 - B * x0) ** 2 / (A + B * x0) - B * x0
@@ -123,7 +124,7 @@ def initial_c(a: Any, b: Any, psi0: Any, v0: Any) -> np.ndarray:
 def separatrix_v(a: Any, b: Any, psi: Any) -> np.ndarray:
     r"""The upper branch :math:`v \ge 0` of the separatrix :math:`c = 0` of Eq. (1),
     :math:`v = |\cos\psi|\sqrt{b(a + b\cos^2\psi)}/(1 - b\cos^2\psi)` (Fig. 2, red)."""
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     cs = np.abs(np.cos(np.asarray(psi, dtype=float)))
     x = cs * cs
     return cs * np.sqrt(B * (A + B * x)) / (1 - B * x)
@@ -155,12 +156,12 @@ def phase_curve(a: Any, b: Any, c: float, n: int = 400,
     >>> bool(np.allclose(initial_c(12, 0.05, psi, v), -0.02))
     True
     """
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     c = float(c)
     if not -B < c < A:
         raise ParameterError(f"c must satisfy -b < c < a = ({-B}, {A}), got c = {c}")
     if c < 0:
-        beta = -c / B
+        beta = alpha_beta(A, B, c)[1]
         chi = np.linspace(0.0, 2 * np.pi, n)
         r = np.arcsin(np.sqrt(1 - beta) * np.sin(chi))
         x = beta + (1 - beta) * np.cos(chi) ** 2
@@ -182,7 +183,7 @@ def flight_time(a: Any, b: Any, c: Any, psi: Any) -> np.ndarray:
     ...      0.01, 0.0) / 2))
     True
     """
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     psi = np.asarray(psi, dtype=float)
     return 0.5 * np.sign(psi) * _F(A, B, c, np.cos(psi) ** 2)
 
@@ -289,7 +290,7 @@ def twist_grid(a: Any, b: Any, psi0: Any, v0: Any, dphi: float = 2 * np.pi, *,
     >>> twist_grid(12.54, 0.06, psi0, v0).shape
     (3, 4)
     """
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     psi0, v0 = np.broadcast_arrays(np.asarray(psi0, dtype=float), np.asarray(v0, dtype=float))
     shape = psi0.shape
     psi0, v0 = psi0.ravel(), v0.ravel()
@@ -378,7 +379,7 @@ def twist_ode(a: Any, b: Any, psi0: float, v0: float, dphi: float = 2 * np.pi,
     """
     from scipy.integrate import solve_ivp
 
-    A, B = _ab(a, b)
+    A, B = ab_floats(a, b)
     psi0, v0 = float(psi0), float(v0)
     x0 = np.cos(psi0) ** 2
     cth = v0 * (1 - B * x0) / (A + B * x0)
