@@ -122,7 +122,7 @@ def approximation(dps: int) -> Verdict:
         p = Parameters(*WING, c)
         d = flip_precession(p, dps=dps)
         with mpmath.workdps(dps + 10):
-            ap = paper_approximation(p, dps=dps)
+            ap = paper_approximation(p, dps=dps).value
             rel = abs(ap - d.value) / d.value
             worst = max(worst, rel)
         rows.append(f"c={c}: exact {s(d.value, 8)}, approx {s(ap, 8)}, rel. err. {s(rel, 3)}")

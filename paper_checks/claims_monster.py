@@ -68,7 +68,7 @@ def two_branch(dps: int) -> Verdict:
 @claim("sup5.ab_bound_value", "Sup. Sec. V",
        "The bound [ln(1 + sqrt 2)]^2/pi^2 on ab is of the order of 0.079.")
 def ab_value(dps: int) -> Verdict:
-    v = ab_bound_below(dps=dps)
+    v = ab_bound_below(dps=dps).value
     ok = mpmath.nstr(v, 2) == mpmath.nstr(mpmath.mpf(printed.AB_BOUND_MONSTER), 2)
     return Verdict("holds" if ok else "fails", printed=printed.AB_BOUND_MONSTER, computed=s(v, dps),
                    digits=dps, tolerance="two significant digits ('of the order of')")
@@ -95,7 +95,7 @@ def _threshold_ab(b: str, c_over_b: str) -> mpmath.mpf:
 @claim("sup5.region_below_needs_small_ab", "Sup. Sec. V",
        "A Monster flip with u < |beta| requires ab <= [ln(1 + sqrt 2)]^2/pi^2.")
 def region_below(dps: int) -> Verdict:
-    bound = ab_bound_below(dps=20)
+    bound = ab_bound_below(dps=20).value
     rows, worst = [], mpmath.mpf(0)
     for b in ("0.0012", "0.05"):
         for cb in ("1e-6", "1e-10"):

@@ -101,11 +101,11 @@ def pl_u_loop(dps: int) -> Verdict:
         p = Parameters(*RACKET, c)
         out = u_loop(p, r, dps=dps)
         with mpmath.workdps(dps + 10):
-            per = out["period"]
-            d = agree_digits(-out["jump"], per)
-            lr = abs(out["log_return"])
+            per = out.period
+            d = agree_digits(-out.jump, per)
+            lr = abs(out.log_return)
         worst = min(worst, d)
-        rows.append(f"c={c}, r={r}: jump = {s(out['jump'], 12)}, -period = {s(-per, 12)} "
+        rows.append(f"c={c}, r={r}: jump = {s(out.jump, 12)}, -period = {s(-per, 12)} "
                     f"({d} digits), |F + k ln u return| = {s(lr, 3)}")
     return Verdict("holds" if worst >= dps - 2 else "fails",
                    computed="; ".join(rows), digits=worst,
@@ -145,13 +145,13 @@ def lemma(dps: int) -> Verdict:
     two = u_loop(p, "0.05", turns=2, dps=dps)
     small = u_loop(p, "0.0005", turns=1, dps=dps)
     with mpmath.workdps(dps + 10):
-        ok &= agree_digits(one["jump"], one["closed_form"]) >= dps - 2
-        ok &= abs(two["jump"]) < mpmath.mpf(10) ** (-dps + 2)
-        ratio = abs(small["jump"]) / abs(one["jump"])
+        ok &= agree_digits(one.jump, one.closed_form) >= dps - 2
+        ok &= abs(two.jump) < mpmath.mpf(10) ** (-dps + 2)
+        ratio = abs(small.jump) / abs(one.jump)
         ok &= ratio < mpmath.mpf("0.2")  # jump -> 0 like sqrt(r): no constant log jump
-    rows.append(f"one turn (r=0.05): jump {s(one['jump'], 12)} = 2(F(0) - F(r)) "
-                f"{s(one['closed_form'], 12)}; two turns: {s(abs(two['jump']), 3)}; "
-                f"one turn at r = 0.0005: {s(small['jump'], 6)} (ratio {s(ratio, 4)}, "
+    rows.append(f"one turn (r=0.05): jump {s(one.jump, 12)} = 2(F(0) - F(r)) "
+                f"{s(one.closed_form, 12)}; two turns: {s(abs(two.jump), 3)}; "
+                f"one turn at r = 0.0005: {s(small.jump, 6)} (ratio {s(ratio, 4)}, "
                 f"sqrt(1/100) = 0.1)")
     return Verdict("holds" if ok else "fails", computed=" ".join(rows),
                    tolerance=f"{dps - 2} digits against closed forms; one-turn jump shrinking "
@@ -185,10 +185,10 @@ def pl_c_loop(dps: int) -> Verdict:
     rows, ok = [], True
     for c in ("0.001", "-0.001"):
         out = c_loop(Parameters(*RACKET, c), steps=8, dps=min(dps, 20))
-        ok &= out["matrix"] == out["predicted"] and out["residual"] < 1e-10
-        rows.append(f"c0={c}: M = {out['matrix']}, predicted {out['predicted']}, residual "
-                    f"{s(out['residual'], 3)}, <sigma,delta> = {out['intersection_sigma_delta']}"
-                    f", max step {s(out['max_step'], 3)}")
+        ok &= out.matrix == out.predicted and out.residual < 1e-10
+        rows.append(f"c0={c}: M = {out.matrix}, predicted {out.predicted}, residual "
+                    f"{s(out.residual, 3)}, <sigma,delta> = {out.intersection_sigma_delta}"
+                    f", max step {s(out.max_step, 3)}")
     return Verdict("holds" if ok else "fails", computed="; ".join(rows),
                    tolerance="integer entries within 1e-10",
                    details="A full turn of c is two half-twists of the merging pair beta, 0: "

@@ -34,7 +34,7 @@ def _grid(
 def _by_ab(key: str) -> tuple[list[str], dict[str, bool]]:
     per_ab: dict[str, bool] = defaultdict(lambda: True)
     for _b, ab, _a, _c, sol in _grid():
-        ok = sol is not None and sol.bounds[key]["holds"]
+        ok = sol is not None and sol.bounds[key].holds
         per_ab[ab] = per_ab[ab] and bool(ok)
     return list(AB_LADDER), per_ab
 
@@ -43,7 +43,7 @@ def _by_ab(key: str) -> tuple[list[str], dict[str, bool]]:
        "m = M(1/2) = 2 ln(1 + sqrt 2)/sqrt(1/2) + 2 ln 2 ~ 3.879.")
 def m_value(dps: int) -> Verdict:
     with mpmath.workdps(dps + 10):
-        m = M("0.5")
+        m = M("0.5", dps=mpmath.mp.dps).value
         ok = mpmath.nstr(m, 4) == printed.M_HALF
     return Verdict("holds" if ok else "fails", printed=printed.M_HALF, computed=s(m, dps),
                    digits=dps, tolerance="the printed 4 significant digits")
@@ -56,7 +56,7 @@ def existence(dps: int) -> Verdict:
     rows: dict[str, bool] = defaultdict(lambda: True)
     missing = []
     for b, ab, _a, c, sol in _grid():
-        ok = sol is not None and sol.bounds["proposition1_interval"]["holds"]
+        ok = sol is not None and sol.bounds["proposition1_interval"].holds
         rows[ab] = rows[ab] and ok
         if not ok:
             missing.append(f"(b={b}, ab={ab}, c={c})")
@@ -98,7 +98,7 @@ def upper(dps: int) -> Verdict:
                     mpmath.mpf(a) * mpmath.mpf(b)))
             ratios.append(r)
     with mpmath.workdps(30):
-        m = M("0.5")
+        m = M("0.5", dps=mpmath.mp.dps).value
         lo, hi = min(ratios), max(ratios)
         corrected_ok = all(mpmath.exp(-m / 2) < r < mpmath.exp(m / 2) for r in ratios)
     symb = sym.check_theorem1_upper_bound()
@@ -139,7 +139,7 @@ def fixed_point(dps: int) -> Verdict:
         with mpmath.workdps(30):
             sab = mpmath.sqrt(mpmath.mpf(a) * mpmath.mpf(b))
             h = mpmath.log(sol.u.value) + 2 * mpmath.pi * sab  # u_S = f(u_S) = e^{-2pi sab + h}
-            Mv = M("0.5")
+            Mv = M("0.5", dps=mpmath.mp.dps).value
             worst_lo, worst_hi = min(worst_lo, h + Mv), min(worst_hi, Mv - h)
             if not -Mv < h < Mv:
                 bad.append((b, ab, c))
@@ -402,9 +402,9 @@ def general_u0(dps: int) -> Verdict:
             p = Parameters(a, b, c)
             with mpmath.workdps(30):
                 bd = paper_bounds(p, sol.u.value, sol.epsilon.value, u0)
-            if bd["proposition1_hypothesis"]["holds"]:
+            if bd["proposition1_hypothesis"].holds:
                 for key in ("proposition1_lower", "proposition1_upper", "proposition1_interval"):
-                    if not bd[key]["holds"]:
+                    if not bd[key].holds:
                         bad.append((u0, b, ab, key))
         rows.append(f"u0 = {u0}: {sum(1 for x in bad if x[0] == u0)} violations")
     worst = max((float(x[2]) for x in bad), default=None)

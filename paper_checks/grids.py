@@ -33,7 +33,8 @@ def c_hypothesis(a: str, b: str, dps: int = 30) -> mpmath.mpf:
     """:math:`c_h = b\\exp(-2\\pi\\sqrt{ab} - m)`, the bound of Theorem 1's hypothesis."""
     with mpmath.workdps(dps + 10):
         aa, bb = mpmath.mpf(a), mpmath.mpf(b)
-        return bb * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(aa * bb) - M("0.5"))
+        m = M("0.5", dps=mpmath.mp.dps).value
+        return bb * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(aa * bb) - m)
 
 
 def bodies() -> Iterator[tuple[str, str, str]]:

@@ -89,7 +89,7 @@ def test_flip_log_constant_is_the_limit():
 def test_flip_needs_rotation():
     with pytest.raises(DomainError, match="c > 0"):
         flip_precession(Parameters("2.92", "0.097", "-1e-3"))
-    assert paper_approximation(Parameters("2.92", "0.097", "1e-8")) > 0
+    assert paper_approximation(Parameters("2.92", "0.097", "1e-8")).value > 0
 
 
 def _eq8_bisection(a: str, b: str, c: str) -> mpmath.mpf:

@@ -111,9 +111,9 @@ def test_residues_at_pole_and_infinity_and_their_sum():
     for branch in (1, -1):
         v = residue_at_infinity(p, branch, dps=30).value
         assert abs(v - residue_at_infinity_exact(branch)) < 1e-30
-    assert abs(residue_sum(p, dps=20)["sum"]) < 1e-20
+    assert abs(residue_sum(p, dps=20).sum) < 1e-20
     q = Parameters(*RACKET, "0.001")  # off the separatrix only the two points at infinity
-    assert abs(residue_sum(q, dps=20)["sum"]) < 1e-20
+    assert abs(residue_sum(q, dps=20).sum) < 1e-20
     with pytest.raises(DomainError, match="separatrix"):
         residue_at_pole(q)
 
@@ -121,22 +121,22 @@ def test_residues_at_pole_and_infinity_and_their_sum():
 def test_u_loop_jump_is_minus_the_period_and_log_corrected_F_returns():
     p = Parameters(*RACKET, "0.001")
     out = u_loop(p, "0.3", dps=30)
-    assert abs(out["difference"]) < 1e-28 and abs(out["log_return"]) < 1e-28
-    assert out["end_sheet"] == UPPER
+    assert abs(out.difference) < 1e-28 and abs(out.log_return) < 1e-28
+    assert out.end_sheet == UPPER
 
 
 def test_u_loop_inside_beta_needs_two_turns():
     p = Parameters(*RACKET, "0.01")
     one = u_loop(p, "0.05", turns=1, dps=30)
     two = u_loop(p, "0.05", turns=2, dps=30)
-    assert one["end_sheet"] == LOWER and abs(one["difference"]) < 1e-28
-    assert abs(one["jump"]) > 1
-    assert two["end_sheet"] == UPPER and abs(two["jump"]) < 1e-28
+    assert one.end_sheet == LOWER and abs(one.difference) < 1e-28
+    assert abs(one.jump) > 1
+    assert two.end_sheet == UPPER and abs(two.jump) < 1e-28
 
 
 @pytest.mark.parametrize("c", ["0.001", "-0.002"])
 def test_c_loop_monodromy_is_the_squared_picard_lefschetz_twist(c):
     out = c_loop(Parameters(*RACKET, c), steps=8, dps=15)
-    assert out["matrix"] == out["predicted"] == [[1, 0], [-2, 1]]
-    assert out["residual"] < 1e-12
-    assert out["max_step"] < 0.5  # no step jumped by a whole period
+    assert out.matrix == out.predicted == [[1, 0], [-2, 1]]
+    assert out.residual < 1e-12
+    assert out.max_step < 0.5  # no step jumped by a whole period

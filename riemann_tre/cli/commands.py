@@ -98,7 +98,7 @@ def _run_flip(ns: argparse.Namespace) -> tuple[dict[str, Any], str]:
         turns = r.value / (2 * mpmath.pi)
         L = log_constant(ns.a, ns.b, dps=ns.dps)
         d = {"dphi": _num(r.value, ns.dps), "error": mpmath.nstr(r.error, 3),
-             "approx": _num(paper_approximation(p, dps=ns.dps), ns.dps),
+             "approx": _num(paper_approximation(p, dps=ns.dps).value, ns.dps),
              "turns": _num(turns, ns.dps), "L": _num(L.value, ns.dps), "dps": ns.dps}
     return d, _table(_flatten(d))
 
@@ -247,21 +247,21 @@ def _run_monodromy(ns: argparse.Namespace) -> tuple[dict[str, Any], str]:
             raise ParameterError("--loop u needs --radius R (0 < R < min(1, |alpha|))")
         out = u_loop(p, ns.radius, turns=ns.turns, dps=ns.dps)
         d = {"loop": "u", "radius": ns.radius, "turns": ns.turns,
-             "jump": _num(out["jump"], ns.dps), "end_sheet": out["end_sheet"],
-             "error": mpmath.nstr(out["error"], 3)}
-        if "period" in out:
-            d["period"] = _num(out["period"], ns.dps)
-            d["difference"] = _num(out["difference"], 5)
-            d["log_return"] = _num(out["log_return"], 5)
-        elif "closed_form" in out:
-            d["closed_form"] = _num(out["closed_form"], ns.dps)
-            d["difference"] = _num(out["difference"], 5)
+             "jump": _num(out.jump, ns.dps), "end_sheet": out.end_sheet,
+             "error": mpmath.nstr(out.error, 3)}
+        if out.period is not None:
+            d["period"] = _num(out.period, ns.dps)
+            d["difference"] = _num(out.difference, 5)
+            d["log_return"] = _num(out.log_return, 5)
+        elif out.closed_form is not None:
+            d["closed_form"] = _num(out.closed_form, ns.dps)
+            d["difference"] = _num(out.difference, 5)
     else:
-        out = c_loop(p, steps=ns.steps, dps=ns.dps, radius=ns.radius)
-        d = {"loop": "c", "matrix": out["matrix"], "predicted": out["predicted"],
-             "residual": mpmath.nstr(out["residual"], 3),
-             "intersection_sigma_delta": out["intersection_sigma_delta"],
-             "max_step": mpmath.nstr(out["max_step"], 3)}
+        cl = c_loop(p, steps=ns.steps, dps=ns.dps, radius=ns.radius)
+        d = {"loop": "c", "matrix": cl.matrix, "predicted": cl.predicted,
+             "residual": mpmath.nstr(cl.residual, 3),
+             "intersection_sigma_delta": cl.intersection_sigma_delta,
+             "max_step": mpmath.nstr(cl.max_step, 3)}
     d["dps"] = ns.dps
     return d, _table(_flatten(d))
 

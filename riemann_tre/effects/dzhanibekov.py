@@ -24,9 +24,11 @@ from __future__ import annotations
 
 from typing import Any
 
+import flint
 import mpmath
 
 from riemann_tre.core.errors import DomainError
+from riemann_tre.core.numbers import ball_result
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
@@ -42,10 +44,18 @@ def flip_precession(p: Parameters, *, dps: int | None = None) -> Result:
     return F(p, 0, dps=dps)
 
 
-def paper_approximation(p: Parameters, *, dps: int | None = None) -> mpmath.mpf:
-    r""":math:`\frac{1}{\sqrt{ab}}[\ln(4b/c) + 2\ln 2]` (Sup. Sec. IV and VI)."""
+def paper_approximation(p: Parameters, *, dps: int | None = None) -> Result:
+    r""":math:`\frac{1}{\sqrt{ab}}[\ln(4b/c) + 2\ln 2]` (Sup. Sec. IV and VI), in Arb from the
+    exact ``a, b, c`` (``c > 0``).
+
+    >>> print(paper_approximation(Parameters("2.92", "0.097", "1e-8"), dps=12))
+    35.4380307352 (+/- 4.08e-21, closed form, arb)
+    """
+    dps = resolve_dps(dps)
     with working_dps(dps):
-        return (mpmath.log(4 * p.b / p.c) + 2 * mpmath.log(2)) / p.sqrt_ab
+        a, b, c = p.arb()
+        v = ((4 * b / c).log() + 2 * flint.arb(2).log()) / (a * b).sqrt()
+        return ball_result(v, dps, "closed form, arb")
 
 
 def h0(a: Any, b: Any, *, dps: int | None = None) -> Result:

@@ -23,7 +23,7 @@ import flint
 import mpmath
 
 from riemann_tre.core.errors import DomainError, NoSolutionError
-from riemann_tre.core.numbers import arb_to_mpf, to_arb
+from riemann_tre.core.numbers import arb_to_mpf, ball_result, to_arb
 from riemann_tre.core.precision import (
     GUARD_DIGITS,
     dps_to_bits,
@@ -38,11 +38,17 @@ from riemann_tre.integrals.gfunction import DoubleG, FastPathDeferred
 from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast
 
 
-def ab_bound_below(*, dps: int | None = None) -> mpmath.mpf:
+def ab_bound_below(*, dps: int | None = None) -> Result:
     r"""The printed constraint of Sup. Sec. V for the region :math:`u < |\beta|`:
-    :math:`ab \le [\ln(1 + \sqrt 2)/\pi]^2 \approx 0.0787`."""
+    :math:`ab \le [\ln(1 + \sqrt 2)/\pi]^2 \approx 0.0787` (rigorous, Arb).
+
+    >>> print(ab_bound_below(dps=10))   # "of the order of 0.079"
+    0.07870826107 (+/- 7.05e-22, closed form, arb)
+    """
+    dps = resolve_dps(dps)
     with working_dps(dps):
-        return (mpmath.log(1 + mpmath.sqrt(2)) / mpmath.pi) ** 2
+        v = ((1 + flint.arb(2).sqrt()).log() / flint.arb.pi()) ** 2
+        return ball_result(v, dps, "closed form, arb")
 
 
 @dataclass(frozen=True)

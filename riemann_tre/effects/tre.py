@@ -18,14 +18,15 @@ The bounds of the paper, *exactly as printed*, are reported next to the solution
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from collections.abc import Iterator, Mapping
+from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import flint
 import mpmath
 
 from riemann_tre.core.errors import NoSolutionError
-from riemann_tre.core.numbers import arb_to_mpf, to_arb
+from riemann_tre.core.numbers import arb_to_mpf, ball_result, to_arb
 from riemann_tre.core.precision import resolve_dps, working_dps, working_prec
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, alpha_beta
@@ -36,28 +37,16 @@ from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast
 if TYPE_CHECKING:
     import numpy as np
 
-_M_CACHE: dict[tuple[Any, ...], mpmath.mpf] = {}
+def M(u0: Any = "0.5", *, dps: int | None = None) -> Result:
+    r""":math:`M(u_0) = \frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}} + 2\ln 2` (main text, before Th. 1),
+    rigorous (Arb, from the exact ``u0``).
 
-
-def M(u0: Any = "0.5") -> mpmath.mpf:
-    r""":math:`M(u_0) = \frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}} + 2\ln 2` (main text, before Th. 1).
-
-    At the current mpmath precision; the value is remembered per (``u0``, precision).
+    >>> print(M("0.5", dps=15))   # m = 2 sqrt2 ln(1 + sqrt2) + 2 ln 2, printed as 3.879
+    3.87919532168081 (+/- 2.19e-25, closed form, arb)
     """
-    try:
-        key: tuple[Any, ...] | None = (type(u0), u0, mpmath.mp.prec)
-        got = _M_CACHE.get(key)  # type: ignore[arg-type]
-    except TypeError:  # an unhashable u0
-        key, got = None, None
-    if got is not None:
-        return got
-    v = mpmath.mpmathify(u0)
-    val = 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(1 - v) + 2 * mpmath.log(2)
-    if key is not None:
-        if len(_M_CACHE) > 256:
-            _M_CACHE.clear()
-        _M_CACHE[key] = val
-    return val
+    dps = resolve_dps(dps)
+    with working_dps(dps):
+        return ball_result(_M_arb(u0), dps, "closed form, arb")
 
 
 def _two_pi() -> flint.arb:
@@ -72,7 +61,7 @@ class TwistSolution:
     epsilon: Result
     u: Result
     region: str  # "above |beta|" (Theorem 1's region) or "below |beta|"
-    bounds: dict[str, dict[str, Any]] = field(default_factory=dict)
+    bounds: PaperBounds
     evidence: dict[str, Any] = field(default_factory=dict)
 
     def to_json(self, dps: int) -> dict[str, Any]:
@@ -85,7 +74,7 @@ class TwistSolution:
             "u_error": mpmath.nstr(self.u.error, 3),
             "region": self.region,
             "bounds": {k: {kk: (json_number(vv, 12) if isinstance(vv, mpmath.mpf) else vv)
-                           for kk, vv in v.items()} for k, v in self.bounds.items()},
+                           for kk, vv in asdict(v).items()} for k, v in self.bounds.items()},
             "evidence": {k: (json_number(v, 12) if isinstance(v, mpmath.mpf) else v)
                          for k, v in self.evidence.items()},
             "dps": dps,
@@ -206,7 +195,48 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
     return None if root is None else (root, "below |beta|")
 
 
-def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> dict[str, dict[str, Any]]:
+@dataclass(frozen=True)
+class Bound:
+    """One inequality of the paper evaluated at a solution: ``value`` against ``bound``."""
+
+    statement: str
+    holds: bool
+    value: Any
+    bound: Any
+
+
+_BOUND_NAMES = ("theorem1_hypothesis", "theorem1_lower", "theorem1_upper",
+                "proposition1_hypothesis", "proposition1_lower", "proposition1_upper",
+                "proposition1_interval")
+
+
+@dataclass(frozen=True)
+class PaperBounds(Mapping[str, Bound]):
+    """The bounds of Theorem 1 and Proposition 1 at a solution, by name (also a read-only
+    mapping ``name -> Bound`` in the order of the paper)."""
+
+    theorem1_hypothesis: Bound
+    theorem1_lower: Bound
+    theorem1_upper: Bound
+    proposition1_hypothesis: Bound
+    proposition1_lower: Bound
+    proposition1_upper: Bound
+    proposition1_interval: Bound
+
+    def __getitem__(self, name: str) -> Bound:
+        if name not in _BOUND_NAMES:
+            raise KeyError(name)
+        bound: Bound = getattr(self, name)
+        return bound
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(_BOUND_NAMES)
+
+    def __len__(self) -> int:
+        return len(_BOUND_NAMES)
+
+
+def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> PaperBounds:
     """Each bound of Theorem 1 and Proposition 1, as printed, evaluated at a solution.
 
     The bounds are evaluated in Arb at the current mpmath precision (each transcendental
@@ -232,23 +262,15 @@ def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> dict[str, 
                 to_arb(u0)]
         absc, absc_b, th1_upper, th1_lower, th1_bound, prop_bound, prop_upper, u0_m = (
             arb_to_mpf(v)[0] for v in vals)
-    return {
-        "theorem1_hypothesis": {"statement": "|c| < b exp(-2 pi sqrt(ab) - m)",
-                                "holds": absc < th1_bound, "value": absc, "bound": th1_bound},
-        "theorem1_lower": {"statement": "arcsin sqrt|c/b| < eps_S", "holds": th1_lower < eps,
-                           "value": eps, "bound": th1_lower},
-        "theorem1_upper": {"statement": "eps_S < arcsin exp(-pi sqrt(ab) - m/2)",
-                           "holds": eps < th1_upper, "value": eps, "bound": th1_upper},
-        "proposition1_hypothesis": {"statement": "|c| < b exp(-2 pi sqrt(ab) - M(u0))",
-                                    "holds": absc < prop_bound, "value": absc,
-                                    "bound": prop_bound},
-        "proposition1_lower": {"statement": "|c/b| < u_S", "holds": absc_b < u,
-                               "value": u, "bound": absc_b},
-        "proposition1_upper": {"statement": "u_S < exp(-2 pi sqrt(ab) + M(u0))",
-                               "holds": u < prop_upper, "value": u, "bound": prop_upper},
-        "proposition1_interval": {"statement": "u_S in (|c/b|, u0)", "holds":
-                                  absc_b < u < u0_m, "value": u, "bound": u0_m},
-    }
+    return PaperBounds(
+        Bound("|c| < b exp(-2 pi sqrt(ab) - m)", absc < th1_bound, absc, th1_bound),
+        Bound("arcsin sqrt|c/b| < eps_S", th1_lower < eps, eps, th1_lower),
+        Bound("eps_S < arcsin exp(-pi sqrt(ab) - m/2)", eps < th1_upper, eps, th1_upper),
+        Bound("|c| < b exp(-2 pi sqrt(ab) - M(u0))", absc < prop_bound, absc, prop_bound),
+        Bound("|c/b| < u_S", absc_b < u, u, absc_b),
+        Bound("u_S < exp(-2 pi sqrt(ab) + M(u0))", u < prop_upper, u, prop_upper),
+        Bound("u_S in (|c/b|, u0)", absc_b < u < u0_m, u, u0_m),
+    )
 
 
 _M_ARB: dict[tuple[Any, ...], flint.arb] = {}
@@ -333,4 +355,5 @@ def twist_defect_double(a: Any, b: Any, c: Any) -> np.ndarray:
     return out if out.ndim else out[()]
 
 
-__all__ = ["M", "TwistSolution", "twist_defect", "twist_defect_double", "paper_bounds"]
+__all__ = ["Bound", "M", "PaperBounds", "TwistSolution", "paper_bounds", "twist_defect",
+           "twist_defect_double"]

@@ -1122,8 +1122,8 @@ def _twist_point(a: float, b: str, c: str, dps: int) -> tuple[float, str, float,
         sol = twist_defect(Parameters(_dec(a), b, c), dps=dps)
     except NoSolutionError:
         return nan, "none", nan, nan
-    u_hi = float(sol.bounds["proposition1_upper"]["bound"])
-    return (float(sol.epsilon.value), sol.region, float(sol.bounds["theorem1_upper"]["bound"]),
+    u_hi = float(sol.bounds.proposition1_upper.bound)
+    return (float(sol.epsilon.value), sol.region, float(sol.bounds.theorem1_upper.bound),
             float(np.arcsin(np.sqrt(min(1.0, u_hi)))))
 
 

@@ -38,6 +38,7 @@ of ``c`` about 0 is a *full* twist of the colliding pair :math:`\beta, 0`: the l
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import mpmath
@@ -52,10 +53,47 @@ from riemann_tre.integrals.periods import circle_period_trapezoid, delta_period
 from riemann_tre.integrals.quadrature import integrate, omega
 
 
-def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None) -> dict[str, Any]:
+@dataclass(frozen=True)
+class ULoop:
+    r"""The continuation of :math:`F` round :math:`|u| = r` (:func:`u_loop`).
+
+    ``period``, ``log_return`` are set outside :math:`|\beta|` (``r > |beta|``),
+    ``closed_form`` inside it (one or an even number of turns); ``difference`` is the
+    Picard-Lefschetz test (0 up to the error) whenever a prediction exists, else ``None``.
+    """
+
+    radius: Any
+    turns: int
+    jump: Any
+    error: Any
+    end_sheet: int
+    period: Any = None
+    difference: Any = None
+    log_return: Any = None
+    closed_form: Any = None
+
+
+@dataclass(frozen=True)
+class CLoop:
+    r"""The monodromy of :math:`(\Pi_\delta, \Pi_\sigma)` round a c-loop (:func:`c_loop`)."""
+
+    matrix: list[list[int]]
+    raw: list[list[Any]]
+    residual: Any
+    predicted: list[list[int]]
+    intersection_sigma_delta: int
+    max_step: Any
+    steps: int
+    radius: Any
+    periods_start: tuple[Any, Any]
+    periods_end: tuple[Any, Any]
+
+
+def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None) -> ULoop:
     r"""Continue :math:`F` once (or ``turns`` times) round :math:`|u| = r` from :math:`u = r`.
 
-    Returns ``jump`` (:math:`F(re^{2\pi i\,turns}) - F(r)` by integration along the loop),
+    Returns a :class:`ULoop`: ``jump`` (:math:`F(re^{2\pi i\,turns}) - F(r)` by integration
+    along the loop),
     ``end_sheet``, and for :math:`r > |\beta|`: ``period`` (closed form
     :math:`\oint_\delta\omega`), ``difference`` = jump + turns * period (0 by Picard-Lefschetz)
     and ``log_return`` = :math:`[F + k\ln u]_{\text{end}} - [F + k\ln u]_{\text{start}}`; for
@@ -91,7 +129,7 @@ def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None
                 out["closed_form"] = mpmath.mpf(0)
             if "closed_form" in out:
                 out["difference"] = jump - out["closed_form"]
-    return out
+    return ULoop(**out)
 
 
 def _sigma_path(p: Parameters, beta_t: Any, t: Any, rho: Any, rotating: bool) -> Path:
@@ -107,10 +145,11 @@ def _sigma_path(p: Parameters, beta_t: Any, t: Any, rho: Any, rotating: bool) ->
 
 
 def c_loop(p: Parameters, steps: int = 12, *, dps: int | None = None,
-           radius: Any = None) -> dict[str, Any]:
+           radius: Any = None) -> CLoop:
     r"""Continue :math:`(\Pi_\delta, \Pi_\sigma)` while :math:`c` turns once round 0.
 
-    Returns ``matrix`` (the integer monodromy matrix), ``raw`` (the real solution before
+    Returns a :class:`CLoop`: ``matrix`` (the integer monodromy matrix), ``raw`` (the real
+    solution before
     rounding), ``residual`` (max distance to the nearest integers), ``predicted`` (from the
     intersection numbers and Picard-Lefschetz, squared for the full twist), ``max_step`` (the
     largest change of a period between consecutive steps, relative to :math:`|\Pi_\delta|`:
@@ -157,8 +196,6 @@ def c_loop(p: Parameters, steps: int = 12, *, dps: int | None = None,
         n_sd = intersection_number(p, sg, dl)
         n_dd = intersection_number(p, dl, dl)
         predicted = [[1 - 2 * n_dd, 0], [-2 * n_sd, 1]]
-        return {
-            "matrix": matrix, "raw": raw, "residual": residual, "predicted": predicted,
-            "intersection_sigma_delta": n_sd, "max_step": max_step, "steps": steps,
-            "radius": rho, "periods_start": (d0, s0), "periods_end": (d1, s1),
-        }
+        return CLoop(matrix=matrix, raw=raw, residual=residual, predicted=predicted,
+                     intersection_sigma_delta=n_sd, max_step=max_step, steps=steps,
+                     radius=rho, periods_start=(d0, s0), periods_end=(d1, s1))

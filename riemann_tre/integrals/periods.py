@@ -15,6 +15,7 @@ As :math:`c \to 0` the gap closes on the pole and :math:`\oint_\delta\omega \to 
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import flint
@@ -153,7 +154,17 @@ def k_coefficient(p: Parameters, *, dps: int | None = None) -> Result:
         return Result(s.value / mpmath.pi, s.error / mpmath.pi, s.dps, "S/pi, carlson-arb", True)
 
 
-def delta_period_limit(p: Parameters, *, dps: int | None = None) -> dict[str, Any]:
+@dataclass(frozen=True)
+class PeriodLimit:
+    r""":math:`\oint_\delta\omega` against its ``c -> 0`` limit (:func:`delta_period_limit`)."""
+
+    period: Result
+    limit: Any
+    difference: Any
+    rate: Any  # |difference| / |c| (0 on the separatrix)
+
+
+def delta_period_limit(p: Parameters, *, dps: int | None = None) -> PeriodLimit:
     r"""Compare :math:`\oint_\delta\omega` with its ``c -> 0`` limit :math:`2\pi i/\sqrt{ab}`.
 
     Returns the period, the limit, their difference and ``difference / |c|`` (the rate).
@@ -163,7 +174,7 @@ def delta_period_limit(p: Parameters, *, dps: int | None = None) -> dict[str, An
         lim = 2j * mpmath.pi / p.sqrt_ab
         diff = per.value - lim
         rate = abs(diff) / abs(p.c) if p.c != 0 else mpmath.mpf(0)
-        return {"period": per, "limit": lim, "difference": diff, "rate": rate}
+        return PeriodLimit(per, lim, diff, rate)
 
 
 def delta_period_by_path(p: Parameters, u: Any, *, dps: int | None = None) -> Result:

@@ -16,6 +16,7 @@ A circle :math:`|x| = R` enclosing all branch points, started on the upper sheet
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import mpmath
@@ -82,7 +83,17 @@ def residue_at_infinity(p: Parameters, branch: int, *, dps: int | None = None) -
         return Result(v, r.error / (2 * mpmath.pi), dps, "big circle / (-2 pi i)", False)
 
 
-def residue_sum(p: Parameters, *, dps: int | None = None) -> dict[str, Any]:
+@dataclass(frozen=True)
+class ResidueSum:
+    """The residues of omega (``"inf+"``, ``"inf-"``, and ``"0+"``, ``"0-"`` on the
+    separatrix), their sum (0 by the residue theorem) and the sum of their errors."""
+
+    residues: dict[str, Result]
+    sum: Any
+    error: Any
+
+
+def residue_sum(p: Parameters, *, dps: int | None = None) -> ResidueSum:
     """All residues of omega on the surface (numeric) and their sum, which must vanish."""
     res = {"inf+": residue_at_infinity(p, 1, dps=dps), "inf-": residue_at_infinity(p, -1, dps=dps)}
     if p.regime == "separatrix":
@@ -91,4 +102,4 @@ def residue_sum(p: Parameters, *, dps: int | None = None) -> dict[str, Any]:
     with working_dps(resolve_dps(dps)):
         total = mpmath.fsum(r.value for r in res.values())
         err = mpmath.fsum(r.error for r in res.values())
-    return {"residues": res, "sum": total, "error": err}
+    return ResidueSum(res, total, err)
