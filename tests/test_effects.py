@@ -128,9 +128,11 @@ def test_monster_errors():
 
 def test_M_closed_form():
     """M(1/2) = 2 sqrt 2 ln(1 + sqrt 2) + 2 ln 2 (closed form), printed as 3.879."""
-    with mpmath.workdps(40):
+    r = M("0.5", dps=40)
+    assert r.rigorous and r.error < mpmath.mpf(10) ** -40
+    with mpmath.workdps(60):
         ref = 2 * mpmath.sqrt(2) * mpmath.asinh(1) + 2 * mpmath.log(2)
-        assert abs(M("0.5") - ref) < 1e-38
+        assert abs(r.value - ref) <= r.error  # the returned error bounds the actual error
 
 
 @pytest.mark.parametrize("a,b,c", [("12.65", "0.0012", "0.0015"), ("0.2", "0.01", "0.02")])
@@ -144,7 +146,7 @@ def test_solutions_when_beta_is_below_minus_one(a, b, c):
     assert s.region == "below |beta|"
     with mpmath.workdps(30):
         assert abs(delta_phi_eq2(p, s.epsilon.value, dps=20).value - 2 * mpmath.pi) < 1e-18
-    assert s.bounds["theorem1_lower"]["holds"] is False  # eps0 does not exist for |beta| > 1
+    assert s.bounds["theorem1_lower"].holds is False  # eps0 does not exist for |beta| > 1
 
 
 def test_monster_when_beta_is_below_minus_one():

@@ -296,7 +296,10 @@ def _paper_bounds_mpmath(p: Parameters, u: object, eps: object, u0: object) -> d
     """The bounds as they were computed before (mpmath, the printed formulas)."""
     sab = p.sqrt_ab
     absc_b = abs(p.c) / p.b
-    m_half, Mu0 = T.M("0.5"), T.M(u0)
+    def M_mp(v: object) -> object:  # the printed closed form, in mpmath
+        return 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(1 - N.to_mpf(v)) + 2 * mpmath.log(2)
+
+    m_half, Mu0 = M_mp("0.5"), M_mp(u0)
     return {
         "theorem1_hypothesis": p.b * mpmath.exp(-2 * mpmath.pi * sab - m_half),
         "theorem1_lower": mpmath.asin(mpmath.sqrt(absc_b)),
@@ -316,20 +319,22 @@ def test_paper_bounds_in_arb_match_the_printed_formulas(u0, dps):
     with working_dps(dps):
         ref = _paper_bounds_mpmath(p, s.u.value, s.epsilon.value, u0)
         for key, bound in ref.items():
-            assert agree(s.bounds[key]["bound"], bound, dps + 5), key
-        hyp = s.bounds["theorem1_hypothesis"]
-        assert hyp["holds"] == (abs(p.c) < hyp["bound"])
-        assert s.bounds["proposition1_lower"]["holds"] == (abs(p.c) / p.b < s.u.value)
+            assert agree(s.bounds[key].bound, bound, dps + 5), key
+        hyp = s.bounds.theorem1_hypothesis
+        assert hyp.holds == (abs(p.c) < hyp.bound)
+        assert s.bounds["proposition1_lower"].holds == (abs(p.c) / p.b < s.u.value)
+    assert list(s.bounds) == list(ref)  # the mapping keeps the paper's order
 
 
-def test_M_is_remembered_per_precision():
-    with mpmath.workdps(40):
-        a = T.M("0.5")
-    with mpmath.workdps(80):
-        b = T.M("0.5")
+def test_M_at_each_precision_bounds_its_error():
+    """M(1/2) = 2 sqrt2 asinh(1) + 2 ln 2 (closed form); the Arb cache is per precision, so a
+    call at 80 digits after one at 40 is not served the 40-digit ball."""
+    a, b = T.M("0.5", dps=40), T.M("0.5", dps=80)
+    with mpmath.workdps(100):
         ref = 2 * mpmath.sqrt(2) * mpmath.asinh(1) + 2 * mpmath.log(2)
-        assert abs(b - ref) < mpmath.mpf(10) ** -78
-    assert a != b and agree(a, b, 39)
+        assert abs(b.value - ref) <= b.error < mpmath.mpf(10) ** -80
+        assert abs(a.value - ref) <= a.error < mpmath.mpf(10) ** -40
+    assert a.error > b.error
 
 
 # --- vectorised double precision ---------------------------------------------------------------
