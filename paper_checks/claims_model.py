@@ -108,7 +108,7 @@ def cuboid(dps: int) -> Verdict:
        "From Euler's equations in (theta, phi, psi): dpsi/dphi = ± sqrt((a + b cos^2 psi)"
        "(c + b cos^2 psi))/(1 - b cos^2 psi), with c = a - sin^2 theta (a + b cos^2 psi).")
 def eq1(dps: int) -> Verdict:
-    from riemann_tre.mechanics.euler import derive_eq1
+    from riemann_tre.mechanics.eq1 import derive_eq1
     from riemann_tre.symbolic.prover import check_euler_reduction
 
     d = derive_eq1()

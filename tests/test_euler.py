@@ -15,7 +15,8 @@ from riemann_tre import DomainError, ParameterError
 from riemann_tre.integrals.carlson import F
 from riemann_tre.mechanics import euler as eulermod
 from riemann_tre.mechanics.body import Body, body, c_from_momentum
-from riemann_tre.mechanics.euler import derive_eq1, integrate_body, period, return_time
+from riemann_tre.mechanics.eq1 import derive_eq1
+from riemann_tre.mechanics.euler import integrate_body, period, return_time
 
 # (moments in input order, J0 in the same order, regime): both regimes, a permuted input order
 # and the skateboard of Sup. Sec. I. The first two are tests/reference/generate_reference.py's
@@ -57,8 +58,7 @@ def rel(x, y):
 
 def test_all_is_pinned():
     assert sorted(eulermod.__all__) == sorted(
-        ["Eq1Derivation", "PeriodResult", "Trajectory", "derive_eq1", "integrate_body",
-         "period", "return_time"]
+        ["PeriodResult", "Trajectory", "integrate_body", "period", "return_time"]
     )
 
 

@@ -59,8 +59,8 @@ def _F_uncached(p: Parameters, u: str) -> flint.arb:
     one_u = 1 - uu
     q0, qa, qb = uu, (uu - alpha) / (1 - alpha), (uu - beta) / (1 - beta)
     C = (one_u / ((1 - beta) * (1 - alpha))).sqrt()
-    return C * (2 * (1 - b) / b * E._rf(q0, qb, qa)
-                + 2 * one_u / 3 * E._rj(q0, qb, qa, flint.arb(1)))
+    return C * (2 * (1 - b) / b * E.rf_real(q0, qb, qa)
+                + 2 * one_u / 3 * E.rj_real(q0, qb, qa, flint.arb(1)))
 
 
 @pytest.mark.parametrize("dps", [15, 50, 200])
@@ -175,15 +175,15 @@ def test_complete_closed_forms_agree_with_carlson(abc, dps):
         r1, r2 = (k.beta, zero) if k_reg == "rotating" else (zero, k.beta)
         D = ((1 - r2) * (r2 - k.alpha)).sqrt()
         pa, p1 = (r1 - k.alpha) / (r2 - k.alpha), (1 - r1) / (1 - r2)
-        S = (2 * (1 - k.b * r2) / (k.b * D) * E._rf(zero, pa, p1)
-             + 2 * (r2 - r1) / (3 * D) * E._rj(zero, pa, p1, one))
+        S = (2 * (1 - k.b * r2) / (k.b * D) * E.rf_real(zero, pa, p1)
+             + 2 * (r2 - r1) / (3 * D) * E.rj_real(zero, pa, p1, one))
         assert E.gap_half_period_arb(p).overlaps(S)
         if k_reg != "separatrix":
             u = k.beta if k_reg == "oscillating" else zero
             qb = zero if k_reg == "oscillating" else (u - k.beta) / k.one_beta
             qa = (u - k.alpha) / k.one_alpha
             Fc = (((1 - u) / k.prod).sqrt()
-                  * (k.k1 * E._rf(u, qb, qa) + 2 * (1 - u) / 3 * E._rj(u, qb, qa, one)))
+                  * (k.k1 * E.rf_real(u, qb, qa) + 2 * (1 - u) / 3 * E.rj_real(u, qb, qa, one)))
             got = E.F_arb(p, BETA if k_reg == "oscillating" else 0)
             assert got.overlaps(Fc)
             assert got.rad() <= 4 * Fc.rad() + abs(Fc) * flint.arb(2) ** (8 - int(flint.ctx.prec))

@@ -37,7 +37,25 @@ def resolve_dps(dps: int | None) -> int:
     return dps
 
 
-class working_dps:  # noqa: N801 -- used like a function: ``with working_dps(dps) as work:``
+class _Precision:
+    """What :class:`working_dps` and :class:`working_prec` share: set mpmath's and flint's
+    precision on entry, restore both on exit (even when the block raises)."""
+
+    __slots__ = ("_old_mp", "_old_flint")
+
+    def _set(self, bits: int, dps: int) -> None:
+        ctx = mpmath.mp
+        self._old_mp = _save(ctx)
+        self._old_flint = flint.ctx.prec
+        _set_bits(ctx, bits, dps)
+        flint.ctx.prec = bits
+
+    def __exit__(self, *exc: object) -> None:
+        _restore(mpmath.mp, self._old_mp)
+        flint.ctx.prec = self._old_flint
+
+
+class working_dps(_Precision):  # noqa: N801 -- used like a function: ``with working_dps(dps) as work:``
     """Run the block at ``dps + guard`` digits in mpmath and python-flint.
 
     Yields the working precision in digits. Both libraries' previous precisions are restored
@@ -48,22 +66,14 @@ class working_dps:  # noqa: N801 -- used like a function: ``with working_dps(dps
     ``contextlib.contextmanager`` cost four).
     """
 
-    __slots__ = ("work", "_old_mp", "_old_flint")
+    __slots__ = ("work",)
 
     def __init__(self, dps: int | None, guard: int = GUARD_DIGITS) -> None:
         self.work = resolve_dps(dps) + guard
 
     def __enter__(self) -> int:
-        ctx = mpmath.mp
-        self._old_mp = _save(ctx)
-        self._old_flint = flint.ctx.prec
-        _set_bits(ctx, _bits_of_dps(self.work), self.work)
-        flint.ctx.prec = ctx.prec
+        self._set(_bits_of_dps(self.work), self.work)
         return self.work
-
-    def __exit__(self, *exc: object) -> None:
-        _restore(mpmath.mp, self._old_mp)
-        flint.ctx.prec = self._old_flint
 
 
 # mpmath's ``prec``/``dps`` setters recompute the other one with float arithmetic (a
@@ -106,7 +116,7 @@ def _restore(ctx: object, state: tuple[int, int]) -> None:
         ctx.prec = state[0]  # type: ignore[attr-defined]
 
 
-class working_prec:  # noqa: N801 -- used like a function, as working_dps
+class working_prec(_Precision):  # noqa: N801 -- used like a function, as working_dps
     """Run the block at exactly ``bits`` bits in mpmath and python-flint (no guard added).
 
     For the precision ladders of the root finders (:mod:`riemann_tre.integrals.roots`), whose
@@ -114,22 +124,14 @@ class working_prec:  # noqa: N801 -- used like a function, as working_dps
     counted in bits; restores both previous precisions on exit.
     """
 
-    __slots__ = ("bits", "_old_mp", "_old_flint")
+    __slots__ = ("bits",)
 
     def __init__(self, bits: int) -> None:
         self.bits = max(int(bits), 2)
 
     def __enter__(self) -> int:
-        ctx = mpmath.mp
-        self._old_mp = _save(ctx)
-        self._old_flint = flint.ctx.prec
-        _set_bits(ctx, self.bits, int(mpmath.libmp.prec_to_dps(self.bits)))
-        flint.ctx.prec = self.bits
+        self._set(self.bits, int(mpmath.libmp.prec_to_dps(self.bits)))
         return self.bits
-
-    def __exit__(self, *exc: object) -> None:
-        _restore(mpmath.mp, self._old_mp)
-        flint.ctx.prec = self._old_flint
 
 
 # ----------------------------------------------------------------------------------------

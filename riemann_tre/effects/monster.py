@@ -35,7 +35,7 @@ from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.integrals.carlson import BETA, F_arb, carlson_constants, regime
 from riemann_tre.integrals.gfunction import DoubleG, FastPathDeferred
-from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast
+from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast, twist_angle
 
 
 def ab_bound_below(*, dps: int | None = None) -> Result:
@@ -144,13 +144,10 @@ def monster_flip(p: Parameters, *, dps: int | None = None) -> MonsterSolution:
     dps = resolve_dps(dps)
     fast = _monster_fast(p, dps)
     root, region = fast if fast is not None else _monster_reference(p, dps)
+    eps = twist_angle(root, dps)
     with working_dps(dps):
-        u = root.u.value
-        eps = mpmath.asin(mpmath.sqrt(u))
-        err = root.u.error / (2 * mpmath.sqrt(u * (1 - u))) * (1 + mpmath.mpf(10) ** -5)
         if region == "u < |beta|":
             approx = mpmath.pi * mpmath.sqrt(p.a * p.c)
         else:
             approx = mpmath.sqrt(abs(p.beta)) / 2 * mpmath.exp(mpmath.pi * p.sqrt_ab)
-        return MonsterSolution(Result(eps, err, dps, root.u.method, True), root.u, region,
-                               approx)
+        return MonsterSolution(eps, root.u, region, approx)

@@ -32,7 +32,7 @@ from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, alpha_beta
 from riemann_tre.integrals.carlson import BETA, F_arb, carlson_constants, regime
 from riemann_tre.integrals.gfunction import DoubleG, FastPathDeferred
-from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast
+from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast, twist_angle
 
 if TYPE_CHECKING:
     import numpy as np
@@ -112,13 +112,9 @@ def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> T
         root, region = fast
     else:
         root, region = _twist_reference(p, dps)
+    eps_r = twist_angle(root, dps)
     with working_dps(dps):
-        u = root.u.value
-        eps = mpmath.asin(mpmath.sqrt(u))
-        # d eps / d u = 1 / (2 sqrt(u (1 - u))): propagate the enclosure radius
-        eps_err = root.u.error / (2 * mpmath.sqrt(u * (1 - u))) * (1 + mpmath.mpf(10) ** -5)
-        eps_r = Result(eps, eps_err, dps, root.u.method, True)
-        bounds = paper_bounds(p, u, eps, u0)
+        bounds = paper_bounds(p, root.u.value, eps_r.value, u0)
     return TwistSolution(p, eps_r, root.u, region, bounds,
                          {"F(max(0,beta)) > 2 pi": True, "monotone": "F' = -omega < 0 on the "
                           "interval, so the solution is unique", "iterations": root.iterations})

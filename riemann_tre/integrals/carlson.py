@@ -46,6 +46,7 @@ arithmetic-geometric mean for both :math:`R_F` and :math:`R_J` (:func:`complete_
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import flint
@@ -72,12 +73,15 @@ arb = flint.arb
 acb = flint.acb
 
 
-def _rf(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
+def rf_real(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
+    """Carlson's :math:`R_F(x, y, z)` of real balls (Arb's complex function, real part)."""
     return acb.elliptic_rf(acb(x), acb(y), acb(z)).real
 
 
-def _rj(x: flint.arb, y: flint.arb, z: flint.arb, p: flint.arb) -> flint.arb:
+def rj_real(x: flint.arb, y: flint.arb, z: flint.arb, p: flint.arb) -> flint.arb:
+    """Carlson's :math:`R_J(x, y, z, p)` of real balls (Arb's complex function, real part)."""
     return acb.elliptic_rj(acb(x), acb(y), acb(z), acb(p)).real
+
 
 
 def _param_key(p: Parameters) -> tuple[Any, ...] | None:
@@ -111,16 +115,23 @@ class CarlsonConstants:
 _CONSTS: dict[Any, CarlsonConstants] = {}
 
 
-def carlson_constants(p: Parameters) -> CarlsonConstants:
-    """:class:`CarlsonConstants` of ``p`` at the current flint (and mpmath) precision, cached."""
+def _cached(cache: dict[Any, Any], p: Parameters, build: Callable[[Parameters], Any],
+            *extra: Any) -> Any:
+    """``build(p)``, remembered in ``cache`` per exact inputs of ``p`` (and ``extra``)."""
     pk = _param_key(p)
     if pk is None:
-        return CarlsonConstants(p)
-    # mpmath's precision is part of the key: to_arb rounds mpmath inputs at mpmath's precision
-    key = (pk, flint.ctx.prec, mpmath.mp.prec)
-    got = _CONSTS.get(key)
+        return build(p)
+    key = (pk, *extra) if extra else pk
+    got = cache.get(key)
     if got is None:
-        got = remember(_CONSTS, key, CarlsonConstants(p))
+        got = remember(cache, key, build(p))
+    return got
+
+
+def carlson_constants(p: Parameters) -> CarlsonConstants:
+    """:class:`CarlsonConstants` of ``p`` at the current flint (and mpmath) precision, cached."""
+    # mpmath's precision is part of the key: to_arb rounds mpmath inputs at mpmath's precision
+    got: CarlsonConstants = _cached(_CONSTS, p, CarlsonConstants, flint.ctx.prec, mpmath.mp.prec)
     return got
 
 
@@ -234,7 +245,7 @@ def gap_half_period_arb(p: Parameters) -> flint.arb:
     D = ((1 - r2) * (r2 - alpha)).sqrt()
     pa, p1 = (r1 - alpha) / (r2 - alpha), (1 - r1) / (1 - r2)
     got = complete_rf_rj(pa, p1, arb(1))
-    rf, rj = got if got is not None else (_rf(zero, pa, p1), _rj(zero, pa, p1, arb(1)))
+    rf, rj = got if got is not None else (rf_real(zero, pa, p1), rj_real(zero, pa, p1, arb(1)))
     return 2 * (1 - b * r2) / (b * D) * rf + 2 * (r2 - r1) / (3 * D) * rj
 
 
@@ -263,12 +274,7 @@ _INFO: dict[Any, DomainInfo] = {}
 
 def domain_info(p: Parameters) -> DomainInfo:
     """:class:`DomainInfo` of ``p``, cached per exact inputs."""
-    pk = _param_key(p)
-    if pk is None:
-        return DomainInfo(p)
-    got = _INFO.get(pk)
-    if got is None:
-        got = remember(_INFO, pk, DomainInfo(p))
+    got: DomainInfo = _cached(_INFO, p, DomainInfo)
     return got
 
 
@@ -394,6 +400,7 @@ def delta_phi_double(a: Any, b: Any, c: Any, eps: Any) -> np.ndarray:
 __all__ = [
     "BETA", "CarlsonConstants", "DomainInfo", "F", "F_arb", "F_ball", "F_double",
     "carlson_constants", "check_u", "complete_rf_rj", "delta_phi_double", "domain_info",
+    "rf_real", "rj_real",
     "gap_half_period", "gap_half_period_arb", "omega_density_arb", "params_arb", "regime",
     # re-exported from riemann_tre.core.numbers for existing importers (new code: import there)
     "arb_to_mpf", "pow10_neg", "to_arb",

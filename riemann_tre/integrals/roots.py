@@ -81,6 +81,18 @@ class Root:
     bracket: tuple[Any, Any]
 
 
+def twist_angle(root: Root, dps: int) -> Result:
+    r""":math:`\epsilon = \arcsin\sqrt u` of a certified root :math:`u = \sin^2\epsilon`
+    (Eq. 3), with the enclosure radius propagated by
+    :math:`d\epsilon/du = 1/(2\sqrt{u(1-u)})` (inflated by :math:`10^{-5}` relative, far above
+    the second-order term for the tiny radii of a certified root)."""
+    with working_dps(dps):
+        u = root.u.value
+        eps = mpmath.asin(mpmath.sqrt(u))
+        err = root.u.error / (2 * mpmath.sqrt(u * (1 - u))) * (1 + mpmath.mpf(10) ** -5)
+        return Result(eps, err, dps, root.u.method, True)
+
+
 def _F_minus(p: Parameters, y: flint.arb, u: Any) -> flint.arb:
     return F_arb(p, u) - y
 
@@ -430,19 +442,8 @@ def _solve_reference(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps
     20 digits, precision doubling, certification by the sign of F at both ends of a small
     interval). Used when the fast path defers; same results, several times slower.
 
-    Parameters
-    ----------
-    y : number, or a callable returning a flint.arb at the current precision
-        The target (``2 pi`` for the TRE: pass ``lambda: 2 * flint.arb.pi()``).
-    lo, hi : numbers
-        A bracket (``lo`` may be 0 with ``variable="sqrt"``, or a tiny number with "log").
-    variable : {"log", "sqrt"}
-        Newton variable, ``s = ln u`` or ``v = sqrt(u)``.
-
-    Raises
-    ------
-    NoSolutionError
-        If the bracket does not contain a sign change.
+    The arguments, the result and the errors are those of :func:`solve_F` (``variable`` is
+    the Newton variable here).
     """
     to_u: Callable[[Any], Any]
     if variable == "log":

@@ -26,9 +26,10 @@ and the Euler angles obey the system of Sup. Sec. II
     \dot\phi = J\Big(\frac{\sin^2\psi}{I_y}+\frac{\cos^2\psi}{I_x}\Big),\quad
     \dot\psi = J\Big(\frac1{I_z}-\frac{\sin^2\psi}{I_y}-\frac{\cos^2\psi}{I_x}\Big)\cos\theta .
 
-:func:`derive_eq1` checks symbolically that :eq:`euler-angles` follows from
-:eq:`euler-body` and the kinematics :math:`\boldsymbol\Omega = \dot\phi\,\mathbf Z +
-\dot\theta\,\mathbf N + \dot\psi\,\mathbf z`, and derives Eq. (1).
+:func:`riemann_tre.mechanics.eq1.derive_eq1` checks symbolically that :eq:`euler-angles`
+follows from :eq:`euler-body` and the kinematics :math:`\boldsymbol\Omega = \dot\phi\,\mathbf
+Z + \dot\theta\,\mathbf N + \dot\psi\,\mathbf z`, and derives Eq. (1) (sympy, in its own
+module so that the numerical functions here do not import sympy).
 
 Period of the body-frame motion
 -------------------------------
@@ -74,20 +75,18 @@ from typing import Any, Literal
 import flint
 import mpmath
 import numpy as np
-import sympy as sp
 
 from riemann_tre.core.errors import ConvergenceError, DomainError, ParameterError
-from riemann_tre.core.numbers import ball_result
+from riemann_tre.core.numbers import ball_result, to_mpf
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
+from riemann_tre.integrals.carlson import rf_real, rj_real
 from riemann_tre.mechanics.body import Body, c_from_momentum, exact
 
 __all__ = [
-    "Eq1Derivation",
     "PeriodResult",
     "Trajectory",
-    "derive_eq1",
     "integrate_body",
     "period",
     "return_time",
@@ -95,128 +94,6 @@ __all__ = [
 
 arb = flint.arb
 acb = flint.acb
-
-
-# Symbolic derivation ----------------------------------------------------------------------------
-@dataclass(frozen=True)
-class Eq1Derivation:
-    r"""The derivation of Eq. (1) from Euler's equations (Sup. Sec. II), with its checks.
-
-    Attributes
-    ----------
-    symbols : dict
-        The sympy symbols: ``I_x, I_y, I_z, J, a, b, c, theta, psi``.
-    theta_dot, phi_dot, psi_dot : sympy.Expr
-        The system :eq:`euler-angles` as printed.
-    dpsi_dphi : sympy.Expr
-        :math:`(a + b\cos^2\psi)\cos\theta/(1 - b\cos^2\psi)`.
-    c_expr : sympy.Expr
-        :math:`c = a - \sin^2\theta\,(a + b\cos^2\psi)`.
-    cos2_theta : sympy.Expr
-        :math:`(c + b\cos^2\psi)/(a + b\cos^2\psi)`.
-    dpsi_dphi_squared : sympy.Expr
-        The right-hand side of Eq. (1) squared,
-        :math:`(a + b\cos^2\psi)(c + b\cos^2\psi)/(1 - b\cos^2\psi)^2`.
-    checks : dict of str to sympy.Expr
-        Each difference that must vanish, simplified.
-    verified : bool
-        True only when every entry of ``checks`` simplified to exactly 0.
-    """
-
-    symbols: dict[str, sp.Symbol]
-    theta_dot: sp.Expr
-    phi_dot: sp.Expr
-    psi_dot: sp.Expr
-    dpsi_dphi: sp.Expr
-    c_expr: sp.Expr
-    cos2_theta: sp.Expr
-    dpsi_dphi_squared: sp.Expr
-    checks: dict[str, sp.Expr]
-    verified: bool
-
-
-def derive_eq1() -> Eq1Derivation:
-    r"""Derive Eq. (1) of the main text from Euler's equations (Sup. Sec. II), symbolically.
-
-    Steps, each checked by ``sympy.simplify`` to an exact 0:
-
-    1. ``theta_dot``, ``phi_dot``, ``psi_dot`` of :eq:`euler-angles` follow from the body
-       equations :eq:`euler-body` and the kinematics :math:`\boldsymbol\Omega\cdot\mathbf Z =
-       \dot\phi + \dot\psi\cos\theta`, :math:`\Omega_z = \dot\phi\cos\theta + \dot\psi`;
-       conversely the chain rule applied to :math:`\mathbf J(\theta, \psi)` with these rates
-       reproduces :math:`\mathbf J\times\boldsymbol\Omega` (all three components: this fixes the
-       sign convention).
-    2. With :math:`I_x = I_y/(1-b)`, :math:`I_z = I_y/(1+a)`:
-       :math:`d\psi/d\phi = \dot\psi/\dot\phi = (a + b\cos^2\psi)\cos\theta/(1 - b\cos^2\psi)`.
-    3. :math:`c = 2I_yH/J^2 - 1 = a - \sin^2\theta(a + b\cos^2\psi)`, hence
-       :math:`\cos^2\theta = (c + b\cos^2\psi)/(a + b\cos^2\psi)`.
-    4. Eq. (1): :math:`(d\psi/d\phi)^2 = (a+b\cos^2\psi)(c+b\cos^2\psi)/(1-b\cos^2\psi)^2`.
-    5. The time element :eq:`time-element` used by :func:`period`.
-
-    Returns
-    -------
-    Eq1Derivation
-
-    Examples
-    --------
-    >>> d = derive_eq1()
-    >>> d.verified
-    True
-    >>> d.dpsi_dphi
-    (a + b*cos(psi)**2)*cos(theta)/(-b*cos(psi)**2 + 1)
-    """
-    Ix, Iy, Iz, J = sp.symbols("I_x I_y I_z J", positive=True)
-    a, b, c = sp.symbols("a b c", real=True)
-    th, ps = sp.symbols("theta psi", real=True)
-    sin, cos = sp.sin, sp.cos
-
-    Jv = sp.Matrix([-J * sin(th) * cos(ps), J * sin(th) * sin(ps), J * cos(th)])
-    Om = sp.Matrix([Jv[0] / Ix, Jv[1] / Iy, Jv[2] / Iz])
-    dJ = Jv.cross(Om)  # body frame: dJ/dt = J x Omega
-    Zb = Jv / J  # the space axis Z seen in the body frame
-
-    theta_dot = J * (1 / Iy - 1 / Ix) * sin(th) * sin(ps) * cos(ps)
-    phi_dot = J * (sin(ps) ** 2 / Iy + cos(ps) ** 2 / Ix)
-    psi_dot = J * (1 / Iz - sin(ps) ** 2 / Iy - cos(ps) ** 2 / Ix) * cos(th)
-
-    checks: dict[str, sp.Expr] = {}
-    # 1. kinematics: Omega = phi' Z + theta' N + psi' z, N perpendicular to Z and z
-    phi_k = (Om.dot(Zb) - cos(th) * Om[2]) / sin(th) ** 2
-    checks["phi_dot (kinematics)"] = sp.simplify(phi_k - phi_dot)
-    checks["psi_dot (kinematics)"] = sp.simplify(Om[2] - phi_k * cos(th) - psi_dot)
-    checks["theta_dot (dJ_z/dt)"] = sp.simplify(-dJ[2] / (J * sin(th)) - theta_dot)
-    chain = Jv.diff(th) * theta_dot + Jv.diff(ps) * psi_dot - dJ
-    for k, label in enumerate("xyz"):
-        checks[f"dJ_{label}/dt = (J x Omega)_{label}"] = sp.simplify(chain[k])
-
-    # 2.-4. in the parameters a, b, c
-    sub = {Ix: Iy / (1 - b), Iz: Iy / (1 + a)}
-    C2 = cos(ps) ** 2
-    dpsi_dphi = (a + b * C2) * cos(th) / (1 - b * C2)
-    checks["dpsi/dphi"] = sp.simplify((psi_dot / phi_dot).subs(sub) - dpsi_dphi)
-    H = (Jv[0] ** 2 / Ix + Jv[1] ** 2 / Iy + Jv[2] ** 2 / Iz) / 2
-    c_expr = a - sin(th) ** 2 * (a + b * C2)
-    c_of_angles = (2 * Iy * H / J**2 - 1).subs(sub)
-    checks["c = a - sin^2(theta)(a + b cos^2 psi)"] = sp.simplify(c_of_angles - c_expr)
-    cos2_theta = (c + b * C2) / (a + b * C2)
-    checks["cos^2 theta"] = sp.simplify(cos2_theta.subs(c, c_expr) - cos(th) ** 2)
-    rhs_sq = (a + b * C2) * (c + b * C2) / (1 - b * C2) ** 2
-    checks["Eq. (1) squared"] = sp.simplify(dpsi_dphi**2 - rhs_sq.subs(c, c_expr))
-
-    # 5. time element with x = cos^2 psi
-    x = C2
-    P = x * (x + c_expr / b) * (1 - x) * (x + a / b)
-    dxdt = sp.diff(x, ps) * psi_dot
-    checks["(dx/dt)^2 = 4 (J b/I_y)^2 P(x)"] = sp.simplify(
-        (dxdt**2).subs(sub) - 4 * (J * b / Iy) ** 2 * P
-    )
-    checks["dphi/dt = (J/I_y)(1 - b x)"] = sp.simplify(phi_dot.subs(sub) - J / Iy * (1 - b * x))
-
-    verified = all(sp.S(v) == 0 for v in checks.values())
-    symbols = {"I_x": Ix, "I_y": Iy, "I_z": Iz, "J": J, "a": a, "b": b, "c": c,
-               "theta": th, "psi": ps}
-    return Eq1Derivation(symbols, theta_dot, phi_dot, psi_dot, dpsi_dphi, c_expr, cos2_theta,
-                         rhs_sq, checks, verified)
 
 
 # Helpers ----------------------------------------------------------------------------------------
@@ -434,13 +311,20 @@ def _integrate_scipy(
                       body, _drift(J, I, abs))
 
 
+def _mpmath_system(body: Body, Jp: Sequence[Fraction]
+                   ) -> tuple[tuple[Any, ...], list[Any], Any, Any, Any, Any]:
+    """``(I, J0, |J|, psi0, theta0, rhs)`` at the current mpmath precision, from the exact
+    inputs."""
+    I = tuple(to_mpf(v) for v in body.moments)
+    J0 = [to_mpf(v) for v in Jp]
+    Jmod, psi0, theta0 = _initial_state(J0, mpmath.sqrt, mpmath.atan2, mpmath.acos)
+    return I, J0, Jmod, psi0, theta0, _rhs_factory(I, Jmod)
+
+
 def _integrate_mpmath(body: Body, Jp: Sequence[Fraction], times: list[Fraction],
                       dps: int) -> Trajectory:
     with working_dps(dps):
-        I = tuple(mpmath.mpf(v.numerator) / v.denominator for v in body.moments)
-        J0 = [mpmath.mpf(v.numerator) / v.denominator for v in Jp]
-        Jmod, psi0, theta0 = _initial_state(J0, mpmath.sqrt, mpmath.atan2, mpmath.acos)
-        f = _rhs_factory(I, Jmod)
+        I, J0, Jmod, psi0, theta0, f = _mpmath_system(body, Jp)
         sol = mpmath.odefun(lambda t, y: f(y), 0, [*J0, mpmath.mpf(0), psi0])
         ts = [mpmath.mpf(v.numerator) / v.denominator for v in times]
         Y = [sol(t) for t in ts]
@@ -484,14 +368,6 @@ def _farb(q: Fraction) -> flint.arb:
     return arb(q.numerator) / q.denominator if q.denominator != 1 else arb(q.numerator)
 
 
-def _rf(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
-    return acb.elliptic_rf(acb(x), acb(y), acb(z)).real
-
-
-def _rj(x: flint.arb, y: flint.arb, z: flint.arb, p: flint.arb) -> flint.arb:
-    return acb.elliptic_rj(acb(x), acb(y), acb(z), acb(p)).real
-
-
 def complete_integrals_arb(a: Fraction, b: Fraction, c: Fraction) -> tuple[flint.arb, flint.arb]:
     r"""Arb balls of :math:`K = \int_{u_0}^1 dx/\sqrt{P}` and :math:`\Phi = \int_{u_0}^1\omega`,
     :math:`u_0 = \max(0, \beta)`, at the current flint precision, from exact ``a, b, c``
@@ -512,9 +388,9 @@ def complete_integrals_arb(a: Fraction, b: Fraction, c: Fraction) -> tuple[flint
     C2 = (1 - u) / ((1 + c / b) * (1 + a / b))
     C = _farb(C2).sqrt()
     Q0, Qb, Qa = _farb(q0), _farb(qb), _farb(qa)
-    rf = _rf(Q0, Qb, Qa)
+    rf = rf_real(Q0, Qb, Qa)
     K = 2 * C * rf
-    Phi = C * (2 * _farb((1 - b) / b) * rf + 2 * _farb(1 - u) / 3 * _rj(Q0, Qb, Qa, arb(1)))
+    Phi = C * (2 * _farb((1 - b) / b) * rf + 2 * _farb(1 - u) / 3 * rj_real(Q0, Qb, Qa, arb(1)))
     return K, Phi
 
 
@@ -656,10 +532,7 @@ def _return_scipy(body: Body, Jp: Sequence[Fraction], t_max: float, rtol: float)
 
 def _return_mpmath(body: Body, Jp: Sequence[Fraction], t_max: Any, dps: int) -> dict[str, Any]:
     with working_dps(dps):
-        I = tuple(mpmath.mpf(v.numerator) / v.denominator for v in body.moments)
-        J0 = [mpmath.mpf(v.numerator) / v.denominator for v in Jp]
-        Jmod, psi0, _ = _initial_state(J0, mpmath.sqrt, mpmath.atan2, mpmath.acos)
-        f = _rhs_factory(I, Jmod)
+        I, J0, Jmod, psi0, _, f = _mpmath_system(body, Jp)
         v0 = f(J0)[:3]
         sol = mpmath.odefun(lambda t, y: f(y), 0, [*J0, mpmath.mpf(0), psi0])
 
