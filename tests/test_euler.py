@@ -58,7 +58,7 @@ def rel(x, y):
 
 def test_all_is_pinned():
     assert sorted(eulermod.__all__) == sorted(
-        ["PeriodResult", "Trajectory", "integrate_body", "period", "return_time"]
+        ["PeriodResult", "ReturnTime", "Trajectory", "integrate_body", "period", "return_time"]
     )
 
 
@@ -213,9 +213,9 @@ def test_period_vs_scipy_return_time(I, J, regime):
     # Independent: first return of J(t) located by DOP853 event detection (rtol 1e-13).
     r = period(I, J, dps=20)
     m = return_time(I, J)
-    assert rel(m["T"], float(r.T.value)) < 1e-10
-    assert rel(m["dphi"], float(r.dphi.value)) < 1e-10
-    assert abs(m["dpsi"] - float(r.dpsi.value)) < 1e-9
+    assert rel(m.T, float(r.T.value)) < 1e-10
+    assert rel(m.dphi, float(r.dphi.value)) < 1e-10
+    assert abs(m.dpsi - float(r.dpsi.value)) < 1e-9
 
 
 @pytest.mark.parametrize("I,J,regime", CASES)
@@ -266,9 +266,9 @@ def test_mpmath_return_time_25_digits():
     r = period(I, J, dps=30)
     m = return_time(I, J, method="mpmath", dps=25)
     with mpmath.workdps(40):
-        assert rel(m["T"], r.T.value) < mpmath.mpf(10) ** -20
-        assert rel(m["dphi"], r.dphi.value) < mpmath.mpf(10) ** -20
-        assert abs(m["dpsi"] - r.dpsi.value) < mpmath.mpf(10) ** -20
+        assert rel(m.T, r.T.value) < mpmath.mpf(10) ** -20
+        assert rel(m.dphi, r.dphi.value) < mpmath.mpf(10) ** -20
+        assert abs(m.dpsi - r.dpsi.value) < mpmath.mpf(10) ** -20
 
 
 def test_mpmath_integration_closes_after_one_period():

@@ -95,7 +95,7 @@ def latex_number(x: Any, n: int) -> str:
     if isinstance(x, mpmath.mpc):
         re_, im = latex_number(x.real, n), latex_number(abs(x.imag), n)
         return f"{re_} {'-' if x.imag < 0 else '+'} {im}\\,i"
-    s = mpmath.nstr(x, n)
+    s = mpmath.nstr(x, n, min_fixed=-4, max_fixed=6)  # the exponent rule of decimal_string
     if "e" not in s:
         return s
     mant, exp = s.split("e")

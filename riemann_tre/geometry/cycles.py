@@ -26,6 +26,7 @@ from typing import Any
 import mpmath
 
 from riemann_tre.core.errors import DomainError
+from riemann_tre.core.precision import same_point_tolerance
 from riemann_tre.geometry.curve import LOWER, UPPER
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.geometry.paths import Arc, Circle, Path, Piece, Segment, as_path
@@ -51,9 +52,7 @@ class Chain:
         """Whether the chain ends where it starts, on the same sheet."""
         parts = self.sheeted(p, beta)
         first, last = parts[0], parts[-1]
-        same_point = abs(first.piece.start_point - last.piece.end_point) < mpmath.mpf(10) ** (
-            -(mpmath.mp.dps - 10)
-        )
+        same_point = abs(first.piece.start_point - last.piece.end_point) < same_point_tolerance()
         branch_end = first.singular_start is not None
         return bool(same_point and (branch_end or first.sheet == last.sheet))
 

@@ -18,6 +18,7 @@ from typing import Any
 import mpmath
 
 from riemann_tre.core.errors import DomainError
+from riemann_tre.core.precision import same_point_tolerance
 
 
 def _c(z: Any) -> Any:
@@ -292,7 +293,7 @@ def as_path(p: Piece | Path) -> Path:
 
 def _close(z: Any, w: Any) -> bool:
     scale = max(1, abs(_c(z)), abs(_c(w)))
-    return bool(abs(_c(z) - _c(w)) <= scale * mpmath.mpf(10) ** (-(mpmath.mp.dps - 10)))
+    return bool(abs(_c(z) - _c(w)) <= scale * same_point_tolerance())
 
 
 def _check_joined(z: Any, w: Any) -> None:

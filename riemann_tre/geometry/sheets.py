@@ -18,6 +18,7 @@ from typing import Any
 import mpmath
 
 from riemann_tre.core.errors import BranchPointError, DomainError
+from riemann_tre.core.precision import branch_clearance
 from riemann_tre.geometry.curve import (
     BRANCH_KINDS,
     UPPER,
@@ -42,7 +43,7 @@ class SheetedPiece:
 def _near_tolerance() -> Any:
     # Closer than this to a branch point, tanh-sinh cannot resolve the 1/sqrt singularity
     # at the working precision: refuse the path rather than return wrong digits.
-    return mpmath.mpf(10) ** (-(mpmath.mp.dps // 3))
+    return branch_clearance()
 
 
 def _cut_crossings(piece: Piece, p: Parameters, beta: Any) -> list[Any]:

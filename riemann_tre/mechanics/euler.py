@@ -86,6 +86,7 @@ from riemann_tre.mechanics.body import Body, c_from_momentum, exact
 
 __all__ = [
     "PeriodResult",
+    "ReturnTime",
     "Trajectory",
     "integrate_body",
     "period",
@@ -456,6 +457,19 @@ def period(body_or_moments: Body | Sequence[Any], J0_vector: Sequence[Any], *,
     return PeriodResult(res_T, res_phi, dpsi, c, p, p.regime)
 
 
+@dataclass(frozen=True)
+class ReturnTime:
+    r"""The first return of :math:`\mathbf J(t)` found by time integration (:func:`return_time`):
+    the time ``T``, the precession ``dphi`` and spin ``dpsi`` over it (floats for scipy, mpf for
+    mpmath), ``J_return`` (principal axes) and the ``method``."""
+
+    T: Any
+    dphi: Any
+    dpsi: Any
+    J_return: Any
+    method: str
+
+
 def return_time(
     body_or_moments: Body | Sequence[Any],
     J0_vector: Sequence[Any],
@@ -464,7 +478,7 @@ def return_time(
     dps: int | None = None,
     rtol: float = 1e-13,
     t_max: Any = None,
-) -> dict[str, Any]:
+) -> ReturnTime:
     r"""The first return time of :math:`\mathbf J(t)` measured by time integration.
 
     The return is the first upward zero, after the downward one, of
@@ -481,8 +495,7 @@ def return_time(
 
     Returns
     -------
-    dict
-        ``T``, ``dphi``, ``dpsi`` (floats or mpf) and ``J_return`` (principal axes).
+    ReturnTime
     """
     body = _as_body(body_or_moments)
     c = c_from_momentum(body, J0_vector)
@@ -499,7 +512,7 @@ def return_time(
     return _return_mpmath(body, Jp, t_max, resolve_dps(dps))
 
 
-def _return_scipy(body: Body, Jp: Sequence[Fraction], t_max: float, rtol: float) -> dict[str, Any]:
+def _return_scipy(body: Body, Jp: Sequence[Fraction], t_max: float, rtol: float) -> ReturnTime:
     from scipy.integrate import solve_ivp
 
     I = tuple(float(v) for v in body.moments)
@@ -527,10 +540,10 @@ def _return_scipy(body: Body, Jp: Sequence[Fraction], t_max: float, rtol: float)
         raise ConvergenceError(f"no return of J(t) found before t_max = {t_max}")
     T = float(ups[0])
     y = sol.sol(T)
-    return {"T": T, "dphi": float(y[3]), "dpsi": float(y[4] - psi0), "J_return": y[:3]}
+    return ReturnTime(T, float(y[3]), float(y[4] - psi0), y[:3], "scipy-dop853-events")
 
 
-def _return_mpmath(body: Body, Jp: Sequence[Fraction], t_max: Any, dps: int) -> dict[str, Any]:
+def _return_mpmath(body: Body, Jp: Sequence[Fraction], t_max: Any, dps: int) -> ReturnTime:
     with working_dps(dps):
         I, J0, Jmod, psi0, _, f = _mpmath_system(body, Jp)
         v0 = f(J0)[:3]
@@ -555,4 +568,4 @@ def _return_mpmath(body: Body, Jp: Sequence[Fraction], t_max: Any, dps: int) -> 
             raise ConvergenceError(f"no return of J(t) found before t_max = {t_max}")
         T = mpmath.findroot(g, bracket, solver="anderson")
         y = sol(T)
-        return {"T": +T, "dphi": +y[3], "dpsi": y[4] - psi0, "J_return": [+v for v in y[:3]]}
+        return ReturnTime(+T, +y[3], y[4] - psi0, [+v for v in y[:3]], "mpmath-odefun-findroot")

@@ -44,7 +44,7 @@ from typing import Any
 import numpy as np
 
 from riemann_tre.core.errors import ParameterError
-from riemann_tre.geometry.params import Parameters, regime_of
+from riemann_tre.geometry.params import Parameters, alpha_beta, regime_of
 
 __all__ = [
     "FixedPoint",
@@ -164,7 +164,7 @@ class PhaseCurve:
 
 
 def _loop(A: float, B: float, c: float, center: float, n: int) -> tuple[np.ndarray, np.ndarray]:
-    psi_m = np.arccos(np.sqrt(-c / B))  # cos^2(psi_m) = beta
+    psi_m = np.arccos(np.sqrt(alpha_beta(A, B, c)[1]))  # cos^2(psi_m) = beta
     s = np.linspace(0.0, 2 * np.pi, n)
     psi = center - psi_m * np.cos(s)  # dense near the turning points, where dv/dpsi is infinite
     C2 = np.cos(psi) ** 2
