@@ -34,6 +34,19 @@ of ``c`` about 0 is a *full* twist of the colliding pair :math:`\beta, 0`: the l
 :math:`y^2 = x(x-\beta) = (x - \beta/2)^2 - \beta^2/4` has the Morse parameter
 :math:`\varepsilon = \beta^2/4`, which turns twice. The prediction is therefore
 :math:`T^2(\gamma) = \gamma - 2\langle\gamma,\delta\rangle\delta`.
+
+Examples
+--------
+Continued once round :math:`|u| = 0.3` (outside :math:`|\beta| = 1/60`), :math:`F` comes back
+changed by minus the period over :math:`\delta`, on the sheet it started from:
+
+>>> import mpmath
+>>> from riemann_tre.geometry.params import Parameters
+>>> out = u_loop(Parameters("12.54", "0.06", "0.001"), "0.3", dps=15)
+>>> print(mpmath.nstr(out.jump.imag, 12), mpmath.nstr(out.period.imag, 12), out.end_sheet)
+-7.21745794585 7.21745794585 1
+>>> bool(abs(out.difference) < 1e-20)
+True
 """
 
 from __future__ import annotations

@@ -11,6 +11,21 @@ Three independent routes to the period over :math:`\delta`:
 As :math:`c \to 0` the gap closes on the pole and :math:`\oint_\delta\omega \to 2\pi i/\sqrt{ab}`
 (:func:`delta_period_limit`); :math:`k = \frac{1}{2\pi i}\oint_\delta\omega` is the coefficient of
 :math:`-\ln u` in :math:`F` (Sup. Sec. III).
+
+Examples
+--------
+The racket of Table 1 just above the separatrix: the closed form and the trapezoidal rule on
+the circle :math:`|x| = 0.1` (which separates :math:`\{\beta, 0\}` from :math:`\{\alpha, 1\}`)
+agree to all 20 digits, and the period is already close to its limit
+:math:`2\pi i/\sqrt{ab} = 7.24361692687820824\ldots\,i`:
+
+>>> import mpmath
+>>> from riemann_tre.geometry.params import Parameters
+>>> p = Parameters("12.54", "0.06", "0.001")
+>>> print(mpmath.nstr(delta_period(p, dps=20).value.imag, 20))
+7.2174579458544292158
+>>> print(mpmath.nstr(circle_period_trapezoid(p, "0.1", dps=20).value.imag, 20))
+7.2174579458544292158
 """
 
 from __future__ import annotations

@@ -12,6 +12,23 @@ A circle :math:`|x| = R` enclosing all branch points, started on the upper sheet
 :math:`x = iR`, goes once round :math:`\infty_{-}` (the upper sheet has
 :math:`Y \approx -i x^2` in the upper half plane) and
 :math:`\oint_{|x|=R}\omega = -2\pi i\,\operatorname{Res}_{\infty_-}\omega`.
+
+Examples
+--------
+On the separatrix of the racket the numeric residue at 0 is :math:`1/\sqrt{ab}` with
+:math:`ab = 0.7524`, and the residue at infinity is :math:`i` whatever ``c``:
+
+>>> import mpmath
+>>> from riemann_tre.geometry.params import Parameters
+>>> r = residue_at_pole(Parameters("12.54", "0.06", "0"), dps=20)
+>>> print(mpmath.nstr(r.value.real, 20), residue_at_pole_exact())
+1.1528574397767910928 1/(sqrt(a)*sqrt(b))
+>>> with mpmath.workdps(25):
+...     print(mpmath.nstr(1 / mpmath.sqrt(mpmath.mpf("0.7524")), 20))
+1.1528574397767910928
+>>> r = residue_at_infinity(Parameters("12.54", "0.06", "0.001"), -1, dps=20)
+>>> print(mpmath.nstr(r.value.imag, 15), bool(abs(r.value - 1j) <= r.error))
+1.0 True
 """
 
 from __future__ import annotations

@@ -35,6 +35,21 @@ for 1000 digits four (at about 30, 75, 210 and 1010 digits). Whenever anything i
 expected (a step leaves the bracket, the certificate fails three times, the inputs do not fit
 a double) the fast path defers to the original iteration (:func:`_solve_reference`), which
 gives the same result more slowly; a fast answer is never an uncertified one.
+
+Examples
+--------
+Where does the precession :math:`F(u) = \int_u^1\omega` of the racket (``c = 0.001``) equal 2?
+The answer comes with a certified enclosure, and :math:`F` there is 2 within its own error:
+
+>>> import mpmath
+>>> from riemann_tre.geometry.params import Parameters
+>>> from riemann_tre.integrals.carlson import F
+>>> p = Parameters("12.54", "0.06", "0.001")
+>>> root = solve_F(p, "2", "0.0166666666666667", "1", "log", dps=20)
+>>> print(root.u)
+0.47149748605717689424 (+/- 4.71e-23, newton in log, arb-certified)
+>>> print(mpmath.nstr(F(p, root.u.value, dps=20).value, 20))
+2.0
 """
 
 from __future__ import annotations
