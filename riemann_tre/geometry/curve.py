@@ -36,7 +36,7 @@ from typing import Any
 
 import mpmath
 
-from riemann_tre.geometry.params import Parameters
+from riemann_tre.geometry.params import Parameters, alpha_beta
 
 #: Sheet labels: +1 upper (y = Y), -1 lower (y = -Y).
 UPPER, LOWER = 1, -1
@@ -117,7 +117,7 @@ def sympy_curve() -> dict[str, Any]:
     x = sp.Symbol("x")
     a, b = sp.symbols("a b", positive=True)
     c = sp.Symbol("c", real=True)
-    alpha, beta = -a / b, -c / b
+    alpha, beta = alpha_beta(a, b, c)
     P = x * (x - beta) * (1 - x) * (x - alpha)
     return {"x": x, "a": a, "b": b, "c": c, "alpha": alpha, "beta": beta, "P": P,
             "omega_coefficient": (1 - b * x) / b}
