@@ -23,7 +23,8 @@ On the separatrix of the racket the numeric residue at 0 is :math:`1/\sqrt{ab}` 
 >>> r = residue_at_pole(Parameters("12.54", "0.06", "0"), dps=20)
 >>> print(mpmath.nstr(r.value.real, 20), residue_at_pole_exact())
 1.1528574397767910928 1/(sqrt(a)*sqrt(b))
->>> with mpmath.workdps(25):
+>>> from riemann_tre.core.precision import working_dps
+>>> with working_dps(20):
 ...     print(mpmath.nstr(1 / mpmath.sqrt(mpmath.mpf("0.7524")), 20))
 1.1528574397767910928
 >>> r = residue_at_infinity(Parameters("12.54", "0.06", "0.001"), -1, dps=20)
