@@ -163,13 +163,38 @@ _RUNG_GUARD = 4.0
 #: Double-precision iterations stop after a step below this (relative to the scale): the
 #: error is then about its cube, at the rounding level.
 _DOUBLE_STOP = 1e-5
+
+
+def _pick(cond: bool, a: float, b: float) -> float:
+    return a if cond else b
+
+
+def halley_step(t: Any, g: Any, d1: Any, R: Any, lo: Any, hi: Any,
+                where: Callable[[Any, Any, Any], Any] = _pick,
+                isfinite: Callable[[Any], Any] = math.isfinite) -> Any:
+    r"""The safeguarded Halley step of both drivers, for floats (the defaults) or numpy arrays
+    (``where=np.where, isfinite=np.isfinite``).
+
+    With :math:`x_N = -G/G'` the Halley iterate is :math:`t + x_N/(1 + \tfrac12 x_N G''/G')`;
+    it falls back to the Newton step :math:`t + x_N` where the denominator is below 1/2 or
+    :math:`G''/G'` is not finite, and to the midpoint of the bracket ``(lo, hi)`` wherever the
+    step would leave it.
+    """
+    xn = -g / d1
+    den = 1 + 0.5 * xn * R
+    ok = isfinite(R) & (den > 0.5)
+    tn = t + where(ok, xn / where(ok, den, 1.0), xn)
+    return where((tn > lo) & (tn < hi), tn, 0.5 * (lo + hi))
+
+
 def halley_double(G: DoubleG, t_lo: float, t_hi: float, t0: float | None,
                    scale: float) -> tuple[float, float, float]:
     """Safeguarded Halley iteration for the decreasing ``G`` on ``(t_lo, t_hi)`` in double.
 
-    A bisection replaces every step that would leave the bracket, and the bracket shrinks
-    with every sign seen, so the iterate never leaves the admissible interval. Returns
-    ``(t, G'(t), |last step|)``.
+    The scalar driver of :func:`halley_step` (no numpy: it starts every certified root of a
+    command-line call, which does not import numpy). A bisection replaces every step that
+    would leave the bracket, and the bracket shrinks with every sign seen, so the iterate
+    never leaves the admissible interval. Returns ``(t, G'(t), |last step|)``.
     """
     if not (math.isfinite(t_lo) and math.isfinite(t_hi) and t_lo < t_hi):
         raise FastPathDeferred("no finite double-precision bracket")
@@ -184,11 +209,7 @@ def halley_double(G: DoubleG, t_lo: float, t_hi: float, t0: float | None,
             t_hi = t
         else:
             return t, d1, 0.0
-        xn = -g / d1
-        den = 1 + 0.5 * xn * R
-        tn = t + (xn / den if math.isfinite(R) and den > 0.5 else xn)
-        if not t_lo < tn < t_hi:
-            tn = 0.5 * (t_lo + t_hi)
+        tn = halley_step(t, g, d1, R, t_lo, t_hi)
         step, t = abs(tn - t), tn
         if step <= _DOUBLE_STOP * scale:
             return t, d1, step
@@ -200,8 +221,9 @@ def halley_double(G: DoubleG, t_lo: float, t_hi: float, t0: float | None,
 def halley_vectorised(a: np.ndarray, b: np.ndarray, c: np.ndarray, lo: np.ndarray,
                       hi: np.ndarray, t: np.ndarray, log: bool, scale: np.ndarray) -> np.ndarray:
     r"""Vectorised safeguarded Halley iteration for :math:`G(t) = F(u(t)) - 2\pi` (decreasing)
-    on ``(lo, hi)``, one parameter set ``(a, b, c)`` per element: bisection wherever a step
-    would leave the (shrinking) bracket, as :func:`halley_double`. NaN where it fails.
+    on ``(lo, hi)``, one parameter set ``(a, b, c)`` per element: the array driver of
+    :func:`halley_step`, bisection wherever a step would leave the (shrinking) bracket, as
+    :func:`halley_double`. NaN where it fails.
 
     ``G`` is :func:`riemann_tre.integrals.gfunction.G_vectorised`; ``scale``: the size of
     ``t`` against which the stopping step ``1e-9 scale`` counts.
@@ -221,11 +243,7 @@ def halley_vectorised(a: np.ndarray, b: np.ndarray, c: np.ndarray, lo: np.ndarra
         bad = ~(np.isfinite(g) & np.isfinite(d1) & (d1 < 0))
         lo[k] = np.where(g > 0, tk, lo[k])
         hi[k] = np.where(g < 0, tk, hi[k])
-        xn = -g / d1
-        den = 1 + 0.5 * xn * R
-        tn = tk + np.where(np.isfinite(R) & (den > 0.5), xn / den, xn)
-        out = ~((tn > lo[k]) & (tn < hi[k]))
-        tn = np.where(out, 0.5 * (lo[k] + hi[k]), tn)
+        tn = halley_step(tk, g, d1, R, lo[k], hi[k], np.where, np.isfinite)
         step = np.abs(tn - tk)
         t[k] = np.where(g == 0, tk, tn)
         done = (g == 0) | (step <= 1e-9 * scale[k])
