@@ -419,3 +419,21 @@ def test_cli_imports_no_heavy_package(args):
                          env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"}, timeout=120,
                          check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_halley_step_is_the_same_for_floats_and_arrays():
+    """The one safeguarded step serves both drivers: elementwise on arrays it gives exactly
+    the scalar result (Halley, Newton fallback, bisection fallback)."""
+    cases = [  # t, g, d1, R, lo, hi
+        (0.0, -0.1, -1.0, 0.2, -5.0, 5.0),  # Halley: 0 - 0.1/(1 - 0.01)
+        (0.0, -0.1, -1.0, 20.0, -5.0, 5.0),  # denominator 0 < 1/2: Newton
+        (0.0, -0.1, -1.0, math.nan, -5.0, 5.0),  # no curvature: Newton
+        (0.0, -10.0, -1.0, 0.0, -1.0, 1.0),  # leaves the bracket: midpoint
+    ]
+    scalar = [R.halley_step(*case) for case in cases]
+    assert scalar[0] == -0.1 / (1 - 0.5 * 0.1 * 0.2)
+    assert scalar[1] == scalar[2] == -0.1 and scalar[3] == 0.0
+    arrays = [np.array(col) for col in zip(*cases)]
+    with np.errstate(invalid="ignore"):
+        vec = R.halley_step(*arrays, np.where, np.isfinite)
+    assert vec.tolist() == scalar

@@ -21,6 +21,7 @@ from riemann_tre.integrals.periods import (
     circle_period_trapezoid,
     delta_period,
     delta_period_by_path,
+    delta_period_limit,
     k_coefficient,
     sigma_period,
     sigma_period_by_path,
@@ -140,3 +141,16 @@ def test_c_loop_monodromy_is_the_squared_picard_lefschetz_twist(c):
     assert out.matrix == out.predicted == [[1, 0], [-2, 1]]
     assert out.residual < 1e-12
     assert out.max_step < 0.5  # no step jumped by a whole period
+
+
+def test_delta_period_limit_is_2_pi_i_over_sqrt_ab():
+    """The c -> 0 limit of the delta period is the residue value 2 pi i/sqrt(ab) (closed form;
+    ab = 12.54 * 0.06 = 0.7524 exactly) and the period approaches it linearly in |c|."""
+    rates = []
+    for c in ("-1e-4", "-1e-6"):
+        lim = delta_period_limit(Parameters("12.54", "0.06", c), dps=30)
+        with mpmath.workdps(40):
+            assert abs(lim.limit - 2j * mpmath.pi / mpmath.sqrt(mpmath.mpf("0.7524"))) < 1e-30
+            assert lim.difference == lim.period.value - lim.limit
+        rates.append(lim.rate)
+    assert rates[1] < rates[0] * 10  # |difference| / |c| stays bounded (up to logarithms)
