@@ -19,7 +19,7 @@ import mpmath
 
 from riemann_tre.core.errors import DomainError, PrecisionError
 from riemann_tre.core.numbers import exact_float, to_mpf
-from riemann_tre.core.precision import VALIDATION_DPS, resolve_dps, working_dps
+from riemann_tre.core.precision import GUARD_DIGITS, VALIDATION_DPS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.integrals.carlson import F, check_u, domain_info, regime
@@ -89,7 +89,7 @@ def delta_phi_eq2(p: Parameters, eps: Any, *, dps: int | None = None) -> Result:
     check_eps(p, eps)
 
     def run(extra: int) -> Any:
-        with working_dps(dps, guard=10 + extra):
+        with working_dps(dps, guard=GUARD_DIGITS + extra):
             a, b, c = p.a, p.b, p.c
             psi_e = mpmath.pi / 2 - to_mpf(eps, "eps")
 
