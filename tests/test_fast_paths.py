@@ -29,12 +29,14 @@ import pytest
 from helpers import agree, rel_diff
 
 from riemann_tre import DomainError, NoSolutionError, ParameterError, Parameters
+from riemann_tre.core import numbers as N
 from riemann_tre.core.precision import working_dps, working_prec
 from riemann_tre.effects import monster as MO
 from riemann_tre.effects import tre as T
 from riemann_tre.effects.deltaphi import check_eps, delta_phi
 from riemann_tre.effects.tre import twist_defect, twist_defect_double
 from riemann_tre.integrals import carlson as E
+from riemann_tre.integrals import gfunction as G_
 from riemann_tre.integrals import roots as R
 from riemann_tre.integrals.carlson import BETA, F, delta_phi_double
 
@@ -45,20 +47,20 @@ ROOT = Path(__file__).resolve().parent.parent
 def reference_only(monkeypatch):
     """Inside the test, ``solve_F`` runs the original iteration only (the references below
     must not use the fast path they check)."""
-    monkeypatch.setattr(R, "_solve_fast", lambda *args, **kwargs: None)
+    monkeypatch.setattr(R, "solve_F_fast", lambda *args, **kwargs: None)
 
 
 # --- elliptic: caches and the domain pre-check ------------------------------------------------
 def _F_uncached(p: Parameters, u: str) -> flint.arb:
     """Eq. F-carlson written out from fresh balls (what F_arb did before the cache)."""
-    a, b, c = E.to_arb(p.a_in), E.to_arb(p.b_in), E.to_arb(p.c_in)
+    a, b, c = N.to_arb(p.a_in), N.to_arb(p.b_in), N.to_arb(p.c_in)
     alpha, beta = -a / b, -c / b
-    uu = E.to_arb(u)
+    uu = N.to_arb(u)
     one_u = 1 - uu
     q0, qa, qb = uu, (uu - alpha) / (1 - alpha), (uu - beta) / (1 - beta)
     C = (one_u / ((1 - beta) * (1 - alpha))).sqrt()
-    return C * (2 * (1 - b) / b * E._rf(q0, qb, qa)
-                + 2 * one_u / 3 * E._rj(q0, qb, qa, flint.arb(1)))
+    return C * (2 * (1 - b) / b * E.rf_real(q0, qb, qa)
+                + 2 * one_u / 3 * E.rj_real(q0, qb, qa, flint.arb(1)))
 
 
 @pytest.mark.parametrize("dps", [15, 50, 200])
@@ -89,12 +91,12 @@ def test_cache_distinguishes_precisions_and_inputs():
 def test_domain_precheck_decides_as_the_60_digit_check(u, c):
     """The float pre-check only ever accepts; whatever it accepts, the exact check accepts."""
     p = Parameters("12.54", "0.06", c)
-    info = E._info(p)
+    info = E.domain_info(p)
 
     def slow() -> object:
         with mpmath.workdps(60):
             try:
-                uu = E.to_mpf(u, "u")
+                uu = N.to_mpf(u, "u")
             except ParameterError:
                 return ParameterError
             ok = info.lo <= uu <= 1 and not (info.regime == "separatrix" and uu == 0)
@@ -117,7 +119,7 @@ def test_eps_precheck_only_accepts_what_the_60_digit_check_accepts(eps):
     from riemann_tre.effects.deltaphi import _eps_clearly_inside
 
     with mpmath.workdps(60):
-        e = E.to_mpf(eps)
+        e = N.to_mpf(eps)
         ok = bool((0 <= e <= mpmath.pi / 2) and mpmath.sin(e) ** 2 >= p.beta)
     if _eps_clearly_inside(p, eps):
         assert ok
@@ -168,20 +170,20 @@ def test_complete_closed_forms_agree_with_carlson(abc, dps):
     p = Parameters(*abc)
     k_reg = E.regime(p)
     with working_dps(dps):
-        k = E._consts(p)
+        k = E.carlson_constants(p)
         zero, one = flint.arb(0), flint.arb(1)
         r1, r2 = (k.beta, zero) if k_reg == "rotating" else (zero, k.beta)
         D = ((1 - r2) * (r2 - k.alpha)).sqrt()
         pa, p1 = (r1 - k.alpha) / (r2 - k.alpha), (1 - r1) / (1 - r2)
-        S = (2 * (1 - k.b * r2) / (k.b * D) * E._rf(zero, pa, p1)
-             + 2 * (r2 - r1) / (3 * D) * E._rj(zero, pa, p1, one))
+        S = (2 * (1 - k.b * r2) / (k.b * D) * E.rf_real(zero, pa, p1)
+             + 2 * (r2 - r1) / (3 * D) * E.rj_real(zero, pa, p1, one))
         assert E.gap_half_period_arb(p).overlaps(S)
         if k_reg != "separatrix":
             u = k.beta if k_reg == "oscillating" else zero
             qb = zero if k_reg == "oscillating" else (u - k.beta) / k.one_beta
             qa = (u - k.alpha) / k.one_alpha
             Fc = (((1 - u) / k.prod).sqrt()
-                  * (k.k1 * E._rf(u, qb, qa) + 2 * (1 - u) / 3 * E._rj(u, qb, qa, one)))
+                  * (k.k1 * E.rf_real(u, qb, qa) + 2 * (1 - u) / 3 * E.rj_real(u, qb, qa, one)))
             got = E.F_arb(p, BETA if k_reg == "oscillating" else 0)
             assert got.overlaps(Fc)
             assert got.rad() <= 4 * Fc.rad() + abs(Fc) * flint.arb(2) ** (8 - int(flint.ctx.prec))
@@ -207,7 +209,7 @@ def _y(spec: str) -> object:
 def test_fast_root_finder_agrees_with_the_reference(case, dps):
     a, b, c, lo, hi, var, y = case
     p = Parameters(a, b, c)
-    fast = R._solve_fast(p, _y(y), lo, hi, var, dps)
+    fast = R.solve_F_fast(p, _y(y), lo, hi, var, dps)
     assert fast is not None, "the fast path deferred"
     ref = R._solve_reference(p, _y(y), lo, hi, var, dps)
     assert agree(fast.u.value, ref.u.value, dps + 1)
@@ -217,7 +219,7 @@ def test_fast_root_finder_agrees_with_the_reference(case, dps):
     assert lo_b < ref.u.value < hi_b
     # the bracket holds the root: F - y changes sign across it (at a higher precision)
     with working_dps(dps + 20):
-        yb = _y(y)() if callable(_y(y)) else E.to_arb(y)
+        yb = _y(y)() if callable(_y(y)) else N.to_arb(y)
         assert E.F_arb(p, lo_b) - yb > 0 > E.F_arb(p, hi_b) - yb
 
 
@@ -269,7 +271,7 @@ def test_twist_without_scipy_gives_the_same_digits(abc, monkeypatch):
     p = Parameters(*abc)
     with_scipy = twist_defect(p, dps=80)
     monkeypatch.setitem(sys.modules, "scipy.special", None)
-    G = R._Double(p, 2 * math.pi, "log")
+    G = G_.DoubleG(p, 2 * math.pi, "log")
     assert G._rf is None
     without = twist_defect(p, dps=80)
     assert agree(with_scipy.epsilon.value, without.epsilon.value, 81)
@@ -294,7 +296,10 @@ def _paper_bounds_mpmath(p: Parameters, u: object, eps: object, u0: object) -> d
     """The bounds as they were computed before (mpmath, the printed formulas)."""
     sab = p.sqrt_ab
     absc_b = abs(p.c) / p.b
-    m_half, Mu0 = T.M("0.5"), T.M(u0)
+    def M_mp(v: object) -> object:  # the printed closed form, in mpmath
+        return 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(1 - N.to_mpf(v)) + 2 * mpmath.log(2)
+
+    m_half, Mu0 = M_mp("0.5"), M_mp(u0)
     return {
         "theorem1_hypothesis": p.b * mpmath.exp(-2 * mpmath.pi * sab - m_half),
         "theorem1_lower": mpmath.asin(mpmath.sqrt(absc_b)),
@@ -314,20 +319,22 @@ def test_paper_bounds_in_arb_match_the_printed_formulas(u0, dps):
     with working_dps(dps):
         ref = _paper_bounds_mpmath(p, s.u.value, s.epsilon.value, u0)
         for key, bound in ref.items():
-            assert agree(s.bounds[key]["bound"], bound, dps + 5), key
-        hyp = s.bounds["theorem1_hypothesis"]
-        assert hyp["holds"] == (abs(p.c) < hyp["bound"])
-        assert s.bounds["proposition1_lower"]["holds"] == (abs(p.c) / p.b < s.u.value)
+            assert agree(s.bounds[key].bound, bound, dps + 5), key
+        hyp = s.bounds.theorem1_hypothesis
+        assert hyp.holds == (abs(p.c) < hyp.bound)
+        assert s.bounds["proposition1_lower"].holds == (abs(p.c) / p.b < s.u.value)
+    assert list(s.bounds) == list(ref)  # the mapping keeps the paper's order
 
 
-def test_M_is_remembered_per_precision():
-    with mpmath.workdps(40):
-        a = T.M("0.5")
-    with mpmath.workdps(80):
-        b = T.M("0.5")
+def test_M_at_each_precision_bounds_its_error():
+    """M(1/2) = 2 sqrt2 asinh(1) + 2 ln 2 (closed form); the Arb cache is per precision, so a
+    call at 80 digits after one at 40 is not served the 40-digit ball."""
+    a, b = T.M("0.5", dps=40), T.M("0.5", dps=80)
+    with mpmath.workdps(100):
         ref = 2 * mpmath.sqrt(2) * mpmath.asinh(1) + 2 * mpmath.log(2)
-        assert abs(b - ref) < mpmath.mpf(10) ** -78
-    assert a != b and agree(a, b, 39)
+        assert abs(b.value - ref) <= b.error < mpmath.mpf(10) ** -80
+        assert abs(a.value - ref) <= a.error < mpmath.mpf(10) ** -40
+    assert a.error > b.error
 
 
 # --- vectorised double precision ---------------------------------------------------------------
@@ -412,3 +419,21 @@ def test_cli_imports_no_heavy_package(args):
                          env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"}, timeout=120,
                          check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_halley_step_is_the_same_for_floats_and_arrays():
+    """The one safeguarded step serves both drivers: elementwise on arrays it gives exactly
+    the scalar result (Halley, Newton fallback, bisection fallback)."""
+    cases = [  # t, g, d1, R, lo, hi
+        (0.0, -0.1, -1.0, 0.2, -5.0, 5.0),  # Halley: 0 - 0.1/(1 - 0.01)
+        (0.0, -0.1, -1.0, 20.0, -5.0, 5.0),  # denominator 0 < 1/2: Newton
+        (0.0, -0.1, -1.0, math.nan, -5.0, 5.0),  # no curvature: Newton
+        (0.0, -10.0, -1.0, 0.0, -1.0, 1.0),  # leaves the bracket: midpoint
+    ]
+    scalar = [R.halley_step(*case) for case in cases]
+    assert scalar[0] == -0.1 / (1 - 0.5 * 0.1 * 0.2)
+    assert scalar[1] == scalar[2] == -0.1 and scalar[3] == 0.0
+    arrays = [np.array(col) for col in zip(*cases)]
+    with np.errstate(invalid="ignore"):
+        vec = R.halley_step(*arrays, np.where, np.isfinite)
+    assert vec.tolist() == scalar

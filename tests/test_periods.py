@@ -21,6 +21,7 @@ from riemann_tre.integrals.periods import (
     circle_period_trapezoid,
     delta_period,
     delta_period_by_path,
+    delta_period_limit,
     k_coefficient,
     sigma_period,
     sigma_period_by_path,
@@ -111,9 +112,9 @@ def test_residues_at_pole_and_infinity_and_their_sum():
     for branch in (1, -1):
         v = residue_at_infinity(p, branch, dps=30).value
         assert abs(v - residue_at_infinity_exact(branch)) < 1e-30
-    assert abs(residue_sum(p, dps=20)["sum"]) < 1e-20
+    assert abs(residue_sum(p, dps=20).sum) < 1e-20
     q = Parameters(*RACKET, "0.001")  # off the separatrix only the two points at infinity
-    assert abs(residue_sum(q, dps=20)["sum"]) < 1e-20
+    assert abs(residue_sum(q, dps=20).sum) < 1e-20
     with pytest.raises(DomainError, match="separatrix"):
         residue_at_pole(q)
 
@@ -121,22 +122,35 @@ def test_residues_at_pole_and_infinity_and_their_sum():
 def test_u_loop_jump_is_minus_the_period_and_log_corrected_F_returns():
     p = Parameters(*RACKET, "0.001")
     out = u_loop(p, "0.3", dps=30)
-    assert abs(out["difference"]) < 1e-28 and abs(out["log_return"]) < 1e-28
-    assert out["end_sheet"] == UPPER
+    assert abs(out.difference) < 1e-28 and abs(out.log_return) < 1e-28
+    assert out.end_sheet == UPPER
 
 
 def test_u_loop_inside_beta_needs_two_turns():
     p = Parameters(*RACKET, "0.01")
     one = u_loop(p, "0.05", turns=1, dps=30)
     two = u_loop(p, "0.05", turns=2, dps=30)
-    assert one["end_sheet"] == LOWER and abs(one["difference"]) < 1e-28
-    assert abs(one["jump"]) > 1
-    assert two["end_sheet"] == UPPER and abs(two["jump"]) < 1e-28
+    assert one.end_sheet == LOWER and abs(one.difference) < 1e-28
+    assert abs(one.jump) > 1
+    assert two.end_sheet == UPPER and abs(two.jump) < 1e-28
 
 
 @pytest.mark.parametrize("c", ["0.001", "-0.002"])
 def test_c_loop_monodromy_is_the_squared_picard_lefschetz_twist(c):
     out = c_loop(Parameters(*RACKET, c), steps=8, dps=15)
-    assert out["matrix"] == out["predicted"] == [[1, 0], [-2, 1]]
-    assert out["residual"] < 1e-12
-    assert out["max_step"] < 0.5  # no step jumped by a whole period
+    assert out.matrix == out.predicted == [[1, 0], [-2, 1]]
+    assert out.residual < 1e-12
+    assert out.max_step < 0.5  # no step jumped by a whole period
+
+
+def test_delta_period_limit_is_2_pi_i_over_sqrt_ab():
+    """The c -> 0 limit of the delta period is the residue value 2 pi i/sqrt(ab) (closed form;
+    ab = 12.54 * 0.06 = 0.7524 exactly) and the period approaches it linearly in |c|."""
+    rates = []
+    for c in ("-1e-4", "-1e-6"):
+        lim = delta_period_limit(Parameters("12.54", "0.06", c), dps=30)
+        with mpmath.workdps(40):
+            assert abs(lim.limit - 2j * mpmath.pi / mpmath.sqrt(mpmath.mpf("0.7524"))) < 1e-30
+            assert lim.difference == lim.period.value - lim.limit
+        rates.append(lim.rate)
+    assert rates[1] < rates[0] * 10  # |difference| / |c| stays bounded (up to logarithms)

@@ -21,6 +21,9 @@ DEFAULT_DPS = 30
 GUARD_DIGITS = 10
 #: The smallest precision a user may ask for.
 MIN_DPS = 5
+#: Digits at which exact inputs are validated and compared (domain and regime decisions:
+#: ``c < 0``, ``-b < c < a``, ``max(0, beta) <= u <= 1``), whatever precision the caller asked.
+VALIDATION_DPS = 60
 
 
 def resolve_dps(dps: int | None) -> int:
@@ -34,7 +37,25 @@ def resolve_dps(dps: int | None) -> int:
     return dps
 
 
-class working_dps:  # noqa: N801 -- used like a function: ``with working_dps(dps) as work:``
+class _Precision:
+    """What :class:`working_dps` and :class:`working_prec` share: set mpmath's and flint's
+    precision on entry, restore both on exit (even when the block raises)."""
+
+    __slots__ = ("_old_mp", "_old_flint")
+
+    def _set(self, bits: int, dps: int) -> None:
+        ctx = mpmath.mp
+        self._old_mp = _save(ctx)
+        self._old_flint = flint.ctx.prec
+        _set_bits(ctx, bits, dps)
+        flint.ctx.prec = bits
+
+    def __exit__(self, *exc: object) -> None:
+        _restore(mpmath.mp, self._old_mp)
+        flint.ctx.prec = self._old_flint
+
+
+class working_dps(_Precision):  # noqa: N801 -- used like a function: ``with working_dps(dps) as work:``
     """Run the block at ``dps + guard`` digits in mpmath and python-flint.
 
     Yields the working precision in digits. Both libraries' previous precisions are restored
@@ -45,22 +66,14 @@ class working_dps:  # noqa: N801 -- used like a function: ``with working_dps(dps
     ``contextlib.contextmanager`` cost four).
     """
 
-    __slots__ = ("work", "_old_mp", "_old_flint")
+    __slots__ = ("work",)
 
     def __init__(self, dps: int | None, guard: int = GUARD_DIGITS) -> None:
         self.work = resolve_dps(dps) + guard
 
     def __enter__(self) -> int:
-        ctx = mpmath.mp
-        self._old_mp = _save(ctx)
-        self._old_flint = flint.ctx.prec
-        _set_bits(ctx, _bits_of_dps(self.work), self.work)
-        flint.ctx.prec = ctx.prec
+        self._set(_bits_of_dps(self.work), self.work)
         return self.work
-
-    def __exit__(self, *exc: object) -> None:
-        _restore(mpmath.mp, self._old_mp)
-        flint.ctx.prec = self._old_flint
 
 
 # mpmath's ``prec``/``dps`` setters recompute the other one with float arithmetic (a
@@ -103,7 +116,7 @@ def _restore(ctx: object, state: tuple[int, int]) -> None:
         ctx.prec = state[0]  # type: ignore[attr-defined]
 
 
-class working_prec:  # noqa: N801 -- used like a function, as working_dps
+class working_prec(_Precision):  # noqa: N801 -- used like a function, as working_dps
     """Run the block at exactly ``bits`` bits in mpmath and python-flint (no guard added).
 
     For the precision ladders of the root finders (:mod:`riemann_tre.integrals.roots`), whose
@@ -111,22 +124,39 @@ class working_prec:  # noqa: N801 -- used like a function, as working_dps
     counted in bits; restores both previous precisions on exit.
     """
 
-    __slots__ = ("bits", "_old_mp", "_old_flint")
+    __slots__ = ("bits",)
 
     def __init__(self, bits: int) -> None:
         self.bits = max(int(bits), 2)
 
     def __enter__(self) -> int:
-        ctx = mpmath.mp
-        self._old_mp = _save(ctx)
-        self._old_flint = flint.ctx.prec
-        _set_bits(ctx, self.bits, int(mpmath.libmp.prec_to_dps(self.bits)))
-        flint.ctx.prec = self.bits
+        self._set(self.bits, int(mpmath.libmp.prec_to_dps(self.bits)))
         return self.bits
 
-    def __exit__(self, *exc: object) -> None:
-        _restore(mpmath.mp, self._old_mp)
-        flint.ctx.prec = self._old_flint
+
+# ----------------------------------------------------------------------------------------
+# Named closeness tolerances (at the precision in force), one per purpose
+# ----------------------------------------------------------------------------------------
+def same_point_tolerance() -> mpmath.mpf:
+    r"""Two points (of a path, a chain) are the same point: closer than
+    :math:`10^{-(\mathrm{dps} - G)}` at the current working precision, i.e. to the digits the
+    caller asked for (``G`` = :data:`GUARD_DIGITS`)."""
+    return mpmath.mpf(10) ** (-(mpmath.mp.dps - GUARD_DIGITS))
+
+
+def branch_clearance() -> mpmath.mpf:
+    r"""How close a path may come to a branch point: :math:`10^{-\lfloor\mathrm{dps}/3\rfloor}`
+    at the current precision. Closer, tanh-sinh cannot resolve the :math:`1/\sqrt{x}`
+    singularity at the working precision, so the path is refused rather than integrated to
+    wrong digits."""
+    return mpmath.mpf(10) ** (-(mpmath.mp.dps // 3))
+
+
+def loop_clearance(dps: int) -> mpmath.mpf:
+    r"""How close a loop :math:`|u| = r` may pass to a branch point when it is continued at
+    ``dps`` digits: :math:`10^{\lfloor -\mathrm{dps}/2\rfloor}` (half the digits: the
+    continuation near a branch point loses about half of them)."""
+    return mpmath.mpf(10) ** (-dps // 2)
 
 
 def dps_to_bits(dps: int) -> int:

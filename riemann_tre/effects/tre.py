@@ -18,44 +18,35 @@ The bounds of the paper, *exactly as printed*, are reported next to the solution
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from collections.abc import Iterator, Mapping
+from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import flint
 import mpmath
 
 from riemann_tre.core.errors import NoSolutionError
+from riemann_tre.core.numbers import arb_to_mpf, ball_result, to_arb
 from riemann_tre.core.precision import resolve_dps, working_dps, working_prec
 from riemann_tre.core.result import Result
-from riemann_tre.geometry.params import Parameters
-from riemann_tre.integrals.carlson import BETA, F_arb, _consts, arb_to_mpf, regime, to_arb
-from riemann_tre.integrals.roots import Root, _Double, _Fail, _solve_fast, solve_F
+from riemann_tre.geometry.params import Parameters, alpha_beta
+from riemann_tre.integrals.carlson import BETA, F_arb, carlson_constants, regime
+from riemann_tre.integrals.gfunction import DoubleG, FastPathDeferred
+from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast, twist_angle
 
 if TYPE_CHECKING:
     import numpy as np
 
-_M_CACHE: dict[tuple[Any, ...], mpmath.mpf] = {}
+def M(u0: Any = "0.5", *, dps: int | None = None) -> Result:
+    r""":math:`M(u_0) = \frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}} + 2\ln 2` (main text, before Th. 1),
+    rigorous (Arb, from the exact ``u0``).
 
-
-def M(u0: Any = "0.5") -> mpmath.mpf:
-    r""":math:`M(u_0) = \frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}} + 2\ln 2` (main text, before Th. 1).
-
-    At the current mpmath precision; the value is remembered per (``u0``, precision).
+    >>> print(M("0.5", dps=15))   # m = 2 sqrt2 ln(1 + sqrt2) + 2 ln 2, printed as 3.879
+    3.87919532168081 (+/- 2.19e-25, closed form, arb)
     """
-    try:
-        key: tuple[Any, ...] | None = (type(u0), u0, mpmath.mp.prec)
-        got = _M_CACHE.get(key)  # type: ignore[arg-type]
-    except TypeError:  # an unhashable u0
-        key, got = None, None
-    if got is not None:
-        return got
-    v = mpmath.mpmathify(u0)
-    val = 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(1 - v) + 2 * mpmath.log(2)
-    if key is not None:
-        if len(_M_CACHE) > 256:
-            _M_CACHE.clear()
-        _M_CACHE[key] = val
-    return val
+    dps = resolve_dps(dps)
+    with working_dps(dps):
+        return ball_result(_M_arb(u0), dps, "closed form, arb")
 
 
 def _two_pi() -> flint.arb:
@@ -70,7 +61,7 @@ class TwistSolution:
     epsilon: Result
     u: Result
     region: str  # "above |beta|" (Theorem 1's region) or "below |beta|"
-    bounds: dict[str, dict[str, Any]] = field(default_factory=dict)
+    bounds: PaperBounds
     evidence: dict[str, Any] = field(default_factory=dict)
 
     def to_json(self, dps: int) -> dict[str, Any]:
@@ -83,7 +74,7 @@ class TwistSolution:
             "u_error": mpmath.nstr(self.u.error, 3),
             "region": self.region,
             "bounds": {k: {kk: (json_number(vv, 12) if isinstance(vv, mpmath.mpf) else vv)
-                           for kk, vv in v.items()} for k, v in self.bounds.items()},
+                           for kk, vv in asdict(v).items()} for k, v in self.bounds.items()},
             "evidence": {k: (json_number(v, 12) if isinstance(v, mpmath.mpf) else v)
                          for k, v in self.evidence.items()},
             "dps": dps,
@@ -110,7 +101,7 @@ def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> T
 
     Examples
     --------
-    >>> from riemann_tre.geometry.params import Parameters
+    >>> from riemann_tre.geometry.params import Parameters, alpha_beta
     >>> s = twist_defect(Parameters("20", "0.5", "-1e-12"), dps=20)
     >>> print(mpmath.nstr(s.epsilon.value, 15))
     5.83217712202431e-5
@@ -121,13 +112,9 @@ def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> T
         root, region = fast
     else:
         root, region = _twist_reference(p, dps)
+    eps_r = twist_angle(root, dps)
     with working_dps(dps):
-        u = root.u.value
-        eps = mpmath.asin(mpmath.sqrt(u))
-        # d eps / d u = 1 / (2 sqrt(u (1 - u))): propagate the enclosure radius
-        eps_err = root.u.error / (2 * mpmath.sqrt(u * (1 - u))) * (1 + mpmath.mpf(10) ** -5)
-        eps_r = Result(eps, eps_err, dps, root.u.method, True)
-        bounds = paper_bounds(p, u, eps, u0)
+        bounds = paper_bounds(p, root.u.value, eps_r.value, u0)
     return TwistSolution(p, eps_r, root.u, region, bounds,
                          {"F(max(0,beta)) > 2 pi": True, "monotone": "F' = -omega < 0 on the "
                           "interval, so the solution is unique", "iterations": root.iterations})
@@ -166,7 +153,7 @@ def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
 
 
 def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
-    r"""The region from double precision and a certified root (:func:`roots._solve_fast`).
+    r"""The region from double precision and a certified root (:func:`roots.solve_F_fast`).
 
     ``None`` whenever the double-precision decision is not clear-cut or the fast root finder
     defers; then :func:`_twist_reference` decides (and raises when there is no solution). A
@@ -177,7 +164,7 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
     """
     reg = regime(p)
     try:
-        G = _Double(p, 2 * math.pi, "log")
+        G = DoubleG(p, 2 * math.pi, "log")
         above = True
         if reg == "rotating" and abs(G.beta) >= 1:
             above = False  # c >= b: the whole interval (0, 1) lies below |beta|
@@ -186,10 +173,10 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
             if not (math.isfinite(Fb) and abs(Fb - 2 * math.pi) > 1e-6):
                 return None
             above = Fb > 2 * math.pi
-    except (_Fail, ValueError, ZeroDivisionError, OverflowError):
+    except (FastPathDeferred, ValueError, ZeroDivisionError, OverflowError):
         return None
     with working_prec(64):
-        k = _consts(p)
+        k = carlson_constants(p)
         if reg == "separatrix":
             lo = (-4 * flint.arb.pi() * (k.a * k.b).sqrt() - 50).exp()
         else:
@@ -197,14 +184,55 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
             if above:  # as the reference: just above |beta|
                 lo = lo * (1 + flint.arb(2) ** -50)
     if above:
-        root = _solve_fast(p, _two_pi, lo, 1, "log", dps)
+        root = solve_F_fast(p, _two_pi, lo, 1, "log", dps)
         return None if root is None else (root, "above |beta|")
     hi = lo if lo < 1 else flint.arb(1)
-    root = _solve_fast(p, _two_pi, 0, hi, "sqrt", dps)
+    root = solve_F_fast(p, _two_pi, 0, hi, "sqrt", dps)
     return None if root is None else (root, "below |beta|")
 
 
-def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> dict[str, dict[str, Any]]:
+@dataclass(frozen=True)
+class Bound:
+    """One inequality of the paper evaluated at a solution: ``value`` against ``bound``."""
+
+    statement: str
+    holds: bool
+    value: Any
+    bound: Any
+
+
+_BOUND_NAMES = ("theorem1_hypothesis", "theorem1_lower", "theorem1_upper",
+                "proposition1_hypothesis", "proposition1_lower", "proposition1_upper",
+                "proposition1_interval")
+
+
+@dataclass(frozen=True)
+class PaperBounds(Mapping[str, Bound]):
+    """The bounds of Theorem 1 and Proposition 1 at a solution, by name (also a read-only
+    mapping ``name -> Bound`` in the order of the paper)."""
+
+    theorem1_hypothesis: Bound
+    theorem1_lower: Bound
+    theorem1_upper: Bound
+    proposition1_hypothesis: Bound
+    proposition1_lower: Bound
+    proposition1_upper: Bound
+    proposition1_interval: Bound
+
+    def __getitem__(self, name: str) -> Bound:
+        if name not in _BOUND_NAMES:
+            raise KeyError(name)
+        bound: Bound = getattr(self, name)
+        return bound
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(_BOUND_NAMES)
+
+    def __len__(self) -> int:
+        return len(_BOUND_NAMES)
+
+
+def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> PaperBounds:
     """Each bound of Theorem 1 and Proposition 1, as printed, evaluated at a solution.
 
     The bounds are evaluated in Arb at the current mpmath precision (each transcendental
@@ -212,7 +240,7 @@ def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> dict[str, 
     ball midpoints; the comparisons are made between those numbers, as before."""
     u, eps = mpmath.mpmathify(u), mpmath.mpmathify(eps)
     with working_prec(mpmath.mp.prec):
-        k = _consts(p)
+        k = carlson_constants(p)
         pi = flint.arb.pi()
         sab = (k.a * k.b).sqrt()
         absc = abs(k.c)
@@ -230,23 +258,15 @@ def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> dict[str, 
                 to_arb(u0)]
         absc, absc_b, th1_upper, th1_lower, th1_bound, prop_bound, prop_upper, u0_m = (
             arb_to_mpf(v)[0] for v in vals)
-    return {
-        "theorem1_hypothesis": {"statement": "|c| < b exp(-2 pi sqrt(ab) - m)",
-                                "holds": absc < th1_bound, "value": absc, "bound": th1_bound},
-        "theorem1_lower": {"statement": "arcsin sqrt|c/b| < eps_S", "holds": th1_lower < eps,
-                           "value": eps, "bound": th1_lower},
-        "theorem1_upper": {"statement": "eps_S < arcsin exp(-pi sqrt(ab) - m/2)",
-                           "holds": eps < th1_upper, "value": eps, "bound": th1_upper},
-        "proposition1_hypothesis": {"statement": "|c| < b exp(-2 pi sqrt(ab) - M(u0))",
-                                    "holds": absc < prop_bound, "value": absc,
-                                    "bound": prop_bound},
-        "proposition1_lower": {"statement": "|c/b| < u_S", "holds": absc_b < u,
-                               "value": u, "bound": absc_b},
-        "proposition1_upper": {"statement": "u_S < exp(-2 pi sqrt(ab) + M(u0))",
-                               "holds": u < prop_upper, "value": u, "bound": prop_upper},
-        "proposition1_interval": {"statement": "u_S in (|c/b|, u0)", "holds":
-                                  absc_b < u < u0_m, "value": u, "bound": u0_m},
-    }
+    return PaperBounds(
+        Bound("|c| < b exp(-2 pi sqrt(ab) - m)", absc < th1_bound, absc, th1_bound),
+        Bound("arcsin sqrt|c/b| < eps_S", th1_lower < eps, eps, th1_lower),
+        Bound("eps_S < arcsin exp(-pi sqrt(ab) - m/2)", eps < th1_upper, eps, th1_upper),
+        Bound("|c| < b exp(-2 pi sqrt(ab) - M(u0))", absc < prop_bound, absc, prop_bound),
+        Bound("|c/b| < u_S", absc_b < u, u, absc_b),
+        Bound("u_S < exp(-2 pi sqrt(ab) + M(u0))", u < prop_upper, u, prop_upper),
+        Bound("u_S in (|c/b|, u0)", absc_b < u < u0_m, u, u0_m),
+    )
 
 
 _M_ARB: dict[tuple[Any, ...], flint.arb] = {}
@@ -274,106 +294,6 @@ def _M_arb(u0: Any) -> flint.arb:
 # ----------------------------------------------------------------------------------------
 # Vectorised double precision (plots and sweeps)
 # ----------------------------------------------------------------------------------------
-def _F_asym_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, t: np.ndarray
-                ) -> tuple[np.ndarray, np.ndarray]:
-    r""":math:`F \simeq (h_0 + K(u) - \ln u)/\sqrt{ab}` and its ``t``-derivative at
-    :math:`t = \ln u` for :math:`|\beta| \le u < 10^{-100}` (as
-    :meth:`riemann_tre.integrals.roots._Double._F_asym`); ``t = -inf`` gives the limit ``u ->
-    0``."""
-    import numpy as np
-
-    from riemann_tre.integrals.carlson import F_double
-
-    sab = np.sqrt(a * b)
-    h0 = sab * F_double(a, b, 0.0, 1e-30) + np.log(1e-30)
-    beta = -c / b
-    lb = np.log(np.abs(beta))
-    r = np.where(beta == 0, 0.0, np.sign(beta) * np.exp(lb - t))
-    w = np.sqrt(1 - r)
-    Kt = 2 * np.log((1 + np.sqrt(1 - beta)) / (1 + w)) - t
-    # u -> 0 (c > 0): K - ln u -> 2 ln(1 + sqrt(1 - beta)) - ln|beta|
-    Kt = np.where(np.isneginf(t), 2 * np.log(1 + np.sqrt(1 - beta)) - lb, Kt)
-    return (h0 + Kt) / sab, (-r / (w * (1 + w)) - 1) / sab
-
-
-def _F_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """:func:`riemann_tre.integrals.carlson.F_double`, with the asymptotic form below ``1e-100``."""
-    import numpy as np
-
-    from riemann_tre.integrals.carlson import F_double
-    from riemann_tre.integrals.roots import TINY_U
-
-    out = F_double(a, b, c, u)
-    k = np.flatnonzero(u < TINY_U)
-    if k.size:
-        out[k] = _F_asym_vec(a[k], b[k], c[k], np.log(u[k]))[0]
-    return out
-
-
-def _G_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, t: np.ndarray, log: bool
-           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    r"""``(G, G', G''/G')`` of :math:`G(t) = F(u(t)) - 2\pi` over arrays (as
-    :class:`riemann_tre.integrals.roots._Double`, with the asymptotic form below ``u = 1e-100``)."""
-    import numpy as np
-
-    from riemann_tre.integrals.carlson import F_double
-    from riemann_tre.integrals.roots import TINY_T
-
-    alpha, beta = -a / b, -c / b
-    if log:
-        asym = t < TINY_T
-        u = np.exp(np.where(asym, 0.5, t))
-    else:
-        u = t * t
-    Q = (u - beta) * (1 - u) * (u - alpha)
-    g = F_double(a, b, c, u) - 2 * np.pi
-    one_bu = 1 - b * u
-    if log:
-        d1 = -one_bu / b * np.sqrt(u / Q)
-        R = 1 - u * b / one_bu - 0.5 * (1 + u / (u - beta) - u / (1 - u) + u / (u - alpha))
-        k = np.flatnonzero(asym)
-        if k.size:
-            Fa, dFa = _F_asym_vec(a[k], b[k], c[k], t[k])
-            g[k], d1[k], R[k] = Fa - 2 * np.pi, dFa, 0.0
-    else:
-        d1 = -2 * one_bu / (b * np.sqrt(Q))
-        R = 2 * t * (-b / one_bu - 0.5 * (1 / (u - beta) - 1 / (1 - u) + 1 / (u - alpha)))
-    return g, d1, R
-
-
-def _halley_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, lo: np.ndarray, hi: np.ndarray,
-                t: np.ndarray, log: bool, scale: np.ndarray) -> np.ndarray:
-    """Vectorised safeguarded Halley iteration for the decreasing ``G`` on ``(lo, hi)``:
-    bisection wherever a step would leave the (shrinking) bracket. NaN where it fails."""
-    import numpy as np
-
-    lo, hi, t = lo.copy(), hi.copy(), t.copy()
-    active = np.ones(t.shape, dtype=bool)
-    for _ in range(200):
-        k = np.flatnonzero(active)
-        if k.size == 0:
-            break
-        tk = t[k]
-        g, d1, R = _G_vec(a[k], b[k], c[k], tk, log)
-        bad = ~(np.isfinite(g) & np.isfinite(d1) & (d1 < 0))
-        lo[k] = np.where(g > 0, tk, lo[k])
-        hi[k] = np.where(g < 0, tk, hi[k])
-        xn = -g / d1
-        den = 1 + 0.5 * xn * R
-        tn = tk + np.where(np.isfinite(R) & (den > 0.5), xn / den, xn)
-        out = ~((tn > lo[k]) & (tn < hi[k]))
-        tn = np.where(out, 0.5 * (lo[k] + hi[k]), tn)
-        step = np.abs(tn - tk)
-        t[k] = np.where(g == 0, tk, tn)
-        done = (g == 0) | (step <= 1e-9 * scale[k])
-        t[k[bad]] = np.nan
-        collapsed = (hi[k] - lo[k]) <= 1e-15 * np.maximum(scale[k], np.abs(tn))
-        t[k[collapsed & ~done]] = np.nan  # the bracket shrank to a point: no root inside
-        active[k[done | bad | collapsed]] = False
-    t[active] = np.nan
-    return t
-
-
 def twist_defect_double(a: Any, b: Any, c: Any) -> np.ndarray:
     r"""Vectorised double-precision :math:`\epsilon_S` (:math:`\Delta\phi(\epsilon_S) = 2\pi`).
 
@@ -394,18 +314,21 @@ def twist_defect_double(a: Any, b: Any, c: Any) -> np.ndarray:
     """
     import numpy as np
 
+    from riemann_tre.integrals.gfunction import F_vectorised
+    from riemann_tre.integrals.roots import halley_vectorised
+
     a, b, c = (np.array(v, dtype=float) for v in np.broadcast_arrays(a, b, c))
     shape = a.shape
     a, b, c = a.ravel(), b.ravel(), c.ravel()
     out = np.full(a.shape, np.nan)
     with np.errstate(all="ignore"):
         ok = (a > 0) & (b > 0) & (b < 1) & (c > -b) & (c < a)
-        beta = -c / b
+        beta = alpha_beta(a, b, c)[1]
         absb = np.abs(beta)
         two_pi = 2 * np.pi
         osc, rot, sep = ok & (c < 0), ok & (c > 0), ok & (c == 0)
-        F_lo = _F_vec(a, b, c, np.where(osc, beta, 0.0))
-        F_absb = _F_vec(a, b, c, absb)
+        F_lo = F_vectorised(a, b, c, np.where(osc, beta, 0.0))
+        F_absb = F_vectorised(a, b, c, absb)
         exists = sep | ((osc | rot) & (F_lo > two_pi))
         below = exists & rot & ~(F_absb > two_pi)
         above = exists & ~below
@@ -416,16 +339,17 @@ def twist_defect_double(a: Any, b: Any, c: Any) -> np.ndarray:
             hi = np.zeros(k.size)
             t0 = np.clip(1.386 - two_pi * sab[k], lo, hi)
             t0 = np.where((t0 > lo) & (t0 < hi), t0, 0.5 * (lo + hi))
-            t = _halley_vec(a[k], b[k], c[k], lo, hi, t0, True, np.ones(k.size))
+            t = halley_vectorised(a[k], b[k], c[k], lo, hi, t0, True, np.ones(k.size))
             out[k] = np.arcsin(np.exp(t / 2))
         k = np.flatnonzero(below)
         if k.size:
             hi = np.sqrt(absb[k])
             lo = np.zeros(k.size)
-            v = _halley_vec(a[k], b[k], c[k], lo, hi, 0.5 * hi, False, hi)
+            v = halley_vectorised(a[k], b[k], c[k], lo, hi, 0.5 * hi, False, hi)
             out[k] = np.arcsin(v)
     out = out.reshape(shape)
     return out if out.ndim else out[()]
 
 
-__all__ = ["M", "TwistSolution", "twist_defect", "twist_defect_double", "paper_bounds"]
+__all__ = ["Bound", "M", "PaperBounds", "TwistSolution", "paper_bounds", "twist_defect",
+           "twist_defect_double"]

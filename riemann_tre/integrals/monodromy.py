@@ -34,16 +34,30 @@ of ``c`` about 0 is a *full* twist of the colliding pair :math:`\beta, 0`: the l
 :math:`y^2 = x(x-\beta) = (x - \beta/2)^2 - \beta^2/4` has the Morse parameter
 :math:`\varepsilon = \beta^2/4`, which turns twice. The prediction is therefore
 :math:`T^2(\gamma) = \gamma - 2\langle\gamma,\delta\rangle\delta`.
+
+Examples
+--------
+Continued once round :math:`|u| = 0.3` (outside :math:`|\beta| = 1/60`), :math:`F` comes back
+changed by minus the period over :math:`\delta`, on the sheet it started from:
+
+>>> import mpmath
+>>> from riemann_tre.geometry.params import Parameters
+>>> out = u_loop(Parameters("12.54", "0.06", "0.001"), "0.3", dps=15)
+>>> print(mpmath.nstr(out.jump.imag, 12), mpmath.nstr(out.period.imag, 12), out.end_sheet)
+-7.21745794585 7.21745794585 1
+>>> bool(abs(out.difference) < 1e-20)
+True
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import mpmath
 
 from riemann_tre.core.errors import DomainError
-from riemann_tre.core.precision import resolve_dps, working_dps
+from riemann_tre.core.precision import loop_clearance, resolve_dps, working_dps
 from riemann_tre.geometry.cycles import default_delta_radius, delta, intersection_number, sigma
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.geometry.paths import Arc, Path, Segment
@@ -52,10 +66,47 @@ from riemann_tre.integrals.periods import circle_period_trapezoid, delta_period
 from riemann_tre.integrals.quadrature import integrate, omega
 
 
-def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None) -> dict[str, Any]:
+@dataclass(frozen=True)
+class ULoop:
+    r"""The continuation of :math:`F` round :math:`|u| = r` (:func:`u_loop`).
+
+    ``period``, ``log_return`` are set outside :math:`|\beta|` (``r > |beta|``),
+    ``closed_form`` inside it (one or an even number of turns); ``difference`` is the
+    Picard-Lefschetz test (0 up to the error) whenever a prediction exists, else ``None``.
+    """
+
+    radius: Any
+    turns: int
+    jump: Any
+    error: Any
+    end_sheet: int
+    period: Any = None
+    difference: Any = None
+    log_return: Any = None
+    closed_form: Any = None
+
+
+@dataclass(frozen=True)
+class CLoop:
+    r"""The monodromy of :math:`(\Pi_\delta, \Pi_\sigma)` round a c-loop (:func:`c_loop`)."""
+
+    matrix: list[list[int]]
+    raw: list[list[Any]]
+    residual: Any
+    predicted: list[list[int]]
+    intersection_sigma_delta: int
+    max_step: Any
+    steps: int
+    radius: Any
+    periods_start: tuple[Any, Any]
+    periods_end: tuple[Any, Any]
+
+
+def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None) -> ULoop:
     r"""Continue :math:`F` once (or ``turns`` times) round :math:`|u| = r` from :math:`u = r`.
 
-    Returns ``jump`` (:math:`F(re^{2\pi i\,turns}) - F(r)` by integration along the loop),
+    Returns a :class:`ULoop`: ``jump`` (:math:`F(re^{2\pi i\,turns}) - F(r)` by integration
+    along the loop),
     ``end_sheet``, and for :math:`r > |\beta|`: ``period`` (closed form
     :math:`\oint_\delta\omega`), ``difference`` = jump + turns * period (0 by Picard-Lefschetz)
     and ``log_return`` = :math:`[F + k\ln u]_{\text{end}} - [F + k\ln u]_{\text{start}}`; for
@@ -66,7 +117,7 @@ def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None
         r = mpmath.mpmathify(radius)
         if not 0 < r < min(mpmath.mpf(1), abs(p.alpha)):
             raise DomainError(f"the loop radius must satisfy 0 < r < min(1, |alpha|), got {radius}")
-        if abs(abs(p.beta) - r) < mpmath.mpf(10) ** (-dps // 2):
+        if abs(abs(p.beta) - r) < loop_clearance(dps):
             raise DomainError(f"the loop |u| = {radius} passes through the branch point beta")
     loop = Arc(0, radius, 0, turns)
     along = integrate(p, omega(p), loop, dps=dps)
@@ -91,7 +142,7 @@ def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None
                 out["closed_form"] = mpmath.mpf(0)
             if "closed_form" in out:
                 out["difference"] = jump - out["closed_form"]
-    return out
+    return ULoop(**out)
 
 
 def _sigma_path(p: Parameters, beta_t: Any, t: Any, rho: Any, rotating: bool) -> Path:
@@ -107,10 +158,11 @@ def _sigma_path(p: Parameters, beta_t: Any, t: Any, rho: Any, rotating: bool) ->
 
 
 def c_loop(p: Parameters, steps: int = 12, *, dps: int | None = None,
-           radius: Any = None) -> dict[str, Any]:
+           radius: Any = None) -> CLoop:
     r"""Continue :math:`(\Pi_\delta, \Pi_\sigma)` while :math:`c` turns once round 0.
 
-    Returns ``matrix`` (the integer monodromy matrix), ``raw`` (the real solution before
+    Returns a :class:`CLoop`: ``matrix`` (the integer monodromy matrix), ``raw`` (the real
+    solution before
     rounding), ``residual`` (max distance to the nearest integers), ``predicted`` (from the
     intersection numbers and Picard-Lefschetz, squared for the full twist), ``max_step`` (the
     largest change of a period between consecutive steps, relative to :math:`|\Pi_\delta|`:
@@ -157,8 +209,6 @@ def c_loop(p: Parameters, steps: int = 12, *, dps: int | None = None,
         n_sd = intersection_number(p, sg, dl)
         n_dd = intersection_number(p, dl, dl)
         predicted = [[1 - 2 * n_dd, 0], [-2 * n_sd, 1]]
-        return {
-            "matrix": matrix, "raw": raw, "residual": residual, "predicted": predicted,
-            "intersection_sigma_delta": n_sd, "max_step": max_step, "steps": steps,
-            "radius": rho, "periods_start": (d0, s0), "periods_end": (d1, s1),
-        }
+        return CLoop(matrix=matrix, raw=raw, residual=residual, predicted=predicted,
+                     intersection_sigma_delta=n_sd, max_step=max_step, steps=steps,
+                     radius=rho, periods_start=(d0, s0), periods_end=(d1, s1))

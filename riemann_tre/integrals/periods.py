@@ -11,23 +11,40 @@ Three independent routes to the period over :math:`\delta`:
 As :math:`c \to 0` the gap closes on the pole and :math:`\oint_\delta\omega \to 2\pi i/\sqrt{ab}`
 (:func:`delta_period_limit`); :math:`k = \frac{1}{2\pi i}\oint_\delta\omega` is the coefficient of
 :math:`-\ln u` in :math:`F` (Sup. Sec. III).
+
+Examples
+--------
+The racket of Table 1 just above the separatrix: the closed form and the trapezoidal rule on
+the circle :math:`|x| = 0.1` (which separates :math:`\{\beta, 0\}` from :math:`\{\alpha, 1\}`)
+agree to all 20 digits, and the period is already close to its limit
+:math:`2\pi i/\sqrt{ab} = 7.24361692687820824\ldots\,i`:
+
+>>> import mpmath
+>>> from riemann_tre.geometry.params import Parameters
+>>> p = Parameters("12.54", "0.06", "0.001")
+>>> print(mpmath.nstr(delta_period(p, dps=20).value.imag, 20))
+7.2174579458544292158
+>>> print(mpmath.nstr(circle_period_trapezoid(p, "0.1", dps=20).value.imag, 20))
+7.2174579458544292158
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import flint
 import mpmath
 
 from riemann_tre.core.errors import ConvergenceError, DomainError
+from riemann_tre.core.numbers import arb_to_mpf, to_arb
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.cycles import Chain, delta, sigma
-from riemann_tre.geometry.params import Parameters
+from riemann_tre.geometry.params import Parameters, alpha_beta
 from riemann_tre.geometry.paths import Arc
 from riemann_tre.geometry.sheets import sheet_pieces
-from riemann_tre.integrals.carlson import BETA, F, arb_to_mpf, gap_half_period, regime, to_arb
+from riemann_tre.integrals.carlson import BETA, F, gap_half_period, regime
 from riemann_tre.integrals.quadrature import integrate, omega
 
 acb = flint.acb
@@ -78,9 +95,10 @@ def circle_period_trapezoid(p: Parameters, radius: Any, turns: int = 1, *,
             cross.append((acc, acc + length, sp.sheet))
             acc += length
         tol = mpmath.mpf(10) ** (-work + 3)
-        A, B, Bt = (to_arb(v) for v in (p.a_in, p.b_in, p.c_in))
-        alpha = acb(-A / B)
-        beta_a = acb(-Bt / B) if beta is None else _to_acb(b)
+        A, B, Bt = p.arb()
+        alpha_b, beta_b = alpha_beta(A, B, Bt)
+        alpha = acb(alpha_b)
+        beta_a = acb(beta_b) if beta is None else _to_acb(b)
         r_a = acb(to_arb(radius))
         b_a = acb(B)
         n0 = 16 * turns
@@ -151,7 +169,17 @@ def k_coefficient(p: Parameters, *, dps: int | None = None) -> Result:
         return Result(s.value / mpmath.pi, s.error / mpmath.pi, s.dps, "S/pi, carlson-arb", True)
 
 
-def delta_period_limit(p: Parameters, *, dps: int | None = None) -> dict[str, Any]:
+@dataclass(frozen=True)
+class PeriodLimit:
+    r""":math:`\oint_\delta\omega` against its ``c -> 0`` limit (:func:`delta_period_limit`)."""
+
+    period: Result
+    limit: Any
+    difference: Any
+    rate: Any  # |difference| / |c| (0 on the separatrix)
+
+
+def delta_period_limit(p: Parameters, *, dps: int | None = None) -> PeriodLimit:
     r"""Compare :math:`\oint_\delta\omega` with its ``c -> 0`` limit :math:`2\pi i/\sqrt{ab}`.
 
     Returns the period, the limit, their difference and ``difference / |c|`` (the rate).
@@ -161,7 +189,7 @@ def delta_period_limit(p: Parameters, *, dps: int | None = None) -> dict[str, An
         lim = 2j * mpmath.pi / p.sqrt_ab
         diff = per.value - lim
         rate = abs(diff) / abs(p.c) if p.c != 0 else mpmath.mpf(0)
-        return {"period": per, "limit": lim, "difference": diff, "rate": rate}
+        return PeriodLimit(per, lim, diff, rate)
 
 
 def delta_period_by_path(p: Parameters, u: Any, *, dps: int | None = None) -> Result:

@@ -12,10 +12,29 @@ A circle :math:`|x| = R` enclosing all branch points, started on the upper sheet
 :math:`x = iR`, goes once round :math:`\infty_{-}` (the upper sheet has
 :math:`Y \approx -i x^2` in the upper half plane) and
 :math:`\oint_{|x|=R}\omega = -2\pi i\,\operatorname{Res}_{\infty_-}\omega`.
+
+Examples
+--------
+On the separatrix of the racket the numeric residue at 0 is :math:`1/\sqrt{ab}` with
+:math:`ab = 0.7524`, and the residue at infinity is :math:`i` whatever ``c``:
+
+>>> import mpmath
+>>> from riemann_tre.geometry.params import Parameters
+>>> r = residue_at_pole(Parameters("12.54", "0.06", "0"), dps=20)
+>>> print(mpmath.nstr(r.value.real, 20), residue_at_pole_exact())
+1.1528574397767910928 1/(sqrt(a)*sqrt(b))
+>>> from riemann_tre.core.precision import working_dps
+>>> with working_dps(20):
+...     print(mpmath.nstr(1 / mpmath.sqrt(mpmath.mpf("0.7524")), 20))
+1.1528574397767910928
+>>> r = residue_at_infinity(Parameters("12.54", "0.06", "0.001"), -1, dps=20)
+>>> print(mpmath.nstr(r.value.imag, 15), bool(abs(r.value - 1j) <= r.error))
+1.0 True
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import mpmath
@@ -82,7 +101,17 @@ def residue_at_infinity(p: Parameters, branch: int, *, dps: int | None = None) -
         return Result(v, r.error / (2 * mpmath.pi), dps, "big circle / (-2 pi i)", False)
 
 
-def residue_sum(p: Parameters, *, dps: int | None = None) -> dict[str, Any]:
+@dataclass(frozen=True)
+class ResidueSum:
+    """The residues of omega (``"inf+"``, ``"inf-"``, and ``"0+"``, ``"0-"`` on the
+    separatrix), their sum (0 by the residue theorem) and the sum of their errors."""
+
+    residues: dict[str, Result]
+    sum: Any
+    error: Any
+
+
+def residue_sum(p: Parameters, *, dps: int | None = None) -> ResidueSum:
     """All residues of omega on the surface (numeric) and their sum, which must vanish."""
     res = {"inf+": residue_at_infinity(p, 1, dps=dps), "inf-": residue_at_infinity(p, -1, dps=dps)}
     if p.regime == "separatrix":
@@ -91,4 +120,4 @@ def residue_sum(p: Parameters, *, dps: int | None = None) -> dict[str, Any]:
     with working_dps(resolve_dps(dps)):
         total = mpmath.fsum(r.value for r in res.values())
         err = mpmath.fsum(r.error for r in res.values())
-    return {"residues": res, "sum": total, "error": err}
+    return ResidueSum(res, total, err)
