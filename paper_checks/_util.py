@@ -6,20 +6,14 @@ from typing import Any
 
 import mpmath
 
-from riemann_tre.claims import Verdict, VerdictKind
+from .symbolic import brief
+
+__all__ = ["agree_digits", "brief", "s"]
 
 
 def s(x: Any, n: int = 10) -> str:
     """A number as a short decimal string."""
     return mpmath.nstr(mpmath.mpmathify(x), n)
-
-
-def from_symbolic(check: Any, printed: str | None = None) -> Verdict:
-    """Map a sympy check (proven / not proven / undecided) to a verdict, never coercing."""
-    verdict: VerdictKind = {"proven": "holds", "not proven": "fails",
-                            "undecided": "undecided"}[check.outcome]  # type: ignore[assignment]
-    return Verdict(verdict, printed=printed, computed=f"sympy: {check.outcome}",
-                   tolerance="exact (symbolic)", details=check.details[:1500])
 
 
 def agree_digits(x: Any, y: Any) -> int:

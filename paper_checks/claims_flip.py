@@ -7,10 +7,10 @@ import mpmath
 from riemann_tre import Parameters
 from riemann_tre.claims import Verdict
 from riemann_tre.effects.dzhanibekov import flip_precession, log_constant, paper_approximation
-from riemann_tre.symbolic import prover as sym
 
 from . import REGISTRY, printed
-from ._util import from_symbolic, s
+from . import symbolic as sym
+from ._util import brief, s
 
 claim = REGISTRY.claim
 WING = (printed.FIG_DZH["a"], printed.FIG_DZH["b"])
@@ -24,7 +24,7 @@ def _g(a: mpmath.mpf, b: mpmath.mpf, c: mpmath.mpf) -> mpmath.mpf:
 @claim("sup4.g_closed_form", "Sup. Sec. IV",
        "g(c) = int_0^1 dx/sqrt(x(x - beta)) = 2 ln((sqrt b + sqrt(b + c))/sqrt c).")
 def g_closed(dps: int) -> Verdict:
-    return from_symbolic(sym.check_dzhanibekov_g())
+    return brief(sym.check_dzhanibekov_g())
 
 
 @claim("eq7.dzhanibekov_form", "Main text, Eq. (7); Sup. Sec. IV",

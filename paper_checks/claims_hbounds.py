@@ -1,6 +1,6 @@
 """Sup. Sec. III: the bounds on h1, h2 and h = h1 + h2 (Eq. 5), and the steps of their proof.
 
-"For ab large enough" is turned into a number with ``hfunction.threshold_ab``: on the ladder
+"For ab large enough" is turned into a number with ``hfunction.scan.threshold_ab``: on the ladder
 ``AB`` for each b in ``BS``, with c inside Theorem 1's hypothesis (both signs, factor 1/10) and
 c = 0, the smallest ab from which the bound holds at every larger ladder point.
 """
@@ -13,10 +13,14 @@ import mpmath
 
 from riemann_tre import Parameters
 from riemann_tre.claims import Verdict
-from riemann_tre.hfunction import h as hf
+from riemann_tre.core.precision import working_dps
+from riemann_tre.hfunction.bounds import h2_majorant_check
+from riemann_tre.hfunction.h import h1, kernel_integral
+from riemann_tre.hfunction.scan import threshold_ab
 
 from . import REGISTRY
 from ._util import s
+from .formulas import theorem_c
 
 claim = REGISTRY.claim
 U0 = Fraction(1, 2)
@@ -25,8 +29,8 @@ BS = ("0.06", "0.5", "0.9")
 
 
 def _families(b: str) -> list[tuple[str, object]]:
-    return [("c = -c_h/10", hf.theorem_c(b, U0, Fraction(1, 10), -1)),
-            ("c = +c_h/10", hf.theorem_c(b, U0, Fraction(1, 10), 1)),
+    return [("c = -c_h/10", theorem_c(b, U0, Fraction(1, 10), -1)),
+            ("c = +c_h/10", theorem_c(b, U0, Fraction(1, 10), 1)),
             ("c = 0", lambda ab: 0)]
 
 
@@ -36,7 +40,7 @@ def _threshold_claim(which: str, bs: tuple[str, ...], ab: tuple[str, ...], grid:
         for label, fam in _families(b):
             # keep the ladder points where the family is a trajectory (c < a = ab/b)
             ladder = [x for x in ab if Fraction(fam(x)) < Fraction(x) / Fraction(b)]  # type: ignore
-            t = hf.threshold_ab(b, fam, U0, which, ladder, dps=15, grid=grid)  # type: ignore
+            t = threshold_ab(b, fam, U0, which, ladder, dps=15, grid=grid)  # type: ignore
             thresholds.append(t.threshold)
             top = t.rows[-1]
             rows.append(f"b={b}, {label}: holds from ab = {t.threshold} (sup at ab={top.ab}: "
@@ -81,18 +85,18 @@ def h1_step(dps: int) -> Verdict:
     rows, ok = [], True
     for c in ("-0.001", "0.001", "-1e-8"):
         p = Parameters("12.54", "0.06", c)
-        with mpmath.workdps(30):
+        with working_dps(30, guard=0):
             lo = abs(p.beta)
         for frac in ("1.0000001", "2", "100"):
-            with mpmath.workdps(30):
+            with working_dps(30, guard=0):
                 u = mpmath.nstr(lo * mpmath.mpf(frac), 25)
             if Fraction(u) >= U0:
                 continue
-            left = abs(hf.h1(p, u, dps=15).value)
-            right = abs(hf.kernel_integral(p, u, dps=15).value) / mpmath.sqrt(1 - mpmath.mpf(1) / 2)
+            left = abs(h1(p, u, dps=15).value)
+            right = abs(kernel_integral(p, u, dps=15).value) / mpmath.sqrt(1 - mpmath.mpf(1) / 2)
             ok &= bool(left <= right)
             rows.append(f"c={c}, u={s(u, 4)}: |h1| = {s(left, 6)} <= {s(right, 6)}")
-    with mpmath.workdps(20):
+    with working_dps(20, guard=0):
         # the majorant used is only valid for x <= u0: the integrand factor is unbounded at 1
         g = lambda x: (1 - mpmath.mpf("0.06") * x) / mpmath.sqrt(  # noqa: E731
             (1 - x) * (1 + x * mpmath.mpf("0.06") / mpmath.mpf("12.54")))
@@ -116,7 +120,7 @@ def h2_majorant(dps: int) -> Verdict:
         bb = Fraction(b)
         a_min = bb / (2 * (1 - bb))  # the exact threshold in a (slope at x = 0)
         for a in (a_min * Fraction(9, 10), a_min * Fraction(11, 10), Fraction(10)):
-            ok, x, phi = hf.h2_majorant_check(Parameters(a, b, 0))
+            ok, x, phi = h2_majorant_check(Parameters(a, b, 0))
             consistent &= ok == (a >= a_min)
             rows.append(f"b={b}, a={float(a):.4g} (ab={float(a * bb):.4g}): {ok}")
     return Verdict("holds" if consistent else "fails", computed="; ".join(rows),

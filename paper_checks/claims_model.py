@@ -10,7 +10,7 @@ from riemann_tre.claims import Verdict
 from riemann_tre.mechanics import body as bodies
 
 from . import REGISTRY, printed
-from ._util import from_symbolic, s
+from ._util import brief, s
 
 claim = REGISTRY.claim
 
@@ -109,16 +109,17 @@ def cuboid(dps: int) -> Verdict:
        "(c + b cos^2 psi))/(1 - b cos^2 psi), with c = a - sin^2 theta (a + b cos^2 psi).")
 def eq1(dps: int) -> Verdict:
     from riemann_tre.mechanics.euler import derive_eq1
-    from riemann_tre.symbolic.prover import check_euler_reduction
+
+    from .symbolic import check_euler_reduction
 
     d = derive_eq1()
     sym = check_euler_reduction()
-    v = from_symbolic(sym)
+    v = brief(sym)
     if not d.verified:
         v.verdict = "undecided" if v.verdict == "holds" else v.verdict
     v.details = (f"Two independent sympy derivations: euler.derive_eq1 ({len(d.checks)} "
                  f"differences, all zero: {d.verified}) and symbolic.euler_reduction "
-                 f"({sym.outcome}). " + v.details[:600])
+                 f"({sym.evidence['outcome']}). " + v.details[:600])
     return v
 
 

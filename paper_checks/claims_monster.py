@@ -9,10 +9,10 @@ from riemann_tre.claims import Verdict
 from riemann_tre.core.errors import NoSolutionError
 from riemann_tre.effects.monster import ab_bound_below, monster_flip
 from riemann_tre.integrals.carlson import BETA, F
-from riemann_tre.symbolic import prover as sym
 
 from . import REGISTRY, printed
-from ._util import agree_digits, from_symbolic, s
+from . import symbolic as sym
+from ._util import agree_digits, brief, s
 
 claim = REGISTRY.claim
 SKATE = ("8.82", "0.078")
@@ -62,7 +62,7 @@ def eq8(dps: int) -> Verdict:
 @claim("sup5.two_branch_integral", "Sup. Sec. V",
        "int_0^u dx/sqrt(x(x - beta)) = 2 ln(sqrt(1 + u/|beta|) + sqrt(u/|beta|)) (beta < 0).")
 def two_branch(dps: int) -> Verdict:
-    return from_symbolic(sym.check_monster_flip_integral())
+    return brief(sym.check_monster_flip_integral())
 
 
 @claim("sup5.ab_bound_value", "Sup. Sec. V",

@@ -13,10 +13,10 @@ from riemann_tre.integrals.monodromy import c_loop, u_loop
 from riemann_tre.integrals.periods import chain_period, delta_period
 from riemann_tre.integrals.quadrature import dx_over_x, integrate, omega
 from riemann_tre.integrals.residues import residue_at_pole, residue_at_pole_exact
-from riemann_tre.symbolic import prover as sym
 
 from . import REGISTRY
-from ._util import agree_digits, from_symbolic, s
+from . import symbolic as sym
+from ._util import agree_digits, brief, s
 
 claim = REGISTRY.claim
 RACKET = ("12.54", "0.06")
@@ -36,12 +36,12 @@ def eq2_eq3(dps: int) -> Verdict:
         worst = min(worst, d)
         rows.append(f"(a,b,c,eps)=({a},{b},{c},{e}): {s(x.value, 12)}, {d} digits")
     symb = sym.check_change_of_variables()
-    ok = worst >= dps and symb.outcome == "proven"
+    ok = worst >= dps and symb.verdict == "holds"
     return Verdict("holds" if ok else "fails", computed="; ".join(rows), digits=worst,
                    tolerance=f"agreement to the requested {dps} digits of two independent "
                              "methods (psi quadrature of Eq. 2; Carlson/Arb for Eq. 3) and the "
                              "sympy change of variables",
-                   details=f"sympy: {symb.outcome}. Both signs of c.")
+                   details=f"sympy: {symb.evidence['outcome']}. Both signs of c.")
 
 
 @claim("main.residue", "Main text, after Fig. 3",
@@ -68,14 +68,14 @@ def residue(dps: int) -> Verdict:
 @claim("main.two_branch_antiderivative", "Main text, heuristic proof of Theorem 1",
        "int_u^1 dx/sqrt(x(x - beta)) = 2 ln(sqrt(x - beta) + sqrt(x)) |_{x=u}^1.")
 def two_branch_antiderivative(dps: int) -> Verdict:
-    return from_symbolic(sym.check_antiderivative())
+    return brief(sym.check_antiderivative())
 
 
 @claim("main.two_branch_identity", "Main text and Sup. Sec. III",
        "int_u^1 [1/sqrt(x(x-beta)) - 1/x] dx = 2 ln((1 + sqrt(1-beta))/(1 + sqrt(1-beta/u))), "
        "a bounded function of u for |beta| < u < 1.")
 def two_branch_identity(dps: int) -> Verdict:
-    return from_symbolic(sym.check_two_branch_identity())
+    return brief(sym.check_two_branch_identity())
 
 
 @claim("main.dx_over_x_period", "Main text, heuristic proof",

@@ -10,10 +10,10 @@ from riemann_tre import Parameters
 from riemann_tre.claims import Verdict
 from riemann_tre.core.errors import NoSolutionError
 from riemann_tre.effects.tre import M, TwistSolution, twist_defect
-from riemann_tre.symbolic import prover as sym
 
 from . import REGISTRY, printed
-from ._util import agree_digits, from_symbolic, s
+from . import symbolic as sym
+from ._util import agree_digits, brief, s
 from .grids import AB_LADDER, C_FACTORS, OUTSIDE_FACTORS, bodies, c_string, solve, threshold
 
 claim = REGISTRY.claim
@@ -110,7 +110,8 @@ def upper(dps: int) -> Verdict:
         tolerance="exact comparison of certified values",
         details="Proposition 1 gives u_S < exp(-2 pi sqrt(ab) + M), i.e. sin eps_S < "
                 "exp(-pi sqrt(ab) + M/2): the sign of m/2 in Theorem 1 is inverted. "
-                f"sympy: {symb.outcome}. Corrected bound holds on the whole c = 0 column: "
+                f"sympy: {symb.evidence['outcome']}. Corrected bound holds on the whole c = 0 "
+                "column: "
                 f"{corrected_ok}.",
         corrected="arcsin sqrt|c/b| < eps_S < arcsin[exp(-pi sqrt(ab) + m/2)]",
         evidence={"ratio_min": lo, "ratio_max": hi})
@@ -167,10 +168,10 @@ def hprime(dps: int) -> Verdict:
                     f"{s(lim, 8)})")
         worst = hp if worst is None else max(worst, hp)
     fails = worst is not None and worst > -mpmath.mpf(1) / 2
-    return Verdict("fails" if fails or symb.outcome == "not proven" else "holds",
+    return Verdict("fails" if fails or symb.verdict == "fails" else "holds",
                    printed="h'(u) <= -1/2", computed="; ".join(rows),
                    tolerance="sign of h'(u) + 1/2 at 30 digits",
-                   details=f"sympy on the middle inequality: {symb.outcome}. The step "
+                   details=f"sympy on the middle inequality: {symb.evidence['outcome']}. The step "
                            "(1/u)(1 - K) <= t(u) is reversed: K < (1-u)^(-1/2). "
                            "Uniqueness survives: F is strictly decreasing (see "
                            "prop1.uniqueness).",
@@ -294,32 +295,32 @@ def fig8_above(dps: int) -> Verdict:
                    evidence={"crossing_a": crossing})
 
 
-_ = agree_digits, from_symbolic, OUTSIDE_FACTORS
+_ = agree_digits, brief, OUTSIDE_FACTORS
 
 
 @claim("sup3.h2_majorant_integral", "Sup. Sec. III",
        "int_u^1 (1 - sqrt(1-x))/(x sqrt(1-x)) dx = 2 ln(1 + sqrt(1-u)) <= 2 ln 2.")
 def h2_majorant(dps: int) -> Verdict:
-    return from_symbolic(sym.check_h2_majorant_integral())
+    return brief(sym.check_h2_majorant_integral())
 
 
 @claim("sup3.h_prime_formula", "Sup. Sec. III",
        "h'(u) = 1/u - (1/sqrt(u(u + c/b))) (1 - bu)/sqrt((1-u)(1 + ub/a)).")
 def h_prime_formula(dps: int) -> Verdict:
-    return from_symbolic(sym.check_h_prime_formula())
+    return brief(sym.check_h_prime_formula())
 
 
 @claim("sup3.t_function", "Sup. Sec. III, proof of Proposition 1",
        "t(u) = (1/u)(1 - (1-u)^(-1/2)) tends to -1/2 as u -> 0 and is strictly decreasing.")
 def t_function(dps: int) -> Verdict:
-    return from_symbolic(sym.check_t_limit_and_monotone())
+    return brief(sym.check_t_limit_and_monotone())
 
 
 @claim("sup3.r_equivalence", "Sup. Sec. III, proof of Proposition 1 (c > 0)",
        "r(u) = 1/u - 1/(sqrt(u(u + |c/b|)) sqrt(1-u)) satisfies r(u) <= 0 <=> "
        "u^2 + |c/b| u - |c/b| > 0 (as printed).")
 def r_equivalence(dps: int) -> Verdict:
-    v = from_symbolic(sym.check_r_sign_equivalence())
+    v = brief(sym.check_r_sign_equivalence())
     if v.verdict == "fails":
         v.corrected = "r(u) <= 0 <=> u^2 + |c/b| u - |c/b| >= 0 (r < 0 <=> > 0)"
     return v
@@ -329,7 +330,7 @@ def r_equivalence(dps: int) -> Verdict:
        "|int_u^1 (1/sqrt(x(x-beta)) - 1/x) dx| <= 2 ln((1 + sqrt(1+|beta|))/(1 + sqrt(1-|beta|))) "
        "<= 2 ln(1 + sqrt 2) for |beta| < u <= u0.")
 def h1_intermediate(dps: int) -> Verdict:
-    v = from_symbolic(sym.check_h1_intermediate_bound())
+    v = brief(sym.check_h1_intermediate_bound())
     if v.verdict == "fails":
         v.corrected = ("sup = 2 ln(1 + sqrt(1 - beta)) for beta > 0 and "
                        "2 ln((1 + sqrt 2)/(1 + sqrt(1 + |beta|))) for beta < 0; both are "

@@ -31,7 +31,7 @@ from riemann_tre.integrals.residues import (
     residue_at_pole,
     residue_sum,
 )
-from riemann_tre.symbolic.prover import k_series
+from riemann_tre.symbolic.series import k_series
 
 RACKET = ("12.54", "0.06")
 

@@ -277,7 +277,7 @@ def _cmd_hbound(sp: argparse.ArgumentParser) -> None:
 
 
 def _run_hbound(ns: argparse.Namespace) -> tuple[dict[str, Any], str]:
-    from riemann_tre.hfunction.h import scan_bounds
+    from riemann_tre.hfunction.scan import scan_bounds
 
     scan = scan_bounds(_params(ns), ns.u0, dps=min(ns.dps, 30), grid=ns.grid)
     d: dict[str, Any] = {"u0": ns.u0, "dps": scan.dps}

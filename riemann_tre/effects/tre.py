@@ -28,34 +28,20 @@ from riemann_tre.core.errors import NoSolutionError
 from riemann_tre.core.precision import resolve_dps, working_dps, working_prec
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
+from riemann_tre.hfunction.bounds import M_arb as _M_arb
 from riemann_tre.integrals.carlson import BETA, F_arb, _consts, arb_to_mpf, regime, to_arb
 from riemann_tre.integrals.roots import Root, _Double, _Fail, _solve_fast, solve_F
 
 if TYPE_CHECKING:
     import numpy as np
 
-_M_CACHE: dict[tuple[Any, ...], mpmath.mpf] = {}
-
 
 def M(u0: Any = "0.5") -> mpmath.mpf:
     r""":math:`M(u_0) = \frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}} + 2\ln 2` (main text, before Th. 1).
 
-    At the current mpmath precision; the value is remembered per (``u0``, precision).
-    """
-    try:
-        key: tuple[Any, ...] | None = (type(u0), u0, mpmath.mp.prec)
-        got = _M_CACHE.get(key)  # type: ignore[arg-type]
-    except TypeError:  # an unhashable u0
-        key, got = None, None
-    if got is not None:
-        return got
-    v = mpmath.mpmathify(u0)
-    val = 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(1 - v) + 2 * mpmath.log(2)
-    if key is not None:
-        if len(_M_CACHE) > 256:
-            _M_CACHE.clear()
-        _M_CACHE[key] = val
-    return val
+    At the current mpmath precision: :func:`riemann_tre.hfunction.bounds.M_arb` rounded."""
+    with working_prec(mpmath.mp.prec):
+        return arb_to_mpf(_M_arb(u0))[0]
 
 
 def _two_pi() -> flint.arb:
@@ -249,28 +235,6 @@ def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> dict[str, 
     }
 
 
-_M_ARB: dict[tuple[Any, ...], flint.arb] = {}
-
-
-def _M_arb(u0: Any) -> flint.arb:
-    """:func:`M` as an Arb ball at the current flint precision (remembered per precision)."""
-    try:
-        key: tuple[Any, ...] | None = (type(u0), u0, flint.ctx.prec)
-        got = _M_ARB.get(key)  # type: ignore[arg-type]
-    except TypeError:
-        key, got = None, None
-    if got is None:
-        two = flint.arb(2)
-        got = 2 * (1 + two.sqrt()).log() / (1 - to_arb(u0)).sqrt() + 2 * two.log()
-        if key is not None:
-            if len(_M_ARB) > 256:
-                _M_ARB.clear()
-            _M_ARB[key] = got
-    return got
-
-
-
-
 # ----------------------------------------------------------------------------------------
 # Vectorised double precision (plots and sweeps)
 # ----------------------------------------------------------------------------------------
@@ -283,6 +247,7 @@ def _F_asym_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, t: np.ndarray
     import numpy as np
 
     from riemann_tre.integrals.carlson import F_double
+    from riemann_tre.integrals.kernel import kernel_integral_of_root
 
     sab = np.sqrt(a * b)
     h0 = sab * F_double(a, b, 0.0, 1e-30) + np.log(1e-30)
@@ -290,7 +255,7 @@ def _F_asym_vec(a: np.ndarray, b: np.ndarray, c: np.ndarray, t: np.ndarray
     lb = np.log(np.abs(beta))
     r = np.where(beta == 0, 0.0, np.sign(beta) * np.exp(lb - t))
     w = np.sqrt(1 - r)
-    Kt = 2 * np.log((1 + np.sqrt(1 - beta)) / (1 + w)) - t
+    Kt = kernel_integral_of_root(beta, w, sqrt=np.sqrt, log=np.log) - t
     # u -> 0 (c > 0): K - ln u -> 2 ln(1 + sqrt(1 - beta)) - ln|beta|
     Kt = np.where(np.isneginf(t), 2 * np.log(1 + np.sqrt(1 - beta)) - lb, Kt)
     return (h0 + Kt) / sab, (-r / (w * (1 + w)) - 1) / sab

@@ -68,6 +68,7 @@ from riemann_tre.integrals.carlson import (
     pow10_neg,
     to_arb,
 )
+from riemann_tre.integrals.kernel import kernel_integral_of_root
 
 
 @dataclass(frozen=True)
@@ -155,7 +156,7 @@ class _Double:
     digits and ``u`` eventually underflows, it is the asymptotic form
     :math:`F = (h_0 + K(u) - \ln u)/\sqrt{ab}` with
     :math:`K(u) = 2\ln\frac{1 + \sqrt{1-\beta}}{1 + \sqrt{1 - \beta/u}}` (the kernel integral
-    of :mod:`riemann_tre.hfunction.h`; the neglected terms are :math:`O(u + |\beta|\ln u)`).
+    of :mod:`riemann_tre.integrals.kernel`; the neglected terms are :math:`O(u + |\beta|\ln u)`).
     Only the *start* of the iteration depends on which one is used.
     """
 
@@ -222,7 +223,7 @@ class _Double:
         if r > 1:
             return math.nan, math.nan
         w = math.sqrt(1 - r)
-        K = 2 * math.log((1 + math.sqrt(1 - beta)) / (1 + w))
+        K = kernel_integral_of_root(beta, w)
         dK = -r / (w * (1 + w)) if w > 0 else -math.inf
         return (self.h0() + K - t) / self.sqrt_ab, (dK - 1) / self.sqrt_ab
 
