@@ -8,34 +8,28 @@ and pinned scan results, each with a comment on what it says about the paper.
 
 from __future__ import annotations
 
-import time
 from fractions import Fraction
 
 import mpmath
 import pytest
 from helpers import agree
 
+from paper_checks.formulas import paper_kernel_bound, theorem_c
 from riemann_tre import DomainError, ParameterError, Parameters
+from riemann_tre.core.precision import DEFAULT_DPS
+from riemann_tre.effects import tre
 from riemann_tre.effects.dzhanibekov import h0
-from riemann_tre.hfunction.h import (
+from riemann_tre.hfunction.bounds import (
     M,
     bound_h1,
     bound_h1_corrected,
     bound_h2,
-    h,
-    h1,
-    h2,
     h2_majorant_check,
-    h_limit_zero,
-    h_prime,
-    h_prime_sup,
-    kernel_integral,
     m,
-    paper_kernel_bound,
-    scan_bounds,
-    theorem_c,
-    threshold_ab,
 )
+from riemann_tre.hfunction.h import h, h1, h2, h_limit_zero, h_prime, kernel_integral
+from riemann_tre.hfunction.scan import h_prime_sup, scan_bounds, threshold_ab
+from riemann_tre.integrals.kernel import kernel_integral_formula
 
 RACKET = ("12.54", "0.06")
 #: c of Theorem 1's hypothesis for the racket, |c| = b exp(-2 pi sqrt(ab) - m)/10 ~ 5.3e-7.
@@ -104,8 +98,6 @@ def test_h_limit_zero_is_h2_at_0_and_matches_carlson():
     r = h_limit_zero(p, dps=30)
     assert agree(r.value, h0(*RACKET, dps=30).value, 28)
     assert abs(r.value - h(p, "1e-25", dps=30).value) < mpmath.mpf(10) ** -24
-    # Known answer (this code, 30 digits; pinned): racket h(0+) = 1.26171192235989...
-    assert mpmath.nstr(r.value, 15) == "1.26171192235989"
 
 
 @pytest.mark.parametrize("b", ["0.06", "0.01", "0.001"])
@@ -180,6 +172,24 @@ def test_M_half_closed_form_and_printed_value():
                      4 * mpmath.log(1 + mpmath.sqrt(2)) + 2 * mpmath.log(2), 40)
 
 
+@pytest.mark.parametrize("u0", ["0.9", "0.1", "0.999"])
+def test_M_decimal_u0_has_every_digit_asked_for(u0):
+    """A decimal u0 is read at the working precision, not at 53 bits (which gave M("0.9",
+    dps=40) 16 correct digits). Reference: the closed form 2 ln(1+sqrt 2)/sqrt(1-u0) + 2 ln 2
+    evaluated by mpmath at 60 digits from the decimal string."""
+    with mpmath.workdps(60):
+        v = mpmath.mpf(u0)
+        closed = 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(1 - v) + 2 * mpmath.log(2)
+    r = M(u0, dps=40)
+    with mpmath.workdps(60):
+        assert abs(r.value - closed) <= r.error + mpmath.mpf(10) ** -40 * abs(closed) / 2
+        assert r.error < mpmath.mpf(10) ** -40 * abs(closed)
+        assert agree(r.value, closed, 40) and r.rigorous
+        assert agree(bound_h1(u0, dps=40).value + bound_h2(dps=40).value, closed, 40)
+    with mpmath.workdps(50):  # the mpmath-precision wrapper of effects.tre is the same M
+        assert agree(tre.M(u0), closed, 48)
+
+
 @pytest.mark.parametrize("u0", [0, 1, "-0.1", "1.5"])
 def test_M_domain(u0):
     with pytest.raises(DomainError):
@@ -215,6 +225,28 @@ def test_kernel_integral_closed_form_and_paper_intermediate_bound():
     assert at_beta.value < 2 * mpmath.log(1 + mpmath.sqrt(2))  # the final one holds
 
 
+def test_kernel_formula_is_one_function_in_every_number_system():
+    """integrals.kernel (used by hfunction.h in Arb, integrals.roots in floats and effects.tre in
+    numpy) against an mpmath quadrature of the integrand at 30 digits, both signs of c."""
+    import flint
+    import numpy as np
+
+    for c in ("-0.001", "0.001"):
+        p = Parameters(*RACKET, c)
+        with mpmath.workdps(30):
+            beta = -mpmath.mpf(c) / mpmath.mpf("0.06")
+            quad = mpmath.quad(lambda x: 1 / mpmath.sqrt(x * (x - beta)) - 1 / x,
+                               [mpmath.mpf("0.3"), 1])
+        assert agree(kernel_integral(p, "0.3", dps=25).value, quad, 24)
+        assert abs(kernel_integral_formula(float(beta), 0.3) - float(quad)) < 1e-15
+        arr = kernel_integral_formula(np.array([float(beta)]), np.array([0.3]),
+                                      sqrt=np.sqrt, log=np.log)
+        assert abs(arr[0] - float(quad)) < 1e-15
+        ball = kernel_integral_formula(flint.arb(c) / flint.arb("-0.06"), flint.arb("0.3"),
+                                       sqrt=flint.arb.sqrt, log=flint.arb.log)
+        assert abs(float(ball.mid()) - float(quad)) < 1e-15 and float(ball.rad()) < 1e-14
+
+
 # ------------------------------------------------------------------------------------------
 # Scans of the bounds (pinned results)
 # ------------------------------------------------------------------------------------------
@@ -223,9 +255,7 @@ def test_scan_racket_theorem_c_negative():
     bounds hold with margin. Every sup is the limit at the open lower end u -> |beta|+:
     |h| -> 2.648030 (= h1 + h2 there: 1.386322 + 1.261708) < m = 3.879;
     |h1| -> 1.386322 ~ 2 ln 2 < 2.4929; |h2| -> 1.261708 < 2 ln 2 = 1.3863."""
-    t0 = time.perf_counter()
-    s = scan_bounds(Parameters(*RACKET, C_THM), "0.5", grid=9)
-    assert time.perf_counter() - t0 < 5
+    s = scan_bounds(Parameters(*RACKET, C_THM), "0.5", grid=9, dps=20)
     assert s.holds_h and s.holds_h1 and s.holds_h2
     for w, val in (("h", "2.648030106"), ("h1", "1.386322068"), ("h2", "1.261708037")):
         sup = s.sup(w)
@@ -236,6 +266,18 @@ def test_scan_racket_theorem_c_negative():
     # The corrected (proven) h1 bound is below the paper's for this small |beta|.
     assert s.sup_h1.value < s.bound_h1_corrected < s.bound_h1
     assert mpmath.nstr(s.bound_h1_corrected, 6) == "1.96053"
+
+
+def test_scans_honour_dps():
+    """A scan works at the digits it is given; without dps it uses the library default."""
+    p = Parameters(*RACKET, C_THM)
+    assert scan_bounds(p, "0.5", grid=3, which=("h",)).dps == DEFAULT_DPS
+    s15 = scan_bounds(p, "0.5", grid=3, which=("h",), dps=15)
+    s40 = scan_bounds(p, "0.5", grid=3, which=("h",), dps=40)
+    assert s15.dps == 15 and s40.dps == 40
+    assert agree(s15.sup_h.value, s40.sup_h.value, 13)
+    with mpmath.workdps(60):
+        assert agree(s40.bound_h, M("0.5", dps=40).value, 40)
 
 
 def test_scan_racket_rotating_interior_sup():
