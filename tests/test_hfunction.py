@@ -235,7 +235,7 @@ def test_kernel_formula_is_one_function_in_every_number_system():
         p = Parameters(*RACKET, c)
         with mpmath.workdps(30):
             beta = -mpmath.mpf(c) / mpmath.mpf("0.06")
-            quad = mpmath.quad(lambda x: 1 / mpmath.sqrt(x * (x - beta)) - 1 / x,
+            quad = mpmath.quad(lambda x, bt=beta: 1 / mpmath.sqrt(x * (x - bt)) - 1 / x,
                                [mpmath.mpf("0.3"), 1])
         assert agree(kernel_integral(p, "0.3", dps=25).value, quad, 24)
         assert abs(kernel_integral_formula(float(beta), 0.3) - float(quad)) < 1e-15

@@ -12,7 +12,7 @@ reductions respect the domain.
 Examples
 --------
 >>> omega_density(x).subs({a: 12, b: sp.Rational(1, 2), c: 0, x: sp.Rational(1, 4)})
-14*sqrt(2)/5
+28*sqrt(291)/291
 >>> ALPHA, BETA
 (-a/b, -c/b)
 """
@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-__all__ = ["ALPHA", "BETA", "a", "b", "beta", "c", "omega_density", "u", "x"]
+__all__ = ["ALPHA", "BETA", "a", "b", "beta", "c", "omega_density", "quartic", "u", "x"]
 
 a, b = sp.symbols("a b", positive=True)
 c = sp.Symbol("c", real=True)
@@ -32,6 +32,15 @@ beta = sp.Symbol("beta", real=True)
 #: :math:`\alpha = -a/b` and :math:`\beta = -c/b` in the body parameters.
 ALPHA = -a / b
 BETA = -c / b
+
+
+def quartic(var: sp.Expr = x, alpha: sp.Expr = ALPHA, beta_: sp.Expr = BETA) -> sp.Expr:
+    r"""The quartic :math:`P(x) = x(x-\beta)(1-x)(x-\alpha)` of the curve :math:`y^2 = P(x)`.
+
+    >>> sp.factor(quartic().subs(c, 0))
+    -x**2*(a + b*x)*(x - 1)/b
+    """
+    return var * (var - beta_) * (1 - var) * (var - alpha)
 
 
 def omega_density(var: sp.Expr, alpha: sp.Expr = ALPHA, beta_: sp.Expr = BETA) -> sp.Expr:
@@ -49,4 +58,4 @@ def omega_density(var: sp.Expr, alpha: sp.Expr = ALPHA, beta_: sp.Expr = BETA) -
     -------
     sympy.Expr
     """
-    return (1 / b) * (1 - b * var) / sp.sqrt(var * (var - beta_) * (1 - var) * (var - alpha))
+    return (1 / b) * (1 - b * var) / sp.sqrt(quartic(var, alpha, beta_))

@@ -13,9 +13,13 @@ gives the coefficients exactly (sympy), :func:`k_series` the partial sum at a gi
 Examples
 --------
 >>> k_series_coefficients(2)
-[1/(sqrt(a)*sqrt(b)), -sqrt(b)/(4*a**(3/2)) - 3*sqrt(b)/(4*sqrt(a))]
+[1/(sqrt(a)*sqrt(b)), -sqrt(b)/(2*sqrt(a)) + 1/(4*sqrt(a)*sqrt(b)) - sqrt(b)/(4*a**(3/2))]
+
+The racket (a, b, c) = (12.54, 0.06, 0.001), 30 terms; the leading term is
+:math:`1/\sqrt{ab} = 1.1516...`:
+
 >>> mpmath.nstr(k_series("12.54", "0.06", "1e-3", 30, dps=20), 20)
-'1.1524538001418050981'
+'1.1486941086406094895'
 """
 
 from __future__ import annotations
