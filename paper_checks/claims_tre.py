@@ -10,6 +10,7 @@ from riemann_tre import Parameters
 from riemann_tre.claims import Verdict
 from riemann_tre.core.errors import NoSolutionError
 from riemann_tre.effects.tre import M, TwistSolution, twist_defect
+from riemann_tre.hfunction.h import h_prime
 
 from . import REGISTRY, printed
 from . import symbolic as sym
@@ -161,9 +162,7 @@ def hprime(dps: int) -> Verdict:
         with mpmath.workdps(30):
             aa, bb = mpmath.mpf(a), mpmath.mpf(b)
             lim = bb - mpmath.mpf(1) / 2 + bb / (2 * aa)  # h'(0+) for c = 0 (exact limit)
-            u = mpmath.mpf("1e-12")
-            K = (1 - bb * u) / mpmath.sqrt((1 - u) * (1 + u * bb / aa))
-            hp = (1 - K) / u  # h' for c = 0
+            hp = h_prime(Parameters(a, b, 0), "1e-12", dps=30).value  # h' for c = 0
         rows.append(f"(a,b)=({a},{b}), c=0: h'(1e-12) = {s(hp, 8)} (limit b - 1/2 + b/2a = "
                     f"{s(lim, 8)})")
         worst = hp if worst is None else max(worst, hp)

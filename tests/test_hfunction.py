@@ -146,6 +146,20 @@ def test_h_prime_le_minus_half_is_contradicted():
     assert h_prime_sup(Parameters(*RACKET, "-0.001"), "0.5").value < -0.5
 
 
+@pytest.mark.parametrize("a,b", [("12.54", "0.06"), ("200", "0.5")])
+def test_h_prime_at_tiny_u_keeps_its_digits(a, b):
+    """At u = 1e-12 the two terms of h' cancel to 12 digits; the result still has the digits
+    asked for. Reference: on c = 0, h' = (1 - K(u))/u, K = (1-bu)/sqrt((1-u)(1+ub/a)), by
+    mpmath at 80 digits; it tends to b - 1/2 + b/(2a)."""
+    r = h_prime(Parameters(a, b, 0), "1e-12", dps=30)
+    with mpmath.workdps(80):
+        aa, bb, uu = mpmath.mpf(a), mpmath.mpf(b), mpmath.mpf("1e-12")
+        ref = (1 - (1 - bb * uu) / mpmath.sqrt((1 - uu) * (1 + uu * bb / aa))) / uu
+        assert abs(r.value - ref) <= r.error + mpmath.mpf(10) ** -30
+        assert abs(ref - (bb - mpmath.mpf(1) / 2 + bb / (2 * aa))) < 1e-10
+    assert agree(r.value, ref, 29)
+
+
 def test_h_prime_domain():
     p = Parameters(*RACKET, "-0.001")
     with pytest.raises(DomainError):

@@ -23,6 +23,7 @@ proof has a gap) and :func:`h2_majorant_check` tests the pointwise majorant behi
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from fractions import Fraction
 from typing import Any
 
@@ -101,30 +102,26 @@ def M_arb(u0: Any) -> flint.arb:
     return got
 
 
+def _closed_form(ball: Callable[[], flint.arb], u0: Any, dps: int | None) -> Result:
+    """``ball()`` at ``dps`` digits as a rigorous Result, after validating ``u0`` (if given)."""
+    dps = resolve_dps(dps)
+    if u0 is not None:
+        check_u0(u0)
+    with working_dps(dps):
+        return ball_result(ball(), dps, "closed-form")
+
+
 def bound_h1(u0: Any, *, dps: int | None = None) -> Result:
     r"""The paper's bound on :math:`h_1`: :math:`\frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}}`.
 
-    Parameters
-    ----------
-    u0 : number
-        :math:`0 < u_0 < 1` (:class:`DomainError` otherwise).
-    dps : int, optional
-        Digits (default :data:`~riemann_tre.core.precision.DEFAULT_DPS`).
-
-    Returns
-    -------
-    Result
-        Rigorous (Arb), ``method="closed-form"``.
+    Arguments, result and errors as for :func:`M`.
 
     Examples
     --------
     >>> mpmath.nstr(bound_h1("0.5", dps=10).value, 10)
     '2.492900961'
     """
-    dps = resolve_dps(dps)
-    check_u0(u0)
-    with working_dps(dps):
-        return ball_result(bound_h1_arb(u0), dps, "closed-form")
+    return _closed_form(lambda: bound_h1_arb(u0), u0, dps)
 
 
 def bound_h2(u0: Any = None, *, dps: int | None = None) -> Result:
@@ -137,11 +134,7 @@ def bound_h2(u0: Any = None, *, dps: int | None = None) -> Result:
     >>> mpmath.nstr(bound_h2(dps=10).value, 10)
     '1.386294361'
     """
-    dps = resolve_dps(dps)
-    if u0 is not None:
-        check_u0(u0)
-    with working_dps(dps):
-        return ball_result(bound_h2_arb(), dps, "closed-form")
+    return _closed_form(bound_h2_arb, u0, dps)
 
 
 def M(u0: Any, *, dps: int | None = None) -> Result:
@@ -173,10 +166,7 @@ def M(u0: Any, *, dps: int | None = None) -> Result:
     >>> mpmath.nstr(M("0.5", dps=12).value, 12)
     '3.87919532168'
     """
-    dps = resolve_dps(dps)
-    check_u0(u0)
-    with working_dps(dps):
-        return ball_result(M_arb(u0), dps, "closed-form")
+    return _closed_form(lambda: M_arb(u0), u0, dps)
 
 
 def m(*, dps: int | None = None) -> Result:

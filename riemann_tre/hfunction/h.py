@@ -285,10 +285,18 @@ def h_prime(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     r""":math:`h'(u) = \frac1u - \frac{1}{\sqrt{u(u+c/b)}}\frac{1-bu}{\sqrt{(1-u)(1+ub/a)}}`
     (Sup. Sec. III), rigorous (Arb), for :math:`\max(0,\beta) < u < 1`.
 
+    For small :math:`u` the two terms cancel (each is about :math:`1/u`); the ball is then
+    recomputed with the :math:`\log_{10}(1/u)` digits lost added.
+
     Examples
     --------
     >>> mpmath.nstr(h_prime(Parameters(12, "0.5", 0), "0.25", dps=10).value, 10)
     '-0.02056568826'
+
+    On the separatrix :math:`h'(0^+) = b - 1/2 + b/(2a)` (here :math:`0.00125`):
+
+    >>> mpmath.nstr(h_prime(Parameters(200, "0.5", 0), "1e-12", dps=20).value, 15)
+    '0.001249999999875'
     """
     dps = resolve_dps(dps)
     _check_h_domain(p, u, allow_zero=False)
@@ -296,11 +304,18 @@ def h_prime(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
         uu = to_mpf(u)
         if uu >= 1 or uu <= p.beta:
             raise DomainError(f"h'(u) needs max(0, beta) < u < 1, got u = {u}")
+    # 1/u and the second term cancel for small u (h' stays O(1)): redo with the digits lost.
+    extra = max(0, -int(mpmath.floor(mpmath.log10(uu)))) if uu < 1 else 0
+    for work in (dps, dps + extra + GUARD_DIGITS):
+        with working_dps(work):
+            ball = h_prime_arb(p, to_arb(u))
+            mid, rad = arb_to_mpf(ball)
+        ok = ball.is_finite() and rad <= pow10_neg(dps) * max(1, abs(mid))
+        if ok or not extra:
+            break
+    if not ok:
+        raise PrecisionError("h': Arb radius too large")
     with working_dps(dps):
-        ball = h_prime_arb(p, to_arb(u))
-        mid, rad = arb_to_mpf(ball)
-        if not ball.is_finite() or rad > mpmath.mpf(10) ** (-dps) * max(1, abs(mid)):
-            raise PrecisionError("h': Arb radius too large")
         return Result(+mid, rad, dps, "closed-form-arb", True)
 
 

@@ -16,7 +16,7 @@ Examples
 [1/(sqrt(a)*sqrt(b)), -sqrt(b)/(2*sqrt(a)) + 1/(4*sqrt(a)*sqrt(b)) - sqrt(b)/(4*a**(3/2))]
 
 The racket (a, b, c) = (12.54, 0.06, 0.001), 30 terms; the leading term is
-:math:`1/\sqrt{ab} = 1.1516...`:
+:math:`1/\sqrt{ab} = 1.1529...`:
 
 >>> mpmath.nstr(k_series("12.54", "0.06", "1e-3", 30, dps=20), 20)
 '1.1486941086406094895'
