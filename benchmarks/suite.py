@@ -60,7 +60,7 @@ from riemann_tre.effects.deltaphi import delta_phi  # noqa: E402
 from riemann_tre.effects.dzhanibekov import flip_precession  # noqa: E402
 from riemann_tre.effects.monster import monster_flip  # noqa: E402
 from riemann_tre.effects.tre import twist_defect, twist_defect_double  # noqa: E402
-from riemann_tre.hfunction import h  # noqa: E402
+from riemann_tre.hfunction.h import h  # noqa: E402
 from riemann_tre.integrals.carlson import F, F_double, delta_phi_double  # noqa: E402
 from riemann_tre.integrals.periods import delta_period, k_coefficient, sigma_period  # noqa: E402
 from riemann_tre.mechanics.twist_map import twist_grid  # noqa: E402

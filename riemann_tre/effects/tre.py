@@ -28,8 +28,8 @@ from riemann_tre.core.errors import NoSolutionError
 from riemann_tre.core.precision import resolve_dps, working_dps, working_prec
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
-from riemann_tre.hfunction.bounds import M_arb as _M_arb
 from riemann_tre.integrals.carlson import BETA, F_arb, _consts, arb_to_mpf, regime, to_arb
+from riemann_tre.integrals.kernel import M_arb as _M_arb
 from riemann_tre.integrals.roots import Root, _Double, _Fail, _solve_fast, solve_F
 
 if TYPE_CHECKING:
@@ -39,7 +39,7 @@ if TYPE_CHECKING:
 def M(u0: Any = "0.5") -> mpmath.mpf:
     r""":math:`M(u_0) = \frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}} + 2\ln 2` (main text, before Th. 1).
 
-    At the current mpmath precision: :func:`riemann_tre.hfunction.bounds.M_arb` rounded."""
+    At the current mpmath precision: :func:`riemann_tre.integrals.kernel.M_arb` rounded."""
     with working_prec(mpmath.mp.prec):
         return arb_to_mpf(_M_arb(u0))[0]
 

@@ -6,7 +6,9 @@ r"""The bounds of Sup. Sec. III on :math:`h = h_1 + h_2` (Eq. 5), rigorous (Arb)
     |h| \le M(u_0) = \frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}} + 2\ln 2, \qquad m = M(1/2) \simeq 3.879,
 
 claimed on :math:`|\beta| < u \le u_0`. Each is written once, as a ball at the current
-precision (:func:`bound_h1_arb`, :func:`bound_h2_arb`, :func:`M_arb`), and returned as a
+precision (:func:`~riemann_tre.integrals.kernel.bound_h1_arb`,
+:func:`~riemann_tre.integrals.kernel.bound_h2_arb`, :func:`~riemann_tre.integrals.kernel.M_arb`,
+in the integrals layer so that :mod:`riemann_tre.effects` uses the same), and returned as a
 :class:`~riemann_tre.core.result.Result` by :func:`bound_h1`, :func:`bound_h2`, :func:`M`.
 ``u0`` is converted at the working precision (an ``int``, ``Fraction`` or ``float`` exactly,
 a decimal string to a ball of radius below :math:`10^{-\mathrm{dps}}`), so every digit asked
@@ -36,6 +38,7 @@ from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, to_mpf
 from riemann_tre.integrals.carlson import arb_to_mpf, params_arb, to_arb
+from riemann_tre.integrals.kernel import M_arb, bound_h1_arb, bound_h2_arb
 
 __all__ = [
     "M",
@@ -69,37 +72,6 @@ def ball_result(ball: flint.arb, dps: int, method: str) -> Result:
     """A rigorous :class:`Result` from an Arb ball (midpoint and radius)."""
     mid, rad = arb_to_mpf(ball)
     return Result(mid, rad, dps, method, True)
-
-
-def bound_h1_arb(u0: Any) -> flint.arb:
-    r""":math:`2\ln(1+\sqrt2)/\sqrt{1-u_0}` as a ball at the current flint precision."""
-    two = flint.arb(2)
-    return 2 * (1 + two.sqrt()).log() / (1 - to_arb(u0)).sqrt()
-
-
-def bound_h2_arb() -> flint.arb:
-    r""":math:`2\ln 2` as a ball at the current flint precision."""
-    return 2 * flint.arb(2).log()
-
-
-_M_ARB: dict[tuple[Any, ...], flint.arb] = {}
-
-
-def M_arb(u0: Any) -> flint.arb:
-    r""":math:`M(u_0)` as a ball at the current flint precision (remembered per ``u0`` and
-    precision; ``u0`` is not validated here, see :func:`M`)."""
-    try:
-        key: tuple[Any, ...] | None = (type(u0), u0, flint.ctx.prec)
-        got = _M_ARB.get(key)  # type: ignore[arg-type]
-    except TypeError:  # an unhashable u0
-        key, got = None, None
-    if got is None:
-        got = bound_h1_arb(u0) + bound_h2_arb()
-        if key is not None:
-            if len(_M_ARB) > 256:
-                _M_ARB.clear()
-            _M_ARB[key] = got
-    return got
 
 
 def _closed_form(ball: Callable[[], flint.arb], u0: Any, dps: int | None) -> Result:

@@ -6,7 +6,11 @@ them with the bounds of :mod:`riemann_tre.hfunction.bounds`; :func:`h_prime_sup`
 :math:`\sup h'`; :func:`threshold_ab` turns "for :math:`ab` large enough" into a number on a
 grid of :math:`ab`. Every function takes ``dps`` and defaults to the library's
 :data:`~riemann_tre.core.precision.DEFAULT_DPS` (30 digits); a scan at fewer digits is faster
-and enough to compare a sup with a bound to a few digits.
+and enough to compare a sup with a bound to a few digits. Every function value is computed at
+the digits asked for, but the *location* of an interior supremum comes from a Brent search in
+double precision (scipy), so an interior sup is good to about 16 digits whatever ``dps`` is
+(a sup at an end of the interval is the limit there, computed at ``dps`` digits). The sups are
+located numerically, not certified: they support the comparison with a bound, not a proof.
 
 What the numbers say (pinned in ``tests/test_hfunction.py``)
 -------------------------------------------------------------

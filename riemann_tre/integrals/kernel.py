@@ -1,4 +1,5 @@
-r"""The kernel integral of the heuristic proof of Theorem 1, in any number system.
+r"""The kernel integral of the heuristic proof of Theorem 1, in any number system, and the
+closed-form bounds of Sup. Sec. III built on it.
 
 With :math:`d(x) = 1/\sqrt{x(x-\beta)} - 1/x` (the difference of the two-branch density and
 its :math:`c = 0` limit; main text before Eq. (5), Sup. Sec. III),
@@ -12,6 +13,12 @@ floats (:mod:`math`, the default), numpy arrays (``sqrt=np.sqrt, log=np.log``), 
 caller passes :math:`w = \sqrt{1-\beta/u}` to :func:`kernel_integral_of_root` when it has a
 better way to compute it (from :math:`\ln u`, or as a ball straddling 0 at :math:`u = \beta`);
 :func:`kernel_integral_formula` takes :math:`u` itself.
+
+Bounding :math:`|K| \le 2\ln(1+\sqrt2)` and the other factor of :math:`h_1` by
+:math:`1/\sqrt{1-u_0}`, and :math:`h_2` by :math:`2\ln 2`, Sup. Sec. III gets
+:math:`|h| \le M(u_0) = 2\ln(1+\sqrt2)/\sqrt{1-u_0} + 2\ln 2`. :func:`bound_h1_arb`,
+:func:`bound_h2_arb` and :func:`M_arb` are these as balls at the current flint precision, used by
+:mod:`riemann_tre.hfunction.bounds` (as Results) and :mod:`riemann_tre.effects.tre` alike.
 
 Examples
 --------
@@ -31,7 +38,12 @@ import math
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["kernel_integral_formula", "kernel_integral_of_root"]
+import flint
+
+from riemann_tre.integrals.carlson import to_arb
+
+__all__ = ["M_arb", "bound_h1_arb", "bound_h2_arb", "kernel_integral_formula",
+           "kernel_integral_of_root"]
 
 
 def kernel_integral_of_root(beta: Any, w: Any, *, sqrt: Callable[[Any], Any] = math.sqrt,
@@ -61,3 +73,37 @@ def kernel_integral_formula(beta: Any, u: Any, *, sqrt: Callable[[Any], Any] = m
         As in :func:`kernel_integral_of_root`.
     """
     return kernel_integral_of_root(beta, sqrt(1 - beta / u), sqrt=sqrt, log=log)
+
+
+# ----------------------------------------------------------------------------------------
+# The closed-form bounds of Sup. Sec. III built on it, as Arb balls
+# ----------------------------------------------------------------------------------------
+def bound_h1_arb(u0: Any) -> flint.arb:
+    r""":math:`2\ln(1+\sqrt2)/\sqrt{1-u_0}` as a ball at the current flint precision."""
+    two = flint.arb(2)
+    return 2 * (1 + two.sqrt()).log() / (1 - to_arb(u0)).sqrt()
+
+
+def bound_h2_arb() -> flint.arb:
+    r""":math:`2\ln 2` as a ball at the current flint precision."""
+    return 2 * flint.arb(2).log()
+
+
+_M_ARB: dict[tuple[Any, ...], flint.arb] = {}
+
+
+def M_arb(u0: Any) -> flint.arb:
+    r""":math:`M(u_0)` as a ball at the current flint precision (remembered per ``u0`` and
+    precision; ``u0`` is not validated here, see :func:`riemann_tre.hfunction.bounds.M`)."""
+    try:
+        key: tuple[Any, ...] | None = (type(u0), u0, flint.ctx.prec)
+        got = _M_ARB.get(key)  # type: ignore[arg-type]
+    except TypeError:  # an unhashable u0
+        key, got = None, None
+    if got is None:
+        got = bound_h1_arb(u0) + bound_h2_arb()
+        if key is not None:
+            if len(_M_ARB) > 256:
+                _M_ARB.clear()
+            _M_ARB[key] = got
+    return got
