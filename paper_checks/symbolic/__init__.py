@@ -16,12 +16,12 @@ from .main_text import (
     check_antiderivative,
     check_change_of_variables,
     check_dzhanibekov_g,
-    check_euler_reduction,
     check_k_series_leading_coefficient,
     check_monster_flip_integral,
     check_residues_c0,
     check_two_branch_identity,
 )
+from .sup2 import check_euler_reduction
 from .sup3 import (
     check_h1_intermediate_bound,
     check_h2_majorant_integral,
