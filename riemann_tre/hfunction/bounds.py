@@ -18,7 +18,7 @@ for is correct:
 >>> mpmath.nstr(r.value, 40), r.error < mpmath.mpf(10) ** -40
 ('6.960590370108634594685896436342334063698', True)
 
-:func:`bound_h1_corrected` is a proven replacement of the :math:`h_1` bound (whose printed
+:func:`bound_h1_corrected` is a proven replacement of the :math:`h_1` bound (whose published
 proof has a gap) and :func:`h2_majorant_check` tests the pointwise majorant behind the
 :math:`h_2` bound. The suprema themselves are located by :mod:`riemann_tre.hfunction.scan`.
 """
@@ -84,7 +84,7 @@ def _closed_form(ball: Callable[[], flint.arb], u0: Any, dps: int | None) -> Res
 
 
 def bound_h1(u0: Any, *, dps: int | None = None) -> Result:
-    r"""The paper's bound on :math:`h_1`: :math:`\frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}}`.
+    r"""The bound on :math:`h_1` of Sup. Sec. III: :math:`\frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}}`.
 
     Arguments, result and errors as for :func:`M`.
 
@@ -97,7 +97,7 @@ def bound_h1(u0: Any, *, dps: int | None = None) -> Result:
 
 
 def bound_h2(u0: Any = None, *, dps: int | None = None) -> Result:
-    r"""The paper's bound on :math:`h_2`: :math:`2\ln 2` (independent of :math:`u_0`).
+    r"""The bound on :math:`h_2` of Sup. Sec. III: :math:`2\ln 2` (independent of :math:`u_0`).
 
     ``u0``, when given, is only validated (so that all three bounds take the same arguments).
 

@@ -199,7 +199,7 @@ def prove_equal(
     Parameters
     ----------
     lhs, rhs : sympy expressions
-        The two sides; ``rhs`` is typically the claimed (printed) formula.
+        The two sides; ``rhs`` is typically the claimed formula.
     subs : mapping, optional
         Exact parametrisation of the domain applied to ``lhs - rhs`` before reduction.
     points : sequence of mappings
