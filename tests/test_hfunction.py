@@ -41,6 +41,37 @@ def _mp(x):
         return mpmath.mpf(x)
 
 
+@pytest.fixture(scope="module")
+def gp():
+    """PARI/GP (through cypari2) at 40 digits, with the integrands of Sup. Sec. III written
+    from their definitions: omega (Eq. 3), g, d, and Int(f) = int_beta^1 f split at 2 beta
+    and 1/2 with the square-root singularities of the ends marked."""
+    cypari2 = pytest.importorskip(
+        "cypari2", reason="cypari2 (PARI/GP) is not installed: pip install --only-binary :all: "
+                          "cypari2")
+    pari = cypari2.Pari()
+    pari.set_real_precision(40)
+    pari("g(x) = (1 - b*x)/sqrt((1 - x)*(1 + b*x/a))")
+    pari("om(x) = (1 - b*x)/(b*sqrt(x*(x - be)*(1 - x)*(x - al)))")
+    pari("d(x) = 1/sqrt(x*(x - be)) - 1/x")
+    pari("Int(f) = intnum(x = [be, -1/2], 2*be, f(x)) + intnum(x = 2*be, 1/2, f(x))"
+         " + intnum(x = 1/2, [1, -1/2], f(x))")
+    pari("hp(u) = 1/u - (1 - b*u)/(sqrt(u*(u + c/b))*sqrt((1 - u)*(1 + u*b/a)))")
+
+    def setup(a, b, c):
+        c = Fraction(c)
+        pari(f"a = {Fraction(a)}; b = {Fraction(b)}; c = {c.numerator}/{c.denominator};"
+             " be = -c/b; al = -a/b")
+        return pari
+
+    return setup
+
+
+def _pari_mpf(x) -> mpmath.mpf:
+    with mpmath.workdps(40):
+        return mpmath.mpf(str(x).replace(" E", "e"))
+
+
 # ------------------------------------------------------------------------------------------
 # h1 + h2 = h: quadrature of the split integrands against Carlson, precision ladder
 # ------------------------------------------------------------------------------------------
@@ -91,11 +122,13 @@ def test_negative_float_c_is_handled():
 # ------------------------------------------------------------------------------------------
 # h(0+) on the separatrix
 # ------------------------------------------------------------------------------------------
-def test_h_limit_zero_is_h2_at_0_and_matches_carlson():
+def test_h_limit_zero_is_h2_at_0_and_matches_carlson(gp):
     """h(0+) = h2(0) by quadrature equals the Dzhanibekov constant h0 (Carlson at tiny u with
-    the first-order correction) and sqrt(ab) F(u) + ln u at u = 1e-25."""
+    the first-order correction), sqrt(ab) F(u) + ln u at u = 1e-25, and PARI/GP's intnum of
+    int_0^1 (g(x) - 1)/x dx (40 digits)."""
     p = Parameters(*RACKET, 0)
     r = h_limit_zero(p, dps=30)
+    assert agree(r.value, _pari_mpf(gp(*RACKET, 0)("intnum(x = 0, [1, -1/2], (g(x) - 1)/x)")), 29)
     assert agree(r.value, h0(*RACKET, dps=30).value, 28)
     assert abs(r.value - h(p, "1e-25", dps=30).value) < mpmath.mpf(10) ** -24
 
@@ -264,17 +297,22 @@ def test_kernel_formula_is_one_function_in_every_number_system():
 # ------------------------------------------------------------------------------------------
 # Scans of the bounds (pinned results)
 # ------------------------------------------------------------------------------------------
-def test_scan_racket_theorem_c_negative():
+def test_scan_racket_theorem_c_negative(gp):
     """Racket at Theorem 1's c = -b e^(-2 pi sqrt(ab) - m)/10 = -5.33e-7, u0 = 1/2: all three
     bounds hold with margin. Every sup is the limit at the open lower end u -> |beta|+:
     |h| -> 2.648030 (= h1 + h2 there: 1.386322 + 1.261708) < m = 3.879;
-    |h1| -> 1.386322 ~ 2 ln 2 < 2.4929; |h2| -> 1.261708 < 2 ln 2 = 1.3863."""
+    |h1| -> 1.386322 ~ 2 ln 2 < 2.4929; |h2| -> 1.261708 < 2 ln 2 = 1.3863.
+    Reference: PARI/GP intnum of the definitions at u = beta (40 digits)."""
     s = scan_bounds(Parameters(*RACKET, C_THM), "0.5", grid=9, dps=20)
     assert s.holds_h and s.holds_h1 and s.holds_h2
-    for w, val in (("h", "2.648030106"), ("h1", "1.386322068"), ("h2", "1.261708037")):
+    pari = gp(*RACKET, C_THM)
+    refs = {"h": pari("sqrt(a*b)*Int(om) + log(be)"), "h1": pari("Int(x -> d(x)*g(x))"),
+            "h2": pari("intnum(x = be, 1/2, (g(x) - 1)/x) + intnum(x = 1/2, [1, -1/2],"
+                       " (g(x) - 1)/x)")}
+    for w, ref in refs.items():
         sup = s.sup(w)
         assert sup is not None and sup.where == "lower end" and not sup.attained
-        assert mpmath.nstr(sup.value, 10) == val
+        assert agree(sup.value, _pari_mpf(ref), 19)
     with mpmath.workdps(30):
         assert abs(s.sup_h.value - s.sup_h1.value - s.sup_h2.value) < 1e-15  # two routes
     # The corrected (proven) h1 bound is below the paper's for this small |beta|.
@@ -294,23 +332,32 @@ def test_scans_honour_dps():
         assert agree(s40.bound_h, M("0.5", dps=40).value, 40)
 
 
-def test_scan_racket_rotating_interior_sup():
+def test_scan_racket_rotating_interior_sup(gp):
     """c = +5.33e-7 (rotating): sup|h| = 1.258912 is interior (u ~ 0.00318), because h1 < 0
-    rises and h2 > 0 falls; |h1| -> 0.376475 and |h2| -> 1.261708 at u -> |beta|+."""
+    rises and h2 > 0 falls; |h1| -> 0.376475 and |h2| -> 1.261708 at u -> |beta|+.
+    Reference: PARI/GP solves h'(u) = 0 (the closed form proven by sympy in paper_checks) and
+    integrates h(u*) = sqrt(ab) int_u*^1 omega + ln u* (40 digits); the scan locates u* by a
+    double-precision Brent search, so the sup agrees to about 16 digits."""
     s = scan_bounds(Parameters(*RACKET, -C_THM), "0.5", grid=9)
     assert s.holds_h and s.holds_h1 and s.holds_h2
     assert s.sup_h.where == "interior" and s.sup_h.attained
-    assert mpmath.nstr(s.sup_h.value, 7) == "1.258912"
-    assert 0.0030 < s.sup_h.at < 0.0034
+    pari = gp(*RACKET, -C_THM)
+    u_star = _pari_mpf(pari("solve(u = 1/500, 1/200, hp(u))"))
+    ref = _pari_mpf(pari(f"sqrt(a*b)*intnum(x = {mpmath.nstr(u_star, 40)}, [1, -1/2], om(x))"
+                         f" + log({mpmath.nstr(u_star, 40)})"))
+    assert agree(s.sup_h.value, ref, 15)
+    assert abs(s.sup_h.at - u_star) < 1e-6 * u_star
     assert mpmath.nstr(s.sup_h1.value, 6) == "0.376475" and s.sup_h1.signed < 0
 
 
-def test_scan_separatrix_sup_is_the_limit_at_zero():
-    """c = 0: h1 = 0 and sup|h| = sup|h2| = h(0+) = 1.261712 (limit at u -> 0+)."""
+def test_scan_separatrix_sup_is_the_limit_at_zero(gp):
+    """c = 0: h1 = 0 and sup|h| = sup|h2| = h(0+) = 1.261712 (limit at u -> 0+).
+    Reference: PARI/GP intnum of h2(0) = int_0^1 (g(x) - 1)/x dx (40 digits)."""
     s = scan_bounds(Parameters(*RACKET, 0), "0.5", grid=9, which=("h", "h2"))
     assert s.sup_h1 is None and s.holds_h1 is None
     assert s.sup_h.where == "lower end" and s.sup_h.at == 0
-    assert mpmath.nstr(s.sup_h.value, 9) == "1.26171192"
+    ref = _pari_mpf(gp(*RACKET, 0)("intnum(x = 0, [1, -1/2], (g(x) - 1)/x)"))
+    assert agree(s.sup_h.value, ref, 28)
     assert agree(s.sup_h.value, s.sup_h2.value, 15)
 
 
