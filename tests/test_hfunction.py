@@ -266,8 +266,10 @@ def test_kernel_integral_closed_form_and_paper_intermediate_bound():
     assert agree(kernel_integral(p, "0.3", dps=30).value, quad, 28)
     at_beta = kernel_integral(p, "0.01666666666666666666666666666666666666666666667", dps=20)
     paper = paper_kernel_bound(p, dps=20)
-    assert mpmath.nstr(at_beta.value, 5) == "1.3779"
-    assert mpmath.nstr(paper.value, 4) == "0.01667"
+    with mpmath.workdps(40):  # the two closed forms, typed again from Sup. Sec. III
+        assert agree(at_beta.value, 2 * mpmath.log(1 + mpmath.sqrt(1 - beta)), 19)
+        assert agree(paper.value, 2 * mpmath.log((1 + mpmath.sqrt(1 + beta))
+                                                 / (1 + mpmath.sqrt(1 - beta))), 19)
     assert at_beta.value > paper.value  # the intermediate inequality fails
     assert at_beta.value < 2 * mpmath.log(1 + mpmath.sqrt(2))  # the final one holds
 
@@ -317,7 +319,12 @@ def test_scan_racket_theorem_c_negative(gp):
         assert abs(s.sup_h.value - s.sup_h1.value - s.sup_h2.value) < 1e-15  # two routes
     # The corrected (proven) h1 bound is below the paper's for this small |beta|.
     assert s.sup_h1.value < s.bound_h1_corrected < s.bound_h1
-    assert mpmath.nstr(s.bound_h1_corrected, 6) == "1.96053"
+    with mpmath.workdps(40):  # the closed form of bound_h1_corrected (c < 0), typed again
+        beta, u0 = -C_THM.numerator / mpmath.mpf(C_THM.denominator) / mpmath.mpf("0.06"), 0.5
+        sq = mpmath.sqrt(1 - beta / u0)
+        closed = (2 * mpmath.log(1 + sq) / mpmath.sqrt(1 - u0)
+                  + 2 * mpmath.sqrt(1 - u0) * abs((1 / sq - 1) / u0))
+        assert agree(s.bound_h1_corrected, closed, 19)
 
 
 def test_scans_honour_dps():
@@ -347,7 +354,9 @@ def test_scan_racket_rotating_interior_sup(gp):
                          f" + log({mpmath.nstr(u_star, 40)})"))
     assert agree(s.sup_h.value, ref, 15)
     assert abs(s.sup_h.at - u_star) < 1e-6 * u_star
-    assert mpmath.nstr(s.sup_h1.value, 6) == "0.376475" and s.sup_h1.signed < 0
+    h1_lo = _pari_mpf(pari("intnum(x = -be, -10*be, d(x)*g(x)) + intnum(x = -10*be, 1/2,"
+                           " d(x)*g(x)) + intnum(x = 1/2, [1, -1/2], d(x)*g(x))"))
+    assert s.sup_h1.signed < 0 and agree(s.sup_h1.signed, h1_lo, 25)
 
 
 def test_scan_separatrix_sup_is_the_limit_at_zero(gp):
@@ -361,7 +370,12 @@ def test_scan_separatrix_sup_is_the_limit_at_zero(gp):
     assert agree(s.sup_h.value, s.sup_h2.value, 15)
 
 
-def test_threshold_b_half_family_holds_from_the_start():
+def _h2_at_0(gp, a, b, u="0") -> mpmath.mpf:
+    """h2(u) = int_u^1 (g(x) - 1)/x dx by PARI/GP (u = 0: the separatrix limit h(0+))."""
+    return _pari_mpf(gp(a, b, 0)(f"intnum(x = {u}, [1, -1/2], (g(x) - 1)/x)"))
+
+
+def test_threshold_b_half_family_holds_from_the_start(gp):
     """b = 0.5, ab from 0.5 to 1000, c per Theorem 1 (negative) and c = 0: |h| <= m holds at
     every grid point, so "ab large enough" is at most 0.5 here (threshold = first grid point).
     sup|h| grows from 1.4967 (ab = 0.5) to 1.7724 (ab = 1000) -> 2 ln 2 + (2 ln 2 - 1) for c < 0;
@@ -373,16 +387,23 @@ def test_threshold_b_half_family_holds_from_the_start():
     assert sups == ["1.4967", "1.74", "1.7693", "1.7724"]
     t0 = threshold_ab("0.5", lambda ab: 0, "0.5", "h2", grid, grid=9)
     assert t0.threshold == "0.5" and t0.holds_everywhere
+    for r in t0.rows:  # c = 0: a sup at an end is |h2| there, reference PARI/GP
+        if r.where != "interior":
+            end = {"lower end": "0", "upper end": "1/2"}[r.where]
+            with mpmath.workdps(40):
+                assert agree(r.sup, abs(_h2_at_0(gp, r.a, "0.5", end)), 25)
     assert [mpmath.nstr(r.sup, 4) for r in t0.rows] == ["0.2031", "0.3559", "0.383", "0.3861"]
 
 
-def test_threshold_h2_bound_fails_for_small_ab():
+def test_threshold_h2_bound_fails_for_small_ab(gp):
     """The h2 bound 2 ln 2 is "valid for ab large enough": for b = 0.5, c = 0 it fails at
     ab = 0.02 (sup|h2| = h2(0+) = 1.5827 > 1.3863) and holds from ab = 0.05 (0.9199)."""
     t = threshold_ab("0.5", lambda ab: 0, "0.5", "h2", ["0.01", "0.02", "0.05", "0.1"], grid=5)
     assert t.threshold == "0.05"
     assert [r.holds for r in t.rows] == [False, False, True, True]
-    assert mpmath.nstr(t.rows[1].sup, 5) == "1.5827" and t.rows[1].where == "lower end"
+    assert t.rows[1].where == "lower end"
+    with mpmath.workdps(40):  # |h2(0)|, h2(0) < 0 here
+        assert agree(t.rows[1].sup, abs(_h2_at_0(gp, Fraction("0.04"), "0.5")), 25)
 
 
 def test_threshold_M_bound_fails_for_very_small_ab():
@@ -393,7 +414,7 @@ def test_threshold_M_bound_fails_for_very_small_ab():
     assert mpmath.nstr(t.rows[0].sup, 5) == "4.1462"
 
 
-def test_h2_majorant_needs_a_ge_b_over_2_1_minus_b():
+def test_h2_majorant_needs_a_ge_b_over_2_1_minus_b(gp):
     """The pointwise majorant |g - 1| <= (1-x)^(-1/2) - 1 of the h2 bound holds iff
     1 - b - b/(2a) >= 0 (its slope at x = 0), i.e. a >= b/(2(1-b)): not "ab large" uniformly.
     For b = 0.99, a = 10 (ab = 9.9) it fails, yet the bound |h2| <= 2 ln 2 itself holds there
@@ -404,7 +425,7 @@ def test_h2_majorant_needs_a_ge_b_over_2_1_minus_b():
     ok, x, slope = h2_majorant_check(bad)
     assert not ok and x == 0 and abs(slope - (1 - 0.99 - 0.99 / 20)) < 1e-12
     s = scan_bounds(bad, "0.5", grid=5, which=("h2",))
-    assert s.holds_h2 and mpmath.nstr(s.sup_h2.value, 4) == "0.6264"
+    assert s.holds_h2 and agree(s.sup_h2.signed, _h2_at_0(gp, "10", "0.99"), 25)
     assert s.sup_h2.where == "lower end" and s.sup_h2.signed < 0
 
 
