@@ -42,12 +42,10 @@ from riemann_tre.integrals.kernel import M_arb, bound_h1_arb, bound_h2_arb
 
 __all__ = [
     "M",
-    "M_arb",
+    "ball_result",
     "bound_h1",
-    "bound_h1_arb",
     "bound_h1_corrected",
     "bound_h2",
-    "bound_h2_arb",
     "check_u0",
     "h2_majorant_check",
     "m",
