@@ -17,27 +17,21 @@ import mpmath
 import pytest
 from helpers import agree
 
+from paper_checks.formulas import paper_kernel_bound, theorem_c
 from riemann_tre import DomainError, ParameterError, Parameters
+from riemann_tre.effects import tre
 from riemann_tre.effects.dzhanibekov import h0
-from riemann_tre.hfunction.h import (
+from riemann_tre.hfunction.bounds import (
     M,
     bound_h1,
     bound_h1_corrected,
     bound_h2,
-    h,
-    h1,
-    h2,
     h2_majorant_check,
-    h_limit_zero,
-    h_prime,
-    h_prime_sup,
-    kernel_integral,
     m,
-    paper_kernel_bound,
-    scan_bounds,
-    theorem_c,
-    threshold_ab,
 )
+from riemann_tre.hfunction.h import h, h1, h2, h_limit_zero, h_prime, kernel_integral
+from riemann_tre.hfunction.scan import h_prime_sup, scan_bounds, threshold_ab
+from riemann_tre.integrals.kernel import kernel_integral_formula
 
 RACKET = ("12.54", "0.06")
 #: c of Theorem 1's hypothesis for the racket, |c| = b exp(-2 pi sqrt(ab) - m)/10 ~ 5.3e-7.
@@ -73,6 +67,35 @@ def _h0_closed(a, b):
         a, b = mpmath.mpf(a), mpmath.mpf(b)
         return (mpmath.log(4 * a / (a + b))
                 - 2 * mpmath.sqrt(a * b) * mpmath.atan(mpmath.sqrt(b / a)))
+@pytest.fixture(scope="module")
+def gp():
+    """PARI/GP (through cypari2) at 40 digits, with the integrands of Sup. Sec. III written
+    from their definitions: omega (Eq. 3), g, d, and Int(f) = int_beta^1 f split at 2 beta
+    and 1/2 with the square-root singularities of the ends marked."""
+    cypari2 = pytest.importorskip(
+        "cypari2", reason="cypari2 (PARI/GP) is not installed: pip install --only-binary :all: "
+                          "cypari2")
+    pari = cypari2.Pari()
+    pari.set_real_precision(40)
+    pari("g(x) = (1 - b*x)/sqrt((1 - x)*(1 + b*x/a))")
+    pari("om(x) = (1 - b*x)/(b*sqrt(x*(x - be)*(1 - x)*(x - al)))")
+    pari("d(x) = 1/sqrt(x*(x - be)) - 1/x")
+    pari("Int(f) = intnum(x = [be, -1/2], 2*be, f(x)) + intnum(x = 2*be, 1/2, f(x))"
+         " + intnum(x = 1/2, [1, -1/2], f(x))")
+    pari("hp(u) = 1/u - (1 - b*u)/(sqrt(u*(u + c/b))*sqrt((1 - u)*(1 + u*b/a)))")
+
+    def setup(a, b, c):
+        c = Fraction(c)
+        pari(f"a = {Fraction(a)}; b = {Fraction(b)}; c = {c.numerator}/{c.denominator};"
+             " be = -c/b; al = -a/b")
+        return pari
+
+    return setup
+
+
+def _pari_mpf(x) -> mpmath.mpf:
+    with mpmath.workdps(40):
+        return mpmath.mpf(str(x).replace(" E", "e"))
 
 
 # ------------------------------------------------------------------------------------------
@@ -125,11 +148,13 @@ def test_negative_float_c_is_handled():
 # ------------------------------------------------------------------------------------------
 # h(0+) on the separatrix
 # ------------------------------------------------------------------------------------------
-def test_h_limit_zero_is_h2_at_0_and_matches_carlson():
+def test_h_limit_zero_is_h2_at_0_and_matches_carlson(gp):
     """h(0+) = h2(0) by quadrature equals the Dzhanibekov constant h0 (Carlson at tiny u with
-    the first-order correction) and sqrt(ab) F(u) + ln u at u = 1e-25."""
+    the first-order correction), sqrt(ab) F(u) + ln u at u = 1e-25, and PARI/GP's intnum of
+    int_0^1 (g(x) - 1)/x dx (40 digits)."""
     p = Parameters(*RACKET, 0)
     r = h_limit_zero(p, dps=30)
+    assert agree(r.value, _pari_mpf(gp(*RACKET, 0)("intnum(x = 0, [1, -1/2], (g(x) - 1)/x)")), 29)
     assert agree(r.value, h0(*RACKET, dps=30).value, 28)
     assert abs(r.value - h(p, "1e-25", dps=30).value) < mpmath.mpf(10) ** -24
     assert agree(r.value, _h0_closed(*RACKET), 28)  # closed form: 1.26171192235988848...
@@ -182,6 +207,20 @@ def test_h_prime_le_minus_half_is_contradicted():
     assert h_prime_sup(Parameters(*RACKET, "-0.001"), "0.5").value < -0.5
 
 
+@pytest.mark.parametrize("a,b", [("12.54", "0.06"), ("200", "0.5")])
+def test_h_prime_at_tiny_u_keeps_its_digits(a, b):
+    """At u = 1e-12 the two terms of h' cancel to 12 digits; the result still has the digits
+    asked for. Reference: on c = 0, h' = (1 - K(u))/u, K = (1-bu)/sqrt((1-u)(1+ub/a)), by
+    mpmath at 80 digits; it tends to b - 1/2 + b/(2a)."""
+    r = h_prime(Parameters(a, b, 0), "1e-12", dps=30)
+    with mpmath.workdps(80):
+        aa, bb, uu = mpmath.mpf(a), mpmath.mpf(b), mpmath.mpf("1e-12")
+        ref = (1 - (1 - bb * uu) / mpmath.sqrt((1 - uu) * (1 + uu * bb / aa))) / uu
+        assert abs(r.value - ref) <= r.error + mpmath.mpf(10) ** -30
+        assert abs(ref - (bb - mpmath.mpf(1) / 2 + bb / (2 * aa))) < 1e-10
+    assert agree(r.value, ref, 29)
+
+
 def test_h_prime_domain():
     p = Parameters(*RACKET, "-0.001")
     with pytest.raises(DomainError):
@@ -206,6 +245,24 @@ def test_M_half_closed_form_and_printed_value():
         assert agree(bound_h2(dps=50).value, 2 * mpmath.log(2), 50)
         assert agree(M("0.75", dps=40).value,
                      4 * mpmath.log(1 + mpmath.sqrt(2)) + 2 * mpmath.log(2), 40)
+
+
+@pytest.mark.parametrize("u0", ["0.9", "0.1", "0.999"])
+def test_M_decimal_u0_has_every_digit_asked_for(u0):
+    """A decimal u0 is read at the working precision, not at 53 bits (which gave M("0.9",
+    dps=40) 16 correct digits). Reference: the closed form 2 ln(1+sqrt 2)/sqrt(1-u0) + 2 ln 2
+    evaluated by mpmath at 60 digits from the decimal string."""
+    with mpmath.workdps(60):
+        v = mpmath.mpf(u0)
+        closed = 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(1 - v) + 2 * mpmath.log(2)
+    r = M(u0, dps=40)
+    with mpmath.workdps(60):
+        assert abs(r.value - closed) <= r.error + mpmath.mpf(10) ** -40 * abs(closed) / 2
+        assert r.error < mpmath.mpf(10) ** -40 * abs(closed)
+        assert agree(r.value, closed, 40) and r.rigorous
+        assert agree(bound_h1(u0, dps=40).value + bound_h2(dps=40).value, closed, 40)
+    with mpmath.workdps(50):  # the mpmath-precision wrapper of effects.tre is the same M
+        assert agree(tre.M(u0), closed, 48)
 
 
 @pytest.mark.parametrize("u0", [0, 1, "-0.1", "1.5"])
@@ -247,10 +304,32 @@ def test_kernel_integral_closed_form_and_paper_intermediate_bound():
     assert at_beta.value < 2 * mpmath.log(1 + mpmath.sqrt(2))  # the final one holds
 
 
+def test_kernel_formula_is_one_function_in_every_number_system():
+    """integrals.kernel (used by hfunction.h in Arb, integrals.roots in floats and effects.tre in
+    numpy) against an mpmath quadrature of the integrand at 30 digits, both signs of c."""
+    import flint
+    import numpy as np
+
+    for c in ("-0.001", "0.001"):
+        p = Parameters(*RACKET, c)
+        with mpmath.workdps(30):
+            beta = -mpmath.mpf(c) / mpmath.mpf("0.06")
+            quad = mpmath.quad(lambda x, bt=beta: 1 / mpmath.sqrt(x * (x - bt)) - 1 / x,
+                               [mpmath.mpf("0.3"), 1])
+        assert agree(kernel_integral(p, "0.3", dps=25).value, quad, 24)
+        assert abs(kernel_integral_formula(float(beta), 0.3) - float(quad)) < 1e-15
+        arr = kernel_integral_formula(np.array([float(beta)]), np.array([0.3]),
+                                      sqrt=np.sqrt, log=np.log)
+        assert abs(arr[0] - float(quad)) < 1e-15
+        ball = kernel_integral_formula(flint.arb(c) / flint.arb("-0.06"), flint.arb("0.3"),
+                                       sqrt=flint.arb.sqrt, log=flint.arb.log)
+        assert abs(float(ball.mid()) - float(quad)) < 1e-15 and float(ball.rad()) < 1e-14
+
+
 # ------------------------------------------------------------------------------------------
 # Scans of the bounds (against PARI/GP's suprema)
 # ------------------------------------------------------------------------------------------
-def test_scan_racket_theorem_c_negative():
+def test_scan_racket_theorem_c_negative(gp):
     """Racket at Theorem 1's c = -b e^(-2 pi sqrt(ab) - m)/10 = -5.33e-7, u0 = 1/2: all three
     bounds hold with margin. Every sup is the limit at the open lower end u -> |beta|+:
     |h| -> 2.648030 (= h1 + h2 there: 1.386322 + 1.261708) < m = 3.879;
@@ -275,9 +354,12 @@ def test_scan_racket_theorem_c_negative():
     assert agree(s.bound_h1_corrected, b1c, 18)
 
 
-def test_scan_racket_rotating_interior_sup():
+def test_scan_racket_rotating_interior_sup(gp):
     """c = +5.33e-7 (rotating): sup|h| = 1.258912 is interior (u ~ 0.00318), because h1 < 0
-    rises and h2 > 0 falls; |h1| -> 0.376475 and |h2| -> 1.261708 at u -> |beta|+."""
+    rises and h2 > 0 falls; |h1| -> 0.376475 and |h2| -> 1.261708 at u -> |beta|+.
+    Reference: PARI/GP solves h'(u) = 0 (the closed form proven by sympy in paper_checks) and
+    integrates h(u*) = sqrt(ab) int_u*^1 omega + ln u* (40 digits); the scan locates u* by a
+    double-precision Brent search, so the sup agrees to about 16 digits."""
     s = scan_bounds(Parameters(*RACKET, -C_THM), "0.5", grid=9)
     assert s.holds_h and s.holds_h1 and s.holds_h2
     assert s.sup_h.where == "interior" and s.sup_h.attained
@@ -297,7 +379,12 @@ def test_scan_separatrix_sup_is_the_limit_at_zero():
     assert agree(s.sup_h.value, s.sup_h2.value, 15)
 
 
-def test_threshold_b_half_family_holds_from_the_start():
+def _h2_at_0(gp, a, b, u="0") -> mpmath.mpf:
+    """h2(u) = int_u^1 (g(x) - 1)/x dx by PARI/GP (u = 0: the separatrix limit h(0+))."""
+    return _pari_mpf(gp(a, b, 0)(f"intnum(x = {u}, [1, -1/2], (g(x) - 1)/x)"))
+
+
+def test_threshold_b_half_family_holds_from_the_start(gp):
     """b = 0.5, ab from 0.5 to 1000, c per Theorem 1 (negative) and c = 0: |h| <= m holds at
     every grid point, so "ab large enough" is at most 0.5 here (threshold = first grid point).
     sup|h| grows from 1.4967 (ab = 0.5) to 1.7724 (ab = 1000) -> 2 ln 2 + (2 ln 2 - 1) for c < 0;
@@ -315,7 +402,7 @@ def test_threshold_b_half_family_holds_from_the_start():
         assert agree(r.sup, ref, 13) and r.where == where
 
 
-def test_threshold_h2_bound_fails_for_small_ab():
+def test_threshold_h2_bound_fails_for_small_ab(gp):
     """The h2 bound 2 ln 2 is "valid for ab large enough": for b = 0.5, c = 0 it fails at
     ab = 0.02 (sup|h2| = h2(0+) = 1.5827 > 1.3863) and holds from ab = 0.05 (0.9199)."""
     t = threshold_ab("0.5", lambda ab: 0, "0.5", "h2", ["0.01", "0.02", "0.05", "0.1"], grid=5)
@@ -334,7 +421,7 @@ def test_threshold_M_bound_fails_for_very_small_ab():
     assert where == "interior" and agree(t.rows[0].sup, ref, 13)  # 4.1462
 
 
-def test_h2_majorant_needs_a_ge_b_over_2_1_minus_b():
+def test_h2_majorant_needs_a_ge_b_over_2_1_minus_b(gp):
     """The pointwise majorant |g - 1| <= (1-x)^(-1/2) - 1 of the h2 bound holds iff
     1 - b - b/(2a) >= 0 (its slope at x = 0), i.e. a >= b/(2(1-b)): not "ab large" uniformly.
     For b = 0.99, a = 10 (ab = 9.9) it fails, yet the bound |h2| <= 2 ln 2 itself holds there

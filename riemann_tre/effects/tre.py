@@ -32,6 +32,7 @@ from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, alpha_beta
 from riemann_tre.integrals.carlson import BETA, F_arb, carlson_constants, regime
 from riemann_tre.integrals.gfunction import DoubleG, FastPathDeferred
+from riemann_tre.integrals.kernel import M_arb as _M_arb
 from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast, twist_angle
 
 if TYPE_CHECKING:
@@ -267,28 +268,6 @@ def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> PaperBound
         Bound("u_S < exp(-2 pi sqrt(ab) + M(u0))", u < prop_upper, u, prop_upper),
         Bound("u_S in (|c/b|, u0)", absc_b < u < u0_m, u, u0_m),
     )
-
-
-_M_ARB: dict[tuple[Any, ...], flint.arb] = {}
-
-
-def _M_arb(u0: Any) -> flint.arb:
-    """:func:`M` as an Arb ball at the current flint precision (remembered per precision)."""
-    try:
-        key: tuple[Any, ...] | None = (type(u0), u0, flint.ctx.prec)
-        got = _M_ARB.get(key)  # type: ignore[arg-type]
-    except TypeError:
-        key, got = None, None
-    if got is None:
-        two = flint.arb(2)
-        got = 2 * (1 + two.sqrt()).log() / (1 - to_arb(u0)).sqrt() + 2 * two.log()
-        if key is not None:
-            if len(_M_ARB) > 256:
-                _M_ARB.clear()
-            _M_ARB[key] = got
-    return got
-
-
 
 
 # ----------------------------------------------------------------------------------------

@@ -49,6 +49,7 @@ import mpmath
 from riemann_tre.core.precision import working_dps, working_prec
 from riemann_tre.geometry.params import Parameters, alpha_beta
 from riemann_tre.integrals.carlson import F_ball, carlson_constants
+from riemann_tre.integrals.kernel import kernel_integral_of_root
 
 if TYPE_CHECKING:
     import numpy as np
@@ -160,7 +161,7 @@ class DoubleG:
         if r > 1:
             return math.nan, math.nan
         w = math.sqrt(1 - r)
-        K = 2 * math.log((1 + math.sqrt(1 - beta)) / (1 + w))
+        K = kernel_integral_of_root(beta, w)
         dK = -r / (w * (1 + w)) if w > 0 else -math.inf
         return (self.h0() + K - t) / self.sqrt_ab, (dK - 1) / self.sqrt_ab
 
@@ -198,7 +199,7 @@ def F_asymptotic_vectorised(a: np.ndarray, b: np.ndarray, c: np.ndarray, t: np.n
     lb = np.log(np.abs(beta))
     r = np.where(beta == 0, 0.0, np.sign(beta) * np.exp(lb - t))
     w = np.sqrt(1 - r)
-    Kt = 2 * np.log((1 + np.sqrt(1 - beta)) / (1 + w)) - t
+    Kt = kernel_integral_of_root(beta, w, sqrt=np.sqrt, log=np.log) - t
     # u -> 0 (c > 0): K - ln u -> 2 ln(1 + sqrt(1 - beta)) - ln|beta|
     Kt = np.where(np.isneginf(t), 2 * np.log(1 + np.sqrt(1 - beta)) - lb, Kt)
     return (h0 + Kt) / sab, (-r / (w * (1 + w)) - 1) / sab

@@ -69,9 +69,10 @@ def c_max(a: Any, b: Any, dps: int) -> mpmath.mpf:
     r""":math:`b\,e^{-2\pi\sqrt{ab} - M(1/2)}`, the bound of Theorem 1's hypothesis on ``|c|``."""
     from riemann_tre.effects.tre import M
 
+    m = M("0.5", dps=dps + 10).value
     with working_dps(dps + 10):
         a, b = mpmath.mpf(a), mpmath.mpf(b)
-        return b * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(a * b) - M("0.5"))
+        return b * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(a * b) - m)
 
 
 def _c_of(pt: dict[str, float], dps: int) -> Any:
@@ -168,10 +169,10 @@ def _h_margin(pt: dict[str, float], dps: int) -> tuple[Result, str]:
     r = h(p, pt["u"], dps=dps)
     from riemann_tre.effects.tre import M
 
+    m = M("0.5", dps=dps)
     with working_dps(dps):
-        # M(1/2) is rounded once at dps + 10 digits: its error joins h's.
-        err = r.error + abs(M("0.5")) * mpmath.mpf(10) ** -(dps + 9)
-        return Result(M("0.5") - abs(r.value), err, dps, "M(1/2) - |h(u)|", r.rigorous), ""
+        return Result(m.value - abs(r.value), r.error + m.error, dps, "M(1/2) - |h(u)|",
+                      r.rigorous), ""
 
 
 def _twist_psi(cols: dict[str, np.ndarray], dps: int) -> ChunkResult:
