@@ -8,6 +8,7 @@ import mpmath
 
 from riemann_tre.claims import Verdict
 from riemann_tre.mechanics import body as bodies
+from riemann_tre.mechanics.body import ab_from_rounded_moments
 
 from . import REGISTRY, printed
 from ._util import from_symbolic, s
@@ -19,7 +20,7 @@ claim = REGISTRY.claim
        "The column ab of Table 1 is the product of the printed a and b (two decimals).")
 def table1_ab(dps: int) -> Verdict:
     rows, bad = [], []
-    for key, row in bodies.TABLE1.items():
+    for key, row in printed.TABLE1.items():
         prod = row.ab()
         rounded = round(prod, 2)
         ok = rounded == Fraction(row.printed_ab)
@@ -28,7 +29,7 @@ def table1_ab(dps: int) -> Verdict:
         if not ok:
             bad.append(key)
     return Verdict("fails" if bad else "holds", printed="; ".join(
-        f"{k} {r.printed_ab}" for k, r in bodies.TABLE1.items()),
+        f"{k} {r.printed_ab}" for k, r in printed.TABLE1.items()),
         computed="; ".join(rows), digits=None,
         tolerance="exact product of the printed decimals, rounded half-even to 2 decimals",
         details="Exact rational arithmetic on the printed strings." + (
@@ -39,12 +40,12 @@ def table1_ab(dps: int) -> Verdict:
        "The skateboard moments I_x = 0.123, I_y = 0.113, I_z = 0.012 kg m^2 give the "
        "Table 1 values a = 8.82, b = 0.078.")
 def skateboard_moments(dps: int) -> Verdict:
-    sk = bodies.skateboard_from_moments()
+    sk = printed.skateboard_from_moments()
     a, b = sk.a, sk.b
-    row = bodies.TABLE1["skateboard"]
+    row = printed.TABLE1["skateboard"]
     ok_a = round(a, 2) == Fraction(row.a)
     ok_b = round(b, 3) == Fraction(row.b)
-    rng = bodies.ab_from_rounded_moments(*bodies.SKATEBOARD_MOMENTS)
+    rng = ab_from_rounded_moments(*printed.SKATEBOARD_MOMENTS)
     return Verdict(
         "holds" if ok_a and ok_b else "fails",
         printed=f"a = {row.a}, b = {row.b}",
@@ -64,7 +65,7 @@ def skateboard_moments(dps: int) -> Verdict:
        "Table 1 (a = 12.54, b = 0.06, ab = 0.75).")
 def racket_consistency(dps: int) -> Verdict:
     a2, b2 = Fraction(printed.SUP2_RACKET["a"]), Fraction(printed.SUP2_RACKET["b"])
-    t = bodies.TABLE1["racket"]
+    t = printed.TABLE1["racket"]
     ab2 = a2 * b2
     ok = round(ab2, 2) == Fraction(t.printed_ab) and round(a2, 2) == Fraction(t.a)
     return Verdict(
@@ -136,7 +137,7 @@ def c_range(dps: int) -> Verdict:
     monotone = sp.simplify(sp.diff(c, s2)) , sp.simplify(sp.diff(c, x))
     ok = cmin == -b and cmax == a
     # numeric spot check with the physics layer
-    rk = bodies.body("racket")
+    rk = printed.TABLE1["racket"].body()
     cs = [bodies.c_from_momentum(rk, J) for J in ((1, 0, 0), (0, 0, 1), (1, 1, 1))]
     return Verdict("holds" if ok else "fails", printed="-b < c < a",
                    computed=f"min c = {cmin} (J along x), max c = {cmax} (J along z); "
@@ -150,7 +151,7 @@ def c_range(dps: int) -> Verdict:
        "The wing nut of the Dzhanibekov figure (a = 2.92, b = 0.097) is the wing nut of Table 1 "
        "(a = 2.92, b = 0.0972).")
 def wingnut_b(dps: int) -> Verdict:
-    t = bodies.TABLE1["wingnut"]
+    t = printed.TABLE1["wingnut"]
     same = Fraction(printed.FIG_DZH["b"]) == Fraction(t.b)
     rel = abs(Fraction(printed.FIG_DZH["b"]) / Fraction(t.b) - 1)
     return Verdict("holds" if round(Fraction(t.b), 3) == Fraction(printed.FIG_DZH["b"])

@@ -153,11 +153,14 @@ class Registry:
         return [c for c in self if fnmatch.fnmatch(c.id, pattern) or pattern in c.id]
 
     def run(self, dps: int, pattern: str | None = None, progress: bool = False) -> Report:
+        from tqdm.auto import tqdm
+
         claims = self.select(pattern)
         results = []
-        for i, c in enumerate(claims):
-            if progress:
-                _progress(i, len(claims), c.id)
+        bar = tqdm(claims, desc="claims", unit="claim", disable=not progress, file=sys.stderr,
+                   leave=False)
+        for c in bar:
+            bar.set_postfix_str(c.id[:40], refresh=False)
             t0 = time.perf_counter()
             try:
                 v = c.check(dps)
@@ -166,17 +169,8 @@ class Registry:
                 results.append(
                     ClaimResult(c, None, time.perf_counter() - t0, traceback.format_exc())
                 )
-        if progress:
-            _progress(len(claims), len(claims), "done")
-            print(file=sys.stderr)
+        bar.close()
         return Report(dps, results)
-
-
-def _progress(i: int, n: int, label: str) -> None:
-    width = 30
-    filled = int(width * i / max(n, 1))
-    bar = "#" * filled + "-" * (width - filled)
-    print(f"\r[{bar}] {i}/{n} {label[:40]:<40}", end="", file=sys.stderr, flush=True)
 
 
 @dataclass

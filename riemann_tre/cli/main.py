@@ -1,10 +1,15 @@
 """The ``riemann-tre`` command.
 
-Every sub-command takes ``--dps N`` (default 30) and ``--json``. With ``--json`` it prints one
-JSON object on stdout: high-precision numbers as decimal strings with the requested digits,
-complex numbers as ``{"re": ..., "im": ...}``, together with ``dps`` and the error. Bad input
-exits with status 2 and one line on stderr naming the value and what is allowed. Heavy
+Every sub-command takes ``--dps N`` (default 30, at most :data:`~riemann_tre.cli.options.MAX_DPS`)
+and ``--json``. With ``--json`` it prints one JSON object on stdout: high-precision numbers as
+decimal strings with the requested digits, complex numbers as ``{"re": ..., "im": ...}``,
+together with ``a``, ``b``, ``c``, ``dps`` and the error. Bad input exits with status 2 and one
+line on stderr naming the value and what is allowed; nothing is printed on stdout then. Heavy
 libraries (sympy, scipy, matplotlib) are imported only by the commands that need them.
+
+The commands come from one registry (:mod:`riemann_tre.cli.registry`): the library's own
+(:mod:`riemann_tre.cli.commands`, :mod:`riemann_tre.cli.figures`) and the plug-ins of the
+entry-point group ``riemann_tre.commands`` (``check`` and ``figures`` from ``paper_checks``).
 """
 
 from __future__ import annotations
@@ -12,11 +17,12 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from collections.abc import Callable, Sequence
-from typing import Any, NoReturn
+from collections.abc import Sequence
+from typing import NoReturn
 
+from riemann_tre.cli import options
+from riemann_tre.cli.registry import REGISTRY, CommandRegistry
 from riemann_tre.core.errors import RiemannTREError
-from riemann_tre.core.precision import MIN_DPS
 
 
 class UsageError(Exception):
@@ -24,169 +30,84 @@ class UsageError(Exception):
 
 
 class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line with status 2 and for which every token
+    that starts like a negative number (``-1``, ``-1e-12``, ``-.5``) is a value: no option of
+    ``riemann-tre`` looks like a number, so nothing is ambiguous (argparse's own rule, with
+    its pattern widened from ``-1`` and ``-.5`` to every numeric spelling)."""
+
+    def __init__(self, *args: object, **kwargs: object) -> None:
+        super().__init__(*args, **kwargs)  # type: ignore[arg-type]
+        self._negative_number_matcher = options.NEGATIVE_NUMBER
+
     def error(self, message: str) -> NoReturn:  # one line, status 2, no usage dump
         raise UsageError(f"{self.prog}: {message}")
 
 
-def _dps(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        msg = f"--dps must be an integer >= {MIN_DPS}, got {text!r}"
-        raise argparse.ArgumentTypeError(msg) from None
-    if v < MIN_DPS:
-        raise argparse.ArgumentTypeError(f"--dps must be an integer >= {MIN_DPS}, got {v}")
-    return v
-
-
-def _number(text: str) -> str:
-    """A real number kept as its exact decimal text."""
-    import mpmath
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
 
     try:
-        v = mpmath.mpf(text)
-    except (ValueError, TypeError):
-        raise argparse.ArgumentTypeError(f"expected a real number, got {text!r}") from None
-    if not mpmath.isfinite(v):
-        raise argparse.ArgumentTypeError(f"expected a finite real number, got {text!r}")
-    return text.strip()
+        return version("riemann_tre")
+    except PackageNotFoundError:  # pragma: no cover - running from a source tree
+        return "unknown"
 
 
-Handler = Callable[[argparse.Namespace], tuple[dict[str, Any], str]]
-COMMANDS: dict[str, tuple[Callable[[argparse.ArgumentParser], None], Handler, str]] = {}
+def commands() -> CommandRegistry:
+    """The registry with the built-in commands and the installed plug-ins loaded."""
+    from riemann_tre.cli import commands as _commands  # noqa: F401  (register on import)
+    from riemann_tre.cli import figures as _figures  # noqa: F401
 
-
-def command(name: str, help: str) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
-    """Register ``configure`` (adds arguments) under ``name``; its ``.run`` is the handler."""
-
-    def deco(configure: Callable[..., Any]) -> Callable[..., Any]:
-        COMMANDS[name] = (configure, lambda ns: configure.run(ns), help)  # type: ignore[attr-defined]
-        return configure
-
-    return deco
-
-
-def _abc(sp: argparse.ArgumentParser, c_required: bool = True) -> None:
-    sp.add_argument("--a", type=_number, required=True, help="a = I_y/I_z - 1 > 0")
-    sp.add_argument("--b", type=_number, required=True, help="b = 1 - I_y/I_x in (0, 1)")
-    sp.add_argument("--c", type=_number, required=c_required, default="0",
-                    help="c = 2 I_y H / J^2 - 1 in (-b, a)")
-
-
-def _params(ns: argparse.Namespace) -> Any:
-    from riemann_tre.geometry.params import Parameters
-
-    return Parameters(ns.a, ns.b, ns.c)
-
-
-def _table(rows: Sequence[tuple[str, Any]]) -> str:
-    width = max(len(k) for k, _ in rows)
-    return "\n".join(f"{k.ljust(width)}  {v}" for k, v in rows)
-
-
-def _flatten(d: dict[str, Any]) -> list[tuple[str, Any]]:
-    out = []
-    for k, v in d.items():
-        if isinstance(v, dict) and set(v) == {"re", "im"}:
-            im = v["im"]
-            sign, mag = ("-", im[1:]) if im.startswith("-") else ("+", im)
-            out.append((k, f"{v['re']} {sign} {mag}j"))
-        elif isinstance(v, dict | list):
-            out.append((k, json.dumps(v)))
-        else:
-            out.append((k, v))
-    return out
-
-
-# --- commands ------------------------------------------------------------------------------
-@command("F", "F(u) = int_u^1 omega (Eq. 5), by Carlson/Arb")
-def _cmd_F(sp: argparse.ArgumentParser) -> None:
-    _abc(sp)
-    sp.add_argument("--u", type=_number, required=True, help="max(0, beta) <= u <= 1")
-
-
-def _run_F(ns: argparse.Namespace) -> tuple[dict[str, Any], str]:
-    from riemann_tre.integrals.carlson import F
-
-    r = F(_params(ns), ns.u, dps=ns.dps)
-    d = {"quantity": "F(u)", "a": ns.a, "b": ns.b, "c": ns.c, "u": ns.u, **r.to_json()}
-    return d, _table(_flatten(d))
-
-
-_cmd_F.run = _run_F  # type: ignore[attr-defined]
-
-
-@command("dphi", "Delta phi(eps) = F(sin^2 eps) (Eq. 2 = Eq. 3)")
-def _cmd_dphi(sp: argparse.ArgumentParser) -> None:
-    _abc(sp)
-    sp.add_argument("--eps", type=_number, required=True, help="twist defect in [0, pi/2]")
-
-
-def _run_dphi(ns: argparse.Namespace) -> tuple[dict[str, Any], str]:
-    from riemann_tre.effects.deltaphi import delta_phi
-
-    r = delta_phi(_params(ns), ns.eps, dps=ns.dps)
-    d = {"quantity": "Delta phi(eps)", "a": ns.a, "b": ns.b, "c": ns.c, "eps": ns.eps,
-         **r.to_json()}
-    return d, _table(_flatten(d))
-
-
-_cmd_dphi.run = _run_dphi  # type: ignore[attr-defined]
+    REGISTRY.load_plugins()
+    return REGISTRY
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="riemann-tre", description=__doc__.splitlines()[0])
+    """The parser of ``riemann-tre`` with one sub-parser per registered command."""
+    parser = _Parser(prog="riemann-tre", description=(__doc__ or "").splitlines()[0])
+    parser.add_argument("--version", action="version", version=f"riemann-tre {_version()}",
+                        help="print the version and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    for name, (configure, _, help_text) in COMMANDS.items():
-        sp = sub.add_parser(name, help=help_text, description=help_text)
-        sp.add_argument("--dps", type=_dps, default=30, help="decimal digits (default 30)")
-        sp.add_argument("--json", action="store_true", help="one JSON object on stdout")
-        configure(sp)
+    for cmd in commands():
+        sp = sub.add_parser(cmd.name, help=cmd.help, description=cmd.help)
+        sp.add_argument("--dps", type=options.dps, default=30,
+                        help=f"decimal digits of the results (default 30, at most "
+                             f"{options.MAX_DPS})")
+        sp.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+        cmd.configure(sp)
     return parser
 
 
-def _register_more() -> None:
-    # Commands defined in other modules register themselves on import.
-    from riemann_tre.cli import commands, figures  # noqa: F401
-
-
-def _join_negative_values(argv: Sequence[str]) -> list[str]:
-    """``--c -1e-12`` -> ``--c=-1e-12``: argparse takes ``-1e-12`` for an option otherwise."""
-    out: list[str] = []
-    for tok in argv:
-        if out and out[-1].startswith("--") and "=" not in out[-1] and tok.startswith("-"):
-            try:
-                float(tok)
-            except ValueError:
-                pass
-            else:
-                out[-1] = f"{out[-1]}={tok}"
-                continue
-        out.append(tok)
-    return out
-
-
 def main(argv: Sequence[str] | None = None) -> int:
-    _register_more()
+    """Run ``riemann-tre`` with ``argv`` (default ``sys.argv[1:]``); return the exit status."""
     parser = build_parser()
-    argv = _join_negative_values(sys.argv[1:] if argv is None else argv)
+    args = list(sys.argv[1:] if argv is None else argv)
+    name = ""
     try:
-        ns = parser.parse_args(argv)
+        ns = parser.parse_args(args)
         if ns.command is None:
-            parser.print_help()
+            parser.print_help(sys.stderr)
             return 2
-        _, handler, _ = COMMANDS[ns.command]
-        data, text = handler(ns)
+        name = ns.command
+        out = REGISTRY[name].run(ns)
     except UsageError as exc:
         print(str(exc), file=sys.stderr)
         return 2
     except RiemannTREError as exc:
-        print(f"riemann-tre {getattr(ns, 'command', '')}: {exc}", file=sys.stderr)
+        print(f"riemann-tre {name}: {_one_line(exc)}", file=sys.stderr)
         return 2
-    code = int(data.pop("_exit", 0))
-    raw = data.pop("_text", None)  # a command that formats its own output (check)
-    print(raw if raw is not None else (json.dumps(data, indent=2) if ns.json else text))
-    return code
+    except OSError as exc:  # --out into a folder that cannot be written, ...
+        print(f"riemann-tre {name}: {exc.strerror or exc}: {exc.filename or ''}".rstrip(": "),
+              file=sys.stderr)
+        return 2
+    if out.preformatted:
+        print(out.text)
+    else:
+        print(json.dumps(out.data, indent=2) if ns.json else out.text)
+    return out.exit_code
+
+
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split())
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -53,7 +53,7 @@ from riemann_tre.core.errors import ParameterError
 from riemann_tre.effects.tre import twist_defect
 from riemann_tre.figures import plotting as _plotting  # noqa: F401  (selects the Agg backend when headless)
 from riemann_tre.geometry.params import Parameters
-from riemann_tre.mechanics.body import TABLE1, Body
+from riemann_tre.mechanics.body import Body, body_names
 from riemann_tre.mechanics.body import body as _body_by_name
 from riemann_tre.mechanics.euler import integrate_body
 
@@ -146,7 +146,8 @@ def _resolve_body(body: str | Body) -> Body:
     if isinstance(body, Body):
         return body
     if not isinstance(body, str):
-        raise ParameterError(f"body must be a name ({', '.join(TABLE1)}) or a Body, got {body!r}")
+        raise ParameterError(f"body must be a name ({', '.join(body_names())}) or a Body, "
+                             f"got {body!r}")
     return _body_by_name(body)
 
 

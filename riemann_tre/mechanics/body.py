@@ -22,16 +22,15 @@ Every number is kept exact (:class:`fractions.Fraction`; decimal strings such as
 mean exactly 123/1000), so ``a``, ``b`` and ``c`` are exact rationals and the high-precision
 layers see the value the user typed, not the nearest double.
 
-Table 1 of the paper is reproduced *as printed* in :data:`TABLE1`; the skateboard moments of
-Sup. Sec. I are :data:`SKATEBOARD_MOMENTS`. The two are not consistent with each other (the
-moments give :math:`a = 101/12 \approx 8.417`, :math:`b = 10/123 \approx 0.0813`, Table 1
-prints 8.82 and 0.078); nothing here reconciles them.
+Named bodies (``body("racket")``) come from catalogues that other distributions install
+through the entry-point group :data:`BODIES_GROUP`: the library holds no printed data (Table 1
+of the paper and the skateboard moments of Sup. Sec. I live in ``paper_checks.printed``).
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 from decimal import Decimal
 from fractions import Fraction
 from numbers import Rational
@@ -43,17 +42,16 @@ from riemann_tre.core.errors import ParameterError
 from riemann_tre.geometry.params import Parameters
 
 __all__ = [
-    "SKATEBOARD_MOMENTS",
-    "TABLE1",
+    "BODIES_GROUP",
     "Body",
-    "TableRow",
+    "BodyCatalogue",
     "ab_from_rounded_moments",
     "body",
+    "body_names",
     "c_from_energy",
     "c_from_momentum",
     "c_from_omega",
     "exact",
-    "skateboard_from_moments",
 ]
 
 AXIS_LABELS = ("x", "y", "z")
@@ -399,65 +397,70 @@ def c_from_omega(body: Body, Wvec: Sequence[Any]) -> Fraction:
     return c_from_momentum(body, body.from_principal(J))
 
 
-# Table 1 ----------------------------------------------------------------------------------------
+# Named bodies -----------------------------------------------------------------------------------
+#: Entry-point group of body catalogues; each entry point loads to a :class:`BodyCatalogue`.
+BODIES_GROUP = "riemann_tre.bodies"
+
+
 @dataclass(frozen=True)
-class TableRow:
-    """One row of Table 1 of the paper, as printed (decimal strings)."""
+class BodyCatalogue:
+    """Named bodies provided by a distribution (entry-point group :data:`BODIES_GROUP`).
 
-    key: str
-    printed_name: str
-    a: str
-    b: str
-    printed_ab: str
-    source: str = "Table 1"
+    Attributes
+    ----------
+    bodies : mapping of str to callable
+        Canonical name -> a function of no argument returning the :class:`Body`.
+    aliases : mapping of str to str
+        Other spellings -> canonical name.
+    """
 
-    def body(self) -> Body:
-        """The body with the printed ``a`` and ``b`` (:meth:`Body.from_ab`)."""
-        return Body.from_ab(self.a, self.b, name=self.key)
-
-    def ab(self) -> Fraction:
-        """The exact product of the printed ``a`` and ``b`` (to compare with ``printed_ab``)."""
-        return exact(self.a) * exact(self.b)
+    bodies: Mapping[str, Callable[[], Body]]
+    aliases: Mapping[str, str] = field(default_factory=dict)
 
 
-#: Table 1 of the paper, rows in printed order.
-TABLE1: dict[str, TableRow] = {
-    r.key: r
-    for r in (
-        TableRow("racket", "Racket", "12.54", "0.06", "0.75"),
-        TableRow("book", "Book", "1.11", "0.31", "0.34"),
-        TableRow("phone", "Mobile phone", "2.97", "0.198", "0.59"),
-        TableRow("wingnut", "Wing nut", "2.92", "0.0972", "0.28"),
-        TableRow("skateboard", "Skate board", "8.82", "0.078", "0.69"),
-    )
-}
+def _key(name: str) -> str:
+    return str(name).strip().lower().replace(" ", "").replace("_", "").replace("-", "")
 
-#: (I_x, I_y, I_z) of the skateboard in kg m^2, Sup. Sec. I (as printed).
-SKATEBOARD_MOMENTS: tuple[str, str, str] = ("0.123", "0.113", "0.012")
+
+def _catalogues() -> list[BodyCatalogue]:
+    from importlib.metadata import entry_points
+
+    out = []
+    for ep in sorted(entry_points(group=BODIES_GROUP), key=lambda e: e.name):
+        cat = ep.load()
+        if not isinstance(cat, BodyCatalogue):
+            raise TypeError(f"entry point {ep.name} = {ep.value!r} of group {BODIES_GROUP!r} "
+                            "is not a riemann_tre.mechanics.body.BodyCatalogue")
+        out.append(cat)
+    return out
+
+
+def body_names() -> list[str]:
+    """The canonical names of the installed named bodies, in catalogue order."""
+    return [n for cat in _catalogues() for n in cat.bodies]
 
 
 def body(name: str) -> Body:
-    """The body of a row of Table 1 (printed ``a`` and ``b``), by key.
+    """The named body ``name`` of an installed catalogue (case, blanks, ``_`` and ``-``
+    ignored).
 
-    Allowed names: ``racket``, ``book``, ``phone``, ``wingnut``, ``skateboard``. The skateboard
-    from its moments of Sup. Sec. I is :func:`skateboard_from_moments` (a different body).
+    With ``paper_checks`` installed the names are the rows of Table 1 of the paper:
+    ``racket``, ``book``, ``phone``, ``wingnut``, ``skateboard`` (printed ``a`` and ``b``).
 
     Raises
     ------
     ParameterError
         An unknown name; the message lists the allowed ones.
     """
-    key = str(name).strip().lower().replace(" ", "").replace("_", "").replace("-", "")
-    aliases = {"mobilephone": "phone", "skate": "skateboard", "tennisracket": "racket"}
-    key = aliases.get(key, key)
-    if key not in TABLE1:
-        raise ParameterError(f"unknown body {name!r}; allowed: {', '.join(TABLE1)}")
-    return TABLE1[key].body()
-
-
-def skateboard_from_moments() -> Body:
-    """The skateboard of Sup. Sec. I from :data:`SKATEBOARD_MOMENTS` (a = 101/12, b = 10/123)."""
-    return Body.from_moments(*SKATEBOARD_MOMENTS, name="skateboard (Sup. Sec. I moments)")
+    key = _key(name)
+    cats = _catalogues()
+    for cat in cats:
+        table = {_key(n): f for n, f in cat.bodies.items()}
+        k = {_key(a): _key(t) for a, t in cat.aliases.items()}.get(key, key)
+        if k in table:
+            return table[k]()
+    allowed = ", ".join(n for cat in cats for n in cat.bodies) or "(no body catalogue installed)"
+    raise ParameterError(f"unknown body {name!r}; allowed: {allowed}")
 
 
 def _half_ulp(s: str) -> Fraction:
@@ -494,7 +497,9 @@ def ab_from_rounded_moments(
 
     Examples
     --------
-    >>> r = ab_from_rounded_moments(*SKATEBOARD_MOMENTS)
+    The skateboard moments printed in Sup. Sec. I of the paper:
+
+    >>> r = ab_from_rounded_moments("0.123", "0.113", "0.012")
     >>> [round(float(v), 4) for v in r["a"]], [round(float(v), 4) for v in r["b"]]
     ([8.0, 8.8696], [0.0735, 0.0891])
     """
