@@ -13,6 +13,7 @@ that use them.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import dis
 import inspect
 import os
@@ -186,5 +187,10 @@ def twist_bounds(p: Any, sol: Any, dps: int) -> dict[str, dict[str, Any]]:
 
     with working_dps(dps):
         rows = paper_bounds(p, sol.u.value, sol.epsilon.value, "0.5")
-    return {k: {kk: (json_number(vv, 12) if isinstance(vv, mpmath.mpf) else vv)
-                for kk, vv in v.items()} for k, v in rows.items()}
+    out = {}
+    for k in rows:
+        row = rows[k]
+        fields = row if isinstance(row, dict) else dataclasses.asdict(row)  # dict or Bound
+        out[k] = {kk: (json_number(vv, 12) if isinstance(vv, mpmath.mpf) else vv)
+                  for kk, vv in fields.items()}
+    return out

@@ -10,19 +10,24 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from paper_checks.printed import (
+    SKATEBOARD_MOMENTS,
+    TABLE1,
+    TABLE1_BODIES,
+    skateboard_from_moments,
+)
 from riemann_tre import ParameterError, Parameters
 from riemann_tre.mechanics import body as bodymod
 from riemann_tre.mechanics.body import (
-    SKATEBOARD_MOMENTS,
-    TABLE1,
     Body,
+    BodyCatalogue,
     ab_from_rounded_moments,
     body,
+    body_names,
     c_from_energy,
     c_from_momentum,
     c_from_omega,
     exact,
-    skateboard_from_moments,
 )
 
 pos_rational = st.fractions(min_value=Fraction(1, 100), max_value=100, max_denominator=1000)
@@ -30,9 +35,18 @@ pos_rational = st.fractions(min_value=Fraction(1, 100), max_value=100, max_denom
 
 def test_all_is_pinned():
     assert sorted(bodymod.__all__) == sorted(
-        ["SKATEBOARD_MOMENTS", "TABLE1", "Body", "TableRow", "ab_from_rounded_moments", "body",
-         "c_from_energy", "c_from_momentum", "c_from_omega", "exact", "skateboard_from_moments"]
+        ["BODIES_GROUP", "Body", "BodyCatalogue", "ab_from_rounded_moments", "body",
+         "body_names", "c_from_energy", "c_from_momentum", "c_from_omega", "exact"]
     )
+
+
+def test_the_library_holds_no_printed_table():
+    # Table 1 and the skateboard moments are paper knowledge (paper_checks.printed).
+    import inspect
+
+    src = inspect.getsource(bodymod)
+    for printed in ("12.54", "0.0972", "2.97", "TABLE1", "SKATEBOARD", "TableRow"):
+        assert printed not in src
 
 
 def test_exact_conversions():
@@ -181,6 +195,42 @@ def test_body_names_and_parameters_are_exact():
     assert body("Mobile phone").name == "phone"
     with pytest.raises(ParameterError, match="racket, book, phone, wingnut, skateboard"):
         body("frisbee")
+
+
+def test_named_bodies_come_from_the_installed_entry_point():
+    # pyproject.toml: [project.entry-points."riemann_tre.bodies"] table1 = ...TABLE1_BODIES
+    from importlib.metadata import entry_points
+
+    (ep,) = [e for e in entry_points(group=bodymod.BODIES_GROUP) if e.name == "table1"]
+    assert ep.load() is TABLE1_BODIES
+    assert body_names() == ["racket", "book", "phone", "wingnut", "skateboard"]
+    assert body(" Tennis-Racket ").name == "racket"  # alias, case and separators ignored
+
+
+class _EP:
+    def __init__(self, name, obj):
+        self.name, self.value, self._obj = name, f"fake:{name}", obj
+
+    def load(self):
+        return self._obj
+
+
+def test_body_catalogues_are_merged_and_checked(monkeypatch):
+    import importlib.metadata as md
+
+    spoon = BodyCatalogue({"spoon": lambda: Body.from_moments(3, 2, 1, name="spoon")},
+                          {"teaspoon": "spoon"})
+    monkeypatch.setattr(md, "entry_points", lambda group: [_EP("a", spoon)])
+    assert body_names() == ["spoon"]
+    assert body("TeaSpoon").moments == (3, 2, 1)
+    with pytest.raises(ParameterError, match="unknown body 'racket'; allowed: spoon"):
+        body("racket")
+    monkeypatch.setattr(md, "entry_points", lambda group: [])
+    with pytest.raises(ParameterError, match="no body catalogue installed"):
+        body("racket")
+    monkeypatch.setattr(md, "entry_points", lambda group: [_EP("bad", {"spoon": 1})])
+    with pytest.raises(TypeError, match="not a riemann_tre.mechanics.body.BodyCatalogue"):
+        body("spoon")
 
 
 def test_c_from_energy_known_values():

@@ -45,6 +45,12 @@ def _err(x: Any) -> str:
     return str(mpmath.nstr(x, 3))
 
 
+def _value(x: Any) -> Any:
+    """The number of a :class:`~riemann_tre.core.result.Result` or a bare number (both occur
+    until the branch that returns Results everywhere is merged)."""
+    return getattr(x, "value", x)
+
+
 def _out(d: dict[str, Any], units: dict[str, str] | None = None,
          hide: tuple[str, ...] = ()) -> Output:
     """The JSON object ``d`` (with its ``units``) and its table without the keys ``hide``."""
@@ -199,7 +205,7 @@ def run_flip(ns: argparse.Namespace) -> Output:
         turns = r.value / (2 * mpmath.pi)
         L = log_constant(ns.a, ns.b, dps=ns.dps)
         d = {**abc(ns), "dphi": _num(r.value, ns.dps), "error": _err(r.error),
-             "approx": _num(paper_approximation(p, dps=ns.dps), ns.dps),
+             "approx": _num(_value(paper_approximation(p, dps=ns.dps)), ns.dps),
              "turns": _num(turns, ns.dps), "L": _num(L.value, ns.dps), "dps": ns.dps}
     d["approx_formula"] = "(ln(4b/c) + 2 ln 2)/sqrt(ab) (Sup. Sec. IV and VI)"
     return _out(d, {"dphi": RAD, "error": RAD, "approx": RAD}, hide=HIDE)

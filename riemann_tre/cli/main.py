@@ -22,7 +22,7 @@ from typing import NoReturn
 
 from riemann_tre.cli import options
 from riemann_tre.cli.registry import REGISTRY, CommandRegistry
-from riemann_tre.core.errors import RiemannTREError
+from riemann_tre.core.errors import PrecisionError, RiemannTREError
 
 
 class UsageError(Exception):
@@ -83,7 +83,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     name = ""
     try:
-        ns = parser.parse_args(args)
+        try:
+            ns = parser.parse_args(args)
+        except SystemExit as exc:  # --help, --version: argparse printed and exits
+            return exc.code if isinstance(exc.code, int) else 0
         if ns.command is None:
             parser.print_help(sys.stderr)
             return 2
@@ -92,12 +95,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     except UsageError as exc:
         print(str(exc), file=sys.stderr)
         return 2
+    except PrecisionError as exc:
+        more = min(options.MAX_DPS, 2 * ns.dps)
+        hint = (f"; retry with a higher --dps (e.g. --dps {more})" if more > ns.dps else "")
+        print(f"riemann-tre {name}: {_one_line(exc)}{hint}", file=sys.stderr)
+        return 2
     except RiemannTREError as exc:
         print(f"riemann-tre {name}: {_one_line(exc)}", file=sys.stderr)
         return 2
     except OSError as exc:  # --out into a folder that cannot be written, ...
-        print(f"riemann-tre {name}: {exc.strerror or exc}: {exc.filename or ''}".rstrip(": "),
-              file=sys.stderr)
+        where = f"cannot write {exc.filename}: " if exc.filename else ""
+        print(f"riemann-tre {name}: {where}{exc.strerror or _one_line(exc)}", file=sys.stderr)
         return 2
     if out.preformatted:
         print(out.text)

@@ -32,6 +32,16 @@ def _err(x: Any) -> str:
     return str(mpmath.nstr(x, 3))
 
 
+def _field(out: Any, name: str) -> Any:
+    """``out[name]`` of a dict result, ``out.name`` of a named one (``None`` when absent).
+
+    The loops return dicts today and named dataclasses (``ULoop``, ``CLoop``) on the branch
+    that names the results; both are read the same way until the merge."""
+    if isinstance(out, dict):
+        return out.get(name)
+    return getattr(out, name, None)
+
+
 def _out(d: dict[str, Any]) -> Output:
     return Output(d, table(flatten({k: v for k, v in d.items() if k not in ABC})))
 
@@ -171,20 +181,20 @@ def run_monodromy(ns: argparse.Namespace) -> Output:
             raise ParameterError("--loop u needs --radius R (0 < R < min(1, |alpha|))")
         out = u_loop(p, ns.radius, turns=ns.turns, dps=ns.dps)
         d |= {"loop": "u", "radius": ns.radius, "turns": ns.turns,
-              "jump": _num(out["jump"], ns.dps), "end_sheet": out["end_sheet"],
-              "error": _err(out["error"])}
-        if "period" in out:
-            d["period"] = _num(out["period"], ns.dps)
-            d["difference"] = _num(out["difference"], 5)
-            d["log_return"] = _num(out["log_return"], 5)
-        elif "closed_form" in out:
-            d["closed_form"] = _num(out["closed_form"], ns.dps)
-            d["difference"] = _num(out["difference"], 5)
+              "jump": _num(_field(out, "jump"), ns.dps), "end_sheet": _field(out, "end_sheet"),
+              "error": _err(_field(out, "error"))}
+        if _field(out, "period") is not None:
+            d["period"] = _num(_field(out, "period"), ns.dps)
+            d["difference"] = _num(_field(out, "difference"), 5)
+            d["log_return"] = _num(_field(out, "log_return"), 5)
+        elif _field(out, "closed_form") is not None:
+            d["closed_form"] = _num(_field(out, "closed_form"), ns.dps)
+            d["difference"] = _num(_field(out, "difference"), 5)
     else:
-        out = c_loop(p, steps=ns.steps, dps=ns.dps, radius=ns.radius)
-        d |= {"loop": "c", "matrix": out["matrix"], "predicted": out["predicted"],
-              "residual": _err(out["residual"]),
-              "intersection_sigma_delta": out["intersection_sigma_delta"],
-              "max_step": _err(out["max_step"])}
+        cl = c_loop(p, steps=ns.steps, dps=ns.dps, radius=ns.radius)
+        d |= {"loop": "c", "matrix": _field(cl, "matrix"), "predicted": _field(cl, "predicted"),
+              "residual": _err(_field(cl, "residual")),
+              "intersection_sigma_delta": _field(cl, "intersection_sigma_delta"),
+              "max_step": _err(_field(cl, "max_step"))}
     d["dps"] = ns.dps
     return _out(d)
