@@ -92,3 +92,260 @@ def test_hbound_keys(capsys):
     for k in ("max_h", "max_h1", "max_h2", "u_h", "M", "bound_h1", "bound_h2", "holds"):
         assert k in d
     assert d["M"].startswith("3.8791953")  # 2 sqrt2 ln(1 + sqrt2) + 2 ln 2
+
+
+# --- negative values: argparse reads them (no hand-written joining of tokens) -----------------
+def test_negative_components_of_omega(capsys):
+    # Known answer: J = I * Omega = (-3, 2, -3); c = I_y sum J_k^2/I_k / |J|^2 - 1
+    # = 2 (3 + 2 + 9)/22 - 1 = 3/11 (exact).
+    assert main(["body", "--inertia", "3", "2", "1", "--omega", "-1", "1", "-3", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["c"].startswith("0.27272727272727272727")
+    # Omega -> -Omega and a reflection Omega_x -> -Omega_x are symmetries of Euler's
+    # equations: the same c and the same period (an identity, not a snapshot).
+    assert main(["body", "--inertia", "3", "2", "1", "--omega", "1", "-1", "3", "--json"]) == 0
+    e = json.loads(capsys.readouterr().out)
+    assert main(["body", "--inertia", "3", "2", "1", "--omega", "1", "1", "-3", "--json"]) == 0
+    f = json.loads(capsys.readouterr().out)
+    assert d["c"] == e["c"] == f["c"] and d["period"] == e["period"] == f["period"]
+    assert d["units"]["period"] == "s" and d["units"]["dphi"] == "rad"
+
+
+@pytest.mark.parametrize("spelling", [["--c", "-1e-12"], ["--c=-1e-12"], ["--c", "-1E-12"],
+                                      ["--c", "-0.000000000001"], ["--c", "-.000000000001"]])
+def test_every_spelling_of_a_negative_c(capsys, spelling):
+    assert main(["F", "--a", "20", "--b", "0.5", *spelling, "--u", "0.5", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert mpmath_equal(d["c"], "-1e-12")
+
+
+def mpmath_equal(x: str, y: str) -> bool:
+    from fractions import Fraction
+
+    return Fraction(x) == Fraction(y)
+
+
+def test_no_hand_written_argv_rewriting():
+    import riemann_tre.cli.main as m
+
+    assert not hasattr(m, "_join_negative_values")
+
+
+# --- malformed numbers, limits: exit 2 and one line --------------------------------------------
+BASE_F = ["F", "--a", "12.54", "--b", "0.06", "--c", "-0.001", "--u", "0.3"]
+
+
+@pytest.mark.parametrize("args,fragment", [
+    (["F", "--a", "1_000", "--b", "0.06", "--c", "0", "--u", "0.5"], "no '_'"),
+    (["F", "--a", "１２", "--b", "0.06", "--c", "0", "--u", "0.5"], "ASCII digits"),
+    (["F", "--a", "١٢", "--b", "0.06", "--c", "0", "--u", "0.5"], "ASCII digits"),  # Arabic-Indic
+    (["F", "--a", "12", "--b", "0.06", "--c", "-1_0e-3", "--u", "0.5"], "no '_'"),
+    (["F", "--a", "12", "--b", "0.06", "--c", "-inf", "--u", "0.5"], "finite"),
+    (["F", "--a", "nan", "--b", "0.06", "--c", "0", "--u", "0.5"], "finite"),
+    (["F", "--a", "12", "--b", "0.06", "--c", "0", "--u", "0x1"], "expected a real number"),
+    (["F", "--a", "12", "--b", "1/0", "--c", "0", "--u", "0.5"], "non-zero denominator"),
+    (["F", "--a", "1e1001", "--b", "0.06", "--c", "0", "--u", "0.5"], "exponent of at most"),
+    (["F", "--a", "1" * 1200, "--b", "0.06", "--c", "0", "--u", "0.5"], "at most 1100"),
+    ([*BASE_F, "--dps", "1001"], "[5, 1000]"),
+    ([*BASE_F, "--dps", "4300"], "[5, 1000]"),
+    ([*BASE_F, "--dps", "99999999999999999999"], "[5, 1000]"),
+    ([*BASE_F, "--dps", "1_0"], "[5, 1000]"),
+    ([*BASE_F, "--dps", "３０"], "[5, 1000]"),
+    ([*BASE_F, "--dps", "30.0"], "[5, 1000]"),
+    (["body", ""], "must not be empty"),
+    (["body", "--inertia", "1e-99999999", "2", "3"], "exponent of at most 1000"),
+    (["monodromy", "--a", "12.54", "--b", "0.06", "--c", "0.001", "--loop", "c", "--steps", "0"],
+     "--steps must be an integer in [1, 256]"),
+    (["monodromy", "--a", "12.54", "--b", "0.06", "--c", "0.001", "--loop", "c", "--steps",
+      "-1"], "--steps must be an integer in [1, 256], got -1"),
+    (["monodromy", "--a", "12.54", "--b", "0.06", "--c", "0.001", "--radius", "0.3", "--turns",
+      "0"], "--turns must be an integer in [1, 10]"),
+    (["monodromy", "--a", "12.54", "--b", "0.06", "--c", "0.001", "--radius", "0.3", "--turns",
+      "1000"], "--turns must be an integer in [1, 10]"),
+    (["hbound", "--a", "12.54", "--b", "0.06", "--c", "-5e-7", "--grid", "1000000"],
+     "--grid must be an integer in [3, 2000]"),
+    (["check", "--select", "no-such-claim"], "matches no claim"),
+    (["animate", "--frames", "100000"], "--frames must be an integer in [2, 600]"),
+    (["F", "--a", "1", "--b", "0.5", "--c", "0", "--u", "0.5", "--unknown", "3"],
+     "unrecognized arguments"),
+    (["nonesuch"], "invalid choice"),
+])
+def test_malformed_input_is_one_line_with_status_2(capsys, args, fragment):
+    assert main(args) == 2
+    out = capsys.readouterr()
+    assert out.out == ""
+    lines = out.err.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], out.err
+
+
+@pytest.mark.parametrize("cmd", ["check", "figures", "animate"])
+def test_out_into_a_folder_that_cannot_be_written(capsys, tmp_path, cmd):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    target = blocker / "sub"  # a folder below a regular file: cannot be created
+    args = {"check": ["check", "--select", "table1.ab", "--out", str(target)],
+            "figures": ["figures", "--select", "fig2", "--out", str(target)],
+            "animate": ["animate", "--frames", "2", "--out", str(target / "a.gif")]}[cmd]
+    assert main(args) == 2
+    out = capsys.readouterr()
+    assert out.out == "" and len(out.err.strip().splitlines()) == 1
+    assert "cannot write" in out.err and not target.exists()
+
+
+def test_u_next_to_one_is_computed_or_refused_in_one_line(capsys):
+    # 1 - u = 1e-50: F(u) ~ c (1 - u)^(1/2) is tiny; computing it must not crash.
+    u = "0." + "9" * 50
+    code = main(["F", "--a", "12.54", "--b", "0.06", "--c", "-0.001", "--u", u, "--json"])
+    out = capsys.readouterr()
+    assert code in (0, 2) and "Traceback" not in out.err
+    if code == 2:
+        assert "--dps" in out.err and out.out == ""
+
+
+def test_version_and_help(capsys):
+    from riemann_tre.cli.main import _version
+
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out.strip() == f"riemann-tre {_version()}"
+    assert main(["F", "--help"]) == 0
+    assert "--dps" in capsys.readouterr().out
+
+
+def test_every_option_has_help():
+    import argparse
+
+    from riemann_tre.cli.main import build_parser
+
+    parser = build_parser()
+    (sub,) = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+    assert len(sub.choices) >= 13
+    for name, sp in sub.choices.items():
+        for action in sp._actions:
+            assert action.help, f"riemann-tre {name} {action.option_strings or action.dest}"
+    for opt, (lo, hi) in __import__("riemann_tre.cli.options").cli.options.LIMITS.items():
+        helps = [a.help for sp in sub.choices.values() for a in sp._actions
+                 if opt in a.option_strings]
+        assert helps and all(f"[{lo}, {hi}]" in h for h in helps), opt
+
+
+# --- what the JSON output carries --------------------------------------------------------------
+ABC_CASES = [
+    ["F", "--a", "12.54", "--b", "0.06", "--c", "-0.001", "--u", "0.3"],
+    ["dphi", "--a", "12.54", "--b", "0.06", "--c", "-0.001", "--eps", "0.3"],
+    ["twist", "--a", "12.54", "--b", "0.06", "--c", "-0.001"],
+    ["flip", "--a", "2.92", "--b", "0.097", "--c", "1e-8"],
+    ["monster", "--a", "8.82", "--b", "0.078", "--c", "1e-3"],
+    ["period", "--a", "12.54", "--b", "0.06", "--c", "0.001"],
+    ["residue", "--a", "12.54", "--b", "0.06", "--at", "inf"],
+    ["monodromy", "--a", "12.54", "--b", "0.06", "--c", "0.001", "--radius", "0.3"],
+    ["hbound", "--a", "12.54", "--b", "0.06", "--c", "-5e-7", "--grid", "5"],
+]
+
+
+@pytest.mark.parametrize("args", ABC_CASES, ids=[a[0] for a in ABC_CASES])
+def test_a_b_c_are_echoed_in_every_json_output(capsys, args):
+    assert main([*args, "--dps", "15", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    typed = dict(zip(args[1::2], args[2::2]))
+    assert (d["a"], d["b"], d["c"]) == (typed["--a"], typed["--b"], typed.get("--c", "0"))
+
+
+def test_units_and_the_twist_error_are_shown(capsys):
+    assert main(["twist", "--a", "20", "--b", "0.5", "--c", "-1e-12"]) == 0
+    text = capsys.readouterr().out
+    assert "rad" in text.splitlines()[0] and text.splitlines()[1].startswith("epsilon_error")
+    assert main(["flip", "--a", "2.92", "--b", "0.097", "--c", "1e-8", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["units"]["dphi"] == "rad" and "ln(4b/c)" in d["approx_formula"]
+
+
+def test_hbound_computes_at_the_dps_asked(capsys):
+    assert main(["hbound", "--a", "12.54", "--b", "0.06", "--c", "-5e-7", "--grid", "5",
+                 "--dps", "40", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["dps"] == 40  # was clamped to 30
+
+
+def test_twist_bounds_come_from_the_paper_plugin(capsys, monkeypatch):
+    import importlib.metadata as md
+
+    import riemann_tre.cli.commands as cmds
+
+    real = md.entry_points
+    monkeypatch.setattr(cmds, "entry_points",
+                        lambda group: [] if group == cmds.TWIST_BOUNDS_GROUP else real(group))
+    assert main(["twist", "--a", "20", "--b", "0.5", "--c", "-1e-12", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["bounds"] == {}  # without the plug-in the library prints no printed bound
+    (ep,) = [e for e in real(group=cmds.TWIST_BOUNDS_GROUP)]
+    assert ep.value == "paper_checks.cli:twist_bounds"
+
+
+# --- the registry and its plug-ins -------------------------------------------------------------
+def test_registry_imports_no_command_module_and_the_library_not_the_paper():
+    import ast
+    import pathlib
+
+    code = ("import sys, riemann_tre.cli.registry, riemann_tre.cli.commands; "
+            "print(sorted(m for m in sys.modules if m.startswith(('riemann_tre.cli.main', "
+            "'paper_checks'))))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and r.stdout.strip() == "[]", r.stdout + r.stderr
+    root = pathlib.Path(__file__).parents[1] / "riemann_tre"
+    for f in root.rglob("*.py"):
+        for node in ast.walk(ast.parse(f.read_text())):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                     [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            assert not any(n.split(".")[0] == "paper_checks" for n in names), f
+
+
+def test_check_and_figures_are_plugins():
+    from riemann_tre.cli.main import commands
+
+    reg = commands()
+    assert reg["check"].source == reg["figures"].source == "paper_checks.cli"
+    assert reg["F"].source == "riemann_tre.cli.commands"
+
+
+def test_plugin_loading_is_checked(monkeypatch):
+    import riemann_tre.cli.registry as registry
+    from riemann_tre.cli.registry import Command, CommandRegistry, Output
+
+    class EP:
+        def __init__(self, name, obj):
+            self.name, self.value, self.obj = name, f"x:{name}", obj
+
+        def load(self):
+            return self.obj
+
+    hello = Command("hello", "say hello", lambda sp: None,
+                    lambda ns: Output({"hello": 1}, "hello"), source="x")
+    reg = CommandRegistry()
+    monkeypatch.setattr(registry, "entry_points", lambda group: [EP("hello", hello)])
+    assert reg.load_plugins() == ["hello"] and reg["hello"] is hello
+    assert reg.load_plugins() == []  # loaded once
+    with pytest.raises(ValueError, match="duplicate"):
+        reg.add(hello)
+    monkeypatch.setattr(registry, "entry_points", lambda group: [EP("bad", object())])
+    with pytest.raises(TypeError, match="not a riemann_tre.cli.registry.Command"):
+        CommandRegistry().load_plugins()
+    monkeypatch.setattr(registry, "entry_points", lambda group: [EP("other", hello)])
+    with pytest.raises(ValueError, match="names command 'hello'"):
+        CommandRegistry().load_plugins()
+
+
+def test_check_says_which_claims_ignore_dps(capsys):
+    from paper_checks.cli import uses_dps
+
+    def exact(dps):
+        return 1
+
+    def numeric(dps):
+        return dps + 1
+
+    def nested(dps):
+        return (lambda: dps)()
+
+    assert not uses_dps(exact) and uses_dps(numeric) and uses_dps(nested)
+    assert main(["check", "--select", "table1.ab", "--dps", "20", "--no-progress"]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    assert first.startswith("--dps 20 is passed to each claim; 1 of 1") and "table1.ab" in first

@@ -177,19 +177,24 @@ def F_arb(p: Parameters, u: Any) -> flint.arb:
     """
     k = _consts(p)
     at_beta = isinstance(u, str) and u == BETA
-    u = k.beta if at_beta else to_arb(u)
-    return _F_ball(k, u, at_beta)
+    one_u = None
+    ub = k.beta if at_beta else to_arb(u)
+    if isinstance(u, str | Fraction) and not at_beta and not (1 - ub) > 0:
+        # u a rounding away from 1: form 1 - u from the exact value (no cancellation)
+        one_u = to_arb(1 - Fraction(u.strip() if isinstance(u, str) else u))
+    return _F_ball(k, ub, at_beta, one_u)
 
 
 _ONE = acb(1)
 
 
-def _F_ball(k: _Consts, u: flint.arb, at_beta: bool = False) -> flint.arb:
+def _F_ball(k: _Consts, u: flint.arb, at_beta: bool = False,
+            one_u: flint.arb | None = None) -> flint.arb:
     """Eq. :eq:`F-carlson` at the ball ``u`` (``at_beta``: ``u`` is beta, ``q_beta = 0``).
 
     From a branch point (``u = beta`` or an exact ``u = 0``) the integral is complete and
     :func:`complete_rf_rj` (one AGM iteration) replaces Carlson's duplication."""
-    one_u = 1 - u
+    one_u = 1 - u if one_u is None else one_u
     qa = (u - k.alpha) / k.one_alpha
     C = (one_u / k.prod).sqrt()
     if at_beta or u.is_zero():
