@@ -63,6 +63,8 @@ def _run_check(ns: argparse.Namespace) -> Output:
     from paper_checks import REGISTRY
     from riemann_tre.core.errors import ParameterError
 
+    if ns.select is not None and not ns.select.strip():
+        raise ParameterError("--select must not be empty (leave it out to run every claim)")
     if ns.out:
         writable_dir(ns.out)
     selected = REGISTRY.select(ns.select)

@@ -163,7 +163,7 @@ BASE_F = ["F", "--a", "12.54", "--b", "0.06", "--c", "-0.001", "--u", "0.3"]
     (["monodromy", "--a", "12.54", "--b", "0.06", "--c", "0.001", "--radius", "0.3", "--turns",
       "1000"], "--turns must be an integer in [1, 10]"),
     (["hbound", "--a", "12.54", "--b", "0.06", "--c", "-5e-7", "--grid", "1000000"],
-     "--grid must be an integer in [3, 2000]"),
+     "--grid must be an integer in [3, 500]"),
     (["check", "--select", "no-such-claim"], "matches no claim"),
     (["animate", "--frames", "100000"], "--frames must be an integer in [2, 600]"),
     (["F", "--a", "1", "--b", "0.5", "--c", "0", "--u", "0.5", "--unknown", "3"],

@@ -38,7 +38,7 @@ MAX_EXPONENT = 1000
 LIMITS: dict[str, tuple[int, int]] = {
     "--turns": (1, 10),
     "--steps": (1, 256),
-    "--grid": (3, 2000),
+    "--grid": (3, 500),
     "--dpi": (10, 1200),
     "--frames": (2, 600),
     "--fps": (1, 100),

@@ -376,9 +376,9 @@ def pow10_neg(dps: int) -> mpmath.mpf:
 
 
 def _ball_result(ball: flint.arb, dps: int, method: str) -> Result:
-    mid, rad = arb_to_mpf(ball)
-    if not ball.is_finite():
+    if not ball.is_finite():  # before the conversion, which needs a finite ball
         raise PrecisionError(f"{method}: the Arb enclosure is not finite")
+    mid, rad = arb_to_mpf(ball)
     tol = pow10_neg(dps) * max(1, abs(mid))
     if rad > tol:
         raise PrecisionError(

@@ -85,6 +85,8 @@ def _F_minus(p: Parameters, y: flint.arb, u: Any) -> flint.arb:
 
 
 def _mid(x: flint.arb) -> mpmath.mpf:
+    if not x.is_finite():  # the working precision cannot resolve F here
+        raise PrecisionError("the Arb enclosure of F is not finite at this working precision")
     return arb_to_mpf(x)[0]
 
 
