@@ -120,3 +120,44 @@ def test_crash_is_reported_not_raised():
     assert "RuntimeError: boom" in (rep.results[0].error or "")
     with pytest.raises(ValueError, match="verdict must be"):
         Verdict("maybe")
+
+
+def test_progress_goes_through_tqdm_on_stderr(capsys, monkeypatch):
+    # The bar is tqdm.auto's (terminal and Jupyter alike), on stderr, never on stdout.
+    import tqdm.auto
+
+    from riemann_tre.claims import Registry
+
+    reg = Registry()
+    for i in range(3):
+        reg.claim(f"x.c{i}", "nowhere", "a claim that holds")(lambda dps: Verdict("holds"))
+    made = []
+    real = tqdm.auto.tqdm
+
+    def spy(*args, **kw):
+        bar = real(*args, **kw)
+        made.append(kw)
+        return bar
+
+    monkeypatch.setattr(tqdm.auto, "tqdm", spy)
+    rep = reg.run(15, progress=True)
+    assert [r.status for r in rep.results] == ["holds"] * 3
+    assert made and made[0]["disable"] is False and made[0]["file"] is __import__("sys").stderr
+    out = capsys.readouterr()
+    assert out.out == "" and "claims:" in out.err and "/3 " in out.err
+    reg.run(15, progress=False)
+    assert capsys.readouterr().err == ""
+
+
+def test_importing_the_package_does_not_load_the_claims():
+    # paper_checks/__init__ builds REGISTRY on first use: the CLI plug-ins stay cheap.
+    import subprocess
+    import sys
+
+    code = ("import sys, paper_checks.cli, paper_checks.printed; "
+            "print(any(m.startswith('paper_checks.claims_') for m in sys.modules), "
+            "'sympy' in sys.modules); from paper_checks import REGISTRY; print(len(REGISTRY))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    first, second = r.stdout.split("\n")[:2]
+    assert first == "False False" and int(second) == len(PINNED)

@@ -349,3 +349,10 @@ def test_check_says_which_claims_ignore_dps(capsys):
     assert main(["check", "--select", "table1.ab", "--dps", "20", "--no-progress"]) == 0
     first = capsys.readouterr().out.splitlines()[0]
     assert first.startswith("--dps 20 is passed to each claim; 1 of 1") and "table1.ab" in first
+
+
+def test_no_command_is_one_line(capsys):
+    assert main([]) == 2
+    out = capsys.readouterr()
+    assert out.out == "" and len(out.err.strip().splitlines()) == 1
+    assert "a COMMAND is required" in out.err and "twist" in out.err

@@ -88,8 +88,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         except SystemExit as exc:  # --help, --version: argparse printed and exits
             return exc.code if isinstance(exc.code, int) else 0
         if ns.command is None:
-            parser.print_help(sys.stderr)
-            return 2
+            raise UsageError("riemann-tre: a COMMAND is required (riemann-tre --help lists "
+                             f"them: {', '.join(REGISTRY.names())})")
         name = ns.command
         out = REGISTRY[name].run(ns)
     except UsageError as exc:
