@@ -113,8 +113,21 @@ def figure_recipes() -> dict[str, Callable[..., Any]]:
     return dict(FIGURES)
 
 
-def selected_names(select: str | None, names: list[str]) -> list[str]:
-    """The figure names chosen by ``--select`` (comma-separated; all when ``None``).
+def save_figure_function() -> Callable[..., Any]:
+    """The library's deterministic ``save_figure`` (``riemann_tre.figures.style``, or
+    ``riemann_tre.figures.plotting`` before the figures package was split)."""
+    try:
+        from riemann_tre.figures.style import save_figure  # type: ignore[import-not-found, unused-ignore]
+    except ModuleNotFoundError as exc:
+        if exc.name != "riemann_tre.figures.style":
+            raise
+        from riemann_tre.figures.plotting import save_figure  # type: ignore[attr-defined, unused-ignore]
+    return save_figure  # type: ignore[no-any-return, unused-ignore]
+
+
+def selected_names(select: str | None, names: list[str] | None = None) -> list[str]:
+    """The figure names chosen by ``--select`` (comma-separated; all when ``None``) among
+    ``names`` (default: those of :func:`figure_recipes`).
 
     Raises
     ------
@@ -123,6 +136,8 @@ def selected_names(select: str | None, names: list[str]) -> list[str]:
     """
     from riemann_tre.core.errors import ParameterError
 
+    if names is None:
+        names = list(figure_recipes())
     if select is None:
         return list(names)
     chosen = [s.strip() for s in select.split(",") if s.strip()]
@@ -153,8 +168,7 @@ def _args_figures(sp: argparse.ArgumentParser) -> None:
 def _run_figures(ns: argparse.Namespace) -> Output:
     import matplotlib.pyplot as plt
 
-    from riemann_tre.figures.plotting import save_figure
-
+    save_figure = save_figure_function()
     recipes = figure_recipes()
     names = selected_names(ns.select, list(recipes))
     writable_dir(ns.out)

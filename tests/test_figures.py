@@ -15,8 +15,8 @@ import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from PIL import Image  # noqa: E402
 
+from paper_checks.cli import selected_names  # noqa: E402
 from riemann_tre import DomainError, ParameterError, Parameters  # noqa: E402
-from riemann_tre.cli.figures import selected_names  # noqa: E402
 from riemann_tre.cli.main import main  # noqa: E402
 from riemann_tre.figures import plotting as pl  # noqa: E402
 from riemann_tre.figures.animation import animate, euler_rotation, throw  # noqa: E402
