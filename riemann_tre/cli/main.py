@@ -63,7 +63,16 @@ def commands() -> CommandRegistry:
 
 def build_parser() -> argparse.ArgumentParser:
     """The parser of ``riemann-tre`` with one sub-parser per registered command."""
-    parser = _Parser(prog="riemann-tre", description=(__doc__ or "").splitlines()[0])
+    limits = ", ".join(f"{k} in [{lo}, {hi}]" for k, (lo, hi) in options.LIMITS.items())
+    parser = _Parser(
+        prog="riemann-tre",
+        description="The complex geometry of the tennis racket effect, at arbitrary precision. "
+                    "`riemann-tre COMMAND --help` describes each command.",
+        epilog=f"Numbers are plain ASCII decimals (12.54, -1e-12, .5, 3/4; no '_', no other "
+               f"digits, decimal exponents up to {options.MAX_EXPONENT}); --dps in "
+               f"[{options.MIN_DPS}, {options.MAX_DPS}]; {limits}. Angles are in radians, "
+               "times in seconds (with SI moments and momenta). Bad input: exit status 2 and "
+               "one line on stderr.")
     parser.add_argument("--version", action="version", version=f"riemann-tre {_version()}",
                         help="print the version and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)

@@ -25,6 +25,9 @@ from typing import Any
 
 from riemann_tre.core.precision import MIN_DPS
 
+__all__ = ["LIMITS", "MAX_DPS", "MAX_EXPONENT", "MAX_NUMBER_CHARS", "MIN_DPS", "bounded_int",
+           "dps", "number"]
+
 #: The largest ``--dps`` any command accepts. Above it the slowest commands (``residue``,
 #: ``period``) take minutes, and Python's 4300-digit limit on int <-> str conversion is near.
 MAX_DPS = 1000
