@@ -4,9 +4,19 @@ Implements and checks "Geometric Origin of the Tennis Racket Effect" (Mardesic, 
 Gutierrez Guillen, Sugny): the free rigid body, the two-sheet Riemann surface of the form
 omega, its integrals and periods at arbitrary precision, the Picard-Lefschetz monodromy, the
 h-function bounds and the three effects. See ``docs/architecture.md`` for the layout.
+
+The front door is :class:`Surface` (the Riemann surface of omega for one ``(a, b, c)``) and
+:class:`Body` (moments of inertia and a state, whose ``.surface()`` is a Surface):
+
+>>> from riemann_tre import Surface
+>>> s = Surface("12.54", "0.06", "-1e-3")
+>>> s.regime, s.beta
+('oscillating', Fraction(1, 60))
 """
 
 from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
 
 from riemann_tre.core.errors import (
     BranchPointError,
@@ -20,9 +30,32 @@ from riemann_tre.core.errors import (
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
 
+if TYPE_CHECKING:
+    from riemann_tre.api import Body, Surface
+
 __version__ = "0.1.0"
 
+#: Names served on first use from :mod:`riemann_tre.api` (so ``import riemann_tre`` loads only
+#: the core, and ``from riemann_tre import Surface`` the front door without any numerics).
+_LAZY = ("Body", "Surface")
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        from riemann_tre import api
+
+        value = getattr(api, name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'riemann_tre' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
+
 __all__ = [
+    "Body",
     "BranchPointError",
     "ConvergenceError",
     "DomainError",
@@ -32,5 +65,6 @@ __all__ = [
     "PrecisionError",
     "Result",
     "RiemannTREError",
+    "Surface",
     "__version__",
 ]

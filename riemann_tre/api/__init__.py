@@ -1,0 +1,19 @@
+"""The front door: :class:`Surface` and :class:`Body`, thin objects over the library.
+
+``riemann_tre.api`` sits above every mathematical layer (geometry, integrals, hfunction,
+effects, mechanics) and the figures; it computes nothing of its own. Each method calls one
+public function of those layers (imported when the method runs, so that importing the package
+stays light) and returns a :class:`~riemann_tre.core.result.Result` or a named dataclass that
+shows itself in Jupyter. :mod:`riemann_tre.api.figures` is the one place that reaches the
+renderers of :mod:`riemann_tre.figures`.
+"""
+
+from __future__ import annotations
+
+from riemann_tre.api.body import Body
+from riemann_tre.api.cycles import Cycle
+from riemann_tre.api.results import CLoop, Flip, MonsterFlip, Residues, Twist, ULoop
+from riemann_tre.api.surface import BranchPoints, Cut, Surface
+
+__all__ = ["Body", "BranchPoints", "CLoop", "Cut", "Cycle", "Flip", "MonsterFlip", "Residues",
+           "Surface", "Twist", "ULoop"]

@@ -1,0 +1,460 @@
+r"""The front door: :class:`Surface`, the Riemann surface of :math:`\omega` for one ``(a, b, c)``.
+
+.. math::
+
+    \omega = \frac{1}{b}\,\frac{1 - b x}{\sqrt{x(x-\beta)(1-x)(x-\alpha)}}\,dx, \qquad
+    \alpha = -a/b,\quad \beta = -c/b \qquad\text{(Eq. 4)}.
+
+A :class:`Surface` is a thin object over the functions of the library: each method calls one
+public function (named in its docstring) with the surface's
+:class:`~riemann_tre.geometry.params.Parameters` and returns what it returns -- a
+:class:`~riemann_tre.core.result.Result` or a named dataclass, all of which show themselves
+in Jupyter (``_repr_html_``; the surface and its cycles also as the picture of Fig. 3,
+``_repr_png_``). The parameters are kept exactly as given: ``Surface("12.54", "0.06",
+"-1e-3")`` means 12.54 at every precision, and the branch points are exact rationals.
+
+Examples
+--------
+>>> import mpmath
+>>> s = Surface("12.54", "0.06", "-1e-3")
+>>> s
+Surface('12.54', '0.06', '-1e-3')
+>>> s.regime, s.alpha, s.beta
+('oscillating', Fraction(-209, 1), Fraction(1, 60))
+>>> r = s.F("0.3", dps=20)
+>>> print(mpmath.nstr(r.value, 20), r.rigorous)
+2.7075141973906628493 True
+
+The period over :math:`\delta` by the closed form :math:`2iS` (rigorous) and by tanh-sinh
+along the circle :math:`|x| = 0.129` on the upper sheet:
+
+>>> delta = s.cycle("delta")
+>>> delta.radius, delta.closed()
+('0.129', True)
+>>> print(mpmath.nstr(s.period("delta", dps=20).value, 20))
+(0.0 + 7.2702950449629282756j)
+>>> print(mpmath.nstr(s.period(delta, dps=20).value.imag, 20))
+7.2702950449629282756
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from typing import TYPE_CHECKING, Any, Literal, NamedTuple
+
+import mpmath
+
+from riemann_tre.api.cycles import Cycle
+from riemann_tre.api.display import html_table, number, png_of
+from riemann_tre.api.results import CLoop, Flip, MonsterFlip, Residues, Twist, ULoop
+from riemann_tre.core.errors import DomainError, ParameterError
+from riemann_tre.core.precision import working_dps
+from riemann_tre.core.result import Result
+from riemann_tre.geometry.curve import UPPER
+from riemann_tre.geometry.cycles import Chain
+from riemann_tre.geometry.params import Parameters
+from riemann_tre.mechanics.body import exact
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from riemann_tre.geometry.paths import Path, Piece
+    from riemann_tre.integrals.quadrature import Form
+
+CycleName = Literal["delta", "delta-tilde", "sigma", "gamma"]
+PeriodMethod = Literal["closed-form", "trapezoid", "path"]
+
+
+class BranchPoints(NamedTuple):
+    r"""The four finite branch points of :math:`\omega`, exact (:math:`\infty` is not one:
+    :math:`\deg P = 4`)."""
+
+    alpha: Fraction
+    beta: Fraction
+    zero: Fraction
+    one: Fraction
+
+    def ordered(self) -> tuple[Fraction, Fraction, Fraction, Fraction]:
+        r""":math:`\alpha < m_1 \le m_2 < 1` with :math:`(m_1, m_2)` = ``sorted(beta, 0)``."""
+        m1, m2 = sorted((self.beta, self.zero))
+        return (self.alpha, m1, m2, self.one)
+
+
+class Cut(NamedTuple):
+    """A cut of the sheet convention of :mod:`riemann_tre.geometry.curve`: a segment between
+    two branch points or a ray to infinity (``end = +/-inf``)."""
+
+    start: Fraction
+    end: Fraction | float
+    name: str
+
+
+class Surface:
+    r"""The two-sheet Riemann surface of :math:`\omega` (Eq. 4) for the parameters ``(a, b, c)``.
+
+    Parameters
+    ----------
+    a, b, c : int, str, Fraction, float or mpmath number, or a Parameters as ``a``
+        :math:`a > 0`, :math:`0 < b < 1`, :math:`-b < c < a` (Eq. 1); decimal strings are
+        exact. ``c`` defaults to 0 (the separatrix).
+
+    Raises
+    ------
+    ParameterError
+        Parameters outside their range.
+
+    Examples
+    --------
+    >>> s = Surface("12.54", "0.06", "0.01")
+    >>> s.regime, s.branch_points.ordered()
+    ('rotating', (Fraction(-209, 1), Fraction(-1, 6), Fraction(0, 1), Fraction(1, 1)))
+    >>> [c.name for c in s.cuts]
+    ['0-beta', 'alpha-(-inf)', '1-(+inf)']
+    """
+
+    __slots__ = ("params",)
+
+    def __init__(self, a: Any, b: Any = None, c: Any = 0) -> None:
+        if isinstance(a, Parameters):
+            if b is not None:
+                raise ParameterError("give either a Parameters or (a, b, c), not both")
+            self.params = a
+        else:
+            if b is None:
+                raise ParameterError("Surface needs a and b (and c, default 0)")
+            self.params = Parameters(a, b, c)
+
+    # Parameters ----------------------------------------------------------------------------
+    @property
+    def a(self) -> Fraction:
+        """``a`` exactly (the rational the input denotes)."""
+        return exact(self.params.a_in, "a")
+
+    @property
+    def b(self) -> Fraction:
+        return exact(self.params.b_in, "b")
+
+    @property
+    def c(self) -> Fraction:
+        return exact(self.params.c_in, "c")
+
+    @property
+    def ab(self) -> Fraction:
+        """The product :math:`ab` that governs the twist (Theorem 1)."""
+        return self.a * self.b
+
+    @property
+    def alpha(self) -> Fraction:
+        r""":math:`\alpha = -a/b`, exact."""
+        return -self.a / self.b
+
+    @property
+    def beta(self) -> Fraction:
+        r""":math:`\beta = -c/b`, exact."""
+        return -self.c / self.b
+
+    @property
+    def regime(self) -> str:
+        """``"oscillating"`` (``c < 0``), ``"separatrix"`` (``c = 0``) or ``"rotating"``."""
+        return self.params.regime
+
+    @property
+    def branch_points(self) -> BranchPoints:
+        r"""The branch points :math:`\alpha, \beta, 0, 1`, exact
+        (:meth:`BranchPoints.ordered` sorts them)."""
+        return BranchPoints(self.alpha, self.beta, Fraction(0), Fraction(1))
+
+    @property
+    def cuts(self) -> tuple[Cut, Cut, Cut]:
+        r"""The cuts :math:`[0, \beta]`, :math:`(-\infty, \alpha]`, :math:`[1, \infty)`
+        (:func:`riemann_tre.geometry.curve.cuts`, with exact ends)."""
+        inf = float("inf")
+        return (Cut(Fraction(0), self.beta, "0-beta"), Cut(self.alpha, -inf, "alpha-(-inf)"),
+                Cut(Fraction(1), inf, "1-(+inf)"))
+
+    def with_c(self, c: Any) -> Surface:
+        """The same body ``(a, b)`` on another trajectory ``c``."""
+        return Surface(self.params.with_c(c))
+
+    # The integral F and paths -------------------------------------------------------------
+    def F(self, u: Any, *, dps: int | None = None) -> Result:
+        r""":math:`F(u) = \int_u^1\omega` (Eq. 5), rigorous
+        (:func:`riemann_tre.integrals.carlson.F`); ``u = "beta"`` gives the complete integral."""
+        from riemann_tre.integrals.carlson import F
+
+        return F(self.params, u, dps=dps)
+
+    def delta_phi(self, eps: Any, *, dps: int | None = None) -> Result:
+        r""":math:`\Delta\phi(\epsilon) = F(\sin^2\epsilon)` (Eq. 3,
+        :func:`riemann_tre.effects.deltaphi.delta_phi`)."""
+        from riemann_tre.effects.deltaphi import delta_phi
+
+        return delta_phi(self.params, eps, dps=dps)
+
+    def integrate(self, path: Path | Piece | Chain, sheet: int = UPPER, *,
+                  form: str | Form = "omega", dps: int | None = None) -> Result:
+        r"""Integrate a form along a path lifted to the surface from ``sheet``
+        (:func:`riemann_tre.integrals.quadrature.integrate`; a cycle: every piece).
+
+        Parameters
+        ----------
+        path : Path, Piece (``Segment``, ``Arc``, ``Circle``) or Cycle
+        sheet : {+1, -1}
+            Sheet at the start (ignored for a cycle, whose pieces carry their sheets).
+        form : {"omega", "dx/y", "dx/x"} or Form
+        dps : int, optional
+
+        Examples
+        --------
+        >>> from riemann_tre.geometry.paths import Segment
+        >>> s = Surface("12.54", "0.06", "-1e-3")
+        >>> print(mpmath.nstr(s.integrate(Segment("0.3", 1), dps=20).value, 20))
+        2.7075141973906628493
+        """
+        from riemann_tre.integrals import quadrature as q
+
+        forms = {"omega": lambda: q.omega(self.params), "dx/y": q.dx_over_y,
+                 "dx/x": q.dx_over_x}
+        if isinstance(form, str):
+            if form not in forms:
+                raise ParameterError(f"form must be one of {', '.join(forms)} or a Form, "
+                                     f"got {form!r}")
+            the_form = forms[form]()
+        else:
+            the_form = form
+        if isinstance(path, Chain):
+            from riemann_tre.core.precision import resolve_dps
+
+            dps = resolve_dps(dps)
+            parts = [q.integrate(self.params, the_form, piece, sh, dps=dps)
+                     for piece, sh in path.pieces]
+            with working_dps(dps):
+                total = mpmath.fsum(r.value for r in parts)
+                err = mpmath.fsum(r.error for r in parts)
+            return Result(total, err, dps, parts[0].method, False, {"cycle": path.name})
+        return q.integrate(self.params, the_form, path, sheet, dps=dps)
+
+    # Cycles and periods -------------------------------------------------------------------
+    def default_radius(self, cycle: CycleName = "delta") -> str:
+        r"""A radius for :math:`\delta` inside :math:`|\beta| < u < \min(1, |\alpha|)` (their
+        geometric mean, :func:`riemann_tre.geometry.cycles.default_delta_radius`) or for
+        :math:`\tilde\delta` (:math:`|\beta|/2`), as a short exact decimal string.
+
+        Examples
+        --------
+        >>> Surface("12.54", "0.06", "-1e-3").default_radius()
+        '0.129'
+        """
+        from riemann_tre.geometry.cycles import default_delta_radius
+
+        top = min(Fraction(1), abs(self.alpha))
+        absb = abs(self.beta)
+        if cycle == "delta-tilde":
+            lo, hi = Fraction(0), min(absb, top)
+            if self.regime != "rotating" or absb == 0:
+                raise DomainError("delta-tilde is defined for c > 0 only")
+        elif cycle in ("delta", "gamma"):
+            lo, hi = absb, top
+            if not lo < hi:
+                raise DomainError(f"no room for delta: |beta| = {number(absb)} >= "
+                                  f"min(1, |alpha|) = {number(top)}")
+        else:
+            raise ParameterError(f"no radius for the cycle {cycle!r}")
+        with working_dps(30):
+            r = (default_delta_radius(self.params) if cycle != "delta-tilde"
+                 else mpmath.mpf(absb.numerator) / absb.denominator / 2)
+            for digits in (3, 6, 12, 25):
+                text = mpmath.nstr(r, digits)
+                if lo < Fraction(text) < hi:
+                    return str(text)
+        raise DomainError("could not place a radius strictly inside the annulus")
+
+    def cycle(self, name: CycleName = "delta", u: Any = None) -> Cycle:
+        r"""A cycle of Fig. 3 on this surface (:mod:`riemann_tre.geometry.cycles`).
+
+        Parameters
+        ----------
+        name : {"delta", "delta-tilde", "sigma", "gamma"}
+            :math:`\delta` (the circle :math:`|x| = u` round :math:`\beta` and 0, upper sheet),
+            :math:`\tilde\delta` (round 0 only, twice; ``c > 0``), :math:`\sigma` (the real
+            cycle over :math:`[\max(0,\beta), 1]`) or the path :math:`\gamma` from ``u`` to 1.
+        u : number, optional
+            The radius (default :meth:`default_radius`).
+        """
+        from riemann_tre.geometry import cycles
+
+        if name == "sigma":
+            with working_dps(30):
+                return Cycle.of(cycles.sigma(self.params), self)
+        makers = {"delta": cycles.delta, "delta-tilde": cycles.delta_tilde,
+                  "gamma": cycles.gamma}
+        if name not in makers:
+            raise ParameterError(f"unknown cycle {name!r}; one of delta, delta-tilde, sigma, "
+                                 "gamma")
+        radius = self.default_radius(name) if u is None else u
+        with working_dps(30):
+            return Cycle.of(makers[name](self.params, radius), self, radius)
+
+    def period(self, cycle: CycleName | Cycle = "delta", *, dps: int | None = None,
+               method: PeriodMethod | None = None, u: Any = None) -> Result:
+        r"""The period :math:`\oint\omega` over a cycle (:mod:`riemann_tre.integrals.periods`).
+
+        Parameters
+        ----------
+        cycle : {"delta", "delta-tilde", "sigma"} or Cycle
+        method : {"closed-form", "trapezoid", "path"}, optional
+            ``"closed-form"`` (default for :math:`\delta` and :math:`\sigma`): Carlson in Arb,
+            rigorous -- :math:`2iS` (:func:`~riemann_tre.integrals.periods.delta_period`) and
+            :math:`2F(\max(0,\beta))` (:func:`~riemann_tre.integrals.periods.sigma_period`);
+            ``"trapezoid"`` (default for :math:`\tilde\delta`): the periodic trapezoidal rule
+            on the circle; ``"path"``: tanh-sinh along the lifted chain.
+        u : number, optional
+            Radius of the circle for the trapezoid and path methods.
+        """
+        from riemann_tre.integrals import periods
+
+        if isinstance(cycle, Chain):
+            return (cycle if isinstance(cycle, Cycle) else Cycle.of(cycle, self, u)).period(dps=dps)
+        if cycle not in ("delta", "delta-tilde", "sigma"):
+            raise ParameterError(f"unknown cycle {cycle!r}; one of delta, delta-tilde, sigma")
+        if method is None:
+            method = "trapezoid" if cycle == "delta-tilde" else "closed-form"
+        if method not in ("closed-form", "trapezoid", "path"):
+            raise ParameterError(f"method must be closed-form, trapezoid or path, got {method!r}")
+        p = self.params
+        if cycle == "sigma":
+            if method == "trapezoid":
+                raise ParameterError("sigma is not a circle: use closed-form or path")
+            return (periods.sigma_period(p, dps=dps) if method == "closed-form"
+                    else periods.sigma_period_by_path(p, dps=dps))
+        if method == "closed-form":
+            if cycle == "delta-tilde":
+                raise ParameterError("delta-tilde has no closed form here: use trapezoid or path")
+            return periods.delta_period(p, dps=dps)
+        radius = self.default_radius(cycle) if u is None else u
+        if method == "trapezoid":
+            return periods.circle_period_trapezoid(p, radius, 2 if cycle == "delta-tilde" else 1,
+                                                   dps=dps)
+        return self.cycle(cycle, radius).period(dps=dps)
+
+    def k(self, *, dps: int | None = None) -> Result:
+        r""":math:`k = \frac{1}{2\pi i}\oint_\delta\omega`, the coefficient of :math:`-\ln u` in
+        :math:`F` (:func:`riemann_tre.integrals.periods.k_coefficient`)."""
+        from riemann_tre.integrals.periods import k_coefficient
+
+        return k_coefficient(self.params, dps=dps)
+
+    def residues(self, *, dps: int | None = None) -> Residues:
+        r"""The residues of :math:`\omega` on the surface (at :math:`\infty_\pm`, and at the
+        pole over 0 on the separatrix) and their sum, which vanishes
+        (:func:`riemann_tre.integrals.residues.residue_sum`)."""
+        from riemann_tre.integrals.residues import residue_sum
+
+        return Residues.of(residue_sum(self.params, dps=dps), self, dps)
+
+    # Monodromy ------------------------------------------------------------------------------
+    def u_loop(self, radius: Any = None, turns: int = 1, *, dps: int | None = None) -> ULoop:
+        r"""Continue :math:`F` ``turns`` times round :math:`|u| = r` (Picard-Lefschetz;
+        :func:`riemann_tre.integrals.monodromy.u_loop`); default ``r``: the radius of
+        :math:`\delta`."""
+        from riemann_tre.integrals.monodromy import u_loop
+
+        r = self.default_radius("delta") if radius is None else radius
+        return ULoop.of(u_loop(self.params, r, turns, dps=dps), self, dps)
+
+    def c_loop(self, steps: int = 12, *, radius: Any = None, dps: int | None = None) -> CLoop:
+        r"""Continue the periods :math:`(\Pi_\delta, \Pi_\sigma)` while ``c`` turns once round 0:
+        the integer monodromy matrix against the Picard-Lefschetz prediction
+        (:func:`riemann_tre.integrals.monodromy.c_loop`)."""
+        from riemann_tre.integrals.monodromy import c_loop
+
+        return CLoop.of(c_loop(self.params, steps, dps=dps, radius=radius), self, dps)
+
+    # h and the three effects ------------------------------------------------------------------
+    def h(self, u: Any, *, dps: int | None = None) -> Result:
+        r""":math:`h(u) = \sqrt{ab}\,F(u) + \ln u` (Eq. 5), rigorous
+        (:func:`riemann_tre.hfunction.h.h`)."""
+        from riemann_tre.hfunction.h import h
+
+        return h(self.params, u, dps=dps)
+
+    def twist(self, *, dps: int | None = None, u0: Any = "0.5") -> Twist:
+        r"""The tennis racket effect: :math:`\epsilon_S` with :math:`\Delta\phi(\epsilon_S) =
+        2\pi` and the bounds of Theorem 1 / Proposition 1 at it
+        (:func:`riemann_tre.effects.tre.twist_defect`)."""
+        from riemann_tre.effects.tre import twist_defect
+
+        return Twist(twist_defect(self.params, dps=dps, u0=u0))
+
+    def flip(self, *, dps: int | None = None) -> Flip:
+        r"""The Dzhanibekov effect (``c > 0``): the precession :math:`\Delta\phi(c) = F(0)` and
+        the number of turns before a flip (:mod:`riemann_tre.effects.dzhanibekov`)."""
+        from riemann_tre.effects.dzhanibekov import flip_precession
+
+        r = flip_precession(self.params, dps=dps)
+        with working_dps(r.dps):
+            turns = Result(r.value / (2 * mpmath.pi), r.error / (2 * mpmath.pi), r.dps,
+                           r.method, r.rigorous)
+        return Flip(self, r, turns)
+
+    def monster(self, *, dps: int | None = None) -> MonsterFlip:
+        r"""The Monster flip (Eq. 8): the twist :math:`\epsilon` of one turn about the
+        transverse axis (:func:`riemann_tre.effects.monster.monster_flip`)."""
+        from riemann_tre.effects.monster import monster_flip
+
+        return MonsterFlip(monster_flip(self.params, dps=dps))
+
+    # Pictures ---------------------------------------------------------------------------------
+    def default_u(self) -> str:
+        r"""The ``u`` of :meth:`plot`: the radius of :math:`\delta` when :math:`\delta` exists,
+        else that of :math:`\tilde\delta`."""
+        try:
+            return self.default_radius("delta")
+        except DomainError:
+            return self.default_radius("delta-tilde")
+
+    def plot(self, u: Any = None, ax: Axes | None = None, *,
+             orientation: Literal["vertical", "horizontal"] = "horizontal",
+             **kw: Any) -> Axes:
+        r"""Fig. 3 for this surface: both sheets, the branch points, the cuts, the cycle
+        through ``u`` (:math:`\delta` for :math:`|\beta| < u`, else :math:`\tilde\delta`) and
+        :math:`\gamma` (:func:`riemann_tre.figures.plotting.plot_riemann_surface`, through
+        :mod:`riemann_tre.api.figures`). Not to scale; the topology is exact. Returns the Axes.
+        """
+        from riemann_tre.api import figures
+
+        return figures.surface(self.params, self.default_u() if u is None else u, ax,
+                               orientation, **kw)
+
+    def plot_png(self, u: Any = None, dpi: int = 80) -> bytes:
+        """PNG bytes of :meth:`plot` (what a notebook shows)."""
+        from riemann_tre.api import figures
+
+        return png_of(lambda: figures.figure_of(self.plot(u)), dpi)
+
+    def _repr_png_(self) -> bytes:
+        return self.plot_png()
+
+    def _repr_html_(self) -> str:
+        bp = self.branch_points
+        rows: list[tuple[str, Any]] = [
+            ("a", number(self.a)), ("b", number(self.b)), ("c", number(self.c)),
+            ("ab", number(self.ab)), ("regime", self.regime),
+            ("\u03b1 = -a/b", number(bp.alpha)), ("\u03b2 = -c/b", number(bp.beta)),
+            ("branch points", ", ".join(number(x) for x in bp.ordered())),
+            ("cuts", "[0, \u03b2], (-\u221e, \u03b1], [1, +\u221e)"),
+        ]
+        return html_table(rows, caption=f"Riemann surface of \u03c9: {self!r}")
+
+    def __repr__(self) -> str:
+        p = self.params
+        return f"Surface({p.a_in!r}, {p.b_in!r}, {p.c_in!r})"
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Surface):
+            return NotImplemented
+        return (self.a, self.b, self.c) == (other.a, other.b, other.c)
+
+    def __hash__(self) -> int:
+        return hash((self.a, self.b, self.c))
+
