@@ -54,6 +54,15 @@ SIGNATURES = {
     "Surface.plot": "(self, u: 'Any' = None, ax: 'Axes | None' = None, *, orientation: "
                     "\"Literal['vertical', 'horizontal']\" = 'horizontal', **kw: 'Any') -> 'Axes'",
     "Surface.with_c": "(self, c: 'Any') -> 'Surface'",
+    "Surface.default_u": "(self) -> 'str'",
+    "Surface.h1": "(self, u: 'Any', *, dps: 'int | None' = None) -> 'Result'",
+    "Surface.h2": "(self, u: 'Any', *, dps: 'int | None' = None) -> 'Result'",
+    "Surface.scan_h": "(self, u0: 'Any' = '0.5', *, grid: 'int' = 33, dps: 'int | None' = None)"
+                      " -> 'Any'",
+    "Surface.picture": "(self, u: 'Any' = None, dpi: 'int' = 80) -> 'Picture'",
+    "Surface.plot_png": "(self, u: 'Any' = None, dpi: 'int' = 80) -> 'bytes'",
+    "Surface.plot_sheets": "(self, n: 'int' = 61) -> 'Any'",
+    "Surface.plot_domain": "(self, n: 'int' = 300) -> 'Any'",
     "Surface.default_radius": "(self, cycle: 'CycleName' = 'delta') -> 'str'",
     "Body": "(inertia: 'Sequence[Any] | mechanics.Body', momentum: 'Sequence[Any] | None' = "
             "None, *, omega: 'Sequence[Any] | None' = None, name: 'str | None' = None) -> 'None'",
@@ -63,6 +72,9 @@ SIGNATURES = {
                         "'Sequence[Any] | None' = None, omega: 'Sequence[Any] | None' = None, "
                         "name: 'str | None' = None) -> 'Body'",
     "Body.from_ab": "(a: 'Any', b: 'Any', *, name: 'str | None' = None) -> 'Body'",
+    "Body.with_state": "(self, momentum: 'Sequence[Any] | None' = None, *, omega: "
+                       "'Sequence[Any] | None' = None) -> 'Body'",
+    "Body.angular_momentum": "(self) -> 'tuple[Fraction, Fraction, Fraction]'",
     "Parameters": "(a_in: 'Any', b_in: 'Any', c_in: 'Any' = 0) -> None",
     "Result": "(value: 'Any', error: 'Any', dps: 'int', method: 'str', rigorous: 'bool' = "
               "False, extra: 'dict[str, Any]' = <factory>) -> None",
@@ -107,6 +119,15 @@ def test_public_signature(qualname):
             assert str(sig) == SIGNATURES[qualname]
             return
     assert str(inspect.signature(obj)) == SIGNATURES[qualname]
+
+
+@pytest.mark.parametrize("owner", sorted(PROPERTIES))
+def test_every_public_method_is_pinned(owner):
+    cls = getattr(riemann_tre, owner)
+    methods = {f"{owner}.{n}" for n, v in vars(cls).items()
+               if not n.startswith("_") and isinstance(v, classmethod | staticmethod)
+               or (not n.startswith("_") and inspect.isfunction(v))}
+    assert methods == {k for k in SIGNATURES if k.startswith(owner + ".")}
 
 
 @pytest.mark.parametrize("owner", sorted(PROPERTIES))

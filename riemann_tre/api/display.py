@@ -89,3 +89,21 @@ def png_of(draw: Any, dpi: int = 90) -> bytes:
         return figures.png(fig, dpi=dpi)
     finally:
         figures.close(fig)
+
+
+class Picture:
+    """A picture for a notebook: ``draw()`` makes a matplotlib figure when the notebook asks
+    for the PNG (``_repr_png_``), not before; the figure is closed after rendering."""
+
+    __slots__ = ("draw", "dpi", "label")
+
+    def __init__(self, draw: Any, dpi: int = 80, label: str = "picture") -> None:
+        self.draw = draw
+        self.dpi = dpi
+        self.label = label
+
+    def _repr_png_(self) -> bytes:
+        return png_of(self.draw, self.dpi)
+
+    def __repr__(self) -> str:
+        return f"<Picture: {self.label}>"

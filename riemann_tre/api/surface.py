@@ -45,7 +45,7 @@ from typing import TYPE_CHECKING, Any, Literal, NamedTuple
 import mpmath
 
 from riemann_tre.api.cycles import Cycle
-from riemann_tre.api.display import html_table, number, png_of
+from riemann_tre.api.display import Picture, html_table, number, png_of
 from riemann_tre.api.results import CLoop, Flip, MonsterFlip, Residues, Twist, ULoop
 from riemann_tre.core.errors import DomainError, ParameterError
 from riemann_tre.core.precision import working_dps
@@ -378,6 +378,28 @@ class Surface:
 
         return h(self.params, u, dps=dps)
 
+    def h1(self, u: Any, *, dps: int | None = None) -> Result:
+        r""":math:`h_1(u)` of Sup. Sec. III by its own quadrature
+        (:func:`riemann_tre.hfunction.h.h1`)."""
+        from riemann_tre.hfunction.h import h1
+
+        return h1(self.params, u, dps=dps)
+
+    def h2(self, u: Any, *, dps: int | None = None) -> Result:
+        r""":math:`h_2(u)` of Sup. Sec. III by its own quadrature
+        (:func:`riemann_tre.hfunction.h.h2`); :math:`h = h_1 + h_2`."""
+        from riemann_tre.hfunction.h import h2
+
+        return h2(self.params, u, dps=dps)
+
+    def scan_h(self, u0: Any = "0.5", *, grid: int = 33, dps: int | None = None) -> Any:
+        r"""Locate :math:`\sup|h|`, :math:`\sup|h_1|`, :math:`\sup|h_2|` over
+        :math:`(\max(0,\beta), u_0)` against the bounds of Sup. Sec. III
+        (:func:`riemann_tre.hfunction.h.scan_bounds`, a ``BoundScan``)."""
+        from riemann_tre.hfunction.h import scan_bounds
+
+        return scan_bounds(self.params, u0, grid=grid, dps=dps)
+
     def twist(self, *, dps: int | None = None, u0: Any = "0.5") -> Twist:
         r"""The tennis racket effect: :math:`\epsilon_S` with :math:`\Delta\phi(\epsilon_S) =
         2\pi` and the bounds of Theorem 1 / Proposition 1 at it
@@ -427,10 +449,31 @@ class Surface:
                                orientation, **kw)
 
     def plot_png(self, u: Any = None, dpi: int = 80) -> bytes:
-        """PNG bytes of :meth:`plot` (what a notebook shows)."""
+        """PNG bytes of :meth:`plot` (what :meth:`_repr_png_` returns)."""
         from riemann_tre.api import figures
 
         return png_of(lambda: figures.figure_of(self.plot(u)), dpi)
+
+    def picture(self, u: Any = None, dpi: int = 80) -> Picture:
+        """:meth:`plot` for a notebook cell: shown as PNG (a Surface itself shows its table,
+        which Jupyter prefers to the PNG)."""
+        from riemann_tre.api import figures
+
+        return Picture(lambda: figures.figure_of(self.plot(u)), dpi, f"Fig. 3 of {self!r}")
+
+    def plot_sheets(self, n: int = 61) -> Any:
+        r""":math:`\mathrm{Re}\,y` and :math:`\mathrm{Im}\,y` over the :math:`x`-plane on both
+        sheets (a Figure of two 3-d panels; the seams are the cuts)."""
+        from riemann_tre.api import figures
+
+        return figures.sheets_3d(self.params, n)
+
+    def plot_domain(self, n: int = 300) -> Any:
+        """Domain colouring of ``y`` on each sheet (a Figure; the hue jumps by pi across every
+        cut)."""
+        from riemann_tre.api import figures
+
+        return figures.domain_coloring(self.params, n)
 
     def _repr_png_(self) -> bytes:
         return self.plot_png()
