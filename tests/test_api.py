@@ -171,6 +171,16 @@ def test_sigma_period_is_twice_F_from_beta():
         assert agree(closed.value, 2 * lo, 18)
 
 
+def test_sigma_as_a_cycle_follows_the_precision_asked():
+    """The chain of sigma starts at the rounded beta; at 45 digits it must be made again."""
+    sg = OSC.cycle("sigma")
+    closed = OSC.period("sigma", dps=45)
+    by_cycle = OSC.period(sg, dps=45)
+    by_integrate = OSC.integrate(sg, dps=45)
+    for r in (by_cycle, by_integrate):
+        assert abs(r.value - closed.value) < mpmath.mpf(10) ** -43
+
+
 def test_delta_tilde_has_zero_period():
     """Lemma of Sup. Sec. III: twice round 0 only, the period vanishes."""
     for method in ("trapezoid", "path"):

@@ -57,13 +57,28 @@ class Cycle(Chain):
             raise ValueError("this cycle was made without a surface")
         return self.surface
 
+    def at(self, dps: int | None = None) -> Chain:
+        r"""The chain with its end points at the working precision of ``dps`` digits.
+
+        :math:`\sigma` starts at the branch point :math:`\beta` for ``c < 0``, a number that is
+        rounded when the chain is made; it is made again here, so that a path integral at
+        ``dps`` digits starts exactly (to that precision) at the branch point. The circles
+        keep their radius as given and are returned unchanged.
+        """
+        if self.name != "sigma":
+            return self
+        from riemann_tre.geometry.cycles import sigma
+
+        with working_dps(dps):
+            return sigma(self._surface().params)
+
     def period(self, *, dps: int | None = None) -> Result:
         r""":math:`\oint\omega` over this chain by tanh-sinh path integration (an estimate;
         :meth:`Surface.period` gives the rigorous closed forms)."""
         from riemann_tre.integrals.periods import chain_period
 
         s = self._surface()
-        return chain_period(s.params, self, dps=dps)
+        return chain_period(s.params, self.at(dps), dps=dps)
 
     def intersection(self, other: Chain) -> int:
         r"""The intersection number :math:`\langle \text{self}, \text{other}\rangle`, from the

@@ -226,8 +226,9 @@ class Surface:
             from riemann_tre.core.precision import resolve_dps
 
             dps = resolve_dps(dps)
+            chain = path.at(dps) if isinstance(path, Cycle) else path
             parts = [q.integrate(self.params, the_form, piece, sh, dps=dps)
-                     for piece, sh in path.pieces]
+                     for piece, sh in chain.pieces]
             with working_dps(dps):
                 total = mpmath.fsum(r.value for r in parts)
                 err = mpmath.fsum(r.error for r in parts)
