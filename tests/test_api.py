@@ -141,6 +141,19 @@ def test_cycles_close_and_form_a_basis():
         OSC.cycle("epsilon")  # type: ignore[arg-type]
 
 
+def test_default_radii_lie_in_their_annuli():
+    assert ROT.default_radius("delta-tilde") == "0.0833"  # |beta|/2 = 1/12
+    wide = Surface("2", "0.5", "1.5")  # c > b: |beta| = 3, all of (0, 1) lies inside it
+    with pytest.raises(DomainError, match="no room for delta"):
+        wide.default_radius("delta")
+    assert wide.default_u() == "0.5"
+    cramped = Surface("0.5", "0.9", "-0.6")  # beta = 2/3 > |alpha| = 5/9: no delta, c < 0
+    with pytest.raises(DomainError):
+        cramped.default_u()
+    assert cramped._repr_png_() is None  # nothing to draw; the HTML table remains
+    assert "5/9" in cramped._repr_html_()
+
+
 def test_three_routes_to_the_delta_period_agree():
     closed = OSC.period("delta", dps=20)
     trap = OSC.period("delta", method="trapezoid", dps=20)

@@ -239,7 +239,8 @@ class Surface:
     def default_radius(self, cycle: CycleName = "delta") -> str:
         r"""A radius for :math:`\delta` inside :math:`|\beta| < u < \min(1, |\alpha|)` (their
         geometric mean, :func:`riemann_tre.geometry.cycles.default_delta_radius`) or for
-        :math:`\tilde\delta` (:math:`|\beta|/2`), as a short exact decimal string.
+        :math:`\tilde\delta` (:math:`\min(|\beta|, 1, |\alpha|)/2`), as a short exact decimal
+        string.
 
         Examples
         --------
@@ -263,7 +264,7 @@ class Surface:
             raise ParameterError(f"no radius for the cycle {cycle!r}")
         with working_dps(30):
             r = (default_delta_radius(self.params) if cycle != "delta-tilde"
-                 else mpmath.mpf(absb.numerator) / absb.denominator / 2)
+                 else mpmath.mpf(hi.numerator) / hi.denominator / 2)
             for digits in (3, 6, 12, 25):
                 text = mpmath.nstr(r, digits)
                 if lo < Fraction(text) < hi:
@@ -412,13 +413,10 @@ class Surface:
     def flip(self, *, dps: int | None = None) -> Flip:
         r"""The Dzhanibekov effect (``c > 0``): the precession :math:`\Delta\phi(c) = F(0)` and
         the number of turns before a flip (:mod:`riemann_tre.effects.dzhanibekov`)."""
-        from riemann_tre.effects.dzhanibekov import flip_precession
+        from riemann_tre.effects.dzhanibekov import flip_precession, turns_before_flip
 
-        r = flip_precession(self.params, dps=dps)
-        with working_dps(r.dps):
-            turns = Result(r.value / (2 * mpmath.pi), r.error / (2 * mpmath.pi), r.dps,
-                           r.method, r.rigorous)
-        return Flip(self, r, turns)
+        return Flip(self, flip_precession(self.params, dps=dps),
+                    turns_before_flip(self.params, dps=dps))
 
     def monster(self, *, dps: int | None = None) -> MonsterFlip:
         r"""The Monster flip (Eq. 8): the twist :math:`\epsilon` of one turn about the
@@ -476,8 +474,12 @@ class Surface:
 
         return figures.domain_coloring(self.params, n)
 
-    def _repr_png_(self) -> bytes:
-        return self.plot_png()
+    def _repr_png_(self) -> bytes | None:
+        try:
+            u = self.default_u()
+        except DomainError:  # |beta| >= min(1, |alpha|) with c < 0: no cycle to draw
+            return None
+        return self.plot_png(u)
 
     def _repr_html_(self) -> str:
         bp = self.branch_points
