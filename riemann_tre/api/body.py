@@ -170,7 +170,18 @@ class Body:
 
     def period(self, *, dps: int | None = None) -> PeriodResult:
         r"""The period :math:`T` of the body-frame motion and :math:`\Delta\phi`,
-        :math:`\Delta\psi` per period, rigorous (:func:`riemann_tre.mechanics.euler.period`)."""
+        :math:`\Delta\psi` per period, rigorous (:func:`riemann_tre.mechanics.euler.period`).
+
+        Examples
+        --------
+        >>> import mpmath
+        >>> per = Body((3, 2, 1), momentum=("1.0", "0.2", "0.1")).period(dps=20)
+        >>> print(mpmath.nstr(per.T.value, 20), per.T.rigorous)
+        18.852738350650678902 True
+
+        (Landau and Lifshitz, *Mechanics*, Sec. 37: :math:`T = 4K(k)\sqrt{I_1I_2I_3/((I_3 -
+        I_2)(M^2 - 2EI_1))}` gives the same; see ``tests/test_api.py``.)
+        """
         from riemann_tre.mechanics.euler import period
 
         return period(self.rigid, self.angular_momentum(), dps=dps)

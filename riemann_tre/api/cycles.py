@@ -41,6 +41,28 @@ class Cycle(Chain):
     radius : number or None
         The radius of :math:`\delta` or :math:`\tilde\delta` (the point ``u`` of
         :math:`\gamma`), exact as given; ``None`` for :math:`\sigma`.
+
+    Examples
+    --------
+    On a rotating trajectory (:math:`\beta = -1/6`) the circle :math:`\tilde\delta` of radius
+    :math:`|\beta|/2` crosses the cut :math:`[\beta, 0]` once per turn (at :math:`x = \beta/2`)
+    and changes sheet there; it closes only after two turns:
+
+    >>> from riemann_tre import Surface
+    >>> s = Surface("12.54", "0.06", "0.01")
+    >>> dt = s.cycle("delta-tilde")
+    >>> for part, sheet in dt.sheets():
+    ...     print(f"{sheet:+d}  {part}")
+    +1  arc |x - 0| = 0.0833, 0.0 -> 0.5 turns
+    -1  arc |x - 0| = 0.0833, 0.5 -> 1.5 turns
+    +1  arc |x - 0| = 0.0833, 1.5 -> 2.0 turns
+    >>> dt.closed()
+    True
+
+    :math:`(\delta, \sigma)` is a basis of the homology of the torus:
+
+    >>> s.cycle("sigma").intersection(s.cycle("delta"))
+    1
     """
 
     surface: Surface | None = field(default=None, compare=False, repr=False)

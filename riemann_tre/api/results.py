@@ -53,6 +53,20 @@ class Residues:
     error : mpmath.mpf
         Sum of the errors (estimates).
     dps : int
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> from riemann_tre import Surface
+    >>> r = Surface("12.54", "0.06").residues(dps=20)   # the separatrix: a pole over x = 0
+    >>> for k, v in r.residues.items():
+    ...     print(k, mpmath.nstr(mpmath.chop(v.value, 1e-18), 15))
+    inf+ (0.0 - 1.0j)
+    inf- (0.0 + 1.0j)
+    0+ 1.15285743977679
+    0- -1.15285743977679
+    >>> print(mpmath.nstr(1 / mpmath.sqrt(mpmath.mpf("12.54") * mpmath.mpf("0.06")), 15))
+    1.15285743977679
     """
 
     residues: dict[str, Result]
