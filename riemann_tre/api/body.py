@@ -204,7 +204,8 @@ class Body:
         return html_table(rows, caption=f"rigid body {self.name}" if self.name else "rigid body")
 
     def __repr__(self) -> str:
-        args = ", ".join(number(x) for x in self.rigid.input_moments)
+        args = ", ".join(str(x.numerator) if x.denominator == 1 else repr(number(x))
+                         for x in self.rigid.input_moments)
         state = ""
         if self.momentum is not None:
             state = f", momentum={self.momentum!r}"
