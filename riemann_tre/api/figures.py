@@ -19,10 +19,10 @@ reorganised; the public names it looks up are the same in every layout.
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any, Literal
 
+from riemann_tre.api._locate import locate
 from riemann_tre.geometry.params import Parameters
 
 if TYPE_CHECKING:
@@ -31,22 +31,14 @@ if TYPE_CHECKING:
 
 Orientation = Literal["vertical", "horizontal"]
 
-_HOMES = ("surface", "samplers", "dynamics", "style", "views", "plotting")
+_HOMES = [f"riemann_tre.figures.{m}"
+          for m in ("surface", "samplers", "dynamics", "style", "views", "plotting")]
 
 
 def _renderer(name: str) -> Callable[..., Any]:
-    """The public renderer ``name`` of :mod:`riemann_tre.figures`, wherever it lives."""
-    for home in _HOMES:
-        module = f"riemann_tre.figures.{home}"
-        try:
-            mod = importlib.import_module(module)
-        except ModuleNotFoundError as exc:
-            if exc.name != module:
-                raise
-            continue
-        if hasattr(mod, name):
-            return getattr(mod, name)
-    raise ImportError(f"no renderer {name!r} in riemann_tre.figures")
+    """The public renderer ``name`` of :mod:`riemann_tre.figures`, wherever it lives
+    (:func:`riemann_tre.api._locate.locate`)."""
+    return locate(name, _HOMES)
 
 
 def surface(p: Parameters, u: Any, ax: Axes | None = None,

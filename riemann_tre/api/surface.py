@@ -397,8 +397,11 @@ class Surface:
     def scan_h(self, u0: Any = "0.5", *, grid: int = 33, dps: int | None = None) -> Any:
         r"""Locate :math:`\sup|h|`, :math:`\sup|h_1|`, :math:`\sup|h_2|` over
         :math:`(\max(0,\beta), u_0)` against the bounds of Sup. Sec. III
-        (:func:`riemann_tre.hfunction.h.scan_bounds`, a ``BoundScan``)."""
-        from riemann_tre.hfunction.h import scan_bounds
+        (``scan_bounds`` of :mod:`riemann_tre.hfunction`, a ``BoundScan``)."""
+        from riemann_tre.api._locate import locate
+
+        scan_bounds = locate("scan_bounds", ["riemann_tre.hfunction.scan",
+                                             "riemann_tre.hfunction.h"])
 
         return scan_bounds(self.params, u0, grid=grid, dps=dps)
 
