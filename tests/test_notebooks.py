@@ -4,6 +4,7 @@ without outputs."""
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -32,6 +33,18 @@ def test_stored_without_outputs(path):
             assert cell.outputs == [] and cell.execution_count is None, path.name
     src = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
     assert "RIEMANN_TRE_FAST" in src
+
+
+_IMPORT = re.compile(r"^\s*(?:from|import)\s+(riemann_tre[\w.]*)", re.MULTILINE)
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_notebooks_use_the_front_door(path):
+    """The notebooks reach the library through ``riemann_tre`` (Surface, Body, the errors) and
+    ``riemann_tre.api`` (the figure door), not through the modules of its layers."""
+    nb = nbformat.read(path, as_version=4)
+    src = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
+    assert set(_IMPORT.findall(src)) <= {"riemann_tre", "riemann_tre.api"}, path.name
 
 
 @pytest.fixture
