@@ -166,3 +166,11 @@ def test_import_is_light():
     assert out["bare"] == []
     assert out["used"] == []
     print(f"import riemann_tre: {out['seconds']:.3f} s")
+
+
+def test_package_docstring_example():
+    """The example of ``riemann_tre.__doc__`` (tests/test_doctests.py walks the submodules)."""
+    import doctest
+
+    res = doctest.testmod(riemann_tre, optionflags=doctest.ELLIPSIS)
+    assert res.attempted > 0 and res.failed == 0
