@@ -154,6 +154,15 @@ def test_default_radii_lie_in_their_annuli():
     assert "5/9" in cramped._repr_html_()
 
 
+def test_a_cycle_belongs_to_its_surface():
+    with pytest.raises(DomainError, match="lies on"):
+        ROT.period(OSC.cycle("delta"))
+    with pytest.raises(DomainError, match="lies on"):
+        ROT.integrate(OSC.cycle("sigma"))
+    with pytest.raises(DomainError, match="different surfaces"):
+        ROT.cycle("sigma").intersection(OSC.cycle("delta"))
+
+
 def test_three_routes_to_the_delta_period_agree():
     closed = OSC.period("delta", dps=20)
     trap = OSC.period("delta", method="trapezoid", dps=20)

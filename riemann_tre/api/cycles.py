@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 import mpmath
 
 from riemann_tre.api.display import number
+from riemann_tre.core.errors import DomainError
 from riemann_tre.core.precision import working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.cycles import Chain
@@ -108,6 +109,8 @@ class Cycle(Chain):
         from riemann_tre.geometry.cycles import intersection_number
 
         s = self._surface()
+        if isinstance(other, Cycle) and other.surface is not None and other.surface != s:
+            raise DomainError(f"the cycles lie on different surfaces: {s!r}, {other.surface!r}")
         with working_dps(30):
             return intersection_number(s.params, self, other)
 

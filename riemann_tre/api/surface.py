@@ -225,6 +225,7 @@ class Surface:
         if isinstance(path, Chain):
             from riemann_tre.core.precision import resolve_dps
 
+            self._own(path)
             dps = resolve_dps(dps)
             chain = path.at(dps) if isinstance(path, Cycle) else path
             parts = [q.integrate(self.params, the_form, piece, sh, dps=dps)
@@ -316,6 +317,7 @@ class Surface:
         from riemann_tre.integrals import periods
 
         if isinstance(cycle, Chain):
+            self._own(cycle)
             return (cycle if isinstance(cycle, Cycle) else Cycle.of(cycle, self, u)).period(dps=dps)
         if cycle not in ("delta", "delta-tilde", "sigma"):
             raise ParameterError(f"unknown cycle {cycle!r}; one of delta, delta-tilde, sigma")
@@ -338,6 +340,12 @@ class Surface:
             return periods.circle_period_trapezoid(p, radius, 2 if cycle == "delta-tilde" else 1,
                                                    dps=dps)
         return self.cycle(cycle, radius).period(dps=dps)
+
+    def _own(self, chain: Chain) -> None:
+        """Refuse a :class:`Cycle` made on another surface (its pieces assume other cuts)."""
+        other = getattr(chain, "surface", None)
+        if other is not None and other != self:
+            raise DomainError(f"this cycle lies on {other!r}, not on {self!r}")
 
     def k(self, *, dps: int | None = None) -> Result:
         r""":math:`k = \frac{1}{2\pi i}\oint_\delta\omega`, the coefficient of :math:`-\ln u` in
