@@ -1,0 +1,267 @@
+r"""Exact rational boxes and Arb enclosures valid over a whole box (Sup. Sec. III).
+
+A box is a mapping ``name -> (lo, hi)`` with :class:`fractions.Fraction` end points; it is
+turned into Arb balls by :func:`ball` (the union of the two exact end points, so the ball
+contains the whole closed interval). Every function below takes Arb balls and returns a ball
+that contains the value of the function **at every point of the input balls**: python-flint's
+``acb.elliptic_rf`` / ``acb.elliptic_rj`` (Carlson's :math:`R_F`, :math:`R_J`), ``sqrt`` and
+``log`` all propagate input radii rigorously. Wide boxes give wide (but valid) enclosures; the
+branch and bound of :mod:`riemann_tre.certify.bnb` subdivides until they are narrow enough.
+
+Formulas (main text Eq. (3), (5); Sup. Sec. III)
+--------------------------------------------------
+With :math:`\alpha = -a/b`, :math:`\beta = -c/b`,
+
+.. math::
+
+    F(u) = C\Big[\tfrac{2(1-b)}{b}R_F(q_0,q_\beta,q_\alpha)
+           + \tfrac23(1-u)R_J(q_0,q_\beta,q_\alpha,1)\Big],\quad
+    q_r = \frac{u-r}{1-r},\quad C = \sqrt{\frac{1-u}{(1-\beta)(1-\alpha)}}
+
+(the Carlson form of :mod:`riemann_tre.integrals.carlson`, here with ball arguments),
+:math:`h = \sqrt{ab}\,F + \ln u` (Eq. 5), :math:`g(x) = (1-bx)/\sqrt{(1-x)(1+bx/a)}`,
+:math:`h'(u) = \frac1u\big(1 - g(u)/\sqrt{1-\beta/u}\big)` (Sup. Sec. III),
+:math:`M(u_0) = 2\ln(1+\sqrt2)/\sqrt{1-u_0} + 2\ln 2` and the Theorem 1 / Proposition 1 scale
+:math:`c_T = b\,e^{-2\pi\sqrt{ab}-M(u_0)}`.
+
+Normalised coordinates
+----------------------
+* :math:`s = c/c_T \in [-1, 1]` (:func:`c_of_s`): the hypothesis of Theorem 1 is a fixed box.
+* :math:`\tau \in [0,1]` with :math:`u = |\beta|^{1-\tau}u_0^{\tau}` (:func:`u_of_tau`): a log
+  scale between :math:`|\beta|` and :math:`u_0`, exact in :math:`\ln u`; :math:`u - \beta` is
+  formed as :math:`|\beta|(\rho^{-1} \mp 1)` so that its sign is never lost to the width of a
+  ball.
+* :math:`\rho = |\beta|/u \in [0, 1]` (:func:`h_corner`): the blow-up of the corner
+  :math:`c \to 0`, :math:`u \to 0`, where :math:`h` depends on the direction of approach.
+
+>>> from fractions import Fraction as Q
+>>> with working_dps(15):
+...     e = h(*map(ball, [(Q(1254, 100),) * 2, (Q(6, 100),) * 2, (Q(0),) * 2,
+...                       (Q(1, 4), Q(1, 2))]))
+>>> bool(e > 0 and e < 2)
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from fractions import Fraction
+from typing import Any
+
+import flint
+
+from riemann_tre.core.precision import working_dps
+
+arb = flint.arb
+acb = flint.acb
+
+__all__ = [
+    "Box",
+    "F",
+    "M",
+    "RACKET",
+    "ball",
+    "c_T",
+    "c_of_s",
+    "exact",
+    "frac",
+    "g",
+    "g_minus_1_over_x",
+    "h",
+    "h_corner",
+    "h_prime",
+    "u_of_tau",
+    "working_dps",
+]
+
+Box = Mapping[str, tuple[Fraction, Fraction]]
+
+#: The tennis racket of the paper (Sup. Sec. I): a = 12.54, b = 0.06, exactly.
+RACKET = (Fraction("12.54"), Fraction("0.06"))
+
+
+def frac(x: Any) -> Fraction:
+    """An exact rational from an int, a Fraction, a decimal string or a ``"p/q"`` string."""
+    if isinstance(x, Fraction):
+        return x
+    if isinstance(x, int) and not isinstance(x, bool):
+        return Fraction(x)
+    if isinstance(x, str):
+        return Fraction(x.strip())
+    raise TypeError(f"exact rational expected (int, Fraction or string), got {x!r}")
+
+
+def exact(q: Fraction) -> flint.arb:
+    """The Arb ball of the rational ``q`` (exact when ``q`` is dyadic, else one ulp wide)."""
+    return arb(q.numerator) / q.denominator
+
+
+def ball(iv: tuple[Fraction, Fraction]) -> flint.arb:
+    """A ball containing the closed interval ``[lo, hi]`` of exact rationals."""
+    lo, hi = iv
+    if lo > hi:
+        raise ValueError(f"empty interval [{lo}, {hi}]")
+    return exact(lo) if lo == hi else exact(lo).union(exact(hi))
+
+
+def M(u0: flint.arb) -> flint.arb:
+    r""":math:`M(u_0) = \frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}} + 2\ln 2` (Sup. Sec. III).
+
+    >>> with working_dps(15):
+    ...     print(M(exact(Fraction(1, 2))).str(10, radius=False))
+    3.879195322
+    """
+    two = arb(2)
+    return 2 * (1 + two.sqrt()).log() / (1 - u0).sqrt() + 2 * two.log()
+
+
+def c_T(a: flint.arb, b: flint.arb, u0: flint.arb) -> flint.arb:
+    r"""The scale :math:`c_T = b\,e^{-2\pi\sqrt{ab} - M(u_0)}` of Theorem 1 and Eq. (condgamma)."""
+    return b * (-2 * arb.pi() * (a * b).sqrt() - M(u0)).exp()
+
+
+def c_of_s(s: flint.arb, a: flint.arb, b: flint.arb, u0: flint.arb) -> flint.arb:
+    """:math:`c = s\\,c_T(a, b, u_0)`: the normalised c coordinate, :math:`s \\in [-1, 1]`."""
+    return s * c_T(a, b, u0)
+
+
+def u_of_tau(tau: flint.arb, beta_abs: flint.arb, u0: flint.arb
+             ) -> tuple[flint.arb, flint.arb, flint.arb]:
+    r"""The log-scale coordinate: :math:`u = |\beta|^{1-\tau}u_0^\tau`.
+
+    Returns ``(u, ln u, rho_inv)`` with :math:`\rho^{-1} = u/|\beta| = (u_0/|\beta|)^\tau \ge 1`
+    (computed as an exponential of a non-negative ball, so it is never below 1)."""
+    L = (u0 / beta_abs).log()
+    rho_inv = (tau * L).exp()
+    rho_inv = rho_inv.union(arb(1)) if rho_inv.lower() < 1 else rho_inv
+    lnu = beta_abs.log() + tau * L
+    return lnu.exp(), lnu, rho_inv
+
+
+def g(x: flint.arb, a: flint.arb, b: flint.arb) -> flint.arb:
+    r""":math:`g(x) = (1-bx)/\sqrt{(1-x)(1+bx/a)}`, the factor of :math:`\omega` (Sup. Sec. III;
+    the paper's :math:`1 + xa/b` is a misprint for :math:`1 + xb/a`)."""
+    return (1 - b * x) / ((1 - x) * (1 + b * x / a)).sqrt()
+
+
+def g_minus_1_over_x(x: flint.arb, a: flint.arb, b: flint.arb) -> flint.arb:
+    r""":math:`(g(x) - 1)/x = \frac{(1 - 2b - b/a) + x(b^2 + b/a)}{D(N + D)}`,
+    :math:`N = 1 - bx`, :math:`D = \sqrt{(1-x)(1+bx/a)}` (no cancellation; valid at x = 0)."""
+    N = 1 - b * x
+    D = ((1 - x) * (1 + b * x / a)).sqrt()
+    return ((1 - 2 * b - b / a) + x * (b * b + b / a)) / (D * (N + D))
+
+
+def _ends(x: flint.arb) -> tuple[flint.arb, flint.arb]:
+    return arb(x.lower()), arb(x.upper())
+
+
+def _rf(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
+    r"""An enclosure of :math:`R_F(x, y, z)` over balls of non-negative arguments.
+
+    :math:`R_F` is decreasing in each argument (its integrand
+    :math:`((t+x)(t+y)(t+z))^{-1/2}` is), so it is enclosed between its values at the upper
+    and the lower corners of the box; Arb's ball evaluation alone returns an infinite ball
+    for wide arguments."""
+    lo = [_ends(v) for v in (x, y, z)]
+    top = acb.elliptic_rf(*(acb(v[0]) for v in lo)).real
+    bot = acb.elliptic_rf(*(acb(v[1]) for v in lo)).real
+    return top.union(bot)
+
+
+def _rj(x: flint.arb, y: flint.arb, z: flint.arb, p: flint.arb) -> flint.arb:
+    """An enclosure of :math:`R_J(x, y, z, p)` over balls (decreasing in each argument)."""
+    lo = [_ends(v) for v in (x, y, z, p)]
+    top = acb.elliptic_rj(*(acb(v[0]) for v in lo)).real
+    bot = acb.elliptic_rj(*(acb(v[1]) for v in lo)).real
+    return top.union(bot)
+
+
+def F(a: flint.arb, b: flint.arb, c: flint.arb, u: flint.arb,
+      u_minus_beta: flint.arb | None = None) -> flint.arb:
+    r"""An enclosure of :math:`F_{a,b,c}(u) = \int_u^1\omega` (Eq. 5) over the balls.
+
+    ``u_minus_beta`` (optional) is a ball for :math:`u - \beta` computed without cancellation
+    (e.g. :math:`|\beta|(\rho^{-1}-1)`); without it :math:`u - (-c/b)` is formed directly.
+    The result is not finite when a ball reaches a branch point (:math:`q_r \le 0`)."""
+    beta, alpha = -c / b, -a / b
+    # u - beta >= 0 is known when the caller forms it (from rho^{-1} >= 1): only the rounding
+    # of the ball's radius can put its lower end below 0
+    umb = u + c / b if u_minus_beta is None else u_minus_beta.nonnegative_part()
+    q0, qb, qa = u, umb / (1 - beta), (u - alpha) / (1 - alpha)
+    if not (q0 >= 0 and qb >= 0 and qa > 0) or (q0.lower() == 0 and qb.lower() == 0):
+        return arb(0, "inf")
+    C = ((1 - u) / ((1 - beta) * (1 - alpha))).sqrt()
+    return C * (2 * (1 - b) / b * _rf(q0, qb, qa) + 2 * (1 - u) / 3 * _rj(q0, qb, qa, arb(1)))
+
+
+def h(a: flint.arb, b: flint.arb, c: flint.arb, u: flint.arb, *,
+      ln_u: flint.arb | None = None, u_minus_beta: flint.arb | None = None) -> flint.arb:
+    r"""An enclosure of :math:`h_{a,b,c}(u) = \sqrt{ab}\,F(u) + \ln u` (Eq. 5) over the balls."""
+    lnu = u.log() if ln_u is None else ln_u
+    return (a * b).sqrt() * F(a, b, c, u, u_minus_beta) + lnu
+
+
+def h_prime(a: flint.arb, b: flint.arb, c: flint.arb, u: flint.arb,
+            rho: flint.arb | None = None) -> flint.arb:
+    r"""An enclosure of :math:`h'(u) = \frac1u - \frac{g(u)}{\sqrt{u(u - \beta)}}` (Sup. Sec. III),
+    written :math:`\frac1u\big(1 - g(u)/\sqrt{1 - r}\big)` with :math:`r = \beta/u`
+    (``rho`` = :math:`|\beta|/u` may be given to avoid the dependency on :math:`u`)."""
+    beta = -c / b
+    r = beta / u if rho is None else rho * _sign_ball(beta)
+    one_r = (1 - r) if rho is None else (1 - r).nonnegative_part()  # rho <= 1 by definition
+    return (1 - g(u, a, b) / one_r.sqrt()) / u
+
+
+def _sign_ball(x: flint.arb) -> flint.arb:
+    """A ball containing sign(y) for every y in ``x``."""
+    if x > 0:
+        return arb(1)
+    if x < 0:
+        return arb(-1)
+    if x.is_zero():
+        return arb(0)
+    lo = -1 if x.lower() < 0 else 0
+    hi = 1 if x.upper() > 0 else 0
+    return arb(lo).union(arb(hi))
+
+
+def h_corner(a: flint.arb, b: flint.arb, s: flint.arb, rho: flint.arb, u0: flint.arb,
+             X: flint.arb) -> flint.arb:
+    r"""An enclosure of :math:`h(u)` over the corner chart :math:`|\beta| < u \le X`.
+
+    The chart's coordinates are :math:`s = c/c_T` and :math:`\rho = |\beta|/u \in [0, 1]`
+    (:math:`\rho = 0` exactly on the separatrix :math:`c = 0`). The enclosure holds for every
+    :math:`(a, b, c, u)` with :math:`a, b, s, \rho` in the balls and :math:`u \le X`, by the
+    decomposition :math:`h = h_2 + \int_u^1 d + \int_u^1 d\,(g - 1)` with
+    :math:`d(x) = 1/\sqrt{x(x-\beta)} - 1/x` (Sup. Sec. III):
+
+    * :math:`h_2(u) = h_2(X) + \int_u^X \frac{g-1}{x}dx \in h_2(X) + [0, X]\cdot Q`, with
+      :math:`Q \ni (g-1)/x` on :math:`[0, X]` (:func:`g_minus_1_over_x`) and
+      :math:`h_2(X) = h_{a,b,0}(X)` (:math:`h_1 \equiv 0` on the separatrix);
+    * :math:`\int_u^1 d = 2\ln\frac{1+\sqrt{1-\beta}}{1+\sqrt{1-r}}`, :math:`r = \beta/u
+      = -\mathrm{sign}(s)\rho` (closed form, Sup. Sec. III);
+    * :math:`|\int_u^X d\,(g-1)| \le \sup_{[0,X]}|Q|\cdot X\int_u^X|d| \le 2\ln 2\,X\sup|Q|`
+      (:math:`d` has one sign; :math:`\int_u^X |d| \le 2\ln 2` for either sign of c);
+    * :math:`|\int_X^1 d\,(g-1)| \le \frac{|\beta|}{1-|\beta|/X}\int_X^1\frac{|g-1|}{x^2}
+      \le \frac{3|\beta|}{X^2(1-|\beta|/X)}`, from :math:`|d(x)| \le |\beta|/(x^2(1-|\beta|/x))`
+      and :math:`\int_0^1 |g - 1| \le \int_0^1 (1-x)^{-1/2}dx + 1 = 3` (needs :math:`0<b<1`).
+
+    Returns an infinite ball when the hypotheses (:math:`0 < b < 1`, :math:`|\beta| < X`)
+    are not certain.
+    """
+    if not (b > 0 and b < 1 and a > 0 and X > 0):
+        return arb(0, "inf")
+    beta = -c_of_s(s, a, b, u0) / b
+    bmax = arb(abs(beta).upper())
+    if not (bmax < X):
+        return arb(0, "inf")
+    zero = arb(0)
+    Q = g_minus_1_over_x(zero.union(X), a, b)
+    h2 = h(a, b, zero, X) + zero.union(X) * Q
+    r = -_sign_ball(s) * rho
+    # |r| <= 1 (rho <= 1): only the rounding of the radius can make 1 - r negative
+    K = 2 * ((1 + (1 - beta).sqrt()) / (1 + (1 - r).nonnegative_part().sqrt())).log()
+    qmax = arb(abs(Q).upper())
+    E = 2 * arb(2).log() * X * qmax + 3 * bmax / (X * X * (1 - bmax / X))
+    return h2 + K + arb(0, E.upper())
