@@ -70,6 +70,7 @@ __all__ = [
     "h",
     "h_corner",
     "h_prime",
+    "to_fraction",
     "u_of_tau",
     "working_dps",
 ]
@@ -94,6 +95,15 @@ def frac(x: Any) -> Fraction:
 def exact(q: Fraction) -> flint.arb:
     """The Arb ball of the rational ``q`` (exact when ``q`` is dyadic, else one ulp wide)."""
     return arb(q.numerator) / q.denominator
+
+
+def to_fraction(x: flint.arb) -> Fraction:
+    """The exact value of an exact ball (radius 0), e.g. ``x.upper()``, as a Fraction."""
+    if not x.is_exact():
+        raise ValueError(f"not an exact ball: {x}")
+    m, e = x.man_exp()
+    m, e = int(m), int(e)
+    return Fraction(m) * 2**e if e >= 0 else Fraction(m, 2**-e)
 
 
 def ball(iv: tuple[Fraction, Fraction]) -> flint.arb:

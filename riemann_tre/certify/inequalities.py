@@ -1,0 +1,336 @@
+r"""The paper's inequalities as charts with enclosures: what :func:`~.bnb.prove` proves.
+
+An :class:`Inequality` states :math:`q < 0` on a domain made of one or more **charts**. A chart
+is a box of exact rationals in normalised coordinates (see :mod:`.boxes`) together with the
+map from those coordinates to the physical :math:`(a, b, c, u)`; the charts of an inequality
+cover its physical domain (said, with the reason, in each builder's docstring). Two functions
+define it:
+
+* ``upper(chart, box)``: a ball whose **upper end** bounds :math:`q` from above at every point
+  of the box (a leaf is proved when this upper end is :math:`< 0`);
+* ``at_point(chart, point)``: a ball that contains :math:`q` at one exact point (a certified
+  counterexample when its lower end is :math:`> 0`).
+
+Both are re-run by the independent checker (:mod:`.checker`) from the certificate alone. The
+builders are registered in :data:`BUILDERS` by claim id; :func:`build` makes an inequality from
+a claim id and a region (exact rational intervals for ``a``, ``b`` and points for ``u0``, ...).
+
+Claims (Sup. Sec. III unless said otherwise)
+--------------------------------------------
+``h_bound``
+    :math:`|h_{a,b,c}(u)| \le M(u_0)` for :math:`|\beta| < u \le u_0`, :math:`|c| \le c_T`.
+``hprime_c_neg``
+    Proposition 1's step :math:`h'(u) \le -1/2` on :math:`]|c/b|, u_0[` for :math:`c < 0`.
+``thm1_upper``
+    Theorem 1's printed upper bound :math:`\epsilon_S < \arcsin e^{-\pi\sqrt{ab} - m/2}`.
+``thm1_upper_corrected``
+    Proposition 1's :math:`u_S < e^{-2\pi\sqrt{ab} + M(u_0)}`
+    (:math:`\epsilon_S < \arcsin e^{-\pi\sqrt{ab} + m/2}`).
+``thm1_lower``
+    :math:`u_S > |c/b|`, i.e. :math:`f(|\beta|) > |\beta|` (the existence argument).
+``f_u0``
+    :math:`f(u_0) < u_0` (the second condition of the existence argument).
+
+Since :math:`F' = -\frac{1-bu}{b\sqrt{P(u)}} < 0` on :math:`]\max(0,\beta), 1[` for
+:math:`0 < b < 1` (Eq. 3), :math:`F` is strictly decreasing: :math:`F(u) = 2\pi` has at most
+one solution, and :math:`u_S < B \iff F(B) < 2\pi`. This turns the bounds on :math:`u_S`
+into inequalities on :math:`F` at explicit points, with no root to locate.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Any
+
+import flint
+
+from riemann_tre.certify import boxes as bx
+
+arb = flint.arb
+
+Interval = tuple[Fraction, Fraction]
+BoxT = Mapping[str, Interval]
+
+__all__ = ["BUILDERS", "Chart", "Inequality", "build", "ids", "parse_region"]
+
+
+@dataclass(frozen=True)
+class Chart:
+    """A box of normalised coordinates and the meaning of its map to :math:`(a, b, c, u)`."""
+
+    name: str
+    domain: dict[str, Interval]
+    meaning: str
+
+    @property
+    def dims(self) -> tuple[str, ...]:
+        return tuple(self.domain)
+
+
+@dataclass(frozen=True)
+class Inequality:
+    """The statement :math:`q < 0` on the union of ``charts`` (see the module docstring)."""
+
+    id: str
+    statement: str
+    quantity: str
+    region: dict[str, Interval]
+    charts: tuple[Chart, ...]
+    upper: Callable[[str, BoxT], flint.arb] = field(repr=False, compare=False)
+    at_point: Callable[[str, BoxT], flint.arb] = field(repr=False, compare=False)
+    dps: int = 15
+
+    def chart(self, name: str) -> Chart:
+        for c in self.charts:
+            if c.name == name:
+                return c
+        raise KeyError(name)
+
+
+def _iv(x: Any) -> Interval:
+    if isinstance(x, tuple | list):
+        lo, hi = bx.frac(x[0]), bx.frac(x[1])
+    else:
+        lo = hi = bx.frac(x)
+    if lo > hi:
+        raise ValueError(f"empty interval [{lo}, {hi}]")
+    return lo, hi
+
+
+def parse_region(region: Mapping[str, Any] | None, defaults: Mapping[str, Any]
+                 ) -> dict[str, Interval]:
+    """Exact intervals for every key of ``defaults``, overridden by ``region``.
+
+    Values are a number / string (a point) or a pair ``(lo, hi)``; ``"lo:hi"`` strings are
+    accepted too (the CLI's ``--region KEY=LO:HI``)."""
+    out = {k: _iv(v) for k, v in defaults.items()}
+    for k, v in (region or {}).items():
+        if k not in out:
+            raise KeyError(f"unknown region key {k!r}; known: {sorted(out)}")
+        if isinstance(v, str) and ":" in v:
+            v = tuple(v.split(":", 1))
+        out[k] = _iv(v)
+    return out
+
+
+def _balls(box: BoxT) -> dict[str, flint.arb]:
+    return {k: bx.ball(v) for k, v in box.items()}
+
+
+def _physical(B: Mapping[str, flint.arb], region: Mapping[str, Interval]
+              ) -> tuple[flint.arb, flint.arb, flint.arb]:
+    """``a``, ``b`` (chart coordinates when the region gives them a width) and ``u0``."""
+    u0 = bx.ball(region["u0"])
+    return B["a"], B["b"], u0
+
+
+def _ab_dims(region: Mapping[str, Interval]) -> dict[str, Interval]:
+    return {"a": region["a"], "b": region["b"]}
+
+
+RACKET_REGION = {"a": bx.RACKET[0], "b": bx.RACKET[1], "u0": Fraction(1, 2)}
+
+
+# ----------------------------------------------------------------------------------------
+# |h| <= M(u0)
+# ----------------------------------------------------------------------------------------
+def _h_bound(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`|h(u)| \le M(u_0)` on :math:`|\beta| < u \le u_0`, :math:`|c| \le c_T`.
+
+    Charts (``X`` is a region key, default 1/10, with :math:`|\beta| < X \le u_0`):
+
+    * ``far``: :math:`(a, b, s, u)`, :math:`s = c/c_T \in [-1, 1]`, :math:`u \in [X, u_0]`;
+      enclosure :func:`.boxes.h` (Carlson form with monotone :math:`R_F, R_J`).
+    * ``corner``: :math:`(a, b, s, \rho)`, :math:`\rho = |\beta|/u \in [0, 1]`, for the points
+      with :math:`u \le X`; enclosure :func:`.boxes.h_corner`.
+
+    Every physical point :math:`(a, b, c, u)` of the domain has :math:`u \ge X` (far) or
+    :math:`u \le X` with :math:`\rho = |\beta|/u \in [0, 1)` (corner): the charts cover it.
+    """
+    R = parse_region(region, {**RACKET_REGION, "X": Fraction(1, 10)})
+    X = R["X"][0]
+    if R["X"][0] != R["X"][1] or not (0 < X <= R["u0"][0]):
+        raise ValueError("X must be one point with 0 < X <= u0")
+    if R["u0"][0] != R["u0"][1]:
+        raise ValueError("u0 must be one point")
+    one = Fraction(1)
+    far = Chart("far", {**_ab_dims(R), "s": (-one, one), "u": (X, R["u0"][0])},
+                "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = u")
+    corner = Chart("corner", {**_ab_dims(R), "s": (-one, one), "rho": (Fraction(0), one)},
+                   "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = |c/b|/rho, u <= X")
+
+    def q(chart: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        if chart == "far":
+            c = bx.c_of_s(B["s"], a, b, u0)
+            hv = bx.h(a, b, c, B["u"])
+        else:
+            hv = bx.h_corner(a, b, B["s"], B["rho"], u0, bx.exact(X))
+        return abs(hv) - bx.M(u0)
+
+    return Inequality("h_bound", "|h_{a,b,c}(u)| <= M(u0) for |c/b| < u <= u0 and "
+                      "|c| <= b exp(-2 pi sqrt(ab) - M(u0)) (Sup. Sec. III, Eq. (5))",
+                      "|h(u)| - M(u0)", R, (far, corner), q, q)
+
+
+# ----------------------------------------------------------------------------------------
+# h'(u) <= -1/2 for c < 0 (Proposition 1's proof)
+# ----------------------------------------------------------------------------------------
+def _hprime_c_neg(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`h'(u) \le -\tfrac12` for :math:`u \in\, ]|c/b|, u_0[` and
+    :math:`-c_T \le c < 0` (Proposition 1, case :math:`c \le 0`).
+
+    One chart ``log``: :math:`(a, b, s, \tau)` with :math:`s = c/c_T \in [-1, -s_{min}]`
+    (``s_min`` a region key, default :math:`10^{-3}`: the search region, inside the stated one)
+    and :math:`u = |\beta|^{1-\tau}u_0^\tau`, :math:`\tau \in [0, 1]` (:func:`.boxes.u_of_tau`).
+    """
+    R = parse_region(region, {**RACKET_REGION, "s_min": Fraction(1, 1000)})
+    one = Fraction(1)
+    chart = Chart("log", {**_ab_dims(R), "s": (-one, -R["s_min"][0]), "tau": (Fraction(0), one)},
+                  "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = |c/b|^(1 - tau) * u0^tau")
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        c = bx.c_of_s(B["s"], a, b, u0)
+        beta_abs = abs(c / b)
+        u, _, rho_inv = bx.u_of_tau(B["tau"], beta_abs, u0)
+        return bx.h_prime(a, b, c, u, rho=1 / rho_inv) + arb(1) / 2
+
+    return Inequality("hprime_c_neg", "h'(u) <= -1/2 for u in ]|c/b|, u0[ and c < 0 in "
+                      "Theorem 1's range (Proposition 1, proof, case c <= 0)",
+                      "h'(u) + 1/2", R, (chart,), q, q)
+
+
+# ----------------------------------------------------------------------------------------
+# Bounds on u_S through F at explicit points (F strictly decreasing)
+# ----------------------------------------------------------------------------------------
+def _s_chart(R: Mapping[str, Interval]) -> Chart:
+    one = Fraction(1)
+    return Chart("c", {**_ab_dims(R), "s": (-one, one)},
+                 "c = s*b*exp(-2*pi*sqrt(ab) - M(u0))")
+
+
+def _F_at(region: Mapping[str, Any] | None, cid: str, sign: int, statement: str, quantity: str
+          ) -> Inequality:
+    R = parse_region(region, RACKET_REGION)
+    chart = _s_chart(R)
+    two_pi = 2 * arb.pi()
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        c = bx.c_of_s(B["s"], a, b, u0)
+        e = -2 * arb.pi() * (a * b).sqrt() + sign * bx.M(u0)
+        # u = e^{e} >= |beta| (= at s = +-1 when sign = -1): u - beta = e^e + c/b >= 0
+        u = e.exp()
+        umb = u + c / b
+        return bx.F(a, b, c, u, u_minus_beta=umb if sign > 0 else umb.nonnegative_part()) - two_pi
+
+    return Inequality(cid, statement, quantity, R, (chart,), q, q)
+
+
+def _thm1_upper(region: Mapping[str, Any] | None) -> Inequality:
+    r"""Theorem 1 as printed: :math:`\epsilon_S < \arcsin e^{-\pi\sqrt{ab} - m/2}`, i.e.
+    :math:`u_S = \sin^2\epsilon_S < B = e^{-2\pi\sqrt{ab} - M(u_0)}`, i.e. :math:`F(B) < 2\pi`
+    (:math:`F` decreasing). Chart ``c``: :math:`s = c/c_T \in [-1, 1]`; :math:`B \ge |\beta|`."""
+    return _F_at(region, "thm1_upper", -1,
+                 "eps_S < arcsin(exp(-pi sqrt(ab) - m/2)) for |c| < b exp(-2 pi sqrt(ab) - m) "
+                 "(Theorem 1, Eq. (4), upper bound as printed)",
+                 "F(exp(-2 pi sqrt(ab) - M(u0))) - 2 pi")
+
+
+def _thm1_upper_corrected(region: Mapping[str, Any] | None) -> Inequality:
+    r"""Proposition 1's :math:`u_S < e^{-2\pi\sqrt{ab} + M(u_0)}` (the corrected Theorem 1:
+    :math:`\epsilon_S < \arcsin e^{-\pi\sqrt{ab} + m/2}`), as :math:`F(e^{-2\pi\sqrt{ab}+M}) <
+    2\pi`. Chart ``c`` as :func:`_thm1_upper`."""
+    return _F_at(region, "thm1_upper_corrected", 1,
+                 "u_S < exp(-2 pi sqrt(ab) + M(u0)), i.e. eps_S < arcsin(exp(-pi sqrt(ab) + m/2)) "
+                 "for |c| < b exp(-2 pi sqrt(ab) - m) (Proposition 1; Theorem 1 corrected)",
+                 "F(exp(-2 pi sqrt(ab) + M(u0))) - 2 pi")
+
+
+def _f_u0(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`f(u_0) < u_0 \iff F(u_0) < 2\pi` on :math:`|c| \le c_T` (existence argument of
+    Proposition 1). Chart ``c``."""
+    R = parse_region(region, RACKET_REGION)
+    two_pi = 2 * arb.pi()
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        return bx.F(a, b, bx.c_of_s(B["s"], a, b, u0), u0) - two_pi
+
+    return Inequality("f_u0", "f(u0) < u0, i.e. F(u0) < 2 pi, for |c| <= b exp(-2 pi sqrt(ab) "
+                      "- M(u0)) (Proposition 1, existence)", "F(u0) - 2 pi", R, (_s_chart(R),),
+                      q, q)
+
+
+def _thm1_lower(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`u_S > |c/b| \iff F(|\beta|) > 2\pi` (:math:`f(|\beta|) > |\beta|`), for
+    :math:`0 < |c| \le c_T`: Theorem 1's lower bound :math:`\epsilon_S > \arcsin\sqrt{|c/b|}`.
+
+    With :math:`|\beta| = |s|\,e^{-2\pi\sqrt{ab} - M(u_0)}`,
+    :math:`F(|\beta|) - 2\pi = (h(|\beta|) + M(u_0) - \ln|s|)/\sqrt{ab}`, so
+    :math:`q = -(h(|\beta|) + M(u_0) - \ln|s|)/\sqrt{ab}`, with :math:`h(|\beta|)` from
+    :func:`.boxes.h_corner` at :math:`\rho = 1` (valid for every :math:`s`, also near 0) and
+    :math:`-\ln|s| \ge -\ln\max|s| \ge 0`: ``upper`` uses only this lower bound on
+    :math:`-\ln|s|` (at :math:`c = 0` the statement reads :math:`u_S > 0`, trivially true).
+    """
+    R = parse_region(region, {**RACKET_REGION, "X": Fraction(1, 10)})
+    X = bx.exact(R["X"][0])
+
+    def common(box: BoxT) -> tuple[flint.arb, flint.arb, flint.arb]:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        hb = bx.h_corner(a, b, B["s"], arb(1), u0, X)
+        return hb + bx.M(u0), (a * b).sqrt(), B["s"]
+
+    def upper(chart_name: str, box: BoxT) -> flint.arb:
+        base, sab, s = common(box)
+        smax = max(abs(box["s"][0]), abs(box["s"][1]))
+        if smax == 0:
+            return arb(-1)  # c = 0: u_S > 0 = |c/b| holds trivially (F(0+) = +infinity)
+        return -(base - bx.exact(smax).log()) / sab
+
+    def at_point(chart_name: str, box: BoxT) -> flint.arb:
+        base, sab, s = common(box)
+        if s.is_zero():
+            return arb(-1)
+        return -(base - abs(s).log()) / sab
+
+    return Inequality("thm1_lower", "u_S > |c/b|, i.e. f(|beta|) > |beta| and eps_S > "
+                      "arcsin sqrt|c/b|, for 0 < |c| <= b exp(-2 pi sqrt(ab) - M(u0)) "
+                      "(Theorem 1; Proposition 1, existence)", "2 pi - F(|c/b|)", R,
+                      (_s_chart(R),), upper, at_point)
+
+
+BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
+    "h_bound": _h_bound,
+    "hprime_c_neg": _hprime_c_neg,
+    "thm1_upper": _thm1_upper,
+    "thm1_upper_corrected": _thm1_upper_corrected,
+    "thm1_lower": _thm1_lower,
+    "f_u0": _f_u0,
+}
+
+
+def ids() -> list[str]:
+    """The claim ids :func:`build` knows."""
+    return list(BUILDERS)
+
+
+def build(claim_id: str, region: Mapping[str, Any] | None = None) -> Inequality:
+    """The :class:`Inequality` of ``claim_id`` on ``region`` (defaults: the racket,
+    :math:`u_0 = 1/2`).
+
+    >>> ineq = build("h_bound")
+    >>> [c.name for c in ineq.charts], ineq.region["a"]
+    (['far', 'corner'], (Fraction(627, 50), Fraction(627, 50)))
+    """
+    if claim_id not in BUILDERS:
+        raise KeyError(f"unknown claim {claim_id!r}; known: {', '.join(BUILDERS)}")
+    return BUILDERS[claim_id](region)
