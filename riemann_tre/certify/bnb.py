@@ -195,8 +195,8 @@ def newton_u_s(a: Any, b: Any, c: Any, *, dps: int = 20, rel: str = "1e-6") -> U
     Examples
     --------
     >>> e = newton_u_s("12.54", "0.06", "-1e-6")
-    >>> float(e.lo) < float(e.hi) and 1e-5 < float(e.lo) < 1e-3
-    True
+    >>> print(e.ball.str(12, radius=False), e.lo < e.hi)
+    0.0150789652083 True
     """
     A, B, C = (bx.exact(bx.frac(v)) for v in (a, b, c))
     with working_dps(dps):

@@ -101,8 +101,8 @@ def to_fraction(x: flint.arb) -> Fraction:
     """The exact value of an exact ball (radius 0), e.g. ``x.upper()``, as a Fraction."""
     if not x.is_exact():
         raise ValueError(f"not an exact ball: {x}")
-    m, e = x.man_exp()
-    m, e = int(m), int(e)
+    fm, fe = x.man_exp()
+    m, e = int(fm), int(fe)
     return Fraction(m) * 2**e if e >= 0 else Fraction(m, 2**-e)
 
 
