@@ -70,6 +70,7 @@ __all__ = [
     "h",
     "h_corner",
     "h_prime",
+    "tail_bound",
     "to_fraction",
     "u_of_tau",
     "working_dps",
@@ -236,6 +237,29 @@ def _sign_ball(x: flint.arb) -> flint.arb:
     return arb(lo).union(arb(hi))
 
 
+def tail_bound(a: flint.arb, b: flint.arb, X: flint.arb) -> flint.arb:
+    r"""An upper bound on :math:`\int_X^1 |g(x) - 1|\,x^{-2}\,dx` for :math:`0 < X \le 1/2`.
+
+    On the pieces :math:`[x_k, x_{k+1}] = [2^kX, 2^{k+1}X]` below :math:`1/2`,
+    :math:`|g-1|/x^2 = |Q|/x` with :math:`Q = (g-1)/x` enclosed on the piece
+    (:func:`g_minus_1_over_x`), so the piece contributes at most
+    :math:`\sup|Q|\,\ln(x_{k+1}/x_k)`; on :math:`[1/2, 1]`,
+    :math:`|g-1|/x^2 \le 4(g + 1)` and :math:`\int_{1/2}^1 g \le \int_{1/2}^1(1-x)^{-1/2}
+    = \sqrt2` (as :math:`0 \le 1 - bx \le 1 \le 1 + bx/a` for :math:`0 < b < 1`), whence
+    :math:`4(\sqrt2 + 1/2)`.
+    """
+    half = arb(1) / 2
+    total = 4 * (arb(2).sqrt() + half)
+    lo = X
+    while lo < half:
+        hi = 2 * lo
+        hi = half if not (hi < half) else hi
+        Q = g_minus_1_over_x(lo.union(hi), a, b)
+        total += arb(abs(Q).upper()) * (hi / lo).log()
+        lo = hi
+    return arb(total.upper())
+
+
 def h_corner(a: flint.arb, b: flint.arb, s: flint.arb, rho: flint.arb, u0: flint.arb,
              X: flint.arb) -> flint.arb:
     r"""An enclosure of :math:`h(u)` over the corner chart :math:`|\beta| < u \le X`.
@@ -253,9 +277,9 @@ def h_corner(a: flint.arb, b: flint.arb, s: flint.arb, rho: flint.arb, u0: flint
       = -\mathrm{sign}(s)\rho` (closed form, Sup. Sec. III);
     * :math:`|\int_u^X d\,(g-1)| \le \sup_{[0,X]}|Q|\cdot X\int_u^X|d| \le 2\ln 2\,X\sup|Q|`
       (:math:`d` has one sign; :math:`\int_u^X |d| \le 2\ln 2` for either sign of c);
-    * :math:`|\int_X^1 d\,(g-1)| \le \frac{|\beta|}{1-|\beta|/X}\int_X^1\frac{|g-1|}{x^2}
-      \le \frac{3|\beta|}{X^2(1-|\beta|/X)}`, from :math:`|d(x)| \le |\beta|/(x^2(1-|\beta|/x))`
-      and :math:`\int_0^1 |g - 1| \le \int_0^1 (1-x)^{-1/2}dx + 1 = 3` (needs :math:`0<b<1`).
+    * :math:`|\int_X^1 d\,(g-1)| \le \frac{|\beta|}{1-|\beta|/X}\int_X^1\frac{|g-1|}{x^2}dx`,
+      from :math:`|d(x)| \le |\beta|/(x^2(1-|\beta|/x))`; the integral is bounded by
+      :func:`tail_bound`.
 
     Returns an infinite ball when the hypotheses (:math:`0 < b < 1`, :math:`|\beta| < X`)
     are not certain.
@@ -273,5 +297,5 @@ def h_corner(a: flint.arb, b: flint.arb, s: flint.arb, rho: flint.arb, u0: flint
     # |r| <= 1 (rho <= 1): only the rounding of the radius can make 1 - r negative
     K = 2 * ((1 + (1 - beta).sqrt()) / (1 + (1 - r).nonnegative_part().sqrt())).log()
     qmax = arb(abs(Q).upper())
-    E = 2 * arb(2).log() * X * qmax + 3 * bmax / (X * X * (1 - bmax / X))
+    E = 2 * arb(2).log() * X * qmax + bmax / (1 - bmax / X) * tail_bound(a, b, X)
     return h2 + K + arb(0, E.upper())

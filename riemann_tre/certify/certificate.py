@@ -119,6 +119,12 @@ class Certificate:
             cex = {"chart": lf.chart, "point": {k: fraction_str(lo) for k, (lo, _) in
                                                 lf.box.items()},
                    "lower": dec_down(lf.bound), "upper": dec_up(lf.bound), "test": TEST_LOWER}
+            if ineq.physical is not None:
+                from riemann_tre.core.precision import working_dps
+
+                with working_dps(ineq.dps):
+                    phys = ineq.physical(lf.chart, lf.box)
+                    cex["physical"] = {k: v.str(12, radius=False) for k, v in phys.items()}
         data = {
             "format": FORMAT, "claim": ineq.id, "statement": ineq.statement,
             "quantity": ineq.quantity,

@@ -81,6 +81,10 @@ class Inequality:
     upper: Callable[[str, BoxT], flint.arb] = field(repr=False, compare=False)
     at_point: Callable[[str, BoxT], flint.arb] = field(repr=False, compare=False)
     dps: int = 15
+    #: ``physical(chart, point)``: the physical coordinates (c, u, ...) of a chart point, as
+    #: balls (for reports; ``None`` when the chart point stands for a family of points).
+    physical: Callable[[str, BoxT], dict[str, flint.arb]] | None = field(
+        default=None, repr=False, compare=False)
 
     def chart(self, name: str) -> Chart:
         for c in self.charts:
@@ -148,8 +152,15 @@ def _h_bound(region: Mapping[str, Any] | None) -> Inequality:
 
     Every physical point :math:`(a, b, c, u)` of the domain has :math:`u \ge X` (far) or
     :math:`u \le X` with :math:`\rho = |\beta|/u \in [0, 1)` (corner): the charts cover it.
+
+    The region key ``K`` (default: none) replaces :math:`M(u_0)` by the constant ``K`` in the
+    inequality (:math:`|h| \le K`), to measure how tight the bound is; :math:`c_T` keeps
+    :math:`M(u_0)`.
     """
-    R = parse_region(region, {**RACKET_REGION, "X": Fraction(1, 10)})
+    R = parse_region(region, {**RACKET_REGION, "X": Fraction(1, 10), "K": Fraction(0)})
+    K = R.pop("K")[0]
+    if region is not None and "K" in region:
+        R["K"] = (K, K)
     X = R["X"][0]
     if R["X"][0] != R["X"][1] or not (0 < X <= R["u0"][0]):
         raise ValueError("X must be one point with 0 < X <= u0")
@@ -161,6 +172,9 @@ def _h_bound(region: Mapping[str, Any] | None) -> Inequality:
     corner = Chart("corner", {**_ab_dims(R), "s": (-one, one), "rho": (Fraction(0), one)},
                    "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = |c/b|/rho, u <= X")
 
+    def bound(u0: flint.arb) -> flint.arb:
+        return bx.exact(R["K"][0]) if "K" in R else bx.M(u0)
+
     def q(chart: str, box: BoxT) -> flint.arb:
         B = _balls(box)
         a, b, u0 = _physical(B, R)
@@ -169,11 +183,38 @@ def _h_bound(region: Mapping[str, Any] | None) -> Inequality:
             hv = bx.h(a, b, c, B["u"])
         else:
             hv = bx.h_corner(a, b, B["s"], B["rho"], u0, bx.exact(X))
-        return abs(hv) - bx.M(u0)
+        return abs(hv) - bound(u0)
 
-    return Inequality("h_bound", "|h_{a,b,c}(u)| <= M(u0) for |c/b| < u <= u0 and "
+    def phys(chart: str, pt: BoxT) -> dict[str, flint.arb]:
+        B = _balls(pt)
+        a, b, u0 = _physical(B, R)
+        c = bx.c_of_s(B["s"], a, b, u0)
+        if chart == "far":
+            return {"c": c, "u": B["u"], "u - |c/b|": B["u"] - abs(c / b)}
+        if B["s"].is_zero() or B["rho"].is_zero():
+            return {}
+        beta_abs = abs(c / b)
+        sgn = arb(1) if pt["s"][0] > 0 else arb(-1)
+        return {"c": c, "u": beta_abs / B["rho"], "u - beta": beta_abs * (1 / B["rho"] + sgn)}
+
+    def at_point(chart: str, pt: BoxT) -> flint.arb:
+        """Direct Carlson evaluation where the chart point is one physical point (tight);
+        the corner enclosure where it stands for a family (s = 0 or rho = 0)."""
+        P = phys(chart, pt)
+        if chart == "far" or not P:
+            return q(chart, pt)
+        B = _balls(pt)
+        a, b, u0 = _physical(B, R)
+        if not (P["u"] < bx.ball(R["u0"])):
+            return arb(0, "inf")  # not a point of the claim's domain: never a counterexample
+        hv = bx.h(a, b, P["c"], P["u"], u_minus_beta=P["u - beta"])
+        return abs(hv) - bound(u0)
+
+    bound_s = f"K = {R['K'][0]}" if "K" in R else "M(u0)"
+    return Inequality("h_bound", f"|h_{{a,b,c}}(u)| <= {bound_s} for |c/b| < u <= u0 and "
                       "|c| <= b exp(-2 pi sqrt(ab) - M(u0)) (Sup. Sec. III, Eq. (5))",
-                      "|h(u)| - M(u0)", R, (far, corner), q, q)
+                      f"|h(u)| - {bound_s.split(' =')[0]}", R, (far, corner), q, at_point,
+                      physical=phys)
 
 
 # ----------------------------------------------------------------------------------------
