@@ -1,0 +1,123 @@
+"""The ``prove`` and ``verify`` commands (to be wired into ``riemann-tre`` by the CLI registry).
+
+Interface::
+
+    riemann-tre prove CLAIM_ID [--region KEY=LO:HI ...] [--out CERT.json] [--max-leaves N]
+    riemann-tre verify CERT.json
+
+``prove`` exits 0 when the claim is proved, 1 when it is false (a certified counterexample),
+4 when undecided within ``--max-leaves``; it writes the certificate (``--out``, default
+``CLAIM_ID.cert.json``) in every case. ``verify`` exits 0 when the certificate stands, 3 when
+a leaf fails, 2 when the file is malformed or its leaves do not cover its domain.
+
+Each command is a ``configure_*(parser)`` / ``run_*(...)`` pair; :func:`main` runs them
+stand-alone (``python -m riemann_tre.certify.cli prove h_bound``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from typing import Any
+
+PROVED, FALSE, UNDECIDED = 0, 1, 4
+
+__all__ = ["configure_prove", "configure_verify", "main", "run_prove", "run_verify"]
+
+
+def configure_prove(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """Add the arguments of ``prove`` to ``p``."""
+    from riemann_tre.certify.inequalities import ids
+
+    p.add_argument("claim_id", choices=ids(), help="the inequality to prove")
+    p.add_argument("--region", action="append", default=[], metavar="KEY=LO:HI",
+                   help="override a region key (a, b, u0, X, K, s_min): a point or LO:HI, "
+                        "exact decimals or p/q; repeatable")
+    p.add_argument("--out", default=None, help="certificate path (default CLAIM_ID.cert.json)")
+    p.add_argument("--max-leaves", type=int, default=20000, dest="max_leaves")
+    p.add_argument("--no-progress", action="store_false", dest="progress")
+    return p
+
+
+def configure_verify(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """Add the arguments of ``verify`` to ``p``."""
+    p.add_argument("certificate", help="a certificate JSON written by prove")
+    return p
+
+
+def _region(items: Sequence[str] | dict[str, Any] | None) -> dict[str, Any]:
+    if items is None:
+        return {}
+    if isinstance(items, dict):
+        return dict(items)
+    out: dict[str, Any] = {}
+    for it in items:
+        key, sep, val = it.partition("=")
+        if not sep:
+            raise SystemExit(f"--region expects KEY=LO:HI or KEY=VALUE, got {it!r}")
+        out[key.strip()] = val.strip()
+    return out
+
+
+def run_prove(claim_id: str, region: Sequence[str] | dict[str, Any] | None = None,
+              out: str | None = None, max_leaves: int = 20000, progress: bool = True) -> int:
+    """Prove ``claim_id`` on ``region``, write the certificate, print a summary; exit code."""
+    from riemann_tre.certify.bnb import prove
+    from riemann_tre.certify.inequalities import build
+
+    ineq = build(claim_id, _region(region))
+    bar: Any = None
+    update = None
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:  # progress is optional
+        progress = False
+    if progress:
+        bar = tqdm(total=None, unit="leaf", desc=claim_id, file=sys.stderr)
+
+        def update(done: int, pending: int) -> None:
+            bar.n = done
+            bar.set_postfix(pending=pending, refresh=False)
+            bar.refresh() if done % 50 == 0 else None
+
+    try:
+        proof = prove(ineq, max_leaves=max_leaves, progress=update)
+    finally:
+        if bar is not None:
+            bar.close()
+    cert = proof.certificate()
+    path = cert.save(out or f"{claim_id}.cert.json")
+    print(f"{claim_id}: {proof.status} ({proof.n_leaves} leaves, {proof.evaluations} "
+          f"evaluations, {proof.seconds:.2f} s); certificate: {path}")
+    print(f"  {ineq.statement}")
+    if proof.counterexample is not None:
+        c = cert.data["counterexample"]
+        print(f"  counterexample ({c['chart']}): {c['point']}; q in [{c['lower']}, "
+              f"{c['upper']}]" + (f"; physical {c['physical']}" if c.get("physical") else ""))
+    return {"proved": PROVED, "fails": FALSE}.get(proof.status, UNDECIDED)
+
+
+def run_verify(path: str) -> int:
+    """Check a certificate file; print the checker's verdict; exit 0 / 3 / 2."""
+    from riemann_tre.certify.checker import check_file
+
+    res = check_file(path)
+    print(f"{path}: {res}")
+    return res.code
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Stand-alone entry point with the two sub-commands."""
+    parser = argparse.ArgumentParser(prog="riemann_tre.certify.cli")
+    sub = parser.add_subparsers(dest="cmd", required=True)
+    configure_prove(sub.add_parser("prove", help="prove a claim and write its certificate"))
+    configure_verify(sub.add_parser("verify", help="re-check a certificate"))
+    args = parser.parse_args(argv)
+    if args.cmd == "prove":
+        return run_prove(args.claim_id, args.region, args.out, args.max_leaves, args.progress)
+    return run_verify(args.certificate)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())

@@ -1,0 +1,315 @@
+"""The certified layer: enclosures against independent routes, proofs, counterexamples, the
+checker against tampered certificates, and the prove / verify commands.
+
+Provenance of the reference values:
+
+* h = h1 + h2 by tanh-sinh quadrature (``hfunction.h1``, ``hfunction.h2``): a second method,
+  independent of the Carlson form used by the enclosures;
+* u_S from ``effects.tre.twist_defect`` (Newton in log u on the library's F);
+* h'(0+) on the separatrix: the closed form b + b/(2a) - 1/2 (Taylor expansion of
+  g(u) = 1 + u(1/2 - b - b/(2a)) + O(u^2) in h'(u) = (1 - g(u))/u at c = 0).
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+from fractions import Fraction as Q
+
+import flint
+import mpmath
+import pytest
+
+from riemann_tre import Parameters
+from riemann_tre.certify import boxes as bx
+from riemann_tre.certify import checker
+from riemann_tre.certify.bnb import newton_u_s, prove
+from riemann_tre.certify.certificate import Certificate, dec_down, dec_up
+from riemann_tre.certify.inequalities import build, parse_region
+from riemann_tre.core.precision import working_dps
+from riemann_tre.effects.tre import twist_defect
+from riemann_tre.hfunction import h as hf
+
+A, B = bx.RACKET
+U0 = Q(1, 2)
+
+
+def _c_T() -> Q:
+    with working_dps(30):
+        return bx.to_fraction(bx.c_T(bx.exact(A), bx.exact(B), bx.exact(U0)).mid())
+
+
+def _contains(ball, x, rel: float = 1e-15) -> bool:
+    """The enclosure meets x (a reference value accurate to ``rel``, relatively)."""
+    with working_dps(30):
+        ref = flint.arb(mpmath.nstr(x, 25), abs(float(x)) * rel + 1e-30)
+        return bool(ball.overlaps(ref))
+
+
+def _mp(q: Q) -> mpmath.mpf:
+    return mpmath.mpf(q.numerator) / q.denominator
+
+
+def _h_quad(c: Q, u: Q) -> mpmath.mpf:
+    p = Parameters(A, B, c)
+    return hf.h1(p, u, dps=20).value + hf.h2(p, u, dps=20).value
+
+
+# --------------------------------------------------------------------------- enclosures
+def test_ball_contains_the_whole_interval():
+    with working_dps(15):
+        b = bx.ball((Q(1, 3), Q(2, 3)))
+        assert b.contains(bx.exact(Q(1, 3))) and b.contains(bx.exact(Q(2, 3)))
+        assert b.contains(bx.exact(Q(1, 2)))
+    with pytest.raises(ValueError):
+        bx.ball((Q(1), Q(0)))
+
+
+def test_M_closed_form():
+    # m = 2 sqrt(2) ln(1 + sqrt 2) + 2 ln 2 (closed form of M(1/2))
+    with mpmath.workdps(30):
+        ref = 2 * mpmath.sqrt(2) * mpmath.log(1 + mpmath.sqrt(2)) + 2 * mpmath.log(2)
+    with working_dps(20):
+        assert _contains(bx.M(bx.exact(U0)), ref)
+
+
+@pytest.mark.parametrize("s", [Q(-1), Q(-1, 10), Q(0), Q(1, 3), Q(1)])
+@pytest.mark.parametrize("u", [Q(1, 10), Q(1, 4), Q(1, 2)])
+def test_h_enclosure_over_a_box_contains_quadrature(s, u):
+    c = s * _c_T()
+    with working_dps(15):
+        a, b = bx.exact(A), bx.exact(B)
+        box = bx.h(a, b, bx.exact(c), bx.ball((u * Q(9, 10), u)))
+    assert _contains(box, _h_quad(c, u))
+
+
+@pytest.mark.parametrize("s", [Q(-1), Q(-1, 3), Q(1, 7), Q(1)])
+@pytest.mark.parametrize("ratio", [Q(10001, 10000), Q(2), Q(50)])
+def test_corner_enclosure_contains_quadrature(s, ratio):
+    c = s * _c_T()
+    beta_abs = abs(c / B)
+    u = beta_abs * ratio  # rho = 1/ratio
+    with working_dps(15):
+        a, b, u0 = bx.exact(A), bx.exact(B), bx.exact(U0)
+        enc = bx.h_corner(a, b, bx.exact(s), bx.exact(1 / ratio), u0, bx.exact(Q(1, 100)))
+    assert enc.is_finite()
+    assert _contains(enc, _h_quad(c, u))
+
+
+@pytest.mark.parametrize("u", [Q(1, 10**6), Q(1, 1000), Q(1, 100)])
+def test_corner_enclosure_on_the_separatrix(u):
+    with working_dps(15):
+        a, b, u0 = bx.exact(A), bx.exact(B), bx.exact(U0)
+        enc = bx.h_corner(a, b, bx.exact(Q(0)), bx.exact(Q(0)), u0, bx.exact(Q(1, 100)))
+    assert _contains(enc, hf.h2(Parameters(A, B, 0), u, dps=20).value)
+
+
+def test_h_prime_enclosure_contains_reference():
+    c = -_c_T() / 2
+    for u in (Q(1, 1000), Q(1, 20), Q(3, 10)):
+        with working_dps(15):
+            enc = bx.h_prime(bx.exact(A), bx.exact(B), bx.exact(c), bx.exact(u))
+        assert _contains(enc, hf.h_prime(Parameters(A, B, c), u, dps=20).value)
+
+
+def test_tail_bound_exceeds_quadrature():
+    X = Q(1, 100)
+    with working_dps(15):
+        bound = bx.tail_bound(bx.exact(A), bx.exact(B), bx.exact(X))
+    g = lambda x: (1 - B * x) / mpmath.sqrt((1 - x) * (1 + B * x / A))  # noqa: E731
+    with mpmath.workdps(20):
+        ref = mpmath.quad(lambda x: abs(g(x) - 1) / x**2, [float(X), 0.5, 1])
+    assert bound > 0 and float(bound.lower()) > float(ref)
+
+
+def test_decimal_rounding_is_outward():
+    with working_dps(15):
+        x = bx.exact(Q(1, 3))
+        assert Q(dec_up(x, 5)) >= Q(1, 3) >= Q(dec_down(x, 5))
+        assert Q(dec_up(-x, 5)) >= Q(-1, 3) >= Q(dec_down(-x, 5))
+
+
+# --------------------------------------------------------------------------- proofs
+def test_h_bound_racket_is_proved_and_its_certificate_stands():
+    # The statement of Sup. Sec. III for the racket, on the whole c range of Theorem 1.
+    proof = prove(build("h_bound"))
+    assert proof.status == "proved"
+    cert = proof.certificate()
+    assert cert.verify() == 0
+    assert {lf["chart"] for lf in cert.data["leaves"]} == {"far", "corner"}
+
+
+def test_h_bound_tight_constant_and_a_false_constant():
+    # sup |h| ~ h(0+) + 2 ln 2 at c -> 0-, u = |beta| (Sup. Sec. III decomposition):
+    # the certified bound 2.65 holds, 2.6 is false with a certified counterexample
+    # whose value is confirmed by quadrature.
+    ok = prove(build("h_bound", {"K": "2.65", "X": "1/1000"}))
+    assert ok.status == "proved"
+    ineq = build("h_bound", {"K": "2.6", "X": "1/1000"})
+    bad = prove(ineq)
+    assert bad.status == "fails"
+    with working_dps(15):
+        phys = ineq.physical(bad.counterexample.chart, bad.counterexample.box)
+    c = Q(phys["c"].mid().str(30, radius=False))
+    beta_abs = abs(c / B)
+    u = Q(phys["u"].mid().str(30, radius=False))
+    assert u > beta_abs
+    assert abs(_h_quad(c, u)) > mpmath.mpf("2.6")
+
+
+def test_hprime_le_minus_half_is_false():
+    # Proposition 1, c <= 0: "h'(u) <= -1/2". Closed form at c = 0: h'(0+) = b + b/(2a) - 1/2.
+    assert B + B / (2 * A) - Q(1, 2) > -Q(1, 2)
+    ineq = build("hprime_c_neg")
+    proof = prove(ineq)
+    assert proof.status == "fails"
+    pt = {k: v[0] for k, v in proof.counterexample.box.items()}
+    c = pt["s"] * _c_T()
+    beta_abs = abs(c / B)
+    with mpmath.workdps(30):
+        tau = _mp(pt["tau"])
+        u_s = mpmath.nstr(_mp(beta_abs) ** (1 - tau) * _mp(U0) ** tau, 25)
+    assert hf.h_prime(Parameters(A, B, c), u_s, dps=20).value > -0.5
+    assert proof.certificate().verify() == 0
+
+
+def test_theorem1_upper_bound_as_printed_is_false():
+    proof = prove(build("thm1_upper"))
+    assert proof.status == "fails"
+    s = proof.counterexample.box["s"][0]
+    # independent: the library's u_S at a c of the range exceeds exp(-2 pi sqrt(ab) - m)
+    for ss in (s, Q(-1, 2), Q(1, 3)):
+        if ss == 0:
+            continue
+        sol = twist_defect(Parameters(A, B, ss * _c_T()), dps=20)
+        with mpmath.workdps(30):
+            bound = mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(A * B) - hf.m(dps=25).value)
+        assert sol.u.value > bound
+
+
+@pytest.mark.parametrize("cid", ["thm1_upper_corrected", "thm1_lower", "f_u0"])
+def test_theorem1_corrected_bounds_are_proved(cid):
+    proof = prove(build(cid))
+    assert proof.status == "proved"
+    assert proof.certificate().verify() == 0
+
+
+def test_corrected_bounds_agree_with_the_solution():
+    # the proved statements, checked at one c against the library's independent u_S
+    c = -_c_T() / 3
+    sol = twist_defect(Parameters(A, B, c), dps=20)
+    with mpmath.workdps(30):
+        up = mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(A * B) + hf.m(dps=25).value)
+    assert _mp(abs(c / B)) < sol.u.value < up
+
+
+def test_newton_u_s_matches_library_solution():
+    c = Q(-1, 10**6)
+    enc = newton_u_s(A, B, c)
+    ref = twist_defect(Parameters(A, B, c), dps=25).u.value
+    assert enc.lo < Q(mpmath.nstr(ref, 25)) < enc.hi
+    assert float(enc.hi - enc.lo) < 1e-15
+
+
+def test_ab_ladder_region_in_a():
+    # a as a box coordinate: the bound over a whole interval of a (b fixed)
+    proof = prove(build("h_bound", {"a": ("12.54", "50")}))
+    assert proof.status == "proved" and proof.certificate().verify() == 0
+
+
+def test_region_parsing():
+    r = parse_region({"a": "1:2"}, {"a": "3", "b": Q(1, 2)})
+    assert r == {"a": (Q(1), Q(2)), "b": (Q(1, 2), Q(1, 2))}
+    with pytest.raises(KeyError):
+        parse_region({"zz": "1"}, {"a": "3"})
+
+
+# --------------------------------------------------------------------------- the checker
+@pytest.fixture(scope="module")
+def tight_cert() -> Certificate:
+    cert = prove(build("h_bound", {"K": "2.7", "X": "1/100"})).certificate()
+    assert cert.n_leaves > 10
+    return cert
+
+
+def test_checker_accepts_the_untampered_certificate(tight_cert):
+    assert checker.check(copy.deepcopy(tight_cert.data)).code == 0
+
+
+def test_checker_rejects_a_changed_enclosure(tight_cert):
+    d = copy.deepcopy(tight_cert.data)
+    d["leaves"][3]["upper"] = "-1e+3"  # claims a better bound than the re-evaluation gives
+    assert checker.check(d).code == 3
+    d = copy.deepcopy(tight_cert.data)
+    d["leaves"][0]["upper"] = "1e-3"  # a bound that does not pass the test
+    assert checker.check(d).code == 3
+
+
+def test_checker_finds_a_one_leaf_gap(tight_cert):
+    d = copy.deepcopy(tight_cert.data)
+    del d["leaves"][len(d["leaves"]) // 2]
+    res = checker.check(d)
+    assert res.code == 2 and "gap" in str(res)
+
+
+def test_checker_rejects_overlapping_leaves(tight_cert):
+    d = copy.deepcopy(tight_cert.data)
+    d["leaves"].append(copy.deepcopy(d["leaves"][0]))
+    assert checker.check(d).code == 2
+
+
+def test_checker_rejects_a_widened_domain(tight_cert):
+    d = copy.deepcopy(tight_cert.data)
+    d["region"]["a"] = ["12", "13"]  # the region claimed is wider than the leaves cover
+    assert checker.check(d).code == 2
+    d = copy.deepcopy(tight_cert.data)
+    d["charts"][0]["domain"]["s"] = ["-2", "1"]
+    assert checker.check(d).code == 2
+
+
+def test_checker_rejects_a_moved_counterexample():
+    cert = prove(build("hprime_c_neg")).certificate()
+    d = copy.deepcopy(cert.data)
+    d["counterexample"]["point"]["tau"] = "1/4"  # h'(u) < -1/2 there
+    assert checker.check(d).code == 3
+    d["counterexample"]["point"]["tau"] = "2"  # outside the chart
+    assert checker.check(d).code == 2
+
+
+def test_checker_rejects_malformed_files(tmp_path):
+    p = tmp_path / "bad.json"
+    p.write_text("{not json")
+    assert checker.check_file(str(p)).code == 2
+    p.write_text(json.dumps({"format": "riemann_tre-certificate/1", "claim": "nope"}))
+    assert checker.check_file(str(p)).code == 2
+
+
+def test_certificate_round_trip_html_and_plot(tmp_path, tight_cert):
+    path = tight_cert.save(str(tmp_path / "c.json"))
+    again = Certificate.load(path)
+    assert again.verify() == 0
+    html = again._repr_html_()
+    assert "<table>" in html and "h_bound" in html and "rho" in html
+    import matplotlib
+
+    matplotlib.use("Agg")
+    ax = again.plot("corner")
+    assert len(ax.patches) == sum(lf["chart"] == "corner" for lf in again.data["leaves"])
+
+
+# --------------------------------------------------------------------------- commands
+def test_prove_and_verify_commands(tmp_path, capsys):
+    from riemann_tre.certify import cli
+
+    out = tmp_path / "h.json"
+    code = cli.run_prove("h_bound", region=["X=1/20"], out=str(out), max_leaves=1000,
+                         progress=False)
+    assert code == 0 and out.exists()
+    assert cli.run_verify(str(out)) == 0
+    d = json.loads(out.read_text())
+    d["leaves"].pop()
+    out.write_text(json.dumps(d))
+    assert cli.run_verify(str(out)) == 2
+    assert cli.run_prove("thm1_upper", out=str(tmp_path / "t.json"), progress=False) == 1
+    assert cli.main(["verify", str(tmp_path / "t.json")]) == 0
+    assert "counterexample" in capsys.readouterr().out
