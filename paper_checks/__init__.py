@@ -15,7 +15,7 @@ REGISTRY = Registry()
 
 #: Claim modules in the order of the paper (the registry keeps registration order).
 PAPER_ORDER = ("claims_model", "claims_surface", "claims_tre", "claims_hbounds", "claims_flip",
-               "claims_monster")
+               "claims_monster", "claims_certified")
 for _name in PAPER_ORDER:
     importlib.import_module(f"{__name__}.{_name}")
 

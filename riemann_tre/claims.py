@@ -17,8 +17,19 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-VerdictKind = Literal["holds", "fails", "undecided"]
-VERDICTS: tuple[str, ...] = ("holds", "fails", "undecided")
+VerdictKind = Literal["proved", "fails", "evidence", "undecided", "holds"]
+#: The four verdict levels:
+#:
+#: * ``proved`` -- certified over the region stated in the verdict (interval arithmetic or
+#:   exact symbolic computation), with its leaves and certificate where there is one;
+#: * ``fails`` -- a certified counterexample (the point is given) or an exact disproof;
+#: * ``evidence`` -- numerical only (the verdict says on what grid, and why no proof);
+#: * ``undecided`` -- neither (a vague statement without a scale, or no decision reached).
+LEVELS: tuple[str, ...] = ("proved", "fails", "evidence", "undecided")
+#: Older verdict names kept as synonyms while the claims are re-judged: "holds" is numerical
+#: evidence (``Verdict.level`` maps it to "evidence"; the registry still reports it as given).
+SYNONYMS: dict[str, str] = {"holds": "evidence"}
+VERDICTS: tuple[str, ...] = ("proved", "holds", "evidence", "fails", "undecided")
 
 
 @dataclass
@@ -27,7 +38,8 @@ class Verdict:
 
     Attributes
     ----------
-    verdict : {"holds", "fails", "undecided"}
+    verdict : {"proved", "fails", "evidence", "undecided"} or "holds"
+        One of :data:`LEVELS`; "holds" is the older name of "evidence" (:data:`SYNONYMS`).
     printed : str or None
         The value or statement as printed in the paper.
     computed : str or None
@@ -42,6 +54,13 @@ class Verdict:
         For a failing claim, the corrected statement where one can be derived.
     evidence : dict
         Machine-readable numbers behind the verdict.
+    region : dict or None
+        For ``proved`` (and certified ``fails``): the region the certificate covers, as
+        ``{key: [lo, hi]}`` strings.
+    leaves : int or None
+        The number of leaves of the certificate.
+    certificate : str or None
+        The path of the certificate file, when one was written.
     """
 
     verdict: VerdictKind
@@ -52,10 +71,18 @@ class Verdict:
     details: str = ""
     corrected: str | None = None
     evidence: dict[str, Any] = field(default_factory=dict)
+    region: dict[str, Any] | None = None
+    leaves: int | None = None
+    certificate: str | None = None
 
     def __post_init__(self) -> None:
         if self.verdict not in VERDICTS:
             raise ValueError(f"verdict must be one of {VERDICTS}, got {self.verdict!r}")
+
+    @property
+    def level(self) -> str:
+        """The verdict level (:data:`LEVELS`), with the synonyms resolved."""
+        return SYNONYMS.get(self.verdict, self.verdict)
 
 
 @dataclass(frozen=True)
@@ -92,6 +119,10 @@ class ClaimResult:
             "corrected": v.corrected if v else None,
             "evidence": _jsonable(v.evidence) if v else {},
             "seconds": round(self.seconds, 3),
+            "level": v.level if v else "crashed",
+            "region": _jsonable(v.region) if v else None,
+            "leaves": v.leaves if v else None,
+            "certificate": v.certificate if v else None,
         }
         return out
 
@@ -185,10 +216,12 @@ class Report:
     results: list[ClaimResult]
 
     def counts(self) -> dict[str, int]:
-        out = {k: 0 for k in (*VERDICTS, "crashed")}
+        """Claims per verdict: "holds", "fails", "undecided", "crashed" always (the report's
+        historical keys), "proved" and "evidence" when there are any."""
+        out = {k: 0 for k in ("proved", "holds", "evidence", "fails", "undecided", "crashed")}
         for r in self.results:
             out[r.status] += 1
-        return out
+        return {k: n for k, n in out.items() if n or k not in ("proved", "evidence")}
 
     @property
     def crashed(self) -> bool:
@@ -209,7 +242,8 @@ class Report:
             key = v.computed if v and v.computed else (r.error or "").strip().splitlines()[-1:]
             key_s = key if isinstance(key, str) else " ".join(key)
             text = _short(r.claim.statement, width)
-            rows.append((r.claim.id, r.status.upper() if r.status != "holds" else "holds",
+            rows.append((r.claim.id, r.status if r.status in ("holds", "proved", "evidence")
+                         else r.status.upper(),
                          f"{text} | {_short(key_s, 70)}"))
         w0 = max(len(a) for a, _, _ in rows)
         w1 = max(len(b) for _, b, _ in rows)
@@ -238,7 +272,9 @@ class Report:
                 continue
             for label, val in (("Printed", v.printed), ("Computed", v.computed),
                                ("Verified digits", v.digits), ("Tolerance", v.tolerance),
-                               ("Evidence", v.details), ("Corrected statement", v.corrected)):
+                               ("Evidence", v.details), ("Corrected statement", v.corrected),
+                               ("Certified region", _region_md(v.region)),
+                               ("Leaves", v.leaves), ("Certificate", v.certificate)):
                 if val not in (None, ""):
                     out.append(f"- **{label}:** {val}")
             out.append("")
@@ -265,6 +301,13 @@ class Report:
         )
         return ("<table><tr><th>id</th><th>verdict</th><th>statement</th><th>computed</th>"
                 f"</tr>{rows}</table>")
+
+
+def _region_md(region: dict[str, Any] | None) -> str | None:
+    if not region:
+        return None
+    return ", ".join(f"{k} in [{v[0]}, {v[1]}]" if isinstance(v, list | tuple) else f"{k} = {v}"
+                     for k, v in region.items())
 
 
 def _short(s: str, n: int) -> str:

@@ -72,6 +72,15 @@ PINNED = {
     "main.monster_eps_ge_sqrt_beta": "holds",
     "fig9.ab": "holds",
     "captions.fig10_b": "undecided",
+    # certified (riemann_tre.certify): proofs on whole regions, certified counterexamples
+    "cert.h_bound_racket": "proved",
+    "ext.h_sup_racket": "proved",
+    "cert.h_bound_ladder": "proved",
+    "cert.prop1_hprime_le_minus_half": "fails",
+    "cert.thm1_upper_printed": "fails",
+    "cert.thm1_upper_corrected": "proved",
+    "cert.prop1_existence": "proved",
+    "cert.thm1_unique_solution": "proved",
 }
 
 
@@ -101,7 +110,10 @@ def test_report_json_schema(report):
     keys = {"id", "section", "statement", "verdict", "printed", "computed", "digits", "details"}
     for c in data["claims"]:
         assert keys <= set(c)
-        assert c["verdict"] in ("holds", "fails", "undecided")
+        assert c["verdict"] in ("proved", "holds", "evidence", "fails", "undecided")
+        assert c["level"] in ("proved", "fails", "evidence", "undecided")
+        if c["verdict"] == "proved":
+            assert c["region"] and c["leaves"] is not None and "certificate" in c
     md = report.to_markdown()
     assert "# Verification report" in md and "thm1.upper_bound" in md
 
@@ -120,3 +132,8 @@ def test_crash_is_reported_not_raised():
     assert "RuntimeError: boom" in (rep.results[0].error or "")
     with pytest.raises(ValueError, match="verdict must be"):
         Verdict("maybe")
+
+
+def test_verdict_levels_and_synonym():
+    assert Verdict("holds").level == "evidence"
+    assert Verdict("proved", region={"a": ["1", "2"]}, leaves=3).level == "proved"

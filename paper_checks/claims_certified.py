@@ -1,0 +1,228 @@
+r"""Certified verdicts (interval branch and bound, :mod:`riemann_tre.certify`) for Sup. Sec. III.
+
+Each claim runs :func:`riemann_tre.certify.bnb.prove` on the whole region the statement is
+made for, re-checks the certificate with the independent checker, and reports ``proved``
+(the region, the number of leaves), ``fails`` (the certified counterexample point) or
+``undecided``. When the environment variable ``RIEMANN_TRE_CERT_DIR`` is set, the
+certificates are written there and their paths reported.
+
+Real bodies. With :math:`I_z < I_y < I_x`, :math:`a = I_y/I_z - 1`, :math:`b = 1 - I_y/I_x`,
+the only triangle inequality that can fail is :math:`I_x \le I_y + I_z`, i.e.
+:math:`b \le 1/(2 + a)`; hence :math:`ab \le a/(2+a) < 1` for **every** real body. The racket
+(:math:`b = 0.06 \le 1/14.54 = 0.0688`) is one; "ab large enough" is never a real body.
+"""
+
+from __future__ import annotations
+
+import os
+from fractions import Fraction
+from typing import Any
+
+from riemann_tre.certify import boxes as bx
+from riemann_tre.certify.bnb import Proof, newton_u_s, prove
+from riemann_tre.certify.checker import check
+from riemann_tre.certify.inequalities import build
+from riemann_tre.claims import Verdict
+from riemann_tre.core.precision import working_dps
+
+from . import REGISTRY
+
+claim = REGISTRY.claim
+A, B = bx.RACKET
+RACKET_NOTE = ("The racket a = 12.54, b = 0.06 is a real body (b <= 1/(2 + a) = 0.0688, the "
+               "triangle inequality I_x <= I_y + I_z).")
+
+
+def _region_str(region: dict[str, tuple[Fraction, Fraction]]) -> dict[str, list[str]]:
+    return {k: [str(lo), str(hi)] for k, (lo, hi) in region.items()}
+
+
+def _save(proof: Proof, name: str) -> tuple[str | None, int]:
+    cert = proof.certificate()
+    code = check(cert.data).code
+    d = os.environ.get("RIEMANN_TRE_CERT_DIR")
+    if not d:
+        return None, code
+    os.makedirs(d, exist_ok=True)
+    return cert.save(os.path.join(d, f"{name}.cert.json")), code
+
+
+def _charts(proof: Proof) -> str:
+    parts = []
+    for c in proof.inequality.charts:
+        n = sum(1 for lf in proof.leaves if lf.chart == c.name)
+        dom = ", ".join(f"{k} in [{lo}, {hi}]" for k, (lo, hi) in c.domain.items() if hi > lo)
+        parts.append(f"chart {c.name} ({c.meaning}; {dom}): {n} leaves")
+    return "; ".join(parts)
+
+
+def _certified(cid: str, region: dict[str, Any] | None, name: str, note: str = "",
+               corrected: str | None = None, max_leaves: int = 20000) -> Verdict:
+    ineq = build(cid, region)
+    proof = prove(ineq, max_leaves=max_leaves)
+    path, code = _save(proof, name)
+    if code != 0:
+        return Verdict("undecided", computed=f"the checker rejected the certificate (code {code})",
+                       tolerance="certificate check", details=note)
+    reg = _region_str(ineq.region)
+    common = dict(tolerance="certified: Arb enclosures on every leaf (upper bound of q < 0), "
+                            "leaves tiling every chart, re-checked by certify.checker",
+                  region=reg, leaves=proof.n_leaves, certificate=path)
+    if proof.status == "proved":
+        return Verdict("proved", computed=f"q = {ineq.quantity} < 0 proved on {_charts(proof)} "
+                                          f"({proof.seconds:.2f} s)",
+                       details=f"{ineq.statement}. {note}", **common)  # type: ignore[arg-type]
+    if proof.status == "fails":
+        cert = proof.certificate().data["counterexample"]
+        phys = cert.get("physical") or {}
+        return Verdict("fails", computed=f"certified counterexample in chart {cert['chart']} at "
+                                         f"{cert['point']}: q = {ineq.quantity} in "
+                                         f"[{cert['lower']}, {cert['upper']}] > 0"
+                                         + (f"; physical point {phys}" if phys else ""),
+                       details=f"{ineq.statement}. {note}", corrected=corrected,
+                       evidence={"counterexample": cert},
+                       **common)  # type: ignore[arg-type]
+    return Verdict("undecided", computed=f"undecided after {proof.n_leaves} leaves "
+                                         f"(max {max_leaves})", details=note,
+                   **common)  # type: ignore[arg-type]
+
+
+@claim("cert.h_bound_racket", "Sup. Sec. III, Eq. (5)",
+       "|h(u)| <= M(1/2) = m = 3.879 on (|beta|, 1/2] for the racket (a = 12.54, b = 0.06), "
+       "for every c with |c| <= b exp(-2 pi sqrt(ab) - m) (certified).")
+def h_bound_racket(dps: int) -> Verdict:
+    return _certified("h_bound", None, "h_bound_racket",
+                      note="Whole c range of Theorem 1, both signs and c = 0; u from |c/b| to "
+                           "1/2 (the corner c -> 0, u -> 0 by the blow-up rho = |c/b|/u). "
+                           + RACKET_NOTE)
+
+
+@claim("ext.h_sup_racket", "Sup. Sec. III (how sharp M(1/2) is)",
+       "For the racket on Theorem 1's c range, sup |h| over (|beta|, 1/2] lies in "
+       "[2.64, 2.65]: the bound m = 3.879 holds with a margin of 1.2.")
+def h_sup_racket(dps: int) -> Verdict:
+    v = _certified("h_bound", {"K": "2.65", "X": "1/1000"}, "h_sup_racket",
+                   note=RACKET_NOTE)
+    # the lower end: h at u = |beta| exactly (q_beta = 0), c = -c_T/10, by the Carlson form
+    with working_dps(15):
+        a, b, u0 = bx.exact(A), bx.exact(B), bx.exact(Fraction(1, 2))
+        c = bx.c_of_s(bx.exact(Fraction(-1, 10)), a, b, u0)
+        hb = bx.h(a, b, c, -c / b, u_minus_beta=bx.arb(0))
+        lower = float(hb.lower())
+    if v.verdict == "proved" and lower >= 2.64:
+        v.computed = (f"sup |h| <= 2.65 proved ({v.leaves} leaves); h(|beta|) at c = -c_T/10 "
+                      f"is {hb.str(8, radius=False)} (Arb ball), so sup |h| in [2.64, 2.65]. "
+                      f"{v.computed}")
+    else:
+        v.verdict = "fails" if lower < 2.64 and v.verdict == "proved" else "undecided"
+    return v
+
+
+@claim("cert.h_bound_ladder", "Sup. Sec. III, 'for ab large enough'",
+       "|h| <= M(1/2) on (|beta|, 1/2] for |c| <= b exp(-2 pi sqrt(ab) - m), for ab large "
+       "enough: the certified region on a ladder of ab in [0.001, 1000], b = 0.06 and b = 1/2.")
+def h_bound_ladder(dps: int) -> Verdict:
+    ladder = ["0.001", "0.003", "0.01", "0.03", "0.1", "0.3", "1", "3", "10", "30", "100",
+              "300", "1000"]
+    rows, thresholds, total = [], {}, 0
+    for b in ("0.06", "0.5"):
+        status = []
+        for lo, hi in zip(ladder, ladder[1:]):
+            reg = {"a": (Fraction(lo) / Fraction(b), Fraction(hi) / Fraction(b)), "b": b}
+            p = prove(build("h_bound", reg), max_leaves=400)
+            total += p.n_leaves
+            if p.status == "proved" and check(p.certificate().data).code != 0:
+                status.append((lo, hi, "undecided"))
+                continue
+            status.append((lo, hi, p.status))
+        k = len(status)
+        while k > 0 and status[k - 1][2] == "proved":
+            k -= 1
+        thr = status[k][0] if k < len(status) else None
+        thresholds[b] = thr
+        rows.append(f"b = {b}: " + ", ".join(f"[{lo}, {hi}] {st}" for lo, hi, st in status)
+                    + f" => proved for ab in [{thr}, 1000]")
+    ok = all(t is not None for t in thresholds.values())
+    return Verdict("proved" if ok else "undecided",
+                   computed="; ".join(rows),
+                   tolerance="certified on each ab interval (a is a box coordinate, b fixed), "
+                             "at most 400 leaves per interval",
+                   details="'For ab large enough' made explicit: the smallest ladder point "
+                           "from which every interval up to ab = 1000 is proved. The tail "
+                           "ab > 1000 is NOT covered (no asymptotic bound with an explicit "
+                           "remainder is proved). b = 1/2 fails at ab in [0.001, 0.003] with "
+                           "a certified counterexample. No real body has ab >= 1 "
+                           "(b <= 1/(2+a) gives ab < 1); b = 1/2 is never a real body, "
+                           "b = 0.06 only for ab <= 0.88.",
+                   region={f"ab (b = {b})": [t, "1000"] for b, t in thresholds.items()},
+                   leaves=total, evidence={"thresholds": thresholds})
+
+
+@claim("cert.prop1_hprime_le_minus_half", "Sup. Sec. III, proof of Proposition 1, c <= 0",
+       "h'(u) <= -1/2 for u in ]|c/b|, u0[ when c < 0 (the step giving uniqueness).")
+def hprime(dps: int) -> Verdict:
+    return _certified("hprime_c_neg", None, "hprime_c_neg",
+                      note="Searched on s = c/c_T in [-1, -1/1000], u on a log scale between "
+                           "|c/b| and 1/2. Independently, h'(0+) = b + b/(2a) - 1/2 > -1/2 on "
+                           "the separatrix. " + RACKET_NOTE,
+                      corrected="h' < 0 is not needed: F' = -(1-bu)/(b sqrt(P(u))) < 0, so F "
+                                "is strictly decreasing and the solution of F = 2 pi is unique.")
+
+
+@claim("cert.thm1_upper_printed", "Main text, Theorem 1, Eq. (4)",
+       "eps_S < arcsin(exp(-pi sqrt(ab) - m/2)) for |c| < b exp(-2 pi sqrt(ab) - m).")
+def thm1_upper(dps: int) -> Verdict:
+    return _certified("thm1_upper", None, "thm1_upper",
+                      note="u_S < B iff F(B) < 2 pi, F being strictly decreasing. "
+                           + RACKET_NOTE,
+                      corrected="eps_S < arcsin(exp(-pi sqrt(ab) + m/2)) (Proposition 1's "
+                                "u_S < exp(-2 pi sqrt(ab) + M(u0))): claim "
+                                "cert.thm1_upper_corrected.")
+
+
+@claim("cert.thm1_upper_corrected", "Proposition 1; Theorem 1 corrected",
+       "u_S < exp(-2 pi sqrt(ab) + m), i.e. eps_S < arcsin(exp(-pi sqrt(ab) + m/2)), for the "
+       "racket and every |c| <= b exp(-2 pi sqrt(ab) - m).")
+def thm1_upper_corrected(dps: int) -> Verdict:
+    return _certified("thm1_upper_corrected", None, "thm1_upper_corrected", note=RACKET_NOTE)
+
+
+@claim("cert.prop1_existence", "Proposition 1, existence: f(|beta|) > |beta|, f(u0) < u0",
+       "For the racket and every 0 < |c| <= b exp(-2 pi sqrt(ab) - m): f(|beta|) > |beta| "
+       "(i.e. u_S > |c/b|, Theorem 1's lower bound) and f(u0) < u0.")
+def existence(dps: int) -> Verdict:
+    lo = _certified("thm1_lower", None, "thm1_lower", note=RACKET_NOTE)
+    hi = _certified("f_u0", None, "f_u0", note=RACKET_NOTE)
+    ok = lo.verdict == hi.verdict == "proved"
+    return Verdict("proved" if ok else "undecided",
+                   computed=f"f(|beta|) > |beta|: {lo.verdict} ({lo.computed}); "
+                            f"f(u0) < u0: {hi.verdict} ({hi.computed})",
+                   tolerance=lo.tolerance, details=f"{lo.details} {hi.details}",
+                   region=lo.region, leaves=(lo.leaves or 0) + (hi.leaves or 0),
+                   certificate=", ".join(p for p in (lo.certificate, hi.certificate) if p)
+                   or None)
+
+
+@claim("cert.thm1_unique_solution", "Theorem 1 / Proposition 1: existence and uniqueness",
+       "For the racket and every 0 < |c| <= b exp(-2 pi sqrt(ab) - m), Delta phi(eps) = 2 pi "
+       "has a unique solution eps_S, with arcsin sqrt|c/b| < eps_S.")
+def unique(dps: int) -> Verdict:
+    ex = existence(dps)
+    encl = []
+    for s in (Fraction(-1, 2), Fraction(1, 2)):
+        with working_dps(20):
+            c = bx.c_of_s(bx.exact(s), bx.exact(A), bx.exact(B), bx.exact(Fraction(1, 2)))
+            cq = bx.to_fraction(c.mid())
+        e = newton_u_s(A, B, cq)
+        encl.append(f"c = {float(cq):.6g}: u_S in {e.ball.str(10)} (interval Newton, "
+                    f"{e.iterations} step)")
+    return Verdict("proved" if ex.verdict == "proved" else "undecided",
+                   computed=f"existence: {ex.verdict} (F(|c/b|) > 2 pi > F(1/2), both "
+                            f"certified); uniqueness: F' = -(1-bu)/(b sqrt P(u)) < 0 on the "
+                            f"whole domain (0 < b < 1, P > 0); " + "; ".join(encl),
+                   tolerance=ex.tolerance,
+                   details="Intermediate value theorem on the certified inequalities of "
+                           "cert.prop1_existence, and strict monotonicity of F (so eps_S = "
+                           "arcsin sqrt(u_S) is unique on ]0, pi/2]). Interval Newton at two "
+                           "sample c shows the solution enclosed to ~1e-16. " + RACKET_NOTE,
+                   region=ex.region, leaves=ex.leaves, certificate=ex.certificate)
