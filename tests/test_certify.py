@@ -227,7 +227,7 @@ def test_region_parsing():
 # --------------------------------------------------------------------------- the checker
 @pytest.fixture(scope="module")
 def tight_cert() -> Certificate:
-    cert = prove(build("h_bound", {"K": "2.7", "X": "1/100"})).certificate()
+    cert = prove(build("h_bound", {"a": ("12.54", "200")})).certificate()
     assert cert.n_leaves > 10
     return cert
 
@@ -289,12 +289,12 @@ def test_certificate_round_trip_html_and_plot(tmp_path, tight_cert):
     again = Certificate.load(path)
     assert again.verify() == 0
     html = again._repr_html_()
-    assert "<table>" in html and "h_bound" in html and "rho" in html
+    assert "<table>" in html and "h_bound" in html and "u &isin;" in html
     import matplotlib
 
     matplotlib.use("Agg")
-    ax = again.plot("corner")
-    assert len(ax.patches) == sum(lf["chart"] == "corner" for lf in again.data["leaves"])
+    ax = again.plot("far", dims=("a", "u"))
+    assert len(ax.patches) == sum(lf["chart"] == "far" for lf in again.data["leaves"])
 
 
 # --------------------------------------------------------------------------- commands

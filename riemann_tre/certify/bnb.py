@@ -4,8 +4,8 @@ r"""Branch and bound over boxes, and interval Newton for :math:`u_S`.
 a box is a **proved leaf** when the certified upper bound of :math:`q` on it is negative; at
 every undecided box the exact midpoint is evaluated, and a midpoint where :math:`q > 0` for
 certain is a **certified counterexample** (the search stops: the statement is false);
-otherwise the box is bisected at the exact rational midpoint of its widest coordinate
-(widths relative to the chart's domain). The search is breadth first, so the leaves of a
+otherwise the box is bisected at the exact rational midpoint of one coordinate: the one
+whose two halves have the smaller worse bound (tried for every coordinate). The search is breadth first, so the leaves of a
 finished proof tile every chart.
 
 :func:`newton_u_s` encloses the solution :math:`u_S` of :math:`F(u) = 2\pi` (Proposition 1)
@@ -77,21 +77,37 @@ def _midpoint(box: BoxT) -> dict[str, Interval]:
     return {k: ((lo + hi) / 2,) * 2 for k, (lo, hi) in box.items()}
 
 
-def _split(box: BoxT, domain: BoxT) -> tuple[dict[str, Interval], dict[str, Interval]]:
-    best, wbest = None, Fraction(-1)
-    for k, (lo, hi) in box.items():
-        dlo, dhi = domain[k]
-        if hi > lo:
-            w = (hi - lo) / (dhi - dlo)
-            if w > wbest:
-                best, wbest = k, w
-    if best is None:
-        raise ValueError("cannot split a point")
-    lo, hi = box[best]
+def _halves(box: BoxT, k: str) -> tuple[dict[str, Interval], dict[str, Interval]]:
+    lo, hi = box[k]
     mid = (lo + hi) / 2
     left, right = dict(box), dict(box)
-    left[best], right[best] = (lo, mid), (mid, hi)
+    left[k], right[k] = (lo, mid), (mid, hi)
     return left, right
+
+
+def _split(ineq: Inequality, name: str, box: BoxT, domain: BoxT
+           ) -> tuple[dict[str, Interval], dict[str, Interval]]:
+    """Bisect ``box``. With one splittable coordinate, at its midpoint; with several, along
+    the coordinate whose halves have the smallest worse upper bound of q (ties: the widest
+    relative to the domain) -- two trial evaluations per coordinate, which pays for itself
+    when the coordinates matter unequally (e.g. a wide interval of ``a``)."""
+    cand = [k for k, (lo, hi) in box.items() if hi > lo]
+    if not cand:
+        raise ValueError("cannot split a point")
+    if len(cand) == 1:
+        return _halves(box, cand[0])
+    best, key_best = None, None
+    for k in cand:
+        halves = _halves(box, k)
+        ub = [ineq.upper(name, h) for h in halves]
+        worst = max(float(u.upper()) if u.is_finite() else float("inf") for u in ub)
+        lo, hi = box[k]
+        dlo, dhi = domain[k]
+        key = (worst, -float((hi - lo) / (dhi - dlo)))
+        if key_best is None or key < key_best:
+            best, key_best = halves, key
+    assert best is not None
+    return best
 
 
 def prove(ineq: Inequality, *, max_leaves: int = 20000,
@@ -148,7 +164,9 @@ def prove(ineq: Inequality, *, max_leaves: int = 20000,
                     leaves.append(Leaf(name, box, ub, "undecided"))
                     status = "undecided"
                     break
-                queue.extend((name, b) for b in _split(box, ineq.chart(name).domain))
+                n_split = sum(1 for lo, hi in box.values() if hi > lo)
+                n_eval += 2 * n_split if n_split > 1 else 0
+                queue.extend((name, b) for b in _split(ineq, name, box, ineq.chart(name).domain))
             if progress is not None:
                 progress(len(leaves), len(queue))
         if status == "undecided":

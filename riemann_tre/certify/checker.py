@@ -71,12 +71,18 @@ def _tiles(leaves: list[dict[str, tuple[Fraction, Fraction]]],
     for b in leaves:
         if any(b[k][1] <= b[k][0] for k in wide):
             return f"a leaf is flat in a coordinate of the chart: {b}"
-    order = sorted(range(len(leaves)), key=lambda i: leaves[i][wide[0]][0] if wide else 0)
+    # sort along the coordinate in which the leaves are thinnest (relative to the chart), so
+    # that the scan for overlaps stops early
+    def thinness(k: str) -> Fraction:
+        return sum(((b[k][1] - b[k][0]) / (dom[k][1] - dom[k][0]) for b in leaves), Fraction(0))
+
+    key = min(wide, key=thinness) if wide else None
+    order = sorted(range(len(leaves)), key=lambda i: leaves[i][key][0] if key else 0)
     for n, i in enumerate(order):
         bi = leaves[i]
         for j in order[n + 1:]:
             bj = leaves[j]
-            if wide and bj[wide[0]][0] >= bi[wide[0]][1]:
+            if key is not None and bj[key][0] >= bi[key][1]:
                 break
             if all(bi[k][0] < bj[k][1] and bj[k][0] < bi[k][1] for k in wide):
                 return f"two leaves overlap: {bi} and {bj}"
