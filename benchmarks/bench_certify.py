@@ -25,7 +25,8 @@ from riemann_tre.certify.checker import check
 from riemann_tre.certify.inequalities import build
 
 
-def run(cid: str, region: dict | None = None, max_leaves: int = 20000) -> tuple[str, int, float, float]:
+def run(cid: str, region: dict | None = None, max_leaves: int = 20000
+        ) -> tuple[str, int, float, float]:
     t0 = time.perf_counter()
     proof = prove(build(cid, region), max_leaves=max_leaves)
     t1 = time.perf_counter()

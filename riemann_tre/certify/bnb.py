@@ -5,8 +5,8 @@ a box is a **proved leaf** when the certified upper bound of :math:`q` on it is 
 every undecided box the exact midpoint is evaluated, and a midpoint where :math:`q > 0` for
 certain is a **certified counterexample** (the search stops: the statement is false);
 otherwise the box is bisected at the exact rational midpoint of one coordinate: the one
-whose two halves have the smaller worse bound (tried for every coordinate). The search is breadth first, so the leaves of a
-finished proof tile every chart.
+whose two halves have the smaller worse bound (tried for every coordinate). The search is
+breadth first, so the leaves of a finished proof tile every chart.
 
 :func:`newton_u_s` encloses the solution :math:`u_S` of :math:`F(u) = 2\pi` (Proposition 1)
 by the interval Newton operator :math:`N(U) = m - \Phi(m)/\Phi'(U)`: :math:`N(U) \subset
