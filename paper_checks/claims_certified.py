@@ -169,6 +169,29 @@ def hprime(dps: int) -> Verdict:
                                 "is strictly decreasing and the solution of F = 2 pi is unique.")
 
 
+@claim("cert.prop1_hprime_le_r", "Sup. Sec. III, proof of Proposition 1, c > 0",
+       "h'(u) <= r(u) = 1/u - 1/(sqrt(u(u + |c/b|)) sqrt(1 - u)) on ]|c/b|, u0[ for c > 0.")
+def hprime_le_r(dps: int) -> Verdict:
+    return _certified("hprime_le_r", None, "hprime_le_r",
+                      note="Searched on s = c/c_T in [1/1000, 1], u on a log scale between "
+                           "|c/b| and 1/2. The inequality is reversed: g(u) <= 1/sqrt(1-u) "
+                           "gives h'(u) >= r(u). " + RACKET_NOTE,
+                      corrected="h'(u) >= r(u) (g <= (1-u)^(-1/2) for 0 < b < 1).")
+
+
+@claim("cert.prop1_hprime_nonpos_sqrt", "Sup. Sec. III, proof of Proposition 1, c > 0",
+       "h'(u) <= 0 if u >= sqrt|c/b| (for c > 0, |c/b| -> 0), on [sqrt|c/b|, u0].")
+def hprime_nonpos_sqrt(dps: int) -> Verdict:
+    return _certified("hprime_nonpos_sqrt", None, "hprime_nonpos_sqrt",
+                      note="Searched on s = c/c_T in [1/1000, 1], u on a log scale between "
+                           "sqrt|c/b| and 1/2. With g(u) = 1 + kappa u + O(u^2), kappa = 1/2 - "
+                           "b - b/(2a) < 1/2, h'(sqrt|beta|) ~ (1/2 - kappa) > 0 for every small "
+                           "c > 0: the sign changes near u = sqrt(|beta|/(2 kappa)), not at "
+                           "sqrt|beta|. " + RACKET_NOTE,
+                      corrected="h' changes sign near u = sqrt(|c/b|/(2 kappa)), kappa = 1/2 - b "
+                                "- b/(2a) (leading order as c -> 0+).")
+
+
 @claim("cert.thm1_upper_printed", "Main text, Theorem 1, Eq. (4)",
        "eps_S < arcsin(exp(-pi sqrt(ab) - m/2)) for |c| < b exp(-2 pi sqrt(ab) - m).")
 def thm1_upper(dps: int) -> Verdict:

@@ -173,6 +173,28 @@ def test_hprime_le_minus_half_is_false():
     assert proof.certificate().verify() == 0
 
 
+@pytest.mark.parametrize("cid", ["hprime_le_r", "hprime_nonpos_sqrt"])
+def test_c_positive_steps_are_false(cid):
+    # Proposition 1, c > 0: "h' <= r" (reversed: g <= (1-u)^(-1/2) gives h' >= r) and
+    # "h' <= 0 for u >= sqrt|c/b|"; the counterexample is confirmed by the library's h'.
+    ineq = build(cid)
+    proof = prove(ineq)
+    assert proof.status == "fails" and proof.certificate().verify() == 0
+    with working_dps(20):
+        phys = ineq.physical(proof.counterexample.chart, proof.counterexample.box)
+        c = bx.to_fraction(phys["c"].mid())
+        u = phys["u"].mid().str(25, radius=False)
+    p = Parameters(A, B, c)
+    hp = hf.h_prime(p, u, dps=20).value
+    if cid == "hprime_nonpos_sqrt":
+        assert hp > 0
+    else:
+        with mpmath.workdps(30):
+            uu, bb = mpmath.mpf(u), _mp(c / B)
+            r = 1 / uu - 1 / (mpmath.sqrt(uu * (uu + bb)) * mpmath.sqrt(1 - uu))
+        assert hp > r
+
+
 def test_theorem1_upper_bound_as_printed_is_false():
     proof = prove(build("thm1_upper"))
     assert proof.status == "fails"

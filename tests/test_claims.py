@@ -77,6 +77,8 @@ PINNED = {
     "ext.h_sup_racket": "proved",
     "cert.h_bound_ladder": "proved",
     "cert.prop1_hprime_le_minus_half": "fails",
+    "cert.prop1_hprime_le_r": "fails",
+    "cert.prop1_hprime_nonpos_sqrt": "fails",
     "cert.thm1_upper_printed": "fails",
     "cert.thm1_upper_corrected": "proved",
     "cert.prop1_existence": "proved",

@@ -30,6 +30,9 @@ Claims (Sup. Sec. III unless said otherwise)
     :math:`u_S > |c/b|`, i.e. :math:`f(|\beta|) > |\beta|` (the existence argument).
 ``f_u0``
     :math:`f(u_0) < u_0` (the second condition of the existence argument).
+``hprime_le_r``, ``hprime_nonpos_sqrt``
+    The :math:`c > 0` steps :math:`h' \le r` and ":math:`h' \le 0` for
+    :math:`u \ge \sqrt{|c/b|}`".
 
 Since :math:`F' = -\frac{1-bu}{b\sqrt{P(u)}} < 0` on :math:`]\max(0,\beta), 1[` for
 :math:`0 < b < 1` (Eq. 3), :math:`F` is strictly decreasing: :math:`F(u) = 2\pi` has at most
@@ -243,7 +246,7 @@ def _hprime_c_neg(region: Mapping[str, Any] | None) -> Inequality:
 
     return Inequality("hprime_c_neg", "h'(u) <= -1/2 for u in ]|c/b|, u0[ and c < 0 in "
                       "Theorem 1's range (Proposition 1, proof, case c <= 0)",
-                      "h'(u) + 1/2", R, (chart,), q, q)
+                      "h'(u) + 1/2", R, (chart,), q, q, physical=_log_physical(R, False))
 
 
 # ----------------------------------------------------------------------------------------
@@ -349,6 +352,71 @@ def _thm1_lower(region: Mapping[str, Any] | None) -> Inequality:
                       (_s_chart(R),), upper, at_point)
 
 
+# ----------------------------------------------------------------------------------------
+# c > 0 steps of Proposition 1's proof
+# ----------------------------------------------------------------------------------------
+def _c_pos_chart(R: Mapping[str, Interval], start: str) -> Chart:
+    one = Fraction(1)
+    return Chart("log", {**_ab_dims(R), "s": (R["s_min"][0], one), "tau": (Fraction(0), one)},
+                 f"c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = L^(1 - tau) * u0^tau, L = {start}")
+
+
+def _log_physical(R: Mapping[str, Interval], sqrt_start: bool
+                  ) -> Callable[[str, BoxT], dict[str, flint.arb]]:
+    def phys(chart_name: str, pt: BoxT) -> dict[str, flint.arb]:
+        B = _balls(pt)
+        a, b, u0 = _physical(B, R)
+        c = bx.c_of_s(B["s"], a, b, u0)
+        L = abs(c / b).sqrt() if sqrt_start else abs(c / b)
+        u, _, _ = bx.u_of_tau(B["tau"], L, u0)
+        return {"c": c, "u": u}
+
+    return phys
+
+
+def _hprime_le_r(region: Mapping[str, Any] | None) -> Inequality:
+    r"""Proposition 1, :math:`c > 0`: :math:`h'(u) \le r(u) = rac1u -
+    rac{1}{\sqrt{u(u+|c/b|)}\sqrt{1-u}}` on :math:`]|c/b|, u_0[`, :math:`0 < c \le c_T`.
+
+    Chart ``log``: :math:`s \in [s_{min}, 1]`, :math:`u = |eta|^{1-	au}u_0^	au`.
+    :math:`q = h' - r = rac{1}{\sqrt{u(u+|eta|)}}ig((1-u)^{-1/2} - g(u)ig)`."""
+    R = parse_region(region, {**RACKET_REGION, "s_min": Fraction(1, 1000)})
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        c = bx.c_of_s(B["s"], a, b, u0)
+        beta_abs = c / b
+        u, _, rho_inv = bx.u_of_tau(B["tau"], beta_abs, u0)
+        return (1 / (1 - u).sqrt() - bx.g(u, a, b)) / (u * (u + beta_abs)).sqrt()
+
+    return Inequality("hprime_le_r", "h'(u) <= r(u) = 1/u - 1/(sqrt(u(u + |c/b|)) sqrt(1-u)) "
+                      "on ]|c/b|, u0[ for 0 < c <= b exp(-2 pi sqrt(ab) - M(u0)) "
+                      "(Proposition 1, proof, case c > 0)", "h'(u) - r(u)", R,
+                      (_c_pos_chart(R, "|c/b|"),), q, q, physical=_log_physical(R, False))
+
+
+def _hprime_nonpos_sqrt(region: Mapping[str, Any] | None) -> Inequality:
+    r"""Proposition 1, :math:`c > 0`: ":math:`h' \le 0` if :math:`u \ge \sqrt{|c/b|}`", on
+    :math:`[\sqrt{|c/b|}, u_0]`, :math:`0 < c \le c_T`.
+
+    Chart ``log``: :math:`s \in [s_{min}, 1]`, :math:`u = \sqrt{|eta|}^{1-	au}u_0^	au`;
+    :math:`q = h'(u)`."""
+    R = parse_region(region, {**RACKET_REGION, "s_min": Fraction(1, 1000)})
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        c = bx.c_of_s(B["s"], a, b, u0)
+        u, _, _ = bx.u_of_tau(B["tau"], (c / b).sqrt(), u0)
+        return bx.h_prime(a, b, c, u)
+
+    return Inequality("hprime_nonpos_sqrt", "h'(u) <= 0 for sqrt|c/b| <= u <= u0 and 0 < c <= "
+                      "b exp(-2 pi sqrt(ab) - M(u0)) (Proposition 1, proof, case c > 0)",
+                      "h'(u)", R, (_c_pos_chart(R, "sqrt|c/b|"),), q, q,
+                      physical=_log_physical(R, True))
+
+
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound": _h_bound,
     "hprime_c_neg": _hprime_c_neg,
@@ -356,6 +424,8 @@ BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "thm1_upper_corrected": _thm1_upper_corrected,
     "thm1_lower": _thm1_lower,
     "f_u0": _f_u0,
+    "hprime_le_r": _hprime_le_r,
+    "hprime_nonpos_sqrt": _hprime_nonpos_sqrt,
 }
 
 
