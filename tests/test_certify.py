@@ -335,3 +335,18 @@ def test_prove_and_verify_commands(tmp_path, capsys):
     assert cli.run_prove("thm1_upper", out=str(tmp_path / "t.json"), progress=False) == 1
     assert cli.main(["verify", str(tmp_path / "t.json")]) == 0
     assert "counterexample" in capsys.readouterr().out
+
+
+def test_prove_claim_at_one_c_and_a_false_constant():
+    from riemann_tre.certify.api import prove_claim
+
+    for c in ("-1/100", "0", "1/1000"):
+        cert = prove_claim("h_bound", "12.54", "0.06", c, u=("beta", "1/2"))
+        assert cert.verdict == "proved" and cert.verify() == 0
+    # |h| <= 1 is false at c = -1/100 (h ~ 1.1 at u = 0.3 by quadrature)
+    cert = prove_claim("h_bound", "12.54", "0.06", "-1/100", K="1")
+    assert cert.verdict == "fails" and cert.verify() == 0
+    u = Q(cert.data["counterexample"]["point"]["u"])
+    assert abs(_h_quad(Q(-1, 100), u)) > 1
+    with pytest.raises(ValueError):
+        prove_claim("thm1_upper", "12.54", "0.06", "0")

@@ -260,8 +260,8 @@ def tail_bound(a: flint.arb, b: flint.arb, X: flint.arb) -> flint.arb:
     return arb(total.upper())
 
 
-def h_corner(a: flint.arb, b: flint.arb, s: flint.arb, rho: flint.arb, u0: flint.arb,
-             X: flint.arb) -> flint.arb:
+def h_corner(a: flint.arb, b: flint.arb, s: flint.arb | None, rho: flint.arb, u0: flint.arb,
+             X: flint.arb, *, beta: flint.arb | None = None) -> flint.arb:
     r"""An enclosure of :math:`h(u)` over the corner chart :math:`|\beta| < u \le X`.
 
     The chart's coordinates are :math:`s = c/c_T` and :math:`\rho = |\beta|/u \in [0, 1]`
@@ -281,19 +281,24 @@ def h_corner(a: flint.arb, b: flint.arb, s: flint.arb, rho: flint.arb, u0: flint
       from :math:`|d(x)| \le |\beta|/(x^2(1-|\beta|/x))`; the integral is bounded by
       :func:`tail_bound`.
 
+    ``beta`` (a ball of :math:`\beta = -c/b`) replaces the coordinate ``s`` when the chart
+    uses :math:`c` itself (then ``s`` is ignored and :math:`r = \mathrm{sign}(\beta)\rho`).
+
     Returns an infinite ball when the hypotheses (:math:`0 < b < 1`, :math:`|\beta| < X`)
     are not certain.
     """
     if not (b > 0 and b < 1 and a > 0 and X > 0):
         return arb(0, "inf")
-    beta = -c_of_s(s, a, b, u0) / b
+    if beta is None:
+        assert s is not None
+        beta = -c_of_s(s, a, b, u0) / b
     bmax = arb(abs(beta).upper())
     if not (bmax < X):
         return arb(0, "inf")
     zero = arb(0)
     Q = g_minus_1_over_x(zero.union(X), a, b)
     h2 = h(a, b, zero, X) + zero.union(X) * Q
-    r = -_sign_ball(s) * rho
+    r = _sign_ball(beta) * rho
     # |r| <= 1 (rho <= 1): only the rounding of the radius can make 1 - r negative
     K = 2 * ((1 + (1 - beta).sqrt()) / (1 + (1 - r).nonnegative_part().sqrt())).log()
     qmax = arb(abs(Q).upper())

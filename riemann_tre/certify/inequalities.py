@@ -156,53 +156,81 @@ def _h_bound(region: Mapping[str, Any] | None) -> Inequality:
     Every physical point :math:`(a, b, c, u)` of the domain has :math:`u \ge X` (far) or
     :math:`u \le X` with :math:`\rho = |\beta|/u \in [0, 1)` (corner): the charts cover it.
 
-    The region key ``K`` (default: none) replaces :math:`M(u_0)` by the constant ``K`` in the
+    The region key ``c`` (a point or an interval of exact rationals) replaces the coordinate
+    :math:`s` by :math:`c` itself (any :math:`c` with :math:`|c/b| < X`, not only Theorem 1's
+    range). For one :math:`c \ne 0` and one :math:`b` (and no ``X`` given) there is a single
+    chart ``far`` with :math:`u \in [|c/b|, u_0]` (exact rational ends; :math:`u - \beta` is
+    formed exactly). The region key ``K`` (default: none) replaces :math:`M(u_0)` by ``K`` in the
     inequality (:math:`|h| \le K`), to measure how tight the bound is; :math:`c_T` keeps
     :math:`M(u_0)`.
     """
-    R = parse_region(region, {**RACKET_REGION, "X": Fraction(1, 10), "K": Fraction(0)})
+    R = parse_region(region, {**RACKET_REGION, "X": Fraction(1, 10), "K": Fraction(0),
+                              "c": Fraction(0)})
     K = R.pop("K")[0]
     if region is not None and "K" in region:
         R["K"] = (K, K)
+    c_iv = R.pop("c")
+    use_c = region is not None and "c" in region
+    if use_c:
+        R["c"] = c_iv
     X = R["X"][0]
     if R["X"][0] != R["X"][1] or not (0 < X <= R["u0"][0]):
         raise ValueError("X must be one point with 0 < X <= u0")
     if R["u0"][0] != R["u0"][1]:
         raise ValueError("u0 must be one point")
     one = Fraction(1)
-    far = Chart("far", {**_ab_dims(R), "s": (-one, one), "u": (X, R["u0"][0])},
-                "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = u")
-    corner = Chart("corner", {**_ab_dims(R), "s": (-one, one), "rho": (Fraction(0), one)},
-                   "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = |c/b|/rho, u <= X")
+    cdim = {"c": c_iv} if use_c else {"s": (-one, one)}
+    cmean = "c = c" if use_c else "c = s*b*exp(-2*pi*sqrt(ab) - M(u0))"
+    far = Chart("far", {**_ab_dims(R), **cdim, "u": (X, R["u0"][0])}, f"{cmean}, u = u")
+    corner = Chart("corner", {**_ab_dims(R), **cdim, "rho": (Fraction(0), one)},
+                   f"{cmean}, u = |c/b|/rho, u <= X")
+    charts: tuple[Chart, ...] = (far, corner)
+    beta_exact: Fraction | None = None
+    if (use_c and c_iv[0] == c_iv[1] != 0 and R["b"][0] == R["b"][1]
+            and "X" not in (region or {})):
+        beta_exact = -c_iv[0] / R["b"][0]
+        if not abs(beta_exact) < R["u0"][0]:
+            raise ValueError(f"|c/b| = {abs(beta_exact)} >= u0: the domain is empty")
+        R.pop("X")
+        far = Chart("far", {**_ab_dims(R), **cdim, "u": (abs(beta_exact), R["u0"][0])},
+                    "c = c, u = u (from |c/b|)")
+        charts = (far,)
 
     def bound(u0: flint.arb) -> flint.arb:
         return bx.exact(R["K"][0]) if "K" in R else bx.M(u0)
 
+    def c_ball(B: Mapping[str, flint.arb], a: flint.arb, b: flint.arb, u0: flint.arb
+               ) -> flint.arb:
+        return B["c"] if use_c else bx.c_of_s(B["s"], a, b, u0)
+
     def q(chart: str, box: BoxT) -> flint.arb:
         B = _balls(box)
         a, b, u0 = _physical(B, R)
-        if chart == "far":
-            c = bx.c_of_s(B["s"], a, b, u0)
+        c = c_ball(B, a, b, u0)
+        if chart == "far" and beta_exact is not None:
+            lo, hi = box["u"]
+            hv = bx.h(a, b, c, B["u"], u_minus_beta=bx.ball((lo - beta_exact, hi - beta_exact)))
+        elif chart == "far":
             hv = bx.h(a, b, c, B["u"])
         else:
-            hv = bx.h_corner(a, b, B["s"], B["rho"], u0, bx.exact(X))
+            hv = bx.h_corner(a, b, None, B["rho"], u0, bx.exact(X), beta=-c / b)
         return abs(hv) - bound(u0)
 
     def phys(chart: str, pt: BoxT) -> dict[str, flint.arb]:
         B = _balls(pt)
         a, b, u0 = _physical(B, R)
-        c = bx.c_of_s(B["s"], a, b, u0)
+        c = c_ball(B, a, b, u0)
         if chart == "far":
             return {"c": c, "u": B["u"], "u - |c/b|": B["u"] - abs(c / b)}
-        if B["s"].is_zero() or B["rho"].is_zero():
+        if c.is_zero() or B["rho"].is_zero():
             return {}
         beta_abs = abs(c / b)
-        sgn = arb(1) if pt["s"][0] > 0 else arb(-1)
+        sgn = arb(1) if c > 0 else arb(-1)
         return {"c": c, "u": beta_abs / B["rho"], "u - beta": beta_abs * (1 / B["rho"] + sgn)}
 
     def at_point(chart: str, pt: BoxT) -> flint.arb:
         """Direct Carlson evaluation where the chart point is one physical point (tight);
-        the corner enclosure where it stands for a family (s = 0 or rho = 0)."""
+        the corner enclosure where it stands for a family (c = 0 or rho = 0)."""
         P = phys(chart, pt)
         if chart == "far" or not P:
             return q(chart, pt)
@@ -214,9 +242,11 @@ def _h_bound(region: Mapping[str, Any] | None) -> Inequality:
         return abs(hv) - bound(u0)
 
     bound_s = f"K = {R['K'][0]}" if "K" in R else "M(u0)"
+    crange = (f"c in [{c_iv[0]}, {c_iv[1]}]" if use_c
+              else "|c| <= b exp(-2 pi sqrt(ab) - M(u0))")
     return Inequality("h_bound", f"|h_{{a,b,c}}(u)| <= {bound_s} for |c/b| < u <= u0 and "
-                      "|c| <= b exp(-2 pi sqrt(ab) - M(u0)) (Sup. Sec. III, Eq. (5))",
-                      f"|h(u)| - {bound_s.split(' =')[0]}", R, (far, corner), q, at_point,
+                      f"{crange} (Sup. Sec. III, Eq. (5))",
+                      f"|h(u)| - {bound_s.split(' =')[0]}", R, charts, q, at_point,
                       physical=phys)
 
 
@@ -330,7 +360,7 @@ def _thm1_lower(region: Mapping[str, Any] | None) -> Inequality:
     def common(box: BoxT) -> tuple[flint.arb, flint.arb, flint.arb]:
         B = _balls(box)
         a, b, u0 = _physical(B, R)
-        hb = bx.h_corner(a, b, B["s"], arb(1), u0, X)
+        hb = bx.h_corner(a, b, B["s"], arb(1), u0, X)  # rho = 1: u = |beta|
         return hb + bx.M(u0), (a * b).sqrt(), B["s"]
 
     def upper(chart_name: str, box: BoxT) -> flint.arb:
