@@ -350,3 +350,16 @@ def test_prove_claim_at_one_c_and_a_false_constant():
     assert abs(_h_quad(Q(-1, 100), u)) > 1
     with pytest.raises(ValueError):
         prove_claim("thm1_upper", "12.54", "0.06", "0")
+
+
+def test_h1_h2_bounds_racket_and_h2_fails_for_small_ab():
+    for cid in ("h1_bound", "h2_bound"):
+        p = prove(build(cid))
+        assert p.status == "proved" and p.certificate().verify() == 0
+    # b = 1/2, ab = 0.001: h2(0+) < -2 ln 2 (quadrature of the h2 integral confirms it)
+    ineq = build("h2_bound", {"a": "1/500", "b": "1/2"})
+    p = prove(ineq)
+    assert p.status == "fails"
+    u = p.counterexample.box["u"][0]
+    val = hf.h2(Parameters(Q(1, 500), Q(1, 2), 0), _mp(u) if u else 0, dps=15).value
+    assert abs(val) > 2 * mpmath.log(2)

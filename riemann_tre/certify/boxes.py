@@ -68,6 +68,7 @@ __all__ = [
     "g",
     "g_minus_1_over_x",
     "h",
+    "h2_enclosure",
     "h_corner",
     "h_prime",
     "tail_bound",
@@ -237,6 +238,18 @@ def _sign_ball(x: flint.arb) -> flint.arb:
     return arb(lo).union(arb(hi))
 
 
+def h2_enclosure(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
+    r"""An enclosure of :math:`h_2(u) = \int_u^1 \frac{g-1}{x}dx` for :math:`u \in [lo, hi]`,
+    :math:`0 \le lo`. :math:`h_2 = h_{a,b,0}` (:math:`h_1 \equiv 0` on the separatrix), so for
+    :math:`lo > 0` this is :func:`h` at :math:`c = 0`; for :math:`lo = 0`,
+    :math:`h_2(u) \in h_2(hi) + [0, hi]\cdot Q`, :math:`Q \ni (g-1)/x` on :math:`[0, hi]`."""
+    zero = arb(0)
+    if lo > 0:
+        return h(a, b, zero, ball((lo, hi)))
+    H = exact(hi)
+    return h(a, b, zero, H) + zero.union(H) * g_minus_1_over_x(zero.union(H), a, b)
+
+
 def tail_bound(a: flint.arb, b: flint.arb, X: flint.arb) -> flint.arb:
     r"""An upper bound on :math:`\int_X^1 |g(x) - 1|\,x^{-2}\,dx` for :math:`0 < X \le 1/2`.
 
@@ -261,7 +274,7 @@ def tail_bound(a: flint.arb, b: flint.arb, X: flint.arb) -> flint.arb:
 
 
 def h_corner(a: flint.arb, b: flint.arb, s: flint.arb | None, rho: flint.arb, u0: flint.arb,
-             X: flint.arb, *, beta: flint.arb | None = None) -> flint.arb:
+             X: flint.arb, *, beta: flint.arb | None = None, part: str = "h") -> flint.arb:
     r"""An enclosure of :math:`h(u)` over the corner chart :math:`|\beta| < u \le X`.
 
     The chart's coordinates are :math:`s = c/c_T` and :math:`\rho = |\beta|/u \in [0, 1]`
@@ -280,6 +293,9 @@ def h_corner(a: flint.arb, b: flint.arb, s: flint.arb | None, rho: flint.arb, u0
     * :math:`|\int_X^1 d\,(g-1)| \le \frac{|\beta|}{1-|\beta|/X}\int_X^1\frac{|g-1|}{x^2}dx`,
       from :math:`|d(x)| \le |\beta|/(x^2(1-|\beta|/x))`; the integral is bounded by
       :func:`tail_bound`.
+
+    ``part="h1"`` returns the enclosure of :math:`h_1 = \int_u^1 d + \int_u^1 d\,(g-1)` alone
+    (the same bounds without the :math:`h_2` term).
 
     ``beta`` (a ball of :math:`\beta = -c/b`) replaces the coordinate ``s`` when the chart
     uses :math:`c` itself (then ``s`` is ignored and :math:`r = \mathrm{sign}(\beta)\rho`).
@@ -303,4 +319,5 @@ def h_corner(a: flint.arb, b: flint.arb, s: flint.arb | None, rho: flint.arb, u0
     K = 2 * ((1 + (1 - beta).sqrt()) / (1 + (1 - r).nonnegative_part().sqrt())).log()
     qmax = arb(abs(Q).upper())
     E = 2 * arb(2).log() * X * qmax + bmax / (1 - bmax / X) * tail_bound(a, b, X)
-    return h2 + K + arb(0, E.upper())
+    h1 = K + arb(0, E.upper())
+    return h1 if part == "h1" else h2 + h1

@@ -447,6 +447,56 @@ def _hprime_nonpos_sqrt(region: Mapping[str, Any] | None) -> Inequality:
                       physical=_log_physical(R, True))
 
 
+# ----------------------------------------------------------------------------------------
+# The two halves of the bound: |h1| and |h2|
+# ----------------------------------------------------------------------------------------
+def _h1_bound(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`|h_1(u)| \le 2\ln(1+\sqrt2)/\sqrt{1-u_0}` on :math:`]|\beta|, u_0]`,
+    :math:`|c| \le c_T` (Sup. Sec. III).
+
+    Charts as ``h_bound`` (``far``: :math:`h_1 = \sqrt{ab}(F_c - F_0)`, the two Carlson
+    forms at :math:`c` and at 0; ``corner``: :func:`.boxes.h_corner` with ``part="h1"``)."""
+    R = parse_region(region, {**RACKET_REGION, "X": Fraction(1, 10)})
+    X = R["X"][0]
+    one = Fraction(1)
+    far = Chart("far", {**_ab_dims(R), "s": (-one, one), "u": (X, R["u0"][0])},
+                "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = u")
+    corner = Chart("corner", {**_ab_dims(R), "s": (-one, one), "rho": (Fraction(0), one)},
+                   "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = |c/b|/rho, u <= X")
+
+    def q(chart: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        bound = 2 * (1 + arb(2).sqrt()).log() / (1 - u0).sqrt()
+        if chart == "far":
+            c = bx.c_of_s(B["s"], a, b, u0)
+            v = (a * b).sqrt() * (bx.F(a, b, c, B["u"]) - bx.F(a, b, arb(0), B["u"]))
+        else:
+            v = bx.h_corner(a, b, B["s"], B["rho"], u0, bx.exact(X), part="h1")
+        return abs(v) - bound
+
+    return Inequality("h1_bound", "|h1(u)| <= 2 ln(1 + sqrt 2)/sqrt(1 - u0) for |c/b| < u <= u0 "
+                      "and |c| <= b exp(-2 pi sqrt(ab) - M(u0)) (Sup. Sec. III)",
+                      "|h1(u)| - 2 ln(1 + sqrt 2)/sqrt(1 - u0)", R, (far, corner), q, q)
+
+
+def _h2_bound(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`|h_2(u)| \le 2\ln 2` on :math:`]0, u_0]` (hence on :math:`]|\beta|, u_0]` for
+    every c: :math:`h_2` does not depend on c), Sup. Sec. III. One chart ``u``:
+    :math:`u \in [0, u_0]` (:func:`.boxes.h2_enclosure`; :math:`u = 0` is the limit)."""
+    R = parse_region(region, RACKET_REGION)
+    chart = Chart("u", {**_ab_dims(R), "u": (Fraction(0), R["u0"][0])}, "u = u (any c)")
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        lo, hi = box["u"]
+        return abs(bx.h2_enclosure(a, b, lo, hi)) - 2 * arb(2).log()
+
+    return Inequality("h2_bound", "|h2(u)| <= 2 ln 2 for 0 < u <= u0 (Sup. Sec. III)",
+                      "|h2(u)| - 2 ln 2", R, (chart,), q, q)
+
+
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound": _h_bound,
     "hprime_c_neg": _hprime_c_neg,
@@ -455,6 +505,8 @@ BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "thm1_lower": _thm1_lower,
     "f_u0": _f_u0,
     "hprime_le_r": _hprime_le_r,
+    "h1_bound": _h1_bound,
+    "h2_bound": _h2_bound,
     "hprime_nonpos_sqrt": _hprime_nonpos_sqrt,
 }
 
