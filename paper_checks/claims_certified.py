@@ -22,7 +22,7 @@ from riemann_tre.certify import boxes as bx
 from riemann_tre.certify.bnb import Proof, newton_u_s, prove
 from riemann_tre.certify.checker import check
 from riemann_tre.certify.inequalities import build
-from riemann_tre.claims import Verdict
+from riemann_tre.claims import Verdict, VerdictKind
 from riemann_tre.core.precision import working_dps
 
 from . import REGISTRY
@@ -274,3 +274,33 @@ def unique(dps: int) -> Verdict:
                            "arcsin sqrt(u_S) is unique on ]0, pi/2]). Interval Newton at two "
                            "sample c shows the solution enclosed to ~1e-16. " + RACKET_NOTE,
                    region=ex.region, leaves=ex.leaves, certificate=ex.certificate)
+
+
+@claim("cert.sup4_h_bound", "Sup. Sec. IV (Dzhanibekov effect)",
+       "|h(c)| <= 2 ln 2 for c > 0 small, h(c) = sqrt(ab) Delta phi - g(c), "
+       "g(c) = 2 ln((sqrt b + sqrt(b + c))/sqrt c) (certified on c in (0, 1/10]).")
+def sup4_h_bound(dps: int) -> Verdict:
+    bodies = [("2.92", "0.097"), ("12.54", "0.06"), ("2.97", "0.198"), ("1.11", "0.31"),
+              ("200", "0.5"), ("2000", "0.9")]
+    rows, leaves, verdicts = [], 0, []
+    for a, b in bodies:
+        p = prove(build("dzh_h_bound", {"a": a, "b": b}), max_leaves=2000)
+        code = check(p.certificate().data).code if p.status != "undecided" else None
+        st = p.status if code in (0, None) else "undecided"
+        verdicts.append(st)
+        leaves += p.n_leaves
+        real = Fraction(b) <= 1 / (2 + Fraction(a))
+        extra = ""
+        if p.counterexample is not None:
+            extra = f" at c = {p.counterexample.box['c'][0]}"
+        rows.append(f"(a, b) = ({a}, {b}) [{'real body' if real else 'not a real body'}]: "
+                    f"{st}{extra} ({p.n_leaves} leaves)")
+    v: VerdictKind = ("fails" if "fails" in verdicts
+                      else "proved" if all(x == "proved" for x in verdicts) else "undecided")
+    return Verdict(v, printed="|h(c)| <= 2 ln 2 = 1.386294", computed="; ".join(rows),
+                   tolerance="certified on c in [0, 1/10] (c = 0 as the limit) per body",
+                   details="h as corrected (sqrt(ab) Delta phi - g(c); the printed definition "
+                           "carries an extra 1/sqrt(ab), claim sup4.h_definition). Bodies of "
+                           "claim sup4.h_bound; a real body needs b <= 1/(2 + a).",
+                   region={"c": ["0", "1/10"], "bodies": [f"{a},{b}" for a, b in bodies]},
+                   leaves=leaves)

@@ -363,3 +363,26 @@ def test_h1_h2_bounds_racket_and_h2_fails_for_small_ab():
     u = p.counterexample.box["u"][0]
     val = hf.h2(Parameters(Q(1, 500), Q(1, 2), 0), _mp(u) if u else 0, dps=15).value
     assert abs(val) > 2 * mpmath.log(2)
+
+
+@pytest.mark.parametrize("lo,hi,c", [("1/100", "1/50", "3/200"), ("0", "1/10**6", "1e-8"),
+                                     ("0", "1/10**6", "1e-16")])
+def test_dzhanibekov_h_enclosure_contains_the_library_value(lo, hi, c):
+    # reference: sqrt(ab) * Delta phi (effects.dzhanibekov, Carlson at u = 0) - g(c) closed form
+    from riemann_tre.effects.dzhanibekov import flip_precession
+
+    a, b = Q("2.92"), Q("0.097")
+    p = Parameters(a, b, c)
+    with mpmath.workdps(40):
+        ref = p.sqrt_ab * flip_precession(p, dps=30).value - 2 * mpmath.log(
+            (mpmath.sqrt(p.b) + mpmath.sqrt(p.b + p.c)) / mpmath.sqrt(p.c))
+    lo_q = Q(lo) if "**" not in lo else Q(0)
+    hi_q = Q(1, 10**6) if "**" in hi else Q(hi)
+    with working_dps(15):
+        enc = bx.dzh_h(bx.exact(a), bx.exact(b), lo_q, hi_q)
+    assert _contains(enc, ref, rel=1e-12)
+
+
+def test_dzhanibekov_bound_is_proved_for_the_wing_nut():
+    p = prove(build("dzh_h_bound"))
+    assert p.status == "proved" and p.certificate().verify() == 0

@@ -63,6 +63,7 @@ __all__ = [
     "ball",
     "c_T",
     "c_of_s",
+    "dzh_h",
     "exact",
     "frac",
     "g",
@@ -248,6 +249,36 @@ def h2_enclosure(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flin
         return h(a, b, zero, ball((lo, hi)))
     H = exact(hi)
     return h(a, b, zero, H) + zero.union(H) * g_minus_1_over_x(zero.union(H), a, b)
+
+
+def dzh_h(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
+    r"""An enclosure of the Dzhanibekov :math:`h(c) = \sqrt{ab}\,\Delta\phi(c) - g(c)`,
+    :math:`g(c) = 2\ln\frac{\sqrt b + \sqrt{b + c}}{\sqrt c}`, for :math:`c \in [lo, hi]`,
+    :math:`0 \le lo`, :math:`0 < b < 1` (Sup. Sec. IV, with :math:`\Delta\phi = F(0)`).
+
+    For :math:`lo > 0`: the Carlson form at :math:`u = 0` minus :math:`g`. For :math:`lo = 0`:
+    :math:`h(c) = \int_0^1 \frac{g_x - 1}{\sqrt{x(x+\beta')}}dx` (:math:`\beta' = c/b`,
+    :math:`g_x` = :func:`g`), so :math:`h(c) - h_2(0) = \int_0^1 (g_x - 1)\,d`,
+    :math:`d = (x(x+\beta'))^{-1/2} - 1/x`, with :math:`x|d| \le 1` and
+    :math:`|d| \le \beta'/(2x^2)`: :math:`|h(c) - h_2(0)| \le X\sup_{[0,X]}|Q| +
+    \frac{\beta'}{2}` :func:`tail_bound` :math:`(X)`, here with :math:`X` a power of 2 near
+    :math:`\sqrt{\beta'_{max}}` in :math:`[2^{-40}, 1/2]`, and :math:`h_2(0)` from
+    :func:`h2_enclosure`.
+    """
+    if lo > 0:
+        C = ball((lo, hi))
+        Fz = F(a, b, C, arb(0))
+        gc = 2 * ((b.sqrt() + (b + C).sqrt()) / C.sqrt()).log()
+        return (a * b).sqrt() * Fz - gc
+    bp = arb((exact(hi) / b).upper())
+    # X = a power of 2 near sqrt(beta'_max) in [2^-40, 1/2] (any 0 < X <= 1/2 is valid)
+    k = min(40, max(1, -int(float(bp.upper().log()) / (2 * 0.6931471805599453))))
+    Xf = Fraction(1, 2**k)
+    X = exact(Xf)
+    zero = arb(0)
+    Q = g_minus_1_over_x(zero.union(X), a, b)
+    E = X * arb(abs(Q).upper()) + bp / 2 * tail_bound(a, b, X)
+    return h2_enclosure(a, b, Fraction(0), Xf) + arb(0, E.upper())
 
 
 def tail_bound(a: flint.arb, b: flint.arb, X: flint.arb) -> flint.arb:

@@ -497,6 +497,29 @@ def _h2_bound(region: Mapping[str, Any] | None) -> Inequality:
                       "|h2(u)| - 2 ln 2", R, (chart,), q, q)
 
 
+# ----------------------------------------------------------------------------------------
+# Sup. Sec. IV: the Dzhanibekov h(c)
+# ----------------------------------------------------------------------------------------
+def _dzh_h_bound(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`|h(c)| \le 2\ln 2` for :math:`0 < c \le c_{max}` (Sup. Sec. IV), with the
+    corrected definition :math:`h(c) = \sqrt{ab}\,\Delta\phi - g(c)` (the printed one has an
+    extra :math:`1/\sqrt{ab}`). Defaults: the wing nut of the Dzhanibekov figure
+    (:math:`a = 2.92`, :math:`b = 0.097`), :math:`c_{max} = 1/10`. One chart ``c``:
+    :math:`c \in [0, c_{max}]` (:func:`.boxes.dzh_h`; :math:`c = 0` is the limit)."""
+    R = parse_region(region, {"a": Fraction("2.92"), "b": Fraction("0.097"),
+                              "c_max": Fraction(1, 10)})
+    chart = Chart("c", {**_ab_dims(R), "c": (Fraction(0), R["c_max"][0])}, "c = c")
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        lo, hi = box["c"]
+        return abs(bx.dzh_h(B["a"], B["b"], lo, hi)) - 2 * arb(2).log()
+
+    return Inequality("dzh_h_bound", "|h(c)| <= 2 ln 2 for 0 < c <= c_max, h(c) = sqrt(ab) "
+                      "Delta phi(c) - 2 ln((sqrt b + sqrt(b + c))/sqrt c) (Sup. Sec. IV)",
+                      "|h(c)| - 2 ln 2", R, (chart,), q, q)
+
+
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound": _h_bound,
     "hprime_c_neg": _hprime_c_neg,
@@ -507,6 +530,7 @@ BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "hprime_le_r": _hprime_le_r,
     "h1_bound": _h1_bound,
     "h2_bound": _h2_bound,
+    "dzh_h_bound": _dzh_h_bound,
     "hprime_nonpos_sqrt": _hprime_nonpos_sqrt,
 }
 
