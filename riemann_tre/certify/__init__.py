@@ -10,5 +10,10 @@ Layers (each imports only the ones above it):
   and :func:`~riemann_tre.certify.bnb.newton_u_s` (interval Newton for :math:`u_S`);
 * :mod:`~riemann_tre.certify.certificate` -- the JSON certificate and :class:`Certificate`;
 * :mod:`~riemann_tre.certify.checker` -- the small independent re-checker (exit 0 / 3 / 2);
-* :mod:`~riemann_tre.certify.cli` -- ``prove`` and ``verify`` command functions.
+* :mod:`~riemann_tre.certify.cli` -- ``prove`` and ``verify`` command functions;
+* :mod:`~riemann_tre.certify.api` -- :func:`~riemann_tre.certify.api.prove_claim`, one call
+  from ``(a, b, c)`` to a :class:`~riemann_tre.certify.certificate.Certificate`.
+
+Nothing here imports :mod:`paper_checks`; the claims of the paper that use these proofs live in
+``paper_checks/claims_certified.py``.
 """
