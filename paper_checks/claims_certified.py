@@ -113,8 +113,8 @@ def h_sup_racket(dps: int) -> Verdict:
         v.computed = (f"sup |h| <= 2.65 proved ({v.leaves} leaves); h(|beta|) at c = -c_T/10 "
                       f"is {hb.str(8, radius=False)} (Arb ball), so sup |h| in [2.64, 2.65]. "
                       f"{v.computed}")
-    else:
-        v.verdict = "fails" if lower < 2.64 and v.verdict == "proved" else "undecided"
+    else:  # the upper end is not proved, or the lower end is not reached at this point
+        v.verdict = "undecided"
     return v
 
 
