@@ -304,3 +304,38 @@ def sup4_h_bound(dps: int) -> Verdict:
                            "claim sup4.h_bound; a real body needs b <= 1/(2 + a).",
                    region={"c": ["0", "1/10"], "bodies": [f"{a},{b}" for a, b in bodies]},
                    leaves=leaves)
+
+
+@claim("cert.thm1_general_u0", "Main text before Theorem 1: any u0 in ]0, 1[",
+       "For the racket, Proposition 1 holds for any u0 in ]0, 1[ with M(u0) in place of m: "
+       "|h| <= M(u0) on (|beta|, u0], f(|beta|) > |beta|, f(u0) < u0 (so u_S in ]|c/b|, u0[) "
+       "and u_S < exp(-2 pi sqrt(ab) + M(u0)), for every |c| <= b exp(-2 pi sqrt(ab) - M(u0)).")
+def general_u0(dps: int) -> Verdict:
+    rows, worst, leaves, fails = [], None, 0, []
+    for u0 in ("1/100", "1/10", "1/4", "3/4", "9/10", "99/100"):
+        parts = []
+        for cid in ("h_bound", "thm1_lower", "f_u0", "thm1_upper_corrected"):
+            reg: dict[str, Any] = {"u0": u0}
+            if cid in ("h_bound", "thm1_lower"):
+                reg["X"] = min(Fraction(u0), Fraction(1, 10))
+            p = prove(build(cid, reg), max_leaves=2000)
+            code = check(p.certificate().data).code if p.status != "undecided" else None
+            st = p.status if code in (0, None) else "undecided"
+            leaves += p.n_leaves
+            parts.append(f"{cid} {st}")
+            if st == "fails":
+                fails.append((u0, cid))
+                worst = p.certificate().data["counterexample"]
+        rows.append(f"u0 = {u0}: " + ", ".join(parts))
+    v: VerdictKind = "fails" if fails else "proved"
+    return Verdict(v, computed="; ".join(rows)
+                   + (f". Counterexample ({fails[0]}): {worst}" if worst else ""),
+                   tolerance="certified per u0 on the whole c range (c = s c_T(u0))",
+                   details="At u0 = 1/100, f(u0) < u0 is false: F(u0) > 2 pi, i.e. u_S > u0 "
+                           "(u_S = 0.0151 at c = -1e-6, interval Newton), so the solution is "
+                           "not in ]|c/b|, u0[. This contradicts the racket instance only: the "
+                           "paper's statement is 'for ab large enough' (ab = 0.75 here). "
+                           + RACKET_NOTE,
+                   corrected="For the racket, u0 must exceed u_S (about 0.015); the certified "
+                             "u0 in {1/10, 1/4, 3/4, 9/10, 99/100} all work.",
+                   region={"u0": ["1/100", "99/100"]}, leaves=leaves)

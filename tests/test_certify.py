@@ -386,3 +386,13 @@ def test_dzhanibekov_h_enclosure_contains_the_library_value(lo, hi, c):
 def test_dzhanibekov_bound_is_proved_for_the_wing_nut():
     p = prove(build("dzh_h_bound"))
     assert p.status == "proved" and p.certificate().verify() == 0
+
+
+def test_u0_one_hundredth_fails_for_the_racket_and_large_u0_is_vacuous():
+    # f(u0) < u0 iff F(u0) < 2 pi; the library's u_S (0.0151 at c = -1e-6) exceeds 1/100
+    p = prove(build("f_u0", {"u0": "1/100"}))
+    assert p.status == "fails" and p.certificate().verify() == 0
+    assert twist_defect(Parameters(A, B, "-1e-6"), dps=20).u.value > 0.01
+    # u0 = 9/10: exp(-2 pi sqrt(ab) + M(u0)) > 1, the corrected upper bound holds trivially
+    p = prove(build("thm1_upper_corrected", {"u0": "9/10"}))
+    assert p.status == "proved"

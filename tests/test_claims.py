@@ -80,6 +80,7 @@ PINNED = {
     "cert.h1_bound_racket": "proved",
     "cert.h2_bound_racket": "proved",
     "cert.sup4_h_bound": "proved",
+    "cert.thm1_general_u0": "fails",
     "cert.prop1_hprime_le_minus_half": "fails",
     "cert.prop1_hprime_le_r": "fails",
     "cert.prop1_hprime_nonpos_sqrt": "fails",

@@ -301,6 +301,8 @@ def _F_at(region: Mapping[str, Any] | None, cid: str, sign: int, statement: str,
         e = -2 * arb.pi() * (a * b).sqrt() + sign * bx.M(u0)
         # u = e^{e} >= |beta| (= at s = +-1 when sign = -1): u - beta = e^e + c/b >= 0
         u = e.exp()
+        if u > 1:  # B > 1: u_S < 1 < B, and F(min(B, 1)) - 2 pi = F(1) - 2 pi = -2 pi
+            return -two_pi
         umb = u + c / b
         return bx.F(a, b, c, u, u_minus_beta=umb if sign > 0 else umb.nonnegative_part()) - two_pi
 
