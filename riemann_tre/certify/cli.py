@@ -77,9 +77,9 @@ def run_prove(claim_id: str, region: Sequence[str] | dict[str, Any] | None = Non
         bar = tqdm(total=None, unit="leaf", desc=claim_id, file=sys.stderr)
 
         def update(done: int, pending: int) -> None:
-            bar.n = done
-            bar.set_postfix(pending=pending, refresh=False)
-            bar.refresh() if done % 50 == 0 else None
+            if done != bar.n:  # redraw when a leaf is decided (tqdm rate-limits the drawing)
+                bar.set_postfix(pending=pending, refresh=False)
+                bar.update(done - bar.n)
 
     try:
         proof = prove(ineq, max_leaves=max_leaves, progress=update)
