@@ -72,6 +72,22 @@ PINNED = {
     "main.monster_eps_ge_sqrt_beta": "holds",
     "fig9.ab": "holds",
     "captions.fig10_b": "undecided",
+    # certified (riemann_tre.certify): proofs on whole regions, certified counterexamples
+    "cert.h_bound_racket": "proved",
+    "ext.h_sup_racket": "proved",
+    "cert.h_bound_ladder": "proved",
+    "cert.h2_bound_ladder": "proved",
+    "cert.h1_bound_racket": "proved",
+    "cert.h2_bound_racket": "proved",
+    "cert.sup4_h_bound": "proved",
+    "cert.thm1_general_u0": "fails",
+    "cert.prop1_hprime_le_minus_half": "fails",
+    "cert.prop1_hprime_le_r": "fails",
+    "cert.prop1_hprime_nonpos_sqrt": "fails",
+    "cert.thm1_upper_printed": "fails",
+    "cert.thm1_upper_corrected": "proved",
+    "cert.prop1_existence": "proved",
+    "cert.thm1_unique_solution": "proved",
 }
 
 
@@ -101,7 +117,10 @@ def test_report_json_schema(report):
     keys = {"id", "section", "statement", "verdict", "printed", "computed", "digits", "details"}
     for c in data["claims"]:
         assert keys <= set(c)
-        assert c["verdict"] in ("holds", "fails", "undecided")
+        assert c["verdict"] in ("proved", "holds", "evidence", "fails", "undecided")
+        assert c["level"] in ("proved", "fails", "evidence", "undecided")
+        if c["verdict"] == "proved":
+            assert c["region"] and c["leaves"] is not None and "certificate" in c
     md = report.to_markdown()
     assert "# Verification report" in md and "thm1.upper_bound" in md
 
@@ -161,3 +180,8 @@ def test_importing_the_package_does_not_load_the_claims():
     assert r.returncode == 0, r.stderr
     first, second = r.stdout.split("\n")[:2]
     assert first == "False False" and int(second) == len(PINNED)
+
+
+def test_verdict_levels_and_synonym():
+    assert Verdict("holds").level == "evidence"
+    assert Verdict("proved", region={"a": ["1", "2"]}, leaves=3).level == "proved"

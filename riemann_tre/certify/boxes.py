@@ -1,0 +1,354 @@
+r"""Exact rational boxes and Arb enclosures valid over a whole box (Sup. Sec. III).
+
+A box is a mapping ``name -> (lo, hi)`` with :class:`fractions.Fraction` end points; it is
+turned into Arb balls by :func:`ball` (the union of the two exact end points, so the ball
+contains the whole closed interval). Every function below takes Arb balls and returns a ball
+that contains the value of the function **at every point of the input balls**: python-flint's
+``acb.elliptic_rf`` / ``acb.elliptic_rj`` (Carlson's :math:`R_F`, :math:`R_J`), ``sqrt`` and
+``log`` all propagate input radii rigorously. Wide boxes give wide (but valid) enclosures; the
+branch and bound of :mod:`riemann_tre.certify.bnb` subdivides until they are narrow enough.
+
+Formulas (main text Eq. (3), (5); Sup. Sec. III)
+--------------------------------------------------
+With :math:`\alpha = -a/b`, :math:`\beta = -c/b`,
+
+.. math::
+
+    F(u) = C\Big[\tfrac{2(1-b)}{b}R_F(q_0,q_\beta,q_\alpha)
+           + \tfrac23(1-u)R_J(q_0,q_\beta,q_\alpha,1)\Big],\quad
+    q_r = \frac{u-r}{1-r},\quad C = \sqrt{\frac{1-u}{(1-\beta)(1-\alpha)}}
+
+(the Carlson form of :mod:`riemann_tre.integrals.carlson`, here with ball arguments),
+:math:`h = \sqrt{ab}\,F + \ln u` (Eq. 5), :math:`g(x) = (1-bx)/\sqrt{(1-x)(1+bx/a)}`,
+:math:`h'(u) = \frac1u\big(1 - g(u)/\sqrt{1-\beta/u}\big)` (Sup. Sec. III),
+:math:`M(u_0) = 2\ln(1+\sqrt2)/\sqrt{1-u_0} + 2\ln 2` and the Theorem 1 / Proposition 1 scale
+:math:`c_T = b\,e^{-2\pi\sqrt{ab}-M(u_0)}`.
+
+Normalised coordinates
+----------------------
+* :math:`s = c/c_T \in [-1, 1]` (:func:`c_of_s`): the hypothesis of Theorem 1 is a fixed box.
+* :math:`\tau \in [0,1]` with :math:`u = |\beta|^{1-\tau}u_0^{\tau}` (:func:`u_of_tau`): a log
+  scale between :math:`|\beta|` and :math:`u_0`, exact in :math:`\ln u`; :math:`u - \beta` is
+  formed as :math:`|\beta|(\rho^{-1} \mp 1)` so that its sign is never lost to the width of a
+  ball.
+* :math:`\rho = |\beta|/u \in [0, 1]` (:func:`h_corner`): the blow-up of the corner
+  :math:`c \to 0`, :math:`u \to 0`, where :math:`h` depends on the direction of approach.
+
+>>> from fractions import Fraction as Q
+>>> with working_dps(15):
+...     e = h(*map(ball, [(Q(1254, 100),) * 2, (Q(6, 100),) * 2, (Q(0),) * 2,
+...                       (Q(1, 4), Q(1, 2))]))
+>>> bool(e > 0 and e < 2)
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from fractions import Fraction
+from typing import Any
+
+import flint
+
+from riemann_tre.core.precision import working_dps
+
+arb = flint.arb
+acb = flint.acb
+
+__all__ = [
+    "Box",
+    "F",
+    "M",
+    "RACKET",
+    "ball",
+    "c_T",
+    "c_of_s",
+    "dzh_h",
+    "exact",
+    "frac",
+    "g",
+    "g_minus_1_over_x",
+    "h",
+    "h2_enclosure",
+    "h_corner",
+    "h_prime",
+    "tail_bound",
+    "to_fraction",
+    "u_of_tau",
+    "working_dps",
+]
+
+Box = Mapping[str, tuple[Fraction, Fraction]]
+
+#: The tennis racket of the paper (Sup. Sec. I): a = 12.54, b = 0.06, exactly.
+RACKET = (Fraction("12.54"), Fraction("0.06"))
+
+
+def frac(x: Any) -> Fraction:
+    """An exact rational from an int, a Fraction, a decimal string or a ``"p/q"`` string."""
+    if isinstance(x, Fraction):
+        return x
+    if isinstance(x, int) and not isinstance(x, bool):
+        return Fraction(x)
+    if isinstance(x, str):
+        return Fraction(x.strip())
+    raise TypeError(f"exact rational expected (int, Fraction or string), got {x!r}")
+
+
+def exact(q: Fraction) -> flint.arb:
+    """The Arb ball of the rational ``q`` (exact when ``q`` is dyadic, else one ulp wide)."""
+    return arb(q.numerator) / q.denominator
+
+
+def to_fraction(x: flint.arb) -> Fraction:
+    """The exact value of an exact ball (radius 0), e.g. ``x.upper()``, as a Fraction."""
+    if not x.is_exact():
+        raise ValueError(f"not an exact ball: {x}")
+    fm, fe = x.man_exp()
+    m, e = int(fm), int(fe)
+    return Fraction(m) * 2**e if e >= 0 else Fraction(m, 2**-e)
+
+
+def ball(iv: tuple[Fraction, Fraction]) -> flint.arb:
+    """A ball containing the closed interval ``[lo, hi]`` of exact rationals."""
+    lo, hi = iv
+    if lo > hi:
+        raise ValueError(f"empty interval [{lo}, {hi}]")
+    return exact(lo) if lo == hi else exact(lo).union(exact(hi))
+
+
+def M(u0: flint.arb) -> flint.arb:
+    r""":math:`M(u_0) = \frac{2\ln(1+\sqrt2)}{\sqrt{1-u_0}} + 2\ln 2` (Sup. Sec. III).
+
+    >>> with working_dps(15):
+    ...     print(M(exact(Fraction(1, 2))).str(10, radius=False))
+    3.879195322
+    """
+    two = arb(2)
+    return 2 * (1 + two.sqrt()).log() / (1 - u0).sqrt() + 2 * two.log()
+
+
+def c_T(a: flint.arb, b: flint.arb, u0: flint.arb) -> flint.arb:
+    r"""The scale :math:`c_T = b\,e^{-2\pi\sqrt{ab} - M(u_0)}` of Theorem 1 and Eq. (condgamma)."""
+    return b * (-2 * arb.pi() * (a * b).sqrt() - M(u0)).exp()
+
+
+def c_of_s(s: flint.arb, a: flint.arb, b: flint.arb, u0: flint.arb) -> flint.arb:
+    """:math:`c = s\\,c_T(a, b, u_0)`: the normalised c coordinate, :math:`s \\in [-1, 1]`."""
+    return s * c_T(a, b, u0)
+
+
+def u_of_tau(tau: flint.arb, beta_abs: flint.arb, u0: flint.arb
+             ) -> tuple[flint.arb, flint.arb, flint.arb]:
+    r"""The log-scale coordinate: :math:`u = |\beta|^{1-\tau}u_0^\tau`.
+
+    Returns ``(u, ln u, rho_inv)`` with :math:`\rho^{-1} = u/|\beta| = (u_0/|\beta|)^\tau \ge 1`
+    (computed as an exponential of a non-negative ball, so it is never below 1)."""
+    L = (u0 / beta_abs).log()
+    rho_inv = (tau * L).exp()
+    rho_inv = rho_inv.union(arb(1)) if rho_inv.lower() < 1 else rho_inv
+    lnu = beta_abs.log() + tau * L
+    return lnu.exp(), lnu, rho_inv
+
+
+def g(x: flint.arb, a: flint.arb, b: flint.arb) -> flint.arb:
+    r""":math:`g(x) = (1-bx)/\sqrt{(1-x)(1+bx/a)}`, the factor of :math:`\omega` (Sup. Sec. III;
+    the paper's :math:`1 + xa/b` is a misprint for :math:`1 + xb/a`)."""
+    return (1 - b * x) / ((1 - x) * (1 + b * x / a)).sqrt()
+
+
+def g_minus_1_over_x(x: flint.arb, a: flint.arb, b: flint.arb) -> flint.arb:
+    r""":math:`(g(x) - 1)/x = \frac{(1 - 2b - b/a) + x(b^2 + b/a)}{D(N + D)}`,
+    :math:`N = 1 - bx`, :math:`D = \sqrt{(1-x)(1+bx/a)}` (no cancellation; valid at x = 0)."""
+    N = 1 - b * x
+    D = ((1 - x) * (1 + b * x / a)).sqrt()
+    return ((1 - 2 * b - b / a) + x * (b * b + b / a)) / (D * (N + D))
+
+
+def _ends(x: flint.arb) -> tuple[flint.arb, flint.arb]:
+    return arb(x.lower()), arb(x.upper())
+
+
+def _rf(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
+    r"""An enclosure of :math:`R_F(x, y, z)` over balls of non-negative arguments.
+
+    :math:`R_F` is decreasing in each argument (its integrand
+    :math:`((t+x)(t+y)(t+z))^{-1/2}` is), so it is enclosed between its values at the upper
+    and the lower corners of the box; Arb's ball evaluation alone returns an infinite ball
+    for wide arguments."""
+    lo = [_ends(v) for v in (x, y, z)]
+    top = acb.elliptic_rf(*(acb(v[0]) for v in lo)).real
+    bot = acb.elliptic_rf(*(acb(v[1]) for v in lo)).real
+    return top.union(bot)
+
+
+def _rj(x: flint.arb, y: flint.arb, z: flint.arb, p: flint.arb) -> flint.arb:
+    """An enclosure of :math:`R_J(x, y, z, p)` over balls (decreasing in each argument)."""
+    lo = [_ends(v) for v in (x, y, z, p)]
+    top = acb.elliptic_rj(*(acb(v[0]) for v in lo)).real
+    bot = acb.elliptic_rj(*(acb(v[1]) for v in lo)).real
+    return top.union(bot)
+
+
+def F(a: flint.arb, b: flint.arb, c: flint.arb, u: flint.arb,
+      u_minus_beta: flint.arb | None = None) -> flint.arb:
+    r"""An enclosure of :math:`F_{a,b,c}(u) = \int_u^1\omega` (Eq. 5) over the balls.
+
+    ``u_minus_beta`` (optional) is a ball for :math:`u - \beta` computed without cancellation
+    (e.g. :math:`|\beta|(\rho^{-1}-1)`); without it :math:`u - (-c/b)` is formed directly.
+    The result is not finite when a ball reaches a branch point (:math:`q_r \le 0`)."""
+    beta, alpha = -c / b, -a / b
+    # u - beta >= 0 is known when the caller forms it (from rho^{-1} >= 1): only the rounding
+    # of the ball's radius can put its lower end below 0
+    umb = u + c / b if u_minus_beta is None else u_minus_beta.nonnegative_part()
+    q0, qb, qa = u, umb / (1 - beta), (u - alpha) / (1 - alpha)
+    if not (q0 >= 0 and qb >= 0 and qa > 0) or (q0.lower() == 0 and qb.lower() == 0):
+        return arb(0, "inf")
+    C = ((1 - u) / ((1 - beta) * (1 - alpha))).sqrt()
+    return C * (2 * (1 - b) / b * _rf(q0, qb, qa) + 2 * (1 - u) / 3 * _rj(q0, qb, qa, arb(1)))
+
+
+def h(a: flint.arb, b: flint.arb, c: flint.arb, u: flint.arb, *,
+      ln_u: flint.arb | None = None, u_minus_beta: flint.arb | None = None) -> flint.arb:
+    r"""An enclosure of :math:`h_{a,b,c}(u) = \sqrt{ab}\,F(u) + \ln u` (Eq. 5) over the balls."""
+    lnu = u.log() if ln_u is None else ln_u
+    return (a * b).sqrt() * F(a, b, c, u, u_minus_beta) + lnu
+
+
+def h_prime(a: flint.arb, b: flint.arb, c: flint.arb, u: flint.arb,
+            rho: flint.arb | None = None) -> flint.arb:
+    r"""An enclosure of :math:`h'(u) = \frac1u - \frac{g(u)}{\sqrt{u(u - \beta)}}` (Sup. Sec. III),
+    written :math:`\frac1u\big(1 - g(u)/\sqrt{1 - r}\big)` with :math:`r = \beta/u`
+    (``rho`` = :math:`|\beta|/u` may be given to avoid the dependency on :math:`u`)."""
+    beta = -c / b
+    r = beta / u if rho is None else rho * _sign_ball(beta)
+    one_r = (1 - r) if rho is None else (1 - r).nonnegative_part()  # rho <= 1 by definition
+    return (1 - g(u, a, b) / one_r.sqrt()) / u
+
+
+def _sign_ball(x: flint.arb) -> flint.arb:
+    """A ball containing sign(y) for every y in ``x``."""
+    if x > 0:
+        return arb(1)
+    if x < 0:
+        return arb(-1)
+    if x.is_zero():
+        return arb(0)
+    lo = -1 if x.lower() < 0 else 0
+    hi = 1 if x.upper() > 0 else 0
+    return arb(lo).union(arb(hi))
+
+
+def h2_enclosure(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
+    r"""An enclosure of :math:`h_2(u) = \int_u^1 \frac{g-1}{x}dx` for :math:`u \in [lo, hi]`,
+    :math:`0 \le lo`. :math:`h_2 = h_{a,b,0}` (:math:`h_1 \equiv 0` on the separatrix), so for
+    :math:`lo > 0` this is :func:`h` at :math:`c = 0`; for :math:`lo = 0`,
+    :math:`h_2(u) \in h_2(hi) + [0, hi]\cdot Q`, :math:`Q \ni (g-1)/x` on :math:`[0, hi]`."""
+    zero = arb(0)
+    if lo > 0:
+        return h(a, b, zero, ball((lo, hi)))
+    H = exact(hi)
+    return h(a, b, zero, H) + zero.union(H) * g_minus_1_over_x(zero.union(H), a, b)
+
+
+def dzh_h(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
+    r"""An enclosure of the Dzhanibekov :math:`h(c) = \sqrt{ab}\,\Delta\phi(c) - g(c)`,
+    :math:`g(c) = 2\ln\frac{\sqrt b + \sqrt{b + c}}{\sqrt c}`, for :math:`c \in [lo, hi]`,
+    :math:`0 \le lo`, :math:`0 < b < 1` (Sup. Sec. IV, with :math:`\Delta\phi = F(0)`).
+
+    For :math:`lo > 0`: the Carlson form at :math:`u = 0` minus :math:`g`. For :math:`lo = 0`:
+    :math:`h(c) = \int_0^1 \frac{g_x - 1}{\sqrt{x(x+\beta')}}dx` (:math:`\beta' = c/b`,
+    :math:`g_x` = :func:`g`), so :math:`h(c) - h_2(0) = \int_0^1 (g_x - 1)\,d`,
+    :math:`d = (x(x+\beta'))^{-1/2} - 1/x`, with :math:`x|d| \le 1` and
+    :math:`|d| \le \beta'/(2x^2)`: :math:`|h(c) - h_2(0)| \le X\sup_{[0,X]}|Q| +
+    \frac{\beta'}{2}` :func:`tail_bound` :math:`(X)`, here with :math:`X` a power of 2 near
+    :math:`\sqrt{\beta'_{max}}` in :math:`[2^{-40}, 1/2]`, and :math:`h_2(0)` from
+    :func:`h2_enclosure`.
+    """
+    if lo > 0:
+        C = ball((lo, hi))
+        Fz = F(a, b, C, arb(0))
+        gc = 2 * ((b.sqrt() + (b + C).sqrt()) / C.sqrt()).log()
+        return (a * b).sqrt() * Fz - gc
+    bp = arb((exact(hi) / b).upper())
+    # X = a power of 2 near sqrt(beta'_max) in [2^-40, 1/2] (any 0 < X <= 1/2 is valid)
+    k = min(40, max(1, -int(float(bp.upper().log()) / (2 * 0.6931471805599453))))
+    Xf = Fraction(1, 2**k)
+    X = exact(Xf)
+    zero = arb(0)
+    Q = g_minus_1_over_x(zero.union(X), a, b)
+    E = X * arb(abs(Q).upper()) + bp / 2 * tail_bound(a, b, X)
+    return h2_enclosure(a, b, Fraction(0), Xf) + arb(0, E.upper())
+
+
+def tail_bound(a: flint.arb, b: flint.arb, X: flint.arb) -> flint.arb:
+    r"""An upper bound on :math:`\int_X^1 |g(x) - 1|\,x^{-2}\,dx` for :math:`0 < X \le 1/2`.
+
+    On the pieces :math:`[x_k, x_{k+1}] = [2^kX, 2^{k+1}X]` below :math:`1/2`,
+    :math:`|g-1|/x^2 = |Q|/x` with :math:`Q = (g-1)/x` enclosed on the piece
+    (:func:`g_minus_1_over_x`), so the piece contributes at most
+    :math:`\sup|Q|\,\ln(x_{k+1}/x_k)`; on :math:`[1/2, 1]`,
+    :math:`|g-1|/x^2 \le 4(g + 1)` and :math:`\int_{1/2}^1 g \le \int_{1/2}^1(1-x)^{-1/2}
+    = \sqrt2` (as :math:`0 \le 1 - bx \le 1 \le 1 + bx/a` for :math:`0 < b < 1`), whence
+    :math:`4(\sqrt2 + 1/2)`.
+    """
+    half = arb(1) / 2
+    total = 4 * (arb(2).sqrt() + half)
+    lo = X
+    while lo < half:
+        hi = 2 * lo
+        hi = half if not (hi < half) else hi
+        Q = g_minus_1_over_x(lo.union(hi), a, b)
+        total += arb(abs(Q).upper()) * (hi / lo).log()
+        lo = hi
+    return arb(total.upper())
+
+
+def h_corner(a: flint.arb, b: flint.arb, s: flint.arb | None, rho: flint.arb, u0: flint.arb,
+             X: flint.arb, *, beta: flint.arb | None = None, part: str = "h") -> flint.arb:
+    r"""An enclosure of :math:`h(u)` over the corner chart :math:`|\beta| < u \le X`.
+
+    The chart's coordinates are :math:`s = c/c_T` and :math:`\rho = |\beta|/u \in [0, 1]`
+    (:math:`\rho = 0` exactly on the separatrix :math:`c = 0`). The enclosure holds for every
+    :math:`(a, b, c, u)` with :math:`a, b, s, \rho` in the balls and :math:`u \le X`, by the
+    decomposition :math:`h = h_2 + \int_u^1 d + \int_u^1 d\,(g - 1)` with
+    :math:`d(x) = 1/\sqrt{x(x-\beta)} - 1/x` (Sup. Sec. III):
+
+    * :math:`h_2(u) = h_2(X) + \int_u^X \frac{g-1}{x}dx \in h_2(X) + [0, X]\cdot Q`, with
+      :math:`Q \ni (g-1)/x` on :math:`[0, X]` (:func:`g_minus_1_over_x`) and
+      :math:`h_2(X) = h_{a,b,0}(X)` (:math:`h_1 \equiv 0` on the separatrix);
+    * :math:`\int_u^1 d = 2\ln\frac{1+\sqrt{1-\beta}}{1+\sqrt{1-r}}`, :math:`r = \beta/u
+      = -\mathrm{sign}(s)\rho` (closed form, Sup. Sec. III);
+    * :math:`|\int_u^X d\,(g-1)| \le \sup_{[0,X]}|Q|\cdot X\int_u^X|d| \le 2\ln 2\,X\sup|Q|`
+      (:math:`d` has one sign; :math:`\int_u^X |d| \le 2\ln 2` for either sign of c);
+    * :math:`|\int_X^1 d\,(g-1)| \le \frac{|\beta|}{1-|\beta|/X}\int_X^1\frac{|g-1|}{x^2}dx`,
+      from :math:`|d(x)| \le |\beta|/(x^2(1-|\beta|/x))`; the integral is bounded by
+      :func:`tail_bound`.
+
+    ``part="h1"`` returns the enclosure of :math:`h_1 = \int_u^1 d + \int_u^1 d\,(g-1)` alone
+    (the same bounds without the :math:`h_2` term).
+
+    ``beta`` (a ball of :math:`\beta = -c/b`) replaces the coordinate ``s`` when the chart
+    uses :math:`c` itself (then ``s`` is ignored and :math:`r = \mathrm{sign}(\beta)\rho`).
+
+    Returns an infinite ball when the hypotheses (:math:`0 < b < 1`, :math:`|\beta| < X`)
+    are not certain.
+    """
+    if not (b > 0 and b < 1 and a > 0 and X > 0):
+        return arb(0, "inf")
+    if beta is None:
+        assert s is not None
+        beta = -c_of_s(s, a, b, u0) / b
+    bmax = arb(abs(beta).upper())
+    if not (bmax < X):
+        return arb(0, "inf")
+    zero = arb(0)
+    Q = g_minus_1_over_x(zero.union(X), a, b)
+    h2 = h(a, b, zero, X) + zero.union(X) * Q
+    r = _sign_ball(beta) * rho
+    # |r| <= 1 (rho <= 1): only the rounding of the radius can make 1 - r negative
+    K = 2 * ((1 + (1 - beta).sqrt()) / (1 + (1 - r).nonnegative_part().sqrt())).log()
+    qmax = arb(abs(Q).upper())
+    E = 2 * arb(2).log() * X * qmax + bmax / (1 - bmax / X) * tail_bound(a, b, X)
+    h1 = K + arb(0, E.upper())
+    return h1 if part == "h1" else h2 + h1
