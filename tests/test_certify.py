@@ -29,6 +29,7 @@ from riemann_tre.certify.inequalities import build, parse_region
 from riemann_tre.core.precision import working_dps
 from riemann_tre.effects.tre import twist_defect
 from riemann_tre.hfunction import h as hf
+from riemann_tre.hfunction.bounds import m as hfm
 
 A, B = bx.RACKET
 U0 = Q(1, 2)
@@ -205,7 +206,7 @@ def test_theorem1_upper_bound_as_printed_is_false():
             continue
         sol = twist_defect(Parameters(A, B, ss * _c_T()), dps=20)
         with mpmath.workdps(30):
-            bound = mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(A * B) - hf.m(dps=25).value)
+            bound = mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(A * B) - hfm(dps=25).value)
         assert sol.u.value > bound
 
 
@@ -221,7 +222,7 @@ def test_corrected_bounds_agree_with_the_solution():
     c = -_c_T() / 3
     sol = twist_defect(Parameters(A, B, c), dps=20)
     with mpmath.workdps(30):
-        up = mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(A * B) + hf.m(dps=25).value)
+        up = mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(A * B) + hfm(dps=25).value)
     assert _mp(abs(c / B)) < sol.u.value < up
 
 

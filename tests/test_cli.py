@@ -225,7 +225,8 @@ def test_every_option_has_help():
             assert action.help, f"riemann-tre {name} {action.option_strings or action.dest}"
     for opt, (lo, hi) in __import__("riemann_tre.cli.options").cli.options.LIMITS.items():
         helps = [a.help for sp in sub.choices.values() for a in sp._actions
-                 if opt in a.option_strings]
+                 if opt in a.option_strings
+                 and getattr(a.type, "__name__", "") == opt.lstrip("-")]  # the bounded ints
         assert helps and all(f"[{lo}, {hi}]" in h for h in helps), opt
 
 

@@ -23,7 +23,8 @@ from typing import Any
 
 PROVED, FALSE, UNDECIDED = 0, 1, 4
 
-__all__ = ["configure_prove", "configure_verify", "main", "run_prove", "run_verify"]
+__all__ = ["configure_prove", "configure_verify", "main", "prove_report", "run_prove",
+           "run_verify", "verify_report"]
 
 
 def configure_prove(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -35,8 +36,10 @@ def configure_prove(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
                    help="override a region key (a, b, u0, X, K, s_min): a point or LO:HI, "
                         "exact decimals or p/q; repeatable")
     p.add_argument("--out", default=None, help="certificate path (default CLAIM_ID.cert.json)")
-    p.add_argument("--max-leaves", type=int, default=20000, dest="max_leaves")
-    p.add_argument("--no-progress", action="store_false", dest="progress")
+    p.add_argument("--max-leaves", type=int, default=20000, dest="max_leaves",
+                   help="stop undecided after this many leaves (1..10000000, default 20000)")
+    p.add_argument("--no-progress", action="store_false", dest="progress",
+                   help="no progress bar")
     return p
 
 
@@ -47,6 +50,8 @@ def configure_verify(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
 
 
 def _region(items: Sequence[str] | dict[str, Any] | None) -> dict[str, Any]:
+    from riemann_tre.core.errors import ParameterError
+
     if items is None:
         return {}
     if isinstance(items, dict):
@@ -55,25 +60,30 @@ def _region(items: Sequence[str] | dict[str, Any] | None) -> dict[str, Any]:
     for it in items:
         key, sep, val = it.partition("=")
         if not sep:
-            raise SystemExit(f"--region expects KEY=LO:HI or KEY=VALUE, got {it!r}")
+            raise ParameterError(f"--region expects KEY=LO:HI or KEY=VALUE, got {it!r}")
         out[key.strip()] = val.strip()
     return out
 
 
-def run_prove(claim_id: str, region: Sequence[str] | dict[str, Any] | None = None,
-              out: str | None = None, max_leaves: int = 20000, progress: bool = True) -> int:
-    """Prove ``claim_id`` on ``region``, write the certificate, print a summary; exit code."""
+def prove_report(claim_id: str, region: Sequence[str] | dict[str, Any] | None = None,
+                 out: str | None = None, max_leaves: int = 20000, progress: bool = True
+                 ) -> tuple[dict[str, Any], str, int]:
+    """Prove ``claim_id`` on ``region`` and write the certificate.
+
+    Returns the JSON summary, the text summary and the exit code (0 proved, 1 fails, 4
+    undecided)."""
     from riemann_tre.certify.bnb import prove
     from riemann_tre.certify.inequalities import build
+    from riemann_tre.core.errors import ParameterError
 
+    if not 1 <= max_leaves <= 10_000_000:
+        raise ParameterError(f"--max-leaves must be in 1..10000000, got {max_leaves}")
     ineq = build(claim_id, _region(region))
     bar: Any = None
     update = None
-    try:
-        from tqdm.auto import tqdm
-    except ImportError:  # progress is optional
-        progress = False
     if progress:
+        from tqdm.auto import tqdm
+
         bar = tqdm(total=None, unit="leaf", desc=claim_id, file=sys.stderr)
 
         def update(done: int, pending: int) -> None:
@@ -87,24 +97,47 @@ def run_prove(claim_id: str, region: Sequence[str] | dict[str, Any] | None = Non
         if bar is not None:
             bar.close()
     cert = proof.certificate()
-    path = cert.save(out or f"{claim_id}.cert.json")
-    print(f"{claim_id}: {proof.status} ({proof.n_leaves} leaves, {proof.evaluations} "
-          f"evaluations, {proof.seconds:.2f} s); certificate: {path}")
-    print(f"  {ineq.statement}")
+    try:
+        path = cert.save(out or f"{claim_id}.cert.json")
+    except OSError as exc:
+        raise ParameterError(f"cannot write the certificate {out}: {exc.strerror}") from None
+    lines = [f"{claim_id}: {proof.status} ({proof.n_leaves} leaves, {proof.evaluations} "
+             f"evaluations, {proof.seconds:.2f} s); certificate: {path}",
+             f"  {ineq.statement}"]
+    data: dict[str, Any] = {"claim": claim_id, "status": proof.status,
+                            "statement": ineq.statement, "leaves": proof.n_leaves,
+                            "evaluations": proof.evaluations, "certificate": str(path)}
     if proof.counterexample is not None:
         c = cert.data["counterexample"]
-        print(f"  counterexample ({c['chart']}): {c['point']}; q in [{c['lower']}, "
-              f"{c['upper']}]" + (f"; physical {c['physical']}" if c.get("physical") else ""))
-    return {"proved": PROVED, "fails": FALSE}.get(proof.status, UNDECIDED)
+        data["counterexample"] = c
+        lines.append(f"  counterexample ({c['chart']}): {c['point']}; q in [{c['lower']}, "
+                     f"{c['upper']}]" + (f"; physical {c['physical']}" if c.get("physical")
+                                         else ""))
+    return data, "\n".join(lines), {"proved": PROVED, "fails": FALSE}.get(proof.status,
+                                                                          UNDECIDED)
+
+
+def verify_report(path: str) -> tuple[dict[str, Any], str, int]:
+    """Check a certificate file: the JSON summary, the checker's verdict, exit 0 / 3 / 2."""
+    from riemann_tre.certify.checker import check_file
+
+    res = check_file(path)
+    return {"certificate": path, "code": res.code, "verdict": str(res)}, f"{path}: {res}", res.code
+
+
+def run_prove(claim_id: str, region: Sequence[str] | dict[str, Any] | None = None,
+              out: str | None = None, max_leaves: int = 20000, progress: bool = True) -> int:
+    """Prove ``claim_id`` on ``region``, write the certificate, print a summary; exit code."""
+    _, text, code = prove_report(claim_id, region, out, max_leaves, progress)
+    print(text)
+    return code
 
 
 def run_verify(path: str) -> int:
     """Check a certificate file; print the checker's verdict; exit 0 / 3 / 2."""
-    from riemann_tre.certify.checker import check_file
-
-    res = check_file(path)
-    print(f"{path}: {res}")
-    return res.code
+    _, text, code = verify_report(path)
+    print(text)
+    return code
 
 
 def main(argv: Sequence[str] | None = None) -> int:

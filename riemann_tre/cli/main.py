@@ -56,6 +56,7 @@ def commands() -> CommandRegistry:
     """The registry with the built-in commands and the installed plug-ins loaded."""
     from riemann_tre.cli import commands as _commands  # noqa: F401  (register on import)
     from riemann_tre.cli import figures as _figures  # noqa: F401
+    from riemann_tre.cli import work_commands as _work  # noqa: F401
 
     REGISTRY.load_plugins()
     return REGISTRY

@@ -45,6 +45,10 @@ LIMITS: dict[str, tuple[int, int]] = {
     "--dpi": (10, 1200),
     "--frames": (2, 600),
     "--fps": (1, 100),
+    "--workers": (1, 1024),
+    "--chunk": (1, 1_000_000),
+    "--resolution": (2, 4000),
+    "--max-leaves": (1, 10_000_000),
 }
 
 # ASCII only: \d would accept every Unicode digit.
