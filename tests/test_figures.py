@@ -1,4 +1,5 @@
-"""The paper's figures (plotting.FIGURES), the figures/animate CLI and the TRE animation."""
+"""The paper's figures (paper_checks.figures.FIGURES), the samplers behind them, the
+figures/animate CLI and the TRE animation."""
 
 from __future__ import annotations
 
@@ -15,11 +16,13 @@ import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from PIL import Image  # noqa: E402
 
+import riemann_tre.figures as fg  # noqa: E402  (the library's renderers)
+from paper_checks import figures as pf  # noqa: E402  (the paper's recipes)
 from riemann_tre import DomainError, ParameterError, Parameters  # noqa: E402
 from riemann_tre.cli.figures import selected_names  # noqa: E402
 from riemann_tre.cli.main import main  # noqa: E402
-from riemann_tre.figures import plotting as pl  # noqa: E402
 from riemann_tre.figures.animation import animate, euler_rotation, throw  # noqa: E402
+from riemann_tre.mechanics.body import Body  # noqa: E402
 
 NAMES = ["fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig_dzhanibekov", "fig9",
          "fig10"]
@@ -27,8 +30,8 @@ NAMES = ["fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig_dzhanibe
 FAST = {"fig2": {}, "fig3": {"n_samples": 30}, "fig3_3d": {"n": 12}, "fig3_domain": {"n": 30},
         "fig7": {"n": 30, "levels": 8}, "fig8": {"n": 12}, "fig_dzhanibekov": {"n": 8},
         "fig9": {"n": 8}, "fig10": {"n": 6}}
-RED = pl.OKABE_ITO["vermillion"].lower()
-BLUE = pl.OKABE_ITO["blue"].lower()
+RED = fg.OKABE_ITO["vermillion"].lower()
+BLUE = fg.OKABE_ITO["blue"].lower()
 
 
 @pytest.fixture(autouse=True)
@@ -53,22 +56,22 @@ def _hex(artist) -> str:
 
 # --- every figure ----------------------------------------------------------------------------
 def test_figure_names():
-    assert list(pl.FIGURES) == NAMES
+    assert list(pf.FIGURES) == NAMES
     assert set(FAST) == set(NAMES)
 
 
 @pytest.mark.parametrize("name", NAMES)
 def test_every_figure_renders(name):
-    fig = pl.FIGURES[name](**FAST[name])
+    fig = pf.FIGURES[name](**FAST[name])
     assert isinstance(fig, Figure)
     assert fig.axes
-    png = pl.figure_png(fig, dpi=40)
+    png = fg.figure_png(fig, dpi=40)
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 # --- Fig. 8 ----------------------------------------------------------------------------------
 def test_fig8_structure():
-    fig = pl.FIGURES["fig8"](**FAST["fig8"])
+    fig = pf.FIGURES["fig8"](**FAST["fig8"])
     ax = fig.axes[0]
     assert ax.get_yscale() == "log"
     eps0 = _one(ax, "eps0")
@@ -88,7 +91,7 @@ def test_fig8_structure():
 
 
 def test_twist_curve_data():
-    cur = pl.twist_curve(a_values=[5, 60, 120, 150, 185])
+    cur = fg.twist_curve("0.0629", "1e-9", [5, 60, 120, 150, 185])  # Fig. 8's b and c
     # the two transitions are located, three points approach a_max
     assert cur.region == ("above |beta|",) * 3 + ("switch",) + ("below |beta|",) * 4 + ("none",)
     assert 142 < cur.a_switch < 144 and 170 < cur.a_max < 172
@@ -97,15 +100,26 @@ def test_twist_curve_data():
     a120 = cur.a <= 120
     assert np.all(cur.eps[a120] > cur.eps0)  # "eps > eps0 for a <= 120" (Sup. Sec. VI)
     # in Theorem 1's region the printed upper bound is violated and Proposition 1's holds
+    upper, corrected = pf.printed_bounds(cur)
     th1 = np.array(cur.region) == "above |beta|"
-    assert np.all(cur.eps[th1] > cur.upper[th1])
-    ok = np.isfinite(cur.upper_corrected)
-    assert np.all(cur.eps[ok] < cur.upper_corrected[ok])
+    assert np.all(cur.eps[th1] > upper.y[th1])
+    ok = np.isfinite(corrected.y)
+    assert np.array_equal(ok, cur.solved) and ok.sum() == 7
+    assert np.all(cur.eps[ok] < corrected.y[ok])
+    # the printed bound is arcsin exp(-pi sqrt(ab) - m/2), m = M(1/2) ~ 3.879 (closed form)
+    from riemann_tre.effects.tre import M
+
+    m = float(M("0.5"))
+    a = cur.a[ok]
+    assert np.allclose(upper.y[ok], np.arcsin(np.exp(-np.pi * np.sqrt(a * 0.0629) - m / 2)),
+                       rtol=1e-12)
+    assert np.allclose(corrected.y[ok], np.arcsin(np.minimum(1, np.exp(
+        -np.pi * np.sqrt(a * 0.0629) + m / 2))), rtol=1e-12)
 
 
 # --- the Dzhanibekov figure -----------------------------------------------------------------
 def test_dzhanibekov_structure():
-    fig = pl.FIGURES["fig_dzhanibekov"](**FAST["fig_dzhanibekov"])
+    fig = pf.FIGURES["fig_dzhanibekov"](**FAST["fig_dzhanibekov"])
     ax, res = fig.axes[0], fig.axes[1]
     assert ax.get_xscale() == "log"
     approx = _one(ax, "approximation")
@@ -122,7 +136,7 @@ def test_dzhanibekov_structure():
 
 
 def test_flip_curve_offset():
-    cur = pl.flip_curve(c_values=[1e-14, 1e-12])
+    cur = fg.flip_curve("2.92", "0.097", [1e-14, 1e-12])
     assert cur.offset == pytest.approx(
         (np.log(4 * 0.097) + 2 * np.log(2) - cur.L) / np.sqrt(2.92 * 0.097), rel=1e-9)
     assert np.allclose(cur.dphi, cur.asymptote, rtol=1e-9)
@@ -130,20 +144,20 @@ def test_flip_curve_offset():
 
 # --- Figs. 9 and 10 --------------------------------------------------------------------------
 def test_fig9_region_below():
-    fig = pl.FIGURES["fig9"](**FAST["fig9"])
+    fig = pf.FIGURES["fig9"](**FAST["fig9"])
     ax = fig.axes[0]
     assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
     eps, approx, eps0 = _one(ax, "eps:c>0"), _one(ax, "approx:c>0"), _one(ax, "eps0")
     assert _hex(eps) == "#000000" and _hex(approx) == RED and _hex(eps0) == BLUE
     assert np.all(np.asarray(eps.get_ydata()) < np.asarray(eps0.get_ydata()))  # eps < eps0
-    cur = pl.monster_curve("12.65", "0.0012", [1e-8, 1e-6])
+    cur = fg.monster_curve("12.65", "0.0012", [1e-8, 1e-6])
     assert set(cur.region) == {"u < |beta|"}
     assert np.allclose(cur.approx, np.pi * np.sqrt(12.65 * cur.c), rtol=1e-12)
     assert np.all(np.abs(cur.approx / cur.eps - 1) < 0.05)
 
 
 def test_fig10_regions():
-    fig = pl.FIGURES["fig10"](**FAST["fig10"])
+    fig = pf.FIGURES["fig10"](**FAST["fig10"])
     left, right = fig.axes
     for ax in (left, right):
         for gid in ("eps:c>0", "eps:c<0", "approx:c>0", "approx:c<0", "eps0"):
@@ -157,45 +171,45 @@ def test_fig10_regions():
             assert np.all(y[fin] > e0[fin])
     assert _one(right, "no-solution") is not None
     # b = 0.0078 (the caption): c > 0 lands in the other region
-    cpos = pl.monster_curve("8.82", "0.0078", [1e-8, 1e-6])
-    cneg = pl.monster_curve("8.82", "0.0078", [-1e-8, -1e-6])
+    cpos = fg.monster_curve("8.82", "0.0078", [1e-8, 1e-6])
+    cneg = fg.monster_curve("8.82", "0.0078", [-1e-8, -1e-6])
     assert set(cpos.region) == {"u < |beta|"} and np.all(cpos.eps < cpos.eps0)
     assert set(cneg.region) == {"u > |beta|"} and np.all(cneg.eps > cneg.eps0)
-    sk = pl.monster_curve("8.82", "0.078", [1e-8])
+    sk = fg.monster_curve("8.82", "0.078", [1e-8])
     assert set(sk.region) == {"u > |beta|"}
     assert abs(float(sk.approx[0] / sk.eps[0]) - 1) < 0.01
 
 
 def test_monster_curve_rejects_bad_c():
     with pytest.raises(ParameterError):
-        pl.monster_curve("8.82", "0.078", [1e-6, -1e-6])
+        fg.monster_curve("8.82", "0.078", [1e-6, -1e-6])
     with pytest.raises(DomainError):
-        pl.monster_curve("12.65", "0.0012", [2e-3])
+        fg.monster_curve("12.65", "0.0012", [2e-3])
 
 
 # --- saving ----------------------------------------------------------------------------------
 def test_png_bytes_are_deterministic(tmp_path):
     paths = []
     for k in range(2):  # two independent renders and saves
-        fig = pl.FIGURES["fig8"](**FAST["fig8"])
-        paths.append(pl.save_figure(fig, tmp_path / f"f{k}.png", dpi=60))
+        fig = pf.FIGURES["fig8"](**FAST["fig8"])
+        paths.append(fg.save_figure(fig, tmp_path / f"f{k}.png", dpi=60))
         plt.close(fig)
     assert paths[0].read_bytes() == paths[1].read_bytes()
 
 
 # --- notebook display helpers ----------------------------------------------------------------
 def test_display_helpers():
-    v = pl.SurfaceView(Parameters("12.54", "0.06", "-1e-3"), "0.3", dpi=40)
+    v = fg.SurfaceView(Parameters("12.54", "0.06", "-1e-3"), "0.3", dpi=40)
     assert v._repr_png_()[:4] == b"\x89PNG"
     assert "SurfaceView" in repr(v)
-    fig = pl.fig2()
-    view = pl.show(fig, dpi=40)
+    fig = pf.fig2()
+    view = fg.show(fig, dpi=40)
     assert view._repr_png_()[:4] == b"\x89PNG"
     assert fig.number not in plt.get_fignums()  # detached from pyplot: displayed once
     from riemann_tre.integrals.carlson import F
 
     r = F(Parameters("12.54", "0.06", "-1e-3"), "0.3", dps=15)
-    html = pl.show_result(r, "F(0.3)")._repr_html_()
+    html = fg.show_result(r, "F(0.3)")._repr_html_()
     assert "F(0.3)" in html and r.method in html and "rigorous" in html
 
 
@@ -203,7 +217,7 @@ def test_display_helpers():
 @pytest.fixture
 def fast_figures(monkeypatch):
     for name in NAMES:
-        monkeypatch.setitem(pl.FIGURES, name, functools.partial(pl.FIGURES[name], **FAST[name]))
+        monkeypatch.setitem(pf.FIGURES, name, functools.partial(pf.FIGURES[name], **FAST[name]))
 
 
 def test_cli_figures_writes_all(tmp_path, capsys, fast_figures):
@@ -246,8 +260,13 @@ def test_cli_figures_unknown_name(tmp_path, capsys):
 
 
 # --- the animation ---------------------------------------------------------------------------
+#: the racket and the book of Table 1 (a, b as printed)
+RACKET = Body.from_ab("12.54", "0.06", name="racket")
+BOOK = Body.from_ab("1.11", "0.31", name="book")
+
+
 def test_throw_is_the_symmetric_tre():
-    th = throw("racket", "0", 9)
+    th = throw(RACKET, "0", 9)
     assert th.psi[0] == pytest.approx(-np.pi / 2 + th.epsilon, abs=1e-12)
     assert th.psi[-1] == pytest.approx(np.pi / 2 - th.epsilon, abs=1e-8)  # Delta psi = pi - 2eps
     assert th.phi[-1] == pytest.approx(2 * np.pi, abs=1e-9)  # one turn of the handle
@@ -259,7 +278,7 @@ def test_throw_is_the_symmetric_tre():
 
 
 def test_rotation_has_the_body_angular_velocity():
-    th = throw("racket", "-1e-3", 801)
+    th = throw(RACKET, "-1e-3", 801)
     dt = th.t[1] - th.t[0]
     Rdot = (th.R[2:] - th.R[:-2]) / (2 * dt)
     Om = th.J[1:-1] / np.array([float(v) for v in th.body.moments])
@@ -272,22 +291,35 @@ def test_rotation_has_the_body_angular_velocity():
 
 
 def test_animate_writes_the_frames(tmp_path):
-    out = animate("racket", tmp_path / "tre.gif", frames=5, fps=10, dpi=30, size=3)
+    out = animate(RACKET, tmp_path / "tre.gif", frames=5, fps=10, dpi=30, size=3)
     with Image.open(out) as im:
         assert im.format == "GIF" and im.n_frames == 5
         assert im.info.get("duration") == 100
 
 
 def test_animate_other_body_and_errors(tmp_path):
-    out = animate("book", tmp_path / "book.gif", frames=3, dpi=25, size=2.5)
+    out = animate(BOOK, tmp_path / "book.gif", frames=3, dpi=25, size=2.5)
     with Image.open(out) as im:
         assert im.n_frames == 3
     with pytest.raises(ParameterError):
-        animate("racket", tmp_path / "x.png", frames=3)
+        animate(RACKET, tmp_path / "x.png", frames=3)
     with pytest.raises(ParameterError):
-        throw("racket", "0", 1)
+        animate(RACKET, tmp_path / "x.gif", frames=3, shape="teapot")
     with pytest.raises(ParameterError):
-        throw("teapot")
+        throw(RACKET, "0", 1)
+    with pytest.raises(ParameterError):
+        throw("teapot")  # a name is not a body: names are the CLI's (Table 1 is the paper's)
+    with pytest.raises(ParameterError):
+        throw(("1.11", "0.31", "0"), "0")  # c given twice
+
+
+def test_throw_takes_parameters():
+    # (a, b, c) or Parameters: the body of Body.from_ab, the same throw as the named body
+    by_body = throw(BOOK, "1e-3", 4)
+    for spec in (("1.11", "0.31", "1e-3"), Parameters("1.11", "0.31", "1e-3")):
+        th = throw(spec, frames=4)
+        assert th.params == by_body.params and th.epsilon == by_body.epsilon
+        assert np.allclose(th.R, by_body.R, atol=1e-12)
 
 
 def test_cli_animate(tmp_path, capsys):

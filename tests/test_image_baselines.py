@@ -18,7 +18,8 @@ matplotlib.use("Agg")
 import pytest  # noqa: E402
 from matplotlib.testing.compare import compare_images  # noqa: E402
 
-from riemann_tre.figures.plotting import FIGURES, save_figure  # noqa: E402
+from paper_checks.figures import FIGURES  # noqa: E402
+from riemann_tre.figures import save_figure  # noqa: E402
 
 BASELINE = Path(__file__).parent / "baseline"
 STABLE = ("fig2", "fig3")

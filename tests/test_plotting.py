@@ -1,5 +1,4 @@
-"""The figure renderers (riemann_tre.figures.plotting): each figure renders, with the right
-structure."""
+"""The figure renderers (riemann_tre.figures): each figure renders, with the right structure."""
 
 from __future__ import annotations
 
@@ -13,19 +12,20 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.path import Path as MplPath  # noqa: E402
 
+import riemann_tre.figures as pl  # noqa: E402
 from riemann_tre import DomainError, ParameterError, Parameters  # noqa: E402
-from riemann_tre.figures import plotting as pl  # noqa: E402
-from riemann_tre.figures.plotting import (  # noqa: E402
+from riemann_tre.figures import (  # noqa: E402
     DisplayScale,
     plot_domain_coloring,
-    plot_fig3,
-    plot_fig7,
     plot_phase_space,
     plot_riemann_surface,
     plot_sheets_3d,
     plot_twist_map,
     save_figure,
+    surface_figure,
+    twist_map_figure,
 )
+from riemann_tre.figures.surface import sheet_values  # noqa: E402
 from riemann_tre.geometry.curve import LOWER, UPPER, principal_y  # noqa: E402
 
 P_POSSIBLE = Parameters("12.54", "0.06", "-1e-3")  # oscillating, beta = 1/60
@@ -55,16 +55,30 @@ def _xy(artist) -> np.ndarray:
 
 def test_all_is_pinned():
     assert sorted(pl.__all__) == sorted(
-        ["OKABE_ITO", "DisplayScale", "paper_style", "plot_domain_coloring", "plot_fig3",
-         "plot_fig7", "plot_phase_space", "plot_riemann_surface", "plot_sheets_3d",
-         "plot_twist_map", "save_figure",
-         # Figs. 8-10, the Dzhanibekov figure, the recipes and the notebook helpers
-         "FIGURES", "FigureView", "FlipCurve", "MonsterCurve", "ResultView", "SurfaceView",
-         "TwistCurve", "fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig9",
-         "fig10", "fig_dzhanibekov", "figure_png", "flip_curve", "monster_curve",
-         "plot_flip_curve", "plot_monster_curves", "plot_twist_curve", "show", "show_result",
-         "twist_curve"]
+        ["BLUE", "GREEN", "OKABE_ITO", "RED", "STYLE", "DisplayScale", "FigureView",
+         "FlipCurve", "MonsterCurve", "ReferenceCurve", "ResultView", "SurfaceView",
+         "TwistCurve", "domain_coloring_figure", "figure_png", "flip_curve",
+         "flip_curve_figure", "monster_curve", "monster_figure", "paper_style",
+         "phase_space_figure", "plot_domain_coloring", "plot_flip_curve",
+         "plot_monster_curves", "plot_phase_space", "plot_riemann_surface", "plot_sheets_3d",
+         "plot_twist_curve", "plot_twist_map", "save_figure", "sheets_3d_figure", "show",
+         "show_result", "surface_figure", "twist_curve", "twist_curve_figure",
+         "twist_map_figure"]
     )
+    for name in pl.__all__:
+        assert hasattr(pl, name), name
+
+
+def test_modules_stay_small_and_paper_free():
+    # issue 9: no module over ~600 lines; the library's figures never import the paper
+    import pathlib
+
+    root = pathlib.Path(pl.__file__).parent
+    for path in root.glob("*.py"):
+        text = path.read_text()
+        assert text.count("\n") <= 620, path.name
+        assert "paper_checks" not in text.replace("``paper_checks.figures``", ""), path.name
+        assert "TABLE1" not in text and "paper_bounds" not in text, path.name
 
 
 def test_backend_is_non_interactive():
@@ -85,18 +99,18 @@ def test_display_scale_is_monotone_and_invertible():
     assert np.allclose(s.im_inverse(s.im(y)), y, rtol=1e-6, atol=1e-12)
 
 
-def test_y_grid_is_the_curve_convention():
-    # The vectorised sampling of plotting agrees with curve.principal_y (the one convention).
+def test_sheet_values_are_the_curve_convention():
+    # The grids of the pictures use curve.principal_y_array (the one convention).
     p = P_POSSIBLE
     s = DisplayScale.from_points([float(p.alpha), float(p.beta), 0.0, 1.0])
     rng = np.random.default_rng(3)
     dre = rng.uniform(-0.5, 3.5, 30)
     dim = rng.uniform(0.05, 1.5, 30) * rng.choice([-1, 1], 30)
-    got = pl._y_grid(p, s, dre, dim, UPPER)
+    got = sheet_values(p, s, dre, dim, UPPER)
     x = s.to_x(dre, dim)
     want = np.array([complex(principal_y(p, mpmath.mpc(z))) for z in x])
     assert np.allclose(got, want, rtol=1e-10)
-    assert np.allclose(pl._y_grid(p, s, dre, dim, LOWER), -want, rtol=1e-10)
+    assert np.allclose(sheet_values(p, s, dre, dim, LOWER), -want, rtol=1e-10)
 
 
 # --- Fig. 3 ----------------------------------------------------------------------------
@@ -179,8 +193,8 @@ def test_fig3_bad_u():
         plot_riemann_surface(P_POSSIBLE, "1.5")
 
 
-def test_plot_fig3_two_panels():
-    fig = plot_fig3(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
+def test_surface_figure_two_panels():
+    fig = surface_figure(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
     assert len(fig.axes) == 2
     assert "possible" in fig.axes[0].get_title() and "impossible" in fig.axes[1].get_title()
     assert _by_gid(fig.axes[0], "cycle:delta:") and _by_gid(fig.axes[1], "cycle:delta-tilde:")
@@ -209,7 +223,7 @@ def test_domain_coloring():
 
 # --- Fig. 2 --------------------------------------------------------------------------------
 def test_phase_space():
-    ax = plot_phase_space()
+    ax = plot_phase_space(12.0, 0.05)  # Fig. 2's a, b
     sep = _by_gid(ax, "separatrix")
     assert len(sep) == 2
     assert matplotlib.colors.to_hex(sep[0].get_color()) == pl.OKABE_ITO["vermillion"].lower()
@@ -225,17 +239,17 @@ def test_phase_space():
 # --- Fig. 7 --------------------------------------------------------------------------------
 def test_twist_map_levels():
     for levels in (5, 12):
-        ax = plot_twist_map(n=30, levels=levels)
+        ax = plot_twist_map(12.54, 0.06, n=30, levels=levels)
         cs = _one(ax, "twist-contours")
         assert len(cs.levels) == levels + 1
         assert cs.levels[0] == 0.0
     with pytest.raises(ParameterError):
-        plot_twist_map(n=10, levels=0)
+        plot_twist_map(12.54, 0.06, n=10, levels=0)
 
 
 def test_fig7_zoom():
     zoom = ((-1.9, -1.2), (0.0, 0.3))
-    fig = plot_fig7(n=30, levels=8, zoom=zoom)
+    fig = twist_map_figure(12.54, 0.06, zoom, n=30, levels=8)
     main, zoomed = fig.axes[0], fig.axes[1]  # then the two colour bars
     rect = _one(main, "zoom-rectangle")
     assert np.allclose(rect.get_xy(), (-1.9, 0.0))
@@ -247,7 +261,7 @@ def test_fig7_zoom():
 # --- saving --------------------------------------------------------------------------------
 @pytest.mark.parametrize("suffix", ["png", "pdf", "svg"])
 def test_save_figure_is_deterministic(tmp_path, suffix):
-    fig = plot_fig3(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
+    fig = surface_figure(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
     p1 = save_figure(fig, tmp_path / f"a.{suffix}", dpi=50)
     p2 = save_figure(fig, tmp_path / f"b.{suffix}", dpi=50)
     assert p1.read_bytes() == p2.read_bytes()

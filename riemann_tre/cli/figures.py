@@ -2,7 +2,7 @@
 :mod:`.cli`).
 
 ``riemann-tre figures [--out DIR] [--select NAME[,NAME...]] [--format png|pdf|svg]`` writes one
-file per figure of :data:`riemann_tre.figures.plotting.FIGURES` (``fig2.png``, ``fig3.png``, ...,
+file per figure of :data:`paper_checks.figures.FIGURES` (``fig2.png``, ``fig3.png``, ...,
 ``fig10.png``) and prints the paths (``--json``: ``{"files": [...]}``).
 ``riemann-tre animate [--body NAME] [--out FILE]`` writes the GIF of
 :func:`riemann_tre.figures.animation.animate`.
@@ -37,8 +37,8 @@ def selected_names(select: str | None) -> list[str]:
     ParameterError
         An unknown name; the message lists the allowed ones.
     """
+    from paper_checks.figures import FIGURES  # transitional: the CLI branch moves this
     from riemann_tre.core.errors import ParameterError
-    from riemann_tre.figures.plotting import FIGURES
 
     if select is None:
         return list(FIGURES)
@@ -68,7 +68,8 @@ def _run_figures(ns: argparse.Namespace) -> tuple[dict[str, Any], str]:
 
     import matplotlib.pyplot as plt
 
-    from riemann_tre.figures.plotting import FIGURES, save_figure
+    from paper_checks.figures import FIGURES  # transitional: the CLI branch moves this
+    from riemann_tre.figures.style import save_figure
 
     names = selected_names(ns.select)
     os.makedirs(ns.out, exist_ok=True)
@@ -103,10 +104,11 @@ def _cmd_animate(sp: argparse.ArgumentParser) -> None:
 def _run_animate(ns: argparse.Namespace) -> tuple[dict[str, Any], str]:
     from riemann_tre.core.errors import ParameterError
     from riemann_tre.figures.animation import animate
+    from riemann_tre.mechanics.body import body as named_body
 
     if ns.frames < 2:
         raise ParameterError(f"--frames must be at least 2, got {ns.frames}")
-    path = animate(ns.body, ns.out, frames=ns.frames, fps=ns.fps, c=ns.c,
+    path = animate(named_body(ns.body), ns.out, frames=ns.frames, fps=ns.fps, c=ns.c,
                    dps=ns.dps)
     return {"files": [str(path)], "body": ns.body, "frames": ns.frames, "fps": ns.fps,
             "c": ns.c}, str(path)

@@ -51,10 +51,9 @@ import numpy as np
 
 from riemann_tre.core.errors import ParameterError
 from riemann_tre.effects.tre import twist_defect
-from riemann_tre.figures import plotting as _plotting  # noqa: F401  (selects the Agg backend when headless)
+from riemann_tre.figures.style import paper_style  # (also selects the Agg backend when headless)
 from riemann_tre.geometry.params import Parameters
-from riemann_tre.mechanics.body import TABLE1, Body
-from riemann_tre.mechanics.body import body as _body_by_name
+from riemann_tre.mechanics.body import Body
 from riemann_tre.mechanics.euler import integrate_body
 
 __all__ = ["Throw", "animate", "euler_rotation", "throw"]
@@ -142,27 +141,36 @@ class Throw:
         return float(self.psi[-1] - self.psi[0])
 
 
-def _resolve_body(body: str | Body) -> Body:
+#: What :func:`throw` and :func:`animate` accept as the thrown body.
+BodyLike = Body | Parameters | tuple[Any, Any, Any]
+
+
+def _resolve_body(body: BodyLike, c: Any) -> tuple[Body, Any]:
+    """``(Body, c)`` from a Body (and ``c``), a :class:`Parameters` or an ``(a, b, c)`` triple
+    (then the body is :meth:`Body.from_ab` and ``c`` must not be given)."""
     if isinstance(body, Body):
-        return body
-    if not isinstance(body, str):
-        raise ParameterError(f"body must be a name ({', '.join(TABLE1)}) or a Body, got {body!r}")
-    return _body_by_name(body)
+        return body, ("0" if c is None else c)
+    if isinstance(body, tuple) and len(body) == 3:
+        body = Parameters(*body)
+    if isinstance(body, Parameters):
+        if c is not None:
+            raise ParameterError("give c either in the parameters (a, b, c) or as c, not both")
+        return Body.from_ab(body.a_in, body.b_in), body.c_in
+    raise ParameterError(f"body must be a Body, Parameters or an (a, b, c) triple, got {body!r}")
 
 
-def throw(body: str | Body = "racket", c: Any = "0", frames: int = 60, *,
-          dps: int = 15) -> Throw:
+def throw(body: BodyLike, c: Any = None, frames: int = 60, *, dps: int = 15) -> Throw:
     r"""The symmetric TRE throw (module docstring) sampled at ``frames`` equally spaced times
     from 0 to :math:`\Delta\phi = 2\pi`.
 
     Parameters
     ----------
-    body : str or Body
-        A row of Table 1 (``racket``, ``book``, ``phone``, ``wingnut``, ``skateboard``) or a
-        :class:`~riemann_tre.mechanics.body.Body`.
-    c : number
-        The trajectory, :math:`-b < c < a`; ``0`` (default) is the separatrix, for which a
-        symmetric twist always exists.
+    body : Body, Parameters or (a, b, c)
+        A :class:`~riemann_tre.mechanics.body.Body` (then ``c`` is the trajectory), or the
+        parameters ``(a, b, c)`` of the throw (the body is :meth:`Body.from_ab`).
+    c : number, optional
+        The trajectory, :math:`-b < c < a`, for a Body; ``0`` (default) is the separatrix, for
+        which a symmetric twist always exists.
     frames : int
         At least 2.
     dps : int
@@ -178,7 +186,7 @@ def throw(body: str | Body = "racket", c: Any = "0", frames: int = 60, *,
 
     if isinstance(frames, bool) or not isinstance(frames, int) or frames < 2:
         raise ParameterError(f"frames must be an integer >= 2, got {frames!r}")
-    b = _resolve_body(body)
+    b, c = _resolve_body(body, c)
     p = b.parameters(c)
     sol = twist_defect(p, dps=dps)
     eps = float(sol.epsilon.value)
@@ -292,30 +300,33 @@ def _box(b: Body) -> _Shape:
 _P = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
 
 
-def animate(body: str | Body = "racket", out: str | os.PathLike[str] = "tre.gif",
-            frames: int = 60, fps: int = 20, *, c: Any = "0", dps: int = 15,
+def animate(body: BodyLike, out: str | os.PathLike[str] = "tre.gif",
+            frames: int = 60, fps: int = 20, *, c: Any = None, dps: int = 15,
             dpi: int = 80, size: float = 5.0, elev: float = 38.0,
-            azim: float = -50.0) -> Path:
+            azim: float = -50.0, shape: str | None = None) -> Path:
     r"""Write a GIF of the tennis racket effect (module docstring) and return its path.
 
     Parameters
     ----------
-    body : str or Body
-        ``"racket"`` draws a tennis racket; any other body is drawn as the homogeneous cuboid
-        with its moments (the two faces normal to :math:`x` coloured).
+    body : Body, Parameters or (a, b, c)
+        As in :func:`throw`.
     out : path
         Output file, ending in ``.gif``.
     frames, fps : int
         Number of frames (equally spaced in time over :math:`\Delta\phi = 2\pi`) and frames
         per second.
-    c : number
-        The trajectory (default the separatrix ``0``), see :func:`throw`.
+    c : number, optional
+        The trajectory for a Body (default the separatrix ``0``), see :func:`throw`.
     dps : int
         Digits of :math:`\epsilon_S`.
     dpi, size : number
         Resolution and size (inches) of the square frames.
     elev, azim : float
         Viewing angles (degrees) of the 3D axes.
+    shape : {"racket", "box"}, optional
+        ``"racket"`` draws a tennis racket; ``"box"`` the homogeneous cuboid with the body's
+        moments (the two faces normal to :math:`x` coloured). Default: ``"racket"`` for a body
+        named ``racket``, else ``"box"``.
 
     Returns
     -------
@@ -330,13 +341,17 @@ def animate(body: str | Body = "racket", out: str | os.PathLike[str] = "tre.gif"
         raise ParameterError(f"the animation is a GIF: out must end in .gif, got {str(out)!r}")
     if isinstance(fps, bool) or not isinstance(fps, int) or fps < 1:
         raise ParameterError(f"fps must be a positive integer, got {fps!r}")
+    if shape not in (None, "racket", "box"):
+        raise ParameterError(f"shape must be 'racket' or 'box', got {shape!r}")
     th = throw(body, c, frames, dps=dps)
-    shape = _racket() if th.body.name == "racket" else _box(th.body)
+    if shape is None:
+        shape = "racket" if th.body.name == "racket" else "box"
+    drawn = _racket() if shape == "racket" else _box(th.body)
     e, a_ = np.deg2rad(elev), np.deg2rad(azim)
     camera = np.array([np.cos(e) * np.cos(a_), np.cos(e) * np.sin(a_), np.sin(e)])
     M = np.einsum("ij,njk->nik", _P, th.R)  # body -> display, per frame
 
-    with _plotting.paper_style():
+    with paper_style():
         fig = plt.figure(figsize=(size, size))
         ax: Any = fig.add_axes((0.0, 0.0, 1.0, 0.9), projection="3d")
         ax.view_init(elev=elev, azim=azim)
@@ -351,10 +366,10 @@ def animate(body: str | Body = "racket", out: str | os.PathLike[str] = "tre.gif"
                                ls=(0, (5, 3)), zorder=0)
         axis_line.set_gid("J-axis")
         ax.text(0.5, 0.0, 0.03, r"$\mathbf{J}$", color="0.25", fontsize=12)
-        polys = Poly3DCollection([f for f in shape.faces], edgecolors="0.2", linewidths=0.4,
+        polys = Poly3DCollection([f for f in drawn.faces], edgecolors="0.2", linewidths=0.4,
                                  zorder=2)
         ax.add_collection3d(polys)
-        lines = [ax.plot([], [], [], zorder=3, **st)[0] for st in shape.line_styles]
+        lines = [ax.plot([], [], [], zorder=3, **st)[0] for st in drawn.line_styles]
         (trail,) = ax.plot([], [], [], color="0.6", lw=0.9, zorder=1)
         name = th.body.name or "body"
         fig.text(0.5, 0.965, f"tennis racket effect: {name}, $c = {th.params.c_in}$",
@@ -366,14 +381,14 @@ def animate(body: str | Body = "racket", out: str | os.PathLike[str] = "tre.gif"
                  fontweight="bold")
         fig.text(0.97, 0.075, "-x face", color=BACK, ha="right", fontsize=10,
                  fontweight="bold")
-        tips = np.einsum("nij,j->ni", M, shape.tip)
+        tips = np.einsum("nij,j->ni", M, drawn.tip)
 
         writer = PillowWriter(fps=fps)
         with writer.saving(fig, str(path), dpi):
             for k in range(frames):
                 Mk = M[k]
                 verts, cols = [], []
-                for f, nrm, col in zip(shape.faces, shape.normals, shape.colours):
+                for f, nrm, col in zip(drawn.faces, drawn.normals, drawn.colours):
                     v = f @ Mk.T
                     seen = float((Mk @ nrm) @ camera) > 0
                     if col is None:  # a face of the head: its own colour when seen
@@ -384,7 +399,7 @@ def animate(body: str | Body = "racket", out: str | os.PathLike[str] = "tre.gif"
                     cols.append(col)
                 polys.set_verts(verts)
                 polys.set_facecolor(cols)
-                for ln, pl in zip(lines, shape.lines):
+                for ln, pl in zip(lines, drawn.lines):
                     q = pl @ Mk.T
                     ln.set_data_3d(q[:, 0], q[:, 1], q[:, 2])
                 tr = tips[: k + 1]

@@ -121,3 +121,44 @@ def sympy_curve() -> dict[str, Any]:
     P = x * (x - beta) * (1 - x) * (x - alpha)
     return {"x": x, "a": a, "b": b, "c": c, "alpha": alpha, "beta": beta, "P": P,
             "omega_coefficient": (1 - b * x) / b}
+
+
+def principal_y_array(p: Parameters, x: Any, beta: Any = None) -> Any:
+    r"""The upper-sheet branch :math:`Y(x)` of :func:`principal_y`, vectorised in numpy double
+    precision (for pictures: grids of :math:`10^5` points).
+
+    The same factorisation :math:`x\sqrt{1 - \beta/x}\,\sqrt{x - \alpha}\,\sqrt{1 - x}` with
+    numpy's principal square roots, so the cuts and the sheet are those of the module
+    docstring; off the cuts it agrees with :func:`principal_y` to rounding. On a cut the value
+    is one of the two limits, and at :math:`x = 0` it is NaN.
+
+    Parameters
+    ----------
+    p : Parameters
+    x : array_like of complex
+    beta : complex, optional
+        Replaces :math:`\beta` (as in :func:`principal_y`).
+
+    Returns
+    -------
+    numpy.ndarray of complex
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> p = Parameters("12.54", "0.06", "-1e-3")
+    >>> y = principal_y_array(p, np.array([0.5, 0.3 + 0.2j]))
+    >>> bool(y[0].real > 0 and abs(y[0].imag) == 0)  # Y > 0 on (max(0, beta), 1)
+    True
+    >>> bool(abs(complex(principal_y(p, mpmath.mpc(0.3, 0.2))) - y[1]) < 1e-14)
+    True
+    """
+    import numpy as np
+
+    z = np.asarray(x, dtype=complex)
+    alpha = float(p.alpha)
+    bb: Any = p.beta if beta is None else beta
+    bb = complex(bb)
+    bv: Any = bb.real if bb.imag == 0 else bb
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return z * np.sqrt(1 - bv / z) * np.sqrt(z - alpha) * np.sqrt(1 - z)

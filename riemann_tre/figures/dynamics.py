@@ -1,0 +1,511 @@
+r"""Plots of the dynamics and of the three effects (Figs. 2, 7, 8, 9, 10 and the Dzhanibekov
+figure of the supplement).
+
+Renderers only: the numbers come from :mod:`riemann_tre.mechanics.twist_map` (phase curves,
+separatrix, twist grid) and from the samples of :mod:`riemann_tre.figures.samplers`. Each
+``plot_*`` function takes ``ax=None`` (a new figure is made) and returns the ``Axes``; each
+``*_figure`` function lays out a whole figure and returns the ``Figure``. Every parameter is an
+argument (the paper's captions are in ``paper_checks.figures``).
+
+* Reduced phase space (Eq. 1): :func:`plot_phase_space`, :func:`phase_space_figure`.
+* Twist map: :func:`plot_twist_map`, :func:`twist_map_figure` (with a zoom panel).
+* Twist defect against :math:`a`: :func:`plot_twist_curve`, :func:`twist_curve_figure`, with
+  optional :class:`ReferenceCurve` overlays (bounds to compare with).
+* Dzhanibekov precession: :func:`plot_flip_curve`, :func:`flip_curve_figure`.
+* Monster flip: :func:`plot_monster_curves`, :func:`monster_figure`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.patches import Rectangle
+
+from riemann_tre.core.errors import ParameterError
+from riemann_tre.figures.samplers import FlipCurve, MonsterCurve, TwistCurve
+from riemann_tre.figures.style import (
+    BLUE,
+    RED,
+    figure_of,
+    new_axes,
+    paper_style,
+    pi_label,
+    pi_ticks,
+    tex_number,
+    tex_sci,
+)
+from riemann_tre.mechanics.twist_map import phase_curve, separatrix_v, twist_grid
+
+__all__ = [
+    "ReferenceCurve",
+    "flip_curve_figure",
+    "monster_figure",
+    "phase_space_figure",
+    "plot_flip_curve",
+    "plot_monster_curves",
+    "plot_phase_space",
+    "plot_twist_curve",
+    "plot_twist_map",
+    "twist_curve_figure",
+    "twist_map_figure",
+]
+
+
+# --- the reduced phase space ----------------------------------------------------------------
+def plot_phase_space(
+    a: float,
+    b: float,
+    ax: Axes | None = None,
+    *,
+    n_oscillating: int = 5,
+    n_rotating: int = 6,
+    psi_range: tuple[float, float] = (-np.pi, np.pi),
+    v_max: float | None = None,
+) -> Axes:
+    r"""Fig. 2: the reduced phase space :math:`(\psi, d\psi/d\phi)` of Eq. (1).
+
+    Rotating trajectories (``c > 0``, black, both branches), oscillating ones
+    (``-b < c < 0``, blue closed loops about :math:`\psi = k\pi`) and the separatrix
+    (``c = 0``, red). Curves from :func:`riemann_tre.mechanics.twist_map.phase_curve`.
+
+    Parameters
+    ----------
+    a, b : float
+        The body (Eq. 1); Fig. 2 of the paper draws ``a = 12``, ``b = 0.05``.
+    n_oscillating, n_rotating : int
+        Numbers of drawn trajectories of each kind (the amplitudes of the oscillations and
+        the minimal speeds :math:`\sqrt{ac}` of the rotations are evenly spaced).
+    """
+    with paper_style():
+        ax = new_axes(ax, (7.0, 4.4))
+        lo, hi = psi_range
+        centers = np.pi * np.arange(np.floor(lo / np.pi), np.ceil(hi / np.pi) + 1)
+        sep_top = float(separatrix_v(a, b, 0.0))
+        vmax = 2.2 * sep_top if v_max is None else v_max
+        first = True
+        for k in range(1, n_oscillating + 1):
+            psi_t = (np.pi / 2) * k / (n_oscillating + 1)  # turning point
+            c = -b * np.cos(psi_t) ** 2
+            for m in centers:
+                psi, v = phase_curve(a, b, c, 300, center=float(m))
+                (ln,) = ax.plot(psi, v, color=BLUE, lw=1.1,
+                                label="oscillating" if first else None)
+                ln.set_gid("trajectory:oscillating")
+                first = False
+        first = True
+        for k in range(1, n_rotating + 1):
+            vmin = sep_top * 1.6 * k / n_rotating  # the speed at the saddles, sqrt(a c)
+            c = vmin**2 / a
+            if not c < a:
+                continue
+            psi, v = phase_curve(a, b, c, 600, center=0.5 * (lo + hi))
+            for sgn in (1, -1):
+                (ln,) = ax.plot(psi, sgn * v, color="k", lw=1.1,
+                                label="rotating" if first else None)
+                ln.set_gid("trajectory:rotating")
+                first = False
+        psi = np.linspace(lo, hi, 1201)
+        vs = separatrix_v(a, b, psi)
+        for sgn in (1, -1):
+            (ln,) = ax.plot(psi, sgn * vs, color=RED, lw=2.0,
+                            label="separatrix $c=0$" if sgn == 1 else None)
+            ln.set_gid("separatrix")
+        ax.set_xlim(lo, hi)
+        ax.set_ylim(-vmax, vmax)
+        pi_ticks(ax, lo, hi)
+        ax.set_xlabel(r"$\psi$")
+        ax.set_ylabel(r"$d\psi/d\phi$")
+        ax.set_title(rf"reduced phase space, $a = {tex_number(a)}$, $b = {tex_number(b)}$")
+        ax.legend(loc="upper right", framealpha=0.9)
+    return ax
+
+
+
+
+def phase_space_figure(a: float, b: float, **kw: Any) -> Figure:
+    """The reduced phase space of ``(a, b)`` as one figure (:func:`plot_phase_space`)."""
+    return figure_of(plot_phase_space(a, b, **kw))
+
+
+# --- the twist map --------------------------------------------------------------------------
+def plot_twist_map(
+    a: float,
+    b: float,
+    ax: Axes | None = None,
+    zoom: tuple[tuple[float, float], tuple[float, float]] | None = None,
+    *,
+    n: int = 400,
+    levels: int = 16,
+    psi_range: tuple[float, float] = (-np.pi, np.pi),
+    v_range: tuple[float, float] = (0.0, 2.0),
+    z_max: float | None = None,
+    colorbar: bool = True,
+    separatrix: bool = True,
+) -> Axes:
+    r"""Fig. 7: contours of the twist :math:`|\Delta\psi|` after :math:`\Delta\phi = 2\pi` over
+    the initial conditions :math:`(\psi_0, d\psi/d\phi|_0)`, from
+    :func:`riemann_tre.mechanics.twist_map.twist_grid`.
+
+    Parameters
+    ----------
+    a, b : float
+    ax : Axes, optional
+    zoom : ((psi_lo, psi_hi), (v_lo, v_hi)), optional
+        Draw only this window (the lower panel of Fig. 7); overrides the ranges.
+    n : int
+        Grid size ``n x n``.
+    levels : int
+        Number of filled contour bands: the boundaries are ``levels + 1`` equally spaced
+        values on ``[0, z_max]`` (``z_max`` defaults to the maximum of the data, rounded up to
+        a multiple of :math:`\pi/4`). The TRE level :math:`|\Delta\psi| = \pi` is drawn as
+        a white line.
+    psi_range, v_range : (float, float)
+    colorbar : bool
+    separatrix : bool
+        Overlay the separatrix (thin red, dashed).
+
+    Returns
+    -------
+    Axes
+        The filled contour set has ``gid == "twist-contours"``.
+    """
+    if not (isinstance(levels, int | np.integer) and levels >= 1):
+        raise ParameterError(f"levels must be a positive integer, got {levels!r}")
+    if zoom is not None:
+        psi_range, v_range = zoom
+    with paper_style():
+        ax = new_axes(ax, (7.2, 4.8))
+        psi = np.linspace(*psi_range, n)
+        v = np.linspace(*v_range, n)
+        P, V = np.meshgrid(psi, v)
+        Z = twist_grid(a, b, P, V, absolute=True)
+        top = float(np.nanmax(Z)) if z_max is None else float(z_max)
+        if z_max is None:
+            top = float(np.ceil(top / (np.pi / 4) - 1e-9) * (np.pi / 4))
+        bounds = np.linspace(0.0, top, int(levels) + 1)
+        cs = ax.contourf(P, V, Z, levels=bounds, cmap="cividis", extend="neither")
+        cs.set_gid("twist-contours")
+        if bounds[0] < np.pi < bounds[-1]:
+            tre = ax.contour(P, V, Z, levels=[np.pi], colors="white", linewidths=1.3)
+            tre.set_gid("tre-contour")
+        if separatrix:
+            vs = separatrix_v(a, b, psi)
+            for sgn in (1, -1):
+                (ln,) = ax.plot(psi, sgn * vs, color=RED, lw=0.9, ls=(0, (4, 2)))
+                ln.set_gid("separatrix")
+        ax.set_xlim(*psi_range)
+        ax.set_ylim(*v_range)
+        pi_ticks(ax, *psi_range)
+        ax.set_xlabel(r"$\psi_0$")
+        ax.set_ylabel(r"$d\psi/d\phi\,|_0$")
+        if colorbar:
+            cb = ax.figure.colorbar(cs, ax=ax, pad=0.02)
+            cb.set_label(r"$|\Delta\psi|$ for $\Delta\phi = 2\pi$")
+            ticks = np.arange(0, top + 1e-9, np.pi / 2)
+            if 2 <= ticks.size <= 12:
+                cb.set_ticks(ticks.tolist(), labels=[pi_label(t) for t in ticks])
+    return ax
+
+
+def twist_map_figure(
+    a: float,
+    b: float,
+    zoom: tuple[tuple[float, float], tuple[float, float]] | None = None,
+    *,
+    n: int = 400,
+    levels: int = 16,
+    **kw: Any,
+) -> Figure:
+    r"""Fig. 7 with its two panels: the twist map (upper) with a black rectangle marking the
+    zoom (lower panel).
+
+    ``zoom`` defaults to a window round the saddle :math:`\psi_0 = -\pi/2` and the separatrix
+    where the Monster flip (small :math:`|\Delta\psi|`) and the TRE (:math:`\approx\pi`) meet.
+    """
+    if zoom is None:
+        zoom = ((-np.pi / 2 - 0.45, -np.pi / 2 + 0.45), (0.0, 0.35))
+    with paper_style():
+        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7.2, 9.0))
+        plot_twist_map(a, b, ax1, n=n, levels=levels, **kw)
+        (p0, p1), (v0, v1) = zoom
+        rect = Rectangle((p0, v0), p1 - p0, v1 - v0, fill=False, edgecolor="k", lw=1.6,
+                         zorder=10)
+        rect.set_gid("zoom-rectangle")
+        ax1.add_patch(rect)
+        ax1.set_title(rf"twist $|\Delta\psi|$, $a = {tex_number(a)}$, $b = {tex_number(b)}$")
+        plot_twist_map(a, b, ax2, zoom=zoom, n=n, levels=levels, **kw)
+        ax2.set_title("zoom of the black rectangle")
+        fig.tight_layout()
+    return fig
+
+
+
+# --- the twist defect against a ------------------------------------------------------------
+@dataclass(frozen=True)
+class ReferenceCurve:
+    """A curve drawn for comparison (e.g. a bound) over a sampled figure: thin, grey, in its
+    own line style, with a legend ``label`` and a ``gid``."""
+
+    x: np.ndarray
+    y: np.ndarray
+    label: str
+    gid: str
+    linestyle: Any = ":"
+
+
+def plot_twist_curve(curve: TwistCurve, ax: Axes | None = None, *,
+                     references: Sequence[ReferenceCurve] = ()) -> Axes:
+    r"""Fig. 8: :math:`\epsilon_S` against :math:`a` (log scale), drawn from a
+    :class:`~riemann_tre.figures.samplers.TwistCurve`.
+
+    The branch in Theorem 1's region (:math:`u_S > |\beta|`) is solid black; the branch below
+    :math:`|\beta|` (``c > 0`` only, where :math:`F(v^2)` is holomorphic in :math:`v` and the
+    theorem says nothing) is dashed vermillion; :math:`\epsilon_0 = \arcsin\sqrt{|c/b|}` is the
+    blue line; each of ``references`` (bounds to compare with) is a thin grey line. Beyond
+    ``a_max`` no symmetric twist exists (grey band): :math:`\epsilon_S \to 0` there and the
+    curve leaves the axes.
+
+    gids: ``"eps:above"``, ``"eps:below"``, ``"eps0"``, ``"a-switch"``, ``"a-max"``,
+    ``"no-solution"`` and the ``gid`` of each reference.
+    """
+    with paper_style():
+        ax = new_axes(ax, (7.0, 4.6))
+        reg = np.array(curve.region)
+        branches: list[tuple[str, str, Any, str]] = [
+            ("above |beta|", "k", "-", r"$\epsilon_S$, $u_S > |\beta|$ (Theorem 1 region)"),
+            ("below |beta|", RED, (0, (5, 2)),
+             r"$\epsilon_S$, $u_S < |\beta|$ (no pole: outside Theorem 1)"),
+        ]
+        for key, colour, ls, label in branches:
+            mask = (reg == key) | (reg == "switch")
+            if not np.any(reg == key):
+                continue
+            (ln,) = ax.plot(curve.a[mask], curve.eps[mask], label=label, zorder=5,
+                            color=colour, lw=1.7, ls=ls)
+            ln.set_gid("eps:" + key.split()[0])
+        ln0 = ax.axhline(curve.eps0, color=BLUE, lw=1.3, zorder=4,
+                         label=rf"$\epsilon_0 = \arcsin\sqrt{{|c/b|}} = {tex_sci(curve.eps0)}$")
+        ln0.set_gid("eps0")
+        for ref in references:
+            ok = np.isfinite(ref.y)
+            (lr,) = ax.plot(ref.x[ok], ref.y[ok], color="0.45", lw=1.1, ls=ref.linestyle,
+                            zorder=3, label=ref.label)
+            lr.set_gid(ref.gid)
+        lo_a, hi_a = float(curve.a.min()), float(curve.a.max())
+        fin = curve.eps[np.isfinite(curve.eps) & (curve.eps > 0)]
+        top = float(fin.max()) * 2.5 if fin.size else 1.0
+        bottom = curve.eps0 / 40 if curve.eps0 > 0 else (float(fin.min()) / 3 if fin.size
+                                                         else 1e-6)
+        ax.set_yscale("log")
+        ax.set_ylim(bottom, top)
+        ax.set_xlim(lo_a, hi_a)
+        if curve.a_switch is not None:
+            vs = ax.axvline(curve.a_switch, color="0.3", lw=0.9, ls=(0, (1, 2)), zorder=2)
+            vs.set_gid("a-switch")
+            ax.annotate(rf"$a \approx {curve.a_switch:.1f}$:" + "\n" + r"$u_S = |\beta|$",
+                        (curve.a_switch, top), xytext=(-4, -6), textcoords="offset points",
+                        ha="right", va="top", fontsize=9)
+        if curve.a_max is not None:
+            vm = ax.axvline(curve.a_max, color="0.3", lw=0.9, ls="-.", zorder=2)
+            vm.set_gid("a-max")
+            band = ax.axvspan(curve.a_max, hi_a, color="0.88", zorder=0, lw=0)
+            band.set_gid("no-solution")
+            ax.annotate(rf"$a > {curve.a_max:.1f}$:" + "\n" + r"$F(0) < 2\pi$," + "\n"
+                        + "no twist", (0.5 * (curve.a_max + hi_a), top), xytext=(0, -6),
+                        textcoords="offset points", ha="center", va="top", fontsize=9)
+        ax.set_xlabel(r"$a = I_y/I_z - 1$")
+        ax.set_ylabel(r"twist defect $\epsilon_S$")
+        ax.set_title(rf"$\epsilon_S(a)$ for $b = {curve.b}$, $c = {tex_number(float(curve.c))}$")
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=9,
+                  frameon=False)
+    return ax
+
+
+def twist_curve_figure(curve: TwistCurve, *,
+                       references: Sequence[ReferenceCurve] = ()) -> Figure:
+    r""":func:`plot_twist_curve` as one figure.
+
+    Examples
+    --------
+    >>> from riemann_tre.figures.samplers import twist_curve
+    >>> fig = twist_curve_figure(twist_curve("0.0629", "1e-9", [5, 60, 120]))
+    >>> fig.axes[0].get_yscale()
+    'log'
+    """
+    with paper_style():
+        fig, ax = plt.subplots(figsize=(8.0, 5.8))
+        plot_twist_curve(curve, ax, references=references)
+        fig.tight_layout()
+    return fig
+
+
+# --- the Dzhanibekov precession -------------------------------------------------------------
+def _rad_to_turns(y: Any) -> Any:
+    return np.asarray(y, dtype=float) / (2 * np.pi)
+
+
+def _turns_to_rad(t: Any) -> Any:
+    return np.asarray(t, dtype=float) * (2 * np.pi)
+
+
+def plot_flip_curve(curve: FlipCurve, ax: Axes | None = None,
+                    residual_ax: Axes | None = None) -> Axes:
+    r"""The Dzhanibekov figure: :math:`\Delta\phi` against ``c`` (log axis), exact (black), the
+    paper's approximation (red) and the exact asymptote (dashed); a right axis counts the turns
+    :math:`\Delta\phi/2\pi` before the flip. With ``residual_ax``, the two errors
+    :math:`\text{approximation} - \Delta\phi` and :math:`\text{asymptote} - \Delta\phi` are drawn
+    there: the first tends to the constant :attr:`FlipCurve.offset`, the second to 0.
+
+    gids: ``"dphi"``, ``"approximation"``, ``"asymptote"``, ``"error:approximation"``,
+    ``"error:asymptote"``.
+    """
+    with paper_style():
+        ax = new_axes(ax, (7.0, 4.6))
+        (l1,) = ax.plot(curve.c, curve.dphi, color="k", lw=1.8, zorder=5,
+                        label=r"$\Delta\phi = \int_0^1\omega$ (exact)")
+        l1.set_gid("dphi")
+        (l2,) = ax.plot(curve.c, curve.approx, color=RED, lw=1.5, zorder=4,
+                        label=r"paper: $[\ln(4b/c) + 2\ln 2]\,/\sqrt{ab}$")
+        l2.set_gid("approximation")
+        (l3,) = ax.plot(curve.c, curve.asymptote, color=BLUE, lw=1.3, ls=(0, (5, 3)),
+                        zorder=6, label=rf"exact asymptote $[L - \ln c]\,/\sqrt{{ab}}$, "
+                        rf"$L = {curve.L:.4f}$")
+        l3.set_gid("asymptote")
+        ax.set_xscale("log")
+        ax.set_xlim(float(curve.c.min()), float(curve.c.max()))
+        ax.set_ylim(0, None)
+        ax.set_ylabel(r"$\Delta\phi$ before the flip (rad)")
+        sec = ax.secondary_yaxis("right", functions=(_rad_to_turns, _turns_to_rad))
+        sec.set_ylabel(r"turns $\Delta\phi / 2\pi$")
+        ax.set_title(rf"Dzhanibekov effect, $a = {curve.a}$, $b = {curve.b}$")
+        ax.legend(loc="upper right", framealpha=0.92, fontsize=9)
+        if residual_ax is None:
+            ax.set_xlabel(r"$c = 2I_yH/J^2 - 1$")
+        else:
+            r = residual_ax
+            (e1,) = r.plot(curve.c, curve.approx - curve.dphi, color=RED, lw=1.5,
+                           label="paper approximation")
+            e1.set_gid("error:approximation")
+            (e2,) = r.plot(curve.c, curve.asymptote - curve.dphi, color=BLUE, lw=1.3,
+                           ls=(0, (5, 3)), label="exact asymptote")
+            e2.set_gid("error:asymptote")
+            r.axhline(0, color="0.6", lw=0.7, zorder=0)
+            r.axhline(curve.offset, color=RED, lw=0.7, ls=":", zorder=0)
+            r.annotate(rf"$[\ln 4b + 2\ln 2 - L]/\sqrt{{ab}} = {curve.offset:.3f}$",
+                       (float(curve.c.min()), curve.offset), xytext=(6, -5),
+                       textcoords="offset points", fontsize=9, color=RED, va="top")
+            r.set_xscale("log")
+            r.set_xlim(ax.get_xlim())
+            r.set_xlabel(r"$c = 2I_yH/J^2 - 1$")
+            r.set_ylabel(r"error (rad)")
+            r.legend(loc="center right", fontsize=9, framealpha=0.92)
+    return ax
+
+
+def flip_curve_figure(curve: FlipCurve) -> Figure:
+    r""":func:`plot_flip_curve` with a lower panel of the errors of the approximation and of
+    the asymptote, as one figure.
+
+    Examples
+    --------
+    >>> from riemann_tre.figures.samplers import flip_curve
+    >>> fig = flip_curve_figure(flip_curve("2.92", "0.097", n=4))
+    >>> [ax.get_ylabel() for ax in fig.axes]  # the curve (turns on its right) and the errors
+    ['$\\Delta\\phi$ before the flip (rad)', 'error (rad)']
+    """
+    with paper_style():
+        fig, (ax, r) = plt.subplots(2, 1, figsize=(7.0, 6.2), sharex=True,
+                                    gridspec_kw={"height_ratios": [3, 1.25]})
+        plot_flip_curve(curve, ax, r)
+        fig.tight_layout()
+    return fig
+
+
+# --- the Monster flip -----------------------------------------------------------------------
+def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, *,
+                        title: str | None = None) -> Axes:
+    r"""Figs. 9 and 10: :math:`\epsilon` against :math:`|c|` (log-log) for one or two
+    :class:`MonsterCurve` (``c > 0`` solid, ``c < 0`` dashed), the paper's approximation (red,
+    Sup. Eq. epsi1 or epsi2 according to the region of each point) and
+    :math:`\epsilon_0 = \arcsin\sqrt{|c|/b}` (blue), as in the captions.
+
+    Where no solution exists (:math:`\tilde F(1) \le 2\pi`) a grey band is drawn.
+
+    gids: ``"eps:c>0"``, ``"eps:c<0"``, ``"approx:c>0"``, ``"approx:c<0"``, ``"eps0"``,
+    ``"no-solution"``.
+    """
+    with paper_style():
+        ax = new_axes(ax, (7.0, 4.6))
+        formula = {"u < |beta|": r"$\pi\sqrt{ac}$",
+                   "u > |beta|": r"$\sqrt{|\beta|}\,e^{\pi\sqrt{ab}}/2$"}
+        for cur in curves:
+            key = "c>0" if cur.sign > 0 else "c<0"
+            sign_tex = "c > 0" if cur.sign > 0 else "c < 0"
+            ls: Any = "-" if cur.sign > 0 else (0, (5, 2.5))
+            x = np.abs(cur.c)
+            regs = sorted({r for r in cur.region if r != "none"})
+            where = ", ".join(r.replace("|beta|", r"|\beta|") for r in regs)
+            (le,) = ax.plot(x, cur.eps, color="k", lw=1.7, ls=ls, zorder=5,
+                            label=rf"$\epsilon$, ${sign_tex}$" + (f": ${where}$" if where else ""))
+            le.set_gid(f"eps:{key}")
+            lab = " / ".join(formula[r] for r in regs if r in formula)
+            (la,) = ax.plot(x, cur.approx, color=RED, lw=1.3, ls=ls, zorder=4,
+                            label=f"approximation {lab}, ${sign_tex}$")
+            la.set_gid(f"approx:{key}")
+        gaps = [cur.c_limit if cur.c_limit is not None else
+                float(np.abs(cur.c)[np.array(cur.region) == "none"].min())
+                for cur in curves if "none" in cur.region]
+        xs = np.concatenate([np.abs(cur.c) for cur in curves])
+        if gaps:
+            band = ax.axvspan(min(gaps), float(xs.max()), color="0.9", zorder=0, lw=0)
+            band.set_gid("no-solution")
+            ax.annotate(rf"$|c| > {tex_sci(min(gaps), 2)}$: no flip," + "\n"
+                        + r"$F(x_i) \leq 2\pi$", (float(xs.max()), 0.04),
+                        xycoords=("data", "axes fraction"), xytext=(-4, 0),
+                        textcoords="offset points", fontsize=9, va="bottom", ha="right")
+        ref = curves[0]
+        (l0,) = ax.plot(np.abs(ref.c), ref.eps0, color=BLUE, lw=1.5, zorder=3,
+                        label=r"$\epsilon_0 = \arcsin\sqrt{|c|/b}$")
+        l0.set_gid("eps0")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel(r"$|c|$")
+        ax.set_ylabel(r"Monster-flip twist $\epsilon$")
+        ax.set_xlim(float(xs.min()), float(xs.max()))
+        ab = float(ref.a) * float(ref.b)
+        ax.set_title(title if title is not None else
+                     rf"$a = {ref.a}$, $b = {ref.b}$ ($ab = {ab:.3g}$)")
+        ax.legend(loc="upper left", framealpha=0.92, fontsize=9)
+    return ax
+
+
+def monster_figure(panels: Sequence[Sequence[MonsterCurve]], titles: Sequence[str | None],
+                   *, figsize: tuple[float, float] | None = None) -> Figure:
+    r"""One panel of :func:`plot_monster_curves` per entry of ``panels`` (side by side), with
+    the given ``titles`` (``None``: the default title of :func:`plot_monster_curves`).
+
+    ``figsize`` defaults to 6.4 x 4.8 inches per panel.
+
+    Examples
+    --------
+    >>> from riemann_tre.figures.samplers import monster_curve
+    >>> cur = monster_curve("12.65", "0.0012", [1e-8, 1e-6])
+    >>> fig = monster_figure([[cur]], ["Monster flip"])
+    >>> [ax.get_title() for ax in fig.axes]
+    ['Monster flip']
+    """
+    if len(panels) != len(titles) or not panels:
+        raise ParameterError("monster_figure needs one title per panel and at least one panel")
+    size = figsize if figsize is not None else (6.4 * len(panels), 4.8)
+    with paper_style():
+        fig, axes = plt.subplots(1, len(panels), figsize=size, squeeze=False)
+        for ax, curves, title in zip(axes[0], panels, titles):
+            plot_monster_curves(curves, ax, title=title)
+        fig.tight_layout()
+    return fig

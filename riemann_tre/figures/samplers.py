@@ -1,0 +1,333 @@
+r"""Samplers behind the effect figures: they call the solvers and return named samples.
+
+Each ``*_curve`` function computes (it calls :mod:`riemann_tre.effects.tre`,
+:mod:`riemann_tre.effects.dzhanibekov`, :mod:`riemann_tre.effects.monster`) and returns a frozen
+dataclass that the renderers of :mod:`riemann_tre.figures.dynamics` only draw:
+
+* :func:`twist_curve` -> :class:`TwistCurve`, the symmetric twist defect
+  :math:`\epsilon_S(a)` at fixed ``b``, ``c`` (Theorem 1, Fig. 8);
+* :func:`flip_curve` -> :class:`FlipCurve`, the Dzhanibekov precession :math:`\Delta\phi(c)`
+  (Eq. 7);
+* :func:`monster_curve` -> :class:`MonsterCurve`, the Monster-flip twist :math:`\epsilon(c)`
+  (Eq. 8, Figs. 9 and 10).
+
+The parameters are arguments (decimal strings, kept exact by :class:`Parameters`); the paper's
+choices of them live in ``paper_checks.figures``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from riemann_tre.core.errors import DomainError, ParameterError
+from riemann_tre.core.precision import working_dps
+from riemann_tre.geometry.params import Parameters
+
+__all__ = ["FlipCurve", "MonsterCurve", "TwistCurve", "flip_curve", "monster_curve",
+           "twist_curve"]
+
+
+def _dec(x: Any) -> str:
+    """A float as the decimal string of its shortest repr (what :class:`Parameters` keeps)."""
+    return repr(float(x))
+
+
+def _crossing(a: np.ndarray, flag: np.ndarray, f: Any) -> float | None:
+    """Root of ``f`` between the last sample with ``flag`` and the next one, if bracketed."""
+    from scipy.optimize import brentq
+
+    idx = np.flatnonzero(flag[:-1] & ~flag[1:])
+    if idx.size == 0:
+        return None
+    lo, hi = float(a[idx[0]]), float(a[idx[0] + 1])
+    flo, fhi = f(lo), f(hi)
+    if not (np.isfinite(flo) and np.isfinite(fhi)) or flo * fhi > 0:
+        return None
+    return float(brentq(f, lo, hi, xtol=1e-12 * max(1.0, hi), rtol=1e-14))
+
+
+# --- the twist defect against a -----------------------------------------------------------
+@dataclass(frozen=True)
+class TwistCurve:
+    r"""Samples of the symmetric twist defect :math:`\epsilon_S(a)` at fixed ``b``, ``c``,
+    from :func:`riemann_tre.effects.tre.twist_defect`.
+
+    Attributes
+    ----------
+    b, c : str
+        The fixed parameters, as given.
+    a : ndarray
+        Increasing sample values of ``a``.
+    eps : ndarray
+        :math:`\epsilon_S`; NaN where there is no solution (:class:`NoSolutionError`).
+    region : tuple of str
+        ``"above |beta|"`` (Theorem 1's region), ``"below |beta|"``, ``"none"`` (no
+        solution) or ``"switch"`` (the joining point ``(a_switch, eps0)``).
+    eps0 : float
+        :math:`\epsilon_0 = \arcsin\sqrt{|c/b|}`, Theorem 1's lower bound.
+    a_switch : float or None
+        For ``c > 0``: the ``a`` with :math:`F(|\beta|) = 2\pi`, where :math:`u_S` crosses
+        :math:`|\beta|` (``None`` if not bracketed by the samples).
+    a_max : float or None
+        For ``c > 0``: the ``a`` with :math:`F(0) = 2\pi`, beyond which no symmetric twist
+        exists (``None`` if not bracketed).
+    """
+
+    b: str
+    c: str
+    a: np.ndarray
+    eps: np.ndarray
+    region: tuple[str, ...]
+    eps0: float
+    a_switch: float | None
+    a_max: float | None
+
+    @property
+    def solved(self) -> np.ndarray:
+        """Mask of the samples that are solutions (``region`` above or below
+        :math:`|\\beta|`; not ``"none"``, not the joining point)."""
+        reg = np.array(self.region)
+        return (reg == "above |beta|") | (reg == "below |beta|")
+
+
+def _twist_point(a: float, b: str, c: str, dps: int) -> tuple[float, str]:
+    from riemann_tre.core.errors import NoSolutionError
+    from riemann_tre.effects.tre import twist_defect
+
+    try:
+        sol = twist_defect(Parameters(_dec(a), b, c), dps=dps)
+    except NoSolutionError:
+        return float("nan"), "none"
+    return float(sol.epsilon.value), sol.region
+
+
+def twist_curve(
+    b: str,
+    c: str,
+    a_values: Sequence[float] | np.ndarray | None = None,
+    *,
+    n: int = 48,
+    dps: int = 15,
+    a_range: tuple[float, float] = (2.0, 200.0),
+) -> TwistCurve:
+    r"""Sample :math:`\epsilon_S(a)` at fixed ``b`` and ``c``.
+
+    Each point is :func:`riemann_tre.effects.tre.twist_defect` at ``dps`` digits. For
+    ``c > 0`` the two transitions are then located between the samples that bracket them,
+    with the double precision :func:`riemann_tre.integrals.carlson.F_double` and Brent's
+    method: :math:`F_{a,b,c}(|\beta|) = 2\pi` (``a_switch``: the solution passes below
+    :math:`|\beta|`, leaving the region of Theorem 1) and :math:`F_{a,b,c}(0) = 2\pi`
+    (``a_max``: beyond it :math:`\Delta\phi < 2\pi` for every :math:`\epsilon`). Three extra
+    samples approach ``a_max`` (where :math:`\epsilon_S \to 0`), and the point
+    ``(a_switch, eps0)``, where :math:`u_S = |\beta|` exactly, joins the two branches.
+
+    Parameters
+    ----------
+    b, c : str
+        Decimal strings (kept exact by :class:`Parameters`).
+    a_values : sequence of float, optional
+        Default: ``n`` points evenly spaced over ``a_range``.
+    n : int
+    dps : int
+        Digits of each solution (15 is plenty for a picture).
+    a_range : (float, float)
+
+    Examples
+    --------
+    >>> cur = twist_curve("0.0629", "1e-9", [5, 60])
+    >>> cur.region, cur.a_switch is None
+    (('above |beta|', 'above |beta|'), True)
+    >>> bool(cur.eps[0] > cur.eps[1] > cur.eps0)  # eps_S decreases towards eps_0
+    True
+    """
+    from riemann_tre.integrals.carlson import F_double
+
+    if a_values is None:
+        if not (isinstance(n, int) and n >= 3):
+            raise ParameterError(f"n must be an integer >= 3, got {n!r}")
+        a_values = np.linspace(a_range[0], a_range[1], n)
+    a = np.unique(np.asarray(a_values, dtype=float))
+    pts = {float(x): _twist_point(float(x), b, c, dps) for x in a}
+    bf, cf = float(b), float(c)
+    a_switch = a_max = None
+    if cf > 0:
+        reg = np.array([pts[float(x)][1] for x in a])
+
+        def f_switch(x: float) -> float:
+            return float(F_double(x, bf, cf, cf / bf)) - 2 * np.pi
+
+        def f_max(x: float) -> float:
+            return float(F_double(x, bf, cf, 0.0)) - 2 * np.pi
+
+        a_switch = _crossing(a, reg == "above |beta|", f_switch)
+        a_max = _crossing(a, reg != "none", f_max)
+        if a_max is not None:
+            prev = float(a[a < a_max].max())
+            for frac in (0.5, 0.2, 0.05):
+                x = a_max - frac * (a_max - prev)
+                pts[x] = _twist_point(x, b, c, dps)
+    eps0 = float(np.arcsin(np.sqrt(abs(cf) / bf)))
+    if a_switch is not None:
+        pts[a_switch] = (eps0, "switch")
+    keys = sorted(pts)
+    return TwistCurve(b, c, np.array(keys), np.array([pts[k][0] for k in keys]),
+                      tuple(pts[k][1] for k in keys), eps0, a_switch, a_max)
+
+
+# --- the Dzhanibekov precession against c -------------------------------------------------
+@dataclass(frozen=True)
+class FlipCurve:
+    r"""Samples of the Dzhanibekov precession :math:`\Delta\phi(c) = F(0)` (Eq. 7) with the
+    paper's approximation and the exact asymptote.
+
+    Attributes
+    ----------
+    a, b : str
+    c : ndarray
+        Increasing positive values of ``c``.
+    dphi : ndarray
+        :func:`riemann_tre.effects.dzhanibekov.flip_precession`.
+    approx : ndarray
+        :func:`riemann_tre.effects.dzhanibekov.paper_approximation`,
+        :math:`\frac{1}{\sqrt{ab}}[\ln(4b/c) + 2\ln 2]`.
+    asymptote : ndarray
+        :math:`\frac{1}{\sqrt{ab}}[L_{a,b} - \ln c]` with
+        :math:`L_{a,b}` = :func:`riemann_tre.effects.dzhanibekov.log_constant`.
+    L : float
+    sqrt_ab : float
+    """
+
+    a: str
+    b: str
+    c: np.ndarray
+    dphi: np.ndarray
+    approx: np.ndarray
+    asymptote: np.ndarray
+    L: float
+    sqrt_ab: float
+
+    @property
+    def offset(self) -> float:
+        r"""The constant error of the approximation as :math:`c \to 0`:
+        :math:`[\ln 4b + 2\ln 2 - L_{a,b}]/\sqrt{ab}` (approximation minus asymptote)."""
+        return float(np.median(self.approx - self.asymptote))
+
+
+def flip_curve(a: str, b: str,
+               c_values: Sequence[float] | np.ndarray | None = None,
+               *, n: int = 40, dps: int = 15,
+               c_range: tuple[float, float] = (1e-12, 1e-1)) -> FlipCurve:
+    r"""Sample the Dzhanibekov precession :math:`\Delta\phi(c)` of the body ``(a, b)`` at
+    ``c_values`` (default: ``n`` log-spaced values over ``c_range``), with the paper's
+    approximation and the exact asymptote.
+
+    Examples
+    --------
+    >>> cur = flip_curve("2.92", "0.097", [1e-14, 1e-12])
+    >>> bool(abs(cur.dphi[0] / cur.asymptote[0] - 1) < 1e-9)  # the asymptote is exact
+    True
+    """
+    import mpmath
+
+    from riemann_tre.effects.dzhanibekov import flip_precession, log_constant, paper_approximation
+
+    if c_values is None:
+        if not (isinstance(n, int) and n >= 2):
+            raise ParameterError(f"n must be an integer >= 2, got {n!r}")
+        cs = np.logspace(np.log10(c_range[0]), np.log10(c_range[1]), n)
+    else:
+        cs = np.unique(np.asarray(c_values, dtype=float))
+    if not np.all(cs > 0):
+        raise DomainError("the Dzhanibekov flip needs rotating trajectories, c > 0")
+    dphi, approx = [], []
+    for cv in cs:
+        p = Parameters(a, b, _dec(cv))
+        dphi.append(float(flip_precession(p, dps=dps).value))
+        approx.append(float(paper_approximation(p, dps=dps)))
+    L = float(log_constant(a, b, dps=dps).value)
+    with working_dps(dps):
+        sab = float(mpmath.sqrt(mpmath.mpf(a) * mpmath.mpf(b)))
+    asym = (L - np.log(cs)) / sab
+    return FlipCurve(a, b, cs, np.array(dphi), np.array(approx), asym, L, sab)
+
+
+
+
+# --- the Monster flip against c ---------------------------------------------------------
+@dataclass(frozen=True)
+class MonsterCurve:
+    r"""Samples of the Monster-flip twist :math:`\epsilon(c)` (Eq. 8) with the paper's
+    approximation of its region and :math:`\epsilon_0 = \arcsin\sqrt{|c/b|}`.
+
+    Attributes
+    ----------
+    a, b : str
+    c : ndarray
+        Signed values of ``c`` (one sign per curve), increasing in :math:`|c|`.
+    eps : ndarray
+        :func:`riemann_tre.effects.monster.monster_flip` (NaN where no solution exists).
+    approx : ndarray
+        ``MonsterSolution.approx``: :math:`\pi\sqrt{ac}` (region :math:`u < |\beta|`, Sup.
+        Eq. epsi1) or :math:`\frac{\sqrt{|\beta|}}{2}e^{\pi\sqrt{ab}}` (:math:`u > |\beta|`,
+        Sup. Eq. epsi2), whichever region the solution is in.
+    eps0 : ndarray
+    region : tuple of str
+        ``"u < |beta|"``, ``"u > |beta|"`` or ``"none"``.
+    c_limit : float or None
+        The :math:`|c|` where :math:`F(x_i) = 2\pi` (beyond it no Monster flip exists), when
+        bracketed by the samples.
+    """
+
+    a: str
+    b: str
+    c: np.ndarray
+    eps: np.ndarray
+    approx: np.ndarray
+    eps0: np.ndarray
+    region: tuple[str, ...]
+    c_limit: float | None = None
+
+    @property
+    def sign(self) -> int:
+        return 1 if float(self.c[0]) > 0 else -1
+
+
+def monster_curve(a: str, b: str, c_values: Sequence[float] | np.ndarray, *,
+                  dps: int = 15) -> MonsterCurve:
+    r"""Sample :math:`\epsilon(c)` of the Monster flip for ``c`` of one sign,
+    :math:`|c| < b` (so that :math:`|\beta| < 1` and :math:`\epsilon_0` exists)."""
+    from riemann_tre.core.errors import NoSolutionError
+    from riemann_tre.effects.monster import monster_flip
+    from riemann_tre.integrals.carlson import F_double
+
+    cs = np.asarray(c_values, dtype=float)
+    cs = cs[np.argsort(np.abs(cs))]
+    if cs.size == 0 or not (np.all(cs > 0) or np.all(cs < 0)):
+        raise ParameterError("c_values must be non-empty and of one sign")
+    bf = float(b)
+    if np.any(np.abs(cs) >= bf):
+        raise DomainError(f"|c| must stay below b = {b} (|beta| < 1, where eps0 exists)")
+    eps, approx, region = [], [], []
+    for cv in cs:
+        try:
+            sol = monster_flip(Parameters(a, b, _dec(cv)), dps=dps)
+        except NoSolutionError:
+            eps.append(np.nan)
+            approx.append(np.nan)
+            region.append("none")
+            continue
+        eps.append(float(sol.epsilon.value))
+        approx.append(float(sol.approx))
+        region.append(sol.region)
+    eps0 = np.arcsin(np.sqrt(np.abs(cs) / bf))
+    af, sgn = float(a), float(np.sign(cs[0]))
+
+    def f_limit(x: float) -> float:  # F(x_i) - 2 pi at c = sgn * x (x_i = 0 or |beta|)
+        return float(F_double(af, bf, sgn * x, 0.0 if sgn > 0 else x / bf)) - 2 * np.pi
+
+    limit = _crossing(np.abs(cs), np.array(region) != "none", f_limit)
+    return MonsterCurve(a, b, cs, np.array(eps), np.array(approx), eps0, tuple(region), limit)
