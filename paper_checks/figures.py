@@ -23,6 +23,7 @@ Recipes
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -127,17 +128,35 @@ def printed_bounds(curve: TwistCurve, *, dps: int = 15) -> tuple[ReferenceCurve,
                            "proposition1-upper", "-."))
 
 
-def fig8(*, n: int = 48, dps: int = 15, a_range: tuple[float, float] = (2.0, 200.0)) -> Figure:
+def fig8(*, n: int = 96, dps: int = 15, a_range: tuple[float, float] = (2.0, 200.0)) -> Figure:
     r"""Fig. 8 (Sup. Sec. VI): :math:`\epsilon_S(a)` in the TRE case, ``c = 1e-9``,
     ``b = 0.0629``, with the bounds of :func:`printed_bounds`.
 
     The caption's :math:`\epsilon_0 = 1.26\times 10^{-4}` and the text's
     ":math:`\epsilon > \epsilon_0` for :math:`a \le 120`" are visible; so is what the caption
     does not say: :math:`u_S` drops below :math:`|\beta|` at :math:`a \approx 143` and no
-    symmetric twist exists beyond :math:`a \approx 171`.
+    symmetric twist exists beyond :math:`a \approx 171`. Proposition 1's bound is
+    :math:`\arcsin` of a number that exceeds 1 for small :math:`a`: there it saturates at
+    :math:`\pi/2` (said on the figure when it happens inside the axes).
     """
     curve = twist_curve(FIG8["b"], FIG8["c"], n=n, dps=dps, a_range=a_range)
-    return twist_curve_figure(curve, references=printed_bounds(curve, dps=dps))
+    refs = printed_bounds(curve, dps=dps)
+    fig = twist_curve_figure(curve, references=refs)
+    _note_saturation(fig.axes[0], refs[1])
+    return fig
+
+
+def _note_saturation(ax: Any, ref: ReferenceCurve) -> None:
+    """Say where Proposition 1's bound is pi/2 (its argument exceeds 1)."""
+    sat = np.isfinite(ref.y) & (ref.y >= np.pi / 2 * (1 - 1e-12))
+    lo, hi = ax.get_ylim()
+    if not np.any(sat) or not lo < np.pi / 2 < hi:
+        return
+    a_end = float(ref.x[sat].max())
+    t = ax.annotate(r"Prop. 1 bound $= \pi/2$ (saturated)" + "\n" + rf"for $a \leq {a_end:.0f}$",
+                    (a_end, np.pi / 2), xytext=(4, -3), textcoords="offset points",
+                    fontsize=7, va="top", ha="left", color="0.3")
+    t.set_gid("saturation-note")
 
 
 def fig_dzhanibekov(*, n: int = 40, dps: int = 15,
@@ -162,7 +181,7 @@ def fig9(*, n: int = 40, dps: int = 15, c_min: float = 1e-8,
     cs = np.logspace(np.log10(c_min), np.log10(c_max_over_b * float(b)), n)
     title = (rf"Monster flip, $\epsilon < \epsilon_0$: $a = {a}$, "
              rf"$b = {b}$ ($ab = {float(a) * float(b):.3g} < 0.079$)")
-    return monster_figure([[monster_curve(a, b, cs, dps=dps)]], [title], figsize=(7.0, 4.6))
+    return monster_figure([[monster_curve(a, b, cs, dps=dps)]], [title])
 
 
 def fig10(*, n: int = 30, dps: int = 15, c_min: float = 1e-10, c_max_over_b: float = 0.5,

@@ -30,8 +30,8 @@ NAMES = ["fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig_dzhanibe
 FAST = {"fig2": {}, "fig3": {"n_samples": 30}, "fig3_3d": {"n": 12}, "fig3_domain": {"n": 30},
         "fig7": {"n": 30, "levels": 8}, "fig8": {"n": 12}, "fig_dzhanibekov": {"n": 8},
         "fig9": {"n": 8}, "fig10": {"n": 6}}
-RED = fg.OKABE_ITO["vermillion"].lower()
-BLUE = fg.OKABE_ITO["blue"].lower()
+RED = fg.RED.lower()
+BLUE = fg.BLUE.lower()
 
 
 @pytest.fixture(autouse=True)
@@ -158,7 +158,12 @@ def test_fig9_region_below():
 
 def test_fig10_regions():
     fig = pf.FIGURES["fig10"](**FAST["fig10"])
-    left, right = fig.axes
+    left, right, ratio_left, ratio_right = fig.axes
+    # the ratio panels: the caption's b is ~16% off for c < 0, Table 1's within ~1% at small |c|
+    r = np.asarray(_one(ratio_left, "ratio:c<0").get_ydata())
+    assert np.all(np.abs(r[np.isfinite(r)] - 1) > 0.1)
+    r = np.asarray(_one(ratio_right, "ratio:c<0").get_ydata())
+    assert abs(r[0] - 1) < 0.01
     for ax in (left, right):
         for gid in ("eps:c>0", "eps:c<0", "approx:c>0", "approx:c<0", "eps0"):
             assert _one(ax, gid) is not None

@@ -25,7 +25,7 @@ from riemann_tre.figures import (  # noqa: E402
     surface_figure,
     twist_map_figure,
 )
-from riemann_tre.figures.surface import sheet_values  # noqa: E402
+from riemann_tre.figures.maps import sheet_values  # noqa: E402
 from riemann_tre.geometry.curve import LOWER, UPPER, principal_y  # noqa: E402
 
 P_POSSIBLE = Parameters("12.54", "0.06", "-1e-3")  # oscillating, beta = 1/60
@@ -55,7 +55,7 @@ def _xy(artist) -> np.ndarray:
 
 def test_all_is_pinned():
     assert sorted(pl.__all__) == sorted(
-        ["BLUE", "GREEN", "OKABE_ITO", "RED", "STYLE", "DisplayScale", "FigureView",
+        ["BLUE", "OKABE_ITO", "RED", "STYLE", "DisplayScale", "FigureView",
          "FlipCurve", "MonsterCurve", "ReferenceCurve", "ResultView", "SurfaceView",
          "TwistCurve", "domain_coloring_figure", "figure_png", "flip_curve",
          "flip_curve_figure", "monster_curve", "monster_figure", "paper_style",
@@ -139,7 +139,7 @@ def test_fig3_possible_structure():
         pt = _xy(_one(ax, f"branch-point:{key}:upper"))
         assert bool(loop.contains_points(pt)[0]) is inside
     g = _one(ax, "gamma")
-    assert matplotlib.colors.to_hex(g.get_color()) == pl.OKABE_ITO["green"].lower()
+    assert matplotlib.colors.to_hex(g.get_color()) == pl.BLUE.lower()
     assert _one(ax, "u-marker").get_marker() == "x"
     assert not _by_gid(ax, "pole")
 
@@ -166,10 +166,15 @@ def test_fig3_impossible_delta_tilde_visits_both_sheets():
     sheets = [a.get_gid().split(":")[2] for a in parts]
     assert all(a.get_gid().startswith("cycle:delta-tilde:") for a in parts)
     assert sheets == ["upper", "lower", "upper"]  # one sheet change per turn round 0
-    assert _one(ax, "label:delta-tilde").get_text() == r"$\tilde{\delta}$"
+    assert _one(ax, "label:delta-tilde").get_text() == r"$\widetilde{\delta}$"
+    # the lower-sheet part is labelled too, dashed, and each change of sheet is marked on both
+    assert _one(ax, "label:delta-tilde:lower").get_text() == r"$\widetilde{\delta}$"
     for a in parts:
-        poly = MplPath(_one(ax, f"sheet:{a.get_gid().split(':')[2]}").get_xy())
+        sheet = a.get_gid().split(":")[2]
+        poly = MplPath(_one(ax, f"sheet:{sheet}").get_xy())
         assert np.all(poly.contains_points(_xy(a)))
+        assert (a.get_linestyle() == "-") is (sheet == "upper")
+    assert len(_by_gid(ax, "sheet-change:")) == 4  # two changes, each on both sheets
 
 
 def test_fig3_tiny_beta_keeps_four_points_apart():
@@ -196,8 +201,18 @@ def test_fig3_bad_u():
 def test_surface_figure_two_panels():
     fig = surface_figure(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
     assert len(fig.axes) == 2
-    assert "possible" in fig.axes[0].get_title() and "impossible" in fig.axes[1].get_title()
-    assert _by_gid(fig.axes[0], "cycle:delta:") and _by_gid(fig.axes[1], "cycle:delta-tilde:")
+    left, right = fig.axes
+    assert left.get_title(loc="left").startswith("(a)  twist possible")
+    assert right.get_title(loc="left").startswith("(b)  twist impossible")
+    assert _by_gid(left, "cycle:delta:") and _by_gid(right, "cycle:delta-tilde:")
+    # the same sheet geometry in both panels: equal sheets, equal data spans, equal footers
+    fig.draw_without_rendering()
+    for name in ("upper", "lower"):
+        a, b = (_one(ax, f"sheet:{name}").get_window_extent() for ax in (left, right))
+        assert a.width == pytest.approx(b.width, rel=1e-6)
+        assert a.height == pytest.approx(b.height, rel=1e-6)
+    fa, fb = (_one(ax, "footer").get_window_extent() for ax in (left, right))
+    assert fa.y1 == pytest.approx(fb.y1, abs=0.5)
 
 
 # --- companions ----------------------------------------------------------------------------
@@ -230,8 +245,7 @@ def test_phase_space():
     osc = _by_gid(ax, "trajectory:oscillating")
     rot = _by_gid(ax, "trajectory:rotating")
     assert osc and rot
-    assert all(matplotlib.colors.to_hex(a.get_color()) == pl.OKABE_ITO["blue"].lower()
-               for a in osc)
+    assert all(matplotlib.colors.to_hex(a.get_color()) == pl.BLUE.lower() for a in osc)
     assert all(matplotlib.colors.to_hex(a.get_color()) == "#000000" for a in rot)
     assert ax.get_xlabel() == r"$\psi$" and ax.get_ylabel() == r"$d\psi/d\phi$"
 

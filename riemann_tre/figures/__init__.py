@@ -13,8 +13,10 @@ style
 display
     :class:`DisplayScale`, the monotone display coordinate of the :math:`x`-plane.
 surface
-    Fig. 3 (:func:`plot_riemann_surface`, :func:`surface_figure`) and its companions
-    (:func:`plot_sheets_3d`, :func:`plot_domain_coloring`).
+    Fig. 3 (:func:`plot_riemann_surface`, :func:`surface_figure`).
+maps
+    Its companions: :math:`y` over the :math:`x`-plane (:func:`plot_sheets_3d`,
+    :func:`plot_domain_coloring`).
 samplers
     :func:`twist_curve`, :func:`flip_curve`, :func:`monster_curve`: the solvers sampled for a
     figure.
@@ -28,7 +30,6 @@ animation
 
 from riemann_tre.figures.style import (  # isort: skip  (first: it selects the backend)
     BLUE,
-    GREEN,
     OKABE_ITO,
     RED,
     STYLE,
@@ -58,19 +59,17 @@ from riemann_tre.figures.samplers import (
     monster_curve,
     twist_curve,
 )
-from riemann_tre.figures.surface import (
+from riemann_tre.figures.maps import (
     domain_coloring_figure,
     plot_domain_coloring,
-    plot_riemann_surface,
     plot_sheets_3d,
     sheets_3d_figure,
-    surface_figure,
 )
+from riemann_tre.figures.surface import plot_riemann_surface, surface_figure
 from riemann_tre.figures.views import FigureView, ResultView, SurfaceView, show, show_result
 
 __all__ = [
     "BLUE",
-    "GREEN",
     "OKABE_ITO",
     "RED",
     "STYLE",

@@ -23,8 +23,14 @@ from typing import Any
 import numpy as np
 
 from riemann_tre.core.errors import ParameterError
+from riemann_tre.geometry.curve import LOWER, UPPER, cuts
+from riemann_tre.geometry.params import Parameters
 
-__all__ = ["DisplayScale"]
+__all__ = ["BRANCH_LABELS", "SHEET_NAMES", "DisplayScale", "cut_spans"]
+
+#: Names of the sheets (``gid`` parts) and mathtext labels of the branch points.
+SHEET_NAMES = {UPPER: "upper", LOWER: "lower"}
+BRANCH_LABELS = {"alpha": r"$\alpha$", "beta": r"$\beta$", "zero": r"$0$", "one": r"$1$"}
 
 
 @dataclass(frozen=True)
@@ -153,3 +159,20 @@ class DisplayScale:
     def to_x(self, dre: Any, dim: Any) -> np.ndarray:
         """The complex :math:`x` at display coordinates ``(dre, dim)``."""
         return self.inverse(dre) + 1j * self.im_inverse(dim)
+
+
+def cut_spans(p: Parameters, scale: DisplayScale, lo: float, hi: float
+               ) -> list[tuple[str, float, float]]:
+    """The cuts of :func:`riemann_tre.geometry.curve.cuts` as display intervals of the real
+    axis, clipped to ``[lo, hi]`` (rays run to the edge), named ``0-beta``, ``ray-alpha``,
+    ``ray-one``; the segment :math:`[0, \\beta]` is left out when it is a point (``c = 0``)."""
+    names = ("0-beta", "ray-alpha", "ray-one")
+    out = []
+    for name, (e0, e1) in zip(names, cuts(p)):
+        x0, x1 = sorted((float(e0), float(e1)))
+        if x0 == x1:
+            continue
+        out.append((name, lo if x0 == -np.inf else float(scale(x0)),
+                    hi if x1 == np.inf else float(scale(x1))))
+    order = ("ray-alpha", "ray-one", "0-beta")  # the drawing order
+    return sorted(out, key=lambda span: order.index(span[0]))

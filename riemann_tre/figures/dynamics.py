@@ -21,7 +21,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -31,9 +30,13 @@ from riemann_tre.core.errors import ParameterError
 from riemann_tre.figures.samplers import FlipCurve, MonsterCurve, TwistCurve
 from riemann_tre.figures.style import (
     BLUE,
+    COLUMN,
+    FULL,
     RED,
     figure_of,
+    label_panels,
     new_axes,
+    new_figure,
     paper_style,
     pi_label,
     pi_ticks,
@@ -83,7 +86,7 @@ def plot_phase_space(
         the minimal speeds :math:`\sqrt{ac}` of the rotations are evenly spaced).
     """
     with paper_style():
-        ax = new_axes(ax, (7.0, 4.4))
+        ax = new_axes(ax, (COLUMN, 2.5))
         lo, hi = psi_range
         centers = np.pi * np.arange(np.floor(lo / np.pi), np.ceil(hi / np.pi) + 1)
         sep_top = float(separatrix_v(a, b, 0.0))
@@ -94,8 +97,8 @@ def plot_phase_space(
             c = -b * np.cos(psi_t) ** 2
             for m in centers:
                 psi, v = phase_curve(a, b, c, 300, center=float(m))
-                (ln,) = ax.plot(psi, v, color=BLUE, lw=1.1,
-                                label="oscillating" if first else None)
+                (ln,) = ax.plot(psi, v, color=BLUE, lw=0.9, ls=(0, (3.5, 1.5)),
+                                label="oscillating, $c < 0$" if first else None)
                 ln.set_gid("trajectory:oscillating")
                 first = False
         first = True
@@ -106,15 +109,15 @@ def plot_phase_space(
                 continue
             psi, v = phase_curve(a, b, c, 600, center=0.5 * (lo + hi))
             for sgn in (1, -1):
-                (ln,) = ax.plot(psi, sgn * v, color="k", lw=1.1,
-                                label="rotating" if first else None)
+                (ln,) = ax.plot(psi, sgn * v, color="k", lw=0.8,
+                                label="rotating, $c > 0$" if first else None)
                 ln.set_gid("trajectory:rotating")
                 first = False
         psi = np.linspace(lo, hi, 1201)
         vs = separatrix_v(a, b, psi)
         for sgn in (1, -1):
-            (ln,) = ax.plot(psi, sgn * vs, color=RED, lw=2.0,
-                            label="separatrix $c=0$" if sgn == 1 else None)
+            (ln,) = ax.plot(psi, sgn * vs, color=RED, lw=1.6,
+                            label="separatrix, $c=0$" if sgn == 1 else None)
             ln.set_gid("separatrix")
         ax.set_xlim(lo, hi)
         ax.set_ylim(-vmax, vmax)
@@ -122,7 +125,7 @@ def plot_phase_space(
         ax.set_xlabel(r"$\psi$")
         ax.set_ylabel(r"$d\psi/d\phi$")
         ax.set_title(rf"reduced phase space, $a = {tex_number(a)}$, $b = {tex_number(b)}$")
-        ax.legend(loc="upper right", framealpha=0.9)
+        ax.legend(loc="upper right", framealpha=0.9, fontsize=7)
     return ax
 
 
@@ -180,7 +183,7 @@ def plot_twist_map(
     if zoom is not None:
         psi_range, v_range = zoom
     with paper_style():
-        ax = new_axes(ax, (7.2, 4.8))
+        ax = new_axes(ax, (COLUMN, 2.5))
         psi = np.linspace(*psi_range, n)
         v = np.linspace(*v_range, n)
         P, V = np.meshgrid(psi, v)
@@ -192,7 +195,7 @@ def plot_twist_map(
         cs = ax.contourf(P, V, Z, levels=bounds, cmap="cividis", extend="neither")
         cs.set_gid("twist-contours")
         if bounds[0] < np.pi < bounds[-1]:
-            tre = ax.contour(P, V, Z, levels=[np.pi], colors="white", linewidths=1.3)
+            tre = ax.contour(P, V, Z, levels=[np.pi], colors="white", linewidths=1.1)
             tre.set_gid("tre-contour")
         if separatrix:
             vs = separatrix_v(a, b, psi)
@@ -205,12 +208,30 @@ def plot_twist_map(
         ax.set_xlabel(r"$\psi_0$")
         ax.set_ylabel(r"$d\psi/d\phi\,|_0$")
         if colorbar:
-            cb = ax.figure.colorbar(cs, ax=ax, pad=0.02)
-            cb.set_label(r"$|\Delta\psi|$ for $\Delta\phi = 2\pi$")
-            ticks = np.arange(0, top + 1e-9, np.pi / 2)
-            if 2 <= ticks.size <= 12:
-                cb.set_ticks(ticks.tolist(), labels=[pi_label(t) for t in ticks])
+            _twist_colorbar(cs, ax, top)
     return ax
+
+
+def _twist_colorbar(cs: Any, ax: Any, top: float) -> None:
+    fig = ax[0].figure if isinstance(ax, list | tuple) else ax.figure
+    cb = fig.colorbar(cs, ax=ax, pad=0.02)
+    cb.set_label(r"$|\Delta\psi|$ for $\Delta\phi = 2\pi$")
+    ticks = np.arange(0, top + 1e-9, np.pi / 2)
+    if 2 <= ticks.size <= 12:
+        cb.set_ticks(ticks.tolist(), labels=[pi_label(t) for t in ticks])
+
+
+def _twist_legend(ax: Axes, separatrix: bool) -> None:
+    """Explain the white TRE line (and the dashed separatrix) in a legend on a grey ground,
+    where a white line shows."""
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color="white", lw=1.1, label=r"$|\Delta\psi| = \pi$ (TRE)")]
+    if separatrix:
+        handles.append(Line2D([], [], color=RED, lw=0.9, ls=(0, (4, 2)), label="separatrix"))
+    leg = ax.legend(handles=handles, loc="upper right", fontsize=7, facecolor="0.45",
+                    edgecolor="0.3", framealpha=1.0, labelcolor="white")
+    leg.set_gid("twist-legend")
 
 
 def twist_map_figure(
@@ -230,18 +251,29 @@ def twist_map_figure(
     """
     if zoom is None:
         zoom = ((-np.pi / 2 - 0.45, -np.pi / 2 + 0.45), (0.0, 0.35))
+    kw.pop("colorbar", None)
     with paper_style():
-        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7.2, 9.0))
-        plot_twist_map(a, b, ax1, n=n, levels=levels, **kw)
+        fig = new_figure((COLUMN, 5.0))
+        ax1, ax2 = fig.subplots(2, 1)
+        plot_twist_map(a, b, ax1, n=n, levels=levels, colorbar=False, **kw)
+        cs = next(c for c in ax1.findobj() if c.get_gid() == "twist-contours")
+        top = float(cs.levels[-1])
         (p0, p1), (v0, v1) = zoom
-        rect = Rectangle((p0, v0), p1 - p0, v1 - v0, fill=False, edgecolor="k", lw=1.6,
+        rect = Rectangle((p0, v0), p1 - p0, v1 - v0, fill=False, edgecolor="k", lw=1.4,
                          zorder=10)
         rect.set_gid("zoom-rectangle")
         ax1.add_patch(rect)
         ax1.set_title(rf"twist $|\Delta\psi|$, $a = {tex_number(a)}$, $b = {tex_number(b)}$")
-        plot_twist_map(a, b, ax2, zoom=zoom, n=n, levels=levels, **kw)
-        ax2.set_title("zoom of the black rectangle")
-        fig.tight_layout()
+        _twist_legend(ax1, kw.get("separatrix", True))
+        # the zoom on the same colour scale, framed like the rectangle that marks it
+        plot_twist_map(a, b, ax2, zoom=zoom, n=n, levels=levels, z_max=top, colorbar=False,
+                       **kw)
+        for sp in ax2.spines.values():
+            sp.set_linewidth(1.4)
+            sp.set_edgecolor("k")
+        ax2.set_title("zoom of the rectangle, same colours")
+        _twist_colorbar(cs, [ax1, ax2], top)
+        label_panels([ax1, ax2])
     return fig
 
 
@@ -275,7 +307,7 @@ def plot_twist_curve(curve: TwistCurve, ax: Axes | None = None, *,
     ``"no-solution"`` and the ``gid`` of each reference.
     """
     with paper_style():
-        ax = new_axes(ax, (7.0, 4.6))
+        ax = new_axes(ax, (COLUMN, 3.6))
         reg = np.array(curve.region)
         branches: list[tuple[str, str, Any, str]] = [
             ("above |beta|", "k", "-", r"$\epsilon_S$, $u_S > |\beta|$ (Theorem 1 region)"),
@@ -287,9 +319,9 @@ def plot_twist_curve(curve: TwistCurve, ax: Axes | None = None, *,
             if not np.any(reg == key):
                 continue
             (ln,) = ax.plot(curve.a[mask], curve.eps[mask], label=label, zorder=5,
-                            color=colour, lw=1.7, ls=ls)
+                            color=colour, lw=1.4, ls=ls)
             ln.set_gid("eps:" + key.split()[0])
-        ln0 = ax.axhline(curve.eps0, color=BLUE, lw=1.3, zorder=4,
+        ln0 = ax.axhline(curve.eps0, color=BLUE, lw=1.4, zorder=4,
                          label=rf"$\epsilon_0 = \arcsin\sqrt{{|c/b|}} = {tex_sci(curve.eps0)}$")
         ln0.set_gid("eps0")
         for ref in references:
@@ -306,23 +338,24 @@ def plot_twist_curve(curve: TwistCurve, ax: Axes | None = None, *,
         ax.set_ylim(bottom, top)
         ax.set_xlim(lo_a, hi_a)
         if curve.a_switch is not None:
-            vs = ax.axvline(curve.a_switch, color="0.3", lw=0.9, ls=(0, (1, 2)), zorder=2)
+            # thin solid marker lines: the dotted and dash-dot styles belong to the bounds
+            vs = ax.axvline(curve.a_switch, color="0.3", lw=0.6, zorder=2)
             vs.set_gid("a-switch")
             ax.annotate(rf"$a \approx {curve.a_switch:.1f}$:" + "\n" + r"$u_S = |\beta|$",
-                        (curve.a_switch, top), xytext=(-4, -6), textcoords="offset points",
-                        ha="right", va="top", fontsize=9)
+                        (curve.a_switch, top), xytext=(-3, -4), textcoords="offset points",
+                        ha="right", va="top", fontsize=7)
         if curve.a_max is not None:
-            vm = ax.axvline(curve.a_max, color="0.3", lw=0.9, ls="-.", zorder=2)
+            vm = ax.axvline(curve.a_max, color="0.3", lw=0.6, zorder=2)
             vm.set_gid("a-max")
             band = ax.axvspan(curve.a_max, hi_a, color="0.88", zorder=0, lw=0)
             band.set_gid("no-solution")
             ax.annotate(rf"$a > {curve.a_max:.1f}$:" + "\n" + r"$F(0) < 2\pi$," + "\n"
-                        + "no twist", (0.5 * (curve.a_max + hi_a), top), xytext=(0, -6),
-                        textcoords="offset points", ha="center", va="top", fontsize=9)
+                        + "no twist", (0.5 * (curve.a_max + hi_a), top), xytext=(0, -4),
+                        textcoords="offset points", ha="center", va="top", fontsize=7)
         ax.set_xlabel(r"$a = I_y/I_z - 1$")
         ax.set_ylabel(r"twist defect $\epsilon_S$")
         ax.set_title(rf"$\epsilon_S(a)$ for $b = {curve.b}$, $c = {tex_number(float(curve.c))}$")
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=9,
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=1, fontsize=7,
                   frameon=False)
     return ax
 
@@ -339,9 +372,8 @@ def twist_curve_figure(curve: TwistCurve, *,
     'log'
     """
     with paper_style():
-        fig, ax = plt.subplots(figsize=(8.0, 5.8))
-        plot_twist_curve(curve, ax, references=references)
-        fig.tight_layout()
+        fig = new_figure((COLUMN, 3.9))
+        plot_twist_curve(curve, fig.add_subplot(1, 1, 1), references=references)
     return fig
 
 
@@ -366,14 +398,14 @@ def plot_flip_curve(curve: FlipCurve, ax: Axes | None = None,
     ``"error:asymptote"``.
     """
     with paper_style():
-        ax = new_axes(ax, (7.0, 4.6))
-        (l1,) = ax.plot(curve.c, curve.dphi, color="k", lw=1.8, zorder=5,
+        ax = new_axes(ax, (COLUMN, 2.6))
+        (l1,) = ax.plot(curve.c, curve.dphi, color="k", lw=1.4, zorder=5,
                         label=r"$\Delta\phi = \int_0^1\omega$ (exact)")
         l1.set_gid("dphi")
-        (l2,) = ax.plot(curve.c, curve.approx, color=RED, lw=1.5, zorder=4,
+        (l2,) = ax.plot(curve.c, curve.approx, color=RED, lw=1.2, zorder=4, ls=(0, (1.5, 1)),
                         label=r"paper: $[\ln(4b/c) + 2\ln 2]\,/\sqrt{ab}$")
         l2.set_gid("approximation")
-        (l3,) = ax.plot(curve.c, curve.asymptote, color=BLUE, lw=1.3, ls=(0, (5, 3)),
+        (l3,) = ax.plot(curve.c, curve.asymptote, color=BLUE, lw=1.2, ls=(0, (5, 3)),
                         zorder=6, label=rf"exact asymptote $[L - \ln c]\,/\sqrt{{ab}}$, "
                         rf"$L = {curve.L:.4f}$")
         l3.set_gid("asymptote")
@@ -384,27 +416,27 @@ def plot_flip_curve(curve: FlipCurve, ax: Axes | None = None,
         sec = ax.secondary_yaxis("right", functions=(_rad_to_turns, _turns_to_rad))
         sec.set_ylabel(r"turns $\Delta\phi / 2\pi$")
         ax.set_title(rf"Dzhanibekov effect, $a = {curve.a}$, $b = {curve.b}$")
-        ax.legend(loc="upper right", framealpha=0.92, fontsize=9)
+        ax.legend(loc="upper right", framealpha=0.92, fontsize=7)
         if residual_ax is None:
             ax.set_xlabel(r"$c = 2I_yH/J^2 - 1$")
         else:
             r = residual_ax
-            (e1,) = r.plot(curve.c, curve.approx - curve.dphi, color=RED, lw=1.5,
-                           label="paper approximation")
+            (e1,) = r.plot(curve.c, curve.approx - curve.dphi, color=RED, lw=1.2,
+                           ls=(0, (1.5, 1)), label="paper approximation")
             e1.set_gid("error:approximation")
-            (e2,) = r.plot(curve.c, curve.asymptote - curve.dphi, color=BLUE, lw=1.3,
+            (e2,) = r.plot(curve.c, curve.asymptote - curve.dphi, color=BLUE, lw=1.2,
                            ls=(0, (5, 3)), label="exact asymptote")
             e2.set_gid("error:asymptote")
             r.axhline(0, color="0.6", lw=0.7, zorder=0)
             r.axhline(curve.offset, color=RED, lw=0.7, ls=":", zorder=0)
             r.annotate(rf"$[\ln 4b + 2\ln 2 - L]/\sqrt{{ab}} = {curve.offset:.3f}$",
                        (float(curve.c.min()), curve.offset), xytext=(6, -5),
-                       textcoords="offset points", fontsize=9, color=RED, va="top")
+                       textcoords="offset points", fontsize=7, color="k", va="top")
             r.set_xscale("log")
             r.set_xlim(ax.get_xlim())
             r.set_xlabel(r"$c = 2I_yH/J^2 - 1$")
             r.set_ylabel(r"error (rad)")
-            r.legend(loc="center right", fontsize=9, framealpha=0.92)
+            r.legend(loc="center right", fontsize=7, framealpha=0.92)
     return ax
 
 
@@ -420,28 +452,30 @@ def flip_curve_figure(curve: FlipCurve) -> Figure:
     ['$\\Delta\\phi$ before the flip (rad)', 'error (rad)']
     """
     with paper_style():
-        fig, (ax, r) = plt.subplots(2, 1, figsize=(7.0, 6.2), sharex=True,
-                                    gridspec_kw={"height_ratios": [3, 1.25]})
+        fig = new_figure((COLUMN, 3.9))
+        ax, r = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": [3, 1.3]})
         plot_flip_curve(curve, ax, r)
-        fig.tight_layout()
+        label_panels([ax, r])
     return fig
 
 
 # --- the Monster flip -----------------------------------------------------------------------
 def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, *,
-                        title: str | None = None) -> Axes:
+                        title: str | None = None, ratio_ax: Axes | None = None) -> Axes:
     r"""Figs. 9 and 10: :math:`\epsilon` against :math:`|c|` (log-log) for one or two
     :class:`MonsterCurve` (``c > 0`` solid, ``c < 0`` dashed), the paper's approximation (red,
     Sup. Eq. epsi1 or epsi2 according to the region of each point) and
     :math:`\epsilon_0 = \arcsin\sqrt{|c|/b}` (blue), as in the captions.
 
-    Where no solution exists (:math:`\tilde F(1) \le 2\pi`) a grey band is drawn.
+    Where no solution exists (:math:`\tilde F(1) \le 2\pi`) a grey band is drawn. With
+    ``ratio_ax``, the ratio approximation / :math:`\epsilon` is drawn there (1 is exact), so that
+    the approximation is not hidden under the exact curve.
 
     gids: ``"eps:c>0"``, ``"eps:c<0"``, ``"approx:c>0"``, ``"approx:c<0"``, ``"eps0"``,
-    ``"no-solution"``.
+    ``"no-solution"``, ``"ratio:c>0"``, ``"ratio:c<0"``.
     """
     with paper_style():
-        ax = new_axes(ax, (7.0, 4.6))
+        ax = new_axes(ax, (COLUMN, 2.6))
         formula = {"u < |beta|": r"$\pi\sqrt{ac}$",
                    "u > |beta|": r"$\sqrt{|\beta|}\,e^{\pi\sqrt{ab}}/2$"}
         for cur in curves:
@@ -451,13 +485,19 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
             x = np.abs(cur.c)
             regs = sorted({r for r in cur.region if r != "none"})
             where = ", ".join(r.replace("|beta|", r"|\beta|") for r in regs)
-            (le,) = ax.plot(x, cur.eps, color="k", lw=1.7, ls=ls, zorder=5,
+            (le,) = ax.plot(x, cur.eps, color="k", lw=1.4, ls=ls, zorder=5,
                             label=rf"$\epsilon$, ${sign_tex}$" + (f": ${where}$" if where else ""))
             le.set_gid(f"eps:{key}")
             lab = " / ".join(formula[r] for r in regs if r in formula)
-            (la,) = ax.plot(x, cur.approx, color=RED, lw=1.3, ls=ls, zorder=4,
+            (la,) = ax.plot(x, cur.approx, color=RED, lw=1.1, ls=ls, zorder=4,
                             label=f"approximation {lab}, ${sign_tex}$")
             la.set_gid(f"approx:{key}")
+            if ratio_ax is not None:
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    ratio = cur.approx / cur.eps
+                (lr,) = ratio_ax.plot(x, ratio, color=RED, lw=1.1, ls=ls,
+                                      label=f"${sign_tex}$")
+                lr.set_gid(f"ratio:{key}")
         gaps = [cur.c_limit if cur.c_limit is not None else
                 float(np.abs(cur.c)[np.array(cur.region) == "none"].min())
                 for cur in curves if "none" in cur.region]
@@ -468,9 +508,9 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
             ax.annotate(rf"$|c| > {tex_sci(min(gaps), 2)}$: no flip," + "\n"
                         + r"$F(x_i) \leq 2\pi$", (float(xs.max()), 0.04),
                         xycoords=("data", "axes fraction"), xytext=(-4, 0),
-                        textcoords="offset points", fontsize=9, va="bottom", ha="right")
+                        textcoords="offset points", fontsize=7, va="bottom", ha="right")
         ref = curves[0]
-        (l0,) = ax.plot(np.abs(ref.c), ref.eps0, color=BLUE, lw=1.5, zorder=3,
+        (l0,) = ax.plot(np.abs(ref.c), ref.eps0, color=BLUE, lw=1.4, zorder=3, ls=(0, (1, 1)),
                         label=r"$\epsilon_0 = \arcsin\sqrt{|c|/b}$")
         l0.set_gid("eps0")
         ax.set_xscale("log")
@@ -481,7 +521,18 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
         ab = float(ref.a) * float(ref.b)
         ax.set_title(title if title is not None else
                      rf"$a = {ref.a}$, $b = {ref.b}$ ($ab = {ab:.3g}$)")
-        ax.legend(loc="upper left", framealpha=0.92, fontsize=9)
+        ax.legend(loc="upper left", framealpha=0.92, fontsize=7)
+        if ratio_ax is not None:
+            r = ratio_ax
+            r.axhline(1.0, color="0.6", lw=0.6, zorder=0)
+            if gaps:
+                r.axvspan(min(gaps), float(xs.max()), color="0.9", zorder=0, lw=0)
+            r.set_xscale("log")
+            r.set_xlim(ax.get_xlim())
+            r.set_xlabel(r"$|c|$")
+            r.set_ylabel(r"approx. / $\epsilon$")
+            r.legend(loc="best", fontsize=7, framealpha=0.92)
+            ax.set_xlabel("")
     return ax
 
 
@@ -490,22 +541,26 @@ def monster_figure(panels: Sequence[Sequence[MonsterCurve]], titles: Sequence[st
     r"""One panel of :func:`plot_monster_curves` per entry of ``panels`` (side by side), with
     the given ``titles`` (``None``: the default title of :func:`plot_monster_curves`).
 
-    ``figsize`` defaults to 6.4 x 4.8 inches per panel.
+    Under each panel a smaller one shows the ratio approximation / :math:`\epsilon`. The
+    axes are labelled (a), (b), ... row by row. ``figsize`` defaults to one column (3.4 in)
+    for one panel and the full width (7.0 in) for more.
 
     Examples
     --------
     >>> from riemann_tre.figures.samplers import monster_curve
     >>> cur = monster_curve("12.65", "0.0012", [1e-8, 1e-6])
     >>> fig = monster_figure([[cur]], ["Monster flip"])
-    >>> [ax.get_title() for ax in fig.axes]
-    ['Monster flip']
+    >>> [ax.get_title(loc="left") for ax in fig.axes]
+    ['(a)  Monster flip', '(b)']
     """
     if len(panels) != len(titles) or not panels:
         raise ParameterError("monster_figure needs one title per panel and at least one panel")
-    size = figsize if figsize is not None else (6.4 * len(panels), 4.8)
+    size = figsize if figsize is not None else ((COLUMN if len(panels) == 1 else FULL), 3.9)
     with paper_style():
-        fig, axes = plt.subplots(1, len(panels), figsize=size, squeeze=False)
-        for ax, curves, title in zip(axes[0], panels, titles):
-            plot_monster_curves(curves, ax, title=title)
-        fig.tight_layout()
+        fig = new_figure(size)
+        axes = fig.subplots(2, len(panels), squeeze=False, sharex="col",
+                            gridspec_kw={"height_ratios": [3, 1.3]})
+        for k, (curves, title) in enumerate(zip(panels, titles)):
+            plot_monster_curves(curves, axes[0][k], title=title, ratio_ax=axes[1][k])
+        label_panels(list(axes[0]) + list(axes[1]))
     return fig

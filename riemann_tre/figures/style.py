@@ -4,12 +4,18 @@ Importing this module selects matplotlib's non-interactive Agg backend when ther
 (and no notebook kernel, and no explicit ``MPLBACKEND``), so that the renderers never open a
 window; nothing in :mod:`riemann_tre.figures` calls ``plt.show``.
 
-* :data:`OKABE_ITO`, the colour-blind-safe palette, and the three roles :data:`RED` (cycles,
-  separatrix, the paper's approximations), :data:`GREEN` (the path :math:`\gamma`) and
-  :data:`BLUE` (oscillating trajectories, :math:`\epsilon_0`).
-* :data:`STYLE` and :func:`paper_style`, the rcParams every renderer draws under.
-* :func:`save_figure` and :func:`figure_png`: the same figure gives the same bytes.
-* :func:`tex_number`, :func:`pi_ticks`, :func:`pi_label`: mathtext labels.
+* :data:`OKABE_ITO`, the colour-blind-safe palette, and two roles besides black: :data:`RED`
+  (cycles, separatrix, the paper's approximations) and :data:`BLUE` (sky blue: the path
+  :math:`\gamma`, oscillating trajectories, :math:`\epsilon_0`, asymptotes). Their CIE
+  lightness :math:`L^*` (:func:`lightness`) is 54 and 70, black's 0: any two curves a caption
+  tells apart differ by at least :data:`GREY_MARGIN` in grey.
+* :data:`STYLE` and :func:`paper_style`, the rcParams every renderer draws under: journal
+  sizes (:data:`COLUMN` = 3.4 in, :data:`FULL` = 7.0 in wide), text of at least
+  :data:`MIN_FONT` = 7 pt, one font family (STIX) for text and mathematics, TrueType (Type 42)
+  fonts in PDF and text kept as text in SVG.
+* :func:`save_figure` and :func:`figure_png`: the same figure gives the same bytes, at the size
+  it was drawn (no tight bounding box; the layout is matplotlib's constrained layout).
+* :func:`tex_number`, :func:`pi_ticks`, :func:`pi_label`, :func:`label_panels`: labels.
 """
 
 from __future__ import annotations
@@ -41,11 +47,16 @@ from matplotlib.figure import Figure  # noqa: E402
 
 __all__ = [
     "BLUE",
-    "GREEN",
+    "COLUMN",
+    "FULL",
+    "GREY_MARGIN",
+    "MIN_FONT",
     "OKABE_ITO",
     "RED",
     "STYLE",
     "figure_png",
+    "label_panels",
+    "lightness",
     "paper_style",
     "pi_label",
     "pi_ticks",
@@ -66,23 +77,37 @@ OKABE_ITO = {
 }
 
 RED = OKABE_ITO["vermillion"]  #: cycles (the paper's red), the separatrix, approximations
-GREEN = OKABE_ITO["green"]  #: the path gamma
-BLUE = OKABE_ITO["blue"]  #: oscillating trajectories, eps_0
+BLUE = OKABE_ITO["skyblue"]  #: gamma, oscillating trajectories, eps_0, asymptotes
 
-#: rcParams of the publication look (mathtext in Computer Modern, legible sizes).
+#: Journal widths in inches: one column and the full page.
+COLUMN, FULL = 3.4, 7.0
+#: The smallest text size (points) at the printed size.
+MIN_FONT = 7.0
+#: The least difference of CIE lightness L* between curves a caption tells apart.
+GREY_MARGIN = 15.0
+
+#: rcParams of the publication look: one family (STIX) for text and mathematics, sizes in
+#: points at the printed size, TrueType fonts in PDF, text as text in SVG.
 STYLE: dict[str, Any] = {
     "font.family": "serif",
-    "font.serif": ["DejaVu Serif"],
-    "mathtext.fontset": "cm",
-    "font.size": 11,
-    "axes.labelsize": 12,
-    "axes.titlesize": 12,
-    "legend.fontsize": 10,
-    "xtick.labelsize": 10,
-    "ytick.labelsize": 10,
-    "axes.linewidth": 0.8,
-    "lines.linewidth": 1.4,
-    "savefig.bbox": "tight",
+    "font.serif": ["STIXGeneral"],
+    "mathtext.fontset": "stix",
+    "font.size": 8,
+    "axes.labelsize": 8,
+    "axes.titlesize": 8,
+    "figure.titlesize": 8,
+    "legend.fontsize": 7,
+    "xtick.labelsize": 7,
+    "ytick.labelsize": 7,
+    "axes.linewidth": 0.6,
+    "xtick.major.width": 0.6,
+    "ytick.major.width": 0.6,
+    "lines.linewidth": 1.0,
+    "legend.handlelength": 2.6,
+    "savefig.bbox": None,
+    "pdf.fonttype": 42,
+    "ps.fonttype": 42,
+    "svg.fonttype": "none",
     "svg.hashsalt": "riemann_tre",
     "image.cmap": "cividis",
 }
@@ -95,21 +120,62 @@ def paper_style() -> Iterator[None]:
         yield
 
 
+def new_figure(figsize: tuple[float, float], **kw: Any) -> Figure:
+    """A new figure of ``figsize`` inches with the constrained layout (call inside
+    :func:`paper_style`)."""
+    return plt.figure(figsize=figsize, layout="constrained", **kw)
+
+
 def new_axes(ax: Axes | None, figsize: tuple[float, float], **kw: Any) -> Axes:
     """``ax`` itself, or the single axes of a new figure of size ``figsize`` (inches)."""
     if ax is not None:
         return ax
-    fig = plt.figure(figsize=figsize)
-    return fig.add_subplot(1, 1, 1, **kw)
+    return new_figure(figsize).add_subplot(1, 1, 1, **kw)
 
 
 def figure_of(ax: Axes) -> Figure:
-    """The figure of ``ax``, laid out tightly in the paper style."""
+    """The figure of ``ax``."""
     fig = ax.figure
     assert isinstance(fig, Figure)
-    with paper_style():
-        fig.tight_layout()
     return fig
+
+
+def label_panels(axes: Any, *, start: str = "a") -> None:
+    """Put ``(a)``, ``(b)``, ... in front of each panel's title, left-aligned (so that the
+    label and the title cannot collide, and the constrained layout keeps both clear of the
+    rest); the title text gets the ``gid`` ``"panel-label:a"``, ...
+
+    Examples
+    --------
+    >>> fig, axes = plt.subplots(1, 2)
+    >>> _ = axes[0].set_title("first")
+    >>> label_panels(axes)
+    >>> [ax.get_title(loc="left") for ax in axes], axes[0].get_title()
+    (['(a)  first', '(b)'], '')
+    >>> plt.close(fig)
+    """
+    for k, ax in enumerate(axes):
+        letter = chr(ord(start) + k)
+        title = ax.get_title()
+        ax.set_title("")
+        t = ax.set_title(f"({letter})" + (f"  {title}" if title else ""), loc="left")
+        t.set_gid(f"panel-label:{letter}")
+
+
+def lightness(colour: Any) -> float:
+    """CIE :math:`L^*` (0 black, 100 white) of a colour: its grey level in print.
+
+    Examples
+    --------
+    >>> [round(lightness(OKABE_ITO[k])) for k in ("black", "vermillion", "skyblue")]
+    [0, 54, 70]
+    """
+    from matplotlib.colors import to_rgb
+
+    rgb = np.asarray(to_rgb(colour))
+    lin = np.where(rgb <= 0.04045, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    y = float(lin @ np.array([0.2126, 0.7152, 0.0722]))
+    return 116 * y ** (1 / 3) - 16 if y > 216 / 24389 else 24389 / 27 * y
 
 
 # --- saving -------------------------------------------------------------------------------
@@ -119,7 +185,9 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], *, dpi: int = 200,
 
     The format follows the suffix. PNG is written without the ``Software`` tag, PDF without
     ``CreationDate`` and ``Producer``, SVG without ``Date`` and with a fixed
-    ``svg.hashsalt`` (the ids of clip paths).
+    ``svg.hashsalt`` (the ids of clip paths). The page is the figure's size (no tight
+    bounding box, unless ``bbox_inches="tight"`` is passed); fonts are embedded as TrueType
+    in PDF and text stays text in SVG.
 
     Returns
     -------
@@ -137,18 +205,33 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], *, dpi: int = 200,
     else:
         meta = {}
     kw.setdefault("metadata", meta)
-    kw.setdefault("bbox_inches", "tight")
-    with plt.rc_context({"svg.hashsalt": "riemann_tre", "pdf.compression": 6}):
+    freeze_layout(fig)
+    # drawn in the paper style: ticks and labels that matplotlib makes at draw time follow it
+    with paper_style(), plt.rc_context({"pdf.compression": 6}):
         fig.savefig(path, dpi=dpi, format=fmt or None, **kw)
     return path
+
+
+def freeze_layout(fig: Figure) -> None:
+    """Run the figure's layout engine once (in the paper style) and keep the result: every
+    later save draws the same positions, so that the same figure gives the same bytes (the
+    constrained layout would otherwise move the axes a little at each draw)."""
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine
+
+    engine = fig.get_layout_engine()
+    if engine is None or isinstance(engine, PlaceHolderLayoutEngine):
+        return
+    with paper_style():
+        fig.draw_without_rendering()
+    fig.set_layout_engine("none")
 
 
 def figure_png(fig: Figure, *, dpi: int = 110) -> bytes:
     """PNG bytes of ``fig`` (deterministic, as :func:`save_figure`)."""
     buf = io.BytesIO()
-    with plt.rc_context({"svg.hashsalt": "riemann_tre"}):
-        fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None},
-                    bbox_inches="tight")
+    freeze_layout(fig)
+    with paper_style():
+        fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": None})
     return buf.getvalue()
 
 
@@ -188,19 +271,45 @@ def tex_sci(x: float, digits: int = 3) -> str:
 
 
 def pi_ticks(ax: Axes, lo: float, hi: float, axis: str = "x") -> None:
-    r"""Ticks at the multiples of :math:`\pi/2` in ``[lo, hi]`` labelled ``-\pi, -\pi/2, 0,
-    ...`` (nothing is changed when fewer than 2 or more than 9 would be drawn)."""
-    step = np.pi / 2
-    ks = np.arange(np.ceil(lo / step - 1e-9), np.floor(hi / step + 1e-9) + 1).astype(int)
+    r"""Ticks at the multiples of :math:`\pi/2` in ``[lo, hi]`` labelled
+    :math:`-\pi, -\pi/2, 0, \dots`; on a narrow range (fewer than 2 such multiples) the step is
+    halved until at least 2 ticks fit (:math:`\pi/4`, :math:`\pi/8`, ...). Nothing changes when
+    more than 9 would be drawn.
+
+    Examples
+    --------
+    >>> fig, ax = plt.subplots()
+    >>> pi_ticks(ax, -np.pi / 2 - 0.45, -np.pi / 2 + 0.45)
+    >>> [t.get_text() for t in ax.get_xticklabels()]
+    ['$-5\\pi/8$', '$-\\pi/2$', '$-3\\pi/8$']
+    >>> plt.close(fig)
+    """
+    den = 2
+    while True:
+        step = np.pi / den
+        ks = np.arange(np.ceil(lo / step - 1e-9), np.floor(hi / step + 1e-9) + 1).astype(int)
+        if ks.size >= 2 or den >= 64:
+            break
+        den *= 2
     if ks.size > 9 or ks.size < 2:
         return
-    names = {0: "0", 1: r"\pi/2", -1: r"-\pi/2", 2: r"\pi", -2: r"-\pi"}
-    labels = [f"${names[k]}$" if k in names else (rf"${k // 2}\pi$" if k % 2 == 0
-                                                  else rf"${k}\pi/2$") for k in ks]
+    labels = [_pi_fraction(int(k), den) for k in ks]
     if axis == "x":
         ax.set_xticks(ks * step, labels)
     else:
         ax.set_yticks(ks * step, labels)
+
+
+def _pi_fraction(k: int, den: int) -> str:
+    from math import gcd
+
+    if k == 0:
+        return "$0$"
+    g = gcd(abs(k), den)
+    num, d = k // g, den // g
+    sign = "-" if num < 0 else ""
+    top = r"\pi" if abs(num) == 1 else rf"{abs(num)}\pi"
+    return f"${sign}{top}$" if d == 1 else f"${sign}{top}/{d}$"
 
 
 def pi_label(t: float) -> str:
