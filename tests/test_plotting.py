@@ -55,7 +55,8 @@ def _xy(artist) -> np.ndarray:
 
 def test_all_is_pinned():
     assert sorted(pl.__all__) == sorted(
-        ["BLUE", "OKABE_ITO", "RED", "STYLE", "DisplayScale", "FigureView",
+        ["BLUE", "COLUMN", "FULL", "GREY_MARGIN", "MIN_FONT", "label_panels", "lightness",
+         "OKABE_ITO", "RED", "STYLE", "DisplayScale", "FigureView",
          "FlipCurve", "MonsterCurve", "ReferenceCurve", "ResultView", "SurfaceView",
          "TwistCurve", "domain_coloring_figure", "figure_png", "flip_curve",
          "flip_curve_figure", "monster_curve", "monster_figure", "paper_style",

@@ -30,10 +30,16 @@ animation
 
 from riemann_tre.figures.style import (  # isort: skip  (first: it selects the backend)
     BLUE,
+    COLUMN,
+    FULL,
+    GREY_MARGIN,
+    MIN_FONT,
     OKABE_ITO,
     RED,
     STYLE,
     figure_png,
+    label_panels,
+    lightness,
     paper_style,
     save_figure,
 )
@@ -51,6 +57,12 @@ from riemann_tre.figures.dynamics import (
     twist_curve_figure,
     twist_map_figure,
 )
+from riemann_tre.figures.maps import (
+    domain_coloring_figure,
+    plot_domain_coloring,
+    plot_sheets_3d,
+    sheets_3d_figure,
+)
 from riemann_tre.figures.samplers import (
     FlipCurve,
     MonsterCurve,
@@ -59,17 +71,17 @@ from riemann_tre.figures.samplers import (
     monster_curve,
     twist_curve,
 )
-from riemann_tre.figures.maps import (
-    domain_coloring_figure,
-    plot_domain_coloring,
-    plot_sheets_3d,
-    sheets_3d_figure,
-)
 from riemann_tre.figures.surface import plot_riemann_surface, surface_figure
 from riemann_tre.figures.views import FigureView, ResultView, SurfaceView, show, show_result
 
 __all__ = [
     "BLUE",
+    "COLUMN",
+    "FULL",
+    "GREY_MARGIN",
+    "MIN_FONT",
+    "label_panels",
+    "lightness",
     "OKABE_ITO",
     "RED",
     "STYLE",

@@ -92,9 +92,10 @@ def plot_sheets_3d(
         for sheet in (UPPER, LOWER):
             Z = np.arcsinh(sheet * val / s)
             # translucent, so that neither sheet hides the other; distinct in grey too
+            # flat colours: the two sheets keep their own grey levels (L* 70 and 46)
             surf = ax3.plot_surface(R, I, Z, color=_SHEET_COLOUR[sheet], alpha=0.55,
                                     linewidth=0, antialiased=True, rstride=1, cstride=1,
-                                    shade=True)
+                                    shade=False)
             surf.set_gid(f"surface:{_SHEET_NAME[sheet]}")
         # seams along the cuts: the values there (limit from Im x > 0), on both sheets
         alpha, beta = float(p.alpha), float(p.beta)

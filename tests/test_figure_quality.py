@@ -1,0 +1,157 @@
+"""Publication quality of every figure, read from the saved files (issue 14): journal sizes,
+text of at least 7 pt, one font family, TrueType fonts in PDF, text as text in SVG, (a)/(b)
+labels on multi-panel figures, and curves that stay apart in grey."""
+
+from __future__ import annotations
+
+import itertools
+import re
+import xml.etree.ElementTree as ET
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.colors import to_rgb  # noqa: E402
+from PIL import Image  # noqa: E402
+
+import riemann_tre.figures as fg  # noqa: E402
+from paper_checks.figures import FIGURES  # noqa: E402
+
+#: small sample counts that keep every figure fast
+FAST = {"fig2": {}, "fig3": {"n_samples": 30}, "fig3_3d": {"n": 12}, "fig3_domain": {"n": 30},
+        "fig7": {"n": 30, "levels": 8}, "fig8": {"n": 12}, "fig_dzhanibekov": {"n": 8},
+        "fig9": {"n": 8}, "fig10": {"n": 6}}
+WIDTHS = (fg.COLUMN, fg.FULL)
+SVG = "{http://www.w3.org/2000/svg}"
+#: curves that each caption tells apart (gids; every pair must differ in grey)
+DISTINGUISHED = {
+    "fig2": ["trajectory:oscillating", "trajectory:rotating", "separatrix"],
+    "fig3": ["cycle:", "gamma"],
+    "fig3_3d": ["surface:upper", "surface:lower"],
+    "fig8": ["eps:above", "eps:below", "eps0"],
+    "fig_dzhanibekov": ["dphi", "approximation", "asymptote"],
+    "fig9": ["eps:c>0", "approx:c>0", "eps0"],
+    "fig10": ["eps:c>0", "approx:c>0", "eps0"],
+}
+
+
+@pytest.fixture(scope="module")
+def saved(tmp_path_factory):
+    """Each figure rendered once and saved as PNG (at 100 dpi), SVG and PDF."""
+    out = tmp_path_factory.mktemp("quality")
+    files, figs = {}, {}
+    for name, recipe in FIGURES.items():
+        fig = recipe(**FAST[name])
+        files[name] = {ext: fg.save_figure(fig, out / f"{name}.{ext}", dpi=100)
+                       for ext in ("png", "svg", "pdf")}
+        figs[name] = fig
+    yield files, figs
+    plt.close("all")
+
+
+def test_every_figure_is_checked():
+    assert set(FAST) == set(FIGURES)
+
+
+@pytest.mark.parametrize("name", list(FAST))
+def test_journal_size_from_the_files(saved, name):
+    files, _ = saved
+    with Image.open(files[name]["png"]) as im:
+        dpi = im.info["dpi"][0]
+        w_in, h_in = im.size[0] / dpi, im.size[1] / dpi
+    assert min(abs(w_in - w) for w in WIDTHS) < 0.02, (name, w_in)
+    assert 1.5 < h_in < 9.0
+    root = ET.parse(files[name]["svg"]).getroot()
+    w_pt = float(root.get("width").removesuffix("pt"))
+    assert w_pt / 72 == pytest.approx(w_in, abs=0.02)  # the same page in SVG
+
+
+def _texts(svg_path):
+    """(sizes of the tspans or of the text itself, font families) of every SVG text."""
+    root = ET.parse(svg_path).getroot()
+    out = []
+    for t in root.iter(f"{SVG}text"):
+        parts = [t] + list(t.iter(f"{SVG}tspan"))
+        sizes, fams = [], set()
+        for el in parts:
+            style = el.get("style") or ""
+            m = (re.search(r"font-size:\s*([0-9.]+)px", style)
+                 or re.search(r"font:\s*[^;]*?([0-9.]+)px", style))
+            if m:
+                sizes.append(float(m.group(1)))
+            f = re.search(r"font-family:\s*'([^']+)'", style)
+            if f:
+                fams.add(f.group(1))
+        if sizes:
+            out.append((sizes, fams))
+    return out
+
+
+@pytest.mark.parametrize("name", list(FAST))
+def test_text_size_and_one_family_from_the_svg(saved, name):
+    files, _ = saved
+    texts = _texts(files[name]["svg"])
+    assert len(texts) >= 5  # text kept as text (svg.fonttype "none"), not glyph outlines
+    for sizes, fams in texts:
+        # SVG user units are points (the page is 72 units per inch); the base size of each
+        # text is its largest part, sub- and superscripts are mathtext's 0.7 of it
+        assert max(sizes) >= fg.MIN_FONT - 1e-6, (name, sizes)
+        assert min(sizes) >= 0.7 * fg.MIN_FONT - 1e-6, (name, sizes)
+        # one family for text and mathematics (STIXSizeOneSym etc. are STIX's large glyphs)
+        assert all(f.startswith("STIX") for f in fams), (name, fams)
+
+
+@pytest.mark.parametrize("name", list(FAST))
+def test_pdf_fonts_are_truetype(saved, name):
+    files, _ = saved
+    pdf = files[name]["pdf"].read_bytes()
+    assert b"/Type3" not in pdf
+    assert b"/CIDFontType2" in pdf or b"/TrueType" in pdf  # Type 42 (TrueType) embedding
+
+
+@pytest.mark.parametrize("name", list(FAST))
+def test_multi_panel_figures_are_labelled(saved, name):
+    _, figs = saved
+    fig = figs[name]
+    panels = [ax for ax in fig.axes if ax.get_label() != "<colorbar>"
+              and not ax.get_gid() == "hue-key" and ax.get_position().width > 0.2]
+    if len(panels) < 2:
+        return
+    labels = sorted(a.get_gid() for a in fig.findobj() if (a.get_gid() or "").startswith(
+        "panel-label:"))
+    assert labels == [f"panel-label:{chr(97 + k)}" for k in range(len(labels))]
+    assert len(labels) >= 2
+
+
+def _lightness_of(artist) -> float:
+    """L* of a line; of a shaded surface, the mean over its faces."""
+    if hasattr(artist, "get_color"):
+        return fg.lightness(to_rgb(artist.get_color()))
+    faces = artist.get_facecolor()
+    return float(np.mean([fg.lightness(to_rgb(c[:3])) for c in faces]))
+
+
+@pytest.mark.parametrize("name", sorted(DISTINGUISHED))
+def test_distinguished_curves_differ_in_grey(saved, name):
+    _, figs = saved
+    fig = figs[name]
+    light = {}
+    for prefix in DISTINGUISHED[name]:
+        found = [a for a in fig.findobj() if (a.get_gid() or "").startswith(prefix)]
+        assert found, (name, prefix)
+        vals = {round(_lightness_of(a), 1) for a in found}
+        assert len(vals) == 1, (name, prefix, vals)  # one grey per role
+        light[prefix] = vals.pop()
+    for (p, lp), (q, lq) in itertools.combinations(light.items(), 2):
+        assert abs(lp - lq) >= fg.GREY_MARGIN, (name, p, q, lp, lq)
+
+
+def test_lightness_known_values():
+    # CIE L*: black 0, white 100, mid grey 0.5 (sRGB) -> 53.39 (CIE 1976 definition)
+    assert fg.lightness("k") == pytest.approx(0.0, abs=1e-9)
+    assert fg.lightness("w") == pytest.approx(100.0, abs=1e-6)
+    assert fg.lightness((0.5, 0.5, 0.5)) == pytest.approx(53.39, abs=0.01)
