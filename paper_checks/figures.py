@@ -8,6 +8,9 @@ caption's misprint of ``b`` in Fig. 10, Theorem 1's upper bound *as printed* dra
 Recipes
 -------
 ========================  ================================================================
+``fig1``                  the racket and its body axes (Fig. 1)
+``fig_bodies``            racket, wing nut and skateboard of Table 1 with their axes
+``fig_flip_sequence``     six frames of the racket's throw on the separatrix (the animation)
 ``fig2``                  reduced phase space, ``a = 12``, ``b = 0.05`` (Fig. 2 caption)
 ``fig3``                  Riemann surface, racket of Table 1: twist possible / impossible
 ``fig3_3d``               companion of Fig. 3: Re and Im of ``y`` on both sheets
@@ -45,11 +48,13 @@ from riemann_tre.figures import (
     twist_curve_figure,
     twist_map_figure,
 )
+from riemann_tre.figures.animation import body_figure, flip_sequence_figure
 from riemann_tre.geometry.params import Parameters
+from riemann_tre.mechanics.body import Body
 
-__all__ = ["FIG3_IMPOSSIBLE", "FIG3_POSSIBLE", "FIG7", "FIG10_B_VALUES", "FIGURES", "fig2",
-           "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig9", "fig10", "fig_dzhanibekov",
-           "printed_bounds"]
+__all__ = ["BODIES", "FIG3_IMPOSSIBLE", "FIG3_POSSIBLE", "FIG7", "FIG10_B_VALUES", "FIGURES",
+           "fig1", "fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig9", "fig10",
+           "fig_bodies", "fig_dzhanibekov", "fig_flip_sequence", "printed_bounds"]
 
 #: The racket of Table 1 (a = 12.54, b = 0.06), the body of Figs. 3 and 7.
 RACKET = ("12.54", "0.06")
@@ -68,6 +73,35 @@ FIG7 = {"a": RACKET[0], "b": RACKET[1]}
 #: approximation agrees to about 1% for |c| <~ 1e-4 -- the caption's 0.0078 is probably a
 #: misprint of 0.078.
 FIG10_B_VALUES = ((FIG10["b"], " (caption)"), ("0.078", " (Table 1)"))
+
+
+def _table1_body(key: str, a: str, b: str) -> Body:
+    return Body.from_ab(a, b, name=key)
+
+
+#: Rows of Table 1 drawn as bodies: (key, a, b, shape, title).
+BODIES = (("racket", RACKET[0], RACKET[1], "racket", "racket"),
+          ("wingnut", "2.92", "0.0972", "box", "wing nut (cuboid of its moments)"),
+          ("skateboard", "8.82", "0.078", "box", "skateboard (cuboid of its moments)"))
+
+
+def fig1() -> Figure:
+    """Fig. 1: the tennis racket with its body axes (``a``, ``b`` of Table 1)."""
+    key, a, b, shape, title = BODIES[0]
+    return body_figure([(_table1_body(key, a, b), shape)], [title])
+
+
+def fig_bodies() -> Figure:
+    """The bodies of Table 1 that the paper discusses, with their body axes."""
+    return body_figure([(_table1_body(k, a, b), sh) for k, a, b, sh, _ in BODIES],
+                       [t for *_, t in BODIES])
+
+
+def fig_flip_sequence(*, dps: int = 15) -> Figure:
+    r"""The racket's throw on the separatrix ``c = 0`` in six frames (:math:`\Delta\phi` from 0
+    to :math:`2\pi`; the head turns by :math:`\pi - 2\epsilon_S`)."""
+    key, a, b, _, _ = BODIES[0]
+    return flip_sequence_figure(_table1_body(key, a, b), "0", dps=dps)
 
 
 def fig2() -> Figure:
@@ -202,6 +236,9 @@ def fig10(*, n: int = 30, dps: int = 15, c_min: float = 1e-10, c_max_over_b: flo
 #: name -> recipe returning a :class:`~matplotlib.figure.Figure` (the files written by
 #: ``riemann-tre figures`` are named after the keys).
 FIGURES: dict[str, Callable[..., Figure]] = {
+    "fig1": fig1,
+    "fig_bodies": fig_bodies,
+    "fig_flip_sequence": fig_flip_sequence,
     "fig2": fig2,
     "fig3": fig3,
     "fig3_3d": fig3_3d,

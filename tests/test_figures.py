@@ -24,10 +24,11 @@ from riemann_tre.cli.main import main  # noqa: E402
 from riemann_tre.figures.animation import animate, euler_rotation, throw  # noqa: E402
 from riemann_tre.mechanics.body import Body  # noqa: E402
 
-NAMES = ["fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig_dzhanibekov", "fig9",
-         "fig10"]
+NAMES = ["fig1", "fig_bodies", "fig_flip_sequence", "fig2", "fig3", "fig3_3d", "fig3_domain",
+         "fig7", "fig8", "fig_dzhanibekov", "fig9", "fig10"]
 #: small sample counts that keep every figure fast in the tests
-FAST = {"fig2": {}, "fig3": {"n_samples": 30}, "fig3_3d": {"n": 12}, "fig3_domain": {"n": 30},
+FAST = {"fig1": {}, "fig_bodies": {}, "fig_flip_sequence": {}, "fig2": {},
+        "fig3": {"n_samples": 30}, "fig3_3d": {"n": 12}, "fig3_domain": {"n": 30},
         "fig7": {"n": 30, "levels": 8}, "fig8": {"n": 12}, "fig_dzhanibekov": {"n": 8},
         "fig9": {"n": 8}, "fig10": {"n": 6}}
 RED = fg.RED.lower()
@@ -300,6 +301,29 @@ def test_animate_writes_the_frames(tmp_path):
     with Image.open(out) as im:
         assert im.format == "GIF" and im.n_frames == 5
         assert im.info.get("duration") == 100
+        im.seek(4)
+        assert im.info.get("duration") == 100 + 1000  # the last frame pauses 1 s by default
+
+
+def test_animation_is_800_pixels_by_default(tmp_path):
+    out = animate(RACKET, tmp_path / "big.gif", frames=2, pause=0)
+    with Image.open(out) as im:
+        assert im.size[0] >= 800 and im.size[1] >= 800
+    with pytest.raises(ParameterError):
+        animate(RACKET, tmp_path / "x.gif", frames=2, pause=-1)
+
+
+def test_flip_sequence_follows_the_throw():
+    from riemann_tre.figures.animation import flip_sequence_figure
+
+    fig = flip_sequence_figure(RACKET, "0", panels=4)
+    th = throw(RACKET, "0", 4)
+    titles = [ax.get_title(loc="left") for ax in fig.axes]
+    assert [t[:3] for t in titles] == ["(a)", "(b)", "(c)", "(d)"]
+    for t, phi, psi in zip(titles, th.phi, th.psi):  # the readout is the throw's Euler angles
+        assert f"\\phi = {np.degrees(phi):.0f}^" in t and f"\\psi = {np.degrees(psi):.0f}^" in t
+    with pytest.raises(ParameterError):
+        flip_sequence_figure(RACKET, panels=1)
 
 
 def test_animate_other_body_and_errors(tmp_path):

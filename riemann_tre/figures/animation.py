@@ -43,6 +43,7 @@ for a racket spun end over end; faces turned towards the viewer show their own c
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -56,7 +57,7 @@ from riemann_tre.geometry.params import Parameters
 from riemann_tre.mechanics.body import Body
 from riemann_tre.mechanics.euler import integrate_body
 
-__all__ = ["Throw", "animate", "euler_rotation", "throw"]
+__all__ = ["Throw", "animate", "body_figure", "euler_rotation", "flip_sequence_figure", "throw"]
 
 #: Colours of the two faces of the head (+x and -x sides) and of the handle.
 FRONT = "#D55E00"
@@ -300,10 +301,89 @@ def _box(b: Body) -> _Shape:
 _P = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
 
 
+class _Scene:
+    r"""The thrown body on a 3D axes, drawn at any frame of a :class:`Throw`: faces (the head's
+    two sides in their own colours when seen), rim and strings, the axis of
+    :math:`\mathbf J` (dashed, to the right) and the trail of the head's tip."""
+
+    def __init__(self, ax: Any, M: np.ndarray, drawn: _Shape, elev: float, azim: float, *,
+                 j_label: bool = True, j_axis: bool = True) -> None:
+        from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+        self.drawn = drawn
+        e, a_ = np.deg2rad(elev), np.deg2rad(azim)
+        self.camera = np.array([np.cos(e) * np.cos(a_), np.cos(e) * np.sin(a_), np.sin(e)])
+        self.M = M  # body -> display, per frame
+        ax.view_init(elev=elev, azim=azim)
+        ax.set_box_aspect((1, 1, 1), zoom=1.3)
+        ax.computed_zorder = False  # faces sorted among themselves; strings and rim on top
+        lim = 0.42
+        ax.set_xlim(-lim, lim)
+        ax.set_ylim(-lim, lim)
+        ax.set_zlim(-lim, lim)
+        ax.set_axis_off()
+        if j_axis:
+            (axis_line,) = ax.plot([-0.5, 0.5], [0, 0], [0, 0], color="0.35", lw=0.8,
+                                   ls=(0, (5, 3)), zorder=0)
+            axis_line.set_gid("J-axis")
+        if j_axis and j_label:
+            ax.text(0.5, 0.0, 0.03, r"$\mathbf{J}$", color="0.25", fontsize=9)
+        self.polys = Poly3DCollection(list(drawn.faces), edgecolors="0.2", linewidths=0.4,
+                                      zorder=2)
+        ax.add_collection3d(self.polys)
+        self.lines = [ax.plot([], [], [], zorder=3, **st)[0] for st in drawn.line_styles]
+        (self.trail,) = ax.plot([], [], [], color="0.6", lw=0.8, zorder=1)
+        self.tips = np.einsum("nij,j->ni", self.M, drawn.tip)
+
+    def show(self, k: int) -> None:
+        Mk = self.M[k]
+        verts, cols = [], []
+        for f, nrm, col in zip(self.drawn.faces, self.drawn.normals, self.drawn.colours):
+            v = f @ Mk.T
+            seen = float((Mk @ nrm) @ self.camera) > 0
+            if col is None:  # a face of the head: its own colour when seen
+                if not seen:
+                    continue
+                col = FRONT if nrm[0] > 0 else BACK
+            verts.append(v)
+            cols.append(col)
+        self.polys.set_verts(verts)
+        self.polys.set_facecolor(cols)
+        for ln, pl in zip(self.lines, self.drawn.lines):
+            q = pl @ Mk.T
+            ln.set_data_3d(q[:, 0], q[:, 1], q[:, 2])
+        tr = self.tips[: k + 1]
+        self.trail.set_data_3d(tr[:, 0], tr[:, 1], tr[:, 2])
+
+
+def _readout(th: Throw, k: int) -> str:
+    """The Euler angles of frame ``k`` in the paper's symbols."""
+    return (rf"$\phi = {np.degrees(th.phi[k]):.0f}^\circ$, "
+            rf"$\psi = {np.degrees(th.psi[k]):.0f}^\circ$, "
+            rf"$\theta = {np.degrees(th.theta[k]):.0f}^\circ$")
+
+
+def _display(th: Throw) -> np.ndarray:
+    return np.einsum("ij,njk->nik", _P, th.R)  # body -> display, per frame
+
+
+def _shape_for(th: Throw, shape: str | None) -> _Shape:
+    if shape not in (None, "racket", "box"):
+        raise ParameterError(f"shape must be 'racket' or 'box', got {shape!r}")
+    if shape is None:
+        shape = "racket" if th.body.name == "racket" else "box"
+    return _racket() if shape == "racket" else _box(th.body)
+
+
+#: The default view: from above the plane of J and the initial handle, so that the head's face
+#: is seen edge-on neither at the start nor at the end and its turn shows.
+ELEV, AZIM = 28.0, -62.0
+
+
 def animate(body: BodyLike, out: str | os.PathLike[str] = "tre.gif",
             frames: int = 60, fps: int = 20, *, c: Any = None, dps: int = 15,
-            dpi: int = 80, size: float = 5.0, elev: float = 38.0,
-            azim: float = -50.0, shape: str | None = None) -> Path:
+            dpi: int = 160, size: float = 5.0, elev: float = ELEV,
+            azim: float = AZIM, shape: str | None = None, pause: float = 1.0) -> Path:
     r"""Write a GIF of the tennis racket effect (module docstring) and return its path.
 
     Parameters
@@ -320,13 +400,15 @@ def animate(body: BodyLike, out: str | os.PathLike[str] = "tre.gif",
     dps : int
         Digits of :math:`\epsilon_S`.
     dpi, size : number
-        Resolution and size (inches) of the square frames.
+        Resolution and size (inches) of the square frames (default 800 x 800 pixels).
     elev, azim : float
         Viewing angles (degrees) of the 3D axes.
     shape : {"racket", "box"}, optional
         ``"racket"`` draws a tennis racket; ``"box"`` the homogeneous cuboid with the body's
         moments (the two faces normal to :math:`x` coloured). Default: ``"racket"`` for a body
         named ``racket``, else ``"box"``.
+    pause : float
+        Seconds the last frame stays (the GIF holds it, then loops).
 
     Returns
     -------
@@ -334,78 +416,118 @@ def animate(body: BodyLike, out: str | os.PathLike[str] = "tre.gif",
     """
     import matplotlib.pyplot as plt
     from matplotlib.animation import PillowWriter
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     path = Path(out)
     if path.suffix.lower() != ".gif":
         raise ParameterError(f"the animation is a GIF: out must end in .gif, got {str(out)!r}")
     if isinstance(fps, bool) or not isinstance(fps, int) or fps < 1:
         raise ParameterError(f"fps must be a positive integer, got {fps!r}")
-    if shape not in (None, "racket", "box"):
-        raise ParameterError(f"shape must be 'racket' or 'box', got {shape!r}")
+    if not pause >= 0:
+        raise ParameterError(f"pause must be >= 0 seconds, got {pause!r}")
     th = throw(body, c, frames, dps=dps)
-    if shape is None:
-        shape = "racket" if th.body.name == "racket" else "box"
-    drawn = _racket() if shape == "racket" else _box(th.body)
-    e, a_ = np.deg2rad(elev), np.deg2rad(azim)
-    camera = np.array([np.cos(e) * np.cos(a_), np.cos(e) * np.sin(a_), np.sin(e)])
-    M = np.einsum("ij,njk->nik", _P, th.R)  # body -> display, per frame
+    drawn = _shape_for(th, shape)
 
     with paper_style():
         fig = plt.figure(figsize=(size, size))
         ax: Any = fig.add_axes((0.0, 0.0, 1.0, 0.9), projection="3d")
-        ax.view_init(elev=elev, azim=azim)
-        ax.set_box_aspect((1, 1, 1), zoom=1.3)
-        ax.computed_zorder = False  # faces sorted among themselves; strings and rim on top
-        lim = 0.42
-        ax.set_xlim(-lim, lim)
-        ax.set_ylim(-lim, lim)
-        ax.set_zlim(-lim, lim)
-        ax.set_axis_off()
-        (axis_line,) = ax.plot([-0.5, 0.5], [0, 0], [0, 0], color="0.35", lw=1.0,
-                               ls=(0, (5, 3)), zorder=0)
-        axis_line.set_gid("J-axis")
-        ax.text(0.5, 0.0, 0.03, r"$\mathbf{J}$", color="0.25", fontsize=12)
-        polys = Poly3DCollection([f for f in drawn.faces], edgecolors="0.2", linewidths=0.4,
-                                 zorder=2)
-        ax.add_collection3d(polys)
-        lines = [ax.plot([], [], [], zorder=3, **st)[0] for st in drawn.line_styles]
-        (trail,) = ax.plot([], [], [], color="0.6", lw=0.9, zorder=1)
+        scene = _Scene(ax, _display(th), drawn, elev, azim)
         name = th.body.name or "body"
         fig.text(0.5, 0.965, f"tennis racket effect: {name}, $c = {th.params.c_in}$",
                  ha="center", va="center", fontsize=12)
         fig.text(0.5, 0.925, rf"$\psi_0 = -\pi/2 + \epsilon_S$, $\epsilon_S = {th.epsilon:.4f}$;"
                  r" one turn $\Delta\phi = 2\pi$", ha="center", va="center", fontsize=10)
-        label = fig.text(0.03, 0.03, "", fontsize=10, family="monospace")
+        label = fig.text(0.03, 0.03, "", fontsize=11)
         fig.text(0.97, 0.03, "+x face", color=FRONT, ha="right", fontsize=10,
                  fontweight="bold")
         fig.text(0.97, 0.075, "-x face", color=BACK, ha="right", fontsize=10,
                  fontweight="bold")
-        tips = np.einsum("nij,j->ni", M, drawn.tip)
 
         writer = PillowWriter(fps=fps)
         with writer.saving(fig, str(path), dpi):
             for k in range(frames):
-                Mk = M[k]
-                verts, cols = [], []
-                for f, nrm, col in zip(drawn.faces, drawn.normals, drawn.colours):
-                    v = f @ Mk.T
-                    seen = float((Mk @ nrm) @ camera) > 0
-                    if col is None:  # a face of the head: its own colour when seen
-                        if not seen:
-                            continue
-                        col = FRONT if nrm[0] > 0 else BACK
-                    verts.append(v)
-                    cols.append(col)
-                polys.set_verts(verts)
-                polys.set_facecolor(cols)
-                for ln, pl in zip(lines, drawn.lines):
-                    q = pl @ Mk.T
-                    ln.set_data_3d(q[:, 0], q[:, 1], q[:, 2])
-                tr = tips[: k + 1]
-                trail.set_data_3d(tr[:, 0], tr[:, 1], tr[:, 2])
-                label.set_text(f"phi = {np.degrees(th.phi[k]):6.1f} deg\n"
-                               f"psi = {np.degrees(th.psi[k]):6.1f} deg")
+                scene.show(k)
+                label.set_text(_readout(th, k))
+                writer.grab_frame()
+            for _ in range(int(round(pause * fps))):  # the pause: the last frame again
                 writer.grab_frame()
         plt.close(fig)
     return path
+
+
+def flip_sequence_figure(body: BodyLike, c: Any = None, panels: int = 6, *, dps: int = 15,
+                         elev: float = ELEV, azim: float = AZIM,
+                         shape: str | None = None) -> Any:
+    r"""Frames of the throw as one figure: ``panels`` views equally spaced in time over
+    :math:`\Delta\phi = 2\pi` (those of :func:`animate`), labelled (a), (b), ... with the
+    Euler angles of each.
+
+    Examples
+    --------
+    >>> from riemann_tre.mechanics.body import Body
+    >>> fig = flip_sequence_figure(Body.from_ab("12.54", "0.06", name="racket"), panels=3)
+    >>> for ax in fig.axes:  # the handle turns once while the head turns by pi - 2 eps_S
+    ...     print(ax.get_title(loc="left").replace("\n", "  "))
+    (a)  $\phi = 0^\circ$  $\psi = -83^\circ$
+    (b)  $\phi = 180^\circ$  $\psi = 0^\circ$
+    (c)  $\phi = 360^\circ$  $\psi = 83^\circ$
+    """
+    from riemann_tre.figures.style import FULL, label_panels, new_figure
+
+    if isinstance(panels, bool) or not isinstance(panels, int) or not 2 <= panels <= 12:
+        raise ParameterError(f"panels must be an integer in [2, 12], got {panels!r}")
+    th = throw(body, c, panels, dps=dps)
+    drawn = _shape_for(th, shape)
+    with paper_style():
+        fig = new_figure((FULL, FULL / panels + 0.45))
+        axes = [fig.add_subplot(1, panels, k + 1, projection="3d") for k in range(panels)]
+        for k, ax in enumerate(axes):
+            scene = _Scene(ax, _display(th), drawn, elev, azim, j_label=(k == panels - 1))
+            scene.show(k)
+            scene.trail.set_visible(False)  # six points make no trail
+            phi, psi = (np.degrees(v[k]) for v in (th.phi, th.psi))
+            ax.set_title(rf"$\phi = {phi:.0f}^\circ$" + "\n" + rf"$\psi = {psi:.0f}^\circ$",
+                         fontsize=7)
+        label_panels(axes)
+    return fig
+
+
+def body_figure(bodies: Sequence[tuple[Body, str]], titles: Sequence[str], *,
+                elev: float = 22.0, azim: float = -58.0) -> Any:
+    r"""Sketches of bodies with their principal axes: :math:`x` (largest moment, normal to the
+    racket's head), :math:`y` (intermediate, the unstable axis), :math:`z` (smallest, along the
+    handle), as in Fig. 1 of the paper. ``bodies`` are ``(Body, shape)`` pairs, ``shape`` one of
+    ``"racket"`` or ``"box"`` (the homogeneous cuboid with the body's moments).
+
+    Examples
+    --------
+    >>> from riemann_tre.mechanics.body import Body
+    >>> fig = body_figure([(Body.from_ab("12.54", "0.06"), "racket")], ["racket"])
+    >>> sorted(a.get_text() for a in fig.findobj() if (a.get_gid() or "").startswith("axis:"))
+    ['$x$', '$y$', '$z$']
+    """
+    from riemann_tre.figures.style import COLUMN, FULL, label_panels, new_figure
+
+    if len(bodies) != len(titles) or not bodies:
+        raise ParameterError("body_figure needs one title per body and at least one body")
+    n = len(bodies)
+    eye = np.eye(3)[None]
+    with paper_style():
+        fig = new_figure((COLUMN, 2.6) if n == 1 else (FULL, FULL / n + 0.4))
+        axes = [fig.add_subplot(1, n, k + 1, projection="3d") for k in range(n)]
+        for ax, (b, shape), title in zip(axes, bodies, titles):
+            if shape not in ("racket", "box"):
+                raise ParameterError(f"shape must be 'racket' or 'box', got {shape!r}")
+            drawn = _racket() if shape == "racket" else _box(b)
+            _Scene(ax, eye, drawn, elev, azim, j_axis=False).show(0)
+            moments = [float(v) for v in b.moments]
+            for i, (name, colour) in enumerate(zip("xyz", ("k", "0.25", "0.45"))):
+                v = 0.36 * np.eye(3)[i]
+                ax.quiver(0, 0, 0, *v, color=colour, lw=0.9, arrow_length_ratio=0.15,
+                          zorder=4)
+                t = ax.text(*(1.12 * v), f"${name}$", fontsize=9, zorder=5)
+                t.set_gid(f"axis:{name}")
+            ax.set_title(title + "\n" + rf"$I_x : I_y : I_z = {moments[0] / moments[1]:.2f}"
+                         rf" : 1 : {moments[2] / moments[1]:.2f}$", fontsize=7)
+        if n > 1:
+            label_panels(axes)
+    return fig
