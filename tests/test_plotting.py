@@ -281,3 +281,37 @@ def test_save_figure_is_deterministic(tmp_path, suffix):
     p2 = save_figure(fig, tmp_path / f"b.{suffix}", dpi=50)
     assert p1.read_bytes() == p2.read_bytes()
     assert p1.stat().st_size > 1000
+
+
+# --- Fig. 3 labels never collide (issue 14) -------------------------------------------------
+LABEL_CASES = [("12.54", "0.06", "-1e-3", "0.3"), ("12.54", "0.06", "0.01", "0.05"),
+               ("12.54", "0.06", "-6e-11", "1e-4"), ("12.54", "0.06", "0", "0.3"),
+               ("1.11", "0.31", "-0.2", "0.9"), ("2.92", "0.0972", "0.05", "0.2"),
+               ("100", "0.5", "-1e-6", "0.5"), ("1.11", "0.31", "0.2", "0.5")]
+
+
+@pytest.mark.parametrize("orientation", ["vertical", "horizontal"])
+@pytest.mark.parametrize("abcu", LABEL_CASES)
+def test_fig3_labels_do_not_collide(abcu, orientation):
+    import itertools
+
+    from matplotlib.text import Text
+
+    ax = plot_riemann_surface(Parameters(*abcu[:3]), abcu[3], orientation=orientation)
+    fig = ax.figure
+    fig.draw_without_rendering()
+    r = fig.canvas.get_renderer()
+    texts = [t for t in ax.findobj(Text) if (t.get_gid() or "").startswith("label:")]
+    assert len(texts) >= 8
+    for s, t in itertools.combinations(texts, 2):  # no two labels overlap
+        assert not s.get_window_extent(r).overlaps(t.get_window_extent(r)), (s.get_gid(),
+                                                                              t.get_gid())
+    for sheet in ("upper", "lower"):  # the labels of a sheet lie wholly on it
+        poly = _one(ax, f"sheet:{sheet}")
+        path = poly.get_transform().transform_path(poly.get_path())
+        for t in texts:
+            gid = t.get_gid()
+            if gid.endswith(":" + sheet) and not gid.startswith("label:sheet"):
+                bb = t.get_window_extent(r)
+                corners = [[bb.x0, bb.y0], [bb.x1, bb.y0], [bb.x0, bb.y1], [bb.x1, bb.y1]]
+                assert path.contains_points(corners).all(), gid

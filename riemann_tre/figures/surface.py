@@ -301,9 +301,12 @@ def _draw_surface(p: Parameters, u: Any, ax: Axes | None, orientation: str,
             continue
         dre = np.concatenate([d for d, _ in on])
         dim = np.concatenate([e for _, e in on])
-        i = int(np.argmax(dim))
+        # horizontal: the lower sheet's far side lies under the upper sheet, so its label
+        # goes at the left end of the loop (smallest Re x), to the left
+        near = orientation == "horizontal" and sheet == LOWER
+        i = int(np.argmin(dre) if near else np.argmax(dim))
         X, Y = proj(dre[i], dim[i], sheet)
-        off = (-9, 0) if orientation == "vertical" else (0, 8)
+        off = (-9, 0) if orientation == "vertical" else ((-7, 0) if near else (0, 8))
         t = ax.annotate(cyc_label, (float(X), float(Y)), xytext=off,
                         textcoords="offset points", color=RED, fontsize=10,
                         ha="center", va="center", zorder=z_sheet[sheet] + 6)
