@@ -11,6 +11,7 @@ Recipes
 ``fig1``                  the racket and its body axes (Fig. 1)
 ``fig_bodies``            racket, wing nut and skateboard of Table 1 with their axes
 ``fig_flip_sequence``     six frames of the racket's throw on the separatrix (the animation)
+``fig_euler_angles``      the Euler angles of Sup. Sec. II
 ``fig2``                  reduced phase space, ``a = 12``, ``b = 0.05`` (Fig. 2 caption)
 ``fig3``                  Riemann surface, racket of Table 1: twist possible / impossible
 ``fig3_3d``               companion of Fig. 3: Re and Im of ``y`` on both sheets
@@ -48,7 +49,7 @@ from riemann_tre.figures import (
     twist_curve_figure,
     twist_map_figure,
 )
-from riemann_tre.figures.animation import body_figure, flip_sequence_figure
+from riemann_tre.figures.animation import body_figure, euler_angles_figure, flip_sequence_figure
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.mechanics.body import Body
 
@@ -239,6 +240,7 @@ FIGURES: dict[str, Callable[..., Figure]] = {
     "fig1": fig1,
     "fig_bodies": fig_bodies,
     "fig_flip_sequence": fig_flip_sequence,
+    "fig_euler_angles": euler_angles_figure,
     "fig2": fig2,
     "fig3": fig3,
     "fig3_3d": fig3_3d,

@@ -22,7 +22,8 @@ import riemann_tre.figures as fg  # noqa: E402
 from paper_checks.figures import FIGURES  # noqa: E402
 
 #: small sample counts that keep every figure fast
-FAST = {"fig1": {}, "fig_bodies": {}, "fig_flip_sequence": {}, "fig2": {},
+FAST = {"fig1": {}, "fig_bodies": {}, "fig_flip_sequence": {}, "fig_euler_angles": {},
+        "fig2": {},
         "fig3": {"n_samples": 30}, "fig3_3d": {"n": 12}, "fig3_domain": {"n": 30},
         "fig7": {"n": 30, "levels": 8}, "fig8": {"n": 12}, "fig_dzhanibekov": {"n": 8},
         "fig9": {"n": 8}, "fig10": {"n": 6}}

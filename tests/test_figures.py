@@ -24,10 +24,11 @@ from riemann_tre.cli.main import main  # noqa: E402
 from riemann_tre.figures.animation import animate, euler_rotation, throw  # noqa: E402
 from riemann_tre.mechanics.body import Body  # noqa: E402
 
-NAMES = ["fig1", "fig_bodies", "fig_flip_sequence", "fig2", "fig3", "fig3_3d", "fig3_domain",
-         "fig7", "fig8", "fig_dzhanibekov", "fig9", "fig10"]
+NAMES = ["fig1", "fig_bodies", "fig_flip_sequence", "fig_euler_angles", "fig2", "fig3",
+         "fig3_3d", "fig3_domain", "fig7", "fig8", "fig_dzhanibekov", "fig9", "fig10"]
 #: small sample counts that keep every figure fast in the tests
-FAST = {"fig1": {}, "fig_bodies": {}, "fig_flip_sequence": {}, "fig2": {},
+FAST = {"fig1": {}, "fig_bodies": {}, "fig_flip_sequence": {}, "fig_euler_angles": {},
+        "fig2": {},
         "fig3": {"n_samples": 30}, "fig3_3d": {"n": 12}, "fig3_domain": {"n": 30},
         "fig7": {"n": 30, "levels": 8}, "fig8": {"n": 12}, "fig_dzhanibekov": {"n": 8},
         "fig9": {"n": 8}, "fig10": {"n": 6}}

@@ -52,12 +52,13 @@ import numpy as np
 
 from riemann_tre.core.errors import ParameterError
 from riemann_tre.effects.tre import twist_defect
-from riemann_tre.figures.style import paper_style  # (also selects the Agg backend when headless)
+from riemann_tre.figures.style import RED, paper_style  # (also selects Agg when headless)
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.mechanics.body import Body
 from riemann_tre.mechanics.euler import integrate_body
 
-__all__ = ["Throw", "animate", "body_figure", "euler_rotation", "flip_sequence_figure", "throw"]
+__all__ = ["Throw", "animate", "body_figure", "euler_angles_figure", "euler_rotation",
+           "flip_sequence_figure", "throw"]
 
 #: Colours of the two faces of the head (+x and -x sides) and of the handle.
 FRONT = "#D55E00"
@@ -530,4 +531,64 @@ def body_figure(bodies: Sequence[tuple[Body, str]], titles: Sequence[str], *,
                          rf" : 1 : {moments[2] / moments[1]:.2f}$", fontsize=7)
         if n > 1:
             label_panels(axes)
+    return fig
+
+
+def euler_angles_figure(phi: float = 0.7, theta: float = 0.9, psi: float = 0.8) -> Any:
+    r"""The Euler angles of Sup. Sec. II: space axes :math:`X, Y, Z` (:math:`Z` along
+    :math:`\mathbf J`, grey), the body axes :math:`x, y, z` (black) of
+    :math:`R = R_Z(\phi)R_Y(\theta)R_Z(\psi)` (:func:`euler_rotation`) and the line of nodes
+    :math:`N = R_Z(\phi)\,\mathbf e_Y` (dotted), with the three angles as arcs: :math:`\phi`
+    from :math:`Y` to :math:`N` about :math:`Z`, :math:`\theta` from :math:`Z` to :math:`z`
+    about :math:`N`, :math:`\psi` from :math:`N` to :math:`y` about :math:`z`.
+
+    Examples
+    --------
+    >>> fig = euler_angles_figure()
+    >>> sorted(a.get_gid() for a in fig.findobj() if (a.get_gid() or "").startswith("arc:"))
+    ['arc:phi', 'arc:psi', 'arc:theta']
+    """
+    from riemann_tre.figures.style import COLUMN, new_figure
+
+    R = euler_rotation(phi, theta, psi)
+    e = np.eye(3)
+    node = euler_rotation(phi, 0.0, 0.0) @ e[1]
+
+    def arc(f: Any, n: int = 40) -> np.ndarray:
+        return np.array([f(t) for t in np.linspace(0.0, 1.0, n)])
+
+    arcs = {
+        "phi": (arc(lambda t: 0.45 * euler_rotation(t * phi, 0.0, 0.0) @ e[1]), r"$\phi$"),
+        "theta": (arc(lambda t: 0.5 * euler_rotation(phi, t * theta, 0.0) @ e[2]),
+                  r"$\theta$"),
+        "psi": (arc(lambda t: 0.55 * euler_rotation(phi, theta, t * psi) @ e[1]), r"$\psi$"),
+    }
+    with paper_style():
+        fig = new_figure((COLUMN, 2.7))
+        ax: Any = fig.add_subplot(1, 1, 1, projection="3d")
+        ax.view_init(elev=20, azim=30)
+        ax.set_box_aspect((1, 1, 1), zoom=1.25)
+        ax.set_axis_off()
+        for lim in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
+            lim(-0.8, 0.8)
+        for i, name in enumerate("XYZ"):
+            v = 0.9 * e[i]
+            ax.quiver(0, 0, 0, *v, color="0.55", lw=0.8, arrow_length_ratio=0.08)
+            t = ax.text(*(1.08 * v), f"${name}$" + (r" $(\mathbf{J})$" if name == "Z" else ""),
+                        color="0.4", fontsize=8)
+            t.set_gid(f"axis:{name}")
+        for i, name in enumerate("xyz"):
+            v = 0.8 * (R @ e[i])
+            ax.quiver(0, 0, 0, *v, color="k", lw=1.1, arrow_length_ratio=0.1)
+            t = ax.text(*(1.1 * v), f"${name}$", fontsize=8)
+            t.set_gid(f"axis:{name}")
+        ax.plot(*np.column_stack([-0.8 * node, 0.8 * node]), color="k", lw=0.8,
+                ls=(0, (1, 1.5)))
+        ax.text(*(0.88 * node), "$N$", fontsize=8)
+        for key, (pts, label) in arcs.items():
+            (ln,) = ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], color=RED, lw=1.2)
+            ln.set_gid(f"arc:{key}")
+            mid = pts[len(pts) // 2] * 1.15
+            ax.text(*mid, label, color=RED, fontsize=9)
+        ax.set_title(r"Euler angles, $R = R_Z(\phi)\,R_Y(\theta)\,R_Z(\psi)$", fontsize=8)
     return fig

@@ -230,7 +230,8 @@ def sheets_3d_figure(p: Parameters, *, n: int = 61) -> Figure:
     sheets, side by side (:func:`plot_sheets_3d`, an ``n x n`` grid each)."""
     with paper_style():
         fig = new_figure((FULL, 3.2))
-        fig.get_layout_engine().set(wspace=0.0, w_pad=0.0)  # type: ignore[union-attr]
+        engine: Any = fig.get_layout_engine()
+        engine.set(wspace=0.0, w_pad=0.0)  # no empty gap between the panels
         axes = [fig.add_subplot(1, 2, k + 1, projection="3d") for k in range(2)]
         for ax, part in zip(axes, ("re", "im")):
             plot_sheets_3d(p, part, ax, n=n)  # type: ignore[arg-type]
