@@ -214,8 +214,8 @@ def fig9(*, n: int = 40, dps: int = 15, c_min: float = 1e-8,
     ``c_max_over_b * b`` (:math:`|\beta| < 1`), with :math:`\pi\sqrt{ac}` (Sup. Eq. epsi1)."""
     a, b = FIG9["a"], FIG9["b"]
     cs = np.logspace(np.log10(c_min), np.log10(c_max_over_b * float(b)), n)
-    title = (rf"Monster flip, $\epsilon < \epsilon_0$: $a = {a}$, "
-             rf"$b = {b}$ ($ab = {float(a) * float(b):.3g} < 0.079$)")
+    title = (rf"$\epsilon < \epsilon_0$: $a = {a}$, $b = {b}$, "
+             rf"$ab = {float(a) * float(b):.3g} < 0.079$")
     return monster_figure([[monster_curve(a, b, cs, dps=dps)]], [title])
 
 

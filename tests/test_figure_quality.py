@@ -157,3 +157,31 @@ def test_lightness_known_values():
     assert fg.lightness("k") == pytest.approx(0.0, abs=1e-9)
     assert fg.lightness("w") == pytest.approx(100.0, abs=1e-6)
     assert fg.lightness((0.5, 0.5, 0.5)) == pytest.approx(53.39, abs=0.01)
+
+
+def _page_texts(fig):
+    """The texts a reader sees: figure texts, titles, axis labels, legends and (2D)
+    annotations."""
+    out = list(fig.texts)
+    for ax in fig.axes:
+        out += [ax.title, ax._left_title, ax._right_title]
+        if ax.name != "3d" and ax.axison:
+            out += [ax.xaxis.label, ax.yaxis.label] + list(ax.texts)
+        leg = ax.get_legend()
+        if leg is not None:
+            out += list(leg.get_texts())
+    return [t for t in out if t.get_visible() and t.get_text().strip()]
+
+
+@pytest.mark.parametrize("name", list(FAST))
+def test_every_text_is_on_the_page(saved, name):
+    # nothing runs off the printed page (a title too long for one column would)
+    _, figs = saved
+    fig = figs[name]
+    r = fig.canvas.get_renderer()
+    page = fig.bbox
+    for t in _page_texts(fig):
+        bb = t.get_window_extent(r)
+        # 2 px (0.02 in at 100 dpi) of slack: the descent boxes of mathtext glyphs
+        assert bb.x0 >= page.x0 - 2 and bb.x1 <= page.x1 + 2, (name, t.get_text(), bb, page)
+        assert bb.y0 >= page.y0 - 2 and bb.y1 <= page.y1 + 2, (name, t.get_text(), bb, page)
