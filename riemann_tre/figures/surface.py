@@ -393,9 +393,10 @@ def surface_figure(
     >>> from riemann_tre.geometry.params import Parameters
     >>> fig = surface_figure(Parameters("12.54", "0.06", "-1e-3"), Parameters("12.54", "0.06",
     ...                      "0.01"), "0.3", "0.05", n_samples=20)
-    >>> [ax.get_title() for ax in fig.axes]  # doctest: +NORMALIZE_WHITESPACE
-    ['twist possible: $|\\beta| < u$, cycle $\\delta$',
-     'twist impossible: $u < |\\beta|$, cycle $\\tilde{\\delta}$']
+    >>> for ax in fig.axes:
+    ...     print(ax.get_title(loc="left"))
+    (a)  twist possible: $|\beta| < u$, cycle $\delta$
+    (b)  twist impossible: $u < |\beta|$, cycle $\widetilde{\delta}$
     """
     with paper_style():
         if orientation == "vertical":
