@@ -102,27 +102,17 @@ FORMATS = ("png", "pdf", "svg")
 
 
 def figure_recipes() -> dict[str, Callable[..., Any]]:
-    """The paper's figures by file name: ``paper_checks.figures.FIGURES`` (the library's
-    ``riemann_tre.figures.plotting.FIGURES`` until that module exists)."""
-    try:
-        from paper_checks.figures import FIGURES  # type: ignore[import-not-found, unused-ignore]
-    except ModuleNotFoundError as exc:
-        if exc.name != "paper_checks.figures":
-            raise
-        from riemann_tre.figures.plotting import FIGURES  # type: ignore[attr-defined, unused-ignore]
+    """The paper's figures by file name (:data:`paper_checks.figures.FIGURES`)."""
+    from paper_checks.figures import FIGURES
+
     return dict(FIGURES)
 
 
 def save_figure_function() -> Callable[..., Any]:
-    """The library's deterministic ``save_figure`` (``riemann_tre.figures.style``, or
-    ``riemann_tre.figures.plotting`` before the figures package was split)."""
-    try:
-        from riemann_tre.figures.style import save_figure  # type: ignore[import-not-found, unused-ignore]
-    except ModuleNotFoundError as exc:
-        if exc.name != "riemann_tre.figures.style":
-            raise
-        from riemann_tre.figures.plotting import save_figure  # type: ignore[attr-defined, unused-ignore]
-    return save_figure  # type: ignore[no-any-return, unused-ignore]
+    """The library's deterministic ``save_figure`` (:mod:`riemann_tre.figures.style`)."""
+    from riemann_tre.figures.style import save_figure
+
+    return save_figure
 
 
 def selected_names(select: str | None, names: list[str] | None = None) -> list[str]:

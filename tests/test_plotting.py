@@ -1,5 +1,4 @@
-"""The figure renderers (riemann_tre.figures.plotting): each figure renders, with the right
-structure."""
+"""The figure renderers (riemann_tre.figures): each figure renders, with the right structure."""
 
 from __future__ import annotations
 
@@ -13,19 +12,20 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.path import Path as MplPath  # noqa: E402
 
+import riemann_tre.figures as pl  # noqa: E402
 from riemann_tre import DomainError, ParameterError, Parameters  # noqa: E402
-from riemann_tre.figures import plotting as pl  # noqa: E402
-from riemann_tre.figures.plotting import (  # noqa: E402
+from riemann_tre.figures import (  # noqa: E402
     DisplayScale,
     plot_domain_coloring,
-    plot_fig3,
-    plot_fig7,
     plot_phase_space,
     plot_riemann_surface,
     plot_sheets_3d,
     plot_twist_map,
     save_figure,
+    surface_figure,
+    twist_map_figure,
 )
+from riemann_tre.figures.maps import sheet_values  # noqa: E402
 from riemann_tre.geometry.curve import LOWER, UPPER, principal_y  # noqa: E402
 
 P_POSSIBLE = Parameters("12.54", "0.06", "-1e-3")  # oscillating, beta = 1/60
@@ -55,16 +55,31 @@ def _xy(artist) -> np.ndarray:
 
 def test_all_is_pinned():
     assert sorted(pl.__all__) == sorted(
-        ["OKABE_ITO", "DisplayScale", "paper_style", "plot_domain_coloring", "plot_fig3",
-         "plot_fig7", "plot_phase_space", "plot_riemann_surface", "plot_sheets_3d",
-         "plot_twist_map", "save_figure",
-         # Figs. 8-10, the Dzhanibekov figure, the recipes and the notebook helpers
-         "FIGURES", "FigureView", "FlipCurve", "MonsterCurve", "ResultView", "SurfaceView",
-         "TwistCurve", "fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig9",
-         "fig10", "fig_dzhanibekov", "figure_png", "flip_curve", "monster_curve",
-         "plot_flip_curve", "plot_monster_curves", "plot_twist_curve", "show", "show_result",
-         "twist_curve"]
+        ["BLUE", "COLUMN", "FULL", "GREY_MARGIN", "MIN_FONT", "label_panels", "lightness",
+         "OKABE_ITO", "RED", "STYLE", "DisplayScale", "FigureView",
+         "FlipCurve", "MonsterCurve", "ReferenceCurve", "ResultView", "SurfaceView",
+         "TwistCurve", "domain_coloring_figure", "figure_png", "flip_curve",
+         "flip_curve_figure", "monster_curve", "monster_figure", "paper_style",
+         "phase_space_figure", "plot_domain_coloring", "plot_flip_curve",
+         "plot_monster_curves", "plot_phase_space", "plot_riemann_surface", "plot_sheets_3d",
+         "plot_twist_curve", "plot_twist_map", "save_figure", "sheets_3d_figure", "show",
+         "show_result", "surface_figure", "twist_curve", "twist_curve_figure",
+         "twist_map_figure"]
     )
+    for name in pl.__all__:
+        assert hasattr(pl, name), name
+
+
+def test_modules_stay_small_and_paper_free():
+    # issue 9: no module over ~600 lines; the library's figures never import the paper
+    import pathlib
+
+    root = pathlib.Path(pl.__file__).parent
+    for path in root.glob("*.py"):
+        text = path.read_text()
+        assert text.count("\n") <= 620, path.name
+        assert "paper_checks" not in text.replace("``paper_checks.figures``", ""), path.name
+        assert "TABLE1" not in text and "paper_bounds" not in text, path.name
 
 
 def test_backend_is_non_interactive():
@@ -85,18 +100,18 @@ def test_display_scale_is_monotone_and_invertible():
     assert np.allclose(s.im_inverse(s.im(y)), y, rtol=1e-6, atol=1e-12)
 
 
-def test_y_grid_is_the_curve_convention():
-    # The vectorised sampling of plotting agrees with curve.principal_y (the one convention).
+def test_sheet_values_are_the_curve_convention():
+    # The grids of the pictures use curve.principal_y_array (the one convention).
     p = P_POSSIBLE
     s = DisplayScale.from_points([float(p.alpha), float(p.beta), 0.0, 1.0])
     rng = np.random.default_rng(3)
     dre = rng.uniform(-0.5, 3.5, 30)
     dim = rng.uniform(0.05, 1.5, 30) * rng.choice([-1, 1], 30)
-    got = pl._y_grid(p, s, dre, dim, UPPER)
+    got = sheet_values(p, s, dre, dim, UPPER)
     x = s.to_x(dre, dim)
     want = np.array([complex(principal_y(p, mpmath.mpc(z))) for z in x])
     assert np.allclose(got, want, rtol=1e-10)
-    assert np.allclose(pl._y_grid(p, s, dre, dim, LOWER), -want, rtol=1e-10)
+    assert np.allclose(sheet_values(p, s, dre, dim, LOWER), -want, rtol=1e-10)
 
 
 # --- Fig. 3 ----------------------------------------------------------------------------
@@ -125,7 +140,7 @@ def test_fig3_possible_structure():
         pt = _xy(_one(ax, f"branch-point:{key}:upper"))
         assert bool(loop.contains_points(pt)[0]) is inside
     g = _one(ax, "gamma")
-    assert matplotlib.colors.to_hex(g.get_color()) == pl.OKABE_ITO["green"].lower()
+    assert matplotlib.colors.to_hex(g.get_color()) == pl.BLUE.lower()
     assert _one(ax, "u-marker").get_marker() == "x"
     assert not _by_gid(ax, "pole")
 
@@ -152,10 +167,15 @@ def test_fig3_impossible_delta_tilde_visits_both_sheets():
     sheets = [a.get_gid().split(":")[2] for a in parts]
     assert all(a.get_gid().startswith("cycle:delta-tilde:") for a in parts)
     assert sheets == ["upper", "lower", "upper"]  # one sheet change per turn round 0
-    assert _one(ax, "label:delta-tilde").get_text() == r"$\tilde{\delta}$"
+    assert _one(ax, "label:delta-tilde").get_text() == r"$\widetilde{\delta}$"
+    # the lower-sheet part is labelled too, dashed, and each change of sheet is marked on both
+    assert _one(ax, "label:delta-tilde:lower").get_text() == r"$\widetilde{\delta}$"
     for a in parts:
-        poly = MplPath(_one(ax, f"sheet:{a.get_gid().split(':')[2]}").get_xy())
+        sheet = a.get_gid().split(":")[2]
+        poly = MplPath(_one(ax, f"sheet:{sheet}").get_xy())
         assert np.all(poly.contains_points(_xy(a)))
+        assert (a.get_linestyle() == "-") is (sheet == "upper")
+    assert len(_by_gid(ax, "sheet-change:")) == 4  # two changes, each on both sheets
 
 
 def test_fig3_tiny_beta_keeps_four_points_apart():
@@ -179,11 +199,21 @@ def test_fig3_bad_u():
         plot_riemann_surface(P_POSSIBLE, "1.5")
 
 
-def test_plot_fig3_two_panels():
-    fig = plot_fig3(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
+def test_surface_figure_two_panels():
+    fig = surface_figure(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
     assert len(fig.axes) == 2
-    assert "possible" in fig.axes[0].get_title() and "impossible" in fig.axes[1].get_title()
-    assert _by_gid(fig.axes[0], "cycle:delta:") and _by_gid(fig.axes[1], "cycle:delta-tilde:")
+    left, right = fig.axes
+    assert left.get_title(loc="left").startswith("(a)  twist possible")
+    assert right.get_title(loc="left").startswith("(b)  twist impossible")
+    assert _by_gid(left, "cycle:delta:") and _by_gid(right, "cycle:delta-tilde:")
+    # the same sheet geometry in both panels: equal sheets, equal data spans, equal footers
+    fig.draw_without_rendering()
+    for name in ("upper", "lower"):
+        a, b = (_one(ax, f"sheet:{name}").get_window_extent() for ax in (left, right))
+        assert a.width == pytest.approx(b.width, rel=1e-6)
+        assert a.height == pytest.approx(b.height, rel=1e-6)
+    fa, fb = (_one(ax, "footer").get_window_extent() for ax in (left, right))
+    assert fa.y1 == pytest.approx(fb.y1, abs=0.5)
 
 
 # --- companions ----------------------------------------------------------------------------
@@ -209,15 +239,14 @@ def test_domain_coloring():
 
 # --- Fig. 2 --------------------------------------------------------------------------------
 def test_phase_space():
-    ax = plot_phase_space()
+    ax = plot_phase_space(12.0, 0.05)  # Fig. 2's a, b
     sep = _by_gid(ax, "separatrix")
     assert len(sep) == 2
     assert matplotlib.colors.to_hex(sep[0].get_color()) == pl.OKABE_ITO["vermillion"].lower()
     osc = _by_gid(ax, "trajectory:oscillating")
     rot = _by_gid(ax, "trajectory:rotating")
     assert osc and rot
-    assert all(matplotlib.colors.to_hex(a.get_color()) == pl.OKABE_ITO["blue"].lower()
-               for a in osc)
+    assert all(matplotlib.colors.to_hex(a.get_color()) == pl.BLUE.lower() for a in osc)
     assert all(matplotlib.colors.to_hex(a.get_color()) == "#000000" for a in rot)
     assert ax.get_xlabel() == r"$\psi$" and ax.get_ylabel() == r"$d\psi/d\phi$"
 
@@ -225,17 +254,17 @@ def test_phase_space():
 # --- Fig. 7 --------------------------------------------------------------------------------
 def test_twist_map_levels():
     for levels in (5, 12):
-        ax = plot_twist_map(n=30, levels=levels)
+        ax = plot_twist_map(12.54, 0.06, n=30, levels=levels)
         cs = _one(ax, "twist-contours")
         assert len(cs.levels) == levels + 1
         assert cs.levels[0] == 0.0
     with pytest.raises(ParameterError):
-        plot_twist_map(n=10, levels=0)
+        plot_twist_map(12.54, 0.06, n=10, levels=0)
 
 
 def test_fig7_zoom():
     zoom = ((-1.9, -1.2), (0.0, 0.3))
-    fig = plot_fig7(n=30, levels=8, zoom=zoom)
+    fig = twist_map_figure(12.54, 0.06, zoom, n=30, levels=8)
     main, zoomed = fig.axes[0], fig.axes[1]  # then the two colour bars
     rect = _one(main, "zoom-rectangle")
     assert np.allclose(rect.get_xy(), (-1.9, 0.0))
@@ -247,8 +276,42 @@ def test_fig7_zoom():
 # --- saving --------------------------------------------------------------------------------
 @pytest.mark.parametrize("suffix", ["png", "pdf", "svg"])
 def test_save_figure_is_deterministic(tmp_path, suffix):
-    fig = plot_fig3(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
+    fig = surface_figure(P_POSSIBLE, P_IMPOSSIBLE, "0.3", "0.05")
     p1 = save_figure(fig, tmp_path / f"a.{suffix}", dpi=50)
     p2 = save_figure(fig, tmp_path / f"b.{suffix}", dpi=50)
     assert p1.read_bytes() == p2.read_bytes()
     assert p1.stat().st_size > 1000
+
+
+# --- Fig. 3 labels never collide (issue 14) -------------------------------------------------
+LABEL_CASES = [("12.54", "0.06", "-1e-3", "0.3"), ("12.54", "0.06", "0.01", "0.05"),
+               ("12.54", "0.06", "-6e-11", "1e-4"), ("12.54", "0.06", "0", "0.3"),
+               ("1.11", "0.31", "-0.2", "0.9"), ("2.92", "0.0972", "0.05", "0.2"),
+               ("100", "0.5", "-1e-6", "0.5"), ("1.11", "0.31", "0.2", "0.5")]
+
+
+@pytest.mark.parametrize("orientation", ["vertical", "horizontal"])
+@pytest.mark.parametrize("abcu", LABEL_CASES)
+def test_fig3_labels_do_not_collide(abcu, orientation):
+    import itertools
+
+    from matplotlib.text import Text
+
+    ax = plot_riemann_surface(Parameters(*abcu[:3]), abcu[3], orientation=orientation)
+    fig = ax.figure
+    fig.draw_without_rendering()
+    r = fig.canvas.get_renderer()
+    texts = [t for t in ax.findobj(Text) if (t.get_gid() or "").startswith("label:")]
+    assert len(texts) >= 8
+    for s, t in itertools.combinations(texts, 2):  # no two labels overlap
+        assert not s.get_window_extent(r).overlaps(t.get_window_extent(r)), (s.get_gid(),
+                                                                              t.get_gid())
+    for sheet in ("upper", "lower"):  # the labels of a sheet lie wholly on it
+        poly = _one(ax, f"sheet:{sheet}")
+        path = poly.get_transform().transform_path(poly.get_path())
+        for t in texts:
+            gid = t.get_gid()
+            if gid.endswith(":" + sheet) and not gid.startswith("label:sheet"):
+                bb = t.get_window_extent(r)
+                corners = [[bb.x0, bb.y0], [bb.x1, bb.y0], [bb.x0, bb.y1], [bb.x1, bb.y1]]
+                assert path.contains_points(corners).all(), gid
