@@ -16,9 +16,9 @@ import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from PIL import Image  # noqa: E402
 
-from paper_checks.cli import selected_names  # noqa: E402
 import riemann_tre.figures as fg  # noqa: E402  (the library's renderers)
 from paper_checks import figures as pf  # noqa: E402  (the paper's recipes)
+from paper_checks.cli import selected_names  # noqa: E402
 from riemann_tre import DomainError, ParameterError, Parameters  # noqa: E402
 from riemann_tre.cli.main import main  # noqa: E402
 from riemann_tre.figures.animation import animate, euler_rotation, throw  # noqa: E402

@@ -18,7 +18,7 @@ Known answers from outside the repository:
   19.20.22 :math:`R_D(0,2,1) = 3\,\Gamma(3/4)^2/\sqrt{2\pi}`.
   The right-hand sides are evaluated with mpmath's gamma and pi, not with any elliptic code.
 
-What is tested: the wrappers ``_rf``/``_rj`` (the real parts of python-flint's
+What is tested: the wrappers ``rf_real``/``rj_real`` (the real parts of python-flint's
 ``acb.elliptic_rf``/``elliptic_rj``, which every incomplete :math:`F(u)` goes through), the
 library's own AGM :func:`~riemann_tre.integrals.carlson.complete_rf_rj` (complete integrals,
 :math:`x = 0`), the complex entries of the table on python-flint itself (the dependency the
@@ -39,7 +39,7 @@ from helpers import agree
 
 from riemann_tre import Parameters
 from riemann_tre.core.precision import working_dps
-from riemann_tre.integrals.carlson import F, F_double, _rf, _rj, arb_to_mpf, complete_rf_rj
+from riemann_tre.integrals.carlson import F, F_double, arb_to_mpf, complete_rf_rj, rf_real, rj_real
 
 acb, arb = flint.acb, flint.arb
 
@@ -133,17 +133,17 @@ def _ids(table):
                          ids=_ids([t for t in RF_TABLE if _real_args(t[0])]))
 def test_rf_wrapper_matches_carlson_table(args, printed):
     with working_dps(30):
-        _check(_rf(*(_arb(v) for v in args)), printed)
+        _check(rf_real(*(_arb(v) for v in args)), printed)
 
 
 @pytest.mark.parametrize("args,printed", [t for t in RJ_TABLE if _real_args(t[0])],
                          ids=_ids([t for t in RJ_TABLE if _real_args(t[0])]))
 def test_rj_wrapper_matches_carlson_table(args, printed):
     """Includes Carlson's two Cauchy principal values (p = -0.5, -5): the real part of Arb's
-    one-sided limit is the principal value, and ``_rj`` returns that real part. (The library
+    one-sided limit is the principal value, and ``rj_real`` returns that real part. (The library
     itself only calls R_J with p = 1.)"""
     with working_dps(30):
-        _check(_rj(*(_arb(v) for v in args)), printed)
+        _check(rj_real(*(_arb(v) for v in args)), printed)
 
 
 @pytest.mark.parametrize("args,printed", [t for t in RD_TABLE if _real_args(t[0])],
@@ -152,7 +152,7 @@ def test_rd_through_rj_wrapper_matches_carlson_table(args, printed):
     """R_D(x, y, z) = R_J(x, y, z, z) (DLMF 19.20.6): the library has no R_D of its own."""
     x, y, z = (_arb(v) for v in args)
     with working_dps(30):
-        _check(_rj(x, y, z, z), printed)
+        _check(rj_real(x, y, z, z), printed)
 
 
 @pytest.mark.parametrize("fn,table", [("elliptic_rf", RF_TABLE), ("elliptic_rj", RJ_TABLE),
@@ -201,8 +201,8 @@ def test_dlmf_lemniscate_constants():
             mpmath.sqrt(2 * mpmath.pi)
         rf012 = g14**2 / (4 * s2pi)
         rd021 = 3 * g34**2 / s2pi
-        assert agree(_mp(_rf(arb(0), arb(1), arb(2))), rf012, DPS)
-        assert agree(_mp(_rj(arb(0), arb(2), arb(1), arb(1))), rd021, DPS)
+        assert agree(_mp(rf_real(arb(0), arb(1), arb(2))), rf012, DPS)
+        assert agree(_mp(rj_real(arb(0), arb(2), arb(1), arb(1))), rd021, DPS)
         rf, rj = complete_rf_rj(arb(1), arb(2), arb(1)) or (None, None)
         assert rf is not None and agree(_mp(rf), rf012, DPS)
         rf, rj = complete_rf_rj(arb(2), arb(1), arb(1)) or (None, None)
@@ -215,8 +215,8 @@ def test_dlmf_equal_arguments(x):
     with working_dps(DPS + 5):
         X = arb(x)
         xm = mpmath.mpf(x)
-        assert agree(_mp(_rf(X, X, X)), xm ** mpmath.mpf(-0.5), DPS)
-        assert agree(_mp(_rj(X, X, X, X)), xm ** mpmath.mpf(-1.5), DPS)
+        assert agree(_mp(rf_real(X, X, X)), xm ** mpmath.mpf(-0.5), DPS)
+        assert agree(_mp(rj_real(X, X, X, X)), xm ** mpmath.mpf(-1.5), DPS)
 
 
 @pytest.mark.parametrize("y,p", [("1", "1"), ("0.25", "3"), ("5", "0.01"), ("1e-6", "1")])
@@ -231,8 +231,8 @@ def test_dlmf_complete_equal_pair(y, p):
         got = complete_rf_rj(Y, Y, P)
         assert got is not None
         assert agree(_mp(got[0]), rf_cf, DPS) and agree(_mp(got[1]), rj_cf, DPS)
-        assert agree(_mp(_rf(arb(0), Y, Y)), rf_cf, DPS)
-        assert agree(_mp(_rj(arb(0), Y, Y, P)), rj_cf, DPS)
+        assert agree(_mp(rf_real(arb(0), Y, Y)), rf_cf, DPS)
+        assert agree(_mp(rj_real(arb(0), Y, Y, P)), rj_cf, DPS)
 
 
 @pytest.mark.parametrize("y,z", [("1", "2"), ("0.1", "9"), ("3", "1e-5")])
