@@ -154,9 +154,8 @@ def printed_bounds(curve: TwistCurve, *, dps: int = 15) -> tuple[ReferenceCurve,
         p = Parameters(repr(float(curve.a[i])), curve.b, curve.c)
         with working_dps(dps):
             bounds = paper_bounds(p, 0, 0)
-        th1[i] = float(bounds["theorem1_upper"]["bound"])
-        prop[i] = float(np.arcsin(np.sqrt(min(1.0, float(
-            bounds["proposition1_upper"]["bound"])))))
+        th1[i] = float(bounds.theorem1_upper.bound)
+        prop[i] = float(np.arcsin(np.sqrt(min(1.0, float(bounds.proposition1_upper.bound)))))
     return (ReferenceCurve(curve.a, th1, r"Theorem 1 as printed: $\arcsin e^{-\pi\sqrt{ab}"
                            r" - m/2}$ (violated)", "theorem1-upper", ":"),
             ReferenceCurve(curve.a, prop, r"Proposition 1: $\arcsin e^{-\pi\sqrt{ab} + m/2}$",
