@@ -20,12 +20,13 @@ Provenance of the expected values:
 from __future__ import annotations
 
 from fractions import Fraction
+from html import escape
 
 import mpmath
 import pytest
 
 from riemann_tre import Body, DomainError, ParameterError, Parameters, Surface
-from riemann_tre.api import CLoop, Cycle, Flip, MonsterFlip, Residues, Twist, ULoop
+from riemann_tre.api import CLoop, Cycle, Flip, MonsterFlip, ResidueSum, Twist, ULoop
 from riemann_tre.effects.tre import TwistSolution
 from riemann_tre.geometry.paths import Segment
 from tests.helpers import agree
@@ -213,13 +214,25 @@ def test_delta_tilde_has_zero_period():
 
 def test_residues():
     res = OSC.residues(dps=15)
-    assert isinstance(res, Residues) and set(res.residues) == {"inf+", "inf-"}
-    assert abs(res["inf+"].value + 1j) < 1e-14 and abs(res["inf-"].value - 1j) < 1e-14
+    assert isinstance(res, ResidueSum) and set(res.residues) == {"inf+", "inf-"}
+    assert abs(res.residues["inf+"].value + 1j) < 1e-14
+    assert abs(res.residues["inf-"].value - 1j) < 1e-14
     sep = Surface(*RACKET).residues(dps=15)
     with mpmath.workdps(30):
         r0 = 1 / mpmath.sqrt(mpmath.mpf("12.54") * mpmath.mpf("0.06"))
-    assert abs(sep["0+"].value - r0) < 1e-14 and abs(sep["0-"].value + r0) < 1e-14
-    assert abs(sep.total) < 1e-13
+    assert abs(sep.residues["0+"].value - r0) < 1e-14
+    assert abs(sep.residues["0-"].value + r0) < 1e-14
+    assert abs(sep.sum) < 1e-13
+
+
+def test_named_results_are_the_library_ones():
+    """The front door returns the library's dataclasses (no copies of them in the api)."""
+    from riemann_tre.integrals import monodromy, residues
+
+    assert ResidueSum is residues.ResidueSum
+    assert ULoop is monodromy.ULoop and CLoop is monodromy.CLoop
+    assert type(OSC.u_loop("0.3", dps=15)) is monodromy.ULoop
+    assert type(OSC.residues(dps=15)) is residues.ResidueSum
 
 
 # --- monodromy -------------------------------------------------------------------------------
@@ -240,7 +253,7 @@ def test_u_loop_picard_lefschetz():
 @pytest.mark.slow
 def test_c_loop_matrix_is_the_predicted_one():
     out = OSC.c_loop(steps=8, dps=15)
-    assert isinstance(out, CLoop) and out.agrees and out.residual < 1e-6
+    assert isinstance(out, CLoop) and out.matrix == out.predicted and out.residual < 1e-6
     assert abs(out.intersection_sigma_delta) == 1
 
 
@@ -333,11 +346,15 @@ def test_html_reprs_show_the_numbers():
     assert "lower sheet" in ROT.cycle("delta-tilde")._repr_html_()
     body = Body((3, 2, 1), momentum=("1.0", "0.2", "0.1"))._repr_html_()
     assert "-97/315" in body and "oscillating" in body
-    tw = Surface(*RACKET, "-1e-12").twist(dps=15)._repr_html_()
+    twist = Surface(*RACKET, "-1e-12").twist(dps=15)
+    tw = twist._repr_html_()
     assert "theorem1_upper" in tw and "above |beta|" in tw
+    for name, b in twist.bounds.items():  # each Bound of PaperBounds, with its verdict
+        assert f"{name}</th><td><code>holds = {b.holds}: {escape(b.statement)}" in tw
     assert "Res at inf+" in OSC.residues(dps=15)._repr_html_()
     assert "turns" in ROT.flip(dps=15)._repr_html_()
     assert "end sheet" in OSC.u_loop(dps=15)._repr_html_()
+    assert "Res at 0+" in Surface(*RACKET).residues(dps=15)._repr_html_()
     assert "approximation" in Surface("8.82", "0.078", "1e-6").monster(dps=15)._repr_html_()
 
 

@@ -42,7 +42,7 @@ SIGNATURES = {
     "Surface.period": "(self, cycle: 'CycleName | Cycle' = 'delta', *, dps: 'int | None' = "
                       "None, method: 'PeriodMethod | None' = None, u: 'Any' = None) -> 'Result'",
     "Surface.k": "(self, *, dps: 'int | None' = None) -> 'Result'",
-    "Surface.residues": "(self, *, dps: 'int | None' = None) -> 'Residues'",
+    "Surface.residues": "(self, *, dps: 'int | None' = None) -> 'ResidueSum'",
     "Surface.u_loop": "(self, radius: 'Any' = None, turns: 'int' = 1, *, dps: 'int | None' = "
                       "None) -> 'ULoop'",
     "Surface.c_loop": "(self, steps: 'int' = 12, *, radius: 'Any' = None, dps: 'int | None' = "
@@ -58,7 +58,7 @@ SIGNATURES = {
     "Surface.h1": "(self, u: 'Any', *, dps: 'int | None' = None) -> 'Result'",
     "Surface.h2": "(self, u: 'Any', *, dps: 'int | None' = None) -> 'Result'",
     "Surface.scan_h": "(self, u0: 'Any' = '0.5', *, grid: 'int' = 33, dps: 'int | None' = None)"
-                      " -> 'Any'",
+                      " -> 'BoundScan'",
     "Surface.picture": "(self, u: 'Any' = None, dpi: 'int' = 80) -> 'Picture'",
     "Surface.plot_png": "(self, u: 'Any' = None, dpi: 'int' = 80) -> 'bytes'",
     "Surface.plot_sheets": "(self, n: 'int' = 61) -> 'Any'",

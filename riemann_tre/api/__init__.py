@@ -4,16 +4,21 @@
 effects, mechanics) and the figures; it computes nothing of its own. Each method calls one
 public function of those layers (imported when the method runs, so that importing the package
 stays light) and returns a :class:`~riemann_tre.core.result.Result` or a named dataclass that
-shows itself in Jupyter. :mod:`riemann_tre.api.figures` is the one place that reaches the
-renderers of :mod:`riemann_tre.figures`.
+shows itself in Jupyter. The library's own named results are returned as they are
+(:class:`ResidueSum`, :class:`ULoop`, :class:`CLoop` are re-exported here); the effects'
+solutions are wrapped for display (:class:`Twist`, :class:`MonsterFlip`, :class:`Flip`).
+:mod:`riemann_tre.api.figures` is the one place that reaches the renderers of
+:mod:`riemann_tre.figures`.
 """
 
 from __future__ import annotations
 
 from riemann_tre.api.body import Body
 from riemann_tre.api.cycles import Cycle
-from riemann_tre.api.results import CLoop, Flip, MonsterFlip, Residues, Twist, ULoop
+from riemann_tre.api.results import Flip, MonsterFlip, Twist
 from riemann_tre.api.surface import BranchPoints, Cut, Surface
+from riemann_tre.integrals.monodromy import CLoop, ULoop
+from riemann_tre.integrals.residues import ResidueSum
 
-__all__ = ["Body", "BranchPoints", "CLoop", "Cut", "Cycle", "Flip", "MonsterFlip", "Residues",
+__all__ = ["Body", "BranchPoints", "CLoop", "Cut", "Cycle", "Flip", "MonsterFlip", "ResidueSum",
            "Surface", "Twist", "ULoop"]

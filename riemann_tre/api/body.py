@@ -26,8 +26,8 @@ from collections.abc import Sequence
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
-from riemann_tre.api.display import html_table, number
 from riemann_tre.api.surface import Surface
+from riemann_tre.core.display import html_table, number
 from riemann_tre.core.errors import ParameterError
 from riemann_tre.mechanics import body as mechanics
 

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import mpmath
 
-from riemann_tre.api.display import number
+from riemann_tre.core.display import number
 from riemann_tre.core.errors import DomainError
 from riemann_tre.core.precision import working_dps
 from riemann_tre.core.result import Result
@@ -127,7 +127,7 @@ class Cycle(Chain):
 
     # Jupyter ------------------------------------------------------------------------------
     def _repr_html_(self) -> str:
-        from riemann_tre.api.display import html_table
+        from riemann_tre.core.display import html_table
 
         sheet_name = {1: "upper", -1: "lower"}
         rows: list[tuple[str, Any]] = [("description", self.description)]

@@ -1,83 +1,15 @@
-"""Rich display for Jupyter: small HTML tables and PNG pictures of the front-door objects.
+"""Pictures for Jupyter: the PNG side of the front-door objects' rich display.
 
-Every object of :mod:`riemann_tre.api` shows itself in a notebook through ``_repr_html_``
-(a table of its numbers) and, where a picture exists, ``_repr_png_``. This module holds the
-shared pieces: number formatting, the HTML table, and the PNG rendering (matplotlib is
-imported only when a picture is actually asked for, so ``import riemann_tre`` stays light).
-
-Examples
---------
->>> print(html_table([("a", "12.54"), ("c", Fraction(-1, 1000))], caption="Surface"))
-<table><caption>Surface</caption><tr><th style="text-align:left">a</th>...<code>-0.001</code>...
->>> number(Fraction(1, 60)), number(Fraction(-209)), number(Fraction(1, 8))
-('1/60', '-209', '0.125')
+Every object of :mod:`riemann_tre.api` shows itself in a notebook through ``_repr_html_`` (a
+table of its numbers, built by :func:`riemann_tre.core.display.html_table`, the helper the
+library's named results share) and, where a picture exists, ``_repr_png_``. This module holds
+the PNG rendering: matplotlib is imported only when a picture is actually asked for, so
+``import riemann_tre`` stays light.
 """
 
 from __future__ import annotations
 
-import html
-from collections.abc import Iterable
-from fractions import Fraction
 from typing import Any
-
-import mpmath
-
-from riemann_tre.core.result import Result
-
-#: Significant digits shown in the HTML tables (the objects keep every digit).
-SHOWN_DIGITS = 15
-
-
-def number(x: Any, digits: int = SHOWN_DIGITS) -> str:
-    """A number as a short string: exact rationals as decimals when they terminate (else
-    ``p/q``), mpmath numbers with ``digits`` significant digits, a :class:`Result` as
-    ``value +/- error``."""
-    if isinstance(x, Result):
-        return f"{mpmath.nstr(x.value, min(digits, x.dps))} \u00b1 {mpmath.nstr(x.error, 2)}"
-    if isinstance(x, bool) or x is None:
-        return str(x)
-    if isinstance(x, Fraction):
-        return _fraction(x)
-    if isinstance(x, int | str):
-        return str(x)
-    if isinstance(x, float):
-        return repr(x)
-    return str(mpmath.nstr(x, digits))
-
-
-def _fraction(q: Fraction) -> str:
-    if q.denominator == 1:
-        return str(q.numerator)
-    d, twos, fives = q.denominator, 0, 0
-    while d % 2 == 0:
-        d, twos = d // 2, twos + 1
-    while d % 5 == 0:
-        d, fives = d // 5, fives + 1
-    if d != 1 or max(twos, fives) > 30:
-        return f"{q.numerator}/{q.denominator}"
-    n = max(twos, fives)
-    scaled = q * 10**n
-    sign = "-" if scaled < 0 else ""
-    digits = str(abs(scaled.numerator)).rjust(n + 1, "0")
-    return f"{sign}{digits[:-n]}.{digits[-n:]}".rstrip("0").rstrip(".")
-
-
-def html_table(rows: Iterable[tuple[str, Any]], caption: str | None = None) -> str:
-    """An HTML table of ``(label, value)`` rows; values are formatted by :func:`number`."""
-    head = f"<caption>{html.escape(caption)}</caption>" if caption else ""
-    body = "".join(
-        f'<tr><th style="text-align:left">{html.escape(str(k))}</th>'
-        f"<td><code>{html.escape(v if isinstance(v, str) else number(v))}</code></td></tr>"
-        for k, v in rows
-    )
-    return f"<table>{head}{body}</table>"
-
-
-def result_rows(label: str, r: Result) -> list[tuple[str, Any]]:
-    """Table rows for one :class:`Result`: value, error (bound or estimate), method."""
-    kind = "rigorous bound" if r.rigorous else "estimate"
-    return [(label, mpmath.nstr(r.value, r.dps)),
-            (f"{label} error", f"{mpmath.nstr(r.error, 3)} ({kind}, {r.method})")]
 
 
 def png_of(draw: Any, dpi: int = 90) -> bytes:

@@ -1,148 +1,117 @@
 """The one door from the front-door objects to the figure renderers.
 
-:class:`~riemann_tre.api.surface.Surface`, the cycles and the notebooks draw through the
-functions of this module only; it is the single place that knows where the renderers live in
-:mod:`riemann_tre.figures`. Every function imports matplotlib (through the renderers) when it
-is called, never at import time.
+:class:`~riemann_tre.api.surface.Surface`, its cycles and the notebooks draw through this
+module; it imports the renderers of :mod:`riemann_tre.figures` from their modules
+(:mod:`~riemann_tre.figures.surface`, :mod:`~riemann_tre.figures.maps`,
+:mod:`~riemann_tre.figures.samplers`, :mod:`~riemann_tre.figures.dynamics`,
+:mod:`~riemann_tre.figures.style`, :mod:`~riemann_tre.figures.views`). Importing it imports
+matplotlib; :mod:`riemann_tre.api` itself imports it only when a method draws.
 
 The renderers draw what the library computes and return matplotlib ``Axes`` or ``Figure``
 objects; :func:`show` wraps a figure for display in a notebook (PNG, exactly once). The
-paper's own figure recipes (caption parameters) are not here: they belong to ``paper_checks``;
-a notebook that redraws a figure of the paper passes the caption's numbers to the samplers
-(:func:`twist_curve`, :func:`flip_curve`, :func:`monster_curve`) and renderers below.
+paper's own figure recipes (the captions' parameters) are not here: they are
+``paper_checks.figures.FIGURES``. For other parameters a notebook samples the solvers
+(:func:`twist_curve`, :func:`flip_curve`, :func:`monster_curve`) and draws the samples
+(:func:`twist_curve_figure`, :func:`flip_curve_figure`, :func:`monster_figure`, or the
+``plot_*`` functions on its own axes).
 
-:func:`_renderer` finds a renderer by name in the modules of :mod:`riemann_tre.figures`
-(``surface``, ``samplers``, ``dynamics``, ``style``, ``views``, or the single ``plotting``
-module they are being split from), so this door keeps working while that package is
-reorganised; the public names it looks up are the same in every layout.
+Examples
+--------
+>>> from riemann_tre import Surface
+>>> fig = sheets_3d(Surface("12.54", "0.06", "-1e-3").params, n=9)
+>>> len(fig.axes), png(fig, dpi=20)[:4]
+(2, b'\\x89PNG')
+>>> close(fig)
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any, Literal
 
-from riemann_tre.api._locate import locate
+import matplotlib.pyplot as plt
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+
+from riemann_tre.figures.dynamics import (
+    flip_curve_figure,
+    monster_figure,
+    phase_space_figure,
+    plot_flip_curve,
+    plot_monster_curves,
+    plot_phase_space,
+    plot_twist_curve,
+    plot_twist_map,
+    twist_curve_figure,
+    twist_map_figure,
+)
+from riemann_tre.figures.maps import domain_coloring_figure, sheets_3d_figure
+from riemann_tre.figures.samplers import flip_curve, monster_curve, twist_curve
+from riemann_tre.figures.style import figure_png, paper_style
+from riemann_tre.figures.surface import plot_riemann_surface
+from riemann_tre.figures.views import FigureView
+from riemann_tre.figures.views import show as _show
 from riemann_tre.geometry.params import Parameters
 
-if TYPE_CHECKING:
-    from matplotlib.axes import Axes
-    from matplotlib.figure import Figure
+__all__ = ["close", "domain_coloring", "figure_of", "flip_curve", "flip_curve_figure",
+           "monster_curve", "monster_figure", "phase_space", "phase_space_figure",
+           "plot_flip_curve", "plot_monster_curves", "plot_phase_space", "plot_twist_curve",
+           "plot_twist_map", "png", "sheets_3d", "show", "style", "surface", "twist_curve",
+           "twist_curve_figure", "twist_map_figure"]
 
 Orientation = Literal["vertical", "horizontal"]
-
-_HOMES = [f"riemann_tre.figures.{m}"
-          for m in ("surface", "samplers", "dynamics", "style", "views", "plotting")]
-
-
-def _renderer(name: str) -> Callable[..., Any]:
-    """The public renderer ``name`` of :mod:`riemann_tre.figures`, wherever it lives
-    (:func:`riemann_tre.api._locate.locate`)."""
-    return locate(name, _HOMES)
 
 
 def surface(p: Parameters, u: Any, ax: Axes | None = None,
             orientation: Orientation = "horizontal", **kw: Any) -> Axes:
     r"""Fig. 3 for ``p``: both sheets, branch points, cuts, the cycle :math:`\delta` (or
-    :math:`\tilde\delta`) through ``u`` and the path :math:`\gamma` from ``u`` to 1 (not to
-    scale; see :class:`riemann_tre.figures.plotting.DisplayScale`)."""
-    return _renderer("plot_riemann_surface")(p, u, ax, orientation, **kw)
+    :math:`\tilde\delta`) through ``u`` and the path :math:`\gamma` from ``u`` to 1, not to
+    scale (:func:`riemann_tre.figures.surface.plot_riemann_surface`)."""
+    return plot_riemann_surface(p, u, ax, orientation, **kw)
 
 
 def sheets_3d(p: Parameters, n: int = 61) -> Figure:
     r""":math:`\mathrm{Re}\,y` and :math:`\mathrm{Im}\,y` over the :math:`x`-plane on both
-    sheets (two 3-d panels)."""
-    import matplotlib.pyplot as plt
-
-    plot = _renderer("plot_sheets_3d")
-    with style():
-        fig = plt.figure(figsize=(13.0, 5.6))
-        for k, part in enumerate(("re", "im")):
-            ax = fig.add_subplot(1, 2, k + 1, projection="3d")
-            plot(p, part, ax, n=n)
-            ax.set_title(("Re" if part == "re" else "Im") + r"$\,y$: upper sheet (blue), "
-                         "lower (orange)", fontsize=11)
-        fig.subplots_adjust(left=0.02, right=0.96, wspace=0.12)
-    return fig
+    sheets, two 3-d panels (:func:`riemann_tre.figures.maps.sheets_3d_figure`)."""
+    return sheets_3d_figure(p, n=n)
 
 
 def domain_coloring(p: Parameters, n: int = 300) -> Figure:
-    """Domain colouring of ``y`` on the upper and the lower sheet (two panels)."""
-    import matplotlib.pyplot as plt
-
-    from riemann_tre.geometry.curve import LOWER, UPPER
-
-    plot = _renderer("plot_domain_coloring")
-    with style():
-        fig, axes = plt.subplots(2, 1, figsize=(7.5, 8.4))
-        plot(p, UPPER, axes[0], n=n)
-        plot(p, LOWER, axes[1], n=n)
-        fig.tight_layout()
-    return fig
+    """Domain colouring of ``y`` on the upper and the lower sheet, two panels
+    (:func:`riemann_tre.figures.maps.domain_coloring_figure`)."""
+    return domain_coloring_figure(p, n=n)
 
 
 def phase_space(a: Any, b: Any, ax: Axes | None = None, **kw: Any) -> Axes:
-    """The reduced phase space :math:`(\\psi, \\cos\\theta)` of a body (Fig. 2 style)."""
-    return _renderer("plot_phase_space")(a, b, ax, **kw)
-
-
-def twist_curve(b: Any, c: Any, **kw: Any) -> Any:
-    r""":math:`\epsilon_S(a)` over a range of ``a`` (computed), for :func:`plot_twist_curve`."""
-    return _renderer("twist_curve")(b, c, **kw)
-
-
-def plot_twist_curve(curve: Any, ax: Axes | None = None, **kw: Any) -> Axes:
-    return _renderer("plot_twist_curve")(curve, ax, **kw)
-
-
-def flip_curve(a: Any, b: Any, **kw: Any) -> Any:
-    r"""The Dzhanibekov precession :math:`\Delta\phi(c)` over a range of ``c`` (computed)."""
-    return _renderer("flip_curve")(a, b, **kw)
-
-
-def plot_flip_curve(curve: Any, ax: Axes | None = None, residual_ax: Axes | None = None,
-                    **kw: Any) -> Axes:
-    return _renderer("plot_flip_curve")(curve, ax, residual_ax, **kw)
-
-
-def monster_curve(a: Any, b: Any, c_values: Sequence[float], **kw: Any) -> Any:
-    r"""The Monster-flip twist :math:`\epsilon(c)` over given ``c`` values (computed)."""
-    return _renderer("monster_curve")(a, b, c_values, **kw)
-
-
-def plot_monster_curves(curves: Sequence[Any], ax: Axes | None = None, **kw: Any) -> Axes:
-    return _renderer("plot_monster_curves")(curves, ax, **kw)
+    r"""The reduced phase space :math:`(\psi, d\psi/d\phi)` of a body, Fig. 2 style
+    (:func:`riemann_tre.figures.dynamics.plot_phase_space`; ``a``, ``b`` as floats)."""
+    return plot_phase_space(float(a), float(b), ax, **kw)
 
 
 def style() -> Any:
-    """The paper's matplotlib style, as a context manager."""
-    return _renderer("paper_style")()
+    """The paper's matplotlib style, as a context manager
+    (:func:`riemann_tre.figures.style.paper_style`)."""
+    return paper_style()
 
 
-def figure_of(ax: Any) -> Figure:
-    """The ``Figure`` of an ``Axes`` (laid out), or the figure itself."""
-    from matplotlib.figure import Figure
-
-    if isinstance(ax, Figure):
-        return ax
-    fig = ax.figure
+def figure_of(obj: Axes | Figure) -> Figure:
+    """The ``Figure`` of an ``Axes``, or the figure itself (its layout engine, the
+    constrained layout of the renderers, is left as it is)."""
+    fig = obj if isinstance(obj, Figure) else obj.figure
     assert isinstance(fig, Figure)
-    with style():
-        fig.tight_layout()
     return fig
 
 
 def png(fig: Figure, dpi: int = 110) -> bytes:
-    """Deterministic PNG bytes of ``fig``."""
-    return _renderer("figure_png")(fig, dpi=dpi)
+    """Deterministic PNG bytes of ``fig`` (:func:`riemann_tre.figures.style.figure_png`)."""
+    return figure_png(fig, dpi=dpi)
 
 
 def close(fig: Figure) -> None:
-    import matplotlib.pyplot as plt
-
+    """Release ``fig`` from pyplot."""
     plt.close(fig)
 
 
-def show(fig: Any, dpi: int = 110) -> Any:
-    """Wrap a figure (or the figure of an axes) for a notebook: shown once, as PNG."""
-    return _renderer("show")(figure_of(fig), dpi)
+def show(fig: Axes | Figure, dpi: int = 110) -> FigureView:
+    """Wrap a figure (or the figure of an axes) for a notebook: shown once, as PNG
+    (:func:`riemann_tre.figures.views.show`)."""
+    return _show(figure_of(fig), dpi)

@@ -45,8 +45,9 @@ from typing import TYPE_CHECKING, Any, Literal, NamedTuple
 import mpmath
 
 from riemann_tre.api.cycles import Cycle
-from riemann_tre.api.display import Picture, html_table, number, png_of
-from riemann_tre.api.results import CLoop, Flip, MonsterFlip, Residues, Twist, ULoop
+from riemann_tre.api.display import Picture, png_of
+from riemann_tre.api.results import Flip, MonsterFlip, Twist
+from riemann_tre.core.display import html_table, number
 from riemann_tre.core.errors import DomainError, ParameterError
 from riemann_tre.core.precision import working_dps
 from riemann_tre.core.result import Result
@@ -59,7 +60,10 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
     from riemann_tre.geometry.paths import Path, Piece
+    from riemann_tre.hfunction.scan import BoundScan
+    from riemann_tre.integrals.monodromy import CLoop, ULoop
     from riemann_tre.integrals.quadrature import Form
+    from riemann_tre.integrals.residues import ResidueSum
 
 CycleName = Literal["delta", "delta-tilde", "sigma", "gamma"]
 PeriodMethod = Literal["closed-form", "trapezoid", "path"]
@@ -354,13 +358,27 @@ class Surface:
 
         return k_coefficient(self.params, dps=dps)
 
-    def residues(self, *, dps: int | None = None) -> Residues:
+    def residues(self, *, dps: int | None = None) -> ResidueSum:
         r"""The residues of :math:`\omega` on the surface (at :math:`\infty_\pm`, and at the
         pole over 0 on the separatrix) and their sum, which vanishes
-        (:func:`riemann_tre.integrals.residues.residue_sum`)."""
+        (:func:`riemann_tre.integrals.residues.residue_sum`, a
+        :class:`~riemann_tre.integrals.residues.ResidueSum`).
+
+        Examples
+        --------
+        On the separatrix the pole over 0 has the residues :math:`\pm 1/\sqrt{ab}`:
+
+        >>> r = Surface("12.54", "0.06").residues(dps=20)
+        >>> list(r.residues)
+        ['inf+', 'inf-', '0+', '0-']
+        >>> print(mpmath.nstr(r.residues["0+"].value.real, 15))
+        1.15285743977679
+        >>> print(mpmath.nstr(1 / mpmath.sqrt(mpmath.mpf("12.54") * mpmath.mpf("0.06")), 15))
+        1.15285743977679
+        """
         from riemann_tre.integrals.residues import residue_sum
 
-        return Residues.of(residue_sum(self.params, dps=dps), self, dps)
+        return residue_sum(self.params, dps=dps)
 
     # Monodromy ------------------------------------------------------------------------------
     def u_loop(self, radius: Any = None, turns: int = 1, *, dps: int | None = None) -> ULoop:
@@ -370,7 +388,7 @@ class Surface:
         from riemann_tre.integrals.monodromy import u_loop
 
         r = self.default_radius("delta") if radius is None else radius
-        return ULoop.of(u_loop(self.params, r, turns, dps=dps), self, dps)
+        return u_loop(self.params, r, turns, dps=dps)
 
     def c_loop(self, steps: int = 12, *, radius: Any = None, dps: int | None = None) -> CLoop:
         r"""Continue the periods :math:`(\Pi_\delta, \Pi_\sigma)` while ``c`` turns once round 0:
@@ -378,7 +396,7 @@ class Surface:
         (:func:`riemann_tre.integrals.monodromy.c_loop`)."""
         from riemann_tre.integrals.monodromy import c_loop
 
-        return CLoop.of(c_loop(self.params, steps, dps=dps, radius=radius), self, dps)
+        return c_loop(self.params, steps, dps=dps, radius=radius)
 
     # h and the three effects ------------------------------------------------------------------
     def h(self, u: Any, *, dps: int | None = None) -> Result:
@@ -402,14 +420,13 @@ class Surface:
 
         return h2(self.params, u, dps=dps)
 
-    def scan_h(self, u0: Any = "0.5", *, grid: int = 33, dps: int | None = None) -> Any:
+    def scan_h(self, u0: Any = "0.5", *, grid: int = 33,
+               dps: int | None = None) -> BoundScan:
         r"""Locate :math:`\sup|h|`, :math:`\sup|h_1|`, :math:`\sup|h_2|` over
         :math:`(\max(0,\beta), u_0)` against the bounds of Sup. Sec. III
-        (``scan_bounds`` of :mod:`riemann_tre.hfunction`, a ``BoundScan``)."""
-        from riemann_tre.api._locate import locate
-
-        scan_bounds = locate("scan_bounds", ["riemann_tre.hfunction.scan",
-                                             "riemann_tre.hfunction.h"])
+        (:func:`riemann_tre.hfunction.scan.scan_bounds`, a
+        :class:`~riemann_tre.hfunction.scan.BoundScan`)."""
+        from riemann_tre.hfunction.scan import scan_bounds
 
         return scan_bounds(self.params, u0, grid=grid, dps=dps)
 
@@ -450,7 +467,7 @@ class Surface:
              **kw: Any) -> Axes:
         r"""Fig. 3 for this surface: both sheets, the branch points, the cuts, the cycle
         through ``u`` (:math:`\delta` for :math:`|\beta| < u`, else :math:`\tilde\delta`) and
-        :math:`\gamma` (:func:`riemann_tre.figures.plotting.plot_riemann_surface`, through
+        :math:`\gamma` (:func:`riemann_tre.figures.surface.plot_riemann_surface`, through
         :mod:`riemann_tre.api.figures`). Not to scale; the topology is exact. Returns the Axes.
         """
         from riemann_tre.api import figures

@@ -56,6 +56,7 @@ from typing import Any
 
 import mpmath
 
+from riemann_tre.core.display import SHOWN_DIGITS, html_table, number
 from riemann_tre.core.errors import DomainError
 from riemann_tre.core.precision import loop_clearance, resolve_dps, working_dps
 from riemann_tre.geometry.cycles import default_delta_radius, delta, intersection_number, sigma
@@ -85,6 +86,19 @@ class ULoop:
     log_return: Any = None
     closed_form: Any = None
 
+    def _repr_html_(self) -> str:
+        rows: list[tuple[str, Any]] = [
+            ("loop", f"|u| = {self.radius}, {self.turns} turn(s)"),
+            ("jump of F", number(self.jump)), ("error", number(self.error, 3)),
+            ("end sheet", f"{self.end_sheet:+d}"),
+        ]
+        for name in ("period", "log_return", "closed_form", "difference"):
+            v = getattr(self, name)
+            if v is not None:
+                rows.append((name.replace("_", " "), number(v, 3 if name == "difference"
+                                                            else SHOWN_DIGITS)))
+        return html_table(rows, caption="monodromy of F in u")
+
 
 @dataclass(frozen=True)
 class CLoop:
@@ -100,6 +114,15 @@ class CLoop:
     radius: Any
     periods_start: tuple[Any, Any]
     periods_end: tuple[Any, Any]
+
+    def _repr_html_(self) -> str:
+        rows: list[tuple[str, Any]] = [
+            ("matrix", str(self.matrix)), ("predicted (Picard-Lefschetz)", str(self.predicted)),
+            ("residual", number(self.residual, 3)), ("max step", number(self.max_step, 3)),
+            ("<\u03c3, \u03b4>", str(self.intersection_sigma_delta)),
+            ("steps", str(self.steps)), ("radius", number(self.radius, 8)),
+        ]
+        return html_table(rows, caption="monodromy of the periods in c")
 
 
 def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None) -> ULoop:

@@ -39,6 +39,7 @@ from typing import Any
 
 import mpmath
 
+from riemann_tre.core.display import html_table, number
 from riemann_tre.core.errors import DomainError
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
@@ -103,12 +104,35 @@ def residue_at_infinity(p: Parameters, branch: int, *, dps: int | None = None) -
 
 @dataclass(frozen=True)
 class ResidueSum:
-    """The residues of omega (``"inf+"``, ``"inf-"``, and ``"0+"``, ``"0-"`` on the
-    separatrix), their sum (0 by the residue theorem) and the sum of their errors."""
+    r"""The residues of omega (``"inf+"``, ``"inf-"``, and ``"0+"``, ``"0-"`` on the
+    separatrix), their sum (0 by the residue theorem) and the sum of their errors; a notebook
+    shows them as a table (``_repr_html_``).
+
+    Examples
+    --------
+    On the separatrix of the racket, the residues at :math:`\infty_\pm` are :math:`\mp i` and
+    those over 0 are :math:`\pm 1/\sqrt{ab} = \pm 1/\sqrt{0.7524}` (module docstring):
+
+    >>> r = residue_sum(Parameters("12.54", "0.06", "0"), dps=20)
+    >>> for k, v in r.residues.items():
+    ...     print(k, mpmath.nstr(mpmath.chop(v.value, 1e-18), 15))
+    inf+ (0.0 - 1.0j)
+    inf- (0.0 + 1.0j)
+    0+ 1.15285743977679
+    0- -1.15285743977679
+    >>> bool(abs(r.sum) <= r.error), "Res at 0+" in r._repr_html_()
+    (True, True)
+    """
 
     residues: dict[str, Result]
     sum: Any
     error: Any
+
+    def _repr_html_(self) -> str:
+        rows: list[tuple[str, Any]] = [(f"Res at {k}", number(r, r.dps))
+                                       for k, r in self.residues.items()]
+        rows.append(("sum", f"{number(self.sum, 3)} (error {number(self.error, 3)})"))
+        return html_table(rows, caption="residues of \u03c9")
 
 
 def residue_sum(p: Parameters, *, dps: int | None = None) -> ResidueSum:

@@ -35,10 +35,12 @@ _DTYPE = {  # fixed-width strings (Zarr format 2 stores them as they are)
 
 
 def _attrs(quantity: str, grid: Grid, dps: int, chunk: int) -> dict[str, Any]:
-    from riemann_tre import __version__
+    # the installed version, not riemann_tre.__version__: the package riemann_tre imports
+    # the api, a layer above the sweeps (the import-linter contract)
+    from importlib.metadata import version
 
     q = QUANTITIES[quantity]
-    return {"library": f"riemann_tre {__version__}", "quantity": quantity,
+    return {"library": f"riemann_tre {version('riemann_tre')}", "quantity": quantity,
             "definition": q.definition, "rigorous": int(q.rigorous), "dps": dps,
             "grid": json.dumps(grid.specs()), "axes": json.dumps(list(grid.names)),
             "shape": json.dumps(list(grid.shape)), "chunk": chunk,
