@@ -35,16 +35,21 @@ def test_stored_without_outputs(path):
     assert "RIEMANN_TRE_FAST" in src
 
 
-_IMPORT = re.compile(r"^\s*(?:from|import)\s+(riemann_tre[\w.]*)", re.MULTILINE)
+_IMPORT = re.compile(r"^\s*(?:from|import)\s+((?:riemann_tre|paper_checks)[\w.]*)",
+                     re.MULTILINE)
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
 def test_notebooks_use_the_front_door(path):
     """The notebooks reach the library through ``riemann_tre`` (Surface, Body, the errors) and
-    ``riemann_tre.api`` (the figure door), not through the modules of its layers."""
+    ``riemann_tre.api`` (the figure door), not through the modules of its layers; the paper
+    through ``paper_checks`` (its claims) and ``paper_checks.figures`` (its figure recipes)."""
     nb = nbformat.read(path, as_version=4)
     src = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
-    assert set(_IMPORT.findall(src)) <= {"riemann_tre", "riemann_tre.api"}, path.name
+    assert set(_IMPORT.findall(src)) <= {"riemann_tre", "riemann_tre.api", "paper_checks",
+                                         "paper_checks.figures"}, path.name
+    # the paper's figures are redrawn by its recipes, not re-assembled from the samplers
+    assert not re.search(r"figures\.(twist|flip|monster)_curve\(", src), path.name
 
 
 @pytest.fixture
