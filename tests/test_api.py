@@ -372,3 +372,24 @@ def test_png_reprs():
     import matplotlib.pyplot as plt
 
     plt.close(ax.figure)
+
+
+@pytest.mark.slow
+def test_every_drawing_method_draws():
+    """Surface.plot_sheets / plot_domain / picture and the figure door reach the renderers of
+    the split figures package (two panels each, PNG bytes out)."""
+    pytest.importorskip("matplotlib")
+    import matplotlib.pyplot as plt
+
+    from riemann_tre.api import figures
+
+    sheets = OSC.plot_sheets(n=9)
+    assert [ax.name for ax in sheets.axes] == ["3d", "3d"]
+    domain = ROT.plot_domain(n=16)
+    assert len(domain.axes) >= 2 and figures.png(domain, dpi=20)[:4] == b"\x89PNG"
+    assert OSC.picture("0.3", dpi=30)._repr_png_()[:4] == b"\x89PNG"
+    assert figures.show(OSC.plot("0.3"), dpi=30)._repr_png_()[:4] == b"\x89PNG"
+    ax = figures.phase_space(12, "0.05")
+    assert figures.figure_of(ax) is ax.figure
+    for fig in (sheets, domain, ax.figure):
+        plt.close(fig)

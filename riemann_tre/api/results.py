@@ -50,7 +50,22 @@ class _Wrapped:
 
 class Twist(_Wrapped):
     r"""The symmetric twist :math:`\epsilon_S` (:class:`riemann_tre.effects.tre.TwistSolution`:
-    ``epsilon``, ``u``, ``region``, ``bounds``, ``evidence``, ``params``)."""
+    ``epsilon``, ``u``, ``region``, ``bounds``, ``evidence``, ``params``), shown as a table of
+    the solution and of each :class:`~riemann_tre.effects.tre.Bound` of Theorem 1 and
+    Proposition 1 (statement, verdict, value against bound).
+
+    Examples
+    --------
+    For the racket near the separatrix Theorem 1's upper bound, as printed, fails while
+    Proposition 1's holds (``paper_checks`` reports it):
+
+    >>> from riemann_tre import Surface
+    >>> tw = Surface("12.54", "0.06", "-1e-12").twist(dps=15)
+    >>> tw.region, tw.bounds.theorem1_upper.holds, tw.bounds.proposition1_upper.holds
+    ('above |beta|', False, True)
+    >>> "holds = False: eps_S &lt; arcsin exp(-pi sqrt(ab) - m/2)" in tw._repr_html_()
+    True
+    """
 
     def _repr_html_(self) -> str:
         s = self.solution
@@ -58,7 +73,8 @@ class Twist(_Wrapped):
                                        ("u_S = sin\u00b2 \u03b5_S", number(s.u)),
                                        ("region", s.region)]
         for name, b in s.bounds.items():  # PaperBounds: name -> Bound
-            rows.append((name, f"holds = {b.holds}: {b.statement}"))
+            rows.append((name, f"holds = {b.holds}: {b.statement} ({number(b.value, 6)} "
+                               f"against {number(b.bound, 6)})"))
         return html_table(rows, caption="tennis racket effect (Theorem 1)")
 
 
