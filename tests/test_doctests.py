@@ -5,6 +5,7 @@ from __future__ import annotations
 import doctest
 import importlib
 import pkgutil
+import sys
 from pathlib import Path
 
 import mpmath
@@ -21,6 +22,8 @@ def test_module_doctests(name):
     mod = importlib.import_module(name)
     res = doctest.testmod(mod, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
     mpmath.mp.dps = 15
+    if "matplotlib.pyplot" in sys.modules:  # the examples' figures do not outlive them
+        sys.modules["matplotlib.pyplot"].close("all")
     assert res.failed == 0
 
 

@@ -45,6 +45,7 @@ DISTINGUISHED = {
 def saved(tmp_path_factory):
     """Each figure rendered once and saved as PNG (at 100 dpi), SVG and PDF."""
     out = tmp_path_factory.mktemp("quality")
+    plt.close("all")  # figures other tests left open would count against max_open_warning
     files, figs = {}, {}
     for name, recipe in FIGURES.items():
         fig = recipe(**FAST[name])
