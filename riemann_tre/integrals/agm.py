@@ -1,0 +1,325 @@
+r"""The incomplete integrals of :math:`\omega` by an ascending Landen (AGM) sequence, in Arb.
+
+Carlson's duplication (:mod:`riemann_tre.integrals.carlson`) converges linearly: its cost at
+:math:`n` digits grows like :math:`n\,M(n)` (:math:`M(n)`: one multiplication), and the
+third-kind :math:`R_J` that the factor :math:`(1-bx)` of :math:`\omega` brings into
+:math:`F(u) = \int_u^1\omega` (Eq. 5) dominates it. This module evaluates the same two
+integrals with a quadratically convergent sequence: about :math:`\log_2 n` steps of a few
+square roots each, then one :math:`\operatorname{asinh}` and one argument of a complex number,
+so the cost grows like :math:`M(n)\log n`, as one AGM does.
+
+Which transformation, and why
+-----------------------------
+With :math:`x \le y \le z < p` (sorted) and :math:`t + x = s^2`,
+
+.. math::
+
+    R_F(x,y,z) = G(A,B;X) = \int_X^\infty\frac{ds}{\sqrt{(s^2+A^2)(s^2+B^2)}},\qquad
+    R_J(x,y,z,p) = 3H(A,B,C;X) = 3\int_X^\infty\frac{ds}{(s^2+C^2)\sqrt{(s^2+A^2)(s^2+B^2)}},
+
+:math:`X^2 = x`, :math:`B^2 = y-x`, :math:`A^2 = z-x`, :math:`C^2 = p-x`. The substitution
+:math:`X = (x - ab/x)/2` (the Gauss/Landen map behind the AGM, DLMF 19.8.ii, 19.22.ii) gives
+:math:`G(A,B;X) = 2G(a,b;x)` with the *ascending* step
+
+.. math::
+
+    a = A + \sqrt{A^2-B^2},\quad b = B^2/a,\quad c = C + \sqrt{C^2-B^2},\quad
+    x = X + \sqrt{X^2+B^2},
+
+(so :math:`A = (a+b)/2`, :math:`B = \sqrt{ab}`, :math:`C = (c^2+ab)/(2c)`), and for the third
+kind (splitting :math:`1/(s^2+c^2)` into the parts even and odd under the deck involution
+:math:`s \mapsto -ab/s`; the odd part integrates to an :math:`R_C`)
+
+.. math::
+
+    H(A,B,C;X) = \frac{16c^4}{c^4-B^4}\Bigl[H(a,b,c;x)
+                 - \frac{G(A,B;X) - R_C(X^2+A^2, X^2+C^2)}{4c^2}\Bigr].
+
+The ascending direction was chosen over the descending Gauss transformation (the AGM itself,
+:math:`A, B \to M`) because every quantity stays real and positive and no difference of
+nearly equal numbers is ever formed: the lower limit moves monotonically
+(:math:`x > X \ge 0`), the differences :math:`A^2-B^2 = 4As`, :math:`C - A`, :math:`C - B`
+have cancellation-free recurrences, and the start needs only :math:`p > z` and
+:math:`p > y` (here :math:`p = 1` and :math:`1 - z = (1-u)/(1-\alpha) > 0`). The descending
+direction sends the lower limit around the circle (:math:`x \mapsto M\cot 2\theta`), through
+0 and :math:`\pm\infty`. Fukushima's half/double-argument methods and Bulirsch's ``el3`` are
+series or Landen schemes tuned for double precision; the complex-AGM elliptic logarithm of
+Cremona and Thongjunthug (J. Number Theory 2013) gives the first kind only, and the third
+kind then needs Weierstrass :math:`\sigma` or theta functions (Arb's cost 58-100 ms at
+10,000 digits). The ascending Landen sequence gives both kinds from one sequence.
+
+One transcendental function for all steps
+-----------------------------------------
+Unrolled, the third kind is a sum of one :math:`R_C = \arctan(d_n/s_n)/d_n` per step
+(:math:`d_n^2 = C_n^2-A_n^2`, :math:`s_n^2 = X_n^2+A_n^2`). Normalised by
+:math:`\rho_n = C_nd_nt_n/2` (:math:`t_n^2 = C_n^2-B_n^2`, the residue of the differential at
+:math:`s = iC_n`), and with the exact identities :math:`d_{n+1}t_{n+1} = 2C_{n+1}d_n` and
+:math:`\rho_{n+1} = C_{n+1}^2d_n`, the recurrence becomes
+:math:`\hat H_n = 2\hat H_{n+1} - \tfrac12 d_nG_n + \tfrac12\varphi_n`,
+:math:`\varphi_n = \arctan(d_n/s_n)`: the angles come with the dyadic weights
+:math:`2^n`, so
+
+.. math::
+
+    \rho_0H_0 = \tfrac12 S + 2^{N-1}\kappa\theta_H\bigl(d_NG^0_N - \varphi_N\bigr)
+                + 2^{N-1}\varphi_N - \tfrac12 G_0\sum_{n<N}d_n,\qquad
+    S = \sum_{n<N}2^n\varphi_n - 2^N\varphi_N
+      = \arg\Bigl(\bar g_0\prod_{n<N}w_n^{2^{n+1}}\Bigr) + 2\pi m,
+
+with :math:`g_n = s_n + id_n` and :math:`w_n = 1 + i\tau_n \propto g_n\bar g_{n+1}`: one
+complex argument instead of :math:`N` arctangents. :math:`\tau_n` and the increments
+:math:`d_{n+1} - 2d_n` have closed forms without cancellation (:func:`_landen`), so the
+input radii are not amplified by the :math:`2^N` of the weights. The integer :math:`m` is
+fixed by the same sum in 64-bit Arb arithmetic (it is accepted only when that enclosure
+leaves a single candidate).
+
+Tail bound (rigorous)
+---------------------
+At the last level :math:`N`, for :math:`s \ge X_N`:
+:math:`s^2 \le s^2+B_N^2 \le s^2(1+B_N^2/X_N^2)`, so :math:`G_N = \theta_GG^0_N` and
+:math:`H_N = \theta_HH^0_N` with :math:`\theta_G, \theta_H \in [\lambda, 1]`,
+:math:`\lambda = (1+B_N^2/X_N^2)^{-1/2}`, where
+
+.. math::
+
+    G^0_N = \frac{\operatorname{asinh}(A_N/X_N)}{A_N},\qquad
+    H^0_N = \frac{1}{C_N^2}\Bigl[G^0_N - \frac{\varphi_N}{d_N}\Bigr]
+
+are the integrals with :math:`B_N = 0`. With :math:`\kappa = t_N/C_N =
+\sqrt{1-B_N^2/C_N^2}`, :math:`1 - \kappa\lambda \le \eta = B_N^2/C_N^2 + B_N^2/(2X_N^2)`,
+so :math:`\theta_G, \kappa\theta_H \in [1-\eta, 1]`; the evaluation carries these as balls
+(and :math:`\varphi_N \in [0, \pi/2]` where it only multiplies :math:`1-\kappa\theta_H`).
+Since :math:`B_{n+1}/X_{n+1} \le (B_n/X_n)(B_n/2a_{n+1})`, :math:`\eta` squares at every
+step; the loop stops when :math:`2^N\eta < 2^{-w-8}` at the working precision :math:`w`.
+Everything else is ball arithmetic, so the result is a rigorous enclosure.
+
+Application to Eq. :eq:`F-carlson` of :mod:`.carlson`
+-----------------------------------------------------
+:math:`F(u) = C[k_1R_F(q_0,q_\beta,q_\alpha) + \tfrac23(1-u)R_J(q_0,q_\beta,q_\alpha,1)]`. For
+``c < 0`` (:math:`0 < \beta \le u`) the smallest argument is :math:`q_\beta`, for ``c >= 0``
+it is :math:`q_0 = u`, and all the differences are closed forms in :math:`1-u`
+(:func:`_start`), exact up to one rounding. Above :data:`CROSSOVER_BITS` the library's
+:func:`riemann_tre.integrals.carlson._F_ball` calls :func:`F_ball`.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import flint
+
+from riemann_tre.core.errors import PrecisionError
+from riemann_tre.core.precision import resolve_dps, working_dps, working_prec
+from riemann_tre.core.result import Result
+
+if TYPE_CHECKING:
+    from riemann_tre.geometry.params import Parameters
+    from riemann_tre.integrals.carlson import _Consts
+
+arb = flint.arb
+acb = flint.acb
+
+#: Working precision (bits) from which :func:`riemann_tre.integrals.carlson._F_ball` uses
+#: this module instead of Carlson's duplication (measured by ``benchmarks/bench_agm.py``).
+CROSSOVER_BITS = 1200
+
+_MAX_STEPS = 200
+
+
+def _guard(prec: int) -> int:
+    """Guard bits: the rounding errors of :math:`\\approx 25 N` operations, plus margin."""
+    return 2 * prec.bit_length() + 16
+
+
+def _landen(X2: flint.arb, B2: flint.arb, A2: flint.arb, C2: flint.arb, AB: flint.arb,
+            CA: flint.arb, CB: flint.arb) -> tuple[flint.arb, flint.arb] | None:
+    r"""``(G, rho_0 H)`` at the current precision from the start values (module docstring).
+
+    ``X2, B2, A2, C2`` are :math:`X^2, B^2, A^2, C^2` and ``AB, CA, CB`` the differences
+    :math:`A^2-B^2, C^2-A^2, C^2-B^2` (passed separately so that they carry no cancellation).
+    Returns ``(G, rho H, rho)`` with :math:`\rho = C d t/2`, or ``None`` unless the inputs are
+    certainly admissible (:math:`X^2, B^2 \ge 0`, the differences :math:`> 0`).
+    """
+    if not (X2 >= 0 and B2 >= 0 and AB > 0 and CA > 0 and CB > 0):
+        return None
+    wp = flint.ctx.prec
+    X, A, C = X2.sqrt(), A2.sqrt(), C2.sqrt()
+    d, t = CA.sqrt(), CB.sqrt()
+    sn = (X2 + A2).sqrt()
+    g0 = acb(sn, -d)  # conj(g_0)
+    d0, s0 = d, sn
+    CmA = CA / (C + A)
+    D = d  # D_n = d_n - sum_{k<n} d_k, accumulated from positive increments
+    taus: list[flint.arb] = []
+    n = 0
+    eta = None
+    while True:
+        if X2 > 0:
+            eta = B2 / C2 + B2 / (2 * X2)
+            if eta < arb((1, -(wp + n + 8))):
+                break
+        if n >= _MAX_STEPS:
+            return None
+        s = AB.sqrt()
+        a = A + s
+        b = B2 / a
+        c = C + t
+        x = X + (X2 + B2).sqrt()
+        x2 = x * x
+        cma = CmA + CmA * (C + A) / (t + s)  # c - a = (C - A) + (t - s)
+        tn = ((cma + 2 * s) * (c + b)).sqrt()  # t_{n+1}^2 = (c - b)(c + b)
+        q = d / tn
+        b2 = b * b
+        cq2 = 2 * c * q
+        D += 2 * q * b2 / (c + tn)  # d_{n+1} - 2 d_n = 2 d_n b^2 / (t_{n+1}(c + t_{n+1}))
+        a2 = a * a
+        sn1 = (x2 + a2).sqrt()
+        # tau_n = Im(g_n conj g_{n+1}) / Re(g_n conj g_{n+1}), Im without cancellation
+        im = q * sn1 * sn1 * b2 * (x2 + c * c) / (x2 * (tn * sn1 + 2 * c * sn))
+        taus.append(-im / (sn * sn1 + cq2 * d))
+        AB = 4 * A * s
+        A, A2, B2, C, C2, CmA, t, d, X, X2, sn = a, a2, b2, c, c * c, cma, tn, cq2, x, x2, sn1
+        n += 1
+    assert eta is not None
+    G0 = (A / X).asinh() / A
+    # S = arg(conj(g_0) prod_n w_n^(2^(n+1))) + 2 pi m
+    T = acb(1)
+    for tau in reversed(taus):
+        T = T * T * acb(1, tau)
+    Z = T * T * g0
+    flip = not Z.real > 0 and not (Z.imag > 0 or Z.imag < 0)
+    argZ = (-Z).arg() + arb.pi() if flip else Z.arg()
+    with working_prec(64):
+        S_lo = -(d0 / s0).atan()
+        for k, tau in enumerate(taus):
+            S_lo += (2 ** (k + 1)) * tau.atan()
+        two_pi = 2 * arb.pi()
+        m_ball = (S_lo - argZ) / two_pi
+        m = m_ball.unique_fmpz() if m_ball.rad() < 0.25 else None
+        if m is None:
+            mm = round(float(m_ball.mid()))
+            if not abs(m_ball - mm) < arb("0.49"):
+                return None
+            m = mm
+    S = argZ + 2 * arb.pi() * int(m)
+    half = arb((1, n - 1))  # 2^(N-1)
+    one_minus = arb(0, eta.upper())  # 1 - kappa theta_H, theta_G - kappa theta_H: in [-eta, eta]
+    th = 1 + one_minus  # theta_G in [1 - eta, 1]
+    rhoH = (S / 2 + half * one_minus * (arb.pi() / 2)
+            + half * G0 * (th * D + one_minus * d))
+    G = 2 * half * th * G0
+    return G, rhoH
+
+
+def rf_rj_arb(x: Any, y: Any, z: Any, p: Any) -> tuple[flint.arb, flint.arb] | None:
+    r""":math:`R_F(x,y,z)` and :math:`R_J(x,y,z,p)` for :math:`0 \le x \le y \le z < p` by the
+    ascending Landen sequence, as Arb balls at the current precision (guard bits inside).
+
+    ``None`` unless the ordering holds for certain. The differences are formed by subtraction
+    here; :func:`F_ball` passes closed forms instead.
+
+    Examples
+    --------
+    >>> from riemann_tre.core.precision import working_dps
+    >>> with working_dps(20):
+    ...     rf, rj = rf_rj_arb(flint.arb("0.3"), flint.arb("0.35"), flint.arb("0.8"), 1)
+    ...     print(rf.str(15), rj.str(15))
+    [1.44005453717736 +/- ...] [2.22870025843217 +/- ...]
+    """
+    prec = flint.ctx.prec
+    with working_prec(prec + _guard(prec)):
+        x, y, z, p = (v if isinstance(v, arb) else arb(v) for v in (x, y, z, p))
+        got = _landen(x.nonnegative_part(), (y - x).nonnegative_part(), z - x, p - x, z - y,
+                      p - z, p - y)
+        if got is None:
+            return None
+        G, rhoH = got
+        rho = (p - x).sqrt() * (p - z).sqrt() * (p - y).sqrt() / 2
+        return G, 3 * rhoH / rho
+
+
+def _start(k: _Consts, u: flint.arb) -> tuple[flint.arb, ...] | None:
+    """The seven start values of :func:`_landen` for Eq. :eq:`F-carlson` at ``u``."""
+    alpha, beta = k.alpha, k.beta
+    one_u = 1 - u
+    one_a = k.one_alpha
+    if beta > 0:  # oscillating: x = q_beta, y = q_0 = u, z = q_alpha
+        one_b = k.one_beta
+        X2 = (u - beta) / one_b
+        B2 = beta * one_u / one_b
+        CA = one_u / one_a
+        C2 = one_u / one_b
+        A2 = (beta - alpha) * CA / one_b
+        AB = -alpha * CA
+        CB = one_u
+    elif beta < 0 or beta.is_zero():  # rotating (and the separatrix): x = u, y = q_beta
+        one_b = k.one_beta
+        X2 = u
+        B2 = -beta * one_u / one_b
+        CA = one_u / one_a
+        A2 = -alpha * CA
+        AB = (beta - alpha) * CA / one_b
+        C2 = one_u
+        CB = one_u / one_b
+    else:
+        return None
+    return X2, B2, A2, C2, AB, CA, CB
+
+
+def F_ball(k: _Consts, u: flint.arb) -> flint.arb | None:
+    r""":math:`F(u)` (Eq. :eq:`F-carlson`) as a ball at the current precision, by
+    :func:`_landen`; ``None`` when the start values are not certainly admissible (``u`` at
+    or too near 1 or the lower end; the caller then uses Carlson's route)."""
+    prec = flint.ctx.prec
+    with working_prec(prec + _guard(prec)):
+        st = _start(k, u)
+        if st is None:
+            return None
+        got = _landen(*st)
+        if got is None:
+            return None
+        G, rhoH = got
+        X2, B2, A2, C2, AB, CA, CB = st
+        rho = C2.sqrt() * CA.sqrt() * CB.sqrt() / 2
+        one_u = 1 - u
+        Cp = (one_u / k.prod).sqrt()
+        val = Cp * (k.k1 * G + 2 * one_u * rhoH / rho)
+    if not val.is_finite():
+        return None
+    return val
+
+
+def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
+    r""":math:`F(u) = \int_u^1\omega` (Eq. 5) by the ascending Landen sequence, rigorous.
+
+    The same integral as :func:`riemann_tre.integrals.carlson.F` (which switches to this
+    route above :data:`CROSSOVER_BITS`), for real ``max(0, beta) < u < 1``.
+
+    Returns
+    -------
+    Result
+        ``method="landen-arb"``, ``error`` the Arb radius.
+
+    Raises
+    ------
+    PrecisionError
+        When the sequence cannot start (``u`` at 1 or at the lower end: use
+        :func:`riemann_tre.integrals.carlson.F`).
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> from riemann_tre.geometry.params import Parameters
+    >>> r = F(Parameters("12.54", "0.06", "-0.001"), "0.3", dps=20)
+    >>> print(mpmath.nstr(r.value, 20), r.rigorous)
+    2.7075141973906628493 True
+    """
+    from riemann_tre.integrals.carlson import _ball_result, _consts, check_u, to_arb
+
+    dps = resolve_dps(dps)
+    check_u(p, u)
+    with working_dps(dps):
+        ball = F_ball(_consts(p), to_arb(u))
+        if ball is None:
+            raise PrecisionError(f"landen: the sequence cannot start at u = {u}")
+        return _ball_result(ball, dps, "landen-arb")
