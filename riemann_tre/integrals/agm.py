@@ -152,35 +152,38 @@ def _landen(X2: flint.arb, B2: flint.arb, A2: flint.arb, C2: flint.arb, AB: flin
     D = d  # D_n = d_n - sum_{k<n} d_k, accumulated from positive increments
     taus: list[flint.arb] = []
     n = 0
-    eta = None
     while True:
-        if X2 > 0:
-            eta = B2 / C2 + B2 / (2 * X2)
-            if eta < arb((1, -(wp + n + 8))):
-                break
+        # stop when eta = B^2/C^2 + B^2/(2 X^2) < 2^-(wp + n + 8) (checked by exact scalings)
+        lim = arb((1, -(wp + n + 10)))
+        if X2 > 0 and B2 < lim * C2 and B2 < lim * X2:
+            break
         if n >= _MAX_STEPS:
             return None
         s = AB.sqrt()
         a = A + s
         b = B2 / a
         c = C + t
+        c2 = c * c
         x = X + (X2 + B2).sqrt()
         x2 = x * x
         cma = CmA + CmA * (C + A) / (t + s)  # c - a = (C - A) + (t - s)
         tn = ((cma + 2 * s) * (c + b)).sqrt()  # t_{n+1}^2 = (c - b)(c + b)
         q = d / tn
         b2 = b * b
-        cq2 = 2 * c * q
+        dn = 2 * c * q  # d_{n+1} t_{n+1} = 2 c d_n
         D += 2 * q * b2 / (c + tn)  # d_{n+1} - 2 d_n = 2 d_n b^2 / (t_{n+1}(c + t_{n+1}))
         a2 = a * a
-        sn1 = (x2 + a2).sqrt()
-        # tau_n = Im(g_n conj g_{n+1}) / Re(g_n conj g_{n+1}), Im without cancellation
-        im = q * sn1 * sn1 * b2 * (x2 + c * c) / (x2 * (tn * sn1 + 2 * c * sn))
-        taus.append(-im / (sn * sn1 + cq2 * d))
+        x2a2 = x2 + a2
+        sn1 = x2a2.sqrt()
+        # tau_n = Im(g_n conj g_{n+1}) / Re(g_n conj g_{n+1}); the imaginary part
+        # d_n s_{n+1} - s_n d_{n+1} = -(d_n/t_{n+1}) s_{n+1}^2 b^2 (x^2 + c^2) / (x^2 (t_{n+1}
+        # s_{n+1} + 2 c s_n)), from s_n = s_{n+1} sqrt(x^2 + b^2) / (2x): no cancellation
+        taus.append(-(q * x2a2 * b2 * (x2 + c2))
+                    / (x2 * (tn * sn1 + 2 * c * sn) * (sn * sn1 + dn * d)))
         AB = 4 * A * s
-        A, A2, B2, C, C2, CmA, t, d, X, X2, sn = a, a2, b2, c, c * c, cma, tn, cq2, x, x2, sn1
+        A, A2, B2, C, C2, CmA, t, d, X, X2, sn = a, a2, b2, c, c2, cma, tn, dn, x, x2, sn1
         n += 1
-    assert eta is not None
+    eta = B2 / C2 + B2 / (2 * X2)
     G0 = (A / X).asinh() / A
     # S = arg(conj(g_0) prod_n w_n^(2^(n+1))) + 2 pi m
     T = acb(1)

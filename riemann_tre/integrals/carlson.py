@@ -58,6 +58,7 @@ from riemann_tre.core.errors import DomainError, PrecisionError
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, to_mpf
+from riemann_tre.integrals import agm as _agm
 
 if TYPE_CHECKING:  # numpy is imported by the double-precision functions only (CLI start-up)
     import numpy as np
@@ -198,6 +199,10 @@ def _F_ball(k: _Consts, u: flint.arb, at_beta: bool = False) -> flint.arb:
         got = complete_rf_rj(y, qa, arb(1))
         if got is not None:
             return C * (k.k1 * got[0] + 2 * one_u / 3 * got[1])
+    if not at_beta and flint.ctx.prec >= _agm.CROSSOVER_BITS:  # quadratic convergence
+        got = _agm.F_ball(k, u)
+        if got is not None:
+            return got
     q0, qb = acb(u), acb(0) if at_beta else acb((u - k.beta) / k.one_beta)
     return C * (k.k1 * acb.elliptic_rf(q0, qb, acb(qa)).real
                 + 2 * one_u / 3 * acb.elliptic_rj(q0, qb, acb(qa), _ONE).real)
