@@ -121,7 +121,7 @@ acb = flint.acb
 
 #: Working precision (bits) from which :func:`riemann_tre.integrals.carlson._F_ball` uses
 #: this module instead of Carlson's duplication (measured by ``benchmarks/bench_agm.py``).
-CROSSOVER_BITS = 1200
+CROSSOVER_BITS = 700
 
 _MAX_STEPS = 200
 
@@ -198,13 +198,10 @@ def _landen(X2: flint.arb, B2: flint.arb, A2: flint.arb, C2: flint.arb, AB: flin
             S_lo += (2 ** (k + 1)) * tau.atan()
         two_pi = 2 * arb.pi()
         m_ball = (S_lo - argZ) / two_pi
-        m = m_ball.unique_fmpz() if m_ball.rad() < 0.25 else None
-        if m is None:
-            mm = round(float(m_ball.mid()))
-            if not abs(m_ball - mm) < arb("0.49"):
-                return None
-            m = mm
-    S = argZ + 2 * arb.pi() * int(m)
+        m = round(float(m_ball.mid()))
+        if not abs(m_ball - m) < arb("0.49"):  # the only integer within the enclosure
+            return None
+    S = argZ + 2 * arb.pi() * m
     half = arb((1, n - 1))  # 2^(N-1)
     one_minus = arb(0, eta.upper())  # 1 - kappa theta_H, theta_G - kappa theta_H: in [-eta, eta]
     th = 1 + one_minus  # theta_G in [1 - eta, 1]

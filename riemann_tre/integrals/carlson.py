@@ -200,9 +200,9 @@ def _F_ball(k: _Consts, u: flint.arb, at_beta: bool = False) -> flint.arb:
         if got is not None:
             return C * (k.k1 * got[0] + 2 * one_u / 3 * got[1])
     if not at_beta and flint.ctx.prec >= _agm.CROSSOVER_BITS:  # quadratic convergence
-        got = _agm.F_ball(k, u)
-        if got is not None:
-            return got
+        ball = _agm.F_ball(k, u)
+        if ball is not None:
+            return ball
     q0, qb = acb(u), acb(0) if at_beta else acb((u - k.beta) / k.one_beta)
     return C * (k.k1 * acb.elliptic_rf(q0, qb, acb(qa)).real
                 + 2 * one_u / 3 * acb.elliptic_rj(q0, qb, acb(qa), _ONE).real)
