@@ -222,9 +222,13 @@ def rf_rj_arb(x: Any, y: Any, z: Any, p: Any) -> tuple[flint.arb, flint.arb] | N
     --------
     >>> from riemann_tre.core.precision import working_dps
     >>> with working_dps(20):
-    ...     rf, rj = rf_rj_arb(flint.arb("0.3"), flint.arb("0.35"), flint.arb("0.8"), 1)
-    ...     print(rf.str(15), rj.str(15))
-    [1.44005453717736 +/- ...] [2.22870025843217 +/- ...]
+    ...     x, y, z = flint.arb("0.3"), flint.arb("0.35"), flint.arb("0.8")
+    ...     rf, rj = rf_rj_arb(x, y, z, 1)
+    ...     print(rf.str(20, radius=False), rj.str(20, radius=False))
+    ...     print(rf.overlaps(acb.elliptic_rf(x, y, z).real),  # Arb's duplication
+    ...           rj.overlaps(acb.elliptic_rj(x, y, z, 1).real))
+    1.4831507125925447999 1.9826195784976050194
+    True True
     """
     prec = flint.ctx.prec
     with working_prec(prec + _guard(prec)):
