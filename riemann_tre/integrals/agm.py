@@ -121,7 +121,7 @@ acb = flint.acb
 
 #: Working precision (bits) from which :func:`riemann_tre.integrals.carlson._F_ball` uses
 #: this module instead of Carlson's duplication (measured by ``benchmarks/bench_agm.py``).
-CROSSOVER_BITS = 700
+CROSSOVER_BITS = 1000
 
 _MAX_STEPS = 200
 
