@@ -61,6 +61,7 @@ ROT = Parameters("12.54", "0.06", "0.001")      # beta = -1/60
 SEP = Parameters("3", "0.2", "0")
 NEAR_B = Parameters("1", "0.5", "-0.49")        # beta = 0.98: B/A near 1, slow start
 WIDE = Parameters("1", "0.5", "0.9")            # |beta| = 1.8 > 1: all of (0, 1) is below
+B_NEAR_1 = Parameters("7.55", "0.9987", "-0.00027")  # k1 = 2(1-b)/b small: the R_J part rules
 
 
 @pytest.mark.parametrize("dps", [60, 250, 1000, 3000])
@@ -70,9 +71,30 @@ WIDE = Parameters("1", "0.5", "0.9")            # |beta| = 1.8 > 1: all of (0, 1
     (ROT, "0.3"), (ROT, "1e-40"), (ROT, "0.99999999999999999999"),
     (NEAR_B, "0.985"), (NEAR_B, Fraction(49, 50) + Fraction(1, 10**25)),
     (WIDE, "0.5"), (WIDE, "1e-30"), (SEP, "0.5"), (SEP, "1e-30"),
+    (B_NEAR_1, "0.76"), (B_NEAR_1, "0.9998"), (B_NEAR_1, "0.99999999999999999999"),
 ], ids=lambda v: str(v)[:22])
 def test_same_digits_as_carlson_on_a_ladder(p, u, dps):
     compare(p, u, dps)
+
+
+def test_random_parameters_against_carlson():
+    """A fixed pseudo-random sample over both signs of c (and c near -b), b up to 0.999 and
+    u anywhere in the interval, at 40-120 digits."""
+    import random
+
+    rng = random.Random(20261216)
+    done = 0
+    while done < 40:
+        a, b = 10 ** rng.uniform(-2, 3), rng.uniform(0.001, 0.999)
+        c = rng.choice([-1, 1]) * b * 10 ** rng.uniform(-12, 0) * 0.999
+        lo = max(0.0, -c / b)
+        if c >= a or lo >= 1:
+            continue
+        u = lo + (1 - lo) * rng.choice([rng.random(), 1e-6 * rng.random(), 1 - rng.random() ** 8])
+        if not lo < u < 1:
+            continue
+        compare(Parameters(repr(a), repr(b), repr(c)), repr(u), rng.choice([40, 120]))
+        done += 1
 
 
 def test_same_digits_as_carlson_at_10000_digits():

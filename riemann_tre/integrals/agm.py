@@ -270,27 +270,107 @@ def _start(k: _Consts, u: flint.arb) -> tuple[flint.arb, ...] | None:
     return X2, B2, A2, C2, AB, CA, CB
 
 
+def _value(k: Any, u: flint.arb) -> tuple[flint.arb, flint.arb] | None:
+    r"""Eq. :eq:`F-carlson` by :func:`_landen` at the current precision, and the first-kind
+    part :math:`J = \int_u^1 dx/y = 2C R_F` (``k``: the balls ``alpha, beta, one_alpha,
+    one_beta, prod, k1`` of :class:`.carlson._Consts`)."""
+    st = _start(k, u)
+    if st is None:
+        return None
+    got = _landen(*st)
+    if got is None:
+        return None
+    G, rhoH = got
+    _, _, _, C2, _, CA, CB = st
+    rho = C2.sqrt() * CA.sqrt() * CB.sqrt() / 2
+    one_u = 1 - u
+    Cp = (one_u / k.prod).sqrt()
+    return Cp * (k.k1 * G + 2 * one_u * rhoH / rho), 2 * Cp * G
+
+
+class _Mid:
+    """The parameter pieces of :class:`.carlson._Consts` rebuilt from the exact midpoints of
+    ``alpha``, ``beta`` and ``b`` (at the current precision)."""
+
+    __slots__ = ("alpha", "beta", "one_alpha", "one_beta", "prod", "k1")
+
+    def __init__(self, k: Any) -> None:
+        alpha, beta, b = k.alpha.mid(), k.beta.mid(), k.b.mid()
+        self.alpha, self.beta = alpha, beta
+        self.one_alpha, self.one_beta = 1 - alpha, 1 - beta
+        self.prod = self.one_beta * self.one_alpha
+        self.k1 = 2 * (1 - b) / b
+
+
+def _log2_ratio(X2: flint.arb, C2: flint.arb) -> int:
+    r"""About :math:`\log_2(X^2/C^2)` (0 when a midpoint is not positive)."""
+    xm, cm = X2.mid(), C2.mid()
+    if not (xm > 0 and cm > 0):
+        return 0
+    return int(float((xm / cm).log().mid()) / 0.6931471805599453)
+
+
+#: :func:`F_ball` evaluates at the midpoints of the parameters and adds a derivative bound
+#: unless :math:`X^2 < 2^{-4}C^2` (``u`` near the lower end, where ball arithmetic is tight).
+_MID_FROM = -4
+
+
 def F_ball(k: _Consts, u: flint.arb) -> flint.arb | None:
     r""":math:`F(u)` (Eq. :eq:`F-carlson`) as a ball at the current precision, by
     :func:`_landen`; ``None`` when the start values are not certainly admissible (``u`` at
-    or too near 1 or the lower end; the caller then uses Carlson's route)."""
+    1 or at the lower end; the caller then uses Carlson's route).
+
+    Near :math:`u = 1` (:math:`C^2 \ll X^2`) the third-kind part is a difference of two terms
+    of size :math:`1/X` that leaves :math:`C^2/X^3`: about :math:`\log_2(X^2/C^2)` bits cancel,
+    and in ball arithmetic the radii of the inputs would be amplified as much. There the
+    sequence runs on the exact midpoints :math:`lpha_m, eta_m, b_m, u_m` with that many
+    more guard bits, and the inputs' radii are propagated by the mean value theorem with
+    rigorous bounds of the partial derivatives over the box of the input balls
+    (:math:`\omega > 0` on :math:`[u, 1]`):
+
+    .. math::
+
+        0 \le \partial_lpha F = \int_u^1rac{\omega}{2(x-lpha)} \le rac{F}{2(u-lpha)},
+        \quad 0 \le \partial_eta F \le rac{F}{2(u-eta)},\quad
+        |\partial_b F| = rac{1}{b^2}\int_u^1rac{dx}{y} \le rac{F}{b(1-b)},\quad
+        \partial_u F = -\omega(u),
+
+    so :math:`|F - F_m| \le M
+ho + r_u\sup\omega` with
+    :math:`
+ho = rac{r_lpha}{2(u-lpha)} + rac{r_eta}{2(u-eta)} + rac{r_b}{b(1-b)}`
+    and :math:`M = \sup F \le (F_m + r_u\sup\omega)/(1-
+ho)` over the box.
+    """
     prec = flint.ctx.prec
-    with working_prec(prec + _guard(prec)):
+    guard = _guard(prec)
+    with working_prec(prec + guard):
         st = _start(k, u)
         if st is None:
             return None
-        got = _landen(*st)
-        if got is None:
+        lr = _log2_ratio(st[0], st[3])
+        if lr < _MID_FROM:
+            got = _value(k, u)
+            return got[0] if got is not None and got[0].is_finite() else None
+        from riemann_tre.integrals.carlson import _density_ball
+
+        rho = k.alpha.rad() / (2 * (u - k.alpha)) + k.beta.rad() / (2 * (u - k.beta))
+        w = _density_ball(k, u)  # omega(u) over the box; 1/y = omega b / (1 - b u)
+        if not (rho < arb("0.5") and w.is_finite() and k.b < 1):
             return None
-        G, rhoH = got
-        X2, B2, A2, C2, AB, CA, CB = st
-        rho = C2.sqrt() * CA.sqrt() * CB.sqrt() / 2
-        one_u = 1 - u
-        Cp = (one_u / k.prod).sqrt()
-        val = Cp * (k.k1 * G + 2 * one_u * rhoH / rho)
-    if not val.is_finite():
+        rho, E_u = rho.upper(), (u.rad() * w).upper()
+        E_uJ = (u.rad() * w * k.b / (1 - k.b * u)).upper()
+        b_lo2 = k.b.lower() ** 2
+    with working_prec(prec + guard + max(lr, 0) + 8):
+        got = _value(_Mid(k), u.mid())
+    if got is None or not (got[0].is_finite() and got[1].is_finite()):
         return None
-    return val
+    Fm, Jm = got
+    with working_prec(prec + guard):
+        J_sup = (Jm.upper() + E_uJ) / (1 - rho)
+        E_b = k.b.rad() * J_sup / b_lo2
+        M = (Fm.upper() + E_b + E_u) / (1 - rho)
+        return Fm + arb(0, (M * rho + E_b + E_u).upper())
 
 
 def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
