@@ -303,11 +303,11 @@ class _Mid:
 
 
 def _log2_ratio(X2: flint.arb, C2: flint.arb) -> int:
-    r"""About :math:`\log_2(X^2/C^2)` (0 when a midpoint is not positive)."""
-    xm, cm = X2.mid(), C2.mid()
-    if not (xm > 0 and cm > 0):
+    r"""About :math:`\log_2(X^2/C^2)`, within one (0 when a midpoint is not positive)."""
+    if not (X2.mid() > 0 and C2.mid() > 0):
         return 0
-    return int(float((xm / cm).log().mid()) / 0.6931471805599453)
+    (mx, ex), (mc, ec) = X2.mid().man_exp(), C2.mid().man_exp()
+    return int(ex) + int(mx).bit_length() - int(ec) - int(mc).bit_length()
 
 
 #: :func:`F_ball` evaluates at the midpoints of the parameters and adds a derivative bound
@@ -342,35 +342,36 @@ ho = rac{r_lpha}{2(u-lpha)} + rac{r_eta}{2(u-eta)} + rac{r_b}{b(1-b)}`
     and :math:`M = \sup F \le (F_m + r_u\sup\omega)/(1-
 ho)` over the box.
     """
+    from riemann_tre.integrals.carlson import _density_ball
+
     prec = flint.ctx.prec
     guard = _guard(prec)
-    with working_prec(prec + guard):
-        st = _start(k, u)
-        if st is None:
-            return None
-        lr = _log2_ratio(st[0], st[3])
-        if lr < _MID_FROM:
+    with working_prec(64):  # the choice, and the error bounds, in 64-bit ball arithmetic
+        lower = k.beta if k.beta > 0 else arb(0)
+        lr = _log2_ratio(u - lower, 1 - u)  # X^2 / C^2 = (u - max(0, beta)) / (1 - u)
+        if lr >= _MID_FROM:
+            rho = k.alpha.rad() / (2 * (u - k.alpha)) + k.beta.rad() / (2 * (u - k.beta))
+            w = _density_ball(k, u)  # omega(u) over the box; 1/y = omega b / (1 - b u)
+            if not (rho < arb("0.5") and w.is_finite() and k.b < 1):
+                return None
+            rho, E_u = rho.upper(), (u.rad() * w).upper()
+            E_uJ = (u.rad() * w * k.b / (1 - k.b * u)).upper()
+            b_lo2 = k.b.lower() ** 2
+    if lr < _MID_FROM:
+        with working_prec(prec + guard):
             got = _value(k, u)
-            return got[0] if got is not None and got[0].is_finite() else None
-        from riemann_tre.integrals.carlson import _density_ball
-
-        rho = k.alpha.rad() / (2 * (u - k.alpha)) + k.beta.rad() / (2 * (u - k.beta))
-        w = _density_ball(k, u)  # omega(u) over the box; 1/y = omega b / (1 - b u)
-        if not (rho < arb("0.5") and w.is_finite() and k.b < 1):
-            return None
-        rho, E_u = rho.upper(), (u.rad() * w).upper()
-        E_uJ = (u.rad() * w * k.b / (1 - k.b * u)).upper()
-        b_lo2 = k.b.lower() ** 2
+        return got[0] if got is not None and got[0].is_finite() else None
     with working_prec(prec + guard + max(lr, 0) + 8):
         got = _value(_Mid(k), u.mid())
-    if got is None or not (got[0].is_finite() and got[1].is_finite()):
-        return None
-    Fm, Jm = got
-    with working_prec(prec + guard):
-        J_sup = (Jm.upper() + E_uJ) / (1 - rho)
-        E_b = k.b.rad() * J_sup / b_lo2
-        M = (Fm.upper() + E_b + E_u) / (1 - rho)
-        return Fm + arb(0, (M * rho + E_b + E_u).upper())
+        if got is None or not (got[0].is_finite() and got[1].is_finite()):
+            return None
+        Fm, Jm = got
+        with working_prec(64):
+            J_sup = (Jm.upper() + E_uJ) / (1 - rho)
+            E_b = k.b.rad() * J_sup / b_lo2
+            M = (Fm.upper() + E_b + E_u) / (1 - rho)
+            err = (M * rho + E_b + E_u).upper()
+        return Fm + arb(0, err)
 
 
 def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
