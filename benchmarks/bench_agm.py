@@ -57,14 +57,17 @@ def _carlson_ball(k: Any, u: flint.arb) -> flint.arb:
 
 def interleaved(fns: dict[str, Callable[[], Any]], budget: float, min_rounds: int = 3
                 ) -> dict[str, float]:
-    """Median time of each function, one call of each per round, until ``budget`` seconds."""
+    """Median time of each function, one call of each per round (in a rotating order), until
+    ``budget`` seconds; ``"a/first"``: the median of the per-round ratios to the first."""
     times: dict[str, list[float]] = {k: [] for k in fns}
     for f in fns.values():  # warm caches (constants, _consts)
         f()
     t_end = time.perf_counter() + budget
     rounds = 0
+    items = list(fns.items())
     while rounds < min_rounds or time.perf_counter() < t_end:
-        for name, f in fns.items():
+        # rotate the order every round: the first call of a round tends to be the slowest
+        for name, f in items[rounds % len(items):] + items[:rounds % len(items)]:
             t0 = time.perf_counter()
             f()
             times[name].append(time.perf_counter() - t0)
