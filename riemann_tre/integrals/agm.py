@@ -1,9 +1,11 @@
 r"""The incomplete integrals of :math:`\omega` by an ascending Landen (AGM) sequence, in Arb.
 
-Carlson's duplication (:mod:`riemann_tre.integrals.carlson`) converges linearly: its cost at
-:math:`n` digits grows like :math:`n\,M(n)` (:math:`M(n)`: one multiplication), and the
-third-kind :math:`R_J` that the factor :math:`(1-bx)` of :math:`\omega` brings into
-:math:`F(u) = \int_u^1\omega` (Eq. 5) dominates it. This module evaluates the same two
+Carlson's duplication (:mod:`riemann_tre.integrals.carlson`) converges linearly (each step
+divides the spread of the arguments by 4), so its cost grows much faster than that of one
+multiplication :math:`M(n)` at :math:`n` digits (measured: time :math:`\propto n^{2.1}` against
+:math:`n^{1.3}` for :math:`M(n)`), and the third-kind :math:`R_J` that the factor
+:math:`(1-bx)` of :math:`\omega` brings into :math:`F(u) = \int_u^1\omega` (Eq. 5) dominates
+it. This module evaluates the same two
 integrals with a quadratically convergent sequence: about :math:`\log_2 n` steps of a few
 square roots each, then one :math:`\operatorname{asinh}` and one argument of a complex number,
 so the cost grows like :math:`M(n)\log n`, as one AGM does.
@@ -90,16 +92,26 @@ are the integrals with :math:`B_N = 0`. With :math:`\kappa = t_N/C_N =
 so :math:`\theta_G, \kappa\theta_H \in [1-\eta, 1]`; the evaluation carries these as balls
 (and :math:`\varphi_N \in [0, \pi/2]` where it only multiplies :math:`1-\kappa\theta_H`).
 Since :math:`B_{n+1}/X_{n+1} \le (B_n/X_n)(B_n/2a_{n+1})`, :math:`\eta` squares at every
-step; the loop stops when :math:`2^N\eta < 2^{-w-8}` at the working precision :math:`w`.
-Everything else is ball arithmetic, so the result is a rigorous enclosure.
+step; the loop stops when :math:`2^N\eta < 2^{-w-9}` at the working precision :math:`w`
+(the precision asked for plus :func:`_guard` bits). Everything else is ball arithmetic, so
+the result is a rigorous enclosure.
 
 Application to Eq. :eq:`F-carlson` of :mod:`.carlson`
 -----------------------------------------------------
 :math:`F(u) = C[k_1R_F(q_0,q_\beta,q_\alpha) + \tfrac23(1-u)R_J(q_0,q_\beta,q_\alpha,1)]`. For
 ``c < 0`` (:math:`0 < \beta \le u`) the smallest argument is :math:`q_\beta`, for ``c >= 0``
 it is :math:`q_0 = u`, and all the differences are closed forms in :math:`1-u`
-(:func:`_start`), exact up to one rounding. Above :data:`CROSSOVER_BITS` the library's
-:func:`riemann_tre.integrals.carlson._F_ball` calls :func:`F_ball`.
+(:func:`_start`), exact up to one rounding. Away from the lower end :func:`F_ball` runs the
+sequence on the exact midpoints of the parameter balls and adds a mean-value bound for their
+radii (near :math:`u = 1` the two kinds cancel about :math:`\log_2(X^2/C^2)` bits, which ball
+arithmetic would otherwise multiply the input radii by); the radius then stays within a few
+times Carlson's (``tests/test_agm.py``).
+
+Above :data:`CROSSOVER_BITS` the library's :func:`riemann_tre.integrals.carlson._F_ball`
+(and so ``F``, ``delta_phi``, ``twist_defect``, ``monster_flip``, ``h``) calls :func:`F_ball`,
+and falls back to Carlson when it returns ``None``. Measured (``benchmarks/bench_agm.py``,
+``docs/performance.md``): break-even near 170-200 digits; 5-10 times faster than Carlson at
+1000 digits, about 15 at 10,000; about 16 AGMs' worth of arithmetic per evaluation.
 """
 
 from __future__ import annotations
@@ -120,7 +132,9 @@ arb = flint.arb
 acb = flint.acb
 
 #: Working precision (bits) from which :func:`riemann_tre.integrals.carlson._F_ball` uses
-#: this module instead of Carlson's duplication (measured by ``benchmarks/bench_agm.py``).
+#: this module instead of Carlson's duplication. The measured break-even is near 170-200
+#: digits (``benchmarks/bench_agm.py``); 1000 bits (about 290 digits, where Landen is 1.4-1.9
+#: times faster) keeps the bit-identical Carlson results up to 200 digits.
 CROSSOVER_BITS = 1000
 
 _MAX_STEPS = 200
