@@ -17,6 +17,9 @@ machine falls on all alike; the ratio is the median of the per-round ratios):
 * ``AGM`` and ``mul`` -- one ``arb.agm`` and one multiplication at the same precision: the
   limit of any quadratically convergent method.
 
+Times are CPU seconds of this process by default (``--clock wall`` for wall-clock time): on
+the shared two-core machine the other processes inflate wall-clock times at random.
+
 The slopes are least-squares fits of log(time) against log(digits) from 1000 digits up.
 Nothing here is asserted by the test suite (``tests/test_agm.py`` checks the digits).
 """
@@ -43,6 +46,9 @@ from riemann_tre.integrals.periods import delta_period, sigma_period
 P = Parameters("12.54", "0.06", "-0.001")
 U = "0.3"
 OFF = 10**12  # CROSSOVER_BITS that switches the hook off
+#: The clock: CPU time of this process (default; the machine is shared, and the load of the
+#: other processes inflates wall-clock times by 2-5x and at random) or wall-clock time.
+CLOCK: Callable[[], float] = time.process_time
 
 
 def _carlson_ball(k: Any, u: flint.arb) -> flint.arb:
@@ -62,15 +68,16 @@ def interleaved(fns: dict[str, Callable[[], Any]], budget: float, min_rounds: in
     times: dict[str, list[float]] = {k: [] for k in fns}
     for f in fns.values():  # warm caches (constants, _consts)
         f()
+    clock = CLOCK
     t_end = time.perf_counter() + budget
     rounds = 0
     items = list(fns.items())
     while rounds < min_rounds or time.perf_counter() < t_end:
         # rotate the order every round: the first call of a round tends to be the slowest
         for name, f in items[rounds % len(items):] + items[:rounds % len(items)]:
-            t0 = time.perf_counter()
+            t0 = clock()
             f()
-            times[name].append(time.perf_counter() - t0)
+            times[name].append(clock() - t0)
         rounds += 1
     out = {k: statistics.median(v) for k, v in times.items()}
     names = list(fns)
@@ -167,12 +174,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", default=None)
     ap.add_argument("--png", default=None)
     ap.add_argument("--quick", action="store_true", help="100, 1000 digits, short budget")
+    ap.add_argument("--clock", choices=["cpu", "wall"], default="cpu")
     args = ap.parse_args(argv)
+    global CLOCK
+    CLOCK = time.process_time if args.clock == "cpu" else time.perf_counter
     if args.quick:
         args.dps, args.budget = [100, 1000], 0.3
     rows = []
     print(f"a, b, c = {P.a_in}, {P.b_in}, {P.c_in}; u = {U}; CROSSOVER_BITS = "
-          f"{agm.CROSSOVER_BITS}")
+          f"{agm.CROSSOVER_BITS}; clock: {args.clock}")
     head = ("digits", "F landen", "F carlson", "ratio", "F lib", "eps_S", "eps_S carl.",
             "ratio", "sigma per.", "delta per.", "AGM", "mul")
     print(" | ".join(f"{h:>11}" for h in head))

@@ -198,12 +198,13 @@ def _landen(X2: flint.arb, B2: flint.arb, A2: flint.arb, C2: flint.arb, AB: flin
         A, A2, B2, C, C2, CmA, t, d, X, X2, sn = a, a2, b2, c, c2, cma, tn, dn, x, x2, sn1
         n += 1
     eta = B2 / C2 + B2 / (2 * X2)
-    G0 = (A / X).asinh() / A
+    G0 = ((A + sn) / X).log() / A  # asinh(A/X), with s_N = sqrt(X^2 + A^2) at hand
     # S = arg(conj(g_0) prod_n w_n^(2^(n+1))) + 2 pi m
-    T = acb(1)
-    for tau in reversed(taus):
-        T = T * T * acb(1, tau)
-    Z = T * T * g0
+    re, im = arb(1), arb(0)
+    for tau in reversed(taus):  # T = T^2 (1 + i tau), in real arithmetic (two products)
+        re, im = (re - im) * (re + im), 2 * re * im
+        re, im = re - im * tau, im + re * tau
+    Z = acb(re, im) ** 2 * g0
     flip = not Z.real > 0 and not (Z.imag > 0 or Z.imag < 0)
     argZ = (-Z).arg() + arb.pi() if flip else Z.arg()
     with working_prec(64):
