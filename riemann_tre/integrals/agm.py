@@ -146,17 +146,23 @@ def _guard(prec: int) -> int:
 
 
 def _landen(X2: flint.arb, B2: flint.arb, A2: flint.arb, C2: flint.arb, AB: flint.arb,
-            CA: flint.arb, CB: flint.arb) -> tuple[flint.arb, flint.arb] | None:
+            CA: flint.arb, CB: flint.arb, target: int | None = None, exact: bool = False
+            ) -> tuple[flint.arb, flint.arb] | None:
     r"""``(G, rho_0 H)`` at the current precision from the start values (module docstring).
 
     ``X2, B2, A2, C2`` are :math:`X^2, B^2, A^2, C^2` and ``AB, CA, CB`` the differences
     :math:`A^2-B^2, C^2-A^2, C^2-B^2` (passed separately so that they carry no cancellation).
     Returns ``(G, rho H, rho)`` with :math:`\rho = C d t/2`, or ``None`` unless the inputs are
     certainly admissible (:math:`X^2, B^2 \ge 0`, the differences :math:`> 0`).
+
+    ``target``: the bits wanted (default: the working precision); the tail is cut below
+    :math:`2^{-target}`. ``exact``: the inputs carry rounding radii only (the midpoint mode of
+    :func:`F_ball`), so :math:`D_N = d_N - \sum d_n` may be formed by subtraction (it loses
+    :math:`N` bits to cancellation, within the guard bits) instead of from its increments.
     """
     if not (X2 >= 0 and B2 >= 0 and AB > 0 and CA > 0 and CB > 0):
         return None
-    wp = flint.ctx.prec
+    wp = flint.ctx.prec if target is None else target
     X, A, C = X2.sqrt(), A2.sqrt(), C2.sqrt()
     d, t = CA.sqrt(), CB.sqrt()
     sn = (X2 + A2).sqrt()
@@ -164,6 +170,8 @@ def _landen(X2: flint.arb, B2: flint.arb, A2: flint.arb, C2: flint.arb, AB: flin
     d0, s0 = d, sn
     CmA = CA / (C + A)
     D = d  # D_n = d_n - sum_{k<n} d_k, accumulated from positive increments
+    if exact:
+        D = -d
     taus: list[flint.arb] = []
     n = 0
     while True:
@@ -185,7 +193,10 @@ def _landen(X2: flint.arb, B2: flint.arb, A2: flint.arb, C2: flint.arb, AB: flin
         q = d / tn
         b2 = b * b
         dn = 2 * c * q  # d_{n+1} t_{n+1} = 2 c d_n
-        D += 2 * q * b2 / (c + tn)  # d_{n+1} - 2 d_n = 2 d_n b^2 / (t_{n+1}(c + t_{n+1}))
+        if exact:
+            D -= dn  # D accumulates -sum d_k; d_N is added at the end
+        else:  # d_{n+1} - 2 d_n = 2 d_n b^2 / (t_{n+1}(c + t_{n+1})), no cancellation
+            D += 2 * q * b2 / (c + tn)
         a2 = a * a
         x2a2 = x2 + a2
         sn1 = x2a2.sqrt()
@@ -197,6 +208,8 @@ def _landen(X2: flint.arb, B2: flint.arb, A2: flint.arb, C2: flint.arb, AB: flin
         AB = 4 * A * s
         A, A2, B2, C, C2, CmA, t, d, X, X2, sn = a, a2, b2, c, c2, cma, tn, dn, x, x2, sn1
         n += 1
+    if exact:
+        D += 2 * d  # D was -sum_{k<=N} d_k: now d_N - sum_{k<N} d_k
     eta = B2 / C2 + B2 / (2 * X2)
     G0 = ((A + sn) / X).log() / A  # asinh(A/X), with s_N = sqrt(X^2 + A^2) at hand
     # S = arg(conj(g_0) prod_n w_n^(2^(n+1))) + 2 pi m
@@ -257,7 +270,10 @@ def rf_rj_arb(x: Any, y: Any, z: Any, p: Any) -> tuple[flint.arb, flint.arb] | N
         return G, 3 * rhoH / rho
 
 
-def _start(k: _Consts, u: flint.arb) -> tuple[flint.arb, ...] | None:
+_Seven = tuple[flint.arb, flint.arb, flint.arb, flint.arb, flint.arb, flint.arb, flint.arb]
+
+
+def _start(k: Any, u: flint.arb) -> _Seven | None:
     """The seven start values of :func:`_landen` for Eq. :eq:`F-carlson` at ``u``."""
     alpha, beta = k.alpha, k.beta
     one_u = 1 - u
@@ -285,14 +301,15 @@ def _start(k: _Consts, u: flint.arb) -> tuple[flint.arb, ...] | None:
     return X2, B2, A2, C2, AB, CA, CB
 
 
-def _value(k: Any, u: flint.arb) -> tuple[flint.arb, flint.arb] | None:
+def _value(k: Any, u: flint.arb, target: int | None = None, exact: bool = False
+           ) -> tuple[flint.arb, flint.arb] | None:
     r"""Eq. :eq:`F-carlson` by :func:`_landen` at the current precision, and the first-kind
     part :math:`J = \int_u^1 dx/y = 2C R_F` (``k``: the balls ``alpha, beta, one_alpha,
     one_beta, prod, k1`` of :class:`.carlson._Consts`)."""
     st = _start(k, u)
     if st is None:
         return None
-    got = _landen(*st)
+    got = _landen(*st, target=target, exact=exact)
     if got is None:
         return None
     G, rhoH = got
@@ -374,10 +391,10 @@ ho)` over the box.
             b_lo2 = k.b.lower() ** 2
     if lr < _MID_FROM:
         with working_prec(prec + guard):
-            got = _value(k, u)
+            got = _value(k, u, prec + 8)
         return got[0] if got is not None and got[0].is_finite() else None
     with working_prec(prec + guard + max(lr, 0) + 8):
-        got = _value(_Mid(k), u.mid())
+        got = _value(_Mid(k), u.mid(), prec + 8, exact=True)
         if got is None or not (got[0].is_finite() and got[1].is_finite()):
             return None
         Fm, Jm = got
