@@ -157,7 +157,7 @@ def plot(rows: list[dict[str, Any]], path: str) -> None:
         label = key + (f" (slope {sl:.2f})" if sl is not None else "")
         ax.loglog([p[0] for p in pts], [p[1] for p in pts], styles[key], label=label)
     ax.set_xlabel("decimal digits")
-    ax.set_ylabel("seconds per call (median, interleaved)")
+    ax.set_ylabel("seconds per call (median CPU time, interleaved)")
     ax.set_title(f"F(u), eps_S and the periods, a,b,c = {P.a_in}, {P.b_in}, {P.c_in}, u = {U}")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
