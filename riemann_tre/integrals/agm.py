@@ -110,8 +110,9 @@ times Carlson's (``tests/test_agm.py``).
 Above :data:`CROSSOVER_BITS` the library's :func:`riemann_tre.integrals.carlson._F_ball`
 (and so ``F``, ``delta_phi``, ``twist_defect``, ``monster_flip``, ``h``) calls :func:`F_ball`,
 and falls back to Carlson when it returns ``None``. Measured (``benchmarks/bench_agm.py``,
-``docs/performance.md``): break-even near 170-200 digits; 5-10 times faster than Carlson at
-1000 digits, about 15 at 10,000; about 16 AGMs' worth of arithmetic per evaluation.
+``docs/performance.md``, CPU time): break-even near 170-200 digits; 3-3.6 times faster than
+Carlson at 1000 digits, about 19 at 10,000; about 20 AGMs' worth of arithmetic per
+evaluation (the time grows like digits^1.4, Carlson's like digits^2.0).
 """
 
 from __future__ import annotations
