@@ -8,7 +8,7 @@ machine falls on all alike; the ratio is the median of the per-round ratios):
 
 * ``F landen``   -- :func:`riemann_tre.integrals.agm.F_ball` (the ball, at the working precision);
 * ``F carlson``  -- the same closed form by python-flint's Carlson R_F and R_J (what
-  :func:`riemann_tre.integrals.carlson._F_ball` does below the crossover);
+  :func:`riemann_tre.integrals.carlson.F_ball` does below the crossover);
 * ``F lib``      -- the public :func:`riemann_tre.integrals.carlson.F` (with the hook);
 * ``eps_S``      -- :func:`riemann_tre.effects.tre.twist_defect` with the hook, and with it
   switched off (``CROSSOVER_BITS`` raised) up to ``--carlson-max`` digits;
@@ -66,7 +66,7 @@ def interleaved(fns: dict[str, Callable[[], Any]], budget: float, min_rounds: in
     """Median time of each function, one call of each per round (in a rotating order), until
     ``budget`` seconds; ``"a/first"``: the median of the per-round ratios to the first."""
     times: dict[str, list[float]] = {k: [] for k in fns}
-    for f in fns.values():  # warm caches (constants, _consts)
+    for f in fns.values():  # warm caches (constants, carlson_constants)
         f()
     clock = CLOCK
     t_end = time.perf_counter() + budget
@@ -102,7 +102,7 @@ def _timed_hook(fn: Callable[[], Any], bits: int) -> Callable[[], Any]:
 def measure(dps: int, budget: float, carlson_max: int) -> dict[str, Any]:
     row: dict[str, Any] = {"dps": dps}
     with working_dps(dps):
-        k = carlson._consts(P)
+        k = carlson.carlson_constants(P)
         u = flint.arb(U)
         x, y = flint.arb(2).sqrt(), flint.arb(3).sqrt()
         fns: dict[str, Callable[[], Any]] = {"F landen": lambda: agm.F_ball(k, u)}

@@ -40,7 +40,7 @@ def carlson_ball(k, u):
 def compare(p, u, dps):
     """Landen and Carlson balls at ``dps`` digits: intersecting, same digits, radius <= 10x."""
     with working_dps(dps):
-        k = carlson._consts(p)
+        k = carlson.carlson_constants(p)
         ub = carlson.to_arb(u)
         ours, ref = agm.F_ball(k, ub), carlson_ball(k, ub)
         assert ours is not None, "the Landen sequence did not start"
@@ -152,7 +152,7 @@ def test_no_start_at_the_end_points():
     """At u = 1 (all of A, B, C vanish) and at the branch point the sequence does not
     start: F_ball says so and carlson.F falls back to Carlson."""
     with working_dps(300):
-        k = carlson._consts(OSC)
+        k = carlson.carlson_constants(OSC)
         assert agm.F_ball(k, arb(1)) is None
         assert agm.F_ball(k, k.beta) is None
     with pytest.raises(PrecisionError):
@@ -163,7 +163,7 @@ def test_no_start_at_the_end_points():
 def test_a_ball_argument_keeps_a_narrow_radius():
     """The root finders pass u = exp(t) balls: the radius stays within 10x of Carlson's."""
     with working_dps(1000):
-        k = carlson._consts(OSC)
+        k = carlson.carlson_constants(OSC)
         u = arb("0.3").log().exp()
         ours, ref = agm.F_ball(k, u), carlson_ball(k, u)
         assert ours.overlaps(ref) and ours.rad() <= 10 * ref.rad()

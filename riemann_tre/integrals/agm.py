@@ -107,7 +107,7 @@ radii (near :math:`u = 1` the two kinds cancel about :math:`\log_2(X^2/C^2)` bit
 arithmetic would otherwise multiply the input radii by); the radius then stays within a few
 times Carlson's (``tests/test_agm.py``).
 
-Above :data:`CROSSOVER_BITS` the library's :func:`riemann_tre.integrals.carlson._F_ball`
+Above :data:`CROSSOVER_BITS` the library's :func:`riemann_tre.integrals.carlson.F_ball`
 (and so ``F``, ``delta_phi``, ``twist_defect``, ``monster_flip``, ``h``) calls :func:`F_ball`,
 and falls back to Carlson when it returns ``None``. Measured (``benchmarks/bench_agm.py``,
 ``docs/performance.md``, CPU time): break-even near 170-200 digits; 3-3.6 times faster than
@@ -127,12 +127,12 @@ from riemann_tre.core.result import Result
 
 if TYPE_CHECKING:
     from riemann_tre.geometry.params import Parameters
-    from riemann_tre.integrals.carlson import _Consts
+    from riemann_tre.integrals.carlson import CarlsonConstants
 
 arb = flint.arb
 acb = flint.acb
 
-#: Working precision (bits) from which :func:`riemann_tre.integrals.carlson._F_ball` uses
+#: Working precision (bits) from which :func:`riemann_tre.integrals.carlson.F_ball` uses
 #: this module instead of Carlson's duplication. The measured break-even is near 170-200
 #: digits (``benchmarks/bench_agm.py``); 1000 bits (about 290 digits, where Landen is 1.4-1.9
 #: times faster) keeps the bit-identical Carlson results up to 200 digits.
@@ -306,7 +306,7 @@ def _value(k: Any, u: flint.arb, target: int | None = None, exact: bool = False
            ) -> tuple[flint.arb, flint.arb] | None:
     r"""Eq. :eq:`F-carlson` by :func:`_landen` at the current precision, and the first-kind
     part :math:`J = \int_u^1 dx/y = 2C R_F` (``k``: the balls ``alpha, beta, one_alpha,
-    one_beta, prod, k1`` of :class:`.carlson._Consts`)."""
+    one_beta, prod, k1`` of :class:`.carlson.CarlsonConstants`)."""
     st = _start(k, u)
     if st is None:
         return None
@@ -322,8 +322,8 @@ def _value(k: Any, u: flint.arb, target: int | None = None, exact: bool = False
 
 
 class _Mid:
-    """The parameter pieces of :class:`.carlson._Consts` rebuilt from the exact midpoints of
-    ``alpha``, ``beta`` and ``b`` (at the current precision)."""
+    """The parameter pieces of :class:`.carlson.CarlsonConstants` rebuilt from the exact
+    midpoints of ``alpha``, ``beta`` and ``b`` (at the current precision)."""
 
     __slots__ = ("alpha", "beta", "one_alpha", "one_beta", "prod", "k1")
 
@@ -348,7 +348,7 @@ def _log2_ratio(X2: flint.arb, C2: flint.arb) -> int:
 _MID_FROM = -4
 
 
-def F_ball(k: _Consts, u: flint.arb) -> flint.arb | None:
+def F_ball(k: CarlsonConstants, u: flint.arb) -> flint.arb | None:
     r""":math:`F(u)` (Eq. :eq:`F-carlson`) as a ball at the current precision, by
     :func:`_landen`; ``None`` when the start values are not certainly admissible (``u`` at
     1 or at the lower end; the caller then uses Carlson's route).
@@ -432,12 +432,13 @@ def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     >>> print(mpmath.nstr(r.value, 20), r.rigorous)
     2.7075141973906628493 True
     """
-    from riemann_tre.integrals.carlson import _ball_result, _consts, check_u, to_arb
+    from riemann_tre.core.numbers import ball_result, to_arb
+    from riemann_tre.integrals.carlson import carlson_constants, check_u
 
     dps = resolve_dps(dps)
     check_u(p, u)
     with working_dps(dps):
-        ball = F_ball(_consts(p), to_arb(u))
+        ball = F_ball(carlson_constants(p), to_arb(u))
         if ball is None:
             raise PrecisionError(f"landen: the sequence cannot start at u = {u}")
-        return _ball_result(ball, dps, "landen-arb")
+        return ball_result(ball, dps, "landen-arb")
