@@ -261,8 +261,8 @@ def test_M_decimal_u0_has_every_digit_asked_for(u0):
         assert r.error < mpmath.mpf(10) ** -40 * abs(closed)
         assert agree(r.value, closed, 40) and r.rigorous
         assert agree(bound_h1(u0, dps=40).value + bound_h2(dps=40).value, closed, 40)
-    with mpmath.workdps(50):  # the mpmath-precision wrapper of effects.tre is the same M
-        assert agree(tre.M(u0), closed, 48)
+    with mpmath.workdps(50):  # the M of effects.tre is the same M
+        assert agree(tre.M(u0, dps=48).value, closed, 48)
 
 
 @pytest.mark.parametrize("u0", [0, 1, "-0.1", "1.5"])

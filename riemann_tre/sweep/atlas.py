@@ -29,14 +29,12 @@ import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING, Any
 
 from riemann_tre.core.errors import ParameterError
-from riemann_tre.sweep.engine import run_sweep
-from riemann_tre.sweep.grid import Grid
-from riemann_tre.sweep.store import open_sweep
+
+if TYPE_CHECKING:  # numpy, the grid and the engine load with the first atlas, not with the CLI
+    from riemann_tre.sweep.grid import Grid
 
 #: The largest resolution (points per axis) an atlas accepts.
 MAX_RESOLUTION = 4000
@@ -62,10 +60,14 @@ class Atlas:
 
 def real_body_b_max(a: Any) -> Any:
     r"""The largest ``b`` a real body with this ``a`` can have: :math:`1/(a + 2)` (see above)."""
+    import numpy as np
+
     return 1.0 / (np.asarray(a, dtype=float) + 2.0)
 
 
 def _twist_panels(n: int, _: dict[str, float]) -> list[Panel]:
+    from riemann_tre.sweep.grid import Grid
+
     ab = [f"a=0.1:10000:{n}:log", f"b=0.005:0.995:{n}"]
     return [Panel(key, "eps_S", Grid.parse(ab + [f"c_norm={cn}"]), title)
             for key, cn, title in (("separatrix", "0", r"$c = 0$"),
@@ -74,6 +76,8 @@ def _twist_panels(n: int, _: dict[str, float]) -> list[Panel]:
 
 
 def _monster_panels(n: int, par: dict[str, float]) -> list[Panel]:
+    from riemann_tre.sweep.grid import Grid
+
     b = par["b"]
     a = f"a=0.05:200:{n}:log"
     return [Panel("rotating", "monster_eps",
@@ -84,8 +88,12 @@ def _monster_panels(n: int, par: dict[str, float]) -> list[Panel]:
 
 
 def _fig7_panels(n: int, par: dict[str, float]) -> list[Panel]:
+    import numpy as np
+
     a, b = par["a"], par["b"]
     # the separatrix's largest rate (at psi = 0): v = sqrt((a + b) b) / (1 - b)
+    from riemann_tre.sweep.grid import Grid
+
     vmax = 2 * float(np.sqrt((a + b) * b) / (1 - b))
     g = Grid.parse([f"a={a}", f"b={b}", f"psi0={-np.pi}:{np.pi}:{n}",
                     f"v0={-vmax}:{vmax}:{n}"])
@@ -94,6 +102,7 @@ def _fig7_panels(n: int, par: dict[str, float]) -> list[Panel]:
 
 def _draw_twist(panels: list[Panel], data: list[Any]) -> Any:
     import matplotlib.pyplot as plt
+    import numpy as np
 
     fig, axes = plt.subplots(1, len(panels), figsize=(7.0, 2.6), sharey=True,
                              constrained_layout=True)
@@ -122,6 +131,7 @@ def _draw_twist(panels: list[Panel], data: list[Any]) -> Any:
 
 def _draw_monster(panels: list[Panel], data: list[Any]) -> Any:
     import matplotlib.pyplot as plt
+    import numpy as np
     from matplotlib.colors import ListedColormap
 
     fig, axes = plt.subplots(1, len(panels), figsize=(7.0, 2.8), constrained_layout=True)
@@ -149,6 +159,7 @@ def _draw_monster(panels: list[Panel], data: list[Any]) -> Any:
 
 def _draw_fig7(panels: list[Panel], data: list[Any]) -> Any:
     import matplotlib.pyplot as plt
+    import numpy as np
 
     from riemann_tre.mechanics.twist_map import separatrix_v
 
@@ -205,6 +216,8 @@ def compute_atlas(name: str, store: str | Path, *, resolution: int | None = None
     ``run`` goes to :func:`~riemann_tre.sweep.engine.run_sweep` (engine, client, workers...).
     The atlas's name, resolution and parameters are kept in ``store/atlas.json`` for drawing.
     """
+    from riemann_tre.sweep.engine import run_sweep
+
     params = {k: v for k, v in (("a", a), ("b", b)) if v is not None}
     panels = atlas_panels(name, resolution, **params)
     root = Path(store)
@@ -225,6 +238,8 @@ def compute_atlas(name: str, store: str | Path, *, resolution: int | None = None
 
 def draw_atlas(store: str | Path) -> Any:
     """Draw the atlas stored in the folder ``store`` (no computation); returns the Figure."""
+    from riemann_tre.sweep.store import open_sweep
+
     root = Path(store)
     try:
         meta = json.loads((root / "atlas.json").read_text())

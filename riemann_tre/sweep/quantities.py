@@ -23,15 +23,17 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import mpmath
-import numpy as np
 
 from riemann_tre.core.errors import NoSolutionError, RiemannTREError
 from riemann_tre.core.precision import working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
+
+if TYPE_CHECKING:  # numpy loads with the first evaluation (the CLI builds its parser without)
+    import numpy as np
 
 OK, NO_SOLUTION, REFUSED, MISSING = 0, 1, 2, -1
 STATUS_NAMES = {OK: "ok", NO_SOLUTION: "no solution", REFUSED: "refused", MISSING: "missing"}
@@ -102,6 +104,8 @@ def _pointwise(fn: Callable[[dict[str, float], int], tuple[Result, str]]
     """Evaluate ``fn`` point by point, mapping the library's refusals to a status."""
 
     def evaluate(cols: dict[str, np.ndarray], dps: int) -> ChunkResult:
+        import numpy as np
+
         n = len(next(iter(cols.values())))
         out = ChunkResult(np.full(n, np.nan), [""] * n, np.full(n, np.nan),
                           np.zeros(n, dtype=np.int8), [""] * n, [""] * n)
@@ -176,6 +180,8 @@ def _h_margin(pt: dict[str, float], dps: int) -> tuple[Result, str]:
 
 
 def _twist_psi(cols: dict[str, np.ndarray], dps: int) -> ChunkResult:
+    import numpy as np
+
     from riemann_tre.mechanics.twist_map import twist_grid
 
     a, b = cols["a"], cols["b"]
