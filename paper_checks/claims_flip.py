@@ -42,7 +42,7 @@ def form(dps: int) -> Verdict:
     with mpmath.workdps(dps + 10):
         conv = abs(hs[-1] - L.value)
         ok = conv < mpmath.mpf("1e-12") and max(abs(x) for x in hs) < 10
-    return Verdict("holds" if ok else "fails", computed="; ".join(rows) +
+    return Verdict("evidence" if ok else "fails", computed="; ".join(rows) +
                    f"; limit L = ln(4b) + h0 = {s(L.value, dps)}", digits=L.digits,
                    tolerance="h(c) converges to the exact constant L (|h(1e-16) - L| < 1e-12)",
                    details="Wing nut of the Dzhanibekov figure. L from the separatrix "
@@ -72,7 +72,7 @@ def h_bound(dps: int) -> Verdict:
                     f"{s(worst, 6)}")
         if not ok:
             bad.append((a, b))
-    return Verdict("fails" if bad else "holds", printed="|h(c)| <= 2 ln 2 = 1.386294",
+    return Verdict("fails" if bad else "evidence", printed="|h(c)| <= 2 ln 2 = 1.386294",
                    computed="; ".join(rows),
                    tolerance="exact comparison at 30 digits over c in " + ", ".join(C_LADDER),
                    details=f"violations: {bad}")
@@ -103,7 +103,7 @@ def h_definition(dps: int) -> Verdict:
         rhs_fixed = (inner + _g(a, b, c)) / p.sqrt_ab
         ok = abs(lhs - rhs) < mpmath.mpf(10) ** (-dps // 2)
         fixed_ok = abs(lhs - rhs_fixed) < mpmath.mpf(10) ** (-dps // 2)
-    return Verdict("holds" if ok else "fails",
+    return Verdict("evidence" if ok else "fails",
                    computed=f"Delta phi = {s(lhs, 12)}; with the printed h: {s(rhs, 12)}; "
                             f"without the factor 1/sqrt(ab) in h: {s(rhs_fixed, 12)} "
                             f"(agrees: {fixed_ok})",
@@ -129,13 +129,12 @@ def approximation(dps: int) -> Verdict:
     with mpmath.workdps(dps + 10):
         p = Parameters(*WING, "1e-16")
         offset = (mpmath.log(4 * p.b) + 2 * mpmath.log(2) - L.value) / p.sqrt_ab
-        ok = worst < mpmath.mpf("0.05")
     return Verdict(
-        "holds" if ok else "fails", printed="'a good accuracy'",
+        "undecided", printed="'a good accuracy'",
         computed="; ".join(rows) + f"; asymptotic offset (approx - exact) = {s(offset, 8)} rad",
-        tolerance="'good accuracy' made a number: relative error below 5% over c in "
-                  "[1e-16, 1e-1] (curves that are visibly distinct on the figure's scale "
-                  "differ by more)",
+        tolerance="none: the paper gives no scale for 'a good accuracy', so no threshold is "
+                  "decided; the relative errors over c in [1e-16, 1e-1] and the asymptotic "
+                  "offset are reported",
         details=f"The approximation replaces the exact constant L = {s(L.value, 12)} by "
                 f"ln(4b) + 2 ln 2; the error tends to a constant offset, so the relative error "
                 "tends to 0 like 1/|ln c|.",

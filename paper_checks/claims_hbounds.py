@@ -50,7 +50,7 @@ def _threshold_claim(which: str, bs: tuple[str, ...], ab: tuple[str, ...], grid:
                 f = fails[-1]
                 worst = f"b={b}, {label}, ab={f.ab}: sup = {s(f.sup, 6)} > {s(f.bound, 6)}"
     ok = all(th is not None for th in thresholds)
-    return Verdict("holds" if ok else "fails",
+    return Verdict("evidence" if ok else "fails",
                    computed="; ".join(rows),
                    tolerance="sup located by grid + Brent at 15 digits, compared with the bound",
                    details=f"ab ladder {AB[:len(ab)] if ab == AB else ab}, u0 = 1/2. The bound "
@@ -101,7 +101,7 @@ def h1_step(dps: int) -> Verdict:
         g = lambda x: (1 - mpmath.mpf("0.06") * x) / mpmath.sqrt(  # noqa: E731
             (1 - x) * (1 + x * mpmath.mpf("0.06") / mpmath.mpf("12.54")))
         g_near_1 = g(mpmath.mpf("0.9999"))
-    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
+    return Verdict("evidence" if ok else "fails", computed="; ".join(rows),
                    tolerance="the inequality at 15 digits on the sampled u",
                    details=f"The inequality holds on the samples, but the argument does not "
                            f"prove it: the majorant 1/sqrt(1-u0) = {s(1 / mpmath.sqrt(0.5), 5)} "
@@ -123,7 +123,7 @@ def h2_majorant(dps: int) -> Verdict:
             ok, x, phi = h2_majorant_check(Parameters(a, b, 0))
             consistent &= ok == (a >= a_min)
             rows.append(f"b={b}, a={float(a):.4g} (ab={float(a * bb):.4g}): {ok}")
-    return Verdict("holds" if consistent else "fails", computed="; ".join(rows),
+    return Verdict("evidence" if consistent else "fails", computed="; ".join(rows),
                    tolerance="pointwise on a 20000-point grid in double precision",
                    details="The majorant holds exactly when a >= b/(2(1-b)), i.e. "
                            "ab >= b^2/(2(1-b)): for each fixed b this is 'ab large enough', but "

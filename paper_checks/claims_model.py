@@ -28,7 +28,7 @@ def table1_ab(dps: int) -> Verdict:
                     f"(printed {row.printed_ab})")
         if not ok:
             bad.append(key)
-    return Verdict("fails" if bad else "holds", printed="; ".join(
+    return Verdict("fails" if bad else "evidence", printed="; ".join(
         f"{k} {r.printed_ab}" for k, r in printed.TABLE1.items()),
         computed="; ".join(rows), digits=None,
         tolerance="exact product of the printed decimals, rounded half-even to 2 decimals",
@@ -47,7 +47,7 @@ def skateboard_moments(dps: int) -> Verdict:
     ok_b = round(b, 3) == Fraction(row.b)
     rng = ab_from_rounded_moments(*printed.SKATEBOARD_MOMENTS)
     return Verdict(
-        "holds" if ok_a and ok_b else "fails",
+        "evidence" if ok_a and ok_b else "fails",
         printed=f"a = {row.a}, b = {row.b}",
         computed=f"a = I_y/I_z - 1 = {a} = {float(a):.4f}, b = 1 - I_y/I_x = {b} = {float(b):.4f}",
         tolerance="the printed number of decimals (a to 0.01, b to 0.001)",
@@ -69,7 +69,7 @@ def racket_consistency(dps: int) -> Verdict:
     ab2 = a2 * b2
     ok = round(ab2, 2) == Fraction(t.printed_ab) and round(a2, 2) == Fraction(t.a)
     return Verdict(
-        "holds" if ok else "fails",
+        "evidence" if ok else "fails",
         printed=f"Sup. II: a = {a2}, b = {float(b2)}; Table 1: a = {t.a}, b = {t.b}, "
                 f"ab = {t.printed_ab}",
         computed=f"Sup. II gives ab = {float(ab2):.4f}; Table 1 gives ab = {float(t.ab()):.4f}",
@@ -97,7 +97,7 @@ def cuboid(dps: int) -> Verdict:
     direct = (Fraction("0.21") ** 2 - Fraction("0.15") ** 2,
               Fraction("0.02") ** 2 + Fraction("0.15") ** 2)
     ok = da == 0 and db == 0 and cb.a == direct[0] / direct[1]
-    return Verdict("holds" if ok else "fails", printed="a = (L^2-l^2)/(h^2+l^2), "
+    return Verdict("evidence" if ok else "fails", printed="a = (L^2-l^2)/(h^2+l^2), "
                    "b = (l^2-h^2)/(L^2+l^2)",
                    computed=f"sympy differences: {da}, {db}; book-like cuboid a = {cb.a}",
                    tolerance="exact (symbolic)",
@@ -117,7 +117,7 @@ def eq1(dps: int) -> Verdict:
     sym = check_euler_reduction()
     v = brief(sym)
     if not d.verified:
-        v.verdict = "undecided" if v.verdict == "holds" else v.verdict
+        v.verdict = "undecided" if v.verdict == "proved" else v.verdict
     v.details = (f"Two independent sympy derivations: euler.derive_eq1 ({len(d.checks)} "
                  f"differences, all zero: {d.verified}) and symbolic.euler_reduction "
                  f"({sym.evidence['outcome']}). " + v.details[:600])
@@ -140,7 +140,7 @@ def c_range(dps: int) -> Verdict:
     # numeric spot check with the physics layer
     rk = printed.TABLE1["racket"].body()
     cs = [bodies.c_from_momentum(rk, J) for J in ((1, 0, 0), (0, 0, 1), (1, 1, 1))]
-    return Verdict("holds" if ok else "fails", printed="-b < c < a",
+    return Verdict("evidence" if ok else "fails", printed="-b < c < a",
                    computed=f"min c = {cmin} (J along x), max c = {cmax} (J along z); "
                             f"racket samples c = {[float(q) for q in cs]}",
                    tolerance="exact",
@@ -155,7 +155,7 @@ def wingnut_b(dps: int) -> Verdict:
     t = printed.TABLE1["wingnut"]
     same = Fraction(printed.FIG_DZH["b"]) == Fraction(t.b)
     rel = abs(Fraction(printed.FIG_DZH["b"]) / Fraction(t.b) - 1)
-    return Verdict("holds" if round(Fraction(t.b), 3) == Fraction(printed.FIG_DZH["b"])
+    return Verdict("evidence" if round(Fraction(t.b), 3) == Fraction(printed.FIG_DZH["b"])
                    else "fails", printed=f"caption b = {printed.FIG_DZH['b']}, Table 1 b = {t.b}",
                    computed=f"identical: {same}; relative difference {float(rel):.2%}",
                    tolerance="rounding of the Table 1 value to three decimals",

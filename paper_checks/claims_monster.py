@@ -54,7 +54,7 @@ def eq8(dps: int) -> Verdict:
         d = agree_digits(psi, omega_int)
         worst = min(worst, d)
         rows.append(f"c={c}, eps={eps}: {s(omega_int, 12)} ({d} digits)")
-    return Verdict("holds" if worst >= dps else "fails", computed="; ".join(rows), digits=worst,
+    return Verdict("evidence" if worst >= dps else "fails", computed="; ".join(rows), digits=worst,
                    tolerance=f"{dps} digits between psi quadrature and Carlson/Arb",
                    details="Skateboard parameters; both signs of c.")
 
@@ -70,7 +70,7 @@ def two_branch(dps: int) -> Verdict:
 def ab_value(dps: int) -> Verdict:
     v = ab_bound_below(dps=dps).value
     ok = mpmath.nstr(v, 2) == mpmath.nstr(mpmath.mpf(printed.AB_BOUND_MONSTER), 2)
-    return Verdict("holds" if ok else "fails", printed=printed.AB_BOUND_MONSTER, computed=s(v, dps),
+    return Verdict("evidence" if ok else "fails", printed=printed.AB_BOUND_MONSTER, computed=s(v, dps),
                    digits=dps, tolerance="two significant digits ('of the order of')")
 
 
@@ -105,7 +105,7 @@ def region_below(dps: int) -> Verdict:
                 worst = max(worst, rel)
             rows.append(f"b={b}, |beta|={cb}: largest ab with a solution below |beta| = {s(t, 8)}")
     ok = worst < mpmath.mpf("1e-2")
-    return Verdict("holds" if ok else "fails", printed="ab <= 0.0787",
+    return Verdict("evidence" if ok else "fails", printed="ab <= 0.0787",
                    computed="; ".join(rows) + f" (bound {s(bound, 8)})",
                    tolerance="exact threshold within 1% of the printed bound (an asymptotic "
                              "statement for |beta| -> 0)",
@@ -125,7 +125,7 @@ def no_region_below(dps: int) -> Verdict:
         except NoSolutionError:
             skate.append("none")
     ok = sol.region != "u < |beta|"
-    return Verdict("holds" if ok else "fails",
+    return Verdict("evidence" if ok else "fails",
                    computed=f"Fig. 9 body (a=12.65, b=0.0012, c=1e-6): eps = "
                             f"{s(sol.epsilon.value, 8)} in region {sol.region}; skateboard "
                             f"regions: {skate}",
@@ -154,9 +154,11 @@ def _approx_ladder(a: str, b: str, cs: tuple[str, ...]) -> tuple[list[str], mpma
 def approx_below(dps: int) -> Verdict:
     rows, worst, regions = _approx_ladder(printed.FIG9["a"], printed.FIG9["b"],
                                           ("1e-8", "1e-7", "1e-6", "1e-5"))
-    ok = worst < mpmath.mpf("0.05") and regions == {"u < |beta|"}
-    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
-                   tolerance="'very good estimate' made a number: relative error below 5%",
+    return Verdict("undecided" if regions == {"u < |beta|"} else "fails",
+                   computed="; ".join(rows),
+                   tolerance="none: the paper gives no scale for 'a very good estimate'; the "
+                             "relative errors are reported (fails only if a solution lies in "
+                             "the other region)",
                    details=f"regions: {regions}. The leading correction is the factor "
                            "sinh(pi sqrt(ab))/(pi sqrt(ab)) from the exact two-branch integral.",
                    evidence={"max_relative_error": worst})
@@ -168,9 +170,11 @@ def approx_below(dps: int) -> Verdict:
 def approx_above(dps: int) -> Verdict:
     rows, worst, regions = _approx_ladder(printed.FIG10["a"], printed.FIG10["b"],
                                           ("1e-6", "1e-7", "1e-8", "-1e-8", "-1e-6"))
-    ok = worst < mpmath.mpf("0.05") and regions == {"u > |beta|"}
-    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
-                   tolerance="relative error below 5%", details=f"regions: {regions}",
+    return Verdict("undecided" if regions == {"u > |beta|"} else "fails",
+                   computed="; ".join(rows),
+                   tolerance="none: the paper gives no scale for 'a very good estimate'; the "
+                             "relative errors are reported (fails only if a solution lies in "
+                             "the other region)", details=f"regions: {regions}",
                    evidence={"max_relative_error": worst})
 
 
@@ -194,7 +198,7 @@ def skate30(dps: int) -> Verdict:
     with mpmath.workdps(30):
         ok = all(abs(mpmath.log10(abs(c) / mpmath.mpf(printed.MONSTER_SKATE["c"]))) < 0.5
                  for c in found.values())
-    return Verdict("holds" if ok else "fails", printed="c ~ 1e-3",
+    return Verdict("evidence" if ok else "fails", printed="c ~ 1e-3",
                    computed=f"eps = 30 deg at c = {s(found[1], 6)} (c > 0) and "
                             f"c = {s(found[-1], 6)} (c < 0)",
                    tolerance="same order of magnitude: |log10(c / 1e-3)| < 0.5",
@@ -207,7 +211,7 @@ def skate30(dps: int) -> Verdict:
 def cmax(dps: int) -> Verdict:
     a = mpmath.mpf(SKATE[0])
     ok = 10 ** 0.5 <= a < 10 ** 1.5
-    return Verdict("holds" if ok else "fails", printed="order of 10",
+    return Verdict("evidence" if ok else "fails", printed="order of 10",
                    computed=f"c < a = {SKATE[0]}", tolerance="order of magnitude",
                    details="c ranges over (-b, a) (Sup. Sec. II).")
 
@@ -228,14 +232,14 @@ def eps_ge(dps: int) -> Verdict:
             ok &= bool(good)
             rows.append(f"(a,b,c)=({a},{b},{c}): eps = {s(sol.epsilon.value, 6)} vs sqrt|beta| "
                         f"= {s(bound, 6)}")
-    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
+    return Verdict("evidence" if ok else "fails", computed="; ".join(rows),
                    tolerance="exact comparison of certified values")
 
 
 @claim("fig9.ab", "Sup. Sec. VI, Fig. 9 caption", "a = 12.65 and b = 0.0012: ab < 0.079.")
 def fig9_ab(dps: int) -> Verdict:
     ab = mpmath.mpf(printed.FIG9["a"]) * mpmath.mpf(printed.FIG9["b"])
-    return Verdict("holds" if ab < mpmath.mpf("0.079") else "fails", printed="ab < 0.079",
+    return Verdict("evidence" if ab < mpmath.mpf("0.079") else "fails", printed="ab < 0.079",
                    computed=f"ab = {s(ab, 6)}", tolerance="exact")
 
 

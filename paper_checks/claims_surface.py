@@ -36,8 +36,8 @@ def eq2_eq3(dps: int) -> Verdict:
         worst = min(worst, d)
         rows.append(f"(a,b,c,eps)=({a},{b},{c},{e}): {s(x.value, 12)}, {d} digits")
     symb = sym.check_change_of_variables()
-    ok = worst >= dps and symb.verdict == "holds"
-    return Verdict("holds" if ok else "fails", computed="; ".join(rows), digits=worst,
+    ok = worst >= dps and symb.verdict == "proved"
+    return Verdict("evidence" if ok else "fails", computed="; ".join(rows), digits=worst,
                    tolerance=f"agreement to the requested {dps} digits of two independent "
                              "methods (psi quadrature of Eq. 2; Carlson/Arb for Eq. 3) and the "
                              "sympy change of variables",
@@ -59,7 +59,7 @@ def residue(dps: int) -> Verdict:
             worst = min(worst, d)
         rows.append(f"(a,b)=({a},{b}): {s(mpmath.re(r.value), 15)} vs 1/sqrt(ab), {d} digits")
     ok = str(exact) == "1/(sqrt(a)*sqrt(b))" and worst >= dps
-    return Verdict("holds" if ok else "fails", printed="1/sqrt(ab)",
+    return Verdict("evidence" if ok else "fails", printed="1/sqrt(ab)",
                    computed=f"sympy: {exact}; numeric: " + "; ".join(rows), digits=worst,
                    tolerance=f"{dps} digits of the circle integral (periodic trapezoid)",
                    details="Upper sheet: the branch with sqrt((1-x)(x-alpha)) > 0 at 0.")
@@ -86,7 +86,7 @@ def dx_over_x_period(dps: int) -> Verdict:
     with mpmath.workdps(dps + 10):
         v = r.value / (2j * mpmath.pi)
         d = agree_digits(mpmath.re(v), 1)
-    return Verdict("holds" if d >= dps and abs(mpmath.im(v)) < mpmath.mpf(10) ** -dps else
+    return Verdict("evidence" if d >= dps and abs(mpmath.im(v)) < mpmath.mpf(10) ** -dps else
                    "fails", printed="1", computed=s(v, 15), digits=d,
                    tolerance=f"{dps} digits (tanh-sinh on the circle |x| = 1/2)",
                    details="delta: counter-clockwise circle around beta and 0.")
@@ -107,7 +107,7 @@ def pl_u_loop(dps: int) -> Verdict:
         worst = min(worst, d)
         rows.append(f"c={c}, r={r}: jump = {s(out.jump, 12)}, -period = {s(-per, 12)} "
                     f"({d} digits), |F + k ln u return| = {s(lr, 3)}")
-    return Verdict("holds" if worst >= dps - 2 else "fails",
+    return Verdict("evidence" if worst >= dps - 2 else "fails",
                    computed="; ".join(rows), digits=worst,
                    tolerance=f"{dps - 2} digits between the loop integral (tanh-sinh with sheet "
                              "tracking) and the closed-form period (Carlson 2iS)",
@@ -130,7 +130,7 @@ def delta_tilde_zero(dps: int) -> Verdict:
         rows.append(f"({a},{b},{c}), u={u}: two turns {s(abs(r.value), 3)}, one turn "
                     f"{s(one.value, 10)} (ends on sheet {one.extra['end_sheet']})")
     ok = worst < mpmath.mpf(10) ** (-dps)
-    return Verdict("holds" if ok else "fails", printed="0", computed="; ".join(rows),
+    return Verdict("evidence" if ok else "fails", printed="0", computed="; ".join(rows),
                    tolerance=f"|two-turn integral| < 1e-{dps} x |one-turn integral|",
                    details="One turn ends on the lower sheet (not closed); two turns close.")
 
@@ -153,7 +153,7 @@ def lemma(dps: int) -> Verdict:
                 f"{s(one.closed_form, 12)}; two turns: {s(abs(two.jump), 3)}; "
                 f"one turn at r = 0.0005: {s(small.jump, 6)} (ratio {s(ratio, 4)}, "
                 f"sqrt(1/100) = 0.1)")
-    return Verdict("holds" if ok else "fails", computed=" ".join(rows),
+    return Verdict("evidence" if ok else "fails", computed=" ".join(rows),
                    tolerance=f"{dps - 2} digits against closed forms; one-turn jump shrinking "
                              "like sqrt(r) (ratio < 0.2 for r / 100)",
                    details="k(v) = F(v^2): v once round <=> u twice round, which returns.")
@@ -173,7 +173,7 @@ def period_limit(dps: int) -> Verdict:
         rows.append(f"c={c}: |diff| = {s(diff, 4)}, |diff|/c = {s(rates[-1], 6)}")
     with mpmath.workdps(30):
         ok = abs(rates[-1] / rates[-2] - 1) < mpmath.mpf("1e-3") and rates[-1] < 100
-    return Verdict("holds" if ok else "fails", printed="2 pi i/sqrt(ab)", computed="; ".join(rows),
+    return Verdict("evidence" if ok else "fails", printed="2 pi i/sqrt(ab)", computed="; ".join(rows),
                    tolerance="|period - limit| = O(c): the ratio |diff|/c settles to a constant",
                    details="Closed form 2iS (Carlson/Arb); the approach is linear in c.")
 
@@ -189,7 +189,7 @@ def pl_c_loop(dps: int) -> Verdict:
         rows.append(f"c0={c}: M = {out.matrix}, predicted {out.predicted}, residual "
                     f"{s(out.residual, 3)}, <sigma,delta> = {out.intersection_sigma_delta}"
                     f", max step {s(out.max_step, 3)}")
-    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
+    return Verdict("evidence" if ok else "fails", computed="; ".join(rows),
                    tolerance="integer entries within 1e-10",
                    details="A full turn of c is two half-twists of the merging pair beta, 0: "
                            "T^2(gamma) = gamma - 2 <gamma, delta> delta (Arnold-Gusein-Zade-"

@@ -46,7 +46,7 @@ def m_value(dps: int) -> Verdict:
     with mpmath.workdps(dps + 10):
         m = M("0.5", dps=mpmath.mp.dps).value
         ok = mpmath.nstr(m, 4) == printed.M_HALF
-    return Verdict("holds" if ok else "fails", printed=printed.M_HALF, computed=s(m, dps),
+    return Verdict("evidence" if ok else "fails", printed=printed.M_HALF, computed=s(m, dps),
                    digits=dps, tolerance="the printed 4 significant digits")
 
 
@@ -63,7 +63,7 @@ def existence(dps: int) -> Verdict:
             missing.append(f"(b={b}, ab={ab}, c={c})")
     thr = threshold([(ab, rows[ab]) for ab in AB_LADDER])
     return Verdict(
-        "holds" if thr is not None else "fails",
+        "evidence" if thr is not None else "fails",
         computed=f"solution in (|c/b|, 1/2) for every grid point with ab >= {thr}",
         tolerance="certified root (Arb sign change); uniqueness from F' = -omega < 0",
         details=f"grid: b in {{0.06, 0.5, 0.9}}, ab in {AB_LADDER}, c/c_h in {C_FACTORS}. "
@@ -78,7 +78,7 @@ def existence(dps: int) -> Verdict:
 def lower(dps: int) -> Verdict:
     ladder, ok = _by_ab("theorem1_lower")
     thr = threshold([(ab, ok[ab]) for ab in ladder])
-    return Verdict("holds" if thr is not None else "fails",
+    return Verdict("evidence" if thr is not None else "fails",
                    computed=f"holds on the grid for ab >= {thr}",
                    tolerance="exact comparison of certified values",
                    details="Grid of grids.py (inside the hypothesis).",
@@ -104,7 +104,7 @@ def upper(dps: int) -> Verdict:
         corrected_ok = all(mpmath.exp(-m / 2) < r < mpmath.exp(m / 2) for r in ratios)
     symb = sym.check_theorem1_upper_bound()
     return Verdict(
-        "fails" if thr is None else "holds",
+        "fails" if thr is None else "evidence",
         printed="eps_S < arcsin exp(-pi sqrt(ab) - m/2)",
         computed=f"violated at every grid point (threshold: {thr}); sin(eps_S) e^(pi sqrt(ab)) "
                  f"ranges over [{s(lo, 5)}, {s(hi, 5)}] while e^(-m/2) = {s(mpmath.exp(-m/2), 5)}",
@@ -124,7 +124,7 @@ def prop_bounds(dps: int) -> Verdict:
     ladder, ok_lo = _by_ab("proposition1_lower")
     _, ok_hi = _by_ab("proposition1_upper")
     thr = threshold([(ab, ok_lo[ab] and ok_hi[ab]) for ab in ladder])
-    return Verdict("holds" if thr is not None else "fails",
+    return Verdict("evidence" if thr is not None else "fails",
                    computed=f"both bounds hold on the grid for ab >= {thr}",
                    tolerance="exact comparison of certified values",
                    details="Grid of grids.py.", evidence={"threshold_ab": thr})
@@ -145,7 +145,7 @@ def fixed_point(dps: int) -> Verdict:
             worst_lo, worst_hi = min(worst_lo, h + Mv), min(worst_hi, Mv - h)
             if not -Mv < h < Mv:
                 bad.append((b, ab, c))
-    return Verdict("holds" if not bad else "fails",
+    return Verdict("evidence" if not bad else "fails",
                    computed=f"h(u_S) = ln u_S + 2 pi sqrt(ab) in (-M, M): margins "
                             f"{s(worst_lo, 4)} (lower), {s(worst_hi, 4)} (upper)",
                    tolerance="exact comparison", details=f"violations: {bad[:5]}")
@@ -167,7 +167,7 @@ def hprime(dps: int) -> Verdict:
                     f"{s(lim, 8)})")
         worst = hp if worst is None else max(worst, hp)
     fails = worst is not None and worst > -mpmath.mpf(1) / 2
-    return Verdict("fails" if fails or symb.verdict == "fails" else "holds",
+    return Verdict("fails" if fails or symb.verdict == "fails" else "evidence",
                    printed="h'(u) <= -1/2", computed="; ".join(rows),
                    tolerance="sign of h'(u) + 1/2 at 30 digits",
                    details=f"sympy on the middle inequality: {symb.evidence['outcome']}. The step "
@@ -198,7 +198,7 @@ def uniqueness(dps: int) -> Verdict:
                 d = arb_to_mpf(omega_density_arb(p, u))[0]
                 worst = min(worst, d)
                 count += 1
-    return Verdict("holds" if worst > 0 else "fails",
+    return Verdict("evidence" if worst > 0 else "fails",
                    computed=f"min of the omega density over {count} grid points: {s(worst, 5)} "
                             "> 0",
                    tolerance="positivity", details="F' = -(1-bu)/(b sqrt(P(u))) < 0 on "
@@ -226,7 +226,7 @@ def limit(dps: int) -> Verdict:
             prev = e
             rows.append(f"b={bv}, ab={ab}: eps_S = {s(e, 6)}, sin(eps_S) e^(pi sqrt ab) = "
                         f"{s(scaled, 6)}")
-    return Verdict("holds" if ok else "fails", computed="; ".join(rows[-4:]),
+    return Verdict("evidence" if ok else "fails", computed="; ".join(rows[-4:]),
                    tolerance="strict decrease along the ladder; bounded scaled defect",
                    details="c = 0. " + " | ".join(rows))
 
@@ -243,7 +243,7 @@ def fig8_decrease(dps: int) -> Verdict:
             continue
         vals.append((a, sol.epsilon.value, sol.region))
     dec = all(x[1] > y[1] for x, y in zip(vals, vals[1:]))
-    return Verdict("holds" if dec else "fails",
+    return Verdict("evidence" if dec else "fails",
                    computed=", ".join(f"a={a}: {s(e, 5)} ({r})" for a, e, r in vals)
                    + (f"; no solution at a = {', '.join(none)}" if none else ""),
                    tolerance="strict decrease of certified values",
@@ -258,7 +258,7 @@ def fig8_eps0(dps: int) -> Verdict:
     with mpmath.workdps(dps + 10):
         e0 = mpmath.asin(mpmath.sqrt(mpmath.mpf(printed.FIG8["c"]) / mpmath.mpf(printed.FIG8["b"])))
     ok = mpmath.nstr(e0, 3) == mpmath.nstr(mpmath.mpf(printed.FIG8["eps0"]), 3)
-    return Verdict("holds" if ok else "fails", printed=printed.FIG8["eps0"], computed=s(e0, dps),
+    return Verdict("evidence" if ok else "fails", printed=printed.FIG8["eps0"], computed=s(e0, dps),
                    digits=dps, tolerance="the 3 printed significant digits")
 
 
@@ -286,7 +286,7 @@ def fig8_above(dps: int) -> Verdict:
             crossing = s((lo + hi) / 2, 8)
         else:
             crossing = "not in (120, 1000)"
-    return Verdict("holds" if ok else "fails", printed="eps > eps0 for a <= 120",
+    return Verdict("evidence" if ok else "fails", printed="eps > eps0 for a <= 120",
                    computed=f"eps > eps0 on a in {{5, ..., 120}}: {ok}; eps = eps0 at a = "
                             f"{crossing}",
                    tolerance="sign of the certified u_S - |c/b|",
@@ -351,7 +351,7 @@ def saddles(dps: int) -> Verdict:
     gaps = np.diff(sad)
     v_end = separatrix(float(a), float(b), np.array(sad))
     ok = bool(np.allclose(gaps, np.pi, atol=1e-12) and np.allclose(v_end, 0, atol=1e-12))
-    return Verdict("holds" if ok else "fails", printed="pi",
+    return Verdict("evidence" if ok else "fails", printed="pi",
                    computed=f"saddles at {[round(x, 6) for x in sad]}, gaps {gaps.tolist()}, "
                             f"separatrix dpsi/dphi there {v_end.tolist()}",
                    tolerance="1e-12 (double precision)",
@@ -381,7 +381,7 @@ def symmetry(dps: int) -> Verdict:
                         f"[{v[i]:.5f}, {v[i + 1]:.5f}]")
         else:
             rows.append(f"psi0 = {psi0:.4f}: no exact half-turn for dpsi/dphi(0) in (0, 4]")
-    return Verdict("holds" if ok else "fails", computed="; ".join(rows),
+    return Verdict("evidence" if ok else "fails", computed="; ".join(rows),
                    tolerance="a sign change of |Delta psi| - pi along the initial rate (the twist"
                              " is continuous in it, so an exact half-turn exists in between)",
                    details="Racket (a = 12.54, b = 0.06), vectorised twist map"
@@ -409,7 +409,7 @@ def general_u0(dps: int) -> Verdict:
         rows.append(f"u0 = {u0}: {sum(1 for x in bad if x[0] == u0)} violations")
     worst = max((float(x[2]) for x in bad), default=None)
     thr = threshold([(ab, worst is None or float(ab) > worst) for ab in AB_LADDER])
-    return Verdict("holds" if thr is not None else "fails",
+    return Verdict("evidence" if thr is not None else "fails",
                    computed="; ".join(rows) + f"; all bounds hold for ab >= {thr}",
                    tolerance="exact comparison of certified values",
                    details="Proposition 1's bounds with M(u0) for u0 = 0.1 and 0.9 on the grid of "

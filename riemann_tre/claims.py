@@ -210,12 +210,12 @@ class Report:
     results: list[ClaimResult]
 
     def counts(self) -> dict[str, int]:
-        """Claims per verdict: "holds", "fails", "undecided", "crashed" always (the report's
-        historical keys), "proved" and "evidence" when there are any."""
-        out = {k: 0 for k in ("proved", "holds", "evidence", "fails", "undecided", "crashed")}
+        """Claims per verdict level: "proved", "evidence", "fails", "undecided", "crashed" (the
+        older word "holds" counts as evidence)."""
+        out = {k: 0 for k in ("proved", "evidence", "fails", "undecided", "crashed")}
         for r in self.results:
-            out[r.status] += 1
-        return {k: n for k, n in out.items() if n or k not in ("proved", "evidence")}
+            out[SYNONYMS.get(r.status, r.status)] += 1
+        return out
 
     @property
     def crashed(self) -> bool:

@@ -13,64 +13,64 @@ from riemann_tre.claims import Verdict
 # The verdicts as computed (not as hoped): a failing claim is a statement of the paper that the
 # numbers contradict; its Verdict carries the evidence and the corrected statement.
 PINNED = {
-    "table1.ab": "holds",
+    "table1.ab": "evidence",
     "table1.skateboard_moments": "fails",
     "sup2.racket_parameters": "fails",
-    "sup1.cuboid": "holds",
-    "eq1.euler": "holds",
-    "sup2.c_range": "holds",
-    "captions.wingnut_b": "holds",
-    "eq3.change_of_variables": "holds",
-    "main.residue": "holds",
-    "main.two_branch_antiderivative": "holds",
-    "main.two_branch_identity": "holds",
-    "main.dx_over_x_period": "holds",
-    "main.picard_lefschetz_u_loop": "holds",
-    "main.delta_tilde_zero": "holds",
-    "sup3.lemma": "holds",
-    "main.period_limit": "holds",
-    "ext.picard_lefschetz_c_loop": "holds",
-    "main.m_value": "holds",
-    "thm1.existence_uniqueness": "holds",
-    "thm1.lower_bound": "holds",
+    "sup1.cuboid": "evidence",
+    "eq1.euler": "proved",
+    "sup2.c_range": "evidence",
+    "captions.wingnut_b": "evidence",
+    "eq3.change_of_variables": "evidence",
+    "main.residue": "evidence",
+    "main.two_branch_antiderivative": "proved",
+    "main.two_branch_identity": "proved",
+    "main.dx_over_x_period": "evidence",
+    "main.picard_lefschetz_u_loop": "evidence",
+    "main.delta_tilde_zero": "evidence",
+    "sup3.lemma": "evidence",
+    "main.period_limit": "evidence",
+    "ext.picard_lefschetz_c_loop": "evidence",
+    "main.m_value": "evidence",
+    "thm1.existence_uniqueness": "evidence",
+    "thm1.lower_bound": "evidence",
     "thm1.upper_bound": "fails",
-    "prop1.bounds": "holds",
-    "prop1.fixed_point_inequality": "holds",
+    "prop1.bounds": "evidence",
+    "prop1.fixed_point_inequality": "evidence",
     "prop1.proof_hprime_le_minus_half": "fails",
-    "prop1.uniqueness": "holds",
-    "thm1.limit": "holds",
-    "fig2.saddles_pi_apart": "holds",
-    "sup6.symmetry_not_restrictive": "holds",
-    "thm1.general_u0": "holds",
-    "fig8.decrease": "holds",
-    "fig8.eps0": "holds",
-    "fig8.eps_above_eps0": "holds",
-    "sup3.h2_majorant_integral": "holds",
-    "sup3.h_prime_formula": "holds",
-    "sup3.t_function": "holds",
+    "prop1.uniqueness": "evidence",
+    "thm1.limit": "evidence",
+    "fig2.saddles_pi_apart": "evidence",
+    "sup6.symmetry_not_restrictive": "evidence",
+    "thm1.general_u0": "evidence",
+    "fig8.decrease": "evidence",
+    "fig8.eps0": "evidence",
+    "fig8.eps_above_eps0": "evidence",
+    "sup3.h2_majorant_integral": "proved",
+    "sup3.h_prime_formula": "proved",
+    "sup3.t_function": "proved",
     "sup3.r_equivalence": "fails",
     "sup3.h1_intermediate_bound": "fails",
-    "sup3.h_bound_M": "holds",
-    "sup3.h2_bound": "holds",
-    "sup3.h1_bound": "holds",
-    "sup3.h1_proof_step": "holds",
-    "sup3.h2_majorant": "holds",
-    "sup4.g_closed_form": "holds",
-    "eq7.dzhanibekov_form": "holds",
-    "sup4.h_bound": "holds",
+    "sup3.h_bound_M": "evidence",
+    "sup3.h2_bound": "evidence",
+    "sup3.h1_bound": "evidence",
+    "sup3.h1_proof_step": "evidence",
+    "sup3.h2_majorant": "evidence",
+    "sup4.g_closed_form": "proved",
+    "eq7.dzhanibekov_form": "evidence",
+    "sup4.h_bound": "evidence",
     "sup4.h_definition": "fails",
-    "sup6.dzhanibekov_approximation": "fails",
-    "eq8.monster_integral": "holds",
-    "sup5.two_branch_integral": "holds",
-    "sup5.ab_bound_value": "holds",
-    "sup5.region_below_needs_small_ab": "holds",
+    "sup6.dzhanibekov_approximation": "undecided",
+    "eq8.monster_integral": "evidence",
+    "sup5.two_branch_integral": "proved",
+    "sup5.ab_bound_value": "evidence",
+    "sup5.region_below_needs_small_ab": "evidence",
     "main.monster_no_region_below": "fails",
-    "sup5.eps_approx_below": "holds",
+    "sup5.eps_approx_below": "undecided",
     "sup5.eps_approx_above": "fails",
-    "main.skateboard_30_degrees": "holds",
-    "main.skateboard_c_max": "holds",
-    "main.monster_eps_ge_sqrt_beta": "holds",
-    "fig9.ab": "holds",
+    "main.skateboard_30_degrees": "evidence",
+    "main.skateboard_c_max": "evidence",
+    "main.monster_eps_ge_sqrt_beta": "evidence",
+    "fig9.ab": "evidence",
     "captions.fig10_b": "undecided",
     # certified (riemann_tre.certify): proofs on whole regions, certified counterexamples
     "cert.h_bound_racket": "proved",
@@ -117,10 +117,11 @@ def test_report_json_schema(report):
     keys = {"id", "section", "statement", "verdict", "printed", "computed", "digits", "details"}
     for c in data["claims"]:
         assert keys <= set(c)
-        assert c["verdict"] in ("proved", "holds", "evidence", "fails", "undecided")
+        assert c["verdict"] in ("proved", "evidence", "fails", "undecided")
         assert c["level"] in ("proved", "fails", "evidence", "undecided")
-        if c["verdict"] == "proved":
-            assert c["region"] and c["leaves"] is not None and "certificate" in c
+        if c["verdict"] == "proved":  # certified (leaves, certificate) or exact symbolic
+            assert c["region"] and "leaves" in c and "certificate" in c
+            assert c["leaves"] is not None or c["tolerance"] == "exact (symbolic)"
     md = report.to_markdown()
     assert "# Verification report" in md and "thm1.upper_bound" in md
 
@@ -149,7 +150,7 @@ def test_progress_goes_through_tqdm_on_stderr(capsys, monkeypatch):
 
     reg = Registry()
     for i in range(3):
-        reg.claim(f"x.c{i}", "nowhere", "a claim that holds")(lambda dps: Verdict("holds"))
+        reg.claim(f"x.c{i}", "nowhere", "a claim that holds")(lambda dps: Verdict("evidence"))
     made = []
     real = tqdm.auto.tqdm
 
@@ -160,7 +161,7 @@ def test_progress_goes_through_tqdm_on_stderr(capsys, monkeypatch):
 
     monkeypatch.setattr(tqdm.auto, "tqdm", spy)
     rep = reg.run(15, progress=True)
-    assert [r.status for r in rep.results] == ["holds"] * 3
+    assert [r.status for r in rep.results] == ["evidence"] * 3
     assert made and made[0]["disable"] is False and made[0]["file"] is __import__("sys").stderr
     out = capsys.readouterr()
     assert out.out == "" and "claims:" in out.err and "/3 " in out.err
@@ -183,5 +184,5 @@ def test_importing_the_package_does_not_load_the_claims():
 
 
 def test_verdict_levels_and_synonym():
-    assert Verdict("holds").level == "evidence"
+    assert Verdict("evidence").level == "evidence"
     assert Verdict("proved", region={"a": ["1", "2"]}, leaves=3).level == "proved"

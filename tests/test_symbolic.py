@@ -386,7 +386,7 @@ def test_brief_is_what_a_registered_claim_reports() -> None:
     v = S.check_residues_c0()
     assert len(v.details) > 1500
     r = S.brief(v)
-    assert (r.verdict, r.computed, r.tolerance) == ("holds", "sympy: proven", "exact (symbolic)")
+    assert (r.verdict, r.computed, r.tolerance) == ("proved", "sympy: proven", "exact (symbolic)")
     assert r.details == v.details[:1500] and r.printed is None and r.evidence == {}
 
 

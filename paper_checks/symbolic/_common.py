@@ -20,7 +20,7 @@ from riemann_tre.symbolic.curve import beta, u
 from riemann_tre.symbolic.prover import NOT_PROVEN, PROVEN, UNDECIDED, Step, combine, p, q, s, t
 
 #: The prover's outcome -> the verdict of the claim.
-VERDICT_OF: dict[str, VerdictKind] = {PROVEN: "holds", NOT_PROVEN: "fails", UNDECIDED: "undecided"}
+VERDICT_OF: dict[str, VerdictKind] = {PROVEN: "proved", NOT_PROVEN: "fails", UNDECIDED: "undecided"}
 
 psi, theta, eps = sp.symbols("psi theta epsilon", real=True)
 
@@ -54,6 +54,8 @@ def conclude(name: str, statement: str, steps: Sequence[Step], notes: str = "") 
     return Verdict(VERDICT_OF[proof.outcome], printed=statement,
                    computed=f"sympy: {proof.outcome}", tolerance="exact (symbolic)",
                    details=proof.details,
+                   region=({"domain": "the statement's, symbolically (exact reduction, no "
+                                      "sampling)"} if proof.outcome == PROVEN else None),
                    evidence={"name": name, "outcome": proof.outcome,
                              "expression": proof.expression})
 
@@ -62,4 +64,4 @@ def brief(v: Verdict) -> Verdict:
     """A symbolic verdict as a registered claim reports it: details cut at 1500 characters,
     no statement (the registry's claim carries it) and no expression."""
     return Verdict(v.verdict, computed=v.computed, tolerance=v.tolerance,
-                   details=v.details[:1500])
+                   details=v.details[:1500], region=v.region)
