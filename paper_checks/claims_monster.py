@@ -70,7 +70,8 @@ def two_branch(dps: int) -> Verdict:
 def ab_value(dps: int) -> Verdict:
     v = ab_bound_below(dps=dps).value
     ok = mpmath.nstr(v, 2) == mpmath.nstr(mpmath.mpf(printed.AB_BOUND_MONSTER), 2)
-    return Verdict("evidence" if ok else "fails", printed=printed.AB_BOUND_MONSTER, computed=s(v, dps),
+    return Verdict("evidence" if ok else "fails", printed=printed.AB_BOUND_MONSTER,
+                   computed=s(v, dps),
                    digits=dps, tolerance="two significant digits ('of the order of')")
 
 

@@ -173,7 +173,8 @@ def period_limit(dps: int) -> Verdict:
         rows.append(f"c={c}: |diff| = {s(diff, 4)}, |diff|/c = {s(rates[-1], 6)}")
     with mpmath.workdps(30):
         ok = abs(rates[-1] / rates[-2] - 1) < mpmath.mpf("1e-3") and rates[-1] < 100
-    return Verdict("evidence" if ok else "fails", printed="2 pi i/sqrt(ab)", computed="; ".join(rows),
+    return Verdict("evidence" if ok else "fails", printed="2 pi i/sqrt(ab)",
+                   computed="; ".join(rows),
                    tolerance="|period - limit| = O(c): the ratio |diff|/c settles to a constant",
                    details="Closed form 2iS (Carlson/Arb); the approach is linear in c.")
 
