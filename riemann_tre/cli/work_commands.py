@@ -5,6 +5,9 @@
 from __future__ import annotations
 
 import argparse
+import importlib
+from collections.abc import Callable
+from typing import Any
 
 from riemann_tre.cli.options import LIMITS, bounded_int, number, table
 from riemann_tre.cli.registry import Output, command
@@ -28,65 +31,40 @@ def _float(text: str) -> float:
     return float(number(text))
 
 
-def _args_prove(sp: argparse.ArgumentParser) -> None:
-    from riemann_tre.certify.cli import configure_prove
+def _register(name: str, help: str, layer: str, configure: str,
+              run: Callable[[Any, argparse.Namespace], Output]) -> None:
+    """Register command ``name`` whose argument set-up is ``layer.configure`` (imported when the
+    parser is built) and whose work is ``run(module, ns)``."""
 
-    configure_prove(sp)
-    _validated(sp)
+    def args(sp: argparse.ArgumentParser) -> None:
+        getattr(importlib.import_module(layer), configure)(sp)
+        _validated(sp)
 
+    def go(ns: argparse.Namespace) -> Output:
+        return run(importlib.import_module(layer), ns)
 
-@command("prove", "prove an inequality of the paper over its whole region (Arb branch and "
-         "bound) and write a certificate; exit 0 proved, 1 fails, 4 undecided", args=_args_prove)
-def run_prove(ns: argparse.Namespace) -> Output:
-    from riemann_tre.certify.cli import prove_report
-
-    data, text, code = prove_report(ns.claim_id, ns.region, ns.out, ns.max_leaves, ns.progress)
-    return Output(data, text, exit_code=code)
-
-
-def _args_verify(sp: argparse.ArgumentParser) -> None:
-    from riemann_tre.certify.cli import configure_verify
-
-    configure_verify(sp)
-    _validated(sp)
+    command(name, help, args=args)(go)
 
 
-@command("verify", "re-check a certificate without the search; exit 0 it stands, 3 a leaf "
-         "fails, 2 malformed or not covering", args=_args_verify)
-def run_verify(ns: argparse.Namespace) -> Output:
-    from riemann_tre.certify.cli import verify_report
-
-    data, text, code = verify_report(ns.certificate)
-    return Output(data, text, exit_code=code)
+def _report(data: tuple[dict[str, Any], str, int]) -> Output:
+    return Output(data[0], data[1], exit_code=data[2])
 
 
-def _args_sweep(sp: argparse.ArgumentParser) -> None:
-    from riemann_tre.sweep.cli import configure_sweep
-
-    configure_sweep(sp)
-    _validated(sp)
-
-
-@command("sweep", "a quantity over a grid of parameters, on Dask, into a resumable Zarr store",
-         args=_args_sweep)
-def run_sweep(ns: argparse.Namespace) -> Output:
-    from riemann_tre.sweep.cli import run_sweep_command
-
-    d = run_sweep_command(ns)
+def _summary(d: dict[str, Any]) -> Output:
     return Output(d, table(list(d.items())))
 
 
-def _args_atlas(sp: argparse.ArgumentParser) -> None:
-    from riemann_tre.sweep.cli import configure_atlas
-
-    configure_atlas(sp)
-    _validated(sp)
-
-
-@command("atlas", "compute (or resume) an atlas's sweeps and draw it from the stores",
-         args=_args_atlas)
-def run_atlas(ns: argparse.Namespace) -> Output:
-    from riemann_tre.sweep.cli import run_atlas_command
-
-    d = run_atlas_command(ns)
-    return Output(d, table(list(d.items())))
+_register("prove", "prove an inequality of the paper over its whole region (Arb branch and "
+          "bound) and write a certificate; exit 0 proved, 1 fails, 4 undecided",
+          "riemann_tre.certify.cli", "configure_prove",
+          lambda m, ns: _report(m.prove_report(ns.claim_id, ns.region, ns.out, ns.max_leaves,
+                                               ns.progress)))
+_register("verify", "re-check a certificate without the search; exit 0 it stands, 3 a leaf "
+          "fails, 2 malformed or not covering", "riemann_tre.certify.cli", "configure_verify",
+          lambda m, ns: _report(m.verify_report(ns.certificate)))
+_register("sweep", "a quantity over a grid of parameters, on Dask, into a resumable Zarr store",
+          "riemann_tre.sweep.cli", "configure_sweep",
+          lambda m, ns: _summary(m.run_sweep_command(ns)))
+_register("atlas", "compute (or resume) an atlas's sweeps and draw it from the stores",
+          "riemann_tre.sweep.cli", "configure_atlas",
+          lambda m, ns: _summary(m.run_atlas_command(ns)))
