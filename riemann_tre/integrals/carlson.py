@@ -66,6 +66,7 @@ from riemann_tre.core.numbers import (  # arb_to_mpf, pow10_neg, to_arb: re-expo
 from riemann_tre.core.precision import VALIDATION_DPS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, alpha_beta
+from riemann_tre.integrals import agm as _agm
 
 if TYPE_CHECKING:  # numpy is imported by the double-precision functions only (CLI start-up)
     import numpy as np
@@ -172,6 +173,7 @@ def F_ball(k: CarlsonConstants, u: flint.arb, at_beta: bool = False,
     From a branch point (``u = beta`` or an exact ``u = 0``) the integral is complete and
     :func:`complete_rf_rj` (one AGM iteration) replaces Carlson's duplication. ``one_u``:
     :math:`1 - u` when the caller formed it exactly (``u`` a rounding away from 1)."""
+    exact_one_u = one_u
     one_u = 1 - u if one_u is None else one_u
     qa = (u - k.alpha) / k.one_alpha
     C = (one_u / k.prod).sqrt()
@@ -181,6 +183,11 @@ def F_ball(k: CarlsonConstants, u: flint.arb, at_beta: bool = False,
         got = complete_rf_rj(y, qa, arb(1))
         if got is not None:
             return C * (k.k1 * got[0] + 2 * one_u / 3 * got[1])
+    if not at_beta and exact_one_u is None and flint.ctx.prec >= _agm.CROSSOVER_BITS:
+        # quadratic convergence (the Landen route forms 1 - u itself)
+        ball = _agm.F_ball(k, u)
+        if ball is not None:
+            return ball
     q0, qb = acb(u), acb(0) if at_beta else acb((u - k.beta) / k.one_beta)
     return C * (k.k1 * acb.elliptic_rf(q0, qb, acb(qa)).real
                 + 2 * one_u / 3 * acb.elliptic_rj(q0, qb, acb(qa), _ONE).real)
