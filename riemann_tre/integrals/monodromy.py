@@ -47,6 +47,8 @@ changed by minus the period over :math:`\delta`, on the sheet it started from:
 -7.21745794585 7.21745794585 1
 >>> bool(abs(out.difference) < 1e-20)
 True
+>>> "end sheet" in out._repr_html_()
+True
 """
 
 from __future__ import annotations
@@ -74,6 +76,7 @@ class ULoop:
     ``period``, ``log_return`` are set outside :math:`|\beta|` (``r > |beta|``),
     ``closed_form`` inside it (one or an even number of turns); ``difference`` is the
     Picard-Lefschetz test (0 up to the error) whenever a prediction exists, else ``None``.
+    A notebook shows it as a table (``_repr_html_``).
     """
 
     radius: Any
@@ -102,7 +105,8 @@ class ULoop:
 
 @dataclass(frozen=True)
 class CLoop:
-    r"""The monodromy of :math:`(\Pi_\delta, \Pi_\sigma)` round a c-loop (:func:`c_loop`)."""
+    r"""The monodromy of :math:`(\Pi_\delta, \Pi_\sigma)` round a c-loop (:func:`c_loop`);
+    a notebook shows it as a table (``_repr_html_``)."""
 
     matrix: list[list[int]]
     raw: list[list[Any]]
