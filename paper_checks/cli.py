@@ -54,10 +54,18 @@ def _args_check(sp: argparse.ArgumentParser) -> None:
     sp.add_argument("--strict", action="store_true", help="exit 3 when a claim fails")
     sp.add_argument("--no-progress", action="store_true",
                     help="no progress bar on stderr (it is shown only on a terminal)")
+    sp.add_argument("--certify", metavar="DIR", default=None,
+                    help="also write the certificate of every certified claim (cert.*) to DIR "
+                         "(re-check each with riemann-tre verify DIR/NAME.cert.json)")
+
+
+#: Where the certified claims write their certificates (``check --certify DIR``).
+CERT_DIR = "RIEMANN_TRE_CERT_DIR"
 
 
 def _run_check(ns: argparse.Namespace) -> Output:
     import json
+    import os
     import sys
 
     from paper_checks import REGISTRY
@@ -72,7 +80,20 @@ def _run_check(ns: argparse.Namespace) -> Output:
         raise ParameterError(f"--select {ns.select!r} matches no claim id (e.g. "
                              f"{', '.join(REGISTRY.ids()[:3])})")
     ignoring = [c.id for c in selected if not uses_dps(c.check)]
-    rep = REGISTRY.run(ns.dps, ns.select, progress=not ns.no_progress and sys.stderr.isatty())
+    if ns.certify:
+        writable_dir(ns.certify)
+    old = os.environ.get(CERT_DIR)
+    if ns.certify:
+        os.environ[CERT_DIR] = ns.certify  # read by paper_checks.claims_certified
+    try:
+        rep = REGISTRY.run(ns.dps, ns.select,
+                           progress=not ns.no_progress and sys.stderr.isatty())
+    finally:
+        if ns.certify:
+            if old is None:
+                del os.environ[CERT_DIR]
+            else:
+                os.environ[CERT_DIR] = old
     if ns.out:
         for path in rep.write(ns.out):
             print(f"wrote {path}", file=sys.stderr)
@@ -80,7 +101,11 @@ def _run_check(ns: argparse.Namespace) -> Output:
     data["dps_ignored_by"] = ignoring
     header = (f"--dps {ns.dps} is passed to each claim; {len(ignoring)} of {len(selected)} "
               "are exact or at fixed precision and ignore it: "
-              f"{', '.join(ignoring) if ignoring else '(none)'}")
+              f"{', '.join(ignoring) if ignoring else '(none)'}\n"
+              "The certified claims (cert.*) run their Arb branch and bound in this report: "
+              "'proved' and 'fails' there are certified over the stated region"
+              + (f"; certificates in {ns.certify}" if ns.certify else
+                 " (--certify DIR writes the certificates)") + ".")
     if ns.format == "json" or ns.json:
         text = json.dumps(data, indent=2)
     elif ns.format == "md":

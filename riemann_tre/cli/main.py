@@ -117,10 +117,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         where = f"cannot write {exc.filename}: " if exc.filename else ""
         print(f"riemann-tre {name}: {where}{exc.strerror or _one_line(exc)}", file=sys.stderr)
         return 2
-    if out.preformatted:
-        print(out.text)
-    else:
-        print(json.dumps(out.data, indent=2) if ns.json else out.text)
+    text = out.text if out.preformatted or not ns.json else json.dumps(out.data, indent=2)
+    try:
+        print(text)
+        sys.stdout.flush()
+    except BrokenPipeError:  # the reader went away (riemann-tre check | head): not an error
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no second failure
     return out.exit_code
 
 
