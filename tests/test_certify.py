@@ -20,7 +20,7 @@ import flint
 import mpmath
 import pytest
 
-from riemann_tre import Parameters
+from riemann_tre import ParameterError, Parameters
 from riemann_tre.certify import boxes as bx
 from riemann_tre.certify import checker
 from riemann_tre.certify.bnb import newton_u_s, prove
@@ -397,3 +397,17 @@ def test_u0_one_hundredth_fails_for_the_racket_and_large_u0_is_vacuous():
     # u0 = 9/10: exp(-2 pi sqrt(ab) + M(u0)) > 1, the corrected upper bound holds trivially
     p = prove(build("thm1_upper_corrected", {"u0": "9/10"}))
     assert p.status == "proved"
+
+
+def test_surface_prove_delegates_to_the_certified_layer():
+    # The front door gives the same certificates as the layer: |h| <= M(1/2) holds at the
+    # racket (proved above with its provenance), Theorem 1's printed upper bound is false.
+    from riemann_tre import Surface
+
+    s = Surface("12.54", "0.06", "-1/1000000")
+    cert = s.prove("h_bound", u=("beta", "1/2"))
+    assert cert.verdict == "proved" and cert.verify() == 0
+    assert cert.data["region"]["c"] == ["-1/1000000", "-1/1000000"]
+    assert s.prove("thm1_upper").verdict == "fails"
+    with pytest.raises(ParameterError):
+        s.prove("h_bound", u=("0", "1/2"))

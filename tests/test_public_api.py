@@ -59,6 +59,9 @@ SIGNATURES = {
     "Surface.h2": "(self, u: 'Any', *, dps: 'int | None' = None) -> 'Result'",
     "Surface.scan_h": "(self, u0: 'Any' = '0.5', *, grid: 'int' = 33, dps: 'int | None' = None)"
                       " -> 'BoundScan'",
+    "Surface.prove": "(self, claim: 'str', *, u: 'tuple[Any, Any] | None' = None, "
+                     "whole_c_range: 'bool' = False, max_leaves: 'int' = 20000, **region: 'Any')"
+                     " -> 'Certificate'",
     "Surface.picture": "(self, u: 'Any' = None, dpi: 'int' = 80) -> 'Picture'",
     "Surface.plot_png": "(self, u: 'Any' = None, dpi: 'int' = 80) -> 'bytes'",
     "Surface.plot_sheets": "(self, n: 'int' = 61) -> 'Any'",

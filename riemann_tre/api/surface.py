@@ -59,6 +59,7 @@ from riemann_tre.mechanics.body import exact
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
+    from riemann_tre.certify.certificate import Certificate
     from riemann_tre.geometry.paths import Path, Piece
     from riemann_tre.hfunction.scan import BoundScan
     from riemann_tre.integrals.monodromy import CLoop, ULoop
@@ -429,6 +430,27 @@ class Surface:
         from riemann_tre.hfunction.scan import scan_bounds
 
         return scan_bounds(self.params, u0, grid=grid, dps=dps)
+
+    def prove(self, claim: str, *, u: tuple[Any, Any] | None = None,
+              whole_c_range: bool = False, max_leaves: int = 20000,
+              **region: Any) -> Certificate:
+        r"""Prove an inequality of the paper for this body by Arb branch and bound
+        (:func:`riemann_tre.certify.api.prove_claim`) and return its
+        :class:`~riemann_tre.certify.certificate.Certificate` (``.verdict``, ``.verify()``).
+
+        ``"h_bound"`` is proved at this surface's ``c`` (or, with ``whole_c_range=True``, on the
+        whole range :math:`|c| \le b e^{-2\pi\sqrt{ab} - M(u_0)}` of Theorem 1); the other
+        claims are stated on Theorem 1's range and take this surface's ``(a, b)``.
+        ``u = ("beta", u0)`` sets :math:`u_0`.
+
+        >>> cert = Surface("12.54", "0.06", "-1/1000000").prove("h_bound", u=("beta", "1/2"))
+        >>> cert.verdict, cert.verify()
+        ('proved', 0)
+        """
+        from riemann_tre.certify.api import prove_claim
+
+        c: Any = "theorem1" if whole_c_range or claim != "h_bound" else self.c
+        return prove_claim(claim, self.a, self.b, c, u=u, max_leaves=max_leaves, **region)
 
     def twist(self, *, dps: int | None = None, u0: Any = "0.5") -> Twist:
         r"""The tennis racket effect: :math:`\epsilon_S` with :math:`\Delta\phi(\epsilon_S) =

@@ -14,6 +14,7 @@ from typing import Any
 from riemann_tre.certify.bnb import prove
 from riemann_tre.certify.certificate import Certificate
 from riemann_tre.certify.inequalities import build
+from riemann_tre.core.errors import ParameterError
 
 __all__ = ["prove_claim"]
 
@@ -44,10 +45,10 @@ def prove_claim(claim_id: str, a: Any, b: Any, c: Any = "theorem1", *,
     if u is not None:
         lo, hi = u
         if not (isinstance(lo, str) and lo.lower() in ("beta", "|beta|")):
-            raise ValueError("the lower end of u must be 'beta' (|c/b|)")
+            raise ParameterError("the lower end of u must be 'beta' (|c/b|)")
         reg["u0"] = hi
     if not (isinstance(c, str) and c == "theorem1"):
         if claim_id not in _TAKES_C:
-            raise ValueError(f"{claim_id} is stated on Theorem 1's c range; use c='theorem1'")
+            raise ParameterError(f"{claim_id} is stated on Theorem 1's c range; use c='theorem1'")
         reg["c"] = c
     return prove(build(claim_id, reg), max_leaves=max_leaves).certificate()
