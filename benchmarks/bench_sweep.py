@@ -10,7 +10,8 @@ A grid of ``--points`` eps_S points (default 10^4) at ``--dps`` digits (default 
   (started before the clock, as a running cluster would be).
 
 It prints points per second, each as a ratio to ``serial``, and the engine's per-point overhead
-``(t_1worker - t_raw) / t_raw``. Targets (issue 12): 2 workers >= 1.7x serial on 2 cores; the
+``(t_1worker - t_raw) / t_raw``; then a proof campaign (:mod:`riemann_tre.sweep.campaign`)
+in leaves per second, serial against 1 and 2 workers. Targets (issue 12): 2 workers >= 1.7x serial on 2 cores; the
 overhead under 10 %. Run from a checkout with the project installed (``pip install -e .``)::
 
     python benchmarks/bench_sweep.py [--points 10000] [--dps 50]
@@ -67,6 +68,29 @@ def main(argv: list[str] | None = None) -> None:
         print(f"{name:16s} {sec:9.2f} {n / sec:10.0f} {t_serial / sec:9.2f}x")
     t_one = dict(rows)["1 worker"]
     print(f"engine overhead per point (1 worker vs raw): {(t_one - t_raw) / t_raw:+.1%}")
+
+    # A proof campaign: |h| <= M(1/2) over a box of bodies (a, b), leaves per second.
+    from riemann_tre.certify.bnb import prove
+    from riemann_tre.certify.inequalities import build
+    from riemann_tre.sweep.campaign import prove_campaign
+
+    region = {"a": "5:50", "b": "0.05:0.1"}
+    t = time.perf_counter()
+    ref = prove(build("h_bound", region))
+    t_ser = time.perf_counter() - t
+    crow = [("serial (certify.bnb)", t_ser, ref.n_leaves)]
+    for w in (1, 2):
+        with distributed.LocalCluster(n_workers=w, threads_per_worker=1, processes=True,
+                                      dashboard_address=":0") as lc, distributed.Client(lc) as c:
+            c.run(lambda: __import__("riemann_tre.certify.inequalities"))
+            t = time.perf_counter()
+            pr = prove_campaign("h_bound", region, client=c)
+            crow.append((f"{w} worker{'s' if w > 1 else ''}", time.perf_counter() - t,
+                         pr.n_leaves))
+    print(f"\nproof campaign h_bound on {region}")
+    print(f"{'engine':22s} {'seconds':>8s} {'leaves':>7s} {'leaves/s':>9s} {'vs serial':>10s}")
+    for name, sec, n in crow:
+        print(f"{name:22s} {sec:8.2f} {n:7d} {n / sec:9.0f} {t_ser / sec:9.2f}x")
 
 
 if __name__ == "__main__":

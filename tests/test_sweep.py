@@ -184,3 +184,26 @@ def test_twist_atlas_small(tmp_path):
     a = np.array([0.5, 3.0, 100.0])
     b = real_body_b_max(a)
     np.testing.assert_allclose(1 / (1 - b), 1 + 1 / (1 + a), rtol=1e-14)
+
+
+def test_proof_campaign_on_two_workers_gives_a_certificate_that_stands(cluster):
+    # The distributed branch and bound against the serial one (certify.bnb.prove): the same
+    # verdict and the same tiling, and the same checker accepts its certificate.
+    from riemann_tre.certify.bnb import prove
+    from riemann_tre.certify.checker import check
+    from riemann_tre.certify.inequalities import build
+    from riemann_tre.sweep.campaign import prove_campaign
+
+    region = {"a": "1:100"}
+    serial = prove(build("h_bound", region))
+    dist = prove_campaign("h_bound", region, client=cluster, batch=4)
+    assert (dist.status, serial.status) == ("proved", "proved")
+
+    def boxes(p):
+        return sorted((lf.chart, sorted(lf.box.items())) for lf in p.leaves)
+
+    assert boxes(dist) == boxes(serial)
+    assert check(dist.certificate().data).code == 0
+    # a false statement: a certified counterexample, found on the workers too
+    fails = prove_campaign("thm1_upper", client=cluster)
+    assert fails.status == "fails" and fails.certificate().verify() == 0

@@ -73,7 +73,7 @@ class Proof:
         return Certificate.from_proof(self)
 
 
-def _midpoint(box: BoxT) -> dict[str, Interval]:
+def midpoint(box: BoxT) -> dict[str, Interval]:
     return {k: ((lo + hi) / 2,) * 2 for k, (lo, hi) in box.items()}
 
 
@@ -85,7 +85,7 @@ def _halves(box: BoxT, k: str) -> tuple[dict[str, Interval], dict[str, Interval]
     return left, right
 
 
-def _split(ineq: Inequality, name: str, box: BoxT, domain: BoxT
+def split_box(ineq: Inequality, name: str, box: BoxT, domain: BoxT
            ) -> tuple[dict[str, Interval], dict[str, Interval]]:
     """Bisect ``box``. With one splittable coordinate, at its midpoint; with several, along
     the coordinate whose halves have the smallest worse upper bound of q (ties: the widest
@@ -152,7 +152,7 @@ def prove(ineq: Inequality, *, max_leaves: int = 20000,
             if ub < 0:
                 leaves.append(Leaf(name, box, ub, "proved"))
             else:
-                pt = _midpoint(box)
+                pt = midpoint(box)
                 val = ineq.at_point(name, pt)
                 n_eval += 1
                 if val > 0:
@@ -166,7 +166,8 @@ def prove(ineq: Inequality, *, max_leaves: int = 20000,
                     break
                 n_split = sum(1 for lo, hi in box.values() if hi > lo)
                 n_eval += 2 * n_split if n_split > 1 else 0
-                queue.extend((name, b) for b in _split(ineq, name, box, ineq.chart(name).domain))
+                queue.extend((name, b) for b in split_box(ineq, name, box,
+                                                           ineq.chart(name).domain))
             if progress is not None:
                 progress(len(leaves), len(queue))
         if status == "undecided":
