@@ -9,10 +9,11 @@ A grid of ``--points`` eps_S points (default 10^4) at ``--dps`` digits (default 
 * ``1 worker`` and ``2 workers``: a ``LocalCluster`` of single-threaded worker processes
   (started before the clock, as a running cluster would be).
 
-It prints points per second, each as a ratio to ``serial``, and the engine's per-point overhead
-``(t_1worker - t_raw) / t_raw``; then a proof
-campaign (:mod:`riemann_tre.sweep.campaign`) in leaves per second, serial against 1 and 2 workers. Targets (issue 12): 2 workers >= 1.7x serial on 2 cores; the
-overhead under 10 %. Run from a checkout with the project installed (``pip install -e .``)::
+It prints points per second, each as a ratio to ``serial``, and the engine's per-point
+overhead ``(t_1worker - t_raw) / t_raw``; then a proof campaign
+(:mod:`riemann_tre.sweep.campaign`) in leaves per second, serial against 1 and 2 workers.
+Targets (issue 12): 2 workers >= 1.7x serial on 2 cores; the overhead under 10 %. Run from a
+checkout with the project installed (``pip install -e .``)::
 
     python benchmarks/bench_sweep.py [--points 10000] [--dps 50]
 """
