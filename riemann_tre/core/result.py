@@ -40,7 +40,10 @@ class Result:
 
     @property
     def digits(self) -> int:
-        """Correct significant digits implied by ``error`` (capped at ``dps``)."""
+        """Correct significant digits implied by ``error`` (capped at ``dps``; all ``dps`` of
+        them for an exact result, ``error == 0``)."""
+        if mpmath.mpmathify(self.error) == 0:
+            return self.dps
         return min(self.dps, digits_from_error(self.value, self.error))
 
     def __float__(self) -> float:
@@ -52,9 +55,10 @@ class Result:
         return complex(self.value)
 
     def to_json(self) -> dict[str, Any]:
-        """JSON-ready dict: decimal strings with ``dps`` digits; complex as ``{"re", "im"}``."""
+        """JSON-ready dict: the value as decimal strings with the digits the error supports
+        (:func:`supported_string`; at most ``dps``), complex as ``{"re", "im"}``."""
         return {
-            "value": json_number(self.value, self.dps),
+            "value": supported_json(self.value, self.error, self.dps),
             "error": decimal_string(self.error, 3),
             "dps": self.dps,
             "method": self.method,
@@ -62,13 +66,20 @@ class Result:
         }
 
     def __str__(self) -> str:
-        """The value at its correct :attr:`digits` (at least one), the error, the method.
+        """The value with the digits its error supports (at most ``dps``; a part no larger
+        than the error prints as ``0``), the error, the method.
 
         >>> print(Result(mpmath.mpf(2) / 3, mpmath.mpf("2e-9"), 30, "example"))
         0.66666667 (+/- 2.0e-9, example)
+        >>> print(Result(mpmath.mpf(1) / 8, mpmath.mpf(0), 40, "exact"))
+        0.1250000000000000000000000000000000000000 (+/- 0.0, exact)
+        >>> print(Result(mpmath.mpc("0.5", "3e-40"), mpmath.mpf("1e-35"), 30, "example"))
+        (0.500000000000000000000000000000 + 0j) (+/- 1.0e-35, example)
+        >>> print(Result(mpmath.mpf("2.18e-25"), mpmath.mpf("4e-31"), 30, "tiny"))
+        2.1800e-25 (+/- 4.0e-31, tiny)
         """
-        v, e = mpmath.nstr(self.value, max(1, self.digits)), mpmath.nstr(self.error, 3)
-        return f"{v} (+/- {e}, {self.method})"
+        v = supported_string(self.value, self.error, self.dps)
+        return f"{v} (+/- {mpmath.nstr(self.error, 3)}, {self.method})"
 
     def _repr_latex_(self) -> str:
         r"""LaTeX for Jupyter: the value at its :attr:`digits`, exponents as
@@ -100,6 +111,39 @@ def latex_number(x: Any, n: int) -> str:
         return s
     mant, exp = s.split("e")
     return f"{mant} \\times 10^{{{int(exp)}}}"
+
+
+def _part_string(x: Any, err: Any, dps: int) -> str:
+    """One real part with the digits ``err`` supports (``"0"`` when ``|x| <= err``)."""
+    if x == 0 or (err > 0 and abs(x) <= err):
+        return "0"
+    n = dps if err == 0 else max(1, min(dps, digits_from_error(x, err)))
+    return decimal_string(x, n)
+
+
+def supported_string(x: Any, err: Any, dps: int) -> str:
+    """``x`` with the significant digits the absolute error ``err`` supports, at most ``dps``
+    (exponent rule of :func:`~riemann_tre.core.precision.decimal_string`); complex as
+    ``(re + imj)``.
+
+    >>> supported_string(mpmath.mpf("0.123456789"), mpmath.mpf("1e-5"), 30)
+    '0.1235'
+    >>> supported_string(mpmath.mpf("3e-40"), mpmath.mpf("1e-35"), 30)
+    '0'
+    """
+    x, err = mpmath.mpmathify(x), abs(mpmath.mpmathify(err))
+    if isinstance(x, mpmath.mpc):
+        re_, im = _part_string(x.real, err, dps), _part_string(abs(x.imag), err, dps)
+        return f"({re_} {'-' if x.imag < 0 and im != '0' else '+'} {im}j)"
+    return _part_string(x, err, dps)
+
+
+def supported_json(x: Any, err: Any, dps: int) -> Any:
+    """:func:`supported_string` for JSON: a complex as ``{"re": ..., "im": ...}``."""
+    x, err = mpmath.mpmathify(x), abs(mpmath.mpmathify(err))
+    if isinstance(x, mpmath.mpc):
+        return {"re": _part_string(x.real, err, dps), "im": _part_string(x.imag, err, dps)}
+    return _part_string(x, err, dps)
 
 
 def json_number(x: Any, dps: int) -> Any:

@@ -15,21 +15,72 @@ from __future__ import annotations
 import math
 from typing import Any
 
+import flint
 import mpmath
 
 from riemann_tre.core.errors import DomainError, PrecisionError
-from riemann_tre.core.numbers import exact_float, to_mpf
-from riemann_tre.core.precision import VALIDATION_DPS, resolve_dps, working_dps
+from riemann_tre.core.numbers import (
+    arb_to_mpf,
+    ball_result,
+    exact_float,
+    to_arb,
+    to_mpf,
+)
+from riemann_tre.core.precision import VALIDATION_DPS, resolve_dps, working_dps, working_prec
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
-from riemann_tre.integrals.carlson import F, check_u, domain_info, regime
+from riemann_tre.integrals.carlson import (
+    F_ball,
+    carlson_constants,
+    check_u,
+    domain_info,
+    exact_fraction,
+    regime,
+)
 
 
 def _u_of_eps(p: Parameters, eps: Any) -> Any:
+    """``sin^2 eps`` at the current mpmath precision (for the domain check; ``eps`` is
+    already known to be at most pi/2)."""
     e = to_mpf(eps, "eps")
-    if not 0 <= e <= mpmath.pi / 2:
+    if e < 0:
         raise DomainError(f"eps = {eps} is outside [0, pi/2]")
-    return mpmath.sin(e) ** 2
+    return mpmath.sin(min(e, mpmath.pi / 2)) ** 2
+
+
+def eps_ball(eps: Any) -> flint.arb:
+    """An Arb ball that contains the exact ``eps`` (a decimal string, ``Fraction`` or ``int``
+    exactly; a float or mpmath number from its binary value)."""
+    fe = exact_fraction(eps)
+    return to_arb(eps if fe is None else fe)
+
+
+#: Binary precisions at which ``eps <= pi/2`` is decided (an exact input differs from the
+#: irrational pi/2; a decimal of n digits by about 10^-n or more).
+_UPPER_PRECS = (128, 512, 2048, 8192, 32768)
+
+
+def check_eps_upper(eps: Any) -> None:
+    r"""Raise :class:`DomainError` unless :math:`0 \le \epsilon \le \pi/2`, decided in Arb
+    from the exact input (so that ``pi/2 + 5e-65`` is refused at any ``dps``).
+
+    >>> above = "1.57079632679489661923132169163975144209858469968755291048747229616"
+    >>> check_eps_upper(above)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    riemann_tre.core.errors.DomainError: eps = 1.5707963...229616 is above pi/2
+    """
+    with working_dps(VALIDATION_DPS, guard=0):
+        if to_mpf(eps, "eps") < 0:
+            raise DomainError(f"eps = {eps} is outside [0, pi/2]")
+    for bits in _UPPER_PRECS:
+        with working_prec(bits):
+            gap = flint.arb.pi() / 2 - eps_ball(eps)
+            if gap > 0:
+                return
+            if gap < 0:
+                raise DomainError(f"eps = {eps} is above pi/2")
+    raise DomainError(f"eps = {eps} cannot be separated from pi/2 at {bits} bits")
 
 
 def _eps_clearly_inside(p: Parameters, eps: Any) -> bool:
@@ -43,9 +94,11 @@ def _eps_clearly_inside(p: Parameters, eps: Any) -> bool:
 
 
 def check_eps(p: Parameters, eps: Any) -> None:
-    """Raise unless ``sin^2 eps`` lies in the real domain of ``F`` (oscillating: ``>= |beta|``)."""
+    """Raise unless ``sin^2 eps`` lies in the real domain of ``F`` (oscillating: ``>= |beta|``)
+    and ``eps <= pi/2`` (decided exactly: :func:`check_eps_upper`)."""
     if _eps_clearly_inside(p, eps):
         return
+    check_eps_upper(eps)
     with working_dps(VALIDATION_DPS, guard=0):
         u = _u_of_eps(p, eps)
         try:
@@ -59,8 +112,22 @@ def check_eps(p: Parameters, eps: Any) -> None:
             ) from None
 
 
+def delta_phi_ball(p: Parameters, eps: Any) -> flint.arb:
+    r""":math:`F(\sin^2\epsilon)` as a ball at the current precision, with :math:`\epsilon`
+    carried as a ball: :math:`u = \sin^2\epsilon` and :math:`1 - u = \cos^2\epsilon` are
+    Arb functions of the ball, so the rounding of the input is inside the result and
+    :math:`1 - u` keeps its relative precision next to :math:`\epsilon = \pi/2`."""
+    e = eps_ball(eps)
+    s, c = e.sin(), e.cos()
+    return F_ball(carlson_constants(p), s * s, False, c * c)
+
+
 def delta_phi(p: Parameters, eps: Any, *, dps: int | None = None) -> Result:
     r""":math:`\Delta\phi_{a,b,c}(\epsilon) = F(\sin^2\epsilon)` (Eq. 3), rigorous (Arb).
+
+    The input ``eps`` is enclosed exactly and carried as a ball (:func:`delta_phi_ball`), so
+    the returned error bounds the whole error, the rounding of ``sin^2 eps`` included; a ball
+    that is not tight enough is recomputed at a higher precision.
 
     Examples
     --------
@@ -68,14 +135,33 @@ def delta_phi(p: Parameters, eps: Any, *, dps: int | None = None) -> Result:
     >>> r = delta_phi(Parameters("12.54", "0.06", "0.001"), "0.01", dps=20)
     >>> print(mpmath.nstr(r.value, 20))
     7.5748676082294575215
+
+    Next to :math:`\pi/2` the value is tiny and still gets its digits (Issue 11):
+
+    >>> e = "1.5707963267948966192313215916397514420985846996875529104874722961539"
+    >>> print(delta_phi(Parameters("12.54", "0.06", "-0.001"), e, dps=20))
+    2.1804522020028925290e-25 (+/- 3.4e-61, carlson-arb)
     """
     dps = resolve_dps(dps)
     check_eps(p, eps)
+    ball = None
+    for extra in (0, dps + 10, 3 * dps + 30):
+        with working_dps(dps + extra):
+            ball = delta_phi_ball(p, eps)
+            # aim at dps significant digits (a tiny value next to pi/2 would otherwise get
+            # only the absolute tolerance); settle for the absolute one at the last rung
+            if ball.is_finite() and ball.rad() <= abs(ball.mid()) * flint.arb(10) ** -dps:
+                break
+    assert ball is not None
     with working_dps(dps):
-        u = _u_of_eps(p, eps)
-    # F recomputes at its own working precision; pass u with the guard digits it was made with.
-    r = F(p, u, dps=dps)
-    return Result(r.value, r.error, dps, r.method, False, {"u": u})
+        r = ball_result(ball, dps, "carlson-arb")
+        u = arb_to_mpf(ball_u(eps))[0]
+    return Result(r.value, r.error, dps, r.method, True, {"u": u})
+
+
+def ball_u(eps: Any) -> flint.arb:
+    r""":math:`u = \sin^2\epsilon` as a ball (at the current precision)."""
+    return eps_ball(eps).sin() ** 2
 
 
 def delta_phi_eq2(p: Parameters, eps: Any, *, dps: int | None = None) -> Result:

@@ -46,7 +46,10 @@ arithmetic-geometric mean for both :math:`R_F` and :math:`R_J` (:func:`complete_
 
 from __future__ import annotations
 
+import math
+import re
 from collections.abc import Callable
+from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
 import flint
@@ -152,20 +155,75 @@ def F_arb(p: Parameters, u: Any) -> flint.arb:
     ``u`` may be :data:`BETA` for the complete integral from the branch point :math:`\beta`.
     """
     k = carlson_constants(p)
-    at_beta = isinstance(u, str) and u == BETA
-    u = k.beta if at_beta else to_arb(u)
-    return F_ball(k, u, at_beta)
+    at_beta = (isinstance(u, str) and u == BETA) or _exactly_beta(p, u)
+    if at_beta:
+        return F_ball(k, k.beta, True)
+    ub, one_u = u_balls(u)
+    return F_ball(k, ub, False, one_u)
+
+
+#: Decimal exponents beyond which an input is not converted to an exact ``Fraction`` (the
+#: integer ``10**e`` would take long to build); such inputs are far from 1 and from beta.
+_EXACT_EXPONENT_MAX = 4000
+
+
+def exact_fraction(x: Any) -> Fraction | None:
+    """``x`` as an exact ``Fraction`` when it is an int, a ``Fraction``, a float or a plain
+    decimal string of moderate exponent; ``None`` otherwise (mpmath numbers, ``"pi"``, ...)."""
+    if isinstance(x, bool):
+        return None
+    if isinstance(x, int | Fraction | float):
+        return Fraction(x) if not isinstance(x, float) or math.isfinite(x) else None
+    if isinstance(x, str):
+        m = _DECIMAL_EXP.fullmatch(x.strip())
+        if m is None or abs(int(m.group(2) or 0)) > _EXACT_EXPONENT_MAX:
+            return None
+        return Fraction(x.strip())
+    return None
+
+
+_DECIMAL_EXP = re.compile(r"([+-]?(?:\d+\.?\d*|\.\d+))(?:[eE]([+-]?\d+))?")
+
+
+def u_balls(u: Any) -> tuple[flint.arb, flint.arb]:
+    r"""``(u, 1 - u)`` as Arb balls at the current precision, ``1 - u`` formed exactly
+    (from a ``Fraction``) when ``u`` is exact: a decimal ``u = 0.99...9`` with more nines than
+    the working digits is a ball that contains 1, and ``1 - u`` formed from it would contain
+    negative numbers (the square root of :eq:`F-carlson` is then not finite)."""
+    ub = to_arb(u)
+    one_u = 1 - ub
+    if isinstance(u, flint.arb) or one_u.rel_accuracy_bits() >= flint.ctx.prec - 8:
+        return ub, one_u  # no cancellation (or nothing more is known than the ball)
+    fu = exact_fraction(u)
+    return (ub, one_u) if fu is None else (ub, to_arb(1 - fu))
+
+
+def _exactly_beta(p: Parameters, u: Any) -> bool:
+    r"""Whether an exact ``u`` (``Fraction``, int, decimal string) equals
+    :math:`\beta = -c/b` exactly, for exact ``b, c`` (the oscillating lower end)."""
+    if not isinstance(u, Fraction | str | int) or regime(p) != "oscillating":
+        return False
+    fu = exact_fraction(u)
+    if fu is None or fu <= 0:
+        return False
+    fb, fc = exact_fraction(p.b_in), exact_fraction(p.c_in)
+    return fb is not None and fc is not None and fu == -fc / fb
 
 
 _ONE = acb(1)
 
 
-def F_ball(k: CarlsonConstants, u: flint.arb, at_beta: bool = False) -> flint.arb:
-    """Eq. :eq:`F-carlson` at the ball ``u`` (``at_beta``: ``u`` is beta, ``q_beta = 0``).
+def F_ball(k: CarlsonConstants, u: flint.arb, at_beta: bool = False,
+           one_u: flint.arb | None = None) -> flint.arb:
+    r"""Eq. :eq:`F-carlson` at the ball ``u`` (``at_beta``: ``u`` is beta, ``q_beta = 0``).
 
+    ``one_u``, when given, is a ball of ``1 - u`` formed without cancellation (for instance
+    :math:`\cos^2\epsilon` for :math:`u = \sin^2\epsilon`); it must contain the same
+    numbers as ``1 - u``.
     From a branch point (``u = beta`` or an exact ``u = 0``) the integral is complete and
     :func:`complete_rf_rj` (one AGM iteration) replaces Carlson's duplication."""
-    one_u = 1 - u
+    if one_u is None:
+        one_u = 1 - u
     qa = (u - k.alpha) / k.one_alpha
     C = (one_u / k.prod).sqrt()
     if at_beta or u.is_zero():
