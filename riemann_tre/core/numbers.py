@@ -38,6 +38,7 @@ import mpmath
 from mpmath.libmp import from_man_exp
 
 from riemann_tre.core.errors import ParameterError, PrecisionError
+from riemann_tre.core.precision import working_prec
 from riemann_tre.core.result import Result
 
 arb = flint.arb
@@ -197,7 +198,12 @@ def ball_result(ball: flint.arb, dps: int, method: str,
     """
     if not ball.is_finite():
         raise PrecisionError(f"{method}: the Arb enclosure is not finite")
-    mid, rad = arb_to_mpf(ball)
+    # The midpoint is kept with 32 guard bits beyond mpmath's precision, and the radius
+    # covers its rounding (half an ulp <= |mid| 2^-bits) and its own rounding.
+    bits = mpmath.mp.prec + 32
+    with working_prec(bits):
+        mid, rad = arb_to_mpf(ball)
+        rad += mpmath.ldexp(abs(mid), -bits) + mpmath.ldexp(rad, 1 - bits)
     if rad > pow10_neg(dps) * max(1, abs(mid)):
         raise PrecisionError(
             f"{method}: Arb radius {mpmath.nstr(rad, 3)} exceeds the tolerance for {dps} digits"
