@@ -22,9 +22,16 @@ from typing import Any
 import mpmath
 
 from riemann_tre.core.errors import PrecisionError
-from riemann_tre.core.precision import resolve_dps, working_dps
+from riemann_tre.core.numbers import pow10_neg
+from riemann_tre.core.precision import GUARD_DIGITS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
-from riemann_tre.geometry.curve import UPPER, finite_branch_points, omega_numerator, principal_y
+from riemann_tre.geometry.curve import (
+    BRANCH_KINDS,
+    UPPER,
+    finite_branch_points,
+    omega_numerator,
+    principal_y,
+)
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.geometry.paths import Arc, Path, Piece
 from riemann_tre.geometry.sheets import SheetedPiece, sheet_pieces
@@ -99,6 +106,9 @@ def _integrate_piece(
             val /= sp.sheet * principal_y(p, x, beta, near)
         return val
 
+    for kind, x_e in ((e0, x_start), (e1, x_end)):
+        if kind is not None:
+            _check_snap(p, kind, x_e, beta)
     # Several knots per turn for arcs: tanh-sinh likes intervals of modest curvature.
     knots = [mpmath.mpf(0), mpmath.mpf(1)]
     if isinstance(piece, Arc):
@@ -107,6 +117,32 @@ def _integrate_piece(
     knots = _graded(knots, piece, e0, e1, others, sub)
     value, err = mpmath.quad(f, knots, method="tanh-sinh", error=True)
     return value, err
+
+
+#: A path end within the same-point tolerance of a branch point is integrated as if it were
+#: that branch point only when its distance is below this fraction of the distance from the
+#: branch point to the next one (otherwise the end is between two branch points that the
+#: tolerance cannot tell apart, and snapping it changes the integral at full size).
+SNAP_FRACTION = mpmath.mpf(10) ** -6
+
+
+def _check_snap(p: Parameters, kind: str, x: Any, beta: Any) -> None:
+    """Refuse a path end that the sheet decomposition took for the branch point ``kind`` when
+    it is not close to it compared with the next branch point (Issue 11: ``u = 1e-99`` for
+    ``beta = 1.05e-100`` was integrated from beta, 0.03 off)."""
+    pts = finite_branch_points(p, beta)
+    e = pts[BRANCH_KINDS.index(kind)]
+    d0 = abs(mpmath.mpmathify(x) - e)
+    if d0 == 0:
+        return
+    others = [abs(o - e) for o in pts if o != e]
+    if others and d0 > SNAP_FRACTION * min(others):
+        raise PrecisionError(
+            f"the path end x = {mpmath.nstr(x, 8)} is within the same-point tolerance of the "
+            f"branch point {kind} = {mpmath.nstr(e, 8)} but not close to it compared with the "
+            f"next branch point ({mpmath.nstr(min(others), 3)} away): its integral cannot be "
+            "told from the one that starts at the branch point; try a higher dps"
+        )
 
 
 def _graded(knots: list[Any], piece: Piece, e0: Any, e1: Any, others: list[Any],
@@ -162,15 +198,19 @@ def integrate(
     Returns
     -------
     Result
-        ``value``, ``error`` (an estimate: 10 times the tanh-sinh level difference plus the
-        rounding level), ``extra["end_sheet"]``.
+        ``value`` (from the run at ``dps + 25`` digits), ``error``: an estimate, not a
+        bound, made of the difference from an independent run at ``dps + 10`` digits (other
+        tanh-sinh nodes) plus the second run's own estimate (10 times its level difference
+        plus the rounding level); ``extra["end_sheet"]``.
 
     Raises
     ------
     BranchPointError
         For a path through a branch point or a pole of the form.
     PrecisionError
-        If the error estimate is not below ``10**-dps`` relative to the size of the parts.
+        If the error estimate (the two runs' difference included) is not below ``10**-dps``
+        relative to the size of the parts: the value is refused rather than returned with an
+        error that does not cover it.
 
     Examples
     --------
@@ -182,7 +222,46 @@ def integrate(
     2.7075141973906628493
     """
     dps = resolve_dps(dps)
-    with working_dps(dps) as work:
+    first = _integrate_at(p, form, path, sheet, beta, dps, GUARD_DIGITS)
+    second = _integrate_at(p, form, path, sheet, beta, dps, GUARD_DIGITS + SECOND_GUARD)
+    with working_dps(dps):
+        total, scale = second.total, max(first.scale, second.scale)
+        # The two runs use different node sets (tanh-sinh's levels follow the precision), so
+        # their difference is an independent check of the first run's digits; the second is
+        # the more accurate one and the difference is charged to it in full.
+        err = abs(first.total - total) + second.err
+        tol = pow10_neg(dps) * max(scale, abs(total), pow10_neg(dps))
+        if err > tol:
+            raise PrecisionError(
+                f"integral of {form.name}: the runs at {dps + GUARD_DIGITS} and "
+                f"{dps + GUARD_DIGITS + SECOND_GUARD} digits give the error estimate "
+                f"{mpmath.nstr(err, 3)}, which exceeds the tolerance {mpmath.nstr(tol, 3)} for "
+                f"{dps} digits (a near-singularity tanh-sinh cannot resolve); try a higher dps"
+            )
+        return Result(+total, +err, dps, "tanh-sinh path integral", False,
+                      {"end_sheet": second.end_sheet, "parts": second.parts,
+                       "check": "two precisions"})
+
+
+#: Extra digits of the second, independent run of :func:`integrate`.
+SECOND_GUARD = 15
+
+
+@dataclass(frozen=True)
+class _Run:
+    total: Any
+    err: Any
+    scale: Any
+    end_sheet: int
+    parts: int
+
+
+def _integrate_at(p: Parameters, form: Form, path: Path | Piece, sheet: int, beta: Any,
+                  dps: int, guard: int) -> _Run:
+    """One tanh-sinh run of :func:`integrate` at ``dps + guard`` digits: the sum over the
+    pieces, its estimate (10 times the level difference plus the rounding level) and the size
+    of the parts."""
+    with working_dps(dps, guard=guard) as work:
         b = None if beta is None else mpmath.mpmathify(beta)
         parts = sheet_pieces(p, path, sheet, b, poles=form.poles)
         total, err, scale = mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)
@@ -191,11 +270,4 @@ def integrate(
             total += v
             err += 10 * e + abs(v) * mpmath.mpf(10) ** (-work + 2)
             scale += abs(v)
-        tol = mpmath.mpf(10) ** (-dps) * max(scale, abs(total), mpmath.mpf(10) ** (-dps))
-        if err > tol:
-            raise PrecisionError(
-                f"integral of {form.name}: error estimate {mpmath.nstr(err, 3)} exceeds the "
-                f"tolerance {mpmath.nstr(tol, 3)} for {dps} digits"
-            )
-        return Result(+total, +err, dps, "tanh-sinh path integral", False,
-                      {"end_sheet": parts[-1].sheet, "parts": len(parts)})
+        return _Run(total, err, scale, parts[-1].sheet, len(parts))
