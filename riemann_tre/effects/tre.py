@@ -137,9 +137,13 @@ def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
             )
         above = True
         if p.regime == "rotating":  # F(|beta|) > 2 pi; for |beta| >= 1 all of (0, 1) is below
-            above = absb < 1 and F_arb(p, to_arb(p.c_in) / to_arb(p.b_in)) > two_pi
+            above = absb < 1 and _above_abs_beta(p)
         if above:
             lo = absb * (1 + mpmath.mpf(10) ** -15) if p.regime != "separatrix" else None
+            if p.regime == "rotating":
+                # F(|beta|) > 2 pi is proven and F is defined below |beta| (c > 0): start the
+                # bracket just below it, u_S may lie within 1e-15 of |beta| (Issue 11)
+                lo = absb * (1 - mpmath.mpf(10) ** -15)
             if lo is None or lo == 0:
                 lo = mpmath.exp(-4 * mpmath.pi * p.sqrt_ab - 50)
                 while not F_arb(p, lo) > two_pi:
@@ -150,6 +154,20 @@ def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
             root = solve_F(p, _two_pi, 0, min(absb, mpmath.mpf(1)), "sqrt", dps=dps)
             region = "below |beta|"
     return root, region
+
+
+def _above_abs_beta(p: Parameters) -> bool:
+    r"""Whether :math:`F(|\beta|) > 2\pi` for ``c > 0`` (then :math:`u_S > |\beta|`), decided
+    in Arb at 20 digits and, when the ball contains :math:`2\pi`, at higher precisions (the
+    root then lies next to :math:`|\beta|`); at the end a tie counts as "below"."""
+    for dps in (20, 60, 200):
+        with working_dps(dps):
+            fb = F_arb(p, to_arb(p.c_in) / to_arb(p.b_in)) - _two_pi()
+            if fb > 0:
+                return True
+            if fb < 0:
+                return False
+    return False
 
 
 def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
