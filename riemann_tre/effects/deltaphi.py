@@ -90,6 +90,8 @@ def _eps_clearly_inside(p: Parameters, eps: Any) -> bool:
     if fe is None:
         return False
     lo = domain_info(p).lo_float  # above max(0, beta) by a relative 1e-9
+    if lo >= 1:  # c within 1e-9 of -b: the lower end is next to pi/2, decide at 60 digits
+        return False
     return (math.asin(math.sqrt(lo)) if lo > 0 else 0.0) < fe < 1.5707963
 
 

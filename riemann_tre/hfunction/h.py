@@ -87,6 +87,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from riemann_tre.core.errors import DomainError, ParameterError, PrecisionError
+from riemann_tre.core.numbers import ball_meets_tolerance, ball_result
 from riemann_tre.core.precision import GUARD_DIGITS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, to_mpf
@@ -95,7 +96,6 @@ from riemann_tre.integrals.carlson import (
     arb_to_mpf,
     check_u,
     params_arb,
-    pow10_neg,
     regime,
     to_arb,
 )
@@ -363,10 +363,8 @@ def _h_ball(p: Parameters, u: Any, dps: int) -> flint.arb:
     precision."""
     with working_dps(dps):
         ball = _h_arb(p, u)
-        mid, rad = arb_to_mpf(ball)
-        ok = ball.is_finite() and rad <= mpmath.mpf(10) ** (-dps) * max(1, abs(mid))
-    if ok:
-        return ball
+        if ball_meets_tolerance(ball, dps):
+            return ball
     with working_dps(2 * dps + 10):
         return _h_arb(p, u)
 
@@ -411,14 +409,12 @@ def h(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     else:
         with working_dps(dps):
             ball = _h_arb(p, u)
-            mid, rad = arb_to_mpf(ball)
-        if not (ball.is_finite() and rad <= pow10_neg(dps) * max(1, abs(mid))):
+            ok = ball_meets_tolerance(ball, dps)
+        if not ok:
             ball = _h_ball(p, u, dps)  # next to beta: redo at twice the precision
     with working_dps(dps):
-        mid, rad = arb_to_mpf(ball)
-        if not ball.is_finite() or rad > pow10_neg(dps) * max(1, abs(mid)):
-            raise PrecisionError(f"h: Arb radius {mpmath.nstr(rad, 3)} too large for {dps} digits")
-        return Result(+mid, rad, dps, "carlson-arb", True)
+        # ball_result covers the rounding of the midpoint (the ball may come from 2 dps + 10)
+        return ball_result(ball, dps, "carlson-arb")
 
 
 def _maybe_beta(p: Parameters, u: Any) -> bool:

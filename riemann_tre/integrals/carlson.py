@@ -58,6 +58,7 @@ import mpmath
 from riemann_tre.core.errors import DomainError
 from riemann_tre.core.numbers import (  # arb_to_mpf, pow10_neg, to_arb: re-exported
     arb_to_mpf,
+    ball_meets_tolerance,
     ball_result,
     exact_float,
     pow10_neg,
@@ -399,7 +400,17 @@ def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     dps = resolve_dps(dps)
     check_u(p, u)
     with working_dps(dps):
-        return ball_result(F_arb(p, u), dps, "carlson-arb")
+        ball = F_arb(p, u)
+        if ball_meets_tolerance(ball, dps):
+            return ball_result(ball, dps, "carlson-arb")
+    # next to beta (or 1) the arguments of R_F, R_J cancel and cost digits: climb
+    for extra in (dps + 10, 3 * dps + 40):
+        with working_dps(dps + extra):
+            ball = F_arb(p, u)
+            if ball_meets_tolerance(ball, dps):
+                break
+    with working_dps(dps):
+        return ball_result(ball, dps, "carlson-arb")
 
 
 def gap_half_period(p: Parameters, *, dps: int | None = None) -> Result:

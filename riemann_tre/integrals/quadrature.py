@@ -82,7 +82,7 @@ def _substitution(s0: bool, s1: bool) -> Callable[[Any], tuple[Any, Any, Any]]:
 
 
 def _integrate_piece(
-    p: Parameters, form: Form, sp: SheetedPiece, beta: Any
+    p: Parameters, form: Form, sp: SheetedPiece, beta: Any, dps: int
 ) -> tuple[Any, Any]:
     piece = sp.piece
     others = [*finite_branch_points(p, beta), *form.poles]
@@ -108,7 +108,7 @@ def _integrate_piece(
 
     for kind, x_e in ((e0, x_start), (e1, x_end)):
         if kind is not None:
-            _check_snap(p, kind, x_e, beta)
+            _check_snap(p, kind, x_e, beta, dps, abs(x_end - x_start))
     # Several knots per turn for arcs: tanh-sinh likes intervals of modest curvature.
     knots = [mpmath.mpf(0), mpmath.mpf(1)]
     if isinstance(piece, Arc):
@@ -119,29 +119,29 @@ def _integrate_piece(
     return value, err
 
 
-#: A path end within the same-point tolerance of a branch point is integrated as if it were
-#: that branch point only when its distance is below this fraction of the distance from the
-#: branch point to the next one (otherwise the end is between two branch points that the
-#: tolerance cannot tell apart, and snapping it changes the integral at full size).
-SNAP_FRACTION = mpmath.mpf(10) ** -6
+def _check_snap(p: Parameters, kind: str, x: Any, beta: Any, dps: int, length: Any) -> None:
+    r"""Refuse a path end that the sheet decomposition took for the branch point ``kind``
+    (it is within the same-point tolerance) when moving it there changes the integral by more
+    than the tolerance.
 
-
-def _check_snap(p: Parameters, kind: str, x: Any, beta: Any) -> None:
-    """Refuse a path end that the sheet decomposition took for the branch point ``kind`` when
-    it is not close to it compared with the next branch point (Issue 11: ``u = 1e-99`` for
-    ``beta = 1.05e-100`` was integrated from beta, 0.03 off)."""
+    Moving an end by :math:`d` onto a square-root branch point changes the integral by about
+    :math:`\sqrt{d/D}` relative, :math:`D` the smaller of the piece length and the distance to
+    the next branch point; allowed are :math:`d \le 10^{-2\,\mathrm{dps}-2}D` and the rounding
+    of the branch point itself at the working precision (an end given as a rounded
+    :math:`\beta`). Issue 11: ``u = 1e-99`` for :math:`\beta = 1.05\cdot10^{-100}` was
+    integrated from :math:`\beta`, 0.03 off."""
     pts = finite_branch_points(p, beta)
     e = pts[BRANCH_KINDS.index(kind)]
     d0 = abs(mpmath.mpmathify(x) - e)
-    if d0 == 0:
+    if d0 == 0 or d0 <= abs(e) * mpmath.mpf(10) ** (-(mpmath.mp.dps - 5)):
         return
-    others = [abs(o - e) for o in pts if o != e]
-    if others and d0 > SNAP_FRACTION * min(others):
+    D = min([abs(o - e) for o in pts if o != e] + [length])
+    if d0 > mpmath.mpf(10) ** (-2 * dps - 2) * D:
         raise PrecisionError(
             f"the path end x = {mpmath.nstr(x, 8)} is within the same-point tolerance of the "
-            f"branch point {kind} = {mpmath.nstr(e, 8)} but not close to it compared with the "
-            f"next branch point ({mpmath.nstr(min(others), 3)} away): its integral cannot be "
-            "told from the one that starts at the branch point; try a higher dps"
+            f"branch point {kind} = {mpmath.nstr(e, 8)} ({mpmath.nstr(d0, 3)} away) but not "
+            f"close enough to be integrated as that branch point at {dps} digits; try a higher "
+            "dps"
         )
 
 
@@ -266,7 +266,7 @@ def _integrate_at(p: Parameters, form: Form, path: Path | Piece, sheet: int, bet
         parts = sheet_pieces(p, path, sheet, b, poles=form.poles)
         total, err, scale = mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)
         for sp in parts:
-            v, e = _integrate_piece(p, form, sp, b)
+            v, e = _integrate_piece(p, form, sp, b, dps)
             total += v
             err += 10 * e + abs(v) * mpmath.mpf(10) ** (-work + 2)
             scale += abs(v)
