@@ -133,7 +133,8 @@ def _check_snap(p: Parameters, kind: str, x: Any, beta: Any, dps: int, length: A
     pts = finite_branch_points(p, beta)
     e = pts[BRANCH_KINDS.index(kind)]
     d0 = abs(mpmath.mpmathify(x) - e)
-    if d0 == 0 or d0 <= abs(e) * mpmath.mpf(10) ** (-(mpmath.mp.dps - 5)):
+    # the rounding of the branch point at the first run's precision (dps + GUARD_DIGITS)
+    if d0 == 0 or d0 <= abs(e) * mpmath.mpf(10) ** (-(dps + GUARD_DIGITS - 3)):
         return
     D = min([abs(o - e) for o in pts if o != e] + [length])
     if d0 > mpmath.mpf(10) ** (-2 * dps - 2) * D:
