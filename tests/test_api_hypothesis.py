@@ -26,7 +26,7 @@ from hypothesis import strategies as st
 
 from riemann_tre.core.errors import DomainError, NoSolutionError, PrecisionError
 from riemann_tre.core.precision import working_dps
-from riemann_tre.core.result import Result, supported_string
+from riemann_tre.core.result import Result, shown_error, supported_string
 from riemann_tre.effects.deltaphi import delta_phi
 from riemann_tre.effects.dzhanibekov import h0, log_constant
 from riemann_tre.effects.tre import twist_defect
@@ -111,8 +111,8 @@ def parameters_and_eps(draw: Any) -> tuple[Parameters, str]:
 
 
 def _printed_is_consistent(r: Result, ref: Result) -> bool:
-    """The digits printed for ``r`` (:func:`supported_string`) are within ``r.error`` plus half a
-    unit of the last printed digit of the reference value."""
+    """The digits printed for ``r`` (:func:`supported_string`) are within the error printed with
+    them (:func:`shown_error`) plus half a unit of the last printed digit of the reference."""
     s = supported_string(r.value, r.error, r.dps)
     with working_dps(2 * r.dps + 20):
         if s.startswith("("):
@@ -122,7 +122,7 @@ def _printed_is_consistent(r: Result, ref: Result) -> bool:
         decimals = len(mant.split(".")[1]) if "." in mant else 0
         exp = int(s.split("e")[1]) if "e" in s else 0
         half_unit = mpmath.mpf(10) ** (exp - decimals) / 2 if s != "0" else 0
-        return abs(printed - ref.value) <= r.error + ref.error + half_unit
+        return abs(printed - ref.value) <= shown_error(r.value, r.error) + ref.error + half_unit
 
 
 def check_against_higher_precision(fn: Callable[[int], Result], dps: int) -> str:

@@ -59,7 +59,7 @@ class Result:
         (:func:`supported_string`; at most ``dps``), complex as ``{"re", "im"}``."""
         return {
             "value": supported_json(self.value, self.error, self.dps),
-            "error": decimal_string(self.error, 3),
+            "error": decimal_string(shown_error(self.value, self.error), 3),
             "dps": self.dps,
             "method": self.method,
             "rigorous": self.rigorous,
@@ -67,7 +67,8 @@ class Result:
 
     def __str__(self) -> str:
         """The value with the digits its error supports (at most ``dps``; a part no larger
-        than the error prints as ``0``), the error, the method.
+        than the error prints as ``0``, and its size is added to the error shown), the error,
+        the method.
 
         >>> print(Result(mpmath.mpf(2) / 3, mpmath.mpf("2e-9"), 30, "example"))
         0.66666667 (+/- 2.0e-9, example)
@@ -79,7 +80,8 @@ class Result:
         2.1800e-25 (+/- 4.0e-31, tiny)
         """
         v = supported_string(self.value, self.error, self.dps)
-        return f"{v} (+/- {mpmath.nstr(self.error, 3)}, {self.method})"
+        e = mpmath.nstr(shown_error(self.value, self.error), 3)
+        return f"{v} (+/- {e}, {self.method})"
 
     def _repr_latex_(self) -> str:
         r"""LaTeX for Jupyter: the value at its :attr:`digits`, exponents as
@@ -121,10 +123,19 @@ def _part_string(x: Any, err: Any, dps: int) -> str:
     return decimal_string(x, n)
 
 
+def shown_error(x: Any, err: Any) -> Any:
+    """The error that goes with :func:`supported_string`: ``err`` plus the size of every part
+    printed as ``0`` (``|x| <= err``), so that the printed ball contains the true value."""
+    x, err = mpmath.mpmathify(x), abs(mpmath.mpmathify(err))
+    parts = (x.real, x.imag) if isinstance(x, mpmath.mpc) else (x,)
+    return err + sum((abs(q) for q in parts if q != 0 and abs(q) <= err), mpmath.mpf(0))
+
+
 def supported_string(x: Any, err: Any, dps: int) -> str:
     """``x`` with the significant digits the absolute error ``err`` supports, at most ``dps``
     (exponent rule of :func:`~riemann_tre.core.precision.decimal_string`); complex as
-    ``(re + imj)``.
+    ``(re + imj)``. A part no larger than ``err`` prints as ``0``; the error to show with it
+    is then :func:`shown_error`.
 
     >>> supported_string(mpmath.mpf("0.123456789"), mpmath.mpf("1e-5"), 30)
     '0.1235'

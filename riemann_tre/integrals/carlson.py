@@ -419,8 +419,13 @@ def gap_half_period(p: Parameters, *, dps: int | None = None) -> Result:
     Also defined at :math:`c = 0`, where it is :math:`\pi/\sqrt{ab}` (the residue limit).
     """
     dps = resolve_dps(dps)
+    for extra in (0, dps + 10, 3 * dps + 40):  # c next to -b or 0 cancels: climb
+        with working_dps(dps + extra):
+            ball = gap_half_period_arb(p)
+            if ball_meets_tolerance(ball, dps):
+                break
     with working_dps(dps):
-        return ball_result(gap_half_period_arb(p), dps, "carlson-arb")
+        return ball_result(ball, dps, "carlson-arb")
 
 
 def F_double(a: Any, b: Any, c: Any, u: Any) -> np.ndarray:
