@@ -25,9 +25,9 @@ from typing import TYPE_CHECKING, Any
 import flint
 import mpmath
 
-from riemann_tre.core.errors import NoSolutionError
+from riemann_tre.core.errors import NoSolutionError, PrecisionError
 from riemann_tre.core.numbers import arb_to_mpf, ball_result, to_arb
-from riemann_tre.core.precision import resolve_dps, working_dps, working_prec
+from riemann_tre.core.precision import VALIDATION_DPS, resolve_dps, working_dps, working_prec
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, alpha_beta
 from riemann_tre.integrals.carlson import BETA, F_arb, carlson_constants, regime
@@ -144,6 +144,8 @@ def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
                 # F(|beta|) > 2 pi is proven and F is defined below |beta| (c > 0): start the
                 # bracket just below it, u_S may lie within 1e-15 of |beta| (Issue 11)
                 lo = absb * (1 - mpmath.mpf(10) ** -15)
+            elif p.regime == "oscillating":
+                lo = _above_beta(p, two_pi)
             if lo is None or lo == 0:
                 lo = mpmath.exp(-4 * mpmath.pi * p.sqrt_ab - 50)
                 while not F_arb(p, lo) > two_pi:
@@ -154,6 +156,24 @@ def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
             root = solve_F(p, _two_pi, 0, min(absb, mpmath.mpf(1)), "sqrt", dps=dps)
             region = "below |beta|"
     return root, region
+
+
+def _above_beta(p: Parameters, two_pi: flint.arb) -> mpmath.mpf:
+    r"""A lower end of the bracket for ``c < 0``: :math:`\beta + (1 - \beta)10^{-k}` at 60
+    digits (so that it stays inside :math:`(\beta, 1)` when :math:`\beta` is next to 1), with
+    ``k = 15, 30, 45`` until :math:`F > 2\pi` there for certain."""
+    for k in (15, 30, 45):
+        with working_dps(VALIDATION_DPS):
+            beta = p.beta
+            lo = beta + (1 - beta) * mpmath.mpf(10) ** -k
+            if not lo < 1:
+                break
+            if F_arb(p, lo) > two_pi:
+                return lo
+    raise PrecisionError(
+        f"twist: u_S lies within 1e-45 of beta = {mpmath.nstr(p.beta, 8)} or beta is too close "
+        "to 1 to bracket the root; try other parameters"
+    )
 
 
 def _above_abs_beta(p: Parameters) -> bool:
