@@ -223,6 +223,10 @@ def _within_sum(x: Result, y: Result) -> bool:
 @given(parameters_and_u())
 def test_path_integral_equals_carlson_F(pu):
     p, u = pu
+    # The documented convention of integrate: an end within the rounding level 10^-(dps + 8)
+    # (relative) of a branch point IS that branch point (sigma is built from a rounded beta).
+    lo = max(Fraction(0), -Fraction(p.c_in) / Fraction(p.b_in))
+    assume(u - lo > lo * Fraction(1, 10**28))
     try:
         r = integrate(p, omega(p), Segment(u, 1), dps=20)
     except REFUSED + (DomainError,):

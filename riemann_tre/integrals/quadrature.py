@@ -126,15 +126,19 @@ def _check_snap(p: Parameters, kind: str, x: Any, beta: Any, dps: int, length: A
 
     Moving an end by :math:`d` onto a square-root branch point changes the integral by about
     :math:`\sqrt{d/D}` relative, :math:`D` the smaller of the piece length and the distance to
-    the next branch point; allowed are :math:`d \le 10^{-2\,\mathrm{dps}-2}D` and the rounding
-    of the branch point itself at the working precision (an end given as a rounded
-    :math:`\beta`). Issue 11: ``u = 1e-99`` for :math:`\beta = 1.05\cdot10^{-100}` was
-    integrated from :math:`\beta`, 0.03 off."""
+    the next branch point; allowed are :math:`d \le 10^{-2\,\mathrm{dps}-2}D`, and in the
+    second, more precise run the rounding of the branch point at the first run's precision
+    (an end given as :math:`\beta` rounded there). Issue 11: ``u = 1e-99`` for
+    :math:`\beta = 1.05\cdot10^{-100}` was integrated from :math:`\beta`, 0.03 off."""
     pts = finite_branch_points(p, beta)
     e = pts[BRANCH_KINDS.index(kind)]
     d0 = abs(mpmath.mpmathify(x) - e)
-    # the rounding of the branch point at the first run's precision (dps + GUARD_DIGITS)
-    if d0 == 0 or d0 <= abs(e) * mpmath.mpf(10) ** (-(dps + GUARD_DIGITS - 3)):
+    if d0 <= abs(e) * mpmath.mpf(10) ** (2 - mpmath.mp.dps):
+        return  # rounding level: the end cannot be told from the branch point at this precision
+    # the second run (more digits) sees the rounding of an end given as the branch point at
+    # the first run's precision (dps + GUARD_DIGITS); the first run must see it exactly
+    if mpmath.mp.dps > dps + GUARD_DIGITS and \
+            d0 <= abs(e) * mpmath.mpf(10) ** (-(dps + GUARD_DIGITS - 3)):
         return
     D = min([abs(o - e) for o in pts if o != e] + [length])
     if d0 > mpmath.mpf(10) ** (-2 * dps - 2) * D:
