@@ -268,7 +268,13 @@ def _integrate_at(p: Parameters, form: Form, path: Path | Piece, sheet: int, bet
     of the parts."""
     with working_dps(dps, guard=guard) as work:
         b = None if beta is None else mpmath.mpmathify(beta)
-        parts = sheet_pieces(p, path, sheet, b, poles=form.poles)
+        try:
+            parts = sheet_pieces(p, path, sheet, b, poles=form.poles)
+        except ZeroDivisionError:  # a piece of length 0 at the working precision
+            raise PrecisionError(
+                f"integral of {form.name}: a piece of the path is shorter than {work} digits "
+                "resolve (its end points round to the same number); try a higher dps"
+            ) from None
         total, err, scale = mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)
         for sp in parts:
             v, e = _integrate_piece(p, form, sp, b, dps)
