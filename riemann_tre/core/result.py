@@ -120,7 +120,8 @@ def _part_string(x: Any, err: Any, dps: int) -> str:
     if x == 0 or (err > 0 and abs(x) <= err):
         return "0"
     n = dps if err == 0 else max(1, min(dps, digits_from_error(x, err)))
-    return decimal_string(x, n)
+    # fixed notation only while every integer digit is significant ("1.0201e+5", not "102010.")
+    return mpmath.nstr(x, n, strip_zeros=False, min_fixed=-4, max_fixed=min(6, n))
 
 
 def shown_error(x: Any, err: Any) -> Any:

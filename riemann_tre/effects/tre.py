@@ -165,7 +165,7 @@ def _above_beta(p: Parameters, two_pi: flint.arb) -> mpmath.mpf:
     for k in (15, 30, 45):
         with working_dps(VALIDATION_DPS):
             beta = p.beta
-            lo = beta + (1 - beta) * mpmath.mpf(10) ** -k
+            lo = beta + min(beta, 1 - beta) * mpmath.mpf(10) ** -k
             if not lo < 1:
                 break
             if F_arb(p, lo) > two_pi:
