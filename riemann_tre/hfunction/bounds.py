@@ -34,10 +34,11 @@ import mpmath
 import numpy as np
 
 from riemann_tre.core.errors import DomainError
+from riemann_tre.core.numbers import ball_result
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, to_mpf
-from riemann_tre.integrals.carlson import arb_to_mpf, params_arb, to_arb
+from riemann_tre.integrals.carlson import params_arb, to_arb
 from riemann_tre.integrals.kernel import M_arb, bound_h1_arb, bound_h2_arb
 
 __all__ = [
@@ -64,12 +65,6 @@ def check_u0(u0: Any) -> None:
         v = to_mpf(u0, "u0")
     if not 0 < v < 1:
         raise DomainError(f"u0 must lie in the open interval ]0, 1[, got u0 = {u0}")
-
-
-def ball_result(ball: flint.arb, dps: int, method: str) -> Result:
-    """A rigorous :class:`Result` from an Arb ball (midpoint and radius)."""
-    mid, rad = arb_to_mpf(ball)
-    return Result(mid, rad, dps, method, True)
 
 
 def _closed_form(ball: Callable[[], flint.arb], u0: Any, dps: int | None) -> Result:

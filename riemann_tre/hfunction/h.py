@@ -63,16 +63,14 @@ import flint
 import mpmath
 
 from riemann_tre.core.errors import DomainError, PrecisionError
+from riemann_tre.core.numbers import ball_meets_tolerance, ball_result
 from riemann_tre.core.precision import GUARD_DIGITS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, to_mpf
-from riemann_tre.hfunction.bounds import ball_result
 from riemann_tre.integrals.carlson import (
     F_arb,
-    arb_to_mpf,
     check_u,
     params_arb,
-    pow10_neg,
     regime,
     to_arb,
 )
@@ -128,16 +126,15 @@ def kernel_integral(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     """
     dps = resolve_dps(dps)
     _check_h_domain(p, u, allow_zero=False)
-    r = _kernel_integral(p, u, dps, dps)
-    if r.error > mpmath.mpf(10) ** (-dps) * max(1, abs(r.value)):
+    ball = _kernel_integral(p, u, dps)
+    if not ball_meets_tolerance(ball, dps):
         # u at (or next to) beta: the square root costs half the digits; redo at twice them.
-        r = _kernel_integral(p, u, dps, 2 * dps + 10)
-        if r.error > mpmath.mpf(10) ** (-dps) * max(1, abs(r.value)):
-            raise PrecisionError("kernel_integral: Arb radius too large")
-    return r
+        ball = _kernel_integral(p, u, 2 * dps + 10)
+    with working_dps(dps):
+        return ball_result(ball, dps, "closed-form")
 
 
-def _kernel_integral(p: Parameters, u: Any, dps: int, work: int) -> Result:
+def _kernel_integral(p: Parameters, u: Any, work: int) -> flint.arb:
     with working_dps(work):
         a, b, c = params_arb(p)
         beta = -c / b
@@ -147,8 +144,7 @@ def _kernel_integral(p: Parameters, u: Any, dps: int, work: int) -> Result:
             raise DomainError(f"u = {u} is below beta")
         # At u = beta the ball of 1 - beta/u straddles 0: enclose sqrt(max(0, .)) by [-s, s].
         sq = inner.sqrt() if inner > 0 else flint.arb(0).union(inner.upper().sqrt())
-        ball = kernel_integral_of_root(beta, sq, sqrt=flint.arb.sqrt, log=flint.arb.log)
-        return ball_result(ball, dps, "closed-form")
+        return kernel_integral_of_root(beta, sq, sqrt=flint.arb.sqrt, log=flint.arb.log)
 
 
 # ----------------------------------------------------------------------------------------
@@ -183,10 +179,8 @@ def _h_ball(p: Parameters, u: Any, dps: int) -> flint.arb:
     precision."""
     with working_dps(dps):
         ball = h_arb(p, u)
-        mid, rad = arb_to_mpf(ball)
-        ok = ball.is_finite() and rad <= mpmath.mpf(10) ** (-dps) * max(1, abs(mid))
-    if ok:
-        return ball
+        if ball_meets_tolerance(ball, dps):
+            return ball
     with working_dps(2 * dps + 10):
         return h_arb(p, u)
 
@@ -231,14 +225,12 @@ def h(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     else:
         with working_dps(dps):
             ball = h_arb(p, u)
-            mid, rad = arb_to_mpf(ball)
-        if not (ball.is_finite() and rad <= pow10_neg(dps) * max(1, abs(mid))):
+            ok = ball_meets_tolerance(ball, dps)
+        if not ok:
             ball = _h_ball(p, u, dps)  # next to beta: redo at twice the precision
     with working_dps(dps):
-        mid, rad = arb_to_mpf(ball)
-        if not ball.is_finite() or rad > pow10_neg(dps) * max(1, abs(mid)):
-            raise PrecisionError(f"h: Arb radius {mpmath.nstr(rad, 3)} too large for {dps} digits")
-        return Result(+mid, rad, dps, "carlson-arb", True)
+        # ball_result covers the rounding of the midpoint (the ball may come from 2 dps + 10)
+        return ball_result(ball, dps, "carlson-arb")
 
 
 def _maybe_beta(p: Parameters, u: Any) -> bool:
@@ -309,14 +301,13 @@ def h_prime(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     for work in (dps, dps + extra + GUARD_DIGITS):
         with working_dps(work):
             ball = h_prime_arb(p, to_arb(u))
-            mid, rad = arb_to_mpf(ball)
-        ok = ball.is_finite() and rad <= pow10_neg(dps) * max(1, abs(mid))
+        ok = ball_meets_tolerance(ball, dps)
         if ok or not extra:
             break
     if not ok:
         raise PrecisionError("h': Arb radius too large")
     with working_dps(dps):
-        return Result(+mid, rad, dps, "closed-form-arb", True)
+        return ball_result(ball, dps, "closed-form-arb")
 
 
 # ----------------------------------------------------------------------------------------

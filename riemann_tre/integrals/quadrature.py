@@ -22,9 +22,16 @@ from typing import Any
 import mpmath
 
 from riemann_tre.core.errors import PrecisionError
-from riemann_tre.core.precision import resolve_dps, working_dps
+from riemann_tre.core.numbers import pow10_neg
+from riemann_tre.core.precision import GUARD_DIGITS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
-from riemann_tre.geometry.curve import UPPER, finite_branch_points, omega_numerator, principal_y
+from riemann_tre.geometry.curve import (
+    BRANCH_KINDS,
+    UPPER,
+    finite_branch_points,
+    omega_numerator,
+    principal_y,
+)
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.geometry.paths import Arc, Path, Piece
 from riemann_tre.geometry.sheets import SheetedPiece, sheet_pieces
@@ -75,7 +82,7 @@ def _substitution(s0: bool, s1: bool) -> Callable[[Any], tuple[Any, Any, Any]]:
 
 
 def _integrate_piece(
-    p: Parameters, form: Form, sp: SheetedPiece, beta: Any
+    p: Parameters, form: Form, sp: SheetedPiece, beta: Any, dps: int
 ) -> tuple[Any, Any]:
     piece = sp.piece
     others = [*finite_branch_points(p, beta), *form.poles]
@@ -99,6 +106,9 @@ def _integrate_piece(
             val /= sp.sheet * principal_y(p, x, beta, near)
         return val
 
+    for kind, x_e in ((e0, x_start), (e1, x_end)):
+        if kind is not None:
+            _check_snap(p, kind, x_e, beta, dps, abs(x_end - x_start))
     # Several knots per turn for arcs: tanh-sinh likes intervals of modest curvature.
     knots = [mpmath.mpf(0), mpmath.mpf(1)]
     if isinstance(piece, Arc):
@@ -107,6 +117,37 @@ def _integrate_piece(
     knots = _graded(knots, piece, e0, e1, others, sub)
     value, err = mpmath.quad(f, knots, method="tanh-sinh", error=True)
     return value, err
+
+
+def _check_snap(p: Parameters, kind: str, x: Any, beta: Any, dps: int, length: Any) -> None:
+    r"""Refuse a path end that the sheet decomposition took for the branch point ``kind``
+    (it is within the same-point tolerance) when moving it there changes the integral by more
+    than the tolerance.
+
+    Moving an end by :math:`d` onto a square-root branch point changes the integral by about
+    :math:`\sqrt{d/D}` relative, :math:`D` the smaller of the piece length and the distance to
+    the next branch point; allowed are :math:`d \le 10^{-2\,\mathrm{dps}-2}D`, and in the
+    second, more precise run the rounding of the branch point at the first run's precision
+    (an end given as :math:`\beta` rounded there). Issue 11: ``u = 1e-99`` for
+    :math:`\beta = 1.05\cdot10^{-100}` was integrated from :math:`\beta`, 0.03 off."""
+    pts = finite_branch_points(p, beta)
+    e = pts[BRANCH_KINDS.index(kind)]
+    d0 = abs(mpmath.mpmathify(x) - e)
+    if d0 <= abs(e) * mpmath.mpf(10) ** (2 - mpmath.mp.dps):
+        return  # rounding level: the end cannot be told from the branch point at this precision
+    # the second run (more digits) sees the rounding of an end given as the branch point at
+    # the first run's precision (dps + GUARD_DIGITS); the first run must see it exactly
+    if mpmath.mp.dps > dps + GUARD_DIGITS and \
+            d0 <= abs(e) * mpmath.mpf(10) ** (-(dps + GUARD_DIGITS - 3)):
+        return
+    D = min([abs(o - e) for o in pts if o != e] + [length])
+    if d0 > mpmath.mpf(10) ** (-2 * dps - 2) * D:
+        raise PrecisionError(
+            f"the path end x = {mpmath.nstr(x, 8)} is within the same-point tolerance of the "
+            f"branch point {kind} = {mpmath.nstr(e, 8)} ({mpmath.nstr(d0, 3)} away) but not "
+            f"close enough to be integrated as that branch point at {dps} digits; try a higher "
+            "dps"
+        )
 
 
 def _graded(knots: list[Any], piece: Piece, e0: Any, e1: Any, others: list[Any],
@@ -162,15 +203,19 @@ def integrate(
     Returns
     -------
     Result
-        ``value``, ``error`` (an estimate: 10 times the tanh-sinh level difference plus the
-        rounding level), ``extra["end_sheet"]``.
+        ``value`` (from the run at ``dps + 25`` digits), ``error``: an estimate, not a
+        bound, made of the difference from an independent run at ``dps + 10`` digits (other
+        tanh-sinh nodes) plus the second run's own estimate (10 times its level difference
+        plus the rounding level); ``extra["end_sheet"]``.
 
     Raises
     ------
     BranchPointError
         For a path through a branch point or a pole of the form.
     PrecisionError
-        If the error estimate is not below ``10**-dps`` relative to the size of the parts.
+        If the error estimate (the two runs' difference included) is not below ``10**-dps``
+        relative to the size of the parts: the value is refused rather than returned with an
+        error that does not cover it.
 
     Examples
     --------
@@ -182,20 +227,58 @@ def integrate(
     2.7075141973906628493
     """
     dps = resolve_dps(dps)
-    with working_dps(dps) as work:
+    first = _integrate_at(p, form, path, sheet, beta, dps, GUARD_DIGITS)
+    second = _integrate_at(p, form, path, sheet, beta, dps, GUARD_DIGITS + SECOND_GUARD)
+    with working_dps(dps):
+        total, scale = second.total, max(first.scale, second.scale)
+        # The two runs use different node sets (tanh-sinh's levels follow the precision), so
+        # their difference is an independent check of the first run's digits; the second is
+        # the more accurate one and the difference is charged to it in full.
+        err = abs(first.total - total) + second.err
+        tol = pow10_neg(dps) * max(scale, abs(total), pow10_neg(dps))
+        if err > tol:
+            raise PrecisionError(
+                f"integral of {form.name}: the runs at {dps + GUARD_DIGITS} and "
+                f"{dps + GUARD_DIGITS + SECOND_GUARD} digits give the error estimate "
+                f"{mpmath.nstr(err, 3)}, which exceeds the tolerance {mpmath.nstr(tol, 3)} for "
+                f"{dps} digits (a near-singularity tanh-sinh cannot resolve); try a higher dps"
+            )
+        return Result(+total, +err, dps, "tanh-sinh path integral", False,
+                      {"end_sheet": second.end_sheet, "parts": second.parts,
+                       "check": "two precisions"})
+
+
+#: Extra digits of the second, independent run of :func:`integrate`.
+SECOND_GUARD = 15
+
+
+@dataclass(frozen=True)
+class _Run:
+    total: Any
+    err: Any
+    scale: Any
+    end_sheet: int
+    parts: int
+
+
+def _integrate_at(p: Parameters, form: Form, path: Path | Piece, sheet: int, beta: Any,
+                  dps: int, guard: int) -> _Run:
+    """One tanh-sinh run of :func:`integrate` at ``dps + guard`` digits: the sum over the
+    pieces, its estimate (10 times the level difference plus the rounding level) and the size
+    of the parts."""
+    with working_dps(dps, guard=guard) as work:
         b = None if beta is None else mpmath.mpmathify(beta)
-        parts = sheet_pieces(p, path, sheet, b, poles=form.poles)
+        try:
+            parts = sheet_pieces(p, path, sheet, b, poles=form.poles)
+        except ZeroDivisionError:  # a piece of length 0 at the working precision
+            raise PrecisionError(
+                f"integral of {form.name}: a piece of the path is shorter than {work} digits "
+                "resolve (its end points round to the same number); try a higher dps"
+            ) from None
         total, err, scale = mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)
         for sp in parts:
-            v, e = _integrate_piece(p, form, sp, b)
+            v, e = _integrate_piece(p, form, sp, b, dps)
             total += v
             err += 10 * e + abs(v) * mpmath.mpf(10) ** (-work + 2)
             scale += abs(v)
-        tol = mpmath.mpf(10) ** (-dps) * max(scale, abs(total), mpmath.mpf(10) ** (-dps))
-        if err > tol:
-            raise PrecisionError(
-                f"integral of {form.name}: error estimate {mpmath.nstr(err, 3)} exceeds the "
-                f"tolerance {mpmath.nstr(tol, 3)} for {dps} digits"
-            )
-        return Result(+total, +err, dps, "tanh-sinh path integral", False,
-                      {"end_sheet": parts[-1].sheet, "parts": len(parts)})
+        return _Run(total, err, scale, parts[-1].sheet, len(parts))
