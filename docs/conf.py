@@ -33,7 +33,8 @@ extensions = [
     "sphinx.ext.viewcode",
     "numpydoc",
 ]
-source_suffix = {".md": "myst-nb", ".ipynb": "myst-nb", ".rst": "restructuredtext"}
+# .rst first: autosummary writes its generated pages with the first suffix (rst templates).
+source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
 exclude_patterns = ["_build", "_generated/*.txt", "**.ipynb_checkpoints"]
 html_theme = "alabaster"
 html_static_path: list[str] = []
