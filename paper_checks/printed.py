@@ -42,7 +42,8 @@ class TableRow:
     source: str = "Table 1"
 
     def body(self) -> Body:
-        """The body with the printed ``a`` and ``b`` (:meth:`Body.from_ab`)."""
+        """The body with the printed ``a`` and ``b``
+        (:meth:`~riemann_tre.api.body.Body.from_ab`)."""
         return Body.from_ab(self.a, self.b, name=self.key)
 
     def ab(self) -> Fraction:

@@ -1,6 +1,6 @@
 """The paper's closed-form identities and inequalities, decided exactly by sympy.
 
-:data:`SYMBOLIC_CLAIMS` maps each name to its check (``name -> check()``, a
+:data:`~paper_checks.symbolic.SYMBOLIC_CLAIMS` maps each name to its check (``name -> check()``, a
 :class:`~riemann_tre.claims.Verdict`), in the order of the paper; several registered claims of
 ``riemann-tre check`` are built on them. :func:`run_all` runs them all.
 """
@@ -53,7 +53,7 @@ SYMBOLIC_CLAIMS: dict[str, Callable[[], Verdict]] = {
 
 
 def run_all() -> list[Verdict]:
-    """Run every check of :data:`SYMBOLIC_CLAIMS` in order."""
+    """Run every check of :data:`~paper_checks.symbolic.SYMBOLIC_CLAIMS` in order."""
     return [func() for func in SYMBOLIC_CLAIMS.values()]
 
 

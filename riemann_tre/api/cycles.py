@@ -24,7 +24,7 @@ from riemann_tre.geometry.paths import Arc, Segment
 if TYPE_CHECKING:
     from riemann_tre.api.surface import Surface
 
-#: The names :meth:`Surface.cycle` accepts, with the paper's symbol.
+#: The names :meth:`~riemann_tre.api.surface.Surface.cycle` accepts, with the paper's symbol.
 CYCLE_NAMES = {"delta": "\u03b4", "delta-tilde": "\u03b4\u0303", "sigma": "\u03c3",
                "gamma": "\u03b3"}
 
@@ -97,7 +97,7 @@ class Cycle(Chain):
 
     def period(self, *, dps: int | None = None) -> Result:
         r""":math:`\oint\omega` over this chain by tanh-sinh path integration (an estimate;
-        :meth:`Surface.period` gives the rigorous closed forms)."""
+        :meth:`~riemann_tre.api.surface.Surface.period` gives the rigorous closed forms)."""
         from riemann_tre.integrals.periods import chain_period
 
         s = self._surface()

@@ -166,7 +166,7 @@ class Surface:
     @property
     def branch_points(self) -> BranchPoints:
         r"""The branch points :math:`\alpha, \beta, 0, 1`, exact
-        (:meth:`BranchPoints.ordered` sorts them)."""
+        (:meth:`~riemann_tre.api.surface.BranchPoints.ordered` sorts them)."""
         return BranchPoints(self.alpha, self.beta, Fraction(0), Fraction(1))
 
     @property
@@ -498,7 +498,7 @@ class Surface:
                                orientation, **kw)
 
     def plot_png(self, u: Any = None, dpi: int = 80) -> bytes:
-        """PNG bytes of :meth:`plot` (what :meth:`_repr_png_` returns)."""
+        """PNG bytes of :meth:`plot` (what ``_repr_png_`` returns)."""
         from riemann_tre.api import figures
 
         return png_of(lambda: figures.figure_of(self.plot(u)), dpi)

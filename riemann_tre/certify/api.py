@@ -25,12 +25,13 @@ _TAKES_C = ("h_bound",)
 def prove_claim(claim_id: str, a: Any, b: Any, c: Any = "theorem1", *,
                 u: tuple[Any, Any] | None = None, max_leaves: int = 20000,
                 **region: Any) -> Certificate:
-    r"""Prove ``claim_id`` for the body ``(a, b)`` and return its :class:`Certificate`.
+    r"""Prove ``claim_id`` for the body ``(a, b)`` and return its
+    :class:`~riemann_tre.certify.certificate.Certificate`.
 
     Parameters
     ----------
     claim_id : str
-        A key of :data:`riemann_tre.certify.inequalities.BUILDERS`.
+        A key of :data:`~riemann_tre.certify.inequalities.BUILDERS`.
     a, b : exact rationals (int, Fraction, decimal or ``"p/q"`` string), or ``(lo, hi)``
     c : exact rational, ``(lo, hi)``, or ``"theorem1"`` (default)
         ``"theorem1"``: the whole range :math:`|c| \le b e^{-2\pi\sqrt{ab} - M(u_0)}`;

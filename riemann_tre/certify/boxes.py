@@ -1,6 +1,6 @@
 r"""Exact rational boxes and Arb enclosures valid over a whole box (Sup. Sec. III).
 
-A box is a mapping ``name -> (lo, hi)`` with :class:`fractions.Fraction` end points; it is
+A box is a mapping ``name -> (lo, hi)`` with ``fractions.Fraction`` end points; it is
 turned into Arb balls by :func:`ball` (the union of the two exact end points, so the ball
 contains the whole closed interval). Every function below takes Arb balls and returns a ball
 that contains the value of the function **at every point of the input balls**: python-flint's

@@ -12,7 +12,8 @@ define it:
   counterexample when its lower end is :math:`> 0`).
 
 Both are re-run by the independent checker (:mod:`.checker`) from the certificate alone. The
-builders are registered in :data:`BUILDERS` by claim id; :func:`build` makes an inequality from
+builders are registered in :data:`~riemann_tre.certify.inequalities.BUILDERS` by claim id;
+:func:`build` makes an inequality from
 a claim id and a region (exact rational intervals for ``a``, ``b`` and points for ``u0``, ...).
 
 Claims (Sup. Sec. III unless said otherwise)
@@ -407,11 +408,11 @@ def _log_physical(R: Mapping[str, Interval], sqrt_start: bool
 
 
 def _hprime_le_r(region: Mapping[str, Any] | None) -> Inequality:
-    r"""Proposition 1, :math:`c > 0`: :math:`h'(u) \le r(u) = rac1u -
-    rac{1}{\sqrt{u(u+|c/b|)}\sqrt{1-u}}` on :math:`]|c/b|, u_0[`, :math:`0 < c \le c_T`.
+    r"""Proposition 1, :math:`c > 0`: :math:`h'(u) \le r(u) = \frac1u -
+    \frac{1}{\sqrt{u(u+|c/b|)}\sqrt{1-u}}` on :math:`]|c/b|, u_0[`, :math:`0 < c \le c_T`.
 
-    Chart ``log``: :math:`s \in [s_{min}, 1]`, :math:`u = |eta|^{1-	au}u_0^	au`.
-    :math:`q = h' - r = rac{1}{\sqrt{u(u+|eta|)}}ig((1-u)^{-1/2} - g(u)ig)`."""
+    Chart ``log``: :math:`s \in [s_{min}, 1]`, :math:`u = |\beta|^{1-\tau}u_0^\tau`.
+    :math:`q = h' - r = \frac{1}{\sqrt{u(u+|\beta|)}}\big((1-u)^{-1/2} - g(u)\big)`."""
     R = parse_region(region, {**RACKET_REGION, "s_min": Fraction(1, 1000)})
 
     def q(chart_name: str, box: BoxT) -> flint.arb:
@@ -432,7 +433,7 @@ def _hprime_nonpos_sqrt(region: Mapping[str, Any] | None) -> Inequality:
     r"""Proposition 1, :math:`c > 0`: ":math:`h' \le 0` if :math:`u \ge \sqrt{|c/b|}`", on
     :math:`[\sqrt{|c/b|}, u_0]`, :math:`0 < c \le c_T`.
 
-    Chart ``log``: :math:`s \in [s_{min}, 1]`, :math:`u = \sqrt{|eta|}^{1-	au}u_0^	au`;
+    Chart ``log``: :math:`s \in [s_{min}, 1]`, :math:`u = \sqrt{|\beta|}^{1-\tau}u_0^\tau`;
     :math:`q = h'(u)`."""
     R = parse_region(region, {**RACKET_REGION, "s_min": Fraction(1, 1000)})
 

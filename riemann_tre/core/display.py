@@ -34,7 +34,8 @@ SHOWN_DIGITS = 15
 
 def number(x: Any, digits: int = SHOWN_DIGITS) -> str:
     """A number as a short string: exact rationals as decimals when they terminate (else
-    ``p/q``), mpmath numbers with ``digits`` significant digits, a :class:`Result` as
+    ``p/q``), mpmath numbers with ``digits`` significant digits, a
+    :class:`~riemann_tre.core.result.Result` as
     ``value +/- error``, ``None`` as ``-``.
 
     Examples
@@ -87,7 +88,8 @@ def html_table(rows: Iterable[tuple[str, Any]], caption: str | None = None) -> s
 
 
 def result_rows(label: str, r: Result) -> list[tuple[str, Any]]:
-    """Table rows for one :class:`Result`: the value at its ``dps`` digits, and its error
+    """Table rows for one :class:`~riemann_tre.core.result.Result`: the value at its ``dps``
+    digits, and its error
     (bound or estimate) with the method."""
     kind = "rigorous bound" if r.rigorous else "estimate"
     return [(label, mpmath.nstr(r.value, r.dps)),

@@ -9,7 +9,8 @@ mpmath numbers, as the user gave them) and converts them where they are used:
 * :func:`exact_float` -- ``float(x)`` for the inputs that ``to_mpf`` reads the same way;
 * :func:`arb_to_mpf` -- the midpoint and radius of a ball as mpmath numbers.
 
-:func:`ball_result` is the one place where an Arb enclosure becomes a :class:`Result`: it
+:func:`ball_result` is the one place where an Arb enclosure becomes a
+:class:`~riemann_tre.core.result.Result`: it
 checks that the radius meets the tolerance of ``dps`` digits,
 :math:`r \le 10^{-\mathrm{dps}}\max(1, |m|)` (absolute for small values, relative for large
 ones), and raises :class:`~riemann_tre.core.errors.PrecisionError` otherwise.
@@ -62,7 +63,8 @@ Number = int | float | str | Fraction | mpmath.mpf
 def to_mpf(x: Any, name: str = "value") -> mpmath.mpf:
     """Convert an exact-ish input to an mpmath real at the current precision.
 
-    Raises :class:`ParameterError` (naming ``name``) for booleans, complex numbers, strings
+    Raises :class:`~riemann_tre.core.errors.ParameterError` (naming ``name``) for booleans, complex
+    numbers, strings
     that are not numbers, and non-finite values.
     """
     if isinstance(x, bool):
@@ -178,7 +180,8 @@ def ball_meets_tolerance(ball: flint.arb, dps: int) -> bool:
 
 def ball_result(ball: flint.arb, dps: int, method: str,
                 extra: dict[str, Any] | None = None) -> Result:
-    r"""The :class:`Result` of an Arb enclosure: midpoint, radius (a rigorous error bound).
+    r"""The :class:`~riemann_tre.core.result.Result` of an Arb enclosure: midpoint, radius (a
+    rigorous error bound).
 
     Parameters
     ----------
@@ -189,7 +192,7 @@ def ball_result(ball: flint.arb, dps: int, method: str,
     method : str
         Recorded in the result (and named in the error message).
     extra : dict, optional
-        Method-specific details for :attr:`Result.extra`.
+        Method-specific details for ``Result.extra``.
 
     Raises
     ------

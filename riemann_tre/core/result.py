@@ -56,7 +56,8 @@ class Result:
 
     def to_json(self) -> dict[str, Any]:
         """JSON-ready dict: the value as decimal strings with the digits the error supports
-        (:func:`supported_string`; at most ``dps``), complex as ``{"re", "im"}``."""
+        (:func:`~riemann_tre.core.result.supported_string`; at most ``dps``), complex as ``{"re",
+        "im"}``."""
         return {
             "value": supported_json(self.value, self.error, self.dps),
             "error": decimal_string(shown_error(self.value, self.error), 3),
@@ -125,7 +126,8 @@ def _part_string(x: Any, err: Any, dps: int) -> str:
 
 
 def shown_error(x: Any, err: Any) -> Any:
-    """The error that goes with :func:`supported_string`: ``err`` plus the size of every part
+    """The error that goes with :func:`~riemann_tre.core.result.supported_string`: ``err`` plus the
+    size of every part
     printed as ``0`` (``|x| <= err``), so that the printed ball contains the true value."""
     x, err = mpmath.mpmathify(x), abs(mpmath.mpmathify(err))
     parts = (x.real, x.imag) if isinstance(x, mpmath.mpc) else (x,)
@@ -151,7 +153,8 @@ def supported_string(x: Any, err: Any, dps: int) -> str:
 
 
 def supported_json(x: Any, err: Any, dps: int) -> Any:
-    """:func:`supported_string` for JSON: a complex as ``{"re": ..., "im": ...}``."""
+    """:func:`~riemann_tre.core.result.supported_string` for JSON: a complex as ``{"re": ..., "im":
+    ...}``."""
     x, err = mpmath.mpmathify(x), abs(mpmath.mpmathify(err))
     if isinstance(x, mpmath.mpc):
         return {"re": _part_string(x.real, err, dps), "im": _part_string(x.imag, err, dps)}

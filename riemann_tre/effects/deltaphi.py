@@ -67,7 +67,8 @@ _UPPER_PRECS = (128, 512, 2048, 8192, 32768)
 
 
 def check_eps_upper(eps: Any) -> None:
-    r"""Raise :class:`DomainError` unless :math:`0 \le \epsilon \le \pi/2`, decided in Arb
+    r"""Raise :class:`~riemann_tre.core.errors.DomainError` unless :math:`0 \le \epsilon \le
+    \pi/2`, decided in Arb
     from the exact input (so that ``pi/2 + 5e-65`` is refused at any ``dps``).
 
     >>> above = "1.57079632679489661923132169163975144209858469968755291048747229616"

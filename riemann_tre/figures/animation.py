@@ -149,7 +149,7 @@ BodyLike = Body | Parameters | tuple[Any, Any, Any]
 
 def _resolve_body(body: BodyLike, c: Any) -> tuple[Body, Any]:
     """``(Body, c)`` from a Body (and ``c``), a :class:`Parameters` or an ``(a, b, c)`` triple
-    (then the body is :meth:`Body.from_ab` and ``c`` must not be given)."""
+    (then the body is :meth:`~riemann_tre.api.body.Body.from_ab` and ``c`` must not be given)."""
     if isinstance(body, Body):
         return body, ("0" if c is None else c)
     if isinstance(body, tuple) and len(body) == 3:
@@ -169,7 +169,8 @@ def throw(body: BodyLike, c: Any = None, frames: int = 60, *, dps: int = 15) -> 
     ----------
     body : Body, Parameters or (a, b, c)
         A :class:`~riemann_tre.mechanics.body.Body` (then ``c`` is the trajectory), or the
-        parameters ``(a, b, c)`` of the throw (the body is :meth:`Body.from_ab`).
+        parameters ``(a, b, c)`` of the throw (the body is
+        :meth:`~riemann_tre.api.body.Body.from_ab`).
     c : number, optional
         The trajectory, :math:`-b < c < a`, for a Body; ``0`` (default) is the separatrix, for
         which a symmetric twist always exists.

@@ -392,7 +392,8 @@ def plot_flip_curve(curve: FlipCurve, ax: Axes | None = None,
     paper's approximation (red) and the exact asymptote (dashed); a right axis counts the turns
     :math:`\Delta\phi/2\pi` before the flip. With ``residual_ax``, the two errors
     :math:`\text{approximation} - \Delta\phi` and :math:`\text{asymptote} - \Delta\phi` are drawn
-    there: the first tends to the constant :attr:`FlipCurve.offset`, the second to 0.
+    there: the first tends to the constant :attr:`~riemann_tre.figures.samplers.FlipCurve.offset`,
+    the second to 0.
 
     gids: ``"dphi"``, ``"approximation"``, ``"asymptote"``, ``"error:approximation"``,
     ``"error:asymptote"``.
@@ -463,7 +464,8 @@ def flip_curve_figure(curve: FlipCurve) -> Figure:
 def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, *,
                         title: str | None = None, ratio_ax: Axes | None = None) -> Axes:
     r"""Figs. 9 and 10: :math:`\epsilon` against :math:`|c|` (log-log) for one or two
-    :class:`MonsterCurve` (``c > 0`` solid, ``c < 0`` dashed), the paper's approximation (red,
+    :class:`~riemann_tre.figures.samplers.MonsterCurve` (``c > 0`` solid, ``c < 0`` dashed), the
+    paper's approximation (red,
     Sup. Eq. epsi1 or epsi2 according to the region of each point) and
     :math:`\epsilon_0 = \arcsin\sqrt{|c|/b}` (blue), as in the captions.
 

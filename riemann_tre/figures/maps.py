@@ -69,7 +69,7 @@ def plot_sheets_3d(
     :mod:`riemann_tre.geometry.curve`); across a cut each surface continues into the other, which
     shows
     as a seam (drawn in black) along the cuts. The horizontal coordinates are the display
-    coordinates of :class:`DisplayScale` (not to scale), the height is
+    coordinates of :class:`~riemann_tre.figures.display.DisplayScale` (not to scale), the height is
     :math:`\operatorname{asinh}` of the value divided by its median size (sign kept).
 
     Returns
@@ -134,7 +134,8 @@ def plot_domain_coloring(
 ) -> Axes:
     r"""Domain colouring of :math:`y` on one sheet: hue = :math:`\arg y` (a colour-wheel key
     is drawn in the corner), brightness a smooth function of :math:`\log|y|` (no bands that
-    could be mistaken for cuts), over the display coordinates of :class:`DisplayScale`; the
+    could be mistaken for cuts), over the display coordinates of
+    :class:`~riemann_tre.figures.display.DisplayScale`; the
     ticks give the real values of :math:`\mathrm{Re}\,x` (branch points) and
     :math:`\mathrm{Im}\,x`.
 

@@ -11,7 +11,8 @@ dataclass that the renderers of :mod:`riemann_tre.figures.dynamics` only draw:
 * :func:`monster_curve` -> :class:`MonsterCurve`, the Monster-flip twist :math:`\epsilon(c)`
   (Eq. 8, Figs. 9 and 10).
 
-The parameters are arguments (decimal strings, kept exact by :class:`Parameters`); the paper's
+The parameters are arguments (decimal strings, kept exact by
+:class:`~riemann_tre.geometry.params.Parameters`); the paper's
 choices of them live in ``paper_checks.figures``.
 """
 
@@ -32,7 +33,8 @@ __all__ = ["FlipCurve", "MonsterCurve", "TwistCurve", "flip_curve", "monster_cur
 
 
 def _dec(x: Any) -> str:
-    """A float as the decimal string of its shortest repr (what :class:`Parameters` keeps)."""
+    """A float as the decimal string of its shortest repr (what
+    :class:`~riemann_tre.geometry.params.Parameters` keeps)."""
     return repr(float(x))
 
 
@@ -63,7 +65,8 @@ class TwistCurve:
     a : ndarray
         Increasing sample values of ``a``.
     eps : ndarray
-        :math:`\epsilon_S`; NaN where there is no solution (:class:`NoSolutionError`).
+        :math:`\epsilon_S`; NaN where there is no solution
+        (:class:`~riemann_tre.core.errors.NoSolutionError`).
     region : tuple of str
         ``"above |beta|"`` (Theorem 1's region), ``"below |beta|"``, ``"none"`` (no
         solution) or ``"switch"`` (the joining point ``(a_switch, eps0)``).
@@ -128,7 +131,7 @@ def twist_curve(
     Parameters
     ----------
     b, c : str
-        Decimal strings (kept exact by :class:`Parameters`).
+        Decimal strings (kept exact by :class:`~riemann_tre.geometry.params.Parameters`).
     a_values : sequence of float, optional
         Default: ``n`` points evenly spaced over ``a_range``.
     n : int

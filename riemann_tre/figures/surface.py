@@ -138,7 +138,8 @@ def plot_riemann_surface(
     cross.
 
     **Not to scale**: the real axis uses the monotone display coordinate
-    :class:`DisplayScale` (landmarks one unit apart, asinh-like in between), so that all four
+    :class:`~riemann_tre.figures.display.DisplayScale` (landmarks one unit apart, asinh-like in
+    between), so that all four
     branch points stay visible however close :math:`\beta` is to 0; the topology is exact.
 
     Parameters

@@ -22,7 +22,7 @@ __all__ = ["FigureView", "ResultView", "SurfaceView", "show", "show_result"]
 
 
 class FigureView:
-    """A figure for rich display: Jupyter shows it through :meth:`_repr_png_`, once,
+    """A figure for rich display: Jupyter shows it through ``_repr_png_``, once,
     whatever the matplotlib backend (the figure is detached from pyplot)."""
 
     def __init__(self, fig: Figure, dpi: int = 110) -> None:
@@ -49,7 +49,8 @@ class SurfaceView:
     r"""The Riemann surface of Fig. 3 for given parameters and ``u``, for rich display.
 
     ``SurfaceView(p, u)`` as the last expression of a notebook cell shows
-    :func:`plot_riemann_surface` (``_repr_png_``); :meth:`figure` returns a fresh Figure.
+    :func:`~riemann_tre.figures.surface.plot_riemann_surface` (``_repr_png_``); :meth:`figure`
+    returns a fresh Figure.
 
     Examples
     --------

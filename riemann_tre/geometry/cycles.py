@@ -68,7 +68,8 @@ def _radius_check(p: Parameters, u: Any, name: str) -> Any:
 def delta(p: Parameters, u: Any) -> Chain:
     r"""The cycle :math:`\delta`: :math:`|x| = u` counter-clockwise on the upper sheet.
 
-    Raises :class:`DomainError` unless :math:`|\beta| < u < \min(1, |\alpha|)`.
+    Raises :class:`~riemann_tre.core.errors.DomainError` unless :math:`|\beta| < u < \min(1,
+    |\alpha|)`.
     """
     uu = _radius_check(p, mpmath.mpmathify(u), "delta")
     if not abs(p.beta) < uu:

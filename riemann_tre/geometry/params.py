@@ -118,13 +118,14 @@ class Parameters:
 
     @property
     def alpha(self) -> mpmath.mpf:
-        r""":math:`\alpha = -a/b`, the branch point far to the left (:func:`alpha_beta`)."""
+        r""":math:`\alpha = -a/b`, the branch point far to the left
+        (:func:`~riemann_tre.geometry.params.alpha_beta`)."""
         return alpha_beta(self.a, self.b, self.c)[0]
 
     @property
     def beta(self) -> mpmath.mpf:
         r""":math:`\beta = -c/b`, the branch point that meets 0 on the separatrix
-        (:func:`alpha_beta`)."""
+        (:func:`~riemann_tre.geometry.params.alpha_beta`)."""
         return -self.c / self.b  # = alpha_beta(a, b, c)[1], without converting a
 
     # The same in the other number systems --------------------------------------------
@@ -141,7 +142,8 @@ class Parameters:
         return out[0], out[1], out[2]
 
     def alpha_beta_float(self) -> tuple[float, float]:
-        """:math:`(\alpha, \beta)` in double precision (:func:`alpha_beta` of :meth:`floats`)."""
+        r""":math:`(\alpha, \beta)` in double precision
+        (:func:`~riemann_tre.geometry.params.alpha_beta` of :meth:`floats`)."""
         a, b, c = self.floats()
         return alpha_beta(a, b, c)
 
@@ -155,7 +157,8 @@ class Parameters:
 
     @property
     def regime(self) -> Regime:
-        """:func:`regime_of` the exact ``c`` (compared at :data:`VALIDATION_DPS` digits)."""
+        """:func:`~riemann_tre.geometry.params.regime_of` the exact ``c`` (compared at
+        ``VALIDATION_DPS`` digits)."""
         with working_dps(VALIDATION_DPS, guard=0):
             c = self.c
         return regime_of(c)

@@ -54,7 +54,7 @@ __all__ = [
 
 
 def check_u0(u0: Any) -> None:
-    """Raise :class:`DomainError` unless :math:`0 < u_0 < 1`.
+    """Raise :class:`~riemann_tre.core.errors.DomainError` unless :math:`0 < u_0 < 1`.
 
     >>> check_u0("1.5")
     Traceback (most recent call last):

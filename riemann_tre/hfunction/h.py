@@ -257,7 +257,7 @@ def h_limit_zero(p: Parameters, *, dps: int | None = None) -> Result:
     - 1\Big]dx`.
 
     Tends to :math:`2\ln 2` as :math:`b \to 0`. For :math:`c \ne 0` there is no such limit in
-    the paper's region (:class:`DomainError`).
+    the paper's region (:class:`~riemann_tre.core.errors.DomainError`).
     """
     if p.regime != "separatrix":
         raise DomainError(f"h(0+) is the separatrix limit; c = {p.c_in} != 0")

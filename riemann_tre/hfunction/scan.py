@@ -232,7 +232,8 @@ def scan_bounds(
     :math:`10^{-12}` on the separatrix, with the limit :math:`u \to 0^+` added), then a
     bounded Brent search in :math:`\ln u` on the bracket of the best grid point. The
     endpoint values are limits (the interval is open) and are reported as such. :math:`h` is
-    evaluated by Carlson (:func:`F_arb`), :math:`h_1` and :math:`h_2` by their own quadrature
+    evaluated by Carlson (:func:`~riemann_tre.integrals.carlson.F_arb`), :math:`h_1` and
+    :math:`h_2` by their own quadrature
     at the working precision of ``dps`` digits, single pass.
 
     Parameters

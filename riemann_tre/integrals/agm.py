@@ -70,7 +70,7 @@ Unrolled, the third kind is a sum of one :math:`R_C = \arctan(d_n/s_n)/d_n` per 
 
 with :math:`g_n = s_n + id_n` and :math:`w_n = 1 + i\tau_n \propto g_n\bar g_{n+1}`: one
 complex argument instead of :math:`N` arctangents. :math:`\tau_n` and the increments
-:math:`d_{n+1} - 2d_n` have closed forms without cancellation (:func:`_landen`), so the
+:math:`d_{n+1} - 2d_n` have closed forms without cancellation (``_landen``), so the
 input radii are not amplified by the :math:`2^N` of the weights. The integer :math:`m` is
 fixed by the same sum in 64-bit Arb arithmetic (it is accepted only when that enclosure
 leaves a single candidate).
@@ -93,7 +93,7 @@ so :math:`\theta_G, \kappa\theta_H \in [1-\eta, 1]`; the evaluation carries thes
 (and :math:`\varphi_N \in [0, \pi/2]` where it only multiplies :math:`1-\kappa\theta_H`).
 Since :math:`B_{n+1}/X_{n+1} \le (B_n/X_n)(B_n/2a_{n+1})`, :math:`\eta` squares at every
 step; the loop stops when :math:`2^N\eta < 2^{-w-9}` at the working precision :math:`w`
-(the precision asked for plus :func:`_guard` bits). Everything else is ball arithmetic, so
+(the precision asked for plus ``_guard`` bits). Everything else is ball arithmetic, so
 the result is a rigorous enclosure.
 
 Application to Eq. :eq:`F-carlson` of :mod:`.carlson`
@@ -101,7 +101,7 @@ Application to Eq. :eq:`F-carlson` of :mod:`.carlson`
 :math:`F(u) = C[k_1R_F(q_0,q_\beta,q_\alpha) + \tfrac23(1-u)R_J(q_0,q_\beta,q_\alpha,1)]`. For
 ``c < 0`` (:math:`0 < \beta \le u`) the smallest argument is :math:`q_\beta`, for ``c >= 0``
 it is :math:`q_0 = u`, and all the differences are closed forms in :math:`1-u`
-(:func:`_start`), exact up to one rounding. Away from the lower end :func:`F_ball` runs the
+(``_start``), exact up to one rounding. Away from the lower end :func:`F_ball` runs the
 sequence on the exact midpoints of the parameter balls and adds a mean-value bound for their
 radii (near :math:`u = 1` the two kinds cancel about :math:`\log_2(X^2/C^2)` bits, which ball
 arithmetic would otherwise multiply the input radii by); the radius then stays within a few
@@ -275,7 +275,7 @@ _Seven = tuple[flint.arb, flint.arb, flint.arb, flint.arb, flint.arb, flint.arb,
 
 
 def _start(k: Any, u: flint.arb) -> _Seven | None:
-    """The seven start values of :func:`_landen` for Eq. :eq:`F-carlson` at ``u``."""
+    """The seven start values of ``_landen`` for Eq. :eq:`F-carlson` at ``u``."""
     alpha, beta = k.alpha, k.beta
     one_u = 1 - u
     one_a = k.one_alpha
@@ -304,7 +304,7 @@ def _start(k: Any, u: flint.arb) -> _Seven | None:
 
 def _value(k: Any, u: flint.arb, target: int | None = None, exact: bool = False
            ) -> tuple[flint.arb, flint.arb] | None:
-    r"""Eq. :eq:`F-carlson` by :func:`_landen` at the current precision, and the first-kind
+    r"""Eq. :eq:`F-carlson` by ``_landen`` at the current precision, and the first-kind
     part :math:`J = \int_u^1 dx/y = 2C R_F` (``k``: the balls ``alpha, beta, one_alpha,
     one_beta, prod, k1`` of :class:`.carlson.CarlsonConstants`)."""
     st = _start(k, u)
@@ -350,28 +350,28 @@ _MID_FROM = -4
 
 def F_ball(k: CarlsonConstants, u: flint.arb) -> flint.arb | None:
     r""":math:`F(u)` (Eq. :eq:`F-carlson`) as a ball at the current precision, by
-    :func:`_landen`; ``None`` when the start values are not certainly admissible (``u`` at
+    ``_landen``; ``None`` when the start values are not certainly admissible (``u`` at
     1 or at the lower end; the caller then uses Carlson's route).
 
     Near :math:`u = 1` (:math:`C^2 \ll X^2`) the third-kind part is a difference of two terms
     of size :math:`1/X` that leaves :math:`C^2/X^3`: about :math:`\log_2(X^2/C^2)` bits cancel,
     and in ball arithmetic the radii of the inputs would be amplified as much. There the
-    sequence runs on the exact midpoints :math:`lpha_m, eta_m, b_m, u_m` with that many
+    sequence runs on the exact midpoints :math:`\alpha_m, \beta_m, b_m, u_m` with that many
     more guard bits, and the inputs' radii are propagated by the mean value theorem with
     rigorous bounds of the partial derivatives over the box of the input balls
     (:math:`\omega > 0` on :math:`[u, 1]`):
 
     .. math::
 
-        0 \le \partial_lpha F = \int_u^1rac{\omega}{2(x-lpha)} \le rac{F}{2(u-lpha)},
-        \quad 0 \le \partial_eta F \le rac{F}{2(u-eta)},\quad
-        |\partial_b F| = rac{1}{b^2}\int_u^1rac{dx}{y} \le rac{F}{b(1-b)},\quad
+        0 \le \partial_\alpha F = \int_u^1\frac{\omega}{2(x-\alpha)} \le \frac{F}{2(u-\alpha)},
+        \quad 0 \le \partial_\beta F \le \frac{F}{2(u-\beta)},\quad
+        |\partial_b F| = \frac{1}{b^2}\int_u^1\frac{dx}{y} \le \frac{F}{b(1-b)},\quad
         \partial_u F = -\omega(u),
 
     so :math:`|F - F_m| \le M
 ho + r_u\sup\omega` with
     :math:`
-ho = rac{r_lpha}{2(u-lpha)} + rac{r_eta}{2(u-eta)} + rac{r_b}{b(1-b)}`
+ho = \frac{r_\alpha}{2(u-\alpha)} + \frac{r_\beta}{2(u-\beta)} + \frac{r_b}{b(1-b)}`
     and :math:`M = \sup F \le (F_m + r_u\sup\omega)/(1-
 ho)` over the box.
     """

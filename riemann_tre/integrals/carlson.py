@@ -361,7 +361,8 @@ def _clearly_inside(info: DomainInfo, u: Any) -> bool:
 
 
 def check_u(p: Parameters, u: Any) -> None:
-    """Raise :class:`DomainError` unless ``max(0, beta) <= u <= 1`` (``u > 0`` when ``c = 0``)."""
+    """Raise :class:`~riemann_tre.core.errors.DomainError` unless ``max(0, beta) <= u <= 1`` (``u >
+    0`` when ``c = 0``)."""
     if isinstance(u, str) and u == BETA:
         if regime(p) == "separatrix":
             raise DomainError("u = beta = 0 is the pole of omega on the separatrix")

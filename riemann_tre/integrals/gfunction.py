@@ -187,7 +187,7 @@ def F_asymptotic_vectorised(a: np.ndarray, b: np.ndarray, c: np.ndarray, t: np.n
                 ) -> tuple[np.ndarray, np.ndarray]:
     r""":math:`F \simeq (h_0 + K(u) - \ln u)/\sqrt{ab}` and its ``t``-derivative at
     :math:`t = \ln u` for :math:`|\beta| \le u < 10^{-100}` (as
-    :meth:`DoubleG._F_asym`); ``t = -inf`` gives the limit ``u ->
+    ``DoubleG._F_asym``); ``t = -inf`` gives the limit ``u ->
     0``."""
     import numpy as np
 

@@ -8,7 +8,7 @@ its :math:`c = 0` limit; main text before Eq. (5), Sup. Sec. III),
           \qquad u \ge \max(0, \beta),\ u > 0 .
 
 It is written once here and used by every module that needs it, in its own number system:
-floats (:mod:`math`, the default), numpy arrays (``sqrt=np.sqrt, log=np.log``), Arb balls
+floats (``math``, the default), numpy arrays (``sqrt=np.sqrt, log=np.log``), Arb balls
 (``sqrt=flint.arb.sqrt, log=flint.arb.log``) or sympy (``sqrt=sp.sqrt, log=sp.log``). The
 caller passes :math:`w = \sqrt{1-\beta/u}` to :func:`kernel_integral_of_root` when it has a
 better way to compute it (from :math:`\ln u`, or as a ball straddling 0 at :math:`u = \beta`);
@@ -57,7 +57,7 @@ def kernel_integral_of_root(beta: Any, w: Any, *, sqrt: Callable[[Any], Any] = m
     w : same kind
         :math:`\sqrt{1-\beta/u}` (``0`` at :math:`u = \beta`).
     sqrt, log : callables
-        The square root and logarithm of the number system (default :mod:`math`).
+        The square root and logarithm of the number system (default ``math``).
     """
     return 2 * log((1 + sqrt(1 - beta)) / (1 + w))
 

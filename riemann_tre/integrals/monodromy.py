@@ -71,7 +71,8 @@ from riemann_tre.integrals.quadrature import integrate, omega
 
 @dataclass(frozen=True)
 class ULoop:
-    r"""The continuation of :math:`F` round :math:`|u| = r` (:func:`u_loop`).
+    r"""The continuation of :math:`F` round :math:`|u| = r`
+    (:func:`~riemann_tre.integrals.monodromy.u_loop`).
 
     ``period``, ``log_return`` are set outside :math:`|\beta|` (``r > |beta|``),
     ``closed_form`` inside it (one or an even number of turns); ``difference`` is the
@@ -105,7 +106,8 @@ class ULoop:
 
 @dataclass(frozen=True)
 class CLoop:
-    r"""The monodromy of :math:`(\Pi_\delta, \Pi_\sigma)` round a c-loop (:func:`c_loop`);
+    r"""The monodromy of :math:`(\Pi_\delta, \Pi_\sigma)` round a c-loop
+    (:func:`~riemann_tre.integrals.monodromy.c_loop`);
     a notebook shows it as a table (``_repr_html_``)."""
 
     matrix: list[list[int]]

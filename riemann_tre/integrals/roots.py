@@ -33,7 +33,7 @@ elliptic integral). So
 For 50 digits this is a single evaluation of :math:`F` (at 60 digits) after the double start,
 for 1000 digits four (at about 30, 75, 210 and 1010 digits). Whenever anything is not as
 expected (a step leaves the bracket, the certificate fails three times, the inputs do not fit
-a double) the fast path defers to the original iteration (:func:`_solve_reference`), which
+a double) the fast path defers to the original iteration (``_solve_reference``), which
 gives the same result more slowly; a fast answer is never an uncertified one.
 
 Examples
@@ -308,7 +308,7 @@ def _pow10_ball(log10: float) -> flint.arb:
 def solve_F_fast(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps: int,
                 t_start: float | None = None) -> Root | None:
     """The certified root of :math:`F(u) = y` on ``(lo, hi)`` (module docstring), or
-    ``None`` to defer to :func:`_solve_reference`. ``t_start``: a double-precision guess."""
+    ``None`` to defer to ``_solve_reference``. ``t_start``: a double-precision guess."""
     log = variable == "log"
     W = dps_to_bits(dps + GUARD_DIGITS)  # the precision of working_dps(dps)
     try:

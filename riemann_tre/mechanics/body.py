@@ -18,7 +18,7 @@ with :math:`H = \sum_k J_k^2/(2 I_k)` and :math:`J = |\mathbf J|` (Sup. Sec. II)
 *physical* (a real mass distribution) when the triangle inequality :math:`I_x \le I_y + I_z`
 holds.
 
-Every number is kept exact (:class:`fractions.Fraction`; decimal strings such as ``"0.123"``
+Every number is kept exact (``fractions.Fraction``; decimal strings such as ``"0.123"``
 mean exactly 123/1000), so ``a``, ``b`` and ``c`` are exact rationals and the high-precision
 layers see the value the user typed, not the nearest double.
 
@@ -61,9 +61,9 @@ def exact(x: Any, name: str = "value") -> Fraction:
     """Convert ``x`` to the exact rational it denotes.
 
     Decimal strings (``"0.123"``, ``"1e-3"``, ``"3/4"``), integers, fractions and
-    :class:`~decimal.Decimal` are converted exactly; a ``float`` or an ``mpmath.mpf`` becomes the
+    ``decimal.Decimal`` are converted exactly; a ``float`` or an ``mpmath.mpf`` becomes the
     binary number it stores. Anything else, non-finite values and booleans raise
-    :class:`ParameterError`.
+    :class:`~riemann_tre.core.errors.ParameterError`.
 
     Examples
     --------
@@ -482,8 +482,8 @@ def ab_from_rounded_moments(
 
     .. math::
 
-        a \in \Big[rac{I_y^-}{I_z^+} - 1,\ rac{I_y^+}{I_z^-} - 1\Big],\qquad
-        b \in \Big[1 - rac{I_y^+}{I_x^-},\ 1 - rac{I_y^-}{I_x^+}\Big].
+        a \in \Big[\frac{I_y^-}{I_z^+} - 1,\ \frac{I_y^+}{I_z^-} - 1\Big],\qquad
+        b \in \Big[1 - \frac{I_y^+}{I_x^-},\ 1 - \frac{I_y^-}{I_x^+}\Big].
 
     Parameters
     ----------

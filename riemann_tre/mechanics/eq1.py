@@ -74,7 +74,7 @@ def derive_eq1() -> Eq1Derivation:
     3. :math:`c = 2I_yH/J^2 - 1 = a - \sin^2\theta(a + b\cos^2\psi)`, hence
        :math:`\cos^2\theta = (c + b\cos^2\psi)/(a + b\cos^2\psi)`.
     4. Eq. (1): :math:`(d\psi/d\phi)^2 = (a+b\cos^2\psi)(c+b\cos^2\psi)/(1-b\cos^2\psi)^2`.
-    5. The time element :eq:`time-element` used by :func:`period`.
+    5. The time element :eq:`time-element` used by :func:`~riemann_tre.mechanics.euler.period`.
 
     Returns
     -------

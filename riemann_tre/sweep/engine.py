@@ -105,7 +105,7 @@ def run_sweep(quantity: str, grid: Grid, store: str | Path, *, dps: int | None =
     Parameters
     ----------
     quantity : str
-        A key of :data:`riemann_tre.sweep.quantities.QUANTITIES`.
+        A key of ``riemann_tre.sweep.quantities.QUANTITIES``.
     grid : Grid
     store : path
         A Zarr folder. If it holds this very sweep (same quantity, grid, dps and chunk size),

@@ -5,15 +5,15 @@ evaluates one *chunk* of points (one array per axis) at ``dps`` digits. Every po
 an error and a status, so that a point without a solution or outside a function's domain never
 stops the sweep:
 
-========  =================================================================================
-status    meaning
-========  =================================================================================
-0  ok     ``value`` is the quantity, ``error`` bounds its absolute error (see ``rigorous``)
-1  none   the equation has no solution at this point (:class:`~riemann_tre.NoSolutionError`)
-2  refused the library refused the point (outside the quantity's domain, precision not met);
-          the message says why
--1        not computed yet (only in a store whose sweep was interrupted)
-========  =================================================================================
+==========  ===============================================================================
+status      meaning
+==========  ===============================================================================
+0 ok        ``value`` is the quantity, ``error`` bounds its absolute error (see ``rigorous``)
+1 none      the equation has no solution at this point (:class:`~riemann_tre.NoSolutionError`)
+2 refused   the library refused the point (outside the quantity's domain, precision not met);
+            the message says why
+-1          not computed yet (only in a store whose sweep was interrupted)
+==========  ===============================================================================
 
 The axis ``c_norm`` may replace ``c``: :math:`c = c_\mathrm{norm}\, b\, e^{-2\pi\sqrt{ab} - m}`,
 :math:`m = M(1/2)`, the hypothesis of Theorem 1 being :math:`|c_\mathrm{norm}| < 1`.
@@ -89,7 +89,8 @@ def _c_of(pt: dict[str, float], dps: int) -> Any:
 
 
 def params_of(pt: dict[str, float], dps: int) -> Parameters:
-    """The :class:`Parameters` of a point (``c`` from ``c`` or ``c_norm``)."""
+    """The :class:`~riemann_tre.geometry.params.Parameters` of a point (``c`` from ``c`` or
+    ``c_norm``)."""
     return Parameters(pt["a"], pt["b"], _c_of(pt, dps))
 
 

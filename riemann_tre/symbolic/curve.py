@@ -52,7 +52,8 @@ def omega_density(var: sp.Expr, alpha: sp.Expr = ALPHA, beta_: sp.Expr = BETA) -
     var : sympy expression
         The point :math:`x`.
     alpha, beta_ : sympy expressions, optional
-        The branch points :math:`\alpha`, :math:`\beta` (default :data:`ALPHA`, :data:`BETA`).
+        The branch points :math:`\alpha`, :math:`\beta` (default :data:`ALPHA`,
+        :data:`~riemann_tre.symbolic.curve.BETA`).
 
     Returns
     -------
