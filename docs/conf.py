@@ -41,8 +41,8 @@ html_static_path: list[str] = []
 templates_path = ["_templates"]
 
 autosummary_generate = True
-autosummary_ignore_module_all = False  # list what automodule documents: the module's __all__
-autodoc_default_options = {"members": True, "undoc-members": False}
+# Every public member, as autosummary lists them (not only a module's __all__).
+autodoc_default_options = {"members": True, "undoc-members": False, "ignore-module-all": True}
 autodoc_typehints = "none"  # the numpydoc sections carry the types
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
