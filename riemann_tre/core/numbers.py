@@ -110,7 +110,13 @@ def mpf_to_arb(v: mpmath.mpf) -> flint.arb:
 
 
 def arb_to_mpf(x: flint.arb) -> tuple[mpmath.mpf, mpmath.mpf]:
-    """The midpoint and radius of a ball as mpmath numbers, rounded at mpmath's precision."""
+    """The midpoint and radius of a ball as mpmath numbers, rounded at mpmath's precision.
+
+    Raises :class:`~riemann_tre.core.errors.PrecisionError` for a ball that is not finite (an
+    enclosure that lost every digit, e.g. next to a branch point at too low a precision)."""
+    if not x.is_finite():
+        raise PrecisionError(f"an Arb enclosure is not finite ({x}): the precision used here "
+                             "does not separate the quantity from its singularity")
     m, e = x.mid().man_exp()
     rm, re_ = x.rad().man_exp()
     # = mpmath.ldexp(int(m), int(e)) (round to nearest at the current precision), 3x cheaper
