@@ -183,8 +183,9 @@ def hprime(dps: int) -> Verdict:
 def uniqueness(dps: int) -> Verdict:
     # F is strictly decreasing; check the sign of F' = -omega on a log grid of every body.
     worst = mpmath.inf
+    from riemann_tre.core.numbers import arb_to_mpf
     from riemann_tre.core.precision import working_dps
-    from riemann_tre.integrals.carlson import arb_to_mpf, omega_density_arb
+    from riemann_tre.integrals.carlson import omega_density_arb
 
     count = 0
     for b, _ab, a, c, sol in _grid():

@@ -15,10 +15,11 @@ from typing import Any
 import mpmath
 
 from riemann_tre.core.errors import DomainError, ParameterError
+from riemann_tre.core.numbers import ball_result
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, to_mpf
-from riemann_tre.hfunction.bounds import M, ball_result
+from riemann_tre.hfunction.bounds import M
 from riemann_tre.hfunction.h import exact
 from riemann_tre.integrals.carlson import params_arb
 

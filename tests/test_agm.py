@@ -21,6 +21,7 @@ from helpers import agree
 
 from riemann_tre import Parameters
 from riemann_tre.core.errors import PrecisionError
+from riemann_tre.core.numbers import to_arb
 from riemann_tre.core.precision import working_dps
 from riemann_tre.integrals import agm, carlson
 
@@ -41,7 +42,7 @@ def compare(p, u, dps):
     """Landen and Carlson balls at ``dps`` digits: intersecting, same digits, radius <= 10x."""
     with working_dps(dps):
         k = carlson.carlson_constants(p)
-        ub = carlson.to_arb(u)
+        ub = to_arb(u)
         ours, ref = agm.F_ball(k, ub), carlson_ball(k, ub)
         assert ours is not None, "the Landen sequence did not start"
         assert ours.overlaps(ref)

@@ -38,8 +38,9 @@ import pytest
 from helpers import agree
 
 from riemann_tre import Parameters
+from riemann_tre.core.numbers import arb_to_mpf
 from riemann_tre.core.precision import working_dps
-from riemann_tre.integrals.carlson import F, F_double, arb_to_mpf, complete_rf_rj, rf_real, rj_real
+from riemann_tre.integrals.carlson import F, F_double, complete_rf_rj, rf_real, rj_real
 
 acb, arb = flint.acb, flint.arb
 

@@ -34,11 +34,11 @@ import mpmath
 import numpy as np
 
 from riemann_tre.core.errors import DomainError
-from riemann_tre.core.numbers import ball_result
+from riemann_tre.core.numbers import ball_result, to_arb
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, to_mpf
-from riemann_tre.integrals.carlson import params_arb, to_arb
+from riemann_tre.integrals.carlson import params_arb
 from riemann_tre.integrals.kernel import M_arb, bound_h1_arb, bound_h2_arb
 
 __all__ = [

@@ -63,7 +63,7 @@ import flint
 import mpmath
 
 from riemann_tre.core.errors import DomainError, PrecisionError
-from riemann_tre.core.numbers import ball_meets_tolerance, ball_result
+from riemann_tre.core.numbers import ball_meets_tolerance, ball_result, to_arb
 from riemann_tre.core.precision import GUARD_DIGITS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, to_mpf
@@ -72,7 +72,6 @@ from riemann_tre.integrals.carlson import (
     check_u,
     params_arb,
     regime,
-    to_arb,
 )
 from riemann_tre.integrals.kernel import kernel_integral_of_root
 

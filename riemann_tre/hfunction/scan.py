@@ -38,6 +38,7 @@ import mpmath
 from scipy.optimize import minimize_scalar
 
 from riemann_tre.core.errors import DomainError, ParameterError, PrecisionError
+from riemann_tre.core.numbers import arb_to_mpf, to_arb
 from riemann_tre.core.precision import GUARD_DIGITS, resolve_dps, working_dps
 from riemann_tre.geometry.params import Parameters, to_mpf
 from riemann_tre.hfunction.bounds import M, bound_h1, bound_h1_corrected, bound_h2, check_u0
@@ -50,7 +51,6 @@ from riemann_tre.hfunction.h import (
     h_arb_at_beta,
     h_prime_arb,
 )
-from riemann_tre.integrals.carlson import arb_to_mpf, to_arb
 
 __all__ = ["BoundScan", "Sup", "Threshold", "ThresholdRow", "Which", "h_prime_sup",
            "scan_bounds", "threshold_ab"]

@@ -56,12 +56,10 @@ import flint
 import mpmath
 
 from riemann_tre.core.errors import DomainError
-from riemann_tre.core.numbers import (  # arb_to_mpf, pow10_neg, to_arb: re-exported
-    arb_to_mpf,
+from riemann_tre.core.numbers import (
     ball_meets_tolerance,
     ball_result,
     exact_float,
-    pow10_neg,
     remember,
     to_arb,
     to_mpf,
@@ -484,6 +482,4 @@ __all__ = [
     "carlson_constants", "check_u", "complete_rf_rj", "delta_phi_double", "domain_info",
     "rf_real", "rj_real",
     "gap_half_period", "gap_half_period_arb", "omega_density_arb", "params_arb", "regime",
-    # re-exported from riemann_tre.core.numbers for existing importers (new code: import there)
-    "arb_to_mpf", "pow10_neg", "to_arb",
 ]
