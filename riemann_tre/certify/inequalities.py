@@ -51,6 +51,7 @@ from typing import Any
 import flint
 
 from riemann_tre.certify import boxes as bx
+from riemann_tre.certify import tail as tl
 
 arb = flint.arb
 
@@ -523,6 +524,81 @@ def _dzh_h_bound(region: Mapping[str, Any] | None) -> Inequality:
                       "|h(c)| - 2 ln 2", R, (chart,), q, q)
 
 
+# ----------------------------------------------------------------------------------------
+# The tail ab >= T (a = infinity included) in the coordinate eta = b/a
+# ----------------------------------------------------------------------------------------
+def _tail_region(region: Mapping[str, Any] | None) -> tuple[dict[str, Interval], Fraction,
+                                                             Fraction]:
+    R = parse_region(region, {"b": Fraction(3, 50), "ab_min": Fraction(1000),
+                              "u0": Fraction(1, 2), "X": Fraction(1, 10)})
+    for k in R:
+        if R[k][0] != R[k][1]:
+            raise ValueError(f"{k} must be one point")
+    b, T = R["b"][0], R["ab_min"][0]
+    if not (0 < b < 1 and T > 0):
+        raise ValueError("need 0 < b < 1 and ab_min > 0")
+    return R, b * b / T, tl.beta_cap(T, R["u0"][0])
+
+
+def _h_bound_tail(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`|h(u)| \le M(u_0)` on :math:`|\beta| < u \le u_0` for **every**
+    :math:`ab \ge T` (``ab_min``, default 1000) at one :math:`b`, in Theorem 1's :math:`c`
+    range: the tail of the ab ladder, :math:`a = \infty` included (:mod:`.tail`).
+
+    Charts, with :math:`\eta = b/a \in [0, b^2/T]` and :math:`\beta \in [-B, B]`,
+    :math:`B = 10^{-k} \ge e^{-2\pi\sqrt T - M(u_0)}` (:func:`.tail.beta_cap`), a box that
+    contains every :math:`\beta = -c/b` with :math:`|c| \le b e^{-2\pi\sqrt{ab} - M(u_0)}`
+    and :math:`ab \ge T`:
+
+    * ``far``: :math:`u \in [X, u_0]`, enclosure :func:`.tail.h_eta`;
+    * ``corner``: :math:`\rho = |\beta|/u \in [0, 1]` for :math:`u \le X`,
+      enclosure :func:`.tail.h_corner_eta`.
+    """
+    R, eta_max, B = _tail_region(region)
+    one, zero = Fraction(1), Fraction(0)
+    dims = {"b": R["b"], "eta": (zero, eta_max), "beta": (-B, B)}
+    far = Chart("far", {**dims, "u": (R["X"][0], R["u0"][0])},
+                "a = b/eta, c = -b*beta, u = u")
+    corner = Chart("corner", {**dims, "rho": (zero, one)},
+                   "a = b/eta, c = -b*beta, u = |beta|/rho, u <= X")
+    X = R["X"][0]
+
+    def q(chart: str, box: BoxT) -> flint.arb:
+        Bl = _balls(box)
+        Bl["eta"] = Bl["eta"].nonnegative_part()  # eta >= 0 in the chart; only rounding dips
+        u0 = bx.ball(R["u0"])
+        if chart == "far":
+            hv = tl.h_eta(Bl["b"], Bl["eta"], Bl["beta"], Bl["u"])
+        else:
+            hv = tl.h_corner_eta(Bl["b"], Bl["eta"], Bl["beta"], Bl["rho"], bx.exact(X))
+        return abs(hv) - bx.M(u0)
+
+    return Inequality("h_bound_tail", f"|h(u)| <= M(u0) for |c/b| < u <= u0, every ab >= "
+                      f"{R['ab_min'][0]} (a = infinity included) at b = {R['b'][0]}, and |c/b| "
+                      f"<= {B} (which contains Theorem 1's range |c| <= b exp(-2 pi sqrt(ab) "
+                      f"- M(u0)) for all those ab)", "|h(u)| - M(u0)", R, (far, corner), q, q)
+
+
+def _h2_bound_tail(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`|h_2(u)| \le 2\ln 2` on :math:`]0, u_0]` for every :math:`ab \ge T` at one
+    :math:`b` (:math:`h_2` depends on :math:`a` only through :math:`\eta = b/a`). One chart
+    ``u``: :math:`(b, \eta \in [0, b^2/T], u \in [0, u_0])`, enclosure :func:`.tail.h2_eta`."""
+    R, eta_max, _ = _tail_region(region)
+    zero = Fraction(0)
+    chart = Chart("u", {"b": R["b"], "eta": (zero, eta_max), "u": (zero, R["u0"][0])},
+                  "a = b/eta, u = u (any c)")
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        Bl = _balls(box)
+        Bl["eta"] = Bl["eta"].nonnegative_part()  # eta >= 0 in the chart
+        lo, hi = box["u"]
+        return abs(tl.h2_eta(Bl["b"], Bl["eta"], lo, hi)) - 2 * arb(2).log()
+
+    return Inequality("h2_bound_tail", f"|h2(u)| <= 2 ln 2 for 0 < u <= u0 and every ab >= "
+                      f"{R['ab_min'][0]} (a = infinity included) at b = {R['b'][0]}",
+                      "|h2(u)| - 2 ln 2", R, (chart,), q, q)
+
+
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound": _h_bound,
     "hprime_c_neg": _hprime_c_neg,
@@ -535,6 +611,8 @@ BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h2_bound": _h2_bound,
     "dzh_h_bound": _dzh_h_bound,
     "hprime_nonpos_sqrt": _hprime_nonpos_sqrt,
+    "h_bound_tail": _h_bound_tail,
+    "h2_bound_tail": _h2_bound_tail,
 }
 
 
