@@ -123,7 +123,7 @@ LADDER = ["0.001", "0.003", "0.01", "0.03", "0.1", "0.3", "1", "3", "10", "30", 
 
 
 def _ladder(cid: str) -> Verdict:
-    rows, thresholds, total = [], {}, 0
+    rows, thresholds, total, tails = [], {}, 0, {}
     for b in ("0.06", "0.5"):
         status = []
         for lo, hi in zip(LADDER, LADDER[1:]):
@@ -134,38 +134,56 @@ def _ladder(cid: str) -> Verdict:
                 status.append((lo, hi, "undecided"))
                 continue
             status.append((lo, hi, p.status))
+        # the tail ab >= 1000, a = infinity included, as one box in eta = b/a (certify.tail)
+        tp = prove(build(f"{cid}_tail", {"b": b, "ab_min": LADDER[-1]}), max_leaves=400)
+        total += tp.n_leaves
+        t_ok = tp.status == "proved" and check(tp.certificate().data).code == 0
+        tails[b] = "proved" if t_ok else tp.status
         k = len(status)
         while k > 0 and status[k - 1][2] == "proved":
             k -= 1
         # the lower end of the run of proved intervals that reaches the top of the ladder
         thr = LADDER[0] if k == 0 else status[k - 1][1]
+        if k == len(status):
+            thr = LADDER[-1]
         thresholds[b] = thr
+        top = "infinity" if t_ok else LADDER[-1]
         rows.append(f"b = {b}: " + ", ".join(f"[{lo}, {hi}] {st}" for lo, hi, st in status)
-                    + f" => proved for ab in [{thr}, 1000]")
+                    + f", [{LADDER[-1]}, infinity] {tails[b]} ({tp.n_leaves} leaves, eta = b/a "
+                    f"in [0, b^2/1000]) => proved for ab in [{thr}, {top}]")
+    all_tails = all(t == "proved" for t in tails.values())
+    tail_txt = ("The tail ab >= 1000 is proved as one box in eta = b/a in [0, b^2/1000] "
+                "(a = infinity included; h depends on a only through eta once sqrt(ab) is "
+                "taken inside the Carlson form, certify.tail), with |c/b| in [0, 1e-87] "
+                "(1e-87 >= exp(-2 pi sqrt(1000) - m) = 1.06e-88), a box containing Theorem "
+                "1's c range for every ab >= 1000" if all_tails else
+                f"The tail ab > 1000 is NOT covered (tail proofs: {tails})")
     return Verdict("proved",
                    computed="; ".join(rows),
                    tolerance="certified on each ab interval (a is a box coordinate, b fixed), "
                              "at most 400 leaves per interval; fails = certified counterexample",
                    details="'For ab large enough' made explicit: the smallest ladder point "
                            "from which every interval up to ab = 1000 is proved, for the whole "
-                           "c range of Theorem 1. The tail ab > 1000 is NOT covered (no "
-                           "asymptotic bound with an explicit remainder is proved). No real "
+                           f"c range of Theorem 1. {tail_txt}. Covered: b = 0.06 and b = 1/2 "
+                           "only (other b are not covered). No real "
                            "body has ab >= 1 (b <= 1/(2+a) gives ab < 1); b = 1/2 is never a "
                            "real body, b = 0.06 only for ab <= 0.88.",
-                   region={f"ab (b = {b})": [t, "1000"] for b, t in thresholds.items()},
-                   leaves=total, evidence={"thresholds": thresholds})
+                   region={f"ab (b = {b})": [t, "infinity" if tails[b] == "proved" else "1000"]
+                           for b, t in thresholds.items()},
+                   leaves=total, evidence={"thresholds": thresholds, "tails": tails})
 
 
 @claim("cert.h_bound_ladder", "Sup. Sec. III, 'for ab large enough'",
        "|h| <= M(1/2) on (|beta|, 1/2] for |c| <= b exp(-2 pi sqrt(ab) - m), for ab large "
-       "enough: the certified region on a ladder of ab in [0.001, 1000], b = 0.06 and b = 1/2.")
+       "enough: the certified region on a ladder of ab in [0.001, 1000] and the tail "
+       "ab >= 1000 (a = infinity included), b = 0.06 and b = 1/2.")
 def h_bound_ladder(dps: int) -> Verdict:
     return _ladder("h_bound")
 
 
 @claim("cert.h2_bound_ladder", "Sup. Sec. III, bound of h2, 'valid for ab large enough'",
        "|h2(u)| <= 2 ln 2 on (0, 1/2], for ab large enough: the certified region on a ladder "
-       "of ab in [0.001, 1000], b = 0.06 and b = 1/2.")
+       "of ab in [0.001, 1000] and the tail ab >= 1000, b = 0.06 and b = 1/2.")
 def h2_bound_ladder(dps: int) -> Verdict:
     return _ladder("h2_bound")
 

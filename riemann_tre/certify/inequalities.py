@@ -531,12 +531,13 @@ def _tail_region(region: Mapping[str, Any] | None) -> tuple[dict[str, Interval],
                                                              Fraction]:
     R = parse_region(region, {"b": Fraction(3, 50), "ab_min": Fraction(1000),
                               "u0": Fraction(1, 2), "X": Fraction(1, 10)})
-    for k in R:
+    for k in ("ab_min", "u0", "X"):
         if R[k][0] != R[k][1]:
             raise ValueError(f"{k} must be one point")
-    b, T = R["b"][0], R["ab_min"][0]
-    if not (0 < b < 1 and T > 0):
+    (b_lo, b), T = R["b"], R["ab_min"][0]
+    if not (0 < b_lo and b < 1 and T > 0):
         raise ValueError("need 0 < b < 1 and ab_min > 0")
+    # eta = b/a <= b^2/(ab) <= b_max^2/T: a box containing the tail of every b of the box
     return R, b * b / T, tl.beta_cap(T, R["u0"][0])
 
 

@@ -69,9 +69,10 @@ def h_eta(b: flint.arb, eta: flint.arb, beta: flint.arb, u: flint.arb, *,
     q0, qb, qa = u, umb / (1 - beta), (1 + eta * u) / (1 + eta)
     if not (q0 >= 0 and qb >= 0 and qa > 0) or (q0.lower() == 0 and qb.lower() == 0):
         return arb(0, "inf")
-    pre = b * ((1 - u) / ((1 - beta) * (1 + eta))).sqrt()
-    return pre * (2 * (1 - b) / b * _rf(q0, qb, qa)
-                  + 2 * (1 - u) / 3 * _rj(q0, qb, qa, arb(1))) + u.log()
+    # sqrt(ab) C [2(1-b)/b R_F + 2/3 (1-u) R_J] with sqrt(ab) C = b sqrt(...): b taken inside
+    pre = ((1 - u) / ((1 - beta) * (1 + eta))).sqrt()
+    return pre * (2 * (1 - b) * _rf(q0, qb, qa)
+                  + 2 * b * (1 - u) / 3 * _rj(q0, qb, qa, arb(1))) + u.log()
 
 
 def h2_eta(b: flint.arb, eta: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
