@@ -128,7 +128,7 @@ def beta_cap(T: Fraction, u0: Fraction) -> Fraction:
     r"""A rational :math:`B = 10^{-k} \ge e^{-2\pi\sqrt T - M(u_0)}` (the largest such power
     of ten): :math:`|\beta| \le B` for every :math:`ab \ge T` in Theorem 1's range.
 
-    >>> beta_cap(Fraction(1000), Fraction(1, 2)) == Fraction(1, 10**87)  # e^(-2 pi sqrt(1000) - m) = 1.06e-88
+    >>> beta_cap(Fraction(1000), Fraction(1, 2)) == Fraction(1, 10**87)  # bound 1.06e-88
     True
     """
     from riemann_tre.certify.boxes import M
