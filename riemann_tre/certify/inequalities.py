@@ -52,6 +52,7 @@ import flint
 
 from riemann_tre.certify import boxes as bx
 from riemann_tre.certify import tail as tl
+from riemann_tre.certify import um
 
 arb = flint.arb
 
@@ -600,6 +601,126 @@ def _h2_bound_tail(region: Mapping[str, Any] | None) -> Inequality:
                       "|h2(u)| - 2 ln 2", R, (chart,), q, q)
 
 
+# ----------------------------------------------------------------------------------------
+# c > 0: the maximum u_m of G = f - id (Proposition 1's proof; riemann_tre.certify.um)
+# ----------------------------------------------------------------------------------------
+def _g_increasing(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`g'(x) > 0` on :math:`[0, u_0]`, :math:`g = (1-bx)/\sqrt{(1-x)(1+bx/a)}`
+    (c-independent), as :math:`q = -g'/g < 0` (:func:`.um.g_log_derivative`; :math:`g > 0`
+    for :math:`0 < b < 1`). One chart ``x``."""
+    R = parse_region(region, RACKET_REGION)
+    chart = Chart("x", {**_ab_dims(R), "x": (Fraction(0), R["u0"][0])}, "x = x (any c)")
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        return -um.g_log_derivative(B["x"], B["a"], B["b"])
+
+    return Inequality("g_increasing", "g'(x) > 0 on [0, u0], g(x) = (1-bx)/sqrt((1-x)(1+bx/a)) "
+                      "(Proposition 1, proof, case c > 0: with it h'' + h'^2 < 0 where h' > 0)",
+                      "-g'(x)/g(x)", R, (chart,), q, q)
+
+
+def _Gprime_at_beta(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`G'(|\beta|) > 0` for :math:`0 < c \le c_T`, :math:`G = f - \mathrm{id}`:
+    with :math:`|\beta| = s\,e^{-2\pi\sqrt{ab} - M(u_0)}`,
+    :math:`G'(|\beta|) = \frac{e^{M(u_0) + h(|\beta|)}}{s}\big(1 - g(|\beta|)/\sqrt2\big) - 1`.
+
+    One chart ``c``: :math:`s \in [0, 1]` (:math:`s = 0` as the limit); ``upper`` uses
+    :math:`1/s \ge 1/s_{hi}` on the box, :math:`h(|\beta|)` from :func:`.boxes.h_corner` at
+    :math:`\rho = 1`."""
+    R = parse_region(region, {**RACKET_REGION, "X": Fraction(1, 10)})
+    X = bx.exact(R["X"][0])
+    chart = Chart("c", {**_ab_dims(R), "s": (Fraction(0), Fraction(1))},
+                  "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = |c/b|")
+
+    def val(box: BoxT, s_div: flint.arb) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        hb = bx.h_corner(a, b, B["s"], arb(1), u0, X)
+        eps = bx.c_of_s(B["s"], a, b, u0) / b
+        k = 1 - bx.g(eps, a, b) / arb(2).sqrt()
+        if not k > 0:
+            return arb(0, "inf")
+        return 1 - (bx.M(u0) + hb).exp() * k / s_div
+
+    def upper(chart_name: str, box: BoxT) -> flint.arb:
+        return val(box, bx.exact(box["s"][1]))
+
+    def at_point(chart_name: str, box: BoxT) -> flint.arb:
+        if box["s"][0] == 0:
+            return arb(-1)  # c = 0 is not a point of the statement (c > 0)
+        return val(box, bx.exact(box["s"][0]))
+
+    return Inequality("Gprime_at_beta", "G'(|c/b|) > 0, G(u) = exp(-2 pi sqrt(ab) + h(u)) - u, "
+                      "for 0 < c <= b exp(-2 pi sqrt(ab) - M(u0)) (Proposition 1, proof, c > 0: "
+                      "G increases from |c/b|)", "-G'(|c/b|)", R, (chart,), upper, at_point)
+
+
+def _hprime_at_u0(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`h'(u_0) < 0` for :math:`0 \le c \le c_T` (so :math:`G'(u_0) < 0`). One chart
+    ``c``: :math:`s \in [0, 1]`, :math:`h'(u_0) = (1 - g(u_0)/\sqrt{1 + |\beta|/u_0})/u_0`."""
+    R = parse_region(region, RACKET_REGION)
+    chart = Chart("c", {**_ab_dims(R), "s": (Fraction(0), Fraction(1))},
+                  "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = u0")
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        eps = bx.c_of_s(B["s"], a, b, u0) / b
+        return (1 - bx.g(u0, a, b) / (1 + eps / u0).sqrt()) / u0
+
+    return Inequality("hprime_at_u0", "h'(u0) < 0 for 0 <= c <= b exp(-2 pi sqrt(ab) - M(u0)) "
+                      "(so G'(u0) < 0)", "h'(u0)", R, (chart,), q, q)
+
+
+def _hprime_equiv_sqrt(region: Mapping[str, Any] | None) -> Inequality:
+    r"""The ratio of :math:`h'` to the printed equivalent :math:`A(u) = 1/u -
+    1/\sqrt{u(u+|\beta|)}` at the right end :math:`u = \sqrt{|\beta|}` of the interval of
+    the statement, for :math:`0 < c \le c_T`: :math:`h'/A \le K` (``K``, default 1/2).
+
+    With :math:`t = \sqrt{|\beta|}`: :math:`A(t) = 1/(\sqrt{1+t}(1+\sqrt{1+t}))` and
+    :math:`h'(t) = A(t) - Q(t)/\sqrt{1+t}`, :math:`Q = (g-1)/x`
+    (:func:`.boxes.g_minus_1_over_x`), so :math:`h'/A - 1 = -Q(t)(1+\sqrt{1+t})`: analytic
+    at :math:`t = 0`. One chart ``c``: :math:`s \in [0, 1]` (:math:`s = 0`: the limit
+    :math:`c \to 0^+`, where :math:`h'/A \to 1 - 2\kappa`, :math:`\kappa = 1/2 - b - b/(2a)`).
+    """
+    R = parse_region(region, {**RACKET_REGION, "K": Fraction(1, 2)})
+    chart = Chart("c", {**_ab_dims(R), "s": (Fraction(0), Fraction(1))},
+                  "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)), u = sqrt(|c/b|)")
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        t = (bx.c_of_s(B["s"], a, b, u0) / b).nonnegative_part().sqrt()
+        ratio = 1 - bx.g_minus_1_over_x(t, a, b) * (1 + (1 + t).sqrt())
+        return ratio - bx.ball(R["K"])
+
+    return Inequality("hprime_equiv_sqrt", f"h'(u)/(1/u - 1/sqrt(u(u + |c/b|))) <= {R['K'][0]} "
+                      "at u = sqrt|c/b|, for 0 < c <= b exp(-2 pi sqrt(ab) - M(u0)) and in the "
+                      "limit c -> 0+ (the negation of 'h' is equivalent to 1/u - 1/sqrt(u(u + "
+                      "|c/b|)) on [|c/b|, sqrt|c/b|]')", "h'/A - K at u = sqrt|c/b|", R,
+                      (chart,), q, q)
+
+
+def _hprime_minus_approx(region: Mapping[str, Any] | None) -> Inequality:
+    r"""The corrected asymptotics: :math:`|h'(u) - (1/u - 1/\sqrt{u(u+|\beta|)})| \le K`
+    (``K``, default 3/4) for **every** :math:`c > 0` and :math:`0 < u \le u_0`.
+
+    Exactly, :math:`h' - A = -Q(u)\sqrt{u/(u+|\beta|)}` with :math:`Q = (g-1)/x`, and
+    :math:`\sqrt{u/(u+|\beta|)} < 1`, so it suffices that :math:`|Q| \le K` on
+    :math:`[0, u_0]`: one chart ``x`` (c-independent), :math:`q = |Q(x)| - K`."""
+    R = parse_region(region, {**RACKET_REGION, "K": Fraction(3, 4)})
+    chart = Chart("x", {**_ab_dims(R), "x": (Fraction(0), R["u0"][0])}, "u = x (any c > 0)")
+
+    def q(chart_name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        return abs(bx.g_minus_1_over_x(B["x"], B["a"], B["b"])) - bx.ball(R["K"])
+
+    return Inequality("hprime_minus_approx", f"|h'(u) - (1/u - 1/sqrt(u(u + |c/b|)))| <= "
+                      f"{R['K'][0]} for every c > 0 and 0 < u <= u0 (corrected form of the "
+                      "c > 0 asymptotics)", "|(g(x) - 1)/x| - K", R, (chart,), q, q)
+
+
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound": _h_bound,
     "hprime_c_neg": _hprime_c_neg,
@@ -614,6 +735,11 @@ BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "hprime_nonpos_sqrt": _hprime_nonpos_sqrt,
     "h_bound_tail": _h_bound_tail,
     "h2_bound_tail": _h2_bound_tail,
+    "g_increasing": _g_increasing,
+    "Gprime_at_beta": _Gprime_at_beta,
+    "hprime_at_u0": _hprime_at_u0,
+    "hprime_equiv_sqrt": _hprime_equiv_sqrt,
+    "hprime_minus_approx": _hprime_minus_approx,
 }
 
 
