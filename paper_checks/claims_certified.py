@@ -18,7 +18,10 @@ import os
 from fractions import Fraction
 from typing import Any
 
+import flint
+
 from riemann_tre.certify import boxes as bx
+from riemann_tre.certify import um
 from riemann_tre.certify.bnb import Proof, newton_u_s, prove
 from riemann_tre.certify.checker import check
 from riemann_tre.certify.inequalities import build
@@ -28,6 +31,7 @@ from riemann_tre.core.precision import working_dps
 from . import REGISTRY
 
 claim = REGISTRY.claim
+arb = flint.arb
 A, B = bx.RACKET
 RACKET_NOTE = ("The racket a = 12.54, b = 0.06 is a real body (b <= 1/(2 + a) = 0.0688, the "
                "triangle inequality I_x <= I_y + I_z).")
@@ -357,3 +361,193 @@ def general_u0(dps: int) -> Verdict:
                    corrected="For the racket, u0 must exceed u_S (about 0.015); the certified "
                              "u0 in {1/10, 1/4, 3/4, 9/10, 99/100} all work.",
                    region={"u0": ["1/100", "99/100"]}, leaves=leaves)
+
+
+# ----------------------------------------------------------------------------------------
+# Proposition 1's proof, c > 0: the maximum u_m of G = f - id (riemann_tre.certify.um)
+# ----------------------------------------------------------------------------------------
+_PROOFS: dict[tuple[str, str], tuple[Proof, str | None, int]] = {}
+
+
+def _proof(cid: str, name: str, region: dict[str, Any] | None = None,
+           max_leaves: int = 4000) -> tuple[Proof, str | None, int]:
+    """``prove`` once per (claim id, region) and session; the certificate saved and checked."""
+    key = (cid, repr(sorted((region or {}).items())))
+    if key not in _PROOFS:
+        p = prove(build(cid, region), max_leaves=max_leaves)
+        path, code = _save(p, name)
+        _PROOFS[key] = (p, path, code)
+    return _PROOFS[key]
+
+
+def _ok(*items: tuple[Proof, str | None, int]) -> bool:
+    return all(p.status == "proved" and code == 0 for p, _, code in items)
+
+
+def _paths(*items: tuple[Proof, str | None, int]) -> str | None:
+    return ", ".join(p for _, p, _ in items if p) or None
+
+
+_UM_SAMPLES: list[str] = []
+
+
+def _um_samples() -> list[str]:
+    if _UM_SAMPLES:
+        return _UM_SAMPLES
+    out = _UM_SAMPLES
+    for s in ("1", "1/100", "1/10000", "1/100000000"):
+        with working_dps(20):
+            c = bx.c_of_s(bx.exact(Fraction(s)), bx.exact(A), bx.exact(B),
+                          bx.exact(Fraction(1, 2)))
+            cq = bx.to_fraction(arb(c.mid()))
+            eps = cq / B
+            e = um.newton_u_m(A, B, cq)
+            root = (e.ball / bx.exact(eps).sqrt()).str(4, radius=False)
+        out.append(f"s = {s} (c = {float(cq):.4g}): u_m in {e.ball.str(8)}, u_m/|c/b| = "
+                   f"{e.ratio_to_beta.str(5, radius=False)}, u_m/sqrt|c/b| = {root}, "
+                   f"h'(u_m) = {e.hprime.str(6, radius=False)}")
+    return out
+
+
+C_POS = ("Sup. Sec. III, proof of Proposition 1, c > 0")
+UM_NOTE = ("Here G(u) = f(u) - u, f = exp(-2 pi sqrt(ab) + h) (the paper's g); g(x) = (1-bx)/"
+           "sqrt((1-x)(1+bx/a)). Exact identity (certify.um): u^2 (h'' + h'^2) = -(1-w) w - "
+           "u g'(u)/sqrt(1+rho) - g rho/(2 (1+rho)^(3/2)), w = g/sqrt(1+rho), rho = |c/b|/u, "
+           "so h'' + h'^2 < 0 wherever h' > 0 once g' > 0, and G'' = f (h'' + h'^2) < 0 there; "
+           "where h' <= 0, G' = f h' - 1 <= -1. ")
+
+
+def _um_parts() -> tuple[tuple[Proof, str | None, int], ...]:
+    return (_proof("g_increasing", "g_increasing"), _proof("Gprime_at_beta", "Gprime_at_beta"),
+            _proof("hprime_at_u0", "hprime_at_u0"))
+
+
+@claim("cert.prop1_um_unique", C_POS,
+       "There is a unique u_m with g'(u_m) = 0 (g = f - id): g increases on [|c/b|, u_m[ and "
+       "decreases strictly on ]u_m, u0[, for every 0 < c <= b exp(-2 pi sqrt(ab) - m) "
+       "(racket, u0 = 1/2).")
+def um_unique(dps: int) -> Verdict:
+    parts = _um_parts()
+    names = ("g' > 0 on [0, 1/2]", "G'(|c/b|) > 0", "h'(1/2) < 0")
+    ok = _ok(*parts)
+    rows = [f"{n}: {p.status} ({p.n_leaves} leaves)" for n, (p, _, _) in zip(names, parts)]
+    return Verdict("proved" if ok else "undecided",
+                   computed="; ".join(rows) + ". Interval Newton on G' (unique zero in each "
+                            "box): " + "; ".join(_um_samples()),
+                   tolerance="certified: the three inequalities on their whole regions (c in "
+                             "(0, c_T] as s = c/c_T in [0, 1], s = 0 as the limit), "
+                             "certificates re-checked",
+                   details=UM_NOTE + "Hence G' is strictly decreasing on every interval where "
+                           "G' > -1, positive at |c/b|, and <= -1 at u0: exactly one zero u_m, "
+                           "G' > 0 before and < 0 after (certify.um docstring). The paper's "
+                           "argument (h' <= r, h' <= 0 for u >= sqrt|c/b|, h' ~ 1/u - "
+                           "1/sqrt(u(u+|c/b|))) is not used: its steps fail (claims "
+                           "cert.prop1_hprime_le_r, cert.prop1_hprime_nonpos_sqrt, "
+                           "cert.prop1_cpos_equivalent). " + RACKET_NOTE,
+                   region={"s = c/c_T": ["0", "1"], "u": ["|c/b|", "1/2"], "a": [str(A)] * 2,
+                           "b": [str(B)] * 2},
+                   leaves=sum(p.n_leaves for p, _, _ in parts), certificate=_paths(*parts))
+
+
+@claim("cert.prop1_hprime_um_bounds", C_POS + ", Eq. (eqder)",
+       "A zero u_m of g' satisfies h'(u_m) e^{h(u_m)} = e^{2 pi sqrt(ab)}, hence "
+       "e^{2 pi sqrt(ab) - M(u0)} < h'(u_m) < e^{2 pi sqrt(ab) + M(u0)} (racket, u0 = 1/2, "
+       "0 < c <= b exp(-2 pi sqrt(ab) - m)).")
+def hprime_um_bounds(dps: int) -> Verdict:
+    hb = _proof("h_bound", "h_bound_racket")
+    parts = _um_parts()
+    ok = _ok(hb, *parts)
+    with working_dps(20):
+        e2 = (2 * arb.pi() * (bx.exact(A) * bx.exact(B)).sqrt()).exp()
+        m = bx.M(bx.exact(Fraction(1, 2)))
+        lo, hi = (e2 / m.exp()).str(6, radius=False), (e2 * m.exp()).str(6, radius=False)
+    return Verdict("proved" if ok else "undecided",
+                   computed=f"|h| < M(1/2) on (|c/b|, 1/2]: {hb[0].status} ({hb[0].n_leaves} "
+                            f"leaves, whole c range); u_m exists and is unique "
+                            f"(cert.prop1_um_unique); so h'(u_m) = e^(2 pi sqrt(ab) - h(u_m)) "
+                            f"lies in ]{lo}, {hi}[. Interval Newton: "
+                            + "; ".join(_um_samples()),
+                   tolerance="certified: G'(u_m) = 0 <=> h'(u_m) f(u_m) = 1 <=> h'(u_m) = "
+                             "e^(2 pi sqrt(ab) - h(u_m)) (exact), with the certified strict "
+                             "bound |h| < M(1/2)",
+                   details="The bound follows from |h| < M alone and so holds wherever |h| < "
+                           "M is proved (cert.h_bound_racket; for other (a, b): sup3.h_bound_M)."
+                           " " + RACKET_NOTE,
+                   region=_region_str(hb[0].inequality.region),
+                   leaves=hb[0].n_leaves + sum(p.n_leaves for p, _, _ in parts),
+                   certificate=_paths(hb, *parts))
+
+
+@claim("cert.prop1_um_near_beta", C_POS,
+       "For ab large enough, Eq. (eqder) shows that u_m belongs to a small neighbourhood of "
+       "u = |c/b| when |c/b| << 1.")
+def um_near_beta(dps: int) -> Verdict:
+    return Verdict("undecided", computed="; ".join(_um_samples()),
+                   tolerance="no scale is given for 'small neighbourhood': the measured "
+                             "ratios are reported, not judged",
+                   details="u_m -> 0 with c (absolutely), but u_m/|c/b| grows like s^(-1/2) "
+                           "(s = c/c_T) while u_m/sqrt|c/b| tends to a constant (about 0.087 "
+                           "for the racket): u_m lies between |c/b| and sqrt|c/b|, "
+                           "asymptotically at a fixed fraction of sqrt|c/b|, not near |c/b| "
+                           "in relative terms. Racket, u0 = 1/2; each u_m is an interval "
+                           "Newton enclosure (certify.um.newton_u_m). " + RACKET_NOTE)
+
+
+@claim("cert.prop1_cpos_equivalent", C_POS,
+       "In [|c/b|, sqrt|c/b|], h'(u) is equivalent for |c/b| << 1 to 1/u - 1/sqrt(u(u + "
+       "|c/b|)), a strictly decreasing function tending to +infinity when u and c go to 0.")
+def cpos_equivalent(dps: int) -> Verdict:
+    neg = _proof("hprime_equiv_sqrt", "hprime_equiv_sqrt")
+    cor = _proof("hprime_minus_approx", "hprime_minus_approx")
+    with working_dps(20):
+        a, b = bx.exact(A), bx.exact(B)
+        lim = 2 * b + b / a  # 1 - 2 kappa: h'/A at u = sqrt|beta| as c -> 0+
+        c1 = bx.c_of_s(arb(1), a, b, bx.exact(Fraction(1, 2)))
+        t = (c1 / b).sqrt()
+        at_ct = 1 - bx.g_minus_1_over_x(t, a, b) * (1 + (1 + t).sqrt())
+    ok = _ok(neg)
+    return Verdict("fails" if ok else "undecided",
+                   printed="h' ~ 1/u - 1/sqrt(u(u + |c/b|)) on [|c/b|, sqrt|c/b|]",
+                   computed=f"the negation is proved: at u = sqrt|c/b|, h'/(1/u - 1/sqrt(u(u + "
+                            f"|c/b|))) <= 1/2 for every 0 < c <= c_T and in the limit c -> 0+ "
+                            f"({neg[0].n_leaves} leaf); the ratio is {at_ct.str(8)} at c = c_T "
+                            f"and tends to 1 - 2 kappa = 2b + b/a = {lim.str(8)} as c -> 0+, "
+                            f"not to 1. Corrected bound: {cor[0].status} ({cor[0].n_leaves} "
+                            f"leaves)",
+                   tolerance="certified: ratio = 1 - Q(t)(1 + sqrt(1 + t)), t = sqrt|c/b|, "
+                             "Q = (g-1)/x, enclosed over the whole c range including t = 0",
+                   details="The equivalence holds near u = |c/b| but not uniformly up to "
+                           "sqrt|c/b|: h' - A = -Q(u) sqrt(u/(u + |c/b|)) ~ -kappa is of the "
+                           "order of A itself (A(sqrt|c/b|) -> 1/2). The rest of the sentence "
+                           "is exact: A(u) = (1/u)(1 - (1 + |c/b|/u)^(-1/2)) is a product of "
+                           "two positive decreasing functions, and A(|c/b|) = (1 - 2^(-1/2))"
+                           "/|c/b| -> +infinity. " + RACKET_NOTE,
+                   corrected="|h'(u) - (1/u - 1/sqrt(u(u + |c/b|)))| <= sup_[0,u0] |(g-1)/x| "
+                             "<= 3/4 for every c > 0 and 0 < u <= 1/2 (proved, racket): the "
+                             "equivalence holds where A >> 1, i.e. for u = o(sqrt|c/b|).",
+                   region=_region_str(neg[0].inequality.region),
+                   leaves=neg[0].n_leaves + cor[0].n_leaves, certificate=_paths(neg, cor),
+                   evidence={"ratio_at_c_T": at_ct.str(10), "ratio_limit": lim.str(10)})
+
+
+@claim("cert.prop1_g_um_positive", C_POS,
+       "g(u_m) > 0 and g'(u) < 0 on ]u_m, u0], which gives the uniqueness of u_S (racket, "
+       "0 < c <= b exp(-2 pi sqrt(ab) - m)).")
+def g_um_positive(dps: int) -> Verdict:
+    lo = _proof("thm1_lower", "thm1_lower")
+    parts = _um_parts()
+    ok = _ok(lo, *parts)
+    return Verdict("proved" if ok else "undecided",
+                   computed=f"f(|c/b|) > |c/b|, i.e. G(|c/b|) > 0: {lo[0].status} "
+                            f"({lo[0].n_leaves} leaves, both signs of c); G strictly increasing "
+                            f"on [|c/b|, u_m] and G' < 0 on ]u_m, u0]: cert.prop1_um_unique "
+                            f"({'proved' if _ok(*parts) else 'undecided'}); hence G(u_m) > "
+                            f"G(|c/b|) > 0 (G = f - id is the paper's g)",
+                   tolerance="certified inequalities on the whole c range, combined exactly",
+                   details=UM_NOTE + "Then G has exactly one zero in ]u_m, u0[ (G(u0) < 0 is "
+                           "f(u0) < u0, cert.prop1_existence) and none in ]|c/b|, u_m]: u_S is "
+                           "unique. " + RACKET_NOTE,
+                   region={"s = c/c_T": ["0", "1"], "u": ["|c/b|", "1/2"], "a": [str(A)] * 2,
+                           "b": [str(B)] * 2},
+                   leaves=lo[0].n_leaves + sum(p.n_leaves for p, _, _ in parts),
+                   certificate=_paths(lo, *parts))
