@@ -531,21 +531,30 @@ def _dzh_h_bound(region: Mapping[str, Any] | None) -> Inequality:
 def _tail_region(region: Mapping[str, Any] | None) -> tuple[dict[str, Interval], Fraction,
                                                              Fraction]:
     R = parse_region(region, {"b": Fraction(3, 50), "ab_min": Fraction(1000),
-                              "u0": Fraction(1, 2), "X": Fraction(1, 10)})
-    for k in ("ab_min", "u0", "X"):
+                              "u0": Fraction(1, 2), "X": Fraction(1, 10), "K": Fraction(0)})
+    for k in ("ab_min", "u0", "X", "K"):
         if R[k][0] != R[k][1]:
             raise ValueError(f"{k} must be one point")
     (b_lo, b), T = R["b"], R["ab_min"][0]
     if not (0 < b_lo and b < 1 and T > 0):
         raise ValueError("need 0 < b < 1 and ab_min > 0")
+    K, u0 = R["K"][0], R["u0"][0]
+    if not (0 < u0 < 1 or (u0 == 1 and K > 0)) or K < 0:
+        raise ValueError("need 0 < u0 < 1 (u0 = 1 only with K > 0) and K >= 0")
     # eta = b/a <= b^2/(ab) <= b_max^2/T: a box containing the tail of every b of the box
-    return R, b * b / T, tl.beta_cap(T, R["u0"][0])
+    return R, b * b / T, tl.beta_cap(T, u0, K if K > 0 else None)
 
 
 def _h_bound_tail(region: Mapping[str, Any] | None) -> Inequality:
     r""":math:`|h(u)| \le M(u_0)` on :math:`|\beta| < u \le u_0` for **every**
-    :math:`ab \ge T` (``ab_min``, default 1000) at one :math:`b`, in Theorem 1's :math:`c`
-    range: the tail of the ab ladder, :math:`a = \infty` included (:mod:`.tail`).
+    :math:`ab \ge T` (``ab_min``, default 1000) and :math:`b` in the box ``b``, in Theorem 1's
+    :math:`c` range: the tail of the ab ladder, :math:`a = \infty` included (:mod:`.tail`).
+
+    With the region key ``K > 0``: :math:`|h| \le K` instead, and the :math:`c` range
+    :math:`|c| \le b e^{-2\pi\sqrt{ab} - K}` (``u0 = 1`` allowed). With :math:`K \le M(0^+)
+    = 2\ln(1+\sqrt2) + 2\ln 2` and ``u0 = 1`` one proof serves **every**
+    :math:`u_0 \in\, ]0, 1[`: :math:`M(u_0) > K` and Theorem 1's range for :math:`M(u_0)` lies
+    inside the one for :math:`K`.
 
     Charts, with :math:`\eta = b/a \in [0, b^2/T]` and :math:`\beta \in [-B, B]`,
     :math:`B = 10^{-k} \ge e^{-2\pi\sqrt T - M(u_0)}` (:func:`.tail.beta_cap`), a box that
@@ -573,12 +582,16 @@ def _h_bound_tail(region: Mapping[str, Any] | None) -> Inequality:
             hv = tl.h_eta(Bl["b"], Bl["eta"], Bl["beta"], Bl["u"])
         else:
             hv = tl.h_corner_eta(Bl["b"], Bl["eta"], Bl["beta"], Bl["rho"], bx.exact(X))
-        return abs(hv) - bx.M(u0)
+        return abs(hv) - (bx.exact(R["K"][0]) if R["K"][0] > 0 else bx.M(u0))
 
-    return Inequality("h_bound_tail", f"|h(u)| <= M(u0) for |c/b| < u <= u0, every ab >= "
-                      f"{R['ab_min'][0]} (a = infinity included) at b = {R['b'][0]}, and |c/b| "
-                      f"<= {B} (which contains Theorem 1's range |c| <= b exp(-2 pi sqrt(ab) "
-                      f"- M(u0)) for all those ab)", "|h(u)| - M(u0)", R, (far, corner), q, q)
+    bnd = f"K = {R['K'][0]}" if R["K"][0] > 0 else "M(u0)"
+    b_txt = (f"b = {R['b'][0]}" if R["b"][0] == R["b"][1]
+             else f"b in [{R['b'][0]}, {R['b'][1]}]")
+    return Inequality("h_bound_tail", f"|h(u)| <= {bnd} for |c/b| < u <= u0 = {R['u0'][0]}, "
+                      f"every ab >= {R['ab_min'][0]} (a = infinity included) and {b_txt}, and "
+                      f"|c/b| <= {B} (which contains the range |c| <= b exp(-2 pi sqrt(ab) - "
+                      f"{bnd.split(' =')[0]}) for all those ab)", f"|h(u)| - {bnd.split(' =')[0]}",
+                      R, (far, corner), q, q)
 
 
 def _h2_bound_tail(region: Mapping[str, Any] | None) -> Inequality:

@@ -70,7 +70,7 @@ def h_eta(b: flint.arb, eta: flint.arb, beta: flint.arb, u: flint.arb, *,
     if not (q0 >= 0 and qb >= 0 and qa > 0) or (q0.lower() == 0 and qb.lower() == 0):
         return arb(0, "inf")
     # sqrt(ab) C [2(1-b)/b R_F + 2/3 (1-u) R_J] with sqrt(ab) C = b sqrt(...): b taken inside
-    pre = ((1 - u) / ((1 - beta) * (1 + eta))).sqrt()
+    pre = ((1 - u).nonnegative_part() / ((1 - beta) * (1 + eta))).sqrt()  # u <= 1 (domain)
     return pre * (2 * (1 - b) * _rf(q0, qb, qa)
                   + 2 * b * (1 - u) / 3 * _rj(q0, qb, qa, arb(1))) + u.log()
 
@@ -124,9 +124,10 @@ def h_corner_eta(b: flint.arb, eta: flint.arb, beta: flint.arb, rho: flint.arb, 
     return h1 if part == "h1" else h2 + h1
 
 
-def beta_cap(T: Fraction, u0: Fraction) -> Fraction:
+def beta_cap(T: Fraction, u0: Fraction, K: Fraction | None = None) -> Fraction:
     r"""A rational :math:`B = 10^{-k} \ge e^{-2\pi\sqrt T - M(u_0)}` (the largest such power
-    of ten): :math:`|\beta| \le B` for every :math:`ab \ge T` in Theorem 1's range.
+    of ten): :math:`|\beta| \le B` for every :math:`ab \ge T` in Theorem 1's range (with
+    ``K``: :math:`e^{-2\pi\sqrt T - K}` instead).
 
     >>> beta_cap(Fraction(1000), Fraction(1, 2)) == Fraction(1, 10**87)  # bound 1.06e-88
     True
@@ -134,7 +135,8 @@ def beta_cap(T: Fraction, u0: Fraction) -> Fraction:
     from riemann_tre.certify.boxes import M
 
     with working_dps(30):
-        e = (-2 * arb.pi() * exact(T).sqrt() - M(exact(u0))).exp()
+        m = exact(K) if K is not None else M(exact(u0))
+        e = (-2 * arb.pi() * exact(T).sqrt() - m).exp()
         k = int(-float((e.upper().log() / arb(10).log()).upper()))
         while not (exact(Fraction(1, 10**k)) >= e):
             k -= 1
