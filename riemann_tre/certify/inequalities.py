@@ -734,6 +734,84 @@ def _hprime_minus_approx(region: Mapping[str, Any] | None) -> Inequality:
                       "c > 0 asymptotics)", "|(g(x) - 1)/x| - K", R, (chart,), q, q)
 
 
+def _h1_step(region: Mapping[str, Any] | None) -> Inequality:
+    r"""The step of the :math:`h_1` bound (Sup. Sec. III): :math:`|h_1(u)| \le
+    \frac{1}{\sqrt{1-u_0}}\big|\int_u^1 d\big|`, :math:`d = 1/\sqrt{x(x-\beta)} - 1/x`,
+    :math:`\int_u^1 d = 2\ln\frac{1+\sqrt{1-\beta}}{1+\sqrt{1-\beta/u}}`, for
+    :math:`|\beta| < u \le u_0`, :math:`|c| \le c_T`.
+
+    Charts ``far`` / ``neg``: :math:`(a, b, s, u)`, :math:`s \in [s_{min}, 1]` /
+    :math:`[-1, -s_{min}]`, :math:`u \in [X, u_0]` (``X`` default 1/10, ``s_min`` 1/1000): a
+    search region inside the stated one (the corner :math:`u < X` and :math:`|s| < s_{min}`
+    are not searched), so this builder can only disprove the statement on the whole domain.
+    :math:`h_1 = \sqrt{ab}(F_c - F_0)`; evaluated at 30 digits (the difference is of the
+    order of :math:`|\beta|`)."""
+    R = parse_region(region, {**RACKET_REGION, "X": Fraction(1, 10),
+                              "s_min": Fraction(1, 1000)})
+    one, smin = Fraction(1), R["s_min"][0]
+    far = Chart("far", {**_ab_dims(R), "s": (smin, one), "u": (R["X"][0], R["u0"][0])},
+                "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)) > 0, u = u")
+    neg = Chart("neg", {**_ab_dims(R), "s": (-one, -smin), "u": (R["X"][0], R["u0"][0])},
+                "c = s*b*exp(-2*pi*sqrt(ab) - M(u0)) < 0, u = u")
+
+    def q(chart: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b, u0 = _physical(B, R)
+        c = bx.c_of_s(B["s"], a, b, u0)
+        u = B["u"]
+        h1 = (a * b).sqrt() * (bx.F(a, b, c, u) - bx.F(a, b, arb(0), u))
+        beta = -c / b
+        K = 2 * ((1 + (1 - beta).sqrt()) / (1 + (1 - beta / u).sqrt())).log()
+        return abs(h1) - abs(K) / (1 - u0).sqrt()
+
+    return Inequality("h1_step", "|h1(u)| <= (1/sqrt(1 - u0)) |int_u^1 (1/sqrt(x(x - beta)) - "
+                      "1/x) dx| for |c/b| < u <= u0 and |c| <= b exp(-2 pi sqrt(ab) - M(u0)) "
+                      "(Sup. Sec. III, step of the h1 bound)",
+                      "|h1(u)| - |int_u^1 d|/sqrt(1 - u0)", R, (far, neg), q, q, dps=30)
+
+
+def _h2_majorant(region: Mapping[str, Any] | None) -> Inequality:
+    r"""The majorant of the :math:`h_2` bound (Sup. Sec. III),
+    :math:`|g(x) - 1| \le (1 - \sqrt{1-x})/\sqrt{1-x}` on :math:`]0, 1[`, for
+    :math:`a \ge a_{min}(b) = b/(2(1-b)\theta_{max})`.
+
+    The upper half :math:`g - 1 \le (1-x)^{-1/2} - 1` is exact (:math:`1 - bx \le 1 \le
+    \sqrt{1 + bx/a}`); the lower half :math:`1 - g \le (1-x)^{-1/2} - 1` is proved on two
+    charts in :math:`(b, \theta)`, :math:`b/a = \eta = 2(1-b)\theta`,
+    :math:`\theta \in [0, \theta_{max}]` (``theta_max`` default 10/11; :math:`\theta = 0` is
+    :math:`a = \infty`; :math:`\theta = 1` is the exact threshold :math:`a = b/(2(1-b))`,
+    where the two sides agree to first order at :math:`x = 0`):
+
+    * ``near``: :math:`x \in [0, 1/2]`, divided by :math:`x`:
+      :math:`q = -Q(x) - 1/(\sqrt{1-x}(1 + \sqrt{1-x}))`, :math:`Q = (g-1)/x`;
+    * ``far``: :math:`y = \sqrt{1-x} \in [0, 3/4]` (:math:`x \ge 7/16`), multiplied by
+      :math:`y`: :math:`q = 2y - 1 - y\,g`, :math:`y g = (1 - b(1-y^2))/\sqrt{1+\eta(1-y^2)}`.
+    """
+    R = parse_region(region, {"b": Fraction(3, 50), "theta_max": Fraction(10, 11)})
+    zero = Fraction(0)
+    dims = {"b": R["b"], "theta": (zero, R["theta_max"][0])}
+    near = Chart("near", {**dims, "x": (zero, Fraction(1, 2))}, "a = b/(2(1-b) theta), x = x")
+    far = Chart("far", {**dims, "y": (zero, Fraction(3, 4))},
+                "a = b/(2(1-b) theta), x = 1 - y^2")
+
+    def q(chart: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        b = B["b"]
+        eta = (2 * (1 - b) * B["theta"]).nonnegative_part()
+        if chart == "near":
+            x = B["x"]
+            r = (1 - x).sqrt()
+            return -tl.Q_eta(x, b, eta) - 1 / (r * (1 + r))
+        y = B["y"]
+        x1 = 1 - y * y
+        return 2 * y - 1 - (1 - b * x1) / (1 + eta * x1).sqrt()
+
+    return Inequality("h2_majorant", "|1 - bx - sqrt((1-x)(1-x/alpha))|/sqrt((1-x)(1-x/alpha)) <= "
+                      "(1 - sqrt(1-x))/sqrt(1-x) on ]0, 1[ for a >= b/(2(1-b) theta_max) "
+                      "(Sup. Sec. III, majorant of h2)", "1 - g(x) - ((1-x)^(-1/2) - 1), scaled",
+                      R, (near, far), q, q)
+
+
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound": _h_bound,
     "hprime_c_neg": _hprime_c_neg,
@@ -753,6 +831,8 @@ BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "hprime_at_u0": _hprime_at_u0,
     "hprime_equiv_sqrt": _hprime_equiv_sqrt,
     "hprime_minus_approx": _hprime_minus_approx,
+    "h1_step": _h1_step,
+    "h2_majorant": _h2_majorant,
 }
 
 
