@@ -15,6 +15,7 @@ the only triangle inequality that can fail is :math:`I_x \le I_y + I_z`, i.e.
 from __future__ import annotations
 
 import os
+import re
 from fractions import Fraction
 from typing import Any
 
@@ -91,9 +92,6 @@ def _certified(cid: str, region: dict[str, Any] | None, name: str, note: str = "
                    **common)  # type: ignore[arg-type]
 
 
-@claim("cert.h_bound_racket", "Sup. Sec. III, Eq. (5)",
-       "|h(u)| <= M(1/2) = m = 3.879 on (|beta|, 1/2] for the racket (a = 12.54, b = 0.06), "
-       "for every c with |c| <= b exp(-2 pi sqrt(ab) - m) (certified).")
 def h_bound_racket(dps: int) -> Verdict:
     return _certified("h_bound", None, "h_bound_racket",
                       note="Whole c range of Theorem 1, both signs and c = 0; u from |c/b| to "
@@ -126,23 +124,73 @@ LADDER = ["0.001", "0.003", "0.01", "0.03", "0.1", "0.3", "1", "3", "10", "30", 
           "1000"]
 
 
-def _ladder(cid: str) -> Verdict:
-    rows, thresholds, total, tails = [], {}, 0, {}
+_LADDERS: dict[tuple[str, ...], tuple[dict[str, list[tuple[str, str, str]]], int]] = {}
+
+
+def _ladder_run(cids: tuple[str, ...]) -> tuple[dict[str, list[tuple[str, str, str]]], int]:
+    """Every ladder interval of ab (b = 0.06 and 1/2, a a box coordinate) proved for each of
+    ``cids``: ``proved`` when all are, ``fails`` when one has a certified counterexample."""
+    if cids in _LADDERS:
+        return _LADDERS[cids]
+    per_b: dict[str, list[tuple[str, str, str]]] = {}
+    total = 0
     for b in ("0.06", "0.5"):
         status = []
         for lo, hi in zip(LADDER, LADDER[1:]):
             reg = {"a": (Fraction(lo) / Fraction(b), Fraction(hi) / Fraction(b)), "b": b}
-            p = prove(build(cid, reg), max_leaves=400)
-            total += p.n_leaves
-            if p.status != "undecided" and check(p.certificate().data).code != 0:
-                status.append((lo, hi, "undecided"))
-                continue
-            status.append((lo, hi, p.status))
-        # the tail ab >= 1000, a = infinity included, as one box in eta = b/a (certify.tail)
-        tp = prove(build(f"{cid}_tail", {"b": b, "ab_min": LADDER[-1]}), max_leaves=400)
-        total += tp.n_leaves
-        t_ok = tp.status == "proved" and check(tp.certificate().data).code == 0
-        tails[b] = "proved" if t_ok else tp.status
+            sts = []
+            for cid in cids:
+                p = prove(build(cid, reg), max_leaves=400)
+                total += p.n_leaves
+                st = p.status
+                if st != "undecided" and check(p.certificate().data).code != 0:
+                    st = "undecided"
+                sts.append(st)
+            st = ("fails" if "fails" in sts else
+                  "proved" if all(x == "proved" for x in sts) else "undecided")
+            status.append((lo, hi, st))
+        per_b[b] = status
+    _LADDERS[cids] = (per_b, total)
+    return per_b, total
+
+
+def _tail(cid: str, region: dict[str, Any]) -> tuple[str, int]:
+    """A tail proof (``h_bound_tail`` / ``h2_bound_tail``), checked: (status, leaves)."""
+    name = cid + re.sub(r"[^0-9A-Za-z]+", "_", repr(sorted(region.items())))
+    p, _, code = _proof(cid, name.rstrip("_"), region, max_leaves=3000)
+    return ("proved" if p.status == "proved" and code == 0 else p.status), p.n_leaves
+
+
+def _exp_lt(T: str, u0: Fraction) -> bool:
+    """exp(-2 pi sqrt(T) + M(u0)) < u0, certified: f(u0) < u0 for every ab >= T once
+    |h| < M(u0)."""
+    with working_dps(30):
+        e = (-2 * arb.pi() * bx.exact(Fraction(T)).sqrt() + bx.M(bx.exact(u0))).exp()
+        return bool(e < bx.exact(u0))
+
+
+TAIL_TXT = ("the tail ab >= 1000 as one box in eta = b/a in [0, b^2/1000] (a = infinity "
+            "included: h depends on a only through eta once sqrt(ab) is taken inside the "
+            "Carlson form, certify.tail), with |c/b| in [0, 1e-87] (1e-87 >= exp(-2 pi "
+            "sqrt(1000) - m) = 1.06e-88): a box containing Theorem 1's c range for every "
+            "ab >= 1000")
+REAL_AB = ("No real body has ab >= 1 (b <= 1/(2+a) gives ab < 1); b = 1/2 is never a real "
+           "body, b = 0.06 only for ab <= 0.88: 'ab large enough' concerns no real body.")
+
+
+def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
+    r"""The ladder of ``cids`` and its tail: ``tail_kind`` ``"h"`` (|h| < M(1/2), from
+    ``h_bound_tail``; with the exact :func:`_exp_lt` it also gives existence and both bounds
+    of Proposition 1 in the tail) or ``"h2"`` (``h2_bound_tail``)."""
+    per_b, total = _ladder_run(cids)
+    rows, thresholds, tails = [], {}, {}
+    tail_cid = "h2_bound_tail" if tail_kind == "h2" else "h_bound_tail"
+    for b, status in per_b.items():
+        t_st, t_n = _tail(tail_cid, {"b": b})
+        if tail_kind != "h2" and not _exp_lt(LADDER[-1], Fraction(1, 2)):
+            t_st = "undecided"
+        total += t_n
+        tails[b] = t_st
         k = len(status)
         while k > 0 and status[k - 1][2] == "proved":
             k -= 1
@@ -151,62 +199,46 @@ def _ladder(cid: str) -> Verdict:
         if k == len(status):
             thr = LADDER[-1]
         thresholds[b] = thr
-        top = "infinity" if t_ok else LADDER[-1]
+        top = "infinity" if t_st == "proved" else LADDER[-1]
         rows.append(f"b = {b}: " + ", ".join(f"[{lo}, {hi}] {st}" for lo, hi, st in status)
-                    + f", [{LADDER[-1]}, infinity] {tails[b]} ({tp.n_leaves} leaves, eta = b/a "
-                    f"in [0, b^2/1000]) => proved for ab in [{thr}, {top}]")
-    all_tails = all(t == "proved" for t in tails.values())
-    tail_txt = ("The tail ab >= 1000 is proved as one box in eta = b/a in [0, b^2/1000] "
-                "(a = infinity included; h depends on a only through eta once sqrt(ab) is "
-                "taken inside the Carlson form, certify.tail), with |c/b| in [0, 1e-87] "
-                "(1e-87 >= exp(-2 pi sqrt(1000) - m) = 1.06e-88), a box containing Theorem "
-                "1's c range for every ab >= 1000" if all_tails else
-                f"The tail ab > 1000 is NOT covered (tail proofs: {tails})")
-    return Verdict("proved",
-                   computed="; ".join(rows),
-                   tolerance="certified on each ab interval (a is a box coordinate, b fixed), "
-                             "at most 400 leaves per interval; fails = certified counterexample",
+                    + f", [{LADDER[-1]}, infinity] {t_st} ({t_n} leaves) => {what} proved "
+                    f"for ab in [{thr}, {top}]")
+    wide = ""
+    if tail_kind != "h2":
+        w_st, w_n = _tail("h_bound_tail", {"b": ("1/1000", "999/1000")})
+        total += w_n
+        wide = (f"; the tail for every b in [1/1000, 999/1000] at once (b a box coordinate): "
+                f"{w_st} ({w_n} leaves)")
+    ok_tails = all(t == "proved" for t in tails.values())
+    via = ("" if tail_kind == "h2" or cids == ("h_bound",) else
+           " In the tail, existence and the bounds follow from |h| < M(1/2) on [|c/b|, 1/2] "
+           "(corner chart rho in [0, 1] includes u = |c/b|): f(|c/b|)/|c/b| = e^(h(|c/b|) + "
+           "M)/s > 1, f(u0) < e^(-2 pi sqrt(ab) + M) <= e^(-2 pi sqrt(1000) + M) < 1/2 "
+           "(certified), u_S = f(u_S) in ]e^(-2 pi sqrt(ab) - M), e^(-2 pi sqrt(ab) + M)[; "
+           "uniqueness from F' < 0.")
+    return Verdict("proved" if ok_tails else "undecided",
+                   computed="; ".join(rows) + wide,
+                   tolerance="certified on each ab interval (a a box coordinate, b fixed; at "
+                             "most 400 leaves each, certificates re-checked) and on the tail; "
+                             "fails = certified counterexample",
                    details="'For ab large enough' made explicit: the smallest ladder point "
-                           "from which every interval up to ab = 1000 is proved, for the whole "
-                           f"c range of Theorem 1. {tail_txt}. Covered: b = 0.06 and b = 1/2 "
-                           "only (other b are not covered). No real "
-                           "body has ab >= 1 (b <= 1/(2+a) gives ab < 1); b = 1/2 is never a "
-                           "real body, b = 0.06 only for ab <= 0.88.",
+                           "from which every interval is proved, for the whole c range of "
+                           f"Theorem 1 (u0 = 1/2), and {TAIL_TXT}.{via} Covered: b = 0.06 and "
+                           "b = 1/2 on the whole ladder; other b only in the tail ab >= 1000 "
+                           "(b in [1/1000, 999/1000]) where said. " + REAL_AB,
                    region={f"ab (b = {b})": [t, "infinity" if tails[b] == "proved" else "1000"]
                            for b, t in thresholds.items()},
                    leaves=total, evidence={"thresholds": thresholds, "tails": tails})
 
 
-@claim("cert.h_bound_ladder", "Sup. Sec. III, 'for ab large enough'",
-       "|h| <= M(1/2) on (|beta|, 1/2] for |c| <= b exp(-2 pi sqrt(ab) - m), for ab large "
-       "enough: the certified region on a ladder of ab in [0.001, 1000] and the tail "
-       "ab >= 1000 (a = infinity included), b = 0.06 and b = 1/2.")
-def h_bound_ladder(dps: int) -> Verdict:
-    return _ladder("h_bound")
-
-
-@claim("cert.h2_bound_ladder", "Sup. Sec. III, bound of h2, 'valid for ab large enough'",
-       "|h2(u)| <= 2 ln 2 on (0, 1/2], for ab large enough: the certified region on a ladder "
-       "of ab in [0.001, 1000] and the tail ab >= 1000, b = 0.06 and b = 1/2.")
-def h2_bound_ladder(dps: int) -> Verdict:
-    return _ladder("h2_bound")
-
-
-@claim("cert.h1_bound_racket", "Sup. Sec. III, bound of h1",
-       "|h1(u)| <= 2 ln(1 + sqrt 2)/sqrt(1 - u0) on (|beta|, 1/2] for the racket and every "
-       "|c| <= b exp(-2 pi sqrt(ab) - m) (certified).")
 def h1_bound_racket(dps: int) -> Verdict:
     return _certified("h1_bound", None, "h1_bound_racket", note=RACKET_NOTE)
 
 
-@claim("cert.h2_bound_racket", "Sup. Sec. III, bound of h2",
-       "|h2(u)| <= 2 ln 2 on (0, 1/2] for the racket (h2 does not depend on c) (certified).")
 def h2_bound_racket(dps: int) -> Verdict:
     return _certified("h2_bound", None, "h2_bound_racket", note=RACKET_NOTE)
 
 
-@claim("cert.prop1_hprime_le_minus_half", "Sup. Sec. III, proof of Proposition 1, c <= 0",
-       "h'(u) <= -1/2 for u in ]|c/b|, u0[ when c < 0 (the step giving uniqueness).")
 def hprime(dps: int) -> Verdict:
     return _certified("hprime_c_neg", None, "hprime_c_neg",
                       note="Searched on s = c/c_T in [-1, -1/1000], u on a log scale between "
@@ -239,8 +271,6 @@ def hprime_nonpos_sqrt(dps: int) -> Verdict:
                                 "- b/(2a) (leading order as c -> 0+).")
 
 
-@claim("cert.thm1_upper_printed", "Main text, Theorem 1, Eq. (4)",
-       "eps_S < arcsin(exp(-pi sqrt(ab) - m/2)) for |c| < b exp(-2 pi sqrt(ab) - m).")
 def thm1_upper(dps: int) -> Verdict:
     return _certified("thm1_upper", None, "thm1_upper",
                       note="u_S < B iff F(B) < 2 pi, F being strictly decreasing. "
@@ -250,9 +280,6 @@ def thm1_upper(dps: int) -> Verdict:
                                 "cert.thm1_upper_corrected.")
 
 
-@claim("cert.thm1_upper_corrected", "Proposition 1; Theorem 1 corrected",
-       "u_S < exp(-2 pi sqrt(ab) + m), i.e. eps_S < arcsin(exp(-pi sqrt(ab) + m/2)), for the "
-       "racket and every |c| <= b exp(-2 pi sqrt(ab) - m).")
 def thm1_upper_corrected(dps: int) -> Verdict:
     return _certified("thm1_upper_corrected", None, "thm1_upper_corrected", note=RACKET_NOTE)
 
@@ -273,9 +300,6 @@ def existence(dps: int) -> Verdict:
                    or None)
 
 
-@claim("cert.thm1_unique_solution", "Theorem 1 / Proposition 1: existence and uniqueness",
-       "For the racket and every 0 < |c| <= b exp(-2 pi sqrt(ab) - m), Delta phi(eps) = 2 pi "
-       "has a unique solution eps_S, with arcsin sqrt|c/b| < eps_S.")
 def unique(dps: int) -> Verdict:
     ex = existence(dps)
     encl = []
@@ -298,9 +322,6 @@ def unique(dps: int) -> Verdict:
                    region=ex.region, leaves=ex.leaves, certificate=ex.certificate)
 
 
-@claim("cert.sup4_h_bound", "Sup. Sec. IV (Dzhanibekov effect)",
-       "|h(c)| <= 2 ln 2 for c > 0 small, h(c) = sqrt(ab) Delta phi - g(c), "
-       "g(c) = 2 ln((sqrt b + sqrt(b + c))/sqrt c) (certified on c in (0, 1/10]).")
 def sup4_h_bound(dps: int) -> Verdict:
     bodies = [("2.92", "0.097"), ("12.54", "0.06"), ("2.97", "0.198"), ("1.11", "0.31"),
               ("200", "0.5"), ("2000", "0.9")]
@@ -328,10 +349,6 @@ def sup4_h_bound(dps: int) -> Verdict:
                    leaves=leaves)
 
 
-@claim("cert.thm1_general_u0", "Main text before Theorem 1: any u0 in ]0, 1[",
-       "For the racket, Proposition 1 holds for any u0 in ]0, 1[ with M(u0) in place of m: "
-       "|h| <= M(u0) on (|beta|, u0], f(|beta|) > |beta|, f(u0) < u0 (so u_S in ]|c/b|, u0[) "
-       "and u_S < exp(-2 pi sqrt(ab) + M(u0)), for every |c| <= b exp(-2 pi sqrt(ab) - M(u0)).")
 def general_u0(dps: int) -> Verdict:
     rows, worst, leaves, fails = [], None, 0, []
     for u0 in ("1/100", "1/10", "1/4", "3/4", "9/10", "99/100"):
@@ -551,3 +568,223 @@ def g_um_positive(dps: int) -> Verdict:
                            "b": [str(B)] * 2},
                    leaves=lo[0].n_leaves + sum(p.n_leaves for p, _, _ in parts),
                    certificate=_paths(lo, *parts))
+
+
+# ----------------------------------------------------------------------------------------
+# The verdicts of the statements of claims_hbounds / claims_tre / claims_flip, by proof (one
+# claim per statement: those modules return these, no cert.* twin is registered)
+# ----------------------------------------------------------------------------------------
+def _with_racket(v: Verdict, cid: str, name: str, region: dict[str, Any] | None = None) -> Verdict:
+    """Add the racket proof of ``cid`` (its certificate is written) to a ladder verdict."""
+    p, path, code = _proof(cid, name, region)
+    st = "proved" if p.status == "proved" and code == 0 else p.status
+    v.computed = (f"racket (a = 12.54, b = 0.06, whole c range of Theorem 1): {st} "
+                  f"({p.n_leaves} leaves); " + (v.computed or ""))
+    v.leaves = (v.leaves or 0) + p.n_leaves
+    v.certificate = path
+    if st != "proved":
+        v.verdict = "undecided"
+    return v
+
+
+def verdict_h_bound() -> Verdict:
+    """sup3.h_bound_M: |h| <= M(1/2) on (|beta|, 1/2], ab large enough."""
+    v = _ladder(("h_bound",), "h", "|h| <= M(1/2)")
+    return _with_racket(v, "h_bound", "h_bound_racket")
+
+
+def verdict_fixed_point() -> Verdict:
+    """prop1.fixed_point_inequality: e^(-2 pi sqrt(ab) - M) < f(u) < e^(-2 pi sqrt(ab) + M) on
+    (|beta|, u0] is |h(u)| < M(u0) there (f = e^(-2 pi sqrt(ab) + h))."""
+    v = _ladder(("h_bound",), "h", "|h| < M(1/2), i.e. the inequality,")
+    v = _with_racket(v, "h_bound", "h_bound_racket")
+    v.details = ("f(u) = exp(-2 pi sqrt(ab) + h(u)), so the inequality is |h(u)| < M(u0) "
+                 "(strict: every leaf has q < 0), the statement of sup3.h_bound_M. "
+                 + v.details)
+    return v
+
+
+def verdict_h2_bound() -> Verdict:
+    """sup3.h2_bound: |h2| <= 2 ln 2 on (0, 1/2], ab large enough."""
+    v = _ladder(("h2_bound",), "h2", "|h2| <= 2 ln 2")
+    return _with_racket(v, "h2_bound", "h2_bound_racket")
+
+
+def verdict_h1_bound() -> Verdict:
+    """sup3.h1_bound: the racket on Theorem 1's c range (the statement names no ab)."""
+    v = _certified("h1_bound", None, "h1_bound_racket",
+                   note="Proved for the racket only, on the whole c range of Theorem 1 and u in "
+                        "(|c/b|, 1/2]; other (a, b), other c and other u0 are not covered. "
+                        + RACKET_NOTE)
+    return v
+
+
+def verdict_h1_step() -> Verdict:
+    """sup3.h1_proof_step: a certified counterexample."""
+    return _certified("h1_step", None, "h1_step",
+                      note="Searched for u in [1/10, 1/2] and 1/1000 <= |c/c_T| <= 1. h1 = "
+                           "int_u^1 d g dx with d of one sign, so |h1| = int |d| g and the step "
+                           "claims that the |d|-weighted mean of g on [u, 1] is at most "
+                           "1/sqrt(1 - u0) = sqrt 2; but g is unbounded near x = 1 (the majorant "
+                           "1/sqrt(1-u0) holds only on ]0, u0]) and for u near u0 the weight "
+                           "sits on [u0, 1]: at u = u0 = 1/2, int_{1/2}^1 g/x^2 = 2.19 > sqrt 2 "
+                           "= sqrt 2 int_{1/2}^1 1/x^2. '1 + xa/b' is also a misprint for "
+                           "'1 + xb/a'. " + RACKET_NOTE,
+                      corrected="|h1(u)| = int_u^1 |d| g dx <= (sup_[u,1] g) |int_u^1 d| is "
+                                "useless (g is unbounded); the final bound |h1| <= 2 ln(1 + "
+                                "sqrt 2)/sqrt(1 - u0) is nevertheless true for the racket "
+                                "(proved, sup3.h1_bound) because |int_u^1 d| is tiny there.")
+
+
+def verdict_h2_majorant() -> Verdict:
+    """sup3.h2_majorant: proved for a >= (11/10) b/(2(1-b)), b in [1/100, 99/100]; false
+    beyond the threshold a = b/(2(1-b))."""
+    pr, path, code = _proof("h2_majorant", "h2_majorant", {"b": ("1/100", "99/100")})
+    cx = {b: _proof("h2_majorant", f"h2_majorant_below_{b}", {"b": b, "theta_max": t})
+          for b, t in (("0.5", "11/10"), ("0.99", "10/9"))}
+    ok = pr.status == "proved" and code == 0
+    fails = {b: p for b, (p, _, c) in cx.items() if p.status == "fails" and c == 0}
+    rows = [f"b = {b}, a = b/(2(1-b) theta), theta = "
+            f"{p.counterexample.box['theta'][0] if p.counterexample else '?'}, "
+            f"x = {p.counterexample.box['x'][0] if p.counterexample else '?'}: q in "
+            f"{p.counterexample.bound.str(6) if p.counterexample else '?'} > 0"
+            for b, p in fails.items()]
+    return Verdict("proved" if ok and len(fails) == 2 else "undecided",
+                   computed=f"proved for every b in [1/100, 99/100] and a >= (11/10) b/(2(1-b)) "
+                            f"(theta = b/(2(1-b)a) in [0, 10/11], a = infinity included; "
+                            f"{pr.n_leaves} leaves); false just below the threshold, certified "
+                            f"counterexamples: " + "; ".join(rows),
+                   tolerance="certified (two charts: x in [0, 1/2] divided by x, y = sqrt(1-x) "
+                             "in [0, 3/4] multiplied by y; the other half of |.| is exact)",
+                   details="The lower half 1 - g <= (1-x)^(-1/2) - 1 at x -> 0 reads "
+                           "1/2 - b - b/(2a) >= -1/2, i.e. a >= b/(2(1-b)): 'ab large enough' "
+                           "is ab >= b^2/(2(1-b)), not uniform in b (it diverges as b -> 1). "
+                           "The upper half g - 1 <= (1-x)^(-1/2) - 1 holds for every a, b "
+                           "(1 - bx <= 1 <= sqrt(1 + bx/a)). Not covered: b < 1/100 or "
+                           "b > 99/100, and a in [b/(2(1-b)), (11/10) b/(2(1-b))[. Real bodies "
+                           "(b <= 1/(2+a)) have b/(2(1-b)) <= 1/(2(1+a)) < a: the majorant holds "
+                           "for every real body with b >= 1/100.",
+                   corrected="valid for a >= b/(2(1 - b)) (proved for a >= 1.1 b/(2(1-b)), "
+                             "b in [1/100, 99/100]).",
+                   region={"b": ["1/100", "99/100"], "theta = b/(2(1-b)a)": ["0", "10/11"],
+                           "x": ["0", "1"]},
+                   leaves=pr.n_leaves, certificate=path)
+
+
+def verdict_existence() -> Verdict:
+    """thm1.existence_uniqueness."""
+    v = _ladder(("thm1_lower", "f_u0"), "h", "existence and uniqueness of u_S in ]|c/b|, u0[")
+    u = unique(0)
+    v.computed = f"racket: {u.verdict} ({u.computed}); " + (v.computed or "")
+    v.details = ("Existence: f(|c/b|) > |c/b| (F(|c/b|) > 2 pi) and f(u0) < u0 (F(u0) < 2 pi) "
+                 "proved on each ladder interval, then the intermediate value theorem; "
+                 "uniqueness: F' = -(1-bu)/(b sqrt P(u)) < 0 (prop1.uniqueness). " + v.details)
+    v.certificate = u.certificate
+    v.leaves = (v.leaves or 0) + (u.leaves or 0)
+    if u.verdict != "proved":
+        v.verdict = "undecided"
+    return v
+
+
+def verdict_lower() -> Verdict:
+    """thm1.lower_bound: u_S > |c/b| iff F(|c/b|) > 2 pi."""
+    v = _ladder(("thm1_lower",), "h", "arcsin sqrt|c/b| < eps_S")
+    return _with_racket(v, "thm1_lower", "thm1_lower")
+
+
+def verdict_prop_bounds() -> Verdict:
+    """prop1.bounds: |c/b| < u_S < exp(-2 pi sqrt(ab) + M(u0))."""
+    v = _ladder(("thm1_lower", "thm1_upper_corrected"), "h",
+                "|c/b| < u_S < exp(-2 pi sqrt(ab) + M)")
+    v = _with_racket(v, "thm1_upper_corrected", "thm1_upper_corrected")
+    v.details = ("u_S < B iff F(B) < 2 pi (F strictly decreasing); where B = exp(-2 pi sqrt(ab) "
+                 "+ M) >= 1 the upper bound is vacuous (u_S < 1). " + v.details)
+    return v
+
+
+def verdict_uniqueness() -> Verdict:
+    """prop1.uniqueness: F' < 0, checked exactly with sympy (positive reparametrisation)."""
+    import sympy as sp
+
+    A_, Bp, U = sp.symbols("A B_ U", positive=True)
+    b = 1 / (1 + Bp)            # 0 < b < 1
+    u = 1 / (1 + U)             # 0 < u < 1
+    one_minus_bu = sp.factor(sp.together(1 - b * u))
+    alpha = -A_ / b
+    factors = {"1 - b u": one_minus_bu, "1 - u": sp.factor(sp.together(1 - u)),
+               "u - alpha": sp.factor(sp.together(u - alpha)), "u": u}
+    signs = {k: bool(sp.simplify(f).is_positive) for k, f in factors.items()}
+    ok = all(signs.values())
+    return Verdict("proved" if ok else "undecided",
+                   computed="F'(u) = -(1 - bu)/(b sqrt(u (u - beta)(1 - u)(u - alpha))) with "
+                            + ", ".join(f"{k} > 0: {v}" for k, v in signs.items())
+                            + " (sympy, b = 1/(1+B), u = 1/(1+U), B, U, a > 0) and u - beta > 0 "
+                              "on the domain u > max(0, beta): F is strictly decreasing, so "
+                              "F(u) = 2 pi has at most one solution",
+                   tolerance="exact (symbolic)",
+                   details="For every a > 0, 0 < b < 1, -b < c < a and u in ]max(0, beta), 1[, "
+                           "both signs of c and any ab: the whole domain of the statement (and "
+                           "more). The paper's route (h' <= -1/2 for c <= 0; u_m for c > 0) is "
+                           "not needed; its c <= 0 step fails "
+                           "(prop1.proof_hprime_le_minus_half).",
+                   region={"a": ["0", "infinity"], "b": ["0", "1"], "c": ["-b", "a"],
+                           "u": ["max(0, beta)", "1"]}, leaves=None)
+
+
+def verdict_hprime_le_minus_half() -> Verdict:
+    """prop1.proof_hprime_le_minus_half: certified counterexample."""
+    return hprime(0)
+
+
+def verdict_upper_printed() -> Verdict:
+    """thm1.upper_bound (as printed): certified counterexample."""
+    return thm1_upper(0)
+
+
+def verdict_general_u0() -> Verdict:
+    """thm1.general_u0: any u0 in ]0, 1[ with M(u0), for ab large enough."""
+    rac = general_u0(0)
+    w_st, w_n = _tail("h_bound_tail", {"b": ("1/1000", "999/1000"), "u0": "1", "K": "3"})
+    ok = w_st == "proved"
+    with working_dps(20):
+        rows = []
+        for u0 in ("1/100", "1/2", "99/100"):
+            U = bx.exact(Fraction(u0))
+            T = ((bx.M(U) - U.log()) / (2 * arb.pi())) ** 2
+            rows.append(f"u0 = {u0}: T(u0) = {T.str(5, radius=False)}")
+    return Verdict("proved" if ok else "undecided",
+                   computed=f"|h| < 3 < M(0+) = 2 ln(1 + sqrt 2) + 2 ln 2 = 3.149 on ]|c/b|, 1] "
+                            f"for every b in [1/1000, 999/1000], ab >= 1000 (a = infinity "
+                            f"included) and |c/b| <= e^(-2 pi sqrt(1000) - 3): {w_st} ({w_n} "
+                            f"leaves). Hence, for every u0 in ]0, 1[ and ab >= max(1000, T(u0)), "
+                            f"T(u0) = ((M(u0) - ln u0)/(2 pi))^2: " + "; ".join(rows)
+                            + f". Racket instances (ab = 0.75): {rac.computed}",
+                   tolerance="certified (one tail proof serves every u0), then exact: M(u0) > 3 "
+                             "and e^(-2 pi sqrt(ab) + M(u0)) < u0 for ab > T(u0)",
+                   details="For u0 in ]0, 1[: |h| < 3 < M(u0) on ]|c/b|, u0] and Theorem 1's "
+                           "range for M(u0) lies inside |c/b| <= e^(-2 pi sqrt(ab) - 3); so "
+                           "f(|c/b|) > |c/b|, u_S = f(u_S) < e^(-2 pi sqrt(ab) + M(u0)) < u0 when "
+                           "ab > T(u0), and u_S is unique (F' < 0). 'ab large enough' cannot be "
+                           "uniform in u0 (T(u0) -> infinity as u0 -> 0 or 1). Racket: u0 = 1/100 "
+                           "fails (T(1/100) = 1.5 > ab = 0.75, certified: u_S = 0.0151 > u0), "
+                           "consistent with the threshold. Not covered: b outside "
+                           "[1/1000, 999/1000], ab < 1000 except the racket rows. " + REAL_AB,
+                   region={"u0": ["0", "1"], "b": ["1/1000", "999/1000"],
+                           "ab": ["max(1000, T(u0))", "infinity"]},
+                   leaves=w_n + (rac.leaves or 0),
+                   evidence={"racket": rac.computed})
+
+
+def verdict_sup4() -> Verdict:
+    """sup4.h_bound: the certified proof on c in (0, 1/10] for six bodies."""
+    return sup4_h_bound(0)
+
+
+@claim("cert.thm1_general_u0", "Main text before Theorem 1: any u0 in ]0, 1[",
+       "Proposition 1 holds for any u0 in ]0, 1[ with M(u0) in place of m, for ab large "
+       "enough: |h| <= M(u0) on (|beta|, u0], u_S in ]|c/b|, u0[ unique, u_S < exp(-2 pi "
+       "sqrt(ab) + M(u0)), for every |c| <= b exp(-2 pi sqrt(ab) - M(u0)).")
+def cert_general_u0(dps: int) -> Verdict:
+    # the certified verdict of thm1.general_u0 (claims_tre), kept here while that claim's
+    # body is being edited elsewhere (its paper_bounds call moves to paper_checks.formulas)
+    return verdict_general_u0()

@@ -53,29 +53,9 @@ def form(dps: int) -> Verdict:
 @claim("sup4.h_bound", "Sup. Sec. IV",
        "|h(c)| <= 2 ln 2 for ab large enough, where Delta phi = (1/sqrt(ab))[h(c) + g(c)].")
 def h_bound(dps: int) -> Verdict:
-    rows, bad = [], []
-    bodies = [("2.92", "0.0972"), ("12.54", "0.06"), ("2.97", "0.198"), ("1.11", "0.31"),
-              ("200", "0.5"), ("2000", "0.9")]
-    for a, b in bodies:
-        worst = mpmath.mpf(0)
-        for c in C_LADDER:
-            p = Parameters(a, b, c)
-            if not p.c < p.a:
-                continue
-            d = flip_precession(p, dps=20)
-            with mpmath.workdps(30):
-                h = p.sqrt_ab * d.value - _g(p.a, p.b, p.c)
-                worst = max(worst, abs(h))
-        with mpmath.workdps(30):
-            ok = worst <= 2 * mpmath.log(2)
-        rows.append(f"(a,b)=({a},{b}) ab={s(mpmath.mpf(a) * mpmath.mpf(b), 3)}: max|h| = "
-                    f"{s(worst, 6)}")
-        if not ok:
-            bad.append((a, b))
-    return Verdict("fails" if bad else "evidence", printed="|h(c)| <= 2 ln 2 = 1.386294",
-                   computed="; ".join(rows),
-                   tolerance="exact comparison at 30 digits over c in " + ", ".join(C_LADDER),
-                   details=f"violations: {bad}")
+    from .claims_certified import verdict_sup4  # judged by proof (certify)
+
+    return verdict_sup4()
 
 
 @claim("sup4.h_definition", "Sup. Sec. IV",

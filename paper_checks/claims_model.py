@@ -28,11 +28,13 @@ def table1_ab(dps: int) -> Verdict:
                     f"(printed {row.printed_ab})")
         if not ok:
             bad.append(key)
-    return Verdict("fails" if bad else "evidence", printed="; ".join(
+    return Verdict("fails" if bad else "proved", printed="; ".join(
         f"{k} {r.printed_ab}" for k, r in printed.TABLE1.items()),
         computed="; ".join(rows), digits=None,
-        tolerance="exact product of the printed decimals, rounded half-even to 2 decimals",
-        details="Exact rational arithmetic on the printed strings." + (
+        tolerance="exact (rational arithmetic): the product of the printed decimals, rounded "
+                  "half-even to 2 decimals",
+        region={"rows": list(printed.TABLE1)},
+        details="Exact rational arithmetic on the printed strings (a proof, not a sample)." + (
             f" Mismatch: {bad}" if bad else ""))
 
 

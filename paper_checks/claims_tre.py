@@ -9,8 +9,7 @@ import mpmath
 from riemann_tre import Parameters
 from riemann_tre.claims import Verdict
 from riemann_tre.core.errors import NoSolutionError
-from riemann_tre.effects.tre import M, TwistSolution, twist_defect
-from riemann_tre.hfunction.h import h_prime
+from riemann_tre.effects.tre import TwistSolution, twist_defect
 
 from . import REGISTRY, printed
 from . import symbolic as sym
@@ -43,168 +42,87 @@ def _by_ab(key: str) -> tuple[list[str], dict[str, bool]]:
 @claim("main.m_value", "Main text, before Theorem 1",
        "m = M(1/2) = 2 ln(1 + sqrt 2)/sqrt(1/2) + 2 ln 2 ~ 3.879.")
 def m_value(dps: int) -> Verdict:
-    with mpmath.workdps(dps + 10):
-        m = M("0.5", dps=mpmath.mp.dps).value
-        ok = mpmath.nstr(m, 4) == printed.M_HALF
-    return Verdict("evidence" if ok else "fails", printed=printed.M_HALF, computed=s(m, dps),
-                   digits=dps, tolerance="the printed 4 significant digits")
+    from fractions import Fraction
+
+    from riemann_tre.certify.boxes import M as M_ball
+    from riemann_tre.certify.boxes import exact
+    from riemann_tre.core.precision import working_dps
+
+    with working_dps(dps):
+        ball = M_ball(exact(Fraction(1, 2)))
+        printed_m = Fraction(printed.M_HALF)
+        half_ulp = Fraction(1, 2000)  # 4 significant digits: 3.879 +- 0.0005
+        lo, hi = exact(printed_m - half_ulp), exact(printed_m + half_ulp)
+        inside = bool(ball > lo and ball < hi)
+        outside = bool(ball < lo or ball > hi)
+    return Verdict("proved" if inside else "fails" if outside else "undecided",
+                   printed=printed.M_HALF, computed=ball.str(dps), digits=dps,
+                   tolerance="exact (Arb enclosure): the ball of M(1/2) lies inside ]3.8785, "
+                             "3.8795[, so M(1/2) rounds to the printed 3.879 at 4 significant "
+                             "digits",
+                   details="M(1/2) = 2 ln(1 + sqrt 2)/sqrt(1/2) + 2 ln 2 = 2 sqrt 2 ln(1 + "
+                           "sqrt 2) + 2 ln 2 enclosed in Arb (certify.boxes.M); '~' read as "
+                           "'rounds to', compared as printed.",
+                   region={"u0": ["1/2", "1/2"]})
 
 
 @claim("thm1.existence_uniqueness", "Main text, Theorem 1; Sup. Sec. III, Proposition 1",
        "For |c| < b exp(-2 pi sqrt(ab) - m) and ab large enough, Delta phi(eps) = 2 pi has a "
        "unique solution eps_S, with u_S = sin^2 eps_S in (|c/b|, u0).")
 def existence(dps: int) -> Verdict:
-    rows: dict[str, bool] = defaultdict(lambda: True)
-    missing = []
-    for b, ab, _a, c, sol in _grid():
-        ok = sol is not None and sol.bounds["proposition1_interval"].holds
-        rows[ab] = rows[ab] and ok
-        if not ok:
-            missing.append(f"(b={b}, ab={ab}, c={c})")
-    thr = threshold([(ab, rows[ab]) for ab in AB_LADDER])
-    return Verdict(
-        "evidence" if thr is not None else "fails",
-        computed=f"solution in (|c/b|, 1/2) for every grid point with ab >= {thr}",
-        tolerance="certified root (Arb sign change); uniqueness from F' = -omega < 0",
-        details=f"grid: b in {{0.06, 0.5, 0.9}}, ab in {AB_LADDER}, c/c_h in {C_FACTORS}. "
-                "Uniqueness holds for every c with a solution because F is strictly decreasing "
-                "on (max(0, beta), 1]. Failures below the threshold: "
-                + (", ".join(missing[:6]) or "none"),
-        evidence={"threshold_ab": thr})
+    from .claims_certified import verdict_existence
+
+    return verdict_existence()
 
 
 @claim("thm1.lower_bound", "Main text, Theorem 1, Eq. (4)",
        "arcsin sqrt|c/b| < eps_S (as printed).")
 def lower(dps: int) -> Verdict:
-    ladder, ok = _by_ab("theorem1_lower")
-    thr = threshold([(ab, ok[ab]) for ab in ladder])
-    return Verdict("evidence" if thr is not None else "fails",
-                   computed=f"holds on the grid for ab >= {thr}",
-                   tolerance="exact comparison of certified values",
-                   details="Grid of grids.py (inside the hypothesis).",
-                   evidence={"threshold_ab": thr})
+    from .claims_certified import verdict_lower
+
+    return verdict_lower()
 
 
 @claim("thm1.upper_bound", "Main text, Theorem 1, Eq. (4)",
        "eps_S < arcsin[exp(-pi sqrt(ab) - m/2)] (as printed).")
 def upper(dps: int) -> Verdict:
-    ladder, ok = _by_ab("theorem1_upper")
-    thr = threshold([(ab, ok[ab]) for ab in ladder])
-    # the ratio sin(eps_S) / exp(-pi sqrt(ab)) shows which sign of m/2 is right
-    ratios = []
-    for b, _ab, a, _c, sol in _grid(("0",)):
-        if sol is not None:
-            with mpmath.workdps(30):
-                r = mpmath.sin(sol.epsilon.value) * mpmath.exp(mpmath.pi * mpmath.sqrt(
-                    mpmath.mpf(a) * mpmath.mpf(b)))
-            ratios.append(r)
-    with mpmath.workdps(30):
-        m = M("0.5", dps=mpmath.mp.dps).value
-        lo, hi = min(ratios), max(ratios)
-        corrected_ok = all(mpmath.exp(-m / 2) < r < mpmath.exp(m / 2) for r in ratios)
-    symb = sym.check_theorem1_upper_bound()
-    return Verdict(
-        "fails" if thr is None else "evidence",
-        printed="eps_S < arcsin exp(-pi sqrt(ab) - m/2)",
-        computed=f"violated at every grid point (threshold: {thr}); sin(eps_S) e^(pi sqrt(ab)) "
-                 f"ranges over [{s(lo, 5)}, {s(hi, 5)}] while e^(-m/2) = {s(mpmath.exp(-m/2), 5)}",
-        tolerance="exact comparison of certified values",
-        details="Proposition 1 gives u_S < exp(-2 pi sqrt(ab) + M), i.e. sin eps_S < "
-                "exp(-pi sqrt(ab) + M/2): the sign of m/2 in Theorem 1 is inverted. "
-                f"sympy: {symb.evidence['outcome']}. Corrected bound holds on the whole c = 0 "
-                "column: "
-                f"{corrected_ok}.",
-        corrected="arcsin sqrt|c/b| < eps_S < arcsin[exp(-pi sqrt(ab) + m/2)]",
-        evidence={"ratio_min": lo, "ratio_max": hi})
+    from .claims_certified import verdict_upper_printed
+
+    return verdict_upper_printed()
 
 
 @claim("prop1.bounds", "Sup. Sec. III, Proposition 1",
        "|c/b| < u_S < exp(-2 pi sqrt(ab) + M(u0)) (u0 = 1/2).")
 def prop_bounds(dps: int) -> Verdict:
-    ladder, ok_lo = _by_ab("proposition1_lower")
-    _, ok_hi = _by_ab("proposition1_upper")
-    thr = threshold([(ab, ok_lo[ab] and ok_hi[ab]) for ab in ladder])
-    return Verdict("evidence" if thr is not None else "fails",
-                   computed=f"both bounds hold on the grid for ab >= {thr}",
-                   tolerance="exact comparison of certified values",
-                   details="Grid of grids.py.", evidence={"threshold_ab": thr})
+    from .claims_certified import verdict_prop_bounds
+
+    return verdict_prop_bounds()
 
 
 @claim("prop1.fixed_point_inequality", "Sup. Sec. III, proof of Proposition 1, (inequality)",
        "exp(-2 pi sqrt(ab) - M(u0)) < f(u) < exp(-2 pi sqrt(ab) + M(u0)); in particular u_S "
        "lies in that interval.")
 def fixed_point(dps: int) -> Verdict:
-    worst_lo, worst_hi, bad = mpmath.inf, mpmath.inf, []
-    for b, ab, a, c, sol in _grid():
-        if sol is None:
-            continue
-        with mpmath.workdps(30):
-            sab = mpmath.sqrt(mpmath.mpf(a) * mpmath.mpf(b))
-            h = mpmath.log(sol.u.value) + 2 * mpmath.pi * sab  # u_S = f(u_S) = e^{-2pi sab + h}
-            Mv = M("0.5", dps=mpmath.mp.dps).value
-            worst_lo, worst_hi = min(worst_lo, h + Mv), min(worst_hi, Mv - h)
-            if not -Mv < h < Mv:
-                bad.append((b, ab, c))
-    return Verdict("evidence" if not bad else "fails",
-                   computed=f"h(u_S) = ln u_S + 2 pi sqrt(ab) in (-M, M): margins "
-                            f"{s(worst_lo, 4)} (lower), {s(worst_hi, 4)} (upper)",
-                   tolerance="exact comparison", details=f"violations: {bad[:5]}")
+    from .claims_certified import verdict_fixed_point
+
+    return verdict_fixed_point()
 
 
 @claim("prop1.proof_hprime_le_minus_half", "Sup. Sec. III, proof of Proposition 1 (c <= 0)",
        "For c <= 0, h'(u) <= (1/u)(1 - (1-bu)/sqrt((1-u)(1+ub/a))) <= t(u), hence h'(u) <= -1/2 "
        "on (|c/b|, u0).")
 def hprime(dps: int) -> Verdict:
-    symb = sym.check_h_prime_t_bound()
-    rows = []
-    worst = None
-    for a, b in (("12.54", "0.06"), ("200", "0.5"), ("2000", "0.5")):
-        with mpmath.workdps(30):
-            aa, bb = mpmath.mpf(a), mpmath.mpf(b)
-            lim = bb - mpmath.mpf(1) / 2 + bb / (2 * aa)  # h'(0+) for c = 0 (exact limit)
-            hp = h_prime(Parameters(a, b, 0), "1e-12", dps=30).value  # h' for c = 0
-        rows.append(f"(a,b)=({a},{b}), c=0: h'(1e-12) = {s(hp, 8)} (limit b - 1/2 + b/2a = "
-                    f"{s(lim, 8)})")
-        worst = hp if worst is None else max(worst, hp)
-    fails = worst is not None and worst > -mpmath.mpf(1) / 2
-    return Verdict("fails" if fails or symb.verdict == "fails" else "evidence",
-                   printed="h'(u) <= -1/2", computed="; ".join(rows),
-                   tolerance="sign of h'(u) + 1/2 at 30 digits",
-                   details=f"sympy on the middle inequality: {symb.evidence['outcome']}. The step "
-                           "(1/u)(1 - K) <= t(u) is reversed: K < (1-u)^(-1/2). "
-                           "Uniqueness survives: F is strictly decreasing (see "
-                           "prop1.uniqueness).",
-                   corrected="h'(u) <= b - 1/2 + b/(2a) + O(u) near 0; uniqueness follows from "
-                             "F' = -omega < 0 instead.")
+    from .claims_certified import verdict_hprime_le_minus_half
+
+    return verdict_hprime_le_minus_half()
 
 
 @claim("prop1.uniqueness", "Sup. Sec. III, Proposition 1 (uniqueness, c <= 0 and c > 0)",
        "The solution u_S of F(u) = 2 pi in (|c/b|, u0) is unique (c <= 0 and c > 0).")
 def uniqueness(dps: int) -> Verdict:
-    # F is strictly decreasing; check the sign of F' = -omega on a log grid of every body.
-    worst = mpmath.inf
-    from riemann_tre.core.numbers import arb_to_mpf
-    from riemann_tre.core.precision import working_dps
-    from riemann_tre.integrals.carlson import omega_density_arb
+    from .claims_certified import verdict_uniqueness
 
-    count = 0
-    for b, _ab, a, c, sol in _grid():
-        if sol is None:
-            continue
-        p = Parameters(a, b, c)
-        with working_dps(20):
-            lo = max(abs(p.beta), mpmath.mpf(10) ** -300)
-            for k in range(1, 40):
-                u = lo * (mpmath.mpf("0.5") / lo) ** (mpmath.mpf(k) / 40)
-                d = arb_to_mpf(omega_density_arb(p, u))[0]
-                worst = min(worst, d)
-                count += 1
-    return Verdict("evidence" if worst > 0 else "fails",
-                   computed=f"min of the omega density over {count} grid points: {s(worst, 5)} "
-                            "> 0",
-                   tolerance="positivity", details="F' = -(1-bu)/(b sqrt(P(u))) < 0 on "
-                   "(max(0, beta), 1) since 1 - bu > 0 and P > 0 there: strict monotonicity "
-                   "gives uniqueness directly.")
+    return verdict_uniqueness()
 
 
 @claim("thm1.limit", "Main text, Theorem 1",

@@ -13,7 +13,7 @@ from riemann_tre.claims import Verdict
 # The verdicts as computed (not as hoped): a failing claim is a statement of the paper that the
 # numbers contradict; its Verdict carries the evidence and the corrected statement.
 PINNED = {
-    "table1.ab": "evidence",
+    "table1.ab": "proved",
     "table1.skateboard_moments": "fails",
     "sup2.racket_parameters": "fails",
     "sup1.cuboid": "evidence",
@@ -30,14 +30,14 @@ PINNED = {
     "sup3.lemma": "evidence",
     "main.period_limit": "evidence",
     "ext.picard_lefschetz_c_loop": "evidence",
-    "main.m_value": "evidence",
-    "thm1.existence_uniqueness": "evidence",
-    "thm1.lower_bound": "evidence",
+    "main.m_value": "proved",
+    "thm1.existence_uniqueness": "proved",
+    "thm1.lower_bound": "proved",
     "thm1.upper_bound": "fails",
-    "prop1.bounds": "evidence",
-    "prop1.fixed_point_inequality": "evidence",
+    "prop1.bounds": "proved",
+    "prop1.fixed_point_inequality": "proved",
     "prop1.proof_hprime_le_minus_half": "fails",
-    "prop1.uniqueness": "evidence",
+    "prop1.uniqueness": "proved",
     "thm1.limit": "evidence",
     "fig2.saddles_pi_apart": "evidence",
     "sup6.symmetry_not_restrictive": "evidence",
@@ -50,14 +50,14 @@ PINNED = {
     "sup3.t_function": "proved",
     "sup3.r_equivalence": "fails",
     "sup3.h1_intermediate_bound": "fails",
-    "sup3.h_bound_M": "evidence",
-    "sup3.h2_bound": "evidence",
-    "sup3.h1_bound": "evidence",
-    "sup3.h1_proof_step": "evidence",
-    "sup3.h2_majorant": "evidence",
+    "sup3.h_bound_M": "proved",
+    "sup3.h2_bound": "proved",
+    "sup3.h1_bound": "proved",
+    "sup3.h1_proof_step": "fails",
+    "sup3.h2_majorant": "proved",
     "sup4.g_closed_form": "proved",
     "eq7.dzhanibekov_form": "evidence",
-    "sup4.h_bound": "evidence",
+    "sup4.h_bound": "proved",
     "sup4.h_definition": "fails",
     "sup6.dzhanibekov_approximation": "undecided",
     "eq8.monster_integral": "evidence",
@@ -73,21 +73,16 @@ PINNED = {
     "fig9.ab": "evidence",
     "captions.fig10_b": "undecided",
     # certified (riemann_tre.certify): proofs on whole regions, certified counterexamples
-    "cert.h_bound_racket": "proved",
     "ext.h_sup_racket": "proved",
-    "cert.h_bound_ladder": "proved",
-    "cert.h2_bound_ladder": "proved",
-    "cert.h1_bound_racket": "proved",
-    "cert.h2_bound_racket": "proved",
-    "cert.sup4_h_bound": "proved",
-    "cert.thm1_general_u0": "fails",
-    "cert.prop1_hprime_le_minus_half": "fails",
+    "cert.thm1_general_u0": "proved",
     "cert.prop1_hprime_le_r": "fails",
     "cert.prop1_hprime_nonpos_sqrt": "fails",
-    "cert.thm1_upper_printed": "fails",
-    "cert.thm1_upper_corrected": "proved",
     "cert.prop1_existence": "proved",
-    "cert.thm1_unique_solution": "proved",
+    "cert.prop1_um_unique": "proved",
+    "cert.prop1_hprime_um_bounds": "proved",
+    "cert.prop1_um_near_beta": "undecided",
+    "cert.prop1_cpos_equivalent": "fails",
+    "cert.prop1_g_um_positive": "proved",
 }
 
 
@@ -121,7 +116,7 @@ def test_report_json_schema(report):
         assert c["level"] in ("proved", "fails", "evidence", "undecided")
         if c["verdict"] == "proved":  # certified (leaves, certificate) or exact symbolic
             assert c["region"] and "leaves" in c and "certificate" in c
-            assert c["leaves"] is not None or c["tolerance"] == "exact (symbolic)"
+            assert c["leaves"] is not None or c["tolerance"].startswith("exact")
     md = report.to_markdown()
     assert "# Verification report" in md and "thm1.upper_bound" in md
 

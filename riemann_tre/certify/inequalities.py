@@ -297,7 +297,7 @@ def _F_at(region: Mapping[str, Any] | None, cid: str, sign: int, statement: str,
     chart = _s_chart(R)
     two_pi = 2 * arb.pi()
 
-    def q(chart_name: str, box: BoxT) -> flint.arb:
+    def q(chart_name: str, box: BoxT, upper: bool = True) -> flint.arb:
         B = _balls(box)
         a, b, u0 = _physical(B, R)
         c = bx.c_of_s(B["s"], a, b, u0)
@@ -306,10 +306,17 @@ def _F_at(region: Mapping[str, Any] | None, cid: str, sign: int, statement: str,
         u = e.exp()
         if u > 1:  # B > 1: u_S < 1 < B, and F(min(B, 1)) - 2 pi = F(1) - 2 pi = -2 pi
             return -two_pi
+        if not u < 1:  # B straddles 1: F decreasing, so F(min(B, 1)) <= F(lower end of B)
+            if not upper:
+                return arb(0, "inf")  # no lower bound here: never a counterexample
+            u = arb(u.lower())
         umb = u + c / b
         return bx.F(a, b, c, u, u_minus_beta=umb if sign > 0 else umb.nonnegative_part()) - two_pi
 
-    return Inequality(cid, statement, quantity, R, (chart,), q, q)
+    def at_point(chart_name: str, box: BoxT) -> flint.arb:
+        return q(chart_name, box, upper=False)
+
+    return Inequality(cid, statement, quantity, R, (chart,), q, at_point)
 
 
 def _thm1_upper(region: Mapping[str, Any] | None) -> Inequality:
