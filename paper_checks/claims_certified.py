@@ -124,34 +124,44 @@ LADDER = ["0.001", "0.003", "0.01", "0.03", "0.1", "0.3", "1", "3", "10", "30", 
           "1000"]
 
 
-_LADDERS: dict[tuple[str, ...], tuple[dict[str, list[tuple[str, str, str]]], int]] = {}
+_LADDERS: dict[str, tuple[dict[str, list[str]], int]] = {}
 
 
-def _ladder_run(cids: tuple[str, ...]) -> tuple[dict[str, list[tuple[str, str, str]]], int]:
-    """Every ladder interval of ab (b = 0.06 and 1/2, a a box coordinate) proved for each of
-    ``cids``: ``proved`` when all are, ``fails`` when one has a certified counterexample."""
-    if cids in _LADDERS:
-        return _LADDERS[cids]
-    per_b: dict[str, list[tuple[str, str, str]]] = {}
-    total = 0
-    for b in ("0.06", "0.5"):
-        status = []
-        for lo, hi in zip(LADDER, LADDER[1:]):
-            reg = {"a": (Fraction(lo) / Fraction(b), Fraction(hi) / Fraction(b)), "b": b}
+def _ladder_one(cid: str) -> tuple[dict[str, list[str]], int]:
+    """The status of ``cid`` on every ladder interval of ab (b = 0.06 and 1/2, a a box
+    coordinate, at most 400 leaves each, certificates re-checked), once per session."""
+    if cid not in _LADDERS:
+        per_b: dict[str, list[str]] = {}
+        total = 0
+        for b in ("0.06", "0.5"):
             sts = []
-            for cid in cids:
+            for lo, hi in zip(LADDER, LADDER[1:]):
+                reg = {"a": (Fraction(lo) / Fraction(b), Fraction(hi) / Fraction(b)), "b": b}
                 p = prove(build(cid, reg), max_leaves=400)
                 total += p.n_leaves
                 st = p.status
                 if st != "undecided" and check(p.certificate().data).code != 0:
                     st = "undecided"
                 sts.append(st)
+            per_b[b] = sts
+        _LADDERS[cid] = (per_b, total)
+    return _LADDERS[cid]
+
+
+def _ladder_run(cids: tuple[str, ...]) -> tuple[dict[str, list[tuple[str, str, str]]], int]:
+    """Every ladder interval: ``proved`` when all of ``cids`` are, ``fails`` when one has a
+    certified counterexample, else ``undecided``."""
+    runs = [_ladder_one(cid) for cid in cids]
+    per_b: dict[str, list[tuple[str, str, str]]] = {}
+    for b in ("0.06", "0.5"):
+        status = []
+        for i, (lo, hi) in enumerate(zip(LADDER, LADDER[1:])):
+            sts = [r[0][b][i] for r in runs]
             st = ("fails" if "fails" in sts else
                   "proved" if all(x == "proved" for x in sts) else "undecided")
             status.append((lo, hi, st))
         per_b[b] = status
-    _LADDERS[cids] = (per_b, total)
-    return per_b, total
+    return per_b, sum(r[1] for r in runs)
 
 
 def _tail(cid: str, region: dict[str, Any]) -> tuple[str, int]:
