@@ -194,10 +194,10 @@ def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
     of Proposition 1 in the tail) or ``"h2"`` (``h2_bound_tail``)."""
     per_b, total = _ladder_run(cids)
     rows, thresholds, tails = [], {}, {}
-    tail_cid = "h2_bound_tail" if tail_kind == "h2" else "h_bound_tail"
+    tail_cid = {"h2": "h2_bound_tail", "h1": "h1_bound_tail"}.get(tail_kind, "h_bound_tail")
     for b, status in per_b.items():
         t_st, t_n = _tail(tail_cid, {"b": b})
-        if tail_kind != "h2" and not _exp_lt(LADDER[-1], Fraction(1, 2)):
+        if tail_kind == "h" and not _exp_lt(LADDER[-1], Fraction(1, 2)):
             t_st = "undecided"
         total += t_n
         tails[b] = t_st
@@ -215,12 +215,12 @@ def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
                     f"for ab in [{thr}, {top}]")
     wide = ""
     if tail_kind != "h2":
-        w_st, w_n = _tail("h_bound_tail", {"b": ("1/1000", "999/1000")})
+        w_st, w_n = _tail(tail_cid, {"b": ("1/1000", "999/1000")})
         total += w_n
         wide = (f"; the tail for every b in [1/1000, 999/1000] at once (b a box coordinate): "
                 f"{w_st} ({w_n} leaves)")
     ok_tails = all(t == "proved" for t in tails.values())
-    via = ("" if tail_kind == "h2" or cids == ("h_bound",) else
+    via = ("" if tail_kind != "h" or cids == ("h_bound",) else
            " In the tail, existence and the bounds follow from |h| < M(1/2) on [|c/b|, 1/2] "
            "(corner chart rho in [0, 1] includes u = |c/b|): f(|c/b|)/|c/b| = e^(h(|c/b|) + "
            "M)/s > 1, f(u0) < e^(-2 pi sqrt(ab) + M) <= e^(-2 pi sqrt(1000) + M) < 1/2 "
@@ -621,11 +621,13 @@ def verdict_h2_bound() -> Verdict:
 
 
 def verdict_h1_bound() -> Verdict:
-    """sup3.h1_bound: the racket on Theorem 1's c range (the statement names no ab)."""
-    v = _certified("h1_bound", None, "h1_bound_racket",
-                   note="Proved for the racket only, on the whole c range of Theorem 1 and u in "
-                        "(|c/b|, 1/2]; other (a, b), other c and other u0 are not covered. "
-                        + RACKET_NOTE)
+    """sup3.h1_bound: the ladder of ab, the tail, and the racket."""
+    v = _ladder(("h1_bound",), "h1", "|h1| <= 2 ln(1 + sqrt 2)/sqrt(1 - u0)")
+    v = _with_racket(v, "h1_bound", "h1_bound_racket")
+    v.details = ("The statement names no ab: covered are b = 0.06 and b = 1/2 on the ladder "
+                 "from the threshold given, and every b in [1/1000, 999/1000] for ab >= 1000; "
+                 "not covered: b = 1/2 below ab = 0.03 (undecided there), other b below "
+                 "ab = 1000, c outside Theorem 1's range, u0 other than 1/2. " + v.details)
     return v
 
 

@@ -69,9 +69,10 @@ def test_h2_at_a_infinity_is_the_closed_form(u):
     assert _meets(e, ref, tol), (e, ref)
 
 
+@pytest.mark.parametrize("cid", ["h_bound_tail", "h1_bound_tail"])
 @pytest.mark.parametrize("b", ["0.06", "0.5", ("1/1000", "999/1000")])
-def test_h_bound_tail_is_proved_and_certified(b):
-    p = prove(build("h_bound_tail", {"b": b}), max_leaves=500)
+def test_h_bound_tail_is_proved_and_certified(cid, b):
+    p = prove(build(cid, {"b": b}), max_leaves=500)
     assert p.status == "proved"
     assert checker.check(p.certificate().data).code == 0
 

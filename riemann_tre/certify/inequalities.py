@@ -819,6 +819,45 @@ def _h2_majorant(region: Mapping[str, Any] | None) -> Inequality:
                       R, (near, far), q, q)
 
 
+def _h1_bound_tail(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`|h_1(u)| \le 2\ln(1+\sqrt2)/\sqrt{1-u_0}` on :math:`]|\beta|, u_0]` for every
+    :math:`ab \ge T` and :math:`b` in the box ``b``, Theorem 1's :math:`c` range (the boxes
+    of ``h_bound_tail``).
+
+    * ``far`` (:math:`u \in [X, u_0]`): :math:`h_1 = \int_u^1 d\,g`, :math:`d` of one sign
+      with :math:`|d| \le |\beta|/(x^2(1 - |\beta|/X))`, and :math:`g \le 1 + |g - 1|`, so
+      :math:`|h_1| \le \frac{|\beta|}{1 - |\beta|/X}\big(\int_X^1 \frac{|g-1|}{x^2} +
+      \frac1X\big)` (:func:`.tail.tail_bound_eta`): an explicit bound, no subtraction;
+    * ``corner``: :func:`.tail.h_corner_eta` with ``part="h1"``.
+    """
+    R, eta_max, B = _tail_region(region)
+    one, zero = Fraction(1), Fraction(0)
+    dims = {"b": R["b"], "eta": (zero, eta_max), "beta": (-B, B)}
+    far = Chart("far", {**dims, "u": (R["X"][0], R["u0"][0])}, "a = b/eta, c = -b*beta, u = u")
+    corner = Chart("corner", {**dims, "rho": (zero, one)},
+                   "a = b/eta, c = -b*beta, u = |beta|/rho, u <= X")
+    X = bx.exact(R["X"][0])
+
+    def q(chart: str, box: BoxT) -> flint.arb:
+        Bl = _balls(box)
+        Bl["eta"] = Bl["eta"].nonnegative_part()  # eta >= 0 in the chart
+        u0 = bx.ball(R["u0"])
+        bound = 2 * (1 + arb(2).sqrt()).log() / (1 - u0).sqrt()
+        if chart == "far":
+            bmax = arb(abs(Bl["beta"]).upper())
+            if not (bmax < X):
+                return arb(0, "inf")
+            v = bmax / (1 - bmax / X) * (tl.tail_bound_eta(Bl["b"], Bl["eta"], X) + 1 / X)
+            return v - bound
+        hv = tl.h_corner_eta(Bl["b"], Bl["eta"], Bl["beta"], Bl["rho"], X, part="h1")
+        return abs(hv) - bound
+
+    return Inequality("h1_bound_tail", f"|h1(u)| <= 2 ln(1 + sqrt 2)/sqrt(1 - u0) for |c/b| < u "
+                      f"<= u0, every ab >= {R['ab_min'][0]} (a = infinity included), b in "
+                      f"[{R['b'][0]}, {R['b'][1]}] and |c/b| <= {B}",
+                      "|h1(u)| - 2 ln(1 + sqrt 2)/sqrt(1 - u0)", R, (far, corner), q, q)
+
+
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound": _h_bound,
     "hprime_c_neg": _hprime_c_neg,
@@ -833,6 +872,7 @@ BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "hprime_nonpos_sqrt": _hprime_nonpos_sqrt,
     "h_bound_tail": _h_bound_tail,
     "h2_bound_tail": _h2_bound_tail,
+    "h1_bound_tail": _h1_bound_tail,
     "g_increasing": _g_increasing,
     "Gprime_at_beta": _Gprime_at_beta,
     "hprime_at_u0": _hprime_at_u0,
