@@ -124,16 +124,17 @@ LADDER = ["0.001", "0.003", "0.01", "0.03", "0.1", "0.3", "1", "3", "10", "30", 
           "1000"]
 
 
-_LADDERS: dict[str, tuple[dict[str, list[str]], int]] = {}
+_LADDERS: dict[tuple[str, tuple[str, ...]], tuple[dict[str, list[str]], int]] = {}
+BS = ("0.06", "0.5")
 
 
-def _ladder_one(cid: str) -> tuple[dict[str, list[str]], int]:
+def _ladder_one(cid: str, bs: tuple[str, ...] = BS) -> tuple[dict[str, list[str]], int]:
     """The status of ``cid`` on every ladder interval of ab (b = 0.06 and 1/2, a a box
     coordinate, at most 400 leaves each, certificates re-checked), once per session."""
-    if cid not in _LADDERS:
+    if (cid, bs) not in _LADDERS:
         per_b: dict[str, list[str]] = {}
         total = 0
-        for b in ("0.06", "0.5"):
+        for b in bs:
             sts = []
             for lo, hi in zip(LADDER, LADDER[1:]):
                 reg = {"a": (Fraction(lo) / Fraction(b), Fraction(hi) / Fraction(b)), "b": b}
@@ -144,16 +145,17 @@ def _ladder_one(cid: str) -> tuple[dict[str, list[str]], int]:
                     st = "undecided"
                 sts.append(st)
             per_b[b] = sts
-        _LADDERS[cid] = (per_b, total)
-    return _LADDERS[cid]
+        _LADDERS[cid, bs] = (per_b, total)
+    return _LADDERS[cid, bs]
 
 
-def _ladder_run(cids: tuple[str, ...]) -> tuple[dict[str, list[tuple[str, str, str]]], int]:
+def _ladder_run(cids: tuple[str, ...], bs: tuple[str, ...] = BS
+                ) -> tuple[dict[str, list[tuple[str, str, str]]], int]:
     """Every ladder interval: ``proved`` when all of ``cids`` are, ``fails`` when one has a
     certified counterexample, else ``undecided``."""
-    runs = [_ladder_one(cid) for cid in cids]
+    runs = [_ladder_one(cid, bs) for cid in cids]
     per_b: dict[str, list[tuple[str, str, str]]] = {}
-    for b in ("0.06", "0.5"):
+    for b in bs:
         status = []
         for i, (lo, hi) in enumerate(zip(LADDER, LADDER[1:])):
             sts = [r[0][b][i] for r in runs]
@@ -457,7 +459,19 @@ def um_unique(dps: int) -> Verdict:
     parts = _um_parts()
     names = ("g' > 0 on [0, 1/2]", "G'(|c/b|) > 0", "h'(1/2) < 0")
     ok = _ok(*parts)
-    rows = [f"{n}: {p.status} ({p.n_leaves} leaves)" for n, (p, _, _) in zip(names, parts)]
+    rows = [f"racket: {n}: {p.status} ({p.n_leaves} leaves)"
+            for n, (p, _, _) in zip(names, parts)]
+    per_b, n_lad = _ladder_run(("g_increasing", "Gprime_at_beta", "hprime_at_u0"), ("0.06",))
+    lad = per_b["0.06"]
+    k = len(lad)
+    while k > 0 and lad[k - 1][2] == "proved":
+        k -= 1
+    thr = LADDER[0] if k == 0 else lad[k - 1][1]
+    t_st, t_n = _tail("um_tail", {"b": ("1/1000", "49/100")})
+    rows.append("b = 0.06 ladder: " + ", ".join(f"[{lo}, {hi}] {st}" for lo, hi, st in lad)
+                + f" => the three proved for ab in [{thr}, 1000]")
+    rows.append(f"tail ab >= 1000, every b in [1/1000, 49/100] (eta = b/a box, a = infinity "
+                f"included): {t_st} ({t_n} leaves)")
     return Verdict("proved" if ok else "undecided",
                    computed="; ".join(rows) + ". Interval Newton on G' (unique zero in each "
                             "box): " + "; ".join(_um_samples()),
@@ -470,10 +484,16 @@ def um_unique(dps: int) -> Verdict:
                            "argument (h' <= r, h' <= 0 for u >= sqrt|c/b|, h' ~ 1/u - "
                            "1/sqrt(u(u+|c/b|))) is not used: its steps fail (claims "
                            "cert.prop1_hprime_le_r, cert.prop1_hprime_nonpos_sqrt, "
-                           "cert.prop1_cpos_equivalent). " + RACKET_NOTE,
-                   region={"s = c/c_T": ["0", "1"], "u": ["|c/b|", "1/2"], "a": [str(A)] * 2,
-                           "b": [str(B)] * 2},
-                   leaves=sum(p.n_leaves for p, _, _ in parts), certificate=_paths(*parts))
+                           "cert.prop1_cpos_equivalent). 'fails' on the ladder means the "
+                           "route fails there (g' < 0 near 0 when 1/2 - b - b/(2a) < 0, i.e. "
+                           "small a), not the statement; b = 1/2 is outside the route "
+                           "(g'(0) < 0 for every a) and not covered. " + RACKET_NOTE + " "
+                           + REAL_AB,
+                   region={"racket": "a = 12.54, b = 0.06", "s = c/c_T": ["0", "1"],
+                           "u": ["|c/b|", "1/2"], "ab (b = 0.06)": [thr, "1000"],
+                           "ab (b in [1/1000, 49/100])": ["1000", "infinity"]},
+                   leaves=sum(p.n_leaves for p, _, _ in parts) + n_lad + t_n,
+                   certificate=_paths(*parts))
 
 
 @claim("cert.prop1_hprime_um_bounds", C_POS + ", Eq. (eqder)",

@@ -207,3 +207,12 @@ def test_corrected_upper_bound_where_B_crosses_one():
     """ab in [0.3, 1] at b = 0.06 contains exp(-2 pi sqrt(ab) + m) = 1 (ab = 0.381)."""
     reg = {"a": (Q("0.3") / B, 1 / B), "b": B}
     assert prove(build("thm1_upper_corrected", reg), max_leaves=400).status == "proved"
+
+
+def test_um_tail_proved_below_half_and_false_above():
+    """The u_m route in the tail: proved for b in [1/1000, 49/100]; for b > 1/2,
+    g'(0)/g(0) = 1/2 - b - b/(2a) < 0 for every a, so g' > 0 is false (certified point)."""
+    p = prove(build("um_tail"), max_leaves=500)
+    assert p.status == "proved" and checker.check(p.certificate().data).code == 0
+    f = prove(build("um_tail", {"b": ("11/20", "3/5")}), max_leaves=500)
+    assert f.status == "fails" and f.counterexample.chart == "g"

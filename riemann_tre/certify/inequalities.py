@@ -858,6 +858,53 @@ def _h1_bound_tail(region: Mapping[str, Any] | None) -> Inequality:
                       "|h1(u)| - 2 ln(1 + sqrt 2)/sqrt(1 - u0)", R, (far, corner), q, q)
 
 
+def _um_tail(region: Mapping[str, Any] | None) -> Inequality:
+    r"""The three inequalities behind the uniqueness of :math:`u_m` (:mod:`.um`) for **every**
+    :math:`ab \ge T` and :math:`b` in the box ``b`` (default :math:`[1/1000, 49/100]`), and
+    every :math:`0 < c \le b e^{-2\pi\sqrt{ab} - M(u_0)}` (boxes of ``h_bound_tail``,
+    :math:`\varepsilon = |\beta| \in [0, B]`):
+
+    * ``g``: :math:`q = -g'/g` on :math:`x \in [0, u_0]` (in :math:`(b, \eta)`);
+    * ``beta``: :math:`q = 1 - e^{M(u_0) + h(\varepsilon)}(1 - g(\varepsilon)/\sqrt2)`, an
+      upper bound of :math:`-G'(|\beta|)` since :math:`s = c/c_T \le 1`
+      (:func:`.tail.h_corner_eta` at :math:`\rho = 1`);
+    * ``u0``: :math:`q = h'(u_0) = (1 - g(u_0)/\sqrt{1 + \varepsilon/u_0})/u_0`.
+    """
+    reg = {"b": (Fraction(1, 1000), Fraction(49, 100)), **(region or {})}
+    R, eta_max, B = _tail_region(reg)
+    zero = Fraction(0)
+    dims = {"b": R["b"], "eta": (zero, eta_max)}
+    u0q = R["u0"][0]
+    charts = (Chart("g", {**dims, "x": (zero, u0q)}, "a = b/eta, x = x"),
+              Chart("beta", {**dims, "eps": (zero, B)}, "a = b/eta, c = b*eps, u = eps"),
+              Chart("u0", {**dims, "eps": (zero, B)}, "a = b/eta, c = b*eps, u = u0"))
+    X = bx.exact(R["X"][0])
+
+    def g_eta(x: flint.arb, b: flint.arb, eta: flint.arb) -> flint.arb:
+        return (1 - b * x) / ((1 - x) * (1 + eta * x)).sqrt()
+
+    def q(chart: str, box: BoxT) -> flint.arb:
+        Bl = _balls(box)
+        b, eta = Bl["b"], Bl["eta"].nonnegative_part()
+        u0 = bx.ball(R["u0"])
+        if chart == "g":
+            x = Bl["x"]
+            return -(1 / (2 * (1 - x)) - b / (1 - b * x) - eta / (2 * (1 + eta * x)))
+        eps = Bl["eps"].nonnegative_part()
+        if chart == "beta":
+            hb = tl.h_corner_eta(b, eta, -eps, arb(1), X)
+            k = 1 - g_eta(eps, b, eta) / arb(2).sqrt()
+            if not k > 0:
+                return arb(0, "inf")
+            return 1 - (bx.M(u0) + hb).exp() * k
+        return (1 - g_eta(u0, b, eta) / (1 + eps / u0).sqrt()) / u0
+
+    return Inequality("um_tail", f"g' > 0 on [0, u0], G'(|c/b|) > 0 and h'(u0) < 0 for every "
+                      f"ab >= {R['ab_min'][0]} (a = infinity included), b in [{R['b'][0]}, "
+                      f"{R['b'][1]}] and 0 < c/b <= {B} (the uniqueness of u_m, certify.um)",
+                      "-g'/g, -G'(|c/b|), h'(u0)", R, charts, q, q)
+
+
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound": _h_bound,
     "hprime_c_neg": _hprime_c_neg,
@@ -873,6 +920,7 @@ BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound_tail": _h_bound_tail,
     "h2_bound_tail": _h2_bound_tail,
     "h1_bound_tail": _h1_bound_tail,
+    "um_tail": _um_tail,
     "g_increasing": _g_increasing,
     "Gprime_at_beta": _Gprime_at_beta,
     "hprime_at_u0": _hprime_at_u0,
