@@ -107,6 +107,10 @@ def check(data: dict[str, Any]) -> CheckResult:
     malformed or not covering
     ...a gap
     """
+    from riemann_tre.certify import krawczyk
+
+    if isinstance(data, dict) and data.get("format") == krawczyk.FORMAT:
+        return CheckResult(*krawczyk.check(data))  # an existence-and-uniqueness certificate
     try:
         if data.get("format") != "riemann_tre-certificate/1":
             return CheckResult(MALFORMED, [f"unknown format {data.get('format')!r}"])
