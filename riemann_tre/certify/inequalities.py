@@ -538,8 +538,14 @@ BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
 }
 
 
+def _extensions() -> None:
+    """Import the modules that add builders to :data:`BUILDERS` (:mod:`.flip`)."""
+    from riemann_tre.certify import flip  # noqa: F401
+
+
 def ids() -> list[str]:
     """The claim ids :func:`build` knows."""
+    _extensions()
     return list(BUILDERS)
 
 
@@ -551,6 +557,7 @@ def build(claim_id: str, region: Mapping[str, Any] | None = None) -> Inequality:
     >>> [c.name for c in ineq.charts], ineq.region["a"]
     (['far', 'corner'], (Fraction(627, 50), Fraction(627, 50)))
     """
+    _extensions()
     if claim_id not in BUILDERS:
         raise KeyError(f"unknown claim {claim_id!r}; known: {', '.join(BUILDERS)}")
     return BUILDERS[claim_id](region)

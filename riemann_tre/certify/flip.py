@@ -1,0 +1,404 @@
+r"""The Monster flip (main text Eq. (8), Sup. Sec. V) and Fig. 8 as certified inequalities.
+
+The builders below are added to :data:`riemann_tre.certify.inequalities.BUILDERS` (so that
+``prove``, ``verify`` and the checker know them). Notation: :math:`\omega = g(x)\,dx /
+(\sqrt{ab}\sqrt{x(x-\beta)})` (Eq. 3 with :math:`x - \alpha = (a/b)(1 + bx/a)`),
+:math:`g(x) = (1-bx)/\sqrt{(1-x)(1+bx/a)}`, :math:`Q(x) = (g(x) - 1)/x`
+(:func:`.boxes.g_minus_1_over_x`), :math:`\tilde F(u) = \int_{x_i}^u\omega`, :math:`x_i = 0`
+(:math:`c > 0`) or :math:`\beta` (:math:`c < 0`).
+
+Lemmas used by the enclosures (each proved here; the enclosures check their hypotheses in Arb)
+----------------------------------------------------------------------------------------------
+**(L1) the two-branch decomposition.** With the two-branch integral of Sup. Sec. V,
+:math:`T(u) = \int_{x_i}^u \frac{dx}{\sqrt{x(x-\beta)}} = 2\,\mathrm{asinh}\sqrt{u/|\beta|}`
+(:math:`c > 0`) or :math:`2\,\mathrm{acosh}\sqrt{u/\beta}` (:math:`c < 0`),
+
+.. math::
+
+    \sqrt{ab}\,\tilde F(u) = T(u) + \tilde h(u), \qquad
+    \tilde h(u) = \int_{x_i}^u Q(x)\sqrt{\frac{x}{x-\beta}}\,dx
+    \in [\min Q, \max Q]_{[0,u]}\cdot I(u),
+
+:math:`I(u) = \int_{x_i}^u\sqrt{x/(x-\beta)}\,dx = u\,i_\pm(\rho)`, :math:`\rho = |\beta|/u`,
+:math:`i_+(\rho) = \sqrt{1+\rho} - \rho\,\mathrm{asinh}(1/\sqrt\rho)` (:math:`c > 0`,
+decreasing, :math:`i_+ \le 1`) and :math:`i_-(\rho) = \sqrt{1-\rho} + \rho\,\mathrm{acosh}
+(1/\sqrt\rho)` (:math:`c < 0`; :math:`\rho\,\mathrm{acosh}(1/\sqrt\rho) \le \rho\ln(2/\sqrt\rho)`,
+increasing on :math:`[0, 1]`). Hence :math:`|\tilde h(u)| \le u\,i_\pm\,\sup_{[0,u]}|Q|`
+**uniformly in c**: the main text's :math:`\tilde h = \sqrt{ab}\tilde F - \ln u` is this
+:math:`\tilde h` plus :math:`T(u) - \ln u = \ln(4/|\beta|) + O(|\beta|/u)`, bounded in u for each
+c but not uniformly as :math:`c \to 0`.
+
+**(L2) g increasing.** :math:`(\ln g)' = -\frac{b}{1-bx} + \frac{1}{2(1-x)} - \frac{b}{2(a+bx)}
+\ge \kappa_g = \frac12 - \frac{b}{1-b} - \frac{b}{2a}`: g increases on :math:`[0, 1)` when
+:math:`\kappa_g > 0`; g also increases with a.
+
+**(L3) below |beta|.** For :math:`c > 0` and :math:`|\beta| \le 1`, :math:`x = |\beta|t`:
+:math:`K(|\beta|) := \sqrt{ab}\,\tilde F(|\beta|) = \int_0^1\frac{g(|\beta|t)\,dt}{\sqrt{t(t+1)}}`,
+increasing in :math:`|\beta|` and in a under (L2), with :math:`K(0^+) = 2\ln(1+\sqrt2)`.
+:math:`\tilde F` increases, so a Monster flip with :math:`u < |\beta|` exists iff
+:math:`K(|\beta|) > 2\pi\sqrt{ab}`. For :math:`c \ge b` (:math:`|\beta| \ge 1`) the whole
+:math:`(0, 1)` lies below :math:`|\beta|` and :math:`\tilde F < F_c(0) \le F_b(0) =
+K(1)/\sqrt{ab}` (:math:`F_c(0)` decreases in c), so the point :math:`|\beta| = 1` covers them.
+
+**(L4) a universal bound.** :math:`g \le (1-x)^{-1/2}` (:math:`0 < b < 1`), so for every body,
+every :math:`c > 0` and :math:`u \le \min(|\beta|, 1)`: :math:`\sqrt{ab}\,\tilde F(u) \le
+\int_0^1\frac{dt}{\sqrt{t(1-t^2)}} = C_* = \tfrac12 B(\tfrac14, \tfrac12) = 2.62206`.
+
+**(L5) monotone in a.** :math:`\partial\omega/\partial a = -\omega/(2(a + bx)) < 0`: F decreases
+in a (and in u), so :math:`u_S(a)` decreases strictly and :math:`u_S > |\beta| \iff
+F_a(|\beta|) > 2\pi`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from fractions import Fraction
+from typing import Any
+
+import flint
+
+from riemann_tre.certify import boxes as bx
+from riemann_tre.certify.inequalities import (
+    BUILDERS,
+    BoxT,
+    Chart,
+    Inequality,
+    parse_region,
+)
+
+arb = flint.arb
+
+__all__ = ["C_STAR", "FLIP_BUILDERS", "K_below", "SKATEBOARD", "c_star", "q_sup"]
+
+#: The skate board of Sup. Sec. I (Table 1): a = 8.82, b = 0.078.
+SKATEBOARD = (Fraction("8.82"), Fraction("0.078"))
+#: The body of Fig. 9 (a = 12.65, b = 0.0012, ab < 0.079).
+FIG9 = (Fraction("12.65"), Fraction("0.0012"))
+C_STAR = "B(1/4, 1/2)/2"
+
+
+def c_star() -> flint.arb:
+    r""":math:`C_* = \int_0^1 dt/\sqrt{t(1-t^2)} = \tfrac12 B(\tfrac14,\tfrac12)` (L4)."""
+    q, h = arb(1) / 4, arb(1) / 2
+    return q.gamma() * h.gamma() / (3 * q).gamma() / 2
+
+
+def q_sup(u_hi: flint.arb, a: flint.arb, b: flint.arb, pieces: int = 16) -> flint.arb:
+    r"""An upper bound of :math:`\sup_{[0, u_{hi}]}|Q|`, the interval cut in ``pieces``."""
+    best = arb(0)
+    for k in range(pieces):
+        piece = (u_hi * k / pieces).union(u_hi * (k + 1) / pieces)
+        best = best.max(arb(abs(bx.g_minus_1_over_x(piece, a, b)).upper()))
+    return best
+
+
+def kappa_g(a: flint.arb, b: flint.arb) -> flint.arb:
+    """:math:`\\kappa_g = 1/2 - b/(1-b) - b/(2a)` of (L2)."""
+    return arb(1) / 2 - b / (1 - b) - b / (2 * a)
+
+
+def K_below(a: flint.arb, b: flint.arb, beta: Fraction) -> flint.arb:
+    r""":math:`K(|\beta|) = \sqrt{ab}\,(F_c(0) - F_c(|\beta|))`, :math:`c = b|\beta|` (L3), at one
+    exact :math:`|\beta| \in [0, 1]` (:math:`K(0) = 2\ln(1 + \sqrt2)`, the limit)."""
+    if beta == 0:
+        return 2 * (1 + arb(2).sqrt()).log()
+    c = b * bx.exact(beta)
+    u = bx.exact(beta)
+    Fu = bx.F(a, b, c, u, u_minus_beta=bx.exact(2 * beta))
+    return (a * b).sqrt() * (bx.F(a, b, c, arb(0)) - Fu)
+
+
+def _balls(box: BoxT) -> dict[str, flint.arb]:
+    return {k: bx.ball(v) for k, v in box.items()}
+
+
+def _point(iv: tuple[Fraction, Fraction]) -> Fraction:
+    if iv[0] != iv[1]:
+        raise ValueError("this region key must be one point")
+    return iv[0]
+
+
+# ----------------------------------------------------------------------------------------
+# (L1) the bounded h~ of the two-branch decomposition
+# ----------------------------------------------------------------------------------------
+def _i_minus(r: Fraction) -> tuple[flint.arb, flint.arb]:
+    """:math:`i_-(\rho)` and :math:`i_-'(\rho) = \mathrm{acosh}(1/\sqrt\rho) - 1/\sqrt{1-\rho}`
+    at one exact point of :math:`(0, 1)`."""
+    R = bx.exact(r)
+    ac = (1 / R.sqrt()).acosh()
+    return (1 - R).sqrt() + R * ac, ac - 1 / (1 - R).sqrt()
+
+
+def _i_upper(chart: str, r1: Fraction, r2: Fraction) -> flint.arb:
+    """Upper bound of :math:`i_\pm(\rho)` on :math:`[r_1, r_2]` (L1).
+
+    :math:`i_+` decreases (:math:`i_+' = 1/\sqrt{1+\rho} - \mathrm{asinh}(1/\sqrt\rho) < 0`):
+    its value at :math:`r_1`. :math:`i_-` is concave (:math:`i_-'` decreases): its value at an
+    end where it is monotone on the box, else the smaller of the two tangent lines at the ends
+    (a concave function lies below its tangents); crude bound 2 on :math:`[0, 1]` (:math:`i_- \le
+    1 + \rho\ln(2/\sqrt\rho) \le 1 + \ln 2`)."""
+    if chart == "rot":
+        if r1 == 0:
+            return arb(1)
+        R = bx.exact(r1)
+        return arb((((1 + R).sqrt()) - R * (1 / R.sqrt()).asinh()).upper())
+    if r1 == r2:
+        return arb(1) if r1 == 0 else arb(0) if r1 == 1 else arb(_i_minus(r1)[0].upper())
+    cands = []
+    if 0 < r2 < 1:
+        i2, d2 = _i_minus(r2)
+        if d2 >= 0:
+            return arb(i2.upper())
+        cands.append(i2 + d2 * (bx.exact(r1) - bx.exact(r2)))
+    if 0 < r1 < 1:
+        i1, d1 = _i_minus(r1)
+        if d1 <= 0:
+            return arb(i1.upper())
+        cands.append(i1 + d1 * (bx.exact(r2) - bx.exact(r1)))
+    if not cands:
+        return arb(2)
+    return min((arb(c.upper()) for c in cands), key=float)
+
+
+def _monster_htilde(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`|\tilde h(u)| \le K` for :math:`|\beta| \le u \le u_0` and every :math:`c \ne 0`
+    (Sup. Sec. V; main text after Eq. (8)), :math:`\tilde h = \sqrt{ab}\tilde F - T` (L1).
+
+    Charts ``rot`` (:math:`c > 0`) and ``osc`` (:math:`c < 0`): :math:`(u, \rho)` with
+    :math:`u \in [0, u_0]`, :math:`\rho = |\beta|/u \in [0, 1]` (:math:`|\beta| = \rho u`, so
+    every c with :math:`|\beta| \le u` is covered, :math:`c \to 0` included). Upper bound:
+    :math:`u_{hi}\, i_\pm\, \sup_{[0,u_{hi}]}|Q| - K` (L1); at a point with :math:`u\rho > 0`
+    the value is computed from its definition, :math:`\sqrt{ab}(F(x_i) - F(u)) - T(u)`
+    (Carlson), so a counterexample is a genuine one. Defaults: the skate board,
+    :math:`u_0 = 1/2`, :math:`K = 1/4`.
+    """
+    R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1], "u0": Fraction(1, 2),
+                              "K": Fraction(1, 4)})
+    u0, K = _point(R["u0"]), _point(R["K"])
+    if not 0 < u0 < 1:
+        raise ValueError("u0 must be in (0, 1)")
+    one = Fraction(1)
+    dom = {"a": R["a"], "b": R["b"], "u": (Fraction(0), u0), "rho": (Fraction(0), one)}
+    charts = (Chart("rot", dict(dom), "c = b*rho*u > 0, u = u (x_i = 0)"),
+              Chart("osc", dict(dom), "c = -b*rho*u < 0, u = u (x_i = beta = rho*u)"))
+
+    def upper(chart: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        a, b = B["a"], B["b"]
+        u2 = box["u"][1]
+        if u2 == 0:
+            return -bx.exact(K)
+        U2 = bx.exact(u2)
+        return q_sup(U2, a, b) * U2 * _i_upper(chart, *box["rho"]) - bx.exact(K)
+
+    def value(chart: str, pt: BoxT) -> flint.arb:
+        B = _balls(pt)
+        a, b = B["a"], B["b"]
+        u, rho = pt["u"][0], pt["rho"][0]
+        bet = rho * u
+        U = bx.exact(u)
+        if chart == "rot":
+            c = b * bx.exact(bet)
+            Fi = bx.F(a, b, c, arb(0))
+            Fu = bx.F(a, b, c, U, u_minus_beta=bx.exact(u + bet))
+            T = 2 * (1 / bx.exact(rho).sqrt()).asinh()
+        else:
+            c = -b * bx.exact(bet)
+            Fi = bx.F(a, b, c, bx.exact(bet), u_minus_beta=arb(0))
+            Fu = bx.F(a, b, c, U, u_minus_beta=bx.exact(u - bet))
+            T = 2 * (1 / bx.exact(rho).sqrt()).acosh()
+        return (a * b).sqrt() * (Fi - Fu) - T
+
+    def at_point(chart: str, pt: BoxT) -> flint.arb:
+        if pt["u"][0] == 0 or pt["rho"][0] == 0:
+            return upper(chart, pt)  # a family of points (c = 0 or u = 0): the enclosure
+        return abs(value(chart, pt)) - bx.exact(K)
+
+    def phys(chart: str, pt: BoxT) -> dict[str, flint.arb]:
+        B = _balls(pt)
+        sgn = 1 if chart == "rot" else -1
+        out = {"c": sgn * B["b"] * B["rho"] * B["u"], "u": B["u"]}
+        if pt["u"][0] != 0 and pt["rho"][0] != 0:
+            out["h~"] = value(chart, pt)
+        return out
+
+    return Inequality("monster_htilde", f"|h~(u)| <= K = {K} for |c/b| <= u <= u0 = {u0} and "
+                      "every c != 0, h~ = sqrt(ab) F~(u) - T(u), T the two-branch integral "
+                      "(Sup. Sec. V)", "|h~(u)| - K", R, charts, upper, at_point,
+                      physical=phys)
+
+
+# ----------------------------------------------------------------------------------------
+# (L3) no Monster flip below |beta|
+# ----------------------------------------------------------------------------------------
+def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
+    r"""No Monster flip with :math:`u < |\beta|` for any :math:`c > 0`: :math:`K(|\beta|) <
+    2\pi\sqrt{ab}` for :math:`|\beta| \in [0, 1]` (L3; :math:`c \ge b` by the point 1).
+
+    Chart ``beta``: :math:`|\beta| = c/b \in [0, 1]`. Upper bound on :math:`[\beta_1, \beta_2]`:
+    :math:`K(\beta_2) - 2\pi\sqrt{ab}` (needs :math:`\kappa_g > 0`, certified, else infinite);
+    at a point the exact :math:`K(\beta) - 2\pi\sqrt{ab}` (Carlson). Default: the skate board.
+    """
+    R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1]})
+    chart = Chart("beta", {"a": R["a"], "b": R["b"], "beta": (Fraction(0), Fraction(1))},
+                  "c = b*beta > 0 (|c/b| = beta); beta = 1 also covers c >= b")
+
+    def q_at(box: BoxT, beta: Fraction) -> flint.arb:
+        B = _balls(box)
+        a, b = B["a"], B["b"]
+        return K_below(a, b, beta) - 2 * arb.pi() * (a * b).sqrt()
+
+    def upper(name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        if not kappa_g(B["a"], B["b"]) > 0:
+            return arb(0, "inf")
+        return q_at(box, box["beta"][1])
+
+    def at_point(name: str, pt: BoxT) -> flint.arb:
+        return q_at(pt, pt["beta"][0])
+
+    def phys(name: str, pt: BoxT) -> dict[str, flint.arb]:
+        B = _balls(pt)
+        return {"c": B["b"] * B["beta"], "K(|beta|)": K_below(B["a"], B["b"], pt["beta"][0]),
+                "2 pi sqrt(ab)": 2 * arb.pi() * (B["a"] * B["b"]).sqrt()}
+
+    return Inequality("monster_no_below", "no Monster flip with u < |c/b| for any c > 0: "
+                      "sqrt(ab) F~(|c/b|) < 2 pi sqrt(ab) for 0 < c/b <= 1 (c >= b included) "
+                      "(main text, last sentence on the Monster flip; Sup. Sec. V)",
+                      "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab)", R, (chart,), upper, at_point,
+                      physical=phys)
+
+
+def _monster_below_needs_small_ab(region: Mapping[str, Any] | None) -> Inequality:
+    r"""Sup. Sec. V as printed: a Monster flip with :math:`u < |\beta|` requires
+    :math:`ab \le [\ln(1+\sqrt2)/\pi]^2`; i.e. for :math:`ab > ` that bound, :math:`K(|\beta|)
+    < 2\pi\sqrt{ab}` for every :math:`c > 0`.
+
+    Chart ``ab_beta``: :math:`(ab, |\beta|) \in [ab_{lo}, ab_{hi}] \times [0, \beta_{hi}]`, b
+    fixed, :math:`a = ab/b`. Upper bound: :math:`K(\beta_2; a_2) - 2\pi\sqrt{ab_1}` (L2, L3: K
+    increases in :math:`|\beta|` and in a); at a point the exact value. Defaults: b of Fig. 9,
+    :math:`ab \in [0.0788, 0.2]` (just above the bound 0.078708), :math:`\beta_{hi} = 1`.
+    """
+    R = parse_region(region, {"b": FIG9[1], "ab": (Fraction("0.0788"), Fraction(1, 5)),
+                              "beta_hi": Fraction(1)})
+    b_q = _point(R["b"])
+    chart = Chart("ab_beta", {"ab": R["ab"], "beta": (Fraction(0), _point(R["beta_hi"]))},
+                  f"a = ab/b, b = {b_q}, c = b*beta > 0")
+
+    def q_at(ab: Fraction, ab_k: Fraction, beta: Fraction) -> flint.arb:
+        b = bx.exact(b_q)
+        a = bx.exact(ab_k / b_q)
+        return K_below(a, b, beta) - 2 * arb.pi() * bx.exact(ab).sqrt()
+
+    def upper(name: str, box: BoxT) -> flint.arb:
+        (ab1, ab2), (_, be2) = box["ab"], box["beta"]
+        if not kappa_g(bx.exact(ab1 / b_q), bx.exact(b_q)) > 0:
+            return arb(0, "inf")
+        return q_at(ab1, ab2, be2)
+
+    def at_point(name: str, pt: BoxT) -> flint.arb:
+        return q_at(pt["ab"][0], pt["ab"][0], pt["beta"][0])
+
+    def phys(name: str, pt: BoxT) -> dict[str, flint.arb]:
+        ab, be = pt["ab"][0], pt["beta"][0]
+        return {"a": bx.exact(ab / b_q), "b": bx.exact(b_q), "c": bx.exact(b_q * be),
+                "ab": bx.exact(ab)}
+
+    return Inequality("monster_below_needs_small_ab", "a Monster flip with u < |c/b| requires "
+                      "ab <= [ln(1 + sqrt 2)/pi]^2 = 0.0787 (Sup. Sec. V): for ab above it, "
+                      "sqrt(ab) F~(|c/b|) < 2 pi sqrt(ab) for every c > 0",
+                      "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab)", R, (chart,), upper, at_point,
+                      physical=phys)
+
+
+def _monster_below_universal(region: Mapping[str, Any] | None) -> Inequality:
+    r"""For every body with :math:`ab \ge ab_{min}` and every :math:`c > 0`, no Monster flip
+    with :math:`u < |\beta|`: :math:`C_* < 2\pi\sqrt{ab_{min}}` (L4; the sharp constant for
+    all bodies at once is :math:`ab = (C_*/2\pi)^2 = 0.17415`). One point chart ``ab``."""
+    R = parse_region(region, {"ab_min": Fraction(1)})
+    m = _point(R["ab_min"])
+    chart = Chart("ab", {"ab_min": (m, m)}, "every (a, b, c) with ab >= ab_min, 0 < b < 1, c > 0")
+
+    def q(name: str, box: BoxT) -> flint.arb:
+        return c_star() - 2 * arb.pi() * bx.exact(box["ab_min"][0]).sqrt()
+
+    return Inequality("monster_below_universal", f"sqrt(ab) F~(u) <= C* = {C_STAR} < 2 pi "
+                      f"sqrt(ab) for u < |c/b| and ab >= {m}: no Monster flip below |c/b| "
+                      "(hence eps >= arcsin sqrt|c/b| >= sqrt|c/b|)", "C* - 2 pi sqrt(ab_min)",
+                      R, (chart,), q, q)
+
+
+# ----------------------------------------------------------------------------------------
+# Fig. 8
+# ----------------------------------------------------------------------------------------
+FIG8 = {"b": Fraction("0.0629"), "c": Fraction("1e-9")}
+
+
+def _fig8_above_eps0(region: Mapping[str, Any] | None) -> Inequality:
+    r"""Fig. 8: :math:`\epsilon > \epsilon_0 = \arcsin\sqrt{|c/b|}` for :math:`a \le 120`
+    (c = 1e-9, b = 0.0629), i.e. :math:`u_S > |\beta| \iff F_a(|\beta|) > 2\pi` (L5).
+
+    Chart ``a`` :math:`\in [a_{lo}, a_{hi}]` (default :math:`[0, 120]`; :math:`a = 0` is the
+    continuous limit, F being finite there for :math:`u = |\beta| > 0`). Upper bound:
+    :math:`2\pi - \min F` over the a-box (Carlson form with ball a, monotone :math:`R_F, R_J`);
+    L5 alone would reduce it to the point :math:`a_{hi}`.
+    """
+    R = parse_region(region, {**FIG8, "a": (Fraction(0), Fraction(120))})
+    b_q, c_q = _point(R["b"]), _point(R["c"])
+    if not (c_q > 0 and 0 < b_q < 1):
+        raise ValueError("Fig. 8 is stated for c > 0, 0 < b < 1")
+    chart = Chart("a", {"a": R["a"], "b": R["b"], "c": R["c"]}, "a = a, u = |c/b|")
+    u = c_q / b_q
+
+    def q(name: str, box: BoxT) -> flint.arb:
+        B = _balls(box)
+        Fv = bx.F(B["a"], B["b"], B["c"], bx.exact(u), u_minus_beta=bx.exact(2 * u))
+        return 2 * arb.pi() - Fv
+
+    return Inequality("fig8_above_eps0", f"eps > eps0 = arcsin sqrt|c/b|, i.e. F_a(|c/b|) > 2 pi, "
+                      f"for a in [{R['a'][0]}, {R['a'][1]}], b = {b_q}, c = {c_q} (Sup. Sec. VI, "
+                      "Fig. 8)", "2 pi - F_a(|c/b|)", R, (chart,), q, q)
+
+
+def _printed(cid: str, statement: str, quantity: str, defaults: dict[str, Any],
+             value: Any) -> Any:
+    def builder(region: Mapping[str, Any] | None) -> Inequality:
+        R = parse_region(region, defaults)
+        chart = Chart("point", dict(R), "the stated parameters")
+
+        def q(name: str, box: BoxT) -> flint.arb:
+            P = {k: bx.exact(_point(v)) for k, v in box.items()}
+            return abs(value(P) - P["printed"]) - P["half"]
+
+        return Inequality(cid, statement, quantity, R, (chart,), q, q)
+
+    return builder
+
+
+def _eps0(P: Mapping[str, flint.arb]) -> flint.arb:
+    return (P["c"] / P["b"]).sqrt().asin()
+
+
+def _ab_bound(P: Mapping[str, flint.arb]) -> flint.arb:
+    return ((1 + arb(2).sqrt()).log() / arb.pi()) ** 2
+
+
+FLIP_BUILDERS = {
+    "monster_htilde": _monster_htilde,
+    "monster_no_below": _monster_no_below,
+    "monster_below_needs_small_ab": _monster_below_needs_small_ab,
+    "monster_below_universal": _monster_below_universal,
+    "fig8_above_eps0": _fig8_above_eps0,
+    "fig8_eps0": _printed("fig8_eps0", "eps0 = arcsin sqrt|c/b| = 1.26e-4 to the printed digits "
+                          "for c = 1e-9, b = 0.0629 (Fig. 8 caption)",
+                          "|eps0 - printed| - half a unit of the last printed digit",
+                          {**FIG8, "printed": Fraction("1.26e-4"), "half": Fraction("5e-7")},
+                          _eps0),
+    "sup5_ab_value": _printed("sup5_ab_value", "[ln(1 + sqrt 2)]^2/pi^2 = 0.079 to the printed "
+                              "digits (Sup. Sec. V)",
+                              "|[ln(1 + sqrt 2)/pi]^2 - printed| - half a unit of the last "
+                              "printed digit",
+                              {"printed": Fraction("0.079"), "half": Fraction("0.0005")},
+                              _ab_bound),
+}
+BUILDERS.update(FLIP_BUILDERS)
