@@ -6,7 +6,6 @@ import mpmath
 
 from riemann_tre import Parameters
 from riemann_tre.claims import Verdict
-from riemann_tre.core.errors import NoSolutionError
 from riemann_tre.effects.monster import ab_bound_below, monster_flip
 from riemann_tre.integrals.carlson import BETA, F
 
@@ -68,11 +67,11 @@ def two_branch(dps: int) -> Verdict:
 @claim("sup5.ab_bound_value", "Sup. Sec. V",
        "The bound [ln(1 + sqrt 2)]^2/pi^2 on ab is of the order of 0.079.")
 def ab_value(dps: int) -> Verdict:
-    v = ab_bound_below(dps=dps).value
-    ok = mpmath.nstr(v, 2) == mpmath.nstr(mpmath.mpf(printed.AB_BOUND_MONSTER), 2)
-    return Verdict("evidence" if ok else "fails", printed=printed.AB_BOUND_MONSTER,
-                   computed=s(v, dps),
-                   digits=dps, tolerance="two significant digits ('of the order of')")
+    from .claims_certified_flip import rejudge_ab_value  # certified (Arb), at call time
+
+    v = rejudge_ab_value(dps)
+    v.details = f"ab_bound_below: {ab_bound_below(dps=dps)}. {v.details}"
+    return v
 
 
 def _threshold_ab(b: str, c_over_b: str) -> mpmath.mpf:
@@ -96,44 +95,23 @@ def _threshold_ab(b: str, c_over_b: str) -> mpmath.mpf:
 @claim("sup5.region_below_needs_small_ab", "Sup. Sec. V",
        "A Monster flip with u < |beta| requires ab <= [ln(1 + sqrt 2)]^2/pi^2.")
 def region_below(dps: int) -> Verdict:
+    from .claims_certified_flip import rejudge_region_below  # certified, at call time
+
     bound = ab_bound_below(dps=20).value
-    rows, worst = [], mpmath.mpf(0)
+    rows = []
     for b in ("0.0012", "0.05"):
         for cb in ("1e-6", "1e-10"):
             t = _threshold_ab(b, cb)
-            with mpmath.workdps(30):
-                rel = abs(t / bound - 1)
-                worst = max(worst, rel)
-            rows.append(f"b={b}, |beta|={cb}: largest ab with a solution below |beta| = {s(t, 8)}")
-    ok = worst < mpmath.mpf("1e-2")
-    return Verdict("evidence" if ok else "fails", printed="ab <= 0.0787",
-                   computed="; ".join(rows) + f" (bound {s(bound, 8)})",
-                   tolerance="exact threshold within 1% of the printed bound (an asymptotic "
-                             "statement for |beta| -> 0)",
-                   details="Threshold by bisection on ab of F(0) - F(|beta|) - 2 pi (Carlson).",
-                   evidence={"max_relative_deviation": worst})
+            rows.append(f"b={b}, |beta|={cb}: {s(t, 8)} (bound {s(bound, 8)})")
+    return rejudge_region_below(dps, thresholds="; ".join(rows))
 
 
 @claim("main.monster_no_region_below", "Main text, Monster flip (last sentence)",
        "As illustrated in Sup. Sec. V, MFE cannot be realized in the second region u < |beta|.")
 def no_region_below(dps: int) -> Verdict:
-    p = Parameters(printed.FIG9["a"], printed.FIG9["b"], "1e-6")
-    sol = monster_flip(p, dps=20)
-    skate = []
-    for c in ("1e-3", "1e-6"):
-        try:
-            skate.append(monster_flip(Parameters(*SKATE, c), dps=20).region)
-        except NoSolutionError:
-            skate.append("none")
-    ok = sol.region != "u < |beta|"
-    return Verdict("evidence" if ok else "fails",
-                   computed=f"Fig. 9 body (a=12.65, b=0.0012, c=1e-6): eps = "
-                            f"{s(sol.epsilon.value, 8)} in region {sol.region}; skateboard "
-                            f"regions: {skate}",
-                   tolerance="existence of a certified solution with u < |beta|",
-                   details="Sup. Sec. V itself gives such solutions for ab <= 0.079 (Fig. 9).",
-                   corrected="MFE cannot be realized in the region u < |beta| when ab > "
-                             "[ln(1 + sqrt 2)/pi]^2 ~ 0.0787 (e.g. the skateboard, ab = 0.69).")
+    from .claims_certified_flip import rejudge_no_region_below  # certified, at call time
+
+    return rejudge_no_region_below(dps)
 
 
 def _approx_ladder(a: str, b: str, cs: tuple[str, ...]) -> tuple[list[str], mpmath.mpf, set]:
@@ -220,21 +198,9 @@ def cmax(dps: int) -> Verdict:
 @claim("main.monster_eps_ge_sqrt_beta", "Main text, Monster flip",
        "For a body with ab >= 1 the Monster flip is constrained by eps >= sqrt|beta|.")
 def eps_ge(dps: int) -> Verdict:
-    rows, ok = [], True
-    for a, b in (("20", "0.05"), ("100", "0.5"), ("12.54", "0.1")):
-        for c in ("1e-4", "-1e-4", "1e-8"):
-            try:
-                sol = monster_flip(Parameters(a, b, c), dps=20)
-            except NoSolutionError:
-                continue
-            with mpmath.workdps(30):
-                bound = mpmath.sqrt(abs(mpmath.mpf(c)) / mpmath.mpf(b))
-                good = sol.epsilon.value >= bound
-            ok &= bool(good)
-            rows.append(f"(a,b,c)=({a},{b},{c}): eps = {s(sol.epsilon.value, 6)} vs sqrt|beta| "
-                        f"= {s(bound, 6)}")
-    return Verdict("evidence" if ok else "fails", computed="; ".join(rows),
-                   tolerance="exact comparison of certified values")
+    from .claims_certified_flip import rejudge_eps_ge_sqrt_beta  # certified, at call time
+
+    return rejudge_eps_ge_sqrt_beta(dps)
 
 
 @claim("fig9.ab", "Sup. Sec. VI, Fig. 9 caption", "a = 12.65 and b = 0.0012: ab < 0.079.")

@@ -122,7 +122,7 @@ def _point(iv: tuple[Fraction, Fraction]) -> Fraction:
 # (L1) the bounded h~ of the two-branch decomposition
 # ----------------------------------------------------------------------------------------
 def _i_minus(r: Fraction) -> tuple[flint.arb, flint.arb]:
-    """:math:`i_-(\rho)` and :math:`i_-'(\rho) = \mathrm{acosh}(1/\sqrt\rho) - 1/\sqrt{1-\rho}`
+    """:math:`i_-(\rho)` and :math:`i_-'(\rho) = \\mathrm{acosh}(1/\\sqrt\rho) - 1/\\sqrt{1-\rho}`
     at one exact point of :math:`(0, 1)`."""
     R = bx.exact(r)
     ac = (1 / R.sqrt()).acosh()
@@ -130,13 +130,13 @@ def _i_minus(r: Fraction) -> tuple[flint.arb, flint.arb]:
 
 
 def _i_upper(chart: str, r1: Fraction, r2: Fraction) -> flint.arb:
-    """Upper bound of :math:`i_\pm(\rho)` on :math:`[r_1, r_2]` (L1).
+    """Upper bound of :math:`i_\\pm(\rho)` on :math:`[r_1, r_2]` (L1).
 
-    :math:`i_+` decreases (:math:`i_+' = 1/\sqrt{1+\rho} - \mathrm{asinh}(1/\sqrt\rho) < 0`):
+    :math:`i_+` decreases (:math:`i_+' = 1/\\sqrt{1+\rho} - \\mathrm{asinh}(1/\\sqrt\rho) < 0`):
     its value at :math:`r_1`. :math:`i_-` is concave (:math:`i_-'` decreases): its value at an
     end where it is monotone on the box, else the smaller of the two tangent lines at the ends
-    (a concave function lies below its tangents); crude bound 2 on :math:`[0, 1]` (:math:`i_- \le
-    1 + \rho\ln(2/\sqrt\rho) \le 1 + \ln 2`)."""
+    (a concave function lies below its tangents); crude bound 2 on :math:`[0, 1]` (:math:`i_- \\le
+    1 + \rho\\ln(2/\\sqrt\rho) \\le 1 + \\ln 2`)."""
     if chart == "rot":
         if r1 == 0:
             return arb(1)

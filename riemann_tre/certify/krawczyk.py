@@ -204,8 +204,9 @@ def _twist_a(raw: Mapping[str, Any]) -> Problem:
         B, C = float(P["b"]), float(P["c"])
         return math.log(((math.log(4 * B / C) + 1.2) / (2 * math.pi)) ** 2 / B)
 
+    where = "end of the curve eps(a), u_S = 0" if at == "0" else "point eps = eps0"
     return Problem("twist_a", "a", f"F_a({'0' if at == '0' else '|c/b|'}) = 2 pi for b = "
-                   f"{P['b']}, c = {P['c']} (Fig. 8: the {'end of the curve eps(a), u_S = 0' if at == '0' else 'point eps = eps0'})",
+                   f"{P['b']}, c = {P['c']} (Fig. 8: the {where})",
                    "dF/da = -int omega/(2(a + bx)) < 0: F is strictly decreasing in a",
                    phi, dphi, guess, Fraction(0), None)
 
@@ -250,8 +251,13 @@ class KrawczykSolution:
         return bx.to_fraction(self.ball.upper())
 
     def certificate(self) -> Any:
-        from riemann_tre.certify.certificate import Certificate, dec_down, dec_up, \
-            fraction_str, versions
+        from riemann_tre.certify.certificate import (
+            Certificate,
+            dec_down,
+            dec_up,
+            fraction_str,
+            versions,
+        )
 
         data = {"format": FORMAT, "problem": self.problem,
                 "params": {k: (v if k == "at" else fraction_str(bx.frac(v)))

@@ -1,0 +1,422 @@
+r"""Certified verdicts for the Monster flip (main text Eq. (8), Sup. Sec. V), Figs. 7 and 8 and
+the Dzhanibekov solutions (:mod:`riemann_tre.certify.flip`, :mod:`riemann_tre.certify.krawczyk`).
+
+Each claim proves its inequality by branch and bound over the whole region it states (or
+finds a certified counterexample), or encloses a solution by Krawczyk's operator, re-checks
+the certificate with the independent checker and, when ``RIEMANN_TRE_CERT_DIR`` is set
+(``riemann-tre check --certify DIR``), writes it there. The analytic lemmas the enclosures rest
+on (L1-L5) are proved in the docstring of :mod:`riemann_tre.certify.flip`. Every proof here
+takes well under a second, so the default report runs them.
+
+The functions ``rejudge_*`` are the certified verdicts of claims registered in
+:mod:`paper_checks.claims_monster` (Sup. Sec. V's bound on ab); they are imported there at
+call time.
+
+Real bodies: :math:`b \le 1/(2 + a)` (the triangle inequality :math:`I_x \le I_y + I_z`). The
+skate board (a = 8.82, b = 0.078 <= 0.0919), the bodies of Figs. 9 and 10 and the wing nut are
+real; ab >= 1 is never a real body (ab < a/(2 + a) < 1).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from fractions import Fraction
+from typing import Any
+
+import flint
+
+from riemann_tre.certify import boxes as bx
+from riemann_tre.certify.bnb import prove
+from riemann_tre.certify.checker import check
+from riemann_tre.certify.flip import FIG9, SKATEBOARD, c_star
+from riemann_tre.certify.inequalities import build
+from riemann_tre.certify.krawczyk import KrawczykSolution, krawczyk
+from riemann_tre.claims import Verdict
+from riemann_tre.core.precision import working_dps
+
+from . import REGISTRY, printed
+from .claims_certified import _certified
+
+claim = REGISTRY.claim
+arb = flint.arb
+
+FIG10 = (Fraction(printed.FIG10["a"]), Fraction(printed.FIG10["b"]))
+WING = (Fraction(printed.FIG_DZH["a"]), Fraction(printed.FIG_DZH["b"]))
+RACKET = bx.RACKET
+
+
+def _real(a: Fraction, b: Fraction) -> str:
+    ok = b <= 1 / (2 + a)
+    return (f"(a, b) = ({a}, {b}) is {'a real body' if ok else 'not a real body'} "
+            f"(b {'<=' if ok else '>'} 1/(2 + a) = {float(1 / (2 + a)):.4g})")
+
+
+def _kraw(problem: str, params: dict[str, Any], name: str) -> tuple[KrawczykSolution, int,
+                                                                     str | None]:
+    """Krawczyk, the certificate re-checked, saved when RIEMANN_TRE_CERT_DIR is set."""
+    sol = krawczyk(problem, params)
+    cert = sol.certificate()
+    code = cert.verify()
+    d = os.environ.get("RIEMANN_TRE_CERT_DIR")
+    path = None
+    if d:
+        os.makedirs(d, exist_ok=True)
+        path = cert.save(os.path.join(d, f"{name}.krawczyk.json"))
+    return sol, code, path
+
+
+def _paths(*ps: str | None) -> str | None:
+    return ", ".join(p for p in ps if p) or None
+
+
+KRAW_TOL = ("certified: Krawczyk's operator K(X) lies in the interior of X (Arb), so X holds "
+            "exactly one zero; the zero is unique on the whole domain by strict monotonicity; "
+            "the certificate is re-checked by certify.krawczyk.check")
+
+
+# ----------------------------------------------------------------------------------------
+# Item 1: the F~ decomposition and its bounded h~
+# ----------------------------------------------------------------------------------------
+@claim("cert.sup5_htilde_bound", "Sup. Sec. V; main text after Eq. (8)",
+       "tilde F(u) = (1/sqrt(ab)) [T(u) + h~(u)], T(u) = int_{x_i}^u dx/sqrt(x(x - beta)) the "
+       "two-branch integral, with h~ bounded: for the skate board |h~(u)| <= 0.45 on "
+       "|c/b| <= u <= 1/2 for every c != 0 (certified).")
+def htilde_bound(dps: int) -> Verdict:
+    v = _certified("monster_htilde", {"K": "0.45"}, "monster_htilde",
+                   note="Lemma L1 of certify.flip: h~(u) = int Q(x) sqrt(x/(x - beta)) dx with "
+                        "Q = (g - 1)/x, so |h~(u)| <= u i(rho) sup_[0,u] |Q| uniformly in c; "
+                        "charts rot (c > 0) and osc (c < 0) in (u, rho = |c/b|/u), c -> 0 "
+                        "included. " + _real(*SKATEBOARD) + ".")
+    low = prove(build("monster_htilde", {"K": "0.3"}), max_leaves=2000)
+    cex = low.certificate().data["counterexample"] if low.status == "fails" else None
+    if v.verdict == "proved" and cex is not None:
+        v.computed = (f"|h~| <= 0.45 proved ({v.leaves} leaves); |h~| <= 0.3 is false: certified "
+                      f"counterexample at {cex['physical']} (chart {cex['chart']}), so "
+                      f"sup |h~| lies in [0.30, 0.45]. {v.computed}")
+        v.evidence = {"lower_counterexample": cex}
+    else:
+        v.verdict = "undecided"
+    v.details += (" The main text's form tilde F = (h~_main + ln u)/sqrt(ab) has h~_main = "
+                  "h~ + T(u) - ln u = h~ + ln(4/|beta|) + O(|beta|/u) (c > 0): bounded in u for "
+                  "each c, but not uniformly as c -> 0; the uniformly bounded part is this h~. "
+                  "u0 = 1/2 (the stated interval ends at 1, where Q is unbounded; at u0 = 9/10, "
+                  "|h~| <= 1 is false: h~ = 1.0008 at c = -0.0468, u = 0.893).")
+    return v
+
+
+# ----------------------------------------------------------------------------------------
+# Item 2: Sec. V's bound on ab (re-judged claims of claims_monster)
+# ----------------------------------------------------------------------------------------
+def rejudge_ab_value(dps: int) -> Verdict:
+    """``sup5.ab_bound_value``: the printed 0.079 is the two-digit rounding of the bound."""
+    v = _certified("sup5_ab_value", None, "sup5_ab_value",
+                   note="Criterion: 'of the order of 0.079' read as the printed two significant "
+                        "digits, i.e. |bound - 0.079| < 0.0005 (Arb).")
+    with working_dps(dps):
+        val = ((1 + arb(2).sqrt()).log() / arb.pi()) ** 2
+    v.printed = printed.AB_BOUND_MONSTER
+    v.computed = f"[ln(1 + sqrt 2)/pi]^2 = {val.str(12)}; {v.computed}"
+    return v
+
+
+CORRECTED_BELOW = ("A Monster flip with u < |c/b| (c > 0) exists iff 2 pi sqrt(ab) < K(|c/b|) "
+                   "= sqrt(ab) tilde F(|c/b|) = int_0^1 g(|c/b| t) dt/sqrt(t(t + 1)) (|c/b| <= "
+                   "1), with 2 ln(1 + sqrt 2) < K(|c/b|) <= 2 ln(1 + sqrt 2) + 0.533 |c/b| "
+                   "sup_[0,|c/b|] (g - 1)/x when g >= 1 (1 - 2b - b/a >= 0). Hence ab <= "
+                   "[ln(1 + sqrt 2)/pi]^2 is SUFFICIENT (then), and the necessary condition "
+                   "valid for every body and every c > 0 is ab < (C*/(2 pi))^2 = 0.17415, "
+                   "C* = B(1/4, 1/2)/2 (claim cert.monster_below_universal); the printed bound "
+                   "is the limit |c/b| -> 0 of the sharp threshold.")
+
+
+def rejudge_region_below(dps: int, thresholds: str = "") -> Verdict:
+    """``sup5.region_below_needs_small_ab``: certified counterexample above the bound."""
+    v = _certified("monster_below_needs_small_ab", None, "monster_below_needs_small_ab",
+                   note="Region: b = 0.0012 (Fig. 9), ab in [0.0788, 0.2] (above the printed "
+                        "bound 0.078708), c/b in (0, 1]. Enclosure by lemmas L2-L3 of "
+                        "certify.flip (K increases in |c/b| and in a when 1/2 - b/(1-b) - b/(2a) "
+                        "> 0); the counterexample is an exact Carlson evaluation. "
+                        + _real(*FIG9) + ".", corrected=CORRECTED_BELOW)
+    small = prove(build("monster_below_needs_small_ab",
+                        {"ab": ("0.07871", "0.07873"), "beta_hi": "1/500"}), max_leaves=500)
+    if small.status == "fails" and check(small.certificate().data).code == 0:
+        cex = small.certificate().data["counterexample"]
+        v.computed = (f"{v.computed}. Also for small |c/b|: certified counterexample at "
+                      f"{cex['physical']} (ab in [0.07871, 0.07873], c/b <= 1/500)")
+    if thresholds:
+        v.computed = f"{v.computed}. Exact thresholds (bisection, Carlson): {thresholds}"
+    v.printed = "ab <= [ln(1 + sqrt 2)]^2/pi^2 = 0.0787"
+    return v
+
+
+def rejudge_no_region_below(dps: int) -> Verdict:
+    """``main.monster_no_region_below``: the Fig. 9 body is a certified counterexample."""
+    v = _certified("monster_no_below", {"a": str(FIG9[0]), "b": str(FIG9[1])},
+                   "monster_no_below_fig9",
+                   note="Region: every c > 0 (c/b in (0, 1]; c >= b covered by c/b = 1, lemma "
+                        "L3 of certify.flip). " + _real(*FIG9) + ".",
+                   corrected="MFE cannot be realized below |c/b| when 2 pi sqrt(ab) >= "
+                             "K(min(|c/b|, 1)) (lemma L3): for every body with ab >= 0.17415 "
+                             "(cert.monster_below_universal) and for the skate board "
+                             "(cert.monster_no_below_skateboard); Sup. Sec. V itself uses such "
+                             "solutions (Fig. 9, ab < 0.079).")
+    sol, code, path = _kraw("monster", {"a": str(FIG9[0]), "b": str(FIG9[1]), "c": "1e-6"},
+                            "monster_fig9")
+    beta = Fraction("1e-6") / FIG9[1]
+    below = sol.hi < beta
+    if v.verdict == "fails" and code == 0 and below:
+        v.computed = (f"{v.computed}. At the caption's c = 1e-6 (Fig. 9): the Monster flip "
+                      f"u = sin^2 eps in {sol.ball.str(10)} < |c/b| = {float(beta):.6g} "
+                      f"(Krawczyk, unique)")
+        v.certificate = _paths(v.certificate, path)
+    return v
+
+
+def rejudge_eps_ge_sqrt_beta(dps: int) -> Verdict:
+    """``main.monster_eps_ge_sqrt_beta``: proved for every body with ab >= 1 (lemma L4)."""
+    v = _certified("monster_below_universal", {"ab_min": "1"}, "monster_below_universal_ab1",
+                   note="Lemma L4 of certify.flip: sqrt(ab) tilde F(u) <= C* = B(1/4, 1/2)/2 = "
+                        "2.622 for u < |c/b| (c > 0), for every body; so for ab >= 1 > (C*/2 "
+                        "pi)^2 no solution lies below |c/b|, u = sin^2 eps >= |c/b| and eps >= "
+                        "arcsin sqrt|c/b| > sqrt|c/b|. For c < 0, u >= x_i = |c/b| always. The "
+                        "whole domain: every a, 0 < b < 1 with ab >= 1, every c != 0 with a "
+                        "solution. No real body has ab >= 1 (b <= 1/(2 + a)); the same proof "
+                        "covers ab >= 0.17415, and the skate board (ab = 0.688).")
+    if v.verdict == "proved":
+        v.computed = ("no Monster flip below |c/b| for any body with ab >= 1 and any c > 0, so "
+                      "u = sin^2 eps >= |c/b| and eps >= arcsin sqrt|c/b| > sqrt|c/b| (c < 0: "
+                      f"u >= x_i = |c/b| by definition); {v.computed}")
+    return v
+
+
+@claim("cert.monster_below_universal", "Sup. Sec. V (corrected necessary condition)",
+       "For every body with ab >= 0.17416 and every c > 0 there is no Monster flip with "
+       "u < |c/b|: sqrt(ab) tilde F(u) <= C* = B(1/4, 1/2)/2 < 2 pi sqrt(ab).")
+def below_universal(dps: int) -> Verdict:
+    v = _certified("monster_below_universal", {"ab_min": "0.17416"}, "monster_below_universal",
+                   note="Lemma L4 of certify.flip (g <= (1 - x)^(-1/2)). The constant is sharp "
+                        "for the lemma only: C* < 2 pi sqrt(0.1741) is false (certified), "
+                        "which does not give a flip below |c/b| for such a body.")
+    with working_dps(dps):
+        C = c_star()
+        v.computed = f"C* = {C.str(12)}, (C*/2 pi)^2 = {((C / (2 * arb.pi())) ** 2).str(8)}; " \
+                     f"{v.computed}"
+    return v
+
+
+@claim("cert.monster_no_below_skateboard", "Main text, Monster flip (last sentence), skate board",
+       "For the skate board (a = 8.82, b = 0.078) no Monster flip lies in the region u < |beta|, "
+       "for any c > 0.")
+def no_below_skate(dps: int) -> Verdict:
+    return _certified("monster_no_below", None, "monster_no_below_skateboard",
+                      note="Lemma L3 of certify.flip; c/b in (0, 1], c >= b by c/b = 1. "
+                           + _real(*SKATEBOARD) + ".")
+
+
+# ----------------------------------------------------------------------------------------
+# Item 4: Fig. 8
+# ----------------------------------------------------------------------------------------
+F8 = {"b": printed.FIG8["b"], "c": printed.FIG8["c"]}
+
+
+@claim("cert.fig8_eps0", "Sup. Sec. VI, Fig. 8 caption",
+       "c = 1e-9 and b = 0.0629 give eps0 = arcsin sqrt|c/b| = 1.26e-4 (certified digits).")
+def fig8_eps0(dps: int) -> Verdict:
+    v = _certified("fig8_eps0", None, "fig8_eps0",
+                   note="Criterion: the three printed digits, |eps0 - 1.26e-4| < 5e-7 (Arb).")
+    with working_dps(dps):
+        e0 = (bx.exact(Fraction(F8["c"])) / bx.exact(Fraction(F8["b"]))).sqrt().asin()
+    v.printed = printed.FIG8["eps0"]
+    v.computed = f"eps0 = {e0.str(12)}; {v.computed}"
+    return v
+
+
+@claim("cert.fig8_eps_above_eps0", "Sup. Sec. VI, text of Fig. 8",
+       "For c = 1e-9, b = 0.0629: eps > eps0 for every a <= 120 (certified on a in [0, 120]).")
+def fig8_above(dps: int) -> Verdict:
+    v = _certified("fig8_above_eps0", None, "fig8_above_eps0",
+                   note="eps > eps0 iff u_S > |c/b| iff F_a(|c/b|) > 2 pi (F decreasing in u); "
+                        "branch and bound on a in [0, 120] (a = 0 as the continuous limit). "
+                        "Lemma L5 (F decreasing in a) gives the same from the point a = 120.")
+    sol, code, path = _kraw("twist_a", {**F8, "at": "beta"}, "fig8_a_eps0")
+    if code == 0 and v.verdict == "proved":
+        v.computed = (f"{v.computed}. eps = eps0 exactly at a = {sol.ball.str(10)} (Krawczyk, "
+                      f"unique): eps > eps0 holds on (0, {float(sol.lo):.6g}), beyond the "
+                      f"printed 120")
+        v.certificate = _paths(v.certificate, path)
+        v.evidence = {"a_eps0": float(sol.ball.mid())}
+    return v
+
+
+@claim("cert.fig8_decrease", "Sup. Sec. VI, Fig. 8",
+       "For c = 1e-9 and b = 0.0629, eps goes to zero when a increases.")
+def fig8_decrease(dps: int) -> Verdict:
+    sol, code, path = _kraw("twist_a", {**F8, "at": "0"}, "fig8_a_end")
+    ok = code == 0
+    return Verdict(
+        "proved" if ok else "undecided",
+        computed=f"u_S(a) strictly decreasing on (0, a*) (lemma L5: F_a(u) decreasing in a and "
+                 f"in u); u_S(a) -> 0, i.e. eps -> 0, as a -> a* = {sol.ball.str(10)} where "
+                 f"F_a*(0) = 2 pi (Krawczyk, unique); for a >= a* no twist reaches 2 pi",
+        tolerance=KRAW_TOL + "; the ordering is lemma L5 of certify.flip (exact)",
+        details="For a1 < a2 < a*: F_a2(u_S(a1)) < F_a1(u_S(a1)) = 2 pi, so u_S(a2) < u_S(a1). "
+                "The statement is true on the whole a-range where eps exists, and eps reaches 0 "
+                "at the finite a* (not only as a -> infinity): the curve of Fig. 8 ends there.",
+        region={"a": ["0", str(float(sol.hi))], "b": [F8["b"]] * 2, "c": [F8["c"]] * 2},
+        leaves=1, certificate=path, evidence={"a_end": float(sol.ball.mid())})
+
+
+# ----------------------------------------------------------------------------------------
+# Item 5: Krawczyk for the Monster-flip and Dzhanibekov solutions
+# ----------------------------------------------------------------------------------------
+@claim("cert.monster_flip_solutions", "Main text Eq. (8); Sup. Sec. V, Figs. 9 and 10",
+       "The Monster-flip equation tilde F(sin^2 eps) = 2 pi has a unique solution eps (certified "
+       "at the skate board's c = +-1e-3 and the captions' bodies of Figs. 9 and 10).")
+def monster_solutions(dps: int) -> Verdict:
+    cases = [(SKATEBOARD, "1e-3"), (SKATEBOARD, "-1e-3"), (FIG9, "1e-6"), (FIG10, "1e-6"),
+             (FIG10, "-1e-6")]
+    rows, paths, ok = [], [], True
+    for (a, b), c in cases:
+        sol, code, path = _kraw("monster", {"a": str(a), "b": str(b), "c": c},
+                                f"monster_{a}_{b}_{c}")
+        ok &= code == 0
+        paths.append(path)
+        beta = abs(Fraction(c) / b)
+        region = "u < |c/b|" if sol.hi < beta else "u > |c/b|" if sol.lo > beta else "?"
+        with working_dps(20):
+            eps = sol.ball.sqrt().asin()
+        rows.append(f"(a, b, c) = ({a}, {b}, {c}): u in {sol.ball.str(10)} ({region}), eps = "
+                    f"{eps.str(8)} rad = {float(eps.mid()) * 180 / math.pi:.4g} deg")
+    return Verdict("proved" if ok else "undecided", computed="; ".join(rows),
+                   tolerance=KRAW_TOL,
+                   details="tilde F' = omega/du > 0: the solution is unique on (x_i, 1). The "
+                           "bodies are real: " + "; ".join(_real(*x) for x in (SKATEBOARD, FIG9,
+                                                                              FIG10)) + ".",
+                   region={"cases": [f"{a},{b},{c}" for (a, b), c in cases]},
+                   leaves=len(cases), certificate=_paths(*paths))
+
+
+@claim("cert.dzhanibekov_turns", "Main text Eq. (7), Sup. Sec. IV (wing nut)",
+       "DE with many rotations about the intermediate axis is observed for a sufficiently small "
+       "c > 0: Delta phi(c) = 2 pi N has a unique solution c_N for every N (certified for the "
+       "wing nut, N = 1, 2, 5, 10), and N turns need c < c_N.")
+def dzh_turns(dps: int) -> Verdict:
+    rows, paths, ok, vals = [], [], True, {}
+    a, b = WING
+    for N in (1, 2, 5, 10):
+        sol, code, path = _kraw("dzhanibekov", {"a": str(a), "b": str(b), "N": N},
+                                f"dzhanibekov_N{N}")
+        ok &= code == 0
+        paths.append(path)
+        approx = 16 * float(b) * math.exp(-2 * math.pi * N * math.sqrt(float(a * b)))
+        vals[N] = float(sol.ball.mid())
+        rows.append(f"N = {N}: c_N in {sol.ball.str(8)} (Eq. (phiapp) inverted: {approx:.6g})")
+    return Verdict("proved" if ok else "undecided", computed="; ".join(rows),
+                   tolerance=KRAW_TOL,
+                   details="Delta phi(c) strictly decreases in c > 0, so N complete turns before "
+                           "the flip happen exactly for 0 < c < c_N. " + _real(a, b) + ".",
+                   region={"a": [str(a)] * 2, "b": [str(b)] * 2, "N": ["1", "10"]},
+                   leaves=4, certificate=_paths(*paths), evidence={"c_N": vals})
+
+
+# ----------------------------------------------------------------------------------------
+# Item 3: "the Monster flip only in a very small band" (Fig. 7)
+# ----------------------------------------------------------------------------------------
+def _F_xi(A: flint.arb, B: flint.arb, c: Fraction, b: Fraction) -> flint.arb:
+    C = bx.exact(c)
+    if c > 0:
+        return bx.F(A, B, C, arb(0))
+    return bx.F(A, B, C, bx.exact(-c / b), u_minus_beta=arb(0))
+
+
+def _F_U(A: flint.arb, B: flint.arb, c: Fraction, b: Fraction, U: Fraction) -> flint.arb:
+    return bx.F(A, B, bx.exact(c), bx.exact(U), u_minus_beta=bx.exact(U + c / b))
+
+
+def _edge(inside: Any, b: Fraction, sign: int) -> tuple[Fraction, Fraction] | None:
+    """The largest |c| = b e^t (t in [-40, 0)) with ``inside(c)``, by bisection in t: the
+    returned (inside, outside) pair has both signs certified (one crossing is assumed);
+    ``None`` when not even |c| = b e^-40 is inside (an empty band)."""
+    lo, hi = -40.0, math.log(0.999)
+
+    def c_of(t: float) -> Fraction:
+        return sign * b * Fraction(math.exp(t)).limit_denominator(10**24)
+
+    if not inside(c_of(lo)):
+        return None
+    for _ in range(45):
+        m = (lo + hi) / 2
+        lo, hi = (m, hi) if inside(c_of(m)) else (lo, m)
+    return c_of(lo), c_of(hi)
+
+
+def band(a: Fraction, b: Fraction, twist: float) -> dict[str, Any]:
+    """Edges of the c-bands where the Monster flip of Eq. (8) has |Delta psi| = 2 eps <= twist
+    (tilde F(U) >= 2 pi, U = sin^2(twist/2)), where a Monster flip / TRE solution exists
+    (F(x_i) > 2 pi), and where the TRE twist is within ``twist`` of pi (eps_S <= twist/2)."""
+    U = Fraction(math.sin(twist / 2) ** 2).limit_denominator(10**12)
+    A, B = bx.exact(a), bx.exact(b)
+    two_pi = 2 * arb.pi()
+
+    def mfe(c: Fraction) -> bool:
+        return bool(abs(c) / b < U and _F_xi(A, B, c, b) - _F_U(A, B, c, b, U) > two_pi)
+
+    def exists(c: Fraction) -> bool:
+        return bool(_F_xi(A, B, c, b) > two_pi)
+
+    def tre(c: Fraction) -> bool:
+        return bool(abs(c) / b < U and exists(c) and _F_U(A, B, c, b, U) < two_pi)
+
+    out: dict[str, Any] = {"U": U}
+    for key, f in (("mfe", mfe), ("exists", exists), ("tre", tre)):
+        lo, hi = _edge(f, b, -1), _edge(f, b, 1)
+        out[key] = None if lo is None or hi is None else (lo[0], hi[0])
+    return out
+
+
+def _band_text(iv: tuple[Fraction, Fraction] | None) -> tuple[str, float]:
+    if iv is None:
+        return "no c (empty)", 0.0
+    return f"c in ({float(iv[0]):.4g}, {float(iv[1]):.4g}) (width {float(iv[1] - iv[0]):.3g})", \
+        float(iv[1] - iv[0])
+
+
+@claim("fig7.monster_band", "Sup. Sec. VI, text of Fig. 7",
+       "MFE occurs only in a very small band around the separatrix, which shows the difficulty "
+       "to realize the Monster flip (TRE can be achieved in a large area).")
+def fig7_band(dps: int) -> Verdict:
+    a, b = RACKET
+    rows, ev = [], {}
+    with working_dps(15):
+        for name, tw in (("60 deg", math.pi / 3), ("30 deg", math.pi / 6),
+                         ("10 deg", math.pi / 18)):
+            r = band(a, b, tw)
+            (mt, wm), (tt, wt) = _band_text(r["mfe"]), _band_text(r["tre"])
+            ratio = f"ratio {wm / wt:.3g}" if wt else "no TRE this close to pi"
+            rows.append(f"|Delta psi| <= {name}: MFE for {mt}; TRE with |Delta psi| within "
+                        f"{name} of pi for {tt}; {ratio}")
+            ev[name] = {k: None if r[k] is None else [float(x) for x in r[k]]
+                        for k in ("mfe", "tre", "exists")}
+    sol, code, _ = _kraw("dzhanibekov", {"a": str(a), "b": str(b), "N": 1}, "fig7_c_plus")
+    vsep = math.sqrt(float((a + b) * b)) / float(1 - b)
+    w60 = ev["60 deg"]["mfe"]
+    dv = [math.sqrt(float(a + b) * (c + float(b))) / float(1 - b) - vsep for c in w60]
+    return Verdict(
+        "undecided",
+        computed="Fig. 7 body (racket a = 12.54, b = 0.06; c ranges over (-0.06, 12.54)). "
+                 + "; ".join(rows)
+                 + f". A solution of Eq. (8) (or of Theorem 1) exists for c in "
+                   f"({ev['60 deg']['exists'][0]:.4g}, {ev['60 deg']['exists'][1]:.4g}); the "
+                   f"upper end is c_+ = {sol.ball.str(8)} (Krawczyk: F_c(0) = 2 pi). In Fig. 7's "
+                   f"coordinates at psi0 = 0 the 60-degree MFE band is dpsi/dphi|0 in "
+                   f"v_sep + ({dv[0]:.3g}, {dv[1]:.3g}), v_sep = {vsep:.6g}",
+        tolerance="none: 'very small' has no scale in the paper; the measured widths are "
+                  "reported, with the TRE band for comparison",
+        details="MFE read as in the main text: a complete turn (Delta phi = 2 pi) with a small "
+                "change of psi, |Delta psi| = 2 eps of Eq. (8), eps <= twist/2 iff tilde F(U) >= "
+                "2 pi with U = sin^2(twist/2) (tilde F increasing); TRE with eps_S <= twist/2 iff "
+                "F(x_i) > 2 pi >= F(U). Band edges by bisection in log|c|, each bracket "
+                "certified by Arb signs (a single crossing is assumed). The MFE band shrinks "
+                "like sin^2(twist/2) relative to the TRE band.",
+        evidence=ev)
