@@ -414,8 +414,10 @@ def fig7_band(dps: int) -> Verdict:
         tolerance="none: 'very small' has no scale in the paper; the measured widths are "
                   "reported, with the TRE band for comparison",
         details="MFE read as in the main text: a complete turn (Delta phi = 2 pi) with a small "
-                "change of psi, |Delta psi| = 2 eps of Eq. (8), eps <= twist/2 iff tilde F(U) >= "
-                "2 pi with U = sin^2(twist/2) (tilde F increasing); TRE with eps_S <= twist/2 iff "
+                "change of psi: the solution eps of Eq. (8) with eps <= twist/2 (c > 0: psi goes "
+                "from pi/2 - eps to pi/2 + eps, |Delta psi| = 2 eps; c < 0: psi stays within "
+                "eps of pi/2 and returns), iff tilde F(U) >= 2 pi with U = sin^2(twist/2) "
+                "(tilde F increasing); TRE with eps_S <= twist/2 iff "
                 "F(x_i) > 2 pi >= F(U). Band edges by bisection in log|c|, each bracket "
                 "certified by Arb signs (a single crossing is assumed). The MFE band shrinks "
                 "like sin^2(twist/2) relative to the TRE band.",

@@ -62,14 +62,14 @@ PINNED = {
     "sup6.dzhanibekov_approximation": "undecided",
     "eq8.monster_integral": "evidence",
     "sup5.two_branch_integral": "proved",
-    "sup5.ab_bound_value": "evidence",
-    "sup5.region_below_needs_small_ab": "evidence",
+    "sup5.ab_bound_value": "proved",
+    "sup5.region_below_needs_small_ab": "fails",
     "main.monster_no_region_below": "fails",
     "sup5.eps_approx_below": "undecided",
     "sup5.eps_approx_above": "fails",
     "main.skateboard_30_degrees": "evidence",
     "main.skateboard_c_max": "evidence",
-    "main.monster_eps_ge_sqrt_beta": "evidence",
+    "main.monster_eps_ge_sqrt_beta": "proved",
     "fig9.ab": "evidence",
     "captions.fig10_b": "undecided",
     # certified (riemann_tre.certify): proofs on whole regions, certified counterexamples
@@ -88,6 +88,16 @@ PINNED = {
     "cert.thm1_upper_corrected": "proved",
     "cert.prop1_existence": "proved",
     "cert.thm1_unique_solution": "proved",
+    # certified Monster flip, Figs. 7 and 8, Dzhanibekov solutions (claims_certified_flip)
+    "cert.sup5_htilde_bound": "proved",
+    "cert.monster_below_universal": "proved",
+    "cert.monster_no_below_skateboard": "proved",
+    "cert.fig8_eps0": "proved",
+    "cert.fig8_eps_above_eps0": "proved",
+    "cert.fig8_decrease": "proved",
+    "cert.monster_flip_solutions": "proved",
+    "cert.dzhanibekov_turns": "proved",
+    "fig7.monster_band": "undecided",
 }
 
 

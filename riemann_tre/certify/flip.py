@@ -20,10 +20,12 @@ Lemmas used by the enclosures (each proved here; the enclosures check their hypo
     \in [\min Q, \max Q]_{[0,u]}\cdot I(u),
 
 :math:`I(u) = \int_{x_i}^u\sqrt{x/(x-\beta)}\,dx = u\,i_\pm(\rho)`, :math:`\rho = |\beta|/u`,
-:math:`i_+(\rho) = \sqrt{1+\rho} - \rho\,\mathrm{asinh}(1/\sqrt\rho)` (:math:`c > 0`,
-decreasing, :math:`i_+ \le 1`) and :math:`i_-(\rho) = \sqrt{1-\rho} + \rho\,\mathrm{acosh}
-(1/\sqrt\rho)` (:math:`c < 0`; :math:`\rho\,\mathrm{acosh}(1/\sqrt\rho) \le \rho\ln(2/\sqrt\rho)`,
-increasing on :math:`[0, 1]`). Hence :math:`|\tilde h(u)| \le u\,i_\pm\,\sup_{[0,u]}|Q|`
+:math:`i_+(\rho) = \sqrt{1+\rho} - \rho\,\mathrm{asinh}(1/\sqrt\rho)` (:math:`c > 0`;
+:math:`i_+' = (1+\rho)^{-1/2} - \mathrm{asinh}(\rho^{-1/2}) < 0`, since the first term is
+:math:`\le 1 < \mathrm{asinh}(0.3^{-1/2})` for :math:`\rho \le 0.3` and :math:`\le 1.3^{-1/2}
+< \mathrm{asinh}(1)` above: :math:`i_+` decreases, :math:`i_+ \le 1`) and :math:`i_-(\rho) = \sqrt{1-\rho} + \rho\,\mathrm{acosh}
+(1/\sqrt\rho)` (:math:`c < 0`; concave, :math:`i_-' = \mathrm{acosh}(\rho^{-1/2}) - (1-\rho)^{-1/2}`
+decreasing; maximum 1.2 near :math:`\rho = 0.3`). Hence :math:`|\tilde h(u)| \le u\,i_\pm\,\sup_{[0,u]}|Q|`
 **uniformly in c**: the main text's :math:`\tilde h = \sqrt{ab}\tilde F - \ln u` is this
 :math:`\tilde h` plus :math:`T(u) - \ln u = \ln(4/|\beta|) + O(|\beta|/u)`, bounded in u for each
 c but not uniformly as :math:`c \to 0`.
@@ -43,6 +45,14 @@ K(1)/\sqrt{ab}` (:math:`F_c(0)` decreases in c), so the point :math:`|\beta| = 1
 **(L4) a universal bound.** :math:`g \le (1-x)^{-1/2}` (:math:`0 < b < 1`), so for every body,
 every :math:`c > 0` and :math:`u \le \min(|\beta|, 1)`: :math:`\sqrt{ab}\,\tilde F(u) \le
 \int_0^1\frac{dt}{\sqrt{t(1-t^2)}} = C_* = \tfrac12 B(\tfrac14, \tfrac12) = 2.62206`.
+
+>>> from riemann_tre.certify.bnb import prove
+>>> from riemann_tre.certify.inequalities import build
+>>> prove(build("monster_no_below")).status            # the skate board: none below |beta|
+'proved'
+>>> p = prove(build("monster_no_below", {"a": "12.65", "b": "0.0012"}))  # Fig. 9's body
+>>> p.status, p.counterexample.box["beta"][0]
+('fails', Fraction(1, 2))
 
 **(L5) monotone in a.** :math:`\partial\omega/\partial a = -\omega/(2(a + bx)) < 0`: F decreases
 in a (and in u), so :math:`u_S(a)` decreases strictly and :math:`u_S > |\beta| \iff
