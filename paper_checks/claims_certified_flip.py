@@ -400,14 +400,15 @@ def fig7_band(dps: int) -> Verdict:
                         for k in ("mfe", "tre", "exists")}
     sol, code, _ = _kraw("dzhanibekov", {"a": str(a), "b": str(b), "N": 1}, "fig7_c_plus")
     vsep = math.sqrt(float((a + b) * b)) / float(1 - b)
-    w60 = ev["60 deg"]["mfe"]
+    w60, ex = ev["60 deg"]["mfe"], ev["60 deg"]["exists"]
+    assert w60 is not None and ex is not None  # both bands contain c -> 0 (Eq. (8) diverges)
     dv = [math.sqrt(float(a + b) * (c + float(b))) / float(1 - b) - vsep for c in w60]
     return Verdict(
         "undecided",
         computed="Fig. 7 body (racket a = 12.54, b = 0.06; c ranges over (-0.06, 12.54)). "
                  + "; ".join(rows)
                  + f". A solution of Eq. (8) (or of Theorem 1) exists for c in "
-                   f"({ev['60 deg']['exists'][0]:.4g}, {ev['60 deg']['exists'][1]:.4g}); the "
+                   f"({ex[0]:.4g}, {ex[1]:.4g}); the "
                    f"upper end is c_+ = {sol.ball.str(8)} (Krawczyk: F_c(0) = 2 pi). In Fig. 7's "
                    f"coordinates at psi0 = 0 the 60-degree MFE band is dpsi/dphi|0 in "
                    f"v_sep + ({dv[0]:.3g}, {dv[1]:.3g}), v_sep = {vsep:.6g}",

@@ -20,12 +20,13 @@ Lemmas used by the enclosures (each proved here; the enclosures check their hypo
     \in [\min Q, \max Q]_{[0,u]}\cdot I(u),
 
 :math:`I(u) = \int_{x_i}^u\sqrt{x/(x-\beta)}\,dx = u\,i_\pm(\rho)`, :math:`\rho = |\beta|/u`,
-:math:`i_+(\rho) = \sqrt{1+\rho} - \rho\,\mathrm{asinh}(1/\sqrt\rho)` (:math:`c > 0`;
-:math:`i_+' = (1+\rho)^{-1/2} - \mathrm{asinh}(\rho^{-1/2}) < 0`, since the first term is
-:math:`\le 1 < \mathrm{asinh}(0.3^{-1/2})` for :math:`\rho \le 0.3` and :math:`\le 1.3^{-1/2}
-< \mathrm{asinh}(1)` above: :math:`i_+` decreases, :math:`i_+ \le 1`) and :math:`i_-(\rho) = \sqrt{1-\rho} + \rho\,\mathrm{acosh}
-(1/\sqrt\rho)` (:math:`c < 0`; concave, :math:`i_-' = \mathrm{acosh}(\rho^{-1/2}) - (1-\rho)^{-1/2}`
-decreasing; maximum 1.2 near :math:`\rho = 0.3`). Hence :math:`|\tilde h(u)| \le u\,i_\pm\,\sup_{[0,u]}|Q|`
+with :math:`i_+(\rho) = \sqrt{1+\rho} - \rho\,\mathrm{asinh}(1/\sqrt\rho)` for :math:`c > 0`
+(:math:`i_+' = (1+\rho)^{-1/2} - \mathrm{asinh}(\rho^{-1/2}) < 0`, the first term being
+:math:`\le 1 < \mathrm{asinh}(0.3^{-1/2})` for :math:`\rho \le 0.3` and
+:math:`\le 1.3^{-1/2} < \mathrm{asinh}(1)` above: :math:`i_+` decreases, :math:`i_+ \le 1`)
+and :math:`i_-(\rho) = \sqrt{1-\rho} + \rho\,\mathrm{acosh}(1/\sqrt\rho)` for :math:`c < 0`
+(concave: :math:`i_-' = \mathrm{acosh}(\rho^{-1/2}) - (1-\rho)^{-1/2}` decreases; maximum 1.2
+near :math:`\rho = 0.3`). Hence :math:`|\tilde h(u)| \le u\,i_\pm\,\sup_{[0,u]}|Q|`
 **uniformly in c**: the main text's :math:`\tilde h = \sqrt{ab}\tilde F - \ln u` is this
 :math:`\tilde h` plus :math:`T(u) - \ln u = \ln(4/|\beta|) + O(|\beta|/u)`, bounded in u for each
 c but not uniformly as :math:`c \to 0`.
