@@ -130,6 +130,19 @@ CORRECTED_BELOW = ("A Monster flip with u < |c/b| (c > 0) exists iff 2 pi sqrt(a
                    "is the limit |c/b| -> 0 of the sharp threshold.")
 
 
+STEPS_BELOW = (
+    "The argument of Sup. Sec. V step by step: (1) tilde F(u) ~ (1/sqrt(ab)) int_0^u dx/"
+    "sqrt(x(x - beta)), 'replacing x by 0 except in sqrt(x(x - beta))': an approximation; "
+    "exactly sqrt(ab) tilde F = T + h~ with 0 <= h~(u) <= 0.533 u sup Q for u <= |beta| when "
+    "g >= 1 (lemma L1; claim cert.sup5_htilde_bound). (2) T(u) = 2 ln(sqrt(1 + u/|beta|) + "
+    "sqrt(u/|beta|)): exact (claim sup5.two_branch_integral). (3) the equation becomes "
+    "sqrt(1 + u/|beta|) + sqrt(u/|beta|) = e^(pi sqrt(ab)): only with the approximation (1). "
+    "(4) for 0 < u < |beta| the left side is <= 1 + sqrt 2: exact. (5) 'hence ab <= [ln(1 + "
+    "sqrt 2)]^2/pi^2': valid for the approximation only; the exact tilde F is LARGER (g >= 1), "
+    "so the step is wrong as a necessary condition (the certified counterexample below) and "
+    "right as a sufficient one.")
+
+
 def rejudge_region_below(dps: int, thresholds: str = "") -> Verdict:
     """``sup5.region_below_needs_small_ab``: certified counterexample above the bound."""
     v = _certified("monster_below_needs_small_ab", None, "monster_below_needs_small_ab",
@@ -137,7 +150,7 @@ def rejudge_region_below(dps: int, thresholds: str = "") -> Verdict:
                         "bound 0.078708), c/b in (0, 1]. Enclosure by lemmas L2-L3 of "
                         "certify.flip (K increases in |c/b| and in a when 1/2 - b/(1-b) - b/(2a) "
                         "> 0); the counterexample is an exact Carlson evaluation. "
-                        + _real(*FIG9) + ".", corrected=CORRECTED_BELOW)
+                        + _real(*FIG9) + ". " + STEPS_BELOW, corrected=CORRECTED_BELOW)
     small = prove(build("monster_below_needs_small_ab",
                         {"ab": ("0.07871", "0.07873"), "beta_hi": "1/500"}), max_leaves=500)
     if small.status == "fails" and check(small.certificate().data).code == 0:
@@ -188,6 +201,35 @@ def rejudge_eps_ge_sqrt_beta(dps: int) -> Verdict:
                       "u = sin^2 eps >= |c/b| and eps >= arcsin sqrt|c/b| > sqrt|c/b| (c < 0: "
                       f"u >= x_i = |c/b| by definition); {v.computed}")
     return v
+
+
+@claim("sup5.eq_M", "Sup. Sec. V, Eq. (M)",
+       "Starting from Delta phi = tilde F(u), tilde F(u) = exp(2 pi sqrt(ab) + h~(u)).")
+def eq_m(dps: int) -> Verdict:
+    a, b = SKATEBOARD
+    sol, code, path = _kraw("monster", {"a": str(a), "b": str(b), "c": "1e-3"}, "eq_M_skate")
+    with working_dps(dps):
+        A, B = bx.exact(a), bx.exact(b)
+        mid_u = bx.to_fraction(sol.ball.mid())
+        sab = (A * B).sqrt()
+        two_pi = 2 * arb.pi()
+        # at the solution tilde F(u) = 2 pi, so the main text's h~ = sqrt(ab) tilde F - ln u is
+        # 2 pi sqrt(ab) - ln u there (u inside the Krawczyk ball, hence the ball for ln u)
+        ht = two_pi * sab - sol.ball.log()
+        rhs = (two_pi * sab + ht).exp()
+    ok = code == 0 and (rhs - two_pi) > 0
+    return Verdict(
+        "fails" if ok else "undecided", printed="tilde F(u) = e^(2 pi sqrt(ab) + h~(u))",
+        computed=f"skate board, c = 1e-3: the Monster flip u = {sol.ball.str(10)} (Krawczyk), "
+                 f"tilde F(u) = 2 pi, h~(u) = sqrt(ab) tilde F - ln u = {ht.str(8)}, while "
+                 f"e^(2 pi sqrt(ab) + h~) = {rhs.str(8)} != 2 pi (Arb)",
+        tolerance="certified inequality of Arb balls at a certified solution",
+        details="h~ as in the main text (tilde F = (h~ + ln u)/sqrt(ab)); the printed equation "
+                f"puts tilde F where u belongs and has the wrong sign (u = {float(mid_u):.6g}).",
+        corrected="u = exp(2 pi sqrt(ab) - h~(u)) at the solution (main-text h~), i.e. with "
+                  "the two-branch form u = |beta| sinh^2(pi sqrt(ab) - h~_L1(u)/2) for c > 0 "
+                  "(cosh^2 for c < 0), h~_L1 of lemma L1 (bounded uniformly in c).",
+        evidence={"u": float(mid_u)}, certificate=path)
 
 
 @claim("cert.monster_below_universal", "Sup. Sec. V (corrected necessary condition)",

@@ -98,6 +98,7 @@ PINNED = {
     "cert.monster_flip_solutions": "proved",
     "cert.dzhanibekov_turns": "proved",
     "fig7.monster_band": "undecided",
+    "sup5.eq_M": "fails",
 }
 
 
