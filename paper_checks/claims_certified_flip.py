@@ -80,28 +80,38 @@ KRAW_TOL = ("certified: Krawczyk's operator K(X) lies in the interior of X (Arb)
 # ----------------------------------------------------------------------------------------
 @claim("cert.sup5_htilde_bound", "Sup. Sec. V; main text after Eq. (8)",
        "tilde F(u) = (1/sqrt(ab)) [T(u) + h~(u)], T(u) = int_{x_i}^u dx/sqrt(x(x - beta)) the "
-       "two-branch integral, with h~ bounded: for the skate board |h~(u)| <= 0.45 on "
-       "|c/b| <= u <= 1/2 for every c != 0 (certified).")
+       "two-branch integral, with h~ bounded on the stated interval |beta| < u < 1: for the skate "
+       "board |h~(u)| <= 2 on |c/b| <= u <= 1 for every c with 0 < |c/b| <= 1/4 (certified).")
 def htilde_bound(dps: int) -> Verdict:
-    v = _certified("monster_htilde", {"K": "0.45"}, "monster_htilde",
+    v = _certified("monster_htilde_full", None, "monster_htilde_full",
                    note="Lemma L1 of certify.flip: h~(u) = int Q(x) sqrt(x/(x - beta)) dx with "
-                        "Q = (g - 1)/x, so |h~(u)| <= u i(rho) sup_[0,u] |Q| uniformly in c; "
-                        "charts rot (c > 0) and osc (c < 0) in (u, rho = |c/b|/u), c -> 0 "
-                        "included. " + _real(*SKATEBOARD) + ".")
-    low = prove(build("monster_htilde", {"K": "0.3"}), max_leaves=2000)
-    cex = low.certificate().data["counterexample"] if low.status == "fails" else None
-    if v.verdict == "proved" and cex is not None:
-        v.computed = (f"|h~| <= 0.45 proved ({v.leaves} leaves); |h~| <= 0.3 is false: certified "
-                      f"counterexample at {cex['physical']} (chart {cex['chart']}), so "
-                      f"sup |h~| lies in [0.30, 0.45]. {v.computed}")
-        v.evidence = {"lower_counterexample": cex}
+                        "Q = (g - 1)/x >= 0, so 0 <= h~(u) <= u i(rho) sup_[0,u] Q uniformly in "
+                        "c for u <= 1/2 (charts near_*, in (u, rho = |c/b|/u), c -> 0 "
+                        "included), and h~(u) <= h~(1/2) + w (h2(1/2) - h2(u)) above (charts "
+                        "far_*, in (u, |c/b|)). " + _real(*SKATEBOARD) + ".")
+    runs = {}
+    for cid, K in (("monster_htilde_full", "1.2"), ("monster_htilde", "0.45"),
+                   ("monster_htilde", "0.3")):
+        p = prove(build(cid, {"K": K}), max_leaves=2000)
+        ok = p.status != "undecided" and check(p.certificate().data).code == 0
+        cex = p.certificate().data["counterexample"] if ok and p.status == "fails" else None
+        runs[(cid, K)] = (p.status if ok else "undecided", cex)
+    (st_full, cex_full), (st_half, _), (st_low, cex_low) = runs.values()
+    if (v.verdict == "proved" and st_half == "proved" and cex_full is not None
+            and cex_low is not None):
+        v.computed = (f"|h~| <= 2 proved on |c/b| <= u <= 1 ({v.leaves} leaves); |h~| <= 1.2 is "
+                      f"false there (certified counterexample at {cex_full['physical']}): "
+                      f"sup |h~| in [1.20, 2]. On u <= 1/2 (every c != 0): |h~| <= 0.45 proved, "
+                      f"|h~| <= 0.3 false (counterexample at {cex_low['physical']}): sup in "
+                      f"[0.30, 0.45]. {v.computed}")
+        v.evidence = {"counterexamples": [cex_full, cex_low]}
     else:
         v.verdict = "undecided"
     v.details += (" The main text's form tilde F = (h~_main + ln u)/sqrt(ab) has h~_main = "
                   "h~ + T(u) - ln u = h~ + ln(4/|beta|) + O(|beta|/u) (c > 0): bounded in u for "
                   "each c, but not uniformly as c -> 0; the uniformly bounded part is this h~. "
-                  "u0 = 1/2 (the stated interval ends at 1, where Q is unbounded; at u0 = 9/10, "
-                  "|h~| <= 1 is false: h~ = 1.0008 at c = -0.0468, u = 0.893).")
+                  "|c/b| <= 1/4 is a choice of the proof (the Monster flip needs |c/b| < 0.07 "
+                  "for the skate board anyway: cert.monster_no_below_skateboard, Eq. (8)).")
     return v
 
 

@@ -264,3 +264,39 @@ def test_fig8_statements():
 def test_sup5_ab_value():
     assert prove(build("sup5_ab_value")).status == "proved"
     assert prove(build("sup5_ab_value", {"printed": "0.078"})).status == "fails"
+
+
+def test_htilde_full_interval_and_counterexample_by_quadrature():
+    p = prove(build("monster_htilde_full"))
+    assert p.status == "proved" and check(p.certificate().data).code == 0
+    low = prove(build("monster_htilde_full", {"K": "1.2"}), max_leaves=2000)
+    assert low.status == "fails"
+    pt = low.counterexample
+    assert pt.chart.startswith("far_")
+    u, beta_abs = pt.box["u"][0], pt.box["beta"][0]
+    a, b = flip.SKATEBOARD
+    sign = 1 if pt.chart == "far_rot" else -1
+    xi = Fraction(0) if sign > 0 else beta_abs
+    with mpmath.workdps(30):
+        sab = mpmath.sqrt(mpmath.mpf(a.numerator) / a.denominator * b.numerator / b.denominator)
+        t = mpmath.sqrt(mpmath.mpf(u.numerator * beta_abs.denominator)
+                        / (u.denominator * beta_abs.numerator))
+        T = 2 * (mpmath.asinh(t) if sign > 0 else mpmath.acosh(t))
+        ht = sab * omega_integral(a, b, sign * b * beta_abs, xi, u) - T
+    assert ht > 1.2
+
+
+def test_htilde_full_far_enclosure_contains_sampled_values():
+    ineq = build("monster_htilde_full", {"K": "0"})
+    Q = Fraction
+    for chart in ("far_rot", "far_osc"):
+        for (u1, u2), (b1, b2) in [((Q(1, 2), Q(1)), (Q(0), Q(1, 4))),
+                                   ((Q(3, 4), Q(7, 8)), (Q(1, 16), Q(1, 8)))]:
+            box = {"a": ineq.region["a"], "b": ineq.region["b"], "u": (u1, u2), "beta": (b1, b2)}
+            with working_dps(15):
+                up = ineq.upper(chart, box)
+                for i in range(0, 5):
+                    for j in range(1, 5):
+                        pt = dict(box, u=(u1 + (u2 - u1) * i / 4,) * 2,
+                                  beta=(b1 + (b2 - b1) * j / 4,) * 2)
+                        assert ineq.at_point(chart, pt) <= up

@@ -171,6 +171,25 @@ def _i_upper(chart: str, r1: Fraction, r2: Fraction) -> flint.arb:
     return min((arb(c.upper()) for c in cands), key=float)
 
 
+def htilde_value(a: flint.arb, b: flint.arb, sign: int, u: Fraction, beta_abs: Fraction
+                 ) -> flint.arb:
+    r""":math:`\tilde h(u) = \sqrt{ab}(F(x_i) - F(u)) - T(u)` at one point, from its definition
+    (Carlson forms, closed-form T), :math:`c = \pm b|\beta|`, :math:`0 < |\beta| \le u \le 1`."""
+    U, bet = bx.exact(u), bx.exact(beta_abs)
+    t = (U / bet).sqrt()
+    if sign > 0:
+        c = b * bet
+        Fi = bx.F(a, b, c, arb(0))
+        Fu = bx.F(a, b, c, U, u_minus_beta=bx.exact(u + beta_abs))
+        T = 2 * t.asinh()
+    else:
+        c = -b * bet
+        Fi = bx.F(a, b, c, bet, u_minus_beta=arb(0))
+        Fu = bx.F(a, b, c, U, u_minus_beta=bx.exact(u - beta_abs))
+        T = 2 * t.acosh() if u > beta_abs else arb(0)
+    return (a * b).sqrt() * (Fi - Fu) - T
+
+
 def _monster_htilde(region: Mapping[str, Any] | None) -> Inequality:
     r""":math:`|\tilde h(u)| \le K` for :math:`|\beta| \le u \le u_0` and every :math:`c \ne 0`
     (Sup. Sec. V; main text after Eq. (8)), :math:`\tilde h = \sqrt{ab}\tilde F - T` (L1).
@@ -204,21 +223,8 @@ def _monster_htilde(region: Mapping[str, Any] | None) -> Inequality:
 
     def value(chart: str, pt: BoxT) -> flint.arb:
         B = _balls(pt)
-        a, b = B["a"], B["b"]
         u, rho = pt["u"][0], pt["rho"][0]
-        bet = rho * u
-        U = bx.exact(u)
-        if chart == "rot":
-            c = b * bx.exact(bet)
-            Fi = bx.F(a, b, c, arb(0))
-            Fu = bx.F(a, b, c, U, u_minus_beta=bx.exact(u + bet))
-            T = 2 * (1 / bx.exact(rho).sqrt()).asinh()
-        else:
-            c = -b * bx.exact(bet)
-            Fi = bx.F(a, b, c, bx.exact(bet), u_minus_beta=arb(0))
-            Fu = bx.F(a, b, c, U, u_minus_beta=bx.exact(u - bet))
-            T = 2 * (1 / bx.exact(rho).sqrt()).acosh()
-        return (a * b).sqrt() * (Fi - Fu) - T
+        return htilde_value(B["a"], B["b"], 1 if chart == "rot" else -1, u, rho * u)
 
     def at_point(chart: str, pt: BoxT) -> flint.arb:
         if pt["u"][0] == 0 or pt["rho"][0] == 0:
@@ -237,6 +243,80 @@ def _monster_htilde(region: Mapping[str, Any] | None) -> Inequality:
                       "every c != 0, h~ = sqrt(ab) F~(u) - T(u), T the two-branch integral "
                       "(Sup. Sec. V)", "|h~(u)| - K", R, charts, upper, at_point,
                       physical=phys)
+
+
+def _monster_htilde_full(region: Mapping[str, Any] | None) -> Inequality:
+    r""":math:`|\tilde h(u)| \le K` on the whole stated interval :math:`|\beta| \le u \le 1`,
+    for every c with :math:`|c/b| \le \beta_{max} < 1/2` (Sup. Sec. V).
+
+    Charts ``near_rot``, ``near_osc``: as :func:`_monster_htilde` with :math:`u \in [0, X]`,
+    :math:`X = 1/2` (every c with :math:`|\beta| \le u`). Charts ``far_rot``, ``far_osc``:
+    :math:`(u, |\beta|) \in [X, 1] \times [0, \beta_{max}]`. When :math:`g \ge 1`
+    (:math:`1 - 2b - b/a > 0`, certified), :math:`Q \ge 0`, so :math:`\tilde h \ge 0` increases
+    in u and, for :math:`u \in [u_1, u_2] \subset [X, 1]`,
+    :math:`\tilde h(u) \le \tilde h(X) + w\,(h_2(X) - h_2(u_2))` with
+    :math:`\tilde h(X) \le X\,i_\pm(|\beta|/X)\sup_{[0,X]}Q` (L1),
+    :math:`\int_X^{u}Q\,dx = h_2(X) - h_2(u)` (:math:`h_2 = h_{a,b,0}`, Sup. Sec. III) and
+    :math:`w = \sup_{x \ge X}\sqrt{x/(x-\beta)}` = 1 (:math:`c > 0`) or
+    :math:`(1 - \beta_{max}/X)^{-1/2}` (:math:`c < 0`). Defaults: the skate board, K = 2,
+    :math:`\beta_{max} = 1/4`.
+    """
+    R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1], "K": Fraction(2),
+                              "beta_max": Fraction(1, 4)})
+    K, bmax = _point(R["K"]), _point(R["beta_max"])
+    X = Fraction(1, 2)
+    if not 0 < bmax < X:
+        raise ValueError("beta_max must be in (0, 1/2)")
+    near = _monster_htilde({"a": R["a"], "b": R["b"], "u0": X, "K": K})
+    one = Fraction(1)
+    fdom = {"a": R["a"], "b": R["b"], "u": (X, one), "beta": (Fraction(0), bmax)}
+    charts = (Chart("near_rot", dict(near.chart("rot").domain), near.chart("rot").meaning),
+              Chart("near_osc", dict(near.chart("osc").domain), near.chart("osc").meaning),
+              Chart("far_rot", dict(fdom), "c = b*beta > 0, u = u"),
+              Chart("far_osc", dict(fdom), "c = -b*beta < 0, u = u"))
+
+    def upper(chart: str, box: BoxT) -> flint.arb:
+        if chart.startswith("near_"):
+            return near.upper(chart[5:], box)
+        B = _balls(box)
+        a, b = B["a"], B["b"]
+        if not (1 - 2 * b - b / a) > 0:
+            return arb(0, "inf")
+        Xb = bx.exact(X)
+        b1, b2 = box["beta"]
+        sub = "rot" if chart == "far_rot" else "osc"
+        hX = Xb * _i_upper(sub, b1 / X, b2 / X) * q_sup(Xb, a, b)
+        w = arb(1) if sub == "rot" else 1 / (1 - bx.exact(b2 / X)).sqrt()
+        u2 = box["u"][1]
+        h2_u2 = arb(0) if u2 == 1 else bx.h(a, b, arb(0), bx.exact(u2))
+        tail = bx.h(a, b, arb(0), Xb) - h2_u2
+        return arb((hX + w * tail).upper()) - bx.exact(K)
+
+    def at_point(chart: str, pt: BoxT) -> flint.arb:
+        if chart.startswith("near_"):
+            return near.at_point(chart[5:], pt)
+        u, bet = pt["u"][0], pt["beta"][0]
+        if bet == 0:
+            return upper(chart, pt)
+        B = _balls(pt)
+        v = htilde_value(B["a"], B["b"], 1 if chart == "far_rot" else -1, u, bet)
+        return abs(v) - bx.exact(K)
+
+    def phys(chart: str, pt: BoxT) -> dict[str, flint.arb]:
+        if chart.startswith("near_"):
+            assert near.physical is not None
+            return near.physical(chart[5:], pt)
+        B = _balls(pt)
+        sgn = 1 if chart == "far_rot" else -1
+        out = {"c": sgn * B["b"] * B["beta"], "u": B["u"]}
+        if pt["beta"][0] != 0:
+            out["h~"] = htilde_value(B["a"], B["b"], sgn, pt["u"][0], pt["beta"][0])
+        return out
+
+    return Inequality("monster_htilde_full", f"|h~(u)| <= K = {K} for |c/b| <= u <= 1 and "
+                      f"every c != 0 with |c/b| <= {bmax}, h~ = sqrt(ab) F~(u) - T(u) (Sup. "
+                      "Sec. V, the whole stated interval)", "|h~(u)| - K", R, charts, upper,
+                      at_point, physical=phys)
 
 
 # ----------------------------------------------------------------------------------------
@@ -396,6 +476,7 @@ def _ab_bound(P: Mapping[str, flint.arb]) -> flint.arb:
 
 FLIP_BUILDERS = {
     "monster_htilde": _monster_htilde,
+    "monster_htilde_full": _monster_htilde_full,
     "monster_no_below": _monster_no_below,
     "monster_below_needs_small_ab": _monster_below_needs_small_ab,
     "monster_below_universal": _monster_below_universal,
