@@ -300,3 +300,15 @@ def test_htilde_full_far_enclosure_contains_sampled_values():
                         pt = dict(box, u=(u1 + (u2 - u1) * i / 4,) * 2,
                                   beta=(b1 + (b2 - b1) * j / 4,) * 2)
                         assert ineq.at_point(chart, pt) <= up
+
+
+def test_krawczyk_over_a_parameter_box():
+    box = krawczyk("dzhanibekov", {"a": "2.91:2.93", "b": "0.097", "N": 1})
+    cert = box.certificate()
+    assert cert.verify() == 0 and cert.data["params"]["a"] == "291/100:293/100"
+    for a in ("2.91", "2.92", "2.93"):  # each body's own c_1 lies in the box's enclosure
+        pt = krawczyk("dzhanibekov", {"a": a, "b": "0.097", "N": 1})
+        assert box.lo < pt.lo and pt.hi < box.hi
+    d = copy.deepcopy(cert.data)
+    d["params"]["a"] = "2:4"  # a widened parameter box is not covered by the stored proof
+    assert kcheck(d)[0] == 3

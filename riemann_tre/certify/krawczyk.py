@@ -39,6 +39,11 @@ Problems (:data:`PROBLEMS`; :math:`\omega` is Eq. (3), :math:`F(u) = \int_u^1\om
     :math:`\epsilon = \epsilon_0`). :math:`\partial\omega/\partial a = -\omega/(2(a + bx))`, so
     :math:`\Phi'(a) \in -F_a(u_\ast)\,[\frac{1}{2(a+b)}, \frac{1}{2a}] < 0`.
 
+Parameters may be exact points or exact intervals (``"lo:hi"`` or ``(lo, hi)``): then
+:math:`\Phi(m)` and :math:`\Phi'(X)` are enclosed over the whole parameter box, and
+:math:`K(X) \subset \operatorname{int} X` proves, for **every** parameter of the box, exactly
+one zero in :math:`X` (each point's Krawczyk image lies in the box's).
+
 Certificates (format ``riemann_tre-krawczyk/1``) store the problem, its exact parameters, the
 interval :math:`X`, :math:`y` (exact rational) and :math:`K(X)` rounded outward;
 :func:`check` recomputes :math:`K(X)` from them (no search) and returns 0 when it stands, 3
@@ -48,6 +53,9 @@ stored bounds, 2 when malformed. ``riemann-tre verify`` accepts them.
 >>> sol = krawczyk("monster", {"a": "8.82", "b": "0.078", "c": "1/1000"})
 >>> print(sol.ball.str(10, radius=False), sol.certificate().verify())
 0.4608055013 0
+>>> box = krawczyk("dzhanibekov", {"a": "2.91:2.93", "b": "0.097", "N": 1})  # a within 0.34 %
+>>> print(box.ball.str(3), box.certificate().verify())  # c_1 for every a of the box
+[0.040 +/- 6.58e-4] 0
 """
 
 from __future__ import annotations
@@ -91,12 +99,38 @@ class Problem:
     upper: Fraction | None
 
 
-def _params(raw: Mapping[str, Any]) -> dict[str, Fraction]:
-    return {k: bx.frac(v) for k, v in raw.items() if k != "at"}
+Interval = tuple[Fraction, Fraction]
 
 
-def _abc(P: Mapping[str, Fraction]) -> tuple[flint.arb, flint.arb, flint.arb]:
-    return bx.exact(P["a"]), bx.exact(P["b"]), bx.exact(P["c"])
+def _iv(v: Any) -> Interval:
+    """A parameter as an exact interval: a point, ``(lo, hi)`` or the text ``"lo:hi"``."""
+    if isinstance(v, tuple | list):
+        lo, hi = bx.frac(v[0]), bx.frac(v[1])
+    elif isinstance(v, str) and ":" in v:
+        lo, hi = (bx.frac(t) for t in v.split(":", 1))
+    else:
+        lo = hi = bx.frac(v)
+    if lo > hi:
+        raise ValueError(f"empty interval [{lo}, {hi}]")
+    return lo, hi
+
+
+def _params(raw: Mapping[str, Any]) -> dict[str, Interval]:
+    return {k: _iv(v) for k, v in raw.items() if k != "at"}
+
+
+def _mid(iv: Interval) -> Fraction:
+    return (iv[0] + iv[1]) / 2
+
+
+def _abc(P: Mapping[str, Interval]) -> tuple[flint.arb, flint.arb, flint.arb]:
+    return bx.ball(P["a"]), bx.ball(P["b"]), bx.ball(P["c"])
+
+
+def _beta_max(P: Mapping[str, Interval]) -> Fraction:
+    """The largest :math:`\beta = -c/b` over the parameter box (:math:`b > 0`)."""
+    c_lo = P["c"][0]
+    return -c_lo / (P["b"][0] if c_lo < 0 else P["b"][1])
 
 
 def _dF_du(a: flint.arb, b: flint.arb, c: flint.arb, U: flint.arb) -> flint.arb:
@@ -107,11 +141,14 @@ def _dF_du(a: flint.arb, b: flint.arb, c: flint.arb, U: flint.arb) -> flint.arb:
 def _monster(raw: Mapping[str, Any]) -> Problem:
     P = _params(raw)
     a, b, c = _abc(P)
-    if P["c"] == 0:
-        raise NoSolutionError("the Monster flip integral diverges on the separatrix c = 0")
-    rot = P["c"] > 0
-    xi = Fraction(0) if rot else -P["c"] / P["b"]
-    Fi = bx.F(a, b, c, bx.exact(xi), u_minus_beta=arb(0) if not rot else None)
+    if P["c"][0] <= 0 <= P["c"][1]:
+        raise NoSolutionError("the Monster flip needs c != 0 on the whole parameter box (the "
+                              "integral diverges on the separatrix c = 0)")
+    rot = P["c"][0] > 0
+    if rot:
+        Fi = bx.F(a, b, c, arb(0))
+    else:  # x_i = beta: F(beta) with u - beta = 0 exactly, for every c of the box
+        Fi = bx.F(a, b, c, -c / b, u_minus_beta=arb(0))
     two_pi = 2 * arb.pi()
 
     def phi(U: flint.arb) -> flint.arb:
@@ -121,13 +158,14 @@ def _monster(raw: Mapping[str, Any]) -> Problem:
         from riemann_tre.effects.monster import monster_flip
         from riemann_tre.geometry.params import Parameters
 
-        sol = monster_flip(Parameters(P["a"], P["b"], P["c"]), dps=20)
+        sol = monster_flip(Parameters(*(_mid(P[k]) for k in "abc")), dps=20)
         return math.log(float(sol.u.value))
 
     return Problem("monster", "u", "tilde F(u) = F(x_i) - F(u) = 2 pi (main text Eq. (8), Sup. "
                    "Eq. (monster)/(monster2)), u = sin^2 eps",
                    "tilde F' = omega/du > 0 on (x_i, 1): tilde F is strictly increasing",
-                   phi, lambda U: _dF_du(a, b, c, U), guess, max(Fraction(0), xi), Fraction(1))
+                   phi, lambda U: _dF_du(a, b, c, U), guess, max(Fraction(0), _beta_max(P)),
+                   Fraction(1))
 
 
 def _twist(raw: Mapping[str, Any]) -> Problem:
@@ -138,12 +176,12 @@ def _twist(raw: Mapping[str, Any]) -> Problem:
     def guess() -> float:
         from riemann_tre.certify.bnb import newton_u_s
 
-        return math.log(float(newton_u_s(P["a"], P["b"], P["c"]).ball.mid()))
+        return math.log(float(newton_u_s(*(_mid(P[k]) for k in "abc")).ball.mid()))
 
     return Problem("twist", "u", "F(u) = 2 pi (Theorem 1), u = sin^2 eps_S",
                    "F' = -omega/du < 0 on (max(0, beta), 1): F is strictly decreasing",
                    lambda U: bx.F(a, b, c, U) - two_pi, lambda U: -_dF_du(a, b, c, U), guess,
-                   max(Fraction(0), -P["c"] / P["b"]), Fraction(1))
+                   max(Fraction(0), _beta_max(P)), Fraction(1))
 
 
 def _J(b: flint.arb, c: flint.arb) -> flint.arb:
@@ -153,10 +191,12 @@ def _J(b: flint.arb, c: flint.arb) -> flint.arb:
 
 def _dzhanibekov(raw: Mapping[str, Any]) -> Problem:
     P = _params(raw)
-    a, b = bx.exact(P["a"]), bx.exact(P["b"])
-    N = int(P["N"])
+    a, b = bx.ball(P["a"]), bx.ball(P["b"])
+    if P["N"][0] != P["N"][1] or P["N"][0].denominator != 1:
+        raise ValueError("N must be one integer")
+    N = int(P["N"][0])
     target = 2 * arb.pi() * N
-    w_lo, w_hi = (1 - b) / (a + b).sqrt(), 1 / a.sqrt()
+    w = ((1 - b) / (a + b).sqrt()).union(1 / a.sqrt())
 
     def phi(C: flint.arb) -> flint.arb:
         return bx.F(a, b, C, arb(0)) - target
@@ -165,11 +205,10 @@ def _dzhanibekov(raw: Mapping[str, Any]) -> Problem:
         lo, hi = arb(C.lower()), arb(C.upper())
         if not lo > 0:
             return arb(0, "inf")
-        J = _J(b, hi).union(_J(b, lo))
-        return -(w_lo.union(w_hi)) * J / 2
+        return -w * _J(b, hi).union(_J(b, lo)) / 2
 
     def guess() -> float:  # Delta phi ~ (ln(4b/c) + 2 ln 2)/sqrt(ab) (Sup. Eq. phiapp)
-        A, B = float(P["a"]), float(P["b"])
+        A, B = float(_mid(P["a"])), float(_mid(P["b"]))
         return math.log(16 * B) - 2 * math.pi * N * math.sqrt(A * B)
 
     return Problem("dzhanibekov", "c", f"Delta phi(c) = F_c(0) = 2 pi N, N = {N} (turns about "
@@ -183,32 +222,36 @@ def _twist_a(raw: Mapping[str, Any]) -> Problem:
     at = str(raw.get("at", "0"))
     if at not in ("0", "beta"):
         raise ValueError("at must be '0' or 'beta'")
-    b, c = bx.exact(P["b"]), bx.exact(P["c"])
-    if not P["c"] > 0:
+    b, c = bx.ball(P["b"]), bx.ball(P["c"])
+    if not P["c"][0] > 0:
         raise ValueError("twist_a is stated for c > 0 (Fig. 8)")
-    u = Fraction(0) if at == "0" else P["c"] / P["b"]
-    U = bx.exact(u)
+    U = arb(0) if at == "0" else c / b
+    umb = None if at == "0" else 2 * c / b
     two_pi = 2 * arb.pi()
 
     def phi(A: flint.arb) -> flint.arb:
-        return bx.F(A, b, c, U) - two_pi
+        return bx.F(A, b, c, U, u_minus_beta=umb) - two_pi
 
     def dphi(A: flint.arb) -> flint.arb:
         lo, hi = arb(A.lower()), arb(A.upper())
         if not lo > 0:
             return arb(0, "inf")
         fac = (1 / (2 * (hi + b))).union(1 / (2 * lo))
-        return -bx.F(A, b, c, U) * fac
+        return -bx.F(A, b, c, U, u_minus_beta=umb) * fac
 
     def guess() -> float:  # F(0) ~ (ln(4b/c) + 1.2)/sqrt(ab)
-        B, C = float(P["b"]), float(P["c"])
+        B, C = float(_mid(P["b"])), float(_mid(P["c"]))
         return math.log(((math.log(4 * B / C) + 1.2) / (2 * math.pi)) ** 2 / B)
 
     where = "end of the curve eps(a), u_S = 0" if at == "0" else "point eps = eps0"
     return Problem("twist_a", "a", f"F_a({'0' if at == '0' else '|c/b|'}) = 2 pi for b = "
-                   f"{P['b']}, c = {P['c']} (Fig. 8: the {where})",
+                   f"{_txt(P['b'])}, c = {_txt(P['c'])} (Fig. 8: the {where})",
                    "dF/da = -int omega/(2(a + bx)) < 0: F is strictly decreasing in a",
                    phi, dphi, guess, Fraction(0), None)
+
+
+def _txt(iv: Interval) -> str:
+    return str(iv[0]) if iv[0] == iv[1] else f"[{iv[0]}, {iv[1]}]"
 
 
 PROBLEMS: dict[str, Callable[[Mapping[str, Any]], Problem]] = {
@@ -260,7 +303,8 @@ class KrawczykSolution:
         )
 
         data = {"format": FORMAT, "problem": self.problem,
-                "params": {k: (v if k == "at" else fraction_str(bx.frac(v)))
+                "params": {k: (v if k == "at" else ":".join(fraction_str(q) for q in _iv(v))
+                               if _iv(v)[0] != _iv(v)[1] else fraction_str(_iv(v)[0]))
                            for k, v in self.params.items()},
                 "statement": self.statement, "uniqueness": self.uniqueness,
                 "test": "K(X) = m - y Phi(m) + (1 - y Phi'(X))(X - m) lies in the interior of X "
@@ -279,7 +323,7 @@ def krawczyk(problem: str, params: Mapping[str, Any], *, dps: int = 30, rel: str
     A Newton iteration in :math:`t = \ln x` on exact points gives :math:`\tilde x`; then
     :math:`X = \tilde x[1 - \delta, 1 + \delta]`, :math:`y = 1/\Phi'(\tilde x)` and
     :math:`K(X) \subset \operatorname{int} X` is checked in Arb (:math:`\delta` = ``rel``,
-    widened up to 6 times if needed).
+    widened by factors of 4 while below 1/2 if needed).
 
     Raises
     ------
@@ -310,14 +354,14 @@ def krawczyk(problem: str, params: Mapping[str, Any], *, dps: int = 30, rel: str
         x = _round(math.exp(t))
         y = _round(1 / float(pb.dphi(bx.exact(x)).mid()))
         delta = Fraction(rel)
-        for _ in range(6):
+        while delta < Fraction(1, 2):
             box = (x * (1 - delta), x * (1 + delta))
             if box[0] > pb.lower and (pb.upper is None or box[1] < pb.upper):
                 K = krawczyk_operator(pb, box, y)
                 if K.lower() > bx.exact(box[0]) and K.upper() < bx.exact(box[1]):
                     return KrawczykSolution(problem, dict(params), box, y, K, dps,
                                             pb.statement, pb.uniqueness)
-            delta *= 100
+            delta *= 4
     raise PrecisionError(f"{problem}: the Krawczyk operator does not map X into its interior")
 
 
