@@ -364,12 +364,18 @@ def dzh_turns(dps: int) -> Verdict:
         approx = 16 * float(b) * math.exp(-2 * math.pi * N * math.sqrt(float(a * b)))
         vals[N] = float(sol.ball.mid())
         rows.append(f"N = {N}: c_N in {sol.ball.str(8)} (Eq. (phiapp) inverted: {approx:.6g})")
+    boxed, code, path = _kraw("dzhanibekov", {"a": "2.91:2.93", "b": str(b), "N": 1},
+                              "dzhanibekov_N1_abox")
+    ok &= code == 0
+    paths.append(path)
+    rows.append(f"for every a in [2.91, 2.93] (the wing nut's a to 0.34 %): c_1 in "
+                f"{boxed.ball.str(4)} (Krawczyk over the parameter box)")
     return Verdict("proved" if ok else "undecided", computed="; ".join(rows),
                    tolerance=KRAW_TOL,
                    details="Delta phi(c) strictly decreases in c > 0, so N complete turns before "
                            "the flip happen exactly for 0 < c < c_N. " + _real(a, b) + ".",
                    region={"a": [str(a)] * 2, "b": [str(b)] * 2, "N": ["1", "10"]},
-                   leaves=4, certificate=_paths(*paths), evidence={"c_N": vals})
+                   leaves=5, certificate=_paths(*paths), evidence={"c_N": vals})
 
 
 # ----------------------------------------------------------------------------------------
