@@ -62,7 +62,8 @@ def _kraw(problem: str, params: dict[str, Any], name: str) -> tuple[KrawczykSolu
     path = None
     if d:
         os.makedirs(d, exist_ok=True)
-        path = cert.save(os.path.join(d, f"{name}.krawczyk.json"))
+        safe = "".join(ch if ch.isalnum() or ch in "._-" else "_" for ch in name)
+        path = cert.save(os.path.join(d, f"{safe}.krawczyk.json"))
     return sol, code, path
 
 
