@@ -2,8 +2,12 @@
 
 * commands (group ``riemann_tre.commands``): :data:`CHECK` (``riemann-tre check``, the
   verification report) and :data:`FIGURES` (``riemann-tre figures``, the paper's figures);
-* the bounds of Theorem 1 and Proposition 1 as printed, shown by ``riemann-tre twist``
-  (group ``riemann_tre.twist_bounds``): :func:`twist_bounds`;
+* the paper's statements about the library's solutions (group ``riemann_tre.annotations``,
+  :mod:`riemann_tre.effects.annotations`): the bounds of Theorem 1 and Proposition 1 as printed
+  (:func:`twist_annotation`, shown by ``riemann-tre twist``) and the approximations of the
+  Dzhanibekov precession and of the Monster flip (:func:`flip_annotation`,
+  :func:`monster_annotation`, shown by ``riemann-tre flip`` and ``riemann-tre monster``),
+  all evaluated by :mod:`paper_checks.formulas`;
 * the bodies of Table 1 (group ``riemann_tre.bodies``): :data:`paper_checks.printed.TABLE1_BODIES`.
 
 Importing this module is cheap: the claims, sympy and matplotlib are imported by the commands
@@ -13,7 +17,6 @@ that use them.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import dis
 import inspect
 import os
@@ -205,23 +208,34 @@ FIGURES = Command("figures", "write the paper's figures (Fig. 2, 3, 7, 8, Dzhani
                   "to files", _args_figures, _run_figures, source=__name__)
 
 
-# --- twist: the bounds as printed -----------------------------------------------------------
-def twist_bounds(p: Any, sol: Any, dps: int) -> dict[str, dict[str, Any]]:
-    """Each bound of Theorem 1 and Proposition 1 as printed (``u0 = 1/2``), evaluated at the
-    solution ``sol`` of :func:`riemann_tre.effects.tre.twist_defect` at ``dps`` digits; the
-    numbers as 12-digit decimal strings (the rows of ``riemann-tre twist``)."""
-    import mpmath
+# --- annotations: the paper's bounds and approximations next to the solutions ----------------
+def twist_annotation(p: Any, sol: Any, dps: int) -> Any:
+    """Each bound of Theorem 1 and Proposition 1 as printed (``u0 = 1/2``,
+    :func:`paper_checks.formulas.paper_bounds`) at the solution ``sol`` of
+    :func:`riemann_tre.effects.tre.twist_defect`, at ``dps`` digits (the ``bounds`` of
+    ``riemann-tre twist`` and of ``Surface.twist()``)."""
+    from paper_checks.formulas import paper_bounds
+    from riemann_tre.effects.annotations import Annotation
 
-    from riemann_tre.core.precision import working_dps
-    from riemann_tre.core.result import json_number
-    from riemann_tre.effects.tre import paper_bounds
+    return Annotation(bounds=dict(paper_bounds(p, sol.u.value, sol.epsilon.value, "0.5",
+                                               dps=dps)))
 
-    with working_dps(dps):
-        rows = paper_bounds(p, sol.u.value, sol.epsilon.value, "0.5")
-    out = {}
-    for k in rows:
-        row = rows[k]
-        fields = row if isinstance(row, dict) else dataclasses.asdict(row)  # dict or Bound
-        out[k] = {kk: (json_number(vv, 12) if isinstance(vv, mpmath.mpf) else vv)
-                  for kk, vv in fields.items()}
-    return out
+
+def flip_annotation(p: Any, sol: Any, dps: int) -> Any:
+    """The paper's approximation of the Dzhanibekov precession
+    (:func:`paper_checks.formulas.flip_approximation`; the ``approx`` of ``riemann-tre flip``)."""
+    from paper_checks.formulas import FLIP_FORMULA, flip_approximation
+    from riemann_tre.effects.annotations import Annotation
+
+    return Annotation(approx=flip_approximation(p, dps=dps), approx_formula=FLIP_FORMULA)
+
+
+def monster_annotation(p: Any, sol: Any, dps: int) -> Any:
+    """The paper's approximation of the Monster flip in the region of ``sol``
+    (:func:`paper_checks.formulas.monster_approximation`; the ``approx`` of
+    ``riemann-tre monster``)."""
+    from paper_checks.formulas import MONSTER_FORMULAS, monster_approximation
+    from riemann_tre.effects.annotations import Annotation
+
+    return Annotation(approx=monster_approximation(p, sol.region, dps=dps),
+                      approx_formula=MONSTER_FORMULAS[sol.region][0])

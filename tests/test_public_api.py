@@ -48,7 +48,7 @@ SIGNATURES = {
     "Surface.c_loop": "(self, steps: 'int' = 12, *, radius: 'Any' = None, dps: 'int | None' = "
                       "None) -> 'CLoop'",
     "Surface.h": "(self, u: 'Any', *, dps: 'int | None' = None) -> 'Result'",
-    "Surface.twist": "(self, *, dps: 'int | None' = None, u0: 'Any' = '0.5') -> 'Twist'",
+    "Surface.twist": "(self, *, dps: 'int | None' = None) -> 'Twist'",
     "Surface.flip": "(self, *, dps: 'int | None' = None) -> 'Flip'",
     "Surface.monster": "(self, *, dps: 'int | None' = None) -> 'MonsterFlip'",
     "Surface.plot": "(self, u: 'Any' = None, ax: 'Axes | None' = None, *, orientation: "

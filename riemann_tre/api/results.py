@@ -7,14 +7,20 @@ they are defined: :class:`~riemann_tre.integrals.residues.ResidueSum` (``Surface
 :class:`~riemann_tre.integrals.monodromy.CLoop` (``Surface.u_loop``, ``Surface.c_loop``). The
 solutions of the effects (:class:`~riemann_tre.effects.tre.TwistSolution`,
 :class:`~riemann_tre.effects.monster.MonsterSolution`) are wrapped, not copied: every attribute
-of the solution is reachable on the wrapper (``twist.epsilon``, ``twist.bounds``), and the
+of the solution is reachable on the wrapper (``twist.epsilon``, ``twist.region``), and the
 wrapper adds the HTML table a notebook shows. :class:`Flip` gathers the two results of the
 Dzhanibekov effect (the library has no single object for them).
+
+What installed plug-ins say about a solution (:mod:`riemann_tre.effects.annotations`; with
+``paper_checks``: the bounds of Theorem 1 / Proposition 1 as printed, the paper's
+approximations of the flips) is each result's ``annotation``, shown as further rows of its
+table; ``Twist.bounds`` and ``MonsterFlip.approx`` / ``Flip.approx`` read it.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
 from riemann_tre.core.display import html_table, number, result_rows
@@ -22,15 +28,46 @@ from riemann_tre.core.result import Result
 
 if TYPE_CHECKING:
     from riemann_tre.api.surface import Surface
+    from riemann_tre.effects.annotations import Annotation, Check
+
+
+def _annotation_rows(ann: Annotation) -> list[tuple[str, Any]]:
+    """The rows of a table for what the plug-ins say: one per bound, one for the approximation."""
+    rows: list[tuple[str, Any]] = []
+    for name, b in ann.bounds.items():
+        rows.append((name, f"holds = {b.holds}: {b.statement} ({number(b.value, 6)} "
+                           f"against {number(b.bound, 6)})"))
+    if ann.approx is not None:
+        text = number(getattr(ann.approx, "value", ann.approx), 10)
+        rows.append(("approximation", f"{text} ({ann.approx_formula})" if ann.approx_formula
+                     else text))
+    return rows
 
 
 class _Wrapped:
     """A solution of the library with every attribute forwarded (``self.solution``)."""
 
-    __slots__ = ("solution",)
+    __slots__ = ("_annotation", "solution")
+    #: The effect of :mod:`riemann_tre.effects.annotations` the solution belongs to.
+    effect = ""
 
     def __init__(self, solution: Any) -> None:
         object.__setattr__(self, "solution", solution)
+
+    @property
+    def annotation(self) -> Annotation:
+        """What the installed plug-ins say about the solution
+        (:func:`riemann_tre.effects.annotations.annotate` at the digits of the solution;
+        computed once)."""
+        try:
+            ann: Annotation = object.__getattribute__(self, "_annotation")
+        except AttributeError:
+            from riemann_tre.effects.annotations import annotate
+
+            s = self.solution
+            ann = annotate(self.effect, s.params, s, s.epsilon.dps)
+            object.__setattr__(self, "_annotation", ann)
+        return ann
 
     def __getattr__(self, name: str) -> Any:
         return getattr(object.__getattribute__(self, "solution"), name)
@@ -50,44 +87,55 @@ class _Wrapped:
 
 class Twist(_Wrapped):
     r"""The symmetric twist :math:`\epsilon_S` (:class:`riemann_tre.effects.tre.TwistSolution`:
-    ``epsilon``, ``u``, ``region``, ``bounds``, ``evidence``, ``params``), shown as a table of
-    the solution and of each :class:`~riemann_tre.effects.tre.Bound` of Theorem 1 and
-    Proposition 1 (statement, verdict, value against bound).
+    ``epsilon``, ``u``, ``region``, ``evidence``, ``params``), shown as a table of the solution
+    and of each bound the installed plug-ins give at it (statement, verdict, value against
+    bound).
 
     Examples
     --------
     For the racket near the separatrix Theorem 1's upper bound, as printed, fails while
-    Proposition 1's holds (``paper_checks`` reports it):
+    Proposition 1's holds (the ``paper_checks`` plug-in reports it):
 
     >>> from riemann_tre import Surface
     >>> tw = Surface("12.54", "0.06", "-1e-12").twist(dps=15)
-    >>> tw.region, tw.bounds.theorem1_upper.holds, tw.bounds.proposition1_upper.holds
+    >>> tw.region, tw.bounds["theorem1_upper"].holds, tw.bounds["proposition1_upper"].holds
     ('above |beta|', False, True)
     >>> "holds = False: eps_S &lt; arcsin exp(-pi sqrt(ab) - m/2)" in tw._repr_html_()
     True
     """
 
+    effect = "twist"
+
+    @property
+    def bounds(self) -> dict[str, Check]:
+        r"""The bounds of the plug-ins at :math:`\epsilon_S`, by name (empty without one)."""
+        return dict(self.annotation.bounds)
+
     def _repr_html_(self) -> str:
         s = self.solution
         rows: list[tuple[str, Any]] = [*result_rows("\u03b5_S", s.epsilon),
                                        ("u_S = sin\u00b2 \u03b5_S", number(s.u)),
-                                       ("region", s.region)]
-        for name, b in s.bounds.items():  # PaperBounds: name -> Bound
-            rows.append((name, f"holds = {b.holds}: {b.statement} ({number(b.value, 6)} "
-                               f"against {number(b.bound, 6)})"))
+                                       ("region", s.region), *_annotation_rows(self.annotation)]
         return html_table(rows, caption="tennis racket effect (Theorem 1)")
 
 
 class MonsterFlip(_Wrapped):
     r"""The Monster flip (:class:`riemann_tre.effects.monster.MonsterSolution`: ``epsilon``,
-    ``u``, ``region``, ``approx``)."""
+    ``u``, ``region``, ``params``) with the approximation the installed plug-ins give
+    (``approx``, ``None`` without one)."""
+
+    effect = "monster"
+
+    @property
+    def approx(self) -> Any:
+        r"""The plug-ins' approximation of :math:`\epsilon` (a Result), or ``None``."""
+        return self.annotation.approx
 
     def _repr_html_(self) -> str:
         s = self.solution
         rows: list[tuple[str, Any]] = [*result_rows("\u03b5", s.epsilon),
                                        ("u = sin\u00b2 \u03b5", number(s.u)),
-                                       ("region", s.region),
-                                       ("approximation (Sup. Sec. V)", number(s.approx, 10))]
+                                       ("region", s.region), *_annotation_rows(self.annotation)]
         return html_table(rows, caption="Monster flip (Eq. 8)")
 
 
@@ -102,13 +150,29 @@ class Flip:
         :math:`\Delta\phi(c) = F(0) = \int_0^1\omega` between two flips (rigorous).
     turns : Result
         :math:`\Delta\phi/2\pi`, the turns about the intermediate axis during one flip.
+
+    What the installed plug-ins say about :math:`\Delta\phi` is :attr:`annotation` (with
+    ``paper_checks``: the paper's approximation, :attr:`approx`).
     """
 
     surface: Surface
     precession: Result
     turns: Result
 
+    @cached_property
+    def annotation(self) -> Annotation:
+        """:func:`riemann_tre.effects.annotations.annotate` of the precession (computed once)."""
+        from riemann_tre.effects.annotations import annotate
+
+        return annotate("flip", self.surface.params, self.precession, self.precession.dps)
+
+    @property
+    def approx(self) -> Any:
+        r"""The plug-ins' approximation of :math:`\Delta\phi` (a Result), or ``None``."""
+        return self.annotation.approx
+
     def _repr_html_(self) -> str:
         rows = [*result_rows("\u0394\u03c6", self.precession),
-                ("turns \u0394\u03c6/2\u03c0", number(self.turns))]
+                ("turns \u0394\u03c6/2\u03c0", number(self.turns)),
+                *_annotation_rows(self.annotation)]
         return html_table(rows, caption=f"Dzhanibekov flip on {self.surface!r}")

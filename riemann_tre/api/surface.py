@@ -452,13 +452,13 @@ class Surface:
         c: Any = "theorem1" if whole_c_range or claim != "h_bound" else self.c
         return prove_claim(claim, self.a, self.b, c, u=u, max_leaves=max_leaves, **region)
 
-    def twist(self, *, dps: int | None = None, u0: Any = "0.5") -> Twist:
+    def twist(self, *, dps: int | None = None) -> Twist:
         r"""The tennis racket effect: :math:`\epsilon_S` with :math:`\Delta\phi(\epsilon_S) =
-        2\pi` and the bounds of Theorem 1 / Proposition 1 at it
-        (:func:`riemann_tre.effects.tre.twist_defect`)."""
+        2\pi` (:func:`riemann_tre.effects.tre.twist_defect`), with the bounds that installed
+        plug-ins give at it (``paper_checks``: Theorem 1 / Proposition 1 as printed)."""
         from riemann_tre.effects.tre import twist_defect
 
-        return Twist(twist_defect(self.params, dps=dps, u0=u0))
+        return Twist(twist_defect(self.params, dps=dps))
 
     def flip(self, *, dps: int | None = None) -> Flip:
         r"""The Dzhanibekov effect (``c > 0``): the precession :math:`\Delta\phi(c) = F(0)` and

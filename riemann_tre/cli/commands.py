@@ -2,15 +2,16 @@
 :data:`riemann_tre.cli.registry.REGISTRY` on import).
 
 Named bodies (``riemann-tre body racket``) come from the entry-point group
-``riemann_tre.bodies`` (:func:`riemann_tre.mechanics.body.body`), the bounds printed next to the
-twist defect from the group :data:`TWIST_BOUNDS_GROUP`: the library knows no printed value.
+``riemann_tre.bodies`` (:func:`riemann_tre.mechanics.body.body`); the bounds printed next to the
+twist defect and the approximations next to the flips from the group
+``riemann_tre.annotations`` (:mod:`riemann_tre.effects.annotations`, :func:`annotation_fields`):
+the library knows no printed value.
 """
 
 from __future__ import annotations
 
 import argparse
 from fractions import Fraction
-from importlib.metadata import entry_points
 from typing import Any
 
 from riemann_tre.cli.options import (
@@ -26,11 +27,6 @@ from riemann_tre.cli.options import (
 )
 from riemann_tre.cli.registry import Output, command
 from riemann_tre.core.result import json_number
-
-#: Entry-point group of the bounds reported next to the twist defect: each entry point loads to
-#: a callable ``(p, solution, dps) -> {name: {"statement", "holds", "value", "bound"}}`` with
-#: JSON-ready values (``paper_checks`` provides the bounds of Theorem 1 and Proposition 1).
-TWIST_BOUNDS_GROUP = "riemann_tre.twist_bounds"
 
 RAD = "rad"
 
@@ -155,12 +151,41 @@ def run_body(ns: argparse.Namespace) -> Output:
 
 
 # --- twist / flip / monster -----------------------------------------------------------------
-def twist_bounds(p: Any, sol: Any, dps: int) -> dict[str, dict[str, Any]]:
-    """The rows of every installed :data:`TWIST_BOUNDS_GROUP` plug-in, in name order."""
-    rows: dict[str, dict[str, Any]] = {}
-    for ep in sorted(entry_points(group=TWIST_BOUNDS_GROUP), key=lambda e: e.name):
-        rows.update(ep.load()(p, sol, dps))
-    return rows
+def annotation_fields(effect: str, p: Any, sol: Any, dps: int) -> dict[str, Any]:
+    """What the installed plug-ins say about ``sol`` (:func:`riemann_tre.effects.annotations.
+    annotate`) as JSON-ready fields: ``bounds`` (``name -> {"statement", "holds", "value",
+    "bound"}``, the numbers to 12 digits; always present), ``approx`` (to ``dps`` digits) and
+    ``approx_formula`` (only when a plug-in gives an approximation)."""
+    import mpmath
+
+    from riemann_tre.effects.annotations import annotate
+
+    ann = annotate(effect, p, sol, dps)
+    fields: dict[str, Any] = {"bounds": {
+        name: {"statement": b.statement, "holds": b.holds,
+               **{k: (json_number(v, 12) if isinstance(v, mpmath.mpf) else v)
+                  for k, v in (("value", b.value), ("bound", b.bound))}}
+        for name, b in ann.bounds.items()}}
+    if ann.approx is not None:
+        fields["approx"] = _num(_value(ann.approx), dps)
+        fields["approx_formula"] = ann.approx_formula
+    return fields
+
+
+def _annotated(d: dict[str, Any], fields: dict[str, Any], after: str) -> dict[str, Any]:
+    """``d`` with the plug-in ``fields`` of :func:`annotation_fields`: non-empty ``bounds``
+    before ``dps``, ``approx`` right after the key ``after`` and ``approx_formula`` at the
+    end."""
+    if fields["bounds"]:
+        d = _insert_before(d, "dps", "bounds", fields["bounds"])
+    if "approx" in fields:
+        out: dict[str, Any] = {}
+        for k, v in d.items():
+            out[k] = v
+            if k == after:
+                out["approx"] = fields["approx"]
+        d = {**out, "approx_formula": fields["approx_formula"]}
+    return d
 
 
 @command("twist", "the tennis racket effect: eps_S with Delta phi(eps_S) = 2 pi (Theorem 1)",
@@ -171,9 +196,11 @@ def run_twist(ns: argparse.Namespace) -> Output:
     p = params(ns)
     sol = twist_defect(p, dps=ns.dps)
     d = {**abc(ns), **sol.to_json(ns.dps)}
-    bounds = twist_bounds(p, sol, ns.dps)
-    d = {k: v for k, v in d.items() if k != "bounds"}
+    ann = annotation_fields("twist", p, sol, ns.dps)
+    bounds = ann.pop("bounds")
     d = _insert_before(d, "evidence", "bounds", bounds)
+    if "approx" in ann:
+        d = _annotated(d, {"bounds": {}, **ann}, "epsilon_error")
     d["units"] = {"epsilon": RAD, "epsilon_error": RAD}
     rows = [("epsilon", f"{d['epsilon']} {RAD}"), ("epsilon_error", f"{d['epsilon_error']} "
                                                                      f"{RAD}"),
@@ -197,7 +224,7 @@ def run_flip(ns: argparse.Namespace) -> Output:
     import mpmath
 
     from riemann_tre.core.precision import working_dps
-    from riemann_tre.effects.dzhanibekov import flip_precession, log_constant, paper_approximation
+    from riemann_tre.effects.dzhanibekov import flip_precession, log_constant
 
     p = params(ns)
     r = flip_precession(p, dps=ns.dps)
@@ -205,10 +232,9 @@ def run_flip(ns: argparse.Namespace) -> Output:
         turns = r.value / (2 * mpmath.pi)
         L = log_constant(ns.a, ns.b, dps=ns.dps)
         d = {**abc(ns), "dphi": _num(r.value, ns.dps), "error": _err(r.error),
-             "approx": _num(_value(paper_approximation(p, dps=ns.dps)), ns.dps),
              "turns": _num(turns, ns.dps), "L": _num(L.value, ns.dps), "dps": ns.dps}
-    d["approx_formula"] = "(ln(4b/c) + 2 ln 2)/sqrt(ab) (Sup. Sec. IV and VI)"
-    return _out(d, {"dphi": RAD, "error": RAD, "approx": RAD}, hide=HIDE)
+    d = _annotated(d, annotation_fields("flip", p, r, ns.dps), "error")
+    return _out(d, _units(d, {"dphi": RAD, "error": RAD}), hide=HIDE)
 
 
 @command("monster", "the Monster flip: eps with tilde Delta phi(eps) = 2 pi (Eq. 8)",
@@ -216,13 +242,17 @@ def run_flip(ns: argparse.Namespace) -> Output:
 def run_monster(ns: argparse.Namespace) -> Output:
     from riemann_tre.effects.monster import monster_flip
 
-    sol = monster_flip(params(ns), dps=ns.dps)
+    p = params(ns)
+    sol = monster_flip(p, dps=ns.dps)
     d = {**abc(ns), "epsilon": _num(sol.epsilon.value, ns.dps),
-         "error": _err(sol.epsilon.error), "approx": _num(sol.approx, ns.dps),
-         "region": sol.region, "dps": ns.dps}
-    d["approx_formula"] = ("pi sqrt(ac) (Sup. Eq. epsi1)" if sol.region == "u < |beta|" else
-                           "sqrt(|beta|)/2 exp(pi sqrt(ab))")
-    return _out(d, {"epsilon": RAD, "error": RAD, "approx": RAD}, hide=HIDE)
+         "error": _err(sol.epsilon.error), "region": sol.region, "dps": ns.dps}
+    d = _annotated(d, annotation_fields("monster", p, sol, ns.dps), "error")
+    return _out(d, _units(d, {"epsilon": RAD, "error": RAD}), hide=HIDE)
+
+
+def _units(d: dict[str, Any], units: dict[str, str]) -> dict[str, str]:
+    """``units`` and, when a plug-in gave an approximation, ``approx`` in radians."""
+    return {**units, "approx": RAD} if "approx" in d else units
 
 
 # --- hbound ---------------------------------------------------------------------------------
@@ -257,4 +287,4 @@ def run_hbound(ns: argparse.Namespace) -> Output:
 # The commands on the cycles and loops of the surface register on import.
 from riemann_tre.cli import surface_commands as _surface_commands  # noqa: E402, F401
 
-__all__ = ["LIMITS", "TWIST_BOUNDS_GROUP", "twist_bounds"]
+__all__ = ["LIMITS", "annotation_fields"]

@@ -8,8 +8,9 @@ For a rotating trajectory (``c > 0``) started next to the unstable axis, the fli
     \Delta\phi(c) = \int_0^1\omega = F(0) = \frac{1}{\sqrt{ab}}\left[h_{a,b}(c) - \ln c\right],
 
 and the paper approximates it by (Sup. Eq. phiapp)
-:math:`\Delta\phi \simeq \frac{1}{\sqrt{ab}}\left[\ln\frac{4b}{c} + 2\ln 2\right]`. The exact
-constant of the logarithmic asymptote,
+:math:`\Delta\phi \simeq \frac{1}{\sqrt{ab}}\left[\ln\frac{4b}{c} + 2\ln 2\right]`
+(evaluated in ``paper_checks.formulas``, not here). The exact constant of the logarithmic
+asymptote,
 
 .. math::
 
@@ -42,20 +43,6 @@ def flip_precession(p: Parameters, *, dps: int | None = None) -> Result:
             f"the Dzhanibekov flip needs a rotating trajectory, c > 0 (got c = {p.c_in})"
         )
     return F(p, 0, dps=dps)
-
-
-def paper_approximation(p: Parameters, *, dps: int | None = None) -> Result:
-    r""":math:`\frac{1}{\sqrt{ab}}[\ln(4b/c) + 2\ln 2]` (Sup. Sec. IV and VI), in Arb from the
-    exact ``a, b, c`` (``c > 0``).
-
-    >>> print(paper_approximation(Parameters("2.92", "0.097", "1e-8"), dps=12))
-    35.4380307352 (+/- 4.08e-21, closed form, arb)
-    """
-    dps = resolve_dps(dps)
-    with working_dps(dps):
-        a, b, c = p.arb()
-        v = ((4 * b / c).log() + 2 * flint.arb(2).log()) / (a * b).sqrt()
-        return ball_result(v, dps, "closed form, arb")
 
 
 def h0_truncation_bound(a: flint.arb, b: flint.arb, u: flint.arb) -> flint.arb:

@@ -8,9 +8,9 @@ once about its transverse axis.
     \text{ (oscillating)}\end{cases}
 
 and :math:`\epsilon` solves :math:`\tilde F(\sin^2\epsilon) = 2\pi`. :math:`\tilde F` increases,
-so the solution is unique when :math:`F(x_i) > 2\pi`. Two regions (``c > 0``): below
-:math:`|\beta|` (:math:`\epsilon \simeq \pi\sqrt{ac}`, Sup. Eq. epsi1) and above
-(:math:`\epsilon \simeq \frac{\sqrt{|\beta|}}{2}e^{\pi\sqrt{ab}}`, Sup. Eq. epsi2).
+so the solution is unique when :math:`F(x_i) > 2\pi`. Two regions (``c > 0``): below and
+above :math:`|\beta|` (the paper's approximation of :math:`\epsilon` in each is in
+``paper_checks.formulas``).
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ import flint
 import mpmath
 
 from riemann_tre.core.errors import DomainError, NoSolutionError
-from riemann_tre.core.numbers import arb_to_mpf, ball_result, to_arb
+from riemann_tre.core.numbers import arb_to_mpf, to_arb
 from riemann_tre.core.precision import (
     GUARD_DIGITS,
     dps_to_bits,
@@ -38,25 +38,16 @@ from riemann_tre.integrals.gfunction import DoubleG, FastPathDeferred
 from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast, twist_angle
 
 
-def ab_bound_below(*, dps: int | None = None) -> Result:
-    r"""The printed constraint of Sup. Sec. V for the region :math:`u < |\beta|`:
-    :math:`ab \le [\ln(1 + \sqrt 2)/\pi]^2 \approx 0.0787` (rigorous, Arb).
-
-    >>> print(ab_bound_below(dps=10))   # "of the order of 0.079"
-    0.07870826107 (+/- 7.05e-22, closed form, arb)
-    """
-    dps = resolve_dps(dps)
-    with working_dps(dps):
-        v = ((1 + flint.arb(2).sqrt()).log() / flint.arb.pi()) ** 2
-        return ball_result(v, dps, "closed form, arb")
-
-
 @dataclass(frozen=True)
 class MonsterSolution:
+    r"""The twist :math:`\epsilon` of the Monster flip, :math:`u = \sin^2\epsilon` and its
+    region, ``"u < |beta|"`` or ``"u > |beta|"`` (approximations of :math:`\epsilon` come from
+    plug-ins, :mod:`riemann_tre.effects.annotations`)."""
+
+    params: Parameters
     epsilon: Result
     u: Result
     region: str  # "u < |beta|" or "u > |beta|"
-    approx: mpmath.mpf  # the paper's approximation for this region
 
 
 def _start(p: Parameters) -> Any:
@@ -114,7 +105,7 @@ def _monster_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
             if not (math.isfinite(Fb) and abs(Fb - yf) > 1e-6):
                 return None
             below = Fb < yf
-            # the paper's approximation eps ~ pi sqrt(ac) (Sup. Eq. epsi1) as the start
+            # the small-ac asymptote eps ~ pi sqrt(ac) of this region as the start
             v0 = min(math.pi * math.sqrt(G.a * G.c), 0.9 * math.sqrt(abs(G.beta)))
     except (FastPathDeferred, ValueError, ZeroDivisionError, OverflowError):
         return None
@@ -130,7 +121,7 @@ def _monster_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
 
 
 def monster_flip(p: Parameters, *, dps: int | None = None) -> MonsterSolution:
-    r"""Solve :math:`\tilde F(\sin^2\epsilon) = 2\pi` (Eq. 8) and give the paper's approximation.
+    r"""Solve :math:`\tilde F(\sin^2\epsilon) = 2\pi` (Eq. 8).
 
     Raises
     ------
@@ -144,10 +135,4 @@ def monster_flip(p: Parameters, *, dps: int | None = None) -> MonsterSolution:
     dps = resolve_dps(dps)
     fast = _monster_fast(p, dps)
     root, region = fast if fast is not None else _monster_reference(p, dps)
-    eps = twist_angle(root, dps)
-    with working_dps(dps):
-        if region == "u < |beta|":
-            approx = mpmath.pi * mpmath.sqrt(p.a * p.c)
-        else:
-            approx = mpmath.sqrt(abs(p.beta)) / 2 * mpmath.exp(mpmath.pi * p.sqrt_ab)
-        return MonsterSolution(eps, root.u, region, approx)
+    return MonsterSolution(p, twist_angle(root, dps), root.u, region)

@@ -8,18 +8,15 @@ then unique. For ``c > 0`` it may lie above :math:`|\beta|` (the region of Theor
 pole governs :math:`F`) or below it (where :math:`F(v^2)` is holomorphic in ``v`` and the
 theorem says nothing).
 
-The bounds of the paper, *exactly as printed*, are reported next to the solution:
-
-* Theorem 1: :math:`\arcsin\sqrt{|c/b|} < \epsilon_S < \arcsin\exp(-\pi\sqrt{ab} - m/2)`,
-  under :math:`|c| < b\exp(-2\pi\sqrt{ab} - m)`, :math:`m = M(1/2)`;
-* Proposition 1: :math:`|c/b| < u_S < \exp(-2\pi\sqrt{ab} + M(u_0))`.
+What a text claims about :math:`\epsilon_S` (the bounds of Theorem 1 and Proposition 1 as
+printed) is not computed here: plug-ins supply it (:mod:`riemann_tre.effects.annotations`;
+``paper_checks.formulas`` evaluates the paper's).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Mapping
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import flint
@@ -56,13 +53,13 @@ def _two_pi() -> flint.arb:
 
 @dataclass(frozen=True)
 class TwistSolution:
-    """The symmetric TRE solution and the paper's bounds evaluated at it."""
+    r"""The symmetric TRE solution: :math:`\epsilon_S`, :math:`u_S = \sin^2\epsilon_S`, the
+    region of :math:`u_S` and the evidence of existence and uniqueness."""
 
     params: Parameters
     epsilon: Result
     u: Result
     region: str  # "above |beta|" (Theorem 1's region) or "below |beta|"
-    bounds: PaperBounds
     evidence: dict[str, Any] = field(default_factory=dict)
 
     def to_json(self, dps: int) -> dict[str, Any]:
@@ -74,15 +71,13 @@ class TwistSolution:
             "u": json_number(self.u.value, dps),
             "u_error": mpmath.nstr(self.u.error, 3),
             "region": self.region,
-            "bounds": {k: {kk: (json_number(vv, 12) if isinstance(vv, mpmath.mpf) else vv)
-                           for kk, vv in asdict(v).items()} for k, v in self.bounds.items()},
             "evidence": {k: (json_number(v, 12) if isinstance(v, mpmath.mpf) else v)
                          for k, v in self.evidence.items()},
             "dps": dps,
         }
 
 
-def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> TwistSolution:
+def twist_defect(p: Parameters, *, dps: int | None = None) -> TwistSolution:
     r"""The symmetric twist defect :math:`\epsilon_S` with :math:`\Delta\phi(\epsilon_S) = 2\pi`.
 
     Parameters
@@ -91,8 +86,6 @@ def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> T
     dps : int, optional
         Digits of :math:`\epsilon_S` (relative: the precision follows the size of the answer,
         so :math:`\epsilon_S \approx 10^{-137}` still gets ``dps`` significant digits).
-    u0 : number
-        The :math:`u_0` of Proposition 1 (default 1/2, as in Theorem 1).
 
     Raises
     ------
@@ -114,9 +107,7 @@ def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> T
     else:
         root, region = _twist_reference(p, dps)
     eps_r = twist_angle(root, dps)
-    with working_dps(dps):
-        bounds = paper_bounds(p, root.u.value, eps_r.value, u0)
-    return TwistSolution(p, eps_r, root.u, region, bounds,
+    return TwistSolution(p, eps_r, root.u, region,
                          {"F(max(0,beta)) > 2 pi": True, "monotone": "F' = -omega < 0 on the "
                           "interval, so the solution is unique", "iterations": root.iterations})
 
@@ -230,84 +221,6 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
     return None if root is None else (root, "below |beta|")
 
 
-@dataclass(frozen=True)
-class Bound:
-    """One inequality of the paper evaluated at a solution: ``value`` against ``bound``."""
-
-    statement: str
-    holds: bool
-    value: Any
-    bound: Any
-
-
-_BOUND_NAMES = ("theorem1_hypothesis", "theorem1_lower", "theorem1_upper",
-                "proposition1_hypothesis", "proposition1_lower", "proposition1_upper",
-                "proposition1_interval")
-
-
-@dataclass(frozen=True)
-class PaperBounds(Mapping[str, Bound]):
-    """The bounds of Theorem 1 and Proposition 1 at a solution, by name (also a read-only
-    mapping ``name -> Bound`` in the order of the paper)."""
-
-    theorem1_hypothesis: Bound
-    theorem1_lower: Bound
-    theorem1_upper: Bound
-    proposition1_hypothesis: Bound
-    proposition1_lower: Bound
-    proposition1_upper: Bound
-    proposition1_interval: Bound
-
-    def __getitem__(self, name: str) -> Bound:
-        if name not in _BOUND_NAMES:
-            raise KeyError(name)
-        bound: Bound = getattr(self, name)
-        return bound
-
-    def __iter__(self) -> Iterator[str]:
-        return iter(_BOUND_NAMES)
-
-    def __len__(self) -> int:
-        return len(_BOUND_NAMES)
-
-
-def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5") -> PaperBounds:
-    """Each bound of Theorem 1 and Proposition 1, as printed, evaluated at a solution.
-
-    The bounds are evaluated in Arb at the current mpmath precision (each transcendental
-    once, a few times faster than mpmath) and returned as mpmath numbers rounded from the
-    ball midpoints; the comparisons are made between those numbers, as before."""
-    u, eps = mpmath.mpmathify(u), mpmath.mpmathify(eps)
-    with working_prec(mpmath.mp.prec):
-        k = carlson_constants(p)
-        pi = flint.arb.pi()
-        sab = (k.a * k.b).sqrt()
-        absc = abs(k.c)
-        absc_b = absc / k.b
-        m_half = _M_arb("0.5")
-        Mu0 = m_half if isinstance(u0, str) and u0 == "0.5" else _M_arb(u0)
-        two_pi_sab = -2 * pi * sab
-        vals = [absc, absc_b,
-                ((-pi * sab - m_half / 2).exp()).asin(),  # theorem 1, upper
-                # theorem 1, lower: arcsin sqrt|c/b|, capped at pi/2 when |beta| >= 1
-                (absc_b.sqrt().asin() if absc_b < 1 else pi / 2),
-                k.b * (two_pi_sab - m_half).exp(),  # theorem 1, hypothesis
-                k.b * (two_pi_sab - Mu0).exp(),  # proposition 1, hypothesis
-                (two_pi_sab + Mu0).exp(),  # proposition 1, upper
-                to_arb(u0)]
-        absc, absc_b, th1_upper, th1_lower, th1_bound, prop_bound, prop_upper, u0_m = (
-            arb_to_mpf(v)[0] for v in vals)
-    return PaperBounds(
-        Bound("|c| < b exp(-2 pi sqrt(ab) - m)", absc < th1_bound, absc, th1_bound),
-        Bound("arcsin sqrt|c/b| < eps_S", th1_lower < eps, eps, th1_lower),
-        Bound("eps_S < arcsin exp(-pi sqrt(ab) - m/2)", eps < th1_upper, eps, th1_upper),
-        Bound("|c| < b exp(-2 pi sqrt(ab) - M(u0))", absc < prop_bound, absc, prop_bound),
-        Bound("|c/b| < u_S", absc_b < u, u, absc_b),
-        Bound("u_S < exp(-2 pi sqrt(ab) + M(u0))", u < prop_upper, u, prop_upper),
-        Bound("u_S in (|c/b|, u0)", absc_b < u < u0_m, u, u0_m),
-    )
-
-
 # ----------------------------------------------------------------------------------------
 # Vectorised double precision (plots and sweeps)
 # ----------------------------------------------------------------------------------------
@@ -368,5 +281,4 @@ def twist_defect_double(a: Any, b: Any, c: Any) -> np.ndarray:
     return out if out.ndim else out[()]
 
 
-__all__ = ["Bound", "M", "PaperBounds", "TwistSolution", "paper_bounds", "twist_defect",
-           "twist_defect_double"]
+__all__ = ["M", "TwistSolution", "twist_defect", "twist_defect_double"]
