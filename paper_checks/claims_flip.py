@@ -6,11 +6,12 @@ import mpmath
 
 from riemann_tre import Parameters
 from riemann_tre.claims import Verdict
-from riemann_tre.effects.dzhanibekov import flip_precession, log_constant, paper_approximation
+from riemann_tre.effects.dzhanibekov import flip_precession, log_constant
 
 from . import REGISTRY, printed
 from . import symbolic as sym
 from ._util import brief, s
+from .formulas import flip_approximation
 
 claim = REGISTRY.claim
 WING = (printed.FIG_DZH["a"], printed.FIG_DZH["b"])
@@ -122,7 +123,7 @@ def approximation(dps: int) -> Verdict:
         p = Parameters(*WING, c)
         d = flip_precession(p, dps=dps)
         with mpmath.workdps(dps + 10):
-            ap = paper_approximation(p, dps=dps).value
+            ap = flip_approximation(p, dps=dps).value
             rel = abs(ap - d.value) / d.value
             worst = max(worst, rel)
         rows.append(f"c={c}: exact {s(d.value, 8)}, approx {s(ap, 8)}, rel. err. {s(rel, 3)}")

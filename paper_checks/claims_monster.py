@@ -7,12 +7,13 @@ import mpmath
 from riemann_tre import Parameters
 from riemann_tre.claims import Verdict
 from riemann_tre.core.errors import NoSolutionError
-from riemann_tre.effects.monster import ab_bound_below, monster_flip
+from riemann_tre.effects.monster import monster_flip
 from riemann_tre.integrals.carlson import BETA, F
 
 from . import REGISTRY, printed
 from . import symbolic as sym
 from ._util import agree_digits, brief, s
+from .formulas import ab_bound_below, monster_approximation
 
 claim = REGISTRY.claim
 SKATE = ("8.82", "0.078")
@@ -140,11 +141,12 @@ def _approx_ladder(a: str, b: str, cs: tuple[str, ...]) -> tuple[list[str], mpma
     rows, worst, regions = [], mpmath.mpf(0), set()
     for c in cs:
         sol = monster_flip(Parameters(a, b, c), dps=20)
+        approx = monster_approximation(sol.params, sol.region, dps=20).value
         with mpmath.workdps(30):
-            rel = abs(sol.approx / sol.epsilon.value - 1)
+            rel = abs(approx / sol.epsilon.value - 1)
             worst = max(worst, rel)
         regions.add(sol.region)
-        rows.append(f"c={c}: eps = {s(sol.epsilon.value, 8)}, approx {s(sol.approx, 8)} "
+        rows.append(f"c={c}: eps = {s(sol.epsilon.value, 8)}, approx {s(approx, 8)} "
                     f"({s(rel, 3)})")
     return rows, worst, regions
 

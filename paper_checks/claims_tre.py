@@ -15,6 +15,7 @@ from riemann_tre.hfunction.h import h_prime
 from . import REGISTRY, printed
 from . import symbolic as sym
 from ._util import agree_digits, brief, s
+from .formulas import bounds_at
 from .grids import AB_LADDER, C_FACTORS, OUTSIDE_FACTORS, bodies, c_string, solve, threshold
 
 claim = REGISTRY.claim
@@ -35,7 +36,7 @@ def _grid(
 def _by_ab(key: str) -> tuple[list[str], dict[str, bool]]:
     per_ab: dict[str, bool] = defaultdict(lambda: True)
     for _b, ab, _a, _c, sol in _grid():
-        ok = sol is not None and sol.bounds[key].holds
+        ok = sol is not None and bounds_at(sol)[key].holds
         per_ab[ab] = per_ab[ab] and bool(ok)
     return list(AB_LADDER), per_ab
 
@@ -57,7 +58,7 @@ def existence(dps: int) -> Verdict:
     rows: dict[str, bool] = defaultdict(lambda: True)
     missing = []
     for b, ab, _a, c, sol in _grid():
-        ok = sol is not None and sol.bounds["proposition1_interval"].holds
+        ok = sol is not None and bounds_at(sol)["proposition1_interval"].holds
         rows[ab] = rows[ab] and ok
         if not ok:
             missing.append(f"(b={b}, ab={ab}, c={c})")
@@ -393,7 +394,7 @@ def symmetry(dps: int) -> Verdict:
 @claim("thm1.general_u0", "Main text after Theorem 1",
        "The statement holds for any u0 in ]0, 1[ with m replaced by M(u0).")
 def general_u0(dps: int) -> Verdict:
-    from riemann_tre.effects.tre import paper_bounds
+    from paper_checks.formulas import paper_bounds
 
     rows, bad = [], []
     for u0 in ("0.1", "0.9"):

@@ -2,8 +2,10 @@ r"""The paper's figures: the recipes that call :mod:`riemann_tre.figures` with t
 parameters, the notes on what the captions get wrong, and :data:`FIGURES`.
 
 The library draws for any parameters; what is the paper's -- which body, which ``c``, the
-caption's misprint of ``b`` in Fig. 10, Theorem 1's upper bound *as printed* drawn over Fig. 8
--- is here. ``riemann-tre figures`` writes one file per key of :data:`FIGURES`.
+caption's misprint of ``b`` in Fig. 10, Theorem 1's upper bound *as printed* drawn over Fig. 8,
+the approximations drawn in the Dzhanibekov figure and Figs. 9, 10 (:data:`FLIP_APPROXIMATION`,
+:data:`MONSTER_APPROXIMATION`, from :mod:`paper_checks.formulas`) -- is here.
+``riemann-tre figures`` writes one file per key of :data:`FIGURES`.
 
 Recipes
 -------
@@ -32,8 +34,13 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+from paper_checks.formulas import (
+    MONSTER_FORMULAS,
+    flip_approximation,
+    monster_approximation,
+    paper_bounds,
+)
 from paper_checks.printed import FIG2, FIG8, FIG9, FIG10, FIG_DZH
-from riemann_tre.core.precision import working_dps
 from riemann_tre.figures import (
     ReferenceCurve,
     TwistCurve,
@@ -50,10 +57,12 @@ from riemann_tre.figures import (
     twist_map_figure,
 )
 from riemann_tre.figures.animation import body_figure, euler_angles_figure, flip_sequence_figure
+from riemann_tre.figures.samplers import Approximation
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.mechanics.body import Body
 
 __all__ = ["BODIES", "FIG3_IMPOSSIBLE", "FIG3_POSSIBLE", "FIG7", "FIG10_B_VALUES", "FIGURES",
+           "FLIP_APPROXIMATION", "MONSTER_APPROXIMATION",
            "fig1", "fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig9", "fig10",
            "fig_bodies", "fig_dzhanibekov", "fig_flip_sequence", "printed_bounds"]
 
@@ -74,6 +83,17 @@ FIG7 = {"a": RACKET[0], "b": RACKET[1]}
 #: approximation agrees to about 1% for |c| <~ 1e-4 -- the caption's 0.0078 is probably a
 #: misprint of 0.078.
 FIG10_B_VALUES = ((FIG10["b"], " (caption)"), ("0.078", " (Table 1)"))
+
+
+#: The Dzhanibekov figure's approximation (Sup. Eq. phiapp,
+#: :func:`paper_checks.formulas.flip_approximation`).
+FLIP_APPROXIMATION = Approximation(lambda p, sol, dps: flip_approximation(p, dps=dps),
+                                   r"paper: $[\ln(4b/c) + 2\ln 2]\,/\sqrt{ab}$")
+#: The approximation of Figs. 9 and 10 in the region of each solution (Sup. Eqs. epsi1, epsi2,
+#: :func:`paper_checks.formulas.monster_approximation`).
+MONSTER_APPROXIMATION = Approximation(
+    lambda p, sol, dps: monster_approximation(p, sol.region, dps=dps), "approximation",
+    {region: tex for region, (_, tex) in MONSTER_FORMULAS.items()})
 
 
 def _table1_body(key: str, a: str, b: str) -> Body:
@@ -144,16 +164,13 @@ def printed_bounds(curve: TwistCurve, *, dps: int = 15) -> tuple[ReferenceCurve,
       :math:`\epsilon_S < \arcsin\min(1, e^{-\pi\sqrt{ab} + m/2})` (the sign of :math:`m/2`
       reversed); it holds.
 
-    Both from :func:`riemann_tre.effects.tre.paper_bounds` at ``dps`` digits.
+    Both from :func:`paper_checks.formulas.paper_bounds` at ``dps`` digits.
     """
-    from riemann_tre.effects.tre import paper_bounds
-
     th1 = np.full(curve.a.shape, np.nan)
     prop = np.full(curve.a.shape, np.nan)
     for i in np.flatnonzero(curve.solved):
         p = Parameters(repr(float(curve.a[i])), curve.b, curve.c)
-        with working_dps(dps):
-            bounds = paper_bounds(p, 0, 0)
+        bounds = paper_bounds(p, 0, 0, dps=dps)
         th1[i] = float(bounds.theorem1_upper.bound)
         prop[i] = float(np.arcsin(np.sqrt(min(1.0, float(bounds.proposition1_upper.bound)))))
     return (ReferenceCurve(curve.a, th1, r"Theorem 1 as printed: $\arcsin e^{-\pi\sqrt{ab}"
@@ -203,7 +220,7 @@ def fig_dzhanibekov(*, n: int = 40, dps: int = 15,
     asymptote :math:`[L - \ln c]/\sqrt{ab}` converges to it.
     """
     return flip_curve_figure(flip_curve(FIG_DZH["a"], FIG_DZH["b"], n=n, dps=dps,
-                                        c_range=c_range))
+                                        c_range=c_range, approximation=FLIP_APPROXIMATION))
 
 
 def fig9(*, n: int = 40, dps: int = 15, c_min: float = 1e-8,
@@ -215,7 +232,8 @@ def fig9(*, n: int = 40, dps: int = 15, c_min: float = 1e-8,
     cs = np.logspace(np.log10(c_min), np.log10(c_max_over_b * float(b)), n)
     title = (rf"$\epsilon < \epsilon_0$: $a = {a}$, $b = {b}$, "
              rf"$ab = {float(a) * float(b):.3g} < 0.079$")
-    return monster_figure([[monster_curve(a, b, cs, dps=dps)]], [title])
+    return monster_figure([[monster_curve(a, b, cs, dps=dps,
+                                          approximation=MONSTER_APPROXIMATION)]], [title])
 
 
 def fig10(*, n: int = 30, dps: int = 15, c_min: float = 1e-10, c_max_over_b: float = 0.5,
@@ -228,7 +246,8 @@ def fig10(*, n: int = 30, dps: int = 15, c_min: float = 1e-10, c_max_over_b: flo
     panels, titles = [], []
     for b, tag in b_values:
         cs = np.logspace(np.log10(c_min), np.log10(c_max_over_b * float(b)), n)
-        panels.append([monster_curve(a, b, cs, dps=dps), monster_curve(a, b, -cs, dps=dps)])
+        panels.append([monster_curve(a, b, cs, dps=dps, approximation=MONSTER_APPROXIMATION),
+                       monster_curve(a, b, -cs, dps=dps, approximation=MONSTER_APPROXIMATION)])
         titles.append(rf"$a = {a}$, $b = {b}${tag}, $ab = {float(a) * float(b):.3g}$")
     return monster_figure(panels, titles)
 

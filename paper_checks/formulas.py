@@ -35,14 +35,13 @@ from riemann_tre.core.precision import resolve_dps, working_dps, working_prec
 from riemann_tre.core.result import Result
 from riemann_tre.effects.annotations import Check
 from riemann_tre.geometry.params import Parameters, to_mpf
-from riemann_tre.hfunction.bounds import M
 from riemann_tre.hfunction.h import exact
 from riemann_tre.integrals.carlson import carlson_constants, params_arb
 from riemann_tre.integrals.kernel import M_arb
 
 __all__ = ["BOUND_NAMES", "FLIP_FORMULA", "MONSTER_FORMULAS", "Bound", "PaperBounds",
-           "ab_bound_below", "flip_approximation", "monster_approximation", "paper_bounds",
-           "paper_kernel_bound", "theorem_c"]
+           "ab_bound_below", "bounds_at", "flip_approximation", "monster_approximation",
+           "paper_bounds", "paper_kernel_bound", "theorem_c"]
 
 
 def theorem_c(b: Any, u0: Any = Fraction(1, 2), factor: Any = Fraction(1, 10),
@@ -60,6 +59,8 @@ def theorem_c(b: Any, u0: Any = Fraction(1, 2), factor: Any = Fraction(1, 10),
     >>> float(c)
     -5.327100765448386e-07
     """
+    from riemann_tre.hfunction.bounds import M  # (numpy: kept off the CLI plug-ins' path)
+
     if sign not in (-1, 1):
         raise ParameterError("sign must be -1 or 1")
     Mu0 = M(u0, dps=40).value
@@ -191,6 +192,17 @@ def paper_bounds(p: Parameters, u: Any, eps: Any, u0: Any = "0.5", *,
         Bound("u_S < exp(-2 pi sqrt(ab) + M(u0))", u < prop_upper, u, prop_upper),
         Bound("u_S in (|c/b|, u0)", absc_b < u < u0_m, u, u0_m),
     )
+
+
+def bounds_at(sol: Any, u0: Any = "0.5") -> PaperBounds:
+    r""":func:`paper_bounds` at a :class:`~riemann_tre.effects.tre.TwistSolution`, at the digits
+    of its :math:`\epsilon_S`.
+
+    >>> from riemann_tre.effects.tre import twist_defect
+    >>> bounds_at(twist_defect(Parameters("20", "0.5", "-1e-12"), dps=20)).theorem1_lower.holds
+    True
+    """
+    return paper_bounds(sol.params, sol.u.value, sol.epsilon.value, u0, dps=sol.epsilon.dps)
 
 
 # --- the approximations of Sup. Secs. IV-VI ---------------------------------------------------

@@ -349,7 +349,8 @@ def test_html_reprs_show_the_numbers():
     twist = Surface(*RACKET, "-1e-12").twist(dps=15)
     tw = twist._repr_html_()
     assert "theorem1_upper" in tw and "above |beta|" in tw
-    for name, b in twist.bounds.items():  # each Bound of PaperBounds, with its verdict
+    assert list(twist.bounds)[:2] == ["theorem1_hypothesis", "theorem1_lower"]
+    for name, b in twist.bounds.items():  # each bound of the paper's plug-in, with its verdict
         assert f"{name}</th><td><code>holds = {b.holds}: {escape(b.statement)}" in tw
     assert "Res at inf+" in OSC.residues(dps=15)._repr_html_()
     assert "turns" in ROT.flip(dps=15)._repr_html_()

@@ -267,19 +267,51 @@ def test_hbound_computes_at_the_dps_asked(capsys):
     assert json.loads(capsys.readouterr().out)["dps"] == 40  # was clamped to 30
 
 
-def test_twist_bounds_come_from_the_paper_plugin(capsys, monkeypatch):
+def _without_annotations(monkeypatch):
+    """The library alone: no plug-in of the group ``riemann_tre.annotations`` is found."""
     import importlib.metadata as md
 
-    import riemann_tre.cli.commands as cmds
+    import riemann_tre.effects.annotations as ann
 
     real = md.entry_points
-    monkeypatch.setattr(cmds, "entry_points",
-                        lambda group: [] if group == cmds.TWIST_BOUNDS_GROUP else real(group))
-    assert main(["twist", "--a", "20", "--b", "0.5", "--c", "-1e-12", "--json"]) == 0
+    monkeypatch.setattr(md, "entry_points",
+                        lambda **kw: [] if kw.get("group") == ann.GROUP else real(**kw))
+    return real
+
+
+def test_twist_bounds_come_from_the_paper_plugin(capsys, monkeypatch):
+    from riemann_tre.effects.annotations import GROUP
+
+    argv = ["twist", "--a", "20", "--b", "0.5", "--c", "-1e-12", "--json"]
+    assert main(argv) == 0
+    with_plugin = json.loads(capsys.readouterr().out)
+    real = _without_annotations(monkeypatch)
+    assert main(argv) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["bounds"] == {}  # without the plug-in the library prints no printed bound
-    (ep,) = [e for e in real(group=cmds.TWIST_BOUNDS_GROUP)]
-    assert ep.value == "paper_checks.cli:twist_bounds"
+    assert with_plugin["bounds"] != {}
+    assert {k: v for k, v in with_plugin.items() if k != "bounds"} == \
+        {k: v for k, v in d.items() if k != "bounds"}  # the rest is the same
+    eps = {e.name: e.value for e in real(group=GROUP)}
+    assert eps["twist"] == "paper_checks.cli:twist_annotation"
+
+
+@pytest.mark.parametrize("cmd,c", [("flip", "1e-8"), ("monster", "1e-6"), ("monster", "-1e-6")])
+def test_approximations_come_from_the_paper_plugin(capsys, monkeypatch, cmd, c):
+    argv = [cmd, "--a", "8.82", "--b", "0.078", "--c", c, "--json"]
+    assert main(argv) == 0
+    with_plugin = json.loads(capsys.readouterr().out)
+    assert "approx" in with_plugin and "approx_formula" in with_plugin
+    assert with_plugin["units"]["approx"] == "rad"
+    _without_annotations(monkeypatch)
+    assert main(argv) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert "approx" not in d and "approx_formula" not in d and "approx" not in d["units"]
+    hidden = {"approx", "approx_formula"}
+    assert {k: v for k, v in with_plugin.items() if k not in hidden | {"units"}} == \
+        {k: v for k, v in d.items() if k != "units"}
+    assert main(argv[:-1]) == 0
+    assert "approx" not in capsys.readouterr().out
 
 
 # --- the registry and its plug-ins -------------------------------------------------------------

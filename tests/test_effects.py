@@ -12,7 +12,7 @@ import pytest
 from helpers import agree
 
 from riemann_tre import DomainError, NoSolutionError, Parameters
-from riemann_tre.effects.dzhanibekov import flip_precession, h0, log_constant, paper_approximation
+from riemann_tre.effects.dzhanibekov import flip_precession, h0, log_constant
 from riemann_tre.effects.monster import monster_flip
 from riemann_tre.effects.tre import M, twist_defect
 from riemann_tre.mechanics.euler import integrate_body
@@ -89,7 +89,6 @@ def test_flip_log_constant_is_the_limit():
 def test_flip_needs_rotation():
     with pytest.raises(DomainError, match="c > 0"):
         flip_precession(Parameters("2.92", "0.097", "-1e-3"))
-    assert paper_approximation(Parameters("2.92", "0.097", "1e-8")).value > 0
 
 
 def _eq8_bisection(a: str, b: str, c: str) -> mpmath.mpf:
@@ -146,7 +145,10 @@ def test_solutions_when_beta_is_below_minus_one(a, b, c):
     assert s.region == "below |beta|"
     with mpmath.workdps(30):
         assert abs(delta_phi_eq2(p, s.epsilon.value, dps=20).value - 2 * mpmath.pi) < 1e-18
-    assert s.bounds["theorem1_lower"].holds is False  # eps0 does not exist for |beta| > 1
+    from paper_checks.formulas import paper_bounds
+
+    bd = paper_bounds(p, s.u.value, s.epsilon.value, dps=20)
+    assert bd["theorem1_lower"].holds is False  # eps0 does not exist for |beta| > 1
 
 
 def test_monster_when_beta_is_below_minus_one():

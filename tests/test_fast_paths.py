@@ -6,7 +6,7 @@
   digits, same error, a bracket that holds the root; and that it is the fast path that ran;
 * ``tre.twist_defect`` and ``monster.monster_flip`` against their reference paths, with and
   without scipy for the double-precision start, down to answers far below the double range;
-* ``paper_bounds`` (now in Arb) against the printed formulas in mpmath;
+* ``paper_checks.formulas.paper_bounds`` (in Arb) against the printed formulas in mpmath;
 * the vectorised double-precision ``delta_phi_double`` and ``twist_defect_double`` against
   the arbitrary-precision functions (about 1e-12 relative);
 * the command line imports no numpy, scipy, sympy or matplotlib for ``F`` and ``twist``.
@@ -315,15 +315,18 @@ def _paper_bounds_mpmath(p: Parameters, u: object, eps: object, u0: object) -> d
 @pytest.mark.parametrize("dps", [15, 80])
 def test_paper_bounds_in_arb_match_the_printed_formulas(u0, dps):
     p = Parameters("20", "0.5", "-1e-12")
-    s = twist_defect(p, dps=dps, u0=u0)
+    from paper_checks.formulas import paper_bounds
+
+    s = twist_defect(p, dps=dps)
+    bounds = paper_bounds(p, s.u.value, s.epsilon.value, u0, dps=dps)
     with working_dps(dps):
         ref = _paper_bounds_mpmath(p, s.u.value, s.epsilon.value, u0)
         for key, bound in ref.items():
-            assert agree(s.bounds[key].bound, bound, dps + 5), key
-        hyp = s.bounds.theorem1_hypothesis
+            assert agree(bounds[key].bound, bound, dps + 5), key
+        hyp = bounds.theorem1_hypothesis
         assert hyp.holds == (abs(p.c) < hyp.bound)
-        assert s.bounds["proposition1_lower"].holds == (abs(p.c) / p.b < s.u.value)
-    assert list(s.bounds) == list(ref)  # the mapping keeps the paper's order
+        assert bounds["proposition1_lower"].holds == (abs(p.c) / p.b < s.u.value)
+    assert list(bounds) == list(ref)  # the mapping keeps the paper's order
 
 
 def test_M_at_each_precision_bounds_its_error():

@@ -142,7 +142,7 @@ def test_dzhanibekov_structure():
 
 
 def test_flip_curve_offset():
-    cur = fg.flip_curve("2.92", "0.097", [1e-14, 1e-12])
+    cur = fg.flip_curve("2.92", "0.097", [1e-14, 1e-12], approximation=pf.FLIP_APPROXIMATION)
     assert cur.offset == pytest.approx(
         (np.log(4 * 0.097) + 2 * np.log(2) - cur.L) / np.sqrt(2.92 * 0.097), rel=1e-9)
     assert np.allclose(cur.dphi, cur.asymptote, rtol=1e-9)
@@ -156,7 +156,8 @@ def test_fig9_region_below():
     eps, approx, eps0 = _one(ax, "eps:c>0"), _one(ax, "approx:c>0"), _one(ax, "eps0")
     assert _hex(eps) == "#000000" and _hex(approx) == RED and _hex(eps0) == BLUE
     assert np.all(np.asarray(eps.get_ydata()) < np.asarray(eps0.get_ydata()))  # eps < eps0
-    cur = fg.monster_curve("12.65", "0.0012", [1e-8, 1e-6])
+    cur = fg.monster_curve("12.65", "0.0012", [1e-8, 1e-6],
+                           approximation=pf.MONSTER_APPROXIMATION)
     assert set(cur.region) == {"u < |beta|"}
     assert np.allclose(cur.approx, np.pi * np.sqrt(12.65 * cur.c), rtol=1e-12)
     assert np.all(np.abs(cur.approx / cur.eps - 1) < 0.05)
@@ -186,7 +187,7 @@ def test_fig10_regions():
     cneg = fg.monster_curve("8.82", "0.0078", [-1e-8, -1e-6])
     assert set(cpos.region) == {"u < |beta|"} and np.all(cpos.eps < cpos.eps0)
     assert set(cneg.region) == {"u > |beta|"} and np.all(cneg.eps > cneg.eps0)
-    sk = fg.monster_curve("8.82", "0.078", [1e-8])
+    sk = fg.monster_curve("8.82", "0.078", [1e-8], approximation=pf.MONSTER_APPROXIMATION)
     assert set(sk.region) == {"u > |beta|"}
     assert abs(float(sk.approx[0] / sk.eps[0]) - 1) < 0.01
 

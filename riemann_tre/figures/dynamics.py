@@ -389,11 +389,12 @@ def _turns_to_rad(t: Any) -> Any:
 def plot_flip_curve(curve: FlipCurve, ax: Axes | None = None,
                     residual_ax: Axes | None = None) -> Axes:
     r"""The Dzhanibekov figure: :math:`\Delta\phi` against ``c`` (log axis), exact (black), the
-    paper's approximation (red) and the exact asymptote (dashed); a right axis counts the turns
-    :math:`\Delta\phi/2\pi` before the flip. With ``residual_ax``, the two errors
-    :math:`\text{approximation} - \Delta\phi` and :math:`\text{asymptote} - \Delta\phi` are drawn
-    there: the first tends to the constant :attr:`~riemann_tre.figures.samplers.FlipCurve.offset`,
-    the second to 0.
+    approximation of the curve if it has one (red, labelled
+    :attr:`~riemann_tre.figures.samplers.FlipCurve.approx_label`) and the exact asymptote
+    (dashed); a right axis counts the turns :math:`\Delta\phi/2\pi` before the flip. With
+    ``residual_ax``, the errors :math:`\text{approximation} - \Delta\phi` and
+    :math:`\text{asymptote} - \Delta\phi` are drawn there: the first tends to the constant
+    :attr:`~riemann_tre.figures.samplers.FlipCurve.offset`, the second to 0.
 
     gids: ``"dphi"``, ``"approximation"``, ``"asymptote"``, ``"error:approximation"``,
     ``"error:asymptote"``.
@@ -403,9 +404,10 @@ def plot_flip_curve(curve: FlipCurve, ax: Axes | None = None,
         (l1,) = ax.plot(curve.c, curve.dphi, color="k", lw=1.4, zorder=5,
                         label=r"$\Delta\phi = \int_0^1\omega$ (exact)")
         l1.set_gid("dphi")
-        (l2,) = ax.plot(curve.c, curve.approx, color=RED, lw=1.2, zorder=4, ls=(0, (1.5, 1)),
-                        label=r"paper: $[\ln(4b/c) + 2\ln 2]\,/\sqrt{ab}$")
-        l2.set_gid("approximation")
+        if curve.approx is not None:
+            (l2,) = ax.plot(curve.c, curve.approx, color=RED, lw=1.2, zorder=4,
+                            ls=(0, (1.5, 1)), label=curve.approx_label or "approximation")
+            l2.set_gid("approximation")
         (l3,) = ax.plot(curve.c, curve.asymptote, color=BLUE, lw=1.2, ls=(0, (5, 3)),
                         zorder=6, label=rf"exact asymptote $[L - \ln c]\,/\sqrt{{ab}}$, "
                         rf"$L = {curve.L:.4f}$")
@@ -422,17 +424,19 @@ def plot_flip_curve(curve: FlipCurve, ax: Axes | None = None,
             ax.set_xlabel(r"$c = 2I_yH/J^2 - 1$")
         else:
             r = residual_ax
-            (e1,) = r.plot(curve.c, curve.approx - curve.dphi, color=RED, lw=1.2,
-                           ls=(0, (1.5, 1)), label="paper approximation")
-            e1.set_gid("error:approximation")
+            if curve.approx is not None:
+                (e1,) = r.plot(curve.c, curve.approx - curve.dphi, color=RED, lw=1.2,
+                               ls=(0, (1.5, 1)), label="approximation")
+                e1.set_gid("error:approximation")
             (e2,) = r.plot(curve.c, curve.asymptote - curve.dphi, color=BLUE, lw=1.2,
                            ls=(0, (5, 3)), label="exact asymptote")
             e2.set_gid("error:asymptote")
             r.axhline(0, color="0.6", lw=0.7, zorder=0)
-            r.axhline(curve.offset, color=RED, lw=0.7, ls=":", zorder=0)
-            r.annotate(rf"$[\ln 4b + 2\ln 2 - L]/\sqrt{{ab}} = {curve.offset:.3f}$",
-                       (float(curve.c.min()), curve.offset), xytext=(6, -5),
-                       textcoords="offset points", fontsize=7, color="k", va="top")
+            if curve.approx is not None:
+                r.axhline(curve.offset, color=RED, lw=0.7, ls=":", zorder=0)
+                r.annotate(rf"approximation $-$ asymptote $\to {curve.offset:.3f}$",
+                           (float(curve.c.min()), curve.offset), xytext=(6, -5),
+                           textcoords="offset points", fontsize=7, color="k", va="top")
             r.set_xscale("log")
             r.set_xlim(ax.get_xlim())
             r.set_xlabel(r"$c = 2I_yH/J^2 - 1$")
@@ -465,8 +469,8 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
                         title: str | None = None, ratio_ax: Axes | None = None) -> Axes:
     r"""Figs. 9 and 10: :math:`\epsilon` against :math:`|c|` (log-log) for one or two
     :class:`~riemann_tre.figures.samplers.MonsterCurve` (``c > 0`` solid, ``c < 0`` dashed), the
-    paper's approximation (red,
-    Sup. Eq. epsi1 or epsi2 according to the region of each point) and
+    approximation of each curve that has one (red, labelled by the regions of its points,
+    :attr:`~riemann_tre.figures.samplers.MonsterCurve.approx_labels`) and
     :math:`\epsilon_0 = \arcsin\sqrt{|c|/b}` (blue), as in the captions.
 
     Where no solution exists (:math:`\tilde F(1) \le 2\pi`) a grey band is drawn. With
@@ -478,8 +482,6 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
     """
     with paper_style():
         ax = new_axes(ax, (COLUMN, 2.6))
-        formula = {"u < |beta|": r"$\pi\sqrt{ac}$",
-                   "u > |beta|": r"$\sqrt{|\beta|}\,e^{\pi\sqrt{ab}}/2$"}
         for cur in curves:
             key = "c>0" if cur.sign > 0 else "c<0"
             sign_tex = "c > 0" if cur.sign > 0 else "c < 0"
@@ -490,7 +492,9 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
             (le,) = ax.plot(x, cur.eps, color="k", lw=1.4, ls=ls, zorder=5,
                             label=rf"$\epsilon$, ${sign_tex}$" + (f": ${where}$" if where else ""))
             le.set_gid(f"eps:{key}")
-            lab = " / ".join(formula[r] for r in regs if r in formula)
+            if cur.approx is None:
+                continue
+            lab = " / ".join(cur.approx_labels[r] for r in regs if r in cur.approx_labels)
             (la,) = ax.plot(x, cur.approx, color=RED, lw=1.1, ls=ls, zorder=4,
                             label=f"approximation {lab}, ${sign_tex}$")
             la.set_gid(f"approx:{key}")
@@ -533,7 +537,8 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
             r.set_xlim(ax.get_xlim())
             r.set_xlabel(r"$|c|$")
             r.set_ylabel(r"approx. / $\epsilon$")
-            r.legend(loc="best", fontsize=7, framealpha=0.92)
+            if r.get_legend_handles_labels()[0]:
+                r.legend(loc="best", fontsize=7, framealpha=0.92)
             ax.set_xlabel("")
     return ax
 

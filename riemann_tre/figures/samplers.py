@@ -12,14 +12,15 @@ dataclass that the renderers of :mod:`riemann_tre.figures.dynamics` only draw:
   (Eq. 8, Figs. 9 and 10).
 
 The parameters are arguments (decimal strings, kept exact by
-:class:`~riemann_tre.geometry.params.Parameters`); the paper's
-choices of them live in ``paper_checks.figures``.
+:class:`~riemann_tre.geometry.params.Parameters`), and so is an :class:`Approximation` to
+draw next to the exact curve: the library knows no approximation of its own. The paper's
+choices of both live in ``paper_checks.figures``.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -28,8 +29,45 @@ from riemann_tre.core.errors import DomainError, ParameterError
 from riemann_tre.core.precision import working_dps
 from riemann_tre.geometry.params import Parameters
 
-__all__ = ["FlipCurve", "MonsterCurve", "TwistCurve", "flip_curve", "monster_curve",
-           "twist_curve"]
+__all__ = ["Approximation", "FlipCurve", "MonsterCurve", "TwistCurve", "flip_curve",
+           "monster_curve", "twist_curve"]
+
+
+@dataclass(frozen=True)
+class Approximation:
+    r"""An approximation to sample next to an exact curve, given by the caller.
+
+    Attributes
+    ----------
+    value : callable
+        ``value(p, solution, dps)`` -> a number or a :class:`~riemann_tre.core.result.Result`:
+        the approximation at the :class:`~riemann_tre.geometry.params.Parameters` ``p`` of a
+        sample, given the library's ``solution`` there (the ``Result`` of
+        :func:`~riemann_tre.effects.dzhanibekov.flip_precession`, a
+        :class:`~riemann_tre.effects.monster.MonsterSolution`).
+    label : str
+        Its legend (TeX allowed).
+    labels : Mapping[str, str]
+        For the Monster flip, the legend by region of the solution (``"u < |beta|"``,
+        ``"u > |beta|"``); regions missing here use ``label``.
+
+    Examples
+    --------
+    >>> import math
+    >>> lin = Approximation(lambda p, sol, dps: math.log(1 / float(p.c)), r"$-\ln c$")
+    >>> cur = flip_curve("2.92", "0.097", [1e-12, 1e-8], approximation=lin)
+    >>> [round(x, 3) for x in cur.approx], cur.approx_label
+    ([18.421, 27.631], '$-\\ln c$')
+    """
+
+    value: Callable[[Parameters, Any, int], Any]
+    label: str = "approximation"
+    labels: Mapping[str, str] = field(default_factory=dict)
+
+    def at(self, p: Parameters, solution: Any, dps: int) -> float:
+        """The value at one sample, as a float."""
+        v = self.value(p, solution, dps)
+        return float(getattr(v, "value", v))
 
 
 def _dec(x: Any) -> str:
@@ -185,7 +223,7 @@ def twist_curve(
 @dataclass(frozen=True)
 class FlipCurve:
     r"""Samples of the Dzhanibekov precession :math:`\Delta\phi(c) = F(0)` (Eq. 7) with the
-    paper's approximation and the exact asymptote.
+    exact asymptote and, when one was given, an approximation.
 
     Attributes
     ----------
@@ -194,39 +232,47 @@ class FlipCurve:
         Increasing positive values of ``c``.
     dphi : ndarray
         :func:`riemann_tre.effects.dzhanibekov.flip_precession`.
-    approx : ndarray
-        :func:`riemann_tre.effects.dzhanibekov.paper_approximation`,
-        :math:`\frac{1}{\sqrt{ab}}[\ln(4b/c) + 2\ln 2]`.
     asymptote : ndarray
         :math:`\frac{1}{\sqrt{ab}}[L_{a,b} - \ln c]` with
         :math:`L_{a,b}` = :func:`riemann_tre.effects.dzhanibekov.log_constant`.
     L : float
     sqrt_ab : float
+    approx : ndarray or None
+        The :class:`Approximation` given to :func:`flip_curve` at each ``c`` (``None``
+        without one).
+    approx_label : str or None
+        Its legend.
     """
 
     a: str
     b: str
     c: np.ndarray
     dphi: np.ndarray
-    approx: np.ndarray
     asymptote: np.ndarray
     L: float
     sqrt_ab: float
+    approx: np.ndarray | None = None
+    approx_label: str | None = None
 
     @property
     def offset(self) -> float:
-        r"""The constant error of the approximation as :math:`c \to 0`:
-        :math:`[\ln 4b + 2\ln 2 - L_{a,b}]/\sqrt{ab}` (approximation minus asymptote)."""
+        r"""The constant error of the approximation against the exact asymptote as
+        :math:`c \to 0` (the median of approximation minus asymptote; NaN without an
+        approximation)."""
+        if self.approx is None:
+            return float("nan")
         return float(np.median(self.approx - self.asymptote))
 
 
 def flip_curve(a: str, b: str,
                c_values: Sequence[float] | np.ndarray | None = None,
                *, n: int = 40, dps: int = 15,
-               c_range: tuple[float, float] = (1e-12, 1e-1)) -> FlipCurve:
+               c_range: tuple[float, float] = (1e-12, 1e-1),
+               approximation: Approximation | None = None) -> FlipCurve:
     r"""Sample the Dzhanibekov precession :math:`\Delta\phi(c)` of the body ``(a, b)`` at
-    ``c_values`` (default: ``n`` log-spaced values over ``c_range``), with the paper's
-    approximation and the exact asymptote.
+    ``c_values`` (default: ``n`` log-spaced values over ``c_range``), with the exact
+    asymptote and the ``approximation``, if given (its ``value`` receives the ``Result`` of
+    :func:`~riemann_tre.effects.dzhanibekov.flip_precession`).
 
     Examples
     --------
@@ -236,7 +282,7 @@ def flip_curve(a: str, b: str,
     """
     import mpmath
 
-    from riemann_tre.effects.dzhanibekov import flip_precession, log_constant, paper_approximation
+    from riemann_tre.effects.dzhanibekov import flip_precession, log_constant
 
     if c_values is None:
         if not (isinstance(n, int) and n >= 2):
@@ -249,13 +295,18 @@ def flip_curve(a: str, b: str,
     dphi, approx = [], []
     for cv in cs:
         p = Parameters(a, b, _dec(cv))
-        dphi.append(float(flip_precession(p, dps=dps).value))
-        approx.append(float(paper_approximation(p, dps=dps)))
+        r = flip_precession(p, dps=dps)
+        dphi.append(float(r.value))
+        if approximation is not None:
+            approx.append(approximation.at(p, r, dps))
     L = float(log_constant(a, b, dps=dps).value)
     with working_dps(dps):
         sab = float(mpmath.sqrt(mpmath.mpf(a) * mpmath.mpf(b)))
     asym = (L - np.log(cs)) / sab
-    return FlipCurve(a, b, cs, np.array(dphi), np.array(approx), asym, L, sab)
+    if approximation is None:
+        return FlipCurve(a, b, cs, np.array(dphi), asym, L, sab)
+    return FlipCurve(a, b, cs, np.array(dphi), asym, L, sab, np.array(approx),
+                     approximation.label)
 
 
 
@@ -263,8 +314,8 @@ def flip_curve(a: str, b: str,
 # --- the Monster flip against c ---------------------------------------------------------
 @dataclass(frozen=True)
 class MonsterCurve:
-    r"""Samples of the Monster-flip twist :math:`\epsilon(c)` (Eq. 8) with the paper's
-    approximation of its region and :math:`\epsilon_0 = \arcsin\sqrt{|c/b|}`.
+    r"""Samples of the Monster-flip twist :math:`\epsilon(c)` (Eq. 8) with
+    :math:`\epsilon_0 = \arcsin\sqrt{|c/b|}` and, when one was given, an approximation.
 
     Attributes
     ----------
@@ -273,26 +324,28 @@ class MonsterCurve:
         Signed values of ``c`` (one sign per curve), increasing in :math:`|c|`.
     eps : ndarray
         :func:`riemann_tre.effects.monster.monster_flip` (NaN where no solution exists).
-    approx : ndarray
-        ``MonsterSolution.approx``: :math:`\pi\sqrt{ac}` (region :math:`u < |\beta|`, Sup.
-        Eq. epsi1) or :math:`\frac{\sqrt{|\beta|}}{2}e^{\pi\sqrt{ab}}` (:math:`u > |\beta|`,
-        Sup. Eq. epsi2), whichever region the solution is in.
     eps0 : ndarray
     region : tuple of str
         ``"u < |beta|"``, ``"u > |beta|"`` or ``"none"``.
     c_limit : float or None
         The :math:`|c|` where :math:`F(x_i) = 2\pi` (beyond it no Monster flip exists), when
         bracketed by the samples.
+    approx : ndarray or None
+        The :class:`Approximation` given to :func:`monster_curve` at each solution (NaN where
+        there is none; ``None`` without an approximation).
+    approx_labels : Mapping[str, str]
+        Its legend by region (:attr:`Approximation.labels`, else :attr:`Approximation.label`).
     """
 
     a: str
     b: str
     c: np.ndarray
     eps: np.ndarray
-    approx: np.ndarray
     eps0: np.ndarray
     region: tuple[str, ...]
     c_limit: float | None = None
+    approx: np.ndarray | None = None
+    approx_labels: Mapping[str, str] = field(default_factory=dict)
 
     @property
     def sign(self) -> int:
@@ -300,9 +353,11 @@ class MonsterCurve:
 
 
 def monster_curve(a: str, b: str, c_values: Sequence[float] | np.ndarray, *,
-                  dps: int = 15) -> MonsterCurve:
+                  dps: int = 15, approximation: Approximation | None = None) -> MonsterCurve:
     r"""Sample :math:`\epsilon(c)` of the Monster flip for ``c`` of one sign,
-    :math:`|c| < b` (so that :math:`|\beta| < 1` and :math:`\epsilon_0` exists)."""
+    :math:`|c| < b` (so that :math:`|\beta| < 1` and :math:`\epsilon_0` exists), with the
+    ``approximation``, if given (its ``value`` receives the
+    :class:`~riemann_tre.effects.monster.MonsterSolution`)."""
     from riemann_tre.core.errors import NoSolutionError
     from riemann_tre.effects.monster import monster_flip
     from riemann_tre.integrals.carlson import F_double
@@ -316,15 +371,16 @@ def monster_curve(a: str, b: str, c_values: Sequence[float] | np.ndarray, *,
         raise DomainError(f"|c| must stay below b = {b} (|beta| < 1, where eps0 exists)")
     eps, approx, region = [], [], []
     for cv in cs:
+        p = Parameters(a, b, _dec(cv))
         try:
-            sol = monster_flip(Parameters(a, b, _dec(cv)), dps=dps)
+            sol = monster_flip(p, dps=dps)
         except NoSolutionError:
             eps.append(np.nan)
             approx.append(np.nan)
             region.append("none")
             continue
         eps.append(float(sol.epsilon.value))
-        approx.append(float(sol.approx))
+        approx.append(approximation.at(p, sol, dps) if approximation is not None else np.nan)
         region.append(sol.region)
     eps0 = np.arcsin(np.sqrt(np.abs(cs) / bf))
     af, sgn = float(a), float(np.sign(cs[0]))
@@ -333,4 +389,9 @@ def monster_curve(a: str, b: str, c_values: Sequence[float] | np.ndarray, *,
         return float(F_double(af, bf, sgn * x, 0.0 if sgn > 0 else x / bf)) - 2 * np.pi
 
     limit = _crossing(np.abs(cs), np.array(region) != "none", f_limit)
-    return MonsterCurve(a, b, cs, np.array(eps), np.array(approx), eps0, tuple(region), limit)
+    if approximation is None:
+        return MonsterCurve(a, b, cs, np.array(eps), eps0, tuple(region), limit)
+    labels = {r: approximation.labels.get(r, approximation.label) for r in sorted(set(region))
+              if r != "none"}
+    return MonsterCurve(a, b, cs, np.array(eps), eps0, tuple(region), limit, np.array(approx),
+                        labels)
