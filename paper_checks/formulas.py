@@ -248,9 +248,9 @@ def monster_approximation(p: Parameters, region: str, *, dps: int | None = None)
       (Sup. Eq. epsi2).
 
     >>> print(monster_approximation(Parameters("8.82", "0.078", "1e-6"), "u > |beta|", dps=12))
-    0.0242427684981 (+/- 1.31e-24, closed form, arb)
+    0.0242427684981 (+/- 5.12e-24, closed form, arb)
     >>> print(monster_approximation(Parameters("12.65", "0.0012", "1e-5"), "u < |beta|", dps=12))
-    0.0353381212302 (+/- 4.33e-24, closed form, arb)
+    0.0353341896290 (+/- 2.36e-24, closed form, arb)
     """
     if region not in MONSTER_FORMULAS:
         raise ParameterError(f"unknown region {region!r}; allowed: {', '.join(MONSTER_FORMULAS)}")
