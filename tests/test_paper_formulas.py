@@ -89,10 +89,10 @@ def test_api_results_read_the_plugins():
     from riemann_tre import Surface
 
     fl = Surface("2.92", "0.097", "1e-8").flip(dps=15)
-    assert fl.approx.value == pf.flip_approximation(fl.surface.params, dps=15).value
+    assert fl.approx == pf.flip_approximation(fl.surface.params, dps=15).value
     assert "approximation" in fl._repr_html_()
     mo = Surface("12.65", "0.0012", "1e-5").monster(dps=15)
-    assert mo.region == "u < |beta|" and mo.approx.value == pf.monster_approximation(
+    assert mo.region == "u < |beta|" and mo.approx == pf.monster_approximation(
         mo.params, "u < |beta|", dps=15).value
 
 

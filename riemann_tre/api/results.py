@@ -31,6 +31,11 @@ if TYPE_CHECKING:
     from riemann_tre.effects.annotations import Annotation, Check
 
 
+def _value(x: Any) -> Any:
+    """The number of a :class:`~riemann_tre.core.result.Result`, or ``x`` itself."""
+    return getattr(x, "value", x)
+
+
 def _annotation_rows(ann: Annotation) -> list[tuple[str, Any]]:
     """The rows of a table for what the plug-ins say: one per bound, one for the approximation."""
     rows: list[tuple[str, Any]] = []
@@ -38,7 +43,7 @@ def _annotation_rows(ann: Annotation) -> list[tuple[str, Any]]:
         rows.append((name, f"holds = {b.holds}: {b.statement} ({number(b.value, 6)} "
                            f"against {number(b.bound, 6)})"))
     if ann.approx is not None:
-        text = number(getattr(ann.approx, "value", ann.approx), 10)
+        text = number(_value(ann.approx), 10)
         rows.append(("approximation", f"{text} ({ann.approx_formula})" if ann.approx_formula
                      else text))
     return rows
@@ -128,8 +133,9 @@ class MonsterFlip(_Wrapped):
 
     @property
     def approx(self) -> Any:
-        r"""The plug-ins' approximation of :math:`\epsilon` (a Result), or ``None``."""
-        return self.annotation.approx
+        r"""The plug-ins' approximation of :math:`\epsilon` (its number: the value of their
+        Result), or ``None``; the whole Result is ``annotation.approx``."""
+        return _value(self.annotation.approx)
 
     def _repr_html_(self) -> str:
         s = self.solution
@@ -168,8 +174,9 @@ class Flip:
 
     @property
     def approx(self) -> Any:
-        r"""The plug-ins' approximation of :math:`\Delta\phi` (a Result), or ``None``."""
-        return self.annotation.approx
+        r"""The plug-ins' approximation of :math:`\Delta\phi` (its number: the value of their
+        Result), or ``None``; the whole Result is ``annotation.approx``."""
+        return _value(self.annotation.approx)
 
     def _repr_html_(self) -> str:
         rows = [*result_rows("\u0394\u03c6", self.precession),

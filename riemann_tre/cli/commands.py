@@ -201,10 +201,12 @@ def run_twist(ns: argparse.Namespace) -> Output:
     d = _insert_before(d, "evidence", "bounds", bounds)
     if "approx" in ann:
         d = _annotated(d, {"bounds": {}, **ann}, "epsilon_error")
-    d["units"] = {"epsilon": RAD, "epsilon_error": RAD}
+    d["units"] = _units(d, {"epsilon": RAD, "epsilon_error": RAD})
     rows = [("epsilon", f"{d['epsilon']} {RAD}"), ("epsilon_error", f"{d['epsilon_error']} "
                                                                      f"{RAD}"),
             ("u", d["u"]), ("region", d["region"])]
+    if "approx" in d:
+        rows.insert(2, ("approx", f"{d['approx']} {RAD}"))
     rows += [(k, f"{v['holds']}  ({v['statement']})") for k, v in bounds.items()]
     return Output(d, table(rows))
 

@@ -56,8 +56,8 @@ class Approximation:
     >>> import math
     >>> lin = Approximation(lambda p, sol, dps: math.log(1 / float(p.c)), r"$-\ln c$")
     >>> cur = flip_curve("2.92", "0.097", [1e-12, 1e-8], approximation=lin)
-    >>> [round(x, 3) for x in cur.approx], cur.approx_label
-    ([18.421, 27.631], '$-\\ln c$')
+    >>> cur.approx.round(3).tolist(), cur.approx_label
+    ([27.631, 18.421], '$-\\ln c$')
     """
 
     value: Callable[[Parameters, Any, int], Any]
