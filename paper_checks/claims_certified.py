@@ -812,11 +812,3 @@ def verdict_sup4() -> Verdict:
     return sup4_h_bound(0)
 
 
-@claim("cert.thm1_general_u0", "Main text before Theorem 1: any u0 in ]0, 1[",
-       "Proposition 1 holds for any u0 in ]0, 1[ with M(u0) in place of m, for ab large "
-       "enough: |h| <= M(u0) on (|beta|, u0], u_S in ]|c/b|, u0[ unique, u_S < exp(-2 pi "
-       "sqrt(ab) + M(u0)), for every |c| <= b exp(-2 pi sqrt(ab) - M(u0)).")
-def cert_general_u0(dps: int) -> Verdict:
-    # the certified verdict of thm1.general_u0 (claims_tre), kept here while that claim's
-    # body is being edited elsewhere (its paper_bounds call moves to paper_checks.formulas)
-    return verdict_general_u0()

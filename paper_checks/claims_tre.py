@@ -14,7 +14,8 @@ from riemann_tre.effects.tre import TwistSolution, twist_defect
 from . import REGISTRY, printed
 from . import symbolic as sym
 from ._util import agree_digits, brief, s
-from .grids import AB_LADDER, C_FACTORS, OUTSIDE_FACTORS, bodies, c_string, solve, threshold
+from .formulas import bounds_at
+from .grids import AB_LADDER, C_FACTORS, OUTSIDE_FACTORS, bodies, c_string, solve
 
 claim = REGISTRY.claim
 GRID_DPS = 20  # bounds are inequalities far from equality; 20 certified digits decide them
@@ -34,7 +35,7 @@ def _grid(
 def _by_ab(key: str) -> tuple[list[str], dict[str, bool]]:
     per_ab: dict[str, bool] = defaultdict(lambda: True)
     for _b, ab, _a, _c, sol in _grid():
-        ok = sol is not None and sol.bounds[key].holds
+        ok = sol is not None and bounds_at(sol)[key].holds
         per_ab[ab] = per_ab[ab] and bool(ok)
     return list(AB_LADDER), per_ab
 
@@ -311,27 +312,6 @@ def symmetry(dps: int) -> Verdict:
 @claim("thm1.general_u0", "Main text after Theorem 1",
        "The statement holds for any u0 in ]0, 1[ with m replaced by M(u0).")
 def general_u0(dps: int) -> Verdict:
-    from riemann_tre.effects.tre import paper_bounds
+    from .claims_certified import verdict_general_u0
 
-    rows, bad = [], []
-    for u0 in ("0.1", "0.9"):
-        for b, ab, a, c, sol in _grid():
-            if sol is None:
-                continue
-            p = Parameters(a, b, c)
-            with mpmath.workdps(30):
-                bd = paper_bounds(p, sol.u.value, sol.epsilon.value, u0)
-            if bd["proposition1_hypothesis"].holds:
-                for key in ("proposition1_lower", "proposition1_upper", "proposition1_interval"):
-                    if not bd[key].holds:
-                        bad.append((u0, b, ab, key))
-        rows.append(f"u0 = {u0}: {sum(1 for x in bad if x[0] == u0)} violations")
-    worst = max((float(x[2]) for x in bad), default=None)
-    thr = threshold([(ab, worst is None or float(ab) > worst) for ab in AB_LADDER])
-    return Verdict("evidence" if thr is not None else "fails",
-                   computed="; ".join(rows) + f"; all bounds hold for ab >= {thr}",
-                   tolerance="exact comparison of certified values",
-                   details="Proposition 1's bounds with M(u0) for u0 = 0.1 and 0.9 on the grid of "
-                           "grids.py (points inside the hypothesis |c| < b e^{-2 pi sqrt(ab) - "
-                           "M(u0)}); violations only below the threshold.",
-                   evidence={"violations": bad[:10]})
+    return verdict_general_u0()

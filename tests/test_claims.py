@@ -41,7 +41,7 @@ PINNED = {
     "thm1.limit": "evidence",
     "fig2.saddles_pi_apart": "evidence",
     "sup6.symmetry_not_restrictive": "evidence",
-    "thm1.general_u0": "evidence",
+    "thm1.general_u0": "proved",
     "fig8.decrease": "evidence",
     "fig8.eps0": "evidence",
     "fig8.eps_above_eps0": "evidence",
@@ -74,7 +74,6 @@ PINNED = {
     "captions.fig10_b": "undecided",
     # certified (riemann_tre.certify): proofs on whole regions, certified counterexamples
     "ext.h_sup_racket": "proved",
-    "cert.thm1_general_u0": "proved",
     "cert.prop1_hprime_le_r": "fails",
     "cert.prop1_hprime_nonpos_sqrt": "fails",
     "cert.prop1_existence": "proved",
