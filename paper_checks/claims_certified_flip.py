@@ -273,9 +273,8 @@ def no_below_skate(dps: int) -> Verdict:
 F8 = {"b": printed.FIG8["b"], "c": printed.FIG8["c"]}
 
 
-@claim("cert.fig8_eps0", "Sup. Sec. VI, Fig. 8 caption",
-       "c = 1e-9 and b = 0.0629 give eps0 = arcsin sqrt|c/b| = 1.26e-4 (certified digits).")
 def fig8_eps0(dps: int) -> Verdict:
+    """fig8.eps0, certified: eps0 = arcsin sqrt|c/b| enclosed in Arb."""
     v = _certified("fig8_eps0", None, "fig8_eps0",
                    note="Criterion: the three printed digits, |eps0 - 1.26e-4| < 5e-7 (Arb).")
     with working_dps(dps):
@@ -285,9 +284,8 @@ def fig8_eps0(dps: int) -> Verdict:
     return v
 
 
-@claim("cert.fig8_eps_above_eps0", "Sup. Sec. VI, text of Fig. 8",
-       "For c = 1e-9, b = 0.0629: eps > eps0 for every a <= 120 (certified on a in [0, 120]).")
 def fig8_above(dps: int) -> Verdict:
+    """fig8.eps_above_eps0, certified by branch and bound on a in [0, 120]."""
     v = _certified("fig8_above_eps0", None, "fig8_above_eps0",
                    note="eps > eps0 iff u_S > |c/b| iff F_a(|c/b|) > 2 pi (F decreasing in u); "
                         "branch and bound on a in [0, 120] (a = 0 as the continuous limit). "
@@ -302,9 +300,8 @@ def fig8_above(dps: int) -> Verdict:
     return v
 
 
-@claim("cert.fig8_decrease", "Sup. Sec. VI, Fig. 8",
-       "For c = 1e-9 and b = 0.0629, eps goes to zero when a increases.")
 def fig8_decrease(dps: int) -> Verdict:
+    """fig8.decrease, certified: lemma L5 and the Krawczyk end point a*."""
     sol, code, path = _kraw("twist_a", {**F8, "at": "0"}, "fig8_a_end")
     ok = code == 0
     return Verdict(

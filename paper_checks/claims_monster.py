@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from fractions import Fraction
+
 import mpmath
 
 from riemann_tre import Parameters
@@ -207,9 +209,12 @@ def eps_ge(dps: int) -> Verdict:
 
 @claim("fig9.ab", "Sup. Sec. VI, Fig. 9 caption", "a = 12.65 and b = 0.0012: ab < 0.079.")
 def fig9_ab(dps: int) -> Verdict:
-    ab = mpmath.mpf(printed.FIG9["a"]) * mpmath.mpf(printed.FIG9["b"])
-    return Verdict("evidence" if ab < mpmath.mpf("0.079") else "fails", printed="ab < 0.079",
-                   computed=f"ab = {s(ab, 6)}", tolerance="exact")
+    ab = Fraction(printed.FIG9["a"]) * Fraction(printed.FIG9["b"])
+    return Verdict("proved" if ab < Fraction("0.079") else "fails", printed="ab < 0.079",
+                   computed=f"ab = {ab} = {float(ab):.6g}", digits=None,
+                   tolerance="exact (rational arithmetic on the printed decimals)",
+                   details="A proof, not a sample: the product of the caption's decimals is "
+                           "compared exactly with 0.079.")
 
 
 @claim("captions.fig10_b", "Sup. Sec. VI, Fig. 10 caption",

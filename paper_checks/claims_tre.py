@@ -6,10 +6,8 @@ from collections import defaultdict
 
 import mpmath
 
-from riemann_tre import Parameters
 from riemann_tre.claims import Verdict
-from riemann_tre.core.errors import NoSolutionError
-from riemann_tre.effects.tre import TwistSolution, twist_defect
+from riemann_tre.effects.tre import TwistSolution
 
 from . import REGISTRY, printed
 from . import symbolic as sym
@@ -154,64 +152,25 @@ def limit(dps: int) -> Verdict:
 @claim("fig8.decrease", "Sup. Sec. VI, Fig. 8",
        "For c = 1e-9 and b = 0.0629, eps goes to zero when a increases.")
 def fig8_decrease(dps: int) -> Verdict:
-    vals, none = [], []
-    for a in ("10", "20", "40", "80", "120", "160", "200", "240"):
-        try:
-            sol = twist_defect(Parameters(a, printed.FIG8["b"], printed.FIG8["c"]), dps=GRID_DPS)
-        except NoSolutionError:
-            none.append(a)
-            continue
-        vals.append((a, sol.epsilon.value, sol.region))
-    dec = all(x[1] > y[1] for x, y in zip(vals, vals[1:]))
-    return Verdict("evidence" if dec else "fails",
-                   computed=", ".join(f"a={a}: {s(e, 5)} ({r})" for a, e, r in vals)
-                   + (f"; no solution at a = {', '.join(none)}" if none else ""),
-                   tolerance="strict decrease of certified values",
-                   details="For c > 0 the largest precession F(0) decreases like "
-                           "ln(4b/c)/sqrt(ab); beyond some a no symmetric twist reaches 2 pi, "
-                           "so the curve of Fig. 8 ends there.")
+    from .claims_certified_flip import fig8_decrease as certified
+
+    return certified(dps)
 
 
 @claim("fig8.eps0", "Sup. Sec. VI, Fig. 8 caption",
        "c = 1e-9 and b = 0.0629 give eps0 = arcsin sqrt|c/b| = 1.26e-4.")
 def fig8_eps0(dps: int) -> Verdict:
-    with mpmath.workdps(dps + 10):
-        e0 = mpmath.asin(mpmath.sqrt(mpmath.mpf(printed.FIG8["c"]) / mpmath.mpf(printed.FIG8["b"])))
-    ok = mpmath.nstr(e0, 3) == mpmath.nstr(mpmath.mpf(printed.FIG8["eps0"]), 3)
-    return Verdict("evidence" if ok else "fails", printed=printed.FIG8["eps0"], computed=s(e0, dps),
-                   digits=dps, tolerance="the 3 printed significant digits")
+    from .claims_certified_flip import fig8_eps0 as certified
+
+    return certified(dps)
 
 
 @claim("fig8.eps_above_eps0", "Sup. Sec. VI, text of Fig. 8",
        "For c = 1e-9, b = 0.0629: eps > eps0 for a <= 120.")
 def fig8_above(dps: int) -> Verdict:
-    b, c = printed.FIG8["b"], printed.FIG8["c"]
+    from .claims_certified_flip import fig8_above as certified
 
-    def margin(a: mpmath.mpf) -> mpmath.mpf:
-        try:
-            sol = twist_defect(Parameters(mpmath.nstr(a, 25), b, c), dps=GRID_DPS)
-        except NoSolutionError:
-            return mpmath.mpf(-1)  # no twist at all: certainly not eps > eps0
-        with mpmath.workdps(30):
-            return sol.u.value - mpmath.mpf(c) / mpmath.mpf(b)
-
-    with mpmath.workdps(30):
-        grid = [mpmath.mpf(x) for x in ("5", "10", "30", "60", "90", "120")]
-        ok = all(margin(a) > 0 for a in grid)
-        lo, hi = mpmath.mpf(120), mpmath.mpf(1000)
-        if margin(hi) < 0 < margin(lo):
-            for _ in range(40):
-                mid = (lo + hi) / 2
-                lo, hi = (mid, hi) if margin(mid) > 0 else (lo, mid)
-            crossing = s((lo + hi) / 2, 8)
-        else:
-            crossing = "not in (120, 1000)"
-    return Verdict("evidence" if ok else "fails", printed="eps > eps0 for a <= 120",
-                   computed=f"eps > eps0 on a in {{5, ..., 120}}: {ok}; eps = eps0 at a = "
-                            f"{crossing}",
-                   tolerance="sign of the certified u_S - |c/b|",
-                   details="Bisection on a of the region of the certified solution.",
-                   evidence={"crossing_a": crossing})
+    return certified(dps)
 
 
 _ = agree_digits, brief, OUTSIDE_FACTORS
