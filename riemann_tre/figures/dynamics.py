@@ -299,7 +299,10 @@ def plot_twist_curve(curve: TwistCurve, ax: Axes | None = None, *,
     The branch in Theorem 1's region (:math:`u_S > |\beta|`) is solid black; the branch below
     :math:`|\beta|` (``c > 0`` only, where :math:`F(v^2)` is holomorphic in :math:`v` and the
     theorem says nothing) is dashed vermillion; :math:`\epsilon_0 = \arcsin\sqrt{|c/b|}` is the
-    blue line; each of ``references`` (bounds to compare with) is a thin grey line. Beyond
+    blue line; each of ``references`` (bounds to compare with) is a thin grey line, in its own
+    line style (the vertical markers of ``a_switch`` and ``a_max`` are thin solid lines, so no
+    marker reuses a bound's style); a bound that saturates at :math:`\pi/2` says so in its
+    legend entry, with the range of ``a`` where it does. Beyond
     ``a_max`` no symmetric twist exists (grey band): :math:`\epsilon_S \to 0` there and the
     curve leaves the axes.
 
@@ -327,13 +330,9 @@ def plot_twist_curve(curve: TwistCurve, ax: Axes | None = None, *,
         for ref in references:
             ok = np.isfinite(ref.y)
             (lr,) = ax.plot(ref.x[ok], ref.y[ok], color="0.45", lw=1.1, ls=ref.linestyle,
-                            zorder=3, label=ref.label)
+                            zorder=3, label=ref.label + _saturation(ref))
             lr.set_gid(ref.gid)
-        lo_a, hi_a = float(curve.a.min()), float(curve.a.max())
-        fin = curve.eps[np.isfinite(curve.eps) & (curve.eps > 0)]
-        top = float(fin.max()) * 2.5 if fin.size else 1.0
-        bottom = curve.eps0 / 40 if curve.eps0 > 0 else (float(fin.min()) / 3 if fin.size
-                                                         else 1e-6)
+        (lo_a, hi_a), (bottom, top) = curve.window()
         ax.set_yscale("log")
         ax.set_ylim(bottom, top)
         ax.set_xlim(lo_a, hi_a)
@@ -358,6 +357,16 @@ def plot_twist_curve(curve: TwistCurve, ax: Axes | None = None, *,
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=1, fontsize=7,
                   frameon=False)
     return ax
+
+
+def _saturation(ref: ReferenceCurve) -> str:
+    r"""Legend suffix for a bound on :math:`\epsilon` that reaches :math:`\pi/2`: an
+    :math:`\arcsin` whose argument is at least 1 there, so it bounds nothing (and lies above
+    the axes)."""
+    sat = np.isfinite(ref.y) & (ref.y >= np.pi / 2 * (1 - 1e-12))
+    if not np.any(sat):
+        return ""
+    return "\n" + rf"(saturated: $= \pi/2$, no bound, for $a \leq {float(ref.x[sat].max()):.0f}$)"
 
 
 def twist_curve_figure(curve: TwistCurve, *,

@@ -28,8 +28,8 @@ from riemann_tre.core.errors import DomainError, ParameterError
 from riemann_tre.core.precision import working_dps
 from riemann_tre.geometry.params import Parameters
 
-__all__ = ["FlipCurve", "MonsterCurve", "TwistCurve", "flip_curve", "monster_curve",
-           "twist_curve"]
+__all__ = ["MAX_TURN", "FlipCurve", "MonsterCurve", "TwistCurve", "flip_curve",
+           "monster_curve", "turning_angles", "twist_curve"]
 
 
 def _dec(x: Any) -> str:
@@ -96,6 +96,98 @@ class TwistCurve:
         reg = np.array(self.region)
         return (reg == "above |beta|") | (reg == "below |beta|")
 
+    def window(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        r"""The plotting window ``((a_lo, a_hi), (eps_lo, eps_hi))`` of Fig. 8 (``a`` linear,
+        :math:`\epsilon` on a log scale): ``a`` over the samples, :math:`\epsilon` from
+        :math:`\epsilon_0/40` to 2.5 times the largest sample. The sampler refines the curve
+        in this window and :func:`riemann_tre.figures.dynamics.plot_twist_curve` draws it."""
+        return _twist_window(self.a, self.eps, self.eps0)
+
+    def branch(self, key: str) -> np.ndarray:
+        """Mask of one drawn branch, ``"above |beta|"`` or ``"below |beta|"``, with the joining
+        point (``"switch"``) that it shares with the other branch."""
+        reg = np.array(self.region)
+        if not np.any(reg == key):
+            return np.zeros(reg.shape, dtype=bool)
+        return (reg == key) | (reg == "switch")
+
+
+#: Largest turning angle (degrees) between successive segments of the drawn Fig. 8 curve, in
+#: the display coordinates of :meth:`TwistCurve.window` (see :func:`twist_curve`).
+MAX_TURN = 5.0
+#: Height / width of the axes that draw Fig. 8 (:func:`~riemann_tre.figures.dynamics.
+#: twist_curve_figure`): the turning angles are measured with this aspect.
+TWIST_ASPECT = 0.8
+
+
+def _twist_window(a: np.ndarray, eps: np.ndarray,
+                  eps0: float) -> tuple[tuple[float, float], tuple[float, float]]:
+    fin = eps[np.isfinite(eps) & (eps > 0)]
+    top = float(fin.max()) * 2.5 if fin.size else 1.0
+    bottom = eps0 / 40 if eps0 > 0 else (float(fin.min()) / 3 if fin.size else 1e-6)
+    return (float(a.min()), float(a.max())), (bottom, top)
+
+
+def turning_angles(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Turning angles (degrees) of the polyline through the points ``(x, y)`` at its inner
+    vertices: the angle between each segment and the next, 0 for a straight line.
+
+    Examples
+    --------
+    >>> turning_angles(np.array([0.0, 1, 2, 2]), np.array([0.0, 0, 0, 1])).round(6).tolist()
+    [0.0, 90.0]
+    """
+    dx, dy = np.diff(np.asarray(x, dtype=float)), np.diff(np.asarray(y, dtype=float))
+    cross = dx[:-1] * dy[1:] - dy[:-1] * dx[1:]
+    dot = dx[:-1] * dx[1:] + dy[:-1] * dy[1:]
+    return np.degrees(np.abs(np.arctan2(cross, dot)))
+
+
+def _display_xy(a: np.ndarray, eps: np.ndarray, window: Any,
+                aspect: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(a, eps)`` in the unit box of ``window`` (``eps`` logarithmic), the height scaled by
+    ``aspect``: the display coordinates of Fig. 8 up to one common factor."""
+    (a0, a1), (e0, e1) = window
+    with np.errstate(divide="ignore", invalid="ignore"):
+        y = np.log(eps / e0) / np.log(e1 / e0)
+    return (a - a0) / (a1 - a0), aspect * y
+
+
+def _refine_twist(pts: dict[float, tuple[float, str]], b: str, c: str, dps: int, eps0: float,
+                  max_turn: float, max_points: int, aspect: float) -> None:
+    """Insert samples into ``pts`` (in place) where a drawn branch of Fig. 8 turns by more than
+    ``max_turn`` degrees, until none does or ``max_points`` samples exist.
+
+    A vertex whose turn is too large gets the midpoints (in ``a``) of both its segments;
+    vertices below the window count too (the curve leaves the axes there, its direction does
+    not). Segments shorter than ``1e-9`` of the window are not split.
+    """
+    keys = sorted(pts)
+    a_all = np.array(keys)
+    window = _twist_window(a_all, np.array([pts[k][0] for k in keys]), eps0)
+    min_len = 1e-9 * (window[0][1] - window[0][0])
+    while len(pts) < max_points:
+        keys = sorted(pts)
+        a = np.array(keys)
+        eps = np.array([pts[k][0] for k in keys])
+        reg = np.array([pts[k][1] for k in keys])
+        new: set[float] = set()
+        for key in ("above |beta|", "below |beta|"):
+            idx = np.flatnonzero(((reg == key) | (reg == "switch")) & np.isfinite(eps)
+                                 & (eps > 0))
+            if idx.size < 3 or not np.any(reg == key):
+                continue
+            x, y = _display_xy(a[idx], eps[idx], window, aspect)
+            for j in np.flatnonzero(turning_angles(x, y) > max_turn) + 1:
+                for lo, hi in ((idx[j - 1], idx[j]), (idx[j], idx[j + 1])):
+                    if a[hi] - a[lo] > min_len:
+                        new.add(0.5 * (float(a[lo]) + float(a[hi])))
+        new -= set(pts)
+        if not new:
+            return
+        for x_new in sorted(new)[: max_points - len(pts)]:
+            pts[x_new] = _twist_point(x_new, b, c, dps)
+
 
 def _twist_point(a: float, b: str, c: str, dps: int) -> tuple[float, str]:
     from riemann_tre.core.errors import NoSolutionError
@@ -116,6 +208,9 @@ def twist_curve(
     n: int = 48,
     dps: int = 15,
     a_range: tuple[float, float] = (2.0, 200.0),
+    max_turn: float | None = None,
+    max_points: int | None = None,
+    aspect: float = TWIST_ASPECT,
 ) -> TwistCurve:
     r"""Sample :math:`\epsilon_S(a)` at fixed ``b`` and ``c``.
 
@@ -128,6 +223,13 @@ def twist_curve(
     samples approach ``a_max`` (where :math:`\epsilon_S \to 0`), and the point
     ``(a_switch, eps0)``, where :math:`u_S = |\beta|` exactly, joins the two branches.
 
+    Then the samples are refined where the drawn curve would show a kink: wherever a branch
+    turns by more than ``max_turn`` degrees between successive segments, measured in the
+    display coordinates of Fig. 8 (:meth:`TwistCurve.window`: ``a`` linear, :math:`\epsilon`
+    logarithmic, height ``aspect`` times the width), both segments are halved, until no vertex
+    turns by more or the curve has ``max_points`` samples. This matters at small ``a`` (steep
+    on the log scale) and where :math:`\epsilon_S \to 0` at ``a_max``.
+
     Parameters
     ----------
     b, c : str
@@ -138,6 +240,15 @@ def twist_curve(
     dps : int
         Digits of each solution (15 is plenty for a picture).
     a_range : (float, float)
+    max_turn : float, optional
+        Largest turning angle in degrees. Default: :data:`MAX_TURN` for the default sampling
+        (``a_values`` not given), no refinement of explicit ``a_values``.
+    max_points : int, optional
+        Cap on the number of samples after refinement (default ``4 * n``, and at least 3
+        more than the initial samples).
+    aspect : float
+        Height / width of the axes the curve is measured in (default :data:`TWIST_ASPECT`,
+        that of :func:`~riemann_tre.figures.dynamics.twist_curve_figure`).
 
     Examples
     --------
@@ -149,6 +260,7 @@ def twist_curve(
     """
     from riemann_tre.integrals.carlson import F_double
 
+    default_grid = a_values is None
     if a_values is None:
         if not (isinstance(n, int) and n >= 3):
             raise ParameterError(f"n must be an integer >= 3, got {n!r}")
@@ -176,6 +288,13 @@ def twist_curve(
     eps0 = float(np.arcsin(np.sqrt(abs(cf) / bf)))
     if a_switch is not None:
         pts[a_switch] = (eps0, "switch")
+    if max_turn is None and default_grid:
+        max_turn = MAX_TURN
+    if max_turn is not None:
+        if not (isinstance(max_turn, (int, float)) and 0 < max_turn < 180):
+            raise ParameterError(f"max_turn must be in (0, 180) degrees, got {max_turn!r}")
+        cap = max(4 * len(a), len(pts) + 3) if max_points is None else int(max_points)
+        _refine_twist(pts, b, c, dps, eps0, float(max_turn), cap, float(aspect))
     keys = sorted(pts)
     return TwistCurve(b, c, np.array(keys), np.array([pts[k][0] for k in keys]),
                       tuple(pts[k][1] for k in keys), eps0, a_switch, a_max)
