@@ -17,10 +17,14 @@ nbclient = pytest.importorskip("nbclient")
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 NAMES = ["01_surface_and_cycles", "02_periods_residues_monodromy",
-         "03_h_function_and_theorem1", "04_dzhanibekov_and_monster", "05_verification_report"]
+         "03_h_function_and_theorem1", "04_dzhanibekov_and_monster", "05_verification_report",
+         "06_physics_from_euler_to_twist"]
+#: The physics notebook presents the mechanics layer itself (Euler's equations, Eq. 1, the
+#: phase space and the twist map), whose functions have no front-door wrapper.
+LAYER_IMPORTS = {"06_physics_from_euler_to_twist": {"riemann_tre.mechanics"}}
 
 
-def test_the_five_notebooks_exist():
+def test_the_six_notebooks_exist():
     assert [p.stem for p in NOTEBOOKS] == NAMES
 
 
@@ -46,8 +50,8 @@ def test_notebooks_use_the_front_door(path):
     through ``paper_checks`` (its claims) and ``paper_checks.figures`` (its figure recipes)."""
     nb = nbformat.read(path, as_version=4)
     src = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
-    assert set(_IMPORT.findall(src)) <= {"riemann_tre", "riemann_tre.api", "paper_checks",
-                                         "paper_checks.figures"}, path.name
+    allowed = {"riemann_tre", "riemann_tre.api", "paper_checks", "paper_checks.figures"}
+    assert set(_IMPORT.findall(src)) <= allowed | LAYER_IMPORTS.get(path.stem, set()), path.name
     # the paper's figures are redrawn by its recipes, not re-assembled from the samplers
     assert not re.search(r"figures\.(twist|flip|monster)_curve\(", src), path.name
 

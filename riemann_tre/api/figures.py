@@ -55,8 +55,8 @@ from riemann_tre.geometry.params import Parameters
 __all__ = ["close", "domain_coloring", "figure_of", "flip_curve", "flip_curve_figure",
            "monster_curve", "monster_figure", "phase_space", "phase_space_figure",
            "plot_flip_curve", "plot_monster_curves", "plot_phase_space", "plot_twist_curve",
-           "plot_twist_map", "png", "sheets_3d", "show", "style", "surface", "twist_curve",
-           "twist_curve_figure", "twist_map_figure"]
+           "plot_twist_map", "png", "sheets_3d", "show", "style", "surface", "throw_gif",
+           "twist_curve", "twist_curve_figure", "twist_map_figure"]
 
 Orientation = Literal["vertical", "horizontal"]
 
@@ -115,3 +115,18 @@ def show(fig: Axes | Figure, dpi: int = 110) -> FigureView:
     """Wrap a figure (or the figure of an axes) for a notebook: shown once, as PNG
     (:func:`riemann_tre.figures.views.show`)."""
     return _show(figure_of(fig), dpi)
+
+
+def throw_gif(body: Any, out: Any, **kw: Any) -> Any:
+    r"""Write the GIF of the tennis racket effect for ``body`` (a :class:`~riemann_tre.Body`,
+    whose state gives ``c`` unless ``c=`` is passed, or ``(a, b, c)``) to ``out`` and return
+    its path (:func:`riemann_tre.figures.animation.animate`; keywords as there, e.g.
+    ``frames``, ``fps``, ``dpi``, ``size``)."""
+    from riemann_tre.figures.animation import animate
+
+    rigid = getattr(body, "rigid", None)
+    if rigid is not None:  # a front-door Body: its mechanics body and the c of its state
+        if "c" not in kw and body.c is not None:
+            kw["c"] = body.c
+        body = rigid
+    return animate(body, out, **kw)
