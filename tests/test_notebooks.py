@@ -88,3 +88,27 @@ def test_notebook_runs(path, kernel_env):
     r = subprocess.run([sys.executable, "-c", _RUNNER, str(path), str(path.parent)],
                        capture_output=True, text=True, timeout=600, stdin=subprocess.DEVNULL)
     assert r.returncode == 0, r.stderr[-3000:]
+
+
+def test_the_gif_door_throws_the_body_in_its_state(tmp_path):
+    """``riemann_tre.api.figures.throw_gif`` (notebook 06) is
+    :func:`riemann_tre.figures.animation.animate` for the mechanics body of a front-door Body,
+    on the trajectory of its state; a body without a state is thrown on the separatrix."""
+    pytest.importorskip("matplotlib")
+    from PIL import Image
+
+    from riemann_tre import Body
+    from riemann_tre.api import figures
+    from riemann_tre.figures.animation import animate
+
+    racket = Body.from_ab("12.54", "0.06", name="racket")
+    thrown = racket.with_state(momentum=("-0.1231", "-0.9924", "0.0085"))
+    assert thrown.c is not None and thrown.c < 0
+    kw = {"frames": 3, "fps": 4, "dpi": 20, "size": 2.0, "pause": 0}
+    door = figures.throw_gif(thrown, tmp_path / "door.gif", **kw)
+    direct = animate(thrown.rigid, tmp_path / "direct.gif", c=thrown.c, **kw)
+    separatrix = figures.throw_gif(racket, tmp_path / "sep.gif", **kw)
+    assert door.read_bytes() == direct.read_bytes()
+    assert separatrix.read_bytes() != door.read_bytes()
+    with Image.open(door) as im:
+        assert im.n_frames == 3
