@@ -17,10 +17,14 @@ nbclient = pytest.importorskip("nbclient")
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 NAMES = ["01_surface_and_cycles", "02_periods_residues_monodromy",
-         "03_h_function_and_theorem1", "04_dzhanibekov_and_monster", "05_verification_report"]
+         "03_h_function_and_theorem1", "04_dzhanibekov_and_monster", "05_verification_report",
+         "06_physics_from_euler_to_twist"]
+#: The physics notebook presents the mechanics layer itself (Euler's equations, Eq. 1, the
+#: phase space and the twist map), whose functions have no front-door wrapper.
+LAYER_IMPORTS = {"06_physics_from_euler_to_twist": {"riemann_tre.mechanics"}}
 
 
-def test_the_five_notebooks_exist():
+def test_the_six_notebooks_exist():
     assert [p.stem for p in NOTEBOOKS] == NAMES
 
 
@@ -46,8 +50,8 @@ def test_notebooks_use_the_front_door(path):
     through ``paper_checks`` (its claims) and ``paper_checks.figures`` (its figure recipes)."""
     nb = nbformat.read(path, as_version=4)
     src = "\n".join(c.source for c in nb.cells if c.cell_type == "code")
-    assert set(_IMPORT.findall(src)) <= {"riemann_tre", "riemann_tre.api", "paper_checks",
-                                         "paper_checks.figures"}, path.name
+    allowed = {"riemann_tre", "riemann_tre.api", "paper_checks", "paper_checks.figures"}
+    assert set(_IMPORT.findall(src)) <= allowed | LAYER_IMPORTS.get(path.stem, set()), path.name
     # the paper's figures are redrawn by its recipes, not re-assembled from the samplers
     assert not re.search(r"figures\.(twist|flip|monster)_curve\(", src), path.name
 
@@ -84,3 +88,27 @@ def test_notebook_runs(path, kernel_env):
     r = subprocess.run([sys.executable, "-c", _RUNNER, str(path), str(path.parent)],
                        capture_output=True, text=True, timeout=600, stdin=subprocess.DEVNULL)
     assert r.returncode == 0, r.stderr[-3000:]
+
+
+def test_the_gif_door_throws_the_body_in_its_state(tmp_path):
+    """``riemann_tre.api.figures.throw_gif`` (notebook 06) is
+    :func:`riemann_tre.figures.animation.animate` for the mechanics body of a front-door Body,
+    on the trajectory of its state; a body without a state is thrown on the separatrix."""
+    pytest.importorskip("matplotlib")
+    from PIL import Image
+
+    from riemann_tre import Body
+    from riemann_tre.api import figures
+    from riemann_tre.figures.animation import animate
+
+    racket = Body.from_ab("12.54", "0.06", name="racket")
+    thrown = racket.with_state(momentum=("-0.1231", "-0.9924", "0.0085"))
+    assert thrown.c is not None and thrown.c < 0
+    kw = {"frames": 3, "fps": 4, "dpi": 20, "size": 2.0, "pause": 0}
+    door = figures.throw_gif(thrown, tmp_path / "door.gif", **kw)
+    direct = animate(thrown.rigid, tmp_path / "direct.gif", c=thrown.c, **kw)
+    separatrix = figures.throw_gif(racket, tmp_path / "sep.gif", **kw)
+    assert door.read_bytes() == direct.read_bytes()
+    assert separatrix.read_bytes() != door.read_bytes()
+    with Image.open(door) as im:
+        assert im.n_frames == 3
