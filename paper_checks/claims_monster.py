@@ -213,6 +213,7 @@ def fig9_ab(dps: int) -> Verdict:
     return Verdict("proved" if ab < Fraction("0.079") else "fails", printed="ab < 0.079",
                    computed=f"ab = {ab} = {float(ab):.6g}", digits=None,
                    tolerance="exact (rational arithmetic on the printed decimals)",
+                   region={"a": [printed.FIG9["a"]] * 2, "b": [printed.FIG9["b"]] * 2},
                    details="A proof, not a sample: the product of the caption's decimals is "
                            "compared exactly with 0.079.")
 

@@ -207,7 +207,7 @@ def _dzhanibekov(raw: Mapping[str, Any]) -> Problem:
             return arb(0, "inf")
         return -w * _J(b, hi).union(_J(b, lo)) / 2
 
-    def guess() -> float:  # Delta phi ~ (ln(4b/c) + 2 ln 2)/sqrt(ab) (Sup. Eq. phiapp)
+    def guess() -> float:  # F_c(0) ~ ln(16 b/c)/sqrt(ab) as c -> 0 (the pole): a start only
         A, B = float(_mid(P["a"])), float(_mid(P["b"]))
         return math.log(16 * B) - 2 * math.pi * N * math.sqrt(A * B)
 
