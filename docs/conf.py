@@ -12,10 +12,14 @@ what the code computes today.
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
 from pathlib import Path
+from urllib.parse import urlsplit
+
+from sphinx.util import logging
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
@@ -56,21 +60,54 @@ nb_execution_raise_on_error = True
 os.environ.setdefault("RIEMANN_TRE_FAST", "1")
 os.environ.setdefault("MPLBACKEND", "Agg")
 
+# linkcheck (``-b linkcheck``) checks that every local link points to an existing file (with
+# ``-n`` every cross-reference is checked by the html build as well). The CI machine has no
+# network: external http(s) links are fetched only with RIEMANN_TRE_LINKCHECK_EXTERNAL=1;
+# without it they are reported as "ignored" and ``_check_url_form`` only checks that each one is
+# a well-formed URL (a warning, so an error under -W).
+LINKCHECK_EXTERNAL = os.environ.get("RIEMANN_TRE_LINKCHECK_EXTERNAL") == "1"
+if not LINKCHECK_EXTERNAL:
+    linkcheck_ignore = [r"https?://.*"]
+
 # Names in signatures and docstrings that belong to other libraries or are plain words.
 nitpick_ignore_regex = [
     (r"py:.*", r"(mpmath|flint|numpy|np|sympy|sp|matplotlib|xarray|distributed|argparse)\..*"),
-    (r"py:.*", r"(optional|array_like|ndarray|callable|path|int|float|str|bool|dict|list|tuple"
-               r"|number|Any|Figure|Axes|None|default .*|or .*|.* of .*)"),
 ]
 
 
 def _copy_notebooks(app: object) -> None:
+    """Mirror ``notebooks/*.ipynb`` into ``docs/notebooks`` (the toctree picks them up by glob).
+
+    A notebook is copied only when it changed, so that an incremental
+    build does not execute the unchanged ones again; one deleted upstream is deleted here.
+    """
     dst = HERE / "notebooks"
-    if dst.exists():
-        shutil.rmtree(dst)
-    dst.mkdir()
-    for nb in sorted((ROOT / "notebooks").glob("*.ipynb")):
-        shutil.copy(nb, dst / nb.name)
+    dst.mkdir(exist_ok=True)
+    sources = {nb.name: nb for nb in (ROOT / "notebooks").glob("*.ipynb")}
+    for old in dst.glob("*.ipynb"):
+        if old.name not in sources:
+            old.unlink()
+    for name, nb in sorted(sources.items()):
+        target = dst / name
+        if not target.exists() or target.read_bytes() != nb.read_bytes():
+            shutil.copy(nb, target)
+
+
+def _check_url_form(app: object, uri: str) -> None:
+    """``linkcheck-process-uri`` hook: warn about an external URL that is not well-formed."""
+    if not uri.startswith(("http:", "https:")):
+        return None
+    parts = urlsplit(uri)
+    host = parts.hostname or ""
+    try:
+        parts.port  # noqa: B018 (raises on a malformed port)
+        ok = (bool(re.fullmatch(r"[A-Za-z0-9-]+(\.[A-Za-z0-9-]+)+", host))
+              and not re.search(r"\s", uri))
+    except ValueError:
+        ok = False
+    if not ok:
+        logging.getLogger(__name__).warning("malformed external URL: %s", uri)
+    return None
 
 
 def _report(app: object) -> None:
@@ -83,9 +120,12 @@ def _report(app: object) -> None:
     text = res.stdout
     if not text.lstrip().startswith("#"):
         text = "# Verification report\n\n" + text
-    (out / "report.md").write_text(text)
+    report = out / "report.md"
+    if not report.exists() or report.read_text() != text:  # unchanged: not read again
+        report.write_text(text)
 
 
 def setup(app: object) -> None:
     app.connect("builder-inited", _copy_notebooks)  # type: ignore[attr-defined]
     app.connect("builder-inited", _report)  # type: ignore[attr-defined]
+    app.connect("linkcheck-process-uri", _check_url_form)  # type: ignore[attr-defined]

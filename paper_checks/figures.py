@@ -1,5 +1,5 @@
 r"""The paper's figures: the recipes that call :mod:`riemann_tre.figures` with the captions'
-parameters, the notes on what the captions get wrong, and :data:`FIGURES`.
+parameters, the notes on what the captions get wrong, and :data:`~paper_checks.figures.FIGURES`.
 
 The library draws for any parameters; what is the paper's -- which body, which ``c``, the
 caption's misprint of ``b`` in Fig. 10, Theorem 1's upper bound *as printed* drawn over Fig. 8
@@ -60,9 +60,9 @@ __all__ = ["BODIES", "FIG3_IMPOSSIBLE", "FIG3_POSSIBLE", "FIG7", "FIG10_B_VALUES
 #: The racket of Table 1 (a = 12.54, b = 0.06), the body of Figs. 3 and 7.
 RACKET = ("12.54", "0.06")
 #: Fig. 3 (a schematic in the paper; our choice): the twist is possible for an oscillating
-#: trajectory of the racket, c = -1e-3, through u = 0.3 > |beta| = 1/60 (cycle delta) ...
+#: trajectory of the racket, c = -1e-3, through u = 0.3 > :math:`|\beta|` = 1/60 (cycle delta) ...
 FIG3_POSSIBLE = (Parameters(*RACKET, "-1e-3"), "0.3")
-#: ... and impossible for a rotating one, c = 0.01, through u = 0.05 < |beta| = 1/6 (cycle
+#: ... and impossible for a rotating one, c = 0.01, through u = 0.05 < :math:`|\beta|` = 1/6 (cycle
 #: delta-tilde).
 FIG3_IMPOSSIBLE = (Parameters(*RACKET, "0.01"), "0.05")
 #: Fig. 7: the racket's (a, b).
@@ -71,8 +71,8 @@ FIG7 = {"a": RACKET[0], "b": RACKET[1]}
 #: with the tag shown in each panel's title. With the caption's value ab = 0.069 < 0.079 and for
 #: c > 0 the solution lies in the *other* region (eps < eps0), only c < 0 gives eps > eps0, and
 #: the approximation is about 16% off; with 0.078 both signs lie above eps0 and the
-#: approximation agrees to about 1% for |c| <~ 1e-4 -- the caption's 0.0078 is probably a
-#: misprint of 0.078.
+#: approximation agrees to about 1% for :math:`|c| \lesssim 10^{-4}` -- the caption's 0.0078 is
+#: probably a misprint of 0.078.
 FIG10_B_VALUES = ((FIG10["b"], " (caption)"), ("0.078", " (Table 1)"))
 
 

@@ -1,6 +1,6 @@
-"""The documented parameter grids on which quantified statements are checked.
+r"""The documented parameter grids on which quantified statements are checked.
 
-Theorem 1 and Proposition 1 say "for all c such that |c| < b exp(-2 pi sqrt(ab) - m), for ab
+Theorem 1 and Proposition 1 say "for all c such that :math:`|c| < b e^{-2\pi\sqrt{ab} - m}`, for ab
 large enough". They are checked on
 
 * ``B_VALUES`` x ``AB_LADDER`` bodies (a = ab / b), and for each body

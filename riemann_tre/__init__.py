@@ -5,8 +5,9 @@ Gutierrez Guillen, Sugny): the free rigid body, the two-sheet Riemann surface of
 omega, its integrals and periods at arbitrary precision, the Picard-Lefschetz monodromy, the
 h-function bounds and the three effects. See ``docs/architecture.md`` for the layout.
 
-The front door is :class:`Surface` (the Riemann surface of omega for one ``(a, b, c)``) and
-:class:`Body` (moments of inertia and a state, whose ``.surface()`` is a Surface):
+The front door is :class:`~riemann_tre.api.surface.Surface` (the Riemann surface of omega
+for one ``(a, b, c)``) and :class:`~riemann_tre.api.body.Body` (moments of inertia and a state,
+whose ``.surface()`` is a Surface):
 
 >>> from riemann_tre import Surface
 >>> s = Surface("12.54", "0.06", "-1e-3")

@@ -32,6 +32,7 @@ from .sup3 import (
     check_theorem1_upper_bound,
 )
 
+#: name -> check (a :class:`~riemann_tre.claims.Verdict`), in the order of the paper.
 SYMBOLIC_CLAIMS: dict[str, Callable[[], Verdict]] = {
     "antiderivative": check_antiderivative,
     "two_branch_identity": check_two_branch_identity,

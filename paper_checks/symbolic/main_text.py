@@ -5,7 +5,7 @@ the Tennis Racket Effect" (main text and supplement).
 
 Each ``check_<name>()`` decides one printed statement with the generic prover
 (:mod:`riemann_tre.symbolic.prover`) and returns a :class:`~riemann_tre.claims.Verdict`
-(:func:`~paper_checks.symbolic._common.conclude`). Each takes the *claimed* expression as an
+(``conclude``). Each takes the *claimed* expression as an
 optional argument
 (defaulting to the formula printed in the paper), so that deliberately wrong variants go
 through exactly the same machinery.

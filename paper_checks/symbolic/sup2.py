@@ -1,7 +1,7 @@
 r"""Exact (sympy) check of Eq. (1) from Euler's equations (Sup. Sec. II).
 
 ``check_euler_reduction()`` returns a :class:`~riemann_tre.claims.Verdict` built by
-:func:`~paper_checks.symbolic._common.conclude`; its optional arguments are the claimed formulas
+``conclude``; its optional arguments are the claimed formulas
 (default: as printed).
 """
 

@@ -4,7 +4,7 @@ out to be wrong (``h_prime_t_bound``, ``theorem1_upper_bound``, ``h1_intermediat
 the one printed with a strict inequality that should be wide (``r_sign_equivalence``).
 
 Each ``check_<name>()`` returns a :class:`~riemann_tre.claims.Verdict` built by
-:func:`~paper_checks.symbolic._common.conclude`; the optional argument is the claimed expression
+``conclude``; the optional argument is the claimed expression
 (default: as printed).
 """
 

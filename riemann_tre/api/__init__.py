@@ -1,12 +1,16 @@
-"""The front door: :class:`Surface` and :class:`Body`, thin objects over the library.
+"""The front door: :class:`~riemann_tre.api.surface.Surface` and
+:class:`~riemann_tre.api.body.Body`, thin objects over the library.
 
 ``riemann_tre.api`` sits above every mathematical layer (geometry, integrals, hfunction,
 effects, mechanics) and the figures; it computes nothing of its own. Each method calls one
 public function of those layers (imported when the method runs, so that importing the package
 stays light) and returns a :class:`~riemann_tre.core.result.Result` or a named dataclass that
 shows itself in Jupyter. The library's own named results are returned as they are
-(:class:`ResidueSum`, :class:`ULoop`, :class:`CLoop` are re-exported here); the effects'
-solutions are wrapped for display (:class:`Twist`, :class:`MonsterFlip`, :class:`Flip`).
+(:class:`~riemann_tre.integrals.residues.ResidueSum`,
+:class:`~riemann_tre.integrals.monodromy.ULoop`, :class:`~riemann_tre.integrals.monodromy.CLoop`
+are re-exported here); the effects' solutions are wrapped for display
+(:class:`~riemann_tre.api.results.Twist`, :class:`~riemann_tre.api.results.MonsterFlip`,
+:class:`~riemann_tre.api.results.Flip`).
 :mod:`riemann_tre.api.figures` is the one place that reaches the renderers of
 :mod:`riemann_tre.figures`.
 """

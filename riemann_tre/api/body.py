@@ -1,4 +1,5 @@
-r"""The front door for a rigid body: :class:`Body`, moments of inertia and a state.
+r"""The front door for a rigid body: :class:`~riemann_tre.api.body.Body`, moments of
+inertia and a state.
 
 .. math::
 

@@ -11,8 +11,12 @@ The renderers draw what the library computes and return matplotlib ``Axes`` or `
 objects; :func:`show` wraps a figure for display in a notebook (PNG, exactly once). The
 paper's own figure recipes (the captions' parameters) are not here: they are
 ``paper_checks.figures.FIGURES``. For other parameters a notebook samples the solvers
-(:func:`twist_curve`, :func:`flip_curve`, :func:`monster_curve`) and draws the samples
-(:func:`twist_curve_figure`, :func:`flip_curve_figure`, :func:`monster_figure`, or the
+(:func:`~riemann_tre.figures.samplers.twist_curve`,
+:func:`~riemann_tre.figures.samplers.flip_curve`,
+:func:`~riemann_tre.figures.samplers.monster_curve`) and draws the samples
+(:func:`~riemann_tre.figures.dynamics.twist_curve_figure`,
+:func:`~riemann_tre.figures.dynamics.flip_curve_figure`,
+:func:`~riemann_tre.figures.dynamics.monster_figure`, or the
 ``plot_*`` functions on its own axes).
 
 Examples

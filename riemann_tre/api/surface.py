@@ -1,4 +1,5 @@
-r"""The front door: :class:`Surface`, the Riemann surface of :math:`\omega` for one ``(a, b, c)``.
+r"""The front door: :class:`~riemann_tre.api.surface.Surface`, the Riemann surface of
+:math:`\omega` for one ``(a, b, c)``.
 
 .. math::
 

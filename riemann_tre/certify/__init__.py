@@ -9,7 +9,7 @@ Layers (each imports only the ones above it):
 * :mod:`~riemann_tre.certify.bnb` -- :func:`~riemann_tre.certify.bnb.prove` (branch and bound)
   and :func:`~riemann_tre.certify.bnb.newton_u_s` (interval Newton for :math:`u_S`);
 * :mod:`~riemann_tre.certify.certificate` -- the JSON certificate and
-:class:`~riemann_tre.certify.certificate.Certificate`;
+  :class:`~riemann_tre.certify.certificate.Certificate`;
 * :mod:`~riemann_tre.certify.checker` -- the small independent re-checker (exit 0 / 3 / 2);
 * :mod:`~riemann_tre.certify.cli` -- ``prove`` and ``verify`` command functions;
 * :mod:`~riemann_tre.certify.api` -- :func:`~riemann_tre.certify.api.prove_claim`, one call

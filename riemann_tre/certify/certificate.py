@@ -1,4 +1,5 @@
-r"""Proof certificates: JSON anyone can re-check, and the :class:`Certificate` object.
+r"""Proof certificates: JSON anyone can re-check, and the
+:class:`~riemann_tre.certify.certificate.Certificate` object.
 
 Format ``riemann_tre-certificate/1`` (all end points are exact rationals written ``"p/q"``;
 bounds are decimal strings rounded **outward**, so a re-evaluation must land inside them):

@@ -523,6 +523,7 @@ def _dzh_h_bound(region: Mapping[str, Any] | None) -> Inequality:
                       "|h(c)| - 2 ln 2", R, (chart,), q, q)
 
 
+#: claim id -> builder of its :class:`Inequality` (from the claim's optional region).
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound": _h_bound,
     "hprime_c_neg": _hprime_c_neg,

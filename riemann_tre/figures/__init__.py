@@ -9,21 +9,28 @@ selected (by :mod:`~riemann_tre.figures.style`, imported first).
 Modules
 -------
 style
-    Palette, rcParams (:func:`paper_style`), deterministic :func:`save_figure`, labels.
+    Palette, rcParams (:func:`~riemann_tre.figures.style.paper_style`), deterministic
+    :func:`~riemann_tre.figures.style.save_figure`, labels.
 display
-    :class:`DisplayScale`, the monotone display coordinate of the :math:`x`-plane.
+    :class:`~riemann_tre.figures.display.DisplayScale`, the monotone display coordinate of the
+    :math:`x`-plane.
 surface
-    Fig. 3 (:func:`plot_riemann_surface`, :func:`surface_figure`).
+    Fig. 3 (:func:`~riemann_tre.figures.surface.plot_riemann_surface`,
+    :func:`~riemann_tre.figures.surface.surface_figure`).
 maps
-    Its companions: :math:`y` over the :math:`x`-plane (:func:`plot_sheets_3d`,
-    :func:`plot_domain_coloring`).
+    Its companions: :math:`y` over the :math:`x`-plane
+    (:func:`~riemann_tre.figures.maps.plot_sheets_3d`,
+    :func:`~riemann_tre.figures.maps.plot_domain_coloring`).
 samplers
-    :func:`twist_curve`, :func:`flip_curve`, :func:`monster_curve`: the solvers sampled for a
+    :func:`~riemann_tre.figures.samplers.twist_curve`,
+    :func:`~riemann_tre.figures.samplers.flip_curve`,
+    :func:`~riemann_tre.figures.samplers.monster_curve`: the solvers sampled for a
     figure.
 dynamics
     Phase space, twist map, twist defect, Dzhanibekov and Monster-flip plots.
 views
-    :func:`show`, :class:`SurfaceView`, :func:`show_result` for notebooks.
+    :func:`~riemann_tre.figures.views.show`, :class:`~riemann_tre.figures.views.SurfaceView`,
+    :func:`~riemann_tre.figures.views.show_result` for notebooks.
 animation
     The GIF of the tennis racket effect (imported on demand: ``riemann_tre.figures.animation``).
 """

@@ -18,9 +18,9 @@ Where the motion comes from
    :math:`\mathbf J_0 = J(-\sin\theta_0\cos\psi_0, \sin\theta_0\sin\psi_0, \cos\theta_0)`,
    :math:`J = 1`.
 2. Motion: Euler's equations integrated in time by
-:func:`riemann_tre.mechanics.euler.integrate_body`
-   (DOP853, ``rtol = 1e-12``), which also integrates the Euler angles :math:`\phi(t)`,
-   :math:`\psi(t)` (continuous) and gives :math:`\theta = \arccos(J_z/J)`. The throw lasts until
+   :func:`riemann_tre.mechanics.euler.integrate_body` (DOP853, ``rtol = 1e-12``), which also
+   integrates the Euler angles :math:`\phi(t)`, :math:`\psi(t)` (continuous) and gives
+   :math:`\theta = \arccos(J_z/J)`. The throw lasts until
    :math:`\Delta\phi = 2\pi` (located on a cubic spline of :math:`\phi(t)`; then the frames are
    integrated again exactly at their times), where :math:`\psi` has reached
    :math:`\pi/2 - \epsilon_S`.

@@ -368,12 +368,9 @@ def F_ball(k: CarlsonConstants, u: flint.arb) -> flint.arb | None:
         |\partial_b F| = \frac{1}{b^2}\int_u^1\frac{dx}{y} \le \frac{F}{b(1-b)},\quad
         \partial_u F = -\omega(u),
 
-    so :math:`|F - F_m| \le M
-ho + r_u\sup\omega` with
-    :math:`
-ho = \frac{r_\alpha}{2(u-\alpha)} + \frac{r_\beta}{2(u-\beta)} + \frac{r_b}{b(1-b)}`
-    and :math:`M = \sup F \le (F_m + r_u\sup\omega)/(1-
-ho)` over the box.
+    so :math:`|F - F_m| \le M\rho + r_u\sup\omega` with
+    :math:`\rho = \frac{r_\alpha}{2(u-\alpha)} + \frac{r_\beta}{2(u-\beta)} + \frac{r_b}{b(1-b)}`
+    and :math:`M = \sup F \le (F_m + r_u\sup\omega)/(1-\rho)` over the box.
     """
     from riemann_tre.integrals.carlson import _density_ball
 

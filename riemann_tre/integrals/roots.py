@@ -13,7 +13,7 @@ The answer is then *certified*: Arb proves that a small interval around it conta
 root, so the returned error is a rigorous enclosure radius.
 
 Fast path (:func:`solve_F_fast`)
--------------------------------
+--------------------------------
 Every evaluation of :math:`F` costs a Carlson :math:`R_J` (milliseconds at 1000 digits),
 while :math:`G(t) = F(u(t)) - y` has algebraic derivatives :math:`G'`, :math:`G''` (no
 elliptic integral). So

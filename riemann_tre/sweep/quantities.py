@@ -9,7 +9,8 @@ stops the sweep:
 status      meaning
 ==========  ===============================================================================
 0 ok        ``value`` is the quantity, ``error`` bounds its absolute error (see ``rigorous``)
-1 none      the equation has no solution at this point (:class:`~riemann_tre.NoSolutionError`)
+1 none      the equation has no solution at this point
+            (:class:`~riemann_tre.core.errors.NoSolutionError`)
 2 refused   the library refused the point (outside the quantity's domain, precision not met);
             the message says why
 -1          not computed yet (only in a store whose sweep was interrupted)
@@ -230,7 +231,8 @@ QUANTITIES: dict[str, Quantity] = {q.name: q for q in (
 
 
 def check_axes(q: Quantity, names: tuple[str, ...]) -> None:
-    """Raise :class:`~riemann_tre.ParameterError` unless ``names`` are exactly ``q``'s axes."""
+    """Raise :class:`~riemann_tre.core.errors.ParameterError` unless ``names`` are exactly
+    ``q``'s axes."""
     from riemann_tre.core.errors import ParameterError
 
     want = set(q.axes)

@@ -29,8 +29,9 @@ x = sp.Symbol("x", real=True)
 u = sp.Symbol("u", real=True)
 beta = sp.Symbol("beta", real=True)
 
-#: :math:`\alpha = -a/b` and :math:`\beta = -c/b` in the body parameters.
+#: :math:`\alpha = -a/b` in the body parameters.
 ALPHA = -a / b
+#: :math:`\beta = -c/b` in the body parameters.
 BETA = -c / b
 
 
