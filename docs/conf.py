@@ -69,7 +69,9 @@ LINKCHECK_EXTERNAL = os.environ.get("RIEMANN_TRE_LINKCHECK_EXTERNAL") == "1"
 if not LINKCHECK_EXTERNAL:
     linkcheck_ignore = [r"https?://.*"]
 
-# Names in signatures and docstrings that belong to other libraries or are plain words.
+# Other libraries' objects (in docstrings, and in the annotations autodoc shows for
+# attributes): without network intersphinx cannot fetch their inventories, so these, and
+# only these, are not cross-referenced. Everything of riemann_tre and paper_checks must resolve.
 nitpick_ignore_regex = [
     (r"py:.*", r"(mpmath|flint|numpy|np|sympy|sp|matplotlib|xarray|distributed|argparse)\..*"),
 ]
@@ -111,8 +113,15 @@ def _check_url_form(app: object, uri: str) -> None:
 
 
 def _report(app: object) -> None:
+    """Write ``_generated/report.md`` from ``riemann-tre check --format md``.
+
+    linkcheck, run after an html build on its doctrees, does not compute the report again.
+    """
     out = HERE / "_generated"
     out.mkdir(exist_ok=True)
+    report = out / "report.md"
+    if app.builder.name == "linkcheck" and report.exists():  # type: ignore[attr-defined]
+        return
     res = subprocess.run([sys.executable, "-m", "riemann_tre", "check", "--format", "md"],
                          capture_output=True, text=True, cwd=ROOT, check=False)
     if res.returncode not in (0, 1):
@@ -120,7 +129,6 @@ def _report(app: object) -> None:
     text = res.stdout
     if not text.lstrip().startswith("#"):
         text = "# Verification report\n\n" + text
-    report = out / "report.md"
     if not report.exists() or report.read_text() != text:  # unchanged: not read again
         report.write_text(text)
 
