@@ -31,7 +31,7 @@ def prove_claim(claim_id: str, a: Any, b: Any, c: Any = "theorem1", *,
     Parameters
     ----------
     claim_id : str
-        A key of :data:`~riemann_tre.certify.inequalities.BUILDERS`.
+        One of :func:`~riemann_tre.certify.inequalities.ids`.
     a, b : exact rationals (int, Fraction, decimal or ``"p/q"`` string), or ``(lo, hi)``
     c : exact rational, ``(lo, hi)``, or ``"theorem1"`` (default)
         ``"theorem1"``: the whole range :math:`|c| \le b e^{-2\pi\sqrt{ab} - M(u_0)}`;

@@ -12,7 +12,7 @@ define it:
   counterexample when its lower end is :math:`> 0`).
 
 Both are re-run by the independent checker (:mod:`.checker`) from the certificate alone. The
-builders are registered in :data:`~riemann_tre.certify.inequalities.BUILDERS` by claim id;
+builders are registered in ``BUILDERS`` by claim id (:func:`ids` lists them);
 :func:`build` makes an inequality from
 a claim id and a region (exact rational intervals for ``a``, ``b`` and points for ``u0``, ...).
 
@@ -523,7 +523,6 @@ def _dzh_h_bound(region: Mapping[str, Any] | None) -> Inequality:
                       "|h(c)| - 2 ln 2", R, (chart,), q, q)
 
 
-#: claim id -> builder of its :class:`Inequality` (from the claim's optional region).
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "h_bound": _h_bound,
     "hprime_c_neg": _hprime_c_neg,
