@@ -16,6 +16,7 @@ import re
 import shutil
 import subprocess
 import sys
+import typing
 from pathlib import Path
 from urllib.parse import urlsplit
 
@@ -112,6 +113,15 @@ def _check_url_form(app: object, uri: str) -> None:
     return None
 
 
+def _skip_type_aliases(app: object, what: str, name: str, obj: object, skip: bool,
+                       options: object) -> bool | None:
+    """``autodoc-skip-member`` hook: a module-level type alias (``Box = tuple[...]``) is not
+    documented; autosummary would list it as a class and autodoc fail on its signature."""
+    if typing.get_origin(obj) is not None:
+        return True
+    return None
+
+
 def _report(app: object) -> None:
     """Write ``_generated/report.md`` from ``riemann-tre check --format md``.
 
@@ -137,3 +147,4 @@ def setup(app: object) -> None:
     app.connect("builder-inited", _copy_notebooks)  # type: ignore[attr-defined]
     app.connect("builder-inited", _report)  # type: ignore[attr-defined]
     app.connect("linkcheck-process-uri", _check_url_form)  # type: ignore[attr-defined]
+    app.connect("autodoc-skip-member", _skip_type_aliases)  # type: ignore[attr-defined]
