@@ -12,7 +12,7 @@ define it:
   counterexample when its lower end is :math:`> 0`).
 
 Both are re-run by the independent checker (:mod:`.checker`) from the certificate alone. The
-builders are registered in :data:`~riemann_tre.certify.inequalities.BUILDERS` by claim id;
+builders are registered in ``BUILDERS`` by claim id (:func:`ids` lists them);
 :func:`build` makes an inequality from
 a claim id and a region (exact rational intervals for ``a``, ``b`` and points for ``u0``, ...).
 
