@@ -618,14 +618,15 @@ def _with_racket(v: Verdict, cid: str, name: str, region: dict[str, Any] | None 
 
 
 def verdict_h_bound() -> Verdict:
-    """sup3.h_bound_M: |h| <= M(1/2) on (|beta|, 1/2], ab large enough."""
+    r"""sup3.h_bound_M: :math:`|h| \le M(1/2)` on :math:`(|\beta|, 1/2]`, ab large enough."""
     v = _ladder(("h_bound",), "h", "|h| <= M(1/2)")
     return _with_racket(v, "h_bound", "h_bound_racket")
 
 
 def verdict_fixed_point() -> Verdict:
-    """prop1.fixed_point_inequality: e^(-2 pi sqrt(ab) - M) < f(u) < e^(-2 pi sqrt(ab) + M) on
-    (|beta|, u0] is |h(u)| < M(u0) there (f = e^(-2 pi sqrt(ab) + h))."""
+    r"""prop1.fixed_point_inequality:
+    :math:`e^{-2\pi\sqrt{ab} - M} < f(u) < e^{-2\pi\sqrt{ab} + M}` on :math:`(|\beta|, u_0]` is
+    :math:`|h(u)| < M(u_0)` there (:math:`f = e^{-2\pi\sqrt{ab} + h}`)."""
     v = _ladder(("h_bound",), "h", "|h| < M(1/2), i.e. the inequality,")
     v = _with_racket(v, "h_bound", "h_bound_racket")
     v.details = ("f(u) = exp(-2 pi sqrt(ab) + h(u)), so the inequality is |h(u)| < M(u0) "
@@ -635,7 +636,7 @@ def verdict_fixed_point() -> Verdict:
 
 
 def verdict_h2_bound() -> Verdict:
-    """sup3.h2_bound: |h2| <= 2 ln 2 on (0, 1/2], ab large enough."""
+    r"""sup3.h2_bound: :math:`|h_2| \le 2\ln 2` on :math:`(0, 1/2]`, ab large enough."""
     v = _ladder(("h2_bound",), "h2", "|h2| <= 2 ln 2")
     return _with_racket(v, "h2_bound", "h2_bound_racket")
 
@@ -719,13 +720,13 @@ def verdict_existence() -> Verdict:
 
 
 def verdict_lower() -> Verdict:
-    """thm1.lower_bound: u_S > |c/b| iff F(|c/b|) > 2 pi."""
+    r"""thm1.lower_bound: :math:`u_S > |c/b|` iff :math:`F(|c/b|) > 2\pi`."""
     v = _ladder(("thm1_lower",), "h", "arcsin sqrt|c/b| < eps_S")
     return _with_racket(v, "thm1_lower", "thm1_lower")
 
 
 def verdict_prop_bounds() -> Verdict:
-    """prop1.bounds: |c/b| < u_S < exp(-2 pi sqrt(ab) + M(u0))."""
+    r"""prop1.bounds: :math:`|c/b| < u_S < e^{-2\pi\sqrt{ab} + M(u_0)}`."""
     v = _ladder(("thm1_lower", "thm1_upper_corrected"), "h",
                 "|c/b| < u_S < exp(-2 pi sqrt(ab) + M)")
     v = _with_racket(v, "thm1_upper_corrected", "thm1_upper_corrected")

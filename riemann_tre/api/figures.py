@@ -122,8 +122,9 @@ def show(fig: Axes | Figure, dpi: int = 110) -> FigureView:
 
 
 def throw_gif(body: Any, out: Any, **kw: Any) -> Any:
-    r"""Write the GIF of the tennis racket effect for ``body`` (a :class:`~riemann_tre.Body`,
-    whose state gives ``c`` unless ``c=`` is passed, or ``(a, b, c)``) to ``out`` and return
+    r"""Write the GIF of the tennis racket effect for ``body`` (a
+    :class:`~riemann_tre.api.body.Body`, whose state gives ``c`` unless ``c=`` is passed, or
+    ``(a, b, c)``) to ``out`` and return
     its path (:func:`riemann_tre.figures.animation.animate`; keywords as there, e.g.
     ``frames``, ``fps``, ``dpi``, ``size``)."""
     from riemann_tre.figures.animation import animate

@@ -153,8 +153,9 @@ class TwistCurve:
 #: Largest turning angle (degrees) between successive segments of the drawn Fig. 8 curve, in
 #: the display coordinates of :meth:`TwistCurve.window` (see :func:`twist_curve`).
 MAX_TURN = 5.0
-#: Height / width of the axes that draw Fig. 8 (:func:`~riemann_tre.figures.dynamics.
-#: twist_curve_figure`): the turning angles are measured with this aspect.
+#: Height / width of the axes that draw Fig. 8
+#: (:func:`~riemann_tre.figures.dynamics.twist_curve_figure`): the turning angles are measured
+#: with this aspect.
 TWIST_ASPECT = 0.8
 
 
