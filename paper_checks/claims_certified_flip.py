@@ -36,7 +36,13 @@ from riemann_tre.claims import Verdict
 from riemann_tre.core.precision import working_dps
 
 from . import REGISTRY, printed
-from .claims_certified import _certified
+from . import claims_certified as _cc
+
+
+def _certified(*args: Any, **kw: Any) -> Verdict:
+    # looked up at call time: importing this module first imports the whole registry, and
+    # claims_certified may then still be initialising
+    return _cc._certified(*args, **kw)
 
 claim = REGISTRY.claim
 arb = flint.arb
@@ -408,9 +414,11 @@ def _edge(inside: Any, b: Fraction, sign: int) -> tuple[Fraction, Fraction] | No
 
 
 def band(a: Fraction, b: Fraction, twist: float) -> dict[str, Any]:
-    """Edges of the c-bands where the Monster flip of Eq. (8) has |Delta psi| = 2 eps <= twist
-    (tilde F(U) >= 2 pi, U = sin^2(twist/2)), where a Monster flip / TRE solution exists
-    (F(x_i) > 2 pi), and where the TRE twist is within ``twist`` of pi (eps_S <= twist/2)."""
+    r"""Edges of the c-bands where the Monster flip of Eq. (8) has
+    :math:`|\Delta\psi| = 2\epsilon \le` ``twist`` (:math:`\tilde F(U) \ge 2\pi`,
+    :math:`U = \sin^2(\mathrm{twist}/2)`), where a Monster flip / TRE solution exists
+    (:math:`F(x_i) > 2\pi`), and where the TRE twist is within ``twist`` of :math:`\pi`
+    (:math:`\epsilon_S \le \mathrm{twist}/2`)."""
     U = Fraction(math.sin(twist / 2) ** 2).limit_denominator(10**12)
     A, B = bx.exact(a), bx.exact(b)
     two_pi = 2 * arb.pi()
