@@ -3,9 +3,12 @@ r"""Run a sweep: chunks of points as tasks on Dask (``dask.distributed``), or se
 With no address a :class:`~distributed.LocalCluster` sized to the machine is started (one
 single-threaded worker process per core: the kernels hold the GIL, and mpmath's context is not
 thread-safe); ``scheduler="tcp://HOST:PORT"`` or ``client=Client(...)`` runs on an existing
-cluster. Each task evaluates one chunk and returns it; the client writes the chunk's region of
-the Zarr store and marks it done, so that a sweep that is interrupted, or loses a worker (Dask
-re-runs the lost tasks), resumes where it stopped.
+cluster. Every worker first evaluates one point of the sweep (a worker plugin,
+:mod:`riemann_tre.sweep.workers`: the imports and the constants cached per precision are paid
+once per worker, not in its first task). Each task evaluates one chunk and returns it as the
+store's numpy arrays; the client writes the chunk's region of the Zarr store and marks it
+done, so that a sweep that is interrupted, or loses a worker (Dask re-runs the lost tasks),
+resumes where it stopped.
 
 Examples
 --------
@@ -39,8 +42,9 @@ from riemann_tre.sweep.grid import Grid
 from riemann_tre.sweep.quantities import QUANTITIES, ChunkResult, check_axes, params_of
 
 #: Points per task when the caller does not say: enough that Dask's per-task cost (about a
-#: millisecond) and the store's per-chunk write (tens of milliseconds: one zarr chunk per
-#: variable) are small against the points' own cost, few enough to balance the workers.
+#: millisecond) and the store's per-chunk write (about 10 ms: one zarr chunk per variable) are
+#: under 1 % of a task (64 points of eps_S at 50 digits take about 60 ms), few enough (eight
+#: tasks per worker) that the last task leaves the other workers idle a few per cent at most.
 MIN_CHUNK, MAX_CHUNK = 64, 4096
 
 
@@ -56,8 +60,14 @@ class SweepReport:
 
 
 def compute_chunk(quantity: str, cols: dict[str, Any], dps: int) -> ChunkResult:
-    """Evaluate one chunk (the task a worker runs)."""
+    """Evaluate one chunk of points."""
     return QUANTITIES[quantity].evaluate(cols, dps)
+
+
+def chunk_task(quantity: str, cols: dict[str, Any], dps: int) -> dict[str, Any]:
+    """Evaluate one chunk and pack it as the store's arrays (the task a worker runs)."""
+    q = QUANTITIES[quantity]
+    return st.pack(q.evaluate(cols, dps), dps, q.fields)
 
 
 def validate(quantity: str, grid: Grid, dps: int) -> None:
@@ -144,16 +154,16 @@ def run_sweep(quantity: str, grid: Grid, store: str | Path, *, dps: int | None =
     if max_chunks is not None:
         todo = todo[:max_chunks]
     bar = _bar(len(todo), progress, quantity)
-    fields = QUANTITIES[quantity].fields
+    writer = st.Writer(path, chunk, dps, QUANTITIES[quantity].fields)
     dashboard = None
     try:
         if engine == "serial" or not todo:
             for i, cols in _chunks(grid, chunk, todo):
-                st.write_chunk(path, i, chunk, compute_chunk(quantity, cols, dps), dps, fields)
+                writer.write(i, chunk_task(quantity, cols, dps))
                 bar.update(1)
         else:
-            dashboard = _run_dask(quantity, grid, path, chunk, dps, todo, bar, client,
-                                  scheduler, n_workers)
+            dashboard = _run_dask(quantity, grid, chunk, dps, todo, bar, writer, client,
+                                  scheduler, n_workers, path.name)
     finally:
         bar.close()
     return SweepReport(st.open_sweep(path), len(todo), skipped, dashboard, str(path))
@@ -165,31 +175,23 @@ def _bar(total: int, enabled: bool, desc: str) -> Any:
     return tqdm(total=total, disable=not enabled, desc=desc, unit="chunk")
 
 
-def _run_dask(quantity: str, grid: Grid, path: Path, chunk: int, dps: int, todo: list[int],
-              bar: Any, client: Any, scheduler: str | None, n_workers: int) -> str | None:
-    from distributed import Client, LocalCluster, as_completed
+def _run_dask(quantity: str, grid: Grid, chunk: int, dps: int, todo: list[int], bar: Any,
+              writer: st.Writer, client: Any, scheduler: str | None, n_workers: int,
+              name: str) -> str | None:
+    from distributed import as_completed
 
-    own_cluster = own_client = None
-    if client is None:
-        if scheduler is not None:
-            client = own_client = Client(scheduler)
-        else:
-            own_cluster = LocalCluster(n_workers=n_workers, threads_per_worker=1,
-                                       processes=True, dashboard_address=":0")
-            client = own_client = Client(own_cluster)
-    try:
+    from riemann_tre.sweep.workers import connect, warm
+
+    with connect(client, scheduler, n_workers) as c:
+        # one point of this sweep on every worker first: imports and per-precision constants
+        warm(c, f"riemann-tre-warm-{quantity}-{dps}", compute_chunk, quantity,
+             grid.columns(0, 1), dps)
         futures = {}
         for i, cols in _chunks(grid, chunk, todo):
-            fut = client.submit(compute_chunk, quantity, cols, dps, pure=False,
-                                key=f"sweep-{quantity}-{path.name}-{i}-{os.getpid()}")
+            fut = c.submit(chunk_task, quantity, cols, dps, pure=False,
+                           key=f"sweep-{quantity}-{name}-{i}-{os.getpid()}")
             futures[fut] = i
         for fut in as_completed(futures):
-            st.write_chunk(path, futures[fut], chunk, fut.result(), dps,
-                           QUANTITIES[quantity].fields)
+            writer.write(futures[fut], fut.result())
             bar.update(1)
-        return getattr(client, "dashboard_link", None)
-    finally:
-        if own_client is not None:
-            own_client.close()
-        if own_cluster is not None:
-            own_cluster.close()
+        return getattr(c, "dashboard_link", None)

@@ -97,22 +97,47 @@ def done_chunks(path: str | Path) -> np.ndarray:
                       dtype=bool)
 
 
+def pack(res: ChunkResult, dps: int, fields: tuple[str, ...]) -> dict[str, np.ndarray]:
+    """The stored ``fields`` of a chunk as numpy arrays of the store's dtypes.
+
+    A worker packs its chunk before returning it, so that what travels to the client (and
+    is written) is a few contiguous arrays, not lists of Python strings to convert there."""
+    out = {}
+    for f in fields:
+        v = getattr(res, f)
+        out[f] = (np.array(v, dtype=_DTYPE[f](dps)) if f in _DTYPE else
+                  np.asarray(v, dtype=np.int8 if f == "status" else float))
+    return out
+
+
+class Writer:
+    """Writes finished chunks into an open store: the group and its arrays are opened once
+    (opening them again for every chunk cost a third of each write)."""
+
+    def __init__(self, path: str | Path, chunk: int, dps: int, fields: tuple[str, ...]) -> None:
+        import zarr
+
+        g = zarr.open_group(str(path), mode="r+", zarr_format=2)
+        self.chunk, self.dps, self.fields = chunk, dps, fields
+        self.arrays = {f: _array(g, f) for f in fields}
+        self.done = _array(g, "done")
+
+    def write(self, index: int, packed: dict[str, np.ndarray]) -> None:
+        """Write chunk ``index`` (from :func:`pack`), then mark it done."""
+        start = index * self.chunk
+        for f in self.fields:
+            v = packed[f]
+            self.arrays[f][start:start + len(v)] = v
+        self.done[index] = True
+
+
 def write_chunk(path: str | Path, index: int, chunk: int, res: ChunkResult, dps: int,
                 fields: tuple[str, ...]) -> None:
     """Write one finished chunk's region (the quantity's ``fields``), then mark it done.
 
     Written with zarr directly (one chunk file per variable; xarray's region writes cost about
-    a hundred times more per chunk)."""
-    import zarr
-
-    g = zarr.open_group(str(path), mode="r+", zarr_format=2)
-    start = index * chunk
-    stop = start + len(res.value)
-    for f in fields:
-        v = getattr(res, f)
-        _array(g, f)[start:stop] = (np.array(v, dtype=_DTYPE[f](dps)) if f in _DTYPE else
-                            np.asarray(v, dtype=np.int8 if f == "status" else float))
-    _array(g, "done")[index] = True
+    a hundred times more per chunk). A run writing many chunks keeps a :class:`Writer`."""
+    Writer(path, chunk, dps, fields).write(index, pack(res, dps, fields))
 
 
 def grid_of(attrs: dict[str, Any]) -> Grid:

@@ -1,0 +1,82 @@
+r"""The Dask side of sweeps and campaigns: the local cluster, its settings, the worker warm-up.
+
+Imported only when a sweep or a campaign runs on Dask (it imports ``distributed``).
+
+Where the engine's time went (measured in ``docs/performance.md``, section *Sweeps on Dask*):
+a worker process spent 10-20 % of its CPU outside the tasks, mostly in Dask's statistical
+profiler (it samples every thread's stack every 10 ms, holding the GIL); the first task on a
+fresh worker paid the imports and the precision-dependent constants; the client re-opened the
+Zarr group and converted lists of strings for every chunk. The clusters the engine starts
+itself therefore run with :data:`LOCAL_CLUSTER_CONFIG`; every worker, also of a cluster given
+by address or ``Client``, is warmed once by :class:`WarmUp` (a worker plugin, so that a worker
+that the nanny restarts is warmed too); chunks come back as numpy arrays
+(:func:`riemann_tre.sweep.store.pack`) and are written through one open
+:class:`riemann_tre.sweep.store.Writer`.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+from collections.abc import Iterator
+from typing import Any
+
+import dask.config
+from distributed import Client, LocalCluster
+from distributed.diagnostics.plugin import WorkerPlugin
+
+#: Dask settings of the clusters the engine starts itself: no statistical profiler (the
+#: kernels hold the GIL; sampling their stacks every 10 ms cost several per cent of a worker),
+#: and the event-loop and system monitors at a tenth of their default rate. A cluster given by
+#: address keeps its own settings (set these in its ``distributed.yaml`` for the same effect).
+LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "200ms",
+    "distributed.admin.system-monitor.interval": "5s",
+}
+
+
+def local_cluster(n_workers: int) -> LocalCluster:
+    """A :class:`~distributed.LocalCluster` of ``n_workers`` single-threaded worker processes
+    (the kernels hold the GIL, and mpmath's context is not thread-safe), with
+    :data:`LOCAL_CLUSTER_CONFIG`."""
+    with dask.config.set(LOCAL_CLUSTER_CONFIG):  # the nannies keep the config they start with
+        return LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                            dashboard_address=":0")
+
+
+@contextlib.contextmanager
+def connect(client: Any = None, scheduler: str | None = None,
+            workers: int | None = None) -> Iterator[Client]:
+    """The client to run on: ``client`` itself; or one connected to ``scheduler``; or one of
+    a new :func:`local_cluster` of ``workers`` processes (default: the number of cores).
+    What this opens it closes."""
+    if client is not None:
+        yield client
+        return
+    if scheduler is not None:
+        with Client(scheduler) as c:
+            yield c
+        return
+    with local_cluster(workers or os.cpu_count() or 1) as lc, Client(lc) as c:
+        yield c
+
+
+class WarmUp(WorkerPlugin):
+    """Run ``fn(*args)`` once on every worker, now and on each worker that joins later.
+
+    The engine warms its workers with one evaluation of the sweep's quantity (the imports,
+    the constants cached per precision) and a campaign with the construction of its
+    inequality, so that the first task on a worker costs what the others cost."""
+
+    def __init__(self, fn: Any, *args: Any) -> None:
+        self.fn, self.args = fn, args
+
+    def setup(self, worker: Any) -> None:
+        self.fn(*self.args)
+
+
+def warm(client: Client, name: str, fn: Any, *args: Any) -> None:
+    """Register :class:`WarmUp` ``(fn, *args)`` under ``name`` (waits until every current
+    worker has run it)."""
+    client.register_plugin(WarmUp(fn, *args), name=name)
