@@ -1,13 +1,21 @@
 r"""Proof campaigns: the branch and bound of :mod:`riemann_tre.certify` distributed on Dask.
 
-The client keeps the queue of undecided boxes; each task decides a batch of boxes on a worker
-(the inequality is rebuilt there from its claim id and region, which are small and exact) and
-returns, per box, ``proved`` with its certified upper bound, ``fails`` with a certified
-counterexample point, or ``split`` with the two halves, which the client submits again. The
-leaves found make the same kind of :class:`~riemann_tre.certify.bnb.Proof` as the serial
-search, so the certificate is written and re-checked by the very same
-:mod:`~riemann_tre.certify.checker` (``riemann-tre verify``). Arb balls travel as Arb's own
-decimal ball strings, which enclose the balls they print.
+The client keeps the queue of undecided boxes; each task takes a few boxes to a worker (the
+inequality is rebuilt there from its claim id and region, which are small and exact, once per
+worker process) and runs the branch and bound on them *locally*, up to a budget of boxes: it
+returns the leaves it decided -- ``proved`` with its certified upper bound, ``fails`` with a
+certified counterexample point, ``undecided`` for a point that cannot be split -- and the
+boxes still open, which the client hands out again. A box costs a few milliseconds and a Dask
+task about one, so that a task deciding one box at a time spent most of its time in Dask
+(149 leaves per second on two workers against 524 serially); a budget of
+:data:`DEFAULT_BUDGET` boxes makes the per-task cost a few per cent.
+
+Every box is decided by the very rule of the serial :func:`~riemann_tre.certify.bnb.prove`
+(its upper bound, its midpoint, the same bisection), which depends on the box only: a proved
+campaign has exactly the leaves of the serial search, in another order. The leaves make the
+same kind of :class:`~riemann_tre.certify.bnb.Proof`, so the certificate is written and
+re-checked by the very same :mod:`~riemann_tre.certify.checker` (``riemann-tre verify``).
+Arb balls travel as their exact end points.
 
 Examples
 --------
@@ -27,8 +35,9 @@ import flint
 
 from riemann_tre.core.errors import ParameterError
 
-#: Boxes per task: a box costs a few milliseconds, a Dask task about one.
-DEFAULT_BATCH = 16
+#: Boxes handed to a task at most (fewer when the queue is short, so that every worker gets
+#: some), and the boxes a task decides before it returns the ones still open.
+DEFAULT_BATCH, DEFAULT_BUDGET = 16, 256
 
 Box = dict[str, tuple[Any, Any]]
 
@@ -54,54 +63,108 @@ def _ball(ends: Ends) -> flint.arb:
         return lo.union(hi)
 
 
-def decide_batch(claim_id: str, region: dict[str, Any], items: list[tuple[str, Box]]
-                 ) -> list[tuple[str, str, Any, Ends | None, int]]:
-    """Decide each ``(chart, box)``: ``(status, chart, box or halves or point, ball, evals)``
-    with status ``proved``, ``fails``, ``undecided`` (a point that cannot be split) or
-    ``split`` (the task a worker runs)."""
-    from riemann_tre.certify.bnb import midpoint, split_box
+#: A leaf as it travels back: (status, chart, box or point, exact end points of its ball).
+LeafOut = tuple[str, str, Any, Ends]
+
+_INEQ: dict[tuple[str, str], Any] = {}
+
+
+def _inequality(claim_id: str, region: dict[str, Any]) -> Any:
+    """The inequality of ``claim_id`` on ``region``, built once per process."""
+    import json
+
     from riemann_tre.certify.inequalities import build
+
+    key = (claim_id, json.dumps(region, sort_keys=True, default=str))
+    got = _INEQ.get(key)
+    if got is None:
+        if len(_INEQ) > 64:
+            _INEQ.clear()
+        got = _INEQ[key] = build(claim_id, region)
+    return got
+
+
+def explore(claim_id: str, region: dict[str, Any], items: list[tuple[str, Box]],
+            budget: int = DEFAULT_BUDGET, cap: int | None = None
+            ) -> tuple[list[LeafOut], list[tuple[str, Box]], int]:
+    """Branch and bound on ``items`` (``(chart, box)`` pairs) until ``budget`` boxes are
+    decided, a counterexample or an unsplittable point is found, or the leaves and open boxes
+    reach ``cap`` (the task a worker runs; it decides one box at least).
+
+    Returns ``(leaves, still_open, evaluations)``. Each box is decided as
+    :func:`riemann_tre.certify.bnb.prove` decides it: ``proved`` if the certified upper bound
+    of ``q`` is negative, ``fails`` if ``q`` is positive at the midpoint, else bisected by
+    :func:`~riemann_tre.certify.bnb.split_box`; ``evaluations`` counts as it counts.
+    """
+    from riemann_tre.certify.bnb import midpoint, split_box
     from riemann_tre.core.precision import working_dps
 
-    ineq = build(claim_id, region)
-    out: list[tuple[str, str, Any, Ends | None, int]] = []
+    ineq = _inequality(claim_id, region)
+    queue = deque(items)
+    leaves: list[LeafOut] = []
+    evals = decided = 0
     with working_dps(ineq.dps):
-        for name, box in items:
+        while queue and (decided == 0 or (decided < budget and (
+                cap is None or len(leaves) + len(queue) < cap))):
+            name, box = queue.popleft()
+            decided += 1
             ub = ineq.upper(name, box)
+            evals += 1
             if ub < 0:
-                out.append(("proved", name, box, _ends(ub), 1))
+                leaves.append(("proved", name, box, _ends(ub)))
                 continue
             pt = midpoint(box)
             val = ineq.at_point(name, pt)
+            evals += 1
             if val > 0:
-                out.append(("fails", name, pt, _ends(val), 2))
-            elif all(lo == hi for lo, hi in box.values()):
-                out.append(("undecided", name, box, _ends(ub), 2))
-            else:
-                n_split = sum(1 for lo, hi in box.values() if hi > lo)
-                halves = split_box(ineq, name, box, ineq.chart(name).domain)
-                out.append(("split", name, halves, None, 2 + (2 * n_split if n_split > 1
-                                                              else 0)))
-    return out
+                leaves.append(("fails", name, pt, _ends(val)))
+                break
+            if all(lo == hi for lo, hi in box.values()):
+                leaves.append(("undecided", name, box, _ends(ub)))
+                break
+            n_split = sum(1 for lo, hi in box.values() if hi > lo)
+            evals += 2 * n_split if n_split > 1 else 0
+            queue.extend((name, b) for b in split_box(ineq, name, box,
+                                                       ineq.chart(name).domain))
+    return leaves, list(queue), evals
 
 
 def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
                    engine: str = "dask", client: Any = None, scheduler: str | None = None,
                    workers: int | None = None, batch: int = DEFAULT_BATCH,
-                   max_leaves: int = 20000) -> Any:
+                   budget: int = DEFAULT_BUDGET, max_leaves: int = 20000) -> Any:
     """Prove ``claim_id`` on ``region`` with the boxes decided on Dask workers.
 
-    Returns a :class:`~riemann_tre.certify.bnb.Proof` (``.certificate()`` writes and checks
-    it as for the serial :func:`~riemann_tre.certify.bnb.prove`). ``engine="serial"`` decides
-    the same batches in this process (the reference the tests compare with).
+    Parameters
+    ----------
+    claim_id, region
+        As for :func:`riemann_tre.certify.inequalities.build`.
+    engine : {"dask", "serial"}
+        ``"serial"`` runs the same tasks in this process (the reference the tests compare
+        with).
+    client, scheduler, workers
+        As for :func:`riemann_tre.sweep.engine.run_sweep`.
+    batch : int
+        Open boxes handed to one task at most.
+    budget : int
+        Boxes a task decides (subdividing locally) before it returns the ones still open.
+    max_leaves : int
+        Stop (verdict ``"undecided"``) when the leaves and the open boxes exceed this.
+
+    Returns
+    -------
+    Proof
+        A :class:`~riemann_tre.certify.bnb.Proof`; ``.certificate()`` writes and checks it
+        as for the serial :func:`~riemann_tre.certify.bnb.prove`.
     """
     from riemann_tre.certify.bnb import Leaf, Proof
-    from riemann_tre.certify.inequalities import build
 
     region = dict(region or {})
-    ineq = build(claim_id, region)  # refuses a bad claim or region before any work
+    ineq = _inequality(claim_id, region)  # refuses a bad claim or region before any work
     if not 1 <= batch <= 10_000:
         raise ParameterError(f"batch must be in 1..10000, got {batch}")
+    if not 1 <= budget <= 1_000_000:
+        raise ParameterError(f"budget must be in 1..1000000, got {budget}")
     if engine not in ("dask", "serial"):
         raise ParameterError(f"engine must be 'dask' or 'serial', got {engine!r}")
     t0 = time.perf_counter()
@@ -109,79 +172,72 @@ def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
     leaves: list[Any] = []
     state: dict[str, Any] = {"status": "proved", "cex": None, "evals": 0, "pending": 0}
 
-    def absorb(results: list[tuple[str, str, Any, Ends | None, int]]) -> None:
-        for status, name, box, ball, evals in results:
-            state["evals"] += evals
-            if state["status"] != "proved":
-                continue
-            if status == "proved" and ball is not None:
-                leaves.append(Leaf(name, box, _ball(ball), "proved"))
-            elif status == "fails" and ball is not None:
-                state["status"], state["cex"] = "fails", Leaf(name, box, _ball(ball),
-                                                              "counterexample")
-            elif status == "undecided" and ball is not None:
-                state["status"] = "undecided"
-                leaves.append(Leaf(name, box, _ball(ball), "undecided"))
-            elif len(leaves) + len(queue) + state["pending"] + 2 > max_leaves:
-                state["status"] = "undecided"
-                leaves.append(Leaf(name, dict(box[0]) | {}, flint.arb(0, "inf"), "undecided"))
-                leaves.append(Leaf(name, box[1], flint.arb(0, "inf"), "undecided"))
+    def absorb(out: tuple[list[LeafOut], list[tuple[str, Box]], int]) -> None:
+        found, still_open, evals = out
+        state["evals"] += evals
+        if state["status"] != "proved":
+            return
+        for status, name, box, ends in found:
+            if status == "proved":
+                leaves.append(Leaf(name, box, _ball(ends), "proved"))
+            elif status == "fails":
+                state["status"] = "fails"
+                state["cex"] = Leaf(name, box, _ball(ends), "counterexample")
             else:
-                queue.extend((name, b) for b in box)
+                state["status"] = "undecided"
+                leaves.append(Leaf(name, box, _ball(ends), "undecided"))
+        queue.extend(still_open)
+        if (state["status"] == "proved"
+                and len(leaves) + len(queue) + state["pending"] > max_leaves):
+            state["status"] = "undecided"
 
-    def take() -> list[tuple[str, Box]]:
-        return [queue.popleft() for _ in range(min(batch, len(queue)))]
+    def take(n_workers: int) -> tuple[list[tuple[str, Box]], int]:
+        """The next task: a share of the open boxes, and how far it may subdivide."""
+        k = max(1, min(batch, len(queue) // (2 * n_workers)))
+        items = [queue.popleft() for _ in range(min(k, len(queue)))]
+        return items, max_leaves - len(leaves) - len(queue) - state["pending"]
 
     if engine == "serial":
         while queue and state["status"] == "proved":
-            absorb(decide_batch(claim_id, region, take()))
+            items, cap = take(1)
+            absorb(explore(claim_id, region, items, budget, cap))
     else:
-        _run_dask(claim_id, region, queue, take, absorb, state, client, scheduler, workers)
+        _run_dask(claim_id, region, queue, take, absorb, state, budget, client, scheduler,
+                  workers)
     if state["status"] == "undecided":
         leaves.extend(Leaf(n, b, flint.arb(0, "inf"), "undecided") for n, b in queue)
     return Proof(ineq, str(state["status"]), leaves, state["cex"], time.perf_counter() - t0,
-                 state["evals"], max_leaves, extra={"engine": engine, "batch": batch})
+                 state["evals"], max_leaves,
+                 extra={"engine": engine, "batch": batch, "budget": budget})
 
 
 def _run_dask(claim_id: str, region: dict[str, Any], queue: deque[tuple[str, Box]],
-              take: Any, absorb: Any, state: dict[str, Any], client: Any,
+              take: Any, absorb: Any, state: dict[str, Any], budget: int, client: Any,
               scheduler: str | None, workers: int | None) -> None:
-    import os
+    from distributed import as_completed
 
-    from distributed import Client, LocalCluster, as_completed
+    from riemann_tre.sweep.workers import connect, warm
 
-    own_cluster = own_client = None
-    if client is None:
-        if scheduler is not None:
-            client = own_client = Client(scheduler)
-        else:
-            own_cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1,
-                                       threads_per_worker=1, processes=True,
-                                       dashboard_address=":0")
-            client = own_client = Client(own_cluster)
-    try:
+    with connect(client, scheduler, workers) as c:
+        warm(c, f"riemann-tre-campaign-{claim_id}", _inequality, claim_id, region)
         running = as_completed()
-        n_workers = max(1, len(client.scheduler_info().get("workers", {})))
+        n_workers = max(1, len(c.scheduler_info().get("workers", {})))
+        sizes: dict[Any, int] = {}
 
         def submit() -> None:
-            while queue and state["pending"] < 2 * n_workers:
-                items = take()
+            while queue and len(sizes) < 2 * n_workers and state["status"] == "proved":
+                items, cap = take(n_workers)
+                fut = c.submit(explore, claim_id, region, items, budget, cap, pure=False)
+                sizes[fut.key] = len(items)
                 state["pending"] += len(items)
-                fut = client.submit(decide_batch, claim_id, region, items, pure=False)
-                fut.n_items = len(items)
                 running.add(fut)
 
         submit()
         for fut in running:
-            state["pending"] -= fut.n_items
+            state["pending"] -= sizes.pop(fut.key)
             absorb(fut.result())
             if state["status"] != "proved":
                 for other in list(running.futures):
                     other.cancel()
                 break
             submit()
-    finally:
-        if own_client is not None:
-            own_client.close()
-        if own_cluster is not None:
-            own_cluster.close()
