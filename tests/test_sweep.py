@@ -94,6 +94,37 @@ def test_two_workers_equal_serial(tmp_path, serial, cluster):
                     chunk=5, progress=False)
     assert rep.computed == 8 and rep.skipped == 0
     same(rep.dataset, serial)
+    # every worker was warmed once by the engine's plugin (it stays for workers that join)
+    plugins = cluster.run(lambda dask_worker: sorted(dask_worker.plugins))
+    assert all("riemann-tre-warm-eps_S-25" in names for names in plugins.values())
+
+
+def test_own_local_cluster_runs_without_the_profiler():
+    # The statistical profiler samples the worker's stacks every 10 ms (measured: an idle
+    # worker used 4.8 % of a core with Dask's defaults, 1.1 % with these settings).
+    from riemann_tre.sweep.workers import LOCAL_CLUSTER_CONFIG, local_cluster
+
+    def setting(key):
+        import dask.config
+
+        return dask.config.get(key)
+
+    with local_cluster(1) as lc, distributed.Client(lc) as c:
+        got = c.run(setting, "distributed.worker.profile.enabled")
+        tick = c.run(setting, "distributed.admin.tick.interval")
+    assert list(got.values()) == [False]
+    assert list(tick.values()) == [LOCAL_CLUSTER_CONFIG["distributed.admin.tick.interval"]]
+
+
+def test_packed_chunk_has_the_store_dtypes():
+    from riemann_tre.sweep.engine import chunk_task
+
+    g = Grid.parse(["a=10,100", "b=0.5", "c=-1e-12"])
+    out = chunk_task("eps_S", g.columns(), 20)
+    assert set(out) == {"value", "text", "error", "status", "label", "message"}
+    assert out["status"].dtype == np.int8 and out["value"].dtype == np.float64
+    assert out["text"].dtype == np.dtype("<U32") and out["message"].dtype == np.dtype("<U160")
+    assert out["status"].tolist() == [0, 1]  # a = 100: no symmetric twist
 
 
 def test_resume_recomputes_nothing_stored(tmp_path, serial):
@@ -186,6 +217,43 @@ def test_twist_atlas_small(tmp_path):
     np.testing.assert_allclose(1 / (1 - b), 1 + 1 / (1 + a), rtol=1e-14)
 
 
+def boxes(p):
+    return sorted((lf.chart, sorted(lf.box.items())) for lf in p.leaves)
+
+
+@pytest.mark.parametrize("budget, batch", [(1, 1), (5, 3), (10_000, 16)])
+def test_campaign_tasks_with_any_budget_tile_as_the_serial_search(budget, batch):
+    # The reference is the serial branch and bound of certify.bnb (an independent loop):
+    # subdividing locally up to a budget and returning the open boxes changes the order of
+    # the search, not its leaves.
+    from riemann_tre.certify.bnb import prove
+    from riemann_tre.certify.inequalities import build
+    from riemann_tre.sweep.campaign import prove_campaign
+
+    region = {"a": "1:40"}
+    ref = prove(build("h_bound", region))
+    got = prove_campaign("h_bound", region, engine="serial", budget=budget, batch=batch)
+    assert ref.status == got.status == "proved"
+    assert boxes(got) == boxes(ref) and got.evaluations == ref.evaluations
+    assert got.certificate().verify() == 0
+
+
+def test_campaign_stops_undecided_at_max_leaves():
+    from riemann_tre.certify.bnb import prove
+    from riemann_tre.certify.inequalities import build
+    from riemann_tre.sweep.campaign import explore, prove_campaign
+
+    region = {"a": "1:40"}
+    full = prove(build("h_bound", region)).n_leaves
+    cut = prove_campaign("h_bound", region, engine="serial", max_leaves=full // 2)
+    assert cut.status == "undecided"
+    assert any(lf.status == "undecided" for lf in cut.leaves)
+    # a task decides one box at least, whatever its cap (no campaign can stall)
+    leaves, still_open, evals = explore("h_bound", region, [("far", dict(
+        build("h_bound", region).chart("far").domain))], budget=5, cap=0)
+    assert len(leaves) + len(still_open) >= 1 and evals >= 1
+
+
 def test_proof_campaign_on_two_workers_gives_a_certificate_that_stands(cluster):
     # The distributed branch and bound against the serial one (certify.bnb.prove): the same
     # verdict and the same tiling, and the same checker accepts its certificate.
@@ -198,12 +266,12 @@ def test_proof_campaign_on_two_workers_gives_a_certificate_that_stands(cluster):
     serial = prove(build("h_bound", region))
     dist = prove_campaign("h_bound", region, client=cluster, batch=4)
     assert (dist.status, serial.status) == ("proved", "proved")
-
-    def boxes(p):
-        return sorted((lf.chart, sorted(lf.box.items())) for lf in p.leaves)
-
     assert boxes(dist) == boxes(serial)
     assert check(dist.certificate().data).code == 0
+    # tasks that stop at a small budget hand their open boxes back, to both workers
+    small = prove_campaign("h_bound", region, client=cluster, batch=2, budget=3)
+    assert small.status == "proved" and boxes(small) == boxes(serial)
+    assert small.evaluations == serial.evaluations  # every box evaluated once, as serially
     # a false statement: a certified counterexample, found on the workers too
     fails = prove_campaign("thm1_upper", client=cluster)
     assert fails.status == "fails" and fails.certificate().verify() == 0
