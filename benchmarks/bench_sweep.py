@@ -45,6 +45,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -179,6 +180,8 @@ def main(argv: list[str] | None = None) -> None:
                     help="parallel efficiency for the estimates (default: the measured "
                          "2-worker speedup / 2)")
     ns = ap.parse_args(argv)
+    if hasattr(sys.stdout, "reconfigure"):
+        sys.stdout.reconfigure(line_buffering=True)  # each table as it is ready, also in a pipe
     tmp = Path(tempfile.mkdtemp())
     print(f"bench_sweep: {os.cpu_count()} CPUs, load average "
           f"{' '.join(f'{x:.1f}' for x in os.getloadavg())}")

@@ -129,6 +129,19 @@ def explore(claim_id: str, region: dict[str, Any], items: list[tuple[str, Box]],
     return leaves, list(queue), evals
 
 
+def explore_blob(claim_id: str, region: dict[str, Any], blob: bytes, budget: int,
+                 cap: int | None) -> bytes:
+    """:func:`explore` on pickled boxes, its result pickled (the task a worker runs).
+
+    Dask walks every argument of a task looking for futures; the boxes of a batch (dicts of
+    tuples of fractions) took it tens of milliseconds per task on the client, which shares the
+    machine's cores with the workers. A blob is opaque to it."""
+    import pickle
+
+    return pickle.dumps(explore(claim_id, region, pickle.loads(blob), budget, cap),
+                        protocol=pickle.HIGHEST_PROTOCOL)
+
+
 def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
                    engine: str = "dask", client: Any = None, scheduler: str | None = None,
                    workers: int | None = None, batch: int = DEFAULT_BATCH,
@@ -214,6 +227,8 @@ def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
 def _run_dask(claim_id: str, region: dict[str, Any], queue: deque[tuple[str, Box]],
               take: Any, absorb: Any, state: dict[str, Any], budget: int, client: Any,
               scheduler: str | None, workers: int | None) -> None:
+    import pickle
+
     from distributed import as_completed
 
     from riemann_tre.sweep.workers import connect, warm
@@ -227,7 +242,8 @@ def _run_dask(claim_id: str, region: dict[str, Any], queue: deque[tuple[str, Box
         def submit() -> None:
             while queue and len(sizes) < 2 * n_workers and state["status"] == "proved":
                 items, cap = take(n_workers)
-                fut = c.submit(explore, claim_id, region, items, budget, cap, pure=False)
+                blob = pickle.dumps(items, protocol=pickle.HIGHEST_PROTOCOL)
+                fut = c.submit(explore_blob, claim_id, region, blob, budget, cap, pure=False)
                 sizes[fut.key] = len(items)
                 state["pending"] += len(items)
                 running.add(fut)
@@ -235,7 +251,7 @@ def _run_dask(claim_id: str, region: dict[str, Any], queue: deque[tuple[str, Box
         submit()
         for fut in running:
             state["pending"] -= sizes.pop(fut.key)
-            absorb(fut.result())
+            absorb(pickle.loads(fut.result()))
             if state["status"] != "proved":
                 for other in list(running.futures):
                     other.cancel()
