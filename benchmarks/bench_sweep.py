@@ -118,16 +118,19 @@ def campaign_bench() -> dict[str, Any]:
     def boxes(p: Any) -> list[Any]:
         return sorted((lf.chart, sorted(lf.box.items())) for lf in p.leaves)
 
-    t = time.perf_counter()
+    t, c = time.perf_counter(), _cpu_here()
     ref = prove(build("h_bound", CAMPAIGN_REGION))
-    rows = [("serial (certify.bnb)", time.perf_counter() - t, ref.n_leaves, True)]
+    rows: list[tuple[str, float, float, float | None, int, bool]] = [
+        ("serial (certify.bnb)", time.perf_counter() - t, _cpu_here() - c, None, ref.n_leaves,
+         True)]
     for w in (1, 2):
         with local_cluster(w) as lc, distributed.Client(lc) as client:
             prove_campaign("h_bound", {"a": "10:20"}, client=client)  # warm the workers
-            t = time.perf_counter()
+            cw, c, t = _cpu_workers(client), _cpu_here(), time.perf_counter()
             pr = prove_campaign("h_bound", CAMPAIGN_REGION, client=client)
             rows.append((f"{w} worker{'s' if w > 1 else ''}", time.perf_counter() - t,
-                         pr.n_leaves, boxes(pr) == boxes(ref)))
+                         _cpu_here() - c, _cpu_workers(client) - cw, pr.n_leaves,
+                         boxes(pr) == boxes(ref)))
     return {"rows": rows}
 
 
@@ -215,11 +218,14 @@ def main(argv: list[str] | None = None) -> None:
         t_s = cp["rows"][0][1]
         print(f"\nproof campaign h_bound on {CAMPAIGN_REGION}")
         print(f"| {'engine':20s} | {'wall s':>7s} | {'leaves':>6s} | {'leaves/s':>8s} | "
-              f"{'vs serial':>9s} | same leaves |")
-        print(f"|{'-' * 22}|{'-' * 9}|{'-' * 8}|{'-' * 10}|{'-' * 11}|{'-' * 13}|")
-        for name, sec, leaves, same in cp["rows"]:
+              f"{'vs serial':>9s} | {'CPU s here':>10s} | {'CPU s workers':>13s} | "
+              "same leaves |")
+        print(f"|{'-' * 22}|{'-' * 9}|{'-' * 8}|{'-' * 10}|{'-' * 11}|{'-' * 12}|{'-' * 15}|"
+              f"{'-' * 13}|")
+        for name, sec, cpu, wcpu, leaves, same in cp["rows"]:
+            wtxt = f"{wcpu:13.2f}" if wcpu is not None else f"{'-':>13s}"
             print(f"| {name:20s} | {sec:7.2f} | {leaves:6d} | {leaves / sec:8.0f} | "
-                  f"{t_s / sec:8.2f}x | {'yes' if same else 'NO':11s} |")
+                  f"{t_s / sec:8.2f}x | {cpu:10.2f} | {wtxt} | {'yes' if same else 'NO':11s} |")
         r2 = t_s / cp["rows"][2][1]
         print(f"campaign 2 workers / serial: {r2:.2f}x (target > 1: "
               f"{'met' if r2 > 1 else 'missed'})")
