@@ -232,8 +232,16 @@ def compute_atlas(name: str, store: str | Path, *, resolution: int | None = None
         spec.write_text(json.dumps(meta))
     except OSError as exc:
         raise ParameterError(f"cannot write the atlas store {root}: {exc.strerror}") from None
-    return [run_sweep(p.quantity, p.grid, root / f"{p.key}.zarr", dps=dps, **run).dataset
-            for p in panels]
+    if run.get("engine", "dask") == "serial" or run.get("client") is not None:
+        return [run_sweep(p.quantity, p.grid, root / f"{p.key}.zarr", dps=dps, **run).dataset
+                for p in panels]
+    from riemann_tre.sweep.workers import connect
+
+    # one cluster for all the panels (a local one takes seconds to start)
+    # (workers stays in run: with the default chunk it sets the chunk size, kept in the store)
+    with connect(None, run.get("scheduler"), run.get("workers")) as client:
+        return [run_sweep(p.quantity, p.grid, root / f"{p.key}.zarr", dps=dps, client=client,
+                          **run).dataset for p in panels]
 
 
 def draw_atlas(store: str | Path) -> Any:

@@ -3,7 +3,7 @@ r"""The Dask side of sweeps and campaigns: the local cluster, its settings, the 
 Imported only when a sweep or a campaign runs on Dask (it imports ``distributed``).
 
 Where the engine's time went (measured in ``docs/performance.md``, section *Sweeps on Dask*):
-a worker process spent 10-20 % of its CPU outside the tasks, mostly in Dask's statistical
+a worker process spent 11-16 % of its CPU outside the tasks, mostly in Dask's statistical
 profiler (it samples every thread's stack every 10 ms, holding the GIL); the first task on a
 fresh worker paid the imports and the precision-dependent constants; the client re-opened the
 Zarr group and converted lists of strings for every chunk. The clusters the engine starts
