@@ -6,9 +6,9 @@ worker process) and runs the branch and bound on them *locally*, up to a budget 
 returns the leaves it decided -- ``proved`` with its certified upper bound, ``fails`` with a
 certified counterexample point, ``undecided`` for a point that cannot be split -- and the
 boxes still open, which the client hands out again. A box costs a few milliseconds and a Dask
-task about one, so that a task deciding one box at a time spent most of its time in Dask
-(149 leaves per second on two workers against 524 serially); a budget of
-:data:`DEFAULT_BUDGET` boxes makes the per-task cost a few per cent.
+task several (most of it on the client), so that a task deciding one round of boxes spent
+most of its time in Dask (149 leaves per second on two workers against 524 serially); a
+task of :data:`DEFAULT_SECONDS` makes the cost per task a few per cent.
 
 Every box is decided by the very rule of the serial :func:`~riemann_tre.certify.bnb.prove`
 (its upper bound, its midpoint, the same bisection), which depends on the box only: a proved
@@ -36,8 +36,10 @@ import flint
 from riemann_tre.core.errors import ParameterError
 
 #: Boxes handed to a task at most (fewer when the queue is short, so that every worker gets
-#: some), and the boxes a task decides before it returns the ones still open.
-DEFAULT_BATCH, DEFAULT_BUDGET = 16, 256
+#: some); the boxes a task decides, and the seconds it may take, before it returns the ones
+#: still open. A task of 0.3 s of CPU makes Dask's cost per task (about 7 ms idle, most of it on the
+#: client, which shares the cores with the workers) a few per cent.
+DEFAULT_BATCH, DEFAULT_BUDGET, DEFAULT_SECONDS = 16, 4096, 0.3
 
 Box = dict[str, tuple[Any, Any]]
 
@@ -85,11 +87,12 @@ def _inequality(claim_id: str, region: dict[str, Any]) -> Any:
 
 
 def explore(claim_id: str, region: dict[str, Any], items: list[tuple[str, Box]],
-            budget: int = DEFAULT_BUDGET, cap: int | None = None
-            ) -> tuple[list[LeafOut], list[tuple[str, Box]], int]:
+            budget: int = DEFAULT_BUDGET, cap: int | None = None,
+            seconds: float | None = None) -> tuple[list[LeafOut], list[tuple[str, Box]], int]:
     """Branch and bound on ``items`` (``(chart, box)`` pairs) until ``budget`` boxes are
-    decided, a counterexample or an unsplittable point is found, or the leaves and open boxes
-    reach ``cap`` (the task a worker runs; it decides one box at least).
+    decided or have taken ``seconds`` of CPU time, a counterexample or an unsplittable point
+    is found, or the leaves and open boxes reach ``cap`` (the task a worker runs; it decides
+    one box at least). Where it stops changes which boxes come back open, never a box's verdict.
 
     Returns ``(leaves, still_open, evaluations)``. Each box is decided as
     :func:`riemann_tre.certify.bnb.prove` decides it: ``proved`` if the certified upper bound
@@ -103,9 +106,11 @@ def explore(claim_id: str, region: dict[str, Any], items: list[tuple[str, Box]],
     queue = deque(items)
     leaves: list[LeafOut] = []
     evals = decided = 0
+    stop = None if seconds is None else time.thread_time() + seconds  # CPU: not the load
     with working_dps(ineq.dps):
         while queue and (decided == 0 or (decided < budget and (
-                cap is None or len(leaves) + len(queue) < cap))):
+                cap is None or len(leaves) + len(queue) < cap) and (
+                stop is None or time.thread_time() < stop))):
             name, box = queue.popleft()
             decided += 1
             ub = ineq.upper(name, box)
@@ -130,7 +135,7 @@ def explore(claim_id: str, region: dict[str, Any], items: list[tuple[str, Box]],
 
 
 def explore_blob(claim_id: str, region: dict[str, Any], blob: bytes, budget: int,
-                 cap: int | None) -> bytes:
+                 cap: int | None, seconds: float | None) -> bytes:
     """:func:`explore` on pickled boxes, its result pickled (the task a worker runs).
 
     Dask walks every argument of a task looking for futures; the boxes of a batch (dicts of
@@ -138,14 +143,15 @@ def explore_blob(claim_id: str, region: dict[str, Any], blob: bytes, budget: int
     machine's cores with the workers. A blob is opaque to it."""
     import pickle
 
-    return pickle.dumps(explore(claim_id, region, pickle.loads(blob), budget, cap),
+    return pickle.dumps(explore(claim_id, region, pickle.loads(blob), budget, cap, seconds),
                         protocol=pickle.HIGHEST_PROTOCOL)
 
 
 def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
                    engine: str = "dask", client: Any = None, scheduler: str | None = None,
                    workers: int | None = None, batch: int = DEFAULT_BATCH,
-                   budget: int = DEFAULT_BUDGET, max_leaves: int = 20000) -> Any:
+                   budget: int = DEFAULT_BUDGET, seconds: float | None = DEFAULT_SECONDS,
+                   max_leaves: int = 20000) -> Any:
     """Prove ``claim_id`` on ``region`` with the boxes decided on Dask workers.
 
     Parameters
@@ -159,8 +165,9 @@ def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
         As for :func:`riemann_tre.sweep.engine.run_sweep`.
     batch : int
         Open boxes handed to one task at most.
-    budget : int
-        Boxes a task decides (subdividing locally) before it returns the ones still open.
+    budget, seconds : int, float or None
+        Boxes a task decides (subdividing locally), and seconds it may take (``None``: no
+        limit), before it returns the boxes still open.
     max_leaves : int
         Stop (verdict ``"undecided"``) when the leaves and the open boxes exceed this.
 
@@ -178,6 +185,8 @@ def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
         raise ParameterError(f"batch must be in 1..10000, got {batch}")
     if not 1 <= budget <= 1_000_000:
         raise ParameterError(f"budget must be in 1..1000000, got {budget}")
+    if seconds is not None and not seconds > 0:
+        raise ParameterError(f"seconds must be positive or None, got {seconds}")
     if engine not in ("dask", "serial"):
         raise ParameterError(f"engine must be 'dask' or 'serial', got {engine!r}")
     t0 = time.perf_counter()
@@ -213,20 +222,22 @@ def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
     if engine == "serial":
         while queue and state["status"] == "proved":
             items, cap = take(1)
-            absorb(explore(claim_id, region, items, budget, cap))
+            absorb(explore(claim_id, region, items, budget, cap, seconds))
     else:
-        _run_dask(claim_id, region, queue, take, absorb, state, budget, client, scheduler,
-                  workers)
+        _run_dask(claim_id, region, queue, take, absorb, state, (budget, seconds), client,
+                  scheduler, workers)
     if state["status"] == "undecided":
         leaves.extend(Leaf(n, b, flint.arb(0, "inf"), "undecided") for n, b in queue)
     return Proof(ineq, str(state["status"]), leaves, state["cex"], time.perf_counter() - t0,
                  state["evals"], max_leaves,
-                 extra={"engine": engine, "batch": batch, "budget": budget})
+                 extra={"engine": engine, "batch": batch, "budget": budget,
+                        "seconds": seconds})
 
 
 def _run_dask(claim_id: str, region: dict[str, Any], queue: deque[tuple[str, Box]],
-              take: Any, absorb: Any, state: dict[str, Any], budget: int, client: Any,
-              scheduler: str | None, workers: int | None) -> None:
+              take: Any, absorb: Any, state: dict[str, Any],
+              limits: tuple[int, float | None], client: Any, scheduler: str | None,
+              workers: int | None) -> None:
     import pickle
 
     from distributed import as_completed
@@ -243,7 +254,8 @@ def _run_dask(claim_id: str, region: dict[str, Any], queue: deque[tuple[str, Box
             while queue and len(sizes) < 2 * n_workers and state["status"] == "proved":
                 items, cap = take(n_workers)
                 blob = pickle.dumps(items, protocol=pickle.HIGHEST_PROTOCOL)
-                fut = c.submit(explore_blob, claim_id, region, blob, budget, cap, pure=False)
+                fut = c.submit(explore_blob, claim_id, region, blob, limits[0], cap,
+                               limits[1], pure=False)
                 sizes[fut.key] = len(items)
                 state["pending"] += len(items)
                 running.add(fut)
