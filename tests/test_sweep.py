@@ -221,8 +221,9 @@ def boxes(p):
     return sorted((lf.chart, sorted(lf.box.items())) for lf in p.leaves)
 
 
-@pytest.mark.parametrize("budget, batch", [(1, 1), (5, 3), (10_000, 16)])
-def test_campaign_tasks_with_any_budget_tile_as_the_serial_search(budget, batch):
+@pytest.mark.parametrize("budget, batch, seconds", [(1, 1, None), (5, 3, None),
+                                                     (10_000, 16, None), (10_000, 4, 1e-9)])
+def test_campaign_tasks_with_any_budget_tile_as_the_serial_search(budget, batch, seconds):
     # The reference is the serial branch and bound of certify.bnb (an independent loop):
     # subdividing locally up to a budget and returning the open boxes changes the order of
     # the search, not its leaves.
@@ -232,7 +233,8 @@ def test_campaign_tasks_with_any_budget_tile_as_the_serial_search(budget, batch)
 
     region = {"a": "1:40"}
     ref = prove(build("h_bound", region))
-    got = prove_campaign("h_bound", region, engine="serial", budget=budget, batch=batch)
+    got = prove_campaign("h_bound", region, engine="serial", budget=budget, batch=batch,
+                         seconds=seconds)
     assert ref.status == got.status == "proved"
     assert boxes(got) == boxes(ref) and got.evaluations == ref.evaluations
     assert got.certificate().verify() == 0
