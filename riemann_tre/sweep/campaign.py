@@ -35,11 +35,15 @@ import flint
 
 from riemann_tre.core.errors import ParameterError
 
-#: Boxes handed to a task at most (fewer when the queue is short, so that every worker gets
-#: some); the boxes a task decides, and the seconds it may take, before it returns the ones
-#: still open. A task of 0.3 s of CPU makes Dask's cost per task (about 7 ms idle, most of it on the
-#: client, which shares the cores with the workers) a few per cent.
-DEFAULT_BATCH, DEFAULT_BUDGET, DEFAULT_SECONDS = 16, 4096, 0.3
+#: Open boxes handed to a task at most (fewer when the queue is short, so that every worker
+#: gets some).
+DEFAULT_BATCH = 16
+#: Boxes a task decides at most before it returns the ones still open.
+DEFAULT_BUDGET = 4096
+#: CPU seconds a task may take before it returns the boxes still open: 0.3 s makes Dask's
+#: cost per task (about 7 ms idle, most of it on the client, which shares the cores with the
+#: workers) a few per cent.
+DEFAULT_SECONDS = 0.3
 
 Box = dict[str, tuple[Any, Any]]
 
