@@ -41,8 +41,8 @@ DEFAULT_BATCH = 16
 #: Boxes a task decides at most before it returns the ones still open.
 DEFAULT_BUDGET = 4096
 #: CPU seconds a task may take before it returns the boxes still open: 0.3 s makes Dask's
-#: cost per task (about 7 ms idle, most of it on the client, which shares the cores with the
-#: workers) a few per cent.
+#: cost per task (measured at 28 ms of client time per submission on the loaded machine, less
+#: idle; the client shares the cores with the workers) a few per cent.
 DEFAULT_SECONDS = 0.3
 
 Box = dict[str, tuple[Any, Any]]
