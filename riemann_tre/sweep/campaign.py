@@ -2,7 +2,7 @@ r"""Proof campaigns: the branch and bound of :mod:`riemann_tre.certify` distribu
 
 The client keeps the queue of undecided boxes; each task takes a few boxes to a worker (the
 inequality is rebuilt there from its claim id and region, which are small and exact, once per
-worker process) and runs the branch and bound on them *locally*, up to a budget of boxes: it
+worker process) and runs the branch and bound on them *locally*, up to a budget (boxes, CPU time): it
 returns the leaves it decided -- ``proved`` with its certified upper bound, ``fails`` with a
 certified counterexample point, ``undecided`` for a point that cannot be split -- and the
 boxes still open, which the client hands out again. A box costs a few milliseconds and a Dask
