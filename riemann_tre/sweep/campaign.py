@@ -2,13 +2,13 @@ r"""Proof campaigns: the branch and bound of :mod:`riemann_tre.certify` distribu
 
 The client keeps the queue of undecided boxes; each task takes a few boxes to a worker (the
 inequality is rebuilt there from its claim id and region, which are small and exact, once per
-worker process) and runs the branch and bound on them *locally*, up to a budget (boxes, CPU time): it
-returns the leaves it decided -- ``proved`` with its certified upper bound, ``fails`` with a
-certified counterexample point, ``undecided`` for a point that cannot be split -- and the
-boxes still open, which the client hands out again. A box costs a few milliseconds and a Dask
-task several (most of it on the client), so that a task deciding one round of boxes spent
-most of its time in Dask (149 leaves per second on two workers against 524 serially); a
-task of :data:`DEFAULT_SECONDS` makes the cost per task a few per cent.
+worker process) and runs the branch and bound on them *locally*, up to a budget (of boxes and
+of CPU time): it returns the leaves it decided -- ``proved`` with its certified upper bound,
+``fails`` with a certified counterexample point, ``undecided`` for a point that cannot be
+split -- and the boxes still open, which the client hands out again. A box costs a few
+milliseconds and a Dask task several (most of it on the client), so that a task deciding one
+round of boxes spent most of its time in Dask (149 leaves per second on two workers against
+524 serially); a task of :data:`DEFAULT_SECONDS` makes the cost per task a few per cent.
 
 Every box is decided by the very rule of the serial :func:`~riemann_tre.certify.bnb.prove`
 (its upper bound, its midpoint, the same bisection), which depends on the box only: a proved
