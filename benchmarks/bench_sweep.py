@@ -183,6 +183,9 @@ def main(argv: list[str] | None = None) -> None:
                     help="parallel efficiency for the estimates (default: the measured "
                          "2-worker speedup / 2)")
     ns = ap.parse_args(argv)
+    import logging
+
+    logging.getLogger("distributed").setLevel(logging.ERROR)  # no shutdown chatter in the table
     if hasattr(sys.stdout, "reconfigure"):
         sys.stdout.reconfigure(line_buffering=True)  # each table as it is ready, also in a pipe
     tmp = Path(tempfile.mkdtemp())
