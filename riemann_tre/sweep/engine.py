@@ -41,10 +41,11 @@ from riemann_tre.sweep import store as st
 from riemann_tre.sweep.grid import Grid
 from riemann_tre.sweep.quantities import QUANTITIES, ChunkResult, check_axes, params_of
 
-#: Points per task when the caller does not say: enough that Dask's per-task cost (about a
-#: millisecond) and the store's per-chunk write (about 10 ms: one zarr chunk per variable) are
-#: under 1 % of a task (64 points of eps_S at 50 digits take about 60 ms), few enough (eight
-#: tasks per worker) that the last task leaves the other workers idle a few per cent at most.
+#: Points per task when the caller does not say: enough that Dask's per-task cost (a few
+#: milliseconds) and the store's per-chunk write (10-35 ms, loaded machine: one zarr chunk per
+#: variable) stay small against a task (64 points of eps_S at 50 digits take about 0.1 s of
+#: CPU, 625 points about 1 s), few enough (eight tasks per worker) that the last task leaves
+#: the other workers idle a few per cent at most.
 MIN_CHUNK, MAX_CHUNK = 64, 4096
 
 
@@ -68,6 +69,15 @@ def chunk_task(quantity: str, cols: dict[str, Any], dps: int) -> dict[str, Any]:
     """Evaluate one chunk and pack it as the store's arrays (the task a worker runs)."""
     q = QUANTITIES[quantity]
     return st.pack(q.evaluate(cols, dps), dps, q.fields)
+
+
+def warm_up(quantity: str, cols: dict[str, Any], dps: int) -> None:
+    """Evaluate ``cols`` once and forget the result (run on every worker before its first
+    task; best effort: a failure here is left for the tasks to report)."""
+    try:
+        compute_chunk(quantity, cols, dps)
+    except Exception:  # warming only: the real tasks raise what this would
+        pass
 
 
 def validate(quantity: str, grid: Grid, dps: int) -> None:
@@ -184,8 +194,8 @@ def _run_dask(quantity: str, grid: Grid, chunk: int, dps: int, todo: list[int], 
 
     with connect(client, scheduler, n_workers) as c:
         # one point of this sweep on every worker first: imports and per-precision constants
-        warm(c, f"riemann-tre-warm-{quantity}-{dps}", compute_chunk, quantity,
-             grid.columns(0, 1), dps)
+        warm(c, f"riemann-tre-warm-{quantity}-{dps}", warm_up, quantity, grid.columns(0, 1),
+             dps)
         futures = {}
         for i, cols in _chunks(grid, chunk, todo):
             fut = c.submit(chunk_task, quantity, cols, dps, pure=False,
