@@ -36,14 +36,15 @@ import flint
 from riemann_tre.core.errors import ParameterError
 
 #: Open boxes handed to a task at most (fewer when the queue is short, so that every worker
-#: gets some).
-DEFAULT_BATCH = 16
+#: gets some). Many boxes per task: most tasks end because their boxes are all decided, and a
+#: short task ran slower on a worker than in one process (``docs/performance.md``).
+DEFAULT_BATCH = 256
 #: Boxes a task decides at most before it returns the ones still open.
 DEFAULT_BUDGET = 4096
-#: CPU seconds a task may take before it returns the boxes still open: 0.3 s makes Dask's
-#: cost per task (measured at 28 ms of client time per submission on the loaded machine, less
-#: idle; the client shares the cores with the workers) a few per cent.
-DEFAULT_SECONDS = 0.3
+#: CPU seconds a task may take before it returns the boxes still open: 1 s makes Dask's cost
+#: per task (measured at 28 ms of client time per submission on the loaded machine, less idle;
+#: the client shares the cores with the workers) a few per cent.
+DEFAULT_SECONDS = 1.0
 
 Box = dict[str, tuple[Any, Any]]
 
