@@ -23,7 +23,7 @@ import signal
 from collections.abc import Iterator
 
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from riemann_tre.cli.main import main
@@ -210,25 +210,7 @@ def invocation(draw: st.DrawFn) -> list[str]:
                 *argv[1:]]
     elif extra == 2 and argv[0] in SPEC:  # truncated (not the heavy commands: bare
         argv = argv[: draw(st.integers(0, len(argv)))]  # `check` runs the whole report)
-    # Known slow library path, not a CLI matter: sigma by path for |c| < 1e-30 takes minutes
-    # (issue 11, the tanh-sinh route); the generator leaves it out.
-    assume(not (argv[:1] == ["period"] and any("basis" in a for a in argv)
-                and _tiny_c(argv)))
     return argv
-
-
-def _tiny_c(argv: list[str]) -> bool:
-    import mpmath
-
-    vals = [v for k, v in zip(argv, argv[1:]) if k == "--c"]
-    vals += [a[4:] for a in argv if a.startswith("--c=")]
-    for v in vals:
-        try:
-            if 0 < abs(mpmath.mpf(v)) < mpmath.mpf("1e-25"):
-                return True
-        except (ValueError, TypeError, ZeroDivisionError):
-            pass
-    return False
 
 
 def check_invocation(argv: list[str], tmp: str) -> None:
@@ -285,6 +267,20 @@ def test_cli_survives_thousands_of_generated_inputs(workdir: str,
     inner()
     assert len(seen) >= 2000
     assert {a[0] for a in seen if a} >= {*SPEC, "check", "figures", "animate"}
+
+
+@pytest.mark.parametrize("c", ["-1e-30", "1e-30", "-1e-1000", "1e-1000", "-3e-25"])
+def test_period_basis_at_tiny_c_computes(workdir: str, c: str) -> None:
+    """The generator once left these out (the path check took 7-60 s, then refused): now the
+    sigma period is checked by Carlson's duplication below |beta| = 1e-12, and the two
+    routes agree to every digit printed."""
+    argv = ["period", "--a", "12.54", "--b", "0.06", "--c", c, "--cycle", "basis",
+            "--dps", "15", "--json"]
+    check_invocation(argv, workdir)
+    code, out, _ = run(argv)
+    got = json.loads(out)
+    assert code == 0 and got["agree_digits"] == 15
+    assert got["check"]["sigma_by_duplication"] == got["value"]["sigma"]
 
 
 def test_the_generator_reaches_every_command_and_malformed_kind() -> None:

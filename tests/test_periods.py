@@ -23,8 +23,10 @@ from riemann_tre.integrals.periods import (
     delta_period_by_path,
     delta_period_limit,
     k_coefficient,
+    sigma_path_in_reach,
     sigma_period,
     sigma_period_by_path,
+    sigma_period_duplication,
 )
 from riemann_tre.integrals.residues import (
     residue_at_infinity,
@@ -52,6 +54,69 @@ def test_three_routes_to_the_delta_period_agree(dps, c):
 def test_sigma_period_two_ways(c):
     p = Parameters(*RACKET, c)
     assert agree(sigma_period_by_path(p, dps=40).value, sigma_period(p, dps=40).value, 40)
+
+
+@pytest.mark.parametrize("c", ["-1e-8", "1e-8", "-1e-12"])
+def test_sigma_period_by_path_for_small_c(c):
+    """The path route below |beta| = 1e-3, against the AGM closed form. (The segment from 1
+    back to beta ended at 1 + (beta - 1), beta rounded at the absolute precision of 1, which the
+    snapping check refused; for c > 0 the start x = 0 was taken for beta, |beta| away.)"""
+    p = Parameters(*RACKET, c)
+    assert sigma_path_in_reach(p)
+    path, closed = sigma_period_by_path(p, dps=15), sigma_period(p, dps=15)
+    assert abs(path.value - closed.value) <= path.error + closed.error
+
+
+def test_segment_end_points_are_the_given_points():
+    from riemann_tre.geometry.paths import Segment
+
+    with mpmath.workdps(25):
+        beta = mpmath.mpf(1) / 6 * mpmath.mpf("1e-18")
+        assert Segment(1, beta).end_point == beta  # not 1 + (beta - 1)
+        assert Segment(beta, 1).start_point == beta
+
+
+def _pari_sigma(a: str, b: str, c: str, digits: int) -> mpmath.mpf:
+    """2 F(max(0, beta)) by PARI/GP's intnum on a grid graded away from the lower end
+    (tests/reference/tre_pari.gp; no Carlson function, nothing of riemann_tre)."""
+    from fractions import Fraction
+    from pathlib import Path
+
+    cypari2 = pytest.importorskip("cypari2", reason="cypari2 (PARI/GP) is not installed")
+    gp = cypari2.Pari()
+    gp(f"default(realprecision, {digits + 20})")
+    gp(f'read("{(Path(__file__).parent / "reference" / "tre_pari.gp").as_posix()}")')
+    def rat(x: str) -> str:
+        f = Fraction(x)
+        return f"({f.numerator}/{f.denominator})"
+
+    B, al, be = rat(b), f"(-{rat(a)}/{rat(b)})", f"(-{rat(c)}/{rat(b)})"
+    got = gp(f"2 * tre_F({B}, {al}, {be}, max(0, {be}), 1, abs({be}))")
+    return mpmath.mpf(str(got).replace(" E", "E"))
+
+
+@pytest.mark.parametrize("c", ["-1e-30", "1e-30", "-1e-100", "1e-100"])
+def test_sigma_period_at_tiny_c_two_algorithms_and_pari(c):
+    """For |beta| far below the path route's reach, the AGM (sigma_period) and Carlson's
+    duplication (sigma_period_duplication) against PARI's intnum, 40 digits, errors covering."""
+    p = Parameters(*RACKET, c)
+    assert not sigma_path_in_reach(p)
+    dup, agm = sigma_period_duplication(p, dps=40), sigma_period(p, dps=40)
+    with mpmath.workdps(70):
+        ref = _pari_sigma(*RACKET, c, 50)
+        assert abs(dup.value - ref) <= dup.error + mpmath.mpf(10) ** -60 * ref
+        assert abs(agm.value - ref) <= agm.error + mpmath.mpf(10) ** -60 * ref
+    assert dup.rigorous and dup.error <= mpmath.mpf(10) ** -40 * abs(dup.value)
+
+
+def test_sigma_period_duplication_near_minus_b_and_on_the_separatrix():
+    # c = -b + 1e-20: 1 - beta cancels; the climb gives the digits (against the AGM route)
+    p = Parameters(*RACKET, "-0.05999999999999999999")
+    dup, agm = sigma_period_duplication(p, dps=30), sigma_period(p, dps=30)
+    with mpmath.workdps(60):
+        assert abs(dup.value - agm.value) <= dup.error + agm.error
+    with pytest.raises(DomainError, match="separatrix"):
+        sigma_period_duplication(Parameters(*RACKET, "0"), dps=15)
 
 
 def test_delta_tilde_integral_vanishes_and_one_turn_does_not():

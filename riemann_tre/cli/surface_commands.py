@@ -52,7 +52,8 @@ def _args_period(sp: argparse.ArgumentParser) -> None:
     sp.add_argument("--cycle", choices=["delta", "delta-tilde", "basis"], default="delta",
                     help="delta: the circle round beta and 0 (default); delta-tilde: the "
                          "figure-eight of radius |beta|/2 round beta; basis: the periods of "
-                         "delta and sigma")
+                         "delta and sigma (checked by path integration, or for |c/b| < 1e-12 "
+                         "by Carlson's duplication)")
     sp.add_argument("--radius", type=number, metavar="R",
                     help="radius of the circle (default: inside the annulus the cycle needs)")
 
@@ -80,8 +81,10 @@ def run_period(ns: argparse.Namespace) -> Output:
         chain_period,
         circle_period_trapezoid,
         delta_period,
+        sigma_path_in_reach,
         sigma_period,
         sigma_period_by_path,
+        sigma_period_duplication,
     )
 
     p = params(ns)
@@ -113,12 +116,17 @@ def run_period(ns: argparse.Namespace) -> Output:
               "agree_digits": ag, "dps": dps}
     else:
         dl, sg = delta_period(p, dps=dps), sigma_period(p, dps=dps)
-        sg_path = sigma_period_by_path(p, dps=dps)
+        # the check: path integration, or for |beta| < 1e-12 (out of the path route's reach)
+        # Carlson's duplication against the AGM of sigma_period
+        if sigma_path_in_reach(p):
+            name, chk = "sigma_by_path", sigma_period_by_path(p, dps=dps)
+        else:
+            name, chk = "sigma_by_duplication", sigma_period_duplication(p, dps=dps)
         d |= {"cycle": "basis", "value": {"delta": _num(dl.value, dps),
                                           "sigma": _num(sg.value, dps)},
               "error": _err(max(dl.error, sg.error)),
-              "check": {"sigma_by_path": _num(sg_path.value, dps)},
-              "agree_digits": _agree(sg.value, sg_path.value, dps), "dps": dps}
+              "check": {name: _num(chk.value, dps)},
+              "agree_digits": _agree(sg.value, chk.value, dps), "dps": dps}
     return _out(d)
 
 

@@ -98,6 +98,16 @@ class Segment(Piece):
     def derivative(self, t: Any) -> Any:
         return _c(self.z1) - _c(self.z0)
 
+    @property
+    def start_point(self) -> Any:
+        return _c(self.z0)
+
+    @property
+    def end_point(self) -> Any:
+        # z1 itself, not z0 + (z1 - z0): that rounds a tiny end (beta = 1e-19 reached from 1)
+        # to the absolute precision of the start, so that it is no longer the branch point
+        return _c(self.z1)
+
     def reverse(self) -> Segment:
         return Segment(self.z1, self.z0)
 

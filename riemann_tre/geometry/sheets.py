@@ -144,10 +144,10 @@ def on_cut(p: Parameters, z: Any, beta: Any = None) -> bool:
 
 
 def _is_branch(z: Any, points: list[tuple[str, Any]], tol: Any) -> str | None:
-    for kind, e in points:
-        if abs(z - e) <= tol:
-            return kind
-    return None
+    """The kind of the branch point nearest to ``z`` within ``tol`` (``None`` if none is):
+    at ``|beta| < tol`` both 0 and beta are within it, and the end is the one it equals."""
+    near = [(abs(z - e), kind) for kind, e in points if abs(z - e) <= tol]
+    return min(near, key=lambda dk: dk[0])[1] if near else None
 
 
 def end_sheet(p: Parameters, path: Path | Piece, sheet: int = UPPER, beta: Any = None) -> int:

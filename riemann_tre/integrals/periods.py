@@ -162,6 +162,70 @@ def sigma_period(p: Parameters, *, dps: int | None = None) -> Result:
         return Result(2 * f.value, 2 * f.error, f.dps, "2 F(max(0, beta)), carlson-arb", True)
 
 
+def sigma_period_duplication(p: Parameters, *, dps: int | None = None) -> Result:
+    r""":math:`\oint_\sigma\omega = 2F(m_2)`, :math:`m_2 = \max(0, \beta)`, by Carlson's
+    duplication (Arb's :math:`R_F`, :math:`R_J`), rigorous: the check of :func:`sigma_period`
+    (one AGM, :func:`riemann_tre.integrals.carlson.complete_rf_rj`) by another algorithm, for
+    :math:`|\beta|` so small that the path route (:func:`sigma_period_by_path`) is out of
+    reach.
+
+    Eq. :eq:`S-carlson` of :mod:`riemann_tre.integrals.carlson` over the gap
+    :math:`[r_1, r_2] = [m_2, 1]`, whose other roots are :math:`m_1 = \min(0, \beta)` and
+    :math:`\alpha`:
+
+    .. math::
+
+        \oint_\sigma\omega = 2\Bigl[\frac{2(1-b)}{bD}R_F(0, p_m, p_\alpha)
+            + \frac{2(1-m_2)}{3D}R_J(0, p_m, p_\alpha, 1)\Bigr],\quad
+        D = \sqrt{(1-m_1)(1-\alpha)},\ p_m = \frac{|\beta|}{1-m_1},\
+        p_\alpha = \frac{m_2-\alpha}{1-\alpha}.
+
+    Every argument is a product or quotient of the balls of :math:`\alpha, \beta` (no
+    difference of nearly equal numbers: :math:`m_2 - m_1 = |\beta|` is taken as such), so the
+    route keeps its digits as :math:`\beta \to 0`, where :math:`R_F(0, p_m, p_\alpha)` grows
+    like :math:`\frac12\ln(16 p_\alpha/p_m)/\sqrt{p_\alpha}`; Carlson's duplication
+    brings the spread of its arguments down as quickly as an AGM (the ratio of the smallest to
+    the largest argument is squared-rooted at each step), so the cost grows like
+    :math:`\log\log(1/|\beta|)`.
+
+    Examples
+    --------
+    At :math:`c = -10^{-300}` the two algorithms agree to all 20 digits:
+
+    >>> p = Parameters("12.54", "0.06", "-1e-300")
+    >>> print(mpmath.nstr(sigma_period_duplication(p, dps=20).value, 20))
+    1592.3500376434335472
+    >>> print(mpmath.nstr(sigma_period(p, dps=20).value, 20))
+    1592.3500376434335472
+    """
+    from riemann_tre.core.numbers import ball_meets_tolerance, ball_result
+    from riemann_tre.integrals.carlson import carlson_constants, rf_real, rj_real
+
+    reg = regime(p)
+    if reg == "separatrix":
+        raise DomainError("sigma is not defined on the separatrix c = 0")
+    dps = resolve_dps(dps)
+    ball = None
+    for extra in (0, dps + 10, 3 * dps + 40):  # c next to -b: 1 - beta cancels, climb
+        with working_dps(dps + extra):
+            k = carlson_constants(p)
+            zero = flint.arb(0)
+            m1, m2 = (k.beta, zero) if reg == "rotating" else (zero, k.beta)
+            one_m1, one_m2 = (k.one_beta, flint.arb(1)) if reg == "rotating" else (
+                flint.arb(1), k.one_beta)
+            D = (one_m1 * k.one_alpha).sqrt()
+            pm = abs(k.beta) / one_m1
+            pa = (m2 - k.alpha) / k.one_alpha
+            one = flint.arb(1)
+            rf, rj = rf_real(zero, pm, pa), rj_real(zero, pm, pa, one)
+            ball = 2 * (k.k1 / D * rf + 2 * one_m2 / (3 * D) * rj)
+            if ball_meets_tolerance(ball, dps):
+                break
+    assert ball is not None
+    with working_dps(dps):
+        return ball_result(ball, dps, "2 F(max(0, beta)), carlson duplication (arb)")
+
+
 def k_coefficient(p: Parameters, *, dps: int | None = None) -> Result:
     r""":math:`k = \frac{1}{2\pi i}\oint_\delta\omega = S/\pi` (Sup. Sec. III)."""
     s = gap_half_period(p, dps=dps)
@@ -195,6 +259,23 @@ def delta_period_limit(p: Parameters, *, dps: int | None = None) -> PeriodLimit:
 def delta_period_by_path(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
     """:math:`\\oint_\\delta\\omega` by tanh-sinh path integration on the circle of radius ``u``."""
     return chain_period(p, delta(p, u), dps=dps)
+
+
+#: Smallest :math:`|\beta|` at which :func:`sigma_period_by_path` is used as the check of the
+#: sigma period (``riemann-tre period --cycle basis``). Below it the lower end of
+#: :math:`[\max(0, \beta), 1]` has the other branch point of the gap :math:`|\beta|` away:
+#: the graded tanh-sinh knots grow like :math:`\log(1/|\beta|)` (seconds per decade of
+#: :math:`c` on a loaded machine) and near :math:`|\beta| = 10^{-40}` the two precisions no
+#: longer agree at 15 digits, so :func:`sigma_period_duplication` (milliseconds at any
+#: :math:`\beta`) is the check there.
+SIGMA_PATH_MIN_BETA = mpmath.mpf("1e-12")
+
+
+def sigma_path_in_reach(p: Parameters) -> bool:
+    """Whether :func:`sigma_period_by_path` is the check of the sigma period of ``p``
+    (:data:`SIGMA_PATH_MIN_BETA`), decided from ``beta`` at 20 digits."""
+    with working_dps(20, guard=0):
+        return bool(abs(p.beta) >= SIGMA_PATH_MIN_BETA)
 
 
 def sigma_period_by_path(p: Parameters, *, dps: int | None = None) -> Result:
