@@ -158,3 +158,43 @@ def test_delta_phi_with_c_next_to_minus_b():
         eps = mpmath.nstr((mpmath.asin(mpmath.sqrt(p.beta)) + mpmath.pi / 2) / 2, 60)
     r, ref = delta_phi(p, eps, dps=20), delta_phi(p, eps, dps=50)
     assert _close(r, ref)
+
+
+# --- 6. the twist next to c = -b: the solver climbs its precision ------------------------------
+#: (a, b) with F(beta) -> pi (1 - b)/sqrt(b (a + b)) > 2 pi as c -> -b, so u_S exists, and
+#: 1 - u_S ~ 0.1 (1 - beta) = 1.7 (b + c): within 1e-20 of c = -b, u_S is within 2e-20 of 1.
+NEAR_MINUS_B = ("0.1", "0.06")
+
+
+@pytest.mark.parametrize("k", [20, 21, 45, 55])
+@pytest.mark.parametrize("dps", [15, 30])
+def test_twist_within_10_to_minus_k_of_minus_b_agrees_with_2dps_plus_10(k, dps):
+    # known answer: the same solver at 2 dps + 10 digits (whose error is ~10^-(dps+10) smaller)
+    p = Parameters(*NEAR_MINUS_B, Fraction(-6, 100) + Fraction(1, 10**k))
+    s, ref = twist_defect(p, dps=dps), twist_defect(p, dps=2 * dps + 10)
+    assert s.epsilon.rigorous and s.epsilon.dps == dps
+    with working_dps(2 * dps + 30):
+        assert s.epsilon.error <= mpmath.mpf(10) ** -dps * s.epsilon.value  # the dps asked for
+        assert abs(s.epsilon.value - ref.epsilon.value) <= s.epsilon.error + ref.epsilon.error
+        assert abs(s.u.value - ref.u.value) <= s.u.error + ref.u.error
+        assert 0 < 1 - s.u.value < 1 - p.beta  # u_S in (beta, 1), certified
+    # and the digits printed at dps are those of the more precise run
+    assert mpmath.nstr(s.epsilon.value, dps) == mpmath.nstr(ref.epsilon.value, dps)
+
+
+def test_twist_error_meets_the_dps_where_it_used_not_to():
+    # c = -b + 1e-10: at dps 15 the root enclosure gave eps_S an error 3.8e-13 (two digits
+    # short, reported as if fine); now the solver climbs until the error is below 1e-15
+    p = Parameters(*NEAR_MINUS_B, Fraction(-6, 100) + Fraction(1, 10**10))
+    s = twist_defect(p, dps=15)
+    assert s.epsilon.error <= mpmath.mpf(10) ** -15 * s.epsilon.value
+    assert s.epsilon.extra["working_dps"] > 15
+
+
+def test_twist_refuses_beyond_the_cap(monkeypatch):
+    from riemann_tre.effects import tre
+
+    monkeypatch.setattr(tre, "TWIST_MAX_EXTRA_DIGITS", 20)
+    p = Parameters(*NEAR_MINUS_B, Fraction(-6, 100) + Fraction(1, 10**60))
+    with pytest.raises(PrecisionError, match="up to 20 extra working digits"):
+        twist_defect(p, dps=15)

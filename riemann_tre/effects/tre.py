@@ -19,14 +19,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator, Mapping
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
 import flint
 import mpmath
 
 from riemann_tre.core.errors import NoSolutionError, PrecisionError
-from riemann_tre.core.numbers import arb_to_mpf, ball_result, to_arb
+from riemann_tre.core.numbers import arb_to_mpf, ball_result, pow10_neg, to_arb
 from riemann_tre.core.precision import VALIDATION_DPS, resolve_dps, working_dps, working_prec
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, alpha_beta
@@ -108,12 +108,7 @@ def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> T
     5.83217712202431e-5
     """
     dps = resolve_dps(dps)
-    fast = _twist_fast(p, dps)
-    if fast is not None:
-        root, region = fast
-    else:
-        root, region = _twist_reference(p, dps)
-    eps_r = twist_angle(root, dps)
+    root, region, eps_r = _solve_to_dps(p, dps)
     with working_dps(dps):
         bounds = paper_bounds(p, root.u.value, eps_r.value, u0)
     return TwistSolution(p, eps_r, root.u, region, bounds,
@@ -121,10 +116,64 @@ def twist_defect(p: Parameters, *, dps: int | None = None, u0: Any = "0.5") -> T
                           "interval, so the solution is unique", "iterations": root.iterations})
 
 
-def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
-    """The original solution: existence and region decided in Arb at 20 digits, then
+#: Most digits :func:`twist_defect` adds to the working precision of the root finder before
+#: it refuses (:func:`_solve_to_dps`). Next to ``c = -b`` the root :math:`u_S` lies between
+#: :math:`\beta` and 1 with :math:`1 - u_S \approx 10^{-k}`: the certified enclosure of
+#: :math:`u_S` must be narrower than :math:`1 - u_S`, and :math:`\epsilon_S` near
+#: :math:`\pi/2` amplifies its radius by :math:`1/(2\sqrt{1 - u_S})`, so about ``k + 2``
+#: extra digits are needed.
+TWIST_MAX_EXTRA_DIGITS = 200
+
+
+def _solve_to_dps(p: Parameters, dps: int) -> tuple[Root, str, Result]:
+    r"""The certified root :math:`u_S`, its region and :math:`\epsilon_S` with a relative
+    error of at most :math:`10^{-\mathrm{dps}}`.
+
+    The root finder runs at ``dps`` digits; when it cannot certify the root there
+    (:class:`PrecisionError`: an enclosure of :math:`F` that is not finite, or a bracket
+    wider than :math:`1 - u_S`) or the error of :math:`\epsilon_S` misses the tolerance,
+    it runs again with more digits: as many as the error is short of, at least 20 and at least
+    twice the previous addition, up to :data:`TWIST_MAX_EXTRA_DIGITS`; then the last
+    :class:`PrecisionError` is raised, with the limit in its message.
+    """
+    extra = 0
+    while True:
+        work = dps + extra
+        short = 0
+        try:
+            fast = _twist_fast(p, work)
+            root, region = fast if fast is not None else _twist_reference(p, work, extra)
+            eps_r = twist_angle(root, work)
+        except PrecisionError as exc:
+            last: PrecisionError | None = exc
+        else:
+            last = None
+            with working_dps(dps):
+                tol = pow10_neg(dps) * abs(eps_r.value)
+                if eps_r.error <= tol:
+                    if extra == 0:
+                        return root, region, eps_r
+                    info = {"working_dps": work}
+                    u = replace(root.u, dps=dps, extra={**root.u.extra, **info})
+                    return (replace(root, u=u), region,
+                            replace(eps_r, dps=dps, extra={**eps_r.extra, **info}))
+                short = int(mpmath.ceil(mpmath.log10(eps_r.error / tol))) + 2
+        if extra >= TWIST_MAX_EXTRA_DIGITS:
+            why = str(last) if last is not None else (
+                f"the error {mpmath.nstr(eps_r.error, 3)} of eps_S misses 10^-{dps} relative")
+            raise PrecisionError(
+                f"twist: no certified eps_S to {dps} digits with up to "
+                f"{TWIST_MAX_EXTRA_DIGITS} extra working digits (c next to -b puts u_S next "
+                f"to 1): {why}")
+        extra = min(TWIST_MAX_EXTRA_DIGITS, max(extra + short, 2 * extra, 20))
+
+
+def _twist_reference(p: Parameters, dps: int, extra: int = 0) -> tuple[Root, str]:
+    """The original solution: existence and region decided in Arb at 20 digits (``20 +
+    extra`` in the climb of :func:`_solve_to_dps`), then
     :func:`riemann_tre.integrals.roots.solve_F`. Raises :class:`NoSolutionError`."""
-    with working_dps(20):
+    start = 20 + extra
+    with working_dps(start):
         beta = p.beta
         absb = abs(beta)
         Fmax_ball = (F_arb(p, 0 if p.regime == "rotating" else BETA)
@@ -146,25 +195,27 @@ def _twist_reference(p: Parameters, dps: int) -> tuple[Root, str]:
                 # bracket just below it, u_S may lie within 1e-15 of |beta| (Issue 11)
                 lo = absb * (1 - mpmath.mpf(10) ** -15)
             elif p.regime == "oscillating":
-                lo = _above_beta(p, two_pi)
+                lo = _above_beta(p, two_pi, extra)
             if lo is None or lo == 0:
                 lo = mpmath.exp(-4 * mpmath.pi * p.sqrt_ab - 50)
                 while not F_arb(p, lo) > two_pi:
                     lo = lo**2
-            root = solve_F(p, _two_pi, lo, 1, "log", dps=dps)
+            root = solve_F(p, _two_pi, lo, 1, "log", dps=dps, start_dps=start)
             region = "above |beta|"
         else:
-            root = solve_F(p, _two_pi, 0, min(absb, mpmath.mpf(1)), "sqrt", dps=dps)
+            root = solve_F(p, _two_pi, 0, min(absb, mpmath.mpf(1)), "sqrt", dps=dps,
+                           start_dps=start)
             region = "below |beta|"
     return root, region
 
 
-def _above_beta(p: Parameters, two_pi: flint.arb) -> mpmath.mpf:
+def _above_beta(p: Parameters, two_pi: flint.arb, extra: int = 0) -> mpmath.mpf:
     r"""A lower end of the bracket for ``c < 0``: :math:`\beta + (1 - \beta)10^{-k}` at 60
-    digits (so that it stays inside :math:`(\beta, 1)` when :math:`\beta` is next to 1), with
-    ``k = 15, 30, 45`` until :math:`F > 2\pi` there for certain."""
+    digits (``60 + extra`` in the climb of :func:`_solve_to_dps`; so that it stays inside
+    :math:`(\beta, 1)` when :math:`\beta` is next to 1), with ``k = 15, 30, 45`` until
+    :math:`F > 2\pi` there for certain."""
     for k in (15, 30, 45):
-        with working_dps(VALIDATION_DPS):
+        with working_dps(VALIDATION_DPS + extra):
             beta = p.beta
             lo = beta + min(beta, 1 - beta) * mpmath.mpf(10) ** -k
             if not lo < 1:

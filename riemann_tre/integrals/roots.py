@@ -119,7 +119,8 @@ def _mid(x: flint.arb) -> mpmath.mpf:
 
 
 def solve_F(
-    p: Parameters, y: Any, lo: Any, hi: Any, variable: str, *, dps: int | None = None
+    p: Parameters, y: Any, lo: Any, hi: Any, variable: str, *, dps: int | None = None,
+    start_dps: int | None = None,
 ) -> Root:
     r"""Solve :math:`F(u) = y` for ``u`` in ``(lo, hi)``, with :math:`F(lo) > y > F(hi)`.
 
@@ -133,6 +134,10 @@ def solve_F(
     variable : {"log", "sqrt"}
         Iteration variable, ``s = ln u`` or ``v = sqrt(u)``.
     dps : int, optional
+    start_dps : int, optional
+        Fewest digits of the reference iteration (default: 20 for its safeguarded start, then
+        15, 30, ... as Newton doubles them); a root within :math:`10^{-k}` of 1 needs about
+        ``k + 10``.
 
     Returns
     -------
@@ -151,7 +156,7 @@ def solve_F(
     root = solve_F_fast(p, y, lo, hi, variable, dps)
     if root is not None:
         return root
-    return _solve_reference(p, y, lo, hi, variable, dps)
+    return _solve_reference(p, y, lo, hi, variable, dps, start_dps)
 
 
 # ----------------------------------------------------------------------------------------
@@ -472,7 +477,8 @@ def _root(N: flint.arb, log: bool, variable: str, dps: int, evaluations: int) ->
 # ----------------------------------------------------------------------------------------
 # The reference iteration
 # ----------------------------------------------------------------------------------------
-def _solve_reference(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps: int) -> Root:
+def _solve_reference(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps: int,
+                     start_dps: int | None = None) -> Root:
     r"""The original iteration (bisection-safeguarded Newton from the middle of the bracket at
     20 digits, precision doubling, certification by the sign of F at both ends of a small
     interval). Used when the fast path defers; same results, several times slower.
@@ -505,7 +511,8 @@ def _solve_reference(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps
         return -_mid(omega_density_arb(p, u)) * du(t, u)
 
     iterations = 0
-    with working_dps(20):
+    least = 0 if start_dps is None else start_dps  # a root next to 1 (c next to -b)
+    with working_dps(max(20, least)):
         t_lo, t_hi = from_u(mpmath.mpmathify(lo)), from_u(mpmath.mpmathify(hi))
         if G(t_lo) <= 0 or G(t_hi) >= 0:
             raise NoSolutionError("F(u) - y has no sign change on the bracket")
@@ -533,7 +540,7 @@ def _solve_reference(p: Parameters, y: Any, lo: Any, hi: Any, variable: str, dps
     digits = 15
     while True:
         digits = min(2 * digits, dps)
-        with working_dps(digits):
+        with working_dps(max(digits, least)):
             for _ in range(3):
                 iterations += 1
                 step = G(t) / dG(t)
