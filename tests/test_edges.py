@@ -198,3 +198,38 @@ def test_twist_refuses_beyond_the_cap(monkeypatch):
     p = Parameters(*NEAR_MINUS_B, Fraction(-6, 100) + Fraction(1, 10**60))
     with pytest.raises(PrecisionError, match="up to 20 extra working digits"):
         twist_defect(p, dps=15)
+
+
+# --- 7. a path end next to a branch point: carried exactly, or snapped with the bound ----------
+#: beta = 9/10 exactly (a = 1, b = 1/10, c = -9/100), so that the end offsets are exact.
+NEAR_BETA = Parameters(Fraction(1), Fraction(1, 10), Fraction(-9, 100))
+
+
+@pytest.mark.parametrize("k", [4, 20, 40])
+@pytest.mark.parametrize("dps", [15, 30])
+def test_path_end_at_10_to_minus_dps_minus_k_from_beta_against_carlson(k, dps):
+    # known answer: Carlson's F (R_F, R_J in Arb, rigorous) at the same exact u, 30 digits more.
+    # k = 4, 20: carried exactly (not snapped: snapping would move the integral by ~10^-(dps/2+k/2)
+    # relative); k = 40 (below 10^-(2 dps + 7) D): snapped, with its bound in the error
+    u = Fraction(9, 10) * (1 + Fraction(1, 10 ** (dps + k)))
+    r = integrate(NEAR_BETA, omega(NEAR_BETA), Segment(u, 1), dps=dps)
+    ref = F(NEAR_BETA, u, dps=dps + 30)
+    at_beta = F(NEAR_BETA, BETA, dps=dps + 30)
+    with working_dps(dps + 40):
+        assert abs(r.value - ref.value) <= r.error + ref.error
+        assert r.error <= mpmath.mpf(10) ** -dps * abs(ref.value)
+        if k < 40:  # the end is told from beta: the snapped value would be out of the error
+            assert abs(at_beta.value - ref.value) > r.error + ref.error
+
+
+@pytest.mark.parametrize("k", [4, 20])
+def test_path_ends_next_to_zero_and_one_against_carlson(k):
+    # c > 0: the domain of F reaches 0; an end 10^-(dps+k) from 0 and one as close to 1
+    dps = 20
+    p = Parameters("12.54", "0.06", "0.001")
+    lo, hi = Fraction(1, 10 ** (dps + k)), 1 - Fraction(1, 10 ** (dps + k))
+    r = integrate(p, omega(p), Segment(lo, hi), dps=dps)
+    ref_lo, ref_hi = F(p, lo, dps=dps + 30), F(p, hi, dps=dps + 30)
+    with working_dps(dps + 40):
+        assert abs(r.value - (ref_lo.value - ref_hi.value)) <= r.error + ref_lo.error + ref_hi.error
+        assert r.error <= mpmath.mpf(10) ** -dps * abs(ref_lo.value)

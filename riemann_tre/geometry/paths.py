@@ -29,6 +29,12 @@ def _c(z: Any) -> Any:
     return mpmath.mpmathify(z)
 
 
+def _is_exact(z: Any) -> bool:
+    if isinstance(z, tuple):
+        return all(_is_exact(v) for v in z)
+    return not isinstance(z, mpmath.mpf | mpmath.mpc)
+
+
 class Piece:
     """A smooth piece of path, parametrised on ``[0, 1]``."""
 
@@ -57,7 +63,14 @@ class Piece:
         return self.point(mpmath.mpf(1))
 
     def split(self, ts: Sequence[Any]) -> list[Piece]:
-        """Cut the piece at the increasing parameters ``ts`` (all inside ``(0, 1)``)."""
+        """Cut the piece at the increasing parameters ``ts`` (all inside ``(0, 1)``); the
+        first part starts and the last part ends at the data as given."""
+        raise NotImplementedError
+
+    def exact_end(self, at_start: bool) -> bool:
+        """Whether the start (or end) point is known exactly, at every precision: its defining
+        data are exact (strings, ints, ``Fraction``, floats as the binary numbers they are),
+        not mpmath numbers rounded when the piece was made."""
         raise NotImplementedError
 
     def delta_start(self, t: Any) -> Any:
@@ -121,8 +134,12 @@ class Segment(Piece):
         return [t] if lo < x < hi else []
 
     def split(self, ts: Sequence[Any]) -> list[Piece]:
-        knots = [mpmath.mpf(0), *ts, mpmath.mpf(1)]
-        return [Segment(self.point(s), self.point(e)) for s, e in zip(knots, knots[1:])]
+        inner = [self.point(t) for t in ts]
+        ends = [self.z0, *inner, self.z1]
+        return [Segment(s, e) for s, e in zip(ends, ends[1:])]
+
+    def exact_end(self, at_start: bool) -> bool:
+        return _is_exact(self.z0 if at_start else self.z1)
 
     def delta_start(self, t: Any) -> Any:
         return t * (_c(self.z1) - _c(self.z0))
@@ -210,11 +227,12 @@ class Arc(Piece):
         return sorted(out)
 
     def split(self, ts: Sequence[Any]) -> list[Piece]:
-        knots = [mpmath.mpf(0), *ts, mpmath.mpf(1)]
-        return [
-            Arc(self.center, self.radius, self.turn_at(a), self.turn_at(b))
-            for a, b in zip(knots, knots[1:])
-        ]
+        turns = [self.start, *(self.turn_at(t) for t in ts), self.stop]
+        return [Arc(self.center, self.radius, a, b) for a, b in zip(turns, turns[1:])]
+
+    def exact_end(self, at_start: bool) -> bool:
+        return all(_is_exact(v) for v in (self.center, self.radius,
+                                           self.start if at_start else self.stop))
 
     def rotated(self, w: Any) -> Arc:
         phase = mpmath.arg(w) / (2 * mpmath.pi)

@@ -358,6 +358,14 @@ def _clearly_inside(info: DomainInfo, u: Any) -> bool:
     return fu is not None and info.lo_float < fu < 1.0
 
 
+def _exact_lower_end(p: Parameters, info: DomainInfo) -> Fraction | None:
+    """``max(0, beta)`` as a ``Fraction`` when ``b`` and ``c`` are exact, else ``None``."""
+    if info.regime != "oscillating":
+        return Fraction(0)
+    fb, fc = exact_fraction(p.b_in), exact_fraction(p.c_in)
+    return None if fb is None or fc is None else -fc / fb
+
+
 def check_u(p: Parameters, u: Any) -> None:
     """Raise :class:`~riemann_tre.core.errors.DomainError` unless ``max(0, beta) <= u <= 1`` (``u >
     0`` when ``c = 0``)."""
@@ -368,11 +376,15 @@ def check_u(p: Parameters, u: Any) -> None:
     info = domain_info(p)
     if _clearly_inside(info, u):
         return
-    with working_dps(VALIDATION_DPS, guard=0):
-        uu = to_mpf(u, "u")
-        lo = info.lo
-        ok = lo <= uu <= 1 and not (info.regime == "separatrix" and uu == 0)
+    fu, lo_exact = exact_fraction(u), _exact_lower_end(p, info)
+    if fu is not None and lo_exact is not None:  # decided exactly: u may be beta + 1e-70
+        ok = lo_exact <= fu <= 1 and not (info.regime == "separatrix" and fu == 0)
+    else:
+        with working_dps(VALIDATION_DPS, guard=0):
+            uu = to_mpf(u, "u")
+            ok = info.lo <= uu <= 1 and not (info.regime == "separatrix" and uu == 0)
     if not ok:
+        lo = info.lo
         lo_s = "0" if info.regime != "oscillating" else f"|beta| = {mpmath.nstr(lo, 8)}"
         raise DomainError(
             f"u = {u} is outside the real domain of F: need {lo_s} <= u <= 1"

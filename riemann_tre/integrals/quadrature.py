@@ -83,22 +83,27 @@ def _substitution(s0: bool, s1: bool) -> Callable[[Any], tuple[Any, Any, Any]]:
 
 def _integrate_piece(
     p: Parameters, form: Form, sp: SheetedPiece, beta: Any, dps: int
-) -> tuple[Any, Any]:
+) -> tuple[Any, Any, Any]:
+    """One sheeted piece by tanh-sinh: ``(value, quadrature estimate, snapping bound)``."""
     piece = sp.piece
     others = [*finite_branch_points(p, beta), *form.poles]
     x_start, x_end = piece.start_point, piece.end_point
     e0, e1 = sp.singular_start, sp.singular_end
     sub = _substitution(e0 is not None, e1 is not None)
+    length = abs(x_end - x_start)
+    (v0, s0), (v1, s1) = (
+        _end_offset(p, form, piece, at_start, kind, beta, dps, length) if kind is not None
+        else (0, 0) for at_start, kind in ((True, e0), (False, e1)))
 
     def f(u: Any) -> Any:
         t, s, dt = sub(u)
         near = None
         if e0 is not None and (e1 is None or t <= s):
             d = piece.delta_start(t)
-            x, near = x_start + d, (e0, d)
+            x, near = x_start + d, (e0, v0 + d)
         elif e1 is not None:
             d = piece.delta_end(s)
-            x, near = x_end + d, (e1, d)
+            x, near = x_end + d, (e1, v1 + d)
         else:
             x = piece.point(t)
         val = form.R(x) * piece.derivative(t) * dt
@@ -106,63 +111,95 @@ def _integrate_piece(
             val /= sp.sheet * principal_y(p, x, beta, near)
         return val
 
-    for kind, x_e in ((e0, x_start), (e1, x_end)):
-        if kind is not None:
-            _check_snap(p, kind, x_e, beta, dps, abs(x_end - x_start))
     # Several knots per turn for arcs: tanh-sinh likes intervals of modest curvature.
     knots = [mpmath.mpf(0), mpmath.mpf(1)]
     if isinstance(piece, Arc):
         n = max(1, int(mpmath.ceil(abs(piece.winding) * 4)))
         knots = [mpmath.mpf(k) / n for k in range(n + 1)]
-    knots = _graded(knots, piece, e0, e1, others, sub)
+    knots = _graded(knots, piece, e0, e1, others, sub, (abs(v0), abs(v1)))
     value, err = mpmath.quad(f, knots, method="tanh-sinh", error=True)
-    return value, err
+    return value, err, s0 + s1
 
 
-def _check_snap(p: Parameters, kind: str, x: Any, beta: Any, dps: int, length: Any) -> None:
-    r"""Refuse a path end that the sheet decomposition took for the branch point ``kind``
-    (it is within the same-point tolerance) when moving it there changes the integral by more
-    than the tolerance.
+def _end_offset(p: Parameters, form: Form, piece: Piece, at_start: bool, kind: str, beta: Any,
+                dps: int, length: Any) -> tuple[Any, Any]:
+    r"""The offset :math:`v = x_e - e` of a path end :math:`x_e` from the branch point
+    :math:`e` it was matched with (within the branch clearance), and the error bound of
+    taking it as :math:`e`: ``(v, 0)`` when the end is carried exactly, ``(0, bound)`` when it
+    is snapped onto :math:`e`.
 
-    Moving an end by :math:`d` onto a square-root branch point changes the integral by about
-    :math:`\sqrt{d/D}` relative, :math:`D` the smaller of the piece length and the distance to
-    the next branch point; allowed are :math:`d \le 10^{-2\,\mathrm{dps}-2}D`, and in the
-    second, more precise run the rounding of the branch point at the first run's precision
-    (an end given as :math:`\beta` rounded there). Issue 11: ``u = 1e-99`` for
-    :math:`\beta = 1.05\cdot10^{-100}` was integrated from :math:`\beta`, 0.03 off."""
+    :math:`v` is formed from the end's data and the exact parameters at more digits (doubling
+    up to about :math:`3\,\mathrm{dps}`), so that an end at any distance :math:`d` is told from
+    :math:`e`. Then
+
+    * the end is *carried*: the integrand's vanishing factor is formed as :math:`v + \Delta`
+      (:math:`\Delta` the exact offset along the piece), and the square-root substitution of
+      the end, with knots graded towards :math:`e` at distance :math:`|v|`, keeps the integral
+      analytic; or, when :math:`|v|` is below :math:`10^{-2\,\mathrm{dps}-7}D` (:math:`D` the
+      smaller of the piece length and the distance to the next branch point),
+    * it is *snapped* onto :math:`e` and the bound
+      :math:`4\sqrt{|v|}\,|R(e)|/\sqrt{\prod_{o
+e e}|e-o|}` of
+      :math:`\int_e^{e+v}R\,dx/y` (the first term of its expansion, doubled) is added to the
+      error;
+    * an end given as an mpmath number (rounded when the path was made, e.g. a chain built
+      from ``p.beta``) within :math:`10^{-(\mathrm{dps}+G-3)}|e|` of :math:`e`, the rounding of
+      the working precision :math:`\mathrm{dps}+G` (:data:`GUARD_DIGITS`), *is* that branch
+      point: it is snapped without a bound. (Issue 11: ``u = 1e-99`` for
+      :math:`eta = 1.05\cdot10^{-100}` was once integrated from :math:`eta`, 0.03 off.)
+    """
+    idx = BRANCH_KINDS.index(kind)
+    work = mpmath.mp.dps
     pts = finite_branch_points(p, beta)
-    e = pts[BRANCH_KINDS.index(kind)]
-    d0 = abs(mpmath.mpmathify(x) - e)
-    if d0 <= abs(e) * mpmath.mpf(10) ** (2 - mpmath.mp.dps):
-        return  # rounding level: the end cannot be told from the branch point at this precision
-    # the second run (more digits) sees the rounding of an end given as the branch point at
-    # the first run's precision (dps + GUARD_DIGITS); the first run must see it exactly
-    if mpmath.mp.dps > dps + GUARD_DIGITS and \
-            d0 <= abs(e) * mpmath.mpf(10) ** (-(dps + GUARD_DIGITS - 3)):
-        return
-    D = min([abs(o - e) for o in pts if o != e] + [length])
-    if d0 > mpmath.mpf(10) ** (-2 * dps - 2) * D:
-        raise PrecisionError(
-            f"the path end x = {mpmath.nstr(x, 8)} is within the same-point tolerance of the "
-            f"branch point {kind} = {mpmath.nstr(e, 8)} ({mpmath.nstr(d0, 3)} away) but not "
-            f"close enough to be integrated as that branch point at {dps} digits; try a higher "
-            "dps"
-        )
+    e = pts[idx]
+    D = min([abs(o - e) for i, o in enumerate(pts) if i != idx] + [length])
+    g = abs(form.R(e))
+    if form.over_y:
+        prod = mpmath.fprod(abs(e - o) for i, o in enumerate(pts) if i != idx)
+        g = g / mpmath.sqrt(prod)
+    exact = piece.exact_end(at_start)
+    scale = max(abs(e), D)
+    top = 3 * dps + 20 + max(0, int(mpmath.log10(scale / D)))
+    W = work
+    while True:
+        with working_dps(W, guard=0):
+            z = piece.start_point if at_start else piece.end_point
+            v = z - finite_branch_points(p, beta)[idx]
+            noise = (abs(z) + abs(e)) * mpmath.mpf(10) ** (3 - W)  # roundings of z and e
+            vmax = abs(v) + noise
+            if not exact and abs(v) <= abs(e) * pow10_neg(dps + GUARD_DIGITS - 3):
+                return 0, 0  # an end rounded from the branch point at the working precision
+            if vmax <= D * pow10_neg(2 * dps + 7):
+                bound = 4 * mpmath.sqrt(vmax) * g if form.over_y else 2 * vmax * g
+                return 0, +bound
+            if abs(v) >= noise * mpmath.mpf(10) ** (dps + 5):
+                return +v, 0
+        if W >= top:
+            raise PrecisionError(
+                f"the path end x = {mpmath.nstr(z, 8)} next to the branch point {kind} = "
+                f"{mpmath.nstr(e, 8)} cannot be told from it with {top} digits; try a higher "
+                "dps")
+        W = min(2 * W, top)
 
 
 def _graded(knots: list[Any], piece: Piece, e0: Any, e1: Any, others: list[Any],
-            sub: Callable[[Any], tuple[Any, Any, Any]]) -> list[Any]:
+            sub: Callable[[Any], tuple[Any, Any, Any]],
+            offsets: tuple[Any, Any] = (0, 0)) -> list[Any]:
     """Add knots graded geometrically towards a singular end that has another branch point
     nearby: the substitution brings that point to a distance ~ sqrt(r) of the end (r = its
-    distance relative to the piece length), where tanh-sinh needs the interval split."""
+    distance relative to the piece length), where tanh-sinh needs the interval split.
+    ``offsets``: the distances of carried ends from their own branch point (0 when the end is
+    the branch point)."""
     length = abs(piece.end_point - piece.start_point)
     if isinstance(piece, Arc):
         length = abs(2 * mpmath.pi * mpmath.mpmathify(piece.radius) * piece.sweep)
     extra: list[Any] = []
-    for kind, e, at_start in ((e0, piece.start_point, True), (e1, piece.end_point, False)):
+    for kind, e, at_start, off in ((e0, piece.start_point, True, offsets[0]),
+                                   (e1, piece.end_point, False, offsets[1])):
         if kind is None:
             continue
         near = [abs(o - e) for o in others if abs(o - e) > abs(e) * mpmath.eps * 100]
+        near += [off] if off else []
         if not near or length == 0:
             continue
         r = min(near) / length
@@ -277,8 +314,8 @@ def _integrate_at(p: Parameters, form: Form, path: Path | Piece, sheet: int, bet
             ) from None
         total, err, scale = mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(0)
         for sp in parts:
-            v, e = _integrate_piece(p, form, sp, b, dps)
+            v, e, snapped = _integrate_piece(p, form, sp, b, dps)
             total += v
-            err += 10 * e + abs(v) * mpmath.mpf(10) ** (-work + 2)
+            err += 10 * e + snapped + abs(v) * mpmath.mpf(10) ** (-work + 2)
             scale += abs(v)
         return _Run(total, err, scale, parts[-1].sheet, len(parts))
