@@ -173,6 +173,7 @@ def _twist_reference(p: Parameters, dps: int, extra: int = 0) -> tuple[Root, str
     extra`` in the climb of :func:`_solve_to_dps`), then
     :func:`riemann_tre.integrals.roots.solve_F`. Raises :class:`NoSolutionError`."""
     start = 20 + extra
+    least = start if extra else None  # the reference iteration's own default without a climb
     with working_dps(start):
         beta = p.beta
         absb = abs(beta)
@@ -200,11 +201,11 @@ def _twist_reference(p: Parameters, dps: int, extra: int = 0) -> tuple[Root, str
                 lo = mpmath.exp(-4 * mpmath.pi * p.sqrt_ab - 50)
                 while not F_arb(p, lo) > two_pi:
                     lo = lo**2
-            root = solve_F(p, _two_pi, lo, 1, "log", dps=dps, start_dps=start)
+            root = solve_F(p, _two_pi, lo, 1, "log", dps=dps, start_dps=least)
             region = "above |beta|"
         else:
             root = solve_F(p, _two_pi, 0, min(absb, mpmath.mpf(1)), "sqrt", dps=dps,
-                           start_dps=start)
+                           start_dps=least)
             region = "below |beta|"
     return root, region
 

@@ -11,6 +11,13 @@ An end at a branch point :math:`e` gives the integrable singularity
 integrand is analytic on :math:`[0, 1]` and tanh-sinh gets every digit. Without it, tanh-sinh on
 the raw integrand loses about half of the digits (the rounding of :math:`1 - x` at the
 endpoint) and its own error estimate does not show it.
+
+An end *near* a branch point (within the branch clearance, but not at it) is carried exactly:
+its offset :math:`v` from the branch point is formed from the end's data and the exact
+parameters at as many digits as it takes, the vanishing factor of :math:`y` is formed as
+:math:`v + \Delta`, and the knots are graded towards the branch point at distance :math:`|v|`.
+Only an offset below :math:`10^{-2\,\mathrm{dps}-7}` of the scale is snapped onto the branch
+point, with the bound of the moved piece added to the error (``_end_offset``).
 """
 
 from __future__ import annotations
@@ -33,8 +40,9 @@ from riemann_tre.geometry.curve import (
     principal_y,
 )
 from riemann_tre.geometry.params import Parameters
-from riemann_tre.geometry.paths import Arc, Path, Piece
+from riemann_tre.geometry.paths import Arc, Path, Piece, Segment
 from riemann_tre.geometry.sheets import SheetedPiece, sheet_pieces
+from riemann_tre.integrals.carlson import exact_fraction
 
 
 @dataclass(frozen=True)
@@ -158,6 +166,10 @@ e e}|e-o|}` of
         prod = mpmath.fprod(abs(e - o) for i, o in enumerate(pts) if i != idx)
         g = g / mpmath.sqrt(prod)
     exact = piece.exact_end(at_start)
+    if exact and kind in ("zero", "one") and isinstance(piece, Segment):
+        datum = exact_fraction(piece.z0 if at_start else piece.z1)
+        if datum is not None and datum == (0 if kind == "zero" else 1):
+            return 0, 0  # the end is given as the branch point itself
     scale = max(abs(e), D)
     top = 3 * dps + 20 + max(0, int(mpmath.log10(scale / D)))
     W = work
