@@ -183,10 +183,10 @@ def sigma_period_duplication(p: Parameters, *, dps: int | None = None) -> Result
     Every argument is a product or quotient of the balls of :math:`\alpha, \beta` (no
     difference of nearly equal numbers: :math:`m_2 - m_1 = |\beta|` is taken as such), so the
     route keeps its digits as :math:`\beta \to 0`, where :math:`R_F(0, p_m, p_\alpha)` grows
-    like :math:`\frac12\ln(16 p_\alpha/p_m)/\sqrt{p_\alpha}`; Carlson's duplication
-    brings the spread of its arguments down as quickly as an AGM (the ratio of the smallest to
-    the largest argument is squared-rooted at each step), so the cost grows like
-    :math:`\log\log(1/|\beta|)`.
+    like :math:`\frac12\ln(16 p_\alpha/p_m)/\sqrt{p_\alpha}`; while the ratio of the
+    smallest to the largest argument is small, Carlson's duplication takes its square root at
+    each step, as an AGM does (measured: milliseconds at 15 and 100 digits from ``c = 0.5`` down
+    to ``c = 1e-1000``).
 
     Examples
     --------
