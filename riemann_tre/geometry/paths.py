@@ -64,7 +64,7 @@ class Piece:
 
     def split(self, ts: Sequence[Any]) -> list[Piece]:
         """Cut the piece at the increasing parameters ``ts`` (all inside ``(0, 1)``); the
-        first part starts and the last part ends at the data as given."""
+        first part of a segment starts and its last part ends at the data as given."""
         raise NotImplementedError
 
     def exact_end(self, at_start: bool) -> bool:
@@ -227,8 +227,11 @@ class Arc(Piece):
         return sorted(out)
 
     def split(self, ts: Sequence[Any]) -> list[Piece]:
-        turns = [self.start, *(self.turn_at(t) for t in ts), self.stop]
-        return [Arc(self.center, self.radius, a, b) for a, b in zip(turns, turns[1:])]
+        knots = [mpmath.mpf(0), *ts, mpmath.mpf(1)]
+        return [
+            Arc(self.center, self.radius, self.turn_at(a), self.turn_at(b))
+            for a, b in zip(knots, knots[1:])
+        ]
 
     def exact_end(self, at_start: bool) -> bool:
         return all(_is_exact(v) for v in (self.center, self.radius,
