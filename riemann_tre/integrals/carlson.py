@@ -60,6 +60,7 @@ from riemann_tre.core.numbers import (
     ball_meets_tolerance,
     ball_result,
     exact_float,
+    mpf_to_arb,
     remember,
     to_arb,
     to_mpf,
@@ -190,7 +191,9 @@ def u_balls(u: Any) -> tuple[flint.arb, flint.arb]:
     (from a ``Fraction``) when ``u`` is exact: a decimal ``u = 0.99...9`` with more nines than
     the working digits is a ball that contains 1, and ``1 - u`` formed from it would contain
     negative numbers (the square root of :eq:`F-carlson` is then not finite)."""
-    ub = to_arb(u)
+    # an mpmath number with more digits than the working precision (a root found at more
+    # digits) is taken exactly, not rounded: F's error then covers the u it was given
+    ub = mpf_to_arb(u) if isinstance(u, mpmath.mpf) else to_arb(u)
     one_u = 1 - ub
     if isinstance(u, flint.arb) or one_u.rel_accuracy_bits() >= flint.ctx.prec - 8:
         return ub, one_u  # no cancellation (or nothing more is known than the ball)
