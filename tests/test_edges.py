@@ -158,3 +158,78 @@ def test_delta_phi_with_c_next_to_minus_b():
         eps = mpmath.nstr((mpmath.asin(mpmath.sqrt(p.beta)) + mpmath.pi / 2) / 2, 60)
     r, ref = delta_phi(p, eps, dps=20), delta_phi(p, eps, dps=50)
     assert _close(r, ref)
+
+
+# --- 6. the twist next to c = -b: the solver climbs its precision ------------------------------
+#: (a, b) with F(beta) -> pi (1 - b)/sqrt(b (a + b)) > 2 pi as c -> -b, so u_S exists, and
+#: 1 - u_S ~ 0.1 (1 - beta) = 1.7 (b + c): within 1e-20 of c = -b, u_S is within 2e-20 of 1.
+NEAR_MINUS_B = ("0.1", "0.06")
+
+
+@pytest.mark.parametrize("k", [20, 21, 45, 55])
+@pytest.mark.parametrize("dps", [15, 30])
+def test_twist_within_10_to_minus_k_of_minus_b_agrees_with_2dps_plus_10(k, dps):
+    # known answer: the same solver at 2 dps + 10 digits (whose error is ~10^-(dps+10) smaller)
+    p = Parameters(*NEAR_MINUS_B, Fraction(-6, 100) + Fraction(1, 10**k))
+    s, ref = twist_defect(p, dps=dps), twist_defect(p, dps=2 * dps + 10)
+    assert s.epsilon.rigorous and s.epsilon.dps == dps
+    with working_dps(2 * dps + 30):
+        assert s.epsilon.error <= mpmath.mpf(10) ** -dps * s.epsilon.value  # the dps asked for
+        assert abs(s.epsilon.value - ref.epsilon.value) <= s.epsilon.error + ref.epsilon.error
+        assert abs(s.u.value - ref.u.value) <= s.u.error + ref.u.error
+        assert 0 < 1 - s.u.value < 1 - p.beta  # u_S in (beta, 1), certified
+    # and the digits printed at dps are those of the more precise run
+    assert mpmath.nstr(s.epsilon.value, dps) == mpmath.nstr(ref.epsilon.value, dps)
+
+
+def test_twist_error_meets_the_dps_where_it_used_not_to():
+    # c = -b + 1e-10: at dps 15 the root enclosure gave eps_S an error 3.8e-13 (two digits
+    # short, reported as if fine); now the solver climbs until the error is below 1e-15
+    p = Parameters(*NEAR_MINUS_B, Fraction(-6, 100) + Fraction(1, 10**10))
+    s = twist_defect(p, dps=15)
+    assert s.epsilon.error <= mpmath.mpf(10) ** -15 * s.epsilon.value
+    assert s.epsilon.extra["working_dps"] > 15
+
+
+def test_twist_refuses_beyond_the_cap(monkeypatch):
+    from riemann_tre.effects import tre
+
+    monkeypatch.setattr(tre, "TWIST_MAX_EXTRA_DIGITS", 20)
+    p = Parameters(*NEAR_MINUS_B, Fraction(-6, 100) + Fraction(1, 10**60))
+    with pytest.raises(PrecisionError, match="up to 20 extra working digits"):
+        twist_defect(p, dps=15)
+
+
+# --- 7. a path end next to a branch point: carried exactly, or snapped with the bound ----------
+#: beta = 9/10 exactly (a = 1, b = 1/10, c = -9/100), so that the end offsets are exact.
+NEAR_BETA = Parameters(Fraction(1), Fraction(1, 10), Fraction(-9, 100))
+
+
+@pytest.mark.parametrize("k", [4, 20, 40])
+@pytest.mark.parametrize("dps", [15, 30])
+def test_path_end_at_10_to_minus_dps_minus_k_from_beta_against_carlson(k, dps):
+    # known answer: Carlson's F (R_F, R_J in Arb, rigorous) at the same exact u, 30 digits more.
+    # k = 4, 20: carried exactly (not snapped: snapping would move the integral by ~10^-(dps/2+k/2)
+    # relative); k = 40 (below 10^-(2 dps + 7) D): snapped, with its bound in the error
+    u = Fraction(9, 10) * (1 + Fraction(1, 10 ** (dps + k)))
+    r = integrate(NEAR_BETA, omega(NEAR_BETA), Segment(u, 1), dps=dps)
+    ref = F(NEAR_BETA, u, dps=dps + 30)
+    at_beta = F(NEAR_BETA, BETA, dps=dps + 30)
+    with working_dps(dps + 40):
+        assert abs(r.value - ref.value) <= r.error + ref.error
+        assert r.error <= mpmath.mpf(10) ** -dps * abs(ref.value)
+        if k < 40:  # the end is told from beta: the snapped value would be out of the error
+            assert abs(at_beta.value - ref.value) > r.error + ref.error
+
+
+@pytest.mark.parametrize("k", [4, 20])
+def test_path_ends_next_to_zero_and_one_against_carlson(k):
+    # c > 0: the domain of F reaches 0; an end 10^-(dps+k) from 0 and one as close to 1
+    dps = 20
+    p = Parameters("12.54", "0.06", "0.001")
+    lo, hi = Fraction(1, 10 ** (dps + k)), 1 - Fraction(1, 10 ** (dps + k))
+    r = integrate(p, omega(p), Segment(lo, hi), dps=dps)
+    ref_lo, ref_hi = F(p, lo, dps=dps + 30), F(p, hi, dps=dps + 30)
+    with working_dps(dps + 40):
+        assert abs(r.value - (ref_lo.value - ref_hi.value)) <= r.error + ref_lo.error + ref_hi.error
+        assert r.error <= mpmath.mpf(10) ** -dps * abs(ref_lo.value)
