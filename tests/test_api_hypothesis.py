@@ -191,9 +191,7 @@ def test_h0_and_log_constant_within_their_errors(p, dps):
 
 
 def _twist_check(p: Parameters, dps: int) -> None:
-    # Known limitation (not fixed here): for beta within ~1e-12 of 1 (c next to -b) the root
-    # finder of riemann_tre.integrals.roots can fail with a ValueError from a non-finite ball.
-    assume(not (p.c < 0 and 1 - p.beta < 1e-9))
+    # c next to -b included: twist_defect climbs its working precision there (issue 11)
     try:
         s = twist_defect(p, dps=dps)
     except REFUSED:
