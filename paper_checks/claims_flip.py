@@ -47,7 +47,13 @@ def form(dps: int) -> Verdict:
                    f"; limit L = ln(4b) + h0 = {s(L.value, dps)}", digits=L.digits,
                    tolerance="h(c) converges to the exact constant L (|h(1e-16) - L| < 1e-12)",
                    details="Wing nut of the Dzhanibekov figure. L from the separatrix "
-                           "(dzhanibekov.log_constant), independent of the c ladder.",
+                           "(dzhanibekov.log_constant), independent of the c ladder. Judged on "
+                           f"the ladder c = {', '.join(C_LADDER)}. 'Bounded as c -> 0' is a "
+                           "statement about a limit, and this check samples it: no proof is "
+                           "attempted here. A proof would combine the certified sup4.h_bound "
+                           "(|h_IV| <= 2 ln 2 on c in (0, 1/10], wing nut included) with the "
+                           "exact g(c) of sup4.g_closed_form (h_7 = h_IV + 2 ln(sqrt b + "
+                           "sqrt(b + c))); that composition of verdicts is not implemented.",
                    evidence={"L": L.value})
 
 

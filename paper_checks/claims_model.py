@@ -99,12 +99,17 @@ def cuboid(dps: int) -> Verdict:
     direct = (Fraction("0.21") ** 2 - Fraction("0.15") ** 2,
               Fraction("0.02") ** 2 + Fraction("0.15") ** 2)
     ok = da == 0 and db == 0 and cb.a == direct[0] / direct[1]
-    return Verdict("evidence" if ok else "fails", printed="a = (L^2-l^2)/(h^2+l^2), "
+    return Verdict("proved" if ok else "fails", printed="a = (L^2-l^2)/(h^2+l^2), "
                    "b = (l^2-h^2)/(L^2+l^2)",
                    computed=f"sympy differences: {da}, {db}; book-like cuboid a = {cb.a}",
-                   tolerance="exact (symbolic)",
-                   details="The moments of inertia of Sup. Sec. I substituted into a = I_y/I_z - 1"
-                           ", b = 1 - I_y/I_x; the difference simplifies to 0.")
+                   tolerance="exact (symbolic): sympy simplify of the differences to 0",
+                   region={"h": ["0", "inf"], "l": ["0", "inf"], "L": ["0", "inf"],
+                           "m": ["0", "inf"]},
+                   details="A proof, not a sample: the moments of inertia of Sup. Sec. I "
+                           "substituted into a = I_y/I_z - 1, b = 1 - I_y/I_x; sympy simplifies "
+                           "both differences to 0 with h, l, L, m free positive symbols (so for "
+                           "every cuboid, h < l < L included). The exact rational cuboid "
+                           "(0.02, 0.15, 0.21) cross-checks the library's Body.from_cuboid.")
 
 
 @claim("eq1.euler", "Sup. Sec. II, Eq. (1)",
@@ -137,17 +142,29 @@ def c_range(dps: int) -> Verdict:
     c = a - s2 * (a + b * x)
     cmin = sp.simplify(c.subs({s2: 1, x: 1}))
     cmax = sp.simplify(c.subs({s2: 0}))
-    monotone = sp.simplify(sp.diff(c, s2)) , sp.simplify(sp.diff(c, x))
-    ok = cmin == -b and cmax == a
+    monotone = sp.simplify(sp.diff(c, s2)), sp.simplify(sp.diff(c, x))
+    # the bounds as sums of terms that are >= 0 on s2, x in [0, 1], a, b > 0:
+    # c + b = a (1 - s2) + b (1 - s2 x) vanishes only at s2 = x = 1 (J along x, cos psi = +-1);
+    # a - c = s2 (a + b x) vanishes only at s2 = 0 (J along z).
+    lower = sp.expand(c + b - (a * (1 - s2) + b * (1 - s2 * x)))
+    upper = sp.expand(a - c - s2 * (a + b * x))
+    ok = cmin == -b and cmax == a and lower == 0 and upper == 0
     # numeric spot check with the physics layer
     rk = printed.TABLE1["racket"].body()
     cs = [bodies.c_from_momentum(rk, J) for J in ((1, 0, 0), (0, 0, 1), (1, 1, 1))]
-    return Verdict("evidence" if ok else "fails", printed="-b < c < a",
+    return Verdict("proved" if ok else "fails", printed="-b < c < a",
                    computed=f"min c = {cmin} (J along x), max c = {cmax} (J along z); "
                             f"racket samples c = {[float(q) for q in cs]}",
-                   tolerance="exact",
-                   details=f"c is decreasing in sin^2 theta and cos^2 psi ({monotone}); the "
-                           "extremes are reached only for J along a principal axis.")
+                   tolerance="exact (symbolic): sympy expansion of c + b and a - c into "
+                             "sums of nonnegative terms",
+                   region={"a": ["0", "inf"], "b": ["0", "inf"], "sin^2 theta": ["0", "1"],
+                           "cos^2 psi": ["0", "1"]},
+                   details="A proof, not a sample, for c = a - sin^2 theta (a + b cos^2 psi) "
+                           "(the form of c in Eq. (1), proved in eq1.euler): c + b = "
+                           "a (1 - sin^2 theta) + b (1 - sin^2 theta cos^2 psi) >= 0, zero only "
+                           "for sin^2 theta = cos^2 psi = 1, and a - c = sin^2 theta (a + b "
+                           f"cos^2 psi) >= 0, zero only for sin^2 theta = 0 (derivatives {monotone}"
+                           "); the extremes are reached only for J along a principal axis.")
 
 
 @claim("captions.wingnut_b", "Sup. Sec. VI, Dzhanibekov figure vs Table 1",
@@ -162,7 +179,10 @@ def wingnut_b(dps: int) -> Verdict:
                    computed=f"identical: {same}; relative difference {float(rel):.2%}",
                    tolerance="rounding of the Table 1 value to three decimals",
                    details="The caption uses b rounded to three decimals; the figures are "
-                           "computed here with the caption's value.")
+                           "computed here with the caption's value. Judged on the two printed "
+                           "decimals only: the rounding is exact rational arithmetic, but that "
+                           "the caption and Table 1 mean the same body is a reading of the text, "
+                           "which no computation can prove.")
 
 
 _ = mpmath, s  # shared imports of the claim modules

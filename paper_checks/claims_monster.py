@@ -58,7 +58,11 @@ def eq8(dps: int) -> Verdict:
         rows.append(f"c={c}, eps={eps}: {s(omega_int, 12)} ({d} digits)")
     return Verdict("evidence" if worst >= dps else "fails", computed="; ".join(rows), digits=worst,
                    tolerance=f"{dps} digits between psi quadrature and Carlson/Arb",
-                   details="Skateboard parameters; both signs of c.")
+                   details="Skateboard parameters; both signs of c. Judged at 3 points "
+                           "(c, eps) = (0.001, 0.3), (-0.001, 0.3), (0.01, 0.05). No proof "
+                           "attempted: no symbolic change of variables for Eq. (8) is written "
+                           "in paper_checks.symbolic (the one for Eq. (3) is, see "
+                           "eq3.change_of_variables), so only two numerical methods agree.")
 
 
 @claim("sup5.two_branch_integral", "Sup. Sec. V",
@@ -186,7 +190,9 @@ def skate30(dps: int) -> Verdict:
                             f"c = {s(found[-1], 6)} (c < 0)",
                    tolerance="same order of magnitude: |log10(c / 1e-3)| < 0.5",
                    details="Bisection in c of the certified Monster-flip solution; skateboard "
-                           "a = 8.82, b = 0.078.")
+                           "a = 8.82, b = 0.078, both signs of c in [1e-8, 0.07]. A statement "
+                           "about a vague quantity 'c ~ 1e-3': no proof attempted, since '~' "
+                           "has no scale in the paper (the half-decade tolerance is ours).")
 
 
 @claim("main.skateboard_c_max", "Main text, Monster flip",
@@ -196,7 +202,10 @@ def cmax(dps: int) -> Verdict:
     ok = 10 ** 0.5 <= a < 10 ** 1.5
     return Verdict("evidence" if ok else "fails", printed="order of 10",
                    computed=f"c < a = {SKATE[0]}", tolerance="order of magnitude",
-                   details="c ranges over (-b, a) (Sup. Sec. II).")
+                   details="c ranges over (-b, a) (Sup. Sec. II). Judged at the printed "
+                           "skateboard a = 8.82 only. A statement about a vague 'of the order "
+                           "of 10': no proof attempted, since the paper gives no scale (the "
+                           "decade [10^0.5, 10^1.5) is ours).")
 
 
 @claim("main.monster_eps_ge_sqrt_beta", "Main text, Monster flip",

@@ -37,11 +37,20 @@ def eq2_eq3(dps: int) -> Verdict:
         rows.append(f"(a,b,c,eps)=({a},{b},{c},{e}): {s(x.value, 12)}, {d} digits")
     symb = sym.check_change_of_variables()
     ok = worst >= dps and symb.verdict == "proved"
-    return Verdict("evidence" if ok else "fails", computed="; ".join(rows), digits=worst,
-                   tolerance=f"agreement to the requested {dps} digits of two independent "
-                             "methods (psi quadrature of Eq. 2; Carlson/Arb for Eq. 3) and the "
-                             "sympy change of variables",
-                   details=f"sympy: {symb.evidence['outcome']}. Both signs of c.")
+    return Verdict("proved" if ok else "fails", computed="; ".join(rows), digits=worst,
+                   tolerance="exact (symbolic): the sympy change of variables x = cos^2 psi "
+                             f"(|dx/dpsi|, the integrand, parity, the limits); cross-checked to "
+                             f"the requested {dps} digits by two independent methods (psi "
+                             "quadrature of Eq. 2; Carlson/Arb for Eq. 3)",
+                   region={"a": ["0", "inf"], "b": ["0", "inf"],
+                           "c + b cos^2 psi": "> 0 on the path (real integrand of Eq. 2)",
+                           "psi": ["-pi/2 + eps", "pi/2 - eps"]},
+                   details=f"sympy: {symb.evidence['outcome']}. A proof, not a sample: the "
+                           "integrand identity is reduced to 0 with a, b, t = tan psi, "
+                           "w = c/b + cos^2 psi free positive symbols (symbolic."
+                           "check_change_of_variables), which covers both signs of c. "
+                           f"Numerical cross-check at {len(cases)} points (a, b, c, eps): "
+                           "racket c = +-0.001, eps = 0.2, 0.6; wing nut; (1.11, 0.31, -0.2, 1.2).")
 
 
 @claim("main.residue", "Main text, after Fig. 3",
@@ -59,10 +68,17 @@ def residue(dps: int) -> Verdict:
             worst = min(worst, d)
         rows.append(f"(a,b)=({a},{b}): {s(mpmath.re(r.value), 15)} vs 1/sqrt(ab), {d} digits")
     ok = str(exact) == "1/(sqrt(a)*sqrt(b))" and worst >= dps
-    return Verdict("evidence" if ok else "fails", printed="1/sqrt(ab)",
+    return Verdict("proved" if ok else "fails", printed="1/sqrt(ab)",
                    computed=f"sympy: {exact}; numeric: " + "; ".join(rows), digits=worst,
-                   tolerance=f"{dps} digits of the circle integral (periodic trapezoid)",
-                   details="Upper sheet: the branch with sqrt((1-x)(x-alpha)) > 0 at 0.")
+                   tolerance="exact (symbolic): sympy residue at x = 0 of omega at c = 0 with a, "
+                             f"b free positive symbols; cross-checked to {dps} digits by the "
+                             "circle integral (periodic trapezoid)",
+                   region={"a": ["0", "inf"], "b": ["0", "inf"], "c": ["0", "0"]},
+                   details="Upper sheet: the branch with sqrt((1-x)(x-alpha)) > 0 at 0. At c = 0, "
+                           "beta = -c/b = 0 and omega = (1 - bx) dx/(b x sqrt((1-x)(x-alpha))) "
+                           "has a simple pole at 0; its residue is computed exactly by sympy "
+                           "for all a, b > 0 (a proof, not a sample). Numerical cross-check at "
+                           "(a, b) = racket, wing nut, (100, 0.5).")
 
 
 @claim("main.two_branch_antiderivative", "Main text, heuristic proof of Theorem 1",
@@ -81,15 +97,33 @@ def two_branch_identity(dps: int) -> Verdict:
 @claim("main.dx_over_x_period", "Main text, heuristic proof",
        "Using the pole at infinity, (1/(2 pi i)) int_delta dx/x = 1.")
 def dx_over_x_period(dps: int) -> Verdict:
+    import sympy as sp
+
+    # dx/x has no square root: its integral over delta depends only on the projection of
+    # delta to the x-plane, a counter-clockwise loop once round beta and 0 (and not round 1,
+    # alpha). Poles of dx/x: x = 0 and x = infinity (t = 1/x: dx/x = -dt/t).
+    xs, ts = sp.symbols("x t")
+    res0 = sp.residue(1 / xs, xs, 0)
+    res_inf = sp.residue(-1 / ts**2 * (1 / (1 / ts)), ts, 0)
+    exact_ok = res0 == 1 and res_inf == -1 and res0 + res_inf == 0
     p = Parameters(*RACKET, "0.001")
     r = integrate(p, dx_over_x(), Circle(0, "0.5"), dps=dps)
     with mpmath.workdps(dps + 10):
         v = r.value / (2j * mpmath.pi)
         d = agree_digits(mpmath.re(v), 1)
-    return Verdict("evidence" if d >= dps and abs(mpmath.im(v)) < mpmath.mpf(10) ** -dps else
-                   "fails", printed="1", computed=s(v, 15), digits=d,
-                   tolerance=f"{dps} digits (tanh-sinh on the circle |x| = 1/2)",
-                   details="delta: counter-clockwise circle around beta and 0.")
+    ok = exact_ok and d >= dps and abs(mpmath.im(v)) < mpmath.mpf(10) ** -dps
+    return Verdict("proved" if ok else "fails", printed="1",
+                   computed=s(v, 15), digits=d,
+                   evidence={"residue_0": str(res0), "residue_infinity": str(res_inf)},
+                   tolerance="exact (symbolic): sympy residues of dx/x at 0 and at infinity; "
+                             f"cross-checked to {dps} digits (tanh-sinh on the circle |x| = 1/2)",
+                   region={"a": ["0", "inf"], "b": ["0", "inf"], "c": "any (dx/x does not "
+                           "depend on a, b, c)"},
+                   details="delta: counter-clockwise circle around beta and 0. A proof, not a "
+                           "sample: dx/x is single-valued on the x-plane, so int_delta dx/x = "
+                           f"2 pi i Res_0 = -2 pi i Res_inf (sympy: {res0} and {res_inf}) for "
+                           "every a, b, c; the numerical circle integral at the racket (c = "
+                           "0.001), printed above, is a cross-check.")
 
 
 @claim("main.picard_lefschetz_u_loop", "Main text, after Fig. 3; Sup. Sec. III",
@@ -113,7 +147,11 @@ def pl_u_loop(dps: int) -> Verdict:
                              "tracking) and the closed-form period (Carlson 2iS)",
                    details="F(u e^{2 pi i}) - F(u) = -int_delta omega for the counter-clockwise "
                            "delta, i.e. gamma -> gamma + delta with delta oriented clockwise "
-                           "(the text does not fix the orientation).")
+                           "(the text does not fix the orientation). Judged at 3 points "
+                           "(racket; c = +-0.001 with loop radius 0.3, c = 1e-8 with radius "
+                           "0.01). An identity of analytic continuation along a loop: no proof "
+                           "attempted because certified (ball-arithmetic) continuation with "
+                           "sheet tracking is not implemented.")
 
 
 @claim("main.delta_tilde_zero", "Main text and Sup. Sec. III, Lemma",
@@ -132,7 +170,11 @@ def delta_tilde_zero(dps: int) -> Verdict:
     ok = worst < mpmath.mpf(10) ** (-dps)
     return Verdict("evidence" if ok else "fails", printed="0", computed="; ".join(rows),
                    tolerance=f"|two-turn integral| < 1e-{dps} x |one-turn integral|",
-                   details="One turn ends on the lower sheet (not closed); two turns close.")
+                   details="One turn ends on the lower sheet (not closed); two turns close. "
+                           "Judged at 2 points (racket c = 0.01, u = 0.05; wing nut c = 0.05, "
+                           "u = 0.2). A vanishing integral along a continued path: no proof "
+                           "attempted because certified continuation across the sheets is not "
+                           "implemented (a numerical bound, not an enclosure of 0).")
 
 
 @claim("sup3.lemma", "Sup. Sec. III, Lemma",
@@ -156,7 +198,11 @@ def lemma(dps: int) -> Verdict:
     return Verdict("evidence" if ok else "fails", computed=" ".join(rows),
                    tolerance=f"{dps - 2} digits against closed forms; one-turn jump shrinking "
                              "like sqrt(r) (ratio < 0.2 for r / 100)",
-                   details="k(v) = F(v^2): v once round <=> u twice round, which returns.")
+                   details="k(v) = F(v^2): v once round <=> u twice round, which returns. "
+                           "Judged at one body (racket, c = 0.01) and loop radii r = 0.05, "
+                           "0.0005. Holomorphy on a disc is a statement about all loops and "
+                           "radii: no proof attempted because certified analytic continuation "
+                           "is not implemented; the sqrt(r) decay is checked at two radii only.")
 
 
 @claim("main.period_limit", "Main text, after Fig. 3",
@@ -176,7 +222,10 @@ def period_limit(dps: int) -> Verdict:
     return Verdict("evidence" if ok else "fails", printed="2 pi i/sqrt(ab)",
                    computed="; ".join(rows),
                    tolerance="|period - limit| = O(c): the ratio |diff|/c settles to a constant",
-                   details="Closed form 2iS (Carlson/Arb); the approach is linear in c.")
+                   details="Closed form 2iS (Carlson/Arb); the approach is linear in c. Judged "
+                           "on the racket at the ladder c = 1e-2, 1e-4, 1e-8, 1e-16. A "
+                           "statement about a limit: no proof attempted because it needs an "
+                           "asymptotic expansion of the period in c with an explicit remainder.")
 
 
 @claim("ext.picard_lefschetz_c_loop", "Main text, Picard-Lefschetz (extension)",
@@ -196,4 +245,8 @@ def pl_c_loop(dps: int) -> Verdict:
                            "T^2(gamma) = gamma - 2 <gamma, delta> delta (Arnold-Gusein-Zade-"
                            "Varchenko sign (-1)^{n(n+1)/2} = -1 for curves). The paper's "
                            "'Var(gamma) = <gamma, delta> delta' carries the opposite sign in "
-                           "this orientation convention.")
+                           "this orientation convention. Judged on the racket at c0 = +-0.001 "
+                           "(8 steps around 0, 20 digits). No proof attempted: the matrix is "
+                           "read off a numerical continuation and rounded to integers; "
+                           "certified continuation of the periods along the c-loop is not "
+                           "implemented.")

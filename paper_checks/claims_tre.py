@@ -146,7 +146,12 @@ def limit(dps: int) -> Verdict:
                         f"{s(scaled, 6)}")
     return Verdict("evidence" if ok else "fails", computed="; ".join(rows[-4:]),
                    tolerance="strict decrease along the ladder; bounded scaled defect",
-                   details="c = 0. " + " | ".join(rows))
+                   details="c = 0; judged on b = 0.06, 0.5 and the ladder ab = "
+                           f"{', '.join(AB_LADDER)} (solutions at {GRID_DPS} digits). A statement "
+                           "about a limit and an asymptotic '~': no proof attempted because it "
+                           "needs an asymptotic expansion of eps_S in ab with an explicit "
+                           "remainder (the certified bounds of Theorem 1 are separate claims). "
+                           + " | ".join(rows))
 
 
 @claim("fig8.decrease", "Sup. Sec. VI, Fig. 8",
@@ -235,7 +240,11 @@ def saddles(dps: int) -> Verdict:
                             f"separatrix dpsi/dphi there {v_end.tolist()}",
                    tolerance="1e-12 (double precision)",
                    details="Fixed points of Eq. (1): dpsi/dphi = 0 with c = 0 at "
-                           "psi = pi/2 + k pi.")
+                           "psi = pi/2 + k pi. Judged in double precision for the Fig. 2 body "
+                           "on psi in [-2 pi, 2 pi]. No proof attempted: the saddles are located "
+                           "and classified numerically (phase_space.fixed_points), and "
+                           "'connects them' is a statement about the phase portrait, not a "
+                           "formula this check reduces exactly.")
 
 
 @claim("sup6.symmetry_not_restrictive", "Main text before Eq. (2); Sup. Sec. VI, Fig. 7",
@@ -265,7 +274,11 @@ def symmetry(dps: int) -> Verdict:
                              " is continuous in it, so an exact half-turn exists in between)",
                    details="Racket (a = 12.54, b = 0.06), vectorised twist map"
                            " (riemann_tre.mechanics.twist_map,"
-                           " checked against DOP853 in its tests).")
+                           " checked against DOP853 in its tests). Judged on 5 initial angles "
+                           "psi0 and 40001 initial rates in [1e-4, 4]. No proof attempted: the "
+                           "twist is a double-precision ODE solution without an error bound, so "
+                           "a sign change is numerical evidence (a proof needs a validated "
+                           "integrator at the two ends of the bracket).")
 
 
 @claim("thm1.general_u0", "Main text after Theorem 1",
