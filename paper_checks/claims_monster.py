@@ -183,29 +183,27 @@ def skate30(dps: int) -> Verdict:
                 lo, hi = (m, hi) if eps(m) < target else (lo, m)
             found[sign] = sign * mpmath.sqrt(lo * hi)
     with mpmath.workdps(30):
-        ok = all(abs(mpmath.log10(abs(c) / mpmath.mpf(printed.MONSTER_SKATE["c"]))) < 0.5
-                 for c in found.values())
-    return Verdict("evidence" if ok else "fails", printed="c ~ 1e-3",
+        decades = {k: mpmath.log10(abs(c) / mpmath.mpf(printed.MONSTER_SKATE["c"]))
+                   for k, c in found.items()}
+    return Verdict("undecided", printed="c ~ 1e-3",
                    computed=f"eps = 30 deg at c = {s(found[1], 6)} (c > 0) and "
-                            f"c = {s(found[-1], 6)} (c < 0)",
-                   tolerance="same order of magnitude: |log10(c / 1e-3)| < 0.5",
+                            f"c = {s(found[-1], 6)} (c < 0): log10(|c|/1e-3) = "
+                            f"{s(decades[1], 3)} and {s(decades[-1], 3)}",
+                   tolerance="none: '~' has no scale in the paper, so the numbers are reported "
+                             "and no pass or fail is decided",
                    details="Bisection in c of the certified Monster-flip solution; skateboard "
-                           "a = 8.82, b = 0.078, both signs of c in [1e-8, 0.07]. A statement "
-                           "about a vague quantity 'c ~ 1e-3': no proof attempted, since '~' "
-                           "has no scale in the paper (the half-decade tolerance is ours).")
+                           "a = 8.82, b = 0.078, both signs of c in [1e-8, 0.07].")
 
 
 @claim("main.skateboard_c_max", "Main text, Monster flip",
        "For a standard skate board the maximum value of c is of the order of 10.")
 def cmax(dps: int) -> Verdict:
-    a = mpmath.mpf(SKATE[0])
-    ok = 10 ** 0.5 <= a < 10 ** 1.5
-    return Verdict("evidence" if ok else "fails", printed="order of 10",
-                   computed=f"c < a = {SKATE[0]}", tolerance="order of magnitude",
-                   details="c ranges over (-b, a) (Sup. Sec. II). Judged at the printed "
-                           "skateboard a = 8.82 only. A statement about a vague 'of the order "
-                           "of 10': no proof attempted, since the paper gives no scale (the "
-                           "decade [10^0.5, 10^1.5) is ours).")
+    return Verdict("undecided", printed="order of 10",
+                   computed=f"c < a = {SKATE[0]} (the largest c of the skate board)",
+                   tolerance="none: 'of the order of' has no scale in the paper, so the number "
+                             "is reported and no pass or fail is decided",
+                   details="c ranges over (-b, a) (Sup. Sec. II), so its supremum is a; at the "
+                           "printed skateboard a = 8.82.")
 
 
 @claim("main.monster_eps_ge_sqrt_beta", "Main text, Monster flip",
