@@ -1,6 +1,6 @@
 r"""The Monster flip (main text Eq. (8), Sup. Sec. V) and Fig. 8 as certified inequalities.
 
-The builders below are added to :data:`riemann_tre.certify.inequalities.BUILDERS` (so that
+The builders below are added to ``riemann_tre.certify.inequalities.BUILDERS`` (so that
 ``prove``, ``verify`` and the checker know them). Notation: :math:`\omega = g(x)\,dx /
 (\sqrt{ab}\sqrt{x(x-\beta)})` (Eq. 3 with :math:`x - \alpha = (a/b)(1 + bx/a)`),
 :math:`g(x) = (1-bx)/\sqrt{(1-x)(1+bx/a)}`, :math:`Q(x) = (g(x) - 1)/x`

@@ -254,6 +254,7 @@ def _txt(iv: Interval) -> str:
     return str(iv[0]) if iv[0] == iv[1] else f"[{iv[0]}, {iv[1]}]"
 
 
+#: The problems :func:`krawczyk` solves, by name: each maps its parameters to a :class:`Problem`.
 PROBLEMS: dict[str, Callable[[Mapping[str, Any]], Problem]] = {
     "monster": _monster, "twist": _twist, "dzhanibekov": _dzhanibekov, "twist_a": _twist_a}
 

@@ -152,10 +152,12 @@ def run_body(ns: argparse.Namespace) -> Output:
 
 # --- twist / flip / monster -----------------------------------------------------------------
 def annotation_fields(effect: str, p: Any, sol: Any, dps: int) -> dict[str, Any]:
-    """What the installed plug-ins say about ``sol`` (:func:`riemann_tre.effects.annotations.
-    annotate`) as JSON-ready fields: ``bounds`` (``name -> {"statement", "holds", "value",
-    "bound"}``, the numbers to 12 digits; always present), ``approx`` (to ``dps`` digits) and
-    ``approx_formula`` (only when a plug-in gives an approximation)."""
+    """The installed plug-ins' annotation of ``sol``, as JSON-ready fields.
+
+    From :func:`riemann_tre.effects.annotations.annotate`: ``bounds`` (``name ->
+    {"statement", "holds", "value", "bound"}``, the numbers to 12 digits; always present),
+    ``approx`` (to ``dps`` digits) and ``approx_formula`` (only when a plug-in gives an
+    approximation)."""
     import mpmath
 
     from riemann_tre.effects.annotations import annotate
