@@ -62,6 +62,7 @@ __all__ = [
     "RACKET",
     "ball",
     "c_T",
+    "corner_sum",
     "c_of_s",
     "dzh_h",
     "exact",
@@ -344,11 +345,25 @@ def h_corner(a: flint.arb, b: flint.arb, s: flint.arb | None, rho: flint.arb, u0
         return arb(0, "inf")
     zero = arb(0)
     Q = g_minus_1_over_x(zero.union(X), a, b)
-    h2 = h(a, b, zero, X) + zero.union(X) * Q
+    return corner_sum(beta, rho, X, Q, h(a, b, zero, X), tail_bound(a, b, X), part)
+
+
+def corner_sum(beta: flint.arb, rho: flint.arb, X: flint.arb, Q: flint.arb, h2_X: flint.arb,
+               tail: flint.arb, part: str = "h") -> flint.arb:
+    r"""The corner decomposition of :func:`h_corner`, from its chart's pieces.
+
+    ``Q`` encloses :math:`(g-1)/x` on :math:`[0, X]`, ``h2_X`` is :math:`h_2(X)` on the
+    separatrix and ``tail`` bounds :math:`\int_X^1 |g-1|/x^2\,dx`; any chart that encloses
+    these three (in :math:`a` or in :math:`\eta = b/a`) gets the same bound on :math:`h`
+    (or on :math:`h_1` with ``part="h1"``). The caller has checked :math:`|\beta| < X`.
+    """
+    zero = arb(0)
+    bmax = arb(abs(beta).upper())
+    h2 = h2_X + zero.union(X) * Q
     r = _sign_ball(beta) * rho
     # |r| <= 1 (rho <= 1): only the rounding of the radius can make 1 - r negative
     K = 2 * ((1 + (1 - beta).sqrt()) / (1 + (1 - r).nonnegative_part().sqrt())).log()
     qmax = arb(abs(Q).upper())
-    E = 2 * arb(2).log() * X * qmax + bmax / (1 - bmax / X) * tail_bound(a, b, X)
+    E = 2 * arb(2).log() * X * qmax + bmax / (1 - bmax / X) * tail
     h1 = K + arb(0, E.upper())
     return h1 if part == "h1" else h2 + h1

@@ -42,7 +42,7 @@ from fractions import Fraction
 
 import flint
 
-from riemann_tre.certify.boxes import _rf, _rj, _sign_ball, exact
+from riemann_tre.certify.boxes import _rf, _rj, corner_sum, exact
 from riemann_tre.core.precision import working_dps
 
 arb = flint.arb
@@ -115,13 +115,7 @@ def h_corner_eta(b: flint.arb, eta: flint.arb, beta: flint.arb, rho: flint.arb, 
         return arb(0, "inf")
     zero = arb(0)
     Q = Q_eta(zero.union(X), b, eta)
-    h2 = h_eta(b, eta, zero, X) + zero.union(X) * Q
-    r = _sign_ball(beta) * rho
-    K = 2 * ((1 + (1 - beta).sqrt()) / (1 + (1 - r).nonnegative_part().sqrt())).log()
-    qmax = arb(abs(Q).upper())
-    E = 2 * arb(2).log() * X * qmax + bmax / (1 - bmax / X) * tail_bound_eta(b, eta, X)
-    h1 = K + arb(0, E.upper())
-    return h1 if part == "h1" else h2 + h1
+    return corner_sum(beta, rho, X, Q, h_eta(b, eta, zero, X), tail_bound_eta(b, eta, X), part)
 
 
 def beta_cap(T: Fraction, u0: Fraction, K: Fraction | None = None) -> Fraction:
