@@ -14,7 +14,6 @@ the only triangle inequality that can fail is :math:`I_x \le I_y + I_z`, i.e.
 
 from __future__ import annotations
 
-import os
 import re
 from fractions import Fraction
 from typing import Any
@@ -30,6 +29,7 @@ from riemann_tre.claims import Verdict, VerdictKind
 from riemann_tre.core.precision import working_dps
 
 from . import REGISTRY
+from ._proofs import certified, region_str, save_proof
 
 claim = REGISTRY.claim
 arb = flint.arb
@@ -38,62 +38,8 @@ RACKET_NOTE = ("The racket a = 12.54, b = 0.06 is a real body (b <= 1/(2 + a) = 
                "triangle inequality I_x <= I_y + I_z).")
 
 
-def _region_str(region: dict[str, tuple[Fraction, Fraction]]) -> dict[str, list[str]]:
-    return {k: [str(lo), str(hi)] for k, (lo, hi) in region.items()}
-
-
-def _save(proof: Proof, name: str) -> tuple[str | None, int]:
-    cert = proof.certificate()
-    code = check(cert.data).code
-    d = os.environ.get("RIEMANN_TRE_CERT_DIR")
-    if not d:
-        return None, code
-    os.makedirs(d, exist_ok=True)
-    return cert.save(os.path.join(d, f"{name}.cert.json")), code
-
-
-def _charts(proof: Proof) -> str:
-    parts = []
-    for c in proof.inequality.charts:
-        n = sum(1 for lf in proof.leaves if lf.chart == c.name)
-        dom = ", ".join(f"{k} in [{lo}, {hi}]" for k, (lo, hi) in c.domain.items() if hi > lo)
-        parts.append(f"chart {c.name} ({c.meaning}; {dom}): {n} leaves")
-    return "; ".join(parts)
-
-
-def _certified(cid: str, region: dict[str, Any] | None, name: str, note: str = "",
-               corrected: str | None = None, max_leaves: int = 20000) -> Verdict:
-    ineq = build(cid, region)
-    proof = prove(ineq, max_leaves=max_leaves)
-    path, code = _save(proof, name)
-    if code != 0:
-        return Verdict("undecided", computed=f"the checker rejected the certificate (code {code})",
-                       tolerance="certificate check", details=note)
-    reg = _region_str(ineq.region)
-    common = dict(tolerance="certified: Arb enclosures on every leaf (upper bound of q < 0), "
-                            "leaves tiling every chart, re-checked by certify.checker",
-                  region=reg, leaves=proof.n_leaves, certificate=path)
-    if proof.status == "proved":
-        return Verdict("proved", computed=f"q = {ineq.quantity} < 0 proved on {_charts(proof)} "
-                                          f"({proof.seconds:.2f} s)",
-                       details=f"{ineq.statement}. {note}", **common)  # type: ignore[arg-type]
-    if proof.status == "fails":
-        cert = proof.certificate().data["counterexample"]
-        phys = cert.get("physical") or {}
-        return Verdict("fails", computed=f"certified counterexample in chart {cert['chart']} at "
-                                         f"{cert['point']}: q = {ineq.quantity} in "
-                                         f"[{cert['lower']}, {cert['upper']}] > 0"
-                                         + (f"; physical point {phys}" if phys else ""),
-                       details=f"{ineq.statement}. {note}", corrected=corrected,
-                       evidence={"counterexample": cert},
-                       **common)  # type: ignore[arg-type]
-    return Verdict("undecided", computed=f"undecided after {proof.n_leaves} leaves "
-                                         f"(max {max_leaves})", details=note,
-                   **common)  # type: ignore[arg-type]
-
-
 def h_bound_racket(dps: int) -> Verdict:
-    return _certified("h_bound", None, "h_bound_racket",
+    return certified("h_bound", None, "h_bound_racket",
                       note="Whole c range of Theorem 1, both signs and c = 0; u from |c/b| to "
                            "1/2 (the corner c -> 0, u -> 0 by the blow-up rho = |c/b|/u). "
                            + RACKET_NOTE)
@@ -103,7 +49,7 @@ def h_bound_racket(dps: int) -> Verdict:
        "For the racket on Theorem 1's c range, sup |h| over (|beta|, 1/2] lies in "
        "[2.64, 2.65]: the bound m = 3.879 holds with a margin of 1.2.")
 def h_sup_racket(dps: int) -> Verdict:
-    v = _certified("h_bound", {"K": "2.65", "X": "1/1000"}, "h_sup_racket",
+    v = certified("h_bound", {"K": "2.65", "X": "1/1000"}, "h_sup_racket",
                    note=RACKET_NOTE)
     # the lower end: h at u = |beta| exactly (q_beta = 0), c = -c_T/10, by the Carlson form
     with working_dps(15):
@@ -244,15 +190,15 @@ def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
 
 
 def h1_bound_racket(dps: int) -> Verdict:
-    return _certified("h1_bound", None, "h1_bound_racket", note=RACKET_NOTE)
+    return certified("h1_bound", None, "h1_bound_racket", note=RACKET_NOTE)
 
 
 def h2_bound_racket(dps: int) -> Verdict:
-    return _certified("h2_bound", None, "h2_bound_racket", note=RACKET_NOTE)
+    return certified("h2_bound", None, "h2_bound_racket", note=RACKET_NOTE)
 
 
 def hprime(dps: int) -> Verdict:
-    return _certified("hprime_c_neg", None, "hprime_c_neg",
+    return certified("hprime_c_neg", None, "hprime_c_neg",
                       note="Searched on s = c/c_T in [-1, -1/1000], u on a log scale between "
                            "|c/b| and 1/2. Independently, h'(0+) = b + b/(2a) - 1/2 > -1/2 on "
                            "the separatrix. " + RACKET_NOTE,
@@ -263,7 +209,7 @@ def hprime(dps: int) -> Verdict:
 @claim("cert.prop1_hprime_le_r", "Sup. Sec. III, proof of Proposition 1, c > 0",
        "h'(u) <= r(u) = 1/u - 1/(sqrt(u(u + |c/b|)) sqrt(1 - u)) on ]|c/b|, u0[ for c > 0.")
 def hprime_le_r(dps: int) -> Verdict:
-    return _certified("hprime_le_r", None, "hprime_le_r",
+    return certified("hprime_le_r", None, "hprime_le_r",
                       note="Searched on s = c/c_T in [1/1000, 1], u on a log scale between "
                            "|c/b| and 1/2. The inequality is reversed: g(u) <= 1/sqrt(1-u) "
                            "gives h'(u) >= r(u). " + RACKET_NOTE,
@@ -273,7 +219,7 @@ def hprime_le_r(dps: int) -> Verdict:
 @claim("cert.prop1_hprime_nonpos_sqrt", "Sup. Sec. III, proof of Proposition 1, c > 0",
        "h'(u) <= 0 if u >= sqrt|c/b| (for c > 0, |c/b| -> 0), on [sqrt|c/b|, u0].")
 def hprime_nonpos_sqrt(dps: int) -> Verdict:
-    return _certified("hprime_nonpos_sqrt", None, "hprime_nonpos_sqrt",
+    return certified("hprime_nonpos_sqrt", None, "hprime_nonpos_sqrt",
                       note="Searched on s = c/c_T in [1/1000, 1], u on a log scale between "
                            "sqrt|c/b| and 1/2. With g(u) = 1 + kappa u + O(u^2), kappa = 1/2 - "
                            "b - b/(2a) < 1/2, h'(sqrt|beta|) ~ (1/2 - kappa) > 0 for every small "
@@ -284,7 +230,7 @@ def hprime_nonpos_sqrt(dps: int) -> Verdict:
 
 
 def thm1_upper(dps: int) -> Verdict:
-    return _certified("thm1_upper", None, "thm1_upper",
+    return certified("thm1_upper", None, "thm1_upper",
                       note="u_S < B iff F(B) < 2 pi, F being strictly decreasing. "
                            + RACKET_NOTE,
                       corrected="eps_S < arcsin(exp(-pi sqrt(ab) + m/2)) (Proposition 1's "
@@ -293,15 +239,15 @@ def thm1_upper(dps: int) -> Verdict:
 
 
 def thm1_upper_corrected(dps: int) -> Verdict:
-    return _certified("thm1_upper_corrected", None, "thm1_upper_corrected", note=RACKET_NOTE)
+    return certified("thm1_upper_corrected", None, "thm1_upper_corrected", note=RACKET_NOTE)
 
 
 @claim("cert.prop1_existence", "Proposition 1, existence: f(|beta|) > |beta|, f(u0) < u0",
        "For the racket and every 0 < |c| <= b exp(-2 pi sqrt(ab) - m): f(|beta|) > |beta| "
        "(i.e. u_S > |c/b|, Theorem 1's lower bound) and f(u0) < u0.")
 def existence(dps: int) -> Verdict:
-    lo = _certified("thm1_lower", None, "thm1_lower", note=RACKET_NOTE)
-    hi = _certified("f_u0", None, "f_u0", note=RACKET_NOTE)
+    lo = certified("thm1_lower", None, "thm1_lower", note=RACKET_NOTE)
+    hi = certified("f_u0", None, "f_u0", note=RACKET_NOTE)
     ok = lo.verdict == hi.verdict == "proved"
     return Verdict("proved" if ok else "undecided",
                    computed=f"f(|beta|) > |beta|: {lo.verdict} ({lo.computed}); "
@@ -404,7 +350,7 @@ def _proof(cid: str, name: str, region: dict[str, Any] | None = None,
     key = (cid, repr(sorted((region or {}).items())))
     if key not in _PROOFS:
         p = prove(build(cid, region), max_leaves=max_leaves)
-        path, code = _save(p, name)
+        path, code = save_proof(p, name)
         _PROOFS[key] = (p, path, code)
     return _PROOFS[key]
 
@@ -520,7 +466,7 @@ def hprime_um_bounds(dps: int) -> Verdict:
                    details="The bound follows from |h| < M alone and so holds wherever |h| < "
                            "M is proved (cert.h_bound_racket; for other (a, b): sup3.h_bound_M)."
                            " " + RACKET_NOTE,
-                   region=_region_str(hb[0].inequality.region),
+                   region=region_str(hb[0].inequality.region),
                    leaves=hb[0].n_leaves + sum(p.n_leaves for p, _, _ in parts),
                    certificate=_paths(hb, *parts))
 
@@ -572,7 +518,7 @@ def cpos_equivalent(dps: int) -> Verdict:
                    corrected="|h'(u) - (1/u - 1/sqrt(u(u + |c/b|)))| <= sup_[0,u0] |(g-1)/x| "
                              "<= 3/4 for every c > 0 and 0 < u <= 1/2 (proved, racket): the "
                              "equivalence holds where A >> 1, i.e. for u = o(sqrt|c/b|).",
-                   region=_region_str(neg[0].inequality.region),
+                   region=region_str(neg[0].inequality.region),
                    leaves=neg[0].n_leaves + cor[0].n_leaves, certificate=_paths(neg, cor),
                    evidence={"ratio_at_c_T": at_ct.str(10), "ratio_limit": lim.str(10)})
 
@@ -654,7 +600,7 @@ def verdict_h1_bound() -> Verdict:
 
 def verdict_h1_step() -> Verdict:
     """sup3.h1_proof_step: a certified counterexample."""
-    return _certified("h1_step", None, "h1_step",
+    return certified("h1_step", None, "h1_step",
                       note="Searched for u in [1/10, 1/2] and 1/1000 <= |c/c_T| <= 1. h1 = "
                            "int_u^1 d g dx with d of one sign, so |h1| = int |d| g and the step "
                            "claims that the |d|-weighted mean of g on [u, 1] is at most "

@@ -20,7 +20,6 @@ real; ab >= 1 is never a real body (ab < a/(2 + a) < 1).
 from __future__ import annotations
 
 import math
-import os
 from fractions import Fraction
 from typing import Any
 
@@ -36,13 +35,8 @@ from riemann_tre.claims import Verdict
 from riemann_tre.core.precision import working_dps
 
 from . import REGISTRY, printed
-from . import claims_certified as _cc
-
-
-def _certified(*args: Any, **kw: Any) -> Verdict:
-    # looked up at call time: importing this module first imports the whole registry, and
-    # claims_certified may then still be initialising
-    return _cc._certified(*args, **kw)
+from ._proofs import certified as _certified
+from ._proofs import save_certificate
 
 claim = REGISTRY.claim
 arb = flint.arb
@@ -64,13 +58,8 @@ def _kraw(problem: str, params: dict[str, Any], name: str) -> tuple[KrawczykSolu
     sol = krawczyk(problem, params)
     cert = sol.certificate()
     code = cert.verify()
-    d = os.environ.get("RIEMANN_TRE_CERT_DIR")
-    path = None
-    if d:
-        os.makedirs(d, exist_ok=True)
-        safe = "".join(ch if ch.isalnum() or ch in "._-" else "_" for ch in name)
-        path = cert.save(os.path.join(d, f"{safe}.krawczyk.json"))
-    return sol, code, path
+    safe = "".join(ch if ch.isalnum() or ch in "._-" else "_" for ch in name)
+    return sol, code, save_certificate(cert, f"{safe}.krawczyk.json")
 
 
 def _paths(*ps: str | None) -> str | None:

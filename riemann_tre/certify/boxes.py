@@ -44,7 +44,7 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from fractions import Fraction
 from typing import Any
 
@@ -64,6 +64,7 @@ __all__ = [
     "c_T",
     "corner_sum",
     "c_of_s",
+    "dyadic_tail",
     "dzh_h",
     "exact",
     "frac",
@@ -73,6 +74,8 @@ __all__ = [
     "h2_enclosure",
     "h_corner",
     "h_prime",
+    "rf_enclosure",
+    "rj_enclosure",
     "tail_bound",
     "to_fraction",
     "u_of_tau",
@@ -170,7 +173,7 @@ def _ends(x: flint.arb) -> tuple[flint.arb, flint.arb]:
     return arb(x.lower()), arb(x.upper())
 
 
-def _rf(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
+def rf_enclosure(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
     r"""An enclosure of :math:`R_F(x, y, z)` over balls of non-negative arguments.
 
     :math:`R_F` is decreasing in each argument (its integrand
@@ -183,7 +186,7 @@ def _rf(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
     return top.union(bot)
 
 
-def _rj(x: flint.arb, y: flint.arb, z: flint.arb, p: flint.arb) -> flint.arb:
+def rj_enclosure(x: flint.arb, y: flint.arb, z: flint.arb, p: flint.arb) -> flint.arb:
     """An enclosure of :math:`R_J(x, y, z, p)` over balls (decreasing in each argument)."""
     lo = [_ends(v) for v in (x, y, z, p)]
     top = acb.elliptic_rj(*(acb(v[0]) for v in lo)).real
@@ -206,7 +209,8 @@ def F(a: flint.arb, b: flint.arb, c: flint.arb, u: flint.arb,
     if not (q0 >= 0 and qb >= 0 and qa > 0) or (q0.lower() == 0 and qb.lower() == 0):
         return arb(0, "inf")
     C = ((1 - u) / ((1 - beta) * (1 - alpha))).sqrt()
-    return C * (2 * (1 - b) / b * _rf(q0, qb, qa) + 2 * (1 - u) / 3 * _rj(q0, qb, qa, arb(1)))
+    return C * (2 * (1 - b) / b * rf_enclosure(q0, qb, qa)
+                + 2 * (1 - u) / 3 * rj_enclosure(q0, qb, qa, arb(1)))
 
 
 def h(a: flint.arb, b: flint.arb, c: flint.arb, u: flint.arb, *,
@@ -293,14 +297,21 @@ def tail_bound(a: flint.arb, b: flint.arb, X: flint.arb) -> flint.arb:
     = \sqrt2` (as :math:`0 \le 1 - bx \le 1 \le 1 + bx/a` for :math:`0 < b < 1`), whence
     :math:`4(\sqrt2 + 1/2)`.
     """
+    return dyadic_tail(X, lambda piece: g_minus_1_over_x(piece, a, b))
+
+
+def dyadic_tail(X: flint.arb, Q_on: Callable[[flint.arb], flint.arb]) -> flint.arb:
+    r"""The bound of :func:`tail_bound` from any enclosure ``Q_on(piece)`` of
+    :math:`(g-1)/x` on a piece :math:`[x_k, x_{k+1}]` (in :math:`a` or in :math:`\eta = b/a`):
+    :math:`4(\sqrt2 + 1/2) + \sum_k \sup|Q|\,\ln(x_{k+1}/x_k)` over the pieces
+    :math:`[2^kX, 2^{k+1}X]` below :math:`1/2`."""
     half = arb(1) / 2
     total = 4 * (arb(2).sqrt() + half)
     lo = X
     while lo < half:
         hi = 2 * lo
         hi = half if not (hi < half) else hi
-        Q = g_minus_1_over_x(lo.union(hi), a, b)
-        total += arb(abs(Q).upper()) * (hi / lo).log()
+        total += arb(abs(Q_on(lo.union(hi))).upper()) * (hi / lo).log()
         lo = hi
     return arb(total.upper())
 

@@ -42,7 +42,7 @@ from fractions import Fraction
 
 import flint
 
-from riemann_tre.certify.boxes import _rf, _rj, corner_sum, exact
+from riemann_tre.certify.boxes import corner_sum, dyadic_tail, exact, rf_enclosure, rj_enclosure
 from riemann_tre.core.precision import working_dps
 
 arb = flint.arb
@@ -71,8 +71,8 @@ def h_eta(b: flint.arb, eta: flint.arb, beta: flint.arb, u: flint.arb, *,
         return arb(0, "inf")
     # sqrt(ab) C [2(1-b)/b R_F + 2/3 (1-u) R_J] with sqrt(ab) C = b sqrt(...): b taken inside
     pre = ((1 - u).nonnegative_part() / ((1 - beta) * (1 + eta))).sqrt()  # u <= 1 (domain)
-    return pre * (2 * (1 - b) * _rf(q0, qb, qa)
-                  + 2 * b * (1 - u) / 3 * _rj(q0, qb, qa, arb(1))) + u.log()
+    return pre * (2 * (1 - b) * rf_enclosure(q0, qb, qa)
+                  + 2 * b * (1 - u) / 3 * rj_enclosure(q0, qb, qa, arb(1))) + u.log()
 
 
 def h2_eta(b: flint.arb, eta: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
@@ -90,15 +90,7 @@ def tail_bound_eta(b: flint.arb, eta: flint.arb, X: flint.arb) -> flint.arb:
     r"""An upper bound on :math:`\int_X^1 |g - 1|\,x^{-2}dx`, :math:`0 < X \le 1/2`
     (:func:`.boxes.tail_bound` in :math:`\eta`; the bound on :math:`[1/2, 1]` uses
     :math:`0 \le 1 - bx \le 1 \le 1 + \eta x`)."""
-    half = arb(1) / 2
-    total = 4 * (arb(2).sqrt() + half)
-    lo = X
-    while lo < half:
-        hi = 2 * lo
-        hi = half if not (hi < half) else hi
-        total += arb(abs(Q_eta(lo.union(hi), b, eta)).upper()) * (hi / lo).log()
-        lo = hi
-    return arb(total.upper())
+    return dyadic_tail(X, lambda piece: Q_eta(piece, b, eta))
 
 
 def h_corner_eta(b: flint.arb, eta: flint.arb, beta: flint.arb, rho: flint.arb, X: flint.arb,
