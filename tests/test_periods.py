@@ -219,3 +219,17 @@ def test_delta_period_limit_is_2_pi_i_over_sqrt_ab():
             assert lim.difference == lim.period.value - lim.limit
         rates.append(lim.rate)
     assert rates[1] < rates[0] * 10  # |difference| / |c| stays bounded (up to logarithms)
+
+
+def test_sigma_by_path_next_to_c_equal_minus_b_agrees_with_carlson():
+    # Found by tests/test_api_hypothesis.py: 1 - beta = 2.9e-12; sigma built from a rounded
+    # beta was 8.5e-20 off while claiming 8.6e-21. Independent route: 2 F(beta), Carlson in Arb.
+    from fractions import Fraction
+
+    from riemann_tre.integrals.periods import sigma_period, sigma_period_by_path
+
+    p = Parameters(Fraction(1, 1000), Fraction(1, 10),
+                   Fraction(-314508331797491, 3145083317984000))
+    r, s = sigma_period_by_path(p, dps=20), sigma_period(p, dps=20)
+    with mpmath.workdps(40):
+        assert abs(mpmath.mpf(r.value) - mpmath.mpf(s.value)) <= r.error + s.error

@@ -30,6 +30,7 @@ True 0.06
 
 from __future__ import annotations
 
+import math
 import re
 from fractions import Fraction
 from typing import Any
@@ -50,6 +51,7 @@ __all__ = [
     "ball_meets_tolerance",
     "ball_result",
     "exact_float",
+    "exact_fraction",
     "mpf_to_arb",
     "pow10_neg",
     "remember",
@@ -163,6 +165,29 @@ def remember(cache: dict[Any, Any], key: Any, value: Any) -> Any:
 
 
 _POW10: dict[tuple[int, int], mpmath.mpf] = {}
+
+
+#: Decimal exponents beyond which an input is not converted to an exact ``Fraction`` (the
+#: integer ``10**e`` would take long to build); such inputs are far from 1 and from beta.
+_EXACT_EXPONENT_MAX = 4000
+
+
+def exact_fraction(x: Any) -> Fraction | None:
+    """``x`` as an exact ``Fraction`` when it is an int, a ``Fraction``, a float or a plain
+    decimal string of moderate exponent; ``None`` otherwise (mpmath numbers, ``"pi"``, ...)."""
+    if isinstance(x, bool):
+        return None
+    if isinstance(x, int | Fraction | float):
+        return Fraction(x) if not isinstance(x, float) or math.isfinite(x) else None
+    if isinstance(x, str):
+        m = _DECIMAL_EXP.fullmatch(x.strip())
+        if m is None or abs(int(m.group(2) or 0)) > _EXACT_EXPONENT_MAX:
+            return None
+        return Fraction(x.strip())
+    return None
+
+
+_DECIMAL_EXP = re.compile(r"([+-]?(?:\d+\.?\d*|\.\d+))(?:[eE]([+-]?\d+))?")
 
 
 def pow10_neg(dps: int) -> mpmath.mpf:

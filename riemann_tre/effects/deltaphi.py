@@ -23,6 +23,7 @@ from riemann_tre.core.numbers import (
     arb_to_mpf,
     ball_result,
     exact_float,
+    exact_fraction,
     to_arb,
     to_mpf,
 )
@@ -40,7 +41,6 @@ from riemann_tre.integrals.carlson import (
     carlson_constants,
     check_u,
     domain_info,
-    exact_fraction,
     regime,
 )
 

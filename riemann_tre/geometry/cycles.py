@@ -26,6 +26,7 @@ from typing import Any
 import mpmath
 
 from riemann_tre.core.errors import DomainError
+from riemann_tre.core.numbers import exact_fraction
 from riemann_tre.core.precision import same_point_tolerance
 from riemann_tre.geometry.curve import LOWER, UPPER
 from riemann_tre.geometry.params import Parameters
@@ -104,7 +105,11 @@ def sigma(p: Parameters) -> Chain:
     r"""The real cycle over :math:`[m_2, 1]`, :math:`m_2 = \max(0, \beta)` (not at ``c = 0``)."""
     if p.regime == "separatrix":
         raise DomainError("on the separatrix c = 0 the curve degenerates: no real cycle sigma")
-    m2_exact = 0 if p.regime == "rotating" else p.beta
+    # beta exact when the inputs are: a rounded beta next to 1 (c -> -b) would move the end
+    # by more than the integral's error (issue 11)
+    fb, fc = exact_fraction(p.b_in), exact_fraction(p.c_in)
+    beta = -fc / fb if fb is not None and fc is not None else p.beta
+    m2_exact = 0 if p.regime == "rotating" else beta
     return Chain(
         ((as_path(Segment(m2_exact, 1)), UPPER), (as_path(Segment(1, m2_exact)), LOWER)),
         "sigma",

@@ -46,8 +46,6 @@ arithmetic-geometric mean for both :math:`R_F` and :math:`R_J` (:func:`complete_
 
 from __future__ import annotations
 
-import math
-import re
 from collections.abc import Callable
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
@@ -60,6 +58,7 @@ from riemann_tre.core.numbers import (
     ball_meets_tolerance,
     ball_result,
     exact_float,
+    exact_fraction,
     mpf_to_arb,
     remember,
     to_arb,
@@ -163,27 +162,6 @@ def F_arb(p: Parameters, u: Any) -> flint.arb:
     return F_ball(k, ub, False, one_u)
 
 
-#: Decimal exponents beyond which an input is not converted to an exact ``Fraction`` (the
-#: integer ``10**e`` would take long to build); such inputs are far from 1 and from beta.
-_EXACT_EXPONENT_MAX = 4000
-
-
-def exact_fraction(x: Any) -> Fraction | None:
-    """``x`` as an exact ``Fraction`` when it is an int, a ``Fraction``, a float or a plain
-    decimal string of moderate exponent; ``None`` otherwise (mpmath numbers, ``"pi"``, ...)."""
-    if isinstance(x, bool):
-        return None
-    if isinstance(x, int | Fraction | float):
-        return Fraction(x) if not isinstance(x, float) or math.isfinite(x) else None
-    if isinstance(x, str):
-        m = _DECIMAL_EXP.fullmatch(x.strip())
-        if m is None or abs(int(m.group(2) or 0)) > _EXACT_EXPONENT_MAX:
-            return None
-        return Fraction(x.strip())
-    return None
-
-
-_DECIMAL_EXP = re.compile(r"([+-]?(?:\d+\.?\d*|\.\d+))(?:[eE]([+-]?\d+))?")
 
 
 def u_balls(u: Any) -> tuple[flint.arb, flint.arb]:

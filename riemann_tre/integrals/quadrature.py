@@ -29,7 +29,7 @@ from typing import Any
 import mpmath
 
 from riemann_tre.core.errors import PrecisionError
-from riemann_tre.core.numbers import pow10_neg
+from riemann_tre.core.numbers import exact_fraction, pow10_neg
 from riemann_tre.core.precision import GUARD_DIGITS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.curve import (
@@ -42,7 +42,6 @@ from riemann_tre.geometry.curve import (
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.geometry.paths import Arc, Path, Piece, Segment
 from riemann_tre.geometry.sheets import SheetedPiece, sheet_pieces
-from riemann_tre.integrals.carlson import exact_fraction
 
 
 @dataclass(frozen=True)
@@ -146,8 +145,7 @@ def _end_offset(p: Parameters, form: Form, piece: Piece, at_start: bool, kind: s
       analytic; or, when :math:`|v|` is below :math:`10^{-2\,\mathrm{dps}-7}D` (:math:`D` the
       smaller of the piece length and the distance to the next branch point),
     * it is *snapped* onto :math:`e` and the bound
-      :math:`4\sqrt{|v|}\,|R(e)|/\sqrt{\prod_{o
-e e}|e-o|}` of
+      :math:`4\sqrt{|v|}\,|R(e)|/\sqrt{\prod_{o \ne e}|e-o|}` of
       :math:`\int_e^{e+v}R\,dx/y` (the first term of its expansion, doubled) is added to the
       error;
     * an end given as an mpmath number (rounded when the path was made, e.g. a chain built
