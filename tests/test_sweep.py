@@ -94,6 +94,7 @@ def test_two_workers_equal_serial(tmp_path, serial, cluster):
                     chunk=5, progress=False)
     assert rep.computed == 8 and rep.skipped == 0
     same(rep.dataset, serial)
+    assert rep.cpu_seconds > 0  # the tasks' thread time, summed on the client
     # every worker was warmed once by the engine's plugin (it stays for workers that join)
     plugins = cluster.run(lambda dask_worker: sorted(dask_worker.plugins))
     assert all("riemann-tre-warm-eps_S-25" in names for names in plugins.values())
@@ -116,11 +117,20 @@ def test_own_local_cluster_runs_without_the_profiler():
     assert list(tick.values()) == [LOCAL_CLUSTER_CONFIG["distributed.admin.tick.interval"]]
 
 
+def test_report_cpu_is_the_points_thread_time(tmp_path):
+    # the serial run's thread time covers the points' evaluation and more (the store)
+    t0 = time.thread_time()
+    rep = run_sweep("eps_S", Grid.parse(GRID), tmp_path / "c.zarr", dps=25, engine="serial",
+                    chunk=5, progress=False)
+    assert 0 < rep.cpu_seconds <= time.thread_time() - t0
+
+
 def test_packed_chunk_has_the_store_dtypes():
     from riemann_tre.sweep.engine import chunk_task
 
     g = Grid.parse(["a=10,100", "b=0.5", "c=-1e-12"])
-    out = chunk_task("eps_S", g.columns(), 20)
+    out, seconds = chunk_task("eps_S", g.columns(), 20)
+    assert seconds > 0
     assert set(out) == {"value", "text", "error", "status", "label", "message"}
     assert out["status"].dtype == np.int8 and out["value"].dtype == np.float64
     assert out["text"].dtype == np.dtype("<U32") and out["message"].dtype == np.dtype("<U160")

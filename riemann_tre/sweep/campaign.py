@@ -36,8 +36,8 @@ import flint
 from riemann_tre.core.errors import ParameterError
 
 #: Open boxes handed to a task at most (fewer when the queue is short, so that every worker
-#: gets some). Many boxes per task: most tasks end because their boxes are all decided, and a
-#: short task ran slower on a worker than in one process (``docs/performance.md``).
+#: gets some). Many boxes per task: most tasks end because their boxes are all decided, and
+#: each task costs the client a few milliseconds (``docs/performance.md``).
 DEFAULT_BATCH = 256
 #: Boxes a task decides at most before it returns the ones still open.
 DEFAULT_BUDGET = 4096

@@ -55,7 +55,8 @@ def run_sweep_command(ns: argparse.Namespace) -> dict[str, Any]:
     return {"quantity": ns.quantity, "store": rep.store, "points": int(st.size),
             "ok": int(np.sum(st == 0)), "no_solution": int(np.sum(st == 1)),
             "refused": int(np.sum(st == 2)), "missing": int(np.sum(st == -1)),
-            "chunks_computed": rep.computed, "chunks_skipped": rep.skipped, "dps": ns.dps}
+            "chunks_computed": rep.computed, "chunks_skipped": rep.skipped, "dps": ns.dps,
+            "cpu_seconds_points": round(rep.cpu_seconds, 3)}
 
 
 def configure_atlas(p: argparse.ArgumentParser) -> None:

@@ -28,8 +28,10 @@ no symmetric twist: Delta phi is at most
 
 from __future__ import annotations
 
+import functools
 import math
 import os
+import time
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -51,13 +53,23 @@ MIN_CHUNK, MAX_CHUNK = 64, 4096
 
 @dataclass
 class SweepReport:
-    """What a run did: the dataset, how many chunks it computed and skipped, where it ran."""
+    """What a run did: how many chunks it computed and skipped, where it ran, the store, and
+    ``cpu_seconds``, the CPU time of the point evaluations of the chunks computed in this run,
+    summed over the workers (each task's thread time: what the points cost, without the
+    engine; the benchmark compares it with the workers' and the client's CPU).
 
-    dataset: Any
+    ``dataset`` is the store as an :class:`xarray.Dataset` (:func:`~.store.open_sweep`), read
+    when first asked for: a caller that only needs the store pays nothing for it."""
+
     computed: int
     skipped: int
     dashboard: str | None
     store: str
+    cpu_seconds: float = 0.0
+
+    @functools.cached_property
+    def dataset(self) -> Any:
+        return st.open_sweep(self.store)
 
 
 def compute_chunk(quantity: str, cols: dict[str, Any], dps: int) -> ChunkResult:
@@ -65,10 +77,13 @@ def compute_chunk(quantity: str, cols: dict[str, Any], dps: int) -> ChunkResult:
     return QUANTITIES[quantity].evaluate(cols, dps)
 
 
-def chunk_task(quantity: str, cols: dict[str, Any], dps: int) -> dict[str, Any]:
-    """Evaluate one chunk and pack it as the store's arrays (the task a worker runs)."""
+def chunk_task(quantity: str, cols: dict[str, Any], dps: int) -> tuple[dict[str, Any], float]:
+    """Evaluate one chunk and pack it as the store's arrays (the task a worker runs); returns
+    the arrays and the CPU seconds (thread time) the evaluation took."""
     q = QUANTITIES[quantity]
-    return st.pack(q.evaluate(cols, dps), dps, q.fields)
+    t0 = time.thread_time()
+    packed = st.pack(q.evaluate(cols, dps), dps, q.fields)
+    return packed, time.thread_time() - t0
 
 
 def warm_up(quantity: str, cols: dict[str, Any], dps: int) -> None:
@@ -165,18 +180,21 @@ def run_sweep(quantity: str, grid: Grid, store: str | Path, *, dps: int | None =
         todo = todo[:max_chunks]
     bar = _bar(len(todo), progress, quantity)
     writer = st.Writer(path, chunk, dps, QUANTITIES[quantity].fields)
-    dashboard = None
+    dashboard: str | None = None
+    cpu: list[float] = []
     try:
         if engine == "serial" or not todo:
             for i, cols in _chunks(grid, chunk, todo):
-                writer.write(i, chunk_task(quantity, cols, dps))
+                packed, seconds = chunk_task(quantity, cols, dps)
+                writer.write(i, packed)
+                cpu.append(seconds)
                 bar.update(1)
         else:
             dashboard = _run_dask(quantity, grid, chunk, dps, todo, bar, writer, client,
-                                  scheduler, n_workers, path.name)
+                                  scheduler, n_workers, path.name, cpu)
     finally:
         bar.close()
-    return SweepReport(st.open_sweep(path), len(todo), skipped, dashboard, str(path))
+    return SweepReport(len(todo), skipped, dashboard, str(path), sum(cpu))
 
 
 def _bar(total: int, enabled: bool, desc: str) -> Any:
@@ -187,7 +205,7 @@ def _bar(total: int, enabled: bool, desc: str) -> Any:
 
 def _run_dask(quantity: str, grid: Grid, chunk: int, dps: int, todo: list[int], bar: Any,
               writer: st.Writer, client: Any, scheduler: str | None, n_workers: int,
-              name: str) -> str | None:
+              name: str, cpu: list[float]) -> str | None:
     from distributed import as_completed
 
     from riemann_tre.sweep.workers import connect, warm
@@ -202,6 +220,8 @@ def _run_dask(quantity: str, grid: Grid, chunk: int, dps: int, todo: list[int], 
                            key=f"sweep-{quantity}-{name}-{i}-{os.getpid()}")
             futures[fut] = i
         for fut in as_completed(futures):
-            writer.write(futures[fut], fut.result())
+            packed, seconds = fut.result()
+            writer.write(futures[fut], packed)
+            cpu.append(seconds)
             bar.update(1)
         return getattr(c, "dashboard_link", None)

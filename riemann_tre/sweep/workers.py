@@ -2,11 +2,12 @@ r"""The Dask side of sweeps and campaigns: the local cluster, its settings, the 
 
 Imported only when a sweep or a campaign runs on Dask (it imports ``distributed``).
 
-Where the engine's time went (measured in ``docs/performance.md``, section *Sweeps on Dask*):
-a worker process spent 11-16 % of its CPU outside the tasks, mostly in Dask's statistical
-profiler (it samples every thread's stack every 10 ms, holding the GIL); the first task on a
-fresh worker paid the imports and the precision-dependent constants; the client re-opened the
-Zarr group and converted lists of strings for every chunk. The clusters the engine starts
+Where the engine's time went (measured in ``docs/performance.md``, section *Sweeps and proof
+campaigns on Dask*): a worker process spent 11-16 % of its CPU outside the tasks, mostly in
+Dask's statistical profiler (it samples every thread's stack every 10 ms, holding the GIL); the
+nannies' memory monitors ran in the client's process every 100 ms; the first task on a fresh
+worker paid the imports and the precision-dependent constants; the client re-opened the Zarr
+group and converted lists of strings for every chunk. The clusters the engine starts
 itself therefore run with :data:`LOCAL_CLUSTER_CONFIG`; every worker, also of a cluster given
 by address or ``Client``, is warmed once by :class:`WarmUp` (a worker plugin, so that a worker
 that the nanny restarts is warmed too); chunks come back as numpy arrays
@@ -27,12 +28,16 @@ from distributed.diagnostics.plugin import WorkerPlugin
 
 #: Dask settings of the clusters the engine starts itself: no statistical profiler (the
 #: kernels hold the GIL; sampling their stacks every 10 ms cost several per cent of a worker),
-#: and the event-loop and system monitors at a tenth of their default rate. A cluster given by
-#: address keeps its own settings (set these in its ``distributed.yaml`` for the same effect).
+#: the event-loop and system monitors at a tenth of their default rate, and the nannies'
+#: memory monitor (it runs in the client's process, one per worker) every second instead of
+#: every 100 ms: an idle 2-worker cluster then costs the client 1.4 % of a core instead of
+#: 2.3 %. A cluster given by address keeps its own settings (set these in its
+#: ``distributed.yaml`` for the same effect).
 LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
     "distributed.worker.profile.enabled": False,
     "distributed.admin.tick.interval": "200ms",
     "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
 }
 
 
