@@ -394,3 +394,44 @@ def test_every_drawing_method_draws():
     assert figures.figure_of(ax) is ax.figure
     for fig in (sheets, domain, ax.figure):
         plt.close(fig)
+
+
+# Surface.krawczyk: the certified one-variable solutions, checked against the library's own
+# solvers (mpmath/Arb Newton on the incomplete integral, another route than the Krawczyk
+# operator on certify.boxes' Carlson enclosures) and against the defining equation.
+def test_krawczyk_twist_encloses_the_twist_solver():
+    s = Surface("12.54", "0.06", "-1/1000000")
+    sol = s.krawczyk("twist")
+    u = s.twist(dps=30).solution.u.value
+    assert sol.lo < Fraction(mpmath.nstr(u, 35)) < sol.hi
+    assert sol.certificate().verify() == 0
+
+
+def test_krawczyk_monster_encloses_the_monster_solver():
+    s = Surface("8.82", "0.078", "1/1000")
+    sol = s.krawczyk("monster", dps=40)
+    u = s.monster(dps=40).solution.u.value
+    assert sol.lo < Fraction(mpmath.nstr(u, 40)) < sol.hi
+
+
+def test_krawczyk_dzhanibekov_solves_its_equation():
+    # the unknown is c: the surface's own c is ignored, N is given
+    sol = Surface("2.92", "0.097", "1/100").krawczyk("dzhanibekov", N=1)
+    from riemann_tre.effects.dzhanibekov import flip_precession
+
+    c = (sol.lo + sol.hi) / 2
+    dphi = flip_precession(Parameters("2.92", "0.097", c), dps=30)
+    # Delta phi is decreasing with |d Delta phi/dc| < 1e3 here: width 1e-10 -> < 1e-6 off
+    assert abs(dphi.value - 2 * mpmath.pi) < mpmath.mpf("1e-6")
+    assert sol.hi - sol.lo < Fraction(1, 10**9)
+
+
+@pytest.mark.parametrize("problem, kw, words", [
+    ("nonsense", {}, "allowed: monster, twist, dzhanibekov, twist_a"),
+    ("dzhanibekov", {}, "needs N"),
+    ("twist", {"b": "0.5:0.4"}, "empty interval"),
+    ("twist_a", {"at": "1"}, "at must be"),
+])
+def test_krawczyk_bad_input_is_a_parameter_error(problem, kw, words):
+    with pytest.raises(ParameterError, match=words):
+        Surface("12.54", "0.06", "1/1000000").krawczyk(problem, **kw)

@@ -49,6 +49,7 @@ SIGNATURES = {
                       "None) -> 'CLoop'",
     "Surface.h": "(self, u: 'Any', *, dps: 'int | None' = None) -> 'Result'",
     "Surface.twist": "(self, *, dps: 'int | None' = None) -> 'Twist'",
+    "Surface.krawczyk": "(self, problem: 'str', *, dps: 'int' = 30, **params: 'Any') -> 'Any'",
     "Surface.flip": "(self, *, dps: 'int | None' = None) -> 'Flip'",
     "Surface.monster": "(self, *, dps: 'int | None' = None) -> 'MonsterFlip'",
     "Surface.plot": "(self, u: 'Any' = None, ax: 'Axes | None' = None, *, orientation: "

@@ -453,6 +453,46 @@ class Surface:
         c: Any = "theorem1" if whole_c_range or claim != "h_bound" else self.c
         return prove_claim(claim, self.a, self.b, c, u=u, max_leaves=max_leaves, **region)
 
+    def krawczyk(self, problem: str, *, dps: int = 30, **params: Any) -> Any:
+        r"""Existence and uniqueness of a one-variable solution of the paper at this body, by
+        the Krawczyk test in Arb (:func:`riemann_tre.certify.krawczyk.krawczyk`); returns its
+        :class:`~riemann_tre.certify.krawczyk.KrawczykSolution` (``.ball`` encloses the unique
+        zero, ``.certificate().verify()`` re-checks it, ``riemann-tre verify`` reads it).
+
+        ``problem`` (its unknown in brackets): ``"twist"`` (:math:`u_S`, :math:`F(u_S) =
+        2\pi`, Theorem 1), ``"monster"`` (:math:`u`, :math:`	ilde F(u) = 2\pi`, Eq. (8)),
+        ``"dzhanibekov"`` (:math:`c_N` with :math:`\Delta\phi(c_N) = 2\pi N`, Eq. (7): give
+        ``N``), ``"twist_a"`` (:math:`a` where Fig. 8's curve ends, ``at="0"``, or meets
+        :math:`\epsilon_0`, ``at="beta"``). This surface's exact ``a, b, c`` are the parameters,
+        but for the problem's unknown; a keyword overrides one, also by an exact interval
+        ``"lo:hi"`` (then one zero for every parameter of the box).
+
+        >>> s = Surface("8.82", "0.078", "1/1000").krawczyk("monster")
+        >>> print(s.ball.str(10, radius=False), s.certificate().verify())
+        0.4608055013 0
+        >>> c1 = Surface("2.92", "0.097", "1/100").krawczyk("dzhanibekov", N=1)
+        >>> print(c1.ball.str(6, radius=False))  # the c that flips after one turn
+        0.0400627
+        """
+        from riemann_tre.certify.krawczyk import PROBLEMS, krawczyk
+
+        unknown = {"twist": "u", "monster": "u", "dzhanibekov": "c", "twist_a": "a"}
+        if problem not in PROBLEMS:
+            raise ParameterError(f"unknown Krawczyk problem {problem!r}; allowed: "
+                                 f"{', '.join(PROBLEMS)}")
+        given = {k: v for k, v in (("a", self.a), ("b", self.b), ("c", self.c))
+                 if k != unknown.get(problem)}
+        given.update(params)
+        if problem == "dzhanibekov" and "N" not in given:
+            raise ParameterError("the dzhanibekov problem needs N, the number of turns "
+                                 "before the flip (N=1, 2, ...)")
+        try:
+            return krawczyk(problem, given, dps=dps)
+        except ParameterError:
+            raise
+        except ValueError as exc:  # a malformed parameter of the problem
+            raise ParameterError(f"{problem}: {exc}") from None
+
     def twist(self, *, dps: int | None = None) -> Twist:
         r"""The tennis racket effect: :math:`\epsilon_S` with :math:`\Delta\phi(\epsilon_S) =
         2\pi` (:func:`riemann_tre.effects.tre.twist_defect`), with the bounds that installed
