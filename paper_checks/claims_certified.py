@@ -161,12 +161,10 @@ def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
         rows.append(f"b = {b}: " + ", ".join(f"[{lo}, {hi}] {st}" for lo, hi, st in status)
                     + f", [{LADDER[-1]}, infinity] {t_st} ({t_n} leaves) => {what} proved "
                     f"for ab in [{thr}, {top}]")
-    wide = ""
-    if tail_kind != "h2":
-        w_st, w_n = _tail(tail_cid, {"b": ("1/1000", "999/1000")})
-        total += w_n
-        wide = (f"; the tail for every b in [1/1000, 999/1000] at once (b a box coordinate): "
-                f"{w_st} ({w_n} leaves)")
+    w_st, w_n = _tail(tail_cid, {"b": ("1/1000", "999/1000")})
+    total += w_n
+    wide = (f"; the tail for every b in [1/1000, 999/1000] at once (b a box coordinate): "
+            f"{w_st} ({w_n} leaves)")
     ok_tails = all(t == "proved" for t in tails.values())
     via = ("" if tail_kind != "h" or cids == ("h_bound",) else
            " In the tail, existence and the bounds follow from |h| < M(1/2) on [|c/b|, 1/2] "

@@ -69,6 +69,43 @@ def test_h2_at_a_infinity_is_the_closed_form(u):
     assert _meets(e, ref, tol), (e, ref)
 
 
+@pytest.mark.parametrize("lo, hi", [("0", "1/16"), ("1/4", "1/2"), ("1/64", "1/2"),
+                                    ("3/10", "3/10")])
+@pytest.mark.parametrize("b", ["1/1000", "1/10", "9/10"])
+def test_h2_interval_enclosure_contains_the_closed_form_and_is_tight(b, lo, hi):
+    """The mean-value form h2(hi) + [0, hi - lo] Q([lo, hi]) at a = infinity, Q = (g - 1)/x:
+    it contains the closed form on a grid of [lo, hi], and on wide intervals it is narrower
+    than h at c = 0 over the ball [lo, hi] alone (radius 0.099 against 0.79 on [1/4, 1/2] at
+    b = 1/10), the enclosure used before."""
+    bq = Q(b)
+    zero = flint.arb(0)
+    with working_dps(20):
+        B, L, H = bx.exact(bq), bx.exact(Q(lo)), bx.exact(Q(hi))
+        e = tl.h2_eta(B, zero, Q(lo), Q(hi))
+        ball_form = tl.h_eta(B, zero, zero, L.union(H))
+    with mpmath.workdps(25):
+        w = _mp(Q(hi)) - _mp(Q(lo))
+        for k in range(17):
+            r = mpmath.sqrt(1 - _mp(Q(lo)) - w * k / 16)
+            assert _meets(e, 2 * mpmath.log(1 + r) - 2 * _mp(bq) * r, 1e-15), (e, k)
+    if Q(hi) - Q(lo) >= Q(1, 4):
+        assert 4 * e.rad() < ball_form.rad(), (e.rad(), ball_form.rad())
+
+
+def test_h2_bound_tail_every_b_is_proved():
+    """|h2| <= 2 ln 2 for every b in [1/1000, 999/1000] and ab >= 1000 at once; the margin at
+    (b, a, u) -> (1/1000, infinity, 0) is 2b (the closed form 2 ln 2 - 2b), which the
+    certified point confirms."""
+    ineq = build("h2_bound_tail", {"b": ("1/1000", "999/1000")})
+    p = prove(ineq, max_leaves=2000)
+    assert p.status == "proved"
+    assert checker.check(p.certificate().data).code == 0
+    with working_dps(ineq.dps):
+        q = ineq.at_point("u", {"b": (Q(1, 1000),) * 2, "eta": (Q(0),) * 2,
+                                "u": (Q(1, 10**12),) * 2})
+    assert abs(float(q.mid()) + 2e-3) < 1e-9  # |h2| - 2 ln 2 = -2b (+ O(sqrt u))
+
+
 @pytest.mark.parametrize("cid", ["h_bound_tail", "h1_bound_tail"])
 @pytest.mark.parametrize("b", ["0.06", "0.5", ("1/1000", "999/1000")])
 def test_h_bound_tail_is_proved_and_certified(cid, b):

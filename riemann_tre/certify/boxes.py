@@ -246,14 +246,16 @@ def _sign_ball(x: flint.arb) -> flint.arb:
 
 def h2_enclosure(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
     r"""An enclosure of :math:`h_2(u) = \int_u^1 \frac{g-1}{x}dx` for :math:`u \in [lo, hi]`,
-    :math:`0 \le lo`. :math:`h_2 = h_{a,b,0}` (:math:`h_1 \equiv 0` on the separatrix), so for
-    :math:`lo > 0` this is :func:`h` at :math:`c = 0`; for :math:`lo = 0`,
-    :math:`h_2(u) \in h_2(hi) + [0, hi]\cdot Q`, :math:`Q \ni (g-1)/x` on :math:`[0, hi]`."""
+    :math:`0 \le lo`: the mean-value form :math:`h_2(u) = h_2(hi) + \int_u^{hi} Q \in h_2(hi)
+    + [0, hi - lo]\cdot Q([lo, hi])`, :math:`Q = (g-1)/x`; for :math:`lo > 0` intersected with
+    :func:`h` at :math:`c = 0` over the ball :math:`[lo, hi]` (:math:`h_2 = h_{a,b,0}`,
+    :math:`h_1 \equiv 0` on the separatrix), which the mean-value form beats on wide
+    intervals (over :math:`u \in [1/4, 1/2]` at :math:`b = 1/10`, :math:`a = \infty`: a
+    radius of 0.099 against 0.79)."""
     zero = arb(0)
-    if lo > 0:
-        return h(a, b, zero, ball((lo, hi)))
-    H = exact(hi)
-    return h(a, b, zero, H) + zero.union(H) * g_minus_1_over_x(zero.union(H), a, b)
+    L, H = exact(lo), exact(hi)
+    mvf = h(a, b, zero, H) + zero.union(H - L) * g_minus_1_over_x(L.union(H), a, b)
+    return mvf if lo == 0 else mvf.intersection(h(a, b, zero, ball((lo, hi))))
 
 
 def dzh_h(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:

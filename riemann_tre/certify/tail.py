@@ -77,13 +77,12 @@ def h_eta(b: flint.arb, eta: flint.arb, beta: flint.arb, u: flint.arb, *,
 
 def h2_eta(b: flint.arb, eta: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
     r""":math:`h_2(u)` for :math:`u \in [lo, hi]` (:func:`.boxes.h2_enclosure` in
-    :math:`\eta`): :math:`h_{b,\eta,\beta=0}` for :math:`lo > 0`; for :math:`lo = 0`,
-    :math:`h_2(hi) + [0, hi]\cdot Q`."""
+    :math:`\eta`): the mean-value form :math:`h_2(hi) + [0, hi - lo]\cdot Q([lo, hi])`, for
+    :math:`lo > 0` intersected with :math:`h_{b,\eta,\beta=0}` over the ball."""
     zero = arb(0)
-    if lo > 0:
-        return h_eta(b, eta, zero, exact(lo).union(exact(hi)))
-    H = exact(hi)
-    return h_eta(b, eta, zero, H) + zero.union(H) * Q_eta(zero.union(H), b, eta)
+    L, H = exact(lo), exact(hi)
+    mvf = h_eta(b, eta, zero, H) + zero.union(H - L) * Q_eta(L.union(H), b, eta)
+    return mvf if lo == 0 else mvf.intersection(h_eta(b, eta, zero, L.union(H)))
 
 
 def tail_bound_eta(b: flint.arb, eta: flint.arb, X: flint.arb) -> flint.arb:
