@@ -14,6 +14,7 @@ the only triangle inequality that can fail is :math:`I_x \le I_y + I_z`, i.e.
 
 from __future__ import annotations
 
+import math
 import re
 from fractions import Fraction
 from typing import Any
@@ -278,22 +279,34 @@ def unique(dps: int) -> Verdict:
                    region=ex.region, leaves=ex.leaves, certificate=ex.certificate)
 
 
+SUP4_BODIES = (("2.92", "0.097"), ("12.54", "0.06"), ("2.97", "0.198"), ("1.11", "0.31"),
+               ("200", "0.5"), ("2000", "0.9"))
+_DZH: list[tuple[str, str, str, int, str]] = []
+
+
+def dzh_h_proofs() -> list[tuple[str, str, str, int, str]]:
+    r"""``(a, b, status, leaves, where)`` of the certified :math:`|h_{IV}(c)| \le 2\ln 2` on
+    :math:`c \in [0, 1/10]` for each body of :data:`SUP4_BODIES` (certificates re-checked;
+    once per session: ``sup4.h_bound`` and ``eq7.dzhanibekov_form`` share them)."""
+    if not _DZH:
+        for a, b in SUP4_BODIES:
+            p = prove(build("dzh_h_bound", {"a": a, "b": b}), max_leaves=2000)
+            code = check(p.certificate().data).code if p.status != "undecided" else None
+            st = p.status if code in (0, None) else "undecided"
+            where = (f" at c = {p.counterexample.box['c'][0]}" if p.counterexample is not None
+                     else "")
+            _DZH.append((a, b, st, p.n_leaves, where))
+    return _DZH
+
+
 def sup4_h_bound(dps: int) -> Verdict:
-    bodies = [("2.92", "0.097"), ("12.54", "0.06"), ("2.97", "0.198"), ("1.11", "0.31"),
-              ("200", "0.5"), ("2000", "0.9")]
     rows, leaves, verdicts = [], 0, []
-    for a, b in bodies:
-        p = prove(build("dzh_h_bound", {"a": a, "b": b}), max_leaves=2000)
-        code = check(p.certificate().data).code if p.status != "undecided" else None
-        st = p.status if code in (0, None) else "undecided"
+    for a, b, st, n, where in dzh_h_proofs():
         verdicts.append(st)
-        leaves += p.n_leaves
+        leaves += n
         real = Fraction(b) <= 1 / (2 + Fraction(a))
-        extra = ""
-        if p.counterexample is not None:
-            extra = f" at c = {p.counterexample.box['c'][0]}"
         rows.append(f"(a, b) = ({a}, {b}) [{'real body' if real else 'not a real body'}]: "
-                    f"{st}{extra} ({p.n_leaves} leaves)")
+                    f"{st}{where} ({n} leaves)")
     v: VerdictKind = ("fails" if "fails" in verdicts
                       else "proved" if all(x == "proved" for x in verdicts) else "undecided")
     return Verdict(v, printed="|h(c)| <= 2 ln 2 = 1.386294", computed="; ".join(rows),
@@ -301,8 +314,32 @@ def sup4_h_bound(dps: int) -> Verdict:
                    details="h as corrected (sqrt(ab) Delta phi - g(c); the printed definition "
                            "carries an extra 1/sqrt(ab), claim sup4.h_definition). Bodies of "
                            "claim sup4.h_bound; a real body needs b <= 1/(2 + a).",
-                   region={"c": ["0", "1/10"], "bodies": [f"{a},{b}" for a, b in bodies]},
+                   region={"c": ["0", "1/10"], "bodies": [f"{a},{b}" for a, b in SUP4_BODIES]},
                    leaves=leaves)
+
+
+def eq7_bounded() -> tuple[bool, list[str], int]:
+    r"""Eq. (7)'s :math:`h_7(c) = \sqrt{ab}\,\Delta\phi + \ln c` is bounded on
+    :math:`(0, 1/10]`, per body: :math:`h_7 = h_{IV} + g(c) + \ln c` (the definitions) and
+    :math:`g(c) + \ln c = 2\ln(\sqrt b + \sqrt{b + c})` (``sup4.g_closed_form``), so
+    :math:`|h_7| \le 2\ln 2 + \sup_{[0, 1/10]} |2\ln(\sqrt b + \sqrt{b+c})|` with the
+    certified :math:`|h_{IV}| \le 2\ln 2` of :func:`dzh_h_proofs` and the second term an Arb
+    enclosure over the whole ball :math:`c \in [0, 1/10]`. Returns (all proved, rows, leaves)."""
+    rows, ok, leaves = [], True, 0
+    for a, b, st, n, _ in dzh_h_proofs():
+        leaves += n
+        if st != "proved":
+            ok = False
+            rows.append(f"({a}, {b}): |h_IV| <= 2 ln 2 {st}, no bound")
+            continue
+        with working_dps(30):
+            B = bx.exact(Fraction(b))
+            E = 2 * (B.sqrt() + (B + bx.ball((Fraction(0), Fraction(1, 10)))).sqrt()).log()
+            K = 2 * flint.arb(2).log() + abs(E)
+            k_up = math.ceil(float(K.upper()) * 1e6 * (1 + 1e-12)) / 1e6  # rounded up
+        rows.append(f"({a}, {b}): |h_7| <= 2 ln 2 + sup |2 ln(sqrt b + sqrt(b + c))| "
+                    f"<= {k_up:.6f}")
+    return ok, rows, leaves
 
 
 def general_u0(dps: int) -> Verdict:

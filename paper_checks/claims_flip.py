@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import mpmath
+import sympy as sp
 
 from riemann_tre import Parameters
-from riemann_tre.claims import Verdict
+from riemann_tre.claims import Verdict, VerdictKind
 from riemann_tre.effects.dzhanibekov import flip_precession, log_constant
 
 from . import REGISTRY, printed
@@ -43,18 +44,37 @@ def form(dps: int) -> Verdict:
     with mpmath.workdps(dps + 10):
         conv = abs(hs[-1] - L.value)
         ok = conv < mpmath.mpf("1e-12") and max(abs(x) for x in hs) < 10
-    return Verdict("evidence" if ok else "fails", computed="; ".join(rows) +
-                   f"; limit L = ln(4b) + h0 = {s(L.value, dps)}", digits=L.digits,
-                   tolerance="h(c) converges to the exact constant L (|h(1e-16) - L| < 1e-12)",
-                   details="Wing nut of the Dzhanibekov figure. L from the separatrix "
-                           "(dzhanibekov.log_constant), independent of the c ladder. Judged on "
-                           f"the ladder c = {', '.join(C_LADDER)}. 'Bounded as c -> 0' is a "
-                           "statement about a limit, and this check samples it: no proof is "
-                           "attempted here. A proof would combine the certified sup4.h_bound "
-                           "(|h_IV| <= 2 ln 2 on c in (0, 1/10], wing nut included) with the "
-                           "exact g(c) of sup4.g_closed_form (h_7 = h_IV + 2 ln(sqrt b + "
-                           "sqrt(b + c))); that composition of verdicts is not implemented.",
-                   evidence={"L": L.value})
+    from .claims_certified import SUP4_BODIES, eq7_bounded  # judged by proof (certify)
+
+    g_ok = (sym.check_dzhanibekov_g().evidence or {}).get("outcome") == "proven"
+    bc, cp = sp.symbols("b c", positive=True)
+    shift = sp.expand_log(2 * sp.log((sp.sqrt(bc) + sp.sqrt(bc + cp)) / sp.sqrt(cp)) + sp.log(cp)
+                          - 2 * sp.log(sp.sqrt(bc) + sp.sqrt(bc + cp)), force=False)
+    id_ok = sp.simplify(shift) == 0
+    proved, bounds, leaves = eq7_bounded()
+    v: VerdictKind = ("proved" if ok and proved and g_ok and id_ok else
+                      "evidence" if ok else "fails")
+    return Verdict(v, computed="; ".join(bounds) + "; numerical cross-check (wing nut): "
+                   + "; ".join(rows) + f"; limit L = ln(4b) + h0 = {s(L.value, dps)}",
+                   digits=L.digits,
+                   tolerance="certified: |h_IV| <= 2 ln 2 by Arb branch and bound on c in "
+                             "[0, 1/10] (c = 0 as the limit, certificates re-checked), "
+                             "2 ln(sqrt b + sqrt(b + c)) enclosed in Arb over the whole "
+                             "interval, the identities by sympy",
+                   details="h_7(c) = sqrt(ab) Delta phi + ln c (Eq. 7) and h_IV(c) = sqrt(ab) "
+                           "Delta phi - g(c) (Sup. Sec. IV, as corrected in sup4.h_definition), "
+                           "so h_7 = h_IV + g(c) + ln c = h_IV + 2 ln(sqrt b + sqrt(b + c)) "
+                           f"(sup4.g_closed_form: {'proven' if g_ok else 'NOT proven'}; the "
+                           f"last step by sympy: {'proven' if id_ok else 'NOT proven'}); with "
+                           "the certified |h_IV| <= 2 ln 2 of sup4.h_bound this bounds h_7 on "
+                           "(0, 1/10], i.e. 'bounded as c -> 0'. Proved for the bodies of "
+                           "sup4.h_bound (the wing nut a = 2.92, b = 0.097 first); other bodies "
+                           "are not covered. The ladder c = " + ", ".join(C_LADDER) + " shows "
+                           "h_7 converging to the exact constant L (dzhanibekov.log_constant, "
+                           "from the separatrix): a numerical cross-check, not part of the "
+                           "proof.",
+                   region={"c": ["0", "1/10"], "bodies": [f"{a},{b}" for a, b in SUP4_BODIES]},
+                   leaves=leaves, evidence={"L": L.value})
 
 
 @claim("sup4.h_bound", "Sup. Sec. IV",

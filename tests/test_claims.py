@@ -56,7 +56,7 @@ PINNED = {
     "sup3.h1_proof_step": "fails",
     "sup3.h2_majorant": "proved",
     "sup4.g_closed_form": "proved",
-    "eq7.dzhanibekov_form": "evidence",
+    "eq7.dzhanibekov_form": "proved",
     "sup4.h_bound": "proved",
     "sup4.h_definition": "fails",
     "sup6.dzhanibekov_approximation": "undecided",
@@ -188,3 +188,31 @@ def test_importing_the_package_does_not_load_the_claims():
 def test_verdict_levels_and_synonym():
     assert Verdict("evidence").level == "evidence"
     assert Verdict("proved", region={"a": ["1", "2"]}, leaves=3).level == "proved"
+
+
+def test_eq7_bound_is_the_closed_form_rounded_up():
+    """eq7.dzhanibekov_form's bound per body, 2 ln 2 + sup |2 ln(sqrt b + sqrt(b + c))| over
+    c in [0, 1/10], against the closed form (the function increases in c: its sup of |.| is at
+    an end point), and above |h_7| = |sqrt(ab) Delta phi + ln c| at sample c."""
+    import re
+
+    import mpmath
+
+    from paper_checks.claims_certified import eq7_bounded
+    from riemann_tre import Parameters
+    from riemann_tre.effects.dzhanibekov import flip_precession
+
+    ok, rows, _ = eq7_bounded()
+    assert ok
+    for row in rows:
+        a, b, k = re.match(r"\(([\d.]+), ([\d.]+)\): .*<= ([\d.]+)$", row).groups()
+        with mpmath.workdps(30):
+            bm = mpmath.mpf(b)
+            ends = [2 * mpmath.log(mpmath.sqrt(bm) + mpmath.sqrt(bm + c)) for c in (0, 0.1)]
+            ref = 2 * mpmath.log(2) + max(abs(e) for e in ends)
+        assert ref <= mpmath.mpf(k) < ref + mpmath.mpf("2e-6"), (row, ref)
+        for c in ("1e-3", "1e-9"):
+            p = Parameters(a, b, c)
+            with mpmath.workdps(30):
+                h7 = p.sqrt_ab * flip_precession(p, dps=20).value + mpmath.log(p.c)
+            assert abs(h7) < mpmath.mpf(k)
