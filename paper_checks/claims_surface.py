@@ -168,13 +168,16 @@ def delta_tilde_zero(dps: int) -> Verdict:
         rows.append(f"({a},{b},{c}), u={u}: two turns {s(abs(r.value), 3)}, one turn "
                     f"{s(one.value, 10)} (ends on sheet {one.extra['end_sheet']})")
     ok = worst < mpmath.mpf(10) ** (-dps)
-    return Verdict("evidence" if ok else "fails", printed="0", computed="; ".join(rows),
-                   tolerance=f"|two-turn integral| < 1e-{dps} x |one-turn integral|",
-                   details="One turn ends on the lower sheet (not closed); two turns close. "
-                           "Judged at 2 points (racket c = 0.01, u = 0.05; wing nut c = 0.05, "
-                           "u = 0.2). A vanishing integral along a continued path: no proof "
-                           "attempted because certified continuation across the sheets is not "
-                           "implemented (a numerical bound, not an enclosure of 0).")
+    proof = sym.check_delta_tilde_zero()
+    v = proof.verdict if ok else "fails"  # the numbers can only refute the proof
+    return Verdict(v, printed="0",
+                   computed=f"{proof.computed}; numerical cross-check: " + "; ".join(rows),
+                   tolerance="exact (symbolic) for the proof; the cross-check: |two-turn "
+                             f"integral| < 1e-{dps} x |one-turn integral|",
+                   details=proof.details[:1500] + " Cross-check by quadrature with sheet "
+                           "tracking: one turn ends on the lower sheet (not closed); two turns "
+                           "close, at 2 points (racket c = 0.01, u = 0.05; wing nut c = 0.05, "
+                           "u = 0.2).", region=proof.region)
 
 
 @claim("sup3.lemma", "Sup. Sec. III, Lemma",
@@ -195,14 +198,21 @@ def lemma(dps: int) -> Verdict:
                 f"{s(one.closed_form, 12)}; two turns: {s(abs(two.jump), 3)}; "
                 f"one turn at r = 0.0005: {s(small.jump, 6)} (ratio {s(ratio, 4)}, "
                 f"sqrt(1/100) = 0.1)")
-    return Verdict("evidence" if ok else "fails", computed=" ".join(rows),
-                   tolerance=f"{dps - 2} digits against closed forms; one-turn jump shrinking "
-                             "like sqrt(r) (ratio < 0.2 for r / 100)",
-                   details="k(v) = F(v^2): v once round <=> u twice round, which returns. "
-                           "Judged at one body (racket, c = 0.01) and loop radii r = 0.05, "
-                           "0.0005. Holomorphy on a disc is a statement about all loops and "
-                           "radii: no proof attempted because certified analytic continuation "
-                           "is not implemented; the sqrt(r) decay is checked at two radii only.")
+    proof = sym.check_lemma_k_holomorphic()
+    return Verdict(proof.verdict if ok else "fails",
+                   computed=f"{proof.computed}; numerical cross-check (racket, c = 0.01 < b): "
+                            + " ".join(rows),
+                   tolerance="exact (symbolic); the cross-check: "
+                             f"{dps - 2} digits against closed forms, the one-turn jump "
+                             "shrinking like sqrt(r) (ratio < 0.2 for r / 100)",
+                   details=proof.details[:1500] + " The cross-check: k(v) = F(v^2), v once "
+                           "round <=> u twice round, which returns; at loop radii r = 0.05, "
+                           "0.0005.",
+                   corrected="For 0 < c <= b (|beta| <= 1) there is a holomorphic k on "
+                             "|v| < sqrt|beta| with F(v^2) = k(v); for b < c < a the disc "
+                             "contains the branch point v = 1 and no such k exists (on "
+                             "|v| < min(sqrt|beta|, 1) it does).",
+                   region={"c": ["0", "b"], "note": "the statement's c > 0 fails for b < c < a"})
 
 
 @claim("main.period_limit", "Main text, after Fig. 3",

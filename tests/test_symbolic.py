@@ -39,6 +39,7 @@ EXPECTED = {
     "monster_flip_integral": PROVEN,
     "residues_c0": PROVEN,
     "k_series_leading_coefficient": PROVEN,
+    "delta_tilde_zero": PROVEN,
     "euler_reduction": PROVEN,
     # extra checks of statements of the paper found to be wrong:
     # (1/u)(1-K(u)) <= t(u) holds in the reverse direction, strictly, for all 0<u<1
@@ -47,6 +48,8 @@ EXPECTED = {
     "theorem1_upper_bound": NOT_PROVEN,
     # the intermediate bound 2 ln((1+sqrt(1+|b|))/(1+sqrt(1-|b|))) fails e.g. beta=1/100
     "h1_intermediate_bound": NOT_PROVEN,
+    # the Lemma's disc |v| < sqrt|beta| contains the branch point v = 1 when c > b
+    "lemma_k_holomorphic": NOT_PROVEN,
 }
 
 
@@ -152,6 +155,46 @@ def test_k_series_leading_coefficient() -> None:
     chk = _run(S.check_k_series_leading_coefficient)
     _assert_well_formed(chk, "k_series_leading_coefficient")
     assert chk.outcome == PROVEN
+
+
+def test_lemma_k_holomorphic_fails_beyond_c_equal_b() -> None:
+    chk = _run(S.check_lemma_k_holomorphic)
+    _assert_well_formed(chk, "lemma_k_holomorphic")
+    assert chk.outcome == NOT_PROVEN
+    assert "[proven] d/dv F(v^2)" in chk.details and "a = 3, b = 1/2, c = 1" in chk.details
+
+
+def test_delta_tilde_zero_is_proven() -> None:
+    chk = _run(S.check_delta_tilde_zero)
+    _assert_well_formed(chk, "delta_tilde_zero")
+    assert chk.outcome == PROVEN
+
+
+def test_k_prime_is_the_derivative_of_the_library_F() -> None:
+    """K'(v) = d/dv F(v^2) of the Lemma's proof, against a numerical derivative of the
+    library's incomplete integral (Carlson in Arb: another route than the sympy identity)
+    inside the Lemma's disc (c > 0, u = v^2 < |beta|); and |K'| ~ (1 - v)^(-1/2) at the
+    counterexample's v -> 1."""
+    import mpmath
+
+    from paper_checks.symbolic.sup3 import K_PRIME
+    from riemann_tre import Parameters
+    from riemann_tre.integrals.carlson import F
+    from riemann_tre.symbolic.prover import v as vs
+
+    for (aa, bb, cc), vv in ((("12.54", "0.06", "0.01"), "0.3"),
+                             (("2.92", "0.097", "0.05"), "0.5")):
+        p = Parameters(aa, bb, cc)
+        with mpmath.workdps(50):
+            h, t = mpmath.mpf("1e-12"), mpmath.mpf(vv)  # central difference: error O(h^2)
+            num = (F(p, (t + h) ** 2, dps=45).value - F(p, (t - h) ** 2, dps=45).value) / (2 * h)
+            k = K_PRIME.subs({a: sp.Rational(aa), b: sp.Rational(bb), c: sp.Rational(cc),
+                              vs: sp.Rational(vv)})
+            assert abs(num - mpmath.mpf(sp.N(k, 30))) < mpmath.mpf("1e-20")
+    bad = {a: 3, b: sp.Rational(1, 2), c: 1}
+    growth = [abs(sp.N(K_PRIME.subs(bad).subs(vs, 1 - sp.Rational(1, 10**k)), 20))
+              * sp.sqrt(sp.Rational(1, 10**k)) for k in (4, 8)]
+    assert abs(growth[0] / growth[1] - 1) < 1e-3  # sqrt(1 - v) K'(v) tends to a constant
 
 
 def test_euler_reduction() -> None:

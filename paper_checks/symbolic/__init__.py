@@ -23,10 +23,12 @@ from .main_text import (
 )
 from .sup2 import check_euler_reduction
 from .sup3 import (
+    check_delta_tilde_zero,
     check_h1_intermediate_bound,
     check_h2_majorant_integral,
     check_h_prime_formula,
     check_h_prime_t_bound,
+    check_lemma_k_holomorphic,
     check_r_sign_equivalence,
     check_t_limit_and_monotone,
     check_theorem1_upper_bound,
@@ -45,11 +47,14 @@ SYMBOLIC_CLAIMS: dict[str, Callable[[], Verdict]] = {
     "monster_flip_integral": check_monster_flip_integral,
     "residues_c0": check_residues_c0,
     "k_series_leading_coefficient": check_k_series_leading_coefficient,
+    "delta_tilde_zero": check_delta_tilde_zero,
     "euler_reduction": check_euler_reduction,
     # statements found to be wrong in the paper
     "h_prime_t_bound": check_h_prime_t_bound,
     "theorem1_upper_bound": check_theorem1_upper_bound,
     "h1_intermediate_bound": check_h1_intermediate_bound,
+    # the Lemma of Sup. Sec. III holds for 0 < c <= b only (the disc contains v = 1 beyond)
+    "lemma_k_holomorphic": check_lemma_k_holomorphic,
 }
 
 
@@ -64,10 +69,12 @@ __all__ = [
     "conclude",
     "run_all",
     "check_antiderivative",
+    "check_delta_tilde_zero",
     "check_change_of_variables",
     "check_dzhanibekov_g",
     "check_euler_reduction",
     "check_h1_intermediate_bound",
+    "check_lemma_k_holomorphic",
     "check_h2_majorant_integral",
     "check_h_prime_formula",
     "check_h_prime_t_bound",

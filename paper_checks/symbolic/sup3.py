@@ -35,10 +35,12 @@ from riemann_tre.symbolic.prover import (
 from ._common import S_POINTS, T_FUNC, T_POINTS, TWO_BRANCH_PRINTED, conclude
 
 __all__ = [
+    "check_delta_tilde_zero",
     "check_h1_intermediate_bound",
     "check_h2_majorant_integral",
     "check_h_prime_formula",
     "check_h_prime_t_bound",
+    "check_lemma_k_holomorphic",
     "check_r_sign_equivalence",
     "check_t_limit_and_monotone",
     "check_theorem1_upper_bound",
@@ -510,3 +512,88 @@ def check_h1_intermediate_bound(bound: sp.Expr | None = None) -> Verdict:
     )
 
 
+
+
+# ---------------------------------------------------------------------------------------
+# The Lemma of Sup. Sec. III: k(v) = F(v^2), and int over delta-tilde of omega = 0
+# ---------------------------------------------------------------------------------------
+#: R(v) = (v^2 - beta)(1 - v^2)(v^2 - alpha): omega at x = v^2 is (1/b)(1 - bx)dx/(v sqrt(R)).
+R_V = (v**2 + c / b) * (1 - v**2) * (v**2 + a / b)
+K_PRIME = -(2 / b) * (1 - b * v**2) / sp.sqrt(R_V)
+_LEMMA_PTS = [{a: sp.Rational(1254, 100), b: sp.Rational(6, 100), c: sp.Rational(1, 100),
+               v: sp.Rational(1, 5)},
+              {a: sp.Rational(292, 100), b: sp.Rational(97, 1000), c: sp.Rational(-1, 20),
+               v: sp.Rational(1, 9)}]
+
+
+def _k_steps() -> list[Step]:
+    r"""The two exact facts behind the Lemma: :math:`\frac{d}{dv}F(v^2) = -2v\,\omega(v^2) =
+    K'(v) = -\frac{2}{b}\frac{1 - bv^2}{\sqrt{R(v)}}` (the factor :math:`v = \sqrt x` of the
+    square root cancels; for :math:`v > 0`, then on any domain by the identity theorem), and
+    the zeros of :math:`R`: :math:`v^2 \in \{\beta, 1, \alpha\}`, of moduli squared
+    :math:`|\beta|, 1, a/b`."""
+    st1 = prove_equal(-2 * v * omega_density(v**2), K_PRIME, points=_LEMMA_PTS,
+                      assumptions="v > 0, a, b > 0, c real",
+                      label="d/dv F(v^2) = -2 v omega(v^2) = -(2/b)(1 - b v^2)/sqrt(R(v)), "
+                            "R = (v^2 - beta)(1 - v^2)(v^2 - alpha)")
+    z = sp.Symbol("z")
+    roots = sp.roots(sp.Poly(sp.expand(R_V.subs(v, z)), z))
+    moduli = sorted({sp.simplify(sp.Abs(sp.expand(r**2))) for r in roots}, key=str)  # |r|^2 = |r^2|
+    want = sorted({sp.Abs(c) / b, sp.Integer(1), a / b}, key=str)
+    same = len(roots) == 6 and all(sp.simplify(m - n) == 0 for m, n in zip(moduli, want))
+    st2 = Step("the zeros of R: v = +-sqrt(beta), +-1, +-sqrt(alpha), |v|^2 = |beta|, 1, a/b",
+               PROVEN if same else UNDECIDED,
+               f"sympy roots of R (a degree-6 polynomial in v): {sorted(map(str, roots))}; "
+               f"moduli squared {list(map(str, moduli))}", str(R_V))
+    return [st1, st2]
+
+
+def check_lemma_k_holomorphic() -> Verdict:
+    r"""Sup. Sec. III, Lemma: for :math:`c > 0` there is a holomorphic :math:`k` on
+    :math:`D = \{|v| < \sqrt{|\beta|}\}` with :math:`F(v^2) = k(v)`.
+
+    With the two facts of :func:`_k_steps`: the zeros of :math:`R` lie on :math:`|v| =
+    \sqrt{|\beta|}`, :math:`1`, :math:`\sqrt{a/b}`, so none is in :math:`D` iff :math:`|\beta|
+    \le 1` (:math:`c \le b`; :math:`c < a` in the domain); then :math:`R` has a holomorphic
+    square root on the simply connected :math:`D` that is positive on :math:`(0,
+    \sqrt{|\beta|})`, :math:`k(v) = F(0) - \int_0^v K'` is holomorphic on :math:`D` and equals
+    :math:`F(v^2)` there (same derivative, and :math:`F(0) = \int_0^1\omega` converges: the
+    ends are :math:`x^{-1/2}` and :math:`(1-x)^{-1/2}` singularities). For :math:`b < c < a` the
+    disc contains :math:`v = 1`, where :math:`R(1) = 0` while :math:`1 - b \ne 0`:
+    :math:`K'(v)^2 = 4(1 - bv^2)^2/(b^2 R(v))` is unbounded near :math:`v = 1`, so no
+    holomorphic :math:`k` exists (checked exactly at :math:`a = 3, b = 1/2, c = 1`)."""
+    steps = _k_steps()
+    pt = {a: sp.Integer(3), b: sp.Rational(1, 2), c: sp.Integer(1)}
+    r1 = sp.simplify(R_V.subs(pt).subs(v, 1))
+    num = sp.simplify((1 - b * v**2).subs(pt).subs(v, 1))
+    inside = sp.simplify((sp.Abs(c) / b).subs(pt) - 1) > 0
+    bad = r1 == 0 and num != 0 and bool(inside)
+    steps.append(Step("c > b: D contains v = 1, a zero of R where 1 - b v^2 != 0",
+                      NOT_PROVEN if bad else UNDECIDED,
+                      f"counterexample a = 3, b = 1/2, c = 1 (|beta| = 2): R(1) = {r1}, "
+                      f"1 - b = {num}, so K'(v)^2 = 4 (1 - b v^2)^2/(b^2 R(v)) -> infinity as "
+                      "v -> 1 inside D: k is not holomorphic at v = 1", str(R_V.subs(pt))))
+    return conclude("lemma_k_holomorphic", "Sup. Sec. III, Lemma: k(v) = F(v^2) holomorphic "
+                    "on |v| < sqrt|beta| (c > 0)", steps,
+                    notes="Holds for 0 < c <= b (|beta| <= 1: the zeros of R are outside D), "
+                          "which contains Theorem 1's c range and every body of the paper's "
+                          "figures; fails for b < c < a, where D contains the branch point "
+                          "v = 1 (x = 1).")
+
+
+def check_delta_tilde_zero() -> Verdict:
+    r"""Main text and Sup. Sec. III: a cycle :math:`\tilde\delta` winding twice around
+    :math:`x = 0` only has :math:`\int_{\tilde\delta}\omega = 0`.
+
+    Under :math:`x = v^2` two turns of :math:`x` around :math:`0` are one closed turn of
+    :math:`v` around :math:`0`, and :math:`\omega = K'(v)\,dv` up to sign (:func:`_k_steps`):
+    the factor :math:`1/\sqrt x` is gone. Inside the :math:`v`-loop lies no zero of :math:`R`
+    (they are the square roots of the branch points :math:`\beta, 1, \alpha`, which
+    :math:`\tilde\delta` does not encircle), so :math:`R` has a holomorphic square root there,
+    :math:`K'` is holomorphic, and the integral is 0 by Cauchy's theorem, for every body and
+    either sign of :math:`c`."""
+    return conclude("delta_tilde_zero", "int over delta-tilde (twice around x = 0 only) of "
+                    "omega = 0", _k_steps(),
+                    notes="x = v^2 maps the two turns to one closed v-loop with no zero of R "
+                          "inside; K' is holomorphic there (a holomorphic sqrt(R) exists on the "
+                          "simply connected inside, R != 0), so the integral is 0 (Cauchy).")
