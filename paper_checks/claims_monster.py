@@ -56,13 +56,15 @@ def eq8(dps: int) -> Verdict:
         d = agree_digits(psi, omega_int)
         worst = min(worst, d)
         rows.append(f"c={c}, eps={eps}: {s(omega_int, 12)} ({d} digits)")
-    return Verdict("evidence" if worst >= dps else "fails", computed="; ".join(rows), digits=worst,
-                   tolerance=f"{dps} digits between psi quadrature and Carlson/Arb",
-                   details="Skateboard parameters; both signs of c. Judged at 3 points "
-                           "(c, eps) = (0.001, 0.3), (-0.001, 0.3), (0.01, 0.05). No proof "
-                           "attempted: no symbolic change of variables for Eq. (8) is written "
-                           "in paper_checks.symbolic (the one for Eq. (3) is, see "
-                           "eq3.change_of_variables), so only two numerical methods agree.")
+    proof = sym.check_monster_change_of_variables()
+    return Verdict(proof.verdict if worst >= dps else "fails",
+                   computed=f"{proof.computed}; numerical cross-check: " + "; ".join(rows),
+                   digits=worst,
+                   tolerance=f"exact (symbolic); the cross-check: {dps} digits between psi "
+                             "quadrature and Carlson/Arb",
+                   details=proof.details[:1500] + " Cross-check on the skateboard, both signs "
+                           "of c, at (c, eps) = (0.001, 0.3), (-0.001, 0.3), (0.01, 0.05).",
+                   region=proof.region)
 
 
 @claim("sup5.two_branch_integral", "Sup. Sec. V",

@@ -60,7 +60,7 @@ PINNED = {
     "sup4.h_bound": "proved",
     "sup4.h_definition": "fails",
     "sup6.dzhanibekov_approximation": "undecided",
-    "eq8.monster_integral": "evidence",
+    "eq8.monster_integral": "proved",
     "sup5.two_branch_integral": "proved",
     "sup5.ab_bound_value": "proved",
     "sup5.region_below_needs_small_ab": "fails",

@@ -36,6 +36,7 @@ EXPECTED = {
     "r_sign_equivalence": NOT_PROVEN,
     "change_of_variables": PROVEN,
     "dzhanibekov_g": PROVEN,
+    "monster_change_of_variables": PROVEN,
     "monster_flip_integral": PROVEN,
     "residues_c0": PROVEN,
     "k_series_leading_coefficient": PROVEN,

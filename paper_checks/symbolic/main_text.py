@@ -33,6 +33,7 @@ __all__ = [
     "check_antiderivative",
     "check_change_of_variables",
     "check_dzhanibekov_g",
+    "check_monster_change_of_variables",
     "check_k_series_leading_coefficient",
     "check_monster_flip_integral",
     "check_residues_c0",
@@ -214,6 +215,52 @@ def check_change_of_variables(factor: sp.Expr | None = None) -> Verdict:
         r"\int_{-\pi/2+\epsilon}^{\pi/2-\epsilon} (...) d\psi = \int_{\sin^2\epsilon}^1 \omega.",
         [st1, st2, st3, st4, st5],
     )
+
+
+def check_monster_change_of_variables() -> Verdict:
+    r"""Eq. (8) by :math:`x = \cos^2\psi` on :math:`\psi \in (\pi/2, \pi)` (main text).
+
+    Eq. (8) integrates from :math:`\psi_i = \pi/2` (:math:`c > 0`) or :math:`\psi_i = \pi/2 +
+    \arcsin\sqrt{-c/b}` (:math:`c < 0`, the turning point) to :math:`\pi/2 + \epsilon`, all in
+    :math:`(\pi/2, \pi)`, where :math:`x = \cos^2\psi` increases (:math:`dx/d\psi = 2\sqrt{x(1-x)}
+    > 0`). With :math:`\psi = \pi/2 + \arctan t`, :math:`t > 0` (so :math:`x = t^2/(1+t^2)`) and
+    :math:`c = b(w - \cos^2\psi)`, :math:`w > 0` (a real integrand):
+    :math:`f\,d\psi = \tfrac12\,\omega` there, and the end points map to
+    :math:`\cos^2\psi_i \in \{0, \beta\}` and :math:`\cos^2(\pi/2 + \epsilon) = \sin^2\epsilon`.
+    The monotone substitution then gives :math:`2\int_{\psi_i}^{\pi/2+\epsilon} f\,d\psi =
+    \int_{\cos^2\psi_i}^{\sin^2\epsilon}\omega` (both improper at :math:`\psi_i` for
+    :math:`c < 0` in the same integrable way)."""
+    ps = sp.pi / 2 + sp.atan(t)
+    X = t**2 / (1 + t**2)  # cos(pi/2 + atan t)^2 = sin(atan t)^2
+    st1 = prove_equal(sp.cos(ps) ** 2, X, points=T_POINTS, assumptions="t > 0",
+                      label="cos^2(pi/2 + atan t) == t^2/(1 + t^2)")
+    st2 = prove_equal(sp.diff(sp.cos(psi) ** 2, psi).subs(psi, ps),
+                      (2 * sp.sqrt(x * (1 - x))).subs(x, X), points=T_POINTS,
+                      assumptions="psi = pi/2 + atan(t), t > 0",
+                      label="dx/dpsi == +2 sqrt(x(1-x)) > 0 on (pi/2, pi)")
+    pts = [{a: sp.Rational(882, 100), b: sp.Rational(78, 1000), t: sp.Rational(1, 2),
+            w: sp.Rational(1, 1000)},
+           {a: sp.Integer(3), b: sp.Rational(1, 3), t: sp.Integer(2), w: sp.Rational(2, 5)}]
+    st3 = prove_equal(_eq2_integrand(ps),
+                      sp.Rational(1, 2) * (omega_density(x) * 2 * sp.sqrt(x * (1 - x))).subs(x, X),
+                      subs={c: b * (w - X)}, points=pts,
+                      assumptions="a, b > 0; psi = pi/2 + atan(t), t > 0; c = b*(w - "
+                                  "cos(psi)**2), w > 0",
+                      label="f(psi) == (1/2) omega(x)/dx * dx/dpsi at x = cos^2 psi")
+    cn = sp.Symbol("c_n", positive=True)  # c = -c_n < 0
+    st4 = prove_equal(sp.cos(sp.pi / 2 + sp.asin(sp.sqrt(cn / b))) ** 2, cn / b,
+                      assumptions="c = -c_n < 0, c_n < b",
+                      label="cos^2(psi_i) == beta = -c/b at psi_i = pi/2 + asin(sqrt(-c/b))")
+    st5 = prove_equal(sp.cos(sp.pi / 2 + eps) ** 2, sp.sin(eps) ** 2, assumptions="eps real",
+                      label="cos^2(pi/2 + eps) == sin^2 eps")
+    return conclude(
+        "monster_change_of_variables",
+        "Main text, Eq. (8): 2 int_{psi_i}^{pi/2+eps} (1 - b cos^2)/sqrt((a + b cos^2)(c + b "
+        "cos^2)) dpsi = int_{cos^2 psi_i}^{sin^2 eps} omega",
+        [st1, st2, st3, st4, st5],
+        notes="psi_i = pi/2 (rotating, c > 0: x_i = 0) and pi/2 + arcsin(sqrt|beta|) "
+              "(oscillating, c < 0: x_i = |beta| = beta, the turning point), as printed after "
+              "Eq. (8); cos^2(pi/2) = 0 is exact.")
 
 
 # ---------------------------------------------------------------------------------------
