@@ -9,7 +9,7 @@ from riemann_tre.claims import Verdict
 from riemann_tre.effects.deltaphi import delta_phi, delta_phi_eq2
 from riemann_tre.geometry.cycles import delta_tilde
 from riemann_tre.geometry.paths import Circle
-from riemann_tre.integrals.monodromy import c_loop, u_loop
+from riemann_tre.integrals.monodromy import c_loop, u_loop, u_loop_arb
 from riemann_tre.integrals.periods import chain_period, delta_period
 from riemann_tre.integrals.quadrature import dx_over_x, integrate, omega
 from riemann_tre.integrals.residues import residue_at_pole, residue_at_pole_exact
@@ -130,28 +130,46 @@ def dx_over_x_period(dps: int) -> Verdict:
        "When x = u performs a loop along delta, gamma is deformed to itself plus delta "
        "(Picard-Lefschetz); F + k ln u with k = (1/(2 pi i)) int_delta omega is single-valued.")
 def pl_u_loop(dps: int) -> Verdict:
-    rows, worst = [], 10**9
+    rows, worst, certified = [], 10**9, True
     for c, r in (("0.001", "0.3"), ("-0.001", "0.3"), ("1e-8", "0.01")):
         p = Parameters(*RACKET, c)
-        out = u_loop(p, r, dps=dps)
+        out = u_loop(p, r, dps=dps)  # mpmath, sheet tracking: the cross-check
+        jump = u_loop_arb(p, r, dps=dps)  # Arb, closed-form continuation: the enclosure
+        per = delta_period(p, dps=dps)  # Arb, Carlson: rigorous
         with mpmath.workdps(dps + 10):
-            per = out.period
-            d = agree_digits(-out.jump, per)
+            d = agree_digits(-out.jump, out.period)
             lr = abs(out.log_return)
+            tol = jump.error + per.error
+            same = abs(jump.value + per.value) <= tol  # jump = -period within the enclosures
+            other = abs(jump.value - per.value) > tol  # jump = +period excluded (certified)
+        certified &= bool(same and other)
         worst = min(worst, d)
-        rows.append(f"c={c}, r={r}: jump = {s(out.jump, 12)}, -period = {s(-per, 12)} "
-                    f"({d} digits), |F + k ln u return| = {s(lr, 3)}")
-    return Verdict("evidence" if worst >= dps - 2 else "fails",
+        rows.append(f"c={c}, r={r}: jump (Arb) = {s(jump.value, 12)} +- {s(jump.error, 2)}, "
+                    f"-period = {s(-per.value, 12)} (|jump + period| <= {s(tol, 2)}, "
+                    f"|jump - period| = {s(abs(jump.value - per.value), 4)}); sheet-tracking "
+                    f"quadrature {d} digits, |F + k ln u return| = {s(lr, 3)}")
+    ok = worst >= dps - 2
+    return Verdict("proved" if ok and certified else "evidence" if ok else "fails",
                    computed="; ".join(rows), digits=worst,
-                   tolerance=f"{dps - 2} digits between the loop integral (tanh-sinh with sheet "
-                             "tracking) and the closed-form period (Carlson 2iS)",
+                   tolerance="certified: the Arb enclosure of the jump meets minus the Arb "
+                             "period and excludes plus it; exactness by Cauchy's theorem "
+                             f"(details); the cross-check: {dps - 2} digits of the sheet-"
+                             "tracking quadrature",
                    details="F(u e^{2 pi i}) - F(u) = -int_delta omega for the counter-clockwise "
                            "delta, i.e. gamma -> gamma + delta with delta oriented clockwise "
-                           "(the text does not fix the orientation). Judged at 3 points "
-                           "(racket; c = +-0.001 with loop radius 0.3, c = 1e-8 with radius "
-                           "0.01). An identity of analytic continuation along a loop: no proof "
-                           "attempted because certified (ball-arithmetic) continuation with "
-                           "sheet tracking is not implemented.")
+                           "(the text does not fix the orientation). Proof: on |x| = r with "
+                           "|beta| < r < min(1, |alpha|), sqrt(x(x - beta)) = x sqrt(1 - "
+                           "beta/x) and sqrt((1-x)(x-alpha)) are holomorphic in the annulus "
+                           "between the loop and the cut [beta, 0] (principal roots of numbers "
+                           "of positive real part), so omega is single-valued there: the loop "
+                           "is a closed cycle homologous to delta and, by Cauchy's theorem, the "
+                           "jump -int_loop omega equals -int_delta omega exactly; then "
+                           "F + k ln u returns, k = (1/(2 pi i)) int_delta omega. The numbers "
+                           "fix the orientation: the certified jump (acb.integral of the "
+                           "closed-form continuation, integrals.monodromy.u_loop_arb) lies "
+                           "within the enclosures of -period and is separated from +period. "
+                           "At 3 points (racket; c = +-0.001 with loop radius 0.3, c = 1e-8 with "
+                           "radius 0.01).")
 
 
 @claim("main.delta_tilde_zero", "Main text and Sup. Sec. III, Lemma",

@@ -25,7 +25,7 @@ PINNED = {
     "main.two_branch_antiderivative": "proved",
     "main.two_branch_identity": "proved",
     "main.dx_over_x_period": "proved",
-    "main.picard_lefschetz_u_loop": "evidence",
+    "main.picard_lefschetz_u_loop": "proved",
     "main.delta_tilde_zero": "proved",
     "sup3.lemma": "fails",
     "main.period_limit": "evidence",

@@ -15,7 +15,8 @@ from riemann_tre.geometry.cycles import (
     intersection_number,
     sigma,
 )
-from riemann_tre.integrals.monodromy import c_loop, u_loop
+from riemann_tre.integrals.carlson import F
+from riemann_tre.integrals.monodromy import c_loop, u_loop, u_loop_arb
 from riemann_tre.integrals.periods import (
     chain_period,
     circle_period_trapezoid,
@@ -198,6 +199,41 @@ def test_u_loop_inside_beta_needs_two_turns():
     assert one.end_sheet == LOWER and abs(one.difference) < 1e-28
     assert abs(one.jump) > 1
     assert two.end_sheet == UPPER and abs(two.jump) < 1e-28
+
+
+@pytest.mark.parametrize("c, r, turns", [("0.001", "0.3", 1), ("-0.001", "0.3", 1),
+                                         ("1e-8", "0.01", 2), ("-0.03", "0.9", 1)])
+def test_u_loop_arb_encloses_minus_the_period(c, r, turns):
+    """The certified jump outside |beta| against turns times minus the Carlson period (a
+    closed form, another route) and the sheet-tracking tanh-sinh loop of u_loop."""
+    p = Parameters(*RACKET, c)
+    j = u_loop_arb(p, r, turns, dps=40)
+    per = delta_period(p, dps=40)
+    ref = u_loop(p, r, turns, dps=30)
+    with mpmath.workdps(50):
+        assert j.rigorous and j.error < mpmath.mpf("1e-39") * abs(j.value)
+        assert abs(j.value + turns * per.value) <= j.error + turns * per.error
+        assert abs(j.value - ref.jump) < mpmath.mpf("1e-28")
+
+
+def test_u_loop_arb_inside_beta_one_and_two_turns():
+    """Inside |beta| (c > 0): one turn is 2(F(0) - F(r)) (Carlson F: the collapsed loop), two
+    turns enclose 0 (the delta-tilde period)."""
+    p = Parameters(*RACKET, "0.01")
+    one, two = u_loop_arb(p, "0.05", 1, dps=30), u_loop_arb(p, "0.05", 2, dps=30)
+    f0, fr = F(p, 0, dps=35).value, F(p, "0.05", dps=35).value
+    with mpmath.workdps(40):
+        closed = 2 * (f0 - fr)
+        assert abs(one.value - closed) <= one.error + mpmath.mpf("1e-34")
+        assert abs(two.value) <= two.error < mpmath.mpf("1e-30")
+
+
+@pytest.mark.parametrize("c, r, words", [("0.001", "1.5", "0 < r < min"),
+                                         ("0.006", "0.1", "not separated from |beta|"),
+                                         ("-0.01", "0.05", "c > 0 only")])
+def test_u_loop_arb_refuses_a_bad_loop(c, r, words):
+    with pytest.raises(DomainError, match=words):
+        u_loop_arb(Parameters(*RACKET, c), r, dps=20)
 
 
 @pytest.mark.parametrize("c", ["0.001", "-0.002"])

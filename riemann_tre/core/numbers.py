@@ -209,15 +209,16 @@ def ball_meets_tolerance(ball: flint.arb, dps: int) -> bool:
     return bool(rad <= pow10_neg(dps) * max(1, abs(mid)))
 
 
-def ball_result(ball: flint.arb, dps: int, method: str,
+def ball_result(ball: flint.arb | flint.acb, dps: int, method: str,
                 extra: dict[str, Any] | None = None) -> Result:
     r"""The :class:`~riemann_tre.core.result.Result` of an Arb enclosure: midpoint, radius (a
     rigorous error bound).
 
     Parameters
     ----------
-    ball : flint.arb
-        The enclosure, computed at the working precision of ``dps``.
+    ball : flint.arb or flint.acb
+        The enclosure, computed at the working precision of ``dps`` (a complex ball gives an
+        ``mpc`` value whose error bounds the modulus of the difference).
     dps : int
         Digits asked for: the radius must satisfy :math:`r \le 10^{-\mathrm{dps}}\max(1,|m|)`.
     method : str
@@ -236,8 +237,14 @@ def ball_result(ball: flint.arb, dps: int, method: str,
     # covers its rounding (half an ulp <= |mid| 2^-bits) and its own rounding.
     bits = mpmath.mp.prec + 32
     with working_prec(bits):
-        mid, rad = arb_to_mpf(ball)
-        rad += mpmath.ldexp(abs(mid), -bits) + mpmath.ldexp(rad, 1 - bits)
+        if isinstance(ball, flint.acb):  # a complex ball: |error| <= radius(re) + radius(im)
+            (mre, rre), (mim, rim) = arb_to_mpf(ball.real), arb_to_mpf(ball.imag)
+            mid, rad = mpmath.mpc(mre, mim), rre + rim
+            rounding = mpmath.ldexp(abs(mre) + abs(mim), -bits)  # both parts' roundings
+        else:
+            mid, rad = arb_to_mpf(ball)
+            rounding = mpmath.ldexp(abs(mid), -bits)
+        rad += rounding + mpmath.ldexp(rad, 1 - bits)
     if rad > pow10_neg(dps) * max(1, abs(mid)):
         raise PrecisionError(
             f"{method}: Arb radius {mpmath.nstr(rad, 3)} exceeds the tolerance for {dps} digits"

@@ -56,11 +56,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+import flint
 import mpmath
 
 from riemann_tre.core.display import SHOWN_DIGITS, html_table, number
 from riemann_tre.core.errors import DomainError
+from riemann_tre.core.numbers import ball_result, to_arb
 from riemann_tre.core.precision import loop_clearance, resolve_dps, working_dps
+from riemann_tre.core.result import Result
 from riemann_tre.geometry.cycles import default_delta_radius, delta, intersection_number, sigma
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.geometry.paths import Arc, Path, Segment
@@ -172,6 +175,59 @@ def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None
             if "closed_form" in out:
                 out["difference"] = jump - out["closed_form"]
     return ULoop(**out)
+
+
+def u_loop_arb(p: Parameters, radius: Any, turns: int = 1, *,
+               dps: int | None = None) -> Result:
+    r"""The jump :math:`F(re^{2\pi i\,turns}) - F(r)` of :func:`u_loop`, certified: an Arb
+    enclosure (``acb.integral``) of :math:`-\int_0^{2\pi\,turns}\omega(x(\theta))\,x'(\theta)
+    \,d\theta` along :math:`x = re^{i\theta}`.
+
+    The continuation along the loop is written in closed form, so no sheet has to be tracked:
+    :math:`\sqrt{x(x-\beta)} = x\sqrt{1 - \beta/x}` for :math:`r > |\beta|` (then
+    :math:`\operatorname{Re}(1 - \beta/x) > 0` on the loop) and :math:`\sqrt r\,e^{i\theta/2}
+    \sqrt{x - \beta}` for :math:`r < |\beta|`, :math:`c > 0` (then
+    :math:`\operatorname{Re}(x - \beta) > 0`); :math:`\sqrt{1-x}` and :math:`\sqrt{x - \alpha}`
+    have positive real parts for :math:`r < \min(1, |\alpha|)`. Each factor is Arb's principal
+    root with the ``analytic`` flag (a non-finite ball when a cut would be touched), and all
+    are positive at :math:`\theta = 0`, the sheet on which :math:`F(u) = \int_u^1\omega` is
+    real. The radius must be exact and separated from :math:`|\beta|` (certified).
+
+    >>> from riemann_tre.geometry.params import Parameters
+    >>> p = Parameters("12.54", "0.06", "0.001")
+    >>> j = u_loop_arb(p, "0.3", dps=20)
+    >>> per = delta_period(p, dps=20)
+    >>> print(mpmath.nstr(j.value.imag, 12), j.rigorous)
+    -7.21745794585 True
+    >>> bool(abs(j.value + per.value) <= j.error + per.error)  # the jump is minus the period
+    True
+    """
+    dps = resolve_dps(dps)
+    with working_dps(dps + 5):
+        a, b, c = p.arb()
+        alpha, beta = -a / b, -c / b
+        R = to_arb(radius)
+        if not (R > 0 and R < 1 and R < abs(alpha)):
+            raise DomainError(f"the loop radius must satisfy 0 < r < min(1, |alpha|), got {radius}")
+        outside = bool(R > abs(beta))
+        if not outside and not bool(R < abs(beta)):
+            raise DomainError(f"the loop |u| = {radius} is not separated from |beta| (certified)")
+        if not outside and not bool(c > 0):
+            raise DomainError("inside |beta| the loop is defined for c > 0 only")
+        i, sqrt_r = flint.acb(0, 1), R.sqrt()
+
+        def integrand(th: flint.acb, analytic: bool) -> flint.acb:
+            x = R * (i * th).exp()
+            if outside:
+                s = x * (1 - beta / x).sqrt(analytic=analytic)
+            else:
+                s = sqrt_r * (i * th / 2).exp() * (x - beta).sqrt(analytic=analytic)
+            q = (1 - x).sqrt(analytic=analytic) * (x - alpha).sqrt(analytic=analytic)
+            return (1 - b * x) / (b * s * q) * i * x  # omega/dx * dx/dtheta
+
+        ball = -flint.acb.integral(integrand, 0, 2 * turns * flint.arb.pi())
+        return ball_result(ball, dps, "acb.integral along |x| = r (closed-form continuation)",
+                           {"radius": radius, "turns": turns, "outside_beta": outside})
 
 
 def _sigma_path(p: Parameters, beta_t: Any, t: Any, rho: Any, rotating: bool) -> Path:
