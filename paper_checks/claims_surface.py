@@ -5,11 +5,11 @@ from __future__ import annotations
 import mpmath
 
 from riemann_tre import Parameters
-from riemann_tre.claims import Verdict
+from riemann_tre.claims import Verdict, VerdictKind
 from riemann_tre.effects.deltaphi import delta_phi, delta_phi_eq2
 from riemann_tre.geometry.cycles import delta_tilde
 from riemann_tre.geometry.paths import Circle
-from riemann_tre.integrals.monodromy import c_loop, u_loop, u_loop_arb
+from riemann_tre.integrals.monodromy import c_loop, c_loop_arb, u_loop, u_loop_arb
 from riemann_tre.integrals.periods import chain_period, delta_period
 from riemann_tre.integrals.quadrature import dx_over_x, integrate, omega
 from riemann_tre.integrals.residues import residue_at_pole, residue_at_pole_exact
@@ -260,21 +260,50 @@ def period_limit(dps: int) -> Verdict:
        "Turning c once around 0 acts on the periods (delta, sigma) by an integer matrix given "
        "by the Picard-Lefschetz formula with the intersection numbers of the cycles.")
 def pl_c_loop(dps: int) -> Verdict:
-    rows, ok = [], True
+    import sympy as sp
+
+    from riemann_tre.symbolic.prover import prove_equal
+
+    sv, b0, tv, rv = sp.symbols("s beta0 t rho", real=True)
+    turn = sp.exp(2 * sp.pi * sp.I * tv)
+    ray = prove_equal((sv * turn) * (sv * turn - b0 * turn), sv * (sv - b0) * turn**2,
+                      label="x(x - beta(t)) = s(s - beta0) e^{4 pi i t} on the ray "
+                            "x = s e^{2 pi i t}")
+    arc = prove_equal((rv * turn) ** 2 * (1 - b0 * turn / (rv * turn)),
+                      rv * (rv - b0) * turn**2,
+                      label="x^2 (1 - beta(t)/x) = rho(rho - beta0) e^{4 pi i t} at "
+                            "x = rho e^{2 pi i t}")
+    rows, ok = [ray.label + f": {ray.outcome}", arc.label + f": {arc.outcome}"], True
+    certified = ray.outcome == arc.outcome == "proven"
     for c in ("0.001", "-0.001"):
-        out = c_loop(Parameters(*RACKET, c), steps=8, dps=min(dps, 20))
+        p = Parameters(*RACKET, c)
+        out = c_loop(p, steps=8, dps=min(dps, 20))
+        cert = c_loop_arb(p, dps=dps)
         ok &= out.matrix == out.predicted and out.residual < 1e-10
-        rows.append(f"c0={c}: M = {out.matrix}, predicted {out.predicted}, residual "
-                    f"{s(out.residual, 3)}, <sigma,delta> = {out.intersection_sigma_delta}"
-                    f", max step {s(out.max_step, 3)}")
-    return Verdict("evidence" if ok else "fails", computed="; ".join(rows),
-                   tolerance="integer entries within 1e-10",
+        certified &= cert.matrix == cert.predicted == out.matrix
+        with mpmath.workdps(dps):
+            widths = [s(mpmath.mpf(e.rad().str(5, radius=False)), 2) for e in cert.entries[1]]
+        rows.append(f"c0={c}: certified M = {cert.matrix} (second row balls of radius "
+                    f"{', '.join(widths)}), predicted {cert.predicted}, <sigma,delta> = "
+                    f"{cert.intersection_sigma_delta}; step-by-step continuation (8 steps, 20 "
+                    f"digits) M = {out.matrix}, residual {s(out.residual, 3)}, max step "
+                    f"{s(out.max_step, 3)}")
+    v: VerdictKind = "proved" if ok and certified else "evidence" if ok else "fails"
+    return Verdict(v, computed="; ".join(rows),
+                   tolerance="certified: each entry an Arb ball holding exactly one integer "
+                             "(integrals.monodromy.c_loop_arb); the continuation identities by "
+                             "sympy; the step-by-step continuation within 1e-10 of integers",
                    details="A full turn of c is two half-twists of the merging pair beta, 0: "
                            "T^2(gamma) = gamma - 2 <gamma, delta> delta (Arnold-Gusein-Zade-"
                            "Varchenko sign (-1)^{n(n+1)/2} = -1 for curves). The paper's "
                            "'Var(gamma) = <gamma, delta> delta' carries the opposite sign in "
-                           "this orientation convention. Judged on the racket at c0 = +-0.001 "
-                           "(8 steps around 0, 20 digits). No proof attempted: the matrix is "
-                           "read off a numerical continuation and rounded to integers; "
-                           "certified continuation of the periods along the c-loop is not "
-                           "implemented.")
+                           "this orientation convention. Proof: along the c-loop the "
+                           "continuation is in closed form (the two identities above: the "
+                           "square root on the deformed path of sigma is sqrt(s(s - beta0)) "
+                           "e^{2 pi i t} on the ray and x sqrt(1 - beta(t)/x) on |x| = rho, "
+                           "which agree where they meet and return to their start at t = 1), "
+                           "so half of sigma at t = 1 is int_e^1 omega plus one clockwise turn "
+                           "of |x| = rho: Pi_sigma(1) = Pi_sigma + 2J with J the certified "
+                           "u-loop jump; delta continues to itself. The entries of M then solve "
+                           "Pi(1) = M Pi(0) in Arb, each ball holding one integer. Judged on the "
+                           "racket at c0 = +-0.001.")

@@ -29,7 +29,7 @@ PINNED = {
     "main.delta_tilde_zero": "proved",
     "sup3.lemma": "fails",
     "main.period_limit": "evidence",
-    "ext.picard_lefschetz_c_loop": "evidence",
+    "ext.picard_lefschetz_c_loop": "proved",
     "main.m_value": "proved",
     "thm1.existence_uniqueness": "proved",
     "thm1.lower_bound": "proved",

@@ -16,7 +16,7 @@ from riemann_tre.geometry.cycles import (
     sigma,
 )
 from riemann_tre.integrals.carlson import F
-from riemann_tre.integrals.monodromy import c_loop, u_loop, u_loop_arb
+from riemann_tre.integrals.monodromy import c_loop, c_loop_arb, u_loop, u_loop_arb
 from riemann_tre.integrals.periods import (
     chain_period,
     circle_period_trapezoid,
@@ -242,6 +242,24 @@ def test_c_loop_monodromy_is_the_squared_picard_lefschetz_twist(c):
     assert out.matrix == out.predicted == [[1, 0], [-2, 1]]
     assert out.residual < 1e-12
     assert out.max_step < 0.5  # no step jumped by a whole period
+
+
+@pytest.mark.parametrize("c", ["0.001", "-0.002", "1e-30", "-0.05"])
+def test_c_loop_arb_certifies_the_step_by_step_matrix(c):
+    """The certified matrix (closed-form continuation, Arb) against the step-by-step
+    continuation of c_loop (tanh-sinh, 8 steps; an independent route) and the prediction from
+    the geometric intersection numbers."""
+    p = Parameters(*RACKET, c)
+    cert = c_loop_arb(p, dps=30)
+    assert cert.matrix == cert.predicted == [[1, 0], [-2, 1]]
+    assert all(e.rad() < 1e-25 for row in cert.entries for e in row)
+    if c in ("0.001", "-0.002"):
+        assert c_loop(p, steps=8, dps=15).matrix == cert.matrix
+
+
+def test_c_loop_arb_refuses_the_separatrix():
+    with pytest.raises(DomainError, match="c != 0"):
+        c_loop_arb(Parameters(*RACKET, 0), dps=20)
 
 
 def test_delta_period_limit_is_2_pi_i_over_sqrt_ab():

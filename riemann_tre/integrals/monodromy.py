@@ -60,7 +60,7 @@ import flint
 import mpmath
 
 from riemann_tre.core.display import SHOWN_DIGITS, html_table, number
-from riemann_tre.core.errors import DomainError
+from riemann_tre.core.errors import DomainError, PrecisionError
 from riemann_tre.core.numbers import ball_result, to_arb
 from riemann_tre.core.precision import loop_clearance, resolve_dps, working_dps
 from riemann_tre.core.result import Result
@@ -228,6 +228,80 @@ def u_loop_arb(p: Parameters, radius: Any, turns: int = 1, *,
         ball = -flint.acb.integral(integrand, 0, 2 * turns * flint.arb.pi())
         return ball_result(ball, dps, "acb.integral along |x| = r (closed-form continuation)",
                            {"radius": radius, "turns": turns, "outside_beta": outside})
+
+
+@dataclass(frozen=True)
+class CLoopCertified:
+    r"""The c-loop monodromy with certified integer entries (:func:`c_loop_arb`): ``entries``
+    are the Arb balls that each contain exactly one integer, the entry of ``matrix``."""
+
+    matrix: list[list[int]]
+    entries: list[list[Any]]
+    predicted: list[list[int]]
+    intersection_sigma_delta: int
+    radius: Any
+    jump: Result
+    periods: tuple[Result, Result]
+
+
+def c_loop_arb(p: Parameters, *, dps: int | None = None, radius: Any = None) -> CLoopCertified:
+    r"""The monodromy of :math:`(\Pi_\delta, \Pi_\sigma)` round the c-loop of :func:`c_loop`,
+    with its integers certified.
+
+    Along the c-loop the continuation is in closed form (module docstring for the paths): with
+    :math:`\beta(t) = \beta_0 e^{2\pi it}` and :math:`x = s e^{2\pi it}` on the ray,
+    :math:`x(x - \beta(t)) = s(s - \beta_0)e^{4\pi it}`, so :math:`\sqrt{x(x-\beta(t))} =
+    \sqrt{s(s - \beta_0)}\,e^{2\pi it}`, which at :math:`t = 1` is the value it started with;
+    on :math:`|x| = \rho` it is :math:`x\sqrt{1 - \beta(t)/x}` (principal,
+    :math:`|\beta(t)/x| < 1`), which meets the ray's value at :math:`s = \rho`; the other
+    factor does not depend on :math:`t`. The path never meets a branch point, so at
+    :math:`t = 1` half of :math:`\sigma` is :math:`\int_e^1\omega` plus one clockwise turn of
+    :math:`|x| = \rho` on the principal sheet: :math:`\Pi_\sigma(1) = \Pi_\sigma + 2J` with
+    :math:`J` the u-loop jump at radius :math:`\rho` (:func:`u_loop_arb`, certified), and
+    :math:`\Pi_\delta(1) = \Pi_\delta`. The entries of ``matrix`` solve :math:`\Pi(1) =
+    M\,\Pi(0)` in Arb (:math:`\Pi_\delta` is imaginary and :math:`\Pi_\sigma` real for real
+    ``c``) and are certified integers when each ball holds exactly one.
+
+    >>> from riemann_tre.geometry.params import Parameters
+    >>> out = c_loop_arb(Parameters("12.54", "0.06", "0.001"), dps=20)
+    >>> out.matrix, out.matrix == out.predicted
+    ([[1, 0], [-2, 1]], True)
+    """
+    from riemann_tre.core.numbers import mpf_to_arb
+    from riemann_tre.integrals.periods import sigma_period
+
+    if p.regime == "separatrix":
+        raise DomainError("the c-loop needs c != 0 (it turns c around 0 at radius |c|)")
+    dps = resolve_dps(dps)
+    with working_dps(dps):
+        rho = mpmath.mpmathify(radius) if radius is not None else default_delta_radius(p)
+    jump = u_loop_arb(p, rho, dps=dps)
+    pd, ps = delta_period(p, dps=dps), sigma_period(p, dps=dps)
+
+    def ball(r: Result) -> flint.acb:
+        v = mpmath.mpc(r.value)
+        return flint.acb(flint.arb(mpf_to_arb(v.real), mpf_to_arb(r.error)),
+                         flint.arb(mpf_to_arb(v.imag), mpf_to_arb(r.error)))
+
+    with working_dps(dps):
+        D, S, J = ball(pd), ball(ps), ball(jump)
+        S1 = S + 2 * J
+        # Pi(1) = M Pi(0) with Pi_delta in iR, Pi_sigma in R: M[0] = (1, 0) (delta continues
+        # to itself); M[1] = (Im S1 / Im D, Re S1 / Re S): each ball must hold one integer.
+        entries = [[flint.arb(1), flint.arb(0)], [S1.imag / D.imag, S1.real / S.real]]
+        matrix = []
+        for row in entries:
+            ints = []
+            for e in row:
+                n = e.unique_fmpz()
+                if n is None:
+                    raise PrecisionError(f"the c-loop entry {e} does not hold one integer")
+                ints.append(int(n))
+            matrix.append(ints)
+    dl, sg = delta(p, rho), sigma(p)
+    n_sd, n_dd = intersection_number(p, sg, dl), intersection_number(p, dl, dl)
+    predicted = [[1 - 2 * n_dd, 0], [-2 * n_sd, 1]]
+    return CLoopCertified(matrix, entries, predicted, n_sd, rho, jump, (pd, ps))
 
 
 def _sigma_path(p: Parameters, beta_t: Any, t: Any, rho: Any, rotating: bool) -> Path:
