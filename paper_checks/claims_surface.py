@@ -236,6 +236,8 @@ def lemma(dps: int) -> Verdict:
 @claim("main.period_limit", "Main text, after Fig. 3",
        "As c -> 0 the period int_delta omega tends to 2 pi i / sqrt(ab) (residue formula).")
 def period_limit(dps: int) -> Verdict:
+    from riemann_tre.integrals.periods import delta_period_uniform
+
     rows, rates = [], []
     for c in ("1e-2", "1e-4", "1e-8", "1e-16"):
         p = Parameters(*RACKET, c)
@@ -247,13 +249,34 @@ def period_limit(dps: int) -> Verdict:
         rows.append(f"c={c}: |diff| = {s(diff, 4)}, |diff|/c = {s(rates[-1], 6)}")
     with mpmath.workdps(30):
         ok = abs(rates[-1] / rates[-2] - 1) < mpmath.mpf("1e-3") and rates[-1] < 100
-    return Verdict("evidence" if ok else "fails", printed="2 pi i/sqrt(ab)",
-                   computed="; ".join(rows),
-                   tolerance="|period - limit| = O(c): the ratio |diff|/c settles to a constant",
-                   details="Closed form 2iS (Carlson/Arb); the approach is linear in c. Judged "
-                           "on the racket at the ladder c = 1e-2, 1e-4, 1e-8, 1e-16. A "
-                           "statement about a limit: no proof attempted because it needs an "
-                           "asymptotic expansion of the period in c with an explicit remainder.")
+    exact = residue_at_pole_exact()
+    bounds, shrink = [], True
+    for B in ("1e-4", "1e-8", "1e-16"):
+        u = delta_period_uniform(*RACKET, B, dps=dps)
+        with mpmath.workdps(dps + 10):
+            sup = abs(u.value - 2j * mpmath.pi / Parameters(*RACKET, 0).sqrt_ab) + u.error
+            shrink &= bool(sup < 100 * mpmath.mpf(B))
+        bounds.append(f"|c/b| <= {B}: sup |period - 2 pi i/sqrt(ab)| <= {s(sup, 3)} "
+                      f"({s(sup / mpmath.mpf(B), 4)} |c/b|)")
+    proved = ok and shrink and str(exact) == "1/(sqrt(a)*sqrt(b))"
+    return Verdict("proved" if proved else "evidence" if ok else "fails",
+                   printed="2 pi i/sqrt(ab)",
+                   computed=f"residue (sympy): {exact}; certified uniform bounds (racket): "
+                            + "; ".join(bounds) + "; cross-check, Carlson closed form 2iS: "
+                            + "; ".join(rows),
+                   tolerance="proof: continuity and the residue theorem (details); the uniform "
+                             "bounds are Arb enclosures over whole ranges of c, c = 0 included",
+                   details="On the fixed circle |x| = rho = min(1, |alpha|)/2, omega = (1 - bx) "
+                           "dx/(b x sqrt(1 - beta/x) sqrt((1-x)(x-alpha))) is continuous in "
+                           "(beta, x) for |beta| <= rho/2 (principal roots of numbers of "
+                           "positive real part), so int_delta omega over that circle is "
+                           "continuous in c at 0, where it is 2 pi i Res_{x=0} omega = 2 pi i/"
+                           "sqrt(ab) (the residue by sympy for all a, b > 0, main.residue). "
+                           "Hence the limit, for every body. The certified enclosures "
+                           "(integrals.periods.delta_period_uniform: one acb.integral with beta "
+                           "a ball) bound the approach on whole ranges of c for the racket: "
+                           "linear in c, with constant below 27.",
+                   region={"a": ["0", "inf"], "b": ["0", "1"], "c": "-> 0"})
 
 
 @claim("ext.picard_lefschetz_c_loop", "Main text, Picard-Lefschetz (extension)",

@@ -28,7 +28,7 @@ PINNED = {
     "main.picard_lefschetz_u_loop": "proved",
     "main.delta_tilde_zero": "proved",
     "sup3.lemma": "fails",
-    "main.period_limit": "evidence",
+    "main.period_limit": "proved",
     "ext.picard_lefschetz_c_loop": "proved",
     "main.m_value": "proved",
     "thm1.existence_uniqueness": "proved",

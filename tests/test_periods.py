@@ -23,6 +23,7 @@ from riemann_tre.integrals.periods import (
     delta_period,
     delta_period_by_path,
     delta_period_limit,
+    delta_period_uniform,
     k_coefficient,
     sigma_path_in_reach,
     sigma_period,
@@ -260,6 +261,20 @@ def test_c_loop_arb_certifies_the_step_by_step_matrix(c):
 def test_c_loop_arb_refuses_the_separatrix():
     with pytest.raises(DomainError, match="c != 0"):
         c_loop_arb(Parameters(*RACKET, 0), dps=20)
+
+
+def test_delta_period_uniform_encloses_every_period_of_its_range():
+    """One enclosure for all |c/b| <= 1e-6: it contains the Carlson period (a closed form,
+    another route) at c = +-b 1e-6, +-b 1e-9 and the residue value 2 pi i/sqrt(ab) at c = 0."""
+    u = delta_period_uniform(*RACKET, "1e-6", dps=30)
+    pts = [delta_period(Parameters(*RACKET, c), dps=30).value
+           for c in ("6e-8", "-6e-8", "6e-11", "-6e-11")]
+    with mpmath.workdps(40):
+        pts.append(2j * mpmath.pi / mpmath.sqrt(mpmath.mpf("12.54") * mpmath.mpf("0.06")))
+        for v in pts:
+            assert abs(v - u.value) <= u.error
+    with pytest.raises(DomainError, match="beta_max"):
+        delta_period_uniform(*RACKET, "0.3", dps=20)
 
 
 def test_delta_period_limit_is_2_pi_i_over_sqrt_ab():

@@ -68,7 +68,11 @@ from riemann_tre.geometry.cycles import default_delta_radius, delta, intersectio
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.geometry.paths import Arc, Path, Segment
 from riemann_tre.integrals.carlson import F
-from riemann_tre.integrals.periods import circle_period_trapezoid, delta_period
+from riemann_tre.integrals.periods import (
+    circle_integral_arb,
+    circle_period_trapezoid,
+    delta_period,
+)
 from riemann_tre.integrals.quadrature import integrate, omega
 
 
@@ -214,18 +218,7 @@ def u_loop_arb(p: Parameters, radius: Any, turns: int = 1, *,
             raise DomainError(f"the loop |u| = {radius} is not separated from |beta| (certified)")
         if not outside and not bool(c > 0):
             raise DomainError("inside |beta| the loop is defined for c > 0 only")
-        i, sqrt_r = flint.acb(0, 1), R.sqrt()
-
-        def integrand(th: flint.acb, analytic: bool) -> flint.acb:
-            x = R * (i * th).exp()
-            if outside:
-                s = x * (1 - beta / x).sqrt(analytic=analytic)
-            else:
-                s = sqrt_r * (i * th / 2).exp() * (x - beta).sqrt(analytic=analytic)
-            q = (1 - x).sqrt(analytic=analytic) * (x - alpha).sqrt(analytic=analytic)
-            return (1 - b * x) / (b * s * q) * i * x  # omega/dx * dx/dtheta
-
-        ball = -flint.acb.integral(integrand, 0, 2 * turns * flint.arb.pi())
+        ball = -circle_integral_arb(b, alpha, beta, R, turns, outside=outside)
         return ball_result(ball, dps, "acb.integral along |x| = r (closed-form continuation)",
                            {"radius": radius, "turns": turns, "outside_beta": outside})
 

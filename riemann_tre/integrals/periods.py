@@ -30,6 +30,7 @@ agree to all 20 digits, and the period is already close to its limit
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
@@ -142,6 +143,69 @@ def _acb_to_mpc(z: flint.acb) -> Any:
     re, _ = arb_to_mpf(z.real)
     im, _ = arb_to_mpf(z.imag)
     return mpmath.mpc(re, im)
+
+
+def circle_integral_arb(b: flint.arb, alpha: flint.arb, beta: flint.arb, R: flint.arb,
+                        turns: int = 1, *, outside: bool = True) -> flint.acb:
+    r"""An Arb enclosure of :math:`\int\omega` along ``turns`` counter-clockwise turns of
+    :math:`x = Re^{i\theta}` from :math:`\theta = 0`, on the sheet where :math:`\omega > 0` at
+    :math:`x = R` (``acb.integral``), at flint's precision.
+
+    The continuation is written in closed form: :math:`\sqrt{x(x-\beta)} = x\sqrt{1 -
+    \beta/x}` when ``outside`` (:math:`R > |\beta|`: :math:`\operatorname{Re}(1 - \beta/x) >
+    0`), else :math:`\sqrt R\,e^{i\theta/2}\sqrt{x - \beta}` (:math:`R < |\beta|`,
+    :math:`\beta < 0`: :math:`\operatorname{Re}(x - \beta) > 0`); :math:`\sqrt{1-x}\sqrt{x -
+    \alpha}` for :math:`R < \min(1, |\alpha|)`. Each root is Arb's principal one with the
+    ``analytic`` flag, so that a ball touching a cut is refused and subdivided. ``beta`` may be
+    a ball: the result then encloses the integral for every :math:`\beta` in it. The caller
+    checks the conditions on :math:`R`."""
+    i, sqrt_r = flint.acb(0, 1), R.sqrt()
+
+    def integrand(th: flint.acb, analytic: bool) -> flint.acb:
+        x = R * (i * th).exp()
+        if outside:
+            s = x * (1 - beta / x).sqrt(analytic=analytic)
+        else:
+            s = sqrt_r * (i * th / 2).exp() * (x - beta).sqrt(analytic=analytic)
+        q = (1 - x).sqrt(analytic=analytic) * (x - alpha).sqrt(analytic=analytic)
+        return (1 - b * x) / (b * s * q) * i * x  # omega/dx * dx/dtheta
+
+    return flint.acb.integral(integrand, 0, 2 * turns * flint.arb.pi())
+
+
+def delta_period_uniform(a: Any, b: Any, beta_max: Any, *, dps: int | None = None) -> Result:
+    r"""One enclosure of :math:`\Pi_\delta = \oint_\delta\omega` valid for **every** ``c``
+    with :math:`|c/b| \le` ``beta_max``, :math:`c = 0` included (where it is the residue value
+    :math:`2\pi i/\sqrt{ab}`): :func:`circle_integral_arb` on the fixed circle
+    :math:`|x| = \min(1, |\alpha|)/2` with :math:`\beta` the ball :math:`[-\beta_{max},
+    \beta_{max}]`. The integrand is continuous in :math:`(\beta, x)` there, so
+    :math:`\Pi_\delta` is continuous in ``c`` at 0, and the enclosure's distance to
+    :math:`2\pi i/\sqrt{ab}` bounds :math:`|\Pi_\delta(c) - 2\pi i/\sqrt{ab}|` on the whole
+    range.
+
+    For the racket, every :math:`|c/b| \le 10^{-6}` has :math:`\Pi_\delta` within
+    :math:`3 \cdot 10^{-5}` of :math:`2\pi i/\sqrt{ab} = 7.24361692688i`:
+
+    >>> r = delta_period_uniform("12.54", "0.06", "1e-6", dps=20)
+    >>> print(mpmath.nstr(r.value.imag, 12), r.rigorous, r.error < 3e-5)
+    7.24361693075 True True
+    """
+    from riemann_tre.core.numbers import ball_result
+
+    dps = resolve_dps(dps)
+    with working_dps(dps + 5):
+        A, B, E = to_arb(a), to_arb(b), to_arb(beta_max)
+        alpha = -A / B
+        R = (flint.arb(1) if alpha < -1 else -alpha) / 2
+        if not (E >= 0 and E < R / 2):
+            raise DomainError(f"beta_max must satisfy 0 <= beta_max < min(1, |alpha|)/4, got "
+                              f"{beta_max}")
+        ball = circle_integral_arb(B, alpha, flint.arb(0, E.upper()), R)
+        with working_dps(dps):
+            # the width is that of the family over the beta ball, not a precision: dps 0
+            r = ball_result(ball, 0, "acb.integral on |x| = min(1, |alpha|)/2, beta a ball",
+                            {"beta_max": beta_max, "radius": R.mid().str()})
+            return dataclasses.replace(r, dps=dps)
 
 
 def delta_period(p: Parameters, *, dps: int | None = None) -> Result:
