@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 from collections import defaultdict
+from fractions import Fraction
 
 import mpmath
 
-from riemann_tre.claims import Verdict
+from riemann_tre.claims import Verdict, VerdictKind
 from riemann_tre.effects.tre import TwistSolution
 
 from . import REGISTRY, printed
@@ -124,13 +125,10 @@ def uniqueness(dps: int) -> Verdict:
     return verdict_uniqueness()
 
 
-@claim("thm1.limit", "Main text, Theorem 1",
-       "lim_{ab -> infinity} eps_S(a, b, c) = 0; the twist defect evolves as "
-       "eps ~ exp(-sqrt(ab) Delta phi / 2) = exp(-pi sqrt(ab)).")
-def limit(dps: int) -> Verdict:
-    rows, ok = [], True
+def _ladder_rows() -> list[tuple[str, str, mpmath.mpf, mpmath.mpf]]:
+    """(b, ab, eps_S, sin(eps_S) e^(pi sqrt ab)) at c = 0 on the ladder of ab, b = 0.06, 0.5."""
+    rows = []
     for bv in ("0.06", "0.5"):
-        prev = None
         for ab in AB_LADDER:
             with mpmath.workdps(40):
                 a = mpmath.nstr(mpmath.mpf(ab) / mpmath.mpf(bv), 30)
@@ -138,20 +136,75 @@ def limit(dps: int) -> Verdict:
             assert sol is not None
             with mpmath.workdps(30):
                 e = sol.epsilon.value
-                scaled = mpmath.sin(e) * mpmath.exp(mpmath.pi * mpmath.sqrt(mpmath.mpf(ab)))
-            if prev is not None:
-                ok &= e < prev
-            prev = e
-            rows.append(f"b={bv}, ab={ab}: eps_S = {s(e, 6)}, sin(eps_S) e^(pi sqrt ab) = "
-                        f"{s(scaled, 6)}")
-    return Verdict("evidence" if ok else "fails", computed="; ".join(rows[-4:]),
-                   tolerance="strict decrease along the ladder; bounded scaled defect",
-                   details="c = 0; judged on b = 0.06, 0.5 and the ladder ab = "
-                           f"{', '.join(AB_LADDER)} (solutions at {GRID_DPS} digits). A statement "
-                           "about a limit and an asymptotic '~': no proof attempted because it "
-                           "needs an asymptotic expansion of eps_S in ab with an explicit "
-                           "remainder (the certified bounds of Theorem 1 are separate claims). "
-                           + " | ".join(rows))
+                rows.append((bv, ab, e, mpmath.sin(e) * mpmath.exp(mpmath.pi * mpmath.sqrt(
+                    mpmath.mpf(ab)))))
+    return rows
+
+
+#: b range of the certified tail behind thm1.limit (the tail proof is uniform in b there).
+LIMIT_B = ("1/1000000000", "999999999/1000000000")
+
+
+@claim("thm1.limit", "Main text, Theorem 1", "lim_{ab -> infinity} eps_S(a, b, c) = 0.")
+def limit(dps: int) -> Verdict:
+    from .claims_certified import _exp_lt, _tail
+
+    st, n = _tail("h_bound_tail", {"b": LIMIT_B})
+    below = _exp_lt("1000", Fraction(1, 2)) if st == "proved" else False
+    rows, dec = _ladder_rows(), True
+    for (b0, _, e0, _), (b1, _, e1, _) in zip(rows, rows[1:]):
+        dec &= b0 != b1 or bool(e1 < e0)
+    v: VerdictKind = ("proved" if st == "proved" and below and dec else
+                      "evidence" if dec else "fails")
+    return Verdict(v, computed=f"tail ab >= 1000 for every b in [1e-9, 1 - 1e-9] and Theorem 1's "
+                   f"c range: |h| < M(1/2) {st} ({n} leaves), so sin eps_S < exp(-pi sqrt(ab) "
+                   "+ M/2) -> 0; cross-check at c = 0 (eps_S on the ladder, strictly "
+                   f"decreasing: {dec}): " + "; ".join(
+                       f"b={b}, ab={ab}: {s(e, 6)}" for b, ab, e, _ in rows[-3:]),
+                   tolerance="certified (the tail as one box in eta = b/a, b a box coordinate, "
+                             "certificate re-checked)",
+                   details="u_S = sin^2 eps_S = exp(-2 pi sqrt(ab) + h(u_S)) with |h| < M(1/2) on "
+                           "]|c/b|, 1/2] for every ab >= 1000 (a = infinity included), every b in "
+                           "[1e-9, 1 - 1e-9] and every c of Theorem 1's range "
+                           "(certify.steps h_bound_tail), and f(1/2) < 1/2 there (certified), so "
+                           "u_S < exp(-2 pi sqrt(ab) + M) (if u_S <= |c/b| it is below "
+                           "exp(-2 pi sqrt(ab) - M) by Theorem 1's hypothesis) and eps_S < "
+                           "arcsin exp(-pi sqrt(ab) + M/2) -> 0. b closer to 0 or 1 than "
+                           "1e-9 is not covered (undecided there at 1e-30).",
+                   region={"ab": ["1000", "inf"], "b": list(LIMIT_B), "c": "Theorem 1's range"},
+                   leaves=n)
+
+
+@claim("main.twist_defect_asymptotic", "Main text, after Theorem 1",
+       "The twist defect approximately evolves as eps ~ exp(-sqrt(ab) Delta phi / 2) = "
+       "exp(-pi sqrt(ab)) for a sufficiently asymmetric body (ab >> 1).")
+def asymptotic(dps: int) -> Verdict:
+    rows = _ladder_rows()
+    from riemann_tre.effects.tre import M
+
+    m = M("0.5", dps=30).value
+    with mpmath.workdps(30):
+        limits = {b: 2 * mpmath.exp(-mpmath.mpf(b)) for b in ("0.06", "0.5")}
+    text = "; ".join(f"b={b}, ab={ab}: sin(eps_S) e^(pi sqrt ab) = {s(r, 6)}"
+                     for b, ab, _, r in rows if ab in ("1", "10", "100", "1000"))
+    return Verdict("undecided", printed="eps ~ exp(-pi sqrt(ab))",
+                   computed=text + "; limits 2 e^(-b) = " + ", ".join(
+                       f"{s(v, 6)} (b = {b})" for b, v in limits.items()),
+                   tolerance="none: the paper does not say whether '~' (approximately) means a "
+                             "ratio tending to 1, a bounded ratio or logarithmic equivalence; the "
+                             "numbers are reported",
+                   details="At c = 0, sin(eps_S) e^(pi sqrt ab) = e^(h(u_S)/2) tends to "
+                           "e^(h2(0)/2) = 2 e^(-b) as a -> infinity (h2(0) = 2 ln 2 - 2b at "
+                           "a = infinity, the closed form of h2, and h1 = 0 on the separatrix), "
+                           "which the ladder meets to 4-6 digits at ab = 1000. So eps_S / "
+                           "exp(-pi sqrt(ab)) tends to 2 e^(-b), not 1 (between 0.74 and 2 for "
+                           f"0 < b < 1); it stays within exp(+-M/2) = exp(+-{s(m / 2, 4)}) "
+                           "for every ab >= 1000 (thm1.limit's tail), and log eps_S / (-pi "
+                           "sqrt ab) -> 1. Which of these the paper's '~' means decides the "
+                           "verdict.",
+                   corrected="At c = 0: eps_S = 2 e^(-b) e^(-pi sqrt(ab)) (1 + o(1)) as "
+                             "a -> infinity (derived; the ladder agrees to 4-6 digits).",
+                   evidence={"limits": limits})
 
 
 @claim("fig8.decrease", "Sup. Sec. VI, Fig. 8",
