@@ -151,10 +151,13 @@ def pl_u_loop(dps: int) -> Verdict:
     ok = worst >= dps - 2
     return Verdict("proved" if ok and certified else "evidence" if ok else "fails",
                    computed="; ".join(rows), digits=worst,
-                   tolerance="certified: the Arb enclosure of the jump meets minus the Arb "
-                             "period and excludes plus it; exactness by Cauchy's theorem "
-                             f"(details); the cross-check: {dps - 2} digits of the sheet-"
-                             "tracking quadrature",
+                   tolerance="exact: Cauchy's theorem (details); the orientation by Arb "
+                             "enclosures (the jump meets minus the period and excludes plus "
+                             f"it); the cross-check: {dps - 2} digits of the sheet-tracking "
+                             "quadrature",
+                   region={"bodies": "every a > 0, 0 < b < 1, c != 0",
+                           "loop": "|x| = r, |beta| < r < min(1, |alpha|)",
+                           "orientation checked": "racket, c = +-0.001 (r = 0.3), 1e-8 (r = 0.01)"},
                    details="F(u e^{2 pi i}) - F(u) = -int_delta omega for the counter-clockwise "
                            "delta, i.e. gamma -> gamma + delta with delta oriented clockwise "
                            "(the text does not fix the orientation). Proof: on |x| = r with "
@@ -264,8 +267,9 @@ def period_limit(dps: int) -> Verdict:
                    computed=f"residue (sympy): {exact}; certified uniform bounds (racket): "
                             + "; ".join(bounds) + "; cross-check, Carlson closed form 2iS: "
                             + "; ".join(rows),
-                   tolerance="proof: continuity and the residue theorem (details); the uniform "
-                             "bounds are Arb enclosures over whole ranges of c, c = 0 included",
+                   tolerance="exact: continuity and the residue theorem (details); the "
+                             "uniform bounds are Arb enclosures over whole ranges of c, c = 0 "
+                             "included",
                    details="On the fixed circle |x| = rho = min(1, |alpha|)/2, omega = (1 - bx) "
                            "dx/(b x sqrt(1 - beta/x) sqrt((1-x)(x-alpha))) is continuous in "
                            "(beta, x) for |beta| <= rho/2 (principal roots of numbers of "
@@ -313,9 +317,12 @@ def pl_c_loop(dps: int) -> Verdict:
                     f"{s(out.max_step, 3)}")
     v: VerdictKind = "proved" if ok and certified else "evidence" if ok else "fails"
     return Verdict(v, computed="; ".join(rows),
-                   tolerance="certified: each entry an Arb ball holding exactly one integer "
-                             "(integrals.monodromy.c_loop_arb); the continuation identities by "
-                             "sympy; the step-by-step continuation within 1e-10 of integers",
+                   tolerance="exact: the continuation in closed form (sympy identities) and "
+                             "Cauchy's theorem; the entries also certified as Arb balls holding "
+                             "exactly one integer (integrals.monodromy.c_loop_arb); the step-by-"
+                             "step continuation within 1e-10 of integers",
+                   region={"bodies": "every a > 0, 0 < b < 1 and 0 < |c| < b (|beta| < 1)",
+                           "certified integers": "racket, c0 = +-0.001"},
                    details="A full turn of c is two half-twists of the merging pair beta, 0: "
                            "T^2(gamma) = gamma - 2 <gamma, delta> delta (Arnold-Gusein-Zade-"
                            "Varchenko sign (-1)^{n(n+1)/2} = -1 for curves). The paper's "
