@@ -288,16 +288,15 @@ def saddles(dps: int) -> Verdict:
     gaps = np.diff(sad)
     v_end = separatrix(float(a), float(b), np.array(sad))
     ok = bool(np.allclose(gaps, np.pi, atol=1e-12) and np.allclose(v_end, 0, atol=1e-12))
-    return Verdict("evidence" if ok else "fails", printed="pi",
-                   computed=f"saddles at {[round(x, 6) for x in sad]}, gaps {gaps.tolist()}, "
-                            f"separatrix dpsi/dphi there {v_end.tolist()}",
-                   tolerance="1e-12 (double precision)",
-                   details="Fixed points of Eq. (1): dpsi/dphi = 0 with c = 0 at "
-                           "psi = pi/2 + k pi. Judged in double precision for the Fig. 2 body "
-                           "on psi in [-2 pi, 2 pi]. No proof attempted: the saddles are located "
-                           "and classified numerically (phase_space.fixed_points), and "
-                           "'connects them' is a statement about the phase portrait, not a "
-                           "formula this check reduces exactly.")
+    proof = sym.check_reduced_phase_space_saddles()
+    return Verdict(proof.verdict if ok else "fails", printed="pi",
+                   computed=f"{proof.computed}; numerical cross-check (Fig. 2 body): saddles at "
+                            f"{[round(x, 6) for x in sad]}, gaps {gaps.tolist()}, separatrix "
+                            f"dpsi/dphi there {v_end.tolist()}",
+                   tolerance="exact (symbolic); the cross-check in double precision (1e-12)",
+                   details=proof.details[:1500] + " Cross-check: phase_space.fixed_points and "
+                           "separatrix for the Fig. 2 body on psi in [-2 pi, 2 pi].",
+                   region=proof.region)
 
 
 @claim("sup6.symmetry_not_restrictive", "Main text before Eq. (2); Sup. Sec. VI, Fig. 7",

@@ -40,7 +40,7 @@ PINNED = {
     "prop1.uniqueness": "proved",
     "thm1.limit": "proved",
     "main.twist_defect_asymptotic": "undecided",
-    "fig2.saddles_pi_apart": "evidence",
+    "fig2.saddles_pi_apart": "proved",
     "sup6.symmetry_not_restrictive": "evidence",
     "thm1.general_u0": "proved",
     "fig8.decrease": "proved",

@@ -42,6 +42,7 @@ EXPECTED = {
     "k_series_leading_coefficient": PROVEN,
     "delta_tilde_zero": PROVEN,
     "euler_reduction": PROVEN,
+    "reduced_phase_space_saddles": PROVEN,
     # extra checks of statements of the paper found to be wrong:
     # (1/u)(1-K(u)) <= t(u) holds in the reverse direction, strictly, for all 0<u<1
     "h_prime_t_bound": NOT_PROVEN,

@@ -22,7 +22,7 @@ from .main_text import (
     check_residues_c0,
     check_two_branch_identity,
 )
-from .sup2 import check_euler_reduction
+from .sup2 import check_euler_reduction, check_reduced_phase_space_saddles
 from .sup3 import (
     check_delta_tilde_zero,
     check_h1_intermediate_bound,
@@ -51,6 +51,7 @@ SYMBOLIC_CLAIMS: dict[str, Callable[[], Verdict]] = {
     "k_series_leading_coefficient": check_k_series_leading_coefficient,
     "delta_tilde_zero": check_delta_tilde_zero,
     "euler_reduction": check_euler_reduction,
+    "reduced_phase_space_saddles": check_reduced_phase_space_saddles,
     # statements found to be wrong in the paper
     "h_prime_t_bound": check_h_prime_t_bound,
     "theorem1_upper_bound": check_theorem1_upper_bound,
@@ -76,6 +77,7 @@ __all__ = [
     "check_dzhanibekov_g",
     "check_euler_reduction",
     "check_monster_change_of_variables",
+    "check_reduced_phase_space_saddles",
     "check_h1_intermediate_bound",
     "check_lemma_k_holomorphic",
     "check_h2_majorant_integral",

@@ -15,7 +15,7 @@ from riemann_tre.symbolic.prover import Step, prove_equal
 
 from ._common import conclude, psi, theta
 
-__all__ = ["check_euler_reduction"]
+__all__ = ["check_euler_reduction", "check_reduced_phase_space_saddles"]
 
 
 # ---------------------------------------------------------------------------------------
@@ -102,3 +102,60 @@ def check_euler_reduction(
     )
 
 
+
+
+# ---------------------------------------------------------------------------------------
+# The reduced phase space of Fig. 2: the saddles and the separatrix
+# ---------------------------------------------------------------------------------------
+def check_reduced_phase_space_saddles() -> Verdict:
+    r"""Fig. 2 (main text): in the plane :math:`(\psi, v = d\psi/d\phi)` the trajectories are
+    the level sets of the first integral read off Eq. (1),
+
+    .. math:: C(\psi, v) = \frac{v^2(1 - b\cos^2\psi)^2}{a + b\cos^2\psi} - b\cos^2\psi = c,
+
+    its fixed points are the critical points of :math:`C`: :math:`v = 0` and
+    :math:`\sin 2\psi = 0` (the flow is :math:`g\,(\partial C/\partial v, -\partial
+    C/\partial\psi)` with :math:`g = (a + b\cos^2\psi)/(2(1 - b\cos^2\psi)^2) > 0`, since
+    :math:`\psi' = v`). At :math:`\psi = \pi/2 + k\pi` the Hessian has determinant
+    :math:`-4b/a < 0` (saddles: the unstable points, on the level :math:`c = 0`), at
+    :math:`\psi = k\pi` a positive one (centres, :math:`c = -b`); consecutive saddles are
+    :math:`\pi` apart. On :math:`c = 0`, :math:`v^2 = b\cos^2\psi\,(a + b\cos^2\psi)/(1 -
+    b\cos^2\psi)^2` vanishes only where :math:`\cos\psi = 0`, so its branch :math:`v > 0` on
+    :math:`(\pi/2, 3\pi/2)` is one trajectory with no fixed point, ending at the two saddles:
+    the separatrix connects them."""
+    v = sp.Symbol("v", real=True)
+    k2 = sp.cos(psi) ** 2
+    C = v**2 * (1 - b * k2) ** 2 / (a + b * k2) - b * k2
+    st1 = prove_equal((C + b * k2) * (a + b * k2) / (1 - b * k2) ** 2,
+                      v**2, assumptions="0 < b < 1, a > 0",
+                      label="C(psi, v) = c <=> v^2 = (a + b cos^2)(c + b cos^2)/(1 - b cos^2)^2 "
+                            "(Eq. 1 squared)")
+    grad_v = sp.diff(C, v)
+    st2 = prove_equal((a + b * k2) / (2 * (1 - b * k2) ** 2) * grad_v, v,
+                      label="g dC/dv = v = psi' with g = (a + b cos^2)/(2(1 - b cos^2)^2) > 0: "
+                            "the flow is g (dC/dv, -dC/dpsi), fixed where v = 0 and dC/dpsi = 0")
+    st3 = prove_equal(sp.diff(C, psi).subs(v, 0), b * sp.sin(2 * psi),
+                      label="dC/dpsi at v = 0 = b sin(2 psi): zero iff psi = k pi/2")
+    hess = sp.Matrix([[sp.diff(C, psi, 2), sp.diff(C, psi, v)],
+                      [sp.diff(C, v, psi), sp.diff(C, v, 2)]]).subs(v, 0)
+    det_saddle = sp.simplify(hess.det().subs(psi, sp.pi / 2))
+    det_centre = sp.simplify(hess.det().subs(psi, 0))
+    st4 = prove_equal(det_saddle, -4 * b / a,
+                      label="det Hessian at (pi/2, 0) = -4b/a < 0: a saddle")
+    st5 = prove_equal(det_centre, 4 * b * (1 - b) ** 2 / (a + b),
+                      label="det Hessian at (0, 0) = 4b(1-b)^2/(a+b) > 0: a centre")
+    st6 = prove_equal(C.subs({v: 0, psi: sp.pi / 2}), 0,
+                      label="C(pi/2, 0) = 0: the saddles lie on the separatrix c = 0")
+    st7 = prove_equal(sp.cos(psi + sp.pi) ** 2, k2,
+                      label="cos^2(psi + pi) = cos^2 psi: C is pi-periodic in psi, so the "
+                            "saddles psi = pi/2 + k pi are pi apart")
+    v2 = (b * k2) * (a + b * k2) / (1 - b * k2) ** 2
+    st8 = prove_equal(C.subs(v, sp.sqrt(v2)), 0,
+                      label="on c = 0, v^2 = b cos^2 (a + b cos^2)/(1 - b cos^2)^2, zero only "
+                            "at cos psi = 0 (a + b cos^2 > 0)")
+    return conclude("reduced_phase_space_saddles", "Fig. 2: consecutive unstable fixed points "
+                    "pi apart, connected by the separatrix c = 0", [st1, st2, st3, st4, st5, st6,
+                                                                    st7, st8],
+                    notes="Fixed points of the flow on the level curves of C are its critical "
+                          "points; a non-degenerate critical point with negative Hessian "
+                          "determinant is a saddle (unstable), positive a centre.")
