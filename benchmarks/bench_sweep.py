@@ -288,20 +288,19 @@ def print_sweep(sw: dict[str, Any]) -> float:
     norm2, each_n = _ratio(per["serial"], per["2 workers"])
     ceiling, each_c = _ratio(wall["serial"], wall["2 processes"])
     norm_c, _ = _ratio(per["serial"], per["2 processes"])
+    def judge(how: str, text: str, met: bool) -> None:
+        print(f"  {how + ':':21s} {text}: {'met' if met else 'missed'}")
+
     print("2 workers / serial (target >= 1.7x):")
-    print(f"  wall time:            {speedup2:.2f}x (rounds {each}): "
-          f"{'met' if speedup2 >= 1.7 else 'missed'}")
-    print(f"  at equal core speed:  {norm2:.2f}x (rounds {each_n}): "
-          f"{'met' if norm2 >= 1.7 else 'missed'}")
+    judge("wall time", f"{speedup2:.2f}x (rounds {each})", speedup2 >= 1.7)
+    judge("at equal core speed", f"{norm2:.2f}x (rounds {each_n})", norm2 >= 1.7)
     print(f"  the machine's ceiling, 2 plain processes (no engine, no store): {ceiling:.2f}x "
           f"(rounds {each_c}), {norm_c:.2f}x at equal core speed")
     o_wall, each_o = _ratio(wall["1 worker"], wall["raw"])
     o_norm, each_on = _ratio(per["1 worker"], per["raw"])
     print("engine overhead per point, 1 worker against raw (target < 10%):")
-    print(f"  wall time:            {o_wall - 1:+.1%} (ratios {each_o}): "
-          f"{'met' if o_wall - 1 < 0.10 else 'missed'}")
-    print(f"  at equal core speed:  {o_norm - 1:+.1%} (ratios {each_on}): "
-          f"{'met' if o_norm - 1 < 0.10 else 'missed'}")
+    judge("wall time", f"{o_wall - 1:+.1%} (ratios {each_o})", o_wall - 1 < 0.10)
+    judge("at equal core speed", f"{o_norm - 1:+.1%} (ratios {each_on})", o_norm - 1 < 0.10)
     for name in ("1 worker", "2 workers"):
         rows = table[name]
         pts = sum(r["points"] for r in rows)

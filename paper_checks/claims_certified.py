@@ -279,6 +279,7 @@ def unique(dps: int) -> Verdict:
                    region=ex.region, leaves=ex.leaves, certificate=ex.certificate)
 
 
+#: The bodies of ``sup4.h_bound`` (and of the composition in ``eq7.dzhanibekov_form``).
 SUP4_BODIES = (("2.92", "0.097"), ("12.54", "0.06"), ("2.97", "0.198"), ("1.11", "0.31"),
                ("200", "0.5"), ("2000", "0.9"))
 _DZH: list[tuple[str, str, str, int, str]] = []

@@ -552,7 +552,7 @@ def check_lemma_k_holomorphic() -> Verdict:
     r"""Sup. Sec. III, Lemma: for :math:`c > 0` there is a holomorphic :math:`k` on
     :math:`D = \{|v| < \sqrt{|\beta|}\}` with :math:`F(v^2) = k(v)`.
 
-    With the two facts of :func:`_k_steps`: the zeros of :math:`R` lie on :math:`|v| =
+    With the two facts of ``_k_steps``: the zeros of :math:`R` lie on :math:`|v| =
     \sqrt{|\beta|}`, :math:`1`, :math:`\sqrt{a/b}`, so none is in :math:`D` iff :math:`|\beta|
     \le 1` (:math:`c \le b`; :math:`c < a` in the domain); then :math:`R` has a holomorphic
     square root on the simply connected :math:`D` that is positive on :math:`(0,
@@ -586,7 +586,7 @@ def check_delta_tilde_zero() -> Verdict:
     :math:`x = 0` only has :math:`\int_{\tilde\delta}\omega = 0`.
 
     Under :math:`x = v^2` two turns of :math:`x` around :math:`0` are one closed turn of
-    :math:`v` around :math:`0`, and :math:`\omega = K'(v)\,dv` up to sign (:func:`_k_steps`):
+    :math:`v` around :math:`0`, and :math:`\omega = K'(v)\,dv` up to sign (``_k_steps``):
     the factor :math:`1/\sqrt x` is gone. Inside the :math:`v`-loop lies no zero of :math:`R`
     (they are the square roots of the branch points :math:`\beta, 1, \alpha`, which
     :math:`\tilde\delta` does not encircle), so :math:`R` has a holomorphic square root there,
