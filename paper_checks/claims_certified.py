@@ -75,21 +75,38 @@ _LADDERS: dict[tuple[str, tuple[str, ...]], tuple[dict[str, list[str]], int]] = 
 BS = ("0.06", "0.5")
 
 
+#: Where the corner chart of the charted inequalities ends (``X``: |c/b| < u <= X, the far chart
+#: takes [X, u0]): the default first, then a smaller one. Any X gives a complete proof; for small
+#: ab, where |c/b| reaches 0.015, the corner's remainder at X = 1/10 does not shrink with the
+#: boxes (b = 1/2, ab in [0.01, 0.03]: undecided at 2000 leaves, proved in 7 at X = 1/40).
+CORNER_SPLITS = (None, "1/40")
+CHARTED = ("h_bound", "h1_bound", "thm1_lower")
+
+
 def _ladder_one(cid: str, bs: tuple[str, ...] = BS) -> tuple[dict[str, list[str]], int]:
     """The status of ``cid`` on every ladder interval of ab (b = 0.06 and 1/2, a a box
-    coordinate, at most 400 leaves each, certificates re-checked), once per session."""
+    coordinate, at most 400 leaves each, certificates re-checked), once per session; an
+    inconclusive interval of a charted inequality is searched again with the next corner split
+    of :data:`CORNER_SPLITS`."""
     if (cid, bs) not in _LADDERS:
         per_b: dict[str, list[str]] = {}
         total = 0
         for b in bs:
             sts = []
             for lo, hi in zip(LADDER, LADDER[1:]):
-                reg = {"a": (Fraction(lo) / Fraction(b), Fraction(hi) / Fraction(b)), "b": b}
-                p = prove(build(cid, reg), max_leaves=400)
-                total += p.n_leaves
-                st = p.status
-                if st != "undecided" and check(p.certificate().data).code != 0:
-                    st = "undecided"
+                st = "undecided"
+                for X in CORNER_SPLITS if cid in CHARTED else (None,):
+                    reg: dict[str, Any] = {"a": (Fraction(lo) / Fraction(b),
+                                                 Fraction(hi) / Fraction(b)), "b": b}
+                    if X is not None:
+                        reg["X"] = X
+                    p = prove(build(cid, reg), max_leaves=400)
+                    total += p.n_leaves
+                    st = p.status
+                    if st != "undecided" and check(p.certificate().data).code != 0:
+                        st = "undecided"
+                    if st != "undecided":
+                        break
                 sts.append(st)
             per_b[b] = sts
         _LADDERS[cid, bs] = (per_b, total)
@@ -176,8 +193,9 @@ def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
     return Verdict("proved" if ok_tails else "undecided",
                    computed="; ".join(rows) + wide,
                    tolerance="certified on each ab interval (a a box coordinate, b fixed; at "
-                             "most 400 leaves each, certificates re-checked) and on the tail; "
-                             "fails = certified counterexample",
+                             "most 400 leaves each, with the corner chart ending at u = 1/10 or, "
+                             "where that is inconclusive, 1/40; certificates re-checked) and on "
+                             "the tail; fails = certified counterexample",
                    details="'For ab large enough' made explicit: the smallest ladder point "
                            "from which every interval is proved, for the whole c range of "
                            f"Theorem 1 (u0 = 1/2), and {TAIL_TXT}.{via} Covered: b = 0.06 and "
@@ -627,9 +645,10 @@ def verdict_h1_bound() -> Verdict:
     """sup3.h1_bound: the ladder of ab, the tail, and the racket."""
     v = _ladder(("h1_bound",), "h1", "|h1| <= 2 ln(1 + sqrt 2)/sqrt(1 - u0)")
     v = _with_racket(v, "h1_bound", "h1_bound_racket")
+    half = (v.evidence or {}).get("thresholds", {}).get("0.5", "?")
     v.details = ("The statement names no ab: covered are b = 0.06 and b = 1/2 on the ladder "
                  "from the threshold given, and every b in [1/1000, 999/1000] for ab >= 1000; "
-                 "not covered: b = 1/2 below ab = 0.03 (undecided there), other b below "
+                 f"not covered: b = 1/2 below ab = {half} (undecided there), other b below "
                  "ab = 1000, c outside Theorem 1's range, u0 other than 1/2. " + v.details)
     return v
 

@@ -253,3 +253,27 @@ def test_um_tail_proved_below_half_and_false_above():
     assert p.status == "proved" and checker.check(p.certificate().data).code == 0
     f = prove(build("um_tail", {"b": ("11/20", "3/5")}), max_leaves=500)
     assert f.status == "fails" and f.counterexample.chart == "g"
+
+
+def test_h_bound_small_ab_at_b_half_with_the_corner_ending_at_1_40():
+    """b = 1/2, ab in [0.01, 0.03]: with the corner chart ending at u = 1/40 (the ladder's
+    second split, claims_certified.CORNER_SPLITS) |h| <= M(1/2) is proved; quadrature at
+    points of the region (c = +-c_T/2 and c_T, u near |c/b| and at 1/2) agrees."""
+    reg = {"a": (Q(1, 50), Q(3, 50)), "b": "0.5", "X": "1/40"}
+    p = prove(build("h_bound", reg), max_leaves=400)
+    assert p.status == "proved"
+    assert checker.check(p.certificate().data).code == 0
+    m = mpmath.mpf(bx.M(bx.exact(Q(1, 2))).mid().str(30, radius=False))
+    for a in ("0.02", "0.06"):
+        with mpmath.workdps(30):
+            ab = mpmath.mpf(a) / 2
+            c_t = mpmath.mpf("0.5") * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(ab) - m)
+        for s_ in ("-0.5", "0.5", "1"):
+            with mpmath.workdps(30):
+                c = mpmath.mpf(s_) * c_t
+                us = [abs(c) / mpmath.mpf("0.5") * mpmath.mpf("1.2"), mpmath.mpf("0.5")]
+            pp = Parameters(a, "0.5", mpmath.nstr(c, 25))
+            for u in us:
+                v = hf.h1(pp, mpmath.nstr(u, 25), dps=20).value + hf.h2(pp, mpmath.nstr(u, 25),
+                                                                        dps=20).value
+                assert abs(v) < m
