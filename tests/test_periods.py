@@ -258,9 +258,11 @@ def test_c_loop_arb_certifies_the_step_by_step_matrix(c):
         assert c_loop(p, steps=8, dps=15).matrix == cert.matrix
 
 
-def test_c_loop_arb_refuses_the_separatrix():
+def test_c_loop_arb_refuses_the_separatrix_and_a_radius_inside_beta():
     with pytest.raises(DomainError, match="c != 0"):
         c_loop_arb(Parameters(*RACKET, 0), dps=20)
+    with pytest.raises(DomainError, match="separate the branch points"):
+        c_loop_arb(Parameters(*RACKET, "0.01"), dps=20, radius="0.1")  # |beta| = 1/6
 
 
 def test_delta_period_uniform_encloses_every_period_of_its_range():

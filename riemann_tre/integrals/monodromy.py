@@ -269,6 +269,9 @@ def c_loop_arb(p: Parameters, *, dps: int | None = None, radius: Any = None) -> 
     with working_dps(dps):
         rho = mpmath.mpmathify(radius) if radius is not None else default_delta_radius(p)
     jump = u_loop_arb(p, rho, dps=dps)
+    if not jump.extra["outside_beta"]:
+        raise DomainError(f"the radius must separate the branch points: |beta| < rho < "
+                          f"min(1, |alpha|), got {radius}")
     pd, ps = delta_period(p, dps=dps), sigma_period(p, dps=dps)
 
     def ball(r: Result) -> flint.acb:
