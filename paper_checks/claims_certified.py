@@ -75,10 +75,11 @@ _LADDERS: dict[tuple[str, tuple[str, ...]], tuple[dict[str, list[str]], int]] = 
 BS = ("0.06", "0.5")
 
 
-#: Where the corner chart of the charted inequalities ends (``X``: |c/b| < u <= X, the far chart
-#: takes [X, u0]): the default first, then a smaller one. Any X gives a complete proof; for small
-#: ab, where |c/b| reaches 0.015, the corner's remainder at X = 1/10 does not shrink with the
-#: boxes (b = 1/2, ab in [0.01, 0.03]: undecided at 2000 leaves, proved in 7 at X = 1/40).
+#: Where the corner chart of the charted inequalities ends (``X``: ``|c/b| < u <= X``, the far
+#: chart takes ``[X, u0]``): the default first, then a smaller one. Any X gives a complete proof;
+#: for small ab, where ``|c/b|`` reaches 0.015, the corner's remainder at X = 1/10 does not
+#: shrink with the boxes (b = 1/2, ab in [0.01, 0.03]: undecided at 2000 leaves, proved in 7 at
+#: X = 1/40).
 CORNER_SPLITS = (None, "1/40")
 CHARTED = ("h_bound", "h1_bound", "thm1_lower")
 
