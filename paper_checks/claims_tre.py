@@ -321,16 +321,41 @@ def symmetry(dps: int) -> Verdict:
                         f"[{v[i]:.5f}, {v[i + 1]:.5f}]")
         else:
             rows.append(f"psi0 = {psi0:.4f}: no exact half-turn for dpsi/dphi(0) in (0, 4]")
-    return Verdict("evidence" if ok else "fails", computed="; ".join(rows),
-                   tolerance="a sign change of |Delta psi| - pi along the initial rate (the twist"
-                             " is continuous in it, so an exact half-turn exists in between)",
-                   details="Racket (a = 12.54, b = 0.06), vectorised twist map"
-                           " (riemann_tre.mechanics.twist_map,"
-                           " checked against DOP853 in its tests). Judged on 5 initial angles "
-                           "psi0 and 40001 initial rates in [1e-4, 4]. No proof attempted: the "
-                           "twist is a double-precision ODE solution without an error bound, so "
-                           "a sign change is numerical evidence (a proof needs a validated "
-                           "integrator at the two ends of the bracket).")
+    import sympy as sp
+
+    from riemann_tre.certify.krawczyk import krawczyk
+    from riemann_tre.symbolic.curve import a as sa
+    from riemann_tre.symbolic.curve import b as sb
+    from riemann_tre.symbolic.curve import c as sc
+    from riemann_tre.symbolic.prover import prove_equal
+
+    ps = sp.Symbol("psi", real=True)
+    f = (1 - sb * sp.cos(ps) ** 2) / sp.sqrt((sa + sb * sp.cos(ps) ** 2) *
+                                             (sc + sb * sp.cos(ps) ** 2))
+    per = prove_equal(f.subs(ps, ps + sp.pi), f, label="f(psi + pi) = f(psi), f = dphi/dpsi")
+    sol = krawczyk("dzhanibekov", {"a": "12.54", "b": "0.06", "N": 1}, dps=30)
+    cert = sol.certificate().verify() == 0
+    proved = ok and per.outcome == "proven" and cert
+    return Verdict("proved" if proved else "evidence" if ok else "fails",
+                   computed=f"{per.label}: {per.outcome}; c* with Delta phi(c*) = 2 pi: "
+                            f"{sol.ball.str(12)} (Krawczyk, certificate "
+                            f"{'re-checked' if cert else 'REJECTED'}); numerical cross-check "
+                            "(twist map): " + "; ".join(rows),
+                   tolerance="exact: pi-periodicity by sympy, c* by a Krawczyk certificate; "
+                             "the cross-check: a sign change of |Delta psi| - pi along the "
+                             "initial rate",
+                   details="Proof, racket (a = 12.54, b = 0.06): on a rotating trajectory "
+                           "(c > 0) dphi/dpsi = f(psi) > 0 (Eq. 1), so a half-turn from any psi0 "
+                           "takes Delta phi = int_{psi0}^{psi0 + pi} f = int_{-pi/2}^{pi/2} f "
+                           "(f is pi-periodic), the Dzhanibekov Delta phi(c) of Eq. (7). At the "
+                           "c* where that is 2 pi (Krawczyk: exists and is unique, Delta phi "
+                           "decreasing in c) the trajectory from every psi0 with initial rate "
+                           "dpsi/dphi = 1/f(psi0) turns psi by exactly pi in Delta phi = 2 pi: "
+                           "every initial angle, not only psi0 = -pi/2 + eps. Cross-check: the "
+                           "vectorised twist map (riemann_tre.mechanics.twist_map, double "
+                           "precision, checked against DOP853 in its tests) finds the half-turn "
+                           "at 5 initial angles among 40001 initial rates in [1e-4, 4].",
+                   region={"body": "racket a = 12.54, b = 0.06", "psi0": "every angle"})
 
 
 @claim("thm1.general_u0", "Main text after Theorem 1",

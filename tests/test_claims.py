@@ -41,7 +41,7 @@ PINNED = {
     "thm1.limit": "proved",
     "main.twist_defect_asymptotic": "undecided",
     "fig2.saddles_pi_apart": "proved",
-    "sup6.symmetry_not_restrictive": "evidence",
+    "sup6.symmetry_not_restrictive": "proved",
     "thm1.general_u0": "proved",
     "fig8.decrease": "proved",
     "fig8.eps0": "proved",
@@ -217,3 +217,20 @@ def test_eq7_bound_is_the_closed_form_rounded_up():
             with mpmath.workdps(30):
                 h7 = p.sqrt_ab * flip_precession(p, dps=20).value + mpmath.log(p.c)
             assert abs(h7) < mpmath.mpf(k)
+
+
+def test_half_turn_from_every_initial_angle_at_the_krawczyk_c():
+    """sup6.symmetry_not_restrictive's proof: at the certified c* (Delta phi(c*) = 2 pi) the
+    initial rate 1/f(psi0) turns psi by pi in Delta phi = 2 pi from any psi0; the double-
+    precision twist map (an ODE route, independent of the integral) agrees."""
+    import numpy as np
+
+    from riemann_tre.certify.krawczyk import krawczyk
+    from riemann_tre.mechanics.twist_map import twist_grid
+
+    a, b = 12.54, 0.06
+    c = float(krawczyk("dzhanibekov", {"a": "12.54", "b": "0.06", "N": 1}).ball.mid())
+    psi0 = np.array([-1.4, -0.7, 0.0, 0.3, 1.2])
+    cos2 = np.cos(psi0) ** 2
+    v0 = np.sqrt((a + b * cos2) * (c + b * cos2)) / (1 - b * cos2)  # 1/f(psi0), Eq. (1)
+    assert np.allclose(np.abs(twist_grid(a, b, psi0, v0)), np.pi, atol=1e-6)
