@@ -131,16 +131,17 @@ def _ladder_run(cids: tuple[str, ...], bs: tuple[str, ...] = BS
     return per_b, sum(r[1] for r in runs)
 
 
-def _tail(cid: str, region: dict[str, Any]) -> tuple[str, int]:
-    """A tail proof (``h_bound_tail`` / ``h2_bound_tail``), checked: (status, leaves)."""
+def tail_proof(cid: str, region: dict[str, Any]) -> tuple[str, int]:
+    """A tail proof (``h_bound_tail``, ``h2_bound_tail``, ...) on ``region``, its certificate
+    re-checked: ``(status, leaves)``."""
     name = cid + re.sub(r"[^0-9A-Za-z]+", "_", repr(sorted(region.items())))
     p, _, code = _proof(cid, name.rstrip("_"), region, max_leaves=3000)
     return ("proved" if p.status == "proved" and code == 0 else p.status), p.n_leaves
 
 
-def _exp_lt(T: str, u0: Fraction) -> bool:
-    """exp(-2 pi sqrt(T) + M(u0)) < u0, certified: f(u0) < u0 for every ab >= T once
-    |h| < M(u0)."""
+def exp_below(T: str, u0: Fraction) -> bool:
+    r""":math:`e^{-2\pi\sqrt T + M(u_0)} < u_0`, certified: :math:`f(u_0) < u_0` for every
+    :math:`ab \ge T` once :math:`|h| < M(u_0)`."""
     with working_dps(30):
         e = (-2 * arb.pi() * bx.exact(Fraction(T)).sqrt() + bx.M(bx.exact(u0))).exp()
         return bool(e < bx.exact(u0))
@@ -157,14 +158,14 @@ REAL_AB = ("No real body has ab >= 1 (b <= 1/(2+a) gives ab < 1); b = 1/2 is nev
 
 def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
     r"""The ladder of ``cids`` and its tail: ``tail_kind`` ``"h"`` (|h| < M(1/2), from
-    ``h_bound_tail``; with the exact :func:`_exp_lt` it also gives existence and both bounds
+    ``h_bound_tail``; with the exact :func:`exp_below` it also gives existence and both bounds
     of Proposition 1 in the tail) or ``"h2"`` (``h2_bound_tail``)."""
     per_b, total = _ladder_run(cids)
     rows, thresholds, tails = [], {}, {}
     tail_cid = {"h2": "h2_bound_tail", "h1": "h1_bound_tail"}.get(tail_kind, "h_bound_tail")
     for b, status in per_b.items():
-        t_st, t_n = _tail(tail_cid, {"b": b})
-        if tail_kind == "h" and not _exp_lt(LADDER[-1], Fraction(1, 2)):
+        t_st, t_n = tail_proof(tail_cid, {"b": b})
+        if tail_kind == "h" and not exp_below(LADDER[-1], Fraction(1, 2)):
             t_st = "undecided"
         total += t_n
         tails[b] = t_st
@@ -180,7 +181,7 @@ def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
         rows.append(f"b = {b}: " + ", ".join(f"[{lo}, {hi}] {st}" for lo, hi, st in status)
                     + f", [{LADDER[-1]}, infinity] {t_st} ({t_n} leaves) => {what} proved "
                     f"for ab in [{thr}, {top}]")
-    w_st, w_n = _tail(tail_cid, {"b": ("1/1000", "999/1000")})
+    w_st, w_n = tail_proof(tail_cid, {"b": ("1/1000", "999/1000")})
     total += w_n
     wide = (f"; the tail for every b in [1/1000, 999/1000] at once (b a box coordinate): "
             f"{w_st} ({w_n} leaves)")
@@ -468,7 +469,7 @@ def um_unique(dps: int) -> Verdict:
     while k > 0 and lad[k - 1][2] == "proved":
         k -= 1
     thr = LADDER[0] if k == 0 else lad[k - 1][1]
-    t_st, t_n = _tail("um_tail", {"b": ("1/1000", "49/100")})
+    t_st, t_n = tail_proof("um_tail", {"b": ("1/1000", "49/100")})
     rows.append("b = 0.06 ladder: " + ", ".join(f"[{lo}, {hi}] {st}" for lo, hi, st in lad)
                 + f" => the three proved for ab in [{thr}, 1000]")
     rows.append(f"tail ab >= 1000, every b in [1/1000, 49/100] (eta = b/a box, a = infinity "
@@ -779,7 +780,7 @@ def verdict_upper_printed() -> Verdict:
 def verdict_general_u0() -> Verdict:
     """thm1.general_u0: any u0 in ]0, 1[ with M(u0), for ab large enough."""
     rac = general_u0(0)
-    w_st, w_n = _tail("h_bound_tail", {"b": ("1/1000", "999/1000"), "u0": "1", "K": "3"})
+    w_st, w_n = tail_proof("h_bound_tail", {"b": ("1/1000", "999/1000"), "u0": "1", "K": "3"})
     ok = w_st == "proved"
     with working_dps(20):
         rows = []

@@ -147,10 +147,10 @@ LIMIT_B = ("1/1000000000", "999999999/1000000000")
 
 @claim("thm1.limit", "Main text, Theorem 1", "lim_{ab -> infinity} eps_S(a, b, c) = 0.")
 def limit(dps: int) -> Verdict:
-    from .claims_certified import _exp_lt, _tail
+    from .claims_certified import exp_below, tail_proof
 
-    st, n = _tail("h_bound_tail", {"b": LIMIT_B})
-    below = _exp_lt("1000", Fraction(1, 2)) if st == "proved" else False
+    st, n = tail_proof("h_bound_tail", {"b": LIMIT_B})
+    below = exp_below("1000", Fraction(1, 2)) if st == "proved" else False
     rows, dec = _ladder_rows(), True
     for (b0, _, e0, _), (b1, _, e1, _) in zip(rows, rows[1:]):
         dec &= b0 != b1 or bool(e1 < e0)
