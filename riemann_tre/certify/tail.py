@@ -52,12 +52,12 @@ __all__ = ["Q_eta", "beta_cap", "h2_eta", "h_corner_eta", "h_eta", "tail_bound_e
 
 
 def Q_eta(x: flint.arb, b: flint.arb, eta: flint.arb) -> flint.arb:
-    r""":math:`(g(x) - 1)/x = \frac{(1 - 2b - \eta) + x(b^2 + b\eta)}{D(N + D)}`,
+    r""":math:`(g(x) - 1)/x = \frac{(1 - 2b - \eta) + x(b^2 + \eta)}{D(N + D)}`,
     :math:`N = 1 - bx`, :math:`D = \sqrt{(1-x)(1+\eta x)}` (:func:`.boxes.g_minus_1_over_x`
     with :math:`b/a = \eta`; valid at :math:`x = 0` and at :math:`\eta = 0`)."""
     N = 1 - b * x
     D = ((1 - x) * (1 + eta * x)).sqrt()
-    return ((1 - 2 * b - eta) + x * (b * b + b * eta)) / (D * (N + D))
+    return ((1 - 2 * b - eta) + x * (b * b + eta)) / (D * (N + D))
 
 
 def h_eta(b: flint.arb, eta: flint.arb, beta: flint.arb, u: flint.arb, *,
