@@ -1,0 +1,1 @@
+"""The checker's statements of the Monster flip, Fig. 8 and Sup. Sec. IV (placeholder)."""

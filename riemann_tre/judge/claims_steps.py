@@ -1,0 +1,1 @@
+"""The checker's statements of the supplement's proof steps (placeholder until written)."""
