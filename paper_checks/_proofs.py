@@ -1,6 +1,7 @@
 """The proof runner the certified claim modules share: a claim's inequality proved by
-:func:`riemann_tre.certify.bnb.prove`, its certificate re-checked by the independent checker
-and written to ``RIEMANN_TRE_CERT_DIR`` when that is set, and the verdict that follows.
+:func:`riemann_tre.certify.bnb.prove`, its certificate judged by the independent checker
+(:mod:`riemann_tre.judge`, which shares no code with the prover) and written to
+``RIEMANN_TRE_CERT_DIR`` when that is set, and the verdict that follows.
 
 Kept apart from the claim modules (it registers nothing), so that importing one of them first
 does not meet another half-initialised.
@@ -13,16 +14,23 @@ from fractions import Fraction
 from typing import Any
 
 from riemann_tre.certify.bnb import Proof, prove
-from riemann_tre.certify.checker import check
 from riemann_tre.certify.inequalities import build
-from riemann_tre.claims import Verdict
+from riemann_tre.claims import CURRENT_CLAIM, Verdict
+from riemann_tre.judge import check
 
 
 def save_certificate(cert: Any, filename: str) -> str | None:
-    """Write ``cert`` as ``filename`` in ``RIEMANN_TRE_CERT_DIR``; ``None`` when it is unset."""
+    """Write ``cert`` as ``filename`` in ``RIEMANN_TRE_CERT_DIR``; ``None`` when it is unset.
+
+    The certificate is named (``name``: the file name without ``.cert.json`` /
+    ``.krawczyk.json``) and says which claim of the report it was written for
+    (``paper_claim``); ``riemann-tre verify`` compares it with the registered certificate of
+    that name (:mod:`paper_checks.registered`)."""
     d = os.environ.get("RIEMANN_TRE_CERT_DIR")
     if not d:
         return None
+    cert.data["name"] = filename.removesuffix(".cert.json").removesuffix(".krawczyk.json")
+    cert.data["paper_claim"] = CURRENT_CLAIM.get()
     os.makedirs(d, exist_ok=True)
     return str(cert.save(os.path.join(d, filename)))
 
@@ -34,7 +42,7 @@ def region_str(region: dict[str, tuple[Fraction, Fraction]]) -> dict[str, list[s
 
 def save_proof(proof: Proof, name: str) -> tuple[str | None, int]:
     """The proof's certificate saved as ``NAME.cert.json`` (see :func:`save_certificate`), and
-    the independent checker's exit code for it."""
+    the independent checker's exit code for it (:func:`riemann_tre.judge.check`)."""
     cert = proof.certificate()
     return save_certificate(cert, f"{name}.cert.json"), check(cert.data).code
 
@@ -62,7 +70,8 @@ def certified(cid: str, region: dict[str, Any] | None, name: str, note: str = ""
                        tolerance="certificate check", details=note)
     reg = region_str(ineq.region)
     common = dict(tolerance="certified: Arb enclosures on every leaf (upper bound of q < 0), "
-                            "leaves tiling every chart, re-checked by certify.checker",
+                            "leaves tiling every chart, judged by the independent checker "
+                            "(riemann_tre.judge)",
                   region=reg, leaves=proof.n_leaves, certificate=path)
     if proof.status == "proved":
         return Verdict("proved", computed=f"q = {ineq.quantity} < 0 proved on {_charts(proof)} "

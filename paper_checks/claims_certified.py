@@ -24,10 +24,10 @@ import flint
 from riemann_tre.certify import boxes as bx
 from riemann_tre.certify import um
 from riemann_tre.certify.bnb import Proof, newton_u_s, prove
-from riemann_tre.certify.checker import check
 from riemann_tre.certify.inequalities import build
 from riemann_tre.claims import Verdict, VerdictKind
 from riemann_tre.core.precision import working_dps
+from riemann_tre.judge import check
 
 from . import REGISTRY
 from ._proofs import certified, region_str, save_proof
@@ -205,7 +205,11 @@ def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
                            "(b in [1/1000, 999/1000]) where said. " + REAL_AB,
                    region={f"ab (b = {b})": [t, "infinity" if tails[b] == "proved" else "1000"]
                            for b, t in thresholds.items()},
-                   leaves=total, evidence={"thresholds": thresholds, "tails": tails})
+                   leaves=total, evidence={"thresholds": thresholds, "tails": tails},
+                   scope="ab >= 1000 for b in [1/1000, 999/1000] (the tail, a = infinity "
+                         "included); below ab = 1000 only b = 0.06 and b = 1/2, from ab = "
+                         + " and ".join(f"{t} (b = {b})" for b, t in thresholds.items())
+                         + "; not b near 0 or 1")
 
 
 def h1_bound_racket(dps: int) -> Verdict:
@@ -303,6 +307,10 @@ def unique(dps: int) -> Verdict:
 SUP4_BODIES = (("2.92", "0.097"), ("12.54", "0.06"), ("2.97", "0.198"), ("1.11", "0.31"),
                ("200", "0.5"), ("2000", "0.9"))
 _DZH: list[tuple[str, str, str, int, str]] = []
+#: What the proofs of sup4.h_bound and eq7.dzhanibekov_form cover ("ab large enough" names no
+#: body; the proofs are per body).
+SUP4_SCOPE = ("the six listed (a, b), of which (200, 0.5) and (2000, 0.9) are not real bodies, "
+              "and c in [0, 1/10]")
 
 
 def dzh_h_proofs() -> list[tuple[str, str, str, int, str]]:
@@ -336,7 +344,7 @@ def sup4_h_bound(dps: int) -> Verdict:
                            "carries an extra 1/sqrt(ab), claim sup4.h_definition). Bodies of "
                            "claim sup4.h_bound; a real body needs b <= 1/(2 + a).",
                    region={"c": ["0", "1/10"], "bodies": [f"{a},{b}" for a, b in SUP4_BODIES]},
-                   leaves=leaves)
+                   leaves=leaves, scope=SUP4_SCOPE)
 
 
 def eq7_bounded() -> tuple[bool, list[str], int]:
@@ -704,7 +712,8 @@ def verdict_h2_majorant() -> Verdict:
                              "b in [1/100, 99/100]).",
                    region={"b": ["1/100", "99/100"], "theta = b/(2(1-b)a)": ["0", "10/11"],
                            "x": ["0", "1"]},
-                   leaves=pr.n_leaves, certificate=path)
+                   leaves=pr.n_leaves, certificate=path,
+                   scope="b in [1/100, 99/100] and a >= (11/10) b/(2(1-b))")
 
 
 def verdict_existence() -> Verdict:
@@ -807,6 +816,7 @@ def verdict_general_u0() -> Verdict:
                            "[1/1000, 999/1000], ab < 1000 except the racket rows. " + REAL_AB,
                    region={"u0": ["0", "1"], "b": ["1/1000", "999/1000"],
                            "ab": ["max(1000, T(u0))", "infinity"]},
+                   scope="b in [1/1000, 999/1000], ab >= max(1000, T(u0))",
                    leaves=w_n + (rac.leaves or 0),
                    evidence={"racket": rac.computed})
 

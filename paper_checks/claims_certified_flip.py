@@ -27,12 +27,12 @@ import flint
 
 from riemann_tre.certify import boxes as bx
 from riemann_tre.certify.bnb import prove
-from riemann_tre.certify.checker import check
 from riemann_tre.certify.flip import FIG9, SKATEBOARD, c_star
 from riemann_tre.certify.inequalities import build
 from riemann_tre.certify.krawczyk import KrawczykSolution, krawczyk
 from riemann_tre.claims import Verdict
 from riemann_tre.core.precision import working_dps
+from riemann_tre.judge import check
 
 from . import REGISTRY, printed
 from ._proofs import certified as _certified
@@ -68,7 +68,7 @@ def _paths(*ps: str | None) -> str | None:
 
 KRAW_TOL = ("certified: Krawczyk's operator K(X) lies in the interior of X (Arb), so X holds "
             "exactly one zero; the zero is unique on the whole domain by strict monotonicity; "
-            "the certificate is re-checked by certify.krawczyk.check")
+            "the certificate is judged by the independent checker (riemann_tre.judge.krawczyk)")
 
 
 # ----------------------------------------------------------------------------------------
@@ -339,6 +339,7 @@ def monster_solutions(dps: int) -> Verdict:
                            "bodies are real: " + "; ".join(_real(*x) for x in (SKATEBOARD, FIG9,
                                                                               FIG10)) + ".",
                    region={"cases": [f"{a},{b},{c}" for (a, b), c in cases]},
+                   scope="the five listed (a, b, c)",
                    leaves=len(cases), certificate=_paths(*paths))
 
 
@@ -368,6 +369,7 @@ def dzh_turns(dps: int) -> Verdict:
                    details="Delta phi(c) strictly decreases in c > 0, so N complete turns before "
                            "the flip happen exactly for 0 < c < c_N. " + _real(a, b) + ".",
                    region={"a": [str(a)] * 2, "b": [str(b)] * 2, "N": ["1", "10"]},
+                   scope="the wing nut, N = 1, 2, 5, 10 (the statement: every N)",
                    leaves=5, certificate=_paths(*paths), evidence={"c_N": vals})
 
 

@@ -44,7 +44,7 @@ def form(dps: int) -> Verdict:
     with mpmath.workdps(dps + 10):
         conv = abs(hs[-1] - L.value)
         ok = conv < mpmath.mpf("1e-12") and max(abs(x) for x in hs) < 10
-    from .claims_certified import SUP4_BODIES, eq7_bounded  # judged by proof (certify)
+    from .claims_certified import SUP4_BODIES, SUP4_SCOPE, eq7_bounded  # judged by proof
 
     g_ok = (sym.check_dzhanibekov_g().evidence or {}).get("outcome") == "proven"
     bc, cp = sp.symbols("b c", positive=True)
@@ -74,7 +74,7 @@ def form(dps: int) -> Verdict:
                            "from the separatrix): a numerical cross-check, not part of the "
                            "proof.",
                    region={"c": ["0", "1/10"], "bodies": [f"{a},{b}" for a, b in SUP4_BODIES]},
-                   leaves=leaves, evidence={"L": L.value})
+                   leaves=leaves, evidence={"L": L.value}, scope=SUP4_SCOPE)
 
 
 @claim("sup4.h_bound", "Sup. Sec. IV",

@@ -172,7 +172,7 @@ def limit(dps: int) -> Verdict:
                            "arcsin exp(-pi sqrt(ab) + M/2) -> 0. b closer to 0 or 1 than "
                            "1e-9 is not covered (undecided there at 1e-30).",
                    region={"ab": ["1000", "inf"], "b": list(LIMIT_B), "c": "Theorem 1's range"},
-                   leaves=n)
+                   leaves=n, scope="b in [1e-9, 1 - 1e-9]")
 
 
 @claim("main.twist_defect_asymptotic", "Main text, after Theorem 1",
@@ -355,7 +355,8 @@ def symmetry(dps: int) -> Verdict:
                            "vectorised twist map (riemann_tre.mechanics.twist_map, double "
                            "precision, checked against DOP853 in its tests) finds the half-turn "
                            "at 5 initial angles among 40001 initial rates in [1e-4, 4].",
-                   region={"body": "racket a = 12.54, b = 0.06", "psi0": "every angle"})
+                   region={"body": "racket a = 12.54, b = 0.06", "psi0": "every angle"},
+                   scope="the racket (a, b) = (12.54, 0.06)")
 
 
 @claim("thm1.general_u0", "Main text after Theorem 1",

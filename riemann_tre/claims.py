@@ -14,6 +14,7 @@ import sys
 import time
 import traceback
 from collections.abc import Callable
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -61,6 +62,13 @@ class Verdict:
         The number of leaves of the certificate.
     certificate : str or None
         The path of the certificate file, when one was written.
+    scope : str or None
+        For ``proved``: ``None`` when the proof covers the statement's whole domain; else the
+        part it covers, in words (listed bodies, ladders of ab, a range of b), shown with the
+        verdict (``proved [scope: ...]``) and counted apart.
+    assumptions : tuple of str
+        For ``proved``: the hand-proved lemmas the proof rests on that no machine checked
+        (named as in ``docs/certify.md``); shown as ``proved, assuming ...`` and counted apart.
     """
 
     verdict: VerdictKind
@@ -74,10 +82,26 @@ class Verdict:
     region: dict[str, Any] | None = None
     leaves: int | None = None
     certificate: str | None = None
+    scope: str | None = None
+    assumptions: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.verdict not in VERDICTS:
             raise ValueError(f"verdict must be one of {VERDICTS}, got {self.verdict!r}")
+        self.assumptions = tuple(self.assumptions)
+
+    @property
+    def label(self) -> str:
+        """The verdict as the report shows it: ``proved``, ``proved [scope: ...]``,
+        ``proved, assuming ...`` or the level."""
+        if self.verdict != "proved":
+            return self.verdict
+        out = "proved"
+        if self.assumptions:
+            out += ", assuming " + ", ".join(self.assumptions)
+        if self.scope:
+            out += f" [scope: {self.scope}]"
+        return out
 
     @property
     def level(self) -> str:
@@ -123,6 +147,8 @@ class ClaimResult:
             "region": _jsonable(v.region) if v else None,
             "leaves": v.leaves if v else None,
             "certificate": v.certificate if v else None,
+            "scope": v.scope if v else None,
+            "assumptions": list(v.assumptions) if v else [],
         }
         return out
 
@@ -144,6 +170,11 @@ def _jsonable(x: Any) -> Any:
         return mpmath.nstr(mpmath.mpmathify(x), 15)
     except (TypeError, ValueError):
         return str(x)
+
+
+#: The id of the claim that :meth:`Registry.run` is running (``None`` outside a run): what a
+#: certificate written during the run proves (``paper_checks._proofs.save_certificate``).
+CURRENT_CLAIM: ContextVar[str | None] = ContextVar("CURRENT_CLAIM", default=None)
 
 
 class Registry:
@@ -193,6 +224,7 @@ class Registry:
         for c in bar:
             bar.set_postfix_str(c.id[:40], refresh=False)
             t0 = time.perf_counter()
+            token = CURRENT_CLAIM.set(c.id)
             try:
                 v = c.check(dps)
                 results.append(ClaimResult(c, v, time.perf_counter() - t0))
@@ -200,6 +232,8 @@ class Registry:
                 results.append(
                     ClaimResult(c, None, time.perf_counter() - t0, traceback.format_exc())
                 )
+            finally:
+                CURRENT_CLAIM.reset(token)
         bar.close()
         return Report(dps, results)
 
@@ -217,6 +251,23 @@ class Report:
             out[SYNONYMS.get(r.status, r.status)] += 1
         return out
 
+    def proof_counts(self) -> dict[str, int]:
+        """The ``proved`` verdicts split: on the statement's whole domain without assumptions
+        (``full``), on a part of it (``scoped``), resting on an unchecked lemma
+        (``assuming``; a scoped proof with assumptions counts in both)."""
+        proved = [r.verdict for r in self.results if r.verdict and r.verdict.verdict == "proved"]
+        return {"full": sum(not v.scope and not v.assumptions for v in proved),
+                "scoped": sum(bool(v.scope) for v in proved),
+                "assuming": sum(bool(v.assumptions) for v in proved)}
+
+    def summary(self) -> str:
+        """One line: the counts per level, with the proofs split as :meth:`proof_counts`."""
+        c, p = self.counts(), self.proof_counts()
+        parts = [f"{n} {k}" for k, n in c.items()]
+        parts[0] += (f" ({p['full']} on the whole stated domain, {p['scoped']} scoped, "
+                     f"{p['assuming']} assuming a lemma)")
+        return ", ".join(parts)
+
     @property
     def crashed(self) -> bool:
         return any(r.verdict is None for r in self.results)
@@ -226,7 +277,7 @@ class Report:
         return any(r.status == "fails" for r in self.results)
 
     def to_json(self) -> dict[str, Any]:
-        return {"dps": self.dps, "counts": self.counts(),
+        return {"dps": self.dps, "counts": self.counts(), "proof_counts": self.proof_counts(),
                 "claims": [r.to_json() for r in self.results]}
 
     def to_table(self, width: int = 60) -> str:
@@ -236,25 +287,26 @@ class Report:
             key = v.computed if v and v.computed else (r.error or "").strip().splitlines()[-1:]
             key_s = key if isinstance(key, str) else " ".join(key)
             text = _short(r.claim.statement, width)
-            rows.append((r.claim.id, r.status if r.status in ("holds", "proved", "evidence")
-                         else r.status.upper(),
-                         f"{text} | {_short(key_s, 70)}"))
+            status = r.status if r.status in ("holds", "proved", "evidence") else r.status.upper()
+            if v and v.verdict == "proved" and (v.scope or v.assumptions):
+                status += " (scoped)" if v.scope and not v.assumptions else " (assuming)"
+                key_s = f"{v.label.removeprefix('proved')[2:]}; {key_s}"
+            rows.append((r.claim.id, status, f"{text} | {_short(key_s, 70)}"))
         w0 = max(len(a) for a, _, _ in rows)
         w1 = max(len(b) for _, b, _ in rows)
         lines = [f"{a.ljust(w0)}  {b.ljust(w1)}  {c}" for a, b, c in rows]
-        c = self.counts()
         lines.append("")
-        lines.append(", ".join(f"{n} {k}" for k, n in c.items()) + f"  (dps = {self.dps})")
+        lines.append(self.summary() + f"  (dps = {self.dps})")
         return "\n".join(lines)
 
     def to_markdown(self) -> str:
         out = [f"# Verification report (dps = {self.dps})", ""]
-        c = self.counts()
-        out.append(", ".join(f"**{n}** {k}" for k, n in c.items()))
+        out.append(self.summary())
         out += ["", "| id | section | verdict | printed | computed |", "|---|---|---|---|---|"]
         for r in self.results:
             v = r.verdict
-            out.append(f"| `{r.claim.id}` | {r.claim.section} | **{r.status}** | "
+            label = _md(v.label if v else r.status)
+            out.append(f"| `{r.claim.id}` | {r.claim.section} | **{label}** | "
                        f"{_md(v.printed if v else '')} | {_md(v.computed if v else '')} |")
         out.append("")
         for r in self.results:
@@ -264,6 +316,8 @@ class Report:
             if v is None:
                 out += ["```", r.error or "", "```", ""]
                 continue
+            if v.label != v.verdict:
+                out.append(f"- **Verdict:** {v.label}")
             for label, val in (("Printed", v.printed), ("Computed", v.computed),
                                ("Verified digits", v.digits), ("Tolerance", v.tolerance),
                                ("Evidence", v.details), ("Corrected statement", v.corrected),

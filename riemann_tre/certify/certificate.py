@@ -7,7 +7,9 @@ bounds are decimal strings rounded **outward**, so a re-evaluation must land ins
 .. code-block:: text
 
     {"format": "riemann_tre-certificate/1",
-     "claim": "h_bound", "statement": "...", "quantity": "|h(u)| - M(u0)",
+     "claim": "h_bound", "statement": "... (the checker's statement, with the region)",
+     "reference": "Sup. Sec. III, ...", "hash": "<SHA-256 of the canonical inequality>",
+     "prover_statement": "...", "quantity": "|h(u)| - M(u0)",
      "test": "q < 0 on every leaf: the leaf's certified upper bound of q is < 0",
      "verdict": "proved" | "fails" | "undecided",
      "region": {"a": ["627/50", "627/50"], ...},
@@ -18,7 +20,11 @@ bounds are decimal strings rounded **outward**, so a re-evaluation must land ins
      "dps": 15, "stats": {"leaves": 2, "evaluations": 2, "seconds": 0.002},
      "versions": {"riemann_tre": ..., "python-flint": ..., "flint": ..., "python": ...}}
 
-:mod:`.checker` re-evaluates it without the search.
+:mod:`riemann_tre.judge` (``riemann-tre verify``) judges it with enclosures of its own and
+refuses it when the statement or the hash is not the checker's for the region;
+:mod:`.checker` (``verify --fast``) re-evaluates it with the prover's enclosures. The report's
+certificates also carry ``name`` and ``paper_claim``, which ``verify`` compares with the
+registered certificates of the plug-ins (entry point group ``riemann_tre.certificates``).
 """
 
 from __future__ import annotations
@@ -41,7 +47,8 @@ FORMAT = "riemann_tre-certificate/1"
 TEST_UPPER = "upper < 0"
 TEST_LOWER = "lower > 0"
 
-__all__ = ["FORMAT", "Certificate", "dec_down", "dec_up", "fraction_str", "versions"]
+__all__ = ["FORMAT", "Certificate", "binding", "dec_down", "dec_up", "fraction_str",
+           "versions"]
 
 
 def fraction_str(q: Fraction) -> str:
@@ -88,6 +95,21 @@ def versions() -> dict[str, str]:
             "python": platform.python_version()}
 
 
+def binding(claim: str, region: dict[str, tuple[Fraction, Fraction]]) -> dict[str, str]:
+    """What binds a certificate to its statement: the independent checker's statement of
+    ``claim`` on ``region``, the paper's reference and the SHA-256 of the canonical inequality
+    (:func:`riemann_tre.judge.verify.canonical_hash`), which ``riemann-tre verify`` recomputes;
+    an empty dict when the checker does not know the claim (then ``verify`` refuses it)."""
+    from riemann_tre.judge import verify as judge
+
+    try:
+        spec = judge.specs()[claim]
+        return {"statement": spec.statement(region), "reference": spec.reference,
+                "hash": judge.canonical_hash(claim, region)}
+    except (KeyError, ValueError):
+        return {}
+
+
 def _box_json(box: dict[str, tuple[Fraction, Fraction]]) -> dict[str, list[str]]:
     return {k: [fraction_str(lo), fraction_str(hi)] for k, (lo, hi) in box.items()}
 
@@ -127,8 +149,8 @@ class Certificate:
                     phys = ineq.physical(lf.chart, lf.box)
                     cex["physical"] = {k: v.str(12, radius=False) for k, v in phys.items()}
         data = {
-            "format": FORMAT, "claim": ineq.id, "statement": ineq.statement,
-            "quantity": ineq.quantity,
+            "format": FORMAT, "claim": ineq.id, **binding(ineq.id, ineq.region),
+            "prover_statement": ineq.statement, "quantity": ineq.quantity,
             "test": "q < 0 on every leaf: the leaf's certified upper bound of q is < 0; a "
                     "counterexample is a point where the certified lower bound of q is > 0",
             "verdict": {"proved": "proved", "fails": "fails"}.get(proof.status, "undecided"),
@@ -169,11 +191,17 @@ class Certificate:
     def n_leaves(self) -> int:
         return len(self.data.get("leaves", []))
 
-    def verify(self) -> int:
-        """Re-check with :func:`.checker.check`: 0 stands, 3 a leaf fails, 2 malformed."""
-        from riemann_tre.certify.checker import check
+    def verify(self, fast: bool = False) -> int:
+        """Judge with the independent checker (:func:`riemann_tre.judge.check`; with ``fast``,
+        re-evaluate with the prover's enclosures, :func:`.checker.check`): 0 stands, 3 a leaf
+        fails, 2 malformed or not bound to its statement."""
+        if fast:
+            from riemann_tre.certify.checker import check
 
-        return check(self.data).code
+            return check(self.data).code
+        from riemann_tre.judge import check as judge
+
+        return judge(self.data).code
 
     # -- display -----------------------------------------------------------------------------
     def _repr_html_(self) -> str:
@@ -197,7 +225,8 @@ class Certificate:
             cex = (f"<p><b>Counterexample</b> ({c['chart']}): {pt}; q &isin; "
                    f"[{c['lower']}, {c['upper']}]</p>")
         return (f"<p><b>{html.escape(d['claim'])}</b>: <b>{d['verdict']}</b> &mdash; "
-                f"{html.escape(d['statement'])}<br>q = {html.escape(d['quantity'])}</p>"
+                f"{html.escape(d.get('statement') or d.get('prover_statement', ''))}"
+                f"<br>q = {html.escape(d['quantity'])}</p>"
                 f"<table><tr><th>region</th><th>interval</th></tr>{reg}</table>{cex}"
                 f"<table><tr><th>chart</th><th>leaf</th><th>upper bound of q</th>"
                 f"<th>test</th></tr>{''.join(rows)}</table>{more}")

@@ -29,9 +29,9 @@ __all__ = ["configure_prove", "configure_verify", "main", "prove_report", "run_p
 
 def configure_prove(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Add the arguments of ``prove`` to ``p``."""
-    from riemann_tre.certify.inequalities import ids
-
-    p.add_argument("claim_id", choices=ids(), help="the inequality to prove")
+    # the claim ids are checked when the command runs (prove_report), so that building the
+    # parser of every command does not load the prover (verify runs without it)
+    p.add_argument("claim_id", help="the inequality to prove (an unknown id lists the known ones)")
     p.add_argument("--region", action="append", default=[], metavar="KEY=LO:HI",
                    help="override a region key (a, b, u0, X, K, s_min): a point or LO:HI, "
                         "exact decimals or p/q; repeatable")
@@ -78,6 +78,10 @@ def prove_report(claim_id: str, region: Sequence[str] | dict[str, Any] | None = 
 
     if not 1 <= max_leaves <= 10_000_000:
         raise ParameterError(f"--max-leaves must be in 1..10000000, got {max_leaves}")
+    from riemann_tre.certify.inequalities import ids
+
+    if claim_id not in ids():
+        raise ParameterError(f"unknown claim {claim_id!r}; known: {', '.join(ids())}")
     ineq = build(claim_id, _region(region))
     bar: Any = None
     update = None

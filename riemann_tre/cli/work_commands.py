@@ -59,9 +59,10 @@ _register("prove", "prove an inequality of the paper over its whole region (Arb 
           "riemann_tre.certify.cli", "configure_prove",
           lambda m, ns: _report(m.prove_report(ns.claim_id, ns.region, ns.out, ns.max_leaves,
                                                ns.progress)))
-_register("verify", "re-check a certificate without the search; exit 0 it stands, 3 a leaf "
-          "fails, 2 malformed or not covering", "riemann_tre.certify.cli", "configure_verify",
-          lambda m, ns: _report(m.verify_report(ns.certificate)))
+_register("verify", "judge certificates with the independent checker (riemann_tre.judge); exit "
+          "0 they stand, 3 one fails, 2 one is malformed or not the statement it names",
+          "riemann_tre.cli.verify", "configure_verify",
+          lambda m, ns: _report(m.verify_report(ns.certificate, ns.fast)))
 _register("sweep", "a quantity over a grid of parameters, on Dask, into a resumable Zarr store",
           "riemann_tre.sweep.cli", "configure_sweep",
           lambda m, ns: _summary(m.run_sweep_command(ns)))

@@ -52,7 +52,7 @@ def sign_times(beta: flint.arb, rho: flint.arb) -> flint.arb:
     if beta < 0:
         return -rho
     m = arb(abs(rho).upper())
-    return -m.union(m) if not beta.is_zero() else arb(0)
+    return (-m).union(m) if not beta.is_zero() else arb(0)
 
 
 def h_interval(lo: Fraction, hi: Fraction, b: flint.arb, eta: flint.arb, beta: flint.arb,
@@ -253,19 +253,20 @@ def _F_at_bound(R: Region, box: Box, sign: int, lower_bound: bool) -> flint.arb:
     return om.S(u, b, b / a, -Bl["s"] * base, u_minus_beta=umb) / sab - two_pi
 
 
-for _cid, _sign, _txt in (
-        ("thm1_upper", -1, "eps_S < arcsin(exp(-pi sqrt(ab) - m/2)), i.e. F(exp(-2 pi sqrt(ab) "
-                           "- M(u0))) < 2 pi (Theorem 1, Eq. (4), upper bound as printed)"),
-        ("thm1_upper_corrected", 1, "u_S < exp(-2 pi sqrt(ab) + M(u0)), i.e. F(exp(-2 pi "
-                                    "sqrt(ab) + M(u0))) < 2 pi (Proposition 1; Theorem 1 "
-                                    "corrected: eps_S < arcsin(exp(-pi sqrt(ab) + m/2)))")):
-    register(Spec(
-        _cid, "Theorem 1, Eq. (4); Proposition 1",
-        lambda R, t=_txt: (f"{t} for |c| <= b exp(-2 pi sqrt(ab) - M(u0)); "
+def _F_spec(cid: str, sign: int, text: str) -> Spec:
+    return Spec(cid, "Theorem 1, Eq. (4); Proposition 1",
+                lambda R: (f"{text} for |c| <= b exp(-2 pi sqrt(ab) - M(u0)); "
                            f"{where(R, ('a', 'b', 'u0'))}"),
-        _c_chart,
-        lambda R, ch, box, s=_sign: _F_at_bound(R, box, s, False),
-        lambda R, ch, pt, s=_sign: _F_at_bound(R, pt, s, True)))
+                _c_chart,
+                lambda R, ch, box: _F_at_bound(R, box, sign, False),
+                lambda R, ch, pt: _F_at_bound(R, pt, sign, True))
+
+
+register(_F_spec("thm1_upper", -1, "eps_S < arcsin(exp(-pi sqrt(ab) - m/2)), i.e. F(exp(-2 pi "
+                 "sqrt(ab) - M(u0))) < 2 pi (Theorem 1, Eq. (4), upper bound as printed)"))
+register(_F_spec("thm1_upper_corrected", 1, "u_S < exp(-2 pi sqrt(ab) + M(u0)), i.e. F(exp(-2 "
+                 "pi sqrt(ab) + M(u0))) < 2 pi (Proposition 1; Theorem 1 corrected: eps_S < "
+                 "arcsin(exp(-pi sqrt(ab) + m/2)))"))
 
 
 def _f_u0_q(R: Region, ch: str, box: Box) -> flint.arb:

@@ -81,10 +81,12 @@ def G_prime(lo: Fraction, hi: Fraction, b: flint.arb, eta: flint.arb,
     return out
 
 
-def integral01(f: Callable[[flint.acb, bool], flint.acb], tol: int = 40) -> flint.arb:
+def integral01(f: Callable[[flint.acb, bool], flint.acb]) -> flint.arb:
     """The real part of Arb's rigorous :math:`\\int_0^1 f`, ``f(t, analytic)`` as
-    ``acb.integral`` wants it (a non-finite ball when Arb cannot bound it)."""
-    eps = arb(2) ** -tol
+    ``acb.integral`` wants it (a non-finite ball when Arb cannot bound it). The goal is 24
+    bits short of the working precision: Arb stops subdividing there, where ball parameters
+    keep the result wide anyway (the enclosure is rigorous whatever the goal)."""
+    eps = arb(2) ** -(flint.ctx.prec - 24)
     return acb.integral(f, 0, 1, rel_tol=eps, abs_tol=eps, eval_limit=100_000).real
 
 

@@ -33,7 +33,7 @@ LEAF_PREC, POINT_PREC = 64, 128
 MAX_SPLITS = 4096  # bisections per certificate before a leaf is declared unproved
 
 __all__ = ["FAILS", "MALFORMED", "OK", "Verdict", "canonical_hash", "check", "check_file",
-           "statement", "trusted_base"]
+           "specs", "statement", "trusted_base"]
 
 
 @dataclass
@@ -46,6 +46,8 @@ class Verdict:
     region: dict[str, list[str]] = field(default_factory=dict)
     verdict: str = "?"
     lines: list[str] = field(default_factory=list)
+    #: the trusted base the verdict rests on (``None``: this checker's, :func:`trusted_base`)
+    base: str | None = None
 
     def __str__(self) -> str:
         head = {OK: "certificate stands", FAILS: "certificate fails",
@@ -54,7 +56,7 @@ class Verdict:
                         for k, v in self.region.items())
         out = [head, f"claim: {self.claim}", f"statement: {self.statement}",
                f"region: {reg}", f"verdict: {self.verdict}", *self.lines,
-               f"trusted base: {trusted_base()}"]
+               f"trusted base: {self.base or trusted_base()}"]
         return "\n".join(out)
 
 
@@ -69,10 +71,14 @@ def precision(bits: int) -> Iterator[None]:
         flint.ctx.prec = old
 
 
-def _specs() -> dict[str, Spec]:
+def specs() -> dict[str, Spec]:
+    """Every claim the checker states (its claim modules register on first use)."""
     from riemann_tre.judge import claims_flip, claims_h, claims_steps  # noqa: F401
 
     return SPECS
+
+
+_specs = specs
 
 
 def _fraction(x: Any) -> Fraction:
@@ -152,9 +158,10 @@ def _prove_leaf(spec: Spec, region: Region, chart: str, box: Box, dom: Box,
     return True
 
 
-def check(data: Any) -> Verdict:
+def check(data: Any, leaves: bool = True) -> Verdict:
     """Judge a certificate dictionary (formats ``riemann_tre-certificate/1`` and
-    ``riemann_tre-krawczyk/1``)."""
+    ``riemann_tre-krawczyk/1``); ``leaves=False`` stops after the statement, hash, chart and
+    tiling tests (code 0 then means only that the certificate is bound to its statement)."""
     if isinstance(data, dict) and data.get("format") == "riemann_tre-krawczyk/1":
         from riemann_tre.judge.krawczyk import check_krawczyk
 
@@ -175,7 +182,7 @@ def check(data: Any) -> Verdict:
         expected = spec.charts(region)
         v.statement = spec.statement(region)
         given = {str(c["name"]): _box(c["domain"]) for c in data["charts"]}
-        leaves = [(str(lf["chart"]), _box(lf["box"])) for lf in data["leaves"]]
+        boxes = [(str(lf["chart"]), _box(lf["box"])) for lf in data["leaves"]]
     except (KeyError, TypeError, ValueError, AttributeError, ZeroDivisionError) as exc:
         v.lines.append(f"unreadable certificate or region: {exc!r}")
         return v
@@ -189,29 +196,33 @@ def check(data: Any) -> Verdict:
     if given != expected:
         v.lines.append(f"the charts are not the claim's on its region (expected {expected})")
         return v
+    if not leaves:
+        v.code = OK
+        v.lines.append("bound to its statement (statement, hash and charts are the checker's)")
+        return v
     if v.verdict == "fails":
         return _judge_counterexample(spec, region, expected, data, v)
     if v.verdict != "proved":
         v.lines.append(f"verdict {v.verdict!r} is neither a proof nor a disproof")
         return v
     for name, dom in expected.items():
-        gap = tiling_gap([b for n, b in leaves if n == name], dom)
+        gap = tiling_gap([b for n, b in boxes if n == name], dom)
         if gap:
             v.lines.append(f"chart {name}: {gap}")
             return v
-    if any(n not in expected for n, _ in leaves):
+    if any(n not in expected for n, _ in boxes):
         v.lines.append("a leaf names a chart the claim does not have")
         return v
     budget = [MAX_SPLITS]
     with precision(LEAF_PREC):
-        for name, box in leaves:
+        for name, box in boxes:
             if not _prove_leaf(spec, region, name, box, expected[name], budget):
                 v.code = FAILS
                 v.lines.append(f"leaf {name} {_region_json(box)}: q < 0 not proved by the "
                                "checker")
                 return v
     v.code = OK
-    v.lines.append(f"{len(leaves)} leaves tile {len(expected)} chart(s); q < 0 proved on each "
+    v.lines.append(f"{len(boxes)} leaves tile {len(expected)} chart(s); q < 0 proved on each "
                    f"by the checker's enclosures ({MAX_SPLITS - budget[0]} bisections)")
     return v
 
@@ -245,7 +256,7 @@ def _judge_counterexample(spec: Spec, region: Region, charts: dict[str, dict[str
     return v
 
 
-def check_file(path: str) -> Verdict:
+def check_file(path: str, leaves: bool = True) -> Verdict:
     """:func:`check` on a JSON file (exit code 2 when it cannot be read)."""
     try:
         data = json.loads(Path(path).read_text())
@@ -253,4 +264,4 @@ def check_file(path: str) -> Verdict:
         return Verdict(MALFORMED, lines=[f"cannot read {path}: {exc}"])
     if not isinstance(data, dict):
         return Verdict(MALFORMED, lines=["not a JSON object"])
-    return check(data)
+    return check(data, leaves)
