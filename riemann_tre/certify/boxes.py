@@ -170,7 +170,11 @@ def g_minus_1_over_x(x: flint.arb, a: flint.arb, b: flint.arb) -> flint.arb:
 
 
 def _ends(x: flint.arb) -> tuple[flint.arb, flint.arb]:
-    return arb(x.lower()), arb(x.upper())
+    """The end points of a ball of non-negative values. Its lower end may lie below 0 (Arb
+    keeps radii to 30 bits: the ball of [0, 1e-5] reaches -8.7e-15), where R_F and R_J are
+    complex; the arguments are non-negative, so the lower end is clamped to 0."""
+    lo = x.lower()
+    return (arb(0) if lo < 0 else arb(lo)), arb(x.upper())
 
 
 def rf_enclosure(x: flint.arb, y: flint.arb, z: flint.arb) -> flint.arb:
@@ -279,7 +283,8 @@ def dzh_h(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
         return (a * b).sqrt() * Fz - gc
     bp = arb((exact(hi) / b).upper())
     # X = a power of 2 near sqrt(beta'_max) in [2^-40, 1/2] (any 0 < X <= 1/2 is valid)
-    k = min(40, max(1, -int(float(bp.upper().log()) / (2 * 0.6931471805599453))))
+    k = 40 if not bp.upper() > 0 else min(  # c = 0 exactly: any X works, take 2^-40
+        40, max(1, -int(float(bp.upper().log()) / (2 * 0.6931471805599453))))
     Xf = Fraction(1, 2**k)
     X = exact(Xf)
     zero = arb(0)
