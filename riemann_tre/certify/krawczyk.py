@@ -314,6 +314,10 @@ class KrawczykSolution:
                 "box": [fraction_str(self.box[0]), fraction_str(self.box[1])],
                 "y": fraction_str(self.y), "K": [dec_down(self.ball), dec_up(self.ball)],
                 "dps": self.dps, "verdict": "proved", "versions": versions()}
+        # bound to the independent checker's statement of the problem on its params
+        from riemann_tre.judge.krawczyk import statement_of
+
+        data["prover_statement"], data["statement"] = self.statement, statement_of(data)
         return Certificate(data)
 
 

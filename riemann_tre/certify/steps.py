@@ -395,7 +395,9 @@ def _um_tail(region: Mapping[str, Any] | None) -> Inequality:
             k = 1 - g_eta(eps, b, eta) / arb(2).sqrt()
             if not k > 0:
                 return arb(0, "inf")
-            return 1 - (bx.M(u0) + hb).exp() * k
+            # |beta| = s e^(-2 pi sqrt(ab) - m), m the exponent of the stated c range
+            m = bx.exact(R["K"][0]) if R["K"][0] > 0 else bx.M(u0)
+            return 1 - (m + hb).exp() * k
         return (1 - g_eta(u0, b, eta) / (1 + eps / u0).sqrt()) / u0
 
     return Inequality("um_tail", f"g' > 0 on [0, u0], G'(|c/b|) > 0 and h'(u0) < 0 for every "

@@ -234,7 +234,12 @@ def _F_at_bound(R: Region, box: Box, sign: int, lower_bound: bool) -> flint.arb:
     r""":math:`F(B) - 2\pi`, :math:`B = e^{-2\pi\sqrt{ab} + \mathrm{sign}\,M(u_0)}`,
     :math:`|\beta| = |s| e^{-2\pi\sqrt{ab} - M}`, so :math:`B - \beta = B + s e^{-2\pi\sqrt{ab}
     - M} \ge 0`. Where :math:`B \ge 1` the bound :math:`u_S < B` is trivially true
-    (:math:`F(\min(B, 1)) - 2\pi = -2\pi`)."""
+    (:math:`F(\min(B, 1)) - 2\pi = -2\pi`).
+
+    Over a box with :math:`B \le 1/10`, :math:`F = (h - \ln u)/\sqrt{ab}` (Eq. 5) gives
+    :math:`F(B) - 2\pi = (h(B) - \mathrm{sign}\,M)/\sqrt{ab}` with :math:`h(B)` from the
+    corner at :math:`\rho = |\beta|/B = |s|e^{(\mathrm{sign} - 1)M}`: one enclosure whatever
+    the size of :math:`B` (the integral from :math:`B = 10^{-45}` costs Arb many subdivisions)."""
     Bl = balls(box)
     a, b, u0 = Bl["a"], Bl["b"], om.hull(*R["u0"])
     sab = (a * b).sqrt()
@@ -243,10 +248,18 @@ def _F_at_bound(R: Region, box: Box, sign: int, lower_bound: bool) -> flint.arb:
     two_pi = 2 * arb.pi()
     if u > 1:
         return -two_pi
-    if not u < 1:
+    X = Fraction(1, 10)
+    if not lower_bound and u < om.exact(X):
+        rho = abs(Bl["s"]) * ((sign - 1) * om.M(u0)).exp()
+        hB = corner_h(X, b, b / a, -Bl["s"] * base, rho)
+        return (hB - sign * om.M(u0)) / sab
+    if not u < 1 or (sign > 0 and not lower_bound):
         if lower_bound:
             return arb(0, "inf")
-        u = arb(u.lower())  # F decreases: F(min(B, 1)) <= F(lower end of the ball)
+        # F decreases: F(min(B, 1)) <= F(lower end of the ball of B), a point, which keeps
+        # acb.integral's lower end exact when a is an interval (B ranges with it); for
+        # sign > 0, B >= e^(2M)|beta| keeps the lower end above beta
+        u = arb(u.lower())
     umb = u + Bl["s"] * base
     if sign < 0:
         umb = umb.nonnegative_part()

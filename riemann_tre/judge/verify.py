@@ -27,10 +27,11 @@ import flint
 
 from riemann_tre.judge.spec import SPECS, Box, Interval, Region, Spec
 from riemann_tre.judge.tiling import inside, tiling_gap
+from riemann_tre.lock import PRECISION_LOCK
 
 OK, FAILS, MALFORMED = 0, 3, 2
 LEAF_PREC, POINT_PREC = 64, 128
-MAX_SPLITS = 4096  # bisections per certificate before a leaf is declared unproved
+MAX_SPLITS = 1024  # bisections per certificate before a leaf is declared unproved
 
 __all__ = ["FAILS", "MALFORMED", "OK", "Verdict", "canonical_hash", "check", "check_file",
            "specs", "statement", "trusted_base"]
@@ -62,13 +63,16 @@ class Verdict:
 
 @contextmanager
 def precision(bits: int) -> Iterator[None]:
-    """python-flint's working precision for one block (restored after it)."""
-    old = flint.ctx.prec
-    flint.ctx.prec = bits
-    try:
-        yield
-    finally:
-        flint.ctx.prec = old
+    """python-flint's working precision for one block (restored after it), holding the
+    process-wide precision lock (:mod:`riemann_tre.lock`) so that other threads' work does not
+    interleave with it."""
+    with PRECISION_LOCK:
+        old = flint.ctx.prec
+        flint.ctx.prec = bits
+        try:
+            yield
+        finally:
+            flint.ctx.prec = old
 
 
 def specs() -> dict[str, Spec]:
