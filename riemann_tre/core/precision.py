@@ -13,6 +13,9 @@ import flint
 import mpmath
 
 from riemann_tre.core.errors import ParameterError
+from riemann_tre.lock import PRECISION_LOCK
+
+_acquire, _release = PRECISION_LOCK.acquire, PRECISION_LOCK.release
 
 #: Digits returned when a caller does not ask for a precision.
 DEFAULT_DPS = 30
@@ -38,21 +41,33 @@ def resolve_dps(dps: int | None) -> int:
 
 
 class _Precision:
-    """What :class:`working_dps` and :class:`working_prec` share: set mpmath's and flint's
-    precision on entry, restore both on exit (even when the block raises)."""
+    """What :class:`working_dps` and :class:`working_prec` share: take the process-wide
+    precision lock (:data:`riemann_tre.lock.PRECISION_LOCK`, re-entrant: a nested block in the
+    same thread does not wait, another thread waits for the outermost block to end), set
+    mpmath's and flint's precision on entry, restore both and release the lock on exit (even
+    when the block raises). Numerical calls are therefore safe from several threads; they run
+    one at a time (processes run in parallel)."""
 
     __slots__ = ("_old_mp", "_old_flint")
 
     def _set(self, bits: int, dps: int) -> None:
-        ctx = mpmath.mp
-        self._old_mp = _save(ctx)
-        self._old_flint = flint.ctx.prec
-        _set_bits(ctx, bits, dps)
-        flint.ctx.prec = bits
+        _acquire()
+        try:
+            ctx = mpmath.mp
+            self._old_mp = _save(ctx)
+            self._old_flint = flint.ctx.prec
+            _set_bits(ctx, bits, dps)
+            flint.ctx.prec = bits
+        except BaseException:
+            _release()
+            raise
 
     def __exit__(self, *exc: object) -> None:
-        _restore(mpmath.mp, self._old_mp)
-        flint.ctx.prec = self._old_flint
+        try:
+            _restore(mpmath.mp, self._old_mp)
+            flint.ctx.prec = self._old_flint
+        finally:
+            _release()
 
 
 class working_dps(_Precision):  # noqa: N801 -- used like a function: ``with working_dps(dps) as work:``
