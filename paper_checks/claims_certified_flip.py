@@ -202,6 +202,7 @@ def rejudge_eps_ge_sqrt_beta(dps: int) -> Verdict:
                         "whole domain: every a, 0 < b < 1 with ab >= 1, every c != 0 with a "
                         "solution. No real body has ab >= 1 (b <= 1/(2 + a)); the same proof "
                         "covers ab >= 0.17415, and the skate board (ab = 0.688).")
+    v.assumptions = ("L4",)  # the hand proof in docs/certify.md (Lemmas)
     if v.verdict == "proved":
         v.computed = ("no Monster flip below |c/b| for any body with ab >= 1 and any c > 0, so "
                       "u = sin^2 eps >= |c/b| and eps >= arcsin sqrt|c/b| > sqrt|c/b| (c < 0: "
@@ -250,6 +251,7 @@ def below_universal(dps: int) -> Verdict:
         C = c_star()
         v.computed = f"C* = {C.str(12)}, (C*/2 pi)^2 = {((C / (2 * arb.pi())) ** 2).str(8)}; " \
                      f"{v.computed}"
+    v.assumptions = ("L4",)  # the hand proof in docs/certify.md (Lemmas)
     return v
 
 
@@ -257,9 +259,11 @@ def below_universal(dps: int) -> Verdict:
        "For the skate board (a = 8.82, b = 0.078) no Monster flip lies in the region u < |beta|, "
        "for any c > 0.")
 def no_below_skate(dps: int) -> Verdict:
-    return _certified("monster_no_below", None, "monster_no_below_skateboard",
-                      note="Lemma L3 of certify.flip; c/b in (0, 1], c >= b by c/b = 1. "
-                           + _real(*SKATEBOARD) + ".")
+    v = _certified("monster_no_below", None, "monster_no_below_skateboard",
+                   note="Lemma L3 of certify.flip; c/b in (0, 1], c >= b by c/b = 1. "
+                        + _real(*SKATEBOARD) + ".")
+    v.assumptions = ("L3",)  # the hand proof in docs/certify.md (Lemmas)
+    return v
 
 
 # ----------------------------------------------------------------------------------------

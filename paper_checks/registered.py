@@ -45,7 +45,8 @@ def main(argv: list[str] | None = None) -> int:
     for f in sorted(Path(folder).glob("*.json")):
         cert = json.loads(f.read_text())
         out[cert["name"]] = entry(cert)
-    FILE.write_text(json.dumps(out, indent=1, sort_keys=True) + "\n")
+    lines = [f" {json.dumps(k)}: {json.dumps(v, sort_keys=True)}" for k, v in sorted(out.items())]
+    FILE.write_text("{\n" + ",\n".join(lines) + "\n}\n")  # one certificate a line
     print(f"{len(out)} certificates registered in {FILE}")
     return 0
 

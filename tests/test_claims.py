@@ -4,6 +4,9 @@ so that a change of verdict (a fix, a regression, a new finding) is noticed and 
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 
 import pytest
 
@@ -94,9 +97,89 @@ PINNED = {
 }
 
 
+#: The proved claims whose proof covers part of the statement's domain (listed bodies,
+#: ladders of ab, a range of b), and those that rest on a hand-proved lemma (docs/certify.md).
+SCOPED = {"thm1.existence_uniqueness", "thm1.lower_bound", "prop1.bounds",
+          "prop1.fixed_point_inequality", "thm1.limit", "thm1.general_u0", "sup3.h_bound_M",
+          "sup3.h2_bound", "sup3.h1_bound", "sup3.h2_majorant", "eq7.dzhanibekov_form",
+          "sup4.h_bound", "sup6.symmetry_not_restrictive", "cert.monster_flip_solutions",
+          "cert.dzhanibekov_turns"}
+ASSUMING = {"main.monster_eps_ge_sqrt_beta": ("L4",), "cert.monster_below_universal": ("L4",),
+            "cert.monster_no_below_skateboard": ("L3",)}
+CERT_DIR = "RIEMANN_TRE_CERT_DIR"
+
+
 @pytest.fixture(scope="module")
-def report():
-    return REGISTRY.run(30)
+def report(tmp_path_factory):
+    """The whole report at 30 digits, its certificates written to a fresh folder
+    (``report.cert_dir``), as ``riemann-tre check --certify DIR`` does."""
+    folder = tmp_path_factory.mktemp("certificates")
+    old = os.environ.get(CERT_DIR)
+    os.environ[CERT_DIR] = str(folder)
+    try:
+        rep = REGISTRY.run(30)
+    finally:
+        if old is None:
+            del os.environ[CERT_DIR]
+        else:
+            os.environ[CERT_DIR] = old
+    rep.cert_dir = folder  # type: ignore[attr-defined]
+    return rep
+
+
+def test_scopes_and_assumptions_are_pinned(report):
+    proved = {r.claim.id: r.verdict for r in report.results if r.status == "proved"}
+    assert {k for k, v in proved.items() if v.scope} == SCOPED
+    assert {k: v.assumptions for k, v in proved.items() if v.assumptions} == ASSUMING
+    counts = report.proof_counts()
+    assert counts == {"full": len(proved) - len(SCOPED | set(ASSUMING)), "scoped": len(SCOPED),
+                      "assuming": len(ASSUMING)}
+    assert "[scope: " in proved["sup4.h_bound"].label
+    assert proved["cert.monster_below_universal"].label.startswith("proved, assuming L4")
+
+
+# A prover module set to None in sys.modules cannot be imported: the checker must not need it.
+_NO_PROVER = ("import sys\n"
+              "for m in ('boxes', 'tail', 'inequalities', 'steps', 'flip', 'um', 'bnb', "
+              "'krawczyk', 'checker', 'api', 'certificate'):\n"
+              "    sys.modules['riemann_tre.certify.' + m] = None\n"
+              "from riemann_tre.cli.main import main\n")
+
+
+def test_every_certificate_of_the_report_stands_with_the_prover_unimportable(report):
+    files = sorted(report.cert_dir.glob("*.json"))
+    assert len(files) >= 50
+    code = _NO_PROVER + f"sys.exit(main(['verify', {str(report.cert_dir)!r}]))\n"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    assert f"{len(files)} of {len(files)} certificates stand" in r.stdout
+    assert r.stdout.count("registered as: ") == len(files)
+    assert "is not a registered certificate" not in r.stdout
+
+
+def test_the_registered_certificates_are_the_reports(report):
+    """paper_checks/certificates.json is exactly what the report writes (regenerate it with
+    ``python -m paper_checks.registered DIR`` after a region changes)."""
+    from paper_checks.registered import certificates, entry
+
+    written = {}
+    for f in report.cert_dir.glob("*.json"):
+        d = json.loads(f.read_text())
+        written[d["name"]] = entry(d)
+    assert written == certificates()
+
+
+def test_an_edited_certificate_of_the_report_is_refused(report, tmp_path):
+    from riemann_tre.cli.verify import verify_report
+
+    d = json.loads((report.cert_dir / "h_bound_racket.cert.json").read_text())
+    d["region"]["a"] = ["13", "13"]
+    (tmp_path / "edited.json").write_text(json.dumps(d))
+    assert verify_report([str(tmp_path / "edited.json")])[2] == 2
+    d = json.loads((report.cert_dir / "h_bound_racket.cert.json").read_text())
+    d["statement"] = d["statement"].replace("<= M(u0)", "<= M(u0)/2")
+    (tmp_path / "edited.json").write_text(json.dumps(d))
+    assert verify_report([str(tmp_path / "edited.json")])[2] == 2
 
 
 def test_every_claim_is_pinned():

@@ -45,12 +45,14 @@ def _imports(path: Path) -> set[str]:
 
 
 def test_the_judge_imports_only_flint_the_stdlib_and_itself():
+    # and riemann_tre.lock, the process-wide precision lock (standard library only)
+    assert _imports(JUDGE.parent / "lock.py") == {"__future__", "threading"}
     stdlib = sys.stdlib_module_names
     for f in sorted(JUDGE.glob("*.py")):
         for mod in _imports(f):
             top = mod.split(".")[0]
             ok = (top in stdlib or top == "flint" or mod == "riemann_tre.judge"
-                  or mod.startswith("riemann_tre.judge."))
+                  or mod.startswith("riemann_tre.judge.") or mod == "riemann_tre.lock")
             assert ok, f"{f.name} imports {mod}"
     assert sysconfig.get_paths()  # the stdlib list above is the running interpreter's
 
@@ -322,3 +324,42 @@ def _really_fails(cert):
              else 1 - (mpmath.mpf(pt["y"].numerator) / pt["y"].denominator) ** 2)
         g = (1 - b * x) / mpmath.sqrt((1 - x) * (1 + eta * x))
         return 1 - g - (1 / mpmath.sqrt(1 - x) - 1) > 0
+
+
+# ------------------------------------------------------------------------------------------
+# Lemmas the checker's verdicts rest on, machine-checked (docs/certify.md, Lemmas)
+# ------------------------------------------------------------------------------------------
+def test_lemma_L2_term_by_term_by_sympy():
+    """(ln G)' = -b/(1-bx) + 1/(2(1-x)) - eta/(2(1+eta x)) >= kappa = 1/2 - b/(1-b) - eta/2
+    on [0, 1): each of the three differences is a product of non-negative factors
+    (0 < b < 1, eta >= 0, x = X/(1+X) in [0, 1))."""
+    import sympy as sp
+
+    Bp, E, X = sp.symbols("B E X", nonnegative=True)
+    b, x = 1 / (1 + Bp), X / (1 + X)        # 0 < b <= 1/(1+0) with B > 0; 0 <= x < 1
+    G = (1 - b * x) / sp.sqrt((1 - x) * (1 + E * x))
+    dlog = sp.diff(sp.log(G), X) / sp.diff(x, X)
+    assert sp.simplify(dlog - (-b / (1 - b * x) + 1 / (2 * (1 - x)) - E / (2 * (1 + E * x)))) == 0
+    for term, floor in ((-b / (1 - b * x), -b / (1 - b)), (1 / (2 * (1 - x)), sp.Rational(1, 2)),
+                        (-E / (2 * (1 + E * x)), -E / 2)):
+        diff = sp.factor(sp.together(term - floor))
+        num, den = sp.fraction(diff)
+        assert sp.expand(num).is_nonnegative is not False and all(
+            t.is_nonnegative for t in sp.Add.make_args(sp.expand(num))), (term, diff)
+        assert all(t.is_nonnegative for t in sp.Add.make_args(sp.expand(den))), (term, diff)
+
+
+def test_the_krawczyk_monotonicity_derivatives_by_sympy():
+    """The signs behind the uniqueness of every Krawczyk root on its whole domain:
+    d omega/du > 0 in the integrand variable (F decreases in u, F~ increases), the Dzhanibekov
+    integrand (1 - b cos^2)/sqrt((a + b cos^2)(c + b cos^2)) decreases in c, and
+    d omega/da = -omega/(2(a + bx)) (lemma L5), omega > 0."""
+    import sympy as sp
+
+    a, b, x, c, C2 = sp.symbols("a b x c C2", positive=True)  # C2 = cos^2 psi
+    w = (1 - b * C2) / sp.sqrt((a + b * C2) * (c + b * C2))
+    dw = sp.diff(w, c)
+    assert sp.simplify(dw + w / (2 * (c + b * C2))) == 0  # = -w/(2(c + b cos^2)) < 0
+    beta = sp.Symbol("beta", real=True)
+    omega = (1 - b * x) / (b * sp.sqrt(x * (x - beta) * (1 - x) * (x + a / b)))
+    assert sp.simplify(sp.diff(omega, a) + omega / (2 * (a + b * x))) == 0
