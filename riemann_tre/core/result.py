@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import Any
 
 import mpmath
@@ -159,6 +160,75 @@ def supported_json(x: Any, err: Any, dps: int) -> Any:
     if isinstance(x, mpmath.mpc):
         return {"re": _part_string(x.real, err, dps), "im": _part_string(x.imag, err, dps)}
     return _part_string(x, err, dps)
+
+
+# ----------------------------------------------------------------------------------------
+# The decimal contract (issue 20): a printed value with its printed error encloses the truth
+# ----------------------------------------------------------------------------------------
+def exact_fraction_of(x: Any) -> Fraction:
+    """The exact rational value of a finite mpf (a binary number) or of a decimal string."""
+    if isinstance(x, str):
+        return Fraction(x)
+    x = mpmath.mpmathify(x)
+    if not mpmath.isfinite(x):
+        raise ValueError(f"not a finite number: {x}")
+    man, exp = x.man_exp  # the mantissa of mpmath's man_exp is unsigned
+    q = Fraction(int(man)) * Fraction(2) ** int(exp)
+    return -q if x < 0 else q
+
+
+def decimal_up(q: Fraction, digits: int = 2) -> str:
+    """``q >= 0`` rounded **up** to ``digits`` significant digits (``"0.0"`` for 0), so that
+    the printed number is never below ``q``: ``decimal_up(Fraction(1234, 10**6))`` is
+    ``"1.3e-3"``."""
+    if q < 0:
+        raise ValueError("an error bound is not negative")
+    if q == 0:
+        return "0.0"
+    e = len(str(q.numerator)) - len(str(q.denominator))  # 10^e within a factor 10 of q
+    while Fraction(10) ** e > q:
+        e -= 1
+    while Fraction(10) ** (e + 1) <= q:
+        e += 1
+    scale = Fraction(10) ** (e - digits + 1)
+    n = -(-q // scale)  # ceil
+    if len(str(n)) > digits:  # 9.99 -> 10.0: one more digit of exponent
+        e, scale = e + 1, scale * 10
+        n = -(-q // scale)
+    t = str(n)
+    return f"{t[0]}.{t[1:] or '0'}e{e:+d}" if e != 0 else f"{t[0]}.{t[1:] or '0'}"
+
+
+def enclosing(x: Any, err: Any, dps: int) -> tuple[Any, str]:
+    """The decimal contract: ``x`` printed with the digits ``err`` supports (at most ``dps``;
+    :func:`supported_json`: a string, or ``{"re", "im"}`` for a complex) and an error string
+    ``e`` such that ``|printed - x| + |err| <= e`` **exactly** (the rounding of the printed
+    decimal included, computed in rationals, ``e`` rounded up): whenever the true value lies
+    within ``err`` of ``x``, it lies within ``e`` of the printed decimal.
+
+    >>> enclosing(mpmath.mpf("0.123456789"), mpmath.mpf("1e-5"), 30)
+    ('0.1235', '5.4e-5')
+    >>> enclosing(mpmath.mpf(1) / 3, mpmath.mpf(0), 5)
+    ('0.33333', '3.4e-6')
+    """
+    printed = supported_json(x, err, dps)
+    X = mpmath.mpmathify(x)
+    parts = ((X.real, printed["re"]), (X.imag, printed["im"])) if isinstance(
+        X, mpmath.mpc) else ((X, printed),)
+    bound = exact_fraction_of(abs(mpmath.mpmathify(err)))
+    for value, text in parts:
+        bound += abs(Fraction(text) - exact_fraction_of(value))
+    return printed, decimal_up(bound)
+
+
+def enclosing_string(x: Any, err: Any, dps: int) -> tuple[str, str]:
+    """:func:`enclosing` with a complex printed as ``(re + imj)``."""
+    printed, e = enclosing(x, err, dps)
+    if isinstance(printed, dict):
+        im = printed["im"]
+        sign = "-" if im.startswith("-") else "+"
+        return f"({printed['re']} {sign} {im.lstrip('-')}j)", e
+    return printed, e
 
 
 def json_number(x: Any, dps: int) -> Any:
