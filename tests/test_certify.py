@@ -323,19 +323,26 @@ def test_certificate_round_trip_html_and_plot(tmp_path, tight_cert):
 # --------------------------------------------------------------------------- commands
 def test_prove_and_verify_commands(tmp_path, capsys):
     from riemann_tre.certify import cli
+    from riemann_tre.cli.main import main
 
     out = tmp_path / "h.json"
     code = cli.run_prove("h_bound", region=["X=1/20"], out=str(out), max_leaves=1000,
                          progress=False)
     assert code == 0 and out.exists()
-    assert cli.run_verify(str(out)) == 0
+    assert "independent checker: certificate stands" in capsys.readouterr().out
+    assert main(["verify", str(out)]) == 0
     d = json.loads(out.read_text())
     d["leaves"].pop()
     out.write_text(json.dumps(d))
-    assert cli.run_verify(str(out)) == 2
+    assert main(["verify", str(out)]) == 2
+    assert main(["verify", str(out), "--fast"]) == 2
     assert cli.run_prove("thm1_upper", out=str(tmp_path / "t.json"), progress=False) == 1
-    assert cli.main(["verify", str(tmp_path / "t.json")]) == 0
-    assert "counterexample" in capsys.readouterr().out
+    capsys.readouterr()
+    assert main(["verify", str(tmp_path / "t.json")]) == 0
+    text = capsys.readouterr().out
+    assert "counterexample (c): a = 627/50, b = 3/50, s = 0" in text
+    assert "q = [5.9266883699" in text and "> 0 there (the checker's value)" in text
+    assert main(["prove", "no_such_claim", "--no-progress"]) == 2  # one line, the known ids
 
 
 def test_prove_claim_at_one_c_and_a_false_constant():

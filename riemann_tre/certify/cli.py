@@ -1,16 +1,17 @@
-"""The ``prove`` and ``verify`` commands (to be wired into ``riemann-tre`` by the CLI registry).
+"""The ``prove`` command (wired into ``riemann-tre`` by the CLI registry).
 
 Interface::
 
     riemann-tre prove CLAIM_ID [--region KEY=LO:HI ...] [--out CERT.json] [--max-leaves N]
-    riemann-tre verify CERT.json
 
 ``prove`` exits 0 when the claim is proved, 1 when it is false (a certified counterexample),
-4 when undecided within ``--max-leaves``; it writes the certificate (``--out``, default
-``CLAIM_ID.cert.json``) in every case. ``verify`` exits 0 when the certificate stands, 3 when
-a leaf fails, 2 when the file is malformed or its leaves do not cover its domain.
+4 when undecided within ``--max-leaves``, 3 when the independent checker
+(:mod:`riemann_tre.judge`, run on every proof and disproof) does not confirm the prover; it
+writes the certificate (``--out``, default ``CLAIM_ID.cert.json``) in every case. ``verify``
+is :mod:`riemann_tre.cli.verify` (the independent checker, which needs no module of the
+prover).
 
-Each command is a ``configure_*(parser)`` / ``run_*(...)`` pair; :func:`main` runs them
+It is a ``configure_prove(parser)`` / ``run_prove(...)`` pair; :func:`main` runs it
 stand-alone (``python -m riemann_tre.certify.cli prove h_bound``).
 """
 
@@ -21,10 +22,9 @@ import sys
 from collections.abc import Sequence
 from typing import Any
 
-PROVED, FALSE, UNDECIDED = 0, 1, 4
+PROVED, FALSE, UNDECIDED, NOT_CONFIRMED = 0, 1, 4, 3
 
-__all__ = ["configure_prove", "configure_verify", "main", "prove_report", "run_prove",
-           "run_verify", "verify_report"]
+__all__ = ["configure_prove", "main", "prove_report", "run_prove"]
 
 
 def configure_prove(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -40,12 +40,6 @@ def configure_prove(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
                    help="stop undecided after this many leaves (1..10000000, default 20000)")
     p.add_argument("--no-progress", action="store_false", dest="progress",
                    help="no progress bar")
-    return p
-
-
-def configure_verify(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
-    """Add the arguments of ``verify`` to ``p``."""
-    p.add_argument("certificate", help="a certificate JSON written by prove")
     return p
 
 
@@ -105,28 +99,31 @@ def prove_report(claim_id: str, region: Sequence[str] | dict[str, Any] | None = 
         path = cert.save(out or f"{claim_id}.cert.json")
     except OSError as exc:
         raise ParameterError(f"cannot write the certificate {out}: {exc.strerror}") from None
+    statement = cert.data.get("statement", ineq.statement)
     lines = [f"{claim_id}: {proof.status} ({proof.n_leaves} leaves, {proof.evaluations} "
              f"evaluations, {proof.seconds:.2f} s); certificate: {path}",
-             f"  {ineq.statement}"]
+             f"  {statement}"]
     data: dict[str, Any] = {"claim": claim_id, "status": proof.status,
-                            "statement": ineq.statement, "leaves": proof.n_leaves,
+                            "statement": statement, "leaves": proof.n_leaves,
                             "evaluations": proof.evaluations, "certificate": str(path)}
+    judged = None
+    if proof.status in ("proved", "fails"):  # the independent checker's verdict on it
+        from riemann_tre.judge import check
+
+        judged = check(cert.data)
+        data["checker"] = {"code": judged.code, "lines": judged.lines}
+        lines.append(f"  independent checker: {str(judged).splitlines()[0]}"
+                     + ("" if judged.code == 0 else f" ({'; '.join(judged.lines)})"))
     if proof.counterexample is not None:
         c = cert.data["counterexample"]
         data["counterexample"] = c
         lines.append(f"  counterexample ({c['chart']}): {c['point']}; q in [{c['lower']}, "
                      f"{c['upper']}]" + (f"; physical {c['physical']}" if c.get("physical")
                                          else ""))
-    return data, "\n".join(lines), {"proved": PROVED, "fails": FALSE}.get(proof.status,
-                                                                          UNDECIDED)
-
-
-def verify_report(path: str) -> tuple[dict[str, Any], str, int]:
-    """Check a certificate file: the JSON summary, the checker's verdict, exit 0 / 3 / 2."""
-    from riemann_tre.certify.checker import check_file
-
-    res = check_file(path)
-    return {"certificate": path, "code": res.code, "verdict": str(res)}, f"{path}: {res}", res.code
+    code = {"proved": PROVED, "fails": FALSE}.get(proof.status, UNDECIDED)
+    if judged is not None and judged.code != 0:
+        code = NOT_CONFIRMED
+    return data, "\n".join(lines), code
 
 
 def run_prove(claim_id: str, region: Sequence[str] | dict[str, Any] | None = None,
@@ -137,23 +134,13 @@ def run_prove(claim_id: str, region: Sequence[str] | dict[str, Any] | None = Non
     return code
 
 
-def run_verify(path: str) -> int:
-    """Check a certificate file; print the checker's verdict; exit 0 / 3 / 2."""
-    _, text, code = verify_report(path)
-    print(text)
-    return code
-
-
 def main(argv: Sequence[str] | None = None) -> int:
-    """Stand-alone entry point with the two sub-commands."""
+    """Stand-alone entry point of ``prove`` (``verify`` is :mod:`riemann_tre.cli.verify`)."""
     parser = argparse.ArgumentParser(prog="riemann_tre.certify.cli")
     sub = parser.add_subparsers(dest="cmd", required=True)
     configure_prove(sub.add_parser("prove", help="prove a claim and write its certificate"))
-    configure_verify(sub.add_parser("verify", help="re-check a certificate"))
     args = parser.parse_args(argv)
-    if args.cmd == "prove":
-        return run_prove(args.claim_id, args.region, args.out, args.max_leaves, args.progress)
-    return run_verify(args.certificate)
+    return run_prove(args.claim_id, args.region, args.out, args.max_leaves, args.progress)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -11,7 +11,8 @@ define it:
 * ``at_point(chart, point)``: a ball that contains :math:`q` at one exact point (a certified
   counterexample when its lower end is :math:`> 0`).
 
-Both are re-run by the independent checker (:mod:`.checker`) from the certificate alone. The
+Both are re-run by the prover's re-evaluation (:mod:`.checker`, ``verify --fast``) from the
+certificate alone; the independent checker (:mod:`riemann_tre.judge`) states them again. The
 builders are registered in ``BUILDERS`` by claim id (:func:`ids` lists them);
 :func:`build` makes an inequality from
 a claim id and a region (exact rational intervals for ``a``, ``b`` and points for ``u0``, ...).

@@ -8,7 +8,7 @@ registered certificate of a plug-in (entry point group :data:`CERTIFICATES_GROUP
 report registers every certificate ``check --certify`` writes) must prove exactly the
 registered claim on the registered region: a proof for ``a = 13`` is not the racket's.
 ``--fast`` re-evaluates instead with the prover's own enclosures
-(:mod:`riemann_tre.certify.checker`), as before the checker existed.
+(:mod:`riemann_tre.certify.checker`), after the checker's statement, hash and chart tests.
 
 Exit status: 0 every certificate stands; 3 one fails; 2 one is malformed or refused.
 """

@@ -14,7 +14,7 @@ Every box is decided by the very rule of the serial :func:`~riemann_tre.certify.
 (its upper bound, its midpoint, the same bisection), which depends on the box only: a proved
 campaign has exactly the leaves of the serial search, in another order. The leaves make the
 same kind of :class:`~riemann_tre.certify.bnb.Proof`, so the certificate is written and
-re-checked by the very same :mod:`~riemann_tre.certify.checker` (``riemann-tre verify``).
+judged by the very same independent checker (:mod:`riemann_tre.judge`, ``riemann-tre verify``).
 Arb balls travel as their exact end points.
 
 Examples
