@@ -66,11 +66,7 @@ def _body(R: Region, *keys: str) -> None:
         raise ValueError("need 0 < b < 1")
 
 
-def Q(x: flint.arb, b: flint.arb, eta: flint.arb) -> flint.arb:
-    r""":math:`Q = (G - 1)/x = \frac{1 - 2b - \eta + (b^2 + \eta)x}{D(1 - bx + D)}`,
-    :math:`D = \sqrt{(1-x)(1+\eta x)}` (L1's identity; no cancellation)."""
-    D = ((1 - x) * (1 + eta * x)).sqrt()
-    return (1 - 2 * b - eta + (b * b + eta) * x) / (D * (1 - b * x + D))
+Q = om.Q  # (G - 1)/x without cancellation (lemma L1 of the steps, L1 of the flip)
 
 
 def q_sup(u2: Fraction, b: flint.arb, eta: flint.arb, pieces: int = 16) -> flint.arb:

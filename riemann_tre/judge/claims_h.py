@@ -69,7 +69,10 @@ def h_interval(lo: Fraction, hi: Fraction, b: flint.arb, eta: flint.arb, beta: f
     if lo == hi or beta_zero_end or hi == 1:
         return mono
     mvf = om.S_interval(lo, hi, b, eta, beta, plus_log=True)
-    return mvf.intersection(mono) if mvf.is_finite() and mvf.overlaps(mono) else mono
+    if not mvf.is_finite():
+        return mono
+    # two enclosures of the same values: disjoint balls would mean one is wrong, so no bound
+    return mvf.intersection(mono) if mvf.overlaps(mono) else arb(0, "inf")
 
 
 def h1_interval(lo: Fraction, hi: Fraction, b: flint.arb, eta: flint.arb,
@@ -96,7 +99,7 @@ def h2_interval(lo: Fraction, hi: Fraction, b: flint.arb, eta: flint.arb) -> fli
     if lo > 0:
         x = om.hull(lo, hi)
         direct = (om.G(x, b, eta) - 1) / x
-        Q = Q.intersection(direct) if Q.overlaps(direct) else Q
+        Q = Q.intersection(direct) if Q.overlaps(direct) else arb(0, "inf")
     return v + arb(0).union(om.exact(hi - lo)) * Q
 
 

@@ -40,10 +40,7 @@ Charts = Callable[[Region], dict[str, dict[str, Interval]]]
 Qf = Callable[[Region, str, Box], flint.arb]
 
 
-def Q(x: flint.arb, b: flint.arb, eta: flint.arb) -> flint.arb:
-    """:math:`(G(x) - 1)/x` for every point of the balls, :math:`0 \\le x < 1` (lemma L1)."""
-    N, D = 1 - b * x, ((1 - x) * (1 + eta * x)).sqrt()
-    return ((1 - 2 * b - eta) + x * (b * b + eta)) / (D * (N + D))
+Q = om.Q  # (G - 1)/x without cancellation (lemma L1 of the steps, L1 of the flip)
 
 
 def _meet(x: flint.arb, y: flint.arb) -> flint.arb:

@@ -33,7 +33,7 @@ import flint
 arb = flint.arb
 acb = flint.acb
 
-__all__ = ["G", "G_prime", "M", "S", "S_interval", "c_T", "corner_h1", "corner_h2", "exact",
+__all__ = ["G", "G_prime", "M", "Q", "S", "S_interval", "c_T", "corner_h1", "corner_h2", "exact",
            "h_prime", "hull", "integral01"]
 
 
@@ -79,6 +79,16 @@ def G_prime(lo: Fraction, hi: Fraction, b: flint.arb, eta: flint.arb,
         out = d if out is None else out.union(d)
     assert out is not None
     return out
+
+
+def Q(x: flint.arb, b: flint.arb, eta: flint.arb) -> flint.arb:
+    r""":math:`Q(x) = (G(x) - 1)/x = \frac{(1 - 2b - \eta) + x(b^2 + \eta)}{D(N + D)}`,
+    :math:`N = 1 - bx`, :math:`D = \sqrt{(1-x)(1+\eta x)}`, from
+    :math:`N^2 - D^2 = x(1 - 2b - \eta) + x^2(b^2 + \eta)` (sympy in
+    ``tests/test_judge_steps.py``): no cancellation, continuous at :math:`x = 0` (where it is
+    :math:`G'(0)`), for :math:`0 \le x < 1`."""
+    N, D = 1 - b * x, ((1 - x) * (1 + eta * x)).sqrt()
+    return ((1 - 2 * b - eta) + x * (b * b + eta)) / (D * (N + D))
 
 
 def integral01(f: Callable[[flint.acb, bool], flint.acb]) -> flint.arb:
