@@ -7,9 +7,12 @@ them with the bounds of :mod:`riemann_tre.hfunction.bounds`; :func:`h_prime_sup`
 grid of :math:`ab`. Every function takes ``dps`` and defaults to the library's
 :data:`~riemann_tre.core.precision.DEFAULT_DPS` (30 digits); a scan at fewer digits is faster
 and enough to compare a sup with a bound to a few digits. Every function value is computed at
-the digits asked for, but the *location* of an interior supremum comes from a Brent search in
-double precision (scipy), so an interior sup is good to about 16 digits whatever ``dps`` is
-(a sup at an end of the interval is the limit there, computed at ``dps`` digits). The sups are
+the digits asked for; the *location* of an interior supremum comes from a Brent search in
+double precision (scipy), refined at the working precision by parabolic interpolation
+(:func:`_refine_max`), so an interior sup has the ``dps`` digits asked for as well (a sup at
+an end of the interval is the limit there, computed at ``dps`` digits). Each sup carries an
+error estimate (:attr:`Sup.error`) and each bound its rigorous error
+(:attr:`BoundScan.bound_errors`). The sups are
 located numerically, not certified: they support the comparison with a bound, not a proof.
 
 What the numbers say (pinned in ``tests/test_hfunction.py``)
@@ -29,6 +32,7 @@ What the numbers say (pinned in ``tests/test_hfunction.py``)
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -80,6 +84,10 @@ class Sup:
         False when the sup is the limit at an open endpoint of the interval.
     evaluations : int
         Number of evaluations of ``f`` spent.
+    error : mpmath.mpf or None
+        An estimate of the error of ``value`` (not a bound: the sups are located
+        numerically): the evaluation's own error at ``at`` plus, for an interior sup, the
+        curvature times the squared uncertainty of the location; ``None`` when not known.
     """
 
     value: Any
@@ -88,6 +96,7 @@ class Sup:
     where: str
     attained: bool
     evaluations: int
+    error: Any = None
 
     def __str__(self) -> str:
         lim = "" if self.attained else " (limit, not attained)"
@@ -138,13 +147,67 @@ def _locate_sup(
             count += 1
             if key(y_star) > key(best_y):
                 best_u, best_y = u_star, y_star
+    loc_err = None
+    if start < best_u < hi:
+        # Brent ran in double precision: refine the location at the working precision, so
+        # that the sup has the digits asked for (issue 20: hbound --dps 40 gave 12 to 16).
+        lo_l, hi_l = mpmath.log(us[ja]), mpmath.log(us[jb])
+        best_u, best_y, loc_err, n_ref = _refine_max(f, key, best_u, best_y, lo_l, hi_l)
+        count += n_ref
     if best_u == lo:
         where, attained = "lower end", False
     elif best_u == hi:
         where, attained = "upper end", False
     else:
         where, attained = "interior", True
-    return Sup(key(best_y), best_y, best_u, where, attained, count), samples
+    return Sup(key(best_y), best_y, best_u, where, attained, count, loc_err), samples
+
+
+def _refine_max(f: Callable[[Any], Any], key: Callable[[Any], Any], u1: Any, y1: Any,
+                lo_l: Any, hi_l: Any) -> tuple[Any, Any, Any, int]:
+    r"""Successive parabolic interpolation in :math:`\ln u` at the working precision, from
+    the double-precision location ``u1`` inside the bracket ``[lo_l, hi_l]`` (logarithms).
+
+    The value at a maximum is stationary: a location good to half the working digits gives
+    the value to all of them, and the parabola through three points converges superlinearly
+    (order 1.32), so a few evaluations suffice at any precision. Returns the best point, its
+    ``f``, the estimate :math:`A\,d^2` of the value's distance to the sup (``A`` the
+    parabola's curvature, ``d`` the distance of the best point from the parabola's vertex)
+    and the number of evaluations."""
+    work = mpmath.mp.dps
+    tol = mpmath.mpf(10) ** (-(work // 2) - 4)
+    x1 = mpmath.log(u1)
+    h = mpmath.mpf(10) ** -6 * max(1, abs(x1))
+    x0, x2 = max(lo_l, x1 - h), min(hi_l, x1 + h)
+    best = (x1, y1)
+    f0, f1, f2 = key(f(mpmath.exp(x0))), key(y1), key(f(mpmath.exp(x2)))
+    evals, err = 2, None
+    for _ in range(60):
+        if not (f1 >= f0 and f1 >= f2 and x0 < x1 < x2):
+            break  # not a bracket of a maximum at this precision: keep what we have
+        d01, d12 = (f1 - f0) / (x1 - x0), (f2 - f1) / (x2 - x1)
+        curv = (d12 - d01) / (x2 - x0)  # half the second derivative (< 0 at a maximum)
+        if not curv < 0:
+            break
+        xv = (x0 + x1) / 2 - d01 / (2 * curv)  # vertex of the parabola through the three
+        err = abs(curv) * (xv - best[0]) ** 2
+        if abs(xv - x1) <= tol * max(1, abs(x1)) or not x0 < xv < x2:
+            break
+        yv = f(mpmath.exp(xv))
+        fv = key(yv)
+        evals += 1
+        if fv >= f1:
+            if xv > x1:
+                x0, f0, x1, f1 = x1, f1, xv, fv
+            else:
+                x2, f2, x1, f1 = x1, f1, xv, fv
+            best = (xv, yv)
+        elif xv > x1:
+            x2, f2 = xv, fv
+        else:
+            x0, f0 = xv, fv
+    u = u1 if best[0] == mpmath.log(u1) else mpmath.exp(best[0])
+    return u, best[1], err, evals
 
 
 @dataclass(frozen=True)
@@ -173,6 +236,11 @@ class BoundScan:
         Wall time of the scan.
     samples : dict
         ``which -> [(u, f(u)), ...]`` on the grid (floats), for plots.
+    bound_errors : dict
+        ``which -> `` the rigorous error of ``bound_h``, ``bound_h1``, ``bound_h2`` (closed
+        forms in Arb at ``dps`` digits). Each sup carries its error estimate
+        (:attr:`Sup.error`): every number of the scan has the digits its error supports,
+        up to ``dps`` (issue 20: ``hbound --dps 40`` printed 12).
     """
 
     params: Parameters
@@ -192,6 +260,7 @@ class BoundScan:
     method: dict[str, str]
     seconds: float
     samples: dict[str, list[tuple[float, float]]] = field(default_factory=dict, repr=False)
+    bound_errors: dict[str, Any] = field(default_factory=dict, repr=False)
 
     def sup(self, which: Which) -> Sup | None:
         return {"h": self.sup_h, "h1": self.sup_h1, "h2": self.sup_h2}[which]
@@ -277,17 +346,18 @@ def scan_bounds(
         samples: dict[str, list[tuple[float, float]]] = {}
         methods: dict[str, str] = {}
         for w in whiches:
+            errs: dict[Any, Any] = {}  # point -> the evaluation's own error
             if w == "h":
-                def f(x: Any) -> Any:
+                def f(x: Any, kept: dict[Any, Any] = errs) -> Any:
                     ball = h_arb(p, x)
                     if not ball.is_finite():
                         raise PrecisionError("h: non-finite Arb ball in the scan")
-                    return arb_to_mpf(ball)[0]
+                    return _kept(kept, x, arb_to_mpf(ball))
                 lo_value = None
                 if sep:
-                    lo_value = h2_single_pass(k, mpmath.mpf(0))[0]
+                    lo_value = _kept(errs, lo, h2_single_pass(k, mpmath.mpf(0)))
                 elif p.regime == "oscillating":
-                    lo_value = arb_to_mpf(h_arb_at_beta(p, dps))[0]
+                    lo_value = _kept(errs, lo, arb_to_mpf(h_arb_at_beta(p, dps)))
                 methods[w] = "carlson-arb (h(0+) = h2(0) by quadrature on c = 0)"
                 f_lo = f if lo_value is None or sep else _with_lo(f, lo, lo_value)
                 s, smp = _locate_sup(f_lo, lo, u0m, grid, lo_value=lo_value, tiny=tiny)
@@ -298,19 +368,23 @@ def scan_bounds(
                     smp = []
                     methods[w] = "exact: h1 = 0 on c = 0"
                 else:
-                    s, smp = _locate_sup(lambda x: h1_single_pass(k, x)[0], lo, u0m, grid)
+                    def f1(x: Any, kept: dict[Any, Any] = errs) -> Any:
+                        return _kept(kept, x, h1_single_pass(k, x))
+
+                    s, smp = _locate_sup(f1, lo, u0m, grid)
                     methods[w] = f"tanh-sinh, single pass at {dps}+{GUARD_DIGITS} digits"
             else:
-                def f2(x: Any) -> Any:
-                    return h2_single_pass(k, x)[0]
+                def f2(x: Any, kept: dict[Any, Any] = errs) -> Any:
+                    return _kept(kept, x, h2_single_pass(k, x))
 
                 lo_value = f2(mpmath.mpf(0)) if sep else None
                 s, smp = _locate_sup(f2, lo, u0m, grid, lo_value=lo_value, tiny=tiny)
                 methods[w] = f"tanh-sinh, single pass at {dps}+{GUARD_DIGITS} digits"
-            sups[w] = s
+            sups[w] = dataclasses.replace(s, error=_sup_error(p, k, w, s, dps, errs))
             samples[w] = smp
-    bounds = {"h": M(u0, dps=dps).value, "h1": bound_h1(u0, dps=dps).value,
-              "h2": bound_h2(u0, dps=dps).value}
+    bound_results = {"h": M(u0, dps=dps), "h1": bound_h1(u0, dps=dps),
+                     "h2": bound_h2(u0, dps=dps)}
+    bounds = {w: r.value for w, r in bound_results.items()}
     b1c = bound_h1_corrected(p, u0, dps=dps).value
     holds = {w: (bool(sups[w].value <= bounds[w]) if w in sups else None)
              for w in _WHICH}
@@ -318,7 +392,37 @@ def scan_bounds(
         p, u0, (lo, u0m), dps, sups.get("h"), sups.get("h1"), sups.get("h2"),
         bounds["h"], bounds["h1"], bounds["h2"], b1c, holds["h"], holds["h1"], holds["h2"],
         methods, time.perf_counter() - t0, samples,
+        {w: r.error for w, r in bound_results.items()},
     )
+
+
+def _kept(errs: dict[Any, Any], x: Any, value_error: tuple[Any, Any]) -> Any:
+    """The value of ``(value, error)``, its error remembered in ``errs`` at ``x``."""
+    errs[x] = value_error[1]
+    return value_error[0]
+
+
+def _sup_error(p: Parameters, k: QuadConstants, which: str, s: Sup, dps: int,
+               errs: dict[Any, Any]) -> Any:
+    """The error estimate of a located sup (:attr:`Sup.error`): the evaluation's own error at
+    the point (Arb radius for ``h``, the single pass's estimate for ``h1``, ``h2``; kept in
+    ``errs`` by the search) plus the location term of an interior sup."""
+    at = s.at
+    loc = s.error if s.error is not None else 0
+    if at in errs:
+        return abs(errs[at]) + loc
+    if which == "h":
+        if s.where == "lower end" and p.regime == "separatrix":
+            ev = h2_single_pass(k, mpmath.mpf(0))[1]
+        elif s.where == "lower end" and p.regime == "oscillating":
+            ev = arb_to_mpf(h_arb_at_beta(p, dps))[1]
+        else:
+            ev = arb_to_mpf(h_arb(p, at))[1]
+    elif which == "h1":
+        ev = mpmath.mpf(0) if p.regime == "separatrix" else h1_single_pass(k, at)[1]
+    else:
+        ev = h2_single_pass(k, at)[1]
+    return abs(ev) + loc
 
 
 def _with_lo(f: Callable[[Any], Any], lo: Any, lo_value: Any) -> Callable[[Any], Any]:

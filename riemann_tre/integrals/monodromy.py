@@ -41,7 +41,7 @@ Continued once round :math:`|u| = 0.3` (outside :math:`|\beta| = 1/60`), :math:`
 changed by minus the period over :math:`\delta`, on the sheet it started from:
 
 >>> import mpmath
->>> from riemann_tre.geometry.params import Parameters
+>>> from riemann_tre.geometry.params import Parameters, alpha_beta
 >>> out = u_loop(Parameters("12.54", "0.06", "0.001"), "0.3", dps=15)
 >>> print(mpmath.nstr(out.jump.imag, 12), mpmath.nstr(out.period.imag, 12), out.end_sheet)
 -7.21745794585 7.21745794585 1
@@ -61,13 +61,12 @@ import mpmath
 
 from riemann_tre.core.display import SHOWN_DIGITS, html_table, number
 from riemann_tre.core.errors import DomainError, PrecisionError
-from riemann_tre.core.numbers import ball_result, to_arb
+from riemann_tre.core.numbers import arb_to_mpf, ball_result, pow10_neg, to_arb
 from riemann_tre.core.precision import loop_clearance, resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.cycles import default_delta_radius, delta, intersection_number, sigma
-from riemann_tre.geometry.params import Parameters
+from riemann_tre.geometry.params import Parameters, alpha_beta
 from riemann_tre.geometry.paths import Arc, Path, Segment
-from riemann_tre.integrals.carlson import F
 from riemann_tre.integrals.periods import (
     circle_integral_arb,
     circle_period_trapezoid,
@@ -82,8 +81,10 @@ class ULoop:
     (:func:`~riemann_tre.integrals.monodromy.u_loop`).
 
     ``period``, ``log_return`` are set outside :math:`|\beta|` (``r > |beta|``),
-    ``closed_form`` inside it (one or an even number of turns); ``difference`` is the
-    Picard-Lefschetz test (0 up to the error) whenever a prediction exists, else ``None``.
+    ``closed_form`` inside it (one or an even number of turns), with ``closed_form_error``
+    (a rigorous bound: :func:`inner_jump_closed_form`) and ``difference_error`` (the jump's
+    ``error`` plus ``closed_form_error``); ``difference`` is the Picard-Lefschetz test (0 up
+    to the error) whenever a prediction exists, else ``None``.
     A notebook shows it as a table (``_repr_html_``).
     """
 
@@ -96,6 +97,8 @@ class ULoop:
     difference: Any = None
     log_return: Any = None
     closed_form: Any = None
+    closed_form_error: Any = None
+    difference_error: Any = None
 
     def _repr_html_(self) -> str:
         rows: list[tuple[str, Any]] = [
@@ -155,6 +158,11 @@ def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None
             raise DomainError(f"the loop radius must satisfy 0 < r < min(1, |alpha|), got {radius}")
         if abs(abs(p.beta) - r) < loop_clearance(dps):
             raise DomainError(f"the loop |u| = {radius} passes through the branch point beta")
+        # decided before the loop is integrated (issue 20: at c < 0 the loop |u| = 1e-300
+        # reached the quadrature and failed there with a ZeroDivisionError)
+        if r < abs(p.beta) and p.regime != "rotating":
+            raise DomainError(f"inside |beta| the loop is defined for c > 0 only (|u| = {radius} "
+                              f"< |beta| = {mpmath.nstr(abs(p.beta), 8)} with c <= 0)")
     loop = Arc(0, radius, 0, turns)
     along = integrate(p, omega(p), loop, dps=dps)
     out: dict[str, Any] = {"radius": radius, "turns": turns}
@@ -168,17 +176,79 @@ def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None
             out["difference"] = jump + turns * per.value
             out["log_return"] = jump + k * 2j * mpmath.pi * turns
         else:
-            if p.regime != "rotating":
-                raise DomainError("inside |beta| the loop is defined for c > 0 only")
-            # One turn collapses onto [0, r] travelled on both sheets: jump = 2 (F(0) - F(r));
+            # One turn collapses onto [0, r] travelled on both sheets: jump = 2 (F(0) - F(r)),
+            # formed as 2 int_0^r omega in closed form (no cancellation of F(0) and F(r));
             # an even number of turns is a multiple of delta-tilde, whose period is 0.
+            cf = None
             if turns == 1:
-                out["closed_form"] = 2 * (F(p, 0, dps=dps).value - F(p, radius, dps=dps).value)
+                cf = inner_jump_closed_form(p, radius, dps=dps)
             elif turns % 2 == 0:
-                out["closed_form"] = mpmath.mpf(0)
-            if "closed_form" in out:
-                out["difference"] = jump - out["closed_form"]
+                cf = Result(mpmath.mpf(0), mpmath.mpf(0), dps, "exact: delta-tilde", True)
+            if cf is not None:
+                out["closed_form"], out["closed_form_error"] = cf.value, cf.error
+                out["difference"] = jump - cf.value
+                out["difference_error"] = along.error + cf.error
     return ULoop(**out)
+
+
+def inner_jump_closed_form(p: Parameters, radius: Any, *, dps: int | None = None) -> Result:
+    r"""The jump :math:`2(F(0) - F(r)) = 2\int_0^r\omega` of one turn of the u-loop inside
+    :math:`|\beta|` (``c > 0``, :math:`0 < r < |\beta|`), in closed form and rigorous (Arb).
+
+    The difference :math:`F(0) - F(r)` of two values of size 1 loses every digit when it is
+    of size :math:`\sqrt r` (issue 20: at :math:`r = 10^{-300}` it gave :math:`3.7\cdot
+    10^{-40}`, rounding noise, for :math:`3.57\cdot10^{-149}`). Here the integral over
+    :math:`[0, r]` is reduced directly: :math:`x = r/(1+s)` sends :math:`s \in [0, \infty)`
+    onto :math:`(0, r]` and the branch point 0 to :math:`s = \infty`; with
+    :math:`q_e = 1 - r/e` for :math:`e \in \{\beta, \alpha, 1\}` (all in :math:`(0, 2)`),
+    :math:`x - e = -e\,(s + q_e)/(1+s)` and
+
+    .. math::
+
+        \int_0^r \frac{1 - bx}{b}\frac{dx}{y} = \sqrt{\frac{r}{\alpha\beta}}
+        \Bigl[\frac{2}{b}R_F(q_\beta, q_\alpha, q_1)
+              - \frac{2r}{3}R_J(q_\beta, q_\alpha, q_1, 1)\Bigr],
+
+    every argument formed without cancellation, so the ball keeps its relative precision
+    at any :math:`r`. The error is the ball's radius (a bound).
+
+    >>> from riemann_tre.geometry.params import Parameters
+    >>> r = inner_jump_closed_form(Parameters("12.54", "0.06", "0.001"), "1e-300", dps=20)
+    >>> print(mpmath.nstr(r.value, 15), r.rigorous)
+    3.57199813184547e-149 True
+    """
+    from riemann_tre.core.numbers import ball_meets_tolerance
+    from riemann_tre.integrals.carlson import rf_real, rj_real
+
+    dps = resolve_dps(dps)
+    if p.regime != "rotating":
+        raise DomainError("the jump inside |beta| is defined for c > 0 only")
+    ball = None
+    for extra in (5, dps + 10):
+        with working_dps(dps + extra):
+            a, b, c = p.arb()
+            alpha, beta = alpha_beta(a, b, c)
+            R = to_arb(radius)
+            if not (R > 0 and R < abs(beta) and R < 1 and R < abs(alpha)):
+                raise DomainError(f"the radius must satisfy 0 < r < min(|beta|, 1, |alpha|), "
+                                  f"got {radius}")
+            one = flint.arb(1)
+            qb, qa, q1 = one - R / beta, one - R / alpha, one - R
+            rf, rj = rf_real(qb, qa, q1), rj_real(qb, qa, q1, one)
+            scale = (R / (alpha * beta)).sqrt()
+            ball = 2 * scale * (2 / b * rf - 2 * R / 3 * rj)
+            if ball_meets_tolerance(ball, dps + 2) and bool(ball > 0):
+                break
+    assert ball is not None
+    with working_dps(dps):
+        # relative: the value is of size sqrt(r), far below 1, and every digit is wanted
+        mid, rad = arb_to_mpf(ball)
+        rad += abs(mid) * mpmath.ldexp(1, 3 - mpmath.mp.prec)  # rounding of the midpoint
+        if not rad <= abs(mid) * pow10_neg(dps):
+            raise PrecisionError(f"2 int_0^r omega: the Arb radius {mpmath.nstr(rad, 3)} "
+                                 f"exceeds the tolerance for {dps} digits")
+        return Result(mid, rad, dps, "2 int_0^r omega, carlson-arb (R_F, R_J)", True,
+                      {"radius": radius})
 
 
 def u_loop_arb(p: Parameters, radius: Any, turns: int = 1, *,

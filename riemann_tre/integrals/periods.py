@@ -31,6 +31,7 @@ agree to all 20 digits, and the period is already close to its limit
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -81,6 +82,7 @@ def circle_period_trapezoid(p: Parameters, radius: Any, turns: int = 1, *,
     dps = resolve_dps(dps)
     with working_dps(dps) as work:
         b = p.beta if beta is None else mpmath.mpmathify(beta)
+        n_max = _trapezoid_node_limit(p, radius, turns, b, work)
         arc = Arc(0, radius, 0, turns)
         parts = sheet_pieces(p, arc, 1, b)
         if parts[-1].sheet != 1:
@@ -119,7 +121,7 @@ def circle_period_trapezoid(p: Parameters, radius: Any, turns: int = 1, *,
         total = sum((node(offset + flint.fmpq(j, n)) for j in range(n)), acb(0))
         prev = None
         factor = 2 * acb.pi() * acb(0, 1) * turns
-        while n <= 2**20:
+        while n <= n_max:
             cur = _acb_to_mpc(total * factor / n)
             if prev is not None and abs(cur - prev) <= tol * max(1, abs(cur)):
                 err = abs(cur - prev) + tol * max(1, abs(cur))
@@ -129,7 +131,73 @@ def circle_period_trapezoid(p: Parameters, radius: Any, turns: int = 1, *,
             # level 2n = level n plus the midpoints
             total += sum((node(offset + flint.fmpq(2 * j + 1, 2 * n)) for j in range(n)), acb(0))
             n *= 2
-        raise ConvergenceError(f"trapezoid on |x| = {radius} did not converge with 2^20 nodes")
+        raise ConvergenceError(f"trapezoid on |x| = {radius} did not converge with {n_max} "
+                               "nodes")
+
+
+#: Most nodes :func:`circle_period_trapezoid` may be predicted to need at up to 40 working
+#: digits before it refuses up front (scaled by :math:`\sqrt{40/\mathrm{work}}` above, as a
+#: node costs more). Two levels agree once a level is accurate, so the rule stops at 2 to 4
+#: times the prediction: at most :math:`2^{17}` nodes, about 7 s of CPU at 30 digits, against
+#: about 60 s for the :math:`2^{20}` nodes it used to spend before refusing; beyond
+#: :math:`2^{17}` nodes the rounding of the sum also nears the tolerance.
+TRAPEZOID_NODE_BUDGET = 2**15
+#: Hard cap on the nodes of :func:`circle_period_trapezoid`.
+TRAPEZOID_MAX_NODES = 2**20
+
+
+def trapezoid_nodes_needed(p: Parameters, radius: Any, turns: int = 1, beta: Any = None,
+                           digits: int | None = None) -> Any:
+    r"""The number of nodes the periodic trapezoidal rule on ``turns`` turns of
+    :math:`|x| = r` needs for ``digits`` digits (default: the working precision), from its
+    geometric rate.
+
+    The lifted integrand is analytic in the annulus between the nearest branch points inside
+    and outside the circle: :math:`|\beta| < |x| < \min(1, |\alpha|)` for
+    :math:`r > |\beta|`, and :math:`0 < |x| < |\beta|` for an even number of turns inside
+    :math:`|\beta|` (where :math:`\sqrt x` is single-valued in :math:`w = x^{1/2}`). With
+    :math:`\rho = \min(r/r_{in}, r_{out}/r)` the error of ``N`` nodes over ``turns`` turns
+    decays like :math:`\rho^{-N/turns}`, so
+    :math:`N \approx turns \cdot digits \cdot \ln 10 / \ln\rho` (``inf`` when the circle
+    lies on a branch point at the working precision)."""
+    with working_dps(mpmath.mp.dps, guard=0):
+        b = p.beta if beta is None else mpmath.mpmathify(beta)
+        r = abs(mpmath.mpmathify(radius))
+        nb = abs(b)
+        if r > nb:
+            inner, outer = nb, min(mpmath.mpf(1), abs(p.alpha))
+        else:
+            inner, outer = mpmath.mpf(0), nb
+        rho = outer / r if inner == 0 else min(r / inner, outer / r)
+        if not rho > 1:
+            return mpmath.inf
+        d = mpmath.mp.dps if digits is None else digits
+        return turns * d * mpmath.log(10) / mpmath.log(rho)
+
+
+def _trapezoid_node_limit(p: Parameters, radius: Any, turns: int, beta: Any, work: int) -> int:
+    """The node cap of one :func:`circle_period_trapezoid` call: refuse up front (a
+    :class:`ConvergenceError` within milliseconds) when the rule would need more than
+    :data:`TRAPEZOID_NODE_BUDGET` nodes, else allow a margin of 8 over the prediction (capped
+    at :data:`TRAPEZOID_MAX_NODES`), so that a wrong prediction does not cost a minute."""
+    need = trapezoid_nodes_needed(p, radius, turns, beta, work)
+    budget = int(TRAPEZOID_NODE_BUDGET * min(1, math.sqrt(40 / work)))
+    if not need <= budget:
+        if need == mpmath.inf:
+            what, close = "infinitely many", "lies on a branch point at this precision"
+        else:
+            gap = mpmath.expm1(turns * work * mpmath.log(10) / need)  # rho - 1
+            what = f"about {mpmath.nstr(need, 2)}"
+            close = (f"passes within a factor 1 + {mpmath.nstr(gap, 2)} of the nearest branch "
+                     "point")
+        raise ConvergenceError(
+            f"the periodic trapezoid on |x| = {radius} would need {what} nodes for {work} "
+            f"digits (at most {budget} are allowed): the circle {close}; choose a radius well "
+            "inside the annulus, or use the closed form of the delta period (Carlson)")
+    cap = 16 * turns
+    while cap < 8 * need and cap < TRAPEZOID_MAX_NODES:
+        cap *= 2
+    return max(cap, 64 * turns)
 
 
 def _to_acb(z: Any) -> flint.acb:

@@ -97,7 +97,7 @@ def _integrate_piece(
     x_start, x_end = piece.start_point, piece.end_point
     e0, e1 = sp.singular_start, sp.singular_end
     sub = _substitution(e0 is not None, e1 is not None)
-    length = abs(x_end - x_start)
+    length = _piece_length(piece)
     (v0, s0), (v1, s1) = (
         _end_offset(p, form, piece, at_start, kind, beta, dps, length) if kind is not None
         else (0, 0) for at_start, kind in ((True, e0), (False, e1)))
@@ -126,6 +126,16 @@ def _integrate_piece(
     knots = _graded(knots, piece, e0, e1, others, sub, (abs(v0), abs(v1)))
     value, err = mpmath.quad(f, knots, method="tanh-sinh", error=True)
     return value, err, s0 + s1
+
+
+def _piece_length(piece: Piece) -> Any:
+    """The length of ``piece`` along itself: for an arc its arc length, not the distance of
+    its ends (0 for a closed circle, which made the clearance ``D`` of :func:`_end_offset`
+    vanish and divided by it: issue 20, a u-loop of radius 1e-300 ends at the branch point 0
+    at both ends)."""
+    if isinstance(piece, Arc):
+        return abs(2 * mpmath.pi * mpmath.mpmathify(piece.radius) * piece.sweep)
+    return abs(piece.end_point - piece.start_point)
 
 
 def _end_offset(p: Parameters, form: Form, piece: Piece, at_start: bool, kind: str, beta: Any,
@@ -168,6 +178,10 @@ def _end_offset(p: Parameters, form: Form, piece: Piece, at_start: bool, kind: s
         datum = exact_fraction(piece.z0 if at_start else piece.z1)
         if datum is not None and datum == (0 if kind == "zero" else 1):
             return 0, 0  # the end is given as the branch point itself
+    if not D > 0:
+        raise PrecisionError(
+            f"the path end next to the branch point {kind} = {mpmath.nstr(e, 8)} has no "
+            "clearance from the rest of the path at this precision; try a higher dps")
     scale = max(abs(e), D)
     top = 3 * dps + 20 + max(0, int(mpmath.log10(scale / D)))
     W = work
@@ -200,9 +214,7 @@ def _graded(knots: list[Any], piece: Piece, e0: Any, e1: Any, others: list[Any],
     distance relative to the piece length), where tanh-sinh needs the interval split.
     ``offsets``: the distances of carried ends from their own branch point (0 when the end is
     the branch point)."""
-    length = abs(piece.end_point - piece.start_point)
-    if isinstance(piece, Arc):
-        length = abs(2 * mpmath.pi * mpmath.mpmathify(piece.radius) * piece.sweep)
+    length = _piece_length(piece)
     extra: list[Any] = []
     for kind, e, at_start, off in ((e0, piece.start_point, True, offsets[0]),
                                    (e1, piece.end_point, False, offsets[1])):
