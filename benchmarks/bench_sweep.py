@@ -117,7 +117,7 @@ def sweep_bench(points: int, dps: int, rounds: int, tmp: Path) -> dict[str, Any]
     side = max(2, round((points / 4) ** 0.5))
     grid = Grid.parse([f"a=2:2000:{side}:log", f"b=0.05:0.9:{side}", "c_norm=-0.9,-0.1,0.1,0.9"])
     n = len(grid)
-    chunk = default_chunk(n, 2)
+    chunk = default_chunk(n)
     chunks = [grid.columns(i, min(n, i + chunk)) for i in range(0, n, chunk)]
     # warm this process as the workers are warmed: imports, per-precision constants, the store
     run_sweep("eps_S", Grid.parse(["a=3,30", "b=0.5", "c_norm=-0.5,0.5"]), tmp / "warm.zarr",

@@ -24,8 +24,10 @@ GRID = ["a=5:400:6:log", "b=0.06,0.5", "c=-1e-6,0,1e-9"]
 def same(d1, d2):
     for v in ("text", "status", "label", "message"):
         assert (d1[v].values == d2[v].values).all(), v
-    for v in ("value", "error"):
+    for v in ("value", "value_error", "error"):
         np.testing.assert_array_equal(d1[v].values, d2[v].values)
+    for name in d1.dims:
+        assert (d1[f"{name}_exact"].values == d2[f"{name}_exact"].values).all()
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +49,7 @@ def test_grid_parse_and_points():
     assert g.shape == (3, 2, 4) and len(g) == 24
     c = g.axis("c").values
     assert c[0] == -1e-3 and c[-1] == -1e-9 and np.all(np.diff(c) > 0)
-    assert g.point(23) == {"a": 3.0, "b": 0.2, "c": -1e-9}
+    assert g.point(23) == {"a": "3", "b": "0.2", "c": "-1e-9"}  # the exact points
 
 
 @pytest.mark.parametrize("spec", ["a=", "a=3:1:4", "a=1:1:3", "a=1:2:0", "a=1:2:3:cubic",
@@ -72,13 +74,15 @@ def test_bad_grid_refused_before_any_work(tmp_path, grid, why):
 
 
 def test_points_match_direct_calls_and_statuses(serial):
-    # Each stored point is the library's twist_defect at that point, or its refusal.
+    # Each stored point is the library's twist_defect at that point (its exact coordinates,
+    # stored with it), or its refusal.
     for a in serial["a"].values[::2]:
         for b in serial["b"].values:
             for c in serial["c"].values:
                 pt = serial.sel(a=a, b=b, c=c)
+                exact = [pt[f"{n}_exact"].item() for n in "abc"]
                 try:
-                    s = twist_defect(Parameters(a, b, c), dps=25)
+                    s = twist_defect(Parameters(*exact), dps=25)
                 except NoSolutionError as exc:
                     assert int(pt["status"]) == 1 and str(pt["message"].item()) == str(exc)[:160]
                     continue
@@ -131,7 +135,7 @@ def test_packed_chunk_has_the_store_dtypes():
     g = Grid.parse(["a=10,100", "b=0.5", "c=-1e-12"])
     out, seconds = chunk_task("eps_S", g.columns(), 20)
     assert seconds > 0
-    assert set(out) == {"value", "text", "error", "status", "label", "message"}
+    assert set(out) == {"value", "value_error", "text", "error", "status", "label", "message"}
     assert out["status"].dtype == np.int8 and out["value"].dtype == np.float64
     assert out["text"].dtype == np.dtype("<U32") and out["message"].dtype == np.dtype("<U160")
     assert out["status"].tolist() == [0, 1]  # a = 100: no symmetric twist
@@ -157,7 +161,7 @@ def test_store_of_another_sweep_refused(tmp_path):
     path = tmp_path / "o.zarr"
     run_sweep("eps_S", Grid.parse(["a=10", "b=0.5", "c=0"]), path, dps=20, engine="serial",
               progress=False)
-    with pytest.raises(ParameterError, match="another sweep"):
+    with pytest.raises(ParameterError, match=r"another sweep: dps \(stored 20, asked 21\)"):
         run_sweep("eps_S", Grid.parse(["a=10", "b=0.5", "c=0"]), path, dps=21,
                   engine="serial", progress=False)
 

@@ -237,8 +237,8 @@ def compute_atlas(name: str, store: str | Path, *, resolution: int | None = None
                 for p in panels]
     from riemann_tre.sweep.workers import connect
 
-    # one cluster for all the panels (a local one takes seconds to start)
-    # (workers stays in run: with the default chunk it sets the chunk size, kept in the store)
+    # one cluster for all the panels (a local one takes seconds to start); the chunk size
+    # does not depend on the workers, so the stores resume on any cluster
     with connect(None, run.get("scheduler"), run.get("workers")) as client:
         return [run_sweep(p.quantity, p.grid, root / f"{p.key}.zarr", dps=dps, client=client,
                           **run).dataset for p in panels]

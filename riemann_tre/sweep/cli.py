@@ -20,7 +20,8 @@ def configure_sweep(p: argparse.ArgumentParser) -> None:
     p.add_argument("--store", required=True, metavar="PATH.zarr",
                    help="the Zarr store; rerunning on it resumes an interrupted sweep")
     p.add_argument("--chunk", type=int, default=None,
-                   help="points per task (default: about 8 tasks per worker, 64..4096)")
+                   help="points per task (default: the store's own when resuming, else "
+                        "about 32 tasks, 64..4096 points, whatever the workers)")
 
 
 def _engine_options(p: argparse.ArgumentParser) -> None:
@@ -54,7 +55,8 @@ def run_sweep_command(ns: argparse.Namespace) -> dict[str, Any]:
     st = rep.dataset["status"].values
     return {"quantity": ns.quantity, "store": rep.store, "points": int(st.size),
             "ok": int(np.sum(st == 0)), "no_solution": int(np.sum(st == 1)),
-            "refused": int(np.sum(st == 2)), "missing": int(np.sum(st == -1)),
+            "refused": int(np.sum(st == 2)), "failed": int(np.sum(st == 3)),
+            "missing": int(np.sum(st == -1)),
             "chunks_computed": rep.computed, "chunks_skipped": rep.skipped, "dps": ns.dps,
             "cpu_seconds_points": round(rep.cpu_seconds, 3)}
 

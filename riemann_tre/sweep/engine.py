@@ -1,9 +1,12 @@
 r"""Run a sweep: chunks of points as tasks on Dask (``dask.distributed``), or serially.
 
 With no address a :class:`~distributed.LocalCluster` sized to the machine is started (one
-single-threaded worker process per core: the kernels hold the GIL, and mpmath's context is not
-thread-safe); ``scheduler="tcp://HOST:PORT"`` or ``client=Client(...)`` runs on an existing
-cluster. Every worker first evaluates one point of the sweep (a worker plugin,
+single-threaded worker process per core: the kernels hold the GIL, and every numerical call
+holds the process-wide precision lock, :data:`riemann_tre.lock.PRECISION_LOCK`);
+``scheduler="tcp://HOST:PORT"`` or ``client=Client(...)`` runs on an existing cluster. Workers
+with several threads give the same store, bit for bit, as a serial run (the lock makes the
+calls correct), but their threads compute one at a time: the parallelism is the number of
+worker processes. Every worker first evaluates one point of the sweep (a worker plugin,
 :mod:`riemann_tre.sweep.workers`: the imports and the constants cached per precision are paid
 once per worker, not in its first task). Each task evaluates one chunk and returns it as the
 store's numpy arrays; the client writes the chunk's region of the Zarr store and marks it
@@ -20,8 +23,10 @@ Examples
 >>> rep.computed, rep.skipped
 (1, 0)
 >>> pt = rep.dataset.sel(a=10.0, b=0.5, c=-1e-12)
->>> print(pt["text"].item(), pt["label"].item())
-0.0010616085101017669593 above |beta|
+>>> print(pt["text"].item(), f"{pt['error'].item():.2g}", pt["label"].item())
+0.0010616085101017669593 1.5e-24 above |beta|
+>>> print(pt["a_exact"].item(), pt["c_exact"].item())  # where it was computed
+10 -1e-12
 >>> print(rep.dataset["message"].sel(a=100.0, b=0.5, c=-1e-12).item()[:40])
 no symmetric twist: Delta phi is at most
 """
@@ -31,6 +36,7 @@ from __future__ import annotations
 import functools
 import math
 import os
+import sys
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -40,16 +46,23 @@ from typing import Any
 from riemann_tre.core.errors import ParameterError
 from riemann_tre.core.precision import resolve_dps
 from riemann_tre.sweep import store as st
+from riemann_tre.sweep.exact import number
 from riemann_tre.sweep.grid import Grid
 from riemann_tre.sweep.quantities import QUANTITIES, ChunkResult, check_axes, params_of
 
-#: Points per task when the caller does not say: enough that Dask's per-task cost (a few
-#: milliseconds) and the store's per-chunk write (10-35 ms, loaded machine: one zarr chunk per
-#: variable) stay small against a task (64 points of eps_S at 50 digits take about 0.1 s of
-#: CPU, 625 points about 1 s), few enough (eight tasks per worker) that the last task leaves
-#: the other workers idle a few per cent at most.
+#: Points per task when the caller does not say: :func:`default_chunk`, about 32 tasks per
+#: sweep between these bounds. It depends on the grid only, never on the number of workers
+#: (the chunk size is part of the store's identity, so that a store resumes on any cluster):
+#: 32 tasks keep up to 8 workers busy to the last few per cent, and a task of at least 64
+#: points (about 0.1 s of CPU for eps_S at 50 digits) keeps Dask's per-task cost (a few
+#: milliseconds) and the store's per-chunk write (10-35 ms) small; a large sweep has tasks of
+#: 4096 points (several seconds) and so thousands of tasks, for any number of workers.
 MIN_CHUNK, MAX_CHUNK = 64, 4096
-
+#: Tasks per sweep that :func:`default_chunk` aims at.
+TASKS_PER_SWEEP = 32
+#: A sweep with more points than this to compute prints an estimate of its time first, from
+#: a calibration of a few points (:func:`calibrate`).
+ESTIMATE_POINTS = 100_000
 
 @dataclass
 class SweepReport:
@@ -66,6 +79,8 @@ class SweepReport:
     dashboard: str | None
     store: str
     cpu_seconds: float = 0.0
+    #: the estimate printed before a long sweep (:func:`estimate`), or None
+    estimate: dict[str, Any] | None = None
 
     @functools.cached_property
     def dataset(self) -> Any:
@@ -97,7 +112,7 @@ def warm_up(quantity: str, cols: dict[str, Any], dps: int) -> None:
 
 def validate(quantity: str, grid: Grid, dps: int) -> None:
     """Refuse a bad sweep before any work: unknown quantity, wrong axes, a point outside the
-    parameter domain (``a > 0``, ``0 < b < 1``, ``-b < c < a``)."""
+    parameter domain (``a > 0``, ``0 < b < 1``, ``-b < c < a``), checked at the exact points."""
     if quantity not in QUANTITIES:
         raise ParameterError(f"unknown quantity {quantity!r}; allowed: {', '.join(QUANTITIES)}")
     q = QUANTITIES[quantity]
@@ -105,30 +120,78 @@ def validate(quantity: str, grid: Grid, dps: int) -> None:
     body = [n for n in ("a", "b", "c", "c_norm") if n in grid.names]
     # The domain is a product of intervals in a and b and an interval in c for each (a, b):
     # checking the corners of the grid's box is checking every point.
-    ranges = {n: (grid.axis(n).values[0], grid.axis(n).values[-1]) for n in body}
-    for a in ranges.get("a", (1.0, 1.0)):
-        for b in ranges.get("b", (0.5, 0.5)):
+    ranges = {n: (str(grid.axis(n).exact[0]), str(grid.axis(n).exact[-1])) for n in body}
+    for a in ranges.get("a", ("1", "1")):
+        for b in ranges.get("b", ("0.5", "0.5")):
+            pt: dict[str, Any] = {"a": number(a), "b": number(b)}
             for c_name in ("c", "c_norm"):
                 if c_name not in ranges:
                     continue
                 for c in ranges[c_name]:
                     try:
-                        params_of({"a": a, "b": b, c_name: c}, dps)
+                        params_of({**pt, c_name: number(c)}, dps)
                     except ParameterError as exc:
                         raise ParameterError(f"grid point (a={a}, b={b}, {c_name}={c}) is "
                                              f"outside the domain: {exc}") from None
             if not any(n in ranges for n in ("c", "c_norm")):
-                params_of({"a": a, "b": b, "c": 0.0}, dps)
+                params_of({**pt, "c": 0}, dps)
 
 
-def default_chunk(n_points: int, workers: int) -> int:
-    return max(MIN_CHUNK, min(MAX_CHUNK, math.ceil(n_points / (8 * max(1, workers)))))
+def default_chunk(n_points: int) -> int:
+    """Points per task: about :data:`TASKS_PER_SWEEP` tasks, between :data:`MIN_CHUNK` and
+    :data:`MAX_CHUNK` points; a function of the grid's size alone (not of the workers)."""
+    return max(MIN_CHUNK, min(MAX_CHUNK, math.ceil(n_points / TASKS_PER_SWEEP)))
 
 
 def _chunks(grid: Grid, chunk: int, todo: list[int]) -> Iterator[tuple[int, dict[str, Any]]]:
     n = len(grid)
     for i in todo:
         yield i, grid.columns(i * chunk, min(n, (i + 1) * chunk))
+
+
+def calibrate(quantity: str, grid: Grid, dps: int, budget: float = 0.05,
+              most: int = 1024) -> tuple[float, int]:
+    """CPU seconds per point of ``quantity`` on ``grid``, and the points it was measured on:
+    one point untimed (imports, the constants of the precision), then samples spread evenly
+    over the grid (the cost varies over it), doubled from 4 points until they take
+    ``budget`` seconds of CPU or reach ``most`` points."""
+    import numpy as np
+
+    n = len(grid)
+    compute_chunk(quantity, grid.columns(0, 1), dps)
+    k = 4
+    while True:
+        idx = np.unique(np.linspace(0, n - 1, min(k, n)).round().astype(np.int64))
+        cols = grid.take(idx)
+        t0 = time.thread_time()
+        compute_chunk(quantity, cols, dps)
+        spent = time.thread_time() - t0
+        if spent >= budget or len(idx) >= min(most, n):
+            return spent / len(idx), len(idx)
+        k *= 2
+
+
+def _duration(s: float) -> str:
+    if s < 120:
+        return f"{s:.0f} s"
+    if s < 7200:
+        return f"{s / 60:.0f} min"
+    if s < 2 * 86400:
+        return f"{s / 3600:.1f} h"
+    return f"{s / 86400:.1f} d"
+
+
+def estimate(per_point: float, sample: int, points: int, processes: int) -> dict[str, Any]:
+    """The estimate of a sweep's time: CPU seconds and wall seconds on ``processes`` worker
+    processes (threads of one process compute one at a time: the precision lock), with the
+    line the engine prints."""
+    cpu = per_point * points
+    wall = cpu / max(1, processes)
+    line = (f"riemann-tre sweep: {points} points to compute at about {1e3 * per_point:.3g} ms "
+            f"of CPU each (calibrated on {sample} points): {_duration(cpu)} of CPU, about "
+            f"{_duration(wall)} on {processes} worker process{'es' if processes != 1 else ''}")
+    return {"per_point_seconds": per_point, "sample": sample, "points": points,
+            "processes": processes, "cpu_seconds": cpu, "wall_seconds": wall, "line": line}
 
 
 def run_sweep(quantity: str, grid: Grid, store: str | Path, *, dps: int | None = None,
@@ -143,34 +206,44 @@ def run_sweep(quantity: str, grid: Grid, store: str | Path, *, dps: int | None =
         A key of ``riemann_tre.sweep.quantities.QUANTITIES``.
     grid : Grid
     store : path
-        A Zarr folder. If it holds this very sweep (same quantity, grid, dps and chunk size),
-        only the chunks not yet done are computed; otherwise a store that exists is refused.
+        A Zarr folder. If it holds this very sweep (same store format, quantity, grid, dps and
+        chunk size), only the chunks not yet done are computed; otherwise a store that exists
+        is refused, naming the fields that differ.
     engine : {"dask", "serial"}
     client, scheduler, workers
         A ``distributed.Client`` to use; or the address of a running scheduler; or the number
         of local worker processes (default: the number of cores).
     chunk : int, optional
-        Points per task (default :func:`default_chunk`).
+        Points per task (default: the store's own when it exists, else
+        :func:`default_chunk`, which depends on the grid alone: a store resumes on any
+        number of workers).
     progress : bool
         A progress bar (``tqdm.auto``: the terminal or Jupyter).
     max_chunks : int, optional
         Stop after this many chunks (an interruption on purpose; rerun to finish).
+
+    A sweep with more than :data:`ESTIMATE_POINTS` points to compute first prints an estimate
+    of its time to standard error (:func:`calibrate`, :func:`estimate`; also in the report).
+    Every point is computed at its exact coordinates (:mod:`riemann_tre.sweep.grid`).
     """
     dps = resolve_dps(dps)
+    grid = grid.at_dps(dps)  # a log axis's points are the decimals at the working precision
     validate(quantity, grid, dps)
     if engine not in ("dask", "serial"):
         raise ParameterError(f"engine must be 'dask' or 'serial', got {engine!r}")
     n_workers = workers if workers is not None else (os.cpu_count() or 1)
     if n_workers < 1:
         raise ParameterError(f"workers must be >= 1, got {n_workers}")
-    if chunk is None:
-        chunk = default_chunk(len(grid), n_workers)
+    path = Path(store)
+    if chunk is None:  # resuming keeps the store's chunk; a new store gets the grid's default
+        chunk = _stored_chunk(path) or default_chunk(len(grid))
     if chunk < 1:
         raise ParameterError(f"chunk must be >= 1, got {chunk}")
-    path = Path(store)
     if path.exists():
-        if not st.matches(path, quantity, grid, dps, chunk):
-            raise ParameterError(f"{path} holds another sweep; choose a new store or remove it")
+        diff = st.differences(path, quantity, grid, dps, chunk)
+        if diff:
+            raise ParameterError(f"{path} holds another sweep: {'; '.join(diff)} differ(s); "
+                                 "choose a new store or remove it")
     else:
         st.create(path, quantity, grid, dps, chunk)
     done = st.done_chunks(path)
@@ -178,23 +251,44 @@ def run_sweep(quantity: str, grid: Grid, store: str | Path, *, dps: int | None =
     skipped = len(done) - len(todo)
     if max_chunks is not None:
         todo = todo[:max_chunks]
+    n_todo = sum(min(len(grid), (i + 1) * chunk) - i * chunk for i in todo)
+    calib = calibrate(quantity, grid, dps) if n_todo > ESTIMATE_POINTS else None
+    report = SweepReport(len(todo), skipped, None, str(path))
+
+    def announce(processes: int) -> None:
+        if calib is not None:
+            report.estimate = estimate(calib[0], calib[1], n_todo, processes)
+            print(report.estimate["line"], file=sys.stderr, flush=True)
+
     bar = _bar(len(todo), progress, quantity)
     writer = st.Writer(path, chunk, dps, QUANTITIES[quantity].fields)
-    dashboard: str | None = None
     cpu: list[float] = []
     try:
         if engine == "serial" or not todo:
+            announce(1)
             for i, cols in _chunks(grid, chunk, todo):
                 packed, seconds = chunk_task(quantity, cols, dps)
                 writer.write(i, packed)
                 cpu.append(seconds)
                 bar.update(1)
         else:
-            dashboard = _run_dask(quantity, grid, chunk, dps, todo, bar, writer, client,
-                                  scheduler, n_workers, path.name, cpu)
+            report.dashboard = _run_dask(quantity, grid, chunk, dps, todo, bar, writer, client,
+                                         scheduler, n_workers, path.name, cpu, announce)
     finally:
         bar.close()
-    return SweepReport(len(todo), skipped, dashboard, str(path), sum(cpu))
+    report.cpu_seconds = sum(cpu)
+    return report
+
+
+def _stored_chunk(path: Path) -> int | None:
+    """The chunk size of the store at ``path``, if it is a store that says."""
+    if not path.exists():
+        return None
+    try:
+        chunk = st.read_attrs(path).get("chunk")
+    except ParameterError:
+        return None
+    return int(chunk) if isinstance(chunk, int) and chunk >= 1 else None
 
 
 def _bar(total: int, enabled: bool, desc: str) -> Any:
@@ -205,15 +299,20 @@ def _bar(total: int, enabled: bool, desc: str) -> Any:
 
 def _run_dask(quantity: str, grid: Grid, chunk: int, dps: int, todo: list[int], bar: Any,
               writer: st.Writer, client: Any, scheduler: str | None, n_workers: int,
-              name: str, cpu: list[float]) -> str | None:
+              name: str, cpu: list[float], announce: Any) -> str | None:
     from distributed import as_completed
 
-    from riemann_tre.sweep.workers import connect, warm
+    from riemann_tre.sweep.workers import connect, dashboard_of, warm, worker_processes
 
+    if client is None:  # the bar says what the first seconds are spent on
+        bar.set_description_str("starting cluster" if scheduler is None else
+                                "connecting to the scheduler")
     with connect(client, scheduler, n_workers) as c:
         # one point of this sweep on every worker first: imports and per-precision constants
         warm(c, f"riemann-tre-warm-{quantity}-{dps}", warm_up, quantity, grid.columns(0, 1),
              dps)
+        bar.set_description_str(quantity)
+        announce(worker_processes(c))
         futures = {}
         for i, cols in _chunks(grid, chunk, todo):
             fut = c.submit(chunk_task, quantity, cols, dps, pure=False,
@@ -224,4 +323,4 @@ def _run_dask(quantity: str, grid: Grid, chunk: int, dps: int, todo: list[int], 
             writer.write(futures[fut], packed)
             cpu.append(seconds)
             bar.update(1)
-        return getattr(c, "dashboard_link", None)
+        return dashboard_of(c)

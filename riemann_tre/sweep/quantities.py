@@ -13,8 +13,17 @@ status      meaning
             (:class:`~riemann_tre.core.errors.NoSolutionError`)
 2 refused   the library refused the point (outside the quantity's domain, precision not met);
             the message says why
+3 failed    an unexpected exception at this point (a bug, not a refusal): the message is its
+            type and text; the chunk's other points are kept
 -1          not computed yet (only in a store whose sweep was interrupted)
 ==========  ===============================================================================
+
+Every point is computed at its exact coordinates (:func:`riemann_tre.sweep.grid.number`: the
+decimal typed, the rational of a linear axis), never at a double. ``text`` is the value with
+the digits its error supports and ``error`` a bound on ``|text - true value|``, the rounding of
+the decimal included (:func:`riemann_tre.core.result.enclosing`, read as a double rounded up).
+``value`` is a double-precision *display copy* of the value, and ``value_error`` bounds
+``|value - true value|`` (the rounding to a double plus the error, rounded up).
 
 The axis ``c_norm`` may replace ``c``: :math:`c = c_\mathrm{norm}\, b\, e^{-2\pi\sqrt{ab} - m}`,
 :math:`m = M(1/2)`, the hypothesis of Theorem 1 being :math:`|c_\mathrm{norm}| < 1`.
@@ -22,22 +31,27 @@ The axis ``c_norm`` may replace ``c``: :math:`c = c_\mathrm{norm}\, b\, e^{-2\pi
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
 import mpmath
 
 from riemann_tre.core.errors import NoSolutionError, RiemannTREError
+from riemann_tre.core.numbers import to_mpf
 from riemann_tre.core.precision import working_dps
-from riemann_tre.core.result import Result
+from riemann_tre.core.result import Result, enclosing, exact_fraction_of
 from riemann_tre.geometry.params import Parameters
+from riemann_tre.sweep.exact import fraction, number
 
 if TYPE_CHECKING:  # numpy loads with the first evaluation (the CLI builds its parser without)
     import numpy as np
 
-OK, NO_SOLUTION, REFUSED, MISSING = 0, 1, 2, -1
-STATUS_NAMES = {OK: "ok", NO_SOLUTION: "no solution", REFUSED: "refused", MISSING: "missing"}
+OK, NO_SOLUTION, REFUSED, FAILED, MISSING = 0, 1, 2, 3, -1
+STATUS_NAMES = {OK: "ok", NO_SOLUTION: "no solution", REFUSED: "refused", FAILED: "failed",
+                MISSING: "missing"}
 #: Characters kept of a refusal message in the store.
 MESSAGE_CHARS = 160
 
@@ -46,12 +60,20 @@ MESSAGE_CHARS = 160
 class ChunkResult:
     """The results of one chunk, one entry per point."""
 
-    value: np.ndarray  # float64 (NaN where not ok)
+    value: np.ndarray  # float64 (NaN where not ok): a display copy of the value
     text: list[str]  # the value as a decimal string with the digits its error supports
-    error: np.ndarray  # float64
+    error: np.ndarray  # float64: bounds |text - true value| (rounded up)
     status: np.ndarray  # int8
     label: list[str]  # a region or other tag ("" if none)
     message: list[str]
+    value_error: np.ndarray | None = None  # float64: bounds |value - true value| (rounded up)
+
+    @classmethod
+    def empty(cls, n: int) -> ChunkResult:
+        import numpy as np
+
+        return cls(np.full(n, np.nan), [""] * n, np.full(n, np.nan), np.zeros(n, dtype=np.int8),
+                   [""] * n, [""] * n, np.full(n, np.nan))
 
 
 @dataclass(frozen=True)
@@ -65,7 +87,8 @@ class Quantity:
     evaluate: Callable[[dict[str, np.ndarray], int], ChunkResult]
     #: The stored variables: a double-precision map keeps no decimal text, label or message
     #: (a 2000 x 2000 grid of 160-character messages would take 2.5 GB).
-    fields: tuple[str, ...] = ("value", "text", "error", "status", "label", "message")
+    fields: tuple[str, ...] = ("value", "value_error", "text", "error", "status", "label",
+                               "message")
 
 
 def c_max(a: Any, b: Any, dps: int) -> mpmath.mpf:
@@ -78,54 +101,85 @@ def c_max(a: Any, b: Any, dps: int) -> mpmath.mpf:
         return b * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(a * b) - m)
 
 
-def _c_of(pt: dict[str, float], dps: int) -> Any:
+def _c_of(pt: dict[str, Any], dps: int) -> Any:
     if "c" in pt:
         return pt["c"]
     if "c_norm" in pt:
-        if pt["c_norm"] == 0:
+        if fraction(str(pt["c_norm"])) == 0:
             return 0
         with working_dps(dps + 10):
-            return mpmath.mpf(pt["c_norm"]) * c_max(pt["a"], pt["b"], dps)
+            return to_mpf(pt["c_norm"]) * c_max(pt["a"], pt["b"], dps)
     return 0
 
 
-def params_of(pt: dict[str, float], dps: int) -> Parameters:
+def params_of(pt: dict[str, Any], dps: int) -> Parameters:
     """The :class:`~riemann_tre.geometry.params.Parameters` of a point (``c`` from ``c`` or
-    ``c_norm``)."""
+    ``c_norm``); the coordinates are exact (decimal strings or Fractions, see
+    :func:`riemann_tre.sweep.grid.number`)."""
     return Parameters(pt["a"], pt["b"], _c_of(pt, dps))
 
 
-def _text(r: Result) -> str:
-    """The value with the digits its error supports (at least one)."""
-    with working_dps(r.dps):
-        return mpmath.nstr(r.value, max(1, r.digits))
+def up_double(q: Fraction) -> float:
+    """The smallest double >= ``q >= 0`` (``inf`` beyond the double range)."""
+    try:
+        f = float(q)
+    except OverflowError:
+        return math.inf
+    if Fraction(f) < q:
+        f = math.nextafter(f, math.inf)
+    return f
 
 
-def _pointwise(fn: Callable[[dict[str, float], int], tuple[Result, str]]
+def stored(r: Result) -> tuple[float, float, str, float]:
+    """The stored columns of a result: ``value`` (the nearest double, a display copy),
+    ``value_error`` (bounds ``|value - true|``), ``text`` and ``error`` (bounds
+    ``|text - true|``), both bounds exact and rounded up (issue 20)."""
+    text, err_text = enclosing(r.value, r.error, r.dps)
+    error = up_double(Fraction(err_text))
+    x = exact_fraction_of(r.value)
+    value = float(r.value)
+    if math.isfinite(value):
+        value_error = up_double(abs(Fraction(value) - x) + exact_fraction_of(abs(r.error)))
+    else:
+        value_error = math.inf
+    return value, value_error, str(text), error
+
+
+def _pointwise(fn: Callable[[dict[str, Any], int], tuple[Result, str]]
                ) -> Callable[[dict[str, np.ndarray], int], ChunkResult]:
-    """Evaluate ``fn`` point by point, mapping the library's refusals to a status."""
+    """Evaluate ``fn`` point by point at the exact coordinates, mapping the library's
+    refusals to a status and any other exception to that point's failure (status 3)."""
 
     def evaluate(cols: dict[str, np.ndarray], dps: int) -> ChunkResult:
-        import numpy as np
-
         n = len(next(iter(cols.values())))
-        out = ChunkResult(np.full(n, np.nan), [""] * n, np.full(n, np.nan),
-                          np.zeros(n, dtype=np.int8), [""] * n, [""] * n)
+        out = ChunkResult.empty(n)
+        assert out.value_error is not None
         for i in range(n):
-            pt = {k: float(v[i]) for k, v in cols.items()}
+            pt = {k: number(str(v[i])) for k, v in cols.items()}
             try:
                 r, label = fn(pt, dps)
+                value, value_error, text, error = stored(r)
             except NoSolutionError as exc:
                 out.status[i], out.message[i] = NO_SOLUTION, str(exc)[:MESSAGE_CHARS]
                 continue
             except RiemannTREError as exc:
                 out.status[i], out.message[i] = REFUSED, str(exc)[:MESSAGE_CHARS]
                 continue
-            out.value[i], out.error[i] = float(r.value), float(r.error)
-            out.text[i], out.label[i] = _text(r), label
+            except Exception as exc:  # a bug at one point: record it, keep the others
+                out.status[i] = FAILED
+                out.message[i] = failure_message(exc)
+                continue
+            out.value[i], out.value_error[i], out.text[i], out.error[i] = (value, value_error,
+                                                                           text, error)
+            out.label[i] = label
         return out
 
     return evaluate
+
+
+def failure_message(exc: BaseException) -> str:
+    """What the store keeps of an unexpected exception: its type and text."""
+    return f"{type(exc).__name__}: {exc}"[:MESSAGE_CHARS]
 
 
 def _eps_s(pt: dict[str, float], dps: int) -> tuple[Result, str]:
@@ -181,6 +235,14 @@ def _h_margin(pt: dict[str, float], dps: int) -> tuple[Result, str]:
                       r.rigorous), ""
 
 
+def _doubles(col: np.ndarray) -> np.ndarray:
+    """The doubles nearest the exact texts of a column (each distinct text converted once)."""
+    import numpy as np
+
+    uniq, inv = np.unique(col, return_inverse=True)
+    return np.array([float(fraction(str(t))) for t in uniq], dtype=float)[inv]
+
+
 def _twist_psi(cols: dict[str, np.ndarray], dps: int) -> ChunkResult:
     import numpy as np
 
@@ -188,19 +250,25 @@ def _twist_psi(cols: dict[str, np.ndarray], dps: int) -> ChunkResult:
 
     a, b = cols["a"], cols["b"]
     n = len(a)
-    out = ChunkResult(np.full(n, np.nan), [""] * n, np.full(n, np.nan),
-                      np.zeros(n, dtype=np.int8), [""] * n, [""] * n)
+    out = ChunkResult.empty(n)
+    psi0, v0 = _doubles(cols["psi0"]), _doubles(cols["v0"])
     # twist_grid is vectorised over the initial conditions of one body: group by (a, b).
-    for ab in {(float(x), float(y)) for x, y in zip(a, b)}:
+    for ab in sorted({(str(x), str(y)) for x, y in zip(a, b)}):
         sel = (a == ab[0]) & (b == ab[1])
         try:
-            Parameters(ab[0], ab[1], 0)
+            Parameters(number(ab[0]), number(ab[1]), 0)
+            # double precision by definition (the quantity's definition says so)
+            v = twist_grid(float(fraction(ab[0])), float(fraction(ab[1])), psi0[sel], v0[sel])
         except RiemannTREError as exc:
             out.status[sel] = REFUSED
             for i in np.flatnonzero(sel):
                 out.message[i] = str(exc)[:MESSAGE_CHARS]
             continue
-        v = twist_grid(ab[0], ab[1], cols["psi0"][sel], cols["v0"][sel])
+        except Exception as exc:  # a bug for this body: its points fail, the others stay
+            out.status[sel] = FAILED
+            for i in np.flatnonzero(sel):
+                out.message[i] = failure_message(exc)
+            continue
         out.value[sel] = v
     bad = ~np.isfinite(out.value) & (out.status == OK)
     out.status[bad] = REFUSED

@@ -6,10 +6,22 @@ else; ``done[chunk]`` is set after the region is written. A rerun on the same st
 the chunks that are not done, and ends with the same data as an uninterrupted run.
 :func:`open_sweep` gives the dataset on the grid, with one named coordinate per axis.
 
-Variables: ``value`` (float64, NaN unless ok), ``text`` (the value with the digits its error
-supports), ``error`` (float64), ``status`` (int8, see :mod:`riemann_tre.sweep.quantities`),
-``label`` (region), ``message`` (why a point was refused). Attributes: the library version, the
-quantity and its definition, ``dps``, the grid specification and the chunk size.
+Variables (issue 20: every stored number comes with a bound that holds):
+
+* ``text``: the value as a decimal with the digits its error supports, and ``error`` (float64)
+  a bound on ``|text - true value|``, the rounding of the decimal included
+  (:func:`riemann_tre.core.result.enclosing`, rounded up to a double);
+* ``value`` (float64, NaN unless ok): a *display copy*, the double nearest the value, and
+  ``value_error`` (float64) a bound on ``|value - true value|`` (the rounding to a double plus
+  the error, rounded up);
+* ``status`` (int8, see :mod:`riemann_tre.sweep.quantities`), ``label`` (region), ``message``
+  (why a point was refused or failed).
+
+Coordinates: one per axis, the doubles nearest the points (for plotting and ``sel``), and
+``NAME_exact``, the point's exact text along the same dimension (the decimal typed, the
+rational ``p/q`` of a linear axis, the decimal defining a log axis's point), which is where
+every value was computed. Attributes: the library version, the store format, the quantity and
+its definition, ``dps``, the grid specification and the chunk size.
 """
 
 from __future__ import annotations
@@ -25,6 +37,11 @@ from riemann_tre.sweep.grid import Axis, Grid
 from riemann_tre.sweep.quantities import MESSAGE_CHARS, MISSING, QUANTITIES, ChunkResult
 
 _LABEL_CHARS = 24
+#: The layout of the store (2: exact coordinates, ``value_error``, status 3); part of the
+#: sweep's identity, so that a store written by another layout is not resumed.
+FORMAT = 2
+#: The attributes that make a store's identity (a store is resumed only if all agree).
+IDENTITY = ("format", "quantity", "dps", "grid", "chunk")
 
 
 _DTYPE = {  # fixed-width strings (Zarr format 2 stores them as they are)
@@ -40,11 +57,15 @@ def _attrs(quantity: str, grid: Grid, dps: int, chunk: int) -> dict[str, Any]:
     from importlib.metadata import version
 
     q = QUANTITIES[quantity]
-    return {"library": f"riemann_tre {version('riemann_tre')}", "quantity": quantity,
+    return {"library": f"riemann_tre {version('riemann_tre')}", "format": FORMAT,
+            "quantity": quantity,
             "definition": q.definition, "rigorous": int(q.rigorous), "dps": dps,
             "grid": json.dumps(grid.specs()), "axes": json.dumps(list(grid.names)),
             "shape": json.dumps(list(grid.shape)), "chunk": chunk,
-            "status_codes": "0 ok, 1 no solution, 2 refused, -1 missing"}
+            "status_codes": "0 ok, 1 no solution, 2 refused, 3 failed, -1 missing",
+            "columns": "text with error bounding |text - true|; value a float64 display "
+                       "copy with value_error bounding |value - true|; NAME_exact the exact "
+                       "point"}
 
 
 def create(path: str | Path, quantity: str, grid: Grid, dps: int, chunk: int) -> None:
@@ -56,7 +77,8 @@ def create(path: str | Path, quantity: str, grid: Grid, dps: int, chunk: int) ->
 
     n = len(grid)
     n_chunks = -(-n // chunk)
-    fill = {"value": (np.nan, "f8"), "error": (np.nan, "f8"), "status": (MISSING, "i1"),
+    fill = {"value": (np.nan, "f8"), "value_error": (np.nan, "f8"), "error": (np.nan, "f8"),
+            "status": (MISSING, "i1"),
             "text": ("", _DTYPE["text"](dps)), "label": ("", _DTYPE["label"](dps)),
             "message": ("", _DTYPE["message"](dps))}
     try:
@@ -70,6 +92,11 @@ def create(path: str | Path, quantity: str, grid: Grid, dps: int, chunk: int) ->
     done = g.create_array("done", shape=(n_chunks,), chunks=(max(1, n_chunks),), dtype=bool,
                           fill_value=False)
     done.attrs["_ARRAY_DIMENSIONS"] = ["chunk"]
+    for ax in grid.axes:  # the exact points, where every value was computed
+        c = g.create_array(f"{ax.name}_exact", shape=(len(ax),), chunks=(max(1, len(ax)),),
+                           dtype=ax.exact.dtype, fill_value="")
+        c[:] = ax.exact
+        c.attrs["_ARRAY_DIMENSIONS"] = [ax.name]
     g.attrs.update(_attrs(quantity, grid, dps, chunk))
 
 
@@ -82,12 +109,19 @@ def read_attrs(path: str | Path) -> dict[str, Any]:
         raise ParameterError(f"{path}: not a sweep store ({exc})") from None
 
 
-def matches(path: str | Path, quantity: str, grid: Grid, dps: int, chunk: int) -> bool:
-    """Whether the store at ``path`` holds this very sweep (so that it can be resumed)."""
+def differences(path: str | Path, quantity: str, grid: Grid, dps: int,
+                chunk: int) -> list[str]:
+    """The identity fields (:data:`IDENTITY`) in which the store at ``path`` differs from this
+    sweep, each as ``"FIELD (stored X, asked Y)"``; empty when it can be resumed."""
     old = read_attrs(path)
     new = _attrs(quantity, grid, dps, chunk)
-    keys = ("quantity", "dps", "grid", "chunk")
-    return all(str(old.get(k)) == str(new[k]) for k in keys)
+    return [f"{k} (stored {old.get(k, 'none')}, asked {new[k]})" for k in IDENTITY
+            if str(old.get(k)) != str(new[k])]
+
+
+def matches(path: str | Path, quantity: str, grid: Grid, dps: int, chunk: int) -> bool:
+    """Whether the store at ``path`` holds this very sweep (so that it can be resumed)."""
+    return not differences(path, quantity, grid, dps, chunk)
 
 
 def done_chunks(path: str | Path) -> np.ndarray:
@@ -141,7 +175,8 @@ def write_chunk(path: str | Path, index: int, chunk: int, res: ChunkResult, dps:
 
 
 def grid_of(attrs: dict[str, Any]) -> Grid:
-    return Grid(tuple(Axis.parse(s) for s in json.loads(attrs["grid"])))
+    """The grid of a store's attributes (its log axes defined at the store's ``dps``)."""
+    return Grid.parse(json.loads(attrs["grid"]), int(attrs["dps"]))
 
 
 def _array(g: Any, name: str) -> Any:
@@ -160,10 +195,20 @@ def open_sweep(path: str | Path) -> Any:
     import zarr
 
     attrs = read_attrs(path)
-    grid = grid_of(attrs)
     g = zarr.open_group(str(path), mode="r", zarr_format=2)
+    specs = json.loads(attrs["grid"])
+    names = json.loads(attrs["axes"])
+    if all(f"{n}_exact" in g for n in names):  # the points as stored, not recomputed
+        grid = Grid(tuple(Axis(n, np.asarray(_array(g, f"{n}_exact")[:]), spec)
+                          for n, spec in zip(names, specs)))
+    else:  # a store of the first layout
+        grid = grid_of(attrs)
     shape = grid.shape
-    data = {f: (grid.names, np.asarray(_array(g, f)[:]).reshape(shape))
-            for f in QUANTITIES[attrs["quantity"]].fields}
-    return xr.Dataset(data, coords={a.name: a.values for a in grid.axes},
+    fields = [f for f in QUANTITIES[attrs["quantity"]].fields if f in g]
+    data = {f: (grid.names, np.asarray(_array(g, f)[:]).reshape(shape)) for f in fields}
+    coords: dict[str, Any] = {}
+    for a in grid.axes:
+        coords[a.name] = a.values
+        coords[f"{a.name}_exact"] = (a.name, a.exact)
+    return xr.Dataset(data, coords=coords,
                       attrs={**attrs, "complete": int(bool(np.all(_array(g, "done")[:])))})

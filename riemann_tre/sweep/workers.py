@@ -67,6 +67,40 @@ def connect(client: Any = None, scheduler: str | None = None,
         yield c
 
 
+def dashboard_of(client: Any) -> str | None:
+    """The link to the scheduler's dashboard, or ``None`` when it has none.
+
+    ``Client.dashboard_link`` builds a link whenever the scheduler runs its HTTP server (the
+    health and metrics routes), also for ``dask scheduler --no-dashboard`` or a scheduler
+    without bokeh, where the link's page does not exist. The scheduler is therefore asked
+    whether it started the dashboard (it imports ``distributed.dashboard.scheduler`` for that
+    and only for that); any doubt gives no link."""
+
+    def started(dask_scheduler: Any = None) -> bool:  # runs on the scheduler (by value)
+        import sys
+
+        return "distributed.dashboard.scheduler" in sys.modules
+
+    try:
+        services = client.scheduler_info(n_workers=0).get("services", {})
+        if "dashboard" not in services or not client.run_on_scheduler(started):
+            return None
+        link = client.dashboard_link
+    except Exception:  # an old distributed, a closing client, a scheduler that refuses
+        return None
+    return str(link) if link else None
+
+
+def worker_processes(client: Any) -> int:
+    """How many worker processes the cluster has: the sweep's parallelism (the threads of one
+    process compute one at a time, holding :data:`riemann_tre.lock.PRECISION_LOCK`)."""
+    try:
+        workers = client.scheduler_info(n_workers=-1).get("workers", {})
+    except Exception:
+        return 1
+    return max(1, len(workers))
+
+
 class WarmUp(WorkerPlugin):
     """Run ``fn(*args)`` once on every worker, now and on each worker that joins later.
 
