@@ -26,7 +26,7 @@ from hypothesis import strategies as st
 
 from riemann_tre.core.errors import DomainError, NoSolutionError, PrecisionError
 from riemann_tre.core.precision import working_dps
-from riemann_tre.core.result import Result, shown_error, supported_string
+from riemann_tre.core.result import Result, enclosing_string
 from riemann_tre.effects.deltaphi import delta_phi
 from riemann_tre.effects.dzhanibekov import h0, log_constant
 from riemann_tre.effects.tre import twist_defect
@@ -111,18 +111,15 @@ def parameters_and_eps(draw: Any) -> tuple[Parameters, str]:
 
 
 def _printed_is_consistent(r: Result, ref: Result) -> bool:
-    """The digits printed for ``r`` (:func:`supported_string`) are within the error printed with
-    them (:func:`shown_error`) plus half a unit of the last printed digit of the reference."""
-    s = supported_string(r.value, r.error, r.dps)
+    """The decimal contract (:func:`~riemann_tre.core.result.enclosing`): the decimal printed
+    for ``r`` is within the error printed with it of the reference (plus the reference's own
+    error). A near-tie (``...02`` printed for ``...0250000002``) is covered by the printed
+    error, which includes the rounding of the decimal."""
+    s, e = enclosing_string(r.value, r.error, r.dps)
     with working_dps(2 * r.dps + 20):
         if s.startswith("("):
             return True  # complex values: the value check below covers them
-        printed = mpmath.mpf(s)
-        # half a unit of the last significant digit shown ("102010." shows 5 of them)
-        sig = len(s.split("e")[0].lstrip("-").replace(".", "").lstrip("0"))
-        half_unit = (mpmath.mpf(10) ** (int(mpmath.floor(mpmath.log10(abs(printed)))) - sig + 1)
-                     / 2 if s != "0" else 0)
-        return abs(printed - ref.value) <= shown_error(r.value, r.error) + ref.error + half_unit
+        return abs(mpmath.mpf(s) - ref.value) <= mpmath.mpf(e) + ref.error
 
 
 def check_against_higher_precision(fn: Callable[[int], Result], dps: int) -> str:

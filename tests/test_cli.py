@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from fractions import Fraction
 
 import pytest
 
@@ -22,8 +23,10 @@ def test_F_json_contract(capsys):
     d = json.loads(capsys.readouterr().out)
     assert d["dps"] == 40 and d["rigorous"] is True
     # psi-quadrature reference, tests/reference/reference_values.json (F, c = -1e-3, u = 0.3)
+    ref = Fraction("2.7075141973906628493084235586880768955908476858276")
     assert d["value"].startswith("2.707514197390662849308423558688076895591")
-    assert float(d["error"]) < 1e-40
+    # the decimal contract: the error covers the rounding of the printed 40 digits
+    assert abs(Fraction(d["value"]) - ref) <= Fraction(d["error"]) < Fraction("1e-39")
 
 
 def test_negative_values_after_options(capsys):
@@ -307,7 +310,9 @@ def test_approximations_come_from_the_paper_plugin(capsys, monkeypatch, cmd, c):
     assert main(argv) == 0
     d = json.loads(capsys.readouterr().out)
     assert "approx" not in d and "approx_formula" not in d and "approx" not in d["units"]
-    hidden = {"approx", "approx_formula"}
+    hidden = {"approx", "approx_error", "approx_formula"}
+    assert Fraction(with_plugin["approx_error"]) > 0 and with_plugin["units"]["approx_error"] \
+        == "rad"
     assert {k: v for k, v in with_plugin.items() if k not in hidden | {"units"}} == \
         {k: v for k, v in d.items() if k != "units"}
     assert main(argv[:-1]) == 0

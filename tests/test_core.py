@@ -133,7 +133,8 @@ def test_result_latex_writes_powers_of_ten():
         r = Result(mpmath.mpf(1) / 3 * mpmath.mpf(10) ** -5, mpmath.mpf("2.5e-40"), 30, "x")
         tex = r._repr_latex_()
     assert "e-" not in tex
-    assert tex.endswith(r"\pm 2.5 \times 10^{-40}$")
+    # the decimal contract: 30 digits of 3.3e-6 round by up to 1.7e-36, which the error shows
+    assert tex.endswith(r"\pm 3.4 \times 10^{-36}$")
     assert r"3.33333333333333333333333333333 \times 10^{-6}" in tex
     assert latex_number(mpmath.mpf(12), 3) == "12.0"
     assert latex_number(mpmath.mpf("0.00125"), 3) == "0.00125"  # fixed down to 1e-4
@@ -142,5 +143,6 @@ def test_result_latex_writes_powers_of_ten():
 def test_result_str_prints_the_digits_the_error_supports():
     with working_dps(30):
         r = Result(mpmath.pi, mpmath.mpf("1e-5"), 30, "estimate")
-    assert str(r) == "3.1416 (+/- 1.0e-5, estimate)"  # log10(pi / 1e-5) = 5.5: 5 digits
+    # log10(pi / 1e-5) = 5.5: 5 digits; the error shown adds |3.1416 - pi| = 7.3e-6 (rounded up)
+    assert str(r) == "3.1416 (+/- 1.8e-5, estimate)"
     assert r.digits == 5

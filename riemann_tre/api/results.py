@@ -23,8 +23,8 @@ from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
-from riemann_tre.core.display import html_table, number, result_rows
-from riemann_tre.core.result import Result
+from riemann_tre.core.display import html_table
+from riemann_tre.core.result import Result, enclosing_string, with_relative
 
 if TYPE_CHECKING:
     from riemann_tre.api.surface import Surface
@@ -36,14 +36,40 @@ def _value(x: Any) -> Any:
     return getattr(x, "value", x)
 
 
-def _annotation_rows(ann: Annotation) -> list[tuple[str, Any]]:
-    """The rows of a table for what the plug-ins say: one per bound, one for the approximation."""
+def _shown(x: Any, digits: int, dps: int) -> str:
+    """``x`` under the decimal contract (:func:`~riemann_tre.core.result.enclosing`) with at
+    most ``digits`` digits, as ``value +/- error``: a Result with its error, a number of a
+    plug-in as good to ``dps`` digits, anything else as it is."""
+    import mpmath
+
+    if isinstance(x, Result):
+        v, e = enclosing_string(x.value, x.error, min(digits, x.dps))
+    elif isinstance(x, mpmath.mpf | mpmath.mpc):
+        v, e = enclosing_string(x, with_relative(0, x, dps), digits)
+    else:
+        return str(x)
+    return f"{v} \u00b1 {e}"
+
+
+def _result_rows(label: str, r: Result, digits: int | None = None) -> list[tuple[str, Any]]:
+    """Table rows for one :class:`~riemann_tre.core.result.Result` under the decimal contract:
+    the value with the digits its error supports (at most ``digits``, default its ``dps``) and
+    the error that bounds the distance from that decimal to the true value, with the kind of
+    error and the method."""
+    kind = "rigorous bound" if r.rigorous else "estimate"
+    v, e = enclosing_string(r.value, r.error, r.dps if digits is None else min(digits, r.dps))
+    return [(label, v), (f"{label} error", f"{e} ({kind}, {r.method})")]
+
+
+def _annotation_rows(ann: Annotation, dps: int) -> list[tuple[str, Any]]:
+    """The rows of a table for what the plug-ins say: one per bound, one for the approximation
+    (every number with its error; a plug-in's bare number counts as good to ``dps`` digits)."""
     rows: list[tuple[str, Any]] = []
     for name, b in ann.bounds.items():
-        rows.append((name, f"holds = {b.holds}: {b.statement} ({number(b.value, 6)} "
-                           f"against {number(b.bound, 6)})"))
+        rows.append((name, f"holds = {b.holds}: {b.statement} ({_shown(b.value, 6, dps)} "
+                           f"against {_shown(b.bound, 6, dps)})"))
     if ann.approx is not None:
-        text = number(_value(ann.approx), 10)
+        text = _shown(ann.approx, 10, dps)
         rows.append(("approximation", f"{text} ({ann.approx_formula})" if ann.approx_formula
                      else text))
     return rows
@@ -118,9 +144,10 @@ class Twist(_Wrapped):
 
     def _repr_html_(self) -> str:
         s = self.solution
-        rows: list[tuple[str, Any]] = [*result_rows("\u03b5_S", s.epsilon),
-                                       ("u_S = sin\u00b2 \u03b5_S", number(s.u)),
-                                       ("region", s.region), *_annotation_rows(self.annotation)]
+        rows: list[tuple[str, Any]] = [*_result_rows("\u03b5_S", s.epsilon),
+                                       ("u_S = sin\u00b2 \u03b5_S", _shown(s.u, 15, 15)),
+                                       ("region", s.region),
+                                       *_annotation_rows(self.annotation, s.epsilon.dps)]
         return html_table(rows, caption="tennis racket effect (Theorem 1)")
 
 
@@ -139,9 +166,10 @@ class MonsterFlip(_Wrapped):
 
     def _repr_html_(self) -> str:
         s = self.solution
-        rows: list[tuple[str, Any]] = [*result_rows("\u03b5", s.epsilon),
-                                       ("u = sin\u00b2 \u03b5", number(s.u)),
-                                       ("region", s.region), *_annotation_rows(self.annotation)]
+        rows: list[tuple[str, Any]] = [*_result_rows("\u03b5", s.epsilon),
+                                       ("u = sin\u00b2 \u03b5", _shown(s.u, 15, 15)),
+                                       ("region", s.region),
+                                       *_annotation_rows(self.annotation, s.epsilon.dps)]
         return html_table(rows, caption="Monster flip (Eq. 8)")
 
 
@@ -179,7 +207,7 @@ class Flip:
         return _value(self.annotation.approx)
 
     def _repr_html_(self) -> str:
-        rows = [*result_rows("\u0394\u03c6", self.precession),
-                ("turns \u0394\u03c6/2\u03c0", number(self.turns)),
-                *_annotation_rows(self.annotation)]
+        rows = [*_result_rows("\u0394\u03c6", self.precession),
+                ("turns \u0394\u03c6/2\u03c0", _shown(self.turns, 15, self.turns.dps)),
+                *_annotation_rows(self.annotation, self.precession.dps)]
         return html_table(rows, caption=f"Dzhanibekov flip on {self.surface!r}")

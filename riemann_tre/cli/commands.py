@@ -26,25 +26,38 @@ from riemann_tre.cli.options import (
     table,
 )
 from riemann_tre.cli.registry import Output, command
-from riemann_tre.core.result import json_number
+from riemann_tre.core.result import enclosing, fraction_enclosing, with_relative
 
 RAD = "rad"
-
-
-def _num(x: Any, dps: int) -> Any:
-    return json_number(x, dps)
-
-
-def _err(x: Any) -> str:
-    import mpmath
-
-    return str(mpmath.nstr(x, 3))
+#: Significant digits of the numbers compared in the plug-ins' bounds and of ``hbound``.
+SHORT = 12
 
 
 def _value(x: Any) -> Any:
     """The number of a :class:`~riemann_tre.core.result.Result` or a bare number (both occur
     until the branch that returns Results everywhere is merged)."""
     return getattr(x, "value", x)
+
+
+def _pair(x: Any, err: Any, dps: int) -> tuple[Any, str]:
+    """The decimal contract (:func:`~riemann_tre.core.result.enclosing`): ``x`` with the digits
+    ``err`` supports (at most ``dps``) and the error, rounded up, that bounds the distance
+    from that decimal to the true value (the rounding included)."""
+    return enclosing(x, err, dps)
+
+
+def _of(x: Any, dps: int) -> tuple[Any, Any]:
+    """``(value, error)`` of a :class:`~riemann_tre.core.result.Result`; a bare number counts
+    as good to ``dps`` significant digits (its error ``|x| 10^-dps``)."""
+    if hasattr(x, "error"):
+        return x.value, x.error
+    return x, with_relative(0, x, dps)
+
+
+def _put(d: dict[str, Any], key: str, x: Any, err: Any, dps: int,
+         err_key: str | None = None) -> None:
+    """``d[key]`` and ``d[err_key]`` (default ``key + "_error"``) from :func:`_pair`."""
+    d[key], d[err_key or f"{key}_error"] = _pair(x, err, dps)
 
 
 def _out(d: dict[str, Any], units: dict[str, str] | None = None,
@@ -105,13 +118,10 @@ def _args_body(sp: argparse.ArgumentParser) -> None:
                    help="angular velocity in the body axes of --inertia, in rad/s")
 
 
-def _frac(q: Any, dps: int) -> str:
-    import mpmath
-
-    from riemann_tre.core.precision import working_dps
-
-    with working_dps(dps + 5):
-        return str(json_number(mpmath.mpf(q.numerator) / q.denominator, dps))
+def _frac(d: dict[str, Any], key: str, q: Any, dps: int) -> None:
+    """The exact rational ``q`` at ``dps`` digits in ``d[key]``, the distance of that decimal
+    from ``q`` (rounded up) in ``d[key + "_error"]``."""
+    d[key], d[f"{key}_error"] = fraction_enclosing(Fraction(q), dps)
 
 
 @command("body", "a named body, or principal moments (+ momentum / angular velocity)",
@@ -129,8 +139,10 @@ def run_body(ns: argparse.Namespace) -> Output:
     if vec is not None and ns.name:
         raise ParameterError("--momentum/--omega need --inertia (the moments fix the units)")
     b = bodies.body(ns.name) if ns.name else bodies.Body.from_moments(*ns.inertia)
-    d: dict[str, Any] = {"name": b.name, "a": _frac(b.a, ns.dps), "b": _frac(b.b, ns.dps),
-                         "ab": _frac(b.ab, ns.dps), "physical": bool(b.physical)}
+    d: dict[str, Any] = {"name": b.name}
+    for key, q in (("a", b.a), ("b", b.b), ("ab", b.ab)):
+        _frac(d, key, q, ns.dps)
+    d["physical"] = bool(b.physical)
     units: dict[str, str] = {}
     if ns.inertia:
         d["axes"] = {"x": int(b.axes[0]), "y": int(b.axes[1]), "z": int(b.axes[2])}
@@ -138,15 +150,15 @@ def run_body(ns: argparse.Namespace) -> Output:
         from riemann_tre.mechanics.euler import period
 
         c = (bodies.c_from_momentum(b, vec) if ns.momentum else bodies.c_from_omega(b, vec))
-        d["c"] = _frac(c, ns.dps)
+        _frac(d, "c", c, ns.dps)
         p = b.parameters(c)
         d["regime"] = p.regime
         J = vec if ns.momentum else [Fraction(w) * Fraction(I) for w, I in zip(vec, ns.inertia)]
         per = period(b, J, dps=ns.dps)
-        d["period"] = _num(per.T.value, ns.dps)
-        d["dphi"] = _num(per.dphi.value, ns.dps)
-        d["dpsi"] = _num(per.dpsi.value, ns.dps)
-        units = {"period": "s", "dphi": RAD, "dpsi": RAD}
+        for key, r in (("period", per.T), ("dphi", per.dphi), ("dpsi", per.dpsi)):
+            _put(d, key, r.value, r.error, ns.dps)
+        units = {"period": "s", "period_error": "s", "dphi": RAD, "dphi_error": RAD,
+                 "dpsi": RAD, "dpsi_error": RAD}
     return _out(d, units)
 
 
@@ -155,29 +167,35 @@ def annotation_fields(effect: str, p: Any, sol: Any, dps: int) -> dict[str, Any]
     """The installed plug-ins' annotation of ``sol``, as JSON-ready fields.
 
     From :func:`riemann_tre.effects.annotations.annotate`: ``bounds`` (``name ->
-    {"statement", "holds", "value", "bound"}``, the numbers to 12 digits; always present),
-    ``approx`` (to ``dps`` digits) and ``approx_formula`` (only when a plug-in gives an
-    approximation)."""
+    {"statement", "holds", "value", "value_error", "bound", "bound_error"}``, the numbers to
+    12 digits with the errors of the decimal contract, a number of a plug-in counting as good
+    to ``dps`` digits; always present), ``approx`` and ``approx_error`` (at most ``dps``
+    digits) and ``approx_formula`` (only when a plug-in gives an approximation)."""
     import mpmath
 
     from riemann_tre.effects.annotations import annotate
 
     ann = annotate(effect, p, sol, dps)
-    fields: dict[str, Any] = {"bounds": {
-        name: {"statement": b.statement, "holds": b.holds,
-               **{k: (json_number(v, 12) if isinstance(v, mpmath.mpf) else v)
-                  for k, v in (("value", b.value), ("bound", b.bound))}}
-        for name, b in ann.bounds.items()}}
+    bounds: dict[str, Any] = {}
+    for name, b in ann.bounds.items():
+        entry: dict[str, Any] = {"statement": b.statement, "holds": b.holds}
+        for k, v in (("value", b.value), ("bound", b.bound)):
+            if isinstance(v, mpmath.mpf | mpmath.mpc) or hasattr(v, "error"):
+                _put(entry, k, *_of(v, dps), SHORT)
+            else:
+                entry[k] = v
+        bounds[name] = entry
+    fields: dict[str, Any] = {"bounds": bounds}
     if ann.approx is not None:
-        fields["approx"] = _num(_value(ann.approx), dps)
+        _put(fields, "approx", *_of(ann.approx, dps), dps)
         fields["approx_formula"] = ann.approx_formula
     return fields
 
 
 def _annotated(d: dict[str, Any], fields: dict[str, Any], after: str) -> dict[str, Any]:
     """``d`` with the plug-in ``fields`` of :func:`annotation_fields`: non-empty ``bounds``
-    before ``dps``, ``approx`` right after the key ``after`` and ``approx_formula`` at the
-    end."""
+    before ``dps``, ``approx`` and ``approx_error`` right after the key ``after`` and
+    ``approx_formula`` at the end."""
     if fields["bounds"]:
         d = _insert_before(d, "dps", "bounds", fields["bounds"])
     if "approx" in fields:
@@ -186,6 +204,7 @@ def _annotated(d: dict[str, Any], fields: dict[str, Any], after: str) -> dict[st
             out[k] = v
             if k == after:
                 out["approx"] = fields["approx"]
+                out["approx_error"] = fields["approx_error"]
         d = {**out, "approx_formula": fields["approx_formula"]}
     return d
 
@@ -206,9 +225,10 @@ def run_twist(ns: argparse.Namespace) -> Output:
     d["units"] = _units(d, {"epsilon": RAD, "epsilon_error": RAD})
     rows = [("epsilon", f"{d['epsilon']} {RAD}"), ("epsilon_error", f"{d['epsilon_error']} "
                                                                      f"{RAD}"),
-            ("u", d["u"]), ("region", d["region"])]
+            ("u", d["u"]), ("u_error", d["u_error"]), ("region", d["region"])]
     if "approx" in d:
-        rows.insert(2, ("approx", f"{d['approx']} {RAD}"))
+        rows[2:2] = [("approx", f"{d['approx']} {RAD}"),
+                     ("approx_error", f"{d['approx_error']} {RAD}")]
     rows += [(k, f"{v['holds']}  ({v['statement']})") for k, v in bounds.items()]
     return Output(d, table(rows))
 
@@ -232,11 +252,16 @@ def run_flip(ns: argparse.Namespace) -> Output:
 
     p = params(ns)
     r = flip_precession(p, dps=ns.dps)
+    L = log_constant(ns.a, ns.b, dps=ns.dps)
+    d: dict[str, Any] = abc(ns)
+    _put(d, "dphi", r.value, r.error, ns.dps, "error")
     with working_dps(ns.dps + 10):
+        # dphi / 2 pi at dps + 20 digits: the error of dphi scaled, plus the rounding
         turns = r.value / (2 * mpmath.pi)
-        L = log_constant(ns.a, ns.b, dps=ns.dps)
-        d = {**abc(ns), "dphi": _num(r.value, ns.dps), "error": _err(r.error),
-             "turns": _num(turns, ns.dps), "L": _num(L.value, ns.dps), "dps": ns.dps}
+        turns_err = with_relative(r.error / 6, turns, ns.dps + 15)
+    _put(d, "turns", turns, turns_err, ns.dps)
+    _put(d, "L", L.value, L.error, ns.dps)
+    d["dps"] = ns.dps
     d = _annotated(d, annotation_fields("flip", p, r, ns.dps), "error")
     return _out(d, _units(d, {"dphi": RAD, "error": RAD}), hide=HIDE)
 
@@ -248,15 +273,17 @@ def run_monster(ns: argparse.Namespace) -> Output:
 
     p = params(ns)
     sol = monster_flip(p, dps=ns.dps)
-    d = {**abc(ns), "epsilon": _num(sol.epsilon.value, ns.dps),
-         "error": _err(sol.epsilon.error), "region": sol.region, "dps": ns.dps}
+    d: dict[str, Any] = abc(ns)
+    _put(d, "epsilon", sol.epsilon.value, sol.epsilon.error, ns.dps, "error")
+    d |= {"region": sol.region, "dps": ns.dps}
     d = _annotated(d, annotation_fields("monster", p, sol, ns.dps), "error")
     return _out(d, _units(d, {"epsilon": RAD, "error": RAD}), hide=HIDE)
 
 
 def _units(d: dict[str, Any], units: dict[str, str]) -> dict[str, str]:
-    """``units`` and, when a plug-in gave an approximation, ``approx`` in radians."""
-    return {**units, "approx": RAD} if "approx" in d else units
+    """``units`` and, when a plug-in gave an approximation, ``approx`` (and its error) in
+    radians."""
+    return {**units, "approx": RAD, "approx_error": RAD} if "approx" in d else units
 
 
 # --- hbound ---------------------------------------------------------------------------------
@@ -271,6 +298,7 @@ def _args_hbound(sp: argparse.ArgumentParser) -> None:
 @command("hbound", "sup of |h|, |h1|, |h2| over (|beta|, u0) against the bounds of Sup. Sec. III",
          args=_args_hbound)
 def run_hbound(ns: argparse.Namespace) -> Output:
+    from riemann_tre.hfunction.bounds import M, bound_h1, bound_h2
     from riemann_tre.hfunction.scan import scan_bounds
 
     scan = scan_bounds(params(ns), ns.u0, dps=ns.dps, grid=ns.grid)
@@ -278,12 +306,14 @@ def run_hbound(ns: argparse.Namespace) -> Output:
     for w in ("h", "h1", "h2"):
         sup = scan.sup(w)
         assert sup is not None
-        d[f"max_{w}"] = _num(sup.value, 12)
-        d[f"u_{w}"] = _num(sup.at, 12)
+        # a located sup: |h| at the point u_w, computed at dps digits (u_w is that point, the
+        # error of its decimal only its rounding)
+        _put(d, f"max_{w}", sup.value, with_relative(0, sup.value, scan.dps), SHORT)
+        _put(d, f"u_{w}", sup.at, 0, SHORT)
         d[f"where_{w}"] = sup.where
-    d["M"] = _num(scan.bound_h, 12)
-    d["bound_h1"] = _num(scan.bound_h1, 12)
-    d["bound_h2"] = _num(scan.bound_h2, 12)
+    for key, r in (("M", M(ns.u0, dps=ns.dps)), ("bound_h1", bound_h1(ns.u0, dps=ns.dps)),
+                   ("bound_h2", bound_h2(ns.u0, dps=ns.dps))):
+        _put(d, key, r.value, r.error, SHORT)
     d["holds"] = {"h": scan.holds_h, "h1": scan.holds_h1, "h2": scan.holds_h2}
     return _out(d, hide=HIDE)
 

@@ -24,9 +24,9 @@ from typing import Any
 
 import mpmath
 
-from riemann_tre.core.result import Result
+from riemann_tre.core.result import Result, enclosing_string
 
-__all__ = ["SHOWN_DIGITS", "html_table", "number", "result_rows"]
+__all__ = ["SHOWN_DIGITS", "html_table", "number", "result_rows", "with_error"]
 
 #: Significant digits shown in the HTML tables (the objects keep every digit).
 SHOWN_DIGITS = 15
@@ -44,7 +44,7 @@ def number(x: Any, digits: int = SHOWN_DIGITS) -> str:
     ('0.666667', '-', '5/9')
     """
     if isinstance(x, Result):
-        return f"{mpmath.nstr(x.value, min(digits, x.dps))} \u00b1 {mpmath.nstr(x.error, 2)}"
+        return with_error(x.value, x.error, min(digits, x.dps))
     if x is None:
         return "-"
     if isinstance(x, bool):
@@ -56,6 +56,19 @@ def number(x: Any, digits: int = SHOWN_DIGITS) -> str:
     if isinstance(x, float):
         return repr(x)
     return str(mpmath.nstr(x, digits))
+
+
+def with_error(x: Any, err: Any, digits: int = SHOWN_DIGITS) -> str:
+    """``value ± error`` under the decimal contract
+    (:func:`~riemann_tre.core.result.enclosing_string`): the digits the error supports (at
+    most ``digits``) and an error that bounds the distance from the shown decimal to the true
+    value, the rounding of the decimal included.
+
+    >>> with_error(mpmath.mpf(2) / 3, mpmath.mpf("1e-10"), 15)
+    '0.666666667 ± 4.4e-10'
+    """
+    v, e = enclosing_string(x, err, digits)
+    return f"{v} \u00b1 {e}"
 
 
 def _fraction(q: Fraction) -> str:

@@ -25,7 +25,7 @@ Examples
 True 0.06
 >>> with working_dps(20):
 ...     print(ball_result(to_arb(2).sqrt(), 20, "sqrt"))
-1.4142135623730950488 (+/- 1.97e-31, sqrt)
+1.4142135623730950488 (+/- 1.7e-21, sqrt)
 """
 
 from __future__ import annotations

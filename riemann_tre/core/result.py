@@ -56,12 +56,18 @@ class Result:
         return complex(self.value)
 
     def to_json(self) -> dict[str, Any]:
-        """JSON-ready dict: the value as decimal strings with the digits the error supports
-        (:func:`~riemann_tre.core.result.supported_string`; at most ``dps``), complex as ``{"re",
-        "im"}``."""
+        """JSON-ready dict under the decimal contract (:func:`enclosing`): the value as decimal
+        strings with the digits the error supports (at most ``dps``), complex as ``{"re",
+        "im"}``, and an ``error`` that bounds the distance from the printed decimal to the true
+        value, its rounding included.
+
+        >>> Result(mpmath.mpf(2) / 3, mpmath.mpf("2e-9"), 30, "example").to_json()["error"]
+        '5.4e-9'
+        """
+        value, error = enclosing(self.value, self.error, self.dps)
         return {
-            "value": supported_json(self.value, self.error, self.dps),
-            "error": decimal_string(shown_error(self.value, self.error), 3),
+            "value": value,
+            "error": error,
             "dps": self.dps,
             "method": self.method,
             "rigorous": self.rigorous,
@@ -69,34 +75,66 @@ class Result:
 
     def __str__(self) -> str:
         """The value with the digits its error supports (at most ``dps``; a part no larger
-        than the error prints as ``0``, and its size is added to the error shown), the error,
-        the method.
+        than the error prints as ``0``), an error that bounds the distance from that decimal to
+        the true value (the rounding of the decimal and every part printed as ``0`` included:
+        :func:`enclosing`), the method.
 
         >>> print(Result(mpmath.mpf(2) / 3, mpmath.mpf("2e-9"), 30, "example"))
-        0.66666667 (+/- 2.0e-9, example)
+        0.66666667 (+/- 5.4e-9, example)
         >>> print(Result(mpmath.mpf(1) / 8, mpmath.mpf(0), 40, "exact"))
         0.1250000000000000000000000000000000000000 (+/- 0.0, exact)
         >>> print(Result(mpmath.mpc("0.5", "3e-40"), mpmath.mpf("1e-35"), 30, "example"))
-        (0.500000000000000000000000000000 + 0j) (+/- 1.0e-35, example)
+        (0.500000000000000000000000000000 + 0j) (+/- 1.1e-35, example)
         >>> print(Result(mpmath.mpf("2.18e-25"), mpmath.mpf("4e-31"), 30, "tiny"))
-        2.1800e-25 (+/- 4.0e-31, tiny)
+        2.1800e-25 (+/- 4.1e-31, tiny)
         """
-        v = supported_string(self.value, self.error, self.dps)
-        e = mpmath.nstr(shown_error(self.value, self.error), 3)
+        v, e = enclosing_string(self.value, self.error, self.dps)
         return f"{v} (+/- {e}, {self.method})"
 
+    def __repr__(self) -> str:
+        """The value and error of :func:`enclosing` (no decimal beyond what the error supports),
+        with ``dps``, the method and whether the error is rigorous.
+
+        >>> Result(mpmath.mpf(2) / 3, mpmath.mpf("2e-9"), 30, "example")
+        Result('0.66666667', error='5.4e-9', dps=30, method='example', rigorous=False)
+        """
+        v, e = enclosing_string(self.value, self.error, self.dps)
+        return (f"Result({v!r}, error={e!r}, dps={self.dps}, method={self.method!r}, "
+                f"rigorous={self.rigorous})")
+
     def _repr_latex_(self) -> str:
-        r"""LaTeX for Jupyter: the value at its :attr:`digits`, exponents as
+        r"""LaTeX for Jupyter: the value and error of :func:`enclosing`, exponents as
         :math:`\times 10^{n}`.
 
         >>> from riemann_tre.core.precision import working_dps
         >>> with working_dps(30):
         ...     r = Result(mpmath.mpf(1) / 3, mpmath.mpf("1.5e-30"), 30, "example")
         >>> print(r._repr_latex_())
-        $0.33333333333333333333333333333 \pm 1.5 \times 10^{-30}$
+        $0.33333333333333333333333333333 \pm 4.9 \times 10^{-30}$
         """
-        v = latex_number(self.value, max(1, self.digits))
-        return f"${v} \\pm {latex_number(self.error, 2)}$"
+        v, e = enclosing(self.value, self.error, self.dps)
+        return f"${latex_printed(v)} \\pm {latex_decimal(e)}$"
+
+
+def latex_decimal(s: str) -> str:
+    r"""A printed decimal string in LaTeX: ``"1.5e-30"`` as ``1.5 \times 10^{-30}``.
+
+    >>> latex_decimal("-2.0e+5"), latex_decimal("0.25")
+    ('-2.0 \\times 10^{5}', '0.25')
+    """
+    if "e" not in s:
+        return s
+    mant, exp = s.split("e")
+    return f"{mant} \\times 10^{{{int(exp)}}}"
+
+
+def latex_printed(v: Any) -> str:
+    r"""The printed value of :func:`enclosing` (a string, or ``{"re", "im"}``) in LaTeX."""
+    if isinstance(v, dict):
+        im = v["im"]
+        sign = "-" if im.startswith("-") else "+"
+        return f"{latex_decimal(v['re'])} {sign} {latex_decimal(im.lstrip('-'))}\\,i"
+    return latex_decimal(v)
 
 
 def latex_number(x: Any, n: int) -> str:
@@ -229,6 +267,45 @@ def enclosing_string(x: Any, err: Any, dps: int) -> tuple[str, str]:
         sign = "-" if im.startswith("-") else "+"
         return f"({printed['re']} {sign} {im.lstrip('-')}j)", e
     return printed, e
+
+
+def enclosing_all(xs: Any, err: Any, dps: int) -> tuple[list[Any], str]:
+    """:func:`enclosing` of several values that share one error ``err``: their printed
+    decimals and one error string that bounds the distance from each printed decimal to its
+    true value (the largest of their :func:`enclosing` errors).
+
+    >>> enclosing_all([mpmath.mpf(1) / 3, mpmath.mpf(2) / 3], mpmath.mpf("1e-6"), 30)
+    (['0.33333', '0.66667'], '4.4e-6')
+    """
+    pairs = [enclosing(x, err, dps) for x in xs]
+    return [v for v, _ in pairs], max_error(*(e for _, e in pairs))
+
+
+def max_error(*errors: str) -> str:
+    """The largest of printed error strings (compared exactly), as printed."""
+    return max(errors, key=Fraction)
+
+
+def fraction_enclosing(q: Any, dps: int) -> tuple[str, str]:
+    """An exact rational ``q`` with ``dps`` significant digits (the exponent rule of
+    :func:`~riemann_tre.core.precision.decimal_string`) and the error string, rounded up,
+    that bounds its distance from ``q`` exactly (``"0.0"`` when the decimal is ``q``).
+
+    >>> fraction_enclosing(Fraction(1, 3), 5), fraction_enclosing(Fraction(1254, 100), 5)
+    (('0.33333', '3.4e-6'), ('12.540', '0.0'))
+    """
+    q = Fraction(q)
+    with mpmath.workdps(dps + 20):
+        text = decimal_string(mpmath.mpf(q.numerator) / q.denominator, dps)
+    return text, decimal_up(abs(Fraction(text) - q))
+
+
+def with_relative(err: Any, x: Any, digits: int) -> Any:
+    """``|err|`` plus ``|x| 10^-digits``: the error of a value computed with ``digits``
+    correct significant digits on top of a known error (the rounding of a working precision,
+    or a value given without an error)."""
+    x = mpmath.mpmathify(x)
+    return abs(mpmath.mpmathify(err)) + abs(x) * mpmath.mpf(10) ** -digits
 
 
 def json_number(x: Any, dps: int) -> Any:

@@ -149,7 +149,7 @@ def delta_phi(p: Parameters, eps: Any, *, dps: int | None = None) -> Result:
 
     >>> e = "1.5707963267948966192313215916397514420985846996875529104874722961539"
     >>> print(delta_phi(Parameters("12.54", "0.06", "-0.001"), e, dps=20))
-    2.1804522020028925290e-25 (+/- 3.4e-61, carlson-arb)
+    2.1804522020028925290e-25 (+/- 1.7e-45, carlson-arb)
     """
     dps = resolve_dps(dps)
     check_eps(p, eps)

@@ -96,7 +96,7 @@ def h0(a: Any, b: Any, *, dps: int | None = None) -> Result:
     :math:`10^{-\mathrm{dps}-16}`.
 
     >>> print(h0("2.92", "0.097", dps=20))
-    1.1617213647941420106 (+/- 6.74e-34, carlson-arb + truncation bound)
+    1.1617213647941420106 (+/- 4.4e-20, carlson-arb + truncation bound)
     """
     dps = resolve_dps(dps)
     p = Parameters(a, b, 0)
@@ -110,7 +110,7 @@ def log_constant(a: Any, b: Any, *, dps: int | None = None) -> Result:
     r""":math:`L_{a,b} = \ln(4b) + h_0`, the exact constant of the asymptote, rigorous.
 
     >>> print(log_constant("2.92", "0.097", dps=20))
-    0.21497142543527839954 (+/- 6.75e-34, carlson-arb + truncation bound)
+    0.21497142543527839954 (+/- 9.6e-22, carlson-arb + truncation bound)
     """
     dps = resolve_dps(dps)
     p = Parameters(a, b, 0)

@@ -40,7 +40,7 @@ def M(u0: Any = "0.5", *, dps: int | None = None) -> Result:
     rigorous (Arb, from the exact ``u0``).
 
     >>> print(M("0.5", dps=15))   # m = 2 sqrt2 ln(1 + sqrt2) + 2 ln 2, printed as 3.879
-    3.87919532168081 (+/- 2.19e-25, closed form, arb)
+    3.87919532168081 (+/- 2.7e-15, closed form, arb)
     """
     dps = resolve_dps(dps)
     with working_dps(dps):
@@ -63,13 +63,19 @@ class TwistSolution:
     evidence: dict[str, Any] = field(default_factory=dict)
 
     def to_json(self, dps: int) -> dict[str, Any]:
-        from riemann_tre.core.result import json_number
+        """JSON-ready dict under the decimal contract
+        (:func:`~riemann_tre.core.result.enclosing`): ``epsilon`` and ``u`` with the digits
+        their errors support (at most ``dps``), each error bounding the distance from the
+        printed decimal to the true value, its rounding included."""
+        from riemann_tre.core.result import enclosing, json_number
 
+        eps, eps_err = enclosing(self.epsilon.value, self.epsilon.error, dps)
+        u, u_err = enclosing(self.u.value, self.u.error, dps)
         return {
-            "epsilon": json_number(self.epsilon.value, dps),
-            "epsilon_error": mpmath.nstr(self.epsilon.error, 3),
-            "u": json_number(self.u.value, dps),
-            "u_error": mpmath.nstr(self.u.error, 3),
+            "epsilon": eps,
+            "epsilon_error": eps_err,
+            "u": u,
+            "u_error": u_err,
             "region": self.region,
             "evidence": {k: (json_number(v, 12) if isinstance(v, mpmath.mpf) else v)
                          for k, v in self.evidence.items()},

@@ -59,7 +59,7 @@ from typing import Any
 import flint
 import mpmath
 
-from riemann_tre.core.display import SHOWN_DIGITS, html_table, number
+from riemann_tre.core.display import SHOWN_DIGITS, html_table, number, with_error
 from riemann_tre.core.errors import DomainError, PrecisionError
 from riemann_tre.core.numbers import arb_to_mpf, ball_result, pow10_neg, to_arb
 from riemann_tre.core.precision import loop_clearance, resolve_dps, working_dps
@@ -103,14 +103,16 @@ class ULoop:
     def _repr_html_(self) -> str:
         rows: list[tuple[str, Any]] = [
             ("loop", f"|u| = {self.radius}, {self.turns} turn(s)"),
-            ("jump of F", number(self.jump)), ("error", number(self.error, 3)),
+            ("jump of F", with_error(self.jump, self.error)),
             ("end sheet", f"{self.end_sheet:+d}"),
         ]
+        errors = {"closed_form": self.closed_form_error, "difference": self.difference_error}
         for name in ("period", "log_return", "closed_form", "difference"):
             v = getattr(self, name)
-            if v is not None:
-                rows.append((name.replace("_", " "), number(v, 3 if name == "difference"
-                                                            else SHOWN_DIGITS)))
+            if v is not None:  # with its error where the loop has one (the decimal contract)
+                err = errors.get(name)
+                rows.append((name.replace("_", " "), with_error(v, err) if err is not None
+                             else number(v, 3 if name == "difference" else SHOWN_DIGITS)))
         return html_table(rows, caption="monodromy of F in u")
 
 

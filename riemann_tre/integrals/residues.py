@@ -39,7 +39,7 @@ from typing import Any
 
 import mpmath
 
-from riemann_tre.core.display import html_table, number
+from riemann_tre.core.display import html_table, number, with_error
 from riemann_tre.core.errors import DomainError
 from riemann_tre.core.precision import resolve_dps, working_dps
 from riemann_tre.core.result import Result
@@ -131,7 +131,7 @@ class ResidueSum:
     def _repr_html_(self) -> str:
         rows: list[tuple[str, Any]] = [(f"Res at {k}", number(r, r.dps))
                                        for k, r in self.residues.items()]
-        rows.append(("sum", f"{number(self.sum, 3)} (error {number(self.error, 3)})"))
+        rows.append(("sum", with_error(self.sum, self.error, 3)))
         return html_table(rows, caption="residues of \u03c9")
 
 

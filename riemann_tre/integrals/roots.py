@@ -47,7 +47,7 @@ The answer comes with a certified enclosure, and :math:`F` there is 2 within its
 >>> p = Parameters("12.54", "0.06", "0.001")
 >>> root = solve_F(p, "2", "0.0166666666666667", "1", "log", dps=20)
 >>> print(root.u)
-0.47149748605717689424 (+/- 4.71e-23, newton in log, arb-certified)
+0.47149748605717689424 (+/- 1.7e-21, newton in log, arb-certified)
 >>> print(mpmath.nstr(F(p, root.u.value, dps=20).value, 20))
 2.0
 """
