@@ -306,14 +306,18 @@ def run_hbound(ns: argparse.Namespace) -> Output:
     for w in ("h", "h1", "h2"):
         sup = scan.sup(w)
         assert sup is not None
-        # a located sup: |h| at the point u_w, computed at dps digits (u_w is that point, the
-        # error of its decimal only its rounding)
-        _put(d, f"max_{w}", sup.value, with_relative(0, sup.value, scan.dps), SHORT)
-        _put(d, f"u_{w}", sup.at, 0, SHORT)
+        # a located sup, refined at the working precision, with its estimated error (the
+        # evaluation's and the location's, hfunction.scan.Sup.error); its location u_w to
+        # half the digits (a maximum's location is known to about half the digits of its
+        # value; the error of that decimal is its rounding)
+        err = sup.error if sup.error is not None else with_relative(0, sup.value, scan.dps)
+        _put(d, f"max_{w}", sup.value, err, ns.dps)
+        _put(d, f"u_{w}", sup.at, 0, max(SHORT, ns.dps // 2))
         d[f"where_{w}"] = sup.where
     for key, r in (("M", M(ns.u0, dps=ns.dps)), ("bound_h1", bound_h1(ns.u0, dps=ns.dps)),
-                   ("bound_h2", bound_h2(ns.u0, dps=ns.dps))):
-        _put(d, key, r.value, r.error, SHORT)
+                   ("bound_h2", bound_h2(ns.u0, dps=ns.dps))):  # closed forms, at --dps
+        _put(d, key, r.value, r.error, ns.dps)
+    d["scan_method"] = scan.method
     d["holds"] = {"h": scan.holds_h, "h1": scan.holds_h1, "h2": scan.holds_h2}
     return _out(d, hide=HIDE)
 
