@@ -192,9 +192,9 @@ class Certificate:
         return len(self.data.get("leaves", []))
 
     def verify(self, fast: bool = False) -> int:
-        """Judge with the independent checker (:func:`riemann_tre.judge.check`; with ``fast``,
-        re-evaluate with the prover's enclosures, :func:`.checker.check`): 0 stands, 3 a leaf
-        fails, 2 malformed or not bound to its statement."""
+        """Judge with the independent checker (:func:`riemann_tre.judge.verify.check`; with
+        ``fast``, re-evaluate with the prover's enclosures, :func:`.checker.check`): 0 stands,
+        3 a leaf fails, 2 malformed or not bound to its statement."""
         if fast:
             from riemann_tre.certify.checker import check
 

@@ -9,7 +9,7 @@ grid of :math:`ab`. Every function takes ``dps`` and defaults to the library's
 and enough to compare a sup with a bound to a few digits. Every function value is computed at
 the digits asked for; the *location* of an interior supremum comes from a Brent search in
 double precision (scipy), refined at the working precision by parabolic interpolation
-(:func:`_refine_max`), so an interior sup has the ``dps`` digits asked for as well (a sup at
+(``_refine_max``), so an interior sup has the ``dps`` digits asked for as well (a sup at
 an end of the interval is the limit there, computed at ``dps`` digits). Each sup carries an
 error estimate (:attr:`Sup.error`) and each bound its rigorous error
 (:attr:`BoundScan.bound_errors`). The sups are

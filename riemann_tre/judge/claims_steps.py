@@ -6,7 +6,7 @@ Each claim is written from the paper's definitions with :mod:`.omega`: :math:`g 
 :math:`\varepsilon_T = e^{-2\pi\sqrt{ab} - M(u_0)}`, so :math:`|\beta| = |s|\varepsilon_T`;
 :math:`\tau \in [0, 1]` with :math:`u = L^{1-\tau}u_0^\tau` (:math:`L = |\beta|` or
 :math:`\sqrt{|\beta|}`). Where a lemma's form is used on boxes, a point (a counterexample) is
-also evaluated from the definition and the two enclosures intersected (:func:`_meet`).
+also evaluated from the definition and the two enclosures intersected (``_meet``).
 Lemmas (each proved by sympy in ``tests/test_judge_steps.py``):
 
 (L1) :math:`Q(x) = \frac{G(x) - 1}{x} = \frac{N^2 - D^2}{xD(N + D)}

@@ -20,7 +20,8 @@ checks a > 0, 0 < b < 1 and the sign of c on the parameter box):
   integrand of :math:`F_c(0)` decreases strictly in c.
 * ``twist_a``: :math:`\Phi(a) = F_a(u_*) - 2\pi`, :math:`u_* = 0` or c/b (Fig. 8, c > 0);
   :math:`\partial_a\omega = -\omega/(2(a+bx))`, :math:`\omega > 0`: :math:`\Phi'(a) \in
-  -F_a(u_*)\,\{1/(2(a+bx))\}` (mean value), strictly decreasing (L5 of :mod:`.claims_flip`).
+  -F_a(u_*)\,\{1/(2(a+bx))\}` (mean value), strictly decreasing (L5 of
+  :mod:`riemann_tre.judge.claims_flip`).
 """
 
 from __future__ import annotations

@@ -41,7 +41,7 @@ SPECS: dict[str, Spec] = {}
 
 
 def register(spec: Spec) -> Spec:
-    """Add ``spec`` to :data:`SPECS` (one spec per claim id)."""
+    """Add ``spec`` to ``SPECS`` (one spec per claim id)."""
     if spec.claim in SPECS:
         raise ValueError(f"two specs for {spec.claim!r}")
     SPECS[spec.claim] = spec

@@ -2,11 +2,12 @@
 
 The verdict is the checker's own: it rebuilds the statement and the charts of the claim from
 the certificate's region with its specs (:mod:`.claims_h`, :mod:`.claims_steps`,
-:mod:`.claims_flip`), refuses a certificate whose statement, charts or canonical hash differ
-from them, checks that the leaves tile every chart exactly (:mod:`.tiling`) and proves
-``q < 0`` on every leaf with its own enclosures (:mod:`.omega`), bisecting a leaf where its
-enclosure is too wide. A ``fails`` certificate is judged by the checker's value of ``q`` at the
-counterexample point. The prover's stored bounds are not trusted (they are only compared).
+:mod:`riemann_tre.judge.claims_flip`), refuses a certificate whose statement, charts or
+canonical hash differ from them, checks that the leaves tile every chart exactly
+(:mod:`.tiling`) and proves ``q < 0`` on every leaf with its own enclosures (:mod:`.omega`),
+bisecting a leaf where its enclosure is too wide. A ``fails`` certificate is judged by the
+checker's value of ``q`` at the counterexample point. The prover's stored bounds are not
+trusted (they are only compared).
 
 Exit codes: ``0`` the certificate stands; ``3`` a leaf or the counterexample fails; ``2`` the
 certificate is malformed, unknown, or does not prove the statement it names.

@@ -56,7 +56,7 @@ def exact_text(q: Fraction) -> str:
 
 def number(text: str) -> str | Fraction:
     """The library's exact input for a point's text: a decimal string as it is, ``"p/q"`` as a
-    :class:`~fractions.Fraction` (the API takes both exactly)."""
+    ``Fraction`` (the API takes both exactly)."""
     return Fraction(text) if "/" in text else text
 
 

@@ -15,8 +15,8 @@ Points are **exact** (issue 20), never double-precision numbers:
 
 Each point's exact text (:attr:`Axis.exact`: a decimal such as ``"0.06"``, or ``"p/q"`` for a
 rational with no finite decimal such as :math:`1/3`) is what the quantities are computed at
-(:func:`number` turns it into the library's exact input: the decimal string itself, or a
-:class:`~fractions.Fraction`) and is stored with the sweep. :attr:`Axis.values` are the nearest
+(:func:`riemann_tre.sweep.exact.number` turns it into the library's exact input: the decimal
+string itself, or a ``Fraction``) and is stored with the sweep. :attr:`Axis.values` are the nearest
 doubles, a display copy for plotting and for ``Dataset.sel``.
 
 Examples
@@ -108,8 +108,8 @@ def _log_points(lo: Fraction, hi: Fraction, n: int, dps: int) -> list[Fraction]:
 
 @dataclass(frozen=True)
 class Axis:
-    """One named axis: its exact points (:attr:`exact`, strictly increasing), their doubles
-    (:attr:`values`, a display copy) and how it was given (:attr:`spec`)."""
+    """One named axis: its exact points (``exact``, strictly increasing), their doubles
+    (``values``, a display copy) and how it was given (``spec``)."""
 
     name: str
     exact: np.ndarray  # the points' exact texts (decimal or p/q), numpy strings
@@ -251,8 +251,8 @@ class Grid:
         raise KeyError(name)
 
     def columns(self, start: int = 0, stop: int | None = None) -> dict[str, np.ndarray]:
-        """The exact coordinates (texts, see :func:`number`) of points ``start:stop``, one
-        array per axis."""
+        """The exact coordinates (texts, see :func:`riemann_tre.sweep.exact.number`) of points
+        ``start:stop``, one array per axis."""
         stop = len(self) if stop is None else stop
         idx = np.unravel_index(np.arange(start, stop), self.shape)
         return {a.name: a.exact[i] for a, i in zip(self.axes, idx)}

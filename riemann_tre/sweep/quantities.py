@@ -18,7 +18,7 @@ status      meaning
 -1          not computed yet (only in a store whose sweep was interrupted)
 ==========  ===============================================================================
 
-Every point is computed at its exact coordinates (:func:`riemann_tre.sweep.grid.number`: the
+Every point is computed at its exact coordinates (:func:`riemann_tre.sweep.exact.number`: the
 decimal typed, the rational of a linear axis), never at a double. ``text`` is the value with
 the digits its error supports and ``error`` a bound on ``|text - true value|``, the rounding of
 the decimal included (:func:`riemann_tre.core.result.enclosing`, read as a double rounded up).
@@ -115,7 +115,7 @@ def _c_of(pt: dict[str, Any], dps: int) -> Any:
 def params_of(pt: dict[str, Any], dps: int) -> Parameters:
     """The :class:`~riemann_tre.geometry.params.Parameters` of a point (``c`` from ``c`` or
     ``c_norm``); the coordinates are exact (decimal strings or Fractions, see
-    :func:`riemann_tre.sweep.grid.number`)."""
+    :func:`riemann_tre.sweep.exact.number`)."""
     return Parameters(pt["a"], pt["b"], _c_of(pt, dps))
 
 
