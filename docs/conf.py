@@ -56,6 +56,10 @@ myst_enable_extensions = ["dollarmath", "amsmath"]
 myst_heading_anchors = 3
 
 # Notebooks: executed at build time, in the fast mode the test suite uses.
+# Source links point at the module that defines the documented name, not at the type of its
+# value: riemann_tre.lock.PRECISION_LOCK is a threading.RLock, whose type lives in the C module
+# _thread, which has no source page (a broken link in _modules/index.html).
+viewcode_follow_imported_members = False
 nb_execution_mode = "force"
 nb_execution_timeout = 600
 nb_execution_raise_on_error = True
