@@ -1,0 +1,251 @@
+"""Tests that kill the value-changing mutants of the Carlson / Landen evaluators (issue 19, part 4).
+
+``benchmarks/mutation_score.py`` runs a one-token mutation sampler over
+``riemann_tre.integrals.agm`` and ``riemann_tre.integrals.carlson``; every mutant that changed
+a value (or the rigour of an enclosure) and survived the other tests is killed here.
+
+Provenance of every known answer (none comes from ``riemann_tre``): Carlson's
+:math:`R_F(x,y,z) = \\tfrac12\\int_0^\\infty dt/\\sqrt{(t+x)(t+y)(t+z)}` and
+:math:`R_J(x,y,z,p) = \\tfrac32\\int_0^\\infty dt/((t+p)\\sqrt{(t+x)(t+y)(t+z)})` (DLMF 19.16.1,
+19.16.2), and :math:`F(u) = \\int_u^1\\omega`,
+:math:`\\omega = (1/b)(1-bx)/\\sqrt{x(x-\\beta)(1-x)(x-\\alpha)}` (Eq. 5), evaluated by mpmath
+tanh-sinh quadrature inside ``mpmath.workdps(40)``, with :math:`t = s^2` when :math:`x = 0` and
+:math:`x = 1 - s^2` for :math:`F` (the integrands are then smooth).
+"""
+
+from __future__ import annotations
+
+import types
+from fractions import Fraction
+
+import flint
+import mpmath
+import pytest
+
+from riemann_tre.core.errors import DomainError
+from riemann_tre.core.precision import working_dps
+from riemann_tre.geometry.params import Parameters
+from riemann_tre.integrals import agm, carlson
+
+arb = flint.arb
+DPS = 40  # digits of the mpmath references
+
+
+def _rf_rj_reference(x: str, y: str, z: str, p: str) -> tuple[str, str]:
+    """R_F(x, y, z), R_J(x, y, z, p) from their defining integrals (mpmath quadrature), as
+    decimal strings (to be read as balls at the working precision)."""
+    with mpmath.workdps(DPS):
+        x, y, z, p = (mpmath.mpf(v) for v in (x, y, z, p))
+        if x == 0:  # t = s^2: R_F = int_0^oo ds / sqrt((s^2 + y)(s^2 + z))
+            f = lambda s: 1 / mpmath.sqrt((s * s + y) * (s * s + z))  # noqa: E731
+            pts = [0, mpmath.sqrt(y), mpmath.sqrt(z), 1, mpmath.inf]
+            rf = mpmath.quad(f, pts)
+            rj = 3 * mpmath.quad(lambda s: f(s) / (s * s + p), pts)
+        else:
+            f = lambda t: 1 / mpmath.sqrt((t + x) * (t + y) * (t + z))  # noqa: E731
+            pts = [0, 1, mpmath.inf]
+            rf = mpmath.quad(f, pts) / 2
+            rj = 3 * mpmath.quad(lambda t: f(t) / (t + p), pts) / 2
+        return mpmath.nstr(rf, DPS), mpmath.nstr(rj, DPS)
+
+
+@pytest.mark.parametrize("xyzp", [("0.3", "0.35", "0.8", "1"), ("0.2", "0.5", "0.6", "1")])
+def test_landen_tail_bound_covers_a_coarse_target(xyzp):
+    """agm.py ``eta`` (the tail bound B^2/C^2 + B^2/(2X^2)): with a coarse ``target`` (12 bits)
+    at 60 digits the truncation error dominates the rounding, so G must still contain R_F."""
+    x, y, z, p = xyzp
+    rf, _ = _rf_rj_reference(x, y, z, p)
+    with working_dps(60):
+        rf = arb(rf)
+        ax, ay, az, ap = (arb(v) for v in xyzp)
+        got = agm._landen(ax, ay - ax, az - ax, ap - ax, az - ay, ap - az, ap - ay, target=12)
+        assert got is not None
+        G = got[0]
+        assert G.contains(rf)
+        assert G.rad() < arb((1, -12)) * rf
+
+
+@pytest.mark.parametrize("xyzp", [("0", "0.001", "0.0011", "10"),
+                                  ("0", "0.0001", "0.00011", "100")])
+def test_rf_rj_when_the_angle_sum_is_near_minus_half_pi(xyzp):
+    """agm.py ``m_ball = (S_lo - argZ) / two_pi``: for x = 0, y ~ z << p the angle sum S is
+    near -pi/2, so a wrong sign there leaves no single integer m (``None``)."""
+    rf, rj = _rf_rj_reference(*xyzp)
+    with working_dps(30):
+        # the quadrature is good to ~1e-38: a ball of relative radius 1e-35 around it
+        rf, rj = (arb(v) for v in (rf, rj))
+        rf, rj = (arb(v.mid(), 1e-35 * v.mid()) for v in (rf, rj))
+        got = agm.rf_rj_arb(*(arb(v) for v in xyzp))
+        assert got is not None
+        assert got[0].overlaps(rf) and got[1].overlaps(rj)
+        assert got[0].rad() < 1e-25 * rf and got[1].rad() < 1e-25 * rj
+
+
+def _F_reference(alpha, beta, b, u) -> str:
+    """F(u) = int_u^1 omega for the roots alpha, beta and b (mpmath quadrature, x = 1 - s^2)."""
+    with mpmath.workdps(DPS):
+        alpha, beta, b, u = (mpmath.mpf(v) for v in (alpha, beta, b, u))
+
+        def om(x):
+            return (1 - b * x) / (b * mpmath.sqrt(x * (x - beta) * (x - alpha)))
+
+        return mpmath.nstr(mpmath.quad(lambda s: 2 * om(1 - s * s), [0, mpmath.sqrt(1 - u)]), DPS)
+
+
+def _constants(alpha: arb, beta: arb, b: arb) -> types.SimpleNamespace:
+    """The pieces of ``carlson.CarlsonConstants`` that ``agm.F_ball`` reads, from balls."""
+    one_alpha, one_beta = 1 - alpha, 1 - beta
+    return types.SimpleNamespace(alpha=alpha, beta=beta, b=b, one_alpha=one_alpha,
+                                 one_beta=one_beta, prod=one_beta * one_alpha,
+                                 k1=2 * (1 - b) / b)
+
+
+@pytest.mark.parametrize("which", ["alpha", "b"])
+def test_F_ball_mean_value_bound_of_a_parameter_radius(which):
+    """agm.py ``F_ball`` (midpoint mode, u near 1): the radius of ``alpha`` (resp. ``b``) is
+    carried by dF/dalpha <= F/(2(u - alpha)) (resp. |dF/db| = J/b^2), both tight at
+    u = 1 - 2^-10; the ball must contain F at both ends of the parameter ball and be no wider
+    than 1.5 times the half spread (``rho`` with 3 for 2, ``b_lo2`` with a cube, move it)."""
+    r = mpmath.mpf(2) ** -20
+    alpha, beta, b = mpmath.mpf(-50), mpmath.mpf(-1) / 64, mpmath.mpf(1) / 4
+    u = 1 - mpmath.mpf(2) ** -10
+    if which == "alpha":
+        ends = [_F_reference(alpha + s * r, beta, b, u) for s in (-1, 1)]
+    else:
+        ends = [_F_reference(alpha, beta, b + s * r, u) for s in (-1, 1)]
+    with working_dps(30):
+        ra = arb(r) if which == "alpha" else 0
+        rb = arb(r) if which == "b" else 0
+        k = _constants(arb(-50, ra), arb(-1) / 64, arb(arb(1) / 4, rb))
+        ball = agm.F_ball(k, arb(u))
+        assert ball is not None
+        lo, hi = (arb(v) for v in ends)
+        assert ball.contains(lo) and ball.contains(hi)
+        assert ball.rad() < 1.5 * abs(hi - lo).upper() / 2
+
+
+OSC = Parameters("12.54", "0.06", "-0.001")  # alpha = -209, beta = 1/60 (oscillating)
+
+
+def _F_osc_reference(one_u: str) -> mpmath.mpf:
+    """F(u) of OSC at u = 1 - one_u by x = 1 - s^2 (s up to sqrt(one_u))."""
+    with mpmath.workdps(DPS + 10):
+        a, b, c = mpmath.mpf("12.54"), mpmath.mpf("0.06"), mpmath.mpf("-0.001")
+        alpha, beta = -a / b, -c / b
+
+        def g(s):
+            x = 1 - s * s
+            return 2 * (1 - b * x) / (b * mpmath.sqrt(x * (x - beta) * (x - alpha)))
+
+        return mpmath.quad(g, [0, mpmath.sqrt(mpmath.mpf(one_u))])
+
+
+def test_F_next_to_one_with_more_nines_than_digits():
+    """carlson.py ``u_balls``: 1 - u formed exactly (``to_arb(1 - fu)``) for u = 0.9...9 with
+    40 nines at 20 digits, where 1 - u from the ball would cancel."""
+    ref = _F_osc_reference("1e-40")
+    r = carlson.F(OSC, "0." + "9" * 40, dps=20)
+    assert abs(r.value - ref) <= r.error + ref * mpmath.mpf(10) ** -30
+    assert r.error < ref * mpmath.mpf(10) ** -19
+
+
+
+def test_omega_density_matches_its_closed_form():
+    """carlson.py ``_density_ball``: (1 - bu) / (b sqrt(u (u - beta)(1 - u)(u - alpha))) at
+    u = 3/10 for OSC, from the closed form with alpha = -a/b, beta = -c/b."""
+    with mpmath.workdps(DPS):
+        a, b, c, u = (mpmath.mpf(v) for v in ("12.54", "0.06", "-0.001", "0.3"))
+        alpha, beta = -a / b, -c / b
+        ref = (1 - b * u) / (b * mpmath.sqrt(u * (u - beta) * (1 - u) * (u - alpha)))
+        ref = mpmath.nstr(ref, DPS)
+    with working_dps(30):
+        w = carlson.omega_density_arb(OSC, "0.3")
+        assert w.overlaps(arb(ref)) and w.rad() < 1e-28 * w.mid()
+
+
+def test_check_u_refuses_a_u_just_below_beta():
+    """carlson.py ``DomainInfo.lo_float`` (a float strictly above the lower end beta = 1/60):
+    the float u = 0.01666666666 is below beta by 4e-11 relative, inside the 1e-9 float margin,
+    and must be refused (decided exactly), while u just above beta is accepted."""
+    with pytest.raises(DomainError):
+        carlson.check_u(OSC, 0.01666666666)
+    carlson.check_u(OSC, 0.01666666667)
+
+
+def test_check_u_at_integers_and_below_the_float_range():
+    """carlson.py ``_clearly_inside`` (the integer shortcut accepts u = 1 only),
+    ``_exact_lower_end`` (0 outside the oscillating regime) and the 60-digit decision for
+    inputs without an exact fraction (mpf, arb): u = 2 and u = 3/2 are refused; u = 1e-400
+    (0.0 as a float, so decided exactly) is inside (0, 1) for c > 0."""
+    for u in (2, mpmath.mpf(1.5), arb(1.5)):
+        with pytest.raises(DomainError):
+            carlson.check_u(OSC, u)
+    carlson.check_u(OSC, 1)
+    rot = Parameters("12.54", "0.06", "0.001")  # beta = -1/60: the lower end is 0
+    carlson.check_u(rot, "1e-400")
+    with pytest.raises(DomainError):
+        carlson.check_u(rot, "-1e-400")
+
+
+def test_F_climbs_in_precision_next_to_beta():
+    """carlson.py ``F``: at u = beta + 1e-30 (exact) the 20-digit ball of u contains beta, and F
+    must climb (``working_dps(dps + extra)``) to meet 20 digits. Reference: x = beta + (1 -
+    beta) sin^2(theta), dx / sqrt((x - beta)(1 - x)) = 2 dtheta, theta from asin(sqrt(delta /
+    (1 - beta))) to pi/2."""
+    with mpmath.workdps(DPS + 10):
+        a, b, c = mpmath.mpf("12.54"), mpmath.mpf("0.06"), mpmath.mpf("-0.001")
+        alpha, beta = -a / b, -c / b
+        delta = mpmath.mpf(10) ** -30
+
+        def f(t):
+            x = beta + (1 - beta) * mpmath.sin(t) ** 2
+            return 2 * (1 - b * x) / (b * mpmath.sqrt(x * (x - alpha)))
+
+        t0 = mpmath.asin(mpmath.sqrt(delta / (1 - beta)))
+        ref = mpmath.quad(f, [t0, mpmath.pi / 4, mpmath.pi / 2])
+    r = carlson.F(OSC, Fraction(1, 60) + Fraction(1, 10**30), dps=20)
+    assert abs(r.value - ref) <= r.error + ref * mpmath.mpf(10) ** -30
+    assert r.error < ref * mpmath.mpf(10) ** -19
+
+
+def test_gap_half_period_climbs_when_beta_is_next_to_one():
+    """carlson.py ``gap_half_period``: for c = -0.05 9...9 (beta = 1 - 1.7e-17) the
+    20-digit attempt cancels and must climb (``working_dps(dps + extra)``). Reference:
+    S = int_0^beta omega, by x = beta sin^2(theta) (dx / sqrt(x (beta - x)) = 2 dtheta), with
+    break points where 1 - x is small."""
+    c = "-0.05" + "9" * 16
+    with mpmath.workdps(DPS + 10):
+        a, b = mpmath.mpf("12.54"), mpmath.mpf("0.06")
+        alpha, beta = -a / b, -mpmath.mpf(c) / b
+
+        def f(t):
+            x = beta * mpmath.sin(t) ** 2
+            return 2 * (1 - b * x) / (b * mpmath.sqrt((1 - x) * (x - alpha)))
+
+        h = mpmath.pi / 2
+        pts = [0, h / 2] + [h - mpmath.mpf(10) ** -k for k in range(1, 24)] + [h]
+        ref = mpmath.quad(f, pts)
+    r = carlson.gap_half_period(Parameters("12.54", "0.06", c), dps=20)
+    assert abs(r.value - ref) <= r.error + ref * mpmath.mpf(10) ** -30
+    assert r.error < ref * mpmath.mpf(10) ** -19
+
+
+def test_delta_phi_double_against_the_definition():
+    """carlson.py ``delta_phi_double``: Delta phi(eps) = F(sin^2 eps) (Eq. 3) in double
+    precision at eps = 0.1, 0.5 for a = 12.54, b = 0.06, c = 0.001 (rotating)."""
+    import numpy as np
+
+    refs = []
+    with mpmath.workdps(30):
+        a, b, c = mpmath.mpf("12.54"), mpmath.mpf("0.06"), mpmath.mpf("0.001")
+        alpha, beta = -a / b, -c / b
+        for eps in ("0.1", "0.5"):
+            u = mpmath.sin(mpmath.mpf(eps)) ** 2
+
+            def g(s):
+                x = 1 - s * s
+                return 2 * (1 - b * x) / (b * mpmath.sqrt(x * (x - beta) * (x - alpha)))
+
+            refs.append(float(mpmath.quad(g, [0, mpmath.sqrt(1 - u)])))
+    got = carlson.delta_phi_double(12.54, 0.06, 0.001, [0.1, 0.5])
+    assert np.allclose(got, refs, rtol=1e-12, atol=0)
