@@ -17,3 +17,16 @@ def rel_diff(x: Any, y: Any, dps: int = 1100) -> Any:
 def agree(x: Any, y: Any, digits: int) -> bool:
     """Whether x and y agree to ``digits`` significant digits."""
     return bool(rel_diff(x, y) < mpmath.mpf(10) ** (-digits))
+
+
+def same_store(d1: Any, d2: Any) -> None:
+    """Two sweep stores (xarray Datasets) hold the same points, column for column, bit for bit:
+    texts, statuses, labels, messages, the float columns and every axis's exact text."""
+    import numpy as np
+
+    for v in ("text", "status", "label", "message"):
+        assert (d1[v].values == d2[v].values).all(), v
+    for v in ("value", "value_error", "error"):
+        np.testing.assert_array_equal(d1[v].values, d2[v].values)
+    for name in d1.dims:
+        assert (d1[f"{name}_exact"].values == d2[f"{name}_exact"].values).all()

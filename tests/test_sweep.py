@@ -9,6 +9,7 @@ import time
 
 import numpy as np
 import pytest
+from helpers import same_store
 
 from riemann_tre import NoSolutionError, ParameterError, Parameters
 from riemann_tre.effects.tre import twist_defect
@@ -21,13 +22,7 @@ distributed = pytest.importorskip("distributed")
 GRID = ["a=5:400:6:log", "b=0.06,0.5", "c=-1e-6,0,1e-9"]
 
 
-def same(d1, d2):
-    for v in ("text", "status", "label", "message"):
-        assert (d1[v].values == d2[v].values).all(), v
-    for v in ("value", "value_error", "error"):
-        np.testing.assert_array_equal(d1[v].values, d2[v].values)
-    for name in d1.dims:
-        assert (d1[f"{name}_exact"].values == d2[f"{name}_exact"].values).all()
+same = same_store
 
 
 @pytest.fixture(scope="module")

@@ -16,8 +16,8 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
 import pytest
+from helpers import same_store
 
 from riemann_tre.sweep import Grid, run_sweep
 from riemann_tre.sweep import engine as eng
@@ -30,13 +30,7 @@ DPS = 100
 CHUNK = 8  # 15 tasks: both threads of a worker busy at once most of the time
 
 
-def same(d1, d2):
-    for v in ("text", "status", "label", "message"):
-        assert (d1[v].values == d2[v].values).all(), v
-    for v in ("value", "value_error", "error"):
-        np.testing.assert_array_equal(d1[v].values, d2[v].values)
-    for name in d1.dims:
-        assert (d1[f"{name}_exact"].values == d2[f"{name}_exact"].values).all()
+same = same_store
 
 
 @pytest.fixture(scope="module")
