@@ -83,8 +83,6 @@ def specs() -> dict[str, Spec]:
     return SPECS
 
 
-_specs = specs
-
 
 def _fraction(x: Any) -> Fraction:
     if not isinstance(x, str | int) or isinstance(x, bool):
@@ -112,13 +110,13 @@ def _region_json(region: Region) -> dict[str, list[str]]:
 
 def statement(claim: str, region: Region) -> str:
     """The checker's statement of ``claim`` on ``region`` (``KeyError`` if unknown)."""
-    return _specs()[claim].statement(region)
+    return specs()[claim].statement(region)
 
 
 def canonical_hash(claim: str, region: Region) -> str:
     """SHA-256 of the canonical inequality: claim, reference, statement, region and charts
     as the checker states them."""
-    spec = _specs()[claim]
+    spec = specs()[claim]
     charts = {n: _region_json(d) for n, d in sorted(spec.charts(region).items())}
     blob = json.dumps({"claim": claim, "reference": spec.reference,
                        "statement": spec.statement(region), "region": _region_json(region),
@@ -179,11 +177,11 @@ def check(data: Any, leaves: bool = True) -> Verdict:
         v.claim, v.verdict = str(data["claim"]), str(data["verdict"])
         region = _box(data["region"])
         v.region = _region_json(region)
-        specs = _specs()
-        if v.claim not in specs:
+        known = specs()
+        if v.claim not in known:
             v.lines.append(f"the checker has no statement of the claim {v.claim!r}")
             return v
-        spec = specs[v.claim]
+        spec = known[v.claim]
         expected = spec.charts(region)
         v.statement = spec.statement(region)
         given = {str(c["name"]): _box(c["domain"]) for c in data["charts"]}
