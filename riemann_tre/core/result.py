@@ -8,7 +8,7 @@ from typing import Any
 
 import mpmath
 
-from riemann_tre.core.precision import decimal_string, digits_from_error
+from riemann_tre.core.precision import decimal_string, digits_from_error, working_dps
 
 
 @dataclass(frozen=True)
@@ -295,7 +295,7 @@ def fraction_enclosing(q: Any, dps: int) -> tuple[str, str]:
     (('0.33333', '3.4e-6'), ('12.540', '0.0'))
     """
     q = Fraction(q)
-    with mpmath.workdps(dps + 20):
+    with working_dps(dps, guard=20):  # the one precision context (lock included)
         text = decimal_string(mpmath.mpf(q.numerator) / q.denominator, dps)
     return text, decimal_up(abs(Fraction(text) - q))
 
