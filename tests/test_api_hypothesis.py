@@ -197,7 +197,13 @@ def _twist_check(p: Parameters, dps: int) -> None:
     # identity: F(u_S) = 2 pi within F's error plus |F'(u_S)| times the error of u_S
     f = F(p, s.u.value, dps=dps)
     with working_dps(dps):
-        slope = abs(mpmath.mpf(omega_density_arb(p, s.u.value).mid().str(dps + 5, radius=False)))
+        density = omega_density_arb(p, s.u.value)
+        if not density.is_finite():
+            # u_S within its error of the branch point x = 1 (c next to -b), where F' is
+            # unbounded: the linearised identity has no finite slope; eps_S is checked above
+            # against the computation at 2 dps + 10
+            return
+        slope = abs(mpmath.mpf(density.mid().str(dps + 5, radius=False)))
         assert abs(f.value - 2 * mpmath.pi) <= f.error + slope * s.u.error * 2 + \
             mpmath.mpf(10) ** -dps
 
