@@ -20,7 +20,8 @@ if TYPE_CHECKING:
 
 #: Claim modules in the order of the paper (the registry keeps registration order).
 PAPER_ORDER = ("claims_model", "claims_surface", "claims_tre", "claims_hbounds", "claims_flip",
-               "claims_monster", "claims_certified", "claims_certified_flip")
+               "claims_monster", "claims_certified", "claims_certified_flip",
+               "claims_thresholds", "claims_realbodies")
 
 
 def __getattr__(name: str) -> Any:

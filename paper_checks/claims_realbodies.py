@@ -1,0 +1,1 @@
+"""Claims of the certified atlas (realbodies): filled by issue 22; registers nothing yet."""
