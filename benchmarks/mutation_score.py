@@ -56,7 +56,10 @@ MODULES = {
 
 
 def _env() -> dict[str, str]:
-    return {**os.environ, "PYTHONPATH": os.getcwd()}
+    # one pytest process per mutant (the suite's default is -n auto: two workers per mutant
+    # would take both cores of the shared machine, and -x stops sooner without xdist)
+    return {**os.environ, "PYTHONPATH": os.getcwd(),
+            "PYTEST_ADDOPTS": (os.environ.get("PYTEST_ADDOPTS", "") + " -n 0").strip()}
 
 
 def _results(tag: str, module: str) -> Path:
