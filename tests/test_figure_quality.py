@@ -5,6 +5,7 @@ labels on multi-panel figures, and curves that stay apart in grey."""
 from __future__ import annotations
 
 import itertools
+import json
 import re
 import xml.etree.ElementTree as ET
 
@@ -20,6 +21,7 @@ from PIL import Image  # noqa: E402
 
 import riemann_tre.figures as fg  # noqa: E402
 from paper_checks.figures import FIGURES  # noqa: E402
+from riemann_tre import Parameters  # noqa: E402
 
 #: small sample counts that keep every figure fast
 FAST = {"fig1": {}, "fig_bodies": {}, "fig_flip_sequence": {}, "fig_euler_angles": {},
@@ -186,3 +188,101 @@ def test_every_text_is_on_the_page(saved, name):
         # 2 px (0.02 in at 100 dpi) of slack: the descent boxes of mathtext glyphs
         assert bb.x0 >= page.x0 - 2 and bb.x1 <= page.x1 + 2, (name, t.get_text(), bb, page)
         assert bb.y0 >= page.y0 - 2 and bb.y1 <= page.y1 + 2, (name, t.get_text(), bb, page)
+
+
+# --- the paper style as a matplotlib style; a plain savefig gives the journal result (21) -----
+def _pdf_facts(path):
+    """(page width and height in inches, font names, font sizes in points, Type 3 used?) read
+    from the PDF file itself: the MediaBox, every /BaseFont and every ``Tf`` operator of the
+    (deflated) content streams."""
+    data = path.read_bytes()
+    box = [float(v) for v in re.search(rb"/MediaBox \[\s*([^\]]+)\]", data).group(1).split()]
+    fonts = {re.sub(rb"^[A-Z]{6}\+", b"", f).decode()
+             for f in re.findall(rb"/BaseFont /([^\s/>\]]+)", data)}
+    streams = [_inflate(m.group(1))
+               for m in re.finditer(rb"stream\r?\n(.*?)\r?\nendstream", data, re.S)]
+    sizes = {float(s) for st in streams for s in re.findall(rb"/F\d+ ([0-9.]+) Tf", st)}
+    return ((box[2] - box[0]) / 72, (box[3] - box[1]) / 72), fonts, sizes, b"/Type3" in data
+
+
+def _inflate(raw: bytes) -> bytes:
+    """A stream's bytes, deflated if they are (the font files are, too: no Tf in them)."""
+    import zlib
+
+    try:
+        return zlib.decompress(raw)
+    except zlib.error:
+        return raw
+
+
+def _assert_journal_pdf(path, width):
+    (w, h), fonts, sizes, type3 = _pdf_facts(path)
+    assert w == pytest.approx(width, abs=1e-3)  # the page is the figure: a journal width
+    assert not type3  # Type 42 (TrueType), no Type 3 bitmaps of the glyphs
+    assert fonts and all(f.startswith("STIX") for f in fonts), fonts  # one family
+    assert sizes, "no text in the content streams"
+    # text of at least 7 pt; sub- and superscripts are mathtext's 0.7 of their base
+    assert max(sizes) <= 12 and min(sizes) >= 0.7 * fg.MIN_FONT - 1e-6, sorted(sizes)
+    assert sum(s >= fg.MIN_FONT for s in sizes) >= 1
+
+
+def test_style_ships_with_the_package_and_matplotlib_finds_it():
+    import subprocess
+    import sys
+    import tomllib
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    data = tomllib.loads((root / "pyproject.toml").read_text())
+    assert "paper.mplstyle" in data["tool"]["setuptools"]["package-data"]["riemann_tre"]
+    # a fresh interpreter, nothing of riemann_tre imported first: the dotted style name works
+    code = ("import json, matplotlib; matplotlib.use('Agg'); import matplotlib.pyplot as plt; "
+            "plt.style.use('riemann_tre.paper'); r = matplotlib.rcParams; "
+            "print(json.dumps([r['pdf.fonttype'], r['font.serif'], r['mathtext.fontset'], "
+            "r['font.size'], list(r['figure.figsize']), r['svg.fonttype']]))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert json.loads(out) == [42, ["STIXGeneral"], "stix", 8.0, [fg.COLUMN, 2.55], "none"]
+    assert fg.STYLE_NAME == "riemann_tre.paper"
+    assert fg.STYLE["pdf.fonttype"] == 42 and fg.STYLE["font.serif"] == ["STIXGeneral"]
+
+
+def test_plain_savefig_of_a_figure_function_is_the_journal_result(tmp_path):
+    # outside any style context, with matplotlib's defaults (DejaVu, Type 3): the figures the
+    # library returns still save in the paper style, at any dpi
+    with matplotlib.rc_context(matplotlib.rcParamsDefault):
+        assert matplotlib.rcParams["pdf.fonttype"] == 3
+        fig = fg.plot_phase_space(12.0, 0.05).figure  # ticks are made at draw time
+        fig.savefig(tmp_path / "phase.pdf")
+        _assert_journal_pdf(tmp_path / "phase.pdf", fg.COLUMN)
+        for dpi in (37, 600):
+            fig.savefig(tmp_path / f"phase{dpi}.png", dpi=dpi)
+            with Image.open(tmp_path / f"phase{dpi}.png") as im:
+                assert abs(im.size[0] - fg.COLUMN * dpi) < 1  # the page at that dpi
+        ax = fg.plot_riemann_surface(Parameters("12.54", "0.06", "-1e-3"), "0.3",
+                                     orientation="horizontal", n_samples=30)
+        ax.figure.savefig(tmp_path / "surface.pdf")
+        _assert_journal_pdf(tmp_path / "surface.pdf", fg.COLUMN)
+        plt.close("all")
+
+
+def test_user_plot_under_the_style_is_the_journal_result(tmp_path):
+    with matplotlib.rc_context(matplotlib.rcParamsDefault), plt.style.context(fg.STYLE_NAME):
+        fig, ax = plt.subplots()
+        ax.plot([0, 1], [0, 1], label=r"$\epsilon_S$")
+        ax.set_xlabel(r"$a = I_y/I_z - 1$")
+        ax.legend()
+        fig.savefig(tmp_path / "user.pdf")
+        plt.close(fig)
+    _assert_journal_pdf(tmp_path / "user.pdf", fg.COLUMN)
+
+
+def test_the_unstyled_default_fails_the_journal_check(tmp_path):
+    # the check above can fail: matplotlib's own defaults give Type 3 DejaVu at 6.4 in
+    with matplotlib.rc_context(matplotlib.rcParamsDefault):
+        fig, ax = plt.subplots()
+        ax.plot([0, 1], [0, 1])
+        fig.savefig(tmp_path / "plain.pdf")
+        plt.close(fig)
+    (w, _), fonts, _, type3 = _pdf_facts(tmp_path / "plain.pdf")
+    assert type3 and w == pytest.approx(6.4) and any(f.startswith("DejaVu") for f in fonts)

@@ -56,7 +56,7 @@ def _xy(artist) -> np.ndarray:
 def test_all_is_pinned():
     assert sorted(pl.__all__) == sorted(
         ["BLUE", "COLUMN", "FULL", "GREY_MARGIN", "MIN_FONT", "label_panels", "lightness",
-         "OKABE_ITO", "RED", "STYLE", "DisplayScale", "FigureView",
+         "OKABE_ITO", "PaperFigure", "RED", "STYLE", "STYLE_NAME", "DisplayScale", "FigureView",
          "FlipCurve", "MonsterCurve", "ReferenceCurve", "ResultView", "SurfaceView",
          "TwistCurve", "domain_coloring_figure", "figure_png", "flip_curve",
          "flip_curve_figure", "monster_curve", "monster_figure", "paper_style",

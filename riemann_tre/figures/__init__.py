@@ -9,7 +9,9 @@ selected (by :mod:`~riemann_tre.figures.style`, imported first).
 Modules
 -------
 style
-    Palette, rcParams (:func:`~riemann_tre.figures.style.paper_style`), deterministic
+    Palette, the paper style (``plt.style.use("riemann_tre.paper")``,
+    :func:`~riemann_tre.figures.style.paper_style`,
+    :class:`~riemann_tre.figures.style.PaperFigure`), deterministic
     :func:`~riemann_tre.figures.style.save_figure`, labels.
 display
     :class:`~riemann_tre.figures.display.DisplayScale`, the monotone display coordinate of the
@@ -44,6 +46,8 @@ from riemann_tre.figures.style import (  # isort: skip  (first: it selects the b
     OKABE_ITO,
     RED,
     STYLE,
+    STYLE_NAME,
+    PaperFigure,
     figure_png,
     label_panels,
     lightness,
@@ -90,8 +94,10 @@ __all__ = [
     "label_panels",
     "lightness",
     "OKABE_ITO",
+    "PaperFigure",
     "RED",
     "STYLE",
+    "STYLE_NAME",
     "DisplayScale",
     "FigureView",
     "FlipCurve",

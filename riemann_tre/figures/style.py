@@ -9,10 +9,13 @@ window; nothing in :mod:`riemann_tre.figures` calls ``plt.show``.
   :math:`\gamma`, oscillating trajectories, :math:`\epsilon_0`, asymptotes). Their CIE
   lightness :math:`L^*` (:func:`lightness`) is 54 and 70, black's 0: any two curves a caption
   tells apart differ by at least :data:`GREY_MARGIN` in grey.
-* :data:`STYLE` and :func:`paper_style`, the rcParams every renderer draws under: journal
-  sizes (:data:`COLUMN` = 3.4 in, :data:`FULL` = 7.0 in wide), text of at least
-  :data:`MIN_FONT` = 7 pt, one font family (STIX) for text and mathematics, TrueType (Type 42)
-  fonts in PDF and text kept as text in SVG.
+* :data:`STYLE` and :func:`paper_style`, the rcParams every renderer draws under, read from the
+  matplotlib style shipped with the package (``plt.style.use("riemann_tre.paper")``,
+  :data:`STYLE_NAME`): journal sizes (:data:`COLUMN` = 3.4 in, :data:`FULL` = 7.0 in wide),
+  text of at least :data:`MIN_FONT` = 7 pt, one font family (STIX) for text and mathematics,
+  TrueType (Type 42) fonts in PDF and text kept as text in SVG.
+* :class:`PaperFigure`, the figure every figure function returns: it draws and saves itself in
+  that style, so that a plain ``fig.savefig(...)`` gives the journal result.
 * :func:`save_figure` and :func:`figure_png`: the same figure gives the same bytes, at the size
   it was drawn (no tight bounding box; the layout is matplotlib's constrained layout).
 * :func:`tex_number`, :func:`pi_ticks`, :func:`pi_label`, :func:`label_panels`: labels.
@@ -52,8 +55,10 @@ __all__ = [
     "GREY_MARGIN",
     "MIN_FONT",
     "OKABE_ITO",
+    "PaperFigure",
     "RED",
     "STYLE",
+    "STYLE_NAME",
     "figure_png",
     "label_panels",
     "lightness",
@@ -86,43 +91,71 @@ MIN_FONT = 7.0
 #: The least difference of CIE lightness L* between curves a caption tells apart.
 GREY_MARGIN = 15.0
 
-#: rcParams of the publication look: one family (STIX) for text and mathematics, sizes in
-#: points at the printed size, TrueType fonts in PDF, text as text in SVG.
+#: The name of the paper style for :func:`matplotlib.pyplot.style.use`: the file
+#: ``riemann_tre/paper.mplstyle`` of the installed package (matplotlib resolves a dotted style
+#: name ``package.style`` to ``package/style.mplstyle``).
+STYLE_NAME = "riemann_tre.paper"
+
+
+def _style_file() -> Any:
+    from importlib.resources import files
+
+    return files("riemann_tre") / "paper.mplstyle"
+
+
+#: rcParams of the publication look, read from the style file :data:`STYLE_NAME` (one
+#: definition): one family (STIX) for text and mathematics, sizes in points at the printed
+#: size, one column wide by default, TrueType (Type 42) fonts in PDF, text as text in SVG,
+#: the page the size of the figure.
 STYLE: dict[str, Any] = {
-    "font.family": "serif",
-    "font.serif": ["STIXGeneral"],
-    "mathtext.fontset": "stix",
-    "font.size": 8,
-    "axes.labelsize": 8,
-    "axes.titlesize": 8,
-    "figure.titlesize": 8,
-    "legend.fontsize": 7,
-    "xtick.labelsize": 7,
-    "ytick.labelsize": 7,
-    "axes.linewidth": 0.6,
-    "xtick.major.width": 0.6,
-    "ytick.major.width": 0.6,
-    "lines.linewidth": 1.0,
-    "legend.handlelength": 2.6,
-    "savefig.bbox": None,
-    "pdf.fonttype": 42,
-    "ps.fonttype": 42,
-    "svg.fonttype": "none",
-    "svg.hashsalt": "riemann_tre",
-    "image.cmap": "cividis",
-}
+    k: v for k, v in matplotlib.rc_params_from_file(str(_style_file()),
+                                                    use_default_template=False).items()}
 
 
 @contextmanager
 def paper_style() -> Iterator[None]:
-    """Context manager applying :data:`STYLE` (the renderers use it internally)."""
+    """Context manager applying :data:`STYLE`, the paper style (every figure function draws
+    inside it; the same as ``plt.style.context("riemann_tre.paper")``).
+
+    Examples
+    --------
+    >>> with paper_style():
+    ...     print(matplotlib.rcParams["pdf.fonttype"], matplotlib.rcParams["font.serif"])
+    42 ['STIXGeneral']
+    """
     with plt.rc_context(STYLE):  # type: ignore[arg-type]
         yield
 
 
+class PaperFigure(Figure):
+    """A :class:`~matplotlib.figure.Figure` that draws and saves itself in the paper style
+    (:func:`paper_style`), whatever the rcParams of the moment: a plain ``fig.savefig(path)``
+    (any format, any ``dpi``) gives the journal result -- Type 42 fonts, STIX for text and
+    mathematics, the journal sizes -- and the ticks and labels that matplotlib makes at draw
+    time follow the style too. Every figure function of :mod:`riemann_tre.figures` returns
+    one.
+
+    Examples
+    --------
+    >>> fig = new_figure((COLUMN, 2.0))
+    >>> isinstance(fig, PaperFigure), fig.get_size_inches().tolist()
+    (True, [3.4, 2.0])
+    >>> plt.close(fig)
+    """
+
+    def draw(self, renderer: Any) -> None:
+        with paper_style():
+            super().draw(renderer)
+
+    def savefig(self, fname: Any, *args: Any, **kwargs: Any) -> None:
+        with paper_style():
+            super().savefig(fname, *args, **kwargs)
+
+
 def new_figure(figsize: tuple[float, float], **kw: Any) -> Figure:
-    """A new figure of ``figsize`` inches with the constrained layout (call inside
-    :func:`paper_style`)."""
+    """A new :class:`PaperFigure` of ``figsize`` inches with the constrained layout (call
+    inside :func:`paper_style`)."""
+    kw.setdefault("FigureClass", PaperFigure)
     return plt.figure(figsize=figsize, layout="constrained", **kw)
 
 
