@@ -28,7 +28,7 @@ same = same_store
 @pytest.fixture(scope="module")
 def serial(tmp_path_factory):
     path = tmp_path_factory.mktemp("serial") / "s.zarr"
-    return run_sweep("eps_S", Grid.parse(GRID), path, dps=25, engine="serial", chunk=5,
+    return run_sweep("eps_S", Grid.parse(GRID), path, dps=25, engine="serial", chunk=6,
                      progress=False).dataset
 
 
@@ -90,8 +90,8 @@ def test_points_match_direct_calls_and_statuses(serial):
 
 def test_two_workers_equal_serial(tmp_path, serial, cluster):
     rep = run_sweep("eps_S", Grid.parse(GRID), tmp_path / "d.zarr", dps=25, client=cluster,
-                    chunk=5, progress=False)
-    assert rep.computed == 8 and rep.skipped == 0
+                    chunk=6, progress=False)
+    assert rep.computed == 6 and rep.skipped == 0  # blocks of (1, 2, 3) points
     same(rep.dataset, serial)
     assert rep.cpu_seconds > 0  # the tasks' thread time, summed on the client
     # every worker was warmed once by the engine's plugin (it stays for workers that join)
@@ -120,7 +120,7 @@ def test_report_cpu_is_the_points_thread_time(tmp_path):
     # the serial run's thread time covers the points' evaluation and more (the store)
     t0 = time.thread_time()
     rep = run_sweep("eps_S", Grid.parse(GRID), tmp_path / "c.zarr", dps=25, engine="serial",
-                    chunk=5, progress=False)
+                    chunk=6, progress=False)
     assert 0 < rep.cpu_seconds <= time.thread_time() - t0
 
 
@@ -139,16 +139,18 @@ def test_packed_chunk_has_the_store_dtypes():
 def test_resume_recomputes_nothing_stored(tmp_path, serial):
     path = tmp_path / "r.zarr"
     g = Grid.parse(GRID)
-    first = run_sweep("eps_S", g, path, dps=25, engine="serial", chunk=5, progress=False,
+    first = run_sweep("eps_S", g, path, dps=25, engine="serial", chunk=6, progress=False,
                       max_chunks=3)
     assert first.computed == 3 and not first.dataset.attrs["complete"]
-    assert (first.dataset["status"].values == -1).sum() == 36 - 15
-    before = {i: (path / "text" / str(i)).stat().st_mtime_ns for i in range(3)}
-    second = run_sweep("eps_S", g, path, dps=25, engine="serial", chunk=5, progress=False)
-    assert (second.computed, second.skipped) == (5, 3)
-    assert {i: (path / "text" / str(i)).stat().st_mtime_ns for i in range(3)} == before
-    third = run_sweep("eps_S", g, path, dps=25, engine="serial", chunk=5, progress=False)
-    assert (third.computed, third.skipped) == (0, 8)
+    assert (first.dataset["status"].values == -1).sum() == 36 - 18
+    assert (first.dataset["status"].values[3:] == -1).all()  # blocks of a = 5.. 28.85 done
+    # block i of (1, 2, 3) points is the Zarr chunk i.0.0 of every variable, written once
+    before = {i: (path / "text" / f"{i}.0.0").stat().st_mtime_ns for i in range(3)}
+    second = run_sweep("eps_S", g, path, dps=25, engine="serial", chunk=6, progress=False)
+    assert (second.computed, second.skipped) == (3, 3)
+    assert {i: (path / "text" / f"{i}.0.0").stat().st_mtime_ns for i in range(3)} == before
+    third = run_sweep("eps_S", g, path, dps=25, engine="serial", chunk=6, progress=False)
+    assert (third.computed, third.skipped) == (0, 6)
     same(open_sweep(path), serial)
 
 
@@ -237,7 +239,7 @@ def test_campaign_tasks_with_any_budget_tile_as_the_serial_search(budget, batch,
     # subdividing locally up to a budget and returning the open boxes changes the order of
     # the search, not its leaves.
     from riemann_tre.certify.bnb import prove
-    from riemann_tre.certify.inequalities import build
+    from riemann_tre.certify.registry import build
     from riemann_tre.sweep.campaign import prove_campaign
 
     region = {"a": "1:40"}
@@ -251,7 +253,7 @@ def test_campaign_tasks_with_any_budget_tile_as_the_serial_search(budget, batch,
 
 def test_campaign_stops_undecided_at_max_leaves():
     from riemann_tre.certify.bnb import prove
-    from riemann_tre.certify.inequalities import build
+    from riemann_tre.certify.registry import build
     from riemann_tre.sweep.campaign import explore, prove_campaign
 
     region = {"a": "1:40"}
@@ -270,7 +272,7 @@ def test_proof_campaign_on_two_workers_gives_a_certificate_that_stands(cluster):
     # verdict and the same tiling, and the same checker accepts its certificate.
     from riemann_tre.certify.bnb import prove
     from riemann_tre.certify.checker import check
-    from riemann_tre.certify.inequalities import build
+    from riemann_tre.certify.registry import build
     from riemann_tre.sweep.campaign import prove_campaign
 
     region = {"a": "1:100"}

@@ -191,12 +191,12 @@ def test_default_chunk_does_not_depend_on_workers(tmp_path, monkeypatch):
     path = tmp_path / "w.zarr"
     first = run_sweep("eps_S", small, path, dps=20, engine="serial", progress=False,
                       workers=2, chunk=5, max_chunks=4)
-    assert first.computed == 4
+    assert first.computed == 4  # of 15 blocks of (2, 1, 2) points
     # resumed with another worker count and no chunk given: the store's own chunk is kept
     monkeypatch.setattr(eng.os, "cpu_count", lambda: 64)
     second = run_sweep("eps_S", small, path, dps=20, engine="serial", progress=False,
                        workers=1)
-    assert (second.computed, second.skipped) == (8, 4)
+    assert (second.computed, second.skipped) == (11, 4)
     assert st.read_attrs(path)["chunk"] == 5
     # a new store: the default chunk is the same whatever the workers or the cores
     for w in (1, 3, None):

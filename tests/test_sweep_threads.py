@@ -27,7 +27,7 @@ distributed = pytest.importorskip("distributed")
 #: 6 x 4 x 5 = 120 points at 100 digits: both regimes, the separatrix, points with no solution
 GRID = ["a=2:2000:6:log", "b=0.05,0.3,0.6,0.9", "c=-1e-6,-1e-12,0,1e-12,1e-6"]
 DPS = 100
-CHUNK = 8  # 15 tasks: both threads of a worker busy at once most of the time
+CHUNK = 10  # 12 blocks of (1, 2, 5) points: both threads of a worker busy most of the time
 
 
 same = same_store
@@ -77,7 +77,7 @@ def test_threaded_local_cluster_equals_serial(tmp_path, serial):
         assert list(c.nthreads().values()) == [2]
         rep = run_sweep("eps_S", Grid.parse(GRID), tmp_path / "t.zarr", dps=DPS, client=c,
                         chunk=CHUNK, progress=False)
-        assert rep.computed == 15
+        assert rep.computed == 12
         same(rep.dataset, serial)
 
 
@@ -164,11 +164,11 @@ def external(tmp_path_factory):
 def test_external_threaded_worker_equals_serial(tmp_path, serial, external, bars):
     rep = run_sweep("eps_S", Grid.parse(GRID), tmp_path / "x.zarr", dps=DPS,
                     scheduler=external, chunk=CHUNK, progress=True)
-    assert rep.computed == 15
+    assert rep.computed == 12
     same(rep.dataset, serial)
     assert rep.dashboard is None  # the scheduler runs without a dashboard
     assert bars[-1].descriptions[:3] == ["eps_S", "connecting to the scheduler", "eps_S"]
-    assert bars[-1].n == 15
+    assert bars[-1].n == 12
 
 
 def test_cli_prints_no_dashboard_for_a_scheduler_without_one(tmp_path, external):

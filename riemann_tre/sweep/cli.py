@@ -20,8 +20,9 @@ def configure_sweep(p: argparse.ArgumentParser) -> None:
     p.add_argument("--store", required=True, metavar="PATH.zarr",
                    help="the Zarr store; rerunning on it resumes an interrupted sweep")
     p.add_argument("--chunk", type=int, default=None,
-                   help="points per task (default: the store's own when resuming, else "
-                        "about 32 tasks, 64..4096 points, whatever the workers)")
+                   help="points per task at most, in blocks of whole rows of the last axes "
+                        "(default: the store's own when resuming, else about 32 tasks, "
+                        "64..4096 points, whatever the workers)")
 
 
 def _engine_options(p: argparse.ArgumentParser) -> None:

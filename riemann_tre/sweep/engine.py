@@ -8,10 +8,11 @@ with several threads give the same store, bit for bit, as a serial run (the lock
 calls correct), but their threads compute one at a time: the parallelism is the number of
 worker processes. Every worker first evaluates one point of the sweep (a worker plugin,
 :mod:`riemann_tre.sweep.workers`: the imports and the constants cached per precision are paid
-once per worker, not in its first task). Each task evaluates one chunk and returns it as the
-store's numpy arrays; the client writes the chunk's region of the Zarr store and marks it
-done, so that a sweep that is interrupted, or loses a worker (Dask re-runs the lost tasks),
-resumes where it stopped.
+once per worker, not in its first task). Each task evaluates one block of the grid (whole rows
+of its trailing axes, at most ``chunk`` points: :class:`~riemann_tre.sweep.store.Layout`) and
+returns it as the store's numpy arrays; the client writes the block, which is one Zarr chunk of
+the gridded store, and marks it done, so that a sweep that is interrupted, or loses a worker
+(Dask re-runs the lost tasks), resumes where it stopped.
 
 Examples
 --------
@@ -143,10 +144,10 @@ def default_chunk(n_points: int) -> int:
     return max(MIN_CHUNK, min(MAX_CHUNK, math.ceil(n_points / TASKS_PER_SWEEP)))
 
 
-def _chunks(grid: Grid, chunk: int, todo: list[int]) -> Iterator[tuple[int, dict[str, Any]]]:
-    n = len(grid)
-    for i in todo:
-        yield i, grid.columns(i * chunk, min(n, (i + 1) * chunk))
+def _chunks(grid: Grid, layout: st.Layout, todo: list[int]
+            ) -> Iterator[tuple[int, dict[str, Any]]]:
+    for i in todo:  # a block is a contiguous run of points in C order
+        yield i, grid.columns(*layout.span(i))
 
 
 def calibrate(quantity: str, grid: Grid, dps: int, budget: float = 0.05,
@@ -214,13 +215,14 @@ def run_sweep(quantity: str, grid: Grid, store: str | Path, *, dps: int | None =
         A ``distributed.Client`` to use; or the address of a running scheduler; or the number
         of local worker processes (default: the number of cores).
     chunk : int, optional
-        Points per task (default: the store's own when it exists, else
+        Points per task at most (default: the store's own when it exists, else
         :func:`default_chunk`, which depends on the grid alone: a store resumes on any
-        number of workers).
+        number of workers). A task is a block of whole rows of the grid's trailing axes
+        (:class:`~riemann_tre.sweep.store.Layout`), so it may hold fewer.
     progress : bool
         A progress bar (``tqdm.auto``: the terminal or Jupyter).
     max_chunks : int, optional
-        Stop after this many chunks (an interruption on purpose; rerun to finish).
+        Stop after this many tasks (an interruption on purpose; rerun to finish).
 
     A sweep with more than :data:`ESTIMATE_POINTS` points to compute first prints an estimate
     of its time to standard error (:func:`calibrate`, :func:`estimate`; also in the report).
@@ -246,12 +248,13 @@ def run_sweep(quantity: str, grid: Grid, store: str | Path, *, dps: int | None =
                                  "choose a new store or remove it")
     else:
         st.create(path, quantity, grid, dps, chunk)
+    layout = st.Layout.of(grid.shape, chunk)
     done = st.done_chunks(path)
     todo = [i for i, d in enumerate(done) if not d]
     skipped = len(done) - len(todo)
     if max_chunks is not None:
         todo = todo[:max_chunks]
-    n_todo = sum(min(len(grid), (i + 1) * chunk) - i * chunk for i in todo)
+    n_todo = sum(layout.points(i) for i in todo)
     calib = calibrate(quantity, grid, dps) if n_todo > ESTIMATE_POINTS else None
     report = SweepReport(len(todo), skipped, None, str(path))
 
@@ -261,18 +264,18 @@ def run_sweep(quantity: str, grid: Grid, store: str | Path, *, dps: int | None =
             print(report.estimate["line"], file=sys.stderr, flush=True)
 
     bar = _bar(len(todo), progress, quantity)
-    writer = st.Writer(path, chunk, dps, QUANTITIES[quantity].fields)
+    writer = st.Writer(path, layout, QUANTITIES[quantity].fields)
     cpu: list[float] = []
     try:
         if engine == "serial" or not todo:
             announce(1)
-            for i, cols in _chunks(grid, chunk, todo):
+            for i, cols in _chunks(grid, layout, todo):
                 packed, seconds = chunk_task(quantity, cols, dps)
                 writer.write(i, packed)
                 cpu.append(seconds)
                 bar.update(1)
         else:
-            report.dashboard = _run_dask(quantity, grid, chunk, dps, todo, bar, writer, client,
+            report.dashboard = _run_dask(quantity, grid, layout, dps, todo, bar, writer, client,
                                          scheduler, n_workers, path.name, cpu, announce)
     finally:
         bar.close()
@@ -297,7 +300,7 @@ def _bar(total: int, enabled: bool, desc: str) -> Any:
     return tqdm(total=total, disable=not enabled, desc=desc, unit="chunk")
 
 
-def _run_dask(quantity: str, grid: Grid, chunk: int, dps: int, todo: list[int], bar: Any,
+def _run_dask(quantity: str, grid: Grid, layout: st.Layout, dps: int, todo: list[int], bar: Any,
               writer: st.Writer, client: Any, scheduler: str | None, n_workers: int,
               name: str, cpu: list[float], announce: Any) -> str | None:
     from distributed import as_completed
@@ -314,7 +317,7 @@ def _run_dask(quantity: str, grid: Grid, chunk: int, dps: int, todo: list[int], 
         bar.set_description_str(quantity)
         announce(worker_processes(c))
         futures = {}
-        for i, cols in _chunks(grid, chunk, todo):
+        for i, cols in _chunks(grid, layout, todo):
             fut = c.submit(chunk_task, quantity, cols, dps, pure=False,
                            key=f"sweep-{quantity}-{name}-{i}-{os.getpid()}")
             futures[fut] = i

@@ -89,6 +89,14 @@ class Quantity:
     #: (a 2000 x 2000 grid of 160-character messages would take 2.5 GB).
     fields: tuple[str, ...] = ("value", "value_error", "text", "error", "status", "label",
                                "message")
+    #: CF ``units`` of the value ("1": a pure number, "rad": an angle) and its ``long_name``
+    #: (default: the name)
+    units: str = "1"
+    long_name: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.long_name:
+            object.__setattr__(self, "long_name", self.name)
 
 
 def c_max(a: Any, b: Any, dps: int) -> mpmath.mpf:
@@ -277,24 +285,29 @@ def _twist_psi(cols: dict[str, np.ndarray], dps: int) -> ChunkResult:
 
 QUANTITIES: dict[str, Quantity] = {q.name: q for q in (
     Quantity("eps_S", ("a", "b", "c"), "symmetric twist defect eps_S: Delta phi(eps_S) = 2 pi "
-             "(Eq. 2, Theorem 1), radians", True, _pointwise(_eps_s)),
+             "(Eq. 2, Theorem 1), radians", True, _pointwise(_eps_s), units="rad",
+             long_name="symmetric twist defect eps_S"),
     Quantity("u_S", ("a", "b", "c"), "u_S = sin^2 eps_S: F(u_S) = 2 pi (Proposition 1)", True,
-             _pointwise(_u_s)),
+             _pointwise(_u_s), long_name="u_S = sin^2 eps_S"),
     Quantity("dphi", ("a", "b", "c", "eps"), "Delta phi(eps) = F(sin^2 eps) (Eq. 2-3), radians",
-             True, _pointwise(_dphi)),
+             True, _pointwise(_dphi), units="rad", long_name="Delta phi(eps)"),
     Quantity("dzh_dphi", ("a", "b", "c"), "Dzhanibekov Delta phi(c) = F(0), c > 0 (Eq. 7), "
-             "radians", True, _pointwise(_dzh_dphi)),
+             "radians", True, _pointwise(_dzh_dphi), units="rad",
+             long_name="Dzhanibekov Delta phi(c)"),
     Quantity("dzh_L", ("a", "b"), "L = ln 4b + h0, the exact constant of the Dzhanibekov "
-             "asymptote sqrt(ab) Delta phi = L - ln c + o(1)", False, _pointwise(_dzh_L)),
+             "asymptote sqrt(ab) Delta phi = L - ln c + o(1)", False, _pointwise(_dzh_L),
+             long_name="Dzhanibekov constant L"),
     Quantity("monster_eps", ("a", "b", "c"), "Monster-flip eps: F~(sin^2 eps) = 2 pi (Eq. 8), "
-             "radians", True, _pointwise(_monster_eps)),
+             "radians", True, _pointwise(_monster_eps), units="rad",
+             long_name="Monster-flip eps"),
     Quantity("h_margin", ("a", "b", "c", "u"), "M(1/2) - |h(u)|, h = sqrt(ab) F(u) + ln u "
              "(Eq. 5, Sup. Sec. III): >= 0 where the bound of Theorem 1 holds", True,
-             _pointwise(_h_margin)),
+             _pointwise(_h_margin), long_name="M(1/2) - |h(u)|"),
     Quantity("twist_psi", ("a", "b", "psi0", "v0"), "Delta psi after Delta phi = 2 pi from "
              "(psi0, dpsi/dphi = v0) (Fig. 7), radians; double precision, error not bounded "
              "(about 1e-13 away from the separatrix)", False, _twist_psi,
-             fields=("value", "error", "status")),
+             fields=("value", "error", "status"), units="rad",
+             long_name="Delta psi at Delta phi = 2 pi"),
 )}
 
 
