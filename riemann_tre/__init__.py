@@ -33,6 +33,7 @@ from riemann_tre.geometry.params import Parameters
 
 if TYPE_CHECKING:
     from riemann_tre.api import Body, Surface
+    from riemann_tre.sweep.store import open_sweep
 
 __version__ = "0.1.0"
 
@@ -48,6 +49,11 @@ def __getattr__(name: str) -> Any:
         value = getattr(api, name)
         globals()[name] = value
         return value
+    if name == "open_sweep":  # a sweep store as an xarray Dataset (xarray loads with it)
+        from riemann_tre.sweep.store import open_sweep
+
+        globals()[name] = open_sweep
+        return open_sweep
     raise AttributeError(f"module 'riemann_tre' has no attribute {name!r}")
 
 
@@ -68,4 +74,5 @@ __all__ = [
     "RiemannTREError",
     "Surface",
     "__version__",
+    "open_sweep",
 ]
