@@ -22,7 +22,7 @@ from fractions import Fraction
 
 from riemann_tre.certify.bnb import prove
 from riemann_tre.certify.checker import check
-from riemann_tre.certify.inequalities import build
+from riemann_tre.certify.registry import build
 
 
 def run(cid: str, region: dict | None = None, max_leaves: int = 20000

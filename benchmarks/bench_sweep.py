@@ -174,7 +174,7 @@ def campaign_bench(rounds: int) -> dict[str, Any]:
     import distributed
 
     from riemann_tre.certify.bnb import prove
-    from riemann_tre.certify.inequalities import build
+    from riemann_tre.certify.registry import build
     from riemann_tre.sweep.campaign import prove_campaign
     from riemann_tre.sweep.workers import local_cluster
 

@@ -14,7 +14,7 @@ from fractions import Fraction
 from typing import Any
 
 from riemann_tre.certify.bnb import Proof, prove
-from riemann_tre.certify.inequalities import build
+from riemann_tre.certify.registry import build
 from riemann_tre.claims import CURRENT_CLAIM, Verdict
 from riemann_tre.judge import check
 
@@ -58,7 +58,7 @@ def _charts(proof: Proof) -> str:
 
 def certified(cid: str, region: dict[str, Any] | None, name: str, note: str = "",
                corrected: str | None = None, max_leaves: int = 20000) -> Verdict:
-    """The verdict of inequality ``cid`` (:func:`riemann_tre.certify.inequalities.build`) on
+    """The verdict of inequality ``cid`` (:func:`riemann_tre.certify.registry.build`) on
     ``region``: proved, a certified counterexample (fails, with ``corrected``), or undecided
     after ``max_leaves`` leaves or when the checker rejects the certificate (saved as
     ``name``)."""

@@ -23,8 +23,9 @@ import flint
 
 from riemann_tre.certify import boxes as bx
 from riemann_tre.certify import um
-from riemann_tre.certify.bnb import Proof, newton_u_s, prove
-from riemann_tre.certify.inequalities import build
+from riemann_tre.certify.bnb import Proof, prove
+from riemann_tre.certify.newton import newton_u_s
+from riemann_tre.certify.registry import build
 from riemann_tre.claims import Verdict, VerdictKind
 from riemann_tre.core.precision import working_dps
 from riemann_tre.judge import check

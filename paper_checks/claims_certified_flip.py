@@ -28,8 +28,8 @@ import flint
 from riemann_tre.certify import boxes as bx
 from riemann_tre.certify.bnb import prove
 from riemann_tre.certify.flip import FIG9, SKATEBOARD, c_star
-from riemann_tre.certify.inequalities import build
 from riemann_tre.certify.krawczyk import KrawczykSolution, krawczyk
+from riemann_tre.certify.registry import build
 from riemann_tre.claims import Verdict
 from riemann_tre.core.precision import working_dps
 from riemann_tre.judge import check

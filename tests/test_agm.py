@@ -107,7 +107,7 @@ def test_F_matches_psi_quadrature_reference(case):
     p = Parameters(case["a"], case["b"], case["c"])
     digits = min(50, case["digits_verified"])
     try:
-        r = agm.F(p, case["u"], dps=digits)
+        r = carlson.F_landen(p, case["u"], dps=digits)
     except PrecisionError:  # u at 1 or at the branch point: the sequence does not start
         pytest.skip("end point")
     assert r.method == "landen-arb" and r.rigorous
@@ -157,7 +157,7 @@ def test_no_start_at_the_end_points():
         assert agm.F_ball(k, arb(1)) is None
         assert agm.F_ball(k, k.beta) is None
     with pytest.raises(PrecisionError):
-        agm.F(OSC, 1, dps=300)
+        carlson.F_landen(OSC, 1, dps=300)
     assert carlson.F(OSC, 1, dps=300).value == 0
 
 

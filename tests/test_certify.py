@@ -23,9 +23,11 @@ import pytest
 from riemann_tre import ParameterError, Parameters
 from riemann_tre.certify import boxes as bx
 from riemann_tre.certify import checker
-from riemann_tre.certify.bnb import newton_u_s, prove
+from riemann_tre.certify.bnb import prove
 from riemann_tre.certify.certificate import Certificate, dec_down, dec_up
-from riemann_tre.certify.inequalities import build, parse_region
+from riemann_tre.certify.inequalities import parse_region
+from riemann_tre.certify.newton import newton_u_s
+from riemann_tre.certify.registry import build
 from riemann_tre.core.precision import working_dps
 from riemann_tre.effects.tre import twist_defect
 from riemann_tre.hfunction import h as hf

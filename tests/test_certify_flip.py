@@ -17,9 +17,9 @@ from riemann_tre.certify import boxes as bx
 from riemann_tre.certify import flip
 from riemann_tre.certify.bnb import prove
 from riemann_tre.certify.checker import check
-from riemann_tre.certify.inequalities import build, ids
 from riemann_tre.certify.krawczyk import PROBLEMS, krawczyk
 from riemann_tre.certify.krawczyk import check as kcheck
+from riemann_tre.certify.registry import build, ids
 from riemann_tre.core.precision import working_dps
 
 
@@ -81,7 +81,7 @@ def test_monster_solution_matches_quadrature(params):
 
 
 def test_twist_solution_agrees_with_interval_newton():
-    from riemann_tre.certify.bnb import newton_u_s
+    from riemann_tre.certify.newton import newton_u_s
 
     sol = krawczyk("twist", {"a": "12.54", "b": "0.06", "c": "-1e-6"})
     e = newton_u_s("12.54", "0.06", "-1e-6")

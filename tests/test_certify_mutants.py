@@ -43,7 +43,7 @@ import pytest
 from riemann_tre.certify import boxes as bx
 from riemann_tre.certify import flip, krawczyk, um
 from riemann_tre.certify import tail as tl
-from riemann_tre.certify.inequalities import build
+from riemann_tre.certify.registry import build
 from riemann_tre.core.precision import working_dps
 
 arb = flint.arb

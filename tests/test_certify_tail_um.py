@@ -29,7 +29,7 @@ from riemann_tre.certify import boxes as bx
 from riemann_tre.certify import checker, um
 from riemann_tre.certify import tail as tl
 from riemann_tre.certify.bnb import prove
-from riemann_tre.certify.inequalities import build
+from riemann_tre.certify.registry import build
 from riemann_tre.core.precision import working_dps
 from riemann_tre.hfunction import h as hf
 

@@ -21,7 +21,7 @@ import pytest
 
 from riemann_tre.certify import boxes as bx
 from riemann_tre.certify.bnb import prove
-from riemann_tre.certify.inequalities import build
+from riemann_tre.certify.registry import build
 from riemann_tre.core.precision import working_prec
 from riemann_tre.judge import check
 from riemann_tre.judge import omega as om

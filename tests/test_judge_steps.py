@@ -18,7 +18,7 @@ import pytest
 import sympy as sp
 
 from riemann_tre.certify.bnb import prove
-from riemann_tre.certify.inequalities import build
+from riemann_tre.certify.registry import build
 from riemann_tre.judge import verify as V
 from riemann_tre.judge.spec import SPECS, Spec
 

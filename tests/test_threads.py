@@ -91,7 +91,7 @@ def test_eight_threads_agree_exactly_with_serial_calls():
 
 def test_the_checker_in_threads():
     from riemann_tre.certify.bnb import prove
-    from riemann_tre.certify.inequalities import build
+    from riemann_tre.certify.registry import build
     from riemann_tre.judge import check
 
     certs = [prove(build(cid)).certificate().data for cid in ("h_bound", "f_u0", "thm1_lower")]

@@ -7,7 +7,7 @@ Layers (each imports only the ones above it):
 * :mod:`~riemann_tre.certify.inequalities` -- the paper's inequalities as charts
   (normalised coordinates) with an enclosure of the quantity that must be negative;
 * :mod:`~riemann_tre.certify.bnb` -- :func:`~riemann_tre.certify.bnb.prove` (branch and bound)
-  and :func:`~riemann_tre.certify.bnb.newton_u_s` (interval Newton for :math:`u_S`);
+  and :func:`~riemann_tre.certify.newton.newton_u_s` (interval Newton for :math:`u_S`);
 * :mod:`~riemann_tre.certify.certificate` -- the JSON certificate and
   :class:`~riemann_tre.certify.certificate.Certificate`;
 * :mod:`~riemann_tre.certify.checker` -- the small independent re-checker (exit 0 / 3 / 2);

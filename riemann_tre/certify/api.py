@@ -13,7 +13,7 @@ from typing import Any
 
 from riemann_tre.certify.bnb import prove
 from riemann_tre.certify.certificate import Certificate
-from riemann_tre.certify.inequalities import build
+from riemann_tre.certify.registry import build
 from riemann_tre.core.errors import ParameterError
 
 __all__ = ["prove_claim"]
@@ -31,7 +31,7 @@ def prove_claim(claim_id: str, a: Any, b: Any, c: Any = "theorem1", *,
     Parameters
     ----------
     claim_id : str
-        One of :func:`~riemann_tre.certify.inequalities.ids`.
+        One of :func:`~riemann_tre.certify.registry.ids`.
     a, b : exact rationals (int, Fraction, decimal or ``"p/q"`` string), or ``(lo, hi)``
     c : exact rational, ``(lo, hi)``, or ``"theorem1"`` (default)
         ``"theorem1"``: the whole range :math:`|c| \le b e^{-2\pi\sqrt{ab} - M(u_0)}`;

@@ -34,14 +34,11 @@ import math
 import platform
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import flint
 
 from riemann_tre.certify import boxes as bx
-
-if TYPE_CHECKING:
-    from riemann_tre.certify.bnb import Proof
 
 FORMAT = "riemann_tre-certificate/1"
 TEST_UPPER = "upper < 0"
@@ -120,7 +117,7 @@ class Certificate:
 
     Examples
     --------
-    >>> from riemann_tre.certify.inequalities import build
+    >>> from riemann_tre.certify.registry import build
     >>> from riemann_tre.certify.bnb import prove
     >>> cert = prove(build("f_u0")).certificate()
     >>> cert.verdict, cert.verify()
@@ -130,7 +127,9 @@ class Certificate:
     data: dict[str, Any]
 
     @classmethod
-    def from_proof(cls, proof: Proof) -> Certificate:
+    def from_proof(cls, proof: Any) -> Certificate:
+        """The certificate of a :class:`~.bnb.Proof` (the format sits below the prover and
+        does not import it)."""
         ineq = proof.inequality
         leaves = [{"chart": lf.chart, "box": _box_json(lf.box),
                    "upper": dec_up(lf.bound) if lf.bound.is_finite() else "inf",
@@ -191,14 +190,10 @@ class Certificate:
     def n_leaves(self) -> int:
         return len(self.data.get("leaves", []))
 
-    def verify(self, fast: bool = False) -> int:
-        """Judge with the independent checker (:func:`riemann_tre.judge.verify.check`; with
-        ``fast``, re-evaluate with the prover's enclosures, :func:`.checker.check`): 0 stands,
-        3 a leaf fails, 2 malformed or not bound to its statement."""
-        if fast:
-            from riemann_tre.certify.checker import check
-
-            return check(self.data).code
+    def verify(self) -> int:
+        """Judge with the independent checker (:func:`riemann_tre.judge.verify.check`): 0
+        stands, 3 a leaf fails, 2 malformed or not bound to its statement. (The prover's own
+        re-evaluation is :func:`.checker.check`, ``riemann-tre verify --fast``.)"""
         from riemann_tre.judge import check as judge
 
         return judge(self.data).code

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
-from riemann_tre.certify import inequalities
+from riemann_tre.certify import registry
 from riemann_tre.certify.boxes import to_fraction
 from riemann_tre.core.precision import working_dps
 
@@ -98,7 +98,7 @@ def check(data: dict[str, Any]) -> CheckResult:
     Examples
     --------
     >>> from riemann_tre.certify.bnb import prove
-    >>> cert = prove(inequalities.build("thm1_upper_corrected")).certificate()
+    >>> cert = prove(registry.build("thm1_upper_corrected")).certificate()
     >>> check(cert.data).code
     0
     >>> cert.data["leaves"].pop()  # doctest: +ELLIPSIS
@@ -115,7 +115,7 @@ def check(data: dict[str, Any]) -> CheckResult:
         if data.get("format") != "riemann_tre-certificate/1":
             return CheckResult(MALFORMED, [f"unknown format {data.get('format')!r}"])
         region = {k: (v[0], v[1]) for k, v in data["region"].items()}
-        ineq = inequalities.build(data["claim"], region)
+        ineq = registry.build(data["claim"], region)
         charts = {c["name"]: _box(c["domain"]) for c in data["charts"]}
         leaves = [(lf["chart"], _box(lf["box"]), lf) for lf in data["leaves"]]
         dps = int(data["dps"])

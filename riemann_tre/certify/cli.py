@@ -67,12 +67,12 @@ def prove_report(claim_id: str, region: Sequence[str] | dict[str, Any] | None = 
     Returns the JSON summary, the text summary and the exit code (0 proved, 1 fails, 4
     undecided)."""
     from riemann_tre.certify.bnb import prove
-    from riemann_tre.certify.inequalities import build
+    from riemann_tre.certify.registry import build
     from riemann_tre.core.errors import ParameterError
 
     if not 1 <= max_leaves <= 10_000_000:
         raise ParameterError(f"--max-leaves must be in 1..10000000, got {max_leaves}")
-    from riemann_tre.certify.inequalities import ids
+    from riemann_tre.certify.registry import ids
 
     if claim_id not in ids():
         raise ParameterError(f"unknown claim {claim_id!r}; known: {', '.join(ids())}")

@@ -1,6 +1,6 @@
 r"""The Monster flip (main text Eq. (8), Sup. Sec. V) and Fig. 8 as certified inequalities.
 
-The builders below are added to ``riemann_tre.certify.inequalities.BUILDERS`` (so that
+The builders below are added to ``BUILDERS`` (merged by :mod:`.registry`) (so that
 ``prove``, ``verify`` and the checker know them). Notation: :math:`\omega = g(x)\,dx /
 (\sqrt{ab}\sqrt{x(x-\beta)})` (Eq. 3 with :math:`x - \alpha = (a/b)(1 + bx/a)`),
 :math:`g(x) = (1-bx)/\sqrt{(1-x)(1+bx/a)}`, :math:`Q(x) = (g(x) - 1)/x`
@@ -48,7 +48,7 @@ every :math:`c > 0` and :math:`u \le \min(|\beta|, 1)`: :math:`\sqrt{ab}\,\tilde
 \int_0^1\frac{dt}{\sqrt{t(1-t^2)}} = C_* = \tfrac12 B(\tfrac14, \tfrac12) = 2.62206`.
 
 >>> from riemann_tre.certify.bnb import prove
->>> from riemann_tre.certify.inequalities import build
+>>> from riemann_tre.certify.registry import build
 >>> prove(build("monster_no_below")).status            # the skate board: none below |beta|
 'proved'
 >>> p = prove(build("monster_no_below", {"a": "12.65", "b": "0.0012"}))  # Fig. 9's body
@@ -70,7 +70,6 @@ import flint
 
 from riemann_tre.certify import boxes as bx
 from riemann_tre.certify.inequalities import (
-    BUILDERS,
     BoxT,
     Chart,
     Inequality,
@@ -79,7 +78,7 @@ from riemann_tre.certify.inequalities import (
 
 arb = flint.arb
 
-__all__ = ["C_STAR", "FLIP_BUILDERS", "K_below", "SKATEBOARD", "c_star", "q_sup"]
+__all__ = ["BUILDERS", "C_STAR", "FLIP_BUILDERS", "K_below", "SKATEBOARD", "c_star", "q_sup"]
 
 #: The skate board of Sup. Sec. I (Table 1): a = 8.82, b = 0.078.
 SKATEBOARD = (Fraction("8.82"), Fraction("0.078"))
@@ -493,4 +492,4 @@ FLIP_BUILDERS = {
                               {"printed": Fraction("0.079"), "half": Fraction("0.0005")},
                               _ab_bound),
 }
-BUILDERS.update(FLIP_BUILDERS)
+BUILDERS = FLIP_BUILDERS

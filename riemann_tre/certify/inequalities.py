@@ -13,9 +13,9 @@ define it:
 
 Both are re-run by the prover's re-evaluation (:mod:`.checker`, ``verify --fast``) from the
 certificate alone; the independent checker (:mod:`riemann_tre.judge`) states them again. The
-builders are registered in ``BUILDERS`` by claim id (:func:`ids` lists them);
-:func:`build` makes an inequality from
-a claim id and a region (exact rational intervals for ``a``, ``b`` and points for ``u0``, ...).
+builders of this module are in ``BUILDERS`` by claim id; :func:`.registry.build` makes an
+inequality from a claim id of any builder module and a region (exact rational intervals for
+``a``, ``b`` and points for ``u0``, ...).
 
 Claims (Sup. Sec. III unless said otherwise)
 --------------------------------------------
@@ -59,7 +59,7 @@ Interval = tuple[Fraction, Fraction]
 BoxT = Mapping[str, Interval]
 
 __all__ = ["BUILDERS", "RACKET_REGION", "BoxT", "Chart", "Inequality", "Interval", "ab_dims",
-           "balls", "build", "ids", "parse_region", "physical"]
+           "balls", "parse_region", "physical"]
 
 
 @dataclass(frozen=True)
@@ -545,29 +545,3 @@ BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
     "dzh_h_bound": _dzh_h_bound,
     "hprime_nonpos_sqrt": _hprime_nonpos_sqrt,
 }
-
-
-def _extensions() -> None:
-    """Import the modules that add builders to :data:`BUILDERS` (:mod:`.flip`,
-    :mod:`.steps`)."""
-    from riemann_tre.certify import flip, steps  # noqa: F401
-
-
-def ids() -> list[str]:
-    """The claim ids :func:`build` knows."""
-    _extensions()
-    return list(BUILDERS)
-
-
-def build(claim_id: str, region: Mapping[str, Any] | None = None) -> Inequality:
-    """The :class:`Inequality` of ``claim_id`` on ``region`` (defaults: the racket,
-    :math:`u_0 = 1/2`).
-
-    >>> ineq = build("h_bound")
-    >>> [c.name for c in ineq.charts], ineq.region["a"]
-    (['far', 'corner'], (Fraction(627, 50), Fraction(627, 50)))
-    """
-    _extensions()
-    if claim_id not in BUILDERS:
-        raise KeyError(f"unknown claim {claim_id!r}; known: {', '.join(BUILDERS)}")
-    return BUILDERS[claim_id](region)

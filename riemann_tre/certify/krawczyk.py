@@ -22,7 +22,7 @@ Problems (:data:`PROBLEMS`; :math:`\omega` is Eq. (3), :math:`F(u) = \int_u^1\om
     :math:`\beta` (c < 0). :math:`\Phi'(u) = g(u)/(\sqrt{ab}\sqrt{u(u-\beta)}) > 0`.
 ``twist`` (variable :math:`u = \sin^2\epsilon_S`)
     Theorem 1: :math:`\Phi(u) = F(u) - 2\pi`, :math:`\Phi' = -g(u)/(\sqrt{ab}\sqrt{u(u-\beta)})
-    < 0` (the interval-Newton version is :func:`~riemann_tre.certify.bnb.newton_u_s`).
+    < 0` (the interval-Newton version is :func:`~riemann_tre.certify.newton.newton_u_s`).
 ``dzhanibekov`` (variable :math:`c > 0`; parameter ``N``)
     The wing nut that turns ``N`` times about its intermediate axis before the flip
     (main text Eq. (7), Sup. Sec. IV): :math:`\Phi(c) = \Delta\phi(c) - 2\pi N`,
@@ -174,7 +174,7 @@ def _twist(raw: Mapping[str, Any]) -> Problem:
     two_pi = 2 * arb.pi()
 
     def guess() -> float:
-        from riemann_tre.certify.bnb import newton_u_s
+        from riemann_tre.certify.newton import newton_u_s
 
         return math.log(float(newton_u_s(*(_mid(P[k]) for k in "abc")).ball.mid()))
 

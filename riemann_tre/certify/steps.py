@@ -1,5 +1,5 @@
 r"""The inequalities of the supplement's proof steps for :func:`riemann_tre.certify.bnb.prove`,
-added to ``riemann_tre.certify.inequalities.BUILDERS``: the tail :math:`ab \ge T`
+added to ``BUILDERS`` (merged by :mod:`.registry`): the tail :math:`ab \ge T`
 (:math:`a = \infty` included) in :math:`\eta = b/a` (enclosures of :mod:`.tail`), the
 :math:`c > 0` maximum :math:`u_m` (:mod:`.um`), the step bounding :math:`h_1` and the majorant
 of :math:`h_2` (Sup. Sec. III).
@@ -17,7 +17,6 @@ from riemann_tre.certify import boxes as bx
 from riemann_tre.certify import tail as tl
 from riemann_tre.certify import um
 from riemann_tre.certify.inequalities import (
-    BUILDERS,
     RACKET_REGION,
     BoxT,
     Chart,
@@ -419,6 +418,6 @@ STEP_BUILDERS = {
     "h1_step": _h1_step,
     "h2_majorant": _h2_majorant,
 }
-BUILDERS.update(STEP_BUILDERS)
+BUILDERS = STEP_BUILDERS
 
-__all__ = ["STEP_BUILDERS"]
+__all__ = ["BUILDERS", "STEP_BUILDERS"]

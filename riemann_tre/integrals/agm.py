@@ -121,13 +121,11 @@ from typing import TYPE_CHECKING, Any
 
 import flint
 
-from riemann_tre.core.errors import PrecisionError
-from riemann_tre.core.precision import resolve_dps, working_dps, working_prec
-from riemann_tre.core.result import Result
+from riemann_tre.core.precision import working_prec
+from riemann_tre.integrals.constants import CarlsonConstants, density_ball
 
 if TYPE_CHECKING:
-    from riemann_tre.geometry.params import Parameters
-    from riemann_tre.integrals.carlson import CarlsonConstants
+    pass
 
 arb = flint.arb
 acb = flint.acb
@@ -227,6 +225,8 @@ def _landen(X2: flint.arb, B2: flint.arb, A2: flint.arb, C2: flint.arb, AB: flin
             S_lo += (2 ** (k + 1)) * tau.atan()
         two_pi = 2 * arb.pi()
         m_ball = (S_lo - argZ) / two_pi
+        if not m_ball.is_finite():  # wide input balls: arg Z undefined, no integer to choose
+            return None
         m = round(float(m_ball.mid()))
         if not abs(m_ball - m) < arb("0.49"):  # the only integer within the enclosure
             return None
@@ -306,7 +306,7 @@ def _value(k: Any, u: flint.arb, target: int | None = None, exact: bool = False
            ) -> tuple[flint.arb, flint.arb] | None:
     r"""Eq. :eq:`F-carlson` by ``_landen`` at the current precision, and the first-kind
     part :math:`J = \int_u^1 dx/y = 2C R_F` (``k``: the balls ``alpha, beta, one_alpha,
-    one_beta, prod, k1`` of :class:`.carlson.CarlsonConstants`)."""
+    one_beta, prod, k1`` of :class:`.constants.CarlsonConstants`)."""
     st = _start(k, u)
     if st is None:
         return None
@@ -322,7 +322,7 @@ def _value(k: Any, u: flint.arb, target: int | None = None, exact: bool = False
 
 
 class _Mid:
-    """The parameter pieces of :class:`.carlson.CarlsonConstants` rebuilt from the exact
+    """The parameter pieces of :class:`.constants.CarlsonConstants` rebuilt from the exact
     midpoints of ``alpha``, ``beta`` and ``b`` (at the current precision)."""
 
     __slots__ = ("alpha", "beta", "one_alpha", "one_beta", "prod", "k1")
@@ -372,8 +372,6 @@ def F_ball(k: CarlsonConstants, u: flint.arb) -> flint.arb | None:
     :math:`\rho = \frac{r_\alpha}{2(u-\alpha)} + \frac{r_\beta}{2(u-\beta)} + \frac{r_b}{b(1-b)}`
     and :math:`M = \sup F \le (F_m + r_u\sup\omega)/(1-\rho)` over the box.
     """
-    from riemann_tre.integrals.carlson import _density_ball
-
     prec = flint.ctx.prec
     guard = _guard(prec)
     with working_prec(64):  # the choice, and the error bounds, in 64-bit ball arithmetic
@@ -381,7 +379,7 @@ def F_ball(k: CarlsonConstants, u: flint.arb) -> flint.arb | None:
         lr = _log2_ratio(u - lower, 1 - u)  # X^2 / C^2 = (u - max(0, beta)) / (1 - u)
         if lr >= _MID_FROM:
             rho = k.alpha.rad() / (2 * (u - k.alpha)) + k.beta.rad() / (2 * (u - k.beta))
-            w = _density_ball(k, u)  # omega(u) over the box; 1/y = omega b / (1 - b u)
+            w = density_ball(k, u)  # omega(u) over the box; 1/y = omega b / (1 - b u)
             if not (rho < arb("0.5") and w.is_finite() and k.b < 1):
                 return None
             rho, E_u = rho.upper(), (u.rad() * w).upper()
@@ -402,40 +400,3 @@ def F_ball(k: CarlsonConstants, u: flint.arb) -> flint.arb | None:
             M = (Fm.upper() + E_b + E_u) / (1 - rho)
             err = (M * rho + E_b + E_u).upper()
         return Fm + arb(0, err)
-
-
-def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
-    r""":math:`F(u) = \int_u^1\omega` (Eq. 5) by the ascending Landen sequence, rigorous.
-
-    The same integral as :func:`riemann_tre.integrals.carlson.F` (which switches to this
-    route above :data:`CROSSOVER_BITS`), for real ``max(0, beta) < u < 1``.
-
-    Returns
-    -------
-    Result
-        ``method="landen-arb"``, ``error`` the Arb radius.
-
-    Raises
-    ------
-    PrecisionError
-        When the sequence cannot start (``u`` at 1 or at the lower end: use
-        :func:`riemann_tre.integrals.carlson.F`).
-
-    Examples
-    --------
-    >>> import mpmath
-    >>> from riemann_tre.geometry.params import Parameters
-    >>> r = F(Parameters("12.54", "0.06", "-0.001"), "0.3", dps=20)
-    >>> print(mpmath.nstr(r.value, 20), r.rigorous)
-    2.7075141973906628493 True
-    """
-    from riemann_tre.core.numbers import ball_result, to_arb
-    from riemann_tre.integrals.carlson import carlson_constants, check_u
-
-    dps = resolve_dps(dps)
-    check_u(p, u)
-    with working_dps(dps):
-        ball = F_ball(carlson_constants(p), to_arb(u))
-        if ball is None:
-            raise PrecisionError(f"landen: the sequence cannot start at u = {u}")
-        return ball_result(ball, dps, "landen-arb")

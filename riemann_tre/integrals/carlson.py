@@ -46,21 +46,19 @@ arithmetic-geometric mean for both :math:`R_F` and :math:`R_J` (:func:`complete_
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
 import flint
 import mpmath
 
-from riemann_tre.core.errors import DomainError
+from riemann_tre.core.errors import DomainError, PrecisionError
 from riemann_tre.core.numbers import (
     ball_meets_tolerance,
     ball_result,
     exact_float,
     exact_fraction,
     mpf_to_arb,
-    remember,
     to_arb,
     to_mpf,
 )
@@ -68,6 +66,13 @@ from riemann_tre.core.precision import VALIDATION_DPS, resolve_dps, working_dps
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, alpha_beta
 from riemann_tre.integrals import agm as _agm
+from riemann_tre.integrals.constants import (
+    CarlsonConstants,
+    _cached,
+    carlson_constants,
+    density_ball,
+    params_arb,
+)
 
 if TYPE_CHECKING:  # numpy is imported by the double-precision functions only (CLI start-up)
     import numpy as np
@@ -85,63 +90,6 @@ def rj_real(x: flint.arb, y: flint.arb, z: flint.arb, p: flint.arb) -> flint.arb
     """Carlson's :math:`R_J(x, y, z, p)` of real balls (Arb's complex function, real part)."""
     return acb.elliptic_rj(acb(x), acb(y), acb(z), acb(p)).real
 
-
-
-def _param_key(p: Parameters) -> tuple[Any, ...] | None:
-    """A hashable key for the exact inputs of ``p`` (``None`` if they are not hashable)."""
-    key = (type(p.a_in), p.a_in, type(p.b_in), p.b_in, type(p.c_in), p.c_in)
-    try:
-        hash(key)
-    except TypeError:
-        return None
-    return key
-
-
-class CarlsonConstants:
-    """The Arb balls of ``a, b, c`` and of the parameter-only pieces of Eq. :eq:`F-carlson` at
-    one precision. Built once per (parameters, precision) by :func:`carlson_constants`:
-    parsing three decimal strings and the five operations below cost as much as an elliptic
-    integral at low precision. Each ball is the result of exactly the operations
-    :func:`F_arb` used to repeat at every call, so the values are bit for bit the same."""
-
-    __slots__ = ("a", "b", "c", "alpha", "beta", "one_alpha", "one_beta", "prod", "k1")
-
-    def __init__(self, p: Parameters) -> None:
-        a, b, c = p.arb()
-        self.a, self.b, self.c = a, b, c
-        self.alpha, self.beta = alpha_beta(a, b, c)
-        self.one_alpha, self.one_beta = 1 - self.alpha, 1 - self.beta
-        self.prod = self.one_beta * self.one_alpha
-        self.k1 = 2 * (1 - b) / b
-
-
-_CONSTS: dict[Any, CarlsonConstants] = {}
-
-
-def _cached(cache: dict[Any, Any], p: Parameters, build: Callable[[Parameters], Any],
-            *extra: Any) -> Any:
-    """``build(p)``, remembered in ``cache`` per exact inputs of ``p`` (and ``extra``)."""
-    pk = _param_key(p)
-    if pk is None:
-        return build(p)
-    key = (pk, *extra) if extra else pk
-    got = cache.get(key)
-    if got is None:
-        got = remember(cache, key, build(p))
-    return got
-
-
-def carlson_constants(p: Parameters) -> CarlsonConstants:
-    """:class:`CarlsonConstants` of ``p`` at the current flint (and mpmath) precision, cached."""
-    # mpmath's precision is part of the key: to_arb rounds mpmath inputs at mpmath's precision
-    got: CarlsonConstants = _cached(_CONSTS, p, CarlsonConstants, flint.ctx.prec, mpmath.mp.prec)
-    return got
-
-
-def params_arb(p: Parameters) -> tuple[flint.arb, flint.arb, flint.arb]:
-    """``(a, b, c)`` as Arb balls from the exact inputs."""
-    k = carlson_constants(p)
-    return k.a, k.b, k.c
 
 
 #: Pass as ``u`` to mean exactly :math:`u = \beta` (then :math:`q_\beta = 0` exactly; a ball
@@ -268,17 +216,10 @@ def complete_rf_rj(y: flint.arb, z: flint.arb, p: flint.arb
     return pi / (2 * M), 3 * pi * (S + arb(0, abs(Q).upper())) / (4 * p * M)
 
 
-def _density_ball(k: CarlsonConstants, u: flint.arb) -> flint.arb:
-    """``(1 - b u) / (b sqrt(P(u)))``, as :func:`omega_density_arb`, from
-    :class:`CarlsonConstants`."""
-    P = u * (u - k.beta) * (1 - u) * (u - k.alpha)
-    return (1 - k.b * u) / (k.b * P.sqrt())
-
-
 def omega_density_arb(p: Parameters, u: Any) -> flint.arb:
     r"""The density :math:`(1 - bu)/(b\sqrt{P(u)})` of :math:`\omega` at real ``u`` in the
     interval where :math:`P > 0`; :math:`F'(u) = -` this."""
-    return _density_ball(carlson_constants(p), to_arb(u))
+    return density_ball(carlson_constants(p), to_arb(u))
 
 
 def gap_half_period_arb(p: Parameters) -> flint.arb:
@@ -410,6 +351,41 @@ def F(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
                 break
     with working_dps(dps):
         return ball_result(ball, dps, "carlson-arb")
+
+
+def F_landen(p: Parameters, u: Any, *, dps: int | None = None) -> Result:
+    r""":math:`F(u) = \int_u^1\omega` (Eq. 5) by the ascending Landen sequence, rigorous.
+
+    The same integral as :func:`F` (which switches to this route above
+    :data:`.agm.CROSSOVER_BITS`), for real ``max(0, beta) < u < 1``: :func:`.agm.F_ball` alone,
+    for comparisons of the two routes.
+
+    Returns
+    -------
+    Result
+        ``method="landen-arb"``, ``error`` the Arb radius.
+
+    Raises
+    ------
+    PrecisionError
+        When the sequence cannot start (``u`` at 1 or at the lower end: use
+        :func:`F`).
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> from riemann_tre.geometry.params import Parameters
+    >>> r = F_landen(Parameters("12.54", "0.06", "-0.001"), "0.3", dps=20)
+    >>> print(mpmath.nstr(r.value, 20), r.rigorous)
+    2.7075141973906628493 True
+    """
+    dps = resolve_dps(dps)
+    check_u(p, u)
+    with working_dps(dps):
+        ball = _agm.F_ball(carlson_constants(p), to_arb(u))
+        if ball is None:
+            raise PrecisionError(f"landen: the sequence cannot start at u = {u}")
+        return ball_result(ball, dps, "landen-arb")
 
 
 def gap_half_period(p: Parameters, *, dps: int | None = None) -> Result:

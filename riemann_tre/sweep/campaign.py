@@ -80,7 +80,7 @@ def _inequality(claim_id: str, region: dict[str, Any]) -> Any:
     """The inequality of ``claim_id`` on ``region``, built once per process."""
     import json
 
-    from riemann_tre.certify.inequalities import build
+    from riemann_tre.certify.registry import build
 
     key = (claim_id, json.dumps(region, sort_keys=True, default=str))
     got = _INEQ.get(key)
@@ -162,7 +162,7 @@ def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
     Parameters
     ----------
     claim_id, region
-        As for :func:`riemann_tre.certify.inequalities.build`.
+        As for :func:`riemann_tre.certify.registry.build`.
     engine : {"dask", "serial"}
         ``"serial"`` runs the same tasks in this process (the reference the tests compare
         with).
