@@ -14,6 +14,7 @@ statement holds at every larger ladder point.
 from __future__ import annotations
 
 from collections.abc import Iterator
+from fractions import Fraction
 from functools import cache
 from typing import Any
 
@@ -21,6 +22,7 @@ import mpmath
 
 from riemann_tre import Parameters
 from riemann_tre.core.errors import NoSolutionError
+from riemann_tre.core.precision import working_dps
 from riemann_tre.effects.tre import M, TwistSolution, twist_defect
 
 B_VALUES = ("0.06", "0.5", "0.9")
@@ -31,25 +33,25 @@ OUTSIDE_FACTORS = ("10", "-10")
 
 def c_hypothesis(a: str, b: str, dps: int = 30) -> mpmath.mpf:
     """:math:`c_h = b\\exp(-2\\pi\\sqrt{ab} - m)`, the bound of Theorem 1's hypothesis."""
-    with mpmath.workdps(dps + 10):
-        aa, bb = mpmath.mpf(a), mpmath.mpf(b)
+    with working_dps(dps):
+        aa, bb = (mpmath.mpf(q.numerator) / q.denominator for q in (Fraction(a), Fraction(b)))
         m = M("0.5", dps=mpmath.mp.dps).value
         return bb * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(aa * bb) - m)
 
 
 def bodies() -> Iterator[tuple[str, str, str]]:
-    """``(b, ab, a)`` over the grid, with ``a = ab / b`` as an exact decimal string."""
+    """``(b, ab, a)`` over the grid, with ``a = ab / b`` exactly (``"p/q"`` or an integer), so
+    that the body's ab is the ladder's value exactly."""
     for b in B_VALUES:
         for ab in AB_LADDER:
-            with mpmath.workdps(40):
-                a = mpmath.nstr(mpmath.mpf(ab) / mpmath.mpf(b), 30)
-            yield b, ab, a
+            yield b, ab, str(Fraction(ab) / Fraction(b))
 
 
 def c_string(a: str, b: str, factor: str) -> str:
     if factor == "0":
         return "0"
-    with mpmath.workdps(40):
+    with working_dps(40):
+        # the grid point is this 25-digit decimal exactly (c near factor * c_h)
         return mpmath.nstr(mpmath.mpf(factor) * c_hypothesis(a, b), 25)
 
 
