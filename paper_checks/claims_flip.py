@@ -2,16 +2,18 @@
 
 from __future__ import annotations
 
+import flint
 import mpmath
 import sympy as sp
 
 from riemann_tre import Parameters
 from riemann_tre.claims import Verdict, VerdictKind
+from riemann_tre.core.precision import working_dps
 from riemann_tre.effects.dzhanibekov import flip_precession, log_constant
 
 from . import REGISTRY, printed
 from . import symbolic as sym
-from ._util import brief, s
+from ._util import arb_of, ball, brief, est, res
 from .formulas import flip_approximation
 
 claim = REGISTRY.claim
@@ -37,11 +39,13 @@ def form(dps: int) -> Verdict:
     for c in C_LADDER:
         p = Parameters(*WING, c)
         d = flip_precession(p, dps=dps)
-        with mpmath.workdps(dps + 10):
+        with working_dps(dps):
             h = p.sqrt_ab * d.value + mpmath.log(p.c)
+            A, B, C = p.arb()
+            h_ball = (A * B).sqrt() * arb_of(d) + C.log()  # the printed h, in Arb
         hs.append(h)
-        rows.append(f"c={c}: h = {s(h, 10)}")
-    with mpmath.workdps(dps + 10):
+        rows.append(f"c={c}: h = {ball(h_ball, 10)}")
+    with working_dps(dps):
         conv = abs(hs[-1] - L.value)
         ok = conv < mpmath.mpf("1e-12") and max(abs(x) for x in hs) < 10
     from .claims_certified import SUP4_BODIES, SUP4_SCOPE, eq7_bounded  # judged by proof
@@ -55,7 +59,7 @@ def form(dps: int) -> Verdict:
     v: VerdictKind = ("proved" if ok and proved and g_ok and id_ok else
                       "evidence" if ok else "fails")
     return Verdict(v, computed="; ".join(bounds) + "; numerical cross-check (wing nut): "
-                   + "; ".join(rows) + f"; limit L = ln(4b) + h0 = {s(L.value, dps)}",
+                   + "; ".join(rows) + f"; limit L = ln(4b) + h0 = {res(L, dps)}",
                    digits=L.digits,
                    tolerance="certified: |h_IV| <= 2 ln 2 by Arb branch and bound on c in "
                              "[0, 1/10] (c = 0 as the limit, certificates re-checked), "
@@ -91,7 +95,7 @@ def h_bound(dps: int) -> Verdict:
 def h_definition(dps: int) -> Verdict:
     p = Parameters(*WING, "1e-4")
     d = flip_precession(p, dps=dps)
-    with mpmath.workdps(dps + 10):
+    with working_dps(dps):
         a, b, c = p.a, p.b, p.c
         beta, alpha = p.beta, p.alpha
 
@@ -100,20 +104,26 @@ def h_definition(dps: int) -> Verdict:
             return 2 * t / mpmath.sqrt(x * (x - beta)) * (
                 (1 - b * x) / mpmath.sqrt((1 - x) * (1 - x / alpha)) - 1)
 
-        inner = mpmath.quad(integrand, [0, mpmath.sqrt(mpmath.mpf(1) / 2)]) + mpmath.quad(
+        q0, e0 = mpmath.quad(integrand, [0, mpmath.sqrt(mpmath.mpf(1) / 2)], error=True)
+        q1, e1 = mpmath.quad(
             lambda v: 2 * v / mpmath.sqrt((1 - v * v) * (1 - v * v - beta)) * (
                 (1 - b * (1 - v * v)) / (v * mpmath.sqrt(1 - (1 - v * v) / alpha)) - 1),
-            [0, mpmath.sqrt(mpmath.mpf(1) / 2)])
+            [0, mpmath.sqrt(mpmath.mpf(1) / 2)], error=True)
+        inner = q0 + q1
+        # tanh-sinh's own error estimates (two levels), and the rounding at dps + 10 digits
+        inner_err = e0 + e1 + abs(inner) * mpmath.mpf(10) ** (-dps - 8)
         h_printed = inner / p.sqrt_ab
         lhs = d.value
         rhs = (h_printed + _g(a, b, c)) / p.sqrt_ab
         rhs_fixed = (inner + _g(a, b, c)) / p.sqrt_ab
+        rhs_err = inner_err / (p.sqrt_ab * p.sqrt_ab) + abs(rhs) * mpmath.mpf(10) ** (-dps - 8)
+        fixed_err = inner_err / p.sqrt_ab + abs(rhs_fixed) * mpmath.mpf(10) ** (-dps - 8)
         ok = abs(lhs - rhs) < mpmath.mpf(10) ** (-dps // 2)
         fixed_ok = abs(lhs - rhs_fixed) < mpmath.mpf(10) ** (-dps // 2)
     return Verdict("evidence" if ok else "fails",
-                   computed=f"Delta phi = {s(lhs, 12)}; with the printed h: {s(rhs, 12)}; "
-                            f"without the factor 1/sqrt(ab) in h: {s(rhs_fixed, 12)} "
-                            f"(agrees: {fixed_ok})",
+                   computed=f"Delta phi = {res(d)}; with the printed h: "
+                            f"{est(rhs, rhs_err)}; without the factor 1/sqrt(ab) in h: "
+                            f"{est(rhs_fixed, fixed_err)} (agrees: {fixed_ok})",
                    tolerance=f"{dps // 2} digits", details="Wing nut, c = 1e-4.",
                    corrected="h(c) = int_0^1 (1/sqrt(x(x-beta))) ((1-bx)/sqrt((1-x)(1-x/alpha))"
                              " - 1) dx, without the prefactor 1/sqrt(ab).")
@@ -128,23 +138,30 @@ def approximation(dps: int) -> Verdict:
     for c in C_LADDER:
         p = Parameters(*WING, c)
         d = flip_precession(p, dps=dps)
-        with mpmath.workdps(dps + 10):
-            ap = flip_approximation(p, dps=dps).value
+        approx = flip_approximation(p, dps=dps)
+        with working_dps(dps):
+            ap = approx.value
             rel = abs(ap - d.value) / d.value
             worst = max(worst, rel)
-        rows.append(f"c={c}: exact {s(d.value, 8)}, approx {s(ap, 8)}, rel. err. {s(rel, 3)}")
-    with mpmath.workdps(dps + 10):
+            rel_ball = abs(arb_of(approx) - arb_of(d)) / arb_of(d)
+        rows.append(f"c={c}: exact {res(d, 8)}, approx {res(approx, 8)}, rel. err. "
+                    f"{ball(rel_ball, 3)}")
+    with working_dps(dps):
         p = Parameters(*WING, "1e-16")
         offset = (mpmath.log(4 * p.b) + 2 * mpmath.log(2) - L.value) / p.sqrt_ab
+        A, B, _ = p.arb()
+        off_ball = ((4 * B).log() + 2 * flint.arb(2).log() - arb_of(L)) / (A * B).sqrt()
     return Verdict(
         "undecided", printed="'a good accuracy'",
-        computed="; ".join(rows) + f"; asymptotic offset (approx - exact) = {s(offset, 8)} rad",
+        computed="; ".join(rows) + f"; asymptotic offset (approx - exact) = {ball(off_ball, 8)} "
+                                 "rad",
         tolerance="none: the paper gives no scale for 'a good accuracy', so no threshold is "
                   "decided; the relative errors over c in [1e-16, 1e-1] and the asymptotic "
                   "offset are reported",
-        details=f"The approximation replaces the exact constant L = {s(L.value, 12)} by "
+        details=f"The approximation replaces the exact constant L = {res(L)} by "
                 f"ln(4b) + 2 ln 2; the error tends to a constant offset, so the relative error "
                 "tends to 0 like 1/|ln c|.",
-        corrected=f"Delta phi = (1/sqrt(ab)) [L - ln c] + O(c ln c) with L = {s(L.value, 12)} "
+        corrected=f"Delta phi = (1/sqrt(ab)) [L - ln c] + O(c ln c) with L = {res(L)} "
                   "for a = 2.92, b = 0.097.",
-        evidence={"max_relative_error": worst, "offset": offset})
+        evidence={"max_relative_error": worst, "offset": offset,
+                  "offset_ball": ball(off_ball, 8)})

@@ -11,7 +11,7 @@ from riemann_tre.mechanics import body as bodies
 from riemann_tre.mechanics.body import ab_from_rounded_moments
 
 from . import REGISTRY, printed
-from ._util import brief, s
+from ._util import brief, exact, frac
 
 claim = REGISTRY.claim
 
@@ -24,7 +24,7 @@ def table1_ab(dps: int) -> Verdict:
         prod = row.ab()
         rounded = round(prod, 2)
         ok = rounded == Fraction(row.printed_ab)
-        rows.append(f"{key}: {row.a} x {row.b} = {float(prod):.4f} -> {float(rounded):.2f} "
+        rows.append(f"{key}: {row.a} x {row.b} = {exact(prod)} -> {exact(rounded)} "
                     f"(printed {row.printed_ab})")
         if not ok:
             bad.append(key)
@@ -51,14 +51,14 @@ def skateboard_moments(dps: int) -> Verdict:
     return Verdict(
         "evidence" if ok_a and ok_b else "fails",
         printed=f"a = {row.a}, b = {row.b}",
-        computed=f"a = I_y/I_z - 1 = {a} = {float(a):.4f}, b = 1 - I_y/I_x = {b} = {float(b):.4f}",
+        computed=f"a = I_y/I_z - 1 = {a} = {frac(a, 5)}, b = 1 - I_y/I_x = {b} = {frac(b, 3)}",
         tolerance="the printed number of decimals (a to 0.01, b to 0.001)",
         details=("From the printed moments as exact decimals. Intervals allowed by the "
                  f"rounding of the printed moments: {rng}. The two-significant-digit I_z = "
                  "0.012 leaves a uncertain by about +/- 0.4, so Table 1 is not reproduced by "
                  "the printed moments, though not excluded by them."),
-        corrected=f"With the printed moments: a = {float(a):.2f}, b = {float(b):.4f}, "
-                  f"ab = {float(a * b):.2f}.",
+        corrected=f"With the printed moments: a = {a} = {frac(a, 3)}, b = {b} = "
+                  f"{frac(b, 3)}, ab = {a * b} = {frac(a * b, 2)}.",
     )
 
 
@@ -72,13 +72,15 @@ def racket_consistency(dps: int) -> Verdict:
     ok = round(ab2, 2) == Fraction(t.printed_ab) and round(a2, 2) == Fraction(t.a)
     return Verdict(
         "evidence" if ok else "fails",
-        printed=f"Sup. II: a = {a2}, b = {float(b2)}; Table 1: a = {t.a}, b = {t.b}, "
-                f"ab = {t.printed_ab}",
-        computed=f"Sup. II gives ab = {float(ab2):.4f}; Table 1 gives ab = {float(t.ab()):.4f}",
+        printed=f"Sup. II: a = {printed.SUP2_RACKET['a']}, b = {printed.SUP2_RACKET['b']}; "
+                f"Table 1: a = {t.a}, b = {t.b}, ab = {t.printed_ab}",
+        computed=f"Sup. II gives ab = {exact(ab2)}; Table 1 gives ab = {exact(t.ab())}",
         tolerance="the printed decimals",
-        details="The two printed parameter sets for the racket differ in a by 0.01 and in ab "
-                "by 0.04 (0.063 rounds to 0.06, but 12.53 * 0.063 = 0.79, not 0.75).",
-        corrected="Table 1 uses the rounded b = 0.06; with b = 0.063, ab = 0.79.")
+        details=f"The two printed parameter sets for the racket differ in a by "
+                f"{exact(Fraction(t.a) - a2)} and in ab by {exact(ab2 - t.ab())} (0.063 rounds "
+                f"to 0.06, but 12.53 * 0.063 = {exact(ab2)}, 0.79 to two decimals, not 0.75).",
+        corrected=f"Table 1 uses the rounded b = 0.06; with b = 0.063, ab = "
+                  f"{exact(Fraction(t.a) * b2)} (0.79 to Table 1's two decimals).")
 
 
 @claim("sup1.cuboid", "Sup. Sec. I",
@@ -154,7 +156,7 @@ def c_range(dps: int) -> Verdict:
     cs = [bodies.c_from_momentum(rk, J) for J in ((1, 0, 0), (0, 0, 1), (1, 1, 1))]
     return Verdict("proved" if ok else "fails", printed="-b < c < a",
                    computed=f"min c = {cmin} (J along x), max c = {cmax} (J along z); "
-                            f"racket samples c = {[float(q) for q in cs]}",
+                            f"racket samples c = [{', '.join(exact(q) for q in cs)}]",
                    tolerance="exact (symbolic): sympy expansion of c + b and a - c into "
                              "sums of nonnegative terms",
                    region={"a": ["0", "inf"], "b": ["0", "inf"], "sin^2 theta": ["0", "1"],
@@ -176,7 +178,8 @@ def wingnut_b(dps: int) -> Verdict:
     rel = abs(Fraction(printed.FIG_DZH["b"]) / Fraction(t.b) - 1)
     return Verdict("evidence" if round(Fraction(t.b), 3) == Fraction(printed.FIG_DZH["b"])
                    else "fails", printed=f"caption b = {printed.FIG_DZH['b']}, Table 1 b = {t.b}",
-                   computed=f"identical: {same}; relative difference {float(rel):.2%}",
+                   computed=f"identical: {same}; relative difference {rel} = "
+                            f"{frac(100 * rel, 3)} %",
                    tolerance="rounding of the Table 1 value to three decimals",
                    details="The caption uses b rounded to three decimals; the figures are "
                            "computed here with the caption's value. Judged on the two printed "
@@ -185,4 +188,4 @@ def wingnut_b(dps: int) -> Verdict:
                            "which no computation can prove.")
 
 
-_ = mpmath, s  # shared imports of the claim modules
+_ = mpmath  # shared imports of the claim modules

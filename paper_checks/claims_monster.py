@@ -8,12 +8,13 @@ import mpmath
 
 from riemann_tre import Parameters
 from riemann_tre.claims import Verdict
+from riemann_tre.core.precision import working_dps
 from riemann_tre.effects.monster import monster_flip
 from riemann_tre.integrals.carlson import BETA, F
 
 from . import REGISTRY, printed
 from . import symbolic as sym
-from ._util import agree_digits, brief, s
+from ._util import agree_digits, arb_of, ball, brief, est, exact, pm, res
 from .formulas import ab_bound_below, monster_approximation
 
 claim = REGISTRY.claim
@@ -22,7 +23,7 @@ SKATE = ("8.82", "0.078")
 
 def _eq8_psi(p: Parameters, eps: str, dps: int) -> mpmath.mpf:
     """Eq. (8) as printed: 2 int_{psi_i}^{pi/2 + eps} g(psi) dpsi, by quadrature in psi."""
-    with mpmath.workdps(dps + 15):
+    with working_dps(dps, guard=15):
         a, b, c = p.a, p.b, p.c
         psi_i = mpmath.pi / 2 + (mpmath.asin(mpmath.sqrt(-c / b)) if c < 0 else 0)
         psi_f = mpmath.pi / 2 + mpmath.mpf(eps)
@@ -47,15 +48,18 @@ def eq8(dps: int) -> Verdict:
     rows, worst = [], 10**9
     for c, eps in (("0.001", "0.3"), ("-0.001", "0.3"), ("0.01", "0.05")):
         p = Parameters(*SKATE, c)
-        with mpmath.workdps(dps + 10):
+        with working_dps(dps):
             u = mpmath.sin(mpmath.mpf(eps)) ** 2
-        start = F(p, 0 if p.regime == "rotating" else BETA, dps=dps).value
-        with mpmath.workdps(dps + 10):
-            omega_int = start - F(p, u, dps=dps).value
+        start = F(p, 0 if p.regime == "rotating" else BETA, dps=dps)
+        end = F(p, u, dps=dps)
+        with working_dps(dps):
+            omega_int = start.value - end.value
+            # both bounds, and the rounding of u and of the difference at dps + 10 digits
+            omega_err = start.error + end.error + abs(omega_int) * mpmath.mpf(10) ** (-dps - 8)
         psi = _eq8_psi(p, eps, dps)
         d = agree_digits(psi, omega_int)
         worst = min(worst, d)
-        rows.append(f"c={c}, eps={eps}: {s(omega_int, 12)} ({d} digits)")
+        rows.append(f"c={c}, eps={eps}: {pm(omega_int, omega_err)} ({d} digits)")
     proof = sym.check_monster_change_of_variables()
     return Verdict(proof.verdict if worst >= dps else "fails",
                    computed=f"{proof.computed}; numerical cross-check: " + "; ".join(rows),
@@ -83,9 +87,11 @@ def ab_value(dps: int) -> Verdict:
     return v
 
 
-def _threshold_ab(b: str, c_over_b: str) -> mpmath.mpf:
-    """Largest ab for which a solution exists below |beta| (F(0) - F(|beta|) >= 2 pi)."""
-    with mpmath.workdps(30):
+def _threshold_ab(b: str, c_over_b: str) -> tuple[mpmath.mpf, mpmath.mpf]:
+    """Largest ab for which a solution exists below |beta| (F(0) - F(|beta|) >= 2 pi), by
+    bisection on the 20-digit values (their errors not used: an estimate), and the half
+    width of the last bracket."""
+    with working_dps(30, guard=0):
         bb = mpmath.mpf(b)
 
         def excess(ab: mpmath.mpf) -> mpmath.mpf:
@@ -98,7 +104,8 @@ def _threshold_ab(b: str, c_over_b: str) -> mpmath.mpf:
         for _ in range(45):
             m = (lo + hi) / 2
             lo, hi = (m, hi) if excess(m) > 0 else (lo, m)
-        return (lo + hi) / 2
+        # the bracket, and a of the evaluated bodies rounded to 25 digits
+        return (lo + hi) / 2, (hi - lo) / 2 + hi * mpmath.mpf(10) ** -24
 
 
 @claim("sup5.region_below_needs_small_ab", "Sup. Sec. V",
@@ -106,12 +113,12 @@ def _threshold_ab(b: str, c_over_b: str) -> mpmath.mpf:
 def region_below(dps: int) -> Verdict:
     from .claims_certified_flip import rejudge_region_below  # certified, at call time
 
-    bound = ab_bound_below(dps=20).value
+    bound = ab_bound_below(dps=20)
     rows = []
     for b in ("0.0012", "0.05"):
         for cb in ("1e-6", "1e-10"):
-            t = _threshold_ab(b, cb)
-            rows.append(f"b={b}, |beta|={cb}: {s(t, 8)} (bound {s(bound, 8)})")
+            t, t_err = _threshold_ab(b, cb)
+            rows.append(f"b={b}, |beta|={cb}: {est(t, t_err, 8)} (bound {res(bound, 8)})")
     return rejudge_region_below(dps, thresholds="; ".join(rows))
 
 
@@ -127,13 +134,14 @@ def _approx_ladder(a: str, b: str, cs: tuple[str, ...]) -> tuple[list[str], mpma
     rows, worst, regions = [], mpmath.mpf(0), set()
     for c in cs:
         sol = monster_flip(Parameters(a, b, c), dps=20)
-        approx = monster_approximation(sol.params, sol.region, dps=20).value
-        with mpmath.workdps(30):
-            rel = abs(approx / sol.epsilon.value - 1)
+        ap = monster_approximation(sol.params, sol.region, dps=20)
+        with working_dps(20):
+            rel = abs(ap.value / sol.epsilon.value - 1)
             worst = max(worst, rel)
+            rel_ball = abs(arb_of(ap) / arb_of(sol.epsilon) - 1)
         regions.add(sol.region)
-        rows.append(f"c={c}: eps = {s(sol.epsilon.value, 8)}, approx {s(approx, 8)} "
-                    f"({s(rel, 3)})")
+        rows.append(f"c={c}: eps = {res(sol.epsilon, 8)}, approx {res(ap, 8)} "
+                    f"({ball(rel_ball, 3)})")
     return rows, worst, regions
 
 
@@ -172,8 +180,9 @@ def approx_above(dps: int) -> Verdict:
 def skate30(dps: int) -> Verdict:
     target = mpmath.pi / 6
     found = {}
+    brackets = {}
     for sign in (1, -1):
-        with mpmath.workdps(30):
+        with working_dps(30, guard=0):
             lo, hi = mpmath.mpf("1e-8"), mpmath.mpf("0.07")
 
             def eps(cm: mpmath.mpf, sign: int = sign) -> mpmath.mpf:
@@ -184,13 +193,18 @@ def skate30(dps: int) -> Verdict:
                 m = mpmath.sqrt(lo * hi)
                 lo, hi = (m, hi) if eps(m) < target else (lo, m)
             found[sign] = sign * mpmath.sqrt(lo * hi)
-    with mpmath.workdps(30):
+            # the last bracket (the 20-digit values decide each step, their errors unused)
+            brackets[sign] = abs(found[sign]) * (hi / lo - 1) + hi * mpmath.mpf(10) ** -19
+    with working_dps(30, guard=0):
         decades = {k: mpmath.log10(abs(c) / mpmath.mpf(printed.MONSTER_SKATE["c"]))
                    for k, c in found.items()}
+        dec_err = {k: brackets[k] / (abs(c) * mpmath.log(10)) * 2 + mpmath.mpf(10) ** -28
+                   for k, c in found.items()}
     return Verdict("undecided", printed="c ~ 1e-3",
-                   computed=f"eps = 30 deg at c = {s(found[1], 6)} (c > 0) and "
-                            f"c = {s(found[-1], 6)} (c < 0): log10(|c|/1e-3) = "
-                            f"{s(decades[1], 3)} and {s(decades[-1], 3)}",
+                   computed=f"eps = 30 deg at c = {est(found[1], brackets[1], 6)} (c > 0) "
+                            f"and c = {est(found[-1], brackets[-1], 6)} (c < 0): log10(|c|/"
+                            f"1e-3) = {est(decades[1], dec_err[1], 3)} and "
+                            f"{est(decades[-1], dec_err[-1], 3)}",
                    tolerance="none: '~' has no scale in the paper, so the numbers are reported "
                              "and no pass or fail is decided",
                    details="Bisection in c of the certified Monster-flip solution; skateboard "
@@ -220,7 +234,7 @@ def eps_ge(dps: int) -> Verdict:
 def fig9_ab(dps: int) -> Verdict:
     ab = Fraction(printed.FIG9["a"]) * Fraction(printed.FIG9["b"])
     return Verdict("proved" if ab < Fraction("0.079") else "fails", printed="ab < 0.079",
-                   computed=f"ab = {ab} = {float(ab):.6g}", digits=None,
+                   computed=f"ab = {exact(ab)}", digits=None,
                    tolerance="exact (rational arithmetic on the printed decimals)",
                    region={"a": [printed.FIG9["a"]] * 2, "b": [printed.FIG9["b"]] * 2},
                    details="A proof, not a sample: the product of the caption's decimals is "
@@ -231,12 +245,12 @@ def fig9_ab(dps: int) -> Verdict:
        "Fig. 10 (Monster flip, region eps > eps0) uses a = 8.82 and b = 0.0078.")
 def fig10_b(dps: int) -> Verdict:
     skate_b = "0.078"
-    ab_caption = mpmath.mpf(printed.FIG10["a"]) * mpmath.mpf(printed.FIG10["b"])
-    ab_skate = mpmath.mpf(printed.FIG10["a"]) * mpmath.mpf(skate_b)
+    ab_caption = Fraction(printed.FIG10["a"]) * Fraction(printed.FIG10["b"])  # exact
+    ab_skate = Fraction(printed.FIG10["a"]) * Fraction(skate_b)
     return Verdict(
         "undecided", printed=f"a = {printed.FIG10['a']}, b = {printed.FIG10['b']}",
-        computed=f"ab = {s(ab_caption, 4)} with the caption's b; the skate board of Table 1 "
-                 f"(a = 8.82) has b = {skate_b}, ab = {s(ab_skate, 4)}",
+        computed=f"ab = {exact(ab_caption)} with the caption's b; the skate board of Table 1 "
+                 f"(a = 8.82) has b = {skate_b}, ab = {exact(ab_skate)}",
         tolerance="a consistency question, not a number to match",
         details="a = 8.82 is the skate board's value, b is ten times smaller; the caption may be "
                 "a typo for b = 0.078 or a deliberate choice. Both are computed here: the "

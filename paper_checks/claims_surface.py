@@ -6,6 +6,7 @@ import mpmath
 
 from riemann_tre import Parameters
 from riemann_tre.claims import Verdict, VerdictKind
+from riemann_tre.core.precision import working_dps
 from riemann_tre.effects.deltaphi import delta_phi, delta_phi_eq2
 from riemann_tre.geometry.cycles import delta_tilde
 from riemann_tre.geometry.paths import Circle
@@ -16,7 +17,7 @@ from riemann_tre.integrals.residues import residue_at_pole, residue_at_pole_exac
 
 from . import REGISTRY
 from . import symbolic as sym
-from ._util import agree_digits, brief, s
+from ._util import agree_digits, brief, est, pm, res, up
 
 claim = REGISTRY.claim
 RACKET = ("12.54", "0.06")
@@ -34,7 +35,7 @@ def eq2_eq3(dps: int) -> Verdict:
         y = delta_phi_eq2(p, e, dps=dps)
         d = agree_digits(x.value, y.value)
         worst = min(worst, d)
-        rows.append(f"(a,b,c,eps)=({a},{b},{c},{e}): {s(x.value, 12)}, {d} digits")
+        rows.append(f"(a,b,c,eps)=({a},{b},{c},{e}): {res(x)}, {d} digits")
     symb = sym.check_change_of_variables()
     ok = worst >= dps and symb.verdict == "proved"
     return Verdict("proved" if ok else "fails", computed="; ".join(rows), digits=worst,
@@ -62,11 +63,11 @@ def residue(dps: int) -> Verdict:
     for a, b in (RACKET, ("2.92", "0.0972"), ("100", "0.5")):
         p = Parameters(a, b, 0)
         r = residue_at_pole(p, dps=dps)
-        with mpmath.workdps(dps + 10):
+        with working_dps(dps):
             ref = 1 / p.sqrt_ab
             d = agree_digits(mpmath.re(r.value), ref)
             worst = min(worst, d)
-        rows.append(f"(a,b)=({a},{b}): {s(mpmath.re(r.value), 15)} vs 1/sqrt(ab), {d} digits")
+        rows.append(f"(a,b)=({a},{b}): {res(r, 15, real=True)} vs 1/sqrt(ab), {d} digits")
     ok = str(exact) == "1/(sqrt(a)*sqrt(b))" and worst >= dps
     return Verdict("proved" if ok else "fails", printed="1/sqrt(ab)",
                    computed=f"sympy: {exact}; numeric: " + "; ".join(rows), digits=worst,
@@ -108,12 +109,14 @@ def dx_over_x_period(dps: int) -> Verdict:
     exact_ok = res0 == 1 and res_inf == -1 and res0 + res_inf == 0
     p = Parameters(*RACKET, "0.001")
     r = integrate(p, dx_over_x(), Circle(0, "0.5"), dps=dps)
-    with mpmath.workdps(dps + 10):
+    with working_dps(dps):
         v = r.value / (2j * mpmath.pi)
         d = agree_digits(mpmath.re(v), 1)
+        # r's error over 2 pi, and the rounding of the division at dps + 10 digits
+        v_err = r.error / (2 * mpmath.pi) + abs(v) * mpmath.mpf(10) ** (-dps - 8)
     ok = exact_ok and d >= dps and abs(mpmath.im(v)) < mpmath.mpf(10) ** -dps
     return Verdict("proved" if ok else "fails", printed="1",
-                   computed=s(v, 15), digits=d,
+                   computed=(est if not r.rigorous else pm)(v, v_err, 15), digits=d,
                    evidence={"residue_0": str(res0), "residue_infinity": str(res_inf)},
                    tolerance="exact (symbolic): sympy residues of dx/x at 0 and at infinity; "
                              f"cross-checked to {dps} digits (tanh-sinh on the circle |x| = 1/2)",
@@ -136,18 +139,20 @@ def pl_u_loop(dps: int) -> Verdict:
         out = u_loop(p, r, dps=dps)  # mpmath, sheet tracking: the cross-check
         jump = u_loop_arb(p, r, dps=dps)  # Arb, closed-form continuation: the enclosure
         per = delta_period(p, dps=dps)  # Arb, Carlson: rigorous
-        with mpmath.workdps(dps + 10):
+        with working_dps(dps):
             d = agree_digits(-out.jump, out.period)
             lr = abs(out.log_return)
+            lr_err = out.error + per.error  # the quadrature's estimate and k's bound
             tol = jump.error + per.error
             same = abs(jump.value + per.value) <= tol  # jump = -period within the enclosures
             other = abs(jump.value - per.value) > tol  # jump = +period excluded (certified)
         certified &= bool(same and other)
         worst = min(worst, d)
-        rows.append(f"c={c}, r={r}: jump (Arb) = {s(jump.value, 12)} +- {s(jump.error, 2)}, "
-                    f"-period = {s(-per.value, 12)} (|jump + period| <= {s(tol, 2)}, "
-                    f"|jump - period| = {s(abs(jump.value - per.value), 4)}); sheet-tracking "
-                    f"quadrature {d} digits, |F + k ln u return| = {s(lr, 3)}")
+        rows.append(f"c={c}, r={r}: jump (Arb) = {res(jump)}, "
+                    f"-period = {pm(-per.value, per.error)} (|jump + period| <= {up(tol)}, "
+                    f"|jump - period| = {pm(abs(jump.value - per.value), tol, 4)}); "
+                    f"sheet-tracking quadrature {d} digits, |F + k ln u return| = "
+                    f"{est(lr, lr_err, 3)}")
     ok = worst >= dps - 2
     return Verdict("proved" if ok and certified else "evidence" if ok else "fails",
                    computed="; ".join(rows), digits=worst,
@@ -184,10 +189,11 @@ def delta_tilde_zero(dps: int) -> Verdict:
         p = Parameters(a, b, c)
         r = chain_period(p, delta_tilde(p, u), dps=dps)
         one = integrate(p, omega(p), Circle(0, u), dps=dps)
-        with mpmath.workdps(dps + 10):
+        with working_dps(dps):
             worst = max(worst, abs(r.value) / abs(one.value))
-        rows.append(f"({a},{b},{c}), u={u}: two turns {s(abs(r.value), 3)}, one turn "
-                    f"{s(one.value, 10)} (ends on sheet {one.extra['end_sheet']})")
+        two = (pm if r.rigorous else est)(abs(r.value), r.error, 3)
+        rows.append(f"({a},{b},{c}), u={u}: two turns {two}, one turn "
+                    f"{res(one, 10)} (ends on sheet {one.extra['end_sheet']})")
     ok = worst < mpmath.mpf(10) ** (-dps)
     proof = sym.check_delta_tilde_zero()
     v = proof.verdict if ok else "fails"  # the numbers can only refute the proof
@@ -210,14 +216,17 @@ def lemma(dps: int) -> Verdict:
     one = u_loop(p, "0.05", turns=1, dps=dps)
     two = u_loop(p, "0.05", turns=2, dps=dps)
     small = u_loop(p, "0.0005", turns=1, dps=dps)
-    with mpmath.workdps(dps + 10):
+    with working_dps(dps):
         ok &= agree_digits(one.jump, one.closed_form) >= dps - 2
         ok &= abs(two.jump) < mpmath.mpf(10) ** (-dps + 2)
         ratio = abs(small.jump) / abs(one.jump)
         ok &= ratio < mpmath.mpf("0.2")  # jump -> 0 like sqrt(r): no constant log jump
-    rows.append(f"one turn (r=0.05): jump {s(one.jump, 12)} = 2(F(0) - F(r)) "
-                f"{s(one.closed_form, 12)}; two turns: {s(abs(two.jump), 3)}; "
-                f"one turn at r = 0.0005: {s(small.jump, 6)} (ratio {s(ratio, 4)}, "
+        # first order in the two relative errors, doubled (they are estimates, << 1)
+        ratio_err = 2 * ratio * (small.error / abs(small.jump) + one.error / abs(one.jump))
+    rows.append(f"one turn (r=0.05): jump {est(one.jump, one.error)} = 2(F(0) - F(r)) "
+                f"{pm(one.closed_form, one.closed_form_error)}; two turns: "
+                f"{est(abs(two.jump), two.error, 3)}; one turn at r = 0.0005: "
+                f"{est(small.jump, small.error, 6)} (ratio {est(ratio, ratio_err, 4)}, "
                 f"sqrt(1/100) = 0.1)")
     proof = sym.check_lemma_k_holomorphic()
     return Verdict(proof.verdict if ok else "fails",
@@ -245,22 +254,28 @@ def period_limit(dps: int) -> Verdict:
     for c in ("1e-2", "1e-4", "1e-8", "1e-16"):
         p = Parameters(*RACKET, c)
         per = delta_period(p, dps=dps)
-        with mpmath.workdps(dps + 10):
+        with working_dps(dps):
             lim = 2j * mpmath.pi / p.sqrt_ab
             diff = abs(per.value - lim)
+            # the period's bound and the rounding of lim and |.| at dps + 10 digits
+            diff_err = per.error + abs(lim) * mpmath.mpf(10) ** (-dps - 8)
             rates.append(diff / p.c)
-        rows.append(f"c={c}: |diff| = {s(diff, 4)}, |diff|/c = {s(rates[-1], 6)}")
-    with mpmath.workdps(30):
+            rate_err = diff_err / p.c + rates[-1] * mpmath.mpf(10) ** (-dps - 8)
+        rows.append(f"c={c}: |diff| = {pm(diff, diff_err, 4)}, |diff|/c = "
+                    f"{pm(rates[-1], rate_err, 6)}")
+    with working_dps(30, guard=0):
         ok = abs(rates[-1] / rates[-2] - 1) < mpmath.mpf("1e-3") and rates[-1] < 100
     exact = residue_at_pole_exact()
     bounds, shrink = [], True
     for B in ("1e-4", "1e-8", "1e-16"):
         u = delta_period_uniform(*RACKET, B, dps=dps)
-        with mpmath.workdps(dps + 10):
+        with working_dps(dps):
             sup = abs(u.value - 2j * mpmath.pi / Parameters(*RACKET, 0).sqrt_ab) + u.error
             shrink &= bool(sup < 100 * mpmath.mpf(B))
-        bounds.append(f"|c/b| <= {B}: sup |period - 2 pi i/sqrt(ab)| <= {s(sup, 3)} "
-                      f"({s(sup / mpmath.mpf(B), 4)} |c/b|)")
+            sup *= 1 + mpmath.mpf(10) ** (-dps - 8)  # the rounding at dps + 10 digits, upwards
+            per_b = sup / mpmath.mpf(B) * (1 + mpmath.mpf(10) ** (-dps - 8))
+        bounds.append(f"|c/b| <= {B}: sup |period - 2 pi i/sqrt(ab)| <= {up(sup)} "
+                      f"({up(per_b, 4)} |c/b|)")
     proved = ok and shrink and str(exact) == "1/(sqrt(a)*sqrt(b))"
     return Verdict("proved" if proved else "evidence" if ok else "fails",
                    printed="2 pi i/sqrt(ab)",
@@ -308,13 +323,12 @@ def pl_c_loop(dps: int) -> Verdict:
         cert = c_loop_arb(p, dps=dps)
         ok &= out.matrix == out.predicted and out.residual < 1e-10
         certified &= cert.matrix == cert.predicted == out.matrix
-        with mpmath.workdps(dps):
-            widths = [s(mpmath.mpf(e.rad().str(5, radius=False)), 2) for e in cert.entries[1]]
+        widths = [up(e.rad()) for e in cert.entries[1]]
         rows.append(f"c0={c}: certified M = {cert.matrix} (second row balls of radius "
                     f"{', '.join(widths)}), predicted {cert.predicted}, <sigma,delta> = "
                     f"{cert.intersection_sigma_delta}; step-by-step continuation (8 steps, 20 "
-                    f"digits) M = {out.matrix}, residual {s(out.residual, 3)}, max step "
-                    f"{s(out.max_step, 3)}")
+                    f"digits) M = {out.matrix}, residual {up(out.residual, 1)} (estimate), "
+                    f"max step <= {up(out.max_step, 3)}")
     v: VerdictKind = "proved" if ok and certified else "evidence" if ok else "fails"
     return Verdict(v, computed="; ".join(rows),
                    tolerance="exact: the continuation in closed form (sympy identities) and "

@@ -2,17 +2,20 @@
 
 from __future__ import annotations
 
+import math
 from collections import defaultdict
 from fractions import Fraction
 
+import flint
 import mpmath
 
 from riemann_tre.claims import Verdict, VerdictKind
+from riemann_tre.core.precision import working_dps
 from riemann_tre.effects.tre import TwistSolution
 
 from . import REGISTRY, printed
 from . import symbolic as sym
-from ._util import agree_digits, brief, s
+from ._util import agree_digits, arb_of, ball, brief, down, res, up
 from .formulas import bounds_at
 from .grids import AB_LADDER, C_FACTORS, OUTSIDE_FACTORS, bodies, c_string, solve
 
@@ -45,18 +48,17 @@ def m_value(dps: int) -> Verdict:
     from fractions import Fraction
 
     from riemann_tre.certify.boxes import M as M_ball
-    from riemann_tre.certify.boxes import exact
-    from riemann_tre.core.precision import working_dps
+    from riemann_tre.certify.boxes import exact as exact_ball
 
     with working_dps(dps):
-        ball = M_ball(exact(Fraction(1, 2)))
+        m_ball = M_ball(exact_ball(Fraction(1, 2)))
         printed_m = Fraction(printed.M_HALF)
         half_ulp = Fraction(1, 2000)  # 4 significant digits: 3.879 +- 0.0005
-        lo, hi = exact(printed_m - half_ulp), exact(printed_m + half_ulp)
-        inside = bool(ball > lo and ball < hi)
-        outside = bool(ball < lo or ball > hi)
+        lo, hi = exact_ball(printed_m - half_ulp), exact_ball(printed_m + half_ulp)
+        inside = bool(m_ball > lo and m_ball < hi)
+        outside = bool(m_ball < lo or m_ball > hi)
     return Verdict("proved" if inside else "fails" if outside else "undecided",
-                   printed=printed.M_HALF, computed=ball.str(dps), digits=dps,
+                   printed=printed.M_HALF, computed=ball(m_ball, dps), digits=dps,
                    tolerance="exact (Arb enclosure): the ball of M(1/2) lies inside ]3.8785, "
                              "3.8795[, so M(1/2) rounds to the printed 3.879 at 4 significant "
                              "digits",
@@ -125,19 +127,24 @@ def uniqueness(dps: int) -> Verdict:
     return verdict_uniqueness()
 
 
-def _ladder_rows() -> list[tuple[str, str, mpmath.mpf, mpmath.mpf]]:
-    """(b, ab, eps_S, sin(eps_S) e^(pi sqrt ab)) at c = 0 on the ladder of ab, b = 0.06, 0.5."""
+def _ladder_rows() -> list[tuple[str, str, mpmath.mpf, mpmath.mpf, str, str]]:
+    """(b, ab, eps_S, sin(eps_S) e^(pi sqrt ab)) at c = 0 on the ladder of ab, b = 0.06, 0.5,
+    and the last two as printed with their errors (the body's a is ab/b rounded to 30
+    digits, so its ab is the ladder's within 1e-29 relative: in the error of the ratio)."""
     rows = []
     for bv in ("0.06", "0.5"):
         for ab in AB_LADDER:
-            with mpmath.workdps(40):
+            with working_dps(40, guard=0):
                 a = mpmath.nstr(mpmath.mpf(ab) / mpmath.mpf(bv), 30)
             sol = solve(a, bv, "0", GRID_DPS)
             assert sol is not None
-            with mpmath.workdps(30):
+            with working_dps(30, guard=0):
                 e = sol.epsilon.value
-                rows.append((bv, ab, e, mpmath.sin(e) * mpmath.exp(mpmath.pi * mpmath.sqrt(
-                    mpmath.mpf(ab)))))
+                r = mpmath.sin(e) * mpmath.exp(mpmath.pi * mpmath.sqrt(mpmath.mpf(ab)))
+                sab = (flint.arb(Fraction(ab).numerator) / Fraction(ab).denominator).sqrt()
+                r_ball = arb_of(sol.epsilon).sin() * (flint.arb.pi() * sab).exp()
+                r_ball *= 1 + flint.arb(0, flint.arb(10) ** -28)  # a = ab/b to 30 digits
+                rows.append((bv, ab, e, r, res(sol.epsilon, 6), ball(r_ball, 6)))
     return rows
 
 
@@ -152,7 +159,7 @@ def limit(dps: int) -> Verdict:
     st, n = tail_proof("h_bound_tail", {"b": LIMIT_B})
     below = exp_below("1000", Fraction(1, 2)) if st == "proved" else False
     rows, dec = _ladder_rows(), True
-    for (b0, _, e0, _), (b1, _, e1, _) in zip(rows, rows[1:]):
+    for (b0, _, e0, *_), (b1, _, e1, *_) in zip(rows, rows[1:]):
         dec &= b0 != b1 or bool(e1 < e0)
     v: VerdictKind = ("proved" if st == "proved" and below and dec else
                       "evidence" if dec else "fails")
@@ -160,7 +167,7 @@ def limit(dps: int) -> Verdict:
                    f"c range: |h| < M(1/2) {st} ({n} leaves), so sin eps_S < exp(-pi sqrt(ab) "
                    "+ M/2) -> 0; cross-check at c = 0 (eps_S on the ladder, strictly "
                    f"decreasing: {dec}): " + "; ".join(
-                       f"b={b}, ab={ab}: {s(e, 6)}" for b, ab, e, _ in rows[-3:]),
+                       f"b={b}, ab={ab}: {e}" for b, ab, _, _, e, _ in rows[-3:]),
                    tolerance="certified (the tail as one box in eta = b/a, b a box coordinate, "
                              "certificate re-checked)",
                    details="u_S = sin^2 eps_S = exp(-2 pi sqrt(ab) + h(u_S)) with |h| < M(1/2) on "
@@ -182,14 +189,17 @@ def asymptotic(dps: int) -> Verdict:
     rows = _ladder_rows()
     from riemann_tre.effects.tre import M
 
-    m = M("0.5", dps=30).value
-    with mpmath.workdps(30):
+    m = M("0.5", dps=30)
+    with working_dps(30, guard=0):
         limits = {b: 2 * mpmath.exp(-mpmath.mpf(b)) for b in ("0.06", "0.5")}
-    text = "; ".join(f"b={b}, ab={ab}: sin(eps_S) e^(pi sqrt ab) = {s(r, 6)}"
-                     for b, ab, _, r in rows if ab in ("1", "10", "100", "1000"))
+        shown = {b: ball(2 * (-flint.arb(Fraction(b).numerator) / Fraction(b).denominator).exp(),
+                         6) for b in limits}
+        half_m = arb_of(m) / 2
+    text = "; ".join(f"b={b}, ab={ab}: sin(eps_S) e^(pi sqrt ab) = {r}"
+                     for b, ab, _, _, _, r in rows if ab in ("1", "10", "100", "1000"))
     return Verdict("undecided", printed="eps ~ exp(-pi sqrt(ab))",
                    computed=text + "; limits 2 e^(-b) = " + ", ".join(
-                       f"{s(v, 6)} (b = {b})" for b, v in limits.items()),
+                       f"{shown[b]} (b = {b})" for b in limits),
                    tolerance="none: the paper does not say whether '~' (approximately) means a "
                              "ratio tending to 1, a bounded ratio or logarithmic equivalence; the "
                              "numbers are reported",
@@ -198,7 +208,7 @@ def asymptotic(dps: int) -> Verdict:
                            "a = infinity, the closed form of h2, and h1 = 0 on the separatrix), "
                            "which the ladder meets to 4-6 digits at ab = 1000. So eps_S / "
                            "exp(-pi sqrt(ab)) tends to 2 e^(-b), not 1 (between 0.74 and 2 for "
-                           f"0 < b < 1); it stays within exp(+-M/2) = exp(+-{s(m / 2, 4)}) "
+                           f"0 < b < 1); it stays within exp(+-M/2) = exp(+-{up(half_m, 4)}) "
                            "for every ab >= 1000 (thm1.limit's tail), and log eps_S / (-pi "
                            "sqrt ab) -> 1. Which of these the paper's '~' means decides the "
                            "verdict.",
@@ -274,6 +284,12 @@ def h1_intermediate(dps: int) -> Verdict:
     return v
 
 
+def _half_pi(x: float) -> str:
+    """The odd multiple of pi/2 nearest to ``x``, as text (``-3 pi/2``, ``pi/2``)."""
+    k = 2 * round(x / math.pi - 0.5) + 1
+    return {1: "pi/2", -1: "-pi/2"}.get(k, f"{k} pi/2")
+
+
 @claim("fig2.saddles_pi_apart", "Main text, Fig. 2",
        "In the reduced phase space two consecutive unstable fixed points are separated by pi "
        "(not 2 pi as for the pendulum); the separatrix c = 0 connects them.")
@@ -289,10 +305,17 @@ def saddles(dps: int) -> Verdict:
     v_end = separatrix(float(a), float(b), np.array(sad))
     ok = bool(np.allclose(gaps, np.pi, atol=1e-12) and np.allclose(v_end, 0, atol=1e-12))
     proof = sym.check_reduced_phase_space_saddles()
+    # double-precision estimates: their distance to the proved positions pi/2 + k pi
+    off = max(abs(Fraction(x) - Fraction(round(x / math.pi - 0.5) + Fraction(1, 2))
+                  * Fraction(math.pi)) for x in sad) + Fraction(1, 10**15)  # pi as a double
+    gap_off = max(abs(Fraction(float(g)) - Fraction(math.pi)) for g in gaps) + Fraction(1, 10**15)
     return Verdict(proof.verdict if ok else "fails", printed="pi",
-                   computed=f"{proof.computed}; numerical cross-check (Fig. 2 body): saddles at "
-                            f"{[round(x, 6) for x in sad]}, gaps {gaps.tolist()}, separatrix "
-                            f"dpsi/dphi there {v_end.tolist()}",
+                   computed=f"{proof.computed}; numerical cross-check (Fig. 2 body, double "
+                            f"precision: estimates): saddles at "
+                            f"{', '.join(_half_pi(x) for x in sad)} (doubles within {up(off)} of "
+                            "these), "
+                            f"gaps within {up(gap_off)} of pi, separatrix dpsi/dphi there "
+                            f"at most {up(max(abs(Fraction(float(x))) for x in v_end))}",
                    tolerance="exact (symbolic); the cross-check in double precision (1e-12)",
                    details=proof.details[:1500] + " Cross-check: phase_space.fixed_points and "
                            "separatrix for the Fig. 2 body on psi in [-2 pi, 2 pi].",
@@ -310,17 +333,19 @@ def symmetry(dps: int) -> Verdict:
     a, b = 12.54, 0.06
     rows, ok = [], True
     v = np.linspace(1e-4, 4.0, 40001)
-    for psi0 in (-np.pi / 2 + 0.05, -np.pi / 2 + 0.3, -1.0, -0.5, 0.0):
+    for name, psi0 in (("-pi/2 + 0.05", -np.pi / 2 + 0.05), ("-pi/2 + 0.3", -np.pi / 2 + 0.3),
+                       ("-1", -1.0), ("-0.5", -0.5), ("0", 0.0)):
         d = np.abs(twist_grid(a, b, np.full_like(v, psi0), v)) - np.pi
         crossings = np.nonzero(np.sign(d[:-1]) * np.sign(d[1:]) < 0)[0]
         found = len(crossings) > 0
         ok &= found
         if found:
             i = crossings[0]
-            rows.append(f"psi0 = {psi0:.4f}: |Delta psi| - pi changes sign at dpsi/dphi(0) in "
-                        f"[{v[i]:.5f}, {v[i + 1]:.5f}]")
+            # the grid points (doubles) rounded outwards
+            rows.append(f"psi0 = {name}: |Delta psi| - pi changes sign at dpsi/dphi(0) in "
+                        f"[{down(Fraction(float(v[i])), 5)}, {up(Fraction(float(v[i + 1])), 5)}]")
         else:
-            rows.append(f"psi0 = {psi0:.4f}: no exact half-turn for dpsi/dphi(0) in (0, 4]")
+            rows.append(f"psi0 = {name}: no exact half-turn for dpsi/dphi(0) in (0, 4]")
     import sympy as sp
 
     from riemann_tre.certify.krawczyk import krawczyk
@@ -338,9 +363,9 @@ def symmetry(dps: int) -> Verdict:
     proved = ok and per.outcome == "proven" and cert
     return Verdict("proved" if proved else "evidence" if ok else "fails",
                    computed=f"{per.label}: {per.outcome}; c* with Delta phi(c*) = 2 pi: "
-                            f"{sol.ball.str(12)} (Krawczyk, certificate "
+                            f"{ball(sol.ball)} (Krawczyk, certificate "
                             f"{'re-checked' if cert else 'REJECTED'}); numerical cross-check "
-                            "(twist map): " + "; ".join(rows),
+                            "(twist map, double precision: estimates): " + "; ".join(rows),
                    tolerance="exact: pi-periodicity by sympy, c* by a Krawczyk certificate; "
                              "the cross-check: a sign change of |Delta psi| - pi along the "
                              "initial rate",
