@@ -276,3 +276,95 @@ def test_c_is_invariant_under_relabelling(perm, i1, i2, i3, J):
     c2 = c_from_momentum(b2, [J[k] for k in perm])
     assert c1 == c2
     assert -b1.b <= c1 <= b1.a
+
+
+# --- how a body shows its exact numbers (issue 21) -----------------------------------------------
+# The one text of a rational is riemann_tre.core.display.exact_text (the sweeps store it, the
+# bodies pass a, b, c on with it); the tables and str() show short_text. Their known answers
+# come from the standard library: Fraction(text) parses the text back, CPython's repr(float) is
+# the shortest decimal that round-trips (David Gay's algorithm) and decimal.Decimal rounds
+# exactly (ROUND_HALF_EVEN), independently of the code under test.
+import math  # noqa: E402
+from decimal import ROUND_HALF_EVEN, Context, Decimal  # noqa: E402
+
+from riemann_tre.core.display import exact_text, number, short_text  # noqa: E402
+from riemann_tre.sweep.exact import exact_text as sweep_exact_text  # noqa: E402
+
+
+def _significant(text: str) -> str:
+    return text.lstrip("-").partition("e")[0].replace(".", "").strip("0") or "0"
+
+
+def _decimal_rounded(q: Fraction, places: int) -> Decimal:
+    """q rounded to ``places`` significant digits by the decimal module (exact operands)."""
+    ctx = Context(prec=places, rounding=ROUND_HALF_EVEN)
+    return ctx.divide(Decimal(q.numerator), Decimal(q.denominator))
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(-10**30, 10**30), st.integers(0, 60), st.integers(0, 60),
+       st.sampled_from([1, 1, 3, 7, 9]))
+def test_exact_text_is_exact(n, twos, fives, other):
+    q = Fraction(n, 2**twos * 5**fives * other)
+    text = exact_text(q)
+    assert Fraction(text) == q
+    assert ("/" in text) == (q.denominator % 3 == 0 or q.denominator % 7 == 0)
+    assert sweep_exact_text(q) == text  # the sweeps store the same text (one function)
+    if "/" not in text and "e" not in text:
+        assert Fraction(Decimal(text)) == q  # Decimal reads a string exactly
+        assert not ("." in text and text.endswith("0"))  # no trailing zeros
+
+
+def test_exact_text_notation():
+    assert [exact_text(Fraction(t)) for t in ("0.06", "-1e-9", "12.5", "1e-7", "1e21", "125e19",
+                                              "-209", "0", "1/60")] == [
+        "0.06", "-1e-9", "12.5", "0.0000001", "1e21", "1.25e21", "-209", "0",
+        "1/60"]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.floats(allow_nan=False, allow_infinity=False).filter(lambda x: x != 0))
+def test_short_text_of_a_double_round_trips_in_the_fewest_digits(x):
+    q = Fraction(x)
+    text = short_text(q)
+    assert float(text) == x  # round-trips
+    # correctly rounded: within half a unit of its last digit of the exact value
+    sig = _significant(text)
+    assert Decimal(text) == _decimal_rounded(q, len(sig))
+    # as short as CPython's shortest round-trip repr (one more digit only at a power of two,
+    # where the double's rounding interval is lopsided and repr may round the other way)
+    power_of_two = abs(math.frexp(x)[0]) == 0.5
+    assert len(sig) <= len(_significant(repr(x))) + power_of_two
+
+
+def test_a_body_built_from_floats_shows_short_decimals():
+    """Issue 21: ``Body`` from floats showed ``c`` as a 70-digit fraction. The table shows the
+    shortest correctly rounded decimal that round-trips; the object keeps the exact rational."""
+    from riemann_tre import Body as FrontBody
+
+    racket = FrontBody.from_ab(12.54, 0.06).with_state(momentum=(-0.1231, -0.9924, 0.0085))
+    c = racket.c
+    assert isinstance(c, Fraction) and len(str(c.denominator)) > 40  # exact inside
+    html = racket._repr_html_()
+    assert "<code>12.54</code>" in html and "<code>0.06</code>" in html  # a, b: the doubles typed
+    shown = number(c)
+    assert float(shown) == float(c)
+    assert Decimal(shown) == _decimal_rounded(c, len(_significant(shown)))  # c, correctly rounded
+    assert len(_significant(shown)) <= 17 and f"<code>{shown}</code>" in html
+    assert all(len(t) < 30 for t in __import__("re").findall(r"[0-9/.e-]{20,}", html))
+    assert str(racket.rigid) == ("Body(I_x=1.0638297872340426, I_y=1, I_z=0.07385524372230429; "
+                                 "a=12.54, b=0.06)")
+    # exact inputs stay exact in the text: short decimals and short fractions as they are
+    exact_racket = FrontBody.from_ab("12.54", "0.06")
+    assert str(exact_racket.rigid) == "Body(I_x=50/47, I_y=1, I_z=50/677; a=12.54, b=0.06)"
+    assert number(Fraction(-97, 315)) == "-97/315"
+
+
+def test_short_text_outside_the_doubles_and_for_non_doubles():
+    third = Fraction(10**400, 3)  # no double: rounded to 15 digits
+    assert short_text(third) == "3.33333333333333e399"
+    assert short_text(1 / third) == "3e-400"
+    # a rational that is not a double: correctly rounded, the fewest digits that round-trip
+    q = Fraction(1, 3) + Fraction(1, 10**30)
+    text = short_text(q)
+    assert float(text) == float(q) and Decimal(text) == _decimal_rounded(q, len(_significant(text)))

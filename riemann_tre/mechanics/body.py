@@ -38,6 +38,8 @@ from typing import Any
 
 import mpmath
 
+from riemann_tre.core.display import exact_text as exact_text_of
+from riemann_tre.core.display import short_text
 from riemann_tre.core.errors import ParameterError
 from riemann_tre.geometry.params import Parameters
 
@@ -103,22 +105,10 @@ def exact(x: Any, name: str = "value") -> Fraction:
 
 
 def _display(q: Fraction) -> str | Fraction:
-    """A terminating rational as its exact decimal string; otherwise the fraction itself."""
-    d = q.denominator
-    twos = fives = 0
-    while d % 2 == 0:
-        d //= 2
-        twos += 1
-    while d % 5 == 0:
-        d //= 5
-        fives += 1
-    if d != 1:
-        return q
-    n = max(twos, fives)
-    digits = abs(q.numerator) * 10**n // q.denominator
-    s = str(digits).rjust(n + 1, "0")
-    s = (s[:-n] + "." + s[-n:]).rstrip("0").rstrip(".") if n else s
-    return ("-" if q < 0 else "") + s
+    """A terminating rational as its exact decimal string
+    (:func:`riemann_tre.core.display.exact_text`); otherwise the fraction itself."""
+    text = exact_text_of(q)
+    return q if "/" in text else text
 
 
 def _vector(v: Sequence[Any], name: str) -> tuple[Fraction, Fraction, Fraction]:
@@ -207,7 +197,7 @@ class Body:
                 if vals[i] == vals[j]:
                     raise ParameterError(
                         f"moments must be pairwise distinct (an asymmetric body), got "
-                        f"I{i + 1} = I{j + 1} = {_display(vals[i])}"
+                        f"I{i + 1} = I{j + 1} = {short_text(vals[i])}"
                     )
         o = sorted(range(3), key=lambda k: vals[k], reverse=True)
         return cls(vals[o[0]], vals[o[1]], vals[o[2]], (o[0], o[1], o[2]), name)
@@ -237,13 +227,13 @@ class Body:
         m = exact(mass, "mass")
         for v, n in zip(dims, ("h", "l", "L"), strict=True):
             if not v > 0:
-                raise ParameterError(f"cuboid edges must be > 0, got {n} = {_display(v)}")
+                raise ParameterError(f"cuboid edges must be > 0, got {n} = {short_text(v)}")
         if not m > 0:
-            raise ParameterError(f"mass must be > 0, got mass = {_display(m)}")
+            raise ParameterError(f"mass must be > 0, got mass = {short_text(m)}")
         if len(set(dims)) < 3:
             raise ParameterError(
                 "cuboid edges must be pairwise distinct (otherwise two moments are equal), got "
-                f"h, l, L = {', '.join(str(_display(d)) for d in dims)}"
+                f"h, l, L = {', '.join(short_text(d) for d in dims)}"
             )
         d2 = [d * d for d in dims]
         moments = [m * (d2[1] + d2[2]) / 12, m * (d2[0] + d2[2]) / 12, m * (d2[0] + d2[1]) / 12]
@@ -331,10 +321,13 @@ class Body:
         return (out[0], out[1], out[2])
 
     def __str__(self) -> str:
+        """The moments as short decimals (:func:`riemann_tre.core.display.short_text`: exact
+        when short, else the shortest correctly rounded decimal that round-trips; the body keeps
+        the exact rationals) and ``a``, ``b`` to six digits."""
         nm = f"{self.name}: " if self.name else ""
         return (
-            f"Body({nm}I_x={_display(self.Ix)}, I_y={_display(self.Iy)}, "
-            f"I_z={_display(self.Iz)}; a={float(self.a):.6g}, b={float(self.b):.6g})"
+            f"Body({nm}I_x={short_text(self.Ix)}, I_y={short_text(self.Iy)}, "
+            f"I_z={short_text(self.Iz)}; a={float(self.a):.6g}, b={float(self.b):.6g})"
         )
 
 
