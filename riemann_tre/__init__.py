@@ -15,9 +15,8 @@ whose ``.surface()`` is a Surface):
 ('oscillating', Fraction(1, 60))
 """
 
-from __future__ import annotations
-
-from typing import TYPE_CHECKING, Any
+import types as _types
+import typing as _typing
 
 from riemann_tre.core.errors import (
     BranchPointError,
@@ -31,7 +30,7 @@ from riemann_tre.core.errors import (
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters
 
-if TYPE_CHECKING:
+if _typing.TYPE_CHECKING:
     from riemann_tre.api import Body, Surface
     from riemann_tre.sweep.store import open_sweep
 
@@ -42,7 +41,7 @@ __version__ = "0.1.0"
 _LAZY = ("Body", "Surface")
 
 
-def __getattr__(name: str) -> Any:
+def __getattr__(name: str) -> object:
     if name in _LAZY:
         from riemann_tre import api
 
@@ -58,7 +57,11 @@ def __getattr__(name: str) -> Any:
 
 
 def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+    """The public names (``__all__``) and the subpackages already imported; not the helpers
+    of this module (``types``, ``typing``) or its private names."""
+    loaded = {name for name, value in globals().items()
+              if isinstance(value, _types.ModuleType) and value.__name__ == f"{__name__}.{name}"}
+    return sorted(set(__all__) | loaded)
 
 
 __all__ = [

@@ -29,6 +29,7 @@ EXPORTS = [
     "RiemannTREError",
     "Surface",
     "__version__",
+    "open_sweep",
 ]
 
 # A change here is a change of the public API: update the docs and the notebooks with it.
@@ -95,6 +96,26 @@ def test_all_is_pinned():
     for name in EXPORTS:
         assert getattr(riemann_tre, name) is not None
     assert set(EXPORTS) <= set(dir(riemann_tre))
+
+
+def test_dir_shows_the_public_names_only():
+    """Issue 21: ``dir(riemann_tre)`` listed ``TYPE_CHECKING``, ``annotations`` and ``Any``. It
+    lists ``__all__`` and the subpackages already imported, nothing else (checked in a fresh
+    interpreter, where only the core is loaded)."""
+    probe = ("import json, riemann_tre; d = dir(riemann_tre); riemann_tre.Surface; "
+             "print(json.dumps([d, dir(riemann_tre)]))")
+    r = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=ROOT,
+                       timeout=120, stdin=subprocess.DEVNULL)
+    assert r.returncode == 0, r.stderr[-2000:]
+    before, after = json.loads(r.stdout.strip().splitlines()[-1])
+    subpackages = {p.name for p in (ROOT / "riemann_tre").iterdir()
+                   if (p / "__init__.py").exists() or p.suffix == ".py"} - {"__init__.py"}
+    subpackages = {n.removesuffix(".py") for n in subpackages}
+    for names in (before, after):
+        extra = set(names) - set(EXPORTS)
+        assert extra <= subpackages, extra  # no helper such as Any, TYPE_CHECKING, annotations
+        assert set(EXPORTS) <= set(names)
+    assert "api" in after  # Surface loaded the front door, which dir() now shows
 
 
 def test_front_door_objects_are_the_api_ones():
