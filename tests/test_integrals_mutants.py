@@ -9,13 +9,16 @@ Provenance of every known answer (none comes from ``riemann_tre``): Carlson's
 :math:`R_J(x,y,z,p) = \\tfrac32\\int_0^\\infty dt/((t+p)\\sqrt{(t+x)(t+y)(t+z)})` (DLMF 19.16.1,
 19.16.2), and :math:`F(u) = \\int_u^1\\omega`,
 :math:`\\omega = (1/b)(1-bx)/\\sqrt{x(x-\\beta)(1-x)(x-\\alpha)}` (Eq. 5), evaluated by mpmath
-tanh-sinh quadrature inside ``mpmath.workdps(40)``, with :math:`t = s^2` when :math:`x = 0` and
-:math:`x = 1 - s^2` for :math:`F` (the integrands are then smooth).
+tanh-sinh quadrature at 40-50 digits (the helpers in a private ``mpmath.MPContext``, which
+leaves mpmath's global precision alone), with :math:`t = s^2` when :math:`x = 0` and
+:math:`x = 1 - s^2` for :math:`F` (the integrands are then smooth). Where a ball has wide
+radii, its true range comes from monotonicity in each input and quadrature at the corners.
 """
 
 from __future__ import annotations
 
 import types
+from decimal import Decimal
 from fractions import Fraction
 
 import flint
@@ -29,24 +32,32 @@ from riemann_tre.integrals import agm, carlson
 
 arb = flint.arb
 DPS = 40  # digits of the mpmath references
+# a private mpmath context: the references never touch mpmath's global precision
+_MP = mpmath.MPContext()
+_MP.dps = DPS
+
+
+def _decimal(q: Fraction) -> str:
+    """The exact decimal of a dyadic fraction."""
+    return str(Decimal(q.numerator) / Decimal(q.denominator))
 
 
 def _rf_rj_reference(x: str, y: str, z: str, p: str) -> tuple[str, str]:
     """R_F(x, y, z), R_J(x, y, z, p) from their defining integrals (mpmath quadrature), as
     decimal strings (to be read as balls at the working precision)."""
-    with mpmath.workdps(DPS):
-        x, y, z, p = (mpmath.mpf(v) for v in (x, y, z, p))
-        if x == 0:  # t = s^2: R_F = int_0^oo ds / sqrt((s^2 + y)(s^2 + z))
-            f = lambda s: 1 / mpmath.sqrt((s * s + y) * (s * s + z))  # noqa: E731
-            pts = [0, mpmath.sqrt(y), mpmath.sqrt(z), 1, mpmath.inf]
-            rf = mpmath.quad(f, pts)
-            rj = 3 * mpmath.quad(lambda s: f(s) / (s * s + p), pts)
-        else:
-            f = lambda t: 1 / mpmath.sqrt((t + x) * (t + y) * (t + z))  # noqa: E731
-            pts = [0, 1, mpmath.inf]
-            rf = mpmath.quad(f, pts) / 2
-            rj = 3 * mpmath.quad(lambda t: f(t) / (t + p), pts) / 2
-        return mpmath.nstr(rf, DPS), mpmath.nstr(rj, DPS)
+    mp = _MP
+    x, y, z, p = (mp.mpf(v) for v in (x, y, z, p))
+    if x == 0:  # t = s^2: R_F = int_0^oo ds / sqrt((s^2 + y)(s^2 + z))
+        f = lambda s: 1 / mp.sqrt((s * s + y) * (s * s + z))  # noqa: E731
+        pts = [0, mp.sqrt(y), mp.sqrt(z), 1, mp.inf]
+        rf = mp.quad(f, pts)
+        rj = 3 * mp.quad(lambda s: f(s) / (s * s + p), pts)
+    else:
+        f = lambda t: 1 / mp.sqrt((t + x) * (t + y) * (t + z))  # noqa: E731
+        pts = [0, 1, mp.inf]
+        rf = mp.quad(f, pts) / 2
+        rj = 3 * mp.quad(lambda t: f(t) / (t + p), pts) / 2
+    return mp.nstr(rf, DPS), mp.nstr(rj, DPS)
 
 
 @pytest.mark.parametrize("xyzp", [("0.3", "0.35", "0.8", "1"), ("0.2", "0.5", "0.6", "1")])
@@ -83,13 +94,13 @@ def test_rf_rj_when_the_angle_sum_is_near_minus_half_pi(xyzp):
 
 def _F_reference(alpha, beta, b, u) -> str:
     """F(u) = int_u^1 omega for the roots alpha, beta and b (mpmath quadrature, x = 1 - s^2)."""
-    with mpmath.workdps(DPS):
-        alpha, beta, b, u = (mpmath.mpf(v) for v in (alpha, beta, b, u))
+    mp = _MP
+    alpha, beta, b, u = (mp.mpf(v) for v in (alpha, beta, b, u))
 
-        def om(x):
-            return (1 - b * x) / (b * mpmath.sqrt(x * (x - beta) * (x - alpha)))
+    def om(x):
+        return (1 - b * x) / (b * mp.sqrt(x * (x - beta) * (x - alpha)))
 
-        return mpmath.nstr(mpmath.quad(lambda s: 2 * om(1 - s * s), [0, mpmath.sqrt(1 - u)]), DPS)
+    return mp.nstr(mp.quad(lambda s: 2 * om(1 - s * s), [0, mp.sqrt(1 - u)]), DPS)
 
 
 def _constants(alpha: arb, beta: arb, b: arb) -> types.SimpleNamespace:
@@ -249,3 +260,110 @@ def test_delta_phi_double_against_the_definition():
             refs.append(float(mpmath.quad(g, [0, mpmath.sqrt(1 - u)])))
     got = carlson.delta_phi_double(12.54, 0.06, 0.001, [0.1, 0.5])
     assert np.allclose(got, refs, rtol=1e-12, atol=0)
+
+
+# The second-order (cross) terms of F_ball's mean-value bound. Each ball below has
+# independent radii for the roots alpha, beta and for b, and a range known from monotonicity:
+# omega = (1/b - x)/sqrt(x (x - beta)(1 - x)(x - alpha)) > 0 on [u, 1] grows with alpha and
+# beta (the factors x - alpha, x - beta shrink), and F = J/b - K with J = int_u^1 dx/sqrt(P)
+# and K = int_u^1 x dx/sqrt(P) independent of b, so dF/db = -J/b^2 < 0 and dF/du = -omega < 0.
+# The range of F over the box is therefore [F at (alpha_lo, b_hi, u_hi), F at (alpha_hi, b_lo,
+# u_lo)], both ends by quadrature in a private mpmath context (no global precision is touched).
+
+
+def _F_corner(alpha, beta, b, u) -> str:
+    """F(u) = int_u^1 omega (Eq. 5) for the independent roots alpha, beta and b, by tanh-sinh
+    quadrature with x = 1 - s^2 (the integrand is then smooth at 1), as a decimal string."""
+    mp = _MP
+    alpha, beta, b, u = (mp.mpf(Fraction(v).numerator) / Fraction(v).denominator
+                         for v in (alpha, beta, b, u))
+
+    def om(x):
+        return (1 - b * x) / (b * mp.sqrt(x * (x - beta) * (x - alpha)))
+
+    return mp.nstr(mp.quad(lambda s: 2 * om(1 - s * s), [0, mp.sqrt(1 - u)]), DPS)
+
+
+def _box_range(alpha, ra, beta, b, rb, u, ru) -> tuple[arb, arb]:
+    """The exact range of F over the box (module comment above), as balls of 40 digits."""
+    lo = _F_corner(Fraction(alpha) - Fraction(ra), beta, Fraction(b) + Fraction(rb),
+                   Fraction(u) + Fraction(ru))
+    hi = _F_corner(Fraction(alpha) + Fraction(ra), beta, Fraction(b) - Fraction(rb),
+                   Fraction(u) - Fraction(ru))
+    return arb(lo), arb(hi)
+
+
+def _dyadic(q: Fraction | int, r: Fraction | int = 0) -> arb:
+    """The exact ball q +- r (dyadic q and r: no rounding)."""
+    q, r = Fraction(q), Fraction(r)
+    return arb(float(q), float(r))
+
+
+@pytest.mark.parametrize("case", [
+    # M = sup F <= (F_m + E_b + E_u)/(1 - rho): with r_u = 0 and wide alpha and b, the
+    # term M rho carries r_alpha r_b (line `M = (Fm.upper() + E_b + E_u) / (1 - rho)`;
+    # with -E_b the ball ends 0.28 of the range below F(alpha_hi, b_lo))
+    dict(alpha=-50, ra=25, b=Fraction(1, 4), rb=Fraction(7, 64), u=1 - Fraction(1, 2**10),
+         ru=0),
+    # J_sup = (J_m + E_uJ)/(1 - rho) bounds J = int dx/y at u_m: with b near 1 and wide b and
+    # u, E_b = r_b J_sup/b_lo^2 must not lose r_b E_uJ/b^2 (line `J_sup = (Jm.upper() +
+    # E_uJ) / (1 - rho)`; with -E_uJ the ball ends 0.08 of the range below F(u_lo, b_lo))
+    dict(alpha=-50, ra=0, b=Fraction(31, 32), rb=Fraction(3, 128), u=Fraction(61, 64),
+         ru=Fraction(3, 256)),
+])
+def test_F_ball_cross_terms_of_two_radii(case):
+    """agm.py ``F_ball`` (midpoint mode, mean-value bound): a box with two wide radii must
+    contain F at both ends of its range (monotonicity; ends by quadrature). The enclosure is
+    wide (1.2-3.5 times the range) but every first- and second-order term is needed."""
+    beta = Fraction(-1, 64)
+    lo, hi = _box_range(case["alpha"], case["ra"], beta, case["b"], case["rb"], case["u"],
+                        case["ru"])
+    with working_dps(30):
+        k = _constants(_dyadic(case["alpha"], case["ra"]), _dyadic(beta),
+                       _dyadic(case["b"], case["rb"]))
+        ball = agm.F_ball(k, _dyadic(case["u"], case["ru"]))
+        assert ball is not None
+        assert ball.contains(lo) and ball.contains(hi)
+
+
+def test_F_ball_declines_a_wide_u_ball_at_the_lower_end():
+    """agm.py ``_landen`` (``m_ball`` not finite): for a = 1, b = 1/2, c = -1/5 (alpha = -2,
+    beta = 2/5) at 320 digits (above CROSSOVER_BITS, so that carlson.F_ball tries Landen
+    first), the ball u = [103/256, 7/16] next to beta made the angle's integer m a NaN and
+    ``round`` raised ValueError (a bug, found probing the mutant of ``flip = not Z.real > 0``).
+    Landen must decline (None) and Carlson's route enclose F at both ends (quadrature)."""
+    alpha, beta, b = Fraction(-2), Fraction(2, 5), Fraction(1, 2)
+    ends = [arb(_F_corner(alpha, beta, b, u)) for u in (Fraction(103, 256), Fraction(7, 16))]
+    with working_dps(320):
+        assert flint.ctx.prec >= agm.CROSSOVER_BITS
+        k = _constants(arb(-2), arb(2) / 5, arb(1) / 2)
+        u = _dyadic(Fraction(215, 512), Fraction(9, 512))
+        got = agm.F_ball(k, u)
+        assert got is None or (got.contains(ends[0]) and got.contains(ends[1]))
+        ball = carlson.F_ball(k, u)
+        assert ball.contains(ends[0]) and ball.contains(ends[1])
+
+
+def test_landen_angle_when_Z_straddles_the_positive_real_axis():
+    """agm.py ``flip = not Z.real > 0 and ...``: the angle of Z is taken as arg(-Z) + pi only
+    when Z may lie on the negative real axis. With start values of 1/10 relative radius
+    (x = 0, y = 61/1024, z - y = 2^-13, p - z = 2^-20; each difference its own ball) the ball
+    of Z straddles the positive real axis (Re Z about 0.2, Im Z in [-0.033, 0.033]); flipping
+    there gives an angle ball of width 2 pi and ``_landen`` declines. It must not decline: the
+    inputs are admissible for certain. The enclosures are wide (no digit of R_F) but must
+    contain R_F(0, y, z) and R_J(0, y, z, p) at the centre (quadrature, DLMF 19.16.1-2).
+    For exact inputs Z stays inside the open fourth quadrant (arg Z in (-pi/2, 0) on 20000
+    random inputs over 15 decades), so only such wide balls reach this branch."""
+    y, zy, pz = Fraction(61, 1024), Fraction(1, 2**13), Fraction(1, 2**20)
+    z, p = y + zy, y + zy + pz
+    rf, rj = _rf_rj_reference("0", *(_decimal(v) for v in (y, z, p)))
+    with working_dps(20):
+        def ball(q: Fraction) -> arb:
+            v = _dyadic(q)
+            return arb(v, (v / 10).upper())
+
+        got = agm._landen(arb(0), ball(y), ball(z), ball(p), ball(zy), ball(pz), ball(p - y))
+        assert got is not None
+        G, rhoH = got
+        rho = _dyadic(p).sqrt() * _dyadic(pz).sqrt() * _dyadic(p - y).sqrt() / 2
+        assert G.contains(arb(rf)) and rhoH.contains(arb(rj) * rho / 3)
