@@ -55,10 +55,9 @@ def _summary(d: dict[str, Any]) -> Output:
 
 
 _register("prove", "prove an inequality of the paper over its whole region (Arb branch and "
-          "bound) and write a certificate; exit 0 proved, 1 fails, 4 undecided",
-          "riemann_tre.certify.cli", "configure_prove",
-          lambda m, ns: _report(m.prove_report(ns.claim_id, ns.region, ns.out, ns.max_leaves,
-                                               ns.progress)))
+          "bound, serially or on Dask) and write a certificate; exit 0 proved, 1 fails, 4 "
+          "undecided, 3 not confirmed by the independent checker",
+          "riemann_tre.sweep.cli", "configure_prove", lambda m, ns: _report(m.prove_command(ns)))
 _register("verify", "judge certificates with the independent checker (riemann_tre.judge); exit "
           "0 they stand, 3 one fails, 2 one is malformed or not the statement it names",
           "riemann_tre.cli.verify", "configure_verify",

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from collections.abc import Callable
 from typing import Any
 
 import flint
@@ -156,7 +157,8 @@ def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
                    engine: str = "dask", client: Any = None, scheduler: str | None = None,
                    workers: int | None = None, batch: int = DEFAULT_BATCH,
                    budget: int = DEFAULT_BUDGET, seconds: float | None = DEFAULT_SECONDS,
-                   max_leaves: int = 20000) -> Any:
+                   max_leaves: int = 20000,
+                   progress: Callable[[int, int], None] | None = None) -> Any:
     """Prove ``claim_id`` on ``region`` with the boxes decided on Dask workers.
 
     Parameters
@@ -175,6 +177,9 @@ def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
         limit), before it returns the boxes still open.
     max_leaves : int
         Stop (verdict ``"undecided"``) when the leaves and the open boxes exceed this.
+    progress : callable, optional
+        Called as ``progress(decided, pending)`` after each task's result, as
+        :func:`riemann_tre.certify.bnb.prove` calls it (leaves decided, boxes still open).
 
     Returns
     -------
@@ -217,6 +222,8 @@ def prove_campaign(claim_id: str, region: dict[str, Any] | None = None, *,
         if (state["status"] == "proved"
                 and len(leaves) + len(queue) + state["pending"] > max_leaves):
             state["status"] = "undecided"
+        if progress is not None:
+            progress(len(leaves), len(queue) + state["pending"])
 
     def take(n_workers: int) -> tuple[list[tuple[str, Box]], int]:
         """The next task: a share of the open boxes, and how far it may subdivide."""

@@ -1,8 +1,11 @@
-"""The ``sweep`` and ``atlas`` commands: argument set-up and run functions for the CLI registry."""
+"""The ``sweep``, ``atlas`` and ``prove`` commands: argument set-up and run functions for the CLI
+registry (``prove`` is :mod:`riemann_tre.certify.cli`'s, with the options of a proof campaign on
+Dask, which the certified layer may not import)."""
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from typing import Any
 
@@ -60,6 +63,123 @@ def run_sweep_command(ns: argparse.Namespace) -> dict[str, Any]:
             "missing": int(np.sum(st == -1)),
             "chunks_computed": rep.computed, "chunks_skipped": rep.skipped, "dps": ns.dps,
             "cpu_seconds_points": round(rep.cpu_seconds, 3)}
+
+
+def configure_prove(p: argparse.ArgumentParser) -> None:
+    """The arguments of ``prove`` (:func:`riemann_tre.certify.cli.configure_prove`) and the
+    engine's: ``--workers N`` or ``--scheduler ADDR`` run it as a proof campaign on Dask
+    (:func:`riemann_tre.sweep.campaign.prove_campaign`: the same leaves, certificate and
+    independent checker as the serial search)."""
+    from riemann_tre.certify.cli import configure_prove as configure_certified
+
+    configure_certified(p)
+    g = p.add_argument_group("proof campaign on Dask (default: the serial search)")
+    g.add_argument("--workers", type=int, default=None,
+                   help="decide the boxes on a local cluster of this many worker processes")
+    g.add_argument("--scheduler", metavar="ADDR", default=None,
+                   help="decide the boxes on the workers of a running Dask scheduler "
+                        "(tcp://HOST:PORT)")
+
+
+def prove_command(ns: argparse.Namespace) -> tuple[dict[str, Any], str, int]:
+    """Run ``riemann-tre prove``: serially (:func:`riemann_tre.certify.cli.prove_report`), or
+    as a campaign with ``--workers``/``--scheduler`` (:func:`campaign_report`). Returns the
+    JSON summary, the text summary and the exit code: 0 proved, 1 fails, 4 undecided, 3 when
+    the independent checker does not confirm a proof or a disproof."""
+    from riemann_tre.certify.cli import prove_report
+
+    if ns.workers is None and ns.scheduler is None:
+        return prove_report(ns.claim_id, ns.region, ns.out, ns.max_leaves, ns.progress)
+    return campaign_report(ns.claim_id, ns.region, ns.out, ns.max_leaves, ns.progress,
+                           workers=ns.workers, scheduler=ns.scheduler)
+
+
+def campaign_report(claim_id: str, region: list[str] | dict[str, Any] | None = None,
+                    out: str | None = None, max_leaves: int = 20000, progress: bool = True,
+                    *, workers: int | None = None, scheduler: str | None = None,
+                    client: Any = None) -> tuple[dict[str, Any], str, int]:
+    """Prove ``claim_id`` on ``region`` as a proof campaign on Dask, write the certificate and
+    have the independent checker (:mod:`riemann_tre.judge`) judge every proof and disproof;
+    the summary and exit code of :func:`riemann_tre.certify.cli.prove_report`."""
+    from riemann_tre.certify.cli import FALSE, NOT_CONFIRMED, PROVED, UNDECIDED
+    from riemann_tre.certify.registry import ids
+    from riemann_tre.judge import check
+    from riemann_tre.sweep.campaign import prove_campaign
+
+    if not 1 <= max_leaves <= 10_000_000:
+        raise ParameterError(f"--max-leaves must be in 1..10000000, got {max_leaves}")
+    if workers is not None and not 1 <= workers <= 1024:
+        raise ParameterError(f"--workers must be in 1..1024, got {workers}")
+    if claim_id not in ids():
+        raise ParameterError(f"unknown claim {claim_id!r}; known: {', '.join(ids())}")
+    bar, update = _leaf_bar(claim_id, progress)
+    try:
+        proof = prove_campaign(claim_id, _region(region), client=client, scheduler=scheduler,
+                               workers=workers, max_leaves=max_leaves, progress=update)
+    finally:
+        if bar is not None:
+            bar.close()
+    cert = proof.certificate()
+    try:
+        path = cert.save(out or f"{claim_id}.cert.json")
+    except OSError as exc:
+        raise ParameterError(f"cannot write the certificate {out}: {exc.strerror}") from None
+    statement = cert.data.get("statement", proof.inequality.statement)
+    n = workers or os.cpu_count() or 1
+    where = (f"the workers of {scheduler}" if scheduler else "a client's workers" if client
+             else f"{n} local worker process{'es' if n != 1 else ''}")
+    lines = [f"{claim_id}: {proof.status} ({proof.n_leaves} leaves, {proof.evaluations} "
+             f"evaluations, {proof.seconds:.2f} s on {where}); certificate: {path}",
+             f"  {statement}"]
+    data: dict[str, Any] = {"claim": claim_id, "status": proof.status, "statement": statement,
+                            "leaves": proof.n_leaves, "evaluations": proof.evaluations,
+                            "certificate": str(path),
+                            "campaign": {"workers": workers, "scheduler": scheduler}}
+    code = {"proved": PROVED, "fails": FALSE}.get(proof.status, UNDECIDED)
+    if proof.status in ("proved", "fails"):  # the independent checker's verdict on it
+        judged = check(cert.data)
+        data["checker"] = {"code": judged.code, "lines": judged.lines}
+        lines.append(f"  independent checker: {str(judged).splitlines()[0]}"
+                     + ("" if judged.code == 0 else f" ({'; '.join(judged.lines)})"))
+        if judged.code != 0:
+            code = NOT_CONFIRMED
+    if proof.counterexample is not None:
+        c = cert.data["counterexample"]
+        data["counterexample"] = c
+        lines.append(f"  counterexample ({c['chart']}): {c['point']}; q in [{c['lower']}, "
+                     f"{c['upper']}]" + (f"; physical {c['physical']}" if c.get("physical")
+                                         else ""))
+    return data, "\n".join(lines), code
+
+
+def _region(items: list[str] | dict[str, Any] | None) -> dict[str, Any]:
+    """``--region KEY=LO:HI`` items as the region dict (the keys and values are checked by the
+    inequality's builder)."""
+    if isinstance(items, dict):
+        return dict(items)
+    out: dict[str, Any] = {}
+    for it in items or []:
+        key, sep, val = it.partition("=")
+        if not sep:
+            raise ParameterError(f"--region expects KEY=LO:HI or KEY=VALUE, got {it!r}")
+        out[key.strip()] = val.strip()
+    return out
+
+
+def _leaf_bar(desc: str, enabled: bool) -> tuple[Any, Any]:
+    """A progress bar of decided leaves and its ``progress(done, pending)`` updater."""
+    if not enabled:
+        return None, None
+    from tqdm.auto import tqdm
+
+    bar = tqdm(total=None, unit="leaf", desc=desc, file=sys.stderr)
+
+    def update(done: int, pending: int) -> None:
+        if done != bar.n:
+            bar.set_postfix(pending=pending, refresh=False)
+            bar.update(done - bar.n)
+
+    return bar, update
 
 
 def configure_atlas(p: argparse.ArgumentParser) -> None:

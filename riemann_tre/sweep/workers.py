@@ -19,12 +19,15 @@ from __future__ import annotations
 
 import contextlib
 import os
+import types
 from collections.abc import Iterator
 from typing import Any
 
 import dask.config
 from distributed import Client, LocalCluster
 from distributed.diagnostics.plugin import WorkerPlugin
+
+from riemann_tre.core.errors import ParameterError
 
 #: Dask settings of the clusters the engine starts itself: no statistical profiler (the
 #: kernels hold the GIL; sampling their stacks every 10 ms cost several per cent of a worker),
@@ -44,10 +47,81 @@ LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
 def local_cluster(n_workers: int) -> LocalCluster:
     """A :class:`~distributed.LocalCluster` of ``n_workers`` single-threaded worker processes
     (the kernels hold the GIL, and mpmath's context is not thread-safe), with
-    :data:`LOCAL_CLUSTER_CONFIG`."""
+    :data:`LOCAL_CLUSTER_CONFIG`; refused first, with what to add, where its worker processes
+    would re-run the calling script (:func:`check_main_guard`)."""
+    check_main_guard()
     with dask.config.set(LOCAL_CLUSTER_CONFIG):  # the nannies keep the config they start with
         return LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
                             dashboard_address=":0")
+
+
+def check_main_guard() -> None:
+    """Refuse to start local worker processes from a script's import-time code.
+
+    Dask starts the local cluster's workers with multiprocessing's ``spawn``: each worker
+    process first re-runs the script that started it (as ``__mp_main__``), so that a script
+    calling :func:`~riemann_tre.sweep.engine.run_sweep` (or an atlas or a proof campaign) at
+    its top level would start a cluster again in every worker, and Dask reports only "Nanny
+    failed to start". This finds the line of the main script that is running, and raises
+    :class:`~riemann_tre.core.errors.ParameterError` saying what to add when that line is not
+    under ``if __name__ == "__main__":`` (also inside a worker re-running such a script).
+    Nothing is refused where nothing is re-run: Jupyter, ``python -c``, the interactive
+    interpreter, ``python -m package`` (its ``__main__``), the ``fork`` start method, or a
+    call whose script line cannot be read."""
+    import multiprocessing
+    import sys
+
+    if dask.config.get("distributed.worker.multiprocessing-method", "spawn") == "fork":
+        return
+    main = sys.modules.get("__main__")
+    path = getattr(main, "__file__", None)
+    spec = getattr(main, "__spec__", None)
+    if main is None or path is None or str(getattr(spec, "name", "")).endswith("__main__"):
+        return
+    if getattr(multiprocessing.current_process(), "_inheriting", False):
+        raise ParameterError(_trap(path, None))  # a worker re-running the script
+    frame: types.FrameType | None = sys._getframe(1)
+    while frame is not None and not (frame.f_globals is vars(main)
+                                     and frame.f_code.co_name == "<module>"):
+        frame = frame.f_back
+    if frame is not None and not _guarded(path, frame.f_lineno):
+        raise ParameterError(_trap(path, frame.f_lineno))
+
+
+def _trap(path: str, line: int | None) -> str:
+    where = f"{path}, line {line}," if line is not None else path
+    return ("a local Dask cluster starts worker processes that re-run the script that starts "
+            f"it, and {where} runs when the script is imported: put the script's work under "
+            "'if __name__ == \"__main__\":' (or pass engine=\"serial\", client= or "
+            "scheduler=)")
+
+
+def _guarded(path: str, line: int) -> bool:
+    """Whether ``line`` of the script ``path`` lies in the body of an ``if __name__ ==
+    "__main__":`` (at any depth); True when the source cannot be read (no refusal on a
+    guess)."""
+    import ast
+
+    try:
+        with open(path, encoding="utf-8") as f:
+            tree = ast.parse(f.read())
+    except (OSError, SyntaxError, ValueError):
+        return True
+
+    def is_main_test(t: ast.expr) -> bool:
+        if not (isinstance(t, ast.Compare) and len(t.ops) == 1
+                and isinstance(t.ops[0], ast.Eq)):
+            return False
+        sides = [t.left, t.comparators[0]]
+        return (any(isinstance(x, ast.Name) and x.id == "__name__" for x in sides)
+                and any(isinstance(x, ast.Constant) and x.value == "__main__" for x in sides))
+
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and node.body and is_main_test(node.test):
+            last = node.body[-1]
+            if node.body[0].lineno <= line <= (last.end_lineno or last.lineno):
+                return True
+    return False
 
 
 @contextlib.contextmanager
