@@ -184,21 +184,45 @@ def _leaf_bar(desc: str, enabled: bool) -> tuple[Any, Any]:
 
 def configure_atlas(p: argparse.ArgumentParser) -> None:
     from riemann_tre.sweep.atlas import ATLASES
+    from riemann_tre.sweep.verdicts import STATEMENTS
 
-    p.add_argument("name", choices=sorted(ATLASES), help="which atlas")
-    p.add_argument("--store", required=True, metavar="DIR",
-                   help="folder of the atlas's sweeps (computed if missing, resumed if partial)")
-    p.add_argument("--out", required=True, metavar="FIG", help="the figure file (.png, .pdf, .svg)")
+    p.add_argument("name", choices=sorted([*ATLASES, "verdicts"]),
+                   help="which atlas (verdicts: the certified atlas of real bodies, "
+                        "riemann_tre.sweep.verdicts)")
+    p.add_argument("--store", default=None, metavar="DIR",
+                   help="folder of the atlas's sweeps (computed if missing, resumed if partial); "
+                        "verdicts: the atlas folder (default $RIEMANN_TRE_ATLAS_DIR or atlas/)")
+    p.add_argument("--out", default=None, metavar="FIG",
+                   help="the figure file (.png, .pdf, .svg); required except for verdicts")
     p.add_argument("--resolution", type=int, default=None,
                    help="points per axis (default per atlas: twist-defect 160, monster 120, "
                         "fig7 2000; at most 4000)")
     p.add_argument("--a", type=float, default=None, help="a of the body (fig7)")
     p.add_argument("--b", type=float, default=None, help="b of the body (fig7, monster)")
+    g = p.add_argument_group("verdicts (the certified atlas of real bodies)")
+    g.add_argument("--statement", choices=list(STATEMENTS), default=None,
+                   help="the statement whose verdict map to compute (or resume) and draw")
+    g.add_argument("--base", type=int, default=16,
+                   help="the first grid is BASE x BASE cells of the normalised square (2..256)")
+    g.add_argument("--min-side", default="1/128", metavar="Q",
+                   help="refine undecided cells while their longer side exceeds Q (exact)")
+    g.add_argument("--edge-min", default="1/4096", metavar="Q",
+                   help="halve the cells at a = 0, b = 0, a = infinity down to this width")
+    g.add_argument("--max-leaves", type=int, default=300,
+                   help="leaves of one cell's proof before it is refined instead (1..1000000)")
+    g.add_argument("--c-slice", default="1/2", metavar="Y",
+                   help="the slice y = b(a + 2) = Y of the c panel (exact, in (0, 1])")
     _engine_options(p)
 
 
 def run_atlas_command(ns: argparse.Namespace) -> dict[str, Any]:
-    """Run ``riemann-tre atlas``: compute (or resume) the sweeps, then draw from the stores."""
+    """Run ``riemann-tre atlas``: compute (or resume) the sweeps, then draw from the stores;
+    ``atlas verdicts``: compute (or resume) the certified cells of one statement, then draw
+    the verdict map if ``--out`` is given (:mod:`riemann_tre.sweep.verdicts`)."""
+    if ns.name == "verdicts":
+        return _run_verdicts_command(ns)
+    if ns.store is None or ns.out is None:
+        raise ParameterError(f"atlas {ns.name} needs --store DIR and --out FIG")
     from riemann_tre.sweep.atlas import compute_atlas, draw_atlas
 
     compute_atlas(ns.name, ns.store, resolution=ns.resolution, dps=ns.dps, a=ns.a, b=ns.b,
@@ -210,3 +234,43 @@ def run_atlas_command(ns: argparse.Namespace) -> dict[str, Any]:
     except OSError as exc:
         raise ParameterError(f"cannot write {ns.out}: {exc.strerror}") from None
     return {"atlas": ns.name, "store": ns.store, "figure": ns.out, "dps": ns.dps}
+
+
+def _exact_option(name: str, text: str) -> Any:
+    from fractions import Fraction
+
+    try:
+        q = Fraction(str(text).strip())
+    except (ValueError, ZeroDivisionError):
+        raise ParameterError(f"{name} must be an exact rational in (0, 1] such as 1/128, got "
+                             f"{text!r}") from None
+    if not 0 < q <= 1:
+        raise ParameterError(f"{name} must lie in (0, 1], got {text!r}")
+    return q
+
+
+def _run_verdicts_command(ns: argparse.Namespace) -> dict[str, Any]:
+    from riemann_tre.sweep.verdicts import draw_folder, run_verdicts
+
+    if ns.statement is None:
+        raise ParameterError("atlas verdicts needs --statement ID (see --help for the ids)")
+    kw = _run_kwargs(ns)
+    index = run_verdicts(ns.statement, ns.store, base=ns.base,
+                         min_side=_exact_option("--min-side", ns.min_side),
+                         edge_min=_exact_option("--edge-min", ns.edge_min),
+                         max_leaves=ns.max_leaves, engine=kw["engine"],
+                         scheduler=kw["scheduler"], workers=kw["workers"],
+                         progress=kw["progress"])
+    out = {"atlas": "verdicts", "statement": ns.statement,
+           "folder": str(ns.store or "$RIEMANN_TRE_ATLAS_DIR or atlas/"),
+           "cells": index["summary"]["cells"],
+           **{f"area_{k}": round(v, 6) for k, v in index["summary"]["area"].items()},
+           "cpu_seconds": index["summary"]["cpu_seconds"]}
+    if ns.out is not None:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        draw_folder(ns.store, ns.statement, ns.out,
+                    c_slice=_exact_option("--c-slice", ns.c_slice))
+        out["figure"] = ns.out
+    return out

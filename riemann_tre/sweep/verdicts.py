@@ -73,6 +73,9 @@ class Statement:
     says: str
     c_range: str
     has_c: bool = True
+    #: further region keys tried in turn when the search is undecided (the corner split ``X``
+    #: of the charted claims: any ``X`` gives a complete proof of the same statement)
+    retries: tuple[Mapping[str, str], ...] = ()
 
 
 _CT = "|c| <= c_T = b exp(-2 pi sqrt(ab) - m), m = M(1/2) = 3.879 (Theorem 1's hypothesis)"
@@ -82,7 +85,7 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
     Statement("thm1_lower", "thm1_lower", {}, "Theorem 1, Eq. (4); Proposition 1 (existence)",
               "F(|c/b|) > 2 pi: the equation Delta phi(eps) = 2 pi has exactly one solution "
               "eps_S, and eps_S > arcsin sqrt|c/b| (F decreases strictly from F(|c/b|) to "
-              "F(1) = 0, Eq. 3)", _CT),
+              "F(1) = 0, Eq. 3)", _CT, retries=({"X": "1/40"},)),
     Statement("thm1_upper_corrected", "thm1_upper_corrected", {},
               "Proposition 1; Theorem 1 corrected",
               "u_S < exp(-2 pi sqrt(ab) + m), i.e. eps_S < arcsin min(1, exp(-pi sqrt(ab) + "
@@ -90,7 +93,8 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
     Statement("thm1_upper", "thm1_upper", {}, "Theorem 1, Eq. (4) as printed",
               "eps_S < arcsin exp(-pi sqrt(ab) - m/2) (the upper bound as printed)", _CT),
     Statement("h_bound", "h_bound", {}, "Sup. Sec. III, Eq. (5)",
-              "|h_{a,b,c}(u)| <= M(1/2) = 3.879 for every u in ]|c/b|, 1/2]", _CT),
+              "|h_{a,b,c}(u)| <= M(1/2) = 3.879 for every u in ]|c/b|, 1/2]", _CT,
+              retries=({"X": "1/40"},)),
     Statement("f_u0", "f_u0", {}, "Proposition 1 (existence: f(u0) < u0)",
               "F(1/2) < 2 pi: the solution u_S = sin^2 eps_S lies below u0 = 1/2 "
               "(Proposition 1's interval ]|c/b|, u0[)", _CT),
@@ -168,14 +172,18 @@ def in_cell(cell: Cell, a: Fraction, b: Fraction) -> bool:
 
 
 def _quarters(c: Cell) -> list[Cell]:
+    """Four quarters; a cell more than twice as long as wide is halved across its length."""
     xm, ym = (c.x0 + c.x1) / 2, (c.y0 + c.y1) / 2
-    return [Cell(x0, x1, y0, y1) for x0, x1 in ((c.x0, xm), (xm, c.x1))
-            for y0, y1 in ((c.y0, ym), (ym, c.y1))]
+    w, h = c.x1 - c.x0, c.y1 - c.y0
+    xs = [(c.x0, c.x1)] if h > 2 * w else [(c.x0, xm), (xm, c.x1)]
+    ys = [(c.y0, c.y1)] if w > 2 * h else [(c.y0, ym), (ym, c.y1)]
+    return [Cell(x0, x1, y0, y1) for x0, x1 in xs for y0, y1 in ys]
 
 
 def children(cell: Cell, edge_min: Fraction) -> list[Cell]:
     """How a cell is refined: an edge cell is halved towards each edge it touches while its
-    width there exceeds ``edge_min`` (``[]`` when it may not be); any other cell is quartered."""
+    width there exceeds ``edge_min`` (``[]`` when it may not be); any other cell is quartered
+    (halved across its length when it is more than twice as long as wide)."""
     if not cell.edges:
         return _quarters(cell)
     out = [cell]
@@ -217,10 +225,14 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
     box = cell_box(cell)
     rec["a"], rec["b"] = [_q(v) for v in box["a"]], [_q(v) for v in box["b"]]
     t0 = time.thread_time()
-    proof = prove(build(st.claim, {**box, **st.extra}), max_leaves=max_leaves)
+    for extra in ({}, *st.retries):
+        proof = prove(build(st.claim, {**box, **st.extra, **extra}), max_leaves=max_leaves)
+        if proof.status != "undecided":
+            break
     rec["leaves"] = proof.n_leaves
     if proof.status == "undecided":
-        rec["reason"] = f"no proof within {max_leaves} leaves"
+        rec["reason"] = (f"no proof within {max_leaves} leaves"
+                         + (" (each corner split)" if st.retries else ""))
         rec["seconds"] = round(time.thread_time() - t0, 4)
         return rec
     if proof.status == "fails" and proof.counterexample is not None:
@@ -411,7 +423,8 @@ def run_verdicts(statement: str, folder: str | os.PathLike[str] | None = None, *
                 os.environ.get("RIEMANN_TRE_ATLAS_DIR", DEFAULT_DIR))
     st = STATEMENTS[statement]
     config = {"format": FORMAT, "statement": statement, "claim": st.claim,
-              "extra": dict(st.extra), "u0": _q(U0), "base": base, "min_side": _q(min_side),
+              "extra": dict(st.extra), "retries": [dict(r) for r in st.retries],
+              "u0": _q(U0), "base": base, "min_side": _q(min_side),
               "edge_min": _q(edge_min), "max_leaves": max_leaves}
     fold = _Folder(root, statement)
     fold.open(config)
@@ -528,3 +541,147 @@ def load_index(folder: str | os.PathLike[str] | None, statement: str) -> dict[st
 def undecided_cells(index: Mapping[str, Any]) -> Iterable[dict[str, Any]]:
     """Every undecided cell of an index (each with its reason)."""
     return (r for r in index["cells"] if r["verdict"] == "undecided")
+
+
+# ----------------------------------------------------------------------------------------
+# Drawing (matplotlib directly, as the other atlases of this layer: the sweep layer does not
+# import riemann_tre.figures; riemann_tre.figures.verdicts.verdict_map is the same map in the
+# paper's style for notebooks)
+# ----------------------------------------------------------------------------------------
+#: Grey levels and hatches of the verdicts: readable in grey and in colour-blind vision.
+LOOK = {"proved": {"facecolor": "0.82", "hatch": None},
+        "fails": {"facecolor": "0.35", "hatch": "////"},
+        "undecided": {"facecolor": "white", "hatch": "xx"}}
+
+
+def table1_bodies() -> list[tuple[str, Fraction, Fraction]]:
+    """The named bodies of the installed catalogues (entry-point group ``riemann_tre.bodies``:
+    Table 1's with ``paper_checks``), as ``(name, a, b)``; none without a catalogue."""
+    from riemann_tre.mechanics.body import body, body_names
+
+    out = []
+    for n in body_names():
+        bd = body(n)
+        out.append((n, Fraction(bd.a), Fraction(bd.b)))
+    return out
+
+
+def _cell_ab_polygon(r: Mapping[str, Any], n: int = 12) -> list[tuple[float, float]]:
+    """The cell as a polygon in (a, b): vertical sides a = a0, a1 and the curves
+    b = y/(a + 2) for y = y0, y1 (sampled at ``n`` points of x)."""
+    c = Cell.from_json(r)
+    xs = [c.x0 + (c.x1 - c.x0) * k / n for k in range(n + 1)]
+    a = [float(x / (1 - x)) if x < 1 else float("inf") for x in xs]
+    lower = [(ai, float(c.y0) / (ai + 2)) for ai in a]
+    upper = [(ai, float(c.y1) / (ai + 2)) for ai in reversed(a)]
+    return lower + upper
+
+
+def draw_verdicts(index: Mapping[str, Any], *, axes: Any = None, bodies: Any = None,
+                  c_slice: Any = Fraction(1, 2)) -> Any:
+    r"""Draw the verdict map of an index on three axes (created when ``axes`` is ``None``):
+    the cells in the normalised square :math:`(x, y)`, the same cells over :math:`(a, b)`
+    (log axes, the real-body boundary :math:`b = 1/(a + 2)`), and, for a statement with
+    :math:`c`, its certified :math:`c` range :math:`|c| \le c_T(a, b)` along the slice
+    :math:`y = b(a + 2) =` ``c_slice``, shaded by the verdict of the cells the slice crosses.
+    Bodies (``None``: :func:`table1_bodies`) are marked and named. Returns the figure."""
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch, Polygon, Rectangle
+
+    st = STATEMENTS[index["config"]["statement"]]
+    if axes is None:
+        fig, axes = plt.subplots(1, 3, figsize=(11, 3.6), layout="constrained")
+    ax_xy, ax_ab, ax_c = axes
+    fig = ax_xy.figure
+    bodies = table1_bodies() if bodies is None else bodies
+    for r in index["cells"]:
+        c = Cell.from_json(r)
+        look = LOOK[r["verdict"]]
+        kw = {"facecolor": look["facecolor"], "hatch": look["hatch"], "edgecolor": "0.5",
+              "linewidth": 0.15}
+        ax_xy.add_patch(Rectangle((float(c.x0), float(c.y0)), float(c.x1 - c.x0),
+                                  float(c.y1 - c.y0), **kw))
+        if c.x1 < 1 and c.x0 > 0 and c.y0 > 0:
+            ax_ab.add_patch(Polygon(_cell_ab_polygon(r), closed=True, **kw))
+    ax_xy.set_xlim(0, 1)
+    ax_xy.set_ylim(0, 1.0)
+    ax_xy.set_xlabel(r"$x = a/(1 + a)$")
+    ax_xy.set_ylabel(r"$y = b\,(a + 2)$")
+    ax_xy.set_title("normalised domain ($y = 1$: $b = 1/(a+2)$)", fontsize=9)
+    import numpy as np
+
+    aa = np.logspace(-3, 4, 400)
+    ax_ab.plot(aa, 1 / (aa + 2), color="k", lw=1.0, label=r"$b = 1/(a + 2)$")
+    ax_ab.set_xscale("log")
+    ax_ab.set_yscale("log")
+    ax_ab.set_xlim(1e-3, 1e4)
+    ax_ab.set_ylim(1e-5, 0.7)
+    ax_ab.set_xlabel("$a$")
+    ax_ab.set_ylabel("$b$")
+    ax_ab.set_title("over $(a, b)$: real bodies below the line", fontsize=9)
+    for name, a, b in bodies:
+        x, y = to_xy(a, b)
+        for ax, (px, py) in ((ax_xy, (float(x), float(y))), (ax_ab, (float(a), float(b)))):
+            ax.plot([px], [py], marker="o", ms=4, mfc="white", mec="k", mew=1.0, ls="none")
+            ax.annotate(name, (px, py), xytext=(3, 3), textcoords="offset points", fontsize=7)
+    handles = [Patch(facecolor=LOOK[k]["facecolor"], hatch=LOOK[k]["hatch"], edgecolor="0.3",
+                     label=k) for k in ("proved", "fails", "undecided")]
+    ax_ab.legend(handles=handles + ax_ab.get_lines()[:1], fontsize=7, loc="lower left")
+    _draw_c_slice(ax_c, index, st, Fraction(c_slice))
+    fig.suptitle(f"{st.id}: {st.says}"[:150], fontsize=8)
+    return fig
+
+
+def _draw_c_slice(ax: Any, index: Mapping[str, Any], st: Statement, y: Fraction) -> None:
+    import math
+
+    from matplotlib.patches import Polygon
+
+    if not st.has_c:
+        ax.set_axis_off()
+        return
+    m = 2 * math.log(1 + math.sqrt(2)) / math.sqrt(1 - float(U0)) + 2 * math.log(2)
+    dzh = st.claim == "dzh_h_bound"
+    tops: list[float] = []
+    for r in index["cells"]:
+        c = Cell.from_json(r)
+        if not (c.y0 <= y <= c.y1) or c.x0 == 0 or c.x1 == 1:
+            continue
+        xs = [float(c.x0) + (float(c.x1) - float(c.x0)) * k / 10 for k in range(11)]
+        a = [x / (1 - x) for x in xs]
+        b = [float(y) / (ai + 2) for ai in a]
+        top = [float(Fraction(st.extra["c_max"])) if dzh else
+               bi * math.exp(-2 * math.pi * math.sqrt(ai * bi) - m) for ai, bi in zip(a, b)]
+        bottom = [0.0 if dzh else -t for t in top]
+        tops += top
+        look = LOOK[r["verdict"]]
+        ax.add_patch(Polygon(list(zip(a, top)) + list(zip(reversed(a), reversed(bottom))),
+                             closed=True, facecolor=look["facecolor"], hatch=look["hatch"],
+                             edgecolor="0.5", linewidth=0.15))
+    ax.set_xscale("log")
+    ax.set_xlim(1e-3, 1e4)
+    if tops:
+        ax.set_yscale("symlog", linthresh=min(tops) / 2)
+        ax.set_ylim(0 if dzh else -1.5 * max(tops), 1.5 * max(tops))
+    ax.set_xlabel(f"$a$ (slice $b(a+2) = {_q(y)}$)")
+    ax.set_ylabel("$c$")
+    ax.set_title("the stated $c$ range: " + ("$0 < c \\leq c_{max}$" if dzh else
+                                             "$|c| \\leq c_T(a, b)$"), fontsize=9)
+
+
+def draw_folder(folder: str | os.PathLike[str] | None, statement: str, out: str | None = None,
+                **kw: Any) -> Any:
+    """:func:`draw_verdicts` of the statement's index in ``folder``, saved to ``out`` if
+    given (``ParameterError`` when the folder holds no such atlas)."""
+    index = load_index(folder, statement)
+    if index is None:
+        raise ParameterError(f"no atlas of {statement!r} in {folder or DEFAULT_DIR}; run "
+                             f"riemann-tre atlas verdicts --statement {statement} first")
+    fig = draw_verdicts(index, **kw)
+    if out is not None:
+        try:
+            fig.savefig(out, dpi=200, metadata={"Software": None} if out.endswith(".png")
+                        else None)
+        except OSError as exc:
+            raise ParameterError(f"cannot write {out}: {exc.strerror}") from None
+    return fig
