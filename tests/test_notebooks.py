@@ -56,6 +56,39 @@ def test_notebooks_use_the_front_door(path):
     assert not re.search(r"figures\.(twist|flip|monster)_curve\(", src), path.name
 
 
+_ANY_IMPORT = re.compile(r"^\s*(?:from|import)\s+([A-Za-z_]\w*)", re.MULTILINE)
+
+
+def _requirement_names(reqs):
+    return {re.split(r"[\s<>=!~;\[]", r, maxsplit=1)[0].lower().replace("_", "-") for r in reqs}
+
+
+def test_the_notebooks_extra_installs_what_they_import():
+    """``pip install ".[notebooks]"`` (issue 21) brings every module the notebooks import, with
+    the project's own dependencies: each third-party import is mapped to its distribution by
+    ``importlib.metadata.packages_distributions`` (the installed metadata, not a list kept
+    here), and the extra has a Jupyter front end and the kernel."""
+    import tomllib
+    from importlib.metadata import packages_distributions
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    extra = _requirement_names(project["optional-dependencies"]["notebooks"])
+    provided = _requirement_names(project["dependencies"]) | extra | {"riemann-tre"}
+    assert {"ipykernel", "ipywidgets"} <= extra and extra & {"jupyterlab", "notebook"}
+    dists = packages_distributions()
+    imported = set()
+    for path in NOTEBOOKS:
+        nb = nbformat.read(path, as_version=4)
+        imported |= set(_ANY_IMPORT.findall(
+            "\n".join(c.source for c in nb.cells if c.cell_type == "code")))
+    third_party = {m for m in imported - set(sys.stdlib_module_names)
+                   if m not in ("riemann_tre", "paper_checks")}
+    assert "ipywidgets" in third_party and "IPython" in third_party  # the check sees them
+    missing = {m: dists.get(m) for m in third_party
+               if not {d.lower().replace("_", "-") for d in dists.get(m, [])} & provided}
+    assert not missing, missing
+
+
 @pytest.fixture
 def kernel_env(monkeypatch):
     """The kernel inherits the environment: small settings, Agg, and the checkout on the path."""
