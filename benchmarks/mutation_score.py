@@ -17,8 +17,11 @@ Usage, from the scratch clone, with the venv's python::
     python benchmarks/mutation_score.py table before after
 
 ``run`` makes every mutant of the sampler (default modules: :data:`MODULES`) and runs the
-module's test glob on it. ``recheck`` re-applies only the mutants that survived the ``--from``
-run (the sampler's own candidate rule, read from its source) and runs
+module's test glob on it; ``--first GLOB`` runs the matching test files before the others (the
+same tests kill the same mutants, sooner: ``--first 'tests/test_certify_[fm]*.py'`` for
+``flip.py``), ``--resume`` continues an interrupted run from its results file. ``recheck``
+re-applies only the mutants that survived the ``--from`` run (the sampler's own candidate rule,
+read from its source) and runs
 ``tests/test_certify_mutants.py`` on each (``--tests`` to change): since a survivor passed every
 other test, a mutant killed by the new file is exactly a mutant the re-run sampler kills; the
 killed mutants of the ``--from`` run are carried over. ``table`` prints, per module, the
@@ -76,14 +79,62 @@ def _check_clone() -> None:
         sys.exit(f"riemann_tre is imported from {where}, not from this clone")
 
 
-def run(tag: str, modules: list[str]) -> None:
-    """The sampler over each module, one at a time."""
+def run(tag: str, modules: list[str], first: str | None = None, resume: bool = False) -> None:
+    """The sampler over each module, one at a time.
+
+    ``first`` (a glob) or ``resume`` run the sampler's loop here instead (same candidates, same
+    skipped lines, same rows): the test files matching ``first`` run before the others (a
+    mutant is killed by the same tests, sooner), and ``resume`` keeps the rows already in the
+    results file and makes only the mutants not yet there.
+    """
     _check_clone()
     for mod in modules:
-        with _results(tag, mod).open("w") as out:
-            subprocess.run([sys.executable, str(SAMPLER), sys.executable, "--tests",
-                            MODULES.get(mod, CERT_TESTS), mod], stdout=out, env=_env(),
-                           check=True)
+        tests = MODULES.get(mod, CERT_TESTS)
+        if first is None and not resume:
+            with _results(tag, mod).open("w") as out:
+                subprocess.run([sys.executable, str(SAMPLER), sys.executable, "--tests",
+                                tests, mod], stdout=out, env=_env(), check=True)
+            continue
+        head = sorted(glob.glob(first)) if first else []
+        files = head + [f for f in sorted(glob.glob(tests)) if f not in head]
+        f = _results(tag, mod)
+        done = {json.loads(x)["line"] for x in f.read_text().splitlines() if x} \
+            if resume and f.exists() else set()
+        src = Path(mod).read_text()
+        lines = src.splitlines(keepends=True)
+        with f.open("a" if resume else "w") as out:
+            for line, col, old, new in _candidates()(src):
+                text = lines[line - 1]
+                if line in done or text.lstrip().startswith(_SKIPPED):
+                    continue
+                row = {"module": mod, "line": line, "was": text.strip()[:120],
+                       "now": (text[:col] + new + text[col + len(old):]).strip()[:120]}
+                row["killed"] = _killed(mod, lines, line, text[:col] + new
+                                        + text[col + len(old):], files)
+                out.write(json.dumps({k: row[k] for k in ("module", "line", "killed", "was",
+                                                          "now")}) + "\n")
+                out.flush()
+
+
+#: Lines the sampler never mutates (its main loop's rule).
+_SKIPPED = ("def ", "class ", "raise ", "import ", "from ")
+
+
+def _killed(mod: str, lines: list[str], line: int, mutated: str, files: list[str]) -> bool:
+    """Write the mutant (line ``line`` replaced by ``mutated``), run ``files`` with ``-x``,
+    restore the module; killed when pytest fails or times out (the sampler's rule)."""
+    backup = mod + ".orig"
+    shutil.copy(mod, backup)
+    try:
+        Path(mod).write_text("".join(lines[:line - 1] + [mutated] + lines[line:]))
+        p = subprocess.run([sys.executable, "-m", "pytest", "-q", "-x", "-p",
+                            "no:cacheprovider", *files], capture_output=True, text=True,
+                           timeout=600, env=_env())
+        return p.returncode != 0
+    except subprocess.TimeoutExpired:
+        return True
+    finally:
+        shutil.move(backup, mod)
 
 
 def _candidates():
@@ -115,19 +166,7 @@ def recheck(tag: str, base: str, modules: list[str], tests: str) -> None:
                     text = lines[row["line"] - 1]
                     mutated = text[:col] + new + text[col + len(old):]
                     assert mutated.strip()[:120] == row["now"], (mod, row["line"])
-                    backup = mod + ".orig"
-                    shutil.copy(mod, backup)
-                    try:
-                        Path(mod).write_text("".join(lines[:row["line"] - 1] + [mutated]
-                                                     + lines[row["line"]:]))
-                        p = subprocess.run([sys.executable, "-m", "pytest", "-q", "-x", "-p",
-                                            "no:cacheprovider", *files], capture_output=True,
-                                           text=True, timeout=600, env=_env())
-                        row = {**row, "killed": p.returncode != 0}
-                    except subprocess.TimeoutExpired:
-                        row = {**row, "killed": True}
-                    finally:
-                        shutil.move(backup, mod)
+                    row = {**row, "killed": _killed(mod, lines, row["line"], mutated, files)}
                 out.write(json.dumps(row) + "\n")
                 out.flush()
 
@@ -160,6 +199,9 @@ def main() -> None:
     sub = ap.add_subparsers(dest="cmd", required=True)
     r = sub.add_parser("run")
     r.add_argument("--tag", default="before")
+    r.add_argument("--first", help="a glob of test files to run before the others")
+    r.add_argument("--resume", action="store_true",
+                   help="keep the rows already made, make the rest")
     r.add_argument("modules", nargs="*")
     c = sub.add_parser("recheck")
     c.add_argument("--tag", default="after")
@@ -170,7 +212,7 @@ def main() -> None:
     t.add_argument("tags", nargs="*", default=["before", "after"])
     a = ap.parse_args()
     if a.cmd == "run":
-        run(a.tag, a.modules or list(MODULES))
+        run(a.tag, a.modules or list(MODULES), a.first, a.resume)
     elif a.cmd == "recheck":
         recheck(a.tag, a.base, a.modules or list(MODULES), a.tests)
     else:
