@@ -14,7 +14,6 @@ the only triangle inequality that can fail is :math:`I_x \le I_y + I_z`, i.e.
 
 from __future__ import annotations
 
-import math
 import re
 from fractions import Fraction
 from typing import Any
@@ -32,6 +31,7 @@ from riemann_tre.judge import check
 
 from . import REGISTRY
 from ._proofs import certified, region_str, save_proof
+from ._util import ball, down, frac, up
 
 claim = REGISTRY.claim
 arb = flint.arb
@@ -61,7 +61,7 @@ def h_sup_racket(dps: int) -> Verdict:
         lower = float(hb.lower())
     if v.verdict == "proved" and lower >= 2.64:
         v.computed = (f"sup |h| <= 2.65 proved ({v.leaves} leaves); h(|beta|) at c = -c_T/10 "
-                      f"is {hb.str(8, radius=False)} (Arb ball), so sup |h| in [2.64, 2.65]. "
+                      f"is {ball(hb, 8)} (Arb ball), so sup |h| in [2.64, 2.65]. "
                       f"{v.computed}")
     else:  # the upper end is not proved, or the lower end is not reached at this point
         v.verdict = "undecided"
@@ -290,7 +290,7 @@ def unique(dps: int) -> Verdict:
             c = bx.c_of_s(bx.exact(s), bx.exact(A), bx.exact(B), bx.exact(Fraction(1, 2)))
             cq = bx.to_fraction(c.mid())
         e = newton_u_s(A, B, cq)
-        encl.append(f"c = {float(cq):.6g}: u_S in {e.ball.str(10)} (interval Newton, "
+        encl.append(f"c = {frac(cq, 6)}: u_S in {ball(e.ball, 10)} (interval Newton, "
                     f"{e.iterations} step)")
     return Verdict("proved" if ex.verdict == "proved" else "undecided",
                    computed=f"existence: {ex.verdict} (F(|c/b|) > 2 pi > F(1/2), both "
@@ -366,9 +366,9 @@ def eq7_bounded() -> tuple[bool, list[str], int]:
             B = bx.exact(Fraction(b))
             E = 2 * (B.sqrt() + (B + bx.ball((Fraction(0), Fraction(1, 10)))).sqrt()).log()
             K = 2 * flint.arb(2).log() + abs(E)
-            k_up = math.ceil(float(K.upper()) * 1e6 * (1 + 1e-12)) / 1e6  # rounded up
+        k_up = up(K, 7)  # the upper end, rounded up (7 digits: 6 decimals, 1 <= K < 10)
         rows.append(f"({a}, {b}): |h_7| <= 2 ln 2 + sup |2 ln(sqrt b + sqrt(b + c))| "
-                    f"<= {k_up:.6f}")
+                    f"<= {k_up}")
     return ok, rows, leaves
 
 
@@ -442,10 +442,10 @@ def _um_samples() -> list[str]:
             cq = bx.to_fraction(arb(c.mid()))
             eps = cq / B
             e = um.newton_u_m(A, B, cq)
-            root = (e.ball / bx.exact(eps).sqrt()).str(4, radius=False)
-        out.append(f"s = {s} (c = {float(cq):.4g}): u_m in {e.ball.str(8)}, u_m/|c/b| = "
-                   f"{e.ratio_to_beta.str(5, radius=False)}, u_m/sqrt|c/b| = {root}, "
-                   f"h'(u_m) = {e.hprime.str(6, radius=False)}")
+            root = ball(e.ball / bx.exact(eps).sqrt(), 4)
+        out.append(f"s = {s} (c = {frac(cq, 4)}): u_m in {ball(e.ball, 8)}, u_m/|c/b| = "
+                   f"{ball(e.ratio_to_beta, 5)}, u_m/sqrt|c/b| = {root}, "
+                   f"h'(u_m) = {ball(e.hprime, 6)}")
     return out
 
 
@@ -518,7 +518,7 @@ def hprime_um_bounds(dps: int) -> Verdict:
     with working_dps(20):
         e2 = (2 * arb.pi() * (bx.exact(A) * bx.exact(B)).sqrt()).exp()
         m = bx.M(bx.exact(Fraction(1, 2)))
-        lo, hi = (e2 / m.exp()).str(6, radius=False), (e2 * m.exp()).str(6, radius=False)
+        lo, hi = down(e2 / m.exp(), 6), up(e2 * m.exp(), 6)  # rounded outwards
     return Verdict("proved" if ok else "undecided",
                    computed=f"|h| < M(1/2) on (|c/b|, 1/2]: {hb[0].status} ({hb[0].n_leaves} "
                             f"leaves, whole c range); u_m exists and is unique "
@@ -568,8 +568,8 @@ def cpos_equivalent(dps: int) -> Verdict:
                    printed="h' ~ 1/u - 1/sqrt(u(u + |c/b|)) on [|c/b|, sqrt|c/b|]",
                    computed=f"the negation is proved: at u = sqrt|c/b|, h'/(1/u - 1/sqrt(u(u + "
                             f"|c/b|))) <= 1/2 for every 0 < c <= c_T and in the limit c -> 0+ "
-                            f"({neg[0].n_leaves} leaf); the ratio is {at_ct.str(8)} at c = c_T "
-                            f"and tends to 1 - 2 kappa = 2b + b/a = {lim.str(8)} as c -> 0+, "
+                            f"({neg[0].n_leaves} leaf); the ratio is {ball(at_ct, 8)} at c = c_T "
+                            f"and tends to 1 - 2 kappa = 2b + b/a = {ball(lim, 8)} as c -> 0+, "
                             f"not to 1. Corrected bound: {cor[0].status} ({cor[0].n_leaves} "
                             f"leaves)",
                    tolerance="certified: ratio = 1 - Q(t)(1 + sqrt(1 + t)), t = sqrt|c/b|, "
@@ -585,7 +585,7 @@ def cpos_equivalent(dps: int) -> Verdict:
                              "equivalence holds where A >> 1, i.e. for u = o(sqrt|c/b|).",
                    region=region_str(neg[0].inequality.region),
                    leaves=neg[0].n_leaves + cor[0].n_leaves, certificate=_paths(neg, cor),
-                   evidence={"ratio_at_c_T": at_ct.str(10), "ratio_limit": lim.str(10)})
+                   evidence={"ratio_at_c_T": ball(at_ct, 10), "ratio_limit": ball(lim, 10)})
 
 
 @claim("cert.prop1_g_um_positive", C_POS,
@@ -691,8 +691,8 @@ def verdict_h2_majorant() -> Verdict:
     fails = {b: p for b, (p, _, c) in cx.items() if p.status == "fails" and c == 0}
     rows = [f"b = {b}, a = b/(2(1-b) theta), theta = "
             f"{p.counterexample.box['theta'][0] if p.counterexample else '?'}, "
-            f"x = {p.counterexample.box['x'][0] if p.counterexample else '?'}: q in "
-            f"{p.counterexample.bound.str(6) if p.counterexample else '?'} > 0"
+            f"x = {p.counterexample.box['x'][0] if p.counterexample else '?'}: q = "
+            f"{ball(p.counterexample.bound, 6) if p.counterexample else '?'} > 0"
             for b, p in fails.items()]
     return Verdict("proved" if ok and len(fails) == 2 else "undecided",
                    computed=f"proved for every b in [1/100, 99/100] and a >= (11/10) b/(2(1-b)) "
@@ -797,7 +797,7 @@ def verdict_general_u0() -> Verdict:
         for u0 in ("1/100", "1/2", "99/100"):
             U = bx.exact(Fraction(u0))
             T = ((bx.M(U) - U.log()) / (2 * arb.pi())) ** 2
-            rows.append(f"u0 = {u0}: T(u0) = {T.str(5, radius=False)}")
+            rows.append(f"u0 = {u0}: T(u0) = {ball(T, 5)}")
     return Verdict("proved" if ok else "undecided",
                    computed=f"|h| < 3 < M(0+) = 2 ln(1 + sqrt 2) + 2 ln 2 = 3.149 on ]|c/b|, 1] "
                             f"for every b in [1/1000, 999/1000], ab >= 1000 (a = infinity "

@@ -37,6 +37,7 @@ from riemann_tre.judge import check
 from . import REGISTRY, printed
 from ._proofs import certified as _certified
 from ._proofs import save_certificate
+from ._util import ball, down, exact, frac
 
 claim = REGISTRY.claim
 arb = flint.arb
@@ -49,7 +50,7 @@ RACKET = bx.RACKET
 def _real(a: Fraction, b: Fraction) -> str:
     ok = b <= 1 / (2 + a)
     return (f"(a, b) = ({a}, {b}) is {'a real body' if ok else 'not a real body'} "
-            f"(b {'<=' if ok else '>'} 1/(2 + a) = {float(1 / (2 + a)):.4g})")
+            f"(b {'<=' if ok else '>'} 1/(2 + a) = {frac(1 / (2 + a), 4)})")
 
 
 def _kraw(problem: str, params: dict[str, Any], name: str) -> tuple[KrawczykSolution, int,
@@ -122,7 +123,7 @@ def rejudge_ab_value(dps: int) -> Verdict:
     with working_dps(dps):
         val = ((1 + arb(2).sqrt()).log() / arb.pi()) ** 2
     v.printed = printed.AB_BOUND_MONSTER
-    v.computed = f"[ln(1 + sqrt 2)/pi]^2 = {val.str(12)}; {v.computed}"
+    v.computed = f"[ln(1 + sqrt 2)/pi]^2 = {ball(val)}; {v.computed}"
     return v
 
 
@@ -186,7 +187,7 @@ def rejudge_no_region_below(dps: int) -> Verdict:
     below = sol.hi < beta
     if v.verdict == "fails" and code == 0 and below:
         v.computed = (f"{v.computed}. At the caption's c = 1e-6 (Fig. 9): the Monster flip "
-                      f"u = sin^2 eps in {sol.ball.str(10)} < |c/b| = {float(beta):.6g} "
+                      f"u = sin^2 eps in {ball(sol.ball, 10)} < |c/b| = {frac(beta, 6)} "
                       f"(Krawczyk, unique)")
         v.certificate = _paths(v.certificate, path)
     return v
@@ -227,12 +228,12 @@ def eq_m(dps: int) -> Verdict:
     ok = code == 0 and (rhs - two_pi) > 0
     return Verdict(
         "fails" if ok else "undecided", printed="tilde F(u) = e^(2 pi sqrt(ab) + h~(u))",
-        computed=f"skate board, c = 1e-3: the Monster flip u = {sol.ball.str(10)} (Krawczyk), "
-                 f"tilde F(u) = 2 pi, h~(u) = sqrt(ab) tilde F - ln u = {ht.str(8)}, while "
-                 f"e^(2 pi sqrt(ab) + h~) = {rhs.str(8)} != 2 pi (Arb)",
+        computed=f"skate board, c = 1e-3: the Monster flip u = {ball(sol.ball, 10)} (Krawczyk), "
+                 f"tilde F(u) = 2 pi, h~(u) = sqrt(ab) tilde F - ln u = {ball(ht, 8)}, while "
+                 f"e^(2 pi sqrt(ab) + h~) = {ball(rhs, 8)} != 2 pi (Arb)",
         tolerance="certified inequality of Arb balls at a certified solution",
         details="h~ as in the main text (tilde F = (h~ + ln u)/sqrt(ab)); the printed equation "
-                f"puts tilde F where u belongs and has the wrong sign (u = {float(mid_u):.6g}).",
+                f"puts tilde F where u belongs and has the wrong sign (u = {ball(sol.ball, 6)}).",
         corrected="u = exp(2 pi sqrt(ab) - h~(u)) at the solution (main-text h~), i.e. with "
                   "the two-branch form u = |beta| sinh^2(pi sqrt(ab) - h~_L1(u)/2) for c > 0 "
                   "(cosh^2 for c < 0), h~_L1 of lemma L1 (bounded uniformly in c).",
@@ -249,7 +250,7 @@ def below_universal(dps: int) -> Verdict:
                         "which does not give a flip below |c/b| for such a body.")
     with working_dps(dps):
         C = c_star()
-        v.computed = f"C* = {C.str(12)}, (C*/2 pi)^2 = {((C / (2 * arb.pi())) ** 2).str(8)}; " \
+        v.computed = f"C* = {ball(C)}, (C*/2 pi)^2 = {ball((C / (2 * arb.pi())) ** 2, 8)}; " \
                      f"{v.computed}"
     v.assumptions = ("L4",)  # the hand proof in docs/certify.md (Lemmas)
     return v
@@ -279,7 +280,7 @@ def fig8_eps0(dps: int) -> Verdict:
     with working_dps(dps):
         e0 = (bx.exact(Fraction(F8["c"])) / bx.exact(Fraction(F8["b"]))).sqrt().asin()
     v.printed = printed.FIG8["eps0"]
-    v.computed = f"eps0 = {e0.str(12)}; {v.computed}"
+    v.computed = f"eps0 = {ball(e0)}; {v.computed}"
     return v
 
 
@@ -291,8 +292,8 @@ def fig8_above(dps: int) -> Verdict:
                         "Lemma L5 (F decreasing in a) gives the same from the point a = 120.")
     sol, code, path = _kraw("twist_a", {**F8, "at": "beta"}, "fig8_a_eps0")
     if code == 0 and v.verdict == "proved":
-        v.computed = (f"{v.computed}. eps = eps0 exactly at a = {sol.ball.str(10)} (Krawczyk, "
-                      f"unique): eps > eps0 holds on (0, {float(sol.lo):.6g}), beyond the "
+        v.computed = (f"{v.computed}. eps = eps0 exactly at a = {ball(sol.ball, 10)} (Krawczyk, "
+                      f"unique): eps > eps0 holds on (0, {down(sol.lo, 6)}), beyond the "
                       f"printed 120")
         v.certificate = _paths(v.certificate, path)
         v.evidence = {"a_eps0": float(sol.ball.mid())}
@@ -306,13 +307,13 @@ def fig8_decrease(dps: int) -> Verdict:
     return Verdict(
         "proved" if ok else "undecided",
         computed=f"u_S(a) strictly decreasing on (0, a*) (lemma L5: F_a(u) decreasing in a and "
-                 f"in u); u_S(a) -> 0, i.e. eps -> 0, as a -> a* = {sol.ball.str(10)} where "
+                 f"in u); u_S(a) -> 0, i.e. eps -> 0, as a -> a* = {ball(sol.ball, 10)} where "
                  f"F_a*(0) = 2 pi (Krawczyk, unique); for a >= a* no twist reaches 2 pi",
         tolerance=KRAW_TOL + "; the ordering is lemma L5 of certify.flip (exact)",
         details="For a1 < a2 < a*: F_a2(u_S(a1)) < F_a1(u_S(a1)) = 2 pi, so u_S(a2) < u_S(a1). "
                 "The statement is true on the whole a-range where eps exists, and eps reaches 0 "
                 "at the finite a* (not only as a -> infinity): the curve of Fig. 8 ends there.",
-        region={"a": ["0", str(float(sol.hi))], "b": [F8["b"]] * 2, "c": [F8["c"]] * 2},
+        region={"a": ["0", down(sol.lo, 10)], "b": [F8["b"]] * 2, "c": [F8["c"]] * 2},
         leaves=1, certificate=path, evidence={"a_end": float(sol.ball.mid())})
 
 
@@ -335,8 +336,9 @@ def monster_solutions(dps: int) -> Verdict:
         region = "u < |c/b|" if sol.hi < beta else "u > |c/b|" if sol.lo > beta else "?"
         with working_dps(20):
             eps = sol.ball.sqrt().asin()
-        rows.append(f"(a, b, c) = ({a}, {b}, {c}): u in {sol.ball.str(10)} ({region}), eps = "
-                    f"{eps.str(8)} rad = {float(eps.mid()) * 180 / math.pi:.4g} deg")
+            deg = eps * 180 / arb.pi()
+        rows.append(f"(a, b, c) = ({exact(a)}, {exact(b)}, {c}): u in {ball(sol.ball, 10)} "
+                    f"({region}), eps = {ball(eps, 8)} rad = {ball(deg, 4)} deg")
     return Verdict("proved" if ok else "undecided", computed="; ".join(rows),
                    tolerance=KRAW_TOL,
                    details="tilde F' = omega/du > 0: the solution is unique on (x_i, 1). The "
@@ -359,15 +361,17 @@ def dzh_turns(dps: int) -> Verdict:
                                 f"dzhanibekov_N{N}")
         ok &= code == 0
         paths.append(path)
-        approx = 16 * float(b) * math.exp(-2 * math.pi * N * math.sqrt(float(a * b)))
+        with working_dps(20):  # Eq. (phiapp) inverted, in closed form (Arb)
+            approx = 16 * bx.exact(b) * (-2 * arb.pi() * N * bx.exact(a * b).sqrt()).exp()
         vals[N] = float(sol.ball.mid())
-        rows.append(f"N = {N}: c_N in {sol.ball.str(8)} (Eq. (phiapp) inverted: {approx:.6g})")
+        rows.append(f"N = {N}: c_N in {ball(sol.ball, 8)} (Eq. (phiapp) inverted: "
+                    f"{ball(approx, 6)})")
     boxed, code, path = _kraw("dzhanibekov", {"a": "2.91:2.93", "b": str(b), "N": 1},
                               "dzhanibekov_N1_abox")
     ok &= code == 0
     paths.append(path)
     rows.append(f"for every a in [2.91, 2.93] (the wing nut's a to 0.34 %): c_1 in "
-                f"{boxed.ball.str(4)} (Krawczyk over the parameter box)")
+                f"{ball(boxed.ball, 4)} (Krawczyk over the parameter box)")
     return Verdict("proved" if ok else "undecided", computed="; ".join(rows),
                    tolerance=KRAW_TOL,
                    details="Delta phi(c) strictly decreases in c > 0, so N complete turns before "
@@ -434,11 +438,13 @@ def band(a: Fraction, b: Fraction, twist: float) -> dict[str, Any]:
     return out
 
 
-def _band_text(iv: tuple[Fraction, Fraction] | None) -> tuple[str, float]:
+def _band_text(iv: tuple[Fraction, Fraction] | None) -> tuple[str, Fraction]:
+    """A band's certified inside ends (exact rationals, shown rounded, the rounding as the
+    error; each edge lies within 1e-11 relative of them, the bisection's last bracket)."""
     if iv is None:
-        return "no c (empty)", 0.0
-    return f"c in ({float(iv[0]):.4g}, {float(iv[1]):.4g}) (width {float(iv[1] - iv[0]):.3g})", \
-        float(iv[1] - iv[0])
+        return "no c (empty)", Fraction(0)
+    return (f"c in ({frac(iv[0], 4)}, {frac(iv[1], 4)}) (width {frac(iv[1] - iv[0], 3)})",
+            iv[1] - iv[0])
 
 
 @claim("fig7.monster_band", "Sup. Sec. VI, text of Fig. 7",
@@ -452,25 +458,29 @@ def fig7_band(dps: int) -> Verdict:
                          ("10 deg", math.pi / 18)):
             r = band(a, b, tw)
             (mt, wm), (tt, wt) = _band_text(r["mfe"]), _band_text(r["tre"])
-            ratio = f"ratio {wm / wt:.3g}" if wt else "no TRE this close to pi"
+            ratio = f"ratio {frac(wm / wt, 3)}" if wt else "no TRE this close to pi"
             rows.append(f"|Delta psi| <= {name}: MFE for {mt}; TRE with |Delta psi| within "
                         f"{name} of pi for {tt}; {ratio}")
             ev[name] = {k: None if r[k] is None else [float(x) for x in r[k]]
                         for k in ("mfe", "tre", "exists")}
+            if name == "60 deg":
+                r60 = r
     sol, code, _ = _kraw("dzhanibekov", {"a": str(a), "b": str(b), "N": 1}, "fig7_c_plus")
-    vsep = math.sqrt(float((a + b) * b)) / float(1 - b)
-    w60, ex = ev["60 deg"]["mfe"], ev["60 deg"]["exists"]
+    w60, ex = r60["mfe"], r60["exists"]
     assert w60 is not None and ex is not None  # both bands contain c -> 0 (Eq. (8) diverges)
-    dv = [math.sqrt(float(a + b) * (c + float(b))) / float(1 - b) - vsep for c in w60]
+    with working_dps(15):  # Fig. 7's coordinates in Arb
+        A, B = bx.exact(a), bx.exact(b)
+        vsep = ((A + B) * B).sqrt() / (1 - B)
+        dv = [((A + B) * (bx.exact(c) + B)).sqrt() / (1 - B) - vsep for c in w60]
     return Verdict(
         "undecided",
         computed="Fig. 7 body (racket a = 12.54, b = 0.06; c ranges over (-0.06, 12.54)). "
                  + "; ".join(rows)
                  + f". A solution of Eq. (8) (or of Theorem 1) exists for c in "
-                   f"({ex[0]:.4g}, {ex[1]:.4g}); the "
-                   f"upper end is c_+ = {sol.ball.str(8)} (Krawczyk: F_c(0) = 2 pi). In Fig. 7's "
-                   f"coordinates at psi0 = 0 the 60-degree MFE band is dpsi/dphi|0 in "
-                   f"v_sep + ({dv[0]:.3g}, {dv[1]:.3g}), v_sep = {vsep:.6g}",
+                   f"({frac(ex[0], 4)}, {frac(ex[1], 4)}); the "
+                   f"upper end is c_+ = {ball(sol.ball, 8)} (Krawczyk: F_c(0) = 2 pi). In Fig. "
+                   f"7's coordinates at psi0 = 0 the 60-degree MFE band is dpsi/dphi|0 in "
+                   f"v_sep + ({ball(dv[0], 3)}, {ball(dv[1], 3)}), v_sep = {ball(vsep, 6)}",
         tolerance="none: 'very small' has no scale in the paper; the measured widths are "
                   "reported, with the TRE band for comparison",
         details="MFE read as in the main text: a complete turn (Delta phi = 2 pi) with a small "
