@@ -1,1 +1,266 @@
-"""Claims of the certified atlas (realbodies): filled by issue 22; registers nothing yet."""
+r"""For every rigid body: the paper's statements on the whole real-body domain (issue 22).
+
+Every real body has :math:`0 < b \le 1/(a + 2)` (the triangle inequality
+:math:`I_x \le I_y + I_z`), so :math:`ab < 1`: Theorem 1's "for ab large enough" concerns no
+real body. The certified atlas (:mod:`riemann_tre.sweep.verdicts`, ``riemann-tre atlas
+verdicts``) cuts the domain, in the normalised coordinates :math:`x = a/(1 + a)`,
+:math:`y = b(a + 2)` (the unit square), into cells with exact corners and gives each a verdict
+with a certificate that the independent checker (:mod:`riemann_tre.judge`) confirmed when the
+cell was decided. This module **reads** that atlas (the folder ``RIEMANN_TRE_ATLAS_DIR``,
+default ``atlas/``); it does not compute it, so ``riemann-tre check`` stays fast. For each
+statement it
+
+* binds every certificate to its cell: the file exists, its claim is the statement's, its
+  region's :math:`(a, b)` box is exactly the box of the cell (which holds every body of the
+  cell), and the checker confirms that the certificate states the claim on that region
+  (statement, hash and charts; :func:`riemann_tre.judge.check` with ``leaves=False``);
+* re-judges a few certificates in full with the independent checker (all of them:
+  ``riemann-tre verify FOLDER/STATEMENT/cells/*.json``);
+* states the theorem for the proved cells, with the undecided part measured (its area and
+  every undecided cell listed in the verdict's evidence) and, where the statement is false
+  for real bodies, a certified counterexample body.
+
+Without the folder a claim says "not computed" and how to compute it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+from riemann_tre.claims import Verdict
+
+from . import REGISTRY
+
+claim = REGISTRY.claim
+
+#: The environment variable naming the atlas folder (default ``atlas/``).
+ATLAS_ENV = "RIEMANN_TRE_ATLAS_DIR"
+#: How many certificates per statement the report re-judges in full.
+REJUDGE = 3
+RUN = ("riemann-tre atlas verdicts --statement {st} --store {folder} --workers 1 "
+       "(add --out map.png for the verdict map)")
+
+
+def atlas_dir() -> Path:
+    """The atlas folder: ``$RIEMANN_TRE_ATLAS_DIR`` or ``atlas/``."""
+    return Path(os.environ.get(ATLAS_ENV, "atlas"))
+
+
+def _q(x: Fraction) -> str:
+    return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
+
+
+def bind(folder: Path, index: dict[str, Any], statement: str) -> tuple[list[str], int]:
+    """The problems of binding the index's certificates to their cells (empty: none), and
+    the number of certificates bound."""
+    from riemann_tre.judge import check
+    from riemann_tre.sweep.verdicts import STATEMENTS, Cell, cell_box
+
+    st = STATEMENTS[statement]
+    problems: list[str] = []
+    n = 0
+    for r in index["cells"]:
+        if r["verdict"] == "undecided":
+            continue
+        cell = Cell.from_json(r)
+        path = folder / statement / str(r.get("certificate", ""))
+        if not r.get("certificate") or not path.is_file():
+            problems.append(f"cell {cell.key}: {r['verdict']} without its certificate file")
+            continue
+        data = json.loads(path.read_text())
+        box = cell_box(cell)
+        reg = data.get("region", {})
+        if data.get("claim") != st.claim or data.get("verdict") != r["verdict"] or any(
+                [Fraction(v) for v in reg.get(k, ["0", "0"])] != list(box[k]) for k in "ab"):
+            problems.append(f"cell {cell.key}: the certificate is not the statement's on the "
+                            "cell's box")
+            continue
+        if check(data, leaves=False).code != 0:
+            problems.append(f"cell {cell.key}: the checker does not bind the certificate to "
+                            "its statement")
+            continue
+        n += 1
+    return problems, n
+
+
+def rejudge(folder: Path, index: dict[str, Any], statement: str, k: int = REJUDGE
+            ) -> list[tuple[str, int]]:
+    """Judge ``k`` certificates in full (the first and last proved, the first fails)."""
+    from riemann_tre.judge import check
+
+    proved = [r for r in index["cells"] if r["verdict"] == "proved"]
+    fails = [r for r in index["cells"] if r["verdict"] == "fails"]
+    pick = (proved[:1] + fails[:1] + proved[-1:])[:k]
+    out = []
+    for r in pick:
+        data = json.loads((folder / statement / r["certificate"]).read_text())
+        out.append((r["key"], check(data).code))
+    return out
+
+
+def _domain_words(cfg: dict[str, Any]) -> str:
+    e = Fraction(cfg["edge_min"])
+    a_min, a_max = e / (1 - e), (1 - e) / e
+    return (f"every rigid body with {float(a_min):.4g} <= a <= {float(a_max):.4g} (a/(1 + a) in "
+            f"[{_q(e)}, {_q(1 - e)}]) and {_q(e)} <= b (a + 2) <= 1 (i.e. ({_q(e)})/(a + 2) <= b "
+            "<= 1/(a + 2))")
+
+
+def atlas_verdict(statement: str, theorem: str, *, corrected: str | None = None,
+                  folder: Path | None = None, assumptions: tuple[str, ...] = ()) -> Verdict:
+    """The verdict of one statement of the atlas (see the module docstring)."""
+    from riemann_tre.sweep.verdicts import STATEMENTS, load_index, summary
+
+    folder = folder if folder is not None else atlas_dir()
+    st = STATEMENTS[statement]
+    index = load_index(folder, statement)
+    if index is None:
+        return Verdict("undecided",
+                       computed=f"not computed; run {RUN.format(st=statement, folder=folder)}",
+                       tolerance="certified atlas (riemann_tre.sweep.verdicts)",
+                       details=f"No atlas of {statement} in {folder} ({ATLAS_ENV}).")
+    sm = summary(index)
+    problems, n_bound = bind(folder, index, statement)
+    judged = rejudge(folder, index, statement)
+    bad = [k for k, code in judged if code != 0]
+    if problems or bad:
+        return Verdict("undecided", computed=f"the atlas in {folder} does not stand: "
+                       + "; ".join(problems[:3] + [f"cell {k}: the checker refuses it"
+                                                   for k in bad]),
+                       tolerance="certificate check")
+    cfg = index["config"]
+    und = [r for r in index["cells"] if r["verdict"] == "undecided"]
+    und_inner = [r for r in und if not str(r.get("reason", "")).startswith("edge")]
+    listed = [{"cell": {"x": r["x"], "y": r["y"]}, "a": r.get("a"), "b": r.get("b"),
+               "reason": r.get("reason", "")} for r in und]
+    fails = [r for r in index["cells"] if r["verdict"] == "fails"]
+    area = sm["area"]
+    measured = (f"proved on {sm['count']['proved']} cells ({100 * area['proved']:.3f} % of the "
+                f"normalised domain), fails on {sm['count']['fails']} cells "
+                f"({100 * area['fails']:.3f} %), undecided on {sm['count']['undecided']} cells "
+                f"({100 * area['undecided']:.3f} %: {100 * sm['undecided_edge_area']:.3f} % in "
+                f"the edge strips a -> 0, b -> 0, a -> infinity, {len(und_inner)} cells inside)")
+    evidence: dict[str, Any] = {"summary": sm, "undecided_cells": listed,
+                                "certificates_bound": n_bound, "rejudged": judged,
+                                "folder": str(folder / statement)}
+    common: dict[str, Any] = dict(
+        tolerance="certified: each cell's certificate (Arb branch and bound on the cell's exact "
+                  "(a, b) box) confirmed by the independent checker when decided; here bound to "
+                  f"its cell ({n_bound} certificates) and {len(judged)} re-judged in full",
+        region={"x = a/(1+a)": ["0", "1"], "y = b(a+2)": ["0", "1"], "c": [st.c_range]},
+        leaves=sm["leaves"], certificate=str(folder / statement / "index.json"),
+        evidence=evidence)
+    words = _domain_words(cfg)
+    except_txt = (f", except the {len(und_inner)} undecided cells listed" if und_inner else "")
+    if fails:
+        f0 = fails[0]
+        pt = f0.get("point", {})
+        where = ", ".join(f"{k} = {v}" for k, v in pt.items())
+        evidence["counterexamples"] = [{"cell": r["key"], "point": r.get("point"),
+                                        "physical": r.get("physical")} for r in fails]
+        return Verdict("fails", computed=f"{measured}. First certified counterexample: the body "
+                                         f"{where} (cell {f0['key']}, a real body of it)",
+                       details=f"{theorem} For every real body: false. {st.says}.",
+                       corrected=(corrected or f"{st.says} holds for the bodies of the "
+                                  f"{sm['count']['proved']} proved cells") + ".", **common)
+    if sm["count"]["proved"] == 0:
+        return Verdict("undecided", computed=measured, **common)
+    scope = (f"{words}{except_txt}: {100 * area['proved']:.3f} % of the normalised real-body "
+             f"domain proved, {100 * area['undecided']:.3f} % undecided (listed)")
+    return Verdict("proved", computed=measured,
+                   details=f"Theorem (certified atlas). For {words}{except_txt}, and every c "
+                           f"with {st.c_range}: {st.says}. {theorem}",
+                   scope=scope, assumptions=assumptions, **common)
+
+
+@claim("real.tre_exists", "Theorem 1, Proposition 1 (every real body)",
+       "For every real body (0 < b <= 1/(a + 2)) and every c with |c| <= b exp(-2 pi sqrt(ab) "
+       "- m): eps_S exists, is unique and exceeds arcsin sqrt|c/b|.")
+def tre_exists(dps: int) -> Verdict:
+    return atlas_verdict("thm1_lower", "Existence: F(|c/b|) > 2 pi on every cell, and F decreases "
+                         "strictly from there to F(1) = 0 (F' = -omega < 0, Eq. 3), so "
+                         "Delta phi(eps) = F(sin^2 eps) = 2 pi has exactly one solution eps_S, "
+                         "and eps_S > arcsin sqrt|c/b|.")
+
+
+@claim("real.tre_upper_corrected", "Proposition 1; Theorem 1 corrected (every real body)",
+       "For every real body and every |c| <= b exp(-2 pi sqrt(ab) - m): eps_S < arcsin min(1, "
+       "exp(-pi sqrt(ab) + m/2)).")
+def tre_upper_corrected(dps: int) -> Verdict:
+    v = atlas_verdict("thm1_upper_corrected", "With real.tre_exists: eps_S lies in [L, U], "
+                      "L = arcsin sqrt|c/b|, U = arcsin min(1, exp(-pi sqrt(ab) + m/2)); U = "
+                      "pi/2 (no information) wherever ab <= (m/(2 pi))^2 = 0.381.")
+    return _with_ratios(v)
+
+
+@claim("real.tre_upper_printed", "Theorem 1, Eq. (4) as printed (every real body)",
+       "For every real body and every |c| < b exp(-2 pi sqrt(ab) - m): eps_S < arcsin exp(-pi "
+       "sqrt(ab) - m/2).")
+def tre_upper_printed(dps: int) -> Verdict:
+    return atlas_verdict("thm1_upper", "The printed upper bound.",
+                         corrected="eps_S < arcsin min(1, exp(-pi sqrt(ab) + m/2)) (the sign of "
+                                   "m/2 corrected: real.tre_upper_corrected)")
+
+
+@claim("real.h_bound", "Sup. Sec. III, Eq. (5) (every real body)",
+       "For every real body, every |c| <= b exp(-2 pi sqrt(ab) - m) and every u in ]|c/b|, 1/2]: "
+       "|h_{a,b,c}(u)| <= M(1/2) = 3.879.")
+def h_bound_all(dps: int) -> Verdict:
+    return atlas_verdict("h_bound", "The bound of Sup. Sec. III with u0 = 1/2, for real bodies "
+                         "(the supplement proves it only 'for ab large enough').")
+
+
+@claim("real.f_u0", "Proposition 1, existence: f(u0) < u0 (every real body)",
+       "For every real body and every |c| <= b exp(-2 pi sqrt(ab) - m): F(1/2) < 2 pi, i.e. "
+       "u_S < u0 = 1/2 (the solution lies in Proposition 1's interval ]|c/b|, u0[).")
+def f_u0_all(dps: int) -> Verdict:
+    return atlas_verdict("f_u0", "Proposition 1 places u_S in ]|c/b|, u0[ 'for ab large "
+                         "enough'.", corrected="u_S lies in ]|c/b|, 1[ for every real body "
+                         "(real.tre_exists); below u0 = 1/2 only on the proved cells")
+
+
+@claim("real.dzh_h_bound", "Sup. Sec. IV, Eq. (7) (every real body)",
+       "For every real body and every 0 < c <= 1/10: |h(c)| <= 2 ln 2, h(c) = sqrt(ab) Delta "
+       "phi(c) - 2 ln((sqrt b + sqrt(b + c))/sqrt c).")
+def dzh_all(dps: int) -> Verdict:
+    return atlas_verdict("dzh_h_bound", "The Dzhanibekov bound, proved in the supplement 'for "
+                         "ab large enough'.")
+
+
+#: The sample of :func:`_with_ratios`: Table 1's bodies (printed a, b) at c = s c_T.
+RATIO_S = ("-99/100", "-1/10", "1/10", "99/100")
+
+
+def _with_ratios(v: Verdict) -> Verdict:
+    """Add how far the bounds are from eps_S at Table 1's bodies (evidence: sample points,
+    each ratio an Arb enclosure printed by the decimal contract)."""
+    import math
+
+    from riemann_tre.sweep.verdicts import table1_bodies, twist_bounds
+
+    rows = []
+    m = 2 * math.log(1 + math.sqrt(2)) / math.sqrt(1 / 2) + 2 * math.log(2)
+    for name, a, b in table1_bodies():
+        cT = float(b) * math.exp(-2 * math.pi * math.sqrt(float(a * b)) - m)
+        for s in RATIO_S:
+            c = Fraction(float(Fraction(s)) * cT)  # an exact binary rational with |c| < c_T
+            t = twist_bounds(a, b, c)
+            e, ee = t.text("eps_S", 12)
+            rl, rle = t.text("ratio_lower", 8)
+            ru, rue = t.text("ratio_upper", 8)
+            rows.append({"body": name, "a": _q(a), "b": _q(b), "s = c/c_T": s, "c": float(c),
+                         "eps_S": [e, ee], "eps_S/L": [rl, rle], "U/eps_S": [ru, rue]})
+    v.evidence["bound_ratios"] = rows
+    lo = min(float(r["eps_S/L"][0]) for r in rows)
+    hi = max(float(r["U/eps_S"][0]) for r in rows)
+    v.computed = (f"{v.computed}. How far the bounds are (evidence at {len(rows)} sample points, "
+                  f"Table 1's bodies, c = s c_T, s in {{{', '.join(RATIO_S)}}}): eps_S/L from "
+                  f"{lo:.3g}, U/eps_S up to {hi:.3g} (each an Arb enclosure, in the evidence)")
+    return v
+
+
+__all__ = ["ATLAS_ENV", "atlas_dir", "atlas_verdict", "bind", "rejudge"]
