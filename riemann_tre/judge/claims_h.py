@@ -414,3 +414,6 @@ register(Spec(
                f"and every b of the region (Sup. Sec. III); {_tail_where(R)}"),
     lambda R: {"u": {**_tail_dims(R, with_beta=False), "u": (ZERO, point_of(R, "u0"))}},
     _h2_tail_q, _h2_tail_q))
+
+# the same claims on cells of (ab, b) (the thresholds T(b) of issue 22)
+from riemann_tre.judge import claims_ab  # noqa: E402, F401

@@ -1,0 +1,253 @@
+r"""The checker's statements of Theorem 1 and Sup. Sec. III on cells of :math:`(ab, b)`.
+
+The thresholds T(b) of issue 22 state each claim on a cell
+:math:`\{ab \in [p_0, p_1],\ b \in [b_0, b_1]\}`: the claims ``h_bound_ab``, ``h1_bound_ab``,
+``h2_bound_ab``, ``thm1_lower_ab``, ``f_u0_ab`` and ``thm1_upper_corrected_ab`` are those of
+:mod:`.claims_h` without the suffix, in the coordinates :math:`p = ab` (region and chart key
+``ab``), :math:`b` and :math:`s = c/c_T`. From the definitions (:mod:`.omega`), the
+quantities depend on :math:`(a, b, c)` only through
+
+.. math::
+
+    \sqrt{ab} = \sqrt p, \qquad \eta = \frac ba = \frac{b^2}{p}, \qquad
+    \beta = -\frac cb = -s\,\frac{c_T}{b} = -s\,e^{-2\pi\sqrt p - M(u_0)},
+
+(:math:`c_T = b e^{-2\pi\sqrt{ab} - M(u_0)}`, :func:`.omega.c_T`), so each claim's ``q`` is
+the one of :mod:`.claims_h` with these three balls. Charts and their covering are those of
+:mod:`.claims_h` with :math:`p` for :math:`a`: ``far`` (:math:`u \in [X, u_0]`) and
+``corner`` (:math:`\rho = |\beta|/u \in [0, 1]`) for ``h_bound_ab``, ``h1_bound_ab``; ``u``
+(:math:`u \in [0, u_0]`) for ``h2_bound_ab``; ``c`` (:math:`s \in [-1, 1]`) for the other
+three. Region: ``ab``, ``b`` (exact intervals, :math:`p_0 > 0`, :math:`0 < b_0`,
+:math:`b_1 < 1`), ``u0`` (a point in ]0, 1[) and ``X`` (a point, the charted claims).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import flint
+
+from riemann_tre.judge import omega as om
+from riemann_tre.judge.claims_h import (
+    _h1_bound,
+    balls,
+    corner_h,
+    h2_interval,
+    h_at,
+    h_interval,
+    where,
+)
+from riemann_tre.judge.spec import Box, Interval, Region, Spec, point_of, register
+
+arb = flint.arb
+ONE, ZERO = Fraction(1), Fraction(0)
+CORNER_X_UPPER = Fraction(1, 10)  # thm1_upper_corrected: the corner below B = 1/10
+
+
+def cell_balls(R: Region, B: dict[str, flint.arb]) -> tuple[flint.arb, flint.arb, flint.arb,
+                                                            flint.arb]:
+    r"""``(sqrt(p), eta, E, u0)``: :math:`\sqrt{ab}`, :math:`\eta = b^2/p`,
+    :math:`E = c_T/b = e^{-2\pi\sqrt p - M(u_0)}` over the balls (:math:`\beta = -sE`)."""
+    u0 = om.hull(*R["u0"])
+    sp = B["ab"].sqrt()
+    eta = (B["b"] * B["b"] / B["ab"]).nonnegative_part()
+    return sp, eta, (-2 * arb.pi() * sp - om.M(u0)).exp(), u0
+
+
+def _check(R: Region, charted: bool) -> None:
+    u0 = point_of(R, "u0")
+    (p0, _), (b0, b1) = R["ab"], R["b"]
+    if not (p0 > 0 and 0 < b0 and b1 < 1 and 0 < u0 < 1):
+        raise ValueError("need ab > 0, 0 < b < 1, 0 < u0 < 1")
+    if charted and not 0 < point_of(R, "X") <= u0:
+        raise ValueError("need 0 < X <= u0")
+
+
+def _cell(R: Region) -> dict[str, Interval]:
+    return {"ab": R["ab"], "b": R["b"], "s": (-ONE, ONE)}
+
+
+def _h_charts(R: Region) -> dict[str, dict[str, Interval]]:
+    _check(R, True)
+    return {"far": {**_cell(R), "u": (point_of(R, "X"), point_of(R, "u0"))},
+            "corner": {**_cell(R), "rho": (ZERO, ONE)}}
+
+
+def d_of(lo: Fraction, hi: Fraction, beta: flint.arb) -> flint.arb:
+    r""":math:`d(x) = 1/\sqrt{x(x-\beta)} - 1/x` (Sup. Sec. III) for every
+    :math:`x \in [lo, hi]`, :math:`lo > \max(0, \beta)`, without cancellation:
+    :math:`x - \sqrt{x(x-\beta)} = \sqrt x\,\beta/(\sqrt x + \sqrt{x-\beta})` gives
+    :math:`d = \beta/D(x)`, :math:`D = x\sqrt{x-\beta}\,(\sqrt x + \sqrt{x-\beta})`,
+    small where :math:`\beta` is. :math:`D` increases in :math:`x` for each :math:`\beta`,
+    so it lies between its values at the two ends (a product of wide balls would not keep
+    its sign)."""
+    def D(x: flint.arb) -> flint.arb:
+        rxb = (x - beta).sqrt()
+        return x * rxb * (x.sqrt() + rxb)
+
+    return beta / D(om.exact(lo)).union(D(om.exact(hi)))
+
+
+def h1_far(lo: Fraction, hi: Fraction, b: flint.arb, eta: flint.arb,
+           beta: flint.arb) -> flint.arb:
+    r""":math:`h_1(u)` for every :math:`u \in [lo, hi]`: :math:`h_1' = -G\,d`, so
+    :math:`h_1(u) \in h_1(hi) + [0, hi - lo]\cdot(G d)([lo, hi])` (as
+    :func:`.claims_h.h1_interval`, with :func:`d_of` for d)."""
+    Hi = om.exact(hi)
+    v = om.S(Hi, b, eta, beta) - om.S(Hi, b, eta, arb(0))
+    if lo == hi:
+        return v
+    x = om.hull(lo, hi)
+    return v + arb(0).union(om.exact(hi - lo)) * om.G(x, b, eta) * d_of(lo, hi, beta)
+
+
+def _h_value(R: Region, chart: str, box: Box, part: str, at_point: bool) -> flint.arb:
+    B = balls(box)
+    sp, eta, E, u0 = cell_balls(R, B)
+    b, beta = B["b"], -B["s"] * E
+    if chart == "far":
+        lo, hi = box["u"]
+        return (h1_far(lo, hi, b, eta, beta) if part == "h1"
+                else h_interval(lo, hi, b, eta, beta))
+    if at_point and not beta.is_zero() and not B["rho"].is_zero():
+        babs = abs(beta)
+        u = babs / B["rho"]
+        if not (u <= u0 and u > babs):
+            return arb(0, "inf")  # not a point of the domain: never a counterexample
+        umb = babs * (1 / B["rho"] + (1 if beta < 0 else -1))
+        if part == "h1":
+            return h_at(u, b, eta, beta, umb) - (om.S(u, b, eta, arb(0)) + u.log())
+        return h_at(u, b, eta, beta, umb)
+    return corner_h(point_of(R, "X"), b, eta, beta, B["rho"], part)
+
+
+def _cell_where(R: Region, keys: tuple[str, ...]) -> str:
+    return f"every ab and b of the region (a = ab/b); {where(R, keys)}"
+
+
+register(Spec(
+    "h_bound_ab", "Sup. Sec. III, Eq. (5); Theorem 1 (for ab large enough)",
+    lambda R: ("|h_{a,b,c}(u)| <= M(u0) for |c/b| < u <= u0 and |c| <= b exp(-2 pi sqrt(ab) - "
+               "M(u0)), h = sqrt(ab) F(u) + ln u (Eq. (5), Sup. Sec. III), "
+               + _cell_where(R, ("ab", "b", "u0", "X"))),
+    _h_charts,
+    lambda R, ch, box: abs(_h_value(R, ch, box, "h", False)) - om.M(om.hull(*R["u0"])),
+    lambda R, ch, pt: abs(_h_value(R, ch, pt, "h", True)) - om.M(om.hull(*R["u0"]))))
+
+register(Spec(
+    "h1_bound_ab", "Sup. Sec. III (for ab large enough)",
+    lambda R: ("|h1(u)| <= 2 ln(1 + sqrt 2)/sqrt(1 - u0) for |c/b| < u <= u0 and |c| <= b "
+               "exp(-2 pi sqrt(ab) - M(u0)), h1 = h - h2 (Sup. Sec. III), "
+               + _cell_where(R, ("ab", "b", "u0", "X"))),
+    _h_charts,
+    lambda R, ch, box: abs(_h_value(R, ch, box, "h1", False)) - _h1_bound(om.hull(*R["u0"])),
+    lambda R, ch, pt: abs(_h_value(R, ch, pt, "h1", True)) - _h1_bound(om.hull(*R["u0"]))))
+
+
+def _h2_charts(R: Region) -> dict[str, dict[str, Interval]]:
+    _check(R, False)
+    return {"u": {"ab": R["ab"], "b": R["b"], "u": (ZERO, point_of(R, "u0"))}}
+
+
+def _h2_q(R: Region, ch: str, box: Box) -> flint.arb:
+    B = balls(box)
+    _, eta, _, _ = cell_balls(R, B)
+    lo, hi = box["u"]
+    return abs(h2_interval(lo, hi, B["b"], eta)) - 2 * arb(2).log()
+
+
+register(Spec(
+    "h2_bound_ab", "Sup. Sec. III (for ab large enough)",
+    lambda R: ("|h2(u)| <= 2 ln 2 for 0 < u <= u0, h2(u) = int_u^1 (g(x) - 1)/x dx "
+               "(Sup. Sec. III), " + _cell_where(R, ("ab", "b", "u0"))),
+    _h2_charts, _h2_q, _h2_q))
+
+
+def _c_charts(R: Region) -> dict[str, dict[str, Interval]]:
+    _check(R, False)
+    return {"c": _cell(R)}
+
+
+def _c_charts_x(R: Region) -> dict[str, dict[str, Interval]]:
+    _check(R, True)
+    return {"c": _cell(R)}
+
+
+def _thm1_lower_q(R: Region, box: Box, at_point: bool) -> flint.arb:
+    r""":math:`q = 2\pi - F(|\beta|) = -(h(|\beta|) + M(u_0) - \ln|s|)/\sqrt p`, from
+    :math:`\ln|\beta| = \ln|s| - 2\pi\sqrt p - M(u_0)`; over a box :math:`-\ln|s| \ge
+    -\ln\max|s|`; at :math:`c = 0` the statement :math:`u_S > 0` holds (q := -1)."""
+    smax = max(abs(box["s"][0]), abs(box["s"][1]))
+    if smax == 0:
+        return arb(-1)
+    B = balls(box)
+    sp, eta, E, u0 = cell_balls(R, B)
+    beta = -B["s"] * E
+    if at_point:
+        babs = abs(beta)
+        hb = h_at(babs, B["b"], eta, beta, babs - beta)
+    else:
+        hb = corner_h(point_of(R, "X"), B["b"], eta, beta, arb(1))
+    return -(hb + om.M(u0) - om.exact(smax).log()) / sp
+
+
+register(Spec(
+    "thm1_lower_ab", "Theorem 1, Eq. (4); Proposition 1 (existence; for ab large enough)",
+    lambda R: ("u_S > |c/b|, i.e. F(|c/b|) > 2 pi, f(|beta|) > |beta| and eps_S > arcsin "
+               "sqrt|c/b|, for 0 < |c| <= b exp(-2 pi sqrt(ab) - M(u0)) (Theorem 1; "
+               "Proposition 1, existence), " + _cell_where(R, ("ab", "b", "u0", "X"))),
+    _c_charts_x,
+    lambda R, ch, box: _thm1_lower_q(R, box, False),
+    lambda R, ch, pt: _thm1_lower_q(R, pt, True)))
+
+
+def _f_u0_q(R: Region, ch: str, box: Box) -> flint.arb:
+    B = balls(box)
+    sp, eta, E, u0 = cell_balls(R, B)
+    return om.S(u0, B["b"], eta, -B["s"] * E) / sp - 2 * arb.pi()
+
+
+register(Spec(
+    "f_u0_ab", "Proposition 1 (existence; for ab large enough)",
+    lambda R: ("f(u0) < u0, i.e. F(u0) < 2 pi, for |c| <= b exp(-2 pi sqrt(ab) - M(u0)) "
+               "(Proposition 1, existence), " + _cell_where(R, ("ab", "b", "u0"))),
+    _c_charts, _f_u0_q, _f_u0_q))
+
+
+def _upper_q(R: Region, box: Box, lower_bound: bool) -> flint.arb:
+    r""":math:`F(B) - 2\pi`, :math:`B = e^{-2\pi\sqrt p + M(u_0)}`; :math:`B - \beta = B +
+    sE \ge 0`. Where :math:`B > 1` the bound :math:`u_S < B` holds (:math:`-2\pi`); over a box
+    with :math:`B < 1/10`, :math:`F(B) - 2\pi = (h(B) - M)/\sqrt p` with :math:`h(B)` from the
+    corner at :math:`\rho = |\beta|/B = |s|e^{-2M}`; otherwise :math:`S/\sqrt p - 2\pi` at the
+    lower end of the ball of :math:`B` (F decreases; there is no lower bound from it, so at a
+    point only where the ball of B lies below 1)."""
+    Bl = balls(box)
+    sp, eta, E, u0 = cell_balls(R, Bl)
+    M = om.M(u0)
+    u = (-2 * arb.pi() * sp + M).exp()
+    two_pi = 2 * arb.pi()
+    if u > 1:
+        return -two_pi
+    beta = -Bl["s"] * E
+    if not lower_bound and u < om.exact(CORNER_X_UPPER):
+        hB = corner_h(CORNER_X_UPPER, Bl["b"], eta, beta, abs(Bl["s"]) * (-2 * M).exp())
+        return (hB - M) / sp
+    if not u < 1 or not lower_bound:
+        if lower_bound:
+            return arb(0, "inf")
+        u = arb(u.lower())  # F decreasing: F(min(B, 1)) <= F(lower end of the ball of B)
+    return om.S(u, Bl["b"], eta, beta, u_minus_beta=u + Bl["s"] * E) / sp - two_pi
+
+
+register(Spec(
+    "thm1_upper_corrected_ab", "Theorem 1, Eq. (4); Proposition 1 (for ab large enough)",
+    lambda R: ("u_S < exp(-2 pi sqrt(ab) + M(u0)), i.e. F(exp(-2 pi sqrt(ab) + M(u0))) < 2 pi "
+               "(Proposition 1; Theorem 1 corrected: eps_S < arcsin(exp(-pi sqrt(ab) + m/2))) "
+               "for |c| <= b exp(-2 pi sqrt(ab) - M(u0)), " + _cell_where(R, ("ab", "b", "u0"))),
+    _c_charts,
+    lambda R, ch, box: _upper_q(R, box, False),
+    lambda R, ch, pt: _upper_q(R, pt, True)))
+
+#: The claims this module states.
+CLAIMS = ("h_bound_ab", "h1_bound_ab", "h2_bound_ab", "thm1_lower_ab", "f_u0_ab",
+          "thm1_upper_corrected_ab")
