@@ -85,10 +85,10 @@ FLAGS = {code: STATUS_NAMES[code].replace(" ", "_") for code in sorted(STATUS_NA
 AXES: dict[str, tuple[str, str]] = {
     "a": ("a = I_y/I_z - 1", "1"),
     "b": ("b = 1 - I_y/I_x", "1"),
-    "c": ("c = 2 I_y H/J^2 - 1 (signed distance to the separatrix)", "1"),
-    "c_norm": ("c/c_max, c_max = b exp(-2 pi sqrt(ab) - m) (Theorem 1: |c_norm| < 1)", "1"),
+    "c": ("c = 2 I_y H/J^2 - 1", "1"),  # the signed distance to the separatrix
+    "c_norm": ("c/c_max", "1"),  # c_max = b exp(-2 pi sqrt(ab) - m), Theorem 1
     "u": ("u = sin^2 eps", "1"),
-    "eps": ("eps (psi_0 = -pi/2 + eps)", "rad"),
+    "eps": ("eps", "rad"),  # psi_0 = -pi/2 + eps
     "psi0": ("initial angle psi_0", "rad"),
     "v0": ("initial rate d psi/d phi", "1"),
 }
@@ -185,11 +185,10 @@ def _attrs(quantity: str, grid: Grid, dps: int) -> dict[str, Any]:
 def _variable_attrs(quantity: str, field: str) -> dict[str, Any]:
     q = QUANTITIES[quantity]
     attrs: dict[str, dict[str, Any]] = {
-        "value": {"long_name": f"{q.long_name} (float64 display copy)", "units": q.units},
-        "value_error": {"long_name": f"bound on |value - true {q.name}|", "units": q.units},
-        "text": {"long_name": f"{q.long_name}, the digits its error supports",
-                 "units": q.units},
-        "error": {"long_name": f"bound on |text - true {q.name}|", "units": q.units},
+        "value": {"long_name": q.long_name, "units": q.units},  # a float64 display copy
+        "value_error": {"long_name": f"bound on |value - {q.name}|", "units": q.units},
+        "text": {"long_name": f"{q.long_name} (decimal)", "units": q.units},
+        "error": {"long_name": f"bound on |text - {q.name}|", "units": q.units},
         "status": {"long_name": "status of the point", "flag_values": list(FLAGS),
                    "flag_meanings": " ".join(FLAGS.values())},
         "label": {"long_name": "region of the point"},
