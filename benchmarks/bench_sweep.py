@@ -60,6 +60,8 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
+from riemann_tre.sweep.engine import format_duration
+
 CAMPAIGN_REGION = {"a": "5:50", "b": "0.05:0.5"}  # 1601 leaves
 
 
@@ -236,18 +238,6 @@ def scaling_bench(dps_list: list[int], rounds: int) -> dict[str, Any]:
             "exponent": p, "fig7_cost": _median(fig7_runs)}
 
 
-def _fmt_s(s: float) -> str:
-    if s < 10:
-        return f"{s:.1f} s"
-    if s < 120:
-        return f"{s:.0f} s"
-    if s < 7200:
-        return f"{s / 60:.0f} min"
-    if s < 2 * 86400:
-        return f"{s / 3600:.1f} h"
-    return f"{s / 86400:.1f} d"
-
-
 def _ratio(num: list[float], den: list[float]) -> tuple[float, str]:
     """The median of the paired ratios num[r] / den[r] of the rounds, and all of them."""
     rs = [x / y for x, y in zip(num, den)]
@@ -394,8 +384,8 @@ def main(argv: list[str] | None = None) -> None:
         print(f"|{'-' * 9}|{'-' * 52}|{'-' * 19}|")
         for w in (1, 2, 8, 32, 128):
             e = 1.0 if w == 1 else eff
-            print(f"| {w:7d} | {_fmt_s(n_atlas * c1000 / (w * e)):>50s} | "
-                  f"{_fmt_s(4e6 * sc['fig7_cost'] / (w * e)):>17s} |")
+            print(f"| {w:7d} | {format_duration(n_atlas * c1000 / (w * e)):>50s} | "
+                  f"{format_duration(4e6 * sc['fig7_cost'] / (w * e)):>17s} |")
 
 
 if __name__ == "__main__":

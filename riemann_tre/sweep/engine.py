@@ -172,7 +172,15 @@ def calibrate(quantity: str, grid: Grid, dps: int, budget: float = 0.05,
         k *= 2
 
 
-def _duration(s: float) -> str:
+def format_duration(s: float) -> str:
+    """A duration for people: ``"4.2 s"``, ``"75 s"``, ``"12 min"``, ``"3.5 h"``, ``"2.1 d"``
+    (the engine's estimates and ``benchmarks/bench_sweep.py``'s tables).
+
+    >>> [format_duration(s) for s in (4.24, 75, 720, 12600, 181440)]
+    ['4.2 s', '75 s', '12 min', '3.5 h', '2.1 d']
+    """
+    if s < 10:
+        return f"{s:.1f} s"
     if s < 120:
         return f"{s:.0f} s"
     if s < 7200:
@@ -188,9 +196,10 @@ def estimate(per_point: float, sample: int, points: int, processes: int) -> dict
     line the engine prints."""
     cpu = per_point * points
     wall = cpu / max(1, processes)
+    plural = "es" if processes != 1 else ""
     line = (f"riemann-tre sweep: {points} points to compute at about {1e3 * per_point:.3g} ms "
-            f"of CPU each (calibrated on {sample} points): {_duration(cpu)} of CPU, about "
-            f"{_duration(wall)} on {processes} worker process{'es' if processes != 1 else ''}")
+            f"of CPU each (calibrated on {sample} points): {format_duration(cpu)} of CPU, about "
+            f"{format_duration(wall)} on {processes} worker process{plural}")
     return {"per_point_seconds": per_point, "sample": sample, "points": points,
             "processes": processes, "cpu_seconds": cpu, "wall_seconds": wall, "line": line}
 
