@@ -94,6 +94,20 @@ class Body:
         return cls(rigid, momentum, omega=omega)
 
     @classmethod
+    def named(cls, name: str, *, momentum: Sequence[Any] | None = None,
+              omega: Sequence[Any] | None = None) -> Body:
+        """A named body of an installed catalogue (entry-point group ``riemann_tre.bodies``;
+        with ``paper_checks``: the rows of Table 1, :func:`body_names`), case, blanks, ``_``
+        and ``-`` ignored (:func:`riemann_tre.mechanics.body.body`).
+
+        Raises
+        ------
+        ParameterError
+            An unknown name; the message lists the allowed ones.
+        """
+        return cls(mechanics.body(name), momentum, omega=omega)
+
+    @classmethod
     def from_ab(cls, a: Any, b: Any, *, name: str | None = None) -> Body:
         """The body with the given ``a``, ``b`` (normalised to :math:`I_y = 1`)."""
         return cls(mechanics.Body.from_ab(a, b, name=name))
@@ -214,3 +228,9 @@ class Body:
             state = f", omega={self.omega!r}"
         nm = f", name={self.name!r}" if self.name else ""
         return f"Body(({args}){state}{nm})"
+
+
+def body_names() -> list[str]:
+    """The names of the installed named bodies, in catalogue order
+    (:func:`riemann_tre.mechanics.body.body_names`)."""
+    return mechanics.body_names()

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import mpmath
 
@@ -22,7 +22,18 @@ from riemann_tre.geometry.cycles import Chain
 from riemann_tre.geometry.paths import Arc, Segment
 
 if TYPE_CHECKING:
-    from riemann_tre.api.surface import Surface
+    from riemann_tre.geometry.params import Parameters
+
+
+class OnSurface(Protocol):
+    """What a :class:`Cycle` needs of the :class:`~riemann_tre.api.surface.Surface` it lies
+    on: its parameters and its picture (cycles sit below the surface: they do not import
+    it)."""
+
+    @property
+    def params(self) -> Parameters: ...
+
+    def plot_png(self, u: Any = None, dpi: int = 80) -> bytes: ...
 
 #: The names :meth:`~riemann_tre.api.surface.Surface.cycle` accepts, with the paper's symbol.
 CYCLE_NAMES = {"delta": "\u03b4", "delta-tilde": "\u03b4\u0303", "sigma": "\u03c3",
@@ -66,16 +77,16 @@ class Cycle(Chain):
     1
     """
 
-    surface: Surface | None = field(default=None, compare=False, repr=False)
+    surface: OnSurface | None = field(default=None, compare=False, repr=False)
     radius: Any = field(default=None, compare=False)
 
     @classmethod
-    def of(cls, chain: Chain, surface: Surface, radius: Any = None) -> Cycle:
+    def of(cls, chain: Chain, surface: OnSurface, radius: Any = None) -> Cycle:
         """Attach ``surface`` to a chain of :mod:`riemann_tre.geometry.cycles`."""
         data = {f.name: getattr(chain, f.name) for f in fields(chain)}
         return cls(**data, surface=surface, radius=radius)
 
-    def _surface(self) -> Surface:
+    def _surface(self) -> OnSurface:
         if self.surface is None:
             raise ValueError("this cycle was made without a surface")
         return self.surface

@@ -47,7 +47,18 @@ import mpmath
 
 from riemann_tre.api.cycles import Cycle
 from riemann_tre.api.display import Picture, png_of
-from riemann_tre.api.results import Flip, MonsterFlip, Twist
+from riemann_tre.api.results import (
+    Agreement,
+    Continuation,
+    Flip,
+    HBound,
+    MonsterFlip,
+    Period,
+    PeriodBasis,
+    Residue,
+    Twist,
+    turns_of,
+)
 from riemann_tre.core.display import html_table, number
 from riemann_tre.core.errors import DomainError, ParameterError
 from riemann_tre.core.precision import working_dps
@@ -68,7 +79,25 @@ if TYPE_CHECKING:
     from riemann_tre.integrals.residues import ResidueSum
 
 CycleName = Literal["delta", "delta-tilde", "sigma", "gamma"]
-PeriodMethod = Literal["closed-form", "trapezoid", "path"]
+PeriodMethod = Literal["closed-form", "trapezoid", "path", "duplication"]
+
+#: Steps of the c-loop continuation by default (:meth:`Surface.c_loop` and ``riemann-tre
+#: monodromy --loop c``, which printed 8 before issue 23; the library's
+#: :func:`~riemann_tre.integrals.monodromy.c_loop` has 12): the integer matrix is the same for
+#: every number of steps; more steps give a smaller residual and a smaller largest step.
+C_LOOP_STEPS = 12
+#: Log-grid points of the h-function scan (:meth:`Surface.scan_h`, :meth:`Surface.hbound`).
+SCAN_GRID = 33
+#: The routes of :meth:`Surface.checked_period`: ``cycle -> (value's method, check's
+#: method)`` of :meth:`Surface.period`. The circles are integrated at the radius asked and
+#: checked against a route that does not depend on it; sigma's closed form (one AGM) is
+#: checked by path integration, or for :math:`|\beta| < 10^{-12}` (out of the path's reach,
+#: :func:`riemann_tre.integrals.periods.sigma_path_in_reach`) by Carlson's duplication.
+PERIOD_ROUTES: dict[str, tuple[PeriodMethod, PeriodMethod]] = {
+    "delta": ("trapezoid", "closed-form"),
+    "delta-tilde": ("path", "trapezoid"),
+    "sigma": ("closed-form", "path"),
+}
 
 
 class BranchPoints(NamedTuple):
@@ -261,7 +290,8 @@ class Surface:
         if cycle == "delta-tilde":
             lo, hi = Fraction(0), min(absb, top)
             if self.regime != "rotating" or absb == 0:
-                raise DomainError("delta-tilde is defined for c > 0 only")
+                raise DomainError("delta-tilde is defined for c > 0 (u < |beta| then lies in "
+                                  "(0, 1))")
         elif cycle in ("delta", "gamma"):
             lo, hi = absb, top
             if not lo < hi:
@@ -306,19 +336,31 @@ class Surface:
 
     def period(self, cycle: CycleName | Cycle = "delta", *, dps: int | None = None,
                method: PeriodMethod | None = None, u: Any = None) -> Result:
-        r"""The period :math:`\oint\omega` over a cycle (:mod:`riemann_tre.integrals.periods`).
+        r"""The period :math:`\oint\omega` over a cycle by one route
+        (:mod:`riemann_tre.integrals.periods`); :meth:`checked_period` gives it with an
+        independent check.
 
         Parameters
         ----------
         cycle : {"delta", "delta-tilde", "sigma"} or Cycle
-        method : {"closed-form", "trapezoid", "path"}, optional
+        method : {"closed-form", "trapezoid", "path", "duplication"}, optional
             ``"closed-form"`` (default for :math:`\delta` and :math:`\sigma`): Carlson in Arb,
             rigorous -- :math:`2iS` (:func:`~riemann_tre.integrals.periods.delta_period`) and
-            :math:`2F(\max(0,\beta))` (:func:`~riemann_tre.integrals.periods.sigma_period`);
+            :math:`2F(\max(0,\beta))` by one AGM
+            (:func:`~riemann_tre.integrals.periods.sigma_period`); ``"duplication"``
+            (:math:`\sigma` only): the same by Carlson's duplication
+            (:func:`~riemann_tre.integrals.periods.sigma_period_duplication`), rigorous;
             ``"trapezoid"`` (default for :math:`\tilde\delta`): the periodic trapezoidal rule
             on the circle; ``"path"``: tanh-sinh along the lifted chain.
         u : number, optional
-            Radius of the circle for the trapezoid and path methods.
+            Radius of the circle for the trapezoid and path methods (default
+            :meth:`default_radius`); for :math:`\delta`, :math:`|\beta| < u <
+            \min(1, |\alpha|)`.
+
+        Raises
+        ------
+        DomainError
+            A radius of :math:`\delta` outside its annulus.
         """
         from riemann_tre.integrals import periods
 
@@ -329,23 +371,85 @@ class Surface:
             raise ParameterError(f"unknown cycle {cycle!r}; one of delta, delta-tilde, sigma")
         if method is None:
             method = "trapezoid" if cycle == "delta-tilde" else "closed-form"
-        if method not in ("closed-form", "trapezoid", "path"):
-            raise ParameterError(f"method must be closed-form, trapezoid or path, got {method!r}")
+        if method not in ("closed-form", "trapezoid", "path", "duplication"):
+            raise ParameterError("method must be closed-form, trapezoid, path or duplication, "
+                                 f"got {method!r}")
         p = self.params
         if cycle == "sigma":
             if method == "trapezoid":
-                raise ParameterError("sigma is not a circle: use closed-form or path")
-            return (periods.sigma_period(p, dps=dps) if method == "closed-form"
-                    else periods.sigma_period_by_path(p, dps=dps))
+                raise ParameterError("sigma is not a circle: use closed-form, duplication or "
+                                     "path")
+            if method == "closed-form":
+                return periods.sigma_period(p, dps=dps)
+            if method == "duplication":
+                return periods.sigma_period_duplication(p, dps=dps)
+            return periods.sigma_period_by_path(p, dps=dps)
+        if method == "duplication":
+            raise ParameterError(f"duplication is a route of sigma, not of {cycle}")
         if method == "closed-form":
             if cycle == "delta-tilde":
                 raise ParameterError("delta-tilde has no closed form here: use trapezoid or path")
             return periods.delta_period(p, dps=dps)
-        radius = self.default_radius(cycle) if u is None else u
+        radius = self.default_radius(cycle) if u is None else self._radius(cycle, u)
         if method == "trapezoid":
             return periods.circle_period_trapezoid(p, radius, 2 if cycle == "delta-tilde" else 1,
                                                    dps=dps)
         return self.cycle(cycle, radius).period(dps=dps)
+
+    def _radius(self, cycle: str, u: Any) -> Any:
+        r"""``u`` itself, once it is known to be a radius of ``cycle``: for :math:`\delta`,
+        :math:`|\beta| < u < \min(1, |\alpha|)` (compared exactly), so that the circle
+        encloses :math:`\beta` and 0 only."""
+        if cycle == "delta":
+            r = exact(u, "radius")
+            if not abs(self.beta) < r < min(Fraction(1), abs(self.alpha)):
+                raise DomainError(f"the radius {u} of delta must satisfy |beta| < R < "
+                                  "min(1, |alpha|), for delta to enclose beta and 0 only")
+        return u
+
+    def checked_period(self, cycle: Literal["delta", "delta-tilde", "sigma"] = "delta", *,
+                       radius: Any = None, dps: int | None = None) -> Period:
+        r"""The period over ``cycle`` by one route and by an independent one, and how well they
+        agree (the routes: :data:`PERIOD_ROUTES`, each a method of :meth:`period`).
+
+        :math:`\delta`: the periodic trapezoid on the circle of ``radius`` against the
+        closed form :math:`2iS`; :math:`\tilde\delta`: tanh-sinh along the lifted
+        figure-eight against the trapezoid on its two turns; :math:`\sigma`: the closed form
+        against path integration (Carlson's duplication for :math:`|\beta| < 10^{-12}`).
+        ``radius`` defaults to :meth:`default_radius`.
+
+        Examples
+        --------
+        >>> per = Surface("12.54", "0.06", "0.001").checked_period(dps=20)
+        >>> per.radius, per.check_route, per.agreement.digits, per.agreement.consistent
+        ('0.129', 'closed-form', 20, True)
+        """
+        from riemann_tre.core.precision import resolve_dps
+        from riemann_tre.integrals.periods import sigma_path_in_reach
+
+        if cycle not in PERIOD_ROUTES:
+            raise ParameterError(f"unknown cycle {cycle!r}; one of {', '.join(PERIOD_ROUTES)}")
+        dps = resolve_dps(dps)
+        route, check_route = PERIOD_ROUTES[cycle]
+        r: Any = None
+        if cycle == "sigma":
+            if not sigma_path_in_reach(self.params):
+                check_route = "duplication"
+        else:
+            r = self.default_radius(cycle) if radius is None else self._radius(cycle, radius)
+        value = self.period(cycle, dps=dps, method=route, u=r)
+        check = self.period(cycle, dps=dps, method=check_route, u=r)
+        return Period(cycle, None if r is None else str(r), value, route, check, check_route,
+                      Agreement.between(value, check, dps), dps)
+
+    def basis(self, *, dps: int | None = None) -> PeriodBasis:
+        r"""The periods over the homology basis :math:`(\delta, \sigma)`: both closed forms,
+        :math:`\sigma` with its independent check (:meth:`checked_period`)."""
+        from riemann_tre.core.precision import resolve_dps
+
+        dps = resolve_dps(dps)
+        delta = self.period("delta", dps=dps)
+        return PeriodBasis(delta, self.checked_period("sigma", dps=dps), dps)
 
     def _own(self, chain: Chain) -> None:
         """Refuse a :class:`Cycle` made on another surface (its pieces assume other cuts)."""
@@ -382,6 +486,25 @@ class Surface:
 
         return residue_sum(self.params, dps=dps)
 
+    def residue(self, at: Literal["0", "inf"] = "0", *, dps: int | None = None) -> Residue:
+        r"""One residue of :math:`\omega` with its closed form: at the pole :math:`x = 0` of the
+        separatrix (upper sheet; :func:`riemann_tre.integrals.residues.residue_at_pole`,
+        exactly :math:`1/\sqrt{ab}`), or at the point at infinity of the upper sheet where
+        :math:`y \sim -ix^2` (:func:`~riemann_tre.integrals.residues.residue_at_infinity`,
+        exactly :math:`i`)."""
+        from riemann_tre.core.precision import resolve_dps
+        from riemann_tre.integrals import residues
+
+        dps = resolve_dps(dps)
+        if at == "0":
+            r = residues.residue_at_pole(self.params, dps=dps)
+            return Residue("0", r, str(residues.residue_at_pole_exact()), ("sheet", "upper"))
+        if at == "inf":
+            r = residues.residue_at_infinity(self.params, -1, dps=dps)
+            return Residue("inf", r, "i",
+                           ("branch", "y ~ -i x^2 (upper sheet, upper half plane)"))
+        raise ParameterError(f"a residue at {at!r}: allowed are 0 and inf")
+
     # Monodromy ------------------------------------------------------------------------------
     def u_loop(self, radius: Any = None, turns: int = 1, *, dps: int | None = None) -> ULoop:
         r"""Continue :math:`F` ``turns`` times round :math:`|u| = r` (Picard-Lefschetz;
@@ -392,7 +515,41 @@ class Surface:
         r = self.default_radius("delta") if radius is None else radius
         return u_loop(self.params, r, turns, dps=dps)
 
-    def c_loop(self, steps: int = 12, *, radius: Any = None, dps: int | None = None) -> CLoop:
+    def continuation(self, radius: Any = None, turns: int = 1, *,
+                     dps: int | None = None) -> Continuation:
+        r""":meth:`u_loop` with every number a :class:`~riemann_tre.core.result.Result` and
+        its check (a :class:`~riemann_tre.api.results.Continuation`): outside :math:`|\beta|`
+        the jump against minus ``turns`` periods over :math:`\delta` (Picard-Lefschetz),
+        inside it against :math:`2(F(0) - F(r))` (one turn) or 0 (an even number)."""
+        from riemann_tre.core.precision import resolve_dps
+        from riemann_tre.core.result import with_relative
+        from riemann_tre.integrals.periods import delta_period
+
+        dps = resolve_dps(dps)
+        r = self.default_radius("delta") if radius is None else radius
+        out = self.u_loop(r, turns, dps=dps)
+        method = "tanh-sinh along the loop"
+        jump = Result(out.jump, out.error, dps, method, False)
+        period = difference = log_return = closed_form = None
+        if out.period is not None:
+            per = delta_period(self.params, dps=dps)
+            period = Result(out.period, per.error, dps, per.method, per.rigorous)
+            with working_dps(dps + 10):
+                size = abs(out.jump) + turns * abs(out.period)
+                err = with_relative(out.error + turns * per.error, size, dps + 8)
+            difference = Result(out.difference, err, 5, "jump + turns * period", False)
+            log_return = Result(out.log_return, err, 5, "F + k ln u, end - start", False)
+        elif out.closed_form is not None:
+            closed_form = Result(out.closed_form, out.closed_form_error, dps,
+                                 "2 int_0^r omega in Arb" if turns == 1 else "exact: delta-tilde",
+                                 True)
+            difference = Result(out.difference, out.difference_error, 5, "jump - closed form",
+                                False)
+        return Continuation(r, turns, jump, out.end_sheet, period, difference, log_return,
+                            closed_form, out)
+
+    def c_loop(self, steps: int = C_LOOP_STEPS, *, radius: Any = None,
+               dps: int | None = None) -> CLoop:
         r"""Continue the periods :math:`(\Pi_\delta, \Pi_\sigma)` while ``c`` turns once round 0:
         the integer monodromy matrix against the Picard-Lefschetz prediction
         (:func:`riemann_tre.integrals.monodromy.c_loop`)."""
@@ -422,7 +579,7 @@ class Surface:
 
         return h2(self.params, u, dps=dps)
 
-    def scan_h(self, u0: Any = "0.5", *, grid: int = 33,
+    def scan_h(self, u0: Any = "0.5", *, grid: int = SCAN_GRID,
                dps: int | None = None) -> BoundScan:
         r"""Locate :math:`\sup|h|`, :math:`\sup|h_1|`, :math:`\sup|h_2|` over
         :math:`(\max(0,\beta), u_0)` against the bounds of Sup. Sec. III
@@ -431,6 +588,31 @@ class Surface:
         from riemann_tre.hfunction.scan import scan_bounds
 
         return scan_bounds(self.params, u0, grid=grid, dps=dps)
+
+    def hbound(self, u0: Any = "0.5", *, grid: int = SCAN_GRID,
+               dps: int | None = None) -> HBound:
+        r"""The suprema of :math:`|h|, |h_1|, |h_2|` over :math:`(\max(0, \beta), u_0)`
+        (:meth:`scan_h`) as Results with their estimated errors and locations, against the
+        bounds of Sup. Sec. III as closed forms at ``dps`` digits
+        (:func:`riemann_tre.hfunction.bounds.M`, :func:`~riemann_tre.hfunction.bounds.bound_h1`,
+        :func:`~riemann_tre.hfunction.bounds.bound_h2`); an
+        :class:`~riemann_tre.api.results.HBound`."""
+        from riemann_tre.core.precision import resolve_dps
+        from riemann_tre.core.result import with_relative
+        from riemann_tre.hfunction import bounds
+
+        dps = resolve_dps(dps)
+        scan = self.scan_h(u0, grid=grid, dps=dps)
+        sups: dict[str, Result] = {}
+        locations: dict[str, Result] = {}
+        for w in ("h", "h1", "h2"):
+            sup = scan.sup(w)
+            assert sup is not None
+            err = sup.error if sup.error is not None else with_relative(0, sup.value, scan.dps)
+            sups[w] = Result(sup.value, err, dps, scan.method.get(w, "scan"), False)
+            locations[w] = Result(sup.at, 0, max(12, dps // 2), "located", False)
+        return HBound(u0, scan, sups, locations, bounds.M(u0, dps=dps),
+                      bounds.bound_h1(u0, dps=dps), bounds.bound_h2(u0, dps=dps), dps)
 
     def prove(self, claim: str, *, u: tuple[Any, Any] | None = None,
               whole_c_range: bool = False, max_leaves: int = 20000,
@@ -460,7 +642,7 @@ class Surface:
         zero, ``.certificate().verify()`` re-checks it, ``riemann-tre verify`` reads it).
 
         ``problem`` (its unknown in brackets): ``"twist"`` (:math:`u_S`, :math:`F(u_S) =
-        2\pi`, Theorem 1), ``"monster"`` (:math:`u`, :math:`	ilde F(u) = 2\pi`, Eq. (8)),
+        2\pi`, Theorem 1), ``"monster"`` (:math:`u`, :math:`\tilde F(u) = 2\pi`, Eq. (8)),
         ``"dzhanibekov"`` (:math:`c_N` with :math:`\Delta\phi(c_N) = 2\pi N`, Eq. (7): give
         ``N``), ``"twist_a"`` (:math:`a` where Fig. 8's curve ends, ``at="0"``, or meets
         :math:`\epsilon_0`, ``at="beta"``). This surface's exact ``a, b, c`` are the parameters,
@@ -502,12 +684,14 @@ class Surface:
         return Twist(twist_defect(self.params, dps=dps))
 
     def flip(self, *, dps: int | None = None) -> Flip:
-        r"""The Dzhanibekov effect (``c > 0``): the precession :math:`\Delta\phi(c) = F(0)` and
-        the number of turns before a flip (:mod:`riemann_tre.effects.dzhanibekov`)."""
-        from riemann_tre.effects.dzhanibekov import flip_precession, turns_before_flip
+        r"""The Dzhanibekov effect (``c > 0``): the precession :math:`\Delta\phi(c) = F(0)`,
+        the number of turns before a flip and the constant :math:`L_{a,b}` of its asymptote
+        (:mod:`riemann_tre.effects.dzhanibekov`)."""
+        from riemann_tre.effects.dzhanibekov import flip_precession, log_constant
 
-        return Flip(self, flip_precession(self.params, dps=dps),
-                    turns_before_flip(self.params, dps=dps))
+        r = flip_precession(self.params, dps=dps)
+        L = log_constant(self.params.a_in, self.params.b_in, dps=r.dps)
+        return Flip(self, r, turns_of(r), L)
 
     def monster(self, *, dps: int | None = None) -> MonsterFlip:
         r"""The Monster flip (Eq. 8): the twist :math:`\epsilon` of one turn about the
