@@ -47,7 +47,7 @@ def test_negative_values_after_options(capsys):
     (["F", "--a", "x", "--b", "0.5", "--c", "0", "--u", "0.5"], "expected a real number"),
     (["F", "--a", "1", "--b", "0.5", "--c", "0", "--u", "0.5", "--dps", "3"], "--dps must be"),
     (["twist", "--a", "1", "--b", "0.5", "--c", "0.4"], "no symmetric twist"),
-    (["period", "--a", "1", "--b", "0.5", "--c", "0.1", "--radius", "0.01"], "--radius"),
+    (["period", "--a", "1", "--b", "0.5", "--c", "0.1", "--radius", "0.01"], "radius 0.01"),
 ])
 def test_bad_input_is_one_line_on_stderr_with_status_2(capsys, args, fragment):
     assert main(args) == 2
@@ -395,3 +395,178 @@ def test_no_command_is_one_line(capsys):
     out = capsys.readouterr()
     assert out.out == "" and len(out.err.strip().splitlines()) == 1
     assert "a COMMAND is required" in out.err and "twist" in out.err
+
+
+# --- one front door: the CLI prints what the API returns (issue 23) ------------------------------
+# Each command asks riemann_tre.api for one object and renders it. These tests ask the API the
+# same question and compare the numbers and their digits: the API's own printed form
+# (core.result.enclosing, what str(Result) and the HTML tables print) against the JSON of the
+# command. Not a known-answer test: the known answers of these numbers are in
+# tests/test_api.py, test_periods.py, ... (quadrature, closed forms, PARI/GP); this one fails
+# when the two doors choose differently (a route, a radius, a default, the digits printed).
+RACKET = ("12.54", "0.06")
+
+
+def _cli(capsys, *argv: str) -> dict:
+    assert main([*argv, "--dps", "15", "--json"]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+@pytest.fixture
+def rendered(monkeypatch):
+    """The objects the commands hand to their renderers, in order (so that a costly command
+    is computed once: its object is compared with the API's question instead of recomputed)."""
+    from riemann_tre.cli import render
+
+    seen: list = []
+    real, real_c = render.render, render.c_loop
+    monkeypatch.setattr(render, "render", lambda obj, *a, **k: seen.append(obj) or real(
+        obj, *a, **k))
+    monkeypatch.setattr(render, "c_loop", lambda obj, *a, **k: seen.append(obj) or real_c(
+        obj, *a, **k))
+    return seen
+
+
+def _printed(r) -> tuple:
+    """The API's printed value and error of a Result (str(Result) prints the same)."""
+    from riemann_tre.core.result import enclosing, enclosing_string
+
+    text, err = enclosing_string(r.value, r.error, r.dps)
+    assert str(r).startswith(f"{text} (+/- {err}")
+    return enclosing(r.value, r.error, r.dps)
+
+
+RACKET_ARGS = ("--a", "12.54", "--b", "0.06")
+
+
+def test_cli_and_api_period_and_check(capsys, rendered):
+    from riemann_tre import Surface
+    from riemann_tre.api.surface import PERIOD_ROUTES
+
+    s = Surface(*RACKET, "0.001")
+    d = _cli(capsys, "period", *RACKET_ARGS, "--c", "0.001")
+    per = s.checked_period("delta", dps=15)  # computed again: the same numbers
+    assert (d["value"], d["error"]) == _printed(per.value)
+    assert (d["check"], d["check_error"]) == _printed(per.check)
+    assert (d["radius"], d["agree_digits"], d["consistent"]) == (
+        per.radius, per.agreement.digits, per.agreement.consistent)
+    d = _cli(capsys, "period", *RACKET_ARGS, "--c", "0.001", "--cycle", "delta-tilde")
+    got = rendered[-1]  # the command's object: the routes and radius of the API's defaults
+    assert (got.cycle, got.radius, got.dps) == ("delta-tilde", s.default_radius("delta-tilde"),
+                                               15)
+    assert (got.route, got.check_route) == PERIOD_ROUTES["delta-tilde"]
+    assert (d["value"], d["error"], d["check"]) == (*_printed(got.value), _printed(got.check)[0])
+    d = _cli(capsys, "period", *RACKET_ARGS, "--c", "-1e-30", "--cycle", "basis")
+    pb = Surface(*RACKET, "-1e-30").basis(dps=15)
+    assert d["value"]["sigma"] == _printed(pb.sigma.value)[0]
+    assert d["check"] == {"sigma_by_duplication": _printed(pb.sigma.check)[0]}
+    assert d["agree_digits"] == pb.sigma.agreement.digits == 15
+
+
+def test_cli_and_api_residue_and_monodromy(capsys, rendered):
+    from riemann_tre import Surface
+    from riemann_tre.api.surface import C_LOOP_STEPS
+
+    d = _cli(capsys, "residue", *RACKET_ARGS, "--at", "inf")
+    res = Surface(*RACKET).residue("inf", dps=15)
+    assert (d["value"], d["error"], d["exact"]) == (*_printed(res.value), res.exact)
+    for radius, turns in (("0.3", "1"), ("0.05", "1")):  # outside and inside |beta| = 1/6
+        d = _cli(capsys, "monodromy", *RACKET_ARGS, "--c", "0.01", "--radius", radius,
+                 "--turns", turns)
+        c = rendered[-1]
+        assert (c.radius, c.turns, c.jump.dps) == (radius, int(turns), 15)
+        assert (d["jump"], d["error"]) == _printed(c.jump)
+        for key in ("period", "closed_form", "difference", "log_return"):
+            r = getattr(c, key)
+            assert (key in d) == (r is not None)
+            if r is not None:
+                assert (d[key], d[f"{key}_error"]) == _printed(r)
+    assert C_LOOP_STEPS == 12  # one default for both doors (the CLI's was 8)
+    d = _cli(capsys, "monodromy", *RACKET_ARGS, "--c", "0.01", "--loop", "c", "--steps", "1")
+    cl = rendered[-1]
+    assert (cl.steps, d["matrix"], d["predicted"]) == (1, cl.matrix, cl.predicted)
+
+
+def test_cli_and_api_effects(capsys):
+    from riemann_tre import Surface
+
+    d = _cli(capsys, "twist", "--a", "20", "--b", "0.5", "--c", "-1e-12")
+    tw = Surface("20", "0.5", "-1e-12").twist(dps=15)
+    assert (d["epsilon"], d["epsilon_error"]) == _printed(tw.epsilon)
+    assert (d["u"], d["u_error"], d["region"]) == (*_printed(tw.u), tw.region)
+    assert {k: v["holds"] for k, v in d["bounds"].items()} == {
+        k: b.holds for k, b in tw.bounds.items()}
+    d = _cli(capsys, "flip", "--a", "2.92", "--b", "0.097", "--c", "1e-8")
+    fl = Surface("2.92", "0.097", "1e-8").flip(dps=15)
+    assert (d["dphi"], d["error"]) == _printed(fl.precession)
+    assert (d["turns"], d["turns_error"]) == _printed(fl.turns)
+    assert (d["L"], d["L_error"]) == _printed(fl.log_constant)
+    assert d["approx"] == _printed(fl.annotation.approx)[0]
+    d = _cli(capsys, "monster", "--a", "8.82", "--b", "0.078", "--c", "1e-3")
+    mf = Surface("8.82", "0.078", "1e-3").monster(dps=15)
+    assert (d["epsilon"], d["error"], d["region"]) == (*_printed(mf.epsilon), mf.region)
+
+
+def test_cli_and_api_numbers_hbound_and_body(capsys, rendered):
+    from riemann_tre import Body, Surface
+    from riemann_tre.api.surface import SCAN_GRID
+    from riemann_tre.core.result import fraction_enclosing
+
+    s = Surface(*RACKET, "-0.001")
+    d = _cli(capsys, "F", *RACKET_ARGS, "--c", "-0.001", "--u", "0.3")
+    assert (d["value"], d["error"]) == _printed(s.F("0.3", dps=15))
+    d = _cli(capsys, "dphi", *RACKET_ARGS, "--c", "-0.001", "--eps", "0.3")
+    assert (d["value"], d["error"]) == _printed(s.delta_phi("0.3", dps=15))
+    d = _cli(capsys, "hbound", *RACKET_ARGS, "--c", "-5e-7", "--grid", "3")
+    hb = rendered[-1]
+    assert (hb.u0, hb.dps, hb.scan.params.c_in) == ("0.5", 15, "-5e-7")
+    for w in ("h", "h1", "h2"):
+        assert (d[f"max_{w}"], d[f"max_{w}_error"]) == _printed(hb.sups[w])
+        assert d[f"u_{w}"] == _printed(hb.locations[w])[0]
+    assert (d["M"], d["holds"]) == (_printed(hb.M)[0], hb.holds)
+    assert SCAN_GRID == 33 and f"default {SCAN_GRID}" in _help("hbound")
+    d = _cli(capsys, "body", "--inertia", "3", "2", "1", "--momentum", "0.1", "1.0", "0.3")
+    b = Body(("3", "2", "1"), momentum=("0.1", "1.0", "0.3"))
+    assert (d["c"], d["c_error"]) == fraction_enclosing(b.c, 15)
+    assert d["regime"] == b.regime
+    assert (d["period"], d["period_error"]) == _printed(b.period(dps=15).T)
+
+
+def _help(cmd: str) -> str:
+    from riemann_tre.cli.main import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command")
+    return sub.choices[cmd].format_help()  # type: ignore[union-attr]
+
+
+def test_markdown_is_the_table(capsys):
+    argv = ["F", "--a", "12.54", "--b", "0.06", "--c", "-0.001", "--u", "0.3", "--dps", "15"]
+    assert main(argv) == 0
+    rows = [line.split(None, 1) for line in capsys.readouterr().out.splitlines()]
+    assert main([*argv, "--markdown"]) == 0
+    md = capsys.readouterr().out.splitlines()
+    assert md[:2] == ["| quantity | value |", "|---|---|"]
+    assert [line.strip("| ").split(" | ") for line in md[2:]] == [[k, v] for k, v in rows]
+    assert main([*argv, "--markdown", "--json"]) == 2  # one format at a time
+
+
+def test_the_command_modules_import_no_mathematics():
+    """What the import-linter contract says, checked where the tests run: no command module
+    imports a mathematics layer (imports inside functions included)."""
+    import ast
+    from pathlib import Path
+
+    import riemann_tre.cli
+
+    forbidden = ("geometry", "integrals", "symbolic", "mechanics", "hfunction", "effects")
+    for path in Path(riemann_tre.cli.__file__).parent.glob("*.py"):
+        if path.name == "figures.py":  # animate: the named bodies of mechanics (see pyproject)
+            continue
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                     [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            for name in names:
+                parts = name.split(".")
+                assert not (parts[0] == "riemann_tre" and len(parts) > 1
+                            and parts[1] in forbidden), (path.name, name)

@@ -1,11 +1,17 @@
 """The ``riemann-tre`` command.
 
-Every sub-command takes ``--dps N`` (default 30, at most :data:`~riemann_tre.cli.options.MAX_DPS`)
-and ``--json``. With ``--json`` it prints one JSON object on stdout: high-precision numbers as
-decimal strings with the requested digits, complex numbers as ``{"re": ..., "im": ...}``,
+Every sub-command takes ``--dps N`` (default 30, at most :data:`~riemann_tre.cli.options.MAX_DPS`),
+``--json`` and ``--markdown``. With ``--json`` it prints one JSON object on stdout: high-precision
+numbers as decimal strings with the requested digits, complex numbers as ``{"re": ..., "im": ...}``,
 together with ``a``, ``b``, ``c``, ``dps`` and the error. Bad input exits with status 2 and one
 line on stderr naming the value and what is allowed; nothing is printed on stdout then. Heavy
 libraries (sympy, scipy, matplotlib) are imported only by the commands that need them.
+
+A command parses its options, asks :mod:`riemann_tre.api` for one object and prints it with
+the renderer of the object's type (:mod:`riemann_tre.cli.render`): the JSON object, a text
+table or (``--markdown``) a Markdown table. What is computed, by which route and checked
+against what is the API's; the command line only parses and prints (an import-linter contract
+keeps :mod:`riemann_tre.cli` off the mathematical layers).
 
 The commands come from one registry (:mod:`riemann_tre.cli.registry`): the library's own
 (:mod:`riemann_tre.cli.commands`, :mod:`riemann_tre.cli.figures`) and the plug-ins of the
@@ -82,7 +88,10 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--dps", type=options.dps, default=30,
                         help=f"decimal digits of the results (default 30, at most "
                              f"{options.MAX_DPS})")
-        sp.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+        fmt = sp.add_mutually_exclusive_group()
+        fmt.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+        fmt.add_argument("--markdown", action="store_true",
+                         help="print the table as Markdown (the commands that print tables)")
         cmd.configure(sp)
     return parser
 
@@ -117,7 +126,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         where = f"cannot write {exc.filename}: " if exc.filename else ""
         print(f"riemann-tre {name}: {where}{exc.strerror or _one_line(exc)}", file=sys.stderr)
         return 2
-    text = out.text if out.preformatted or not ns.json else json.dumps(out.data, indent=2)
+    if out.preformatted:
+        text = out.text
+    elif ns.json:
+        text = json.dumps(out.data, indent=2)
+    elif ns.markdown and out.markdown is not None:
+        text = out.markdown
+    else:
+        text = out.text
     try:
         print(text)
         sys.stdout.flush()

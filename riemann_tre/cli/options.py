@@ -152,11 +152,12 @@ def add_abc(sp: argparse.ArgumentParser, c_required: bool = True) -> None:
                                                                  else " (default 0)"))
 
 
-def params(ns: argparse.Namespace) -> Any:
-    """The validated :class:`~riemann_tre.geometry.params.Parameters` of ``--a --b --c``."""
-    from riemann_tre.geometry.params import Parameters
+def surface(ns: argparse.Namespace) -> Any:
+    """The :class:`~riemann_tre.api.surface.Surface` of ``--a --b --c`` (validated: a
+    :class:`~riemann_tre.core.errors.ParameterError` names the value out of its range)."""
+    from riemann_tre.api.surface import Surface
 
-    return Parameters(ns.a, ns.b, ns.c)
+    return Surface(ns.a, ns.b, ns.c)
 
 
 def abc(ns: argparse.Namespace) -> dict[str, str]:

@@ -41,12 +41,16 @@ class Output:
     preformatted : bool
         Print ``text`` in every case (the command chose its format itself, as ``check`` does
         with ``--format``).
+    markdown : str or None
+        The Markdown printed with ``--markdown`` (``None``: the command has none, and
+        ``text`` is printed).
     """
 
     data: dict[str, Any]
     text: str
     exit_code: int = 0
     preformatted: bool = False
+    markdown: str | None = None
 
 
 Configure = Callable[[argparse.ArgumentParser], None]
