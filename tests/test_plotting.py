@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -10,6 +12,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import mpmath  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from hypothesis import HealthCheck, assume, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
 from matplotlib.path import Path as MplPath  # noqa: E402
 
 import riemann_tre.figures as pl  # noqa: E402
@@ -315,3 +319,116 @@ def test_fig3_labels_do_not_collide(abcu, orientation):
                 bb = t.get_window_extent(r)
                 corners = [[bb.x0, bb.y0], [bb.x1, bb.y0], [bb.x0, bb.y1], [bb.x1, bb.y1]]
                 assert path.contains_points(corners).all(), gid
+
+
+# --- Fig. 3: label boxes clear of every curve and marker (issue 21) -------------------------
+#: curves a label's box must not meet, and markers it must not cover (gid prefixes)
+CURVES = ("cycle:", "gamma", "cut:", "connector:")
+MARKERS = ("branch-point:", "sheet-change:", "u-marker", "pole:")
+
+
+def _label_box(t, r):
+    patch = t.get_bbox_patch()
+    return (patch if patch is not None else t).get_window_extent(r)
+
+
+def _sheet_of_label(gid: str) -> str:
+    return "lower" if gid.endswith(":lower") else "upper"
+
+
+def label_collisions(ax) -> list[str]:
+    """Every collision of a Fig. 3 label with another label, with a curve or a marker drawn
+    above its sheet, or with its sheet's edge, from the renderer's boxes (matplotlib's own
+    path-box intersection, nothing of the placement code)."""
+    import itertools
+
+    from matplotlib.lines import Line2D
+    from matplotlib.text import Text
+    from matplotlib.transforms import Bbox
+
+    fig = ax.figure
+    fig.draw_without_rendering()
+    r = fig.canvas.get_renderer()
+    labels = [t for t in ax.findobj(Text) if (t.get_gid() or "").startswith("label:")]
+    boxes = {t.get_gid(): _label_box(t, r) for t in labels}
+    out = [f"{s} / {t}" for s, t in itertools.combinations(boxes, 2)
+           if boxes[s].overlaps(boxes[t])]
+    lines = [ln for ln in ax.findobj(Line2D) if ln.get_gid()]
+    for t in labels:
+        gid = t.get_gid()
+        if gid.startswith("label:sheet"):
+            continue  # beside the sheets, checked against the other labels only
+        sheet = _one(ax, f"sheet:{_sheet_of_label(gid)}")
+        box = boxes[gid]
+        spath = sheet.get_transform().transform_path(sheet.get_path())
+        corners = [[box.x0, box.y0], [box.x1, box.y0], [box.x0, box.y1], [box.x1, box.y1]]
+        if not spath.contains_points(corners).all():
+            out.append(f"{gid} / edge of {sheet.get_gid()}")
+        for ln in lines:
+            if ln.get_zorder() <= sheet.get_zorder():
+                continue  # under the label's sheet: hidden there
+            lg = ln.get_gid()
+            path = ln.get_transform().transform_path(ln.get_path())
+            if lg.startswith(CURVES) and path.intersects_bbox(box, filled=False):
+                out.append(f"{gid} / {lg}")
+            if lg.startswith(MARKERS):
+                x, y = path.vertices[0]
+                h = r.points_to_pixels(ln.get_markersize()) / 2
+                if Bbox.from_extents(x - h, y - h, x + h, y + h).overlaps(box):
+                    out.append(f"{gid} / {lg}")
+    return out
+
+
+@st.composite
+def surfaces(draw):
+    """(a, b, c, u) of a drawable Fig. 3: a twist-possible cycle delta (|beta| < u < 1) or,
+    on a rotating trajectory, delta-tilde (u < |beta|)."""
+    a = draw(st.floats(0.3, 300.0))
+    b = draw(st.floats(0.005, 0.95))
+    rotating = draw(st.booleans())
+    f = draw(st.floats(1e-6, 0.98))
+    c = b * f if rotating else -b * f
+    c = float(f"{c:.3g}")
+    assume(-b < c < a and c != 0)
+    p = Parameters(repr(a), repr(b), repr(c))
+    beta, top = abs(float(p.beta)), min(1.0, abs(float(p.alpha)))  # u < min(1, |alpha|)
+    tilde = rotating and beta > 0.02 and draw(st.booleans())
+    lo, hi = (0.0, min(beta, top)) if tilde else (beta, top)
+    assume(hi - lo > 0.02)
+    g = draw(st.floats(0.15, 0.85))
+    u = float(f"{lo + g * (hi - lo):.3g}")
+    assume(lo < u < hi)
+    return repr(a), repr(b), repr(c), repr(u)
+
+
+@pytest.mark.parametrize("orientation", ["horizontal", "vertical"])
+@settings(max_examples=int(os.environ.get("FIG3_EXAMPLES", "8")), deadline=None,
+          suppress_health_check=[HealthCheck.filter_too_much])
+@given(abcu=surfaces())
+def test_fig3_label_boxes_clear_of_curves_and_markers(orientation, abcu):
+    ax = plot_riemann_surface(Parameters(*abcu[:3]), abcu[3], orientation=orientation,
+                              n_samples=40)
+    assert label_collisions(ax) == [], abcu
+    plt.close(ax.figure)
+
+
+@pytest.mark.parametrize("orientation", ["horizontal", "vertical"])
+@pytest.mark.parametrize("abcu", [("12.54", "0.06", "-1e-3", "0.3"),
+                                  ("12.54", "0.06", "0.01", "0.05")])
+def test_fig3_of_the_paper_clear_of_collisions(orientation, abcu):
+    # the racket of Figs. 3 and 7: before issue 21, the "0" label's box cut the delta and the
+    # delta-tilde loops and the lower delta-tilde label sat on the change-of-sheet ring
+    ax = plot_riemann_surface(Parameters(*abcu[:3]), abcu[3], orientation=orientation)
+    assert label_collisions(ax) == []
+
+
+def test_label_collisions_are_found():
+    # the check can fail: a label put on the loop and on a branch point is reported
+    ax = plot_riemann_surface(P_POSSIBLE, "0.3", orientation="horizontal", n_samples=40)
+    zero = _one(ax, "label:zero:upper")
+    ax.figure.draw_without_rendering()
+    placer = next(a for a in ax.get_children() if type(a).__name__ == "_LabelPlacer")
+    placer.set_visible(False)  # keep the label where it is put below
+    zero.xyann = (0.0, 0.0)
+    found = label_collisions(ax)
+    assert "label:zero:upper / branch-point:zero:upper" in found
