@@ -1,24 +1,33 @@
 r"""The sweep store: a gridded :class:`xarray.Dataset` in Zarr (format 2), written block by block.
 
 The store is what ``xr.open_zarr(path)`` reads without a warning (consolidated metadata) and
-:func:`open_sweep` returns (``riemann_tre.open_sweep``)::
+:func:`open_sweep` returns (``riemann_tre.open_sweep``); for ``riemann-tre sweep eps_S --grid
+a=5:400:6:log b=0.06,0.5 c=-1e-6,0,1e-9 --dps 20``::
 
-    <xarray.Dataset>
+    <xarray.Dataset> Size: 33kB
     Dimensions:      (a: 6, b: 2, c: 3)
     Coordinates:
-      * a            (a) float64 5.0 14.62 ... 400.0     the double nearest each point
-      * b            (b) float64 0.06 0.5
-      * c            (c) float64 -1e-06 0.0 1e-09
-        a_exact      (a) <U19 '5' '14.620088691064328' ... '400'   where it was computed
-        ...
+      * a            (a) float64 48B 5.0 12.01 28.85 69.31 166.5 400.0
+        a_exact      (a) <U21 504B ...
+      * b            (b) float64 16B 0.06 0.5
+        b_exact      (b) <U4 32B ...
+      * c            (c) float64 24B -1e-06 0.0 1e-09
+        c_exact      (c) <U9 108B ...
     Data variables:
-        value        (a, b, c) float64     display copy; value_error bounds |value - true|
-        value_error  (a, b, c) float64
-        text         (a, b, c) <U37        the digits the error supports; error bounds
-        error        (a, b, c) float64     |text - true|, decimal rounding included
-        status       (a, b, c) int8        flag_values -1 0 1 2 3 (missing ok ...)
-        label        (a, b, c) <U24
-        message      (a, b, c) <U160
+        error        (a, b, c) float64 288B ...
+        label        (a, b, c) <U24 3kB ...
+        message      (a, b, c) <U160 23kB ...
+        status       (a, b, c) int8 36B ...
+        text         (a, b, c) <U32 5kB ...
+        value        (a, b, c) float64 288B ...
+        value_error  (a, b, c) float64 288B ...
+    Attributes:
+        title:       riemann_tre sweep of eps_S over a, b, c
+        format:      3
+        quantity:    eps_S
+        dps:         20
+        grid:        ["a=5:400:6:log", "b=0.06,0.5", "c=-1e-6,0,1e-9"]
+        ...
 
 One dimension per grid axis, named by it (``a``, ``b``, ``c`` or ``c_norm``, ``u``, ``eps``,
 ``psi0``, ``v0``), in the grid's order; the dimension coordinate ``NAME`` is the double
