@@ -36,7 +36,8 @@ from ._util import ball, down, frac, up
 claim = REGISTRY.claim
 arb = flint.arb
 A, B = bx.RACKET
-RACKET_NOTE = ("The racket a = 12.54, b = 0.06 is a real body (b <= 1/(2 + a) = 0.0688, the "
+RACKET_NOTE = ("The racket a = 12.54, b = 0.06 is a real body (b <= 1/(2 + a) = "
+               f"{frac(1 / (2 + Fraction(A)), 4)}, the "
                "triangle inequality I_x <= I_y + I_z).")
 
 
@@ -148,14 +149,19 @@ def exp_below(T: str, u0: Fraction) -> bool:
         return bool(e < bx.exact(u0))
 
 
-TAIL_TXT = ("the tail ab >= 1000 as one box in eta = b/a in [0, b^2/1000] (a = infinity "
+def _tail_txt() -> str:
+    """The tail's box in words, with exp(-2 pi sqrt(1000) - m) enclosed in Arb."""
+    with working_dps(20):
+        t = (-2 * arb.pi() * arb(1000).sqrt() - bx.M(bx.exact(Fraction(1, 2)))).exp()
+    return ("the tail ab >= 1000 as one box in eta = b/a in [0, b^2/1000] (a = infinity "
             "included: h depends on a only through eta once sqrt(ab) is taken inside the "
             "Carlson form, certify.tail), with |c/b| in [0, 1e-87] (1e-87 >= exp(-2 pi "
-            "sqrt(1000) - m) = 1.06e-88): a box containing Theorem 1's c range for every "
+            f"sqrt(1000) - m) = {ball(t, 3)}): a box containing Theorem 1's c range for every "
             "ab >= 1000")
+
+
 REAL_AB = ("No real body has ab >= 1 (b <= 1/(2+a) gives ab < 1); b = 1/2 is never a real "
            "body, b = 0.06 only for ab <= 0.88: 'ab large enough' concerns no real body.")
-
 
 def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
     r"""The ladder of ``cids`` and its tail: ``tail_kind`` ``"h"`` (|h| < M(1/2), from
@@ -201,7 +207,7 @@ def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
                              "the tail; fails = certified counterexample",
                    details="'For ab large enough' made explicit: the smallest ladder point "
                            "from which every interval is proved, for the whole c range of "
-                           f"Theorem 1 (u0 = 1/2), and {TAIL_TXT}.{via} Covered: b = 0.06 and "
+                           f"Theorem 1 (u0 = 1/2), and {_tail_txt()}.{via} Covered: b = 0.06 and "
                            "b = 1/2 on the whole ladder; other b only in the tail ab >= 1000 "
                            "(b in [1/1000, 999/1000]) where said. " + REAL_AB,
                    region={f"ab (b = {b})": [t, "infinity" if tails[b] == "proved" else "1000"]
@@ -339,7 +345,7 @@ def sup4_h_bound(dps: int) -> Verdict:
                     f"{st}{where} ({n} leaves)")
     v: VerdictKind = ("fails" if "fails" in verdicts
                       else "proved" if all(x == "proved" for x in verdicts) else "undecided")
-    return Verdict(v, printed="|h(c)| <= 2 ln 2 = 1.386294", computed="; ".join(rows),
+    return Verdict(v, printed="|h(c)| <= 2 ln 2", computed="; ".join(rows),
                    tolerance="certified on c in [0, 1/10] (c = 0 as the limit) per body",
                    details="h as corrected (sqrt(ab) Delta phi - g(c); the printed definition "
                            "carries an extra 1/sqrt(ab), claim sup4.h_definition). Bodies of "
@@ -372,6 +378,11 @@ def eq7_bounded() -> tuple[bool, list[str], int]:
     return ok, rows, leaves
 
 
+def _u_s_racket() -> flint.arb:
+    """u_S of the racket at c = -1e-6 (interval Newton, certify.newton)."""
+    return newton_u_s(A, B, Fraction(-1, 10**6)).ball
+
+
 def general_u0(dps: int) -> Verdict:
     rows, worst, leaves, fails = [], None, 0, []
     for u0 in ("1/100", "1/10", "1/4", "3/4", "9/10", "99/100"):
@@ -390,15 +401,17 @@ def general_u0(dps: int) -> Verdict:
                 worst = p.certificate().data["counterexample"]
         rows.append(f"u0 = {u0}: " + ", ".join(parts))
     v: VerdictKind = "fails" if fails else "proved"
+    us = ball(_u_s_racket(), 3)
     return Verdict(v, computed="; ".join(rows)
                    + (f". Counterexample ({fails[0]}): {worst}" if worst else ""),
                    tolerance="certified per u0 on the whole c range (c = s c_T(u0))",
                    details="At u0 = 1/100, f(u0) < u0 is false: F(u0) > 2 pi, i.e. u_S > u0 "
-                           "(u_S = 0.0151 at c = -1e-6, interval Newton), so the solution is "
+                           f"(u_S = {us} at c = -1e-6, interval Newton), so the solution is "
                            "not in ]|c/b|, u0[. This contradicts the racket instance only: the "
                            "paper's statement is 'for ab large enough' (ab = 0.75 here). "
                            + RACKET_NOTE,
-                   corrected="For the racket, u0 must exceed u_S (about 0.015); the certified "
+                   corrected=f"For the racket, u0 must exceed u_S ({us} at c = -1e-6); the "
+                             "certified "
                              "u0 in {1/10, 1/4, 3/4, 9/10, 99/100} all work.",
                    region={"u0": ["1/100", "99/100"]}, leaves=leaves)
 
@@ -544,11 +557,11 @@ def um_near_beta(dps: int) -> Verdict:
                    tolerance="no scale is given for 'small neighbourhood': the measured "
                              "ratios are reported, not judged",
                    details="u_m -> 0 with c (absolutely), but u_m/|c/b| grows like s^(-1/2) "
-                           "(s = c/c_T) while u_m/sqrt|c/b| tends to a constant (about 0.087 "
-                           "for the racket): u_m lies between |c/b| and sqrt|c/b|, "
-                           "asymptotically at a fixed fraction of sqrt|c/b|, not near |c/b| "
-                           "in relative terms. Racket, u0 = 1/2; each u_m is an interval "
-                           "Newton enclosure (certify.um.newton_u_m). " + RACKET_NOTE)
+                           "(s = c/c_T) while u_m/sqrt|c/b| tends to a constant (about 0.087 for "
+                           "the racket, an estimate from the samples): u_m lies between |c/b| "
+                           "and sqrt|c/b|, asymptotically at a fixed fraction of sqrt|c/b|, not "
+                           "near |c/b| in relative terms. Racket, u0 = 1/2; each u_m is an "
+                           "interval Newton enclosure (certify.um.newton_u_m). " + RACKET_NOTE)
 
 
 @claim("cert.prop1_cpos_equivalent", C_POS,
@@ -664,6 +677,19 @@ def verdict_h1_bound() -> Verdict:
     return v
 
 
+def _g_tail() -> str:
+    r""":math:`\int_{1/2}^1 g(x)/x^2\,dx` for the racket, :math:`g = (1-bx)/\sqrt{(1-x)(1+bx/a)}`,
+    enclosed by Arb's ``acb.integral`` in :math:`x = 1 - t^2` (which removes the root at 1)."""
+    with working_dps(20):
+        a, b = bx.exact(A), bx.exact(B)
+
+        def f(t: flint.acb, analytic: bool) -> flint.acb:
+            root = (1 + b * (1 - t * t) / a).sqrt(analytic=analytic)
+            return 2 * (1 - b + b * t * t) / ((1 - t * t) ** 2 * root)
+
+        return ball(flint.acb.integral(f, 0, 1 / arb(2).sqrt()).real, 3)
+
+
 def verdict_h1_step() -> Verdict:
     """sup3.h1_proof_step: a certified counterexample."""
     return certified("h1_step", None, "h1_step",
@@ -672,7 +698,8 @@ def verdict_h1_step() -> Verdict:
                            "claims that the |d|-weighted mean of g on [u, 1] is at most "
                            "1/sqrt(1 - u0) = sqrt 2; but g is unbounded near x = 1 (the majorant "
                            "1/sqrt(1-u0) holds only on ]0, u0]) and for u near u0 the weight "
-                           "sits on [u0, 1]: at u = u0 = 1/2, int_{1/2}^1 g/x^2 = 2.19 > sqrt 2 "
+                           f"sits on [u0, 1]: at u = u0 = 1/2, int_{{1/2}}^1 g/x^2 = {_g_tail()} > "
+                           "sqrt 2 "
                            "= sqrt 2 int_{1/2}^1 1/x^2. '1 + xa/b' is also a misprint for "
                            "'1 + xb/a'. " + RACKET_NOTE,
                       corrected="|h1(u)| = int_u^1 |d| g dx <= (sup_[u,1] g) |int_u^1 d| is "
@@ -798,8 +825,11 @@ def verdict_general_u0() -> Verdict:
             U = bx.exact(Fraction(u0))
             T = ((bx.M(U) - U.log()) / (2 * arb.pi())) ** 2
             rows.append(f"u0 = {u0}: T(u0) = {ball(T, 5)}")
+            if u0 == "1/100":
+                T_small = ball(T, 2)
+        m0 = ball(bx.M(arb(0)), 4)
     return Verdict("proved" if ok else "undecided",
-                   computed=f"|h| < 3 < M(0+) = 2 ln(1 + sqrt 2) + 2 ln 2 = 3.149 on ]|c/b|, 1] "
+                   computed=f"|h| < 3 < M(0+) = 2 ln(1 + sqrt 2) + 2 ln 2 = {m0} on ]|c/b|, 1] "
                             f"for every b in [1/1000, 999/1000], ab >= 1000 (a = infinity "
                             f"included) and |c/b| <= e^(-2 pi sqrt(1000) - 3): {w_st} ({w_n} "
                             f"leaves). Hence, for every u0 in ]0, 1[ and ab >= max(1000, T(u0)), "
@@ -812,7 +842,8 @@ def verdict_general_u0() -> Verdict:
                            "f(|c/b|) > |c/b|, u_S = f(u_S) < e^(-2 pi sqrt(ab) + M(u0)) < u0 when "
                            "ab > T(u0), and u_S is unique (F' < 0). 'ab large enough' cannot be "
                            "uniform in u0 (T(u0) -> infinity as u0 -> 0 or 1). Racket: u0 = 1/100 "
-                           "fails (T(1/100) = 1.5 > ab = 0.75, certified: u_S = 0.0151 > u0), "
+                           f"fails (T(1/100) = {T_small} > ab = 0.75, certified: u_S = "
+                           f"{ball(_u_s_racket(), 3)} > u0 at c = -1e-6), "
                            "consistent with the threshold. Not covered: b outside "
                            "[1/1000, 999/1000], ab < 1000 except the racket rows. " + REAL_AB,
                    region={"u0": ["0", "1"], "b": ["1/1000", "999/1000"],

@@ -13,8 +13,8 @@ The functions ``rejudge_*`` are the certified verdicts of claims registered in
 call time.
 
 Real bodies: :math:`b \le 1/(2 + a)` (the triangle inequality :math:`I_x \le I_y + I_z`). The
-skate board (a = 8.82, b = 0.078 <= 0.0919), the bodies of Figs. 9 and 10 and the wing nut are
-real; ab >= 1 is never a real body (ab < a/(2 + a) < 1).
+skate board (a = 8.82, b = 0.078 <= 1/10.82 = 0.0924), the bodies of Figs. 9 and 10 and the
+wing nut are real; ab >= 1 is never a real body (ab < a/(2 + a) < 1).
 """
 
 from __future__ import annotations
@@ -38,6 +38,7 @@ from . import REGISTRY, printed
 from ._proofs import certified as _certified
 from ._proofs import save_certificate
 from ._util import ball, down, exact, frac
+from .formulas import ab_bound_below
 
 claim = REGISTRY.claim
 arb = flint.arb
@@ -127,12 +128,21 @@ def rejudge_ab_value(dps: int) -> Verdict:
     return v
 
 
-CORRECTED_BELOW = ("A Monster flip with u < |c/b| (c > 0) exists iff 2 pi sqrt(ab) < K(|c/b|) "
+def _c_star(dps: int = 20) -> tuple[str, str]:
+    """C* = B(1/4, 1/2)/2 and (C*/(2 pi))^2, as printed (Arb, certify.flip.c_star)."""
+    with working_dps(dps):
+        C = c_star()
+        return ball(C), ball((C / (2 * arb.pi())) ** 2, 8)
+
+
+def corrected_below() -> str:
+    """The corrected statement of Sup. Sec. V's bound (its constant enclosed in Arb)."""
+    return ("A Monster flip with u < |c/b| (c > 0) exists iff 2 pi sqrt(ab) < K(|c/b|) "
                    "= sqrt(ab) tilde F(|c/b|) = int_0^1 g(|c/b| t) dt/sqrt(t(t + 1)) (|c/b| <= "
                    "1), with 2 ln(1 + sqrt 2) < K(|c/b|) <= 2 ln(1 + sqrt 2) + 0.533 |c/b| "
                    "sup_[0,|c/b|] (g - 1)/x when g >= 1 (1 - 2b - b/a >= 0). Hence ab <= "
                    "[ln(1 + sqrt 2)/pi]^2 is SUFFICIENT (then), and the necessary condition "
-                   "valid for every body and every c > 0 is ab < (C*/(2 pi))^2 = 0.17415, "
+                   f"valid for every body and every c > 0 is ab < (C*/(2 pi))^2 = {_c_star()[1]}, "
                    "C* = B(1/4, 1/2)/2 (claim cert.monster_below_universal); the printed bound "
                    "is the limit |c/b| -> 0 of the sharp threshold.")
 
@@ -153,11 +163,12 @@ STEPS_BELOW = (
 def rejudge_region_below(dps: int, thresholds: str = "") -> Verdict:
     """``sup5.region_below_needs_small_ab``: certified counterexample above the bound."""
     v = _certified("monster_below_needs_small_ab", None, "monster_below_needs_small_ab",
-                   note="Region: b = 0.0012 (Fig. 9), ab in [0.0788, 0.2] (above the printed "
-                        "bound 0.078708), c/b in (0, 1]. Enclosure by lemmas L2-L3 of "
+                   note="Region: b = 0.0012 (Fig. 9), ab in [0.0788, 0.2] (above the bound "
+                        f"[ln(1 + sqrt 2)/pi]^2 = {ball(ab_bound_below(dps=20).value, 7)}), c/b in "
+                        "(0, 1]. Enclosure by lemmas L2-L3 of "
                         "certify.flip (K increases in |c/b| and in a when 1/2 - b/(1-b) - b/(2a) "
                         "> 0); the counterexample is an exact Carlson evaluation. "
-                        + _real(*FIG9) + ". " + STEPS_BELOW, corrected=CORRECTED_BELOW)
+                        + _real(*FIG9) + ". " + STEPS_BELOW, corrected=corrected_below())
     small = prove(build("monster_below_needs_small_ab",
                         {"ab": ("0.07871", "0.07873"), "beta_hi": "1/500"}), max_leaves=500)
     if small.status == "fails" and check(small.certificate().data).code == 0:
@@ -166,7 +177,7 @@ def rejudge_region_below(dps: int, thresholds: str = "") -> Verdict:
                       f"{cex['physical']} (ab in [0.07871, 0.07873], c/b <= 1/500)")
     if thresholds:
         v.computed = f"{v.computed}. Exact thresholds (bisection, Carlson): {thresholds}"
-    v.printed = "ab <= [ln(1 + sqrt 2)]^2/pi^2 = 0.0787"
+    v.printed = "ab <= [ln(1 + sqrt 2)]^2/pi^2 (of the order of 0.079)"  # as printed
     return v
 
 
@@ -177,7 +188,7 @@ def rejudge_no_region_below(dps: int) -> Verdict:
                    note="Region: every c > 0 (c/b in (0, 1]; c >= b covered by c/b = 1, lemma "
                         "L3 of certify.flip). " + _real(*FIG9) + ".",
                    corrected="MFE cannot be realized below |c/b| when 2 pi sqrt(ab) >= "
-                             "K(min(|c/b|, 1)) (lemma L3): for every body with ab >= 0.17415 "
+                             "K(min(|c/b|, 1)) (lemma L3): for every body with ab >= 0.17416 "
                              "(cert.monster_below_universal) and for the skate board "
                              "(cert.monster_no_below_skateboard); Sup. Sec. V itself uses such "
                              "solutions (Fig. 9, ab < 0.079).")
@@ -197,12 +208,14 @@ def rejudge_eps_ge_sqrt_beta(dps: int) -> Verdict:
     """``main.monster_eps_ge_sqrt_beta``: proved for every body with ab >= 1 (lemma L4)."""
     v = _certified("monster_below_universal", {"ab_min": "1"}, "monster_below_universal_ab1",
                    note="Lemma L4 of certify.flip: sqrt(ab) tilde F(u) <= C* = B(1/4, 1/2)/2 = "
-                        "2.622 for u < |c/b| (c > 0), for every body; so for ab >= 1 > (C*/2 "
+                        f"{_c_star()[0]} for u < |c/b| (c > 0), for every body; so for ab >= 1 > "
+                        "(C*/2 "
                         "pi)^2 no solution lies below |c/b|, u = sin^2 eps >= |c/b| and eps >= "
                         "arcsin sqrt|c/b| > sqrt|c/b|. For c < 0, u >= x_i = |c/b| always. The "
                         "whole domain: every a, 0 < b < 1 with ab >= 1, every c != 0 with a "
                         "solution. No real body has ab >= 1 (b <= 1/(2 + a)); the same proof "
-                        "covers ab >= 0.17415, and the skate board (ab = 0.688).")
+                        "covers ab >= 0.17416 (cert.monster_below_universal), and the skate "
+                        f"board (ab = {exact(SKATEBOARD[0] * SKATEBOARD[1])}).")
     v.assumptions = ("L4",)  # the hand proof in docs/certify.md (Lemmas)
     if v.verdict == "proved":
         v.computed = ("no Monster flip below |c/b| for any body with ab >= 1 and any c > 0, so "
@@ -370,7 +383,7 @@ def dzh_turns(dps: int) -> Verdict:
                               "dzhanibekov_N1_abox")
     ok &= code == 0
     paths.append(path)
-    rows.append(f"for every a in [2.91, 2.93] (the wing nut's a to 0.34 %): c_1 in "
+    rows.append(f"for every a in [2.91, 2.93] (the wing nut's a +- 0.01): c_1 in "
                 f"{ball(boxed.ball, 4)} (Krawczyk over the parameter box)")
     return Verdict("proved" if ok else "undecided", computed="; ".join(rows),
                    tolerance=KRAW_TOL,

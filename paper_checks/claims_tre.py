@@ -195,6 +195,7 @@ def asymptotic(dps: int) -> Verdict:
         shown = {b: ball(2 * (-flint.arb(Fraction(b).numerator) / Fraction(b).denominator).exp(),
                          6) for b in limits}
         half_m = arb_of(m) / 2
+        two_over_e = ball(2 / flint.arb(1).exp(), 4)
     text = "; ".join(f"b={b}, ab={ab}: sin(eps_S) e^(pi sqrt ab) = {r}"
                      for b, ab, _, _, _, r in rows if ab in ("1", "10", "100", "1000"))
     return Verdict("undecided", printed="eps ~ exp(-pi sqrt(ab))",
@@ -207,7 +208,8 @@ def asymptotic(dps: int) -> Verdict:
                            "e^(h2(0)/2) = 2 e^(-b) as a -> infinity (h2(0) = 2 ln 2 - 2b at "
                            "a = infinity, the closed form of h2, and h1 = 0 on the separatrix), "
                            "which the ladder meets to 4-6 digits at ab = 1000. So eps_S / "
-                           "exp(-pi sqrt(ab)) tends to 2 e^(-b), not 1 (between 0.74 and 2 for "
+                           "exp(-pi sqrt(ab)) tends to 2 e^(-b), not 1 (between 2/e = "
+                           f"{two_over_e} and 2 for "
                            f"0 < b < 1); it stays within exp(+-M/2) = exp(+-{up(half_m, 4)}) "
                            "for every ab >= 1000 (thm1.limit's tail), and log eps_S / (-pi "
                            "sqrt ab) -> 1. Which of these the paper's '~' means decides the "
