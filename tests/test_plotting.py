@@ -277,6 +277,39 @@ def test_fig7_zoom():
     assert len(_one(zoomed, "twist-contours").levels) == 9
 
 
+def test_fig7_pi_is_a_band_edge_and_the_separatrix_shows_in_grey():
+    from riemann_tre.mechanics.twist_map import separatrix_v, twist_grid
+
+    fig = twist_map_figure(12.54, 0.06, n=40, levels=16)
+    main, zoomed, cbar = fig.axes[0], fig.axes[1], fig.axes[2]
+    for ax in (main, zoomed):
+        edges = np.asarray(_one(ax, "twist-contours").levels)
+        assert edges.size == 17 and edges[0] == 0.0
+        assert np.min(np.abs(edges - np.pi)) < 1e-12  # pi, the TRE level, is a band edge
+    ticks = cbar.get_yticks()
+    assert np.pi in ticks or np.any(np.isclose(ticks, np.pi))
+    assert all(np.min(np.abs(edges - t)) < 1e-9 for t in ticks)  # ticks on band edges
+    # in grey: along the separatrix, on the bands either side of it, the line (vermillion on
+    # a black casing) differs from the band by at least GREY_MARGIN in L*
+    cs = _one(main, "twist-contours")
+    sep = _by_gid(main, "separatrix")[0]
+    casing = [pe._gc["foreground"] for pe in sep.get_path_effects() if hasattr(pe, "_gc")
+              and "foreground" in pe._gc]
+    inks = [sep.get_color()] + casing
+    psi = np.linspace(-np.pi, np.pi, 61)
+    for side in (0.97, 1.03):
+        v = side * separatrix_v(12.54, 0.06, psi)
+        z = twist_grid(12.54, 0.06, psi, v, absolute=True)
+        bands = cs.cmap(cs.norm(np.clip(z, 0, edges[-1] - 1e-9)))
+        for rgb in bands:
+            contrast = max(abs(pl.lightness(ink) - pl.lightness(rgb[:3])) for ink in inks)
+            assert contrast >= pl.GREY_MARGIN, (inks, rgb)
+    # the casing is what does it: vermillion alone is lost on some band of the map
+    all_bands = [cs.cmap(cs.norm(0.5 * (lo + hi))) for lo, hi in zip(edges[:-1], edges[1:])]
+    assert min(abs(pl.lightness(sep.get_color()) - pl.lightness(c[:3])) for c in all_bands) \
+        < pl.GREY_MARGIN
+
+
 # --- saving --------------------------------------------------------------------------------
 @pytest.mark.parametrize("suffix", ["png", "pdf", "svg"])
 def test_save_figure_is_deterministic(tmp_path, suffix):

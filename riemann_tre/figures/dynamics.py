@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from matplotlib import patheffects
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
@@ -56,6 +57,7 @@ __all__ = [
     "plot_twist_curve",
     "plot_twist_map",
     "twist_curve_figure",
+    "twist_levels_top",
     "twist_map_figure",
 ]
 
@@ -137,6 +139,10 @@ def phase_space_figure(a: float, b: float, **kw: Any) -> Figure:
 
 
 # --- the twist map --------------------------------------------------------------------------
+#: The separatrix over the twist map: the dashed vermillion line (L* 54) on a black casing,
+#: visible in grey on light and dark bands alike.
+SEPARATRIX_CASING = [patheffects.Stroke(linewidth=2.1, foreground="k"), patheffects.Normal()]
+
 def plot_twist_map(
     a: float,
     b: float,
@@ -165,9 +171,10 @@ def plot_twist_map(
         Grid size ``n x n``.
     levels : int
         Number of filled contour bands: the boundaries are ``levels + 1`` equally spaced
-        values on ``[0, z_max]`` (``z_max`` defaults to the maximum of the data, rounded up to
-        a multiple of :math:`\pi/4`). The TRE level :math:`|\Delta\psi| = \pi` is drawn as
-        a white line.
+        values on ``[0, z_max]``; ``z_max`` defaults to :func:`twist_levels_top`, which makes
+        :math:`\pi` (the TRE level, also drawn as a white line) a band edge. The separatrix
+        is dashed vermillion on a black casing (:data:`SEPARATRIX_CASING`), so that it shows
+        in grey on every band.
     psi_range, v_range : (float, float)
     colorbar : bool
     separatrix : bool
@@ -188,11 +195,11 @@ def plot_twist_map(
         v = np.linspace(*v_range, n)
         P, V = np.meshgrid(psi, v)
         Z = twist_grid(a, b, P, V, absolute=True)
-        top = float(np.nanmax(Z)) if z_max is None else float(z_max)
-        if z_max is None:
-            top = float(np.ceil(top / (np.pi / 4) - 1e-9) * (np.pi / 4))
+        zmax = float(np.nanmax(Z))
+        top = twist_levels_top(zmax, int(levels)) if z_max is None else float(z_max)
         bounds = np.linspace(0.0, top, int(levels) + 1)
-        cs = ax.contourf(P, V, Z, levels=bounds, cmap="cividis", extend="neither")
+        cs = ax.contourf(P, V, Z, levels=bounds, cmap="cividis",
+                         extend="max" if zmax > top else "neither")
         cs.set_gid("twist-contours")
         if bounds[0] < np.pi < bounds[-1]:
             tre = ax.contour(P, V, Z, levels=[np.pi], colors="white", linewidths=1.1)
@@ -200,7 +207,8 @@ def plot_twist_map(
         if separatrix:
             vs = separatrix_v(a, b, psi)
             for sgn in (1, -1):
-                (ln,) = ax.plot(psi, sgn * vs, color=RED, lw=0.9, ls=(0, (4, 2)))
+                (ln,) = ax.plot(psi, sgn * vs, color=RED, lw=0.9, ls=(0, (4, 2)),
+                                path_effects=SEPARATRIX_CASING)
                 ln.set_gid("separatrix")
         ax.set_xlim(*psi_range)
         ax.set_ylim(*v_range)
@@ -212,12 +220,35 @@ def plot_twist_map(
     return ax
 
 
+def twist_levels_top(zmax: float, levels: int) -> float:
+    r"""The top of ``levels`` equal bands over ``[0, top]`` that cover ``[0, zmax]`` with
+    :math:`\pi` a band edge: :math:`\pi` is the ``j``-th of the ``levels`` edges,
+    ``top = levels * pi / j`` with ``j = floor(levels * pi / zmax)`` (at least 1; with fewer
+    than ``zmax / pi`` bands the top is ``levels * pi`` and the bands above it extend).
+
+    Examples
+    --------
+    >>> round(twist_levels_top(4.3 * np.pi, 16) / np.pi, 6)  # 16 bands of pi/3
+    5.333333
+    """
+    j = max(1, int(np.floor(levels * np.pi / zmax + 1e-9))) if zmax > 0 else levels
+    return float(levels * np.pi / j)
+
+
 def _twist_colorbar(cs: Any, ax: Any, top: float) -> None:
     fig = ax[0].figure if isinstance(ax, list | tuple) else ax.figure
     cb = fig.colorbar(cs, ax=ax, pad=0.02)
     cb.set_label(r"$|\Delta\psi|$ for $\Delta\phi = 2\pi$")
-    ticks = np.arange(0, top + 1e-9, np.pi / 2)
-    if 2 <= ticks.size <= 12:
+    # ticks on band edges: multiples of pi/2 when those are edges, else of pi
+    edges = np.asarray(cs.levels)
+    width = float(edges[1] - edges[0]) if edges.size > 1 else top
+    step = np.pi / 2 if abs((np.pi / 2) / width - round((np.pi / 2) / width)) < 1e-6 \
+        else np.pi
+    ticks = np.arange(0, top + 1e-9, step)
+    while ticks.size > 12:
+        step *= 2
+        ticks = np.arange(0, top + 1e-9, step)
+    if ticks.size >= 2:
         cb.set_ticks(ticks.tolist(), labels=[pi_label(t) for t in ticks])
 
 
@@ -228,7 +259,8 @@ def _twist_legend(ax: Axes, separatrix: bool) -> None:
 
     handles = [Line2D([], [], color="white", lw=1.1, label=r"$|\Delta\psi| = \pi$ (TRE)")]
     if separatrix:
-        handles.append(Line2D([], [], color=RED, lw=0.9, ls=(0, (4, 2)), label="separatrix"))
+        handles.append(Line2D([], [], color=RED, lw=0.9, ls=(0, (4, 2)), label="separatrix",
+                              path_effects=SEPARATRIX_CASING))
     leg = ax.legend(handles=handles, loc="upper right", fontsize=7, facecolor="0.45",
                     edgecolor="0.3", framealpha=1.0, labelcolor="white")
     leg.set_gid("twist-legend")

@@ -143,11 +143,18 @@ class PaperFigure(Figure):
     >>> plt.close(fig)
     """
 
+    def set(self, **kwargs: Any) -> Any:
+        """Set several properties at once (:meth:`matplotlib.artist.Artist.set`)."""
+        return Figure.set(self, **kwargs)
+
     def draw(self, renderer: Any) -> None:
+        """Draw the figure in the paper style (:meth:`matplotlib.figure.Figure.draw`)."""
         with paper_style():
             super().draw(renderer)
 
     def savefig(self, fname: Any, *args: Any, **kwargs: Any) -> None:
+        """Save the figure in the paper style (:meth:`matplotlib.figure.Figure.savefig`; the
+        arguments as there: any format, any ``dpi``, 300 by default)."""
         with paper_style():
             super().savefig(fname, *args, **kwargs)
 
