@@ -10,7 +10,9 @@ Every number the verification report prints in its free text goes through one of
 * :func:`exact` -- an exact rational (a grid point, a parameter typed in the paper), printed
   exactly (a terminating decimal, else ``p/q``), :func:`frac` when it is shown rounded;
 * :func:`up`, :func:`down` -- one end of a bound, rounded outwards (an upper bound never
-  printed below the true one).
+  printed below the true one);
+* :func:`jnum`, :func:`jball`, :func:`jfrac` -- the same for a verdict's machine-readable
+  ``evidence``, as ``{"value": v, "error": e}``.
 
 Values of the paper (``paper_checks.printed``) are its strings, printed as they stand.
 """
@@ -27,6 +29,7 @@ from riemann_tre.core.precision import working_dps
 from riemann_tre.core.result import (
     Result,
     decimal_up,
+    enclosing,
     enclosing_string,
     exact_fraction_of,
 )
@@ -34,7 +37,7 @@ from riemann_tre.core.result import (
 from .symbolic import brief
 
 __all__ = ["DIGITS", "agree_digits", "arb_of", "ball", "brief", "down", "est", "exact", "frac",
-           "pm", "res", "rounding", "up"]
+           "jball", "jfrac", "jnum", "pm", "res", "up"]
 
 #: The most significant digits the report prints of one number (the error may allow fewer).
 DIGITS = 12
@@ -88,6 +91,32 @@ def ball(x: flint.arb | flint.acb, digits: int = DIGITS) -> str:
     if not x.is_finite():
         return f"{x} (not finite)"
     return pm(_exact_mpf(x.mid()), _exact_mpf(x.rad()), digits)
+
+
+def jnum(x: Any, err: Any, digits: int = DIGITS) -> dict[str, Any]:
+    """:func:`pm` for a verdict's machine-readable ``evidence``: ``{"value": v, "error": e}``
+    (:func:`~riemann_tre.core.result.enclosing`; ``v`` a decimal string, or ``{"re", "im"}``).
+
+    >>> jnum(mpmath.mpf(2) / 3, mpmath.mpf("1e-10"), 6)
+    {'value': '0.666667', 'error': '3.4e-7'}
+    """
+    v, e = enclosing(x, err, digits)
+    return {"value": v, "error": e}
+
+
+def jball(x: flint.arb, digits: int = DIGITS) -> dict[str, Any]:
+    """:func:`jnum` of an Arb ball (its exact midpoint and radius)."""
+    return jnum(_exact_mpf(x.mid()), _exact_mpf(x.rad()), digits)
+
+
+def jfrac(q: Any, digits: int = DIGITS) -> dict[str, Any]:
+    """:func:`frac` for ``evidence``: ``{"value": v, "error": e}`` (``"0.0"`` when exact)."""
+    q = Fraction(q)
+    text = exact(q)
+    if "/" not in text and len(text.lstrip("-").lstrip("0.").replace(".", "")) <= digits:
+        return {"value": text, "error": "0.0"}
+    r = _rounded(q, digits, "near")
+    return {"value": _sci(r), "error": decimal_up(abs(r - q))}
 
 
 def arb_of(x: Any, err: Any = 0) -> flint.arb:
@@ -205,12 +234,6 @@ def down(x: Any, digits: int = 2) -> str:
     """A lower bound printed rounded **down** to ``digits`` significant digits (of a ball: its
     lower end)."""
     return _round_to(_bound_fraction(x, False), digits, False)
-
-
-def rounding(x: Any, digits: int) -> mpmath.mpf:
-    r"""A bound on the rounding error of ``x`` computed in a few operations at ``digits``
-    decimal digits: :math:`|x|\,10^{2 - \mathrm{digits}}` (two digits of margin)."""
-    return abs(mpmath.mpmathify(x)) * mpmath.mpf(10) ** (2 - digits)
 
 
 def agree_digits(x: Any, y: Any) -> int:

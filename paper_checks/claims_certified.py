@@ -31,7 +31,7 @@ from riemann_tre.judge import check
 
 from . import REGISTRY
 from ._proofs import certified, region_str, save_proof
-from ._util import ball, down, frac, up
+from ._util import ball, down, frac, jball, up
 
 claim = REGISTRY.claim
 arb = flint.arb
@@ -598,7 +598,7 @@ def cpos_equivalent(dps: int) -> Verdict:
                              "equivalence holds where A >> 1, i.e. for u = o(sqrt|c/b|).",
                    region=region_str(neg[0].inequality.region),
                    leaves=neg[0].n_leaves + cor[0].n_leaves, certificate=_paths(neg, cor),
-                   evidence={"ratio_at_c_T": ball(at_ct, 10), "ratio_limit": ball(lim, 10)})
+                   evidence={"ratio_at_c_T": jball(at_ct, 10), "ratio_limit": jball(lim, 10)})
 
 
 @claim("cert.prop1_g_um_positive", C_POS,

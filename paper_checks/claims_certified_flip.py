@@ -37,7 +37,7 @@ from riemann_tre.judge import check
 from . import REGISTRY, printed
 from ._proofs import certified as _certified
 from ._proofs import save_certificate
-from ._util import ball, down, exact, frac
+from ._util import ball, down, exact, frac, jball, jfrac
 from .formulas import ab_bound_below
 
 claim = REGISTRY.claim
@@ -231,7 +231,6 @@ def eq_m(dps: int) -> Verdict:
     sol, code, path = _kraw("monster", {"a": str(a), "b": str(b), "c": "1e-3"}, "eq_M_skate")
     with working_dps(dps):
         A, B = bx.exact(a), bx.exact(b)
-        mid_u = bx.to_fraction(sol.ball.mid())
         sab = (A * B).sqrt()
         two_pi = 2 * arb.pi()
         # at the solution tilde F(u) = 2 pi, so the main text's h~ = sqrt(ab) tilde F - ln u is
@@ -250,7 +249,7 @@ def eq_m(dps: int) -> Verdict:
         corrected="u = exp(2 pi sqrt(ab) - h~(u)) at the solution (main-text h~), i.e. with "
                   "the two-branch form u = |beta| sinh^2(pi sqrt(ab) - h~_L1(u)/2) for c > 0 "
                   "(cosh^2 for c < 0), h~_L1 of lemma L1 (bounded uniformly in c).",
-        evidence={"u": float(mid_u)}, certificate=path)
+        evidence={"u": jball(sol.ball)}, certificate=path)
 
 
 @claim("cert.monster_below_universal", "Sup. Sec. V (corrected necessary condition)",
@@ -309,7 +308,7 @@ def fig8_above(dps: int) -> Verdict:
                       f"unique): eps > eps0 holds on (0, {down(sol.lo, 6)}), beyond the "
                       f"printed 120")
         v.certificate = _paths(v.certificate, path)
-        v.evidence = {"a_eps0": float(sol.ball.mid())}
+        v.evidence = {"a_eps0": jball(sol.ball)}
     return v
 
 
@@ -327,7 +326,7 @@ def fig8_decrease(dps: int) -> Verdict:
                 "The statement is true on the whole a-range where eps exists, and eps reaches 0 "
                 "at the finite a* (not only as a -> infinity): the curve of Fig. 8 ends there.",
         region={"a": ["0", down(sol.lo, 10)], "b": [F8["b"]] * 2, "c": [F8["c"]] * 2},
-        leaves=1, certificate=path, evidence={"a_end": float(sol.ball.mid())})
+        leaves=1, certificate=path, evidence={"a_end": jball(sol.ball)})
 
 
 # ----------------------------------------------------------------------------------------
@@ -376,7 +375,7 @@ def dzh_turns(dps: int) -> Verdict:
         paths.append(path)
         with working_dps(20):  # Eq. (phiapp) inverted, in closed form (Arb)
             approx = 16 * bx.exact(b) * (-2 * arb.pi() * N * bx.exact(a * b).sqrt()).exp()
-        vals[N] = float(sol.ball.mid())
+        vals[N] = jball(sol.ball)
         rows.append(f"N = {N}: c_N in {ball(sol.ball, 8)} (Eq. (phiapp) inverted: "
                     f"{ball(approx, 6)})")
     boxed, code, path = _kraw("dzhanibekov", {"a": "2.91:2.93", "b": str(b), "N": 1},
@@ -474,7 +473,7 @@ def fig7_band(dps: int) -> Verdict:
             ratio = f"ratio {frac(wm / wt, 3)}" if wt else "no TRE this close to pi"
             rows.append(f"|Delta psi| <= {name}: MFE for {mt}; TRE with |Delta psi| within "
                         f"{name} of pi for {tt}; {ratio}")
-            ev[name] = {k: None if r[k] is None else [float(x) for x in r[k]]
+            ev[name] = {k: None if r[k] is None else [jfrac(x) for x in r[k]]
                         for k in ("mfe", "tre", "exists")}
             if name == "60 deg":
                 r60 = r

@@ -13,7 +13,7 @@ from riemann_tre.effects.dzhanibekov import flip_precession, log_constant
 
 from . import REGISTRY, printed
 from . import symbolic as sym
-from ._util import arb_of, ball, brief, est, res
+from ._util import arb_of, ball, brief, est, jball, jnum, res
 from .formulas import flip_approximation
 
 claim = REGISTRY.claim
@@ -78,7 +78,7 @@ def form(dps: int) -> Verdict:
                            "from the separatrix): a numerical cross-check, not part of the "
                            "proof.",
                    region={"c": ["0", "1/10"], "bodies": [f"{a},{b}" for a, b in SUP4_BODIES]},
-                   leaves=leaves, evidence={"L": L.value}, scope=SUP4_SCOPE)
+                   leaves=leaves, evidence={"L": jnum(L.value, L.error, dps)}, scope=SUP4_SCOPE)
 
 
 @claim("sup4.h_bound", "Sup. Sec. IV",
@@ -133,22 +133,19 @@ def h_definition(dps: int) -> Verdict:
        "Delta phi ~ (1/sqrt(ab)) [2 ln 2 + ln(4b/c)] approximates Delta phi 'with a good "
        "accuracy' (a = 2.92, b = 0.097).")
 def approximation(dps: int) -> Verdict:
-    rows, worst = [], mpmath.mpf(0)
+    rows, rels = [], []
     L = log_constant(*WING, dps=dps)
     for c in C_LADDER:
         p = Parameters(*WING, c)
         d = flip_precession(p, dps=dps)
         approx = flip_approximation(p, dps=dps)
         with working_dps(dps):
-            ap = approx.value
-            rel = abs(ap - d.value) / d.value
-            worst = max(worst, rel)
             rel_ball = abs(arb_of(approx) - arb_of(d)) / arb_of(d)
+            rels.append(rel_ball)
         rows.append(f"c={c}: exact {res(d, 8)}, approx {res(approx, 8)}, rel. err. "
                     f"{ball(rel_ball, 3)}")
     with working_dps(dps):
         p = Parameters(*WING, "1e-16")
-        offset = (mpmath.log(4 * p.b) + 2 * mpmath.log(2) - L.value) / p.sqrt_ab
         A, B, _ = p.arb()
         off_ball = ((4 * B).log() + 2 * flint.arb(2).log() - arb_of(L)) / (A * B).sqrt()
     return Verdict(
@@ -163,5 +160,5 @@ def approximation(dps: int) -> Verdict:
                 "tends to 0 like 1/|ln c|.",
         corrected=f"Delta phi = (1/sqrt(ab)) [L - ln c] + O(c ln c) with L = {res(L)} "
                   "for a = 2.92, b = 0.097.",
-        evidence={"max_relative_error": worst, "offset": offset,
-                  "offset_ball": ball(off_ball, 8)})
+        evidence={"max_relative_error": jball(max(rels, key=lambda r: r.mid()), 3),
+                  "offset": jball(off_ball, 8)})

@@ -14,7 +14,7 @@ from riemann_tre.integrals.carlson import BETA, F
 
 from . import REGISTRY, printed
 from . import symbolic as sym
-from ._util import agree_digits, arb_of, ball, brief, est, exact, pm, res
+from ._util import agree_digits, arb_of, ball, brief, est, exact, jball, pm, res
 from .formulas import ab_bound_below, monster_approximation
 
 claim = REGISTRY.claim
@@ -130,19 +130,18 @@ def no_region_below(dps: int) -> Verdict:
     return rejudge_no_region_below(dps)
 
 
-def _approx_ladder(a: str, b: str, cs: tuple[str, ...]) -> tuple[list[str], mpmath.mpf, set]:
-    rows, worst, regions = [], mpmath.mpf(0), set()
+def _approx_ladder(a: str, b: str, cs: tuple[str, ...]) -> tuple[list[str], dict, set]:
+    rows, regions, rels = [], set(), []
     for c in cs:
         sol = monster_flip(Parameters(a, b, c), dps=20)
         ap = monster_approximation(sol.params, sol.region, dps=20)
         with working_dps(20):
-            rel = abs(ap.value / sol.epsilon.value - 1)
-            worst = max(worst, rel)
             rel_ball = abs(arb_of(ap) / arb_of(sol.epsilon) - 1)
+            rels.append(rel_ball)
         regions.add(sol.region)
         rows.append(f"c={c}: eps = {res(sol.epsilon, 8)}, approx {res(ap, 8)} "
                     f"({ball(rel_ball, 3)})")
-    return rows, worst, regions
+    return rows, jball(max(rels, key=lambda r: r.mid()), 3), regions
 
 
 @claim("sup5.eps_approx_below", "Sup. Sec. V, Eq. (epsi1), Fig. 9",

@@ -15,7 +15,7 @@ from riemann_tre.effects.tre import TwistSolution
 
 from . import REGISTRY, printed
 from . import symbolic as sym
-from ._util import agree_digits, arb_of, ball, brief, down, res, up
+from ._util import agree_digits, arb_of, ball, brief, down, jball, res, up
 from .formulas import bounds_at
 from .grids import AB_LADDER, C_FACTORS, OUTSIDE_FACTORS, bodies, c_string, solve
 
@@ -192,8 +192,9 @@ def asymptotic(dps: int) -> Verdict:
     m = M("0.5", dps=30)
     with working_dps(30, guard=0):
         limits = {b: 2 * mpmath.exp(-mpmath.mpf(b)) for b in ("0.06", "0.5")}
-        shown = {b: ball(2 * (-flint.arb(Fraction(b).numerator) / Fraction(b).denominator).exp(),
-                         6) for b in limits}
+        balls = {b: 2 * (-flint.arb(Fraction(b).numerator) / Fraction(b).denominator).exp()
+                 for b in limits}
+        shown = {b: ball(v, 6) for b, v in balls.items()}
         half_m = arb_of(m) / 2
         two_over_e = ball(2 / flint.arb(1).exp(), 4)
     text = "; ".join(f"b={b}, ab={ab}: sin(eps_S) e^(pi sqrt ab) = {r}"
@@ -216,7 +217,7 @@ def asymptotic(dps: int) -> Verdict:
                            "verdict.",
                    corrected="At c = 0: eps_S = 2 e^(-b) e^(-pi sqrt(ab)) (1 + o(1)) as "
                              "a -> infinity (derived; the ladder agrees to 4-6 digits).",
-                   evidence={"limits": limits})
+                   evidence={"limits": {b: jball(v) for b, v in balls.items()}})
 
 
 @claim("fig8.decrease", "Sup. Sec. VI, Fig. 8",
