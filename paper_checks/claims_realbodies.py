@@ -25,7 +25,6 @@ Without the folder a claim says "not computed" and how to compute it.
 
 from __future__ import annotations
 
-import json
 import os
 from fractions import Fraction
 from pathlib import Path
@@ -39,8 +38,6 @@ claim = REGISTRY.claim
 
 #: The environment variable naming the atlas folder (default ``atlas/``).
 ATLAS_ENV = "RIEMANN_TRE_ATLAS_DIR"
-#: How many certificates per statement the report re-judges in full.
-REJUDGE = 3
 RUN = ("riemann-tre atlas verdicts --statement {st} --store {folder} --workers 1 "
        "(add --out map.png for the verdict map)")
 
@@ -54,54 +51,6 @@ def _q(x: Fraction) -> str:
     return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
 
 
-def bind(folder: Path, index: dict[str, Any], statement: str) -> tuple[list[str], int]:
-    """The problems of binding the index's certificates to their cells (empty: none), and
-    the number of certificates bound."""
-    from riemann_tre.judge import check
-    from riemann_tre.sweep.verdicts import STATEMENTS, Cell, cell_box
-
-    st = STATEMENTS[statement]
-    problems: list[str] = []
-    n = 0
-    for r in index["cells"]:
-        if r["verdict"] == "undecided":
-            continue
-        cell = Cell.from_json(r)
-        path = folder / statement / str(r.get("certificate", ""))
-        if not r.get("certificate") or not path.is_file():
-            problems.append(f"cell {cell.key}: {r['verdict']} without its certificate file")
-            continue
-        data = json.loads(path.read_text())
-        box = cell_box(cell)
-        reg = data.get("region", {})
-        if data.get("claim") != st.claim or data.get("verdict") != r["verdict"] or any(
-                [Fraction(v) for v in reg.get(k, ["0", "0"])] != list(box[k]) for k in "ab"):
-            problems.append(f"cell {cell.key}: the certificate is not the statement's on the "
-                            "cell's box")
-            continue
-        if check(data, leaves=False).code != 0:
-            problems.append(f"cell {cell.key}: the checker does not bind the certificate to "
-                            "its statement")
-            continue
-        n += 1
-    return problems, n
-
-
-def rejudge(folder: Path, index: dict[str, Any], statement: str, k: int = REJUDGE
-            ) -> list[tuple[str, int]]:
-    """Judge ``k`` certificates in full (the first and last proved, the first fails)."""
-    from riemann_tre.judge import check
-
-    proved = [r for r in index["cells"] if r["verdict"] == "proved"]
-    fails = [r for r in index["cells"] if r["verdict"] == "fails"]
-    pick = (proved[:1] + fails[:1] + proved[-1:])[:k]
-    out = []
-    for r in pick:
-        data = json.loads((folder / statement / r["certificate"]).read_text())
-        out.append((r["key"], check(data).code))
-    return out
-
-
 def _domain_words(cfg: dict[str, Any]) -> str:
     e = Fraction(cfg["edge_min"])
     a_min, a_max = e / (1 - e), (1 - e) / e
@@ -113,7 +62,7 @@ def _domain_words(cfg: dict[str, Any]) -> str:
 def atlas_verdict(statement: str, theorem: str, *, corrected: str | None = None,
                   folder: Path | None = None, assumptions: tuple[str, ...] = ()) -> Verdict:
     """The verdict of one statement of the atlas (see the module docstring)."""
-    from riemann_tre.sweep.verdicts import STATEMENTS, load_index, summary
+    from riemann_tre.sweep.verdicts import STATEMENTS, bind, load_index, rejudge, summary
 
     folder = folder if folder is not None else atlas_dir()
     st = STATEMENTS[statement]
@@ -263,4 +212,4 @@ def _with_ratios(v: Verdict) -> Verdict:
     return v
 
 
-__all__ = ["ATLAS_ENV", "atlas_dir", "atlas_verdict", "bind", "rejudge"]
+__all__ = ["ATLAS_ENV", "atlas_dir", "atlas_verdict"]

@@ -52,10 +52,10 @@ from typing import Any
 
 from riemann_tre.core.errors import ParameterError
 
-__all__ = ["DEFAULT_DIR", "LOOK", "STATEMENTS", "Cell", "Statement", "TwistBounds", "cell_box",
-           "children", "draw_folder", "draw_verdicts", "in_cell", "load_index", "run_cell",
-           "run_verdicts", "summary", "table1_bodies", "to_xy", "twist_bounds",
-           "undecided_cells"]
+__all__ = ["DEFAULT_DIR", "LOOK", "STATEMENTS", "Cell", "Statement", "TwistBounds", "bind",
+           "cell_box", "children", "draw_folder", "draw_verdicts", "in_cell", "load_index",
+           "rejudge", "run_cell", "run_verdicts", "summary", "table1_bodies", "to_xy",
+           "twist_bounds", "undecided_cells"]
 
 #: The folder of the atlas when none is given (``RIEMANN_TRE_ATLAS_DIR`` overrides it).
 DEFAULT_DIR = "atlas"
@@ -540,6 +540,61 @@ def load_index(folder: str | os.PathLike[str] | None, statement: str) -> dict[st
     return data
 
 
+#: How many certificates per statement :func:`rejudge` judges in full.
+REJUDGE = 3
+
+
+def bind(folder: str | os.PathLike[str], index: dict[str, Any], statement: str
+         ) -> tuple[list[str], int]:
+    """The problems of binding the index's certificates to their cells (empty: none), and
+    the number of certificates bound: each proved or fails cell's certificate file exists,
+    states the statement's claim with the cell's verdict on exactly the cell's box
+    (:func:`cell_box`), and the independent checker binds it to that statement
+    (:func:`riemann_tre.judge.check` with ``leaves=False``: statement, hash, charts)."""
+    from riemann_tre.judge import check
+
+    st = STATEMENTS[statement]
+    problems: list[str] = []
+    n = 0
+    for r in index["cells"]:
+        if r["verdict"] == "undecided":
+            continue
+        cell = Cell.from_json(r)
+        path = Path(folder) / statement / str(r.get("certificate", ""))
+        if not r.get("certificate") or not path.is_file():
+            problems.append(f"cell {cell.key}: {r['verdict']} without its certificate file")
+            continue
+        data = json.loads(path.read_text())
+        box = cell_box(cell)
+        reg = data.get("region", {})
+        if data.get("claim") != st.claim or data.get("verdict") != r["verdict"] or any(
+                [Fraction(v) for v in reg.get(k, ["0", "0"])] != list(box[k]) for k in "ab"):
+            problems.append(f"cell {cell.key}: the certificate is not the statement's on the "
+                            "cell's box")
+            continue
+        if check(data, leaves=False).code != 0:
+            problems.append(f"cell {cell.key}: the checker does not bind the certificate to "
+                            "its statement")
+            continue
+        n += 1
+    return problems, n
+
+
+def rejudge(folder: str | os.PathLike[str], index: dict[str, Any], statement: str, k: int = REJUDGE
+            ) -> list[tuple[str, int]]:
+    """Judge ``k`` certificates in full (the first and last proved, the first fails)."""
+    from riemann_tre.judge import check
+
+    proved = [r for r in index["cells"] if r["verdict"] == "proved"]
+    fails = [r for r in index["cells"] if r["verdict"] == "fails"]
+    pick = (proved[:1] + fails[:1] + proved[-1:])[:k]
+    out = []
+    for r in pick:
+        data = json.loads((Path(folder) / statement / r["certificate"]).read_text())
+        out.append((r["key"], check(data).code))
+    return out
+
+
 def undecided_cells(index: Mapping[str, Any]) -> Iterable[dict[str, Any]]:
     """Every undecided cell of an index (each with its reason)."""
     return (r for r in index["cells"] if r["verdict"] == "undecided")
@@ -592,7 +647,8 @@ def draw_verdicts(index: Mapping[str, Any], *, axes: Any = None, bodies: Any = N
 
     st = STATEMENTS[index["config"]["statement"]]
     if axes is None:
-        fig, axes = plt.subplots(1, 3, figsize=(11, 3.6), layout="constrained")
+        fig, axes = plt.subplots(1, 3, figsize=(11, 3.6))  # a fixed layout: constrained
+        fig.subplots_adjust(left=0.06, right=0.985, bottom=0.14, top=0.85, wspace=0.3)
     ax_xy, ax_ab, ax_c = axes
     fig = ax_xy.figure
     bodies = table1_bodies() if bodies is None else bodies
@@ -635,44 +691,36 @@ def draw_verdicts(index: Mapping[str, Any], *, axes: Any = None, bodies: Any = N
 
 
 def _draw_c_slice(ax: Any, index: Mapping[str, Any], st: Statement, y: Fraction) -> None:
-    import math
-
-    from matplotlib.patches import Polygon
+    """The stated c range along the slice y = b(a + 2) = ``y``: each cell the slice crosses
+    as the band of its a range, in s = c/c_T(a, b) in [-1, 1] (c in [0, c_max] for the
+    Dzhanibekov statement), shaded by its verdict."""
+    from matplotlib.patches import Rectangle
 
     if not st.has_c:
         ax.set_axis_off()
         return
-    m = 2 * math.log(1 + math.sqrt(2)) / math.sqrt(1 - float(U0)) + 2 * math.log(2)
     dzh = st.claim == "dzh_h_bound"
-    tops: list[float] = []
+    lo, hi = (0.0, float(Fraction(st.extra["c_max"]))) if dzh else (-1.0, 1.0)
     for r in index["cells"]:
         c = Cell.from_json(r)
         if not (c.y0 <= y <= c.y1) or c.x0 == 0 or c.x1 == 1:
             continue
-        xs = [float(c.x0) + (float(c.x1) - float(c.x0)) * k / 10 for k in range(11)]
-        a = [x / (1 - x) for x in xs]
-        b = [float(y) / (ai + 2) for ai in a]
-        top = [float(Fraction(st.extra["c_max"])) if dzh else
-               bi * math.exp(-2 * math.pi * math.sqrt(ai * bi) - m) for ai, bi in zip(a, b)]
-        bottom = [0.0 if dzh else -t for t in top]
-        tops += top
+        a0, a1 = float(c.x0 / (1 - c.x0)), float(c.x1 / (1 - c.x1))
         look = LOOK[r["verdict"]]
-        ax.add_patch(Polygon(list(zip(a, top)) + list(zip(reversed(a), reversed(bottom))),
-                             closed=True, facecolor=look["facecolor"], hatch=look["hatch"],
-                             edgecolor="0.5", linewidth=0.15))
+        ax.add_patch(Rectangle((a0, lo), a1 - a0, hi - lo, facecolor=look["facecolor"],
+                               hatch=look["hatch"], edgecolor="0.5", linewidth=0.15))
     ax.set_xscale("log")
     ax.set_xlim(1e-3, 1e4)
-    if tops:
-        ax.set_yscale("symlog", linthresh=min(tops) / 2)
-        ax.set_ylim(0 if dzh else -1.5 * max(tops), 1.5 * max(tops))
+    ax.set_ylim(lo, hi)
     ax.set_xlabel(f"$a$ (slice $b(a+2) = {_q(y)}$)")
-    ax.set_ylabel("$c$")
+    ax.set_ylabel("$c$" if dzh else "$s = c/c_T(a, b)$")
     ax.set_title("the stated $c$ range: " + ("$0 < c \\leq c_{max}$" if dzh else
-                                             "$|c| \\leq c_T(a, b)$"), fontsize=9)
+                                             "$|c| \\leq c_T = b e^{-2\\pi\\sqrt{ab} - m}$"),
+                 fontsize=9)
 
 
 def draw_folder(folder: str | os.PathLike[str] | None, statement: str, out: str | None = None,
-                **kw: Any) -> Any:
+                dpi: int = 200, **kw: Any) -> Any:
     """:func:`draw_verdicts` of the statement's index in ``folder``, saved to ``out`` if
     given (``ParameterError`` when the folder holds no such atlas)."""
     index = load_index(folder, statement)
@@ -682,7 +730,7 @@ def draw_folder(folder: str | os.PathLike[str] | None, statement: str, out: str 
     fig = draw_verdicts(index, **kw)
     if out is not None:
         try:
-            fig.savefig(out, dpi=200, metadata={"Software": None} if out.endswith(".png")
+            fig.savefig(out, dpi=dpi, metadata={"Software": None} if out.endswith(".png")
                         else None)
         except OSError as exc:
             raise ParameterError(f"cannot write {out}: {exc.strerror}") from None

@@ -1,0 +1,222 @@
+"""The certified atlas of real bodies (issue 22): cells, the tiny campaign, the judge, the map,
+the report's claims with and without the folder.
+
+Known answers: the verdicts are re-judged by the independent checker (riemann_tre.judge), and
+cross-checked against mpmath quadrature of the definition of F (Eq. 3 / the form omega of the
+paper) at bodies of the cells; the geometry of the cells against the exact definitions
+x = a/(1 + a), y = b (a + 2)."""
+
+from __future__ import annotations
+
+import copy
+import json
+import random
+from fractions import Fraction as Q
+from pathlib import Path
+
+import mpmath
+import pytest
+
+from riemann_tre.core.errors import ParameterError
+from riemann_tre.core.precision import working_dps
+from riemann_tre.judge import check
+from riemann_tre.sweep import verdicts as V
+
+TINY = dict(base=4, min_side=Q(1, 4), edge_min=Q(1, 4), max_leaves=60, engine="serial",
+            progress=False)
+
+
+def F_quad(a: Q, b: Q, c: Q, u: Q) -> mpmath.mpf:
+    """F(u) = int_u^1 (1/b)(1 - bx)/sqrt(x (x - beta)(1 - x)(x - alpha)) dx by tanh-sinh
+    quadrature of the definition (alpha = -a/b, beta = -c/b)."""
+    def mp(v: Q) -> mpmath.mpf:
+        return mpmath.mpf(v.numerator) / v.denominator
+
+    with working_dps(30):
+        B, U, d, L = mp(b), mp(u), mp(u + c / b), mp(1 - u)  # d = u - beta >= 0, exactly
+        al = -mp(a) / B
+
+        def w(t: mpmath.mpf) -> mpmath.mpf:  # x = u + t: x - beta = t + d, 1 - x = L - t
+            x = U + t
+            return (1 - B * x) / (B * mpmath.sqrt(x * (t + d) * (L - t) * (x - al)))
+
+        return +mpmath.quad(w, [0, L / 2, L])
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    root = tmp_path_factory.mktemp("atlas")
+    V.run_verdicts("thm1_lower", root, **TINY)
+    V.run_verdicts("f_u0", root, **{**TINY, "edge_min": Q(1, 8)})
+    return root
+
+
+# -- geometry ---------------------------------------------------------------------------------
+def test_cell_box_holds_every_body_of_the_cell() -> None:
+    rng = random.Random(22)
+    for _ in range(200):
+        x0 = Q(rng.randrange(1, 60), 64)
+        y0 = Q(rng.randrange(1, 60), 64)
+        cell = V.Cell(x0, x0 + Q(1, 64), y0, y0 + Q(1, 64))
+        box = V.cell_box(cell)
+        x = cell.x0 + (cell.x1 - cell.x0) * Q(rng.randrange(0, 101), 100)
+        y = cell.y0 + (cell.y1 - cell.y0) * Q(rng.randrange(0, 101), 100)
+        a = x / (1 - x)  # the inverse of x = a/(1 + a)
+        b = y / (a + 2)  # and of y = b (a + 2)
+        assert V.to_xy(a, b) == (x, y)
+        assert V.in_cell(cell, a, b)
+        assert box["a"][0] <= a <= box["a"][1] and box["b"][0] <= b <= box["b"][1]
+        assert b <= 1 / (a + 2)  # a real body (y <= 1)
+
+
+def test_refinement_tiles_and_edges() -> None:
+    c = V.Cell(Q(1, 4), Q(1, 2), Q(1, 4), Q(1, 2))
+    kids = V.children(c, Q(1, 64))
+    assert len(kids) == 4 and sum(k.area for k in kids) == c.area
+    strip = V.Cell(Q(1, 4), Q(1, 4) + Q(1, 64), Q(1, 4), Q(1, 2))  # long and thin: halved across
+    kids = V.children(strip, Q(1, 64))
+    assert len(kids) == 2 and all(k.x0 == strip.x0 and k.x1 == strip.x1 for k in kids)
+    edge = V.Cell(Q(0), Q(1, 4), Q(1, 4), Q(1, 2))
+    assert edge.edges == ("a = 0",)
+    kids = V.children(edge, Q(1, 64))
+    assert [k.x0 for k in kids] == [0, Q(1, 8)] and kids[0].edges and not kids[1].edges
+    assert V.children(V.Cell(Q(0), Q(1, 64), Q(1, 4), Q(1, 2)), Q(1, 64)) == []
+    with pytest.raises(ValueError):
+        V.cell_box(edge)
+
+
+# -- the tiny campaign ------------------------------------------------------------------------
+def test_tiny_campaign_certificates_stand(tiny: Path) -> None:
+    index = V.load_index(tiny, "thm1_lower")
+    assert index is not None
+    sm = index["summary"]
+    assert sm["covers"] == "1"  # the final cells tile the square
+    assert sm["count"]["proved"] == 6 and sm["count"]["fails"] == 0
+    assert sm["area_exact"]["proved"] == "3/8"  # x in [1/4, 3/4], y in [1/4, 1]
+    for r in index["cells"]:
+        if r["verdict"] != "proved":
+            assert r["reason"].startswith("edge")
+            continue
+        data = json.loads((tiny / "thm1_lower" / r["certificate"]).read_text())
+        assert check(data).code == 0  # the independent checker, again
+        cell = V.Cell.from_json(r)
+        box = V.cell_box(cell)
+        assert [Q(v) for v in data["region"]["a"]] == list(box["a"])
+        # F(|c/b|) > 2 pi at a body of the cell and c = +-c_T/2 (mpmath quadrature)
+        xm, ym = (cell.x0 + cell.x1) / 2, (cell.y0 + cell.y1) / 2
+        a = xm / (1 - xm)
+        b = ym / (a + 2)
+        m = 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(0.5) + 2 * mpmath.log(2)
+        cT = float(b) * float(mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(float(a * b)) - m))
+        for s in (-1, 1):
+            c = Q(s * cT / 2)
+            assert F_quad(a, b, c, abs(c / b)) > 2 * mpmath.pi
+
+
+def test_tiny_campaign_fails_with_a_body_of_the_cell(tiny: Path) -> None:
+    index = V.load_index(tiny, "f_u0")
+    assert index is not None
+    fails = [r for r in index["cells"] if r["verdict"] == "fails"]
+    assert fails, "f_u0 fails for small ab (F(1/2) > 2 pi there)"
+    for r in fails:
+        data = json.loads((tiny / "f_u0" / r["certificate"]).read_text())
+        assert check(data).code == 0
+        pt = data["counterexample"]["point"]
+        a, b = Q(pt["a"]), Q(pt["b"])
+        assert V.in_cell(V.Cell.from_json(r), a, b)
+        # the known answer: F(1/2) > 2 pi there, by quadrature (c = s c_T; s = 0 at the midpoint)
+        assert Q(pt["s"]) == 0
+        assert F_quad(a, b, Q(0), Q(1, 2)) > 2 * mpmath.pi
+
+
+def test_an_edited_certificate_is_refused(tiny: Path) -> None:
+    index = V.load_index(tiny, "thm1_lower")
+    assert index is not None
+    r = next(r for r in index["cells"] if r["verdict"] == "proved")
+    data = json.loads((tiny / "thm1_lower" / r["certificate"]).read_text())
+    wider = copy.deepcopy(data)
+    wider["region"]["a"][1] = str(Q(wider["region"]["a"][1]) * 2)  # another region
+    assert check(wider).code == 2
+    leaf = copy.deepcopy(data)
+    box = leaf["leaves"][0]["box"]
+    box["s"][0] = "-1/2"  # the leaves no longer tile the chart
+    assert check(leaf).code != 0
+    # the index bound to a certificate of another cell's box is refused by the report
+    edited = copy.deepcopy(index)
+    other = next(x for x in edited["cells"] if x["verdict"] == "proved" and x["key"] != r["key"])
+    other["certificate"] = r["certificate"]
+    problems, _ = V.bind(tiny, edited, "thm1_lower")
+    assert problems and "not the statement's on the cell's box" in problems[0]
+
+
+def test_resume_computes_nothing_and_another_config_is_refused(tiny: Path) -> None:
+    seen: list[str] = []
+    index = V.run_verdicts("thm1_lower", tiny, on_record=lambda r: seen.append(r["key"]), **TINY)
+    assert seen == [] and index["summary"]["count"]["proved"] == 6
+    with pytest.raises(ParameterError, match="base"):
+        V.run_verdicts("thm1_lower", tiny, **{**TINY, "base": 8})
+    with pytest.raises(ParameterError, match="unknown statement"):
+        V.run_verdicts("nope", tiny)
+
+
+# -- the map ----------------------------------------------------------------------------------
+def test_the_map_draws_with_the_boundary_and_the_bodies(tiny: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig = V.draw_folder(tiny, "f_u0", str(tiny / "map.png"), dpi=50)
+    ax_xy, ax_ab, ax_c = fig.axes[:3]
+    assert any(ln.get_label() == "$b = 1/(a + 2)$" for ln in ax_ab.get_lines())
+    names = {t.get_text() for t in ax_ab.texts}
+    assert {"racket", "book", "wingnut"} <= names  # Table 1 through the entry points
+    hatches = {p.get_hatch() for p in ax_xy.patches}
+    assert {"////", "xx", None} <= hatches  # fails, undecided, proved readable in grey
+    assert (tiny / "map.png").stat().st_size > 5_000
+    plt.close(fig)
+    from riemann_tre.figures.verdicts import verdict_map
+
+    fig = verdict_map(tiny, "thm1_lower")
+    assert len(fig.axes) == 3
+    plt.close(fig)
+    with pytest.raises(ParameterError, match="no atlas"):
+        V.draw_folder(tiny, "h_bound")
+
+
+def test_cli_refuses_bad_input(tiny: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from riemann_tre.cli.main import main
+
+    for argv, msg in ((["atlas", "verdicts", "--store", str(tiny)], "--statement"),
+                      (["atlas", "verdicts", "--statement", "f_u0", "--min-side", "2"],
+                       "--min-side"),
+                      (["atlas", "twist-defect", "--out", "x.png"], "--store")):
+        assert main(argv) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and msg in err[0]
+
+
+# -- the report -------------------------------------------------------------------------------
+def test_claims_with_and_without_the_folder(tiny: Path, tmp_path: Path) -> None:
+    from paper_checks.claims_realbodies import atlas_verdict
+
+    v = atlas_verdict("thm1_lower", "T.", folder=tiny)
+    assert v.verdict == "proved" and v.scope and "37.500 % of the normalised" in v.scope
+    assert "For every rigid body with" in v.details
+    assert len(v.evidence["undecided_cells"]) == v.evidence["summary"]["count"]["undecided"]
+    assert v.evidence["rejudged"] and all(code == 0 for _, code in v.evidence["rejudged"])
+    f = atlas_verdict("f_u0", "T.", folder=tiny)
+    assert f.verdict == "fails" and f.corrected and f.evidence["counterexamples"]
+    n = atlas_verdict("thm1_lower", "T.", folder=tmp_path)
+    assert n.verdict == "undecided" and n.computed.startswith("not computed; run riemann-tre "
+                                                              "atlas verdicts")
+
+
+def test_twist_bounds_against_the_definition() -> None:
+    """eps_S of interval Newton against F(sin^2 eps_S) = 2 pi by quadrature of omega."""
+    a, b, c = Q("1.11"), Q("0.31"), Q("1e-4")
+    t = V.twist_bounds(a, b, c)
+    assert t.ratio_lower > 1 and t.ratio_upper > 1
+    e, err = t.text("eps_S", 12)
+    u = Q(mpmath.nstr(mpmath.sin(mpmath.mpf(e)) ** 2, 25))
+    assert abs(F_quad(a, b, c, u) - 2 * mpmath.pi) < 1e-9
