@@ -191,7 +191,8 @@ def _with_ratios(v: Verdict) -> Verdict:
 
     from riemann_tre.sweep.verdicts import table1_bodies, twist_bounds
 
-    rows = []
+    rows: list[dict[str, Any]] = []
+    lo, hi = math.inf, 0.0
     m = 2 * math.log(1 + math.sqrt(2)) / math.sqrt(1 / 2) + 2 * math.log(2)
     for name, a, b in table1_bodies():
         cT = float(b) * math.exp(-2 * math.pi * math.sqrt(float(a * b)) - m)
@@ -203,9 +204,8 @@ def _with_ratios(v: Verdict) -> Verdict:
             ru, rue = t.text("ratio_upper", 8)
             rows.append({"body": name, "a": _q(a), "b": _q(b), "s = c/c_T": s, "c": float(c),
                          "eps_S": [e, ee], "eps_S/L": [rl, rle], "U/eps_S": [ru, rue]})
+            lo, hi = min(lo, float(rl)), max(hi, float(ru))
     v.evidence["bound_ratios"] = rows
-    lo = min(float(r["eps_S/L"][0]) for r in rows)
-    hi = max(float(r["U/eps_S"][0]) for r in rows)
     v.computed = (f"{v.computed}. How far the bounds are (evidence at {len(rows)} sample points, "
                   f"Table 1's bodies, c = s c_T, s in {{{', '.join(RATIO_S)}}}): eps_S/L from "
                   f"{lo:.3g}, U/eps_S up to {hi:.3g} (each an Arb enclosure, in the evidence)")

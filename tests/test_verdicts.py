@@ -13,6 +13,7 @@ import json
 import random
 from fractions import Fraction as Q
 from pathlib import Path
+from typing import Any
 
 import mpmath
 import pytest
@@ -22,8 +23,8 @@ from riemann_tre.core.precision import working_dps
 from riemann_tre.judge import check
 from riemann_tre.sweep import verdicts as V
 
-TINY = dict(base=4, min_side=Q(1, 4), edge_min=Q(1, 4), max_leaves=60, engine="serial",
-            progress=False)
+TINY: dict[str, Any] = dict(base=4, min_side=Q(1, 4), edge_min=Q(1, 4), max_leaves=60,
+                            engine="serial", progress=False)
 
 
 def F_quad(a: Q, b: Q, c: Q, u: Q) -> mpmath.mpf:
@@ -208,7 +209,7 @@ def test_claims_with_and_without_the_folder(tiny: Path, tmp_path: Path) -> None:
     f = atlas_verdict("f_u0", "T.", folder=tiny)
     assert f.verdict == "fails" and f.corrected and f.evidence["counterexamples"]
     n = atlas_verdict("thm1_lower", "T.", folder=tmp_path)
-    assert n.verdict == "undecided" and n.computed.startswith("not computed; run riemann-tre "
+    assert n.verdict == "undecided" and str(n.computed).startswith("not computed; run riemann-tre "
                                                               "atlas verdicts")
 
 
