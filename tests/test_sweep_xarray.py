@@ -152,3 +152,33 @@ def test_every_quantity_has_cf_units():
         assert long_name and units in ("1", "rad"), name
     assert set(itertools.chain.from_iterable(q.axes for q in QUANTITIES.values())) | {
         "c_norm"} <= set(st.AXES)
+
+
+def test_a_flat_store_of_format_2_still_opens_on_its_grid(tmp_path):
+    # A store as format 2 wrote it (one dimension "point" in C order, the exact points as
+    # NAME_exact, the grid in the attributes), built here with zarr by hand.
+    import json
+
+    import zarr
+
+    path = tmp_path / "old.zarr"
+    g = zarr.open_group(str(path), mode="w-", zarr_format=2)
+    values = np.arange(6, dtype=float)
+    for name, data in (("value", values), ("status", np.zeros(6, dtype=np.int8)),
+                       ("done", np.ones(1, dtype=bool))):
+        arr = g.create_array(name, shape=data.shape, chunks=data.shape, dtype=data.dtype)
+        arr[:] = data
+        arr.attrs["_ARRAY_DIMENSIONS"] = ["chunk" if name == "done" else "point"]
+    for name, exact in (("a", ["1", "2", "3"]), ("b", ["0.5", "0.6"]), ("c", ["0"])):
+        arr = g.create_array(f"{name}_exact", shape=(len(exact),), chunks=(len(exact),),
+                             dtype="<U3")
+        arr[:] = exact
+        arr.attrs["_ARRAY_DIMENSIONS"] = [name]
+    g.attrs.update({"format": 2, "quantity": "twist_psi", "dps": 15, "chunk": 6,
+                    "grid": json.dumps(["a=1:3:3", "b=0.5,0.6", "c=0"]),
+                    "axes": json.dumps(["a", "b", "c"])})
+    ds = riemann_tre.open_sweep(path)
+    assert ds["value"].dims == ("a", "b", "c") and ds.attrs["complete"] == 1
+    np.testing.assert_array_equal(ds["value"].values, values.reshape(3, 2, 1))  # C order
+    assert ds["b_exact"].values.tolist() == ["0.5", "0.6"] and ds["a"].values.tolist() == [
+        1.0, 2.0, 3.0]
