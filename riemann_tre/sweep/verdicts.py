@@ -29,7 +29,8 @@ its edge down to the width ``edge_min``, so the undecided edge strips are that t
 
 **Campaign.** :func:`run_verdicts` starts from a ``base`` x ``base`` grid; a cell that is not
 proved is quartered while its longer side exceeds ``min_side`` (a ``fails`` cell only when it
-touches a proved one: that locates the boundary, not the inside of a false region). Every cell
+touches a proved one: that locates the boundary, not the inside of a false region; an
+undecided cell whose siblings were all undecided too is not refined again). Every cell
 is one task on the campaign engine's Dask cluster (:mod:`.workers`; ``engine="serial"`` runs
 the same tasks here): the branch and bound of :func:`riemann_tre.certify.bnb.prove` with at
 most ``max_leaves`` leaves, then the independent checker :func:`riemann_tre.judge.check` on
@@ -354,10 +355,21 @@ def _base_cells(base: int) -> list[Cell]:
 
 
 def _next_round(cells: list[Cell], final: list[Cell], records: Mapping[str, dict[str, Any]],
-                min_side: Fraction, edge_min: Fraction) -> tuple[list[Cell], list[Cell]]:
+                min_side: Fraction, edge_min: Fraction, family: dict[str, list[str]]
+                ) -> tuple[list[Cell], list[Cell]]:
     """(the cells that stay, the children of the ones that are refined); ``final``: the cells
-    that stayed in earlier rounds."""
+    that stayed in earlier rounds; ``family``: a cell's key -> its siblings' keys (itself
+    included), updated with the new children. An undecided cell is not refined again when it
+    and all its siblings were undecided without a proof ("no progress": the enclosures, not
+    the size of the cell, are what fails there)."""
     proved = [c for c in cells + final if records[c.key]["verdict"] == "proved"]
+
+    def stuck(c: Cell) -> bool:
+        sib = family.get(c.key, [])
+        return bool(sib) and all(
+            records[k]["verdict"] == "undecided"
+            and str(records[k].get("reason", "")).startswith("no proof") for k in sib)
+
     stay, nxt = [], []
     for c in cells:
         v = records[c.key]["verdict"]
@@ -365,10 +377,13 @@ def _next_round(cells: list[Cell], final: list[Cell], records: Mapping[str, dict
         if c.edges:
             kids = children(c, edge_min)
         elif v != "proved" and max(c.x1 - c.x0, c.y1 - c.y0) > min_side and (
-                v == "undecided" or any(_touch(c, p) for p in proved)):
+                (v == "undecided" and not stuck(c)) or (
+                    v == "fails" and any(_touch(c, p) for p in proved))):
             kids = children(c, edge_min)
         if kids:
             nxt += kids
+            keys = [k.key for k in kids]
+            family.update({k: keys for k in keys})
         else:
             stay.append(c)
     return stay, nxt
@@ -432,6 +447,7 @@ def run_verdicts(statement: str, folder: str | os.PathLike[str] | None = None, *
     fold.open(config)
     t0 = time.perf_counter()
     final: list[Cell] = []
+    family: dict[str, list[str]] = {}
     cells = _base_cells(base)
     from tqdm.auto import tqdm
 
@@ -452,7 +468,7 @@ def run_verdicts(statement: str, folder: str | os.PathLike[str] | None = None, *
             while cells:
                 todo = [c for c in cells if c.key not in fold.records]
                 run_many([(statement, c.to_json(), max_leaves) for c in todo], record)
-                stay, cells = _next_round(cells, final, fold.records, min_side, edge_min)
+                stay, cells = _next_round(cells, final, fold.records, min_side, edge_min, family)
                 final += stay
     finally:
         bar.close()
