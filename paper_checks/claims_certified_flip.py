@@ -54,6 +54,15 @@ def _real(a: Fraction, b: Fraction) -> str:
             f"(b {'<=' if ok else '>'} 1/(2 + a) = {frac(1 / (2 + a), 4)})")
 
 
+def _cex(cex: dict[str, Any]) -> str:
+    """A certified counterexample's point: the chart point (exact rationals) and the
+    certificate's physical coordinates, which are Arb midpoints rounded to 12 digits without
+    their radius (so: approximately)."""
+    point = ", ".join(f"{k} = {v}" for k, v in cex["point"].items())
+    phys = ", ".join(f"{k} ~ {v}" for k, v in (cex.get("physical") or {}).items())
+    return f"{point} (chart {cex['chart']}; {phys})" if phys else point
+
+
 def _kraw(problem: str, params: dict[str, Any], name: str) -> tuple[KrawczykSolution, int,
                                                                      str | None]:
     """Krawczyk, the certificate re-checked, saved when RIEMANN_TRE_CERT_DIR is set."""
@@ -98,9 +107,9 @@ def htilde_bound(dps: int) -> Verdict:
     if (v.verdict == "proved" and st_half == "proved" and cex_full is not None
             and cex_low is not None):
         v.computed = (f"|h~| <= 2 proved on |c/b| <= u <= 1 ({v.leaves} leaves); |h~| <= 1.2 is "
-                      f"false there (certified counterexample at {cex_full['physical']}): "
+                      f"false there (certified counterexample at {_cex(cex_full)}): "
                       f"sup |h~| in [1.20, 2]. On u <= 1/2 (every c != 0): |h~| <= 0.45 proved, "
-                      f"|h~| <= 0.3 false (counterexample at {cex_low['physical']}): sup in "
+                      f"|h~| <= 0.3 false (counterexample at {_cex(cex_low)}): sup in "
                       f"[0.30, 0.45]. {v.computed}")
         v.evidence = {"counterexamples": [cex_full, cex_low]}
     else:
@@ -174,7 +183,7 @@ def rejudge_region_below(dps: int, thresholds: str = "") -> Verdict:
     if small.status == "fails" and check(small.certificate().data).code == 0:
         cex = small.certificate().data["counterexample"]
         v.computed = (f"{v.computed}. Also for small |c/b|: certified counterexample at "
-                      f"{cex['physical']} (ab in [0.07871, 0.07873], c/b <= 1/500)")
+                      f"{_cex(cex)} (ab in [0.07871, 0.07873], c/b <= 1/500)")
     if thresholds:
         v.computed = f"{v.computed}. Exact thresholds (bisection, Carlson): {thresholds}"
     v.printed = "ab <= [ln(1 + sqrt 2)]^2/pi^2 (of the order of 0.079)"  # as printed
