@@ -37,7 +37,7 @@ from riemann_tre.judge import check
 from . import REGISTRY, printed
 from ._proofs import certified as _certified
 from ._proofs import save_certificate
-from ._util import ball, down, exact, frac, jball, jfrac
+from ._util import ball, down, exact, frac, jball, jfrac, res
 from .formulas import ab_bound_below
 
 claim = REGISTRY.claim
@@ -173,7 +173,7 @@ def rejudge_region_below(dps: int, thresholds: str = "") -> Verdict:
     """``sup5.region_below_needs_small_ab``: certified counterexample above the bound."""
     v = _certified("monster_below_needs_small_ab", None, "monster_below_needs_small_ab",
                    note="Region: b = 0.0012 (Fig. 9), ab in [0.0788, 0.2] (above the bound "
-                        f"[ln(1 + sqrt 2)/pi]^2 = {ball(ab_bound_below(dps=20).value, 7)}), c/b in "
+                        f"[ln(1 + sqrt 2)/pi]^2 = {res(ab_bound_below(dps=20), 7)}), c/b in "
                         "(0, 1]. Enclosure by lemmas L2-L3 of "
                         "certify.flip (K increases in |c/b| and in a when 1/2 - b/(1-b) - b/(2a) "
                         "> 0); the counterexample is an exact Carlson evaluation. "
