@@ -4,6 +4,7 @@ figures/animate CLI and the TRE animation."""
 from __future__ import annotations
 
 import functools
+import itertools
 import json
 
 import matplotlib
@@ -190,6 +191,66 @@ def test_fig10_regions():
     sk = fg.monster_curve("8.82", "0.078", [1e-8], approximation=pf.MONSTER_APPROXIMATION)
     assert set(sk.region) == {"u > |beta|"}
     assert abs(float(sk.approx[0] / sk.eps[0]) - 1) < 0.01
+
+
+CURVE_GIDS = ("eps:", "approx:", "eps0", "ratio:")
+
+
+def _display_path(line):
+    return line.get_transform().transform_path(line.get_path())
+
+
+def _coincide(l1, l2, r) -> bool:
+    """Drawn on top of each other: the same abscissae, and everywhere (where both are drawn)
+    less than a line width apart on the page."""
+    p1, p2 = _display_path(l1).vertices, _display_path(l2).vertices
+    if p1.shape != p2.shape:
+        return False
+    ok = np.all(np.isfinite(p1), axis=1) & np.all(np.isfinite(p2), axis=1)
+    if not np.array_equal(np.isfinite(p1).all(axis=1), np.isfinite(p2).all(axis=1)):
+        return False
+    gap = np.max(np.hypot(*(p1[ok] - p2[ok]).T)) if np.any(ok) else np.inf
+    return bool(gap < r.points_to_pixels(min(l1.get_linewidth(), l2.get_linewidth())))
+
+
+@pytest.mark.parametrize("name", ["fig9", "fig10"])
+def test_monster_legends_off_the_curves_one_entry_per_visible_curve(name):
+    from matplotlib.lines import Line2D
+
+    fig = pf.FIGURES[name](**FAST[name])
+    fig.draw_without_rendering()
+    r = fig.canvas.get_renderer()
+    curves = [ln for ln in fig.findobj(Line2D) if (ln.get_gid() or "").startswith(CURVE_GIDS)]
+    legends = [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+    assert legends
+    for leg in legends:  # no legend box on a curve of any panel
+        box = leg.get_window_extent(r)
+        for ln in curves:
+            assert not _display_path(ln).intersects_bbox(box, filled=False), ln.get_gid()
+    for ax in fig.axes:
+        lines = [ln for ln in ax.get_lines() if (ln.get_gid() or "").startswith(("eps", "approx"))]
+        if not lines:
+            continue
+        shown = [ln for ln in lines if not ln.get_label().startswith("_")]
+        # curves of one kind (colour): each entry one that can be told apart from the others
+        # (an approximation may lie on its exact curve: another colour, and the ratio panel)
+        kind = {ln: ln.get_gid().split(":")[0] for ln in lines}
+        for a, b in itertools.combinations(shown, 2):
+            assert kind[a] != kind[b] or not _coincide(a, b, r), (a.get_gid(), b.get_gid())
+        for ln in lines:  # every curve drawn has its entry, or lies under one that has
+            assert ln in shown or any(kind[s] == kind[ln] and _coincide(ln, s, r)
+                                      for s in shown), ln.get_gid()
+        texts = [t.get_text() for leg in legends for t in leg.get_texts()]
+        for ln in shown:
+            assert ln.get_label() in texts
+
+
+def test_fig10_table1_panel_has_one_entry_for_the_coinciding_signs():
+    fig = pf.FIGURES["fig10"](**FAST["fig10"])
+    right = fig.axes[1]
+    labels = [ln.get_label() for ln in right.get_lines() if not ln.get_label().startswith("_")]
+    # b = 0.078: eps and the approximation of c > 0 and c < 0 lie on top of each other
+    assert sum("coincide" in lab for lab in labels) == 2 and len(labels) == 3, labels
 
 
 def test_monster_curve_rejects_bad_c():

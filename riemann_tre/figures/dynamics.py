@@ -523,6 +523,7 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
     """
     with paper_style():
         ax = new_axes(ax, (COLUMN, 2.6))
+        drawn: dict[str, list[tuple[Any, np.ndarray, np.ndarray]]] = {"eps": [], "approx": []}
         for cur in curves:
             key = "c>0" if cur.sign > 0 else "c<0"
             sign_tex = "c > 0" if cur.sign > 0 else "c < 0"
@@ -533,18 +534,22 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
             (le,) = ax.plot(x, cur.eps, color="k", lw=1.4, ls=ls, zorder=5,
                             label=rf"$\epsilon$, ${sign_tex}$" + (f": ${where}$" if where else ""))
             le.set_gid(f"eps:{key}")
+            drawn["eps"].append((le, x, np.asarray(cur.eps, dtype=float)))
             if cur.approx is None:
                 continue
             lab = " / ".join(cur.approx_labels[r] for r in regs if r in cur.approx_labels)
             (la,) = ax.plot(x, cur.approx, color=RED, lw=1.1, ls=ls, zorder=4,
                             label=f"approximation {lab}, ${sign_tex}$")
             la.set_gid(f"approx:{key}")
+            drawn["approx"].append((la, x, np.asarray(cur.approx, dtype=float)))
             if ratio_ax is not None:
                 with np.errstate(invalid="ignore", divide="ignore"):
                     ratio = cur.approx / cur.eps
                 (lr,) = ratio_ax.plot(x, ratio, color=RED, lw=1.1, ls=ls,
                                       label=f"${sign_tex}$")
                 lr.set_gid(f"ratio:{key}")
+        for group in drawn.values():  # curves that coincide get one legend entry
+            _merge_coinciding(group)
         gaps = [cur.c_limit if cur.c_limit is not None else
                 float(np.abs(cur.c)[np.array(cur.region) == "none"].min())
                 for cur in curves if "none" in cur.region]
@@ -568,8 +573,10 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
         ab = float(ref.a) * float(ref.b)
         ax.set_title(title if title is not None else
                      rf"$a = {ref.a}$, $b = {ref.b}$ ($ab = {ab:.3g}$)")
-        ax.legend(loc="upper left", framealpha=0.92, fontsize=7)
-        if ratio_ax is not None:
+        if ratio_ax is None:
+            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), fontsize=7,
+                      frameon=False)
+        else:
             r = ratio_ax
             r.axhline(1.0, color="0.6", lw=0.6, zorder=0)
             if gaps:
@@ -577,11 +584,34 @@ def plot_monster_curves(curves: Sequence[MonsterCurve], ax: Axes | None = None, 
             r.set_xscale("log")
             r.set_xlim(ax.get_xlim())
             r.set_xlabel(r"$|c|$")
+            # the red lines are the approximations' (solid c > 0, dashed c < 0): one legend,
+            # under the ratio panel, off every curve
             r.set_ylabel(r"approx. / $\epsilon$")
-            if r.get_legend_handles_labels()[0]:
-                r.legend(loc="best", fontsize=7, framealpha=0.92)
+            handles, labels = ax.get_legend_handles_labels()
+            leg = r.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.42),
+                           fontsize=7, frameon=False)
+            leg.set_gid("legend")
             ax.set_xlabel("")
     return ax
+
+
+def _merge_coinciding(group: list[tuple[Any, np.ndarray, np.ndarray]]) -> None:
+    """One legend entry for two curves drawn on top of each other (log axes: within 5 %
+    everywhere, under 1 pt at the printed size, less than the line width): the first's label
+    says both signs, the second's is removed."""
+    if len(group) != 2:
+        return
+    (l1, x1, y1), (l2, x2, y2) = group
+    if x1.shape != x2.shape or not np.allclose(x1, x2):
+        return
+    ok = np.isfinite(y1) & np.isfinite(y2) & (y1 > 0) & (y2 > 0)
+    if not np.any(ok) or np.max(np.abs(np.log(y1[ok] / y2[ok]))) > 0.05:
+        return
+    if np.any(np.isfinite(y1) != np.isfinite(y2)):
+        return
+    l1.set_label(l1.get_label().replace("$c > 0$", r"$c \gtrless 0$ (coincide)")
+                 .replace("$c < 0$", r"$c \gtrless 0$ (coincide)"))
+    l2.set_label("_" + l2.get_label())
 
 
 def monster_figure(panels: Sequence[Sequence[MonsterCurve]], titles: Sequence[str | None],
@@ -589,7 +619,9 @@ def monster_figure(panels: Sequence[Sequence[MonsterCurve]], titles: Sequence[st
     r"""One panel of :func:`plot_monster_curves` per entry of ``panels`` (side by side), with
     the given ``titles`` (``None``: the default title of :func:`plot_monster_curves`).
 
-    Under each panel a smaller one shows the ratio approximation / :math:`\epsilon`. The
+    Under each panel a smaller one shows the ratio approximation / :math:`\epsilon`, and
+    under that the panel's legend (off the curves; curves drawn on top of each other share one
+    entry). The
     axes are labelled (a), (b), ... row by row. ``figsize`` defaults to one column (3.4 in)
     for one panel and the full width (7.0 in) for more.
 
@@ -603,7 +635,8 @@ def monster_figure(panels: Sequence[Sequence[MonsterCurve]], titles: Sequence[st
     """
     if len(panels) != len(titles) or not panels:
         raise ParameterError("monster_figure needs one title per panel and at least one panel")
-    size = figsize if figsize is not None else ((COLUMN if len(panels) == 1 else FULL), 3.9)
+    # room under the ratio panels for the legend
+    size = figsize if figsize is not None else ((COLUMN if len(panels) == 1 else FULL), 4.9)
     with paper_style():
         fig = new_figure(size)
         axes = fig.subplots(2, len(panels), squeeze=False, sharex="col",
