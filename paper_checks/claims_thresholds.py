@@ -1,1 +1,202 @@
-"""Claims of the certified atlas (thresholds): filled by issue 22; registers nothing yet."""
+r"""'For ab large enough' made explicit: certified thresholds T(b) (issue 22, part 1).
+
+Theorem 1, Proposition 1 and Sup. Sec. III state their bounds "for ab large enough". The
+campaign ``riemann-tre thresholds`` (:mod:`riemann_tre.sweep.thresholds`) proves, for each such
+statement, a threshold :math:`T(b)`, piecewise constant on a partition of
+:math:`b \in [1/1000, 999/1000]` with exact rational breakpoints: for every :math:`b` in a cell
+:math:`[b_i, b_{i+1}]` and every :math:`ab \ge T_i` (:math:`a = \infty` included) the statement
+holds on Theorem 1's whole c range (:math:`|c| \le b e^{-2\pi\sqrt{ab} - M(1/2)}`,
+:math:`u_0 = 1/2`). Each cell :math:`[b_i, b_{i+1}] \times [p_k, p_{k+1}]` of the ladder of ab
+is a certificate (ab and b are box coordinates of its charts) and the tail :math:`ab \ge 1000`
+another; the independent checker confirmed every one when it was written.
+
+This module **reads** the campaign's folder: ``$RIEMANN_TRE_ATLAS_DIR/thresholds`` (default
+``atlas/thresholds``). It binds each certificate of the table to its cell (the file exists,
+its claim and region are the cell's, and the checker's statement, hash and charts match;
+:func:`riemann_tre.judge.check` with ``leaves=False``) and re-judges a few in full
+(``riemann-tre verify atlas/thresholds/certs`` judges them all). Without the folder each claim
+says "not computed" and how to compute it; ``riemann-tre check`` never runs the campaign.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+from riemann_tre.claims import Verdict
+
+from . import REGISTRY
+
+claim = REGISTRY.claim
+
+#: The environment variable naming the atlas folder (default ``atlas/``); the thresholds live
+#: in its subfolder ``thresholds``.
+ATLAS_ENV = "RIEMANN_TRE_ATLAS_DIR"
+SUBFOLDER = "thresholds"
+#: Certificates per statement re-judged in full by the report.
+REJUDGE = 2
+RUN = "riemann-tre thresholds --out {folder} --workers 1"
+
+
+def thresholds_dir() -> Path:
+    """``$RIEMANN_TRE_ATLAS_DIR/thresholds`` (default ``atlas/thresholds``)."""
+    return Path(os.environ.get(ATLAS_ENV, "atlas")) / SUBFOLDER
+
+
+def bind(folder: Path, statement: str, rows: list[Any]) -> tuple[list[str], int, list[Path]]:
+    """Problems binding the rows' certificates to their cells (empty: none), the number
+    bound, and the files: every certificate exists, is one of the statement's claims on the
+    row's b cell, and is bound by the checker to its statement; for each row with a threshold
+    T, the proved certificates of each inequality cover ab in [T, 1000] without a gap, and the
+    tail's is there."""
+    from riemann_tre.judge import check
+    from riemann_tre.sweep.thresholds import STATEMENTS, TAIL_TOP
+
+    st = STATEMENTS[statement]
+    problems, n, files = [], 0, []
+    for row in rows:
+        spans: dict[str, list[tuple[Fraction, Fraction]]] = {c: [] for c in st.cells}
+        tail = False
+        for rel in row.certificates:
+            path = folder / rel
+            if not path.is_file():
+                problems.append(f"{rel}: missing")
+                continue
+            data = json.loads(path.read_text())
+            reg = data.get("region", {})
+            cid = data.get("claim")
+            if cid not in (*st.cells, st.tail) or [Fraction(x) for x in reg.get(
+                    "b", ["0", "0"])] != [Fraction(x) for x in row.b]:
+                problems.append(f"{rel}: not a certificate of {statement} on the cell b in "
+                                f"[{row.b[0]}, {row.b[1]}]")
+                continue
+            if check(data, leaves=False).code != 0:
+                problems.append(f"{rel}: the checker does not bind it to its statement")
+                continue
+            n += 1
+            files.append(path)
+            if data.get("verdict") == "proved":
+                if cid == st.tail:
+                    tail = True
+                else:
+                    lo, hi = (Fraction(x) for x in reg["ab"])
+                    spans[cid].append((lo, hi))
+        if row.threshold is None:
+            continue
+        if not tail:
+            problems.append(f"b in [{row.b[0]}, {row.b[1]}]: no proved tail certificate")
+        for cid, sp in spans.items():
+            at = Fraction(row.threshold)
+            for lo, hi in sorted(sp):
+                if lo <= at < hi:
+                    at = hi
+            if at != Fraction(TAIL_TOP):
+                problems.append(f"b in [{row.b[0]}, {row.b[1]}]: the certificates of {cid} "
+                                f"do not cover ab in [{row.threshold}, {TAIL_TOP}]")
+    return problems, n, files
+
+
+def threshold_verdict(statement: str, folder: Path | None = None) -> Verdict:
+    """The verdict of one statement's thresholds (module docstring)."""
+    from riemann_tre.judge import check
+    from riemann_tre.sweep.thresholds import STATEMENTS, read_table
+
+    folder = folder if folder is not None else thresholds_dir()
+    st = STATEMENTS[statement]
+    if not (folder / "records.jsonl").is_file():
+        return Verdict("undecided", computed=f"not computed; run `{RUN.format(folder=folder)}`",
+                       tolerance="certified thresholds (riemann_tre.sweep.thresholds)",
+                       details=f"No thresholds campaign in {folder} ({ATLAS_ENV}/{SUBFOLDER}).")
+    table = read_table(folder, [statement])
+    rows = table.rows.get(statement, [])
+    if not rows:
+        return Verdict("undecided", computed=f"the campaign in {folder} does not cover "
+                       f"{statement}; run `{RUN.format(folder=folder)} --claim {statement}`",
+                       tolerance="certified thresholds")
+    problems, n_bound, files = bind(folder, statement, rows)
+    # the first and the last certificate of the table, in full
+    judged = [] if problems else [
+        (str(p.relative_to(folder)), check(json.loads(p.read_text())).code)
+        for p in (files[:1] + files[-1:])[:REJUDGE]]
+    bad = [k for k, code in judged if code != 0]
+    if problems or bad:
+        return Verdict("undecided", computed=f"the thresholds in {folder} do not stand: "
+                       + "; ".join(problems[:3] + [f"{k}: the checker refuses it" for k in bad]),
+                       tolerance="certificate check")
+    done = [r for r in rows if r.threshold is not None]
+    lines, cex = [], []
+    for r in rows:
+        if r.threshold is None:
+            lines.append(f"b in [{r.b[0]}, {r.b[1]}]: no threshold (tail {r.tail})")
+            continue
+        why = {"fails": f"below it {r.below_claim} fails (certified point "
+                        + ", ".join(f"{k} = {v}" for k, v in (r.counterexample or {}).items())
+                        + "): T(b) is sharp up to one ladder step there",
+               "undecided": f"below it {r.below_claim} is undecided",
+               "bottom": "the whole ladder is proved (T is its lowest point)",
+               "not run": "the ladder below was not run"}[r.below]
+        lines.append(f"for every b in [{r.b[0]}, {r.b[1]}] and every ab >= {r.threshold}: "
+                     f"proved ({len(r.certificates)} certificates, e.g. "
+                     f"{Path(r.certificates[-1]).name if r.certificates else '-'}); {why}")
+        if r.below == "fails":
+            cex.append({"b": list(r.b), "claim": r.below_claim, "point": r.counterexample})
+    plan = table.plan
+    b_all = (plan["b_cuts"][0], plan["b_cuts"][-1])
+    common: dict[str, Any] = dict(
+        tolerance="certified: every ladder cell [b_i, b_{i+1}] x [p_k, p_{k+1}] of ab and the "
+                  "tail ab >= 1000 (a = infinity included) are Arb branch-and-bound "
+                  "certificates confirmed by the independent checker when written; here "
+                  f"{n_bound} bound to their cells and {len(judged)} re-judged in full",
+        region={"b": list(b_all), "ab": ["T(b)", "infinity"], "c": ["-c_T", "c_T"],
+                "u0": ["1/2", "1/2"]},
+        leaves=sum(r.leaves for r in rows), certificate=str(folder / "certs"),
+        evidence={"thresholds": {f"[{r.b[0]}, {r.b[1]}]": r.threshold for r in rows},
+                  "counterexamples": cex, "rejudged": judged, "folder": str(folder),
+                  "ladder": plan["ladder"]})
+    tail_txt = (" In the tail, |h| < M(1/2) on [|c/b|, 1/2] (h_bound_tail) and "
+                "e^(-2 pi sqrt(1000) + M(1/2)) < 1/2 give F(|c/b|) > 2 pi > F(1/2) and "
+                "F(e^(-2 pi sqrt(ab) + M)) < 2 pi; uniqueness from F' < 0 (prop1.uniqueness)."
+                if st.via_h else "")
+    if not done:
+        return Verdict("undecided", computed="; ".join(lines), **common)
+    scope = (f"b in [{b_all[0]}, {b_all[1]}] (cells with a threshold: {len(done)} of "
+             f"{len(rows)}), ab >= T(b) of the table, u0 = 1/2; not b outside "
+             f"[{b_all[0]}, {b_all[1]}]")
+    return Verdict("proved", computed="; ".join(lines),
+                   details=f"Theorem (certified thresholds). {st.text}, for every (a, b) with "
+                           f"b and ab as in the table. T(b) is the lowest point of the ladder "
+                           f"{', '.join(plan['ladder'])} from which every ladder cell up to "
+                           f"1000 and the tail are proved.{tail_txt} No real body has ab >= 1 "
+                           f"(b <= 1/(a + 2)).",
+                   scope=scope, **common)
+
+
+def _claim(statement: str, text: str) -> None:
+    def check_(dps: int) -> Verdict:
+        return threshold_verdict(statement)
+
+    check_.__name__ = f"thresholds_{statement.replace('.', '_')}"
+    claim(f"thr.{statement}", "Issue 22.1: 'for ab large enough' made explicit", text)(check_)
+
+
+for _st, _text in (
+        ("sup3.h_bound_M", "|h| <= M(1/2) on (|c/b|, 1/2] for every b in [1/1000, 999/1000] "
+                           "and every ab >= T(b), T certified and piecewise constant in b."),
+        ("prop1.fixed_point_inequality", "exp(-2 pi sqrt(ab) - M) < f(u) < exp(-2 pi sqrt(ab) "
+                                         "+ M) on (|c/b|, 1/2] for every b in [1/1000, "
+                                         "999/1000] and every ab >= T(b)."),
+        ("sup3.h1_bound", "|h1| <= 2 ln(1 + sqrt 2)/sqrt(1 - 1/2) on (|c/b|, 1/2] for every b "
+                          "in [1/1000, 999/1000] and every ab >= T(b)."),
+        ("sup3.h2_bound", "|h2| <= 2 ln 2 on (0, 1/2] for every b in [1/1000, 999/1000] and "
+                          "every ab >= T(b)."),
+        ("thm1.existence_uniqueness", "eps_S exists and is unique, u_S in (|c/b|, 1/2), for "
+                                      "every b in [1/1000, 999/1000] and every ab >= T(b)."),
+        ("thm1.lower_bound", "arcsin sqrt|c/b| < eps_S for every b in [1/1000, 999/1000] and "
+                             "every ab >= T(b)."),
+        ("prop1.bounds", "|c/b| < u_S < exp(-2 pi sqrt(ab) + M(1/2)) for every b in [1/1000, "
+                         "999/1000] and every ab >= T(b)."),
+):
+    _claim(_st, _text)

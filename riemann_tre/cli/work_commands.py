@@ -68,3 +68,4 @@ _register("sweep", "a quantity over a grid of parameters, on Dask, into a resuma
 _register("atlas", "compute (or resume) an atlas's sweeps and draw it from the stores",
           "riemann_tre.sweep.cli", "configure_atlas",
           lambda m, ns: _summary(m.run_atlas_command(ns)))
+_register("thresholds", "prove the thresholds T(b) of 'for ab large enough' (certified, on Dask, resumable) into a folder", "riemann_tre.sweep.cli", "configure_thresholds", lambda m, ns: _summary(m.run_thresholds_command(ns)))  # noqa: E501

@@ -183,9 +183,9 @@ def _thm1_lower_q(R: Region, box: Box, at_point: bool) -> flint.arb:
     B = balls(box)
     sp, eta, E, u0 = cell_balls(R, B)
     beta = -B["s"] * E
-    if at_point:
+    if at_point:  # u = |beta|: u - beta is 0 (c < 0, a branch point) or 2|beta| exactly
         babs = abs(beta)
-        hb = h_at(babs, B["b"], eta, beta, babs - beta)
+        hb = h_at(babs, B["b"], eta, beta, arb(0) if beta > 0 else 2 * babs)
     else:
         hb = corner_h(point_of(R, "X"), B["b"], eta, beta, arb(1))
     return -(hb + om.M(u0) - om.exact(smax).log()) / sp

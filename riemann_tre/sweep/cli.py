@@ -274,3 +274,43 @@ def _run_verdicts_command(ns: argparse.Namespace) -> dict[str, Any]:
                     c_slice=_exact_option("--c-slice", ns.c_slice))
         out["figure"] = ns.out
     return out
+
+
+def configure_thresholds(p: argparse.ArgumentParser) -> None:
+    """Arguments of ``riemann-tre thresholds`` (:mod:`riemann_tre.sweep.thresholds`)."""
+    from riemann_tre.sweep.thresholds import STATEMENTS
+
+    p.add_argument("--claim", nargs="+", default=None, metavar="ID", choices=list(STATEMENTS),
+                   help="the report's claims to give a threshold T(b) (default: all): "
+                        + ", ".join(STATEMENTS))
+    p.add_argument("--out", required=True, metavar="DIR",
+                   help="the campaign's folder (certs/*.cert.json and records.jsonl); rerunning "
+                        "on it resumes; the report reads RIEMANN_TRE_ATLAS_DIR/thresholds")
+    p.add_argument("--max-leaves", type=int, default=2000,
+                   help="leaves of one proof (one b cell, one ladder interval) before it is "
+                        "undecided")
+    p.add_argument("--b-cuts", default=None, metavar="B0,B1,...",
+                   help="the b partition, exact rationals in ]0, 1[ (default: 16 cells of "
+                        "[1/1000, 999/1000], finer towards both ends)")
+    p.add_argument("--ladder", default=None, metavar="P0,P1,...,1000",
+                   help="the ladder of ab, exact rationals ending at 1000 (default: 0.001, "
+                        "0.003, 0.01, ..., 300, 1000)")
+    _engine_options(p)
+
+
+def run_thresholds_command(ns: argparse.Namespace) -> dict[str, Any]:
+    """Run ``riemann-tre thresholds``: the campaign, then its table of T(b)."""
+    from riemann_tre.sweep.thresholds import B_CUTS, LADDER, run_thresholds
+
+    kw = _run_kwargs(ns)
+    table = run_thresholds(ns.out, ns.claim,
+                           b_cuts=ns.b_cuts.split(",") if ns.b_cuts else B_CUTS,
+                           ladder=ns.ladder.split(",") if ns.ladder else LADDER,
+                           max_leaves=ns.max_leaves, engine=kw["engine"],
+                           scheduler=kw["scheduler"], workers=kw["workers"],
+                           progress=kw["progress"])
+    out: dict[str, Any] = {"folder": ns.out, "proofs": table.records,
+                           "certificates": f"{ns.out}/certs (riemann-tre verify)"}
+    for claim, rows in table.rows.items():
+        out[claim] = "; ".join(f"b in [{r.b[0]}, {r.b[1]}]: T = {r.threshold}" for r in rows)
+    return out

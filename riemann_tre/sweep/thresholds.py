@@ -62,12 +62,11 @@ FORMAT = "riemann_tre-thresholds/1"
 LADDER = ("0.001", "0.003", "0.01", "0.03", "0.1", "0.3", "1", "3", "10", "30", "100", "300",
           "1000")
 #: The b partition of [1/1000, 999/1000]: finer towards both ends, where T(b) moves.
-B_CUTS = ("1/1000", "1/200", "1/100", "1/50", "1/20", "1/10", "3/20", "1/5", "1/4", "3/10",
-          "7/20", "2/5", "9/20", "1/2", "11/20", "3/5", "13/20", "7/10", "3/4", "4/5",
-          "17/20", "9/10", "19/20", "49/50", "99/100", "199/200", "999/1000")
+B_CUTS = ("1/1000", "1/100", "1/20", "1/10", "1/5", "3/10", "2/5", "1/2", "3/5", "7/10",
+          "4/5", "17/20", "9/10", "19/20", "49/50", "99/100", "999/1000")
 #: Ends of the corner chart tried in turn for the charted claims (the report's choice, and a
 #: shorter one where the corner's remainder does not shrink with the boxes at small ab).
-CORNER_SPLITS = ("1/10", "1/40", "1/160")
+CORNER_SPLITS = ("1/10", "1/40")
 CHARTED = ("h_bound_ab", "h1_bound_ab", "thm1_lower_ab")
 TAIL_TOP = "1000"
 
@@ -255,7 +254,7 @@ def _check_cuts(name: str, cuts: list[str], lo: Fraction | None = None,
 
 def run_thresholds(folder: str | Path, claims: Iterable[str] | None = None, *,
                    b_cuts: Iterable[str] = B_CUTS, ladder: Iterable[str] = LADDER,
-                   max_leaves: int = 3000, engine: str = "dask", client: Any = None,
+                   max_leaves: int = 2000, engine: str = "dask", client: Any = None,
                    scheduler: str | None = None, workers: int | None = None,
                    progress: bool = True,
                    on_record: Callable[[dict[str, Any]], None] | None = None) -> Table:
