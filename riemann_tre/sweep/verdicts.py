@@ -30,7 +30,8 @@ its edge down to the width ``edge_min``, so the undecided edge strips are that t
 **Campaign.** :func:`run_verdicts` starts from a ``base`` x ``base`` grid; a cell that is not
 proved is quartered while its longer side exceeds ``min_side`` (a ``fails`` cell only when it
 touches a proved one: that locates the boundary, not the inside of a false region; an
-undecided cell whose siblings were all undecided too is not refined again). Every cell
+undecided cell whose siblings were all undecided too is not refined again, nor an edge cell
+whose last interior strip was undecided). Every cell
 is one task on the campaign engine's Dask cluster (:mod:`.workers`; ``engine="serial"`` runs
 the same tasks here): the branch and bound of :func:`riemann_tre.certify.bnb.prove` with at
 most ``max_leaves`` leaves, then the independent checker :func:`riemann_tre.judge.check` on
@@ -375,7 +376,11 @@ def _next_round(cells: list[Cell], final: list[Cell], records: Mapping[str, dict
         v = records[c.key]["verdict"]
         kids: list[Cell] = []
         if c.edges:
-            kids = children(c, edge_min)
+            # not towards the edge again when the strip cut off last time was not proved for
+            # want of a proof: the next strip, nearer the edge, is harder
+            sib = [records[k] for k in family.get(c.key, []) if k != c.key]
+            if not any(str(r.get("reason", "")).startswith("no proof") for r in sib):
+                kids = children(c, edge_min)
         elif v != "proved" and max(c.x1 - c.x0, c.y1 - c.y0) > min_side and (
                 (v == "undecided" and not stuck(c)) or (
                     v == "fails" and any(_touch(c, p) for p in proved))):
