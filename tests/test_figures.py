@@ -427,3 +427,26 @@ def test_cli_animate(tmp_path, capsys):
         assert im.n_frames == 3
     assert main(["animate", "--body", "teapot", "--out", str(tmp_path / "b.gif")]) == 2
     assert "teapot" in capsys.readouterr().err
+
+
+def test_twist_atlas_colour_scale_resolves_the_real_bodies_and_its_key_is_off_the_data(
+        tmp_path):
+    from riemann_tre.sweep.atlas import compute_atlas, draw_atlas
+
+    compute_atlas("twist-defect", tmp_path / "td", resolution=2, dps=15, engine="serial",
+                  progress=False)
+    fig = draw_atlas(tmp_path / "td")
+    fig.draw_without_rendering()
+    r = fig.canvas.get_renderer()
+    panels = [ax for ax in fig.axes if ax.get_label() != "<colorbar>"]
+    meshes = [m for ax in panels for m in ax.collections if m.get_array() is not None]
+    assert meshes
+    for m in meshes:
+        # log10 eps_S from -1 to 0.2 (the real bodies) spans half of the colour map, not a
+        # sliver at its top as on a linear scale down to the -100 of large ab
+        lo, hi = float(m.norm(-1.0)), float(m.norm(0.2))
+        assert hi - lo >= 0.45, (lo, hi)
+    key = _one(fig, "atlas-key").get_window_extent(r)
+    for ax in panels:
+        assert not key.overlaps(ax.get_window_extent(r))
+        assert not [t for t in ax.texts if t.get_text().startswith("hatched")]

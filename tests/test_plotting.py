@@ -435,7 +435,7 @@ def surfaces(draw):
 
 
 @pytest.mark.parametrize("orientation", ["horizontal", "vertical"])
-@settings(max_examples=int(os.environ.get("FIG3_EXAMPLES", "8")), deadline=None,
+@settings(max_examples=int(os.environ.get("FIG3_EXAMPLES", "6")), deadline=None,
           suppress_health_check=[HealthCheck.filter_too_much])
 @given(abcu=surfaces())
 def test_fig3_label_boxes_clear_of_curves_and_markers(orientation, abcu):

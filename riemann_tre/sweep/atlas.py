@@ -255,4 +255,36 @@ def draw_atlas(store: str | Path) -> Any:
         raise ParameterError(f"{root} holds no atlas (no readable atlas.json)") from None
     panels = atlas_panels(meta["atlas"], meta["resolution"], **meta["params"])
     data = [open_sweep(root / f"{p.key}.zarr") for p in panels]
-    return ATLASES[meta["atlas"]].draw(panels, data)
+    fig = ATLASES[meta["atlas"]].draw(panels, data)
+    if meta["atlas"] != "twist-defect":
+        return fig
+    # the colour scale: half of it for log10 eps_S in [-1, 0.2], where the real bodies lie
+    # (else they are one flat colour next to the -100 of large ab); the key off the data
+    import numpy as np
+    from matplotlib.colors import TwoSlopeNorm
+    from matplotlib.patches import Patch
+
+    meshes = [m for ax in fig.axes for m in ax.collections if m.get_array() is not None
+              and ax.get_label() != "<colorbar>"]
+    values = np.concatenate([np.ravel(np.ma.filled(m.get_array(), np.nan)) for m in meshes])
+    finite = values[np.isfinite(values)]
+    low = min(-2.0, float(finite.min())) if finite.size else -2.0
+    norm = TwoSlopeNorm(vmin=low, vcenter=-1.0, vmax=0.2)
+    for m in meshes:
+        m.set_norm(norm)
+    bars = [ax for ax in fig.axes if ax.get_label() == "<colorbar>"]
+    for ax in bars:
+        cb = ax._colorbar
+        cb.update_normal(meshes[-1])
+        ticks = sorted({float(np.ceil(low / 2) * 2), 0.5 * (low - 1.0) // 1, -1.0, -0.5, 0.0})
+        cb.set_ticks(ticks, labels=[f"{t:g}" for t in ticks])
+        cb.set_label(r"$\log_{10}\epsilon_S$ (blank: no solution)", fontsize=7)
+    for ax in fig.axes:
+        for t in list(ax.texts):
+            if t.get_text().startswith("hatched"):
+                t.remove()
+    key = Patch(facecolor="white", edgecolor="0.6", hatch="//",
+                label=r"no real body: $b > 1/(a + 2)$, above the white line")
+    leg = fig.legend(handles=[key], loc="outside lower center", fontsize=7, frameon=False)
+    leg.set_gid("atlas-key")
+    return fig
