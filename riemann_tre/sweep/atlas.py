@@ -10,7 +10,7 @@ r"""Atlases: sweeps over whole parameter planes, stored, then drawn from the sto
     .. math:: b \le \frac{1}{a + 2} \quad(\text{so } ab < 1 \text{ for every real body}).
 
 ``monster``
-    The Monster-flip solution :math:`\epsilon` of Eq. (8) over :math:`(a, c)` at one ``b``, on
+    The Monster-flip solution :math:`\epsilon` of Eq. (7) over :math:`(a, c)` at one ``b``, on
     both sides of the separatrix, coloured by where it lies (below or above :math:`|\beta|`) and
     blank where there is none.
 

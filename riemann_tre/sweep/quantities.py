@@ -291,13 +291,13 @@ QUANTITIES: dict[str, Quantity] = {q.name: q for q in (
              _pointwise(_u_s), long_name="u_S = sin^2 eps_S"),
     Quantity("dphi", ("a", "b", "c", "eps"), "Delta phi(eps) = F(sin^2 eps) (Eq. 2-3), radians",
              True, _pointwise(_dphi), units="rad", long_name="Delta phi(eps)"),
-    Quantity("dzh_dphi", ("a", "b", "c"), "Dzhanibekov Delta phi(c) = F(0), c > 0 (Eq. 7), "
+    Quantity("dzh_dphi", ("a", "b", "c"), "Dzhanibekov Delta phi(c) = F(0), c > 0 (Eq. 6), "
              "radians", True, _pointwise(_dzh_dphi), units="rad",
              long_name="Dzhanibekov Delta phi(c)"),
     Quantity("dzh_L", ("a", "b"), "L = ln 4b + h0, the exact constant of the Dzhanibekov "
              "asymptote sqrt(ab) Delta phi = L - ln c + o(1)", False, _pointwise(_dzh_L),
              long_name="Dzhanibekov constant L"),
-    Quantity("monster_eps", ("a", "b", "c"), "Monster-flip eps: F~(sin^2 eps) = 2 pi (Eq. 8), "
+    Quantity("monster_eps", ("a", "b", "c"), "Monster-flip eps: F~(sin^2 eps) = 2 pi (Eq. 7), "
              "radians", True, _pointwise(_monster_eps), units="rad",
              long_name="Monster-flip eps"),
     Quantity("h_margin", ("a", "b", "c", "u"), "M(1/2) - |h(u)|, h = sqrt(ab) F(u) + ln u "
