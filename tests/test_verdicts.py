@@ -221,3 +221,51 @@ def test_twist_bounds_against_the_definition() -> None:
     e, err = t.text("eps_S", 12)
     u = Q(mpmath.nstr(mpmath.sin(mpmath.mpf(e)) ** 2, 25))
     assert abs(F_quad(a, b, c, u) - 2 * mpmath.pi) < 1e-9
+
+
+# -- the boundary F(|c/b|) = 2 pi -------------------------------------------------------------
+def test_the_judge_states_tre_boundary_from_its_definition() -> None:
+    """The checker's F(|beta|) (judge.claims_realbodies.F_at_beta) against tanh-sinh quadrature
+    of omega, both signs of c, at exact bodies."""
+    import flint
+
+    from riemann_tre.judge.claims_realbodies import F_at_beta
+    from riemann_tre.judge.verify import precision
+
+    for a, b, beta in ((Q(2), Q(1, 5), Q(1, 8)), (Q(2), Q(1, 5), Q(-1, 8)),
+                       (Q(1, 3), Q(1, 4), Q(1, 2)), (Q(50), Q(1, 100), Q(-1, 1000))):
+        with precision(64):
+            ball = F_at_beta(flint.arb(a.numerator) / a.denominator,
+                             flint.arb(b.numerator) / b.denominator, beta)
+        ref = F_quad(a, b, -b * beta, abs(beta))
+        assert abs(mpmath.mpf(ball.mid().str(20, radius=False)) - ref) <= (
+            float(ball.rad()) + 1e-12)
+
+
+def test_tre_boundary_certificates_and_the_cell_enclosure() -> None:
+    from riemann_tre.certify.bnb import prove
+    from riemann_tre.certify.registry import build
+
+    cell = V.Cell(Q(1, 2), Q(9, 16), Q(1, 2), Q(9, 16))
+    box = V.cell_box(cell)
+    yes = prove(build("tre_boundary", {**box, "beta": Q(-1, 1000), "side": 1}), max_leaves=60)
+    no = prove(build("tre_boundary", {**box, "beta": Q(-3, 4), "side": -1}), max_leaves=60)
+    assert yes.status == no.status == "proved"
+    for p in (yes, no):
+        data = p.certificate().data
+        assert check(data).code == 0
+        flipped = copy.deepcopy(data)
+        flipped["region"]["side"] = ["-1", "-1"] if data["region"]["side"][0] == "1" else [
+            "1", "1"]
+        assert check(flipped).code == 2  # another statement than the certificate's
+    rec = V.boundary_cell(cell.to_json(), max_leaves=60, refine=1)
+    xm, ym = (cell.x0 + cell.x1) / 2, (cell.y0 + cell.y1) / 2
+    a = xm / (1 - xm)
+    b = ym / (a + 2)
+    for name, sgn in V.SIGNS.items():
+        lo, hi = rec[name]["t_lo"], rec[name]["t_hi"]
+        assert lo is not None
+        assert F_quad(a, b, sgn * b * Q(lo) * -1, Q(lo)) > 2 * mpmath.pi
+        if hi is not None:
+            assert Q(lo) < Q(hi)
+            assert F_quad(a, b, sgn * b * Q(hi) * -1, Q(hi)) < 2 * mpmath.pi

@@ -19,12 +19,12 @@ from collections.abc import Callable, Mapping
 from types import ModuleType
 from typing import Any
 
-from riemann_tre.certify import flip, inequalities, steps, thresholds
+from riemann_tre.certify import flip, inequalities, realbodies, steps, thresholds
 from riemann_tre.certify.inequalities import Inequality
 
 #: The modules of :mod:`riemann_tre.certify` whose ``BUILDERS`` the registry merges (imported
 #: above, so that the import contract of ``pyproject.toml`` sees the registry above them).
-BUILDER_MODULES: tuple[ModuleType, ...] = (inequalities, flip, steps, thresholds)
+BUILDER_MODULES: tuple[ModuleType, ...] = (inequalities, flip, steps, realbodies, thresholds)
 
 Builder = Callable[[Mapping[str, Any] | None], Inequality]
 

@@ -54,3 +54,6 @@ def point_of(region: Region, key: str) -> Fraction:
     if lo != hi:
         raise ValueError(f"{key} must be one point, got [{lo}, {hi}]")
     return lo
+
+
+from riemann_tre.judge import claims_realbodies  # noqa: E402, F401  (the real-body atlas)

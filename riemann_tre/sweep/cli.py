@@ -184,7 +184,7 @@ def _leaf_bar(desc: str, enabled: bool) -> tuple[Any, Any]:
 
 def configure_atlas(p: argparse.ArgumentParser) -> None:
     from riemann_tre.sweep.atlas import ATLASES
-    from riemann_tre.sweep.verdicts import STATEMENTS
+    from riemann_tre.sweep.verdicts import BOUNDARY, STATEMENTS
 
     p.add_argument("name", choices=sorted([*ATLASES, "verdicts"]),
                    help="which atlas (verdicts: the certified atlas of real bodies, "
@@ -200,8 +200,9 @@ def configure_atlas(p: argparse.ArgumentParser) -> None:
     p.add_argument("--a", type=float, default=None, help="a of the body (fig7)")
     p.add_argument("--b", type=float, default=None, help="b of the body (fig7, monster)")
     g = p.add_argument_group("verdicts (the certified atlas of real bodies)")
-    g.add_argument("--statement", choices=list(STATEMENTS), default=None,
-                   help="the statement whose verdict map to compute (or resume) and draw")
+    g.add_argument("--statement", choices=[*STATEMENTS, BOUNDARY], default=None,
+                   help="the statement whose verdict map to compute (or resume) and draw; "
+                        f"{BOUNDARY}: the certified boundary F(|c/b|) = 2 pi on the base grid")
     g.add_argument("--base", type=int, default=16,
                    help="the first grid is BASE x BASE cells of the normalised square (2..256)")
     g.add_argument("--min-side", default="1/128", metavar="Q",
@@ -250,11 +251,24 @@ def _exact_option(name: str, text: str) -> Any:
 
 
 def _run_verdicts_command(ns: argparse.Namespace) -> dict[str, Any]:
-    from riemann_tre.sweep.verdicts import draw_folder, run_verdicts
+    from riemann_tre.sweep.verdicts import BOUNDARY, draw_folder, run_boundary, run_verdicts
 
     if ns.statement is None:
         raise ParameterError("atlas verdicts needs --statement ID (see --help for the ids)")
     kw = _run_kwargs(ns)
+    if ns.statement == BOUNDARY:
+        ix = run_boundary(ns.store, base=ns.base, max_leaves=ns.max_leaves, engine=kw["engine"],
+                          scheduler=kw["scheduler"], workers=kw["workers"],
+                          progress=kw["progress"])
+        out = {"atlas": "verdicts", "statement": BOUNDARY, "cells": len(ix["cells"]),
+               "cpu_seconds": round(sum(r.get("seconds", 0) for r in ix["cells"]), 2)}
+        if ns.out is not None:
+            import matplotlib
+
+            matplotlib.use("Agg")
+            draw_folder(ns.store, BOUNDARY, ns.out)
+            out["figure"] = ns.out
+        return out
     index = run_verdicts(ns.statement, ns.store, base=ns.base,
                          min_side=_exact_option("--min-side", ns.min_side),
                          edge_min=_exact_option("--edge-min", ns.edge_min),

@@ -54,10 +54,11 @@ from typing import Any
 
 from riemann_tre.core.errors import ParameterError
 
-__all__ = ["DEFAULT_DIR", "LOOK", "STATEMENTS", "Cell", "Statement", "TwistBounds", "bind",
-           "cell_box", "children", "draw_folder", "draw_verdicts", "in_cell", "load_index",
-           "rejudge", "run_cell", "run_verdicts", "summary", "table1_bodies", "to_xy",
-           "twist_bounds", "undecided_cells"]
+__all__ = ["BOUNDARY", "DEFAULT_DIR", "LOOK", "STATEMENTS", "Cell", "Statement", "TwistBounds",
+           "bind", "boundary_cell", "cell_box", "children", "draw_boundary", "draw_folder",
+           "draw_verdicts", "in_cell", "load_index", "rejudge", "run_boundary", "run_cell",
+           "run_verdicts", "summary", "table1_bodies", "to_xy", "twist_bounds",
+           "undecided_cells"]
 
 #: The folder of the atlas when none is given (``RIEMANN_TRE_ATLAS_DIR`` overrides it).
 DEFAULT_DIR = "atlas"
@@ -748,7 +749,7 @@ def draw_folder(folder: str | os.PathLike[str] | None, statement: str, out: str 
     if index is None:
         raise ParameterError(f"no atlas of {statement!r} in {folder or DEFAULT_DIR}; run "
                              f"riemann-tre atlas verdicts --statement {statement} first")
-    fig = draw_verdicts(index, **kw)
+    fig = draw_boundary(index, **kw) if statement == BOUNDARY else draw_verdicts(index, **kw)
     if out is not None:
         try:
             fig.savefig(out, dpi=dpi, metadata={"Software": None} if out.endswith(".png")
@@ -828,3 +829,195 @@ def twist_bounds(a: Any, b: Any, c: Any, *, dps: int = 20) -> TwistBounds:
         else:  # the ball of e reaches 1: U lies between arcsin of its lower end and pi/2
             up = arb(e.lower()).asin().union(arb(1).asin())
         return TwistBounds(A, B, C, eps, low, up, eps / low, up / eps)
+
+
+# ----------------------------------------------------------------------------------------
+# The boundary F(|c/b|) = 2 pi: where the twist exists, cell by cell (claim tre_boundary)
+# ----------------------------------------------------------------------------------------
+#: The id of the boundary's atlas (``run_boundary``; not one of :data:`STATEMENTS`).
+BOUNDARY = "tre_boundary"
+#: The values of t = |c/b| tried first, ascending: 2^-20 .. 1/2 .. 1 - 2^-10.
+T_GRID: tuple[Fraction, ...] = tuple(
+    [Fraction(1, 2**k) for k in range(20, 0, -1)] + [1 - Fraction(1, 2**k) for k in range(2, 11)])
+SIGNS = {"c<0": 1, "c>0": -1}  # the sign of beta = -c/b
+
+
+def _side_proof(box: Mapping[str, tuple[Fraction, Fraction]], beta: Fraction, side: int,
+                max_leaves: int) -> dict[str, Any] | None:
+    """The certificate of ``tre_boundary`` at ``beta`` and ``side`` on the box, if proved and
+    confirmed by the independent checker."""
+    from riemann_tre.certify.bnb import prove
+    from riemann_tre.certify.registry import build
+    from riemann_tre.judge import check
+
+    proof = prove(build("tre_boundary", {**box, "beta": beta, "side": side}),
+                  max_leaves=max_leaves)
+    if proof.status != "proved":
+        return None
+    cert = proof.certificate().data
+    return cert if check(cert).code == 0 else None
+
+
+def boundary_cell(cell_json: Mapping[str, Any], max_leaves: int = 200, refine: int = 3
+                  ) -> dict[str, Any]:
+    r"""Enclose the threshold :math:`t_*(a, b)` of :math:`|c/b|` (module
+    :mod:`riemann_tre.certify.realbodies`) over one cell, for each sign of :math:`c`: the
+    largest ``t_lo`` of :data:`T_GRID` (then bisected ``refine`` times) where
+    :math:`F(t) > 2\pi` is proved for every body of the cell, and the smallest ``t_hi`` where
+    :math:`F(t) < 2\pi` is; ``t_hi`` is ``None`` when no :math:`t \le 1 - 2^{-10}` has the
+    twist absent. Returns the record with both certificates' JSON."""
+    cell = Cell.from_json(cell_json)
+    box = cell_box(cell)
+    rec: dict[str, Any] = {"key": cell.key, **cell.to_json(),
+                           "a": [_q(v) for v in box["a"]], "b": [_q(v) for v in box["b"]]}
+    t0 = time.thread_time()
+    certs: dict[str, Any] = {}
+    for name, sgn in SIGNS.items():
+        lo: tuple[Fraction, Any] | None = None
+        hi: tuple[Fraction, Any] | None = None
+        # two bisections of the grid (F(t) decreases in t, lemma RB): the largest t where the
+        # twist is proved to exist, then the smallest above it where it is proved absent
+        i, j = -1, len(T_GRID)
+        while j - i > 1:
+            mid = (i + j) // 2
+            got = _side_proof(box, sgn * T_GRID[mid], 1, max_leaves)
+            if got is not None:
+                i, lo = mid, (T_GRID[mid], got)
+            else:
+                j = mid
+        i, j = i, len(T_GRID)
+        while j - i > 1:
+            mid = (i + j) // 2
+            got = _side_proof(box, sgn * T_GRID[mid], -1, max_leaves)
+            if got is not None:
+                j, hi = mid, (T_GRID[mid], got)
+            else:
+                i = mid
+        for _ in range(refine if lo is not None and hi is not None else 0):
+            assert lo is not None and hi is not None
+            t = (lo[0] + hi[0]) / 2
+            got = _side_proof(box, sgn * t, 1, max_leaves)
+            if got is not None:
+                lo = (t, got)
+                continue
+            got = _side_proof(box, sgn * t, -1, max_leaves)
+            if got is None:
+                break
+            hi = (t, got)
+        side: dict[str, Any] = {"t_lo": _q(lo[0]) if lo else None,
+                                "t_hi": _q(hi[0]) if hi else None}
+        for tag, found in (("lo", lo), ("hi", hi)):
+            if found is not None:
+                fn = f"cells/{cell.key}_{'minus' if sgn > 0 else 'plus'}_{tag}.json"
+                side[f"certificate_{tag}"] = fn
+                certs[fn] = found[1]
+        rec[name] = side
+    rec["seconds"] = round(time.thread_time() - t0, 4)
+    rec["certificate_data"] = certs
+    return rec
+
+
+def _boundary_blob(cell_json: dict[str, Any], max_leaves: int) -> bytes:
+    import pickle
+
+    return pickle.dumps(boundary_cell(cell_json, max_leaves), protocol=pickle.HIGHEST_PROTOCOL)
+
+
+def run_boundary(folder: str | os.PathLike[str] | None = None, *, base: int = 8,
+                 max_leaves: int = 200, engine: str = "dask", client: Any = None,
+                 scheduler: str | None = None, workers: int | None = None,
+                 progress: bool = True) -> dict[str, Any]:
+    r"""Enclose the boundary :math:`F(|c/b|) = 2\pi` on every interior cell of the
+    ``base`` x ``base`` grid (:func:`boundary_cell`), into ``folder/tre_boundary/`` (one task
+    per cell; resumable as :func:`run_verdicts`). Returns the index."""
+    if not 2 <= base <= 256:
+        raise ParameterError(f"base must be in 2..256, got {base}")
+    root = Path(folder if folder is not None else
+                os.environ.get("RIEMANN_TRE_ATLAS_DIR", DEFAULT_DIR))
+    config = {"format": FORMAT, "statement": "tre_boundary", "claim": "tre_boundary",
+              "base": base, "max_leaves": max_leaves,
+              "t_grid": [_q(t) for t in T_GRID]}
+    fold = _Folder(root, "tre_boundary")
+    fold.open(config)
+    cells = [c for c in _base_cells(base) if not c.edges]
+    todo = [c for c in cells if c.key not in fold.records]
+    t0 = time.perf_counter()
+    from tqdm.auto import tqdm
+
+    bar = tqdm(total=len(todo), unit="cell", desc="tre_boundary", disable=not progress)
+
+    def record(rec: dict[str, Any]) -> None:
+        certs = rec.pop("certificate_data", {})
+        for fn, data in certs.items():
+            (fold.dir / fn).write_text(json.dumps(data, indent=1))
+        fold.add(rec)
+        bar.update(1)
+
+    try:
+        if engine == "serial":
+            for c in todo:
+                record(boundary_cell(c.to_json(), max_leaves))
+        else:
+            import pickle
+
+            from distributed import as_completed
+
+            from riemann_tre.sweep.workers import connect
+
+            with connect(client, scheduler, workers) as cl:
+                futs = [cl.submit(_boundary_blob, c.to_json(), max_leaves, pure=False)
+                        for c in todo]
+                for fut in as_completed(futs):
+                    record(pickle.loads(fut.result()))
+    finally:
+        bar.close()
+    index = {"config": config, "cells": [fold.records[c.key] for c in sorted(cells)],
+             "wall_seconds_this_run": round(time.perf_counter() - t0, 2)}
+    (fold.dir / "index.json").write_text(json.dumps(index, indent=1))
+    return index
+
+
+def draw_boundary(index: Mapping[str, Any], *, axes: Any = None, y_slice: Any = "1/2") -> Any:
+    r"""The certified boundary along the slice :math:`y = b(a + 2) =` ``y_slice``: for each
+    sign of :math:`c`, the band :math:`[t_{lo}, t_{hi}]` of :math:`|c/b|` that holds the
+    boundary :math:`F(|c/b|) = 2\pi` over each cell the slice crosses (the twist exists below
+    the band, not above it), and Theorem 1's range :math:`|c/b| \le e^{-2\pi\sqrt{ab} - m}`."""
+    import math
+
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Rectangle
+
+    y = Fraction(y_slice)
+    if axes is None:
+        fig, axes = plt.subplots(1, 2, figsize=(9, 3.4))
+        fig.subplots_adjust(left=0.08, right=0.98, bottom=0.15, top=0.86, wspace=0.25)
+    fig = axes[0].figure
+    m = 2 * math.log(1 + math.sqrt(2)) / math.sqrt(1 - float(U0)) + 2 * math.log(2)
+    for ax, name in zip(axes, SIGNS):
+        for r in index["cells"]:
+            c = Cell.from_json(r)
+            if not (c.y0 <= y <= c.y1):
+                continue
+            a0, a1 = float(c.x0 / (1 - c.x0)), float(c.x1 / (1 - c.x1))
+            s = r[name]
+            lo = float(Fraction(s["t_lo"])) if s["t_lo"] else 1e-7
+            hi = float(Fraction(s["t_hi"])) if s["t_hi"] else 1.0
+            ax.add_patch(Rectangle((a0, 1e-7), a1 - a0, lo - 1e-7, facecolor=LOOK["proved"][
+                "facecolor"], edgecolor="0.5", linewidth=0.2))
+            ax.add_patch(Rectangle((a0, lo), a1 - a0, hi - lo, facecolor="white",
+                                   hatch="xx", edgecolor="0.5", linewidth=0.2))
+            if s["t_hi"]:
+                ax.add_patch(Rectangle((a0, hi), a1 - a0, 1 - hi, facecolor=LOOK["fails"][
+                    "facecolor"], hatch="////", edgecolor="0.5", linewidth=0.2))
+        aa = [10 ** (k / 20) for k in range(-40, 81)]
+        ax.plot(aa, [math.exp(-2 * math.pi * math.sqrt(ai * float(y) / (ai + 2)) - m)
+                     for ai in aa], color="k", lw=1.0, ls="--", label="Theorem 1's $|c| = c_T$")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlim(1e-2, 1e4)
+        ax.set_ylim(1e-7, 1)
+        ax.set_xlabel(f"$a$ (slice $b(a+2) = {_q(y)}$)")
+        ax.set_ylabel("$|c/b|$")
+        ax.set_title(f"${name[0]} {name[1:]}$: twist exists (light) / not (dark)", fontsize=9)
+        ax.legend(fontsize=7, loc="lower left")
+    return fig
