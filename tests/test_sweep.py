@@ -211,6 +211,9 @@ def test_double_precision_map_and_atlas_drawn_from_store(tmp_path):
                                   twist_grid(12.54, 0.06, psi0, v0))
     fig = draw_atlas(tmp_path / "f7")
     assert len(fig.axes) == 2  # the map and its colour bar
+    with pytest.raises(ParameterError, match=r"an atlas folder, not a sweep store: open one "
+                                             r"of its stores \(map.zarr\)"):
+        open_sweep(tmp_path / "f7")
 
 
 def test_twist_atlas_small(tmp_path):

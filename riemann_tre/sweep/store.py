@@ -256,6 +256,10 @@ def _group(path: str | Path) -> Any:
     try:
         return zarr.open_group(str(path), mode="r", zarr_format=2)
     except (OSError, KeyError, ValueError, zarr.errors.GroupNotFoundError) as exc:
+        if (Path(path) / "atlas.json").is_file():
+            stores = ", ".join(sorted(p.name for p in Path(path).glob("*.zarr")))
+            raise ParameterError(f"{path} is an atlas folder, not a sweep store: open one of "
+                                 f"its stores ({stores})") from None
         raise ParameterError(f"{path}: not a sweep store ({exc})") from None
 
 
