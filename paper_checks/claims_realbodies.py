@@ -116,6 +116,11 @@ def atlas_verdict(statement: str, theorem: str, *, corrected: str | None = None,
                        details=f"{theorem} For every real body: false. {st.says}.",
                        corrected=(corrected or f"{st.says} holds for the bodies of the "
                                   f"{sm['count']['proved']} proved cells") + ".", **common)
+    via = [r for r in index["cells"] if r.get("via")]
+    if via:
+        assumptions = (*assumptions, "RB")
+        measured += (f"; {len(via)} of the proved cells through the boundary: {via[0]['via']} "
+                     "(docs/realbodies.md)")
     if sm["count"]["proved"] == 0:
         return Verdict("undecided", computed=measured, **common)
     scope = (f"{words}{except_txt}: {100 * area['proved']:.3f} % of the normalised real-body "

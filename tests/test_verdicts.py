@@ -269,3 +269,24 @@ def test_tre_boundary_certificates_and_the_cell_enclosure() -> None:
         if hi is not None:
             assert Q(lo) < Q(hi)
             assert F_quad(a, b, sgn * b * Q(hi) * -1, Q(hi)) < 2 * mpmath.pi
+
+
+def test_a_cell_near_a_0_is_proved_through_the_boundary(tmp_path: Path) -> None:
+    """Near a -> 0 the corner chart of thm1_lower fits no X; the cell is proved by
+    tre_boundary at beta = +-1/48 >= e^{-M(1/2)} (lemma RB), and the report binds it."""
+    cell = V.Cell(Q(1, 256), Q(1, 128), Q(1, 2), Q(9, 16))
+    rec = V.run_cell("thm1_lower", cell.to_json(), 40)
+    assert rec["verdict"] == "proved" and rec["via"].startswith("tre_boundary")
+    assert float(mpmath.exp(-(2 * mpmath.log(1 + mpmath.sqrt(2)) * mpmath.sqrt(2)
+                               + 2 * mpmath.log(2)))) < 1 / 48  # e^{-M(1/2)} < 1/48
+    for fn, data in rec["certificate_data"].items():
+        assert check(data).code == 0
+    fold = tmp_path / "thm1_lower"
+    (fold / "cells").mkdir(parents=True)
+    for fn, data in rec.pop("certificate_data").items():
+        (fold / fn).write_text(json.dumps(data))
+    index = {"cells": [rec]}
+    assert V.bind(tmp_path, index, "thm1_lower") == ([], 2)
+    rec2 = copy.deepcopy(rec)
+    rec2["certificates"] = rec["certificates"][:1] * 2
+    assert V.bind(tmp_path, {"cells": [rec2]}, "thm1_lower")[0]

@@ -81,6 +81,9 @@ class Statement:
     #: further region keys tried in turn when the search is undecided (the corner split ``X``
     #: of the charted claims: any ``X`` gives a complete proof of the same statement)
     retries: tuple[Mapping[str, str], ...] = ()
+    #: when the claim is not proved: prove it through :data:`VIA_BETA` and lemma RB (the
+    #: existence statement only, see :func:`_via_boundary`)
+    via_boundary: bool = False
 
 
 _CT = "|c| <= c_T = b exp(-2 pi sqrt(ab) - m), m = M(1/2) = 3.879 (Theorem 1's hypothesis)"
@@ -90,7 +93,7 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
     Statement("thm1_lower", "thm1_lower", {}, "Theorem 1, Eq. (4); Proposition 1 (existence)",
               "F(|c/b|) > 2 pi: the equation Delta phi(eps) = 2 pi has exactly one solution "
               "eps_S, and eps_S > arcsin sqrt|c/b| (F decreases strictly from F(|c/b|) to "
-              "F(1) = 0, Eq. 3)", _CT, retries=({"X": "1/40"},)),
+              "F(1) = 0, Eq. 3)", _CT, retries=({"X": "1/40"},), via_boundary=True),
     Statement("thm1_upper_corrected", "thm1_upper_corrected", {},
               "Proposition 1; Theorem 1 corrected",
               "u_S < exp(-2 pi sqrt(ab) + m), i.e. eps_S < arcsin min(1, exp(-pi sqrt(ab) + "
@@ -235,6 +238,13 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
         if proof.status != "undecided":
             break
     rec["leaves"] = proof.n_leaves
+    if proof.status == "undecided" and st.via_boundary:
+        via = _via_boundary(box, max_leaves, cell.key)
+        if via is not None:
+            rec.update(verdict="proved", via=VIA_TEXT, leaves=via[0],
+                       certificates=list(via[1]), certificate_data=via[1],
+                       seconds=round(time.thread_time() - t0, 4))
+            return rec
     if proof.status == "undecided":
         rec["reason"] = (f"no proof within {max_leaves} leaves"
                          + (" (each corner split)" if st.retries else ""))
@@ -265,6 +275,37 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
     rec["certificate"] = f"cells/{cell.key}.json"
     rec["certificate_data"] = cert
     return rec
+
+
+#: :math:`|\beta| \le e^{-M(1/2)} = 0.02067 < 1/48` on Theorem 1's range, for every body.
+VIA_BETA = Fraction(1, 48)
+VIA_TEXT = ("tre_boundary at beta = +-1/48 >= e^{-M(1/2)} >= |c/b| (both signs of c), with "
+            "lemma RB (F(|c/b|) decreases in |c/b|)")
+
+
+def _via_boundary(box: Mapping[str, tuple[Fraction, Fraction]], max_leaves: int, key: str
+                  ) -> tuple[int, dict[str, Any]] | None:
+    r"""Theorem 1's existence statement ``thm1_lower`` on a box, the other way:
+    :math:`F(1/48) > 2\pi` at :math:`\beta = \pm 1/48` (claim ``tre_boundary``, both signs).
+    On Theorem 1's range :math:`|\beta| = |s|\,e^{-2\pi\sqrt{ab} - M(1/2)} \le e^{-M(1/2)}
+    < 1/48` (checked here in Arb), and :math:`F(|\beta|)` decreases in :math:`|\beta|` for
+    each sign (lemma RB, :mod:`riemann_tre.certify.realbodies`), so
+    :math:`F(|c/b|) \ge F(1/48) > 2\pi`: the statement of ``thm1_lower``. Returns the leaves
+    and the two certificates, or ``None``."""
+    from riemann_tre.certify.boxes import M, exact
+    from riemann_tre.core.precision import working_dps
+
+    with working_dps(20):
+        assert (-M(exact(U0))).exp() < exact(VIA_BETA)  # the cap holds on the whole range
+    certs: dict[str, Any] = {}
+    leaves = 0
+    for sgn, tag in ((1, "minus"), (-1, "plus")):
+        got = _side_proof(box, sgn * VIA_BETA, 1, max_leaves)
+        if got is None:
+            return None
+        leaves += int(got["stats"]["leaves"])
+        certs[f"cells/via_{key}_{tag}.json"] = got
+    return leaves, certs
 
 
 def _into_cell(proof: Any, cell: Cell) -> None:
@@ -318,7 +359,7 @@ class _Folder:
     def dir(self) -> Path:
         return self.root / self.statement
 
-    def open(self, config: dict[str, Any]) -> None:
+    def open(self, config: dict[str, Any], retry: bool = False) -> None:
         (self.dir / "cells").mkdir(parents=True, exist_ok=True)
         cfg = self.dir / "config.json"
         if cfg.exists():
@@ -338,11 +379,18 @@ class _Folder:
                     continue
                 if r.get("certificate") and not (self.dir / r["certificate"]).exists():
                     continue
+                if any(not (self.dir / f).exists() for f in r.get("certificates", [])):
+                    continue
+                if retry and str(r.get("reason", "")).startswith("no proof"):
+                    continue  # decided again (a later version may prove it)
                 self.records[r["key"]] = r
 
     def add(self, rec: dict[str, Any]) -> None:
         data = rec.pop("certificate_data", None)
-        if data is not None:
+        if data is not None and "certificates" in rec:  # several files: {name: certificate}
+            for fn, d in data.items():
+                (self.dir / fn).write_text(json.dumps(d, indent=1))
+        elif data is not None:
             tmp = self.dir / (rec["certificate"] + ".tmp")
             tmp.write_text(json.dumps(data, indent=1))
             os.replace(tmp, self.dir / rec["certificate"])
@@ -400,6 +448,7 @@ def run_verdicts(statement: str, folder: str | os.PathLike[str] | None = None, *
                  edge_min: Any = Fraction(1, 4096), max_leaves: int = 400,
                  engine: str = "dask", client: Any = None, scheduler: str | None = None,
                  workers: int | None = None, progress: bool = True,
+                 retry_undecided: bool = False,
                  on_record: Callable[[dict[str, Any]], None] | None = None) -> dict[str, Any]:
     """Run (or resume) the atlas of ``statement`` into ``folder`` and return its index.
 
@@ -421,6 +470,8 @@ def run_verdicts(statement: str, folder: str | os.PathLike[str] | None = None, *
         As for :func:`riemann_tre.sweep.campaign.prove_campaign` (one task per cell).
     progress : bool
         A progress bar in leaves (``tqdm``), with the cells done.
+    retry_undecided : bool
+        Decide again the cells a resumed folder left undecided for want of a proof.
     on_record : callable, optional
         Called with every new record (tests, notebooks).
 
@@ -450,7 +501,7 @@ def run_verdicts(statement: str, folder: str | os.PathLike[str] | None = None, *
               "u0": _q(U0), "base": base, "min_side": _q(min_side),
               "edge_min": _q(edge_min), "max_leaves": max_leaves}
     fold = _Folder(root, statement)
-    fold.open(config)
+    fold.open(config, retry=retry_undecided)
     t0 = time.perf_counter()
     final: list[Cell] = []
     family: dict[str, list[str]] = {}
@@ -582,6 +633,10 @@ def bind(folder: str | os.PathLike[str], index: dict[str, Any], statement: str
         if r["verdict"] == "undecided":
             continue
         cell = Cell.from_json(r)
+        if r.get("via"):
+            problems += _bind_via(Path(folder) / statement, r, cell)
+            n += len(r.get("certificates", []))
+            continue
         path = Path(folder) / statement / str(r.get("certificate", ""))
         if not r.get("certificate") or not path.is_file():
             problems.append(f"cell {cell.key}: {r['verdict']} without its certificate file")
@@ -602,15 +657,44 @@ def bind(folder: str | os.PathLike[str], index: dict[str, Any], statement: str
     return problems, n
 
 
+def _bind_via(d: Path, r: Mapping[str, Any], cell: Cell) -> list[str]:
+    """A cell proved through :func:`_via_boundary`: two ``tre_boundary`` certificates, side 1,
+    at beta = +1/48 and -1/48, on exactly the cell's box, bound by the checker."""
+    from riemann_tre.judge import check
+
+    box = cell_box(cell)
+    betas = set()
+    for fn in r.get("certificates", []):
+        p = d / fn
+        if not p.is_file():
+            return [f"cell {cell.key}: proved via the boundary without {fn}"]
+        data = json.loads(p.read_text())
+        reg = data.get("region", {})
+        if (data.get("claim") != "tre_boundary" or data.get("verdict") != "proved"
+                or reg.get("side") != ["1", "1"] or any(
+                    [Fraction(v) for v in reg.get(k, ["0", "0"])] != list(box[k]) for k in "ab")
+                or check(data, leaves=False).code != 0):
+            return [f"cell {cell.key}: {fn} is not tre_boundary (side 1) on the cell's box"]
+        betas.add(Fraction(reg["beta"][0]))
+    if betas != {VIA_BETA, -VIA_BETA}:
+        return [f"cell {cell.key}: the boundary certificates are not at beta = +-1/48"]
+    return []
+
+
 def rejudge(folder: str | os.PathLike[str], index: dict[str, Any], statement: str, k: int = REJUDGE
             ) -> list[tuple[str, int]]:
     """Judge ``k`` certificates in full (the first and last proved, the first fails)."""
     from riemann_tre.judge import check
 
-    proved = [r for r in index["cells"] if r["verdict"] == "proved"]
+    proved = [r for r in index["cells"] if r["verdict"] == "proved" and not r.get("via")]
+    via = [r for r in index["cells"] if r.get("via")]
     fails = [r for r in index["cells"] if r["verdict"] == "fails"]
-    pick = (proved[:1] + fails[:1] + proved[-1:])[:k]
     out = []
+    for r in via[:1]:
+        for fn in r["certificates"]:
+            data = json.loads((Path(folder) / statement / fn).read_text())
+            out.append((f"{r['key']} ({fn})", check(data).code))
+    pick = (proved[:1] + fails[:1] + proved[-1:])[:k]
     for r in pick:
         data = json.loads((Path(folder) / statement / r["certificate"]).read_text())
         out.append((r["key"], check(data).code))
