@@ -211,6 +211,9 @@ def configure_atlas(p: argparse.ArgumentParser) -> None:
                    help="halve the cells at a = 0, b = 0, a = infinity down to this width")
     g.add_argument("--max-leaves", type=int, default=300,
                    help="leaves of one cell's proof before it is refined instead (1..1000000)")
+    g.add_argument("--retry-undecided", action="store_true",
+                   help="decide again the cells a resumed folder left undecided for want of a "
+                        "proof")
     g.add_argument("--c-slice", default="1/2", metavar="Y",
                    help="the slice y = b(a + 2) = Y of the c panel (exact, in (0, 1])")
     _engine_options(p)
@@ -274,7 +277,7 @@ def _run_verdicts_command(ns: argparse.Namespace) -> dict[str, Any]:
                          edge_min=_exact_option("--edge-min", ns.edge_min),
                          max_leaves=ns.max_leaves, engine=kw["engine"],
                          scheduler=kw["scheduler"], workers=kw["workers"],
-                         progress=kw["progress"])
+                         progress=kw["progress"], retry_undecided=ns.retry_undecided)
     out = {"atlas": "verdicts", "statement": ns.statement,
            "folder": str(ns.store or "$RIEMANN_TRE_ATLAS_DIR or atlas/"),
            "cells": index["summary"]["cells"],
