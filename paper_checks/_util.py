@@ -236,12 +236,13 @@ def down(x: Any, digits: int = 2) -> str:
     return _round_to(_bound_fraction(x, False), digits, False)
 
 
-def agree_digits(x: Any, y: Any) -> int:
-    """Number of significant digits on which ``x`` and ``y`` agree."""
+def agree_digits(x: Any, y: Any, cap: int = 1000) -> int:
+    """Number of significant digits on which ``x`` and ``y`` agree, at most ``cap`` (the
+    digits the two values were computed to: equal values agree to all of them, not more)."""
     with working_dps(1090):
         x, y = mpmath.mpmathify(x), mpmath.mpmathify(y)
         if x == y:
-            return 1000
-        return max(0, int(mpmath.floor(-mpmath.log10(abs(x - y) / abs(y)))))
+            return cap
+        return min(cap, max(0, int(mpmath.floor(-mpmath.log10(abs(x - y) / abs(y))))))
 
 

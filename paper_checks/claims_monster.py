@@ -57,7 +57,7 @@ def eq8(dps: int) -> Verdict:
             # both bounds, and the rounding of u and of the difference at dps + 10 digits
             omega_err = start.error + end.error + abs(omega_int) * mpmath.mpf(10) ** (-dps - 8)
         psi = _eq8_psi(p, eps, dps)
-        d = agree_digits(psi, omega_int)
+        d = agree_digits(psi, omega_int, cap=dps + 10)  # both at dps + 10 digits
         worst = min(worst, d)
         rows.append(f"c={c}, eps={eps}: {pm(omega_int, omega_err)} ({d} digits)")
     proof = sym.check_monster_change_of_variables()

@@ -33,7 +33,7 @@ def eq2_eq3(dps: int) -> Verdict:
         p = Parameters(a, b, c)
         x = delta_phi(p, e, dps=dps)
         y = delta_phi_eq2(p, e, dps=dps)
-        d = agree_digits(x.value, y.value)
+        d = agree_digits(x.value, y.value, cap=dps + 10)  # both at dps + 10 digits
         worst = min(worst, d)
         rows.append(f"(a,b,c,eps)=({a},{b},{c},{e}): {res(x)}, {d} digits")
     symb = sym.check_change_of_variables()
@@ -65,7 +65,7 @@ def residue(dps: int) -> Verdict:
         r = residue_at_pole(p, dps=dps)
         with working_dps(dps):
             ref = 1 / p.sqrt_ab
-            d = agree_digits(mpmath.re(r.value), ref)
+            d = agree_digits(mpmath.re(r.value), ref, cap=dps + 10)
             worst = min(worst, d)
         rows.append(f"(a,b)=({a},{b}): {res(r, 15, real=True)} vs 1/sqrt(ab), {d} digits")
     ok = str(exact) == "1/(sqrt(a)*sqrt(b))" and worst >= dps
@@ -111,7 +111,7 @@ def dx_over_x_period(dps: int) -> Verdict:
     r = integrate(p, dx_over_x(), Circle(0, "0.5"), dps=dps)
     with working_dps(dps):
         v = r.value / (2j * mpmath.pi)
-        d = agree_digits(mpmath.re(v), 1)
+        d = agree_digits(mpmath.re(v), 1, cap=dps + 10)
         # r's error over 2 pi, and the rounding of the division at dps + 10 digits
         v_err = r.error / (2 * mpmath.pi) + abs(v) * mpmath.mpf(10) ** (-dps - 8)
     ok = exact_ok and d >= dps and abs(mpmath.im(v)) < mpmath.mpf(10) ** -dps
@@ -140,7 +140,7 @@ def pl_u_loop(dps: int) -> Verdict:
         jump = u_loop_arb(p, r, dps=dps)  # Arb, closed-form continuation: the enclosure
         per = delta_period(p, dps=dps)  # Arb, Carlson: rigorous
         with working_dps(dps):
-            d = agree_digits(-out.jump, out.period)
+            d = agree_digits(-out.jump, out.period, cap=dps + 10)
             lr = abs(out.log_return)
             lr_err = out.error + per.error  # the quadrature's estimate and k's bound
             tol = jump.error + per.error

@@ -317,3 +317,56 @@ def test_half_turn_from_every_initial_angle_at_the_krawczyk_c():
     cos2 = np.cos(psi0) ** 2
     v0 = np.sqrt((a + b * cos2) * (c + b * cos2)) / (1 - b * cos2)  # 1/f(psi0), Eq. (1)
     assert np.allclose(np.abs(twist_grid(a, b, psi0, v0)), np.pi, atol=1e-6)
+
+
+def _texts(x):
+    """Every string of a verdict's field (evidence is nested dicts and lists)."""
+    if isinstance(x, str):
+        yield x
+    elif isinstance(x, dict):
+        for v in x.values():
+            yield from _texts(v)
+    elif isinstance(x, list | tuple):
+        for v in x:
+            yield from _texts(v)
+
+
+def test_the_reports_numbers_show_only_the_digits_their_errors_support(report):
+    """Issue 20, the decimal contract in the report: every ``v +/- e`` of every claim's texts
+    and every ``{value, error}`` of its evidence has no more digits than ``e`` supports
+    (tests/test_report_numbers.py checks the values of the cheap claims against independent
+    evaluations), and no number is printed in Arb's ``[m +/- r]`` form, which shows digits of
+    the midpoint that the radius does not support."""
+    import re
+
+    from test_report_numbers import NUM, check_digits, numbers
+
+    seen = 0
+    for r in report.results:
+        v = r.verdict
+        if v is None:
+            continue
+        texts = [t for f in (v.printed, v.computed, v.details, v.corrected, v.tolerance)
+                 for t in _texts(f)]
+        for t in texts:
+            assert not re.search(rf"\[{NUM} \+/- {NUM}\]", t), (r.claim.id, t[:300])
+            for val, err in numbers(t):
+                check_digits(val, err)
+                seen += 1
+        for d in _dicts(v.evidence):
+            check_digits(d["value"], d["error"])
+            seen += 1
+    assert seen >= 200, seen
+
+
+def _dicts(x):
+    """The ``{"value", "error"}`` dicts nested in ``x``."""
+    if isinstance(x, dict):
+        if set(x) == {"value", "error"} and isinstance(x["value"], str):
+            yield x
+        else:
+            for v in x.values():
+                yield from _dicts(v)
+    elif isinstance(x, list | tuple):
+        for v in x:
+            yield from _dicts(v)
