@@ -241,6 +241,57 @@ def test_domain_coloring():
         plot_domain_coloring(P_IMPOSSIBLE, 0)
 
 
+def _hue_jumps(rgb):
+    """The largest change of hue (in turns, circular) between horizontally adjacent pixels."""
+    from matplotlib.colors import rgb_to_hsv
+
+    h = rgb_to_hsv(np.clip(rgb, 0, 1))[..., 0]
+    d = np.abs(np.diff(h, axis=1))
+    return np.minimum(d, 1 - d).max(axis=1)
+
+
+@pytest.mark.parametrize("p", [P_IMPOSSIBLE, P_POSSIBLE, Parameters("12.54", "0.06", "-6e-11")])
+def test_domain_coloring_has_no_sharp_edges_off_the_cuts(p):
+    # off the real axis (where the cuts are) the colours change smoothly: at most 0.1 of a
+    # turn of hue between neighbouring pixels of a 240 x 240 picture, 0.4 away from the axis
+    # (with one imaginary scale for a real axis compressed near alpha, the hue jumped by 0.2
+    # to 0.5 of a turn along the whole vertical line through alpha, which looks like a cut)
+    for sheet in (UPPER, LOWER):
+        ax = plot_domain_coloring(p, sheet, n=240)
+        im = _one(ax, "domain-coloring:" + ("upper" if sheet == UPPER else "lower"))
+        rgb = np.asarray(im.get_array())
+        y0, y1 = im.get_extent()[2:]
+        rows = np.linspace(y0, y1, rgb.shape[0])
+        off_axis = np.abs(rows) > 0.4
+        assert _hue_jumps(rgb)[off_axis].max() < 0.1
+        # the real axis has its jumps: the cuts (the hue turns by half a cycle across them)
+        assert _hue_jumps(np.swapaxes(rgb, 0, 1)).max() > 0.3
+        plt.close(ax.figure)
+
+
+def test_domain_coloring_keys_off_the_wheel_and_the_picture():
+    from matplotlib.text import Text
+
+    fig = pl.domain_coloring_figure(P_IMPOSSIBLE, n=40)
+    fig.draw_without_rendering()
+    r = fig.canvas.get_renderer()
+    wheels = [a for a in fig.findobj() if a.get_gid() == "hue-key"]
+    bars = [a for a in fig.findobj() if a.get_gid() == "brightness-key"]
+    assert len(wheels) == 2 and len(bars) == 2  # a hue and a brightness key per sheet
+    pictures = [ax for ax in fig.axes if _by_gid(ax, "domain-coloring:")]
+    page = fig.bbox
+    for key in wheels:
+        ring = key.get_window_extent(r)
+        labels = [t for t in key.findobj(Text) if t.get_text() and t.get_visible()
+                  and t in key.get_xticklabels()]
+        assert len(labels) == 4
+        for t in labels:  # pi and the other labels beside the wheel, not on it
+            bb = t.get_window_extent(r)
+            assert not bb.overlaps(ring), t.get_text()
+            assert not any(bb.overlaps(ax.get_window_extent(r)) for ax in pictures)
+            assert page.x0 <= bb.x0 and bb.x1 <= page.x1, t.get_text()
+
+
 # --- Fig. 2 --------------------------------------------------------------------------------
 def test_phase_space():
     ax = plot_phase_space(12.0, 0.05)  # Fig. 2's a, b

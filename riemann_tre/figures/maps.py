@@ -22,16 +22,15 @@ from riemann_tre.figures.style import (
     FULL,
     OKABE_ITO,
     label_panels,
-    new_axes,
     new_figure,
     paper_style,
     tex_number,
 )
-from riemann_tre.geometry.curve import LOWER, UPPER, principal_y_array
+from riemann_tre.geometry.curve import LOWER, UPPER, cuts, principal_y_array
 from riemann_tre.geometry.params import Parameters
 
-__all__ = ["domain_coloring_figure", "plot_domain_coloring", "plot_sheets_3d", "sheet_values",
-           "sheets_3d_figure"]
+__all__ = ["conformal_xi", "domain_coloring_figure", "plot_domain_coloring", "plot_sheets_3d",
+           "sheet_values", "sheets_3d_figure"]
 
 _SHEET_NAME = SHEET_NAMES
 _BP_LABEL = BRANCH_LABELS
@@ -131,13 +130,18 @@ def plot_domain_coloring(
     ax: Axes | None = None,
     *,
     n: int = 300,
+    key_ax: Axes | None = None,
 ) -> Axes:
-    r"""Domain colouring of :math:`y` on one sheet: hue = :math:`\arg y` (a colour-wheel key
-    is drawn in the corner), brightness a smooth function of :math:`\log|y|` (no bands that
-    could be mistaken for cuts), over the display coordinates of
-    :class:`~riemann_tre.figures.display.DisplayScale`; the
-    ticks give the real values of :math:`\mathrm{Re}\,x` (branch points) and
-    :math:`\mathrm{Im}\,x`.
+    r"""Domain colouring of :math:`y` on one sheet: hue = :math:`\arg y`, brightness a smooth
+    function of :math:`\log|y|` (no bands that could be mistaken for cuts), with a colour-wheel
+    key and a brightness key beside the picture, over the conformal display
+    :math:`x = \xi\sinh w` (:func:`conformal_xi`; :math:`|\mathrm{Im}\,w| < 1.45 < \pi/2`):
+    every branch point keeps a round neighbourhood, so the colours have no sharp edges where
+    there is no cut (with separate scales for Re and Im, the real axis compressed a
+    hundredfold near :math:`\alpha` drew the turn of :math:`\arg y` round :math:`\alpha` as a
+    vertical edge). The real axis of :math:`w` is the real axis of :math:`x` (the cuts
+    lie on it), a vertical line of :math:`w` an ellipse round 0, and the top and bottom edges
+    are the imaginary axis beyond :math:`\pm i\xi` (no cut there).
 
     Round a branch point :math:`e`, :math:`y \sim \sqrt{x - e}`: one turn of :math:`x` moves
     the hue by half a cycle, so the hue jumps by :math:`\pi` across the cut that issues from
@@ -149,40 +153,76 @@ def plot_domain_coloring(
     if sheet not in (UPPER, LOWER):
         raise ParameterError(f"sheet must be +1 (upper) or -1 (lower), got {sheet!r}")
     with paper_style():
-        ax = new_axes(ax, (COLUMN, 2.4))
-        scale, dre, dim = _display_grid(p, n)
-        R, I = np.meshgrid(dre, dim)
-        y = sheet_values(p, scale, R, I, sheet)
+        if ax is None:
+            fig = new_figure((COLUMN, 2.4))
+            ax, key_ax = fig.subplots(1, 2, width_ratios=[3.3, 1])
+        alpha, beta = float(p.alpha), float(p.beta)
+        xi = conformal_xi(p)
+        t = {key: float(np.arcsinh(v / xi)) for key, v in
+             (("alpha", alpha), ("beta", beta), ("zero", 0.0), ("one", 1.0))}
+        tre = np.linspace(t["alpha"] - 1.0, t["one"] + 1.0, n)
+        tim = np.linspace(-1.45, 1.45, n) + 1.45 / n  # off the real axis (the cuts)
+        W = tre[None, :] + 1j * tim[:, None]
+        y = sheet * principal_y_array(p, xi * np.sinh(W))
         hue = (np.angle(y) / (2 * np.pi)) % 1.0
         ly = np.log10(np.abs(y) + 1e-300)
-        smooth = 0.5 + np.arctan(ly - np.nanmedian(ly)) / np.pi  # log-modulus shading
-        val = 0.45 + 0.5 * smooth
-        rgb = hsv_to_rgb(np.dstack([hue, np.full_like(hue, 0.85), val]))
-        im = ax.imshow(rgb, origin="lower", extent=(dre[0], dre[-1], dim[0], dim[-1]),
+        med = float(np.nanmedian(ly))
+        rgb = hsv_to_rgb(np.dstack([hue, np.full_like(hue, 0.85), _brightness(ly - med)]))
+        im = ax.imshow(rgb, origin="lower", extent=(tre[0], tre[-1], tim[0], tim[-1]),
                        aspect="auto", interpolation="nearest")
         im.set_gid(f"domain-coloring:{_SHEET_NAME[sheet]}")
-        alpha, beta = float(p.alpha), float(p.beta)
-        spans = cut_spans(p, scale, float(dre[0]), float(dre[-1]))
-        for k, (_, a0, a1) in enumerate(spans):
+        for k, (e0, e1) in enumerate(cuts(p)):
+            lo, hi = sorted((float(e0), float(e1)))
+            if lo == hi:
+                continue
+            a0 = tre[0] if lo == -np.inf else float(np.arcsinh(lo / xi))
+            a1 = tre[-1] if hi == np.inf else float(np.arcsinh(hi / xi))
             (ln,) = ax.plot([a0, a1], [0, 0], color="k", lw=1.8)
             ln.set_gid(f"cut:{k}")
-        for key, val_x in [("alpha", alpha), ("beta", beta), ("zero", 0.0), ("one", 1.0)]:
+        names = []
+        for key in ("alpha", "beta", "zero", "one"):
             if key == "beta" and beta == 0:
                 continue
-            d = float(scale(val_x))
-            (m,) = ax.plot([d], [0], "o", color="k", ms=3.5)
+            (m,) = ax.plot([t[key]], [0], "o", color="k", ms=3.5)
             m.set_gid(f"branch-point:{key}")
-        _real_ticks(ax, p, scale, (float(dim[0]), float(dim[-1])))
+            names.append(key)
+        ticks = [(t[k], _BP_LABEL[k]) for k in names]  # their values are in the title
+        if "beta" in names and abs(t["beta"] - t["zero"]) < 0.6:  # one tick for the pair
+            ticks = [(t[k], lab) for k, (_, lab) in zip(names, ticks) if k != "beta"]
+            ticks = [(v, r"$\beta, 0$" if lab == "$0$" else lab) for v, lab in ticks]
+        ax.set_xticks([v for v, _ in ticks], [lab for _, lab in ticks])
+        ax.set_yticks([-np.pi / 4, 0.0, np.pi / 4], [r"$-\pi/4$", "$0$", r"$\pi/4$"])
+        ax.set_xlim(tre[0], tre[-1])
         ax.tick_params(labelsize=7)
-        ax.set_xlabel(r"$\mathrm{Re}\,x$ (monotone scale, not to scale)", fontsize=8)
-        ax.set_ylabel(r"$\mathrm{Im}\,x$", fontsize=8)
+        ax.set_xlabel(r"$\mathrm{Re}\,w$, $x = \xi\sinh w$ (conformal, not to scale)",
+                      fontsize=8)
+        ax.set_ylabel(r"$\mathrm{Im}\,w$", fontsize=8)
         tn = tex_number
         ax.set_title(("upper" if sheet == UPPER else "lower")
-                     + rf" sheet, $a = {tn(p.a_in)}$, $b = {tn(p.b_in)}$, $c = {tn(p.c_in)}$"
-                     + "\n" + r"hue $\arg y$, brightness $\log|y|$", fontsize=8)
-        _hue_key(ax)
+                     + rf" sheet, $a = {tn(p.a_in)}$, $b = {tn(p.b_in)}$, $c = {tn(p.c_in)}$;"
+                     + "\n" + rf"$\alpha = {tn(alpha)}$, $\beta = {tn(beta)}$, "
+                     + rf"$\xi = {tn(xi)}$", fontsize=8)
+        if key_ax is None:  # beside the picture
+            key_ax = ax.inset_axes((1.04, 0.0, 0.3, 1.0))
+        key_ax.set_axis_off()
+        key_ax.set_gid("keys")
+        _hue_key(key_ax)
+        _brightness_key(key_ax, med)
     return ax
 
+
+def conformal_xi(p: Parameters) -> float:
+    r"""The length :math:`\xi` of the domain colouring's display :math:`x = \xi\sinh w`: the
+    smallest nonzero :math:`|\beta|` or 1, but at least :math:`10^{-6}` (so that
+    :math:`\alpha` and 1 stay within a few dozen units of 0)."""
+    beta = abs(float(p.beta))
+    return max(1e-6, min(1.0, beta)) if beta > 0 else 0.05
+
+
+def _brightness(rel_log: Any) -> Any:
+    r"""HSV value of the domain colouring: a smooth increasing function of
+    :math:`\log_{10}|y|` relative to its median (no bands that could be mistaken for cuts)."""
+    return 0.45 + 0.5 * (0.5 + np.arctan(rel_log) / np.pi)
 
 
 def _real_ticks(ax: Any, p: Parameters, scale: DisplayScale, im_range: tuple[float, float],
@@ -207,10 +247,11 @@ def _real_ticks(ax: Any, p: Parameters, scale: DisplayScale, im_range: tuple[flo
 
 
 def _hue_key(ax: Axes) -> None:
-    """A colour-wheel key of arg y in the upper right corner of ``ax``."""
+    """A colour-wheel key of arg y in the upper half of the key axes ``ax``, its labels
+    outside the wheel."""
     from matplotlib.colors import hsv_to_rgb
 
-    key = ax.inset_axes((0.035, 0.57, 0.14, 0.4), projection="polar")
+    key = ax.inset_axes((0.22, 0.45, 0.56, 0.36), projection="polar")
     th = np.linspace(0, 2 * np.pi, 181)
     r = np.linspace(0.55, 1.0, 3)
     T, Rr = np.meshgrid(th, r)
@@ -218,12 +259,31 @@ def _hue_key(ax: Axes) -> None:
     rgb = hsv_to_rgb(np.dstack([hue, np.full_like(hue, 0.85), np.full_like(hue, 0.9)]))
     key.pcolormesh(T, Rr, rgb[:-1, :-1], shading="flat")
     key.set_ylim(0, 1)
-    key.set_xticks([0, np.pi / 2, np.pi, 3 * np.pi / 2], ["$0$", r"$\pi/2$", r"$\pi$", ""],
-                   fontsize=7)
-    key.tick_params(pad=-3)
+    key.set_xticks([0, np.pi / 2, np.pi, 3 * np.pi / 2],
+                   ["$0$", r"$\pi/2$", r"$\pi$", r"$-\pi/2$"], fontsize=7)
+    key.tick_params(pad=1)
     key.set_yticks([])
     key.grid(False)
     key.set_gid("hue-key")
+    key.set_title(r"$\arg y$", fontsize=7, pad=9)
+
+
+def _brightness_key(ax: Axes, med: float) -> None:
+    r"""A key of the brightness in the lower part of the key axes ``ax``: grey levels against
+    :math:`|y|` relative to its median :math:`10^{\mathrm{med}}`."""
+    from matplotlib.colors import hsv_to_rgb
+
+    key = ax.inset_axes((0.08, 0.1, 0.84, 0.08))
+    rel = np.linspace(-3, 3, 121)
+    val = _brightness(rel)
+    rgb = hsv_to_rgb(np.dstack([np.zeros((1, rel.size)), np.zeros((1, rel.size)),
+                                val[None, :]]))
+    key.imshow(rgb, extent=(rel[0], rel[-1], 0, 1), aspect="auto", origin="lower")
+    key.set_yticks([])
+    key.set_xticks([-2, 0, 2], ["$10^{-2}$", "$1$", "$10^{2}$"], fontsize=7)
+    key.tick_params(pad=1, length=2)
+    key.set_title(r"$|y|\,/\,10^{" + f"{med:.1f}" + "}$", fontsize=7, pad=2)
+    key.set_gid("brightness-key")
 
 
 def sheets_3d_figure(p: Parameters, *, n: int = 61) -> Figure:
@@ -249,8 +309,8 @@ def domain_coloring_figure(p: Parameters, *, n: int = 300) -> Figure:
     (:func:`plot_domain_coloring`, an ``n x n`` grid each)."""
     with paper_style():
         fig = new_figure((COLUMN, 4.8))
-        axes = fig.subplots(2, 1)
-        plot_domain_coloring(p, UPPER, axes[0], n=n)
-        plot_domain_coloring(p, LOWER, axes[1], n=n)
-        label_panels(axes)
+        grid = fig.subplots(2, 2, width_ratios=[3.3, 1])
+        plot_domain_coloring(p, UPPER, grid[0][0], n=n, key_ax=grid[0][1])
+        plot_domain_coloring(p, LOWER, grid[1][0], n=n, key_ax=grid[1][1])
+        label_panels([grid[0][0], grid[1][0]])
     return fig
