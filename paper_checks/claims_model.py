@@ -11,7 +11,7 @@ from riemann_tre.mechanics import body as bodies
 from riemann_tre.mechanics.body import ab_from_rounded_moments
 
 from . import REGISTRY, printed
-from ._util import brief, exact, frac
+from ._util import brief, down, exact, frac, up
 
 claim = REGISTRY.claim
 
@@ -48,14 +48,18 @@ def skateboard_moments(dps: int) -> Verdict:
     ok_a = round(a, 2) == Fraction(row.a)
     ok_b = round(b, 3) == Fraction(row.b)
     rng = ab_from_rounded_moments(*printed.SKATEBOARD_MOMENTS)
+    ranges = ", ".join(f"{k} in [{lo}, {hi}] = [{down(lo, 5)}, {up(hi, 5)}]"
+                       for k, (lo, hi) in rng.items())  # exact, and rounded outwards
+    half_a = (rng["a"][1] - rng["a"][0]) / 2
     return Verdict(
         "evidence" if ok_a and ok_b else "fails",
         printed=f"a = {row.a}, b = {row.b}",
         computed=f"a = I_y/I_z - 1 = {a} = {frac(a, 5)}, b = 1 - I_y/I_x = {b} = {frac(b, 3)}",
         tolerance="the printed number of decimals (a to 0.01, b to 0.001)",
         details=("From the printed moments as exact decimals. Intervals allowed by the "
-                 f"rounding of the printed moments: {rng}. The two-significant-digit I_z = "
-                 "0.012 leaves a uncertain by about +/- 0.4, so Table 1 is not reproduced by "
+                 f"rounding of the printed moments: {ranges}. The two-significant-digit I_z = "
+                 f"0.012 leaves a uncertain by +/- {up(half_a, 2)} (half the interval), so "
+                 "Table 1 is not reproduced by "
                  "the printed moments, though not excluded by them."),
         corrected=f"With the printed moments: a = {a} = {frac(a, 3)}, b = {b} = "
                   f"{frac(b, 3)}, ab = {a * b} = {frac(a * b, 2)}.",
