@@ -242,6 +242,39 @@ def test_dzhanibekov_rows_enclose_the_psi_quadrature():
         assert encloses(v, e, L), (v, e)
 
 
+def period_circle(a: str, b: str, c: str, n: int = 240) -> mpmath.mpc:
+    """The period int_delta omega on the counter-clockwise circle |x| = 1/2 (round beta and 0,
+    not 1 or alpha) by the periodic trapezoid rule, omega = (1 - bx) dx/(b x sqrt(1 - beta/x)
+    sqrt(1 - x) sqrt(x - alpha)) with principal roots (each argument has a positive real part
+    on the circle, so the integrand is holomorphic in an annulus: geometric convergence, about
+    2^-n here)."""
+    with working_dps(REF_DPS, guard=10):
+        A, B, C = _mp(a), _mp(b), _mp(c)
+        beta, alpha, r = -C / B, -A / B, mpmath.mpf(1) / 2
+        total = mpmath.mpc(0)
+        for k in range(n):
+            x = r * mpmath.expjpi(2 * mpmath.mpf(k) / n)
+            w = (1 - B * x) / (B * x * mpmath.sqrt(1 - beta / x) * mpmath.sqrt(1 - x)
+                               * mpmath.sqrt(x - alpha))
+            total += w * 1j * x  # dx = i x dtheta
+        return total * 2 * mpmath.pi / n
+
+
+def test_periods_enclose_the_circle_integral():
+    """main.period_limit's |period - 2 pi i/sqrt(ab)| and its ratio to c against the period
+    integrated on a circle by the trapezoid rule (the claim uses Carlson's form)."""
+    text = run("main.period_limit")
+    with working_dps(REF_DPS, guard=10):
+        lim = 2j * mpmath.pi / mpmath.sqrt(_mp("12.54") * _mp("0.06"))
+    rows = re.findall(rf"c=({NUM}): \|diff\| = ({NUM}) \+/- ({NUM}), \|diff\|/c = ({NUM}) "
+                      rf"\+/- ({NUM})", text)
+    assert len(rows) == 4
+    for c, v, e, rv, re_ in rows:
+        with working_dps(REF_DPS, guard=10):
+            diff = abs(period_circle("12.54", "0.06", c) - lim)
+            assert encloses(v, e, diff) and encloses(rv, re_, diff / _mp(c)), (c, v, rv, diff)
+
+
 EXACT = {  # exact rationals of the printed decimals, printed exactly
     "table1.ab": [(rf"{k}: [\d.]+ x [\d.]+ = ([\d.]+) -> ", Fraction(a) * Fraction(b))
                   for k, a, b in (("racket", "12.54", "0.06"), ("book", "1.11", "0.31"),
