@@ -279,7 +279,7 @@ def test_a_cell_near_a_0_is_proved_through_the_boundary(tmp_path: Path) -> None:
     assert rec["verdict"] == "proved" and rec["via"].startswith("tre_boundary")
     assert float(mpmath.exp(-(2 * mpmath.log(1 + mpmath.sqrt(2)) * mpmath.sqrt(2)
                                + 2 * mpmath.log(2)))) < 1 / 48  # e^{-M(1/2)} < 1/48
-    for fn, data in rec["certificate_data"].items():
+    for data in rec["certificate_data"].values():
         assert check(data).code == 0
     fold = tmp_path / "thm1_lower"
     (fold / "cells").mkdir(parents=True)
