@@ -129,13 +129,12 @@ def uniqueness(dps: int) -> Verdict:
 
 def _ladder_rows() -> list[tuple[str, str, mpmath.mpf, mpmath.mpf, str, str]]:
     """(b, ab, eps_S, sin(eps_S) e^(pi sqrt ab)) at c = 0 on the ladder of ab, b = 0.06, 0.5,
-    and the last two as printed with their errors (the body's a is ab/b rounded to 30
-    digits, so its ab is the ladder's within 1e-29 relative: in the error of the ratio)."""
+    and the last two as printed with their errors (the body's a = ab/b exactly, as in
+    :func:`~paper_checks.grids.bodies`)."""
     rows = []
     for bv in ("0.06", "0.5"):
         for ab in AB_LADDER:
-            with working_dps(40, guard=0):
-                a = mpmath.nstr(mpmath.mpf(ab) / mpmath.mpf(bv), 30)
+            a = str(Fraction(ab) / Fraction(bv))  # "p/q": the body's ab is the ladder's
             sol = solve(a, bv, "0", GRID_DPS)
             assert sol is not None
             with working_dps(30, guard=0):
@@ -143,7 +142,6 @@ def _ladder_rows() -> list[tuple[str, str, mpmath.mpf, mpmath.mpf, str, str]]:
                 r = mpmath.sin(e) * mpmath.exp(mpmath.pi * mpmath.sqrt(mpmath.mpf(ab)))
                 sab = (flint.arb(Fraction(ab).numerator) / Fraction(ab).denominator).sqrt()
                 r_ball = arb_of(sol.epsilon).sin() * (flint.arb.pi() * sab).exp()
-                r_ball *= 1 + flint.arb(0, flint.arb(10) ** -28)  # a = ab/b to 30 digits
                 rows.append((bv, ab, e, r, res(sol.epsilon, 6), ball(r_ball, 6)))
     return rows
 
