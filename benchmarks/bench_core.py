@@ -13,7 +13,24 @@ For each precision it times, next to each other,
 * eps_S            -- riemann_tre.effects.tre.twist_defect vs mpmath.findroot on mpmath.quad;
 
 and reports medians, ratios, and the digits that are right (against a 60-digits-higher run of
-the closed form). No number here is asserted by the test suite.
+the closed form).
+
+``--front-door`` (issue 23) times the front door, :class:`riemann_tre.api.surface.Surface`,
+against the raw Arb evaluation of the same number written directly in python-flint at
+``dps + 10`` digits, interleaved (one batch of each per round, CPU time of this process: the
+load of the shared machine falls on all alike) and reports the median of the per-round ratios:
+
+* ``Surface.F``       -- against R_F + R_J of Eq. F-carlson with the Moebius reduction, the
+                         parameters read from their decimal text at every call;
+* ``Surface.period``  -- the closed form 2iS against R_F + R_J of Eq. S-carlson;
+* ``Surface.twist``   -- eps_S against Newton's method on F(u) = 2 pi in raw Arb (R_F + R_J
+                         and the density of omega) from the double-precision root, then
+                         ``asin(sqrt(u))``: what a user with python-flint writes, without the
+                         certificate of existence and uniqueness that the front door adds.
+
+Next to the 1000- and 10,000-digit ratios of ``benchmarks/bench_agm.py`` (which the front door
+must not change), these are the 15- and 50-digit ones. No number here is asserted by the test
+suite.
 """
 
 from __future__ import annotations
@@ -97,11 +114,120 @@ def row(dps: int, name: str, t: float, base: float, d: int) -> None:
     print(f"{dps:>5} {name:<34} {t * 1e3:>9.3f}ms {t / base:>9.2f} {min(d, dps):>7}")
 
 
+# --- the front door against raw Arb (issue 23) ---------------------------------------------------
+def _raw_constants(a: str, b: str, c: str) -> tuple[Any, ...]:
+    A, B, C = flint.arb(a), flint.arb(b), flint.arb(c)
+    return A, B, C, -A / B, -C / B
+
+
+def raw_F(dps: int, a: str = "12.54", b: str = "0.06", c: str = "-0.001",
+          u: Any = "0.3") -> Any:
+    """F(u) of Eq. F-carlson in python-flint at ``dps + 10`` digits, from the decimal text."""
+    acb = flint.acb
+    old = flint.ctx.prec
+    flint.ctx.dps = dps + 10
+    try:
+        _, B, _, al, be = _raw_constants(a, b, c)
+        U = flint.arb(u) if isinstance(u, str) else u
+        qa, qb = (U - al) / (1 - al), (U - be) / (1 - be)
+        C = ((1 - U) / ((1 - be) * (1 - al))).sqrt()
+        return C * (2 * (1 - B) / B * acb.elliptic_rf(acb(U), acb(qb), acb(qa)).real
+                    + 2 * (1 - U) / 3 * acb.elliptic_rj(acb(U), acb(qb), acb(qa), acb(1)).real)
+    finally:
+        flint.ctx.prec = old
+
+
+def raw_delta(dps: int, a: str = "12.54", b: str = "0.06", c: str = "-0.001") -> Any:
+    """The period 2iS over delta (Eq. S-carlson, c < 0: the gap [0, beta]) in python-flint."""
+    acb = flint.acb
+    old = flint.ctx.prec
+    flint.ctx.dps = dps + 10
+    try:
+        _, B, _, al, be = _raw_constants(a, b, c)
+        r1, r2 = flint.arb(0), be
+        D = ((1 - r2) * (r2 - al)).sqrt()
+        pa, p1 = (r1 - al) / (r2 - al), (1 - r1) / (1 - r2)
+        S = (2 * (1 - B * r2) / (B * D) * acb.elliptic_rf(acb(0), acb(pa), acb(p1)).real
+             + 2 * (r2 - r1) / (3 * D) * acb.elliptic_rj(acb(0), acb(pa), acb(p1), acb(1)).real)
+        return acb(0, 2 * S)
+    finally:
+        flint.ctx.prec = old
+
+
+def raw_twist(dps: int, start: float, a: str = "20", b: str = "0.5", c: str = "-1e-12") -> Any:
+    """eps_S by Newton's method on F(u) = 2 pi in python-flint from the double root
+    ``start``: F' = -(1 - b u)/(b sqrt(P(u))); steps until one is below 10^-(dps + 5)."""
+    old = flint.ctx.prec
+    flint.ctx.dps = dps + 10
+    try:
+        _, B, _, al, be = _raw_constants(a, b, c)
+        two_pi = 2 * flint.arb.pi()
+        u = flint.arb(start)
+        tol = flint.arb(10) ** (-dps - 5)
+        for _ in range(50):
+            f = raw_F(dps, a, b, c, u) - two_pi
+            density = (1 - B * u) / (B * (u * (u - be) * (1 - u) * (u - al)).sqrt())
+            step = f / density  # u_new = u - f / F'(u) = u + f / density
+            u = (u + step).mid()
+            if abs(step) < tol * u:
+                break
+        return u.sqrt().asin()
+    finally:
+        flint.ctx.prec = old
+
+
+def front_door(dps_list: list[int], rounds: int = 9, budget: float = 0.05) -> dict[str, Any]:
+    """Median per-round ratios front door / raw Arb (CPU time), with the digits each gives."""
+    from riemann_tre import Surface
+
+    s = Surface("12.54", "0.06", "-0.001")
+    q = Surface("20", "0.5", "-1e-12")
+    start = float(q.twist(dps=15).u.value)
+    pairs = {
+        "F": (lambda d: s.F("0.3", dps=d), lambda d: raw_F(d)),
+        "delta period": (lambda d: s.period("delta", dps=d), lambda d: raw_delta(d)),
+        "eps_S": (lambda d: q.twist(dps=d), lambda d: raw_twist(d, start)),
+    }
+    out: dict[str, Any] = {}
+    print(f"\n## the front door against raw Arb (CPU time, median of {rounds} interleaved rounds)\n")
+    print(f"{'dps':>5} {'quantity':<14} {'front door':>11} {'raw Arb':>11} {'ratio':>7}")
+    for dps in dps_list:
+        for name, (front, raw) in pairs.items():
+            front(dps), raw(dps)  # warm the caches of both (constants, conversions)
+            n = 1
+            t0 = time.process_time()
+            while time.process_time() - t0 < budget / 4:
+                front(dps)
+                n += 1
+            ratios, tf, tr = [], [], []
+            for _ in range(rounds):
+                t0 = time.process_time()
+                for _ in range(n):
+                    front(dps)
+                t1 = time.process_time()
+                for _ in range(n):
+                    raw(dps)
+                t2 = time.process_time()
+                tf.append((t1 - t0) / n)
+                tr.append((t2 - t1) / n)
+                ratios.append((t1 - t0) / max(t2 - t1, 1e-9))
+            ratio = statistics.median(ratios)
+            out[f"{name}@{dps}"] = ratio
+            print(f"{dps:>5} {name:<14} {statistics.median(tf) * 1e3:>9.3f}ms "
+                  f"{statistics.median(tr) * 1e3:>9.3f}ms {ratio:>7.2f}")
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dps", type=int, nargs="*", default=[15, 50, 100, 300, 1000])
     ap.add_argument("--quick", action="store_true", help="skip plain quadrature above 100 digits")
+    ap.add_argument("--front-door", action="store_true",
+                    help="only the front door against raw Arb (at 15 and 50 digits by default)")
     ns = ap.parse_args(argv)
+    if ns.front_door:
+        front_door(ns.dps if ns.dps != [15, 50, 100, 300, 1000] else [15, 50])
+        return 0
     print(f"python-flint {flint.__version__}, mpmath {mpmath.__version__} "
           f"({mpmath.libmp.BACKEND}); F at (a, b, c, u) = (12.54, 0.06, -0.001, 0.3)")
 

@@ -440,3 +440,61 @@ def test_halley_step_is_the_same_for_floats_and_arrays():
     with np.errstate(invalid="ignore"):
         vec = R.halley_step(*arrays, np.where, np.isfinite)
     assert vec.tolist() == scalar
+
+
+# --- the front door's conversions (issue 23: "thin in time as well") ----------------------------
+def _exact(x: flint.arb) -> tuple[Fraction, Fraction]:
+    """Midpoint and radius of a ball as exact rationals (from their binary mantissas)."""
+    (m, e), (rm, re_) = x.mid().man_exp(), x.rad().man_exp()
+    return Fraction(int(m)) * Fraction(2) ** int(e), Fraction(int(rm)) * Fraction(2) ** int(re_)
+
+
+def test_the_exponent_test_of_the_tolerance_agrees_with_exact_rationals():
+    """``ball_meets_tolerance`` and ``ball_result`` decide the binary exponents first; the
+    verdict must be the definition's, r <= 10^-dps max(1, |m|), evaluated here in exact
+    rationals (an independent evaluation), for balls on both sides of the tolerance and far
+    from 1 in size (a ball within 2^-30 of the tolerance may go either way: it is left out)."""
+    import random
+
+    from riemann_tre.core.result import exact_fraction_of
+
+    rng = random.Random(23)
+    checked = 0
+    for dps in (5, 15, 50, 300):
+        with working_dps(dps):
+            for _ in range(300):
+                mid = flint.arb(rng.uniform(-9, 9)) * flint.arb(2) ** rng.randint(-400, 400)
+                tol = Fraction(1, 10**dps) * max(Fraction(1), abs(_exact(mid)[0]))
+                rad = tol * Fraction(rng.choice([1, 3, 7, 9]), rng.choice([1, 2, 4, 8, 16]))
+                ball = flint.arb(mid.mid(), flint.arb(rad.numerator) / rad.denominator)
+                m, r = _exact(ball)
+                t = Fraction(1, 10**dps) * max(Fraction(1), abs(m))
+                if abs(r - t) <= t / 2**30:
+                    continue
+                assert N.ball_meets_tolerance(ball, dps) == (r <= t), (dps, ball)
+                try:
+                    res = N.ball_result(ball, dps, "test")
+                except N.PrecisionError:
+                    res = None
+                if res is not None:  # its error covers the radius and the midpoint's rounding
+                    err = exact_fraction_of(res.error)
+                    assert err >= r + abs(exact_fraction_of(res.value) - m)
+                    assert err <= t * (1 + Fraction(1, 2**20))
+                else:
+                    assert r > t / 2, (dps, ball)  # refused only what misses, or nearly
+                checked += 1
+    assert checked > 1000
+
+
+def test_cached_conversions_follow_the_precision():
+    """The parsed decimal text is cached, but a ball read at 53 bits is not reused at 50
+    digits: the enclosure of 1/10 narrows with the precision."""
+    wide = N.to_arb("0.1")
+    with working_dps(50):
+        narrow = N.to_arb("0.1")
+    assert narrow.rad() < flint.arb(10) ** -50 < wide.rad()
+    for ball in (wide, narrow):
+        m, r = _exact(ball)
+        assert abs(m - Fraction(1, 10)) <= r
+    assert N.exact_fraction("0.1") == Fraction(1, 10) and N.exact_fraction("pi") is None
+    assert N.exact_fraction("0.1") is N.exact_fraction("0.1")  # parsed once

@@ -37,7 +37,7 @@ from typing import Any
 
 import flint
 import mpmath
-from mpmath.libmp import from_man_exp
+from mpmath.libmp import from_man_exp, mpf_abs, mpf_add, mpf_shift
 
 from riemann_tre.core.errors import ParameterError, PrecisionError
 from riemann_tre.core.precision import working_prec
@@ -94,7 +94,11 @@ def to_arb(x: Any) -> flint.arb:
     if isinstance(x, flint.arb):
         return x
     if isinstance(x, str):
-        return arb(x.strip())
+        key = (x, flint.ctx.prec)  # the ball depends on the precision it is read at
+        got = _ARB_OF_STR.get(key)
+        if got is None:
+            got = remember(_ARB_OF_STR, key, arb(x.strip()))
+        return got
     if isinstance(x, int):
         return arb(x)
     if hasattr(x, "numerator") and hasattr(x, "denominator") and not isinstance(x, float):
@@ -165,6 +169,8 @@ def remember(cache: dict[Any, Any], key: Any, value: Any) -> Any:
 
 
 _POW10: dict[tuple[int, int], mpmath.mpf] = {}
+#: ``to_arb`` of the strings seen, by ``(text, flint precision)`` (Arb balls are immutable).
+_ARB_OF_STR: dict[tuple[str, int], flint.arb] = {}
 
 
 #: Decimal exponents beyond which an input is not converted to an exact ``Fraction`` (the
@@ -180,11 +186,18 @@ def exact_fraction(x: Any) -> Fraction | None:
     if isinstance(x, int | Fraction | float):
         return Fraction(x) if not isinstance(x, float) or math.isfinite(x) else None
     if isinstance(x, str):
+        if x in _FRACTION_OF_STR:  # parsed once: the parameters are read at every call
+            return _FRACTION_OF_STR[x]
         m = _DECIMAL_EXP.fullmatch(x.strip())
-        if m is None or abs(int(m.group(2) or 0)) > _EXACT_EXPONENT_MAX:
-            return None
-        return Fraction(x.strip())
+        q = (None if m is None or abs(int(m.group(2) or 0)) > _EXACT_EXPONENT_MAX
+             else Fraction(x.strip()))
+        return remember(_FRACTION_OF_STR, x, q)
     return None
+
+
+#: ``exact_fraction`` of the strings seen (a ``Fraction`` is immutable), bounded by
+#: :func:`remember`.
+_FRACTION_OF_STR: dict[str, Fraction | None] = {}
 
 
 _DECIMAL_EXP = re.compile(r"([+-]?(?:\d+\.?\d*|\.\d+))(?:[eE]([+-]?\d+))?")
@@ -205,6 +218,12 @@ def ball_meets_tolerance(ball: flint.arb, dps: int) -> bool:
     (compared at the current mpmath precision)."""
     if not ball.is_finite():
         return False
+    # first by the binary exponents (a factor 2 to spare); a ball within a factor 4 of the
+    # tolerance is decided at mpmath's precision as before
+    m, e = ball.mid().man_exp()
+    rm, re_ = ball.rad().man_exp()
+    if _below_tolerance(int(m), int(e), int(rm), int(re_), dps, 0):
+        return True
     mid, rad = arb_to_mpf(ball)
     return bool(rad <= pow10_neg(dps) * max(1, abs(mid)))
 
@@ -236,17 +255,62 @@ def ball_result(ball: flint.arb | flint.acb, dps: int, method: str,
     # The midpoint is kept with 32 guard bits beyond mpmath's precision, and the radius
     # covers its rounding (half an ulp <= |mid| 2^-bits) and its own rounding.
     bits = mpmath.mp.prec + 32
-    with working_prec(bits):
-        if isinstance(ball, flint.acb):  # a complex ball: |error| <= radius(re) + radius(im)
+    if isinstance(ball, flint.arb):
+        # the same numbers as the complex branch, in mpmath's low-level functions at ``bits``
+        # (round to nearest, as mpmath's arithmetic at that precision): no precision block
+        m, e = ball.mid().man_exp()
+        rm, re_ = ball.rad().man_exp()
+        m, e, rm, re_ = int(m), int(e), int(rm), int(re_)
+        mid, rad = _real_result_parts(m, e, rm, re_, bits)
+        if _below_tolerance(m, e, rm, re_, dps, bits):
+            return Result(mid, rad, dps, method, True, extra or {})
+    else:
+        with working_prec(bits):  # a complex ball: |error| <= radius(re) + radius(im)
             (mre, rre), (mim, rim) = arb_to_mpf(ball.real), arb_to_mpf(ball.imag)
             mid, rad = mpmath.mpc(mre, mim), rre + rim
             rounding = mpmath.ldexp(abs(mre) + abs(mim), -bits)  # both parts' roundings
-        else:
-            mid, rad = arb_to_mpf(ball)
-            rounding = mpmath.ldexp(abs(mid), -bits)
-        rad += rounding + mpmath.ldexp(rad, 1 - bits)
+            rad += rounding + mpmath.ldexp(rad, 1 - bits)
     if rad > pow10_neg(dps) * max(1, abs(mid)):
         raise PrecisionError(
             f"{method}: Arb radius {mpmath.nstr(rad, 3)} exceeds the tolerance for {dps} digits"
         )
     return Result(mid, rad, dps, method, True, extra or {})
+
+
+#: An upper bound of :math:`\log_2 10 = 3.32192809\ldots`, so that :math:`10^{-d} \ge
+#: 2^{-3.3219281 d}` (the exponent test of :func:`_below_tolerance` keeps a factor 2 to spare).
+_LOG2_10_UP = 3.3219281
+
+
+def _below_tolerance(m: int, e: int, rm: int, re_: int, dps: int, bits: int) -> bool:
+    r"""Whether a ball of midpoint ``m 2^e`` and radius ``rm 2^re_`` certainly meets the
+    tolerance :math:`10^{-\mathrm{dps}}\max(1, |m|)` with a factor 2 to spare, from the binary
+    exponents alone (integers: no arithmetic on numbers). With ``bits``, for
+    :func:`ball_result`: the radius it forms (radius, half an ulp of the midpoint at ``bits``
+    bits, the radius's own rounding: at most :math:`2r + |m| 2^{1-bits}`). ``False`` means
+    "compare at mpmath's precision", never "misses"."""
+    r_hi = re_ + rm.bit_length() if rm else None  # radius < 2^r_hi
+    scale = 0
+    if m:
+        mag = e + abs(m).bit_length()  # 2^(mag - 1) <= |mid| < 2^mag
+        scale = max(0, mag - 1)
+    t_lo = math.floor(-dps * _LOG2_10_UP) - 1 + scale  # 2^t_lo <= tolerance
+    terms = [] if r_hi is None else [r_hi + 1]  # 2 r < 2^(r_hi + 1)
+    if bits and m:
+        terms.append(mag + 1 - bits)
+    return not terms or max(terms) + 2 <= t_lo
+
+
+def _real_result_parts(m: int, e: int, rm: int, re_: int,
+                       bits: int) -> tuple[mpmath.mpf, mpmath.mpf]:
+    """Midpoint and radius of a real :func:`ball_result` at ``bits`` bits, from the ball's
+    ``m 2^e`` and ``rm 2^re_``: the midpoint rounded to nearest, the radius plus half an ulp
+    of the midpoint (``|mid| 2^-bits``) plus its own rounding (``rad 2^(1-bits)``), each sum
+    rounded to nearest at ``bits`` -- what ``rad += ldexp(|mid|, -bits) + ldexp(rad, 1 -
+    bits)`` computes under ``working_prec(bits)``, without entering a precision block."""
+    mid_ = from_man_exp(m, e, bits, "n")
+    rad_ = from_man_exp(rm, re_, bits, "n")
+    rounding = mpf_shift(mpf_abs(mid_), -bits)
+    rad_ = mpf_add(rad_, mpf_add(rounding, mpf_shift(rad_, 1 - bits), bits, "n"), bits, "n")
+    make = mpmath.mp.make_mpf
+    return make(mid_), make(rad_)
