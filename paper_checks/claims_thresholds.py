@@ -53,7 +53,7 @@ def bind(folder: Path, statement: str, rows: list[Any]) -> tuple[list[str], int,
     T, the proved certificates of each inequality cover ab in [T, 1000] without a gap, and the
     tail's is there."""
     from riemann_tre.judge import check
-    from riemann_tre.sweep.thresholds import STATEMENTS, TAIL_TOP
+    from riemann_tre.sweep.thresholds import STATEMENTS, TAIL_TOP, tail_claim
 
     st = STATEMENTS[statement]
     problems, n, files = [], 0, []
@@ -68,7 +68,8 @@ def bind(folder: Path, statement: str, rows: list[Any]) -> tuple[list[str], int,
             data = json.loads(path.read_text())
             reg = data.get("region", {})
             cid = data.get("claim")
-            if cid not in (*st.cells, st.tail) or [Fraction(x) for x in reg.get(
+            tail_id = tail_claim(st.tail, row.b)
+            if cid not in (*st.cells, tail_id) or [Fraction(x) for x in reg.get(
                     "b", ["0", "0"])] != [Fraction(x) for x in row.b]:
                 problems.append(f"{rel}: not a certificate of {statement} on the cell b in "
                                 f"[{row.b[0]}, {row.b[1]}]")
@@ -79,12 +80,12 @@ def bind(folder: Path, statement: str, rows: list[Any]) -> tuple[list[str], int,
             n += 1
             files.append(path)
             if data.get("verdict") == "proved":
-                if cid == st.tail:
+                if cid == tail_id:
                     tail = True
                 else:
                     lo, hi = (Fraction(x) for x in reg["ab"])
                     spans[cid].append((lo, hi))
-        if row.threshold is None:
+        if row.threshold is None or getattr(row, "lemma", False):
             continue
         if not tail:
             problems.append(f"b in [{row.b[0]}, {row.b[1]}]: no proved tail certificate")
@@ -97,6 +98,46 @@ def bind(folder: Path, statement: str, rows: list[Any]) -> tuple[list[str], int,
                 problems.append(f"b in [{row.b[0]}, {row.b[1]}]: the certificates of {cid} "
                                 f"do not cover ab in [{row.threshold}, {TAIL_TOP}]")
     return problems, n, files
+
+
+#: Lemma L-h2 (hand proof; its two non-trivial steps checked by sympy in :func:`h2_lemma`).
+H2_LEMMA = ("L-h2: for 0 < b < 1, a > 0 and 0 < u < 1, -(b + eta/2) < h2(u) < 2 ln 2 (eta = "
+            "b/a), so |h2| < 2 ln 2 on (0, 1) whenever b + b/(2a) <= 2 ln 2, i.e. ab >= "
+            "b^2/(2 (2 ln 2 - b)). Proof: 1 - bx < 1 <= sqrt(1 + eta x) gives g < (1 - x)^(-1/2) "
+            "on (0, 1), so h2(u) < int_0^1 ((1 - x)^(-1/2) - 1)/x dx = 2 ln 2; (1 - x)^(-1/2) >= "
+            "1 and (1 + t)^(-1/2) >= 1 - t/2 give g >= (1 - bx)(1 - eta x/2) >= 1 - (b + "
+            "eta/2) x, so h2(u) >= -(b + eta/2)(1 - u).")
+
+
+def h2_lemma() -> bool:
+    """The steps of :data:`H2_LEMMA` that are not one-line comparisons, by sympy: the integral
+    is 2 ln 2, and 1 - (1 + t)(1 - t/2)^2 = t^2 (3 - t)/4 (so (1 + t)^(-1/2) >= 1 - t/2 for
+    0 <= t <= 3 by squaring; for t >= 2 the right side is <= 0)."""
+    import sympy as sp
+
+    x, t = sp.symbols("x t", positive=True)
+    integral = sp.integrate(((1 - x) ** sp.Rational(-1, 2) - 1) / x, (x, 0, 1))
+    poly = sp.expand(1 - (1 + t) * (1 - t / 2) ** 2 - t ** 2 * (3 - t) / 4)
+    return bool(sp.simplify(integral - 2 * sp.log(2)) == 0 and poly == 0)
+
+
+def h2_lemma_threshold(b_hi: str, ladder: list[str]) -> str | None:
+    """The lowest ladder point p with b + b^2/(2p) <= 2 ln 2 at b = ``b_hi`` (then at every
+    b <= b_hi of the cell and every ab >= p), by an Arb comparison; ``None`` if none."""
+    import flint
+
+    from riemann_tre.core.precision import working_dps
+
+    with working_dps(30):
+        two_ln2 = 2 * flint.arb(2).log()
+        b = Fraction(b_hi)
+        for p in ladder:
+            lhs = flint.arb(b.numerator) / b.denominator * (1 + flint.arb(
+                b.numerator) / b.denominator / (2 * (flint.arb(Fraction(p).numerator)
+                                                    / Fraction(p).denominator)))
+            if lhs < two_ln2:
+                return p
+    return None
 
 
 def threshold_verdict(statement: str, folder: Path | None = None) -> Verdict:
@@ -116,6 +157,13 @@ def threshold_verdict(statement: str, folder: Path | None = None) -> Verdict:
         return Verdict("undecided", computed=f"the campaign in {folder} does not cover "
                        f"{statement}; run `{RUN.format(folder=folder)} --claim {statement}`",
                        tolerance="certified thresholds")
+    lemma_rows = []
+    if statement == "sup3.h2_bound" and h2_lemma():  # L-h2 where it gives a lower threshold
+        for r in rows:
+            t = h2_lemma_threshold(r.b[1], list(table.plan["ladder"]))
+            if t is not None and (r.threshold is None or Fraction(t) < Fraction(r.threshold)):
+                r.threshold, r.below, r.lemma = t, "lemma", True  # type: ignore[attr-defined]
+                lemma_rows.append(r)
     problems, n_bound, files = bind(folder, statement, rows)
     # the first and the last certificate of the table, in full
     judged = [] if problems else [
@@ -137,6 +185,8 @@ def threshold_verdict(statement: str, folder: Path | None = None) -> Verdict:
                         + "): T(b) is sharp up to one ladder step there",
                "undecided": f"below it {r.below_claim} is undecided",
                "bottom": "the whole ladder is proved (T is its lowest point)",
+               "lemma": "by lemma L-h2 (b + b^2/(2 ab) <= 2 ln 2 there; the certificates "
+                        "give no lower threshold)",
                "not run": "the ladder below was not run"}[r.below]
         lines.append(f"for every b in [{r.b[0]}, {r.b[1]}] and every ab >= {r.threshold}: "
                      f"proved ({len(r.certificates)} certificates, e.g. "
@@ -165,7 +215,10 @@ def threshold_verdict(statement: str, folder: Path | None = None) -> Verdict:
     scope = (f"b in [{b_all[0]}, {b_all[1]}] (cells with a threshold: {len(done)} of "
              f"{len(rows)}), ab >= T(b) of the table, u0 = 1/2; not b outside "
              f"[{b_all[0]}, {b_all[1]}]")
+    if lemma_rows:
+        common["evidence"]["lemma"] = H2_LEMMA
     return Verdict("proved", computed="; ".join(lines),
+                   assumptions=("L-h2",) if lemma_rows else (),
                    details=f"Theorem (certified thresholds). {st.text}, for every (a, b) with "
                            f"b and ab as in the table. T(b) is the lowest point of the ladder "
                            f"{', '.join(plan['ladder'])} from which every ladder cell up to "

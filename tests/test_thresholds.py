@@ -50,7 +50,8 @@ def _physical(p, b, s):
     return a, beta
 
 
-POINTS = [("3/2", "1/5", "-1/2", "1/4"), ("40", "7/10", "3/4", "1/3"), ("1/50", "1/20", "1", "1/5")]
+POINTS = [("3/2", "1/5", "-1/2", "1/4"), ("40", "7/10", "3/4", "1/3"), ("1/50", "1/20", "1", "1/5"),
+          ("5", "1/2000", "1/2", "1/3"), ("2", "1999/2000", "-1", "1/4")]  # the edge cells
 
 
 @pytest.mark.parametrize("p, b, s, u", POINTS)
@@ -63,15 +64,18 @@ def test_h_and_F_at_points_are_the_definitions(p, b, s, u):
         h_ref = _S(U, B, a, beta) + mpmath.log(U)
         f_ref = _S(mpmath.mpf(1) / 2, B, a, beta) / mpmath.sqrt(P) - 2 * mpmath.pi
     pt = {"ab": (Q(p),) * 2, "b": (Q(b),) * 2, "s": (Q(s),) * 2, "u": (Q(u),) * 2}
-    reg = {"ab": (p, p), "b": (b, b), "X": "1/10"}
+    edge = ("0", "1/1000") if Q(b) < Q(1, 1000) else ("999/1000", "1") if Q(b) > Q(
+        999, 1000) else (b, b)  # points of the edge cells, in a region that ends at 0 or 1
+    reg = {"ab": (p, p), "b": edge, "X": "1/10"}
     with working_dps(20):
         hq = BUILDERS["h_bound_ab"](reg).at_point("far", pt)
         M = float(_M(0.5))
         assert abs(float(hq.mid()) - (abs(float(h_ref)) - M)) < 1e-12
-        fq = BUILDERS["f_u0_ab"]({"ab": (p, p), "b": (b, b)}).at_point(
+        fq = BUILDERS["f_u0_ab"]({"ab": (p, p), "b": edge}).at_point(
             "c", {k: v for k, v in pt.items() if k != "u"})
         assert abs(float(fq.mid()) - float(f_ref)) < 1e-12
-    R = {"ab": (Q(p),) * 2, "b": (Q(b),) * 2, "u0": (Q(1, 2),) * 2, "X": (Q(1, 10),) * 2}
+    R = {"ab": (Q(p),) * 2, "b": tuple(map(Q, edge)), "u0": (Q(1, 2),) * 2,
+         "X": (Q(1, 10),) * 2}
     with precision(128):
         jh = specs()["h_bound_ab"].point(R, "far", pt)
         jf = specs()["f_u0_ab"].point({k: v for k, v in R.items() if k != "X"}, "c",
@@ -129,6 +133,35 @@ def test_thm1_lower_at_a_point_is_the_definition(s):
         assert q.rad() < 1e-20
     with working_dps(30):
         assert abs(_mp(q) - ref) < 1e-20
+
+
+def test_the_edge_tails_are_the_tails_of_claims_h():
+    """The judge's *_tail_edge claims at a point are claims_h's tails at the same point
+    (b inside ]0, 1[), and reach the edges b = 0 and b = 1, where h2 tends to its limit
+    2 ln 2 - 2b + O(eta) at u = 0 (the closed form int_0^1 ((1-bx)(1-x)^(-1/2) - 1)/x dx)."""
+    R_in = {"b": (Q(1, 1000), Q(1, 100)), "ab_min": (Q(1000),) * 2, "u0": (Q(1, 2),) * 2,
+            "X": (Q(1, 10),) * 2, "K": (Q(0),) * 2}
+    R_edge = {k: v for k, v in R_in.items() if k != "K"} | {"b": (Q(0), Q(1, 100))}
+    pts = [("far", {"b": Q(1, 200), "eta": Q(1, 10**7), "beta": Q(-1, 10**90), "u": Q(1, 3)}),
+           ("corner", {"b": Q(1, 200), "eta": Q(0), "beta": Q(1, 10**89), "rho": Q(1, 2)})]
+    with precision(64):
+        for name in ("h_bound_tail", "h1_bound_tail"):
+            for chart, pt in pts:
+                box = {k: (v, v) for k, v in pt.items()}
+                mine = specs()[f"{name}_edge"].point(R_edge, chart, box)
+                theirs = specs()[name].point(R_in, chart, box)
+                assert abs(mine.mid() - theirs.mid()) < 1e-15, (name, chart)  # same ball
+                assert abs(mine.rad() - theirs.rad()) < 1e-15, (name, chart)
+    u = Q(1, 1000)
+    for b, R2 in ((Q(0), {"b": (Q(0), Q(1, 100))}), (Q(1), {"b": (Q(999, 1000), Q(1))})):
+        R2 |= {"ab_min": (Q(1000),) * 2, "u0": (Q(1, 2),) * 2}
+        with precision(96):
+            q = specs()["h2_bound_tail_edge"].point(R2, "u", {"b": (b, b), "eta": (Q(0),) * 2,
+                                                             "u": (u, u)})
+        with working_dps(30):  # h2 at a = infinity (eta = 0): S at beta = 0, plus ln u
+            U = mpmath.mpf(1) / 1000
+            ref = abs(_S(U, int(b), mpmath.inf, 0) + mpmath.log(U)) - 2 * mpmath.log(2)
+            assert abs(_mp(q) - ref) < 1e-20, (b, q, ref)
 
 
 def test_d_without_cancellation_is_the_definition():
@@ -272,8 +305,10 @@ def test_the_command_refuses_bad_input(tmp_path, capsys):
 def test_cells_refuse_bad_regions():
     with pytest.raises(ValueError):
         BUILDERS["h_bound_ab"]({"ab": ("0", "1"), "b": ("1/10", "1/5")})
-    with pytest.raises(ValueError):
-        BUILDERS["f_u0_ab"]({"ab": ("1", "2"), "b": ("1/10", "1")})
+    with pytest.raises(ValueError):  # b = 0 only as the end of an interval
+        BUILDERS["h_bound_ab"]({"ab": ("1", "2"), "b": ("0", "0")})
     with precision(64), pytest.raises(ValueError):
-        specs()["h_bound_ab"].charts({"ab": (Q(1), Q(2)), "b": (Q(0), Q(1, 5)),
+        specs()["h_bound_ab"].charts({"ab": (Q(1), Q(2)), "b": (Q(1), Q(1)),
                                       "u0": (Q(1, 2),) * 2, "X": (Q(1, 10),) * 2})
+    with pytest.raises(ValueError):
+        BUILDERS["h2_bound_tail_edge"]({"b": ("1/2", "3/2")})

@@ -30,6 +30,20 @@ corner chart, a region key, default 1/10; the covering as in :mod:`.inequalities
     :math:`B = e^{-2\pi\sqrt p + M(u_0)}` (:math:`S = h - \ln u`), as the claims of
     :mod:`.inequalities` of the same name.
 
+``h_bound_tail_edge``, ``h1_bound_tail_edge``, ``h2_bound_tail_edge``
+    The tails :math:`ab \ge T` of :mod:`.steps` (:math:`a = \infty` included) on b
+    intervals that may end at 0 or 1 (:func:`_tail`).
+
+**The limits b -> 0 and b -> 1.** A b interval may end at 0 or at 1 (never a point there).
+Every enclosure used is continuous in :math:`b \in [0, 1]` at fixed :math:`(p, s, u)`
+(:math:`G = (1 - bx)/\sqrt{(1-x)(1+\eta x)}` with :math:`\eta = b^2/p`, the Carlson form of
+:func:`.tail.h_eta`, the corner decomposition, which needs only :math:`0 \le 1 - bx \le 1`:
+:func:`corner_enclosure`), so an upper bound of :math:`q` over a box with :math:`b \in
+[0, 1/1000]` holds at every body with :math:`0 < b \le 1/1000` (and likewise at
+:math:`b \to 1`). Where the statement's margin vanishes in the limit (:math:`|h_2| \le 2\ln
+2` at :math:`b = \eta = 0`, :math:`u \to 0`: :math:`h_2 \to 2\ln 2 - 2b`) no box proof can
+reach it.
+
 The independent checker states the same claims in :mod:`riemann_tre.judge.claims_ab`.
 
 >>> ineq = BUILDERS["f_u0_ab"]({"ab": ("100", "300"), "b": ("1/10", "1/5")})
@@ -67,17 +81,53 @@ def _region(region: Mapping[str, Any] | None, charted: bool) -> dict[str, tuple[
     if charted:
         keys["X"] = Fraction(1, 10)
     R = parse_region(region, keys)
-    (p0, _), (b0, b1), (u0, u0_hi) = R["ab"], R["b"], R["u0"]
-    if not (p0 > 0 and 0 < b0 and b1 < 1 and u0 == u0_hi and 0 < u0 < 1):
-        raise ValueError("need ab > 0, 0 < b < 1 and one point 0 < u0 < 1")
+    (p0, _), (u0, u0_hi) = R["ab"], R["u0"]
+    if not (p0 > 0 and u0 == u0_hi and 0 < u0 < 1):
+        raise ValueError("need ab > 0 and one point 0 < u0 < 1")
+    _b_ok(R["b"])
     if charted and not (R["X"][0] == R["X"][1] and 0 < R["X"][0] <= u0):
         raise ValueError("X must be one point with 0 < X <= u0")
     return R
 
 
+def _b_ok(b: tuple[Fraction, Fraction]) -> None:
+    """``0 < b < 1``, or an interval with the end 0 or 1 (the limits b -> 0, b -> 1: every
+    enclosure here is continuous there, and a box containing the limit bounds q at every
+    body of it)."""
+    b0, b1 = b
+    if not (0 <= b0 and b1 <= 1 and (0 < b0 < 1 and 0 < b1 < 1 or b0 < b1)):
+        raise ValueError("need 0 < b < 1 (b = 0 or 1 only as the end of an interval)")
+
+
+def corner_enclosure(b: flint.arb, eta: flint.arb, beta: flint.arb, rho: flint.arb, X: flint.arb,
+           part: str = "h") -> flint.arb:
+    r""":func:`.tail.h_corner_eta` for :math:`0 \le b \le 1` (the chart's ``b`` lies in
+    [0, 1]; :func:`.tail.h_corner_eta` asks for :math:`0 < b < 1`): the decomposition of
+    :func:`.boxes.h_corner` needs only :math:`0 \le 1 - bx \le 1` on [0, 1] (the bound
+    :func:`.tail.tail_bound_eta`) and :math:`|\beta| < X`; every piece is continuous at
+    :math:`b = 0` and :math:`b = 1`."""
+    if not (eta >= 0 and X > 0):
+        return arb(0, "inf")
+    bmax = arb(abs(beta).upper())
+    if not bmax < X:
+        return arb(0, "inf")
+    zero = arb(0)
+    Q = tl.Q_eta(zero.union(X), b, eta)
+    return bx.corner_sum(beta, rho, X, Q, tl.h_eta(b, eta, zero, X),
+                         tl.tail_bound_eta(b, eta, X), part)
+
+
 def _where(R: Mapping[str, tuple[Fraction, Fraction]]) -> str:
     return (f"every ab in [{R['ab'][0]}, {R['ab'][1]}] and b in [{R['b'][0]}, {R['b'][1]}] "
             f"(a = ab/b)")
+
+
+def cell_balls(box: BoxT) -> dict[str, flint.arb]:
+    """The balls of a box, ``b`` intersected with [0, 1] (where the chart's b lies: the ball
+    of [0, 1/1000] reaches below 0 by its rounding)."""
+    B = balls(box)
+    B["b"] = B["b"].intersection(arb(0).union(arb(1)))
+    return B
 
 
 def coordinates(B: Mapping[str, flint.arb], u0: flint.arb
@@ -102,7 +152,7 @@ def _h_claim(region: Mapping[str, Any] | None, part: str) -> Inequality:
     bound = (bx.M(u0) if part == "h" else 2 * (1 + arb(2).sqrt()).log() / (1 - u0).sqrt())
 
     def value(chart: str, box: BoxT, point: bool) -> flint.arb:
-        B = balls(box)
+        B = cell_balls(box)
         sp, eta, E = coordinates(B, u0)
         b, beta = B["b"], -B["s"] * E
         if chart == "far":
@@ -122,7 +172,7 @@ def _h_claim(region: Mapping[str, Any] | None, part: str) -> Inequality:
                 return arb(0, "inf")  # not a point of the domain: never a counterexample
             hv = tl.h_eta(b, eta, beta, u, u_minus_beta=E * (abs(s) / rho + s))
             return hv if part == "h" else hv - tl.h_eta(b, eta, arb(0), u)
-        return tl.h_corner_eta(b, eta, beta, B["rho"], Xb, part=part)
+        return corner_enclosure(b, eta, beta, B["rho"], Xb, part=part)
 
     name = "h" if part == "h" else "h1"
     bound_s = "M(u0)" if part == "h" else "2 ln(1 + sqrt 2)/sqrt(1 - u0)"
@@ -154,7 +204,7 @@ def _h2_bound_ab(region: Mapping[str, Any] | None) -> Inequality:
     u0 = bx.ball(R["u0"])
 
     def q(chart_name: str, box: BoxT) -> flint.arb:
-        B = balls(box)
+        B = cell_balls(box)
         _, eta, _ = coordinates(B, u0)
         lo, hi = box["u"]
         return abs(tl.h2_eta(B["b"], eta, lo, hi)) - 2 * arb(2).log()
@@ -180,9 +230,9 @@ def _thm1_lower_ab(region: Mapping[str, Any] | None) -> Inequality:
         smax = max(abs(box["s"][0]), abs(box["s"][1]))
         if smax == 0:
             return arb(-1)  # c = 0: u_S > 0 = |c/b| holds trivially
-        B = balls(box)
+        B = cell_balls(box)
         sp, eta, E = coordinates(B, u0)
-        hb = tl.h_corner_eta(B["b"], eta, -B["s"] * E, arb(1), Xb)
+        hb = corner_enclosure(B["b"], eta, -B["s"] * E, arb(1), Xb)
         ln_s = abs(B["s"]).log() if point else bx.exact(smax).log()
         return -(hb + bx.M(u0) - ln_s) / sp
 
@@ -200,7 +250,7 @@ def _f_u0_ab(region: Mapping[str, Any] | None) -> Inequality:
     u0 = bx.ball(R["u0"])
 
     def q(chart_name: str, box: BoxT) -> flint.arb:
-        B = balls(box)
+        B = cell_balls(box)
         sp, eta, E = coordinates(B, u0)
         S = tl.h_eta(B["b"], eta, -B["s"] * E, u0) - u0.log()
         return S / sp - 2 * arb.pi()
@@ -222,7 +272,7 @@ def _thm1_upper_corrected_ab(region: Mapping[str, Any] | None) -> Inequality:
     two_pi = 2 * arb.pi()
 
     def q(chart_name: str, box: BoxT, point: bool) -> flint.arb:
-        B = balls(box)
+        B = cell_balls(box)
         sp, eta, E = coordinates(B, u0)
         M = bx.M(u0)
         beta = -B["s"] * E
@@ -230,7 +280,7 @@ def _thm1_upper_corrected_ab(region: Mapping[str, Any] | None) -> Inequality:
         if u > 1:
             return -two_pi
         if u < Xb:
-            hB = tl.h_corner_eta(B["b"], eta, beta, abs(B["s"]) * (-2 * M).exp(), Xb)
+            hB = corner_enclosure(B["b"], eta, beta, abs(B["s"]) * (-2 * M).exp(), Xb)
             return (hB - M) / sp
         if not u < 1:
             if point:
@@ -246,7 +296,91 @@ def _thm1_upper_corrected_ab(region: Mapping[str, Any] | None) -> Inequality:
                       lambda ch, box: q(ch, box, False), lambda ch, pt: q(ch, pt, True))
 
 
+# ----------------------------------------------------------------------------------------
+# The tail ab >= T on b intervals that may end at b = 0 or b = 1
+# ----------------------------------------------------------------------------------------
+def _tail(region: Mapping[str, Any] | None, part: str) -> Inequality:
+    r"""The tails of ``h_bound_tail``, ``h1_bound_tail``, ``h2_bound_tail`` (:mod:`.steps`)
+    for a b interval that may end at 0 or 1 (the limits :math:`b \to 0`, :math:`b \to 1`,
+    :func:`corner`): charts :math:`(b, \eta \in [0, b_1^2/T], \beta \in [-B, B])` with
+    :math:`B = 10^{-k} \ge e^{-2\pi\sqrt T - M(u_0)}` (:func:`.tail.beta_cap`), which contain
+    every :math:`(a, c)` with :math:`ab \ge T` (:math:`a = \infty` included) and
+    :math:`|c| \le c_T`, and ``u`` (:math:`[X, u_0]`) or :math:`\rho = |\beta|/u \in [0, 1]`
+    for ``h``, ``h1``; ``u`` in :math:`[0, u_0]` for ``h2`` (any c)."""
+    keys: dict[str, Any] = {"b": Fraction(1, 2), "ab_min": Fraction(1000), "u0": Fraction(1, 2),
+                            "X": Fraction(1, 10)}
+    if part == "h2":
+        keys.pop("X")
+    R = parse_region(region, keys)
+    _b_ok(R["b"])
+    for k in keys:
+        if k != "b" and R[k][0] != R[k][1]:
+            raise ValueError(f"{k} must be one point")
+    T, u0q = R["ab_min"][0], R["u0"][0]
+    if not (T > 0 and 0 < u0q < 1):
+        raise ValueError("need ab_min > 0 and 0 < u0 < 1")
+    dims = {"b": R["b"], "eta": (ZERO, R["b"][1] ** 2 / T)}
+    u0 = bx.ball(R["u0"])
+    b_txt = f"b in [{R['b'][0]}, {R['b'][1]}]"
+    if part == "h2":
+        chart = Chart("u", {**dims, "u": (ZERO, u0q)}, "a = b/eta, u = u (any c)")
+
+        def q2(chart_name: str, box: BoxT) -> flint.arb:
+            B = cell_balls(box)
+            lo, hi = box["u"]
+            return abs(tl.h2_eta(B["b"], B["eta"].nonnegative_part(), lo, hi)) - 2 * arb(2).log()
+
+        return Inequality("h2_bound_tail_edge", f"|h2(u)| <= 2 ln 2 for 0 < u <= u0, every ab >= "
+                          f"{T} (a = infinity included) and {b_txt}", "|h2(u)| - 2 ln 2", R,
+                          (chart,), q2, q2)
+    Bcap = tl.beta_cap(T, u0q)
+    dims["beta"] = (-Bcap, Bcap)
+    X = R["X"][0]
+    far = Chart("far", {**dims, "u": (X, u0q)}, "a = b/eta, c = -b*beta, u = u")
+    corner_chart = Chart("corner", {**dims, "rho": (ZERO, ONE)},
+                         "a = b/eta, c = -b*beta, u = |beta|/rho, u <= X")
+    Xb = bx.exact(X)
+    bound = bx.M(u0) if part == "h" else 2 * (1 + arb(2).sqrt()).log() / (1 - u0).sqrt()
+
+    def q(chart: str, box: BoxT) -> flint.arb:
+        B = cell_balls(box)
+        b, eta, beta = B["b"], B["eta"].nonnegative_part(), B["beta"]
+        if chart == "far" and part == "h":
+            return abs(tl.h_eta(b, eta, beta, B["u"])) - bound
+        if chart == "far":  # the explicit bound of h1_bound_tail (module docstring)
+            bmax = arb(abs(beta).upper())
+            if not bmax < Xb:
+                return arb(0, "inf")
+            return bmax / (1 - bmax / Xb) * (tl.tail_bound_eta(b, eta, Xb) + 1 / Xb) - bound
+        return abs(corner_enclosure(b, eta, beta, B["rho"], Xb, part=part)) - bound
+
+    name = "h" if part == "h" else "h1"
+    bound_s = "M(u0)" if part == "h" else "2 ln(1 + sqrt 2)/sqrt(1 - u0)"
+    return Inequality(f"{name}_bound_tail_edge", f"|{name}(u)| <= {bound_s} for |c/b| < u <= u0, "
+                      f"every ab >= {T} (a = infinity included), {b_txt} and |c/b| <= {Bcap} "
+                      f"(which contains |c| <= b exp(-2 pi sqrt(ab) - M(u0)) for all those ab)",
+                      f"|{name}(u)| - {bound_s}", R, (far, corner_chart), q, q)
+
+
+def _h_bound_tail_edge(region: Mapping[str, Any] | None) -> Inequality:
+    """``h_bound_tail`` on a b interval that may end at 0 or 1 (:func:`_tail`)."""
+    return _tail(region, "h")
+
+
+def _h1_bound_tail_edge(region: Mapping[str, Any] | None) -> Inequality:
+    """``h1_bound_tail`` on a b interval that may end at 0 or 1 (:func:`_tail`)."""
+    return _tail(region, "h1")
+
+
+def _h2_bound_tail_edge(region: Mapping[str, Any] | None) -> Inequality:
+    """``h2_bound_tail`` on a b interval that may end at 0 or 1 (:func:`_tail`)."""
+    return _tail(region, "h2")
+
+
 BUILDERS: dict[str, Callable[[Mapping[str, Any] | None], Inequality]] = {
+    "h_bound_tail_edge": _h_bound_tail_edge,
+    "h1_bound_tail_edge": _h1_bound_tail_edge,
+    "h2_bound_tail_edge": _h2_bound_tail_edge,
     "h_bound_ab": _h_bound_ab,
     "h1_bound_ab": _h1_bound_ab,
     "h2_bound_ab": _h2_bound_ab,

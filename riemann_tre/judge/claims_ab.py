@@ -31,6 +31,7 @@ from riemann_tre.judge import omega as om
 from riemann_tre.judge.claims_h import (
     _h1_bound,
     balls,
+    beta_cap,
     corner_h,
     h2_interval,
     h_at,
@@ -44,6 +45,17 @@ ONE, ZERO = Fraction(1), Fraction(0)
 CORNER_X_UPPER = Fraction(1, 10)  # thm1_upper_corrected: the corner below B = 1/10
 
 
+UNIT = arb(0).union(arb(1))
+
+
+def unit_balls(box: Box) -> dict[str, flint.arb]:
+    """The balls of a box, ``b`` intersected with [0, 1], where every chart's b lies (the
+    ball of [0, 1/1000] reaches below 0 by its rounding)."""
+    B = balls(box)
+    B["b"] = B["b"].intersection(UNIT)
+    return B
+
+
 def cell_balls(R: Region, B: dict[str, flint.arb]) -> tuple[flint.arb, flint.arb, flint.arb,
                                                             flint.arb]:
     r"""``(sqrt(p), eta, E, u0)``: :math:`\sqrt{ab}`, :math:`\eta = b^2/p`,
@@ -54,11 +66,21 @@ def cell_balls(R: Region, B: dict[str, flint.arb]) -> tuple[flint.arb, flint.arb
     return sp, eta, (-2 * arb.pi() * sp - om.M(u0)).exp(), u0
 
 
+def b_ok(b: Interval) -> None:
+    r""":math:`0 < b < 1`, or an interval ending at 0 or 1: the limits :math:`b \to 0`,
+    :math:`b \to 1`, where G, S and the corner's pieces are continuous, so a bound over the
+    closed box bounds every body in it."""
+    b0, b1 = b
+    if not (0 <= b0 and b1 <= 1 and (0 < b0 < 1 and 0 < b1 < 1 or b0 < b1)):
+        raise ValueError("need 0 < b < 1 (b = 0 or 1 only as the end of an interval)")
+
+
 def _check(R: Region, charted: bool) -> None:
     u0 = point_of(R, "u0")
-    (p0, _), (b0, b1) = R["ab"], R["b"]
-    if not (p0 > 0 and 0 < b0 and b1 < 1 and 0 < u0 < 1):
-        raise ValueError("need ab > 0, 0 < b < 1, 0 < u0 < 1")
+    p0 = R["ab"][0]
+    b_ok(R["b"])
+    if not (p0 > 0 and 0 < u0 < 1):
+        raise ValueError("need ab > 0, 0 < u0 < 1")
     if charted and not 0 < point_of(R, "X") <= u0:
         raise ValueError("need 0 < X <= u0")
 
@@ -102,7 +124,7 @@ def h1_far(lo: Fraction, hi: Fraction, b: flint.arb, eta: flint.arb,
 
 
 def _h_value(R: Region, chart: str, box: Box, part: str, at_point: bool) -> flint.arb:
-    B = balls(box)
+    B = unit_balls(box)
     sp, eta, E, u0 = cell_balls(R, B)
     b, beta = B["b"], -B["s"] * E
     if chart == "far":
@@ -150,7 +172,7 @@ def _h2_charts(R: Region) -> dict[str, dict[str, Interval]]:
 
 
 def _h2_q(R: Region, ch: str, box: Box) -> flint.arb:
-    B = balls(box)
+    B = unit_balls(box)
     _, eta, _, _ = cell_balls(R, B)
     lo, hi = box["u"]
     return abs(h2_interval(lo, hi, B["b"], eta)) - 2 * arb(2).log()
@@ -180,7 +202,7 @@ def _thm1_lower_q(R: Region, box: Box, at_point: bool) -> flint.arb:
     smax = max(abs(box["s"][0]), abs(box["s"][1]))
     if smax == 0:
         return arb(-1)
-    B = balls(box)
+    B = unit_balls(box)
     sp, eta, E, u0 = cell_balls(R, B)
     beta = -B["s"] * E
     if at_point:  # u = |beta|: u - beta is 0 (c < 0, a branch point) or 2|beta| exactly
@@ -202,7 +224,7 @@ register(Spec(
 
 
 def _f_u0_q(R: Region, ch: str, box: Box) -> flint.arb:
-    B = balls(box)
+    B = unit_balls(box)
     sp, eta, E, u0 = cell_balls(R, B)
     return om.S(u0, B["b"], eta, -B["s"] * E) / sp - 2 * arb.pi()
 
@@ -221,7 +243,7 @@ def _upper_q(R: Region, box: Box, lower_bound: bool) -> flint.arb:
     corner at :math:`\rho = |\beta|/B = |s|e^{-2M}`; otherwise :math:`S/\sqrt p - 2\pi` at the
     lower end of the ball of :math:`B` (F decreases; there is no lower bound from it, so at a
     point only where the ball of B lies below 1)."""
-    Bl = balls(box)
+    Bl = unit_balls(box)
     sp, eta, E, u0 = cell_balls(R, Bl)
     M = om.M(u0)
     u = (-2 * arb.pi() * sp + M).exp()
@@ -248,6 +270,85 @@ register(Spec(
     lambda R, ch, box: _upper_q(R, box, False),
     lambda R, ch, pt: _upper_q(R, pt, True)))
 
+
+
+# ----------------------------------------------------------------------------------------
+# The tail ab >= T on b intervals that may end at 0 or 1 (the specs of claims_h's tails)
+# ----------------------------------------------------------------------------------------
+def _tail_edge_dims(R: Region, with_beta: bool = True) -> dict[str, Interval]:
+    r""":math:`(b, \eta \in [0, b_1^2/T], \beta \in [-B, B])`, :math:`B` the smallest power
+    of ten :math:`\ge e^{-2\pi\sqrt T - M(u_0)}` (:func:`.claims_h.beta_cap`): every
+    :math:`(a, c)` with :math:`ab \ge T` (:math:`a = \infty` included) and :math:`|c| \le
+    c_T` has :math:`\eta = b^2/(ab) \le b_1^2/T` and :math:`|\beta| \le B`."""
+    T, u0 = point_of(R, "ab_min"), point_of(R, "u0")
+    b_ok(R["b"])
+    if not (T > 0 and 0 < u0 < 1):
+        raise ValueError("need ab_min > 0, 0 < u0 < 1")
+    dims = {"b": R["b"], "eta": (ZERO, R["b"][1] ** 2 / T)}
+    if with_beta:
+        Bc = beta_cap(T, om.M(om.exact(u0)))
+        dims["beta"] = (-Bc, Bc)
+    return dims
+
+
+def _tail_edge_charts(R: Region) -> dict[str, dict[str, Interval]]:
+    d = _tail_edge_dims(R)
+    return {"far": {**d, "u": (point_of(R, "X"), point_of(R, "u0"))},
+            "corner": {**d, "rho": (ZERO, ONE)}}
+
+
+def _tail_edge_value(R: Region, chart: str, box: Box, part: str) -> flint.arb:
+    Bl = unit_balls(box)
+    b, eta, beta = Bl["b"], Bl["eta"].nonnegative_part(), Bl["beta"]
+    if chart == "far":
+        lo, hi = box["u"]
+        return (h1_far(lo, hi, b, eta, beta) if part == "h1"
+                else h_interval(lo, hi, b, eta, beta))
+    return corner_h(point_of(R, "X"), b, eta, beta, Bl["rho"], part)
+
+
+def _tail_edge_text(R: Region, what: str) -> str:
+    Bc = beta_cap(point_of(R, "ab_min"), om.M(om.exact(point_of(R, "u0"))))
+    return (f"{what}, every ab >= ab_min (a = infinity included) and every |c| <= b exp(-2 pi "
+            f"sqrt(ab) - M(u0)) (contained in |c/b| <= {_frac(Bc)}), every b of the region "
+            f"(b = 0 and b = 1 as limits) (Sup. Sec. III); "
+            + where(R, ("b", "ab_min", "u0", "X")))
+
+
+def _frac(x: Fraction) -> str:
+    return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
+
+
+register(Spec(
+    "h_bound_tail_edge", "Theorem 1 (for ab large enough); Sup. Sec. III",
+    lambda R: _tail_edge_text(R, "|h(u)| <= M(u0) for |c/b| < u <= u0"),
+    _tail_edge_charts,
+    lambda R, ch, box: abs(_tail_edge_value(R, ch, box, "h")) - om.M(om.hull(*R["u0"])),
+    lambda R, ch, pt: abs(_tail_edge_value(R, ch, pt, "h")) - om.M(om.hull(*R["u0"]))))
+
+register(Spec(
+    "h1_bound_tail_edge", "Sup. Sec. III (for ab large enough)",
+    lambda R: _tail_edge_text(R, "|h1(u)| <= 2 ln(1 + sqrt 2)/sqrt(1 - u0) for |c/b| < u <= u0"),
+    _tail_edge_charts,
+    lambda R, ch, box: abs(_tail_edge_value(R, ch, box, "h1")) - _h1_bound(om.hull(*R["u0"])),
+    lambda R, ch, pt: abs(_tail_edge_value(R, ch, pt, "h1")) - _h1_bound(om.hull(*R["u0"]))))
+
+
+def _h2_tail_edge_q(R: Region, ch: str, box: Box) -> flint.arb:
+    Bl = unit_balls(box)
+    lo, hi = box["u"]
+    return abs(h2_interval(lo, hi, Bl["b"], Bl["eta"].nonnegative_part())) - 2 * arb(2).log()
+
+
+register(Spec(
+    "h2_bound_tail_edge", "Sup. Sec. III (for ab large enough)",
+    lambda R: ("|h2(u)| <= 2 ln 2 for 0 < u <= u0, every ab >= ab_min (a = infinity "
+               "included) and every b of the region (b = 0 and b = 1 as limits) (Sup. Sec. "
+               f"III); {where(R, ('b', 'ab_min', 'u0'))}"),
+    lambda R: {"u": {**_tail_edge_dims(R, with_beta=False), "u": (ZERO, point_of(R, "u0"))}},
+    _h2_tail_edge_q, _h2_tail_edge_q))
+
 #: The claims this module states.
 CLAIMS = ("h_bound_ab", "h1_bound_ab", "h2_bound_ab", "thm1_lower_ab", "f_u0_ab",
-          "thm1_upper_corrected_ab")
+          "thm1_upper_corrected_ab", "h_bound_tail_edge", "h1_bound_tail_edge",
+          "h2_bound_tail_edge")

@@ -2,9 +2,11 @@ r"""Thresholds T(b): "for ab large enough" made explicit, certified (issue 22, p
 
 For each statement that the paper makes "for ab large enough" (the report's claim ids, see
 :data:`STATEMENTS`), :func:`run_thresholds` proves a piecewise constant threshold: for each
-cell :math:`[b_i, b_{i+1}]` of an exact partition of :math:`[1/1000, 999/1000]`
-(:data:`B_CUTS`), the smallest point :math:`T_i` of an exact ladder of ab (:data:`LADDER`)
-such that
+cell :math:`[b_i, b_{i+1}]` of an exact partition of :math:`[0, 1]` (:data:`B_CUTS`; the
+cells :math:`[0, 1/1000]` and :math:`[999/1000, 1]` contain the limits :math:`b \to 0` and
+:math:`b \to 1`, where every enclosure is continuous, so a bound over them holds for every
+body with :math:`0 < b \le 1/1000` or :math:`999/1000 \le b < 1`), the smallest point
+:math:`T_i` of an exact ladder of ab (:data:`LADDER`) such that
 
 * every ladder interval :math:`[p_k, p_{k+1}] \subset [T_i, 1000]` is proved on the whole
   cell :math:`\{ab \in [p_k, p_{k+1}],\ b \in [b_i, b_{i+1}]\}` for every inequality of the
@@ -13,7 +15,8 @@ such that
   [-1, 1]``), and
 * the tail :math:`ab \ge 1000` (``a = infinity`` included) is proved for every b of the cell
   (``h_bound_tail``, ``h1_bound_tail``, ``h2_bound_tail`` of :mod:`riemann_tre.certify.steps`
-  in :math:`\eta = b/a`; for the bounds on :math:`u_S`, :math:`|h| < M(1/2)` in the tail and
+  in :math:`\eta = b/a`, their ``_edge`` versions (:mod:`riemann_tre.certify.thresholds`)
+  on the edge cells; for the bounds on :math:`u_S`, :math:`|h| < M(1/2)` in the tail and
   the exact :math:`e^{-2\pi\sqrt{1000} + M(1/2)} < 1/2` give them, as in the report).
 
 The ladder is searched from the top down: the first interval that is not proved ends the run
@@ -61,9 +64,11 @@ FORMAT = "riemann_tre-thresholds/1"
 #: The ladder of ab (the report's, :mod:`paper_checks.claims_certified`).
 LADDER = ("0.001", "0.003", "0.01", "0.03", "0.1", "0.3", "1", "3", "10", "30", "100", "300",
           "1000")
-#: The b partition of [1/1000, 999/1000]: finer towards both ends, where T(b) moves.
-B_CUTS = ("1/1000", "1/100", "1/20", "1/10", "1/5", "3/10", "2/5", "1/2", "3/5", "7/10",
-          "4/5", "17/20", "9/10", "19/20", "49/50", "99/100", "999/1000")
+#: The b partition: [1/1000, 999/1000] in 16 cells, finer towards both ends, and the edge
+#: cells [0, 1/1000] and [999/1000, 1] (the limits b -> 0 and b -> 1, boxes that contain
+#: them: :mod:`riemann_tre.certify.thresholds`).
+B_CUTS = ("0", "1/1000", "1/100", "1/20", "1/10", "1/5", "3/10", "2/5", "1/2", "3/5", "7/10",
+          "4/5", "17/20", "9/10", "19/20", "49/50", "99/100", "999/1000", "1")
 #: Ends of the corner chart tried in turn for the charted claims (the report's choice, and a
 #: shorter one where the corner's remainder does not shrink with the boxes at small ab).
 CORNER_SPLITS = ("1/10", "1/40")
@@ -125,6 +130,12 @@ def _cert_name(cid: str, b: tuple[str, str], ab: tuple[str, str] | None) -> str:
     return f"{cid}_{where}.cert.json"
 
 
+def tail_claim(tail: str, b: tuple[str, str] | list[str]) -> str:
+    """The tail proof of a b cell: ``tail`` (:mod:`riemann_tre.certify.steps`, 0 < b < 1), or
+    its ``_edge`` version where the cell ends at b = 0 or b = 1."""
+    return f"{tail}_edge" if Fraction(b[0]) == 0 or Fraction(b[1]) == 1 else tail
+
+
 def _key(cid: str, b: Iterable[str], ab: Iterable[str] | None) -> str:
     return json.dumps([cid, list(b), list(ab) if ab is not None else None])
 
@@ -153,12 +164,12 @@ def prove_one(cid: str, b: tuple[str, str], ab: tuple[str, str] | None,
             region["ab"] = ab
         if X is not None:
             region["X"] = X
-        if ab is None:
+        if cid in BUILDERS:
+            ineq = BUILDERS[cid](region)
+        else:
             from riemann_tre.certify.registry import build
 
             ineq = build(cid, region)
-        else:
-            ineq = BUILDERS[cid](region)
         proof = prove(ineq, max_leaves=max_leaves)
         leaves += proof.n_leaves
         status, cert, code = proof.status, None, None
@@ -247,8 +258,8 @@ def _check_cuts(name: str, cuts: list[str], lo: Fraction | None = None,
         raise ParameterError(f"{name}: exact rationals expected, got {cuts}") from None
     if len(vals) < 2 or any(x >= y for x, y in zip(vals, vals[1:])):
         raise ParameterError(f"{name} must be at least two increasing points, got {cuts}")
-    if lo is not None and not vals[0] > lo or hi is not None and not vals[-1] < hi:
-        raise ParameterError(f"{name} must lie in ]{lo}, {hi}[, got {cuts}")
+    if lo is not None and not vals[0] >= lo or hi is not None and not vals[-1] <= hi:
+        raise ParameterError(f"{name} must lie in [{lo}, {hi}], got {cuts}")
     return [_q(x) for x in vals]
 
 
@@ -267,8 +278,8 @@ def run_thresholds(folder: str | Path, claims: Iterable[str] | None = None, *,
     claims : report claim ids, optional
         Keys of :data:`STATEMENTS` (default: all).
     b_cuts, ladder : exact rationals
-        The b partition (in ]0, 1[) and the ab ladder (its top is where the tail starts,
-        1000).
+        The b partition (in [0, 1]: a cell ending at 0 or 1 is the limit b -> 0 or b -> 1)
+        and the ab ladder (above 0; its top is where the tail starts, 1000).
     max_leaves : int
         Leaves of one proof before it is undecided.
     engine, client, scheduler, workers
@@ -291,6 +302,8 @@ def run_thresholds(folder: str | Path, claims: Iterable[str] | None = None, *,
                              f"{', '.join(STATEMENTS)}")
     cuts = _check_cuts("b_cuts", list(b_cuts), Fraction(0), Fraction(1))
     lad = _check_cuts("ladder", list(ladder), Fraction(0))
+    if Fraction(lad[0]) == 0:
+        raise ParameterError("the ladder must start above 0")
     if Fraction(lad[-1]) != Fraction(TAIL_TOP):
         raise ParameterError(f"the ladder must end at {TAIL_TOP}, where the tail starts")
     if not 1 <= max_leaves <= 1_000_000:
@@ -307,7 +320,7 @@ def run_thresholds(folder: str | Path, claims: Iterable[str] | None = None, *,
     # one chain per (claim, b cell): the ladder from its top down, stopped at the first
     # interval that is not proved; the tails are chains of one proof
     chains: list[list[tuple[str, tuple[str, str], tuple[str, str] | None]]] = []
-    chains += [[(t, bc, None)] for t in tails for bc in bcells]
+    chains += [[(tail_claim(t, bc), bc, None)] for t in tails for bc in bcells]
     chains += [[(c, bc, st) for st in steps] for c in cells for bc in bcells]
 
     from tqdm.auto import tqdm
@@ -465,7 +478,7 @@ def read_table(folder: str | Path, claims: Iterable[str] | None = None) -> Table
         st = STATEMENTS[name]
         out = []
         for bc in zip(cuts, cuts[1:]):
-            trec = recs.get(_key(st.tail, bc, None))
+            trec = recs.get(_key(tail_claim(st.tail, bc), bc, None))
             tail = trec["status"] if trec else "not run"
             if st.via_h and tail == "proved" and not tail_ok:
                 tail = "undecided"
