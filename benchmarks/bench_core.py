@@ -189,7 +189,8 @@ def front_door(dps_list: list[int], rounds: int = 9, budget: float = 0.05) -> di
         "eps_S": (lambda d: q.twist(dps=d), lambda d: raw_twist(d, start)),
     }
     out: dict[str, Any] = {}
-    print(f"\n## the front door against raw Arb (CPU time, median of {rounds} interleaved rounds)\n")
+    print(f"\n## the front door against raw Arb (CPU time, median of {rounds} interleaved "
+          "rounds)\n")
     print(f"{'dps':>5} {'quantity':<14} {'front door':>11} {'raw Arb':>11} {'ratio':>7}")
     for dps in dps_list:
         for name, (front, raw) in pairs.items():
