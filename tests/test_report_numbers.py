@@ -242,6 +242,26 @@ def test_dzhanibekov_rows_enclose_the_psi_quadrature():
         assert encloses(v, e, L), (v, e)
 
 
+def test_h_definition_rows_enclose_the_psi_quadrature():
+    """sup4.h_definition (wing nut, c = 1e-4): Delta phi (Carlson/Arb) and the two
+    quadrature estimates of (h + g(c))/sqrt(ab), with the printed h = (1/sqrt(ab)) int ... and
+    without the factor, against the half-turn integral in psi and the closed form g(c) =
+    2 ln((sqrt b + sqrt(b + c))/sqrt c) (Sup. Sec. IV): the true h is sqrt(ab) Delta phi -
+    g(c)."""
+    text = run("sup4.h_definition")
+    with working_dps(REF_DPS, guard=10):
+        a, b, c = _mp("2.92"), _mp("0.097"), _mp("1e-4")
+        sab, dphi = mpmath.sqrt(a * b), dphi_psi("2.92", "0.097", "1e-4")
+        g = 2 * mpmath.log((mpmath.sqrt(b) + mpmath.sqrt(b + c)) / mpmath.sqrt(c))
+        h = sab * dphi - g
+        refs = [dphi, (h / sab + g) / sab, (h + g) / sab]
+    found = numbers(text)
+    assert len(found) == 3, text
+    for (v, e), ref in zip(found, refs):
+        check_digits(v, e)
+        assert encloses(v, e, ref), (v, e, mpmath.nstr(ref, 20))
+
+
 def period_circle(a: str, b: str, c: str, n: int = 240) -> mpmath.mpc:
     """The period int_delta omega on the counter-clockwise circle |x| = 1/2 (round beta and 0,
     not 1 or alpha) by the periodic trapezoid rule, omega = (1 - bx) dx/(b x sqrt(1 - beta/x)
