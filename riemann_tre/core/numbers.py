@@ -258,9 +258,9 @@ def ball_result(ball: flint.arb | flint.acb, dps: int, method: str,
     if isinstance(ball, flint.arb):
         # the same numbers as the complex branch, in mpmath's low-level functions at ``bits``
         # (round to nearest, as mpmath's arithmetic at that precision): no precision block
-        m, e = ball.mid().man_exp()
-        rm, re_ = ball.rad().man_exp()
-        m, e, rm, re_ = int(m), int(e), int(rm), int(re_)
+        fm, fe = ball.mid().man_exp()
+        frm, fre = ball.rad().man_exp()
+        m, e, rm, re_ = int(fm), int(fe), int(frm), int(fre)
         mid, rad = _real_result_parts(m, e, rm, re_, bits)
         if _below_tolerance(m, e, rm, re_, dps, bits):
             return Result(mid, rad, dps, method, True, extra or {})
