@@ -231,6 +231,37 @@ def test_sheets_3d(part):
         plot_sheets_3d(P_POSSIBLE, "abs")
 
 
+def test_sheets_3d_told_apart_in_colour_and_grey_and_every_curve_explained():
+    from matplotlib.colors import rgb_to_hsv, to_rgb
+
+    fig = pl.sheets_3d_figure(P_POSSIBLE, n=12)
+    fig.draw_without_rendering()
+    faces = {}
+    for sheet in ("upper", "lower"):
+        surfs = _by_gid(fig, f"surface:{sheet}")
+        assert len(surfs) == 2
+        faces[sheet] = np.asarray(surfs[0].get_facecolor())[:, :3].mean(axis=0)
+    hue = {k: float(rgb_to_hsv(v)[0]) for k, v in faces.items()}
+    gap = abs(hue["upper"] - hue["lower"])
+    assert min(gap, 1 - gap) > 0.2  # two hues, not two blues
+    assert abs(pl.lightness(faces["upper"]) - pl.lightness(faces["lower"])) >= pl.GREY_MARGIN
+    leg = _one(fig, "sheets-legend")
+    texts = [t.get_text() for t in leg.get_texts()]
+    assert any("upper sheet" in t for t in texts) and any("lower sheet" in t for t in texts)
+    seams = _by_gid(fig, "seam:")
+    assert seams
+    seam_entries = [h for h, t in zip(leg.legend_handles, texts) if "seam" in t]
+    assert len(seam_entries) == 1
+    assert all(to_rgb(s.get_color()) == to_rgb(seam_entries[0].get_color()) for s in seams)
+    patches = [h for h, t in zip(leg.legend_handles, texts) if t.startswith(("upper", "lower"))]
+    got = sorted(tuple(np.round(to_rgb(h.get_facecolor()[:3]), 3)) for h in patches)
+    want = sorted(tuple(np.round(v, 3)) for v in faces.values())
+    assert got == want  # the legend's colours are the surfaces' colours
+    for ax in fig.axes:  # no labels in the scene, where the seams would cross them
+        if ax.name == "3d":
+            assert not [t for t in ax.texts if t.get_text().strip()]
+
+
 def test_domain_coloring():
     ax = plot_domain_coloring(P_IMPOSSIBLE, LOWER, n=40)
     im = _one(ax, "domain-coloring:lower")

@@ -34,7 +34,9 @@ __all__ = ["conformal_xi", "domain_coloring_figure", "plot_domain_coloring", "pl
 
 _SHEET_NAME = SHEET_NAMES
 _BP_LABEL = BRANCH_LABELS
-_SHEET_COLOUR = {UPPER: OKABE_ITO["skyblue"], LOWER: OKABE_ITO["blue"]}  # L* 70 and 46
+#: The sheets' colours in the 3-d maps: orange and blue, told apart in colour and in grey
+#: (L* 74 and 46).
+_SHEET_COLOUR = {UPPER: OKABE_ITO["orange"], LOWER: OKABE_ITO["blue"]}
 
 
 def sheet_values(p: Parameters, scale: DisplayScale, dre: Any, dim: Any,
@@ -97,7 +99,6 @@ def plot_sheets_3d(
                                     shade=False)
             surf.set_gid(f"surface:{_SHEET_NAME[sheet]}")
         # seams along the cuts: the values there (limit from Im x > 0), on both sheets
-        alpha, beta = float(p.alpha), float(p.beta)
         spans = cut_spans(p, scale, float(dre[0]), float(dre[-1]))
         for k, (_, a0, a1) in enumerate(spans):
             dd = np.linspace(a0, a1, 60)
@@ -108,10 +109,8 @@ def plot_sheets_3d(
                 (ln,) = ax3.plot(dd, np.zeros_like(dd), np.arcsinh(sheet * v / s), color="k",
                                  lw=1.2, zorder=10)
                 ln.set_gid(f"seam:{k}:{_SHEET_NAME[sheet]}")
-        for key, val_x in [("alpha", alpha), ("beta", beta), ("zero", 0.0), ("one", 1.0)]:
-            if key == "beta" and beta == 0:
-                continue
-            ax3.text(float(scale(val_x)), 0.0, 0.0, _BP_LABEL[key], fontsize=8, zorder=11)
+        # the branch points are named by the ticks of Re x (no labels in the scene, where the
+        # seams would cross them)
         _real_ticks(ax3, p, scale, (float(dim[0]), float(dim[-1])), labels=False)
         ax3.tick_params(labelsize=7, pad=0)
         ax3.set_xlabel(r"$\mathrm{Re}\,x$", fontsize=8, labelpad=-4)
@@ -119,8 +118,7 @@ def plot_sheets_3d(
         lab = r"\mathrm{Re}" if part == "re" else r"\mathrm{Im}"
         ax3.set_zlabel(rf"$\mathrm{{asinh}}({lab}\,y\,/\,{tex_number(s)})$", fontsize=8,
                        labelpad=-2)
-        ax3.set_title(rf"${lab}\,y$: upper sheet $y = Y$ (light), lower $y = -Y$ (dark)",
-                      fontsize=8)
+        ax3.set_title(rf"${lab}\,y$ on both sheets", fontsize=8)
     return ax
 
 
@@ -290,7 +288,7 @@ def sheets_3d_figure(p: Parameters, *, n: int = 61) -> Figure:
     r""":math:`\mathrm{Re}\,y` and :math:`\mathrm{Im}\,y` over the :math:`x`-plane on both
     sheets, side by side (:func:`plot_sheets_3d`, an ``n x n`` grid each)."""
     with paper_style():
-        fig = new_figure((FULL, 3.2))
+        fig = new_figure((FULL, 3.45))
         engine: Any = fig.get_layout_engine()
         engine.set(wspace=0.0, w_pad=0.0)  # no empty gap between the panels
         axes = [fig.add_subplot(1, 2, k + 1, projection="3d") for k in range(2)]
@@ -301,7 +299,23 @@ def sheets_3d_figure(p: Parameters, *, n: int = 61) -> Figure:
                      rf"$c = {tn(p.c_in)}$ (Re $x$ on a monotone scale; heights asinh-scaled)",
                      fontsize=8)
         label_panels(axes)
+        _sheets_legend(fig)
     return fig
+
+
+def _sheets_legend(fig: Figure) -> None:
+    """What every surface and curve of the 3-d maps is, under the panels."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    handles = [Patch(facecolor=_SHEET_COLOUR[UPPER], alpha=0.55, label="upper sheet, $y = Y$"),
+               Patch(facecolor=_SHEET_COLOUR[LOWER], alpha=0.55,
+                     label="lower sheet, $y = -Y$"),
+               Line2D([], [], color="k", lw=1.2,
+                      label="seams: the values on the cuts, where the sheets join")]
+    leg = fig.legend(handles=handles, loc="outside lower center", ncol=3, fontsize=7,
+                     frameon=False)
+    leg.set_gid("sheets-legend")
 
 
 def domain_coloring_figure(p: Parameters, *, n: int = 300) -> Figure:
