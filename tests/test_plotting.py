@@ -547,3 +547,19 @@ def test_label_collisions_are_found():
     zero.xyann = (0.0, 0.0)
     found = label_collisions(ax)
     assert "label:zero:upper / branch-point:zero:upper" in found
+
+
+def test_surface_view_saves_at_any_dpi(tmp_path):
+    from PIL import Image
+
+    from riemann_tre.figures.views import SurfaceView
+
+    v = SurfaceView(P_POSSIBLE, "0.3")
+    for dpi in (80, 450):
+        v.savefig(tmp_path / f"s{dpi}.png", dpi=dpi)
+        with Image.open(tmp_path / f"s{dpi}.png") as im:
+            assert abs(im.size[0] - pl.COLUMN * dpi) < 1  # one column wide at that dpi
+    v.savefig(tmp_path / "s.pdf")
+    pdf = (tmp_path / "s.pdf").read_bytes()
+    assert b"/Type3" not in pdf and b"STIX" in pdf
+    assert not plt.get_fignums()  # closed after saving

@@ -33,6 +33,11 @@ class FigureView:
     def _repr_png_(self) -> bytes:
         return figure_png(self.figure, dpi=self.dpi)
 
+    def savefig(self, path: Any, **kw: Any) -> None:
+        """Save the figure (:meth:`matplotlib.figure.Figure.savefig`: any format, any
+        ``dpi``; a figure of :mod:`riemann_tre.figures` saves in the paper style)."""
+        self.figure.savefig(path, **kw)
+
     def __repr__(self) -> str:
         return f"<FigureView of {self.figure!r}>"
 
@@ -50,7 +55,8 @@ class SurfaceView:
 
     ``SurfaceView(p, u)`` as the last expression of a notebook cell shows
     :func:`~riemann_tre.figures.surface.plot_riemann_surface` (``_repr_png_``); :meth:`figure`
-    returns a fresh Figure.
+    returns a fresh Figure (a :class:`~riemann_tre.figures.style.PaperFigure`) and
+    :meth:`savefig` saves one, at any ``dpi``, in the paper style.
 
     Examples
     --------
@@ -75,6 +81,15 @@ class SurfaceView:
         fig = self.figure()
         try:
             return figure_png(fig, dpi=self.dpi)
+        finally:
+            plt.close(fig)
+
+    def savefig(self, path: Any, **kw: Any) -> None:
+        """Draw the surface and save it (:meth:`matplotlib.figure.Figure.savefig`: any format,
+        any ``dpi``, 300 by default, in the paper style); the figure is closed after."""
+        fig = self.figure()
+        try:
+            fig.savefig(path, **kw)
         finally:
             plt.close(fig)
 
