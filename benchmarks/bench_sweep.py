@@ -114,13 +114,15 @@ def sweep_bench(points: int, dps: int, rounds: int, tmp: Path) -> dict[str, Any]
 
     from riemann_tre.sweep import Grid, run_sweep
     from riemann_tre.sweep.engine import compute_chunk, default_chunk
+    from riemann_tre.sweep.store import Layout
     from riemann_tre.sweep.workers import local_cluster
 
     side = max(2, round((points / 4) ** 0.5))
     grid = Grid.parse([f"a=2:2000:{side}:log", f"b=0.05:0.9:{side}", "c_norm=-0.9,-0.1,0.1,0.9"])
     n = len(grid)
     chunk = default_chunk(n)
-    chunks = [grid.columns(i, min(n, i + chunk)) for i in range(0, n, chunk)]
+    layout = Layout.of(grid.shape, chunk)  # the engine's tasks: blocks of at most chunk points
+    chunks = [grid.columns(*layout.span(i)) for i in range(len(layout))]
     # warm this process as the workers are warmed: imports, per-precision constants, the store
     run_sweep("eps_S", Grid.parse(["a=3,30", "b=0.5", "c_norm=-0.5,0.5"]), tmp / "warm.zarr",
               dps=dps, engine="serial", progress=False)
@@ -169,7 +171,8 @@ def sweep_bench(points: int, dps: int, rounds: int, tmp: Path) -> dict[str, Any]
         for r in range(rounds):  # each round in another order: no configuration always first
             for name in names[r % len(names):] + names[:r % len(names)]:
                 table[name].append(timed(*configs[name]))
-    return {"n": n, "dps": dps, "chunk": chunk, "rounds": rounds, "table": table, "cold": cold}
+    return {"n": n, "dps": dps, "chunk": chunk, "tasks": len(layout), "block": layout.block,
+            "rounds": rounds, "table": table, "cold": cold}
 
 
 def campaign_bench(rounds: int) -> dict[str, Any]:
@@ -249,8 +252,9 @@ def print_sweep(sw: dict[str, Any]) -> float:
     equal core speed (for the atlas estimates)."""
     n, table = sw["n"], sw["table"]
     wall = {k: [r["wall"] for r in rows] for k, rows in table.items()}
-    print(f"\neps_S sweep: {n} points at {sw['dps']} digits, {sw['chunk']} points per task, "
-          f"{sw['rounds']} rounds (medians; wall min-max over the rounds)")
+    print(f"\neps_S sweep: {n} points at {sw['dps']} digits, {sw['tasks']} tasks of at most "
+          f"{sw['chunk']} points (blocks {sw['block']}), {sw['rounds']} rounds (medians; wall "
+          "min-max over the rounds)")
     print(f"| {'engine':16s} | {'wall s':>7s} | {'min-max':>11s} | {'points/s':>8s} | "
           f"{'vs serial':>9s} | {'CPU s here':>10s} | {'CPU s workers':>13s} | "
           f"{'CPU s points':>12s} |")
