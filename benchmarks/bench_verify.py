@@ -1,6 +1,7 @@
 """The time to verify every certificate the report writes, with the independent checker.
 
 Run:  python benchmarks/bench_verify.py [DIR]
+      python benchmarks/bench_verify.py --trusted-base
 
 Writes the report's certificates (``riemann-tre check --certify DIR``, into a temporary folder
 unless DIR is given and already holds them), then judges every file with the independent
@@ -9,20 +10,87 @@ enclosures (``verify --fast``, :mod:`riemann_tre.certify.checker`). Target (issu
 them in under 5 minutes on 2 cores. Prints per certificate the checker's time and the
 bisections it needed, and the totals with their ratio to the fast re-evaluation.
 
+``--trusted-base`` prints instead the checker's trusted base as ``docs/certify.md`` tabulates
+it: every module of ``riemann_tre/judge/`` and each ``riemann_tre`` module outside it that the
+checker imports, with its lines in all and its lines of code (lines that hold a token other
+than a comment, a docstring or a blank, by :mod:`tokenize` and :mod:`ast`).
+
 No number here is asserted by the test suite.
 """
 
 from __future__ import annotations
 
+import ast
+import io
 import json
 import subprocess
 import sys
 import tempfile
 import time
+import tokenize
 from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def code_lines(path: Path) -> tuple[int, int]:
+    """Lines in all, and lines of code: those holding a token that is not a comment, a blank
+    or a docstring (the first string statement of a module, class or function)."""
+    src = path.read_text()
+    doc: set[int] = set()
+    for node in ast.walk(ast.parse(src)):
+        if isinstance(node, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef):
+            first = node.body[0] if node.body else None
+            if (isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant)
+                    and isinstance(first.value.value, str)):
+                doc.update(range(first.lineno, (first.end_lineno or first.lineno) + 1))
+    skip = {tokenize.COMMENT, tokenize.NL, tokenize.NEWLINE, tokenize.INDENT, tokenize.DEDENT,
+            tokenize.ENDMARKER}
+    code: set[int] = set()
+    for t in tokenize.generate_tokens(io.StringIO(src).readline):
+        if t.type not in skip:  # a multi-line token (a string) counts on every line it spans
+            code.update(range(t.start[0], t.end[0] + 1))
+    return len(src.splitlines()), len(code - doc)
+
+
+def trusted_base() -> list[Path]:
+    """The modules of ``riemann_tre/judge/`` and the ``riemann_tre`` modules outside it that
+    they import (found by walking their import statements)."""
+    pkg = ROOT / "riemann_tre"
+    todo = sorted((pkg / "judge").glob("*.py"))
+    seen: list[Path] = []
+    while todo:
+        f = todo.pop(0)
+        if f in seen:
+            continue
+        seen.append(f)
+        for node in ast.walk(ast.parse(f.read_text())):
+            names = [node.module or ""] if isinstance(node, ast.ImportFrom) and not node.level \
+                else [a.name for a in node.names] if isinstance(node, ast.Import) else []
+            for name in names:
+                if name.startswith("riemann_tre."):
+                    base = ROOT / Path(*name.split("."))
+                    dep = base.with_suffix(".py") if base.with_suffix(".py").exists() \
+                        else base / "__init__.py"
+                    if dep.exists() and dep not in seen:
+                        todo.append(dep)
+    return seen
+
+
+def print_trusted_base() -> int:
+    """The table of :func:`trusted_base` with :func:`code_lines` and the totals."""
+    total = code = 0
+    for f in trusted_base():
+        n, c = code_lines(f)
+        total, code = total + n, code + c
+        print(f"{str(f.relative_to(ROOT)):<42} {n:6d} {c:6d}")
+    print(f"{'total':<42} {total:6d} {code:6d}")
+    return 0
 
 
 def main(argv: list[str]) -> int:
+    if argv[:1] == ["--trusted-base"]:
+        return print_trusted_base()
     from riemann_tre.certify.checker import check_file as fast_check
     from riemann_tre.judge import check_file
 
