@@ -43,8 +43,13 @@ extensions = [
 source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
 exclude_patterns = ["_build", "_generated/*.txt", "**.ipynb_checkpoints"]
 html_theme = "alabaster"
-html_static_path: list[str] = []
+# _static/site.css: wide tables wrap inside the page, notebook figures scale to the column
+html_static_path = ["_static"]
+html_css_files = ["site.css"]
 templates_path = ["_templates"]
+# Text as typed: docutils' "smart quotes" turned the "--" of --dps and --certify into en dashes
+# and the quotes of printed Python values into curly ones.
+smartquotes = False
 
 autosummary_generate = True
 # Every public member, as autosummary lists them (not only a module's __all__).
@@ -55,16 +60,22 @@ numpydoc_class_members_toctree = False
 myst_enable_extensions = ["dollarmath", "amsmath"]
 myst_heading_anchors = 3
 
-# Notebooks: executed at build time, in the fast mode the test suite uses.
 # Source links point at the module that defines the documented name, not at the type of its
 # value: riemann_tre.lock.PRECISION_LOCK is a threading.RLock, whose type lives in the C module
 # _thread, which has no source page (a broken link in _modules/index.html).
 viewcode_follow_imported_members = False
+# Notebooks: executed at build time at full quality (30 digits, fine grids, 200 dpi figures);
+# RIEMANN_TRE_FAST=1 in the environment builds them in the test suite's fast mode instead.
 nb_execution_mode = "force"
-nb_execution_timeout = 600
+nb_execution_timeout = 900
 nb_execution_raise_on_error = True
-os.environ.setdefault("RIEMANN_TRE_FAST", "1")
 os.environ.setdefault("MPLBACKEND", "Agg")
+# The site works offline: MathJax is served from _static (sphinx-mathjax-offline), and no
+# widget manager is loaded (myst-nb's default takes require.js and @jupyter-widgets from two
+# CDNs). The interactive cells show the figure of their default values; their sliders need a
+# live kernel, which a static page does not have. docs/check_links.py fails the build on any
+# remote script or style.
+nb_ipywidgets_js: dict[str, dict[str, str]] = {}
 
 # linkcheck (``-b linkcheck``) checks that every local link points to an existing file (with
 # ``-n`` every cross-reference is checked by the html build as well). The CI machine has no
