@@ -18,13 +18,16 @@ ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 NAMES = ["01_surface_and_cycles", "02_periods_residues_monodromy",
          "03_h_function_and_theorem1", "04_dzhanibekov_and_monster", "05_verification_report",
-         "06_physics_from_euler_to_twist"]
+         "06_physics_from_euler_to_twist", "07_sweeps_with_xarray", "08_every_rigid_body"]
 #: The physics notebook presents the mechanics layer itself (Euler's equations, Eq. 1, the
 #: phase space and the twist map), whose functions have no front-door wrapper.
-LAYER_IMPORTS = {"06_physics_from_euler_to_twist": {"riemann_tre.mechanics"}}
+#: The real-body atlas notebook reads the atlas's verdicts and draws their maps, which have no
+#: front-door wrapper either (riemann_tre.sweep.verdicts, riemann_tre.figures.verdicts).
+LAYER_IMPORTS = {"06_physics_from_euler_to_twist": {"riemann_tre.mechanics"},
+                 "08_every_rigid_body": {"riemann_tre.sweep", "riemann_tre.figures.verdicts"}}
 
 
-def test_the_six_notebooks_exist():
+def test_the_notebooks_exist():
     assert [p.stem for p in NOTEBOOKS] == NAMES
 
 
@@ -54,6 +57,36 @@ def test_notebooks_use_the_front_door(path):
     assert set(_IMPORT.findall(src)) <= allowed | LAYER_IMPORTS.get(path.stem, set()), path.name
     # the paper's figures are redrawn by its recipes, not re-assembled from the samplers
     assert not re.search(r"figures\.(twist|flip|monster)_curve\(", src), path.name
+
+
+#: The numbered equations of the paper's main text: the order of its seven
+#: ``\begin{equation}`` environments in the LaTeX source (labels eqder, eqdeltaphi, omega, eqth,
+#: eqF, eqdzh, monstereq; the theorem and the ``$$`` displays are not numbered). The
+#: supplement's equations follow; the notebooks cite those by section.
+PAPER_EQUATIONS = {"dpsi/dphi": 1, "Delta phi": 2, "omega": 3, "Theorem 1 bounds": 4,
+                   "F = (h - ln u)/sqrt(ab)": 5, "Dzhanibekov": 6, "Monster flip": 7}
+_CITE = re.compile(r"Eqs?\.\s*\(?(\d+)\)?(?:\s*(?:and|-|,)\s*\(?(\d+)\)?)?")
+
+
+def _text(path):
+    nb = nbformat.read(path, as_version=4)
+    return "\n".join(c.source for c in nb.cells)
+
+
+def test_equation_numbers_are_the_papers():
+    """Issue 21: notebook 01 called omega "Eq. 3", the API page "Eq. 4"; notebook 04 called
+    the Monster flip "Eq. 8", which the main text does not have. One numbering, the paper's."""
+    texts = {p.stem[:2]: _text(p) for p in NOTEBOOKS}
+    for tag, text in texts.items():
+        for m in _CITE.finditer(text):
+            numbers = [int(n) for n in m.groups() if n]
+            assert max(numbers) <= len(PAPER_EQUATIONS), (tag, m.group(0))
+    omega = re.compile(r"form (?:\$\\omega\$ of Eq\. \(?|\(Eq\. )(\d)")
+    found = [int(n) for t in texts.values() for n in omega.findall(t)]
+    assert found and set(found) == {PAPER_EQUATIONS["omega"]}, found  # 01 and 06
+    monster = [int(n) for n in re.findall(r"(?:solv\w+|where) Eq\. \(?(\d)", texts["04"])]
+    monster += [int(n) for n in re.findall(r"= 2\\pi\$ \(Eq\. (\d)\)", texts["04"])]
+    assert len(monster) >= 3 and set(monster) == {PAPER_EQUATIONS["Monster flip"]}, monster
 
 
 _ANY_IMPORT = re.compile(r"^\s*(?:from|import)\s+([A-Za-z_]\w*)", re.MULTILINE)
