@@ -16,7 +16,7 @@ import pytest  # noqa: E402
 from paper_checks import figures as pf  # noqa: E402
 from riemann_tre.core.errors import ParameterError  # noqa: E402
 from riemann_tre.figures import samplers  # noqa: E402
-from riemann_tre.figures.dynamics import twist_curve_figure  # noqa: E402
+from riemann_tre.figures.effects import twist_curve_figure  # noqa: E402
 
 
 def _display_turns(fig):

@@ -42,6 +42,16 @@ SIGNATURES = {
     "Surface.cycle": "(self, name: 'CycleName' = 'delta', u: 'Any' = None) -> 'Cycle'",
     "Surface.period": "(self, cycle: 'CycleName | Cycle' = 'delta', *, dps: 'int | None' = "
                       "None, method: 'PeriodMethod | None' = None, u: 'Any' = None) -> 'Result'",
+    "Surface.checked_period": "(self, cycle: \"Literal['delta', 'delta-tilde', 'sigma']\" = "
+                              "'delta', *, radius: 'Any' = None, dps: 'int | None' = None) -> "
+                              "'Period'",
+    "Surface.basis": "(self, *, dps: 'int | None' = None) -> 'PeriodBasis'",
+    "Surface.residue": "(self, at: \"Literal['0', 'inf']\" = '0', *, dps: 'int | None' = None)"
+                       " -> 'Residue'",
+    "Surface.continuation": "(self, radius: 'Any' = None, turns: 'int' = 1, *, dps: 'int | None'"
+                            " = None) -> 'Continuation'",
+    "Surface.hbound": "(self, u0: 'Any' = '0.5', *, grid: 'int' = 33, dps: 'int | None' = None)"
+                      " -> 'HBound'",
     "Surface.k": "(self, *, dps: 'int | None' = None) -> 'Result'",
     "Surface.residues": "(self, *, dps: 'int | None' = None) -> 'ResidueSum'",
     "Surface.u_loop": "(self, radius: 'Any' = None, turns: 'int' = 1, *, dps: 'int | None' = "
@@ -76,6 +86,8 @@ SIGNATURES = {
     "Body.from_cuboid": "(h: 'Any', l: 'Any', L: 'Any', mass: 'Any' = 1, *, momentum: "
                         "'Sequence[Any] | None' = None, omega: 'Sequence[Any] | None' = None, "
                         "name: 'str | None' = None) -> 'Body'",
+    "Body.named": "(name: 'str', *, momentum: 'Sequence[Any] | None' = None, omega: "
+                  "'Sequence[Any] | None' = None) -> 'Body'",
     "Body.from_ab": "(a: 'Any', b: 'Any', *, name: 'str | None' = None) -> 'Body'",
     "Body.with_state": "(self, momentum: 'Sequence[Any] | None' = None, *, omega: "
                        "'Sequence[Any] | None' = None) -> 'Body'",

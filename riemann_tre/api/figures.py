@@ -4,6 +4,7 @@
 module; it imports the renderers of :mod:`riemann_tre.figures` from their modules
 (:mod:`~riemann_tre.figures.surface`, :mod:`~riemann_tre.figures.maps`,
 :mod:`~riemann_tre.figures.samplers`, :mod:`~riemann_tre.figures.dynamics`,
+:mod:`~riemann_tre.figures.effects`,
 :mod:`~riemann_tre.figures.style`, :mod:`~riemann_tre.figures.views`). Importing it imports
 matplotlib; :mod:`riemann_tre.api` itself imports it only when a method draws.
 
@@ -14,9 +15,9 @@ paper's own figure recipes (the captions' parameters) are not here: they are
 (:func:`~riemann_tre.figures.samplers.twist_curve`,
 :func:`~riemann_tre.figures.samplers.flip_curve`,
 :func:`~riemann_tre.figures.samplers.monster_curve`) and draws the samples
-(:func:`~riemann_tre.figures.dynamics.twist_curve_figure`,
-:func:`~riemann_tre.figures.dynamics.flip_curve_figure`,
-:func:`~riemann_tre.figures.dynamics.monster_figure`, or the
+(:func:`~riemann_tre.figures.effects.twist_curve_figure`,
+:func:`~riemann_tre.figures.effects.flip_curve_figure`,
+:func:`~riemann_tre.figures.effects.monster_figure`, or the
 ``plot_*`` functions on its own axes).
 
 Examples
@@ -37,16 +38,18 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from riemann_tre.figures.dynamics import (
+    phase_space_figure,
+    plot_phase_space,
+    plot_twist_map,
+    twist_map_figure,
+)
+from riemann_tre.figures.effects import (
     flip_curve_figure,
     monster_figure,
-    phase_space_figure,
     plot_flip_curve,
     plot_monster_curves,
-    plot_phase_space,
     plot_twist_curve,
-    plot_twist_map,
     twist_curve_figure,
-    twist_map_figure,
 )
 from riemann_tre.figures.maps import domain_coloring_figure, sheets_3d_figure
 from riemann_tre.figures.samplers import flip_curve, monster_curve, twist_curve

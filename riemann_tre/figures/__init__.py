@@ -56,17 +56,19 @@ from riemann_tre.figures.style import (  # isort: skip  (first: it selects the b
 )
 from riemann_tre.figures.display import DisplayScale
 from riemann_tre.figures.dynamics import (
+    phase_space_figure,
+    plot_phase_space,
+    plot_twist_map,
+    twist_map_figure,
+)
+from riemann_tre.figures.effects import (
     ReferenceCurve,
     flip_curve_figure,
     monster_figure,
-    phase_space_figure,
     plot_flip_curve,
     plot_monster_curves,
-    plot_phase_space,
     plot_twist_curve,
-    plot_twist_map,
     twist_curve_figure,
-    twist_map_figure,
 )
 from riemann_tre.figures.maps import (
     domain_coloring_figure,

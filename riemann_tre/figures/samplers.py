@@ -2,7 +2,7 @@ r"""Samplers behind the effect figures: they call the solvers and return named s
 
 Each ``*_curve`` function computes (it calls :mod:`riemann_tre.effects.tre`,
 :mod:`riemann_tre.effects.dzhanibekov`, :mod:`riemann_tre.effects.monster`) and returns a frozen
-dataclass that the renderers of :mod:`riemann_tre.figures.dynamics` only draw:
+dataclass that the renderers of :mod:`riemann_tre.figures.effects` only draw:
 
 * :func:`twist_curve` -> :class:`TwistCurve`, the symmetric twist defect
   :math:`\epsilon_S(a)` at fixed ``b``, ``c`` (Theorem 1, Fig. 8);
@@ -138,7 +138,7 @@ class TwistCurve:
         r"""The plotting window ``((a_lo, a_hi), (eps_lo, eps_hi))`` of Fig. 8 (``a`` linear,
         :math:`\epsilon` on a log scale): ``a`` over the samples, :math:`\epsilon` from
         :math:`\epsilon_0/40` to 2.5 times the largest sample. The sampler refines the curve
-        in this window and :func:`riemann_tre.figures.dynamics.plot_twist_curve` draws it."""
+        in this window and :func:`riemann_tre.figures.effects.plot_twist_curve` draws it."""
         return _twist_window(self.a, self.eps, self.eps0)
 
     def branch(self, key: str) -> np.ndarray:
@@ -154,7 +154,7 @@ class TwistCurve:
 #: the display coordinates of :meth:`TwistCurve.window` (see :func:`twist_curve`).
 MAX_TURN = 5.0
 #: Height / width of the axes that draw Fig. 8
-#: (:func:`~riemann_tre.figures.dynamics.twist_curve_figure`): the turning angles are measured
+#: (:func:`~riemann_tre.figures.effects.twist_curve_figure`): the turning angles are measured
 #: with this aspect.
 TWIST_ASPECT = 0.8
 
@@ -287,7 +287,7 @@ def twist_curve(
         more than the initial samples).
     aspect : float
         Height / width of the axes the curve is measured in (default :data:`TWIST_ASPECT`,
-        that of :func:`~riemann_tre.figures.dynamics.twist_curve_figure`).
+        that of :func:`~riemann_tre.figures.effects.twist_curve_figure`).
 
     Examples
     --------
