@@ -168,9 +168,11 @@ def selected_names(select: str | None, names: list[str] | None = None) -> list[s
     return list(dict.fromkeys(chosen))
 
 
-#: The names of the paper's figures (for the help text; checked against the recipes at run).
-FIGURE_NAMES = ("fig2", "fig3", "fig3_3d", "fig3_domain", "fig7", "fig8", "fig_dzhanibekov",
-                "fig9", "fig10")
+#: The names of the paper's figures, in the order of :data:`paper_checks.figures.FIGURES`
+#: (for the help text, without importing matplotlib; ``tests/test_figures.py`` checks that the
+#: help names every recipe).
+FIGURE_NAMES = ("fig1", "fig_bodies", "fig_flip_sequence", "fig_euler_angles", "fig2", "fig3",
+                "fig3_3d", "fig3_domain", "fig7", "fig8", "fig_dzhanibekov", "fig9", "fig10")
 
 
 def _args_figures(sp: argparse.ArgumentParser) -> None:

@@ -453,13 +453,9 @@ def test_twist_atlas_colour_scale_resolves_the_real_bodies_and_its_key_is_off_th
         assert not [t for t in ax.texts if t.get_text().startswith("hatched")]
 
 
-@pytest.mark.xfail(strict=True, reason="the help text is paper_checks/cli.py's FIGURE_NAMES, "
-                   "9 of the 13 recipes (issue 21); that file is another engineer's: drop this "
-                   "marker when FIGURE_NAMES is tuple(paper_checks.figures.FIGURES)")
 def test_cli_figures_help_lists_every_figure(capsys):
-    with pytest.raises(SystemExit) as exc:
-        main(["figures", "--help"])
-    assert exc.value.code == 0
+    """Issue 21: the help named 9 of the 13 figures the command writes."""
+    assert main(["figures", "--help"]) == 0
     words = set(re.findall(r"\w+", capsys.readouterr().out))
     missing = [name for name in pf.FIGURES if name not in words]
     assert not missing, missing
