@@ -74,24 +74,223 @@ def throughput(statement: str, base: int, rounds: int) -> dict[str, Any]:
     return out
 
 
+def tasks_cost(folder: Path, statement: str) -> dict[str, Any]:
+    """What a statement's campaign cost: every task of ``records.jsonl`` (the final cells, the
+    cells refined since, and the earlier runs of cells decided again), as counts, CPU seconds
+    (prover and checker, ``time.thread_time`` in the task) and leaves."""
+    p = folder / statement / "records.jsonl"
+    tasks, cpu, leaves = 0, 0.0, 0
+    for line in p.read_text().splitlines() if p.exists() else []:
+        try:
+            r = json.loads(line)
+        except ValueError:  # a line cut by an interruption
+            continue
+        tasks += 1
+        cpu += float(r.get("seconds", 0.0))
+        leaves += int(r.get("leaves", 0))
+    return {"tasks": tasks, "cpu_seconds": round(cpu, 2), "leaves": leaves}
+
+
 def atlas_cost(folder: Path, efficiency2: float) -> list[dict[str, Any]]:
-    """The cost of each statement of a computed atlas, extrapolated to 1, 8, 128 workers."""
-    from riemann_tre.sweep.verdicts import STATEMENTS, load_index
+    """The cost of each statement of a computed atlas (:func:`tasks_cost`: every task run, not
+    only the final cells), extrapolated to 1, 8, 128 workers."""
+    from riemann_tre.sweep.verdicts import BOUNDARY, STATEMENTS, load_index
+
+    out = []
+    for st in [*STATEMENTS, BOUNDARY]:
+        ix = load_index(folder, st)
+        if ix is None:
+            continue
+        sm = ix.get("summary", {"cells": len(ix["cells"]), "area": None})
+        cost = tasks_cost(folder, st)
+        cpu = cost["cpu_seconds"]
+        row = {"statement": st, "cells": sm["cells"], **cost, "area": sm["area"],
+               "wall_this_run": ix.get("wall_seconds_this_run")}
+        for n in (1, 8, 128):
+            row[f"extrapolated_wall_{n}"] = round(cpu / (n * (efficiency2 if n > 1 else 1)), 1)
+        out.append(row)
+    return out
+
+
+# ----------------------------------------------------------------------------------------
+# The tables of docs/realbodies.md, generated from the folder (--fill)
+# ----------------------------------------------------------------------------------------
+def _pct(q: Fraction) -> str:
+    return f"{100 * float(q):.3f} %"
+
+
+def _qs(q: Fraction) -> str:
+    return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
+
+
+def results_table(folder: Path) -> str:
+    """Per statement: final cells, and the area proved / fails / undecided, exact and in %."""
+    from riemann_tre.sweep.verdicts import STATEMENTS, load_index, summary
+
+    lines = ["| statement | cells | proved | fails | undecided (of it: edge strips) "
+             "| undecided cells inside |",
+             "|---|---:|---|---|---|---:|"]
+    for st in STATEMENTS:
+        ix = load_index(folder, st)
+        if ix is None:
+            lines.append(f"| `{st}` | not computed | | | | |")
+            continue
+        sm = summary(ix)
+        ex = {k: Fraction(v) for k, v in sm["area_exact"].items()}
+        edge = sum((Fraction(r["x"][1]) - Fraction(r["x"][0]))
+                   * (Fraction(r["y"][1]) - Fraction(r["y"][0])) for r in ix["cells"]
+                   if r["verdict"] == "undecided"
+                   and str(r.get("reason", "")).startswith("edge"))
+        inner = sum(1 for r in ix["cells"] if r["verdict"] == "undecided"
+                    and not str(r.get("reason", "")).startswith("edge"))
+        cell = [f"{_pct(ex[k])} ({sm['count'][k]} cells, {_qs(ex[k])})"
+                for k in ("proved", "fails", "undecided")]
+        lines.append(f"| `{st}` | {sm['cells']} | {cell[0]} | {cell[1]} | {cell[2]}; edge "
+                     f"{_pct(Fraction(edge))} | {inner} |")
+    return "\n".join(lines)
+
+
+def false_part(folder: Path, k: int = 3) -> str:
+    """The statements with ``fails`` cells: their area and ``k`` certified counterexamples
+    (the bodies of the certificates, exact, with the checker's value of the claim's q > 0)."""
+    from riemann_tre.sweep.verdicts import STATEMENTS, load_index, summary
 
     out = []
     for st in STATEMENTS:
         ix = load_index(folder, st)
         if ix is None:
             continue
-        sm = ix["summary"]
-        cpu = sm["cpu_seconds"]
-        row = {"statement": st, "cells": sm["cells"], "leaves": sm["leaves"],
-               "cpu_seconds": cpu, "area": sm["area"],
-               "wall_this_run": ix.get("wall_seconds_this_run")}
-        for n in (1, 8, 128):
-            row[f"extrapolated_wall_{n}"] = round(cpu / (n * (efficiency2 if n > 1 else 1)), 1)
-        out.append(row)
-    return out
+        fails = [r for r in ix["cells"] if r["verdict"] == "fails"]
+        if not fails:
+            continue
+        sm = summary(ix)
+        pick = fails[:1] + fails[len(fails) // 2:len(fails) // 2 + 1] + fails[-1:]
+        pts = []
+        for r in pick[:k]:
+            pt = ", ".join(f"{n} = {v}" for n, v in r.get("point", {}).items())
+            pts.append(f"{pt} (cell `{r['key']}`, `{st}/{r['certificate']}`; checker: "
+                       f"{r.get('judge_says', '')})")
+        out.append(f"* `{st}` fails on {sm['count']['fails']} cells, "
+                   f"{_pct(Fraction(sm['area_exact']['fails']))} of the domain. Certified "
+                   "counterexamples (s = c/c_T): " + "; ".join(pts) + ".")
+    return "\n".join(out) if out else "No statement has a failing cell."
+
+
+def boundary_table(folder: Path, y_slice: Fraction = Fraction(1, 2)) -> str:
+    """The certified band of |c/b| holding F(|c/b|) = 2 pi: counts over the grid, and the
+    cells of the slice y = ``y_slice``."""
+    import math
+
+    from riemann_tre.sweep.verdicts import BOUNDARY, SIGNS, Cell, load_index
+
+    ix = load_index(folder, BOUNDARY)
+    if ix is None:
+        return "Not computed (`riemann-tre atlas verdicts --statement tre_boundary`)."
+    cells = ix["cells"]
+    lines = [f"{len(cells)} interior cells of the {ix['config']['base']} x "
+             f"{ix['config']['base']} grid; for each sign of c:", ""]
+    m = 2 * math.log(1 + math.sqrt(2)) / math.sqrt(0.5) + 2 * math.log(2)
+    for name in SIGNS:
+        lo = [r for r in cells if r[name]["t_lo"]]
+        both = [r for r in lo if r[name]["t_hi"]]
+        ratios = sorted(float(Fraction(r[name]["t_hi"]) / Fraction(r[name]["t_lo"]))
+                        for r in both)
+        # Theorem 1's range |c/b| <= exp(-2 pi sqrt(ab) - m) at the cell's smallest ab lies
+        # below the certified t_lo where the existence is proved
+        inside = sum(1 for r in lo if Fraction(r[name]["t_lo"]) >= math.exp(
+            -2 * math.pi * math.sqrt(float(Fraction(r["a"][0]) * Fraction(r["b"][0]))) - m))
+        lines.append(f"* {name}: existence proved at some |c/b| = t_lo on {len(lo)} cells, "
+                     f"absence at some t_hi on {len(both)}; t_hi/t_lo from "
+                     f"{ratios[0]:.3g} to {ratios[-1]:.3g} (median "
+                     f"{ratios[len(ratios) // 2]:.3g})" if ratios else
+                     f"* {name}: existence proved on {len(lo)} cells, absence on none")
+        lines[-1] += (f"; Theorem 1's range exp(-2 pi sqrt(ab) - m) <= t_lo on {inside} of "
+                      f"the {len(lo)} (floats, at the cell's smallest ab).")
+    lines += ["", f"Along the slice y = b(a + 2) = {_qs(y_slice)} (the twist exists for "
+              "|c/b| < t_lo, not for |c/b| > t_hi, for every body of the cell):", "",
+              "| a | b | c < 0: [t_lo, t_hi] | c > 0: [t_lo, t_hi] |", "|---|---|---|---|"]
+    for r in cells:
+        c = Cell.from_json(r)
+        if not c.y0 <= y_slice <= c.y1 or c.y1 == y_slice:
+            continue
+        band = [f"[{r[n]['t_lo'] or '-'}, {r[n]['t_hi'] or '-'}]" for n in SIGNS]
+        lines.append(f"| [{r['a'][0]}, {r['a'][1]}] | [{r['b'][0]}, {r['b'][1]}] | {band[0]} "
+                     f"| {band[1]} |")
+    return "\n".join(lines)
+
+
+def ratios_table() -> str:
+    """eps_S against Theorem 1's lower bound L and the corrected upper bound U at Table 1's
+    bodies, c = s c_T (the sample of the report's ``real.tre_upper_corrected``): Arb balls of
+    interval Newton, printed by the decimal contract."""
+    import math
+
+    from paper_checks.claims_realbodies import RATIO_S
+    from riemann_tre.sweep.verdicts import table1_bodies, twist_bounds
+
+    m = 2 * math.log(1 + math.sqrt(2)) / math.sqrt(1 / 2) + 2 * math.log(2)
+    lines = ["| body | a | b | s = c/c_T | eps_S | eps_S/L | U/eps_S |",
+             "|---|---|---|---:|---|---|---|"]
+    for name, a, b in table1_bodies():
+        cT = float(b) * math.exp(-2 * math.pi * math.sqrt(float(a * b)) - m)
+        for sv in RATIO_S:
+            c = Fraction(float(Fraction(sv)) * cT)  # an exact binary rational, |c| < c_T
+            t = twist_bounds(a, b, c)
+            cells = []
+            for key, dps in (("eps_S", 12), ("ratio_lower", 8), ("ratio_upper", 8)):
+                v, e = t.text(key, dps)
+                cells.append(f"{v} (+- {e})")
+            lines.append(f"| {name} | {_qs(a)} | {_qs(b)} | {sv} | " + " | ".join(cells)
+                         + " |")
+    return "\n".join(lines)
+
+
+def cost_table(folder: Path, tp: dict[str, Any] | None) -> str:
+    """Every task's CPU seconds and leaves per statement, the measured throughput, and the
+    wall time extrapolated to 1, 8, 128 workers from the efficiency measured on 2."""
+    eff2 = tp["2 workers"]["speedup_vs_serial"] / 2 if tp else 1.0
+    rows = atlas_cost(folder, eff2)
+    lines = ["| statement | tasks run | final cells | CPU s | leaves | wall of the last run "
+             "| 1 worker | 8 workers | 128 workers |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    tot = {"tasks": 0, "cpu_seconds": 0.0, "leaves": 0}
+    for r in rows:
+        for k in tot:
+            tot[k] += r[k]
+        lines.append(f"| `{r['statement']}` | {r['tasks']} | {r['cells']} | "
+                     f"{r['cpu_seconds']:.1f} | {r['leaves']} | {r['wall_this_run']} s | "
+                     f"{r['extrapolated_wall_1']} s | "
+                     f"{r['extrapolated_wall_8']} s | {r['extrapolated_wall_128']} s |")
+    cpu = tot["cpu_seconds"]
+    lines.append(f"| all | {tot['tasks']} | | {cpu:.1f} | {tot['leaves']} | | {cpu:.0f} s | "
+                 f"{cpu / (8 * eff2):.0f} s | {cpu / (128 * eff2):.1f} s |")
+    if tp:
+        lines += ["", "Throughput measured by `python benchmarks/bench_verdicts.py` "
+                  f"(`{tp.get('statement', 'h_bound')}` on {tp.get('base', 8)} x "
+                  f"{tp.get('base', 8)} cells, medians of {tp.get('rounds', 3)} rounds):", "",
+                  "| engine | wall s | leaves/s | x serial |", "|---|---:|---:|---:|"]
+        for name in ("serial", "1 worker", "2 workers"):
+            r = tp[name]
+            lines.append(f"| {name} | {r['wall']:.2f} | {r['leaves_per_s']:.1f} | "
+                         f"{r['speedup_vs_serial']:.2f} |")
+        lines += ["", f"Parallel efficiency on 2 workers: {eff2:.2f}; the columns 8 and 128 "
+                  "divide the CPU seconds by (workers x that efficiency)."]
+    return "\n".join(lines)
+
+
+def fill(doc: Path, parts: dict[str, str]) -> None:
+    """Write each part between ``<!-- atlas:NAME -->`` and ``<!-- /atlas:NAME -->`` in ``doc``
+    (a bare placeholder line ``NAME`` is replaced by the markers the first time)."""
+    text = doc.read_text()
+    for name, body in parts.items():
+        start, end = f"<!-- atlas:{name} -->", f"<!-- /atlas:{name} -->"
+        block = f"{start}\n{body}\n{end}"
+        if start in text:
+            i, j = text.index(start), text.index(end) + len(end)
+            text = text[:i] + block + text[j:]
+        elif f"\n{name}\n" in text:
+            text = text.replace(f"\n{name}\n", f"\n{block}\n", 1)
+    doc.write_text(text)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -101,19 +300,35 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--rounds", type=int, default=3)
     p.add_argument("--atlas", type=Path, default=None, help="a computed atlas folder")
     p.add_argument("--json", type=Path, default=None)
+    p.add_argument("--reuse", type=Path, default=None,
+                   help="the --json of an earlier run: its throughput, not measured again")
+    p.add_argument("--fill", type=Path, default=None,
+                   help="write the tables of the atlas (--atlas) into this page "
+                        "(docs/realbodies.md)")
     ns = p.parse_args(argv)
-    res: dict[str, Any] = {"throughput": throughput(ns.statement, ns.base, ns.rounds)}
+    if ns.reuse is not None:
+        res: dict[str, Any] = {"throughput": json.loads(ns.reuse.read_text())["throughput"]}
+    else:
+        res = {"throughput": throughput(ns.statement, ns.base, ns.rounds)}
+        res["throughput"].update(statement=ns.statement, base=ns.base, rounds=ns.rounds)
+    tp = res["throughput"]
     print(f"{'engine':<10} {'wall s':>8} {'leaves/s':>9} {'cells':>6} {'cpu s':>7} "
           f"{'x serial':>9}")
-    for name, r in res["throughput"].items():
+    for name in ("serial", "1 worker", "2 workers"):
+        r = tp[name]
         print(f"{name:<10} {r['wall']:8.2f} {r['leaves_per_s']:9.1f} {r['cells']:6.0f} "
               f"{r['cpu']:7.2f} {r['speedup_vs_serial']:9.2f}")
-    eff2 = res["throughput"]["2 workers"]["speedup_vs_serial"] / 2
+    eff2 = tp["2 workers"]["speedup_vs_serial"] / 2
     print(f"parallel efficiency on 2 workers (vs serial): {eff2:.2f}")
     if ns.atlas is not None:
         res["atlas"] = atlas_cost(ns.atlas, eff2)
         for row in res["atlas"]:
             print(json.dumps(row))
+        if ns.fill is not None:
+            fill(ns.fill, {"RESULTS_TABLE": results_table(ns.atlas),
+                           "FALSE_PART": false_part(ns.atlas),
+                           "BOUNDARY": boundary_table(ns.atlas),
+                           "COST": cost_table(ns.atlas, tp), "RATIOS": ratios_table()})
     if ns.json is not None:
         ns.json.write_text(json.dumps(res, indent=1))
     return 0

@@ -290,3 +290,31 @@ def test_a_cell_near_a_0_is_proved_through_the_boundary(tmp_path: Path) -> None:
     rec2 = copy.deepcopy(rec)
     rec2["certificates"] = rec["certificates"][:1] * 2
     assert V.bind(tmp_path, {"cells": [rec2]}, "thm1_lower")[0]
+
+
+# -- the page's tables, generated from the folder (benchmarks/bench_verdicts.py --fill) -------
+def test_the_page_tables_come_from_the_folder(tiny: Path, tmp_path: Path) -> None:
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "bench_verdicts", Path(__file__).parents[1] / "benchmarks" / "bench_verdicts.py")
+    assert spec is not None and spec.loader is not None
+    B = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(B)
+    table = B.results_table(tiny)
+    row = next(ln for ln in table.splitlines() if ln.startswith("| `thm1_lower`"))
+    assert "37.500 % (6 cells, 3/8)" in row  # x in [1/4, 3/4], y in [1/4, 1], as above
+    assert "| `h_bound` | not computed |" in table
+    # every task of records.jsonl is counted, not only the final cells
+    lines = (tiny / "f_u0" / "records.jsonl").read_text().splitlines()
+    cost = B.tasks_cost(tiny, "f_u0")
+    index = V.load_index(tiny, "f_u0")
+    assert index is not None and cost["tasks"] == len(lines) > index["summary"]["cells"]
+    assert "`f_u0` fails on" in B.false_part(tiny)
+    page = tmp_path / "page.md"
+    page.write_text("# T\n\nRESULTS_TABLE\n\nCOST\n")
+    B.fill(page, {"RESULTS_TABLE": "one", "COST": "two"})
+    B.fill(page, {"RESULTS_TABLE": "three"})  # again: between the markers, once
+    text = page.read_text()
+    assert text.count("<!-- atlas:RESULTS_TABLE -->") == 1 and "three" in text
+    assert "one" not in text and "two" in text and "\nRESULTS_TABLE\n" not in text
