@@ -104,7 +104,16 @@ def atlas_verdict(statement: str, theorem: str, *, corrected: str | None = None,
         leaves=sm["leaves"], certificate=str(folder / statement / "index.json"),
         evidence=evidence)
     words = _domain_words(cfg)
-    except_txt = (f", except the {len(und_inner)} undecided cells listed" if und_inner else "")
+    # the theorem's rectangle [e, 1 - e] x [e, 1] minus every undecided cell that reaches into
+    # it: the inner ones and the edge cells wider than e (not halved further for want of a
+    # proof in the strip next to them)
+    e = Fraction(cfg["edge_min"])
+    und_in = [r for r in und if min(Fraction(r["x"][1]), 1 - e) > max(Fraction(r["x"][0]), e)
+              and Fraction(r["y"][1]) > max(Fraction(r["y"][0]), e)]
+    evidence["undecided_in_the_theorem's_range"] = [r["key"] for r in und_in]
+    except_txt = (f", except the {len(und_in)} undecided cells listed "
+                  f"({len(und_in) - len(und_inner)} of them edge cells wider than {_q(e)})"
+                  if und_in else "")
     if fails:
         f0 = fails[0]
         pt = f0.get("point", {})

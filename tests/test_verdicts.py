@@ -318,3 +318,24 @@ def test_the_page_tables_come_from_the_folder(tiny: Path, tmp_path: Path) -> Non
     text = page.read_text()
     assert text.count("<!-- atlas:RESULTS_TABLE -->") == 1 and "three" in text
     assert "one" not in text and "two" in text and "\nRESULTS_TABLE\n" not in text
+
+
+def test_the_theorem_excepts_the_wide_edge_cells(tiny: Path, tmp_path: Path) -> None:
+    """An edge cell wider than edge_min (not halved for want of a proof next to it) holds
+    bodies of the theorem's range a/(1 + a) in [e, 1 - e], b (a + 2) in [e, 1]: the theorem
+    excepts it, as it does the undecided cells inside."""
+    import shutil
+
+    from paper_checks.claims_realbodies import atlas_verdict
+
+    v = atlas_verdict("thm1_lower", "T.", folder=tiny)
+    assert "except" not in v.details  # edge_min = 1/4: the edge cells are that thin
+    shutil.copytree(tiny / "thm1_lower", tmp_path / "thm1_lower")
+    p = tmp_path / "thm1_lower" / "index.json"
+    index = json.loads(p.read_text())
+    index["config"]["edge_min"] = "1/8"  # the same cells: now 1/4 is wider than edge_min
+    p.write_text(json.dumps(index))
+    v = atlas_verdict("thm1_lower", "T.", folder=tmp_path)
+    n = index["summary"]["count"]["undecided"]
+    assert f"except the {n} undecided cells listed ({n} of them edge cells wider than 1/8)" in (
+        v.details)
