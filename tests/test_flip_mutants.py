@@ -12,9 +12,24 @@ from __future__ import annotations
 
 from fractions import Fraction as Q
 
+import mpmath
 import pytest
 
 from riemann_tre.certify import flip
+
+MP = mpmath.MPContext()
+MP.dps = 30
+
+
+def _i_by_quadrature(sign: int, rho: Q) -> mpmath.mpf:
+    r"""L1's :math:`i_\pm(\rho) = I(u)/u`, :math:`I(u) = \int_{x_i}^u \sqrt{x/(x - \beta)}\,dx`
+    (Sup. Sec. V) at u = 1 by tanh-sinh quadrature of the definition: for c > 0
+    (``sign = 1``) :math:`\beta = -\rho`, :math:`x_i = 0`; for c < 0 :math:`\beta = x_i = \rho`
+    (the integrable end singularity is tanh-sinh's case)."""
+    r = MP.mpf(rho.numerator) / rho.denominator
+    if sign > 0:
+        return MP.quad(lambda x: MP.sqrt(x / (x + r)), [0, 1])
+    return MP.quad(lambda x: MP.sqrt(x / (x - r)), [r, 1])
 
 # One key of each builder that must be a single point (``flip._point``), and an interval
 # given for it: the statement is only defined for one value there.
@@ -48,3 +63,25 @@ def test_a_printed_value_refuses_an_interval(claim):
     chart = ineq.charts[0]
     with pytest.raises(ValueError, match="one point"):
         ineq.upper(chart.name, chart.domain)
+
+
+@pytest.mark.parametrize("rho", [Q(1, 50), Q(1, 3), Q(4, 5)])
+@pytest.mark.parametrize(("claim", "rot", "osc"), [("monster_htilde", "rot", "osc"),
+                                                   ("monster_htilde_full", "near_rot",
+                                                    "near_osc")])
+def test_the_rotating_and_oscillating_charts_bound_with_their_own_i(claim, rot, osc, rho):
+    """flip.py ``near.upper(chart[5:], box)`` (``monster_htilde_full``'s near charts) and the
+    charts of ``monster_htilde``: on a box with rho one point, ``upper + K = u_hi i(rho)
+    sup|Q|`` (L1) with i = i_+ on the c > 0 chart and i_- on the c < 0 chart, the other two
+    factors the same; so the ratio of the two charts' ``upper + K`` is i_+(rho)/i_-(rho), here
+    against quadrature of I(u) (``chart[6:]`` gave the c > 0 chart i_-: ratio 1)."""
+    ineq = flip.FLIP_BUILDERS[claim]({})
+    K = Q(ineq.region["K"][0])
+    box = {"a": (flip.SKATEBOARD[0],) * 2, "b": (flip.SKATEBOARD[1],) * 2,
+           "u": (Q(0), Q(1, 4)), "rho": (rho, rho)}
+    up_rot = ineq.upper(rot, box) + float(K)
+    up_osc = ineq.upper(osc, box) + float(K)
+    got = float((up_rot / up_osc).mid())
+    want = float(_i_by_quadrature(1, rho) / _i_by_quadrature(-1, rho))
+    assert want < 1 - 1e-3  # i_+ < i_-: the two charts' bounds differ
+    assert got == pytest.approx(want, rel=1e-9)
