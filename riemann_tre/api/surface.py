@@ -66,6 +66,7 @@ from riemann_tre.core.result import Result
 from riemann_tre.geometry.curve import UPPER
 from riemann_tre.geometry.cycles import Chain
 from riemann_tre.geometry.params import Parameters
+from riemann_tre.integrals import carlson as _carlson  # loaded with the cycles anyway
 from riemann_tre.mechanics.body import exact
 
 if TYPE_CHECKING:
@@ -215,9 +216,7 @@ class Surface:
     def F(self, u: Any, *, dps: int | None = None) -> Result:
         r""":math:`F(u) = \int_u^1\omega` (Eq. 5), rigorous
         (:func:`riemann_tre.integrals.carlson.F`); ``u = "beta"`` gives the complete integral."""
-        from riemann_tre.integrals.carlson import F
-
-        return F(self.params, u, dps=dps)
+        return _carlson.F(self.params, u, dps=dps)
 
     def delta_phi(self, eps: Any, *, dps: int | None = None) -> Result:
         r""":math:`\Delta\phi(\epsilon) = F(\sin^2\epsilon)` (Eq. 3,

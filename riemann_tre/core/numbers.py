@@ -37,7 +37,7 @@ from typing import Any
 
 import flint
 import mpmath
-from mpmath.libmp import from_man_exp, mpf_abs, mpf_add, mpf_shift
+from mpmath.libmp import from_man_exp
 
 from riemann_tre.core.errors import ParameterError, PrecisionError
 from riemann_tre.core.precision import working_prec
@@ -213,6 +213,25 @@ def pow10_neg(dps: int) -> mpmath.mpf:
     return got
 
 
+def _man_exp4(ball: flint.arb) -> tuple[int, int, int, int]:
+    """``(m, e, rm, re_)``: the midpoint ``m 2^e`` and radius ``rm 2^re_`` of a finite real
+    ball as Python integers. The last ball decomposed is remembered (one slot, by identity;
+    balls are immutable), so that :func:`ball_result` after :func:`ball_meets_tolerance` on
+    the same ball, the usual sequence, decomposes it once."""
+    global _LAST_PARTS
+    last = _LAST_PARTS  # read once: another thread may replace the slot meanwhile
+    if last[0] is ball:
+        return last[1]
+    fm, fe = ball.mid().man_exp()
+    frm, fre = ball.rad().man_exp()
+    parts = (int(fm), int(fe), int(frm), int(fre))
+    _LAST_PARTS = (ball, parts)  # holding the ball keeps its id from being reused
+    return parts
+
+
+_LAST_PARTS: tuple[Any, tuple[int, int, int, int]] = (None, (0, 0, 0, 0))
+
+
 def ball_meets_tolerance(ball: flint.arb, dps: int) -> bool:
     r"""Whether a ball is finite with radius :math:`\le 10^{-\mathrm{dps}}\max(1, |m|)`
     (compared at the current mpmath precision)."""
@@ -220,12 +239,14 @@ def ball_meets_tolerance(ball: flint.arb, dps: int) -> bool:
         return False
     # first by the binary exponents (a factor 2 to spare); a ball within a factor 4 of the
     # tolerance is decided at mpmath's precision as before
-    m, e = ball.mid().man_exp()
-    rm, re_ = ball.rad().man_exp()
-    if _below_tolerance(int(m), int(e), int(rm), int(re_), dps, 0):
+    m, e, rm, re_ = _man_exp4(ball)
+    if _below_tolerance(m, e, rm, re_, dps, 0):
         return True
     mid, rad = arb_to_mpf(ball)
     return bool(rad <= pow10_neg(dps) * max(1, abs(mid)))
+
+
+_arb_type = flint.arb
 
 
 def ball_result(ball: flint.arb | flint.acb, dps: int, method: str,
@@ -255,15 +276,21 @@ def ball_result(ball: flint.arb | flint.acb, dps: int, method: str,
     # The midpoint is kept with 32 guard bits beyond mpmath's precision, and the radius
     # covers its rounding (half an ulp <= |mid| 2^-bits) and its own rounding.
     bits = mpmath.mp.prec + 32
-    if isinstance(ball, flint.arb):
+    if type(ball) is _arb_type:
         # the same numbers as the complex branch, in mpmath's low-level functions at ``bits``
-        # (round to nearest, as mpmath's arithmetic at that precision): no precision block
-        fm, fe = ball.mid().man_exp()
-        frm, fre = ball.rad().man_exp()
-        m, e, rm, re_ = int(fm), int(fe), int(frm), int(fre)
-        mid, rad = _real_result_parts(m, e, rm, re_, bits)
+        # (round to nearest, as mpmath's arithmetic at that precision): no precision block.
+        # Inlined (this runs once per number the front door returns): the midpoint rounded
+        # to nearest, the radius plus half an ulp of the midpoint (|mid| 2^-bits) plus its
+        # own rounding (rad 2^(1-bits)), each sum rounded to nearest at ``bits``
+        m, e, rm, re_ = _man_exp4(ball)
+        mid_ = from_man_exp(m, e, bits, "n")
+        rad_ = from_man_exp(rm, re_, bits, "n")
+        rad_ = _sum_rounded(rad_, _sum_rounded(_shifted(mid_, -bits), _shifted(rad_, 1 - bits),
+                                               bits), bits)
+        mid, rad = _new(_mpf_type), _new(_mpf_type)
+        mid._mpf_, rad._mpf_ = mid_, rad_
         if _below_tolerance(m, e, rm, re_, dps, bits):
-            return Result(mid, rad, dps, method, True, extra or {})
+            return Result(mid, rad, dps, method, True, {} if extra is None else extra)
     else:
         with working_prec(bits):  # a complex ball: |error| <= radius(re) + radius(im)
             (mre, rre), (mim, rim) = arb_to_mpf(ball.real), arb_to_mpf(ball.imag)
@@ -277,9 +304,39 @@ def ball_result(ball: flint.arb | flint.acb, dps: int, method: str,
     return Result(mid, rad, dps, method, True, extra or {})
 
 
+_new = object.__new__
+_mpf_type = mpmath.mpf
+_normalize = mpmath.libmp.libmpf.normalize
+_FZERO = mpmath.libmp.libmpf.fzero
+
+
+def _shifted(x: tuple[Any, ...], n: int) -> tuple[Any, ...]:
+    """``|x| 2^n`` of a normalized mpf tuple (exact: ``mpf_shift(mpf_abs(x), n)``)."""
+    return (0, x[1], x[2] + n, x[3]) if x[1] else _FZERO
+
+
+def _sum_rounded(x: tuple[Any, ...], y: tuple[Any, ...], bits: int) -> tuple[Any, ...]:
+    """``x + y`` of two normalized non-negative mpf tuples with at most ``bits`` bits, rounded
+    to nearest at ``bits`` bits: ``mpf_add(x, y, bits, "n")``, whose result is correctly
+    rounded, as the exact integer sum normalized once (mpmath's normalize rounds correctly
+    too), without its Python-level case analysis."""
+    xm, xe, ym, ye = x[1], x[2], y[1], y[2]
+    if not ym:
+        return x  # at most ``bits`` bits and normalized: nothing to round
+    if not xm:
+        return y
+    if xe >= ye:
+        man, exp = (xm << (xe - ye)) + ym, ye
+    else:
+        man, exp = xm + (ym << (ye - xe)), xe
+    return _normalize(0, man, exp, man.bit_length(), bits, "n")
+
+
 #: An upper bound of :math:`\log_2 10 = 3.32192809\ldots`, so that :math:`10^{-d} \ge
 #: 2^{-3.3219281 d}` (the exponent test of :func:`_below_tolerance` keeps a factor 2 to spare).
 _LOG2_10_UP = 3.3219281
+#: ``floor(-dps * _LOG2_10_UP) - 1`` by ``dps``: :math:`2^{t} \le 10^{-\mathrm{dps}}`.
+_TOL_EXP: dict[int, int] = {}
 
 
 def _below_tolerance(m: int, e: int, rm: int, re_: int, dps: int, bits: int) -> bool:
@@ -289,28 +346,15 @@ def _below_tolerance(m: int, e: int, rm: int, re_: int, dps: int, bits: int) -> 
     :func:`ball_result`: the radius it forms (radius, half an ulp of the midpoint at ``bits``
     bits, the radius's own rounding: at most :math:`2r + |m| 2^{1-bits}`). ``False`` means
     "compare at mpmath's precision", never "misses"."""
-    r_hi = re_ + rm.bit_length() if rm else None  # radius < 2^r_hi
-    scale = 0
+    t_lo = _TOL_EXP.get(dps)  # 2^t_lo <= 10^-dps
+    if t_lo is None:
+        t_lo = remember(_TOL_EXP, dps, math.floor(-dps * _LOG2_10_UP) - 1)
     if m:
         mag = e + abs(m).bit_length()  # 2^(mag - 1) <= |mid| < 2^mag
-        scale = max(0, mag - 1)
-    t_lo = math.floor(-dps * _LOG2_10_UP) - 1 + scale  # 2^t_lo <= tolerance
-    terms = [] if r_hi is None else [r_hi + 1]  # 2 r < 2^(r_hi + 1)
-    if bits and m:
-        terms.append(mag + 1 - bits)
-    return not terms or max(terms) + 2 <= t_lo
-
-
-def _real_result_parts(m: int, e: int, rm: int, re_: int,
-                       bits: int) -> tuple[mpmath.mpf, mpmath.mpf]:
-    """Midpoint and radius of a real :func:`ball_result` at ``bits`` bits, from the ball's
-    ``m 2^e`` and ``rm 2^re_``: the midpoint rounded to nearest, the radius plus half an ulp
-    of the midpoint (``|mid| 2^-bits``) plus its own rounding (``rad 2^(1-bits)``), each sum
-    rounded to nearest at ``bits`` -- what ``rad += ldexp(|mid|, -bits) + ldexp(rad, 1 -
-    bits)`` computes under ``working_prec(bits)``, without entering a precision block."""
-    mid_ = from_man_exp(m, e, bits, "n")
-    rad_ = from_man_exp(rm, re_, bits, "n")
-    rounding = mpf_shift(mpf_abs(mid_), -bits)
-    rad_ = mpf_add(rad_, mpf_add(rounding, mpf_shift(rad_, 1 - bits), bits, "n"), bits, "n")
-    make = mpmath.mp.make_mpf
-    return make(mid_), make(rad_)
+        if mag > 1:
+            t_lo += mag - 1  # 2^t_lo <= tolerance
+        # half an ulp and the rounding of the radius: 2^(mag + 1 - bits), twice to spare
+        if bits and mag + 3 - bits > t_lo:
+            return False
+    # 2 r < 2^(r_hi + 1) with radius < 2^r_hi, r_hi = re_ + bitlength(rm), twice to spare
+    return not rm or re_ + rm.bit_length() + 3 <= t_lo

@@ -11,7 +11,7 @@ import mpmath
 from riemann_tre.core.precision import decimal_string, digits_from_error, working_dps
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Result:
     """A computed number with its error.
 
@@ -38,6 +38,19 @@ class Result:
     method: str
     rigorous: bool = False
     extra: dict[str, Any] = field(default_factory=dict, compare=False)
+
+    def __init__(self, value: Any, error: Any, dps: int, method: str, rigorous: bool = False,
+                 extra: dict[str, Any] | None = None) -> None:
+        # the fields written straight into the instance dict: a frozen dataclass's own
+        # __init__ calls object.__setattr__ once per field, which doubled the cost of a
+        # Result next to a 15-digit evaluation (issue 23); ``extra`` defaults to a new dict
+        d = self.__dict__
+        d["value"] = value
+        d["error"] = error
+        d["dps"] = dps
+        d["method"] = method
+        d["rigorous"] = rigorous
+        d["extra"] = {} if extra is None else extra
 
     @property
     def digits(self) -> int:

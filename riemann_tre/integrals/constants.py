@@ -53,7 +53,15 @@ _CONSTS: dict[Any, CarlsonConstants] = {}
 
 def _cached(cache: dict[Any, Any], p: Parameters, build: Callable[[Parameters], Any],
             *extra: Any) -> Any:
-    """``build(p)``, remembered in ``cache`` per exact inputs of ``p`` (and ``extra``)."""
+    """``build(p)``, remembered in ``cache`` per exact inputs of ``p`` (and ``extra``).
+
+    The same ``Parameters`` object is found first by its identity (a key of ints, checked
+    with ``is``: the entry holds ``p``, so its id cannot be reused meanwhile); another object
+    with the same inputs by the key of its inputs, which costs a tuple and its hash more."""
+    fast = (id(p), *extra)
+    hit = cache.get(fast)
+    if hit is not None and hit[0] is p:
+        return hit[1]
     pk = _param_key(p)
     if pk is None:
         return build(p)
@@ -61,6 +69,7 @@ def _cached(cache: dict[Any, Any], p: Parameters, build: Callable[[Parameters], 
     got = cache.get(key)
     if got is None:
         got = remember(cache, key, build(p))
+    remember(cache, fast, (p, got))
     return got
 
 
