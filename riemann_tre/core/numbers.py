@@ -285,8 +285,7 @@ def ball_result(ball: flint.arb | flint.acb, dps: int, method: str,
         m, e, rm, re_ = _man_exp4(ball)
         mid_ = from_man_exp(m, e, bits, "n")
         rad_ = from_man_exp(rm, re_, bits, "n")
-        rad_ = _sum_rounded(rad_, _sum_rounded(_shifted(mid_, -bits), _shifted(rad_, 1 - bits),
-                                               bits), bits)
+        rad_ = _radius_with_rounding(mid_, rad_, bits)
         mid, rad = _new(_mpf_type), _new(_mpf_type)
         mid._mpf_, rad._mpf_ = mid_, rad_
         if _below_tolerance(m, e, rm, re_, dps, bits):
@@ -307,28 +306,39 @@ def ball_result(ball: flint.arb | flint.acb, dps: int, method: str,
 _new = object.__new__
 _mpf_type = mpmath.mpf
 _normalize = mpmath.libmp.libmpf.normalize
-_FZERO = mpmath.libmp.libmpf.fzero
 
 
-def _shifted(x: tuple[Any, ...], n: int) -> tuple[Any, ...]:
-    """``|x| 2^n`` of a normalized mpf tuple (exact: ``mpf_shift(mpf_abs(x), n)``)."""
-    return (0, x[1], x[2] + n, x[3]) if x[1] else _FZERO
-
-
-def _sum_rounded(x: tuple[Any, ...], y: tuple[Any, ...], bits: int) -> tuple[Any, ...]:
-    """``x + y`` of two normalized non-negative mpf tuples with at most ``bits`` bits, rounded
-    to nearest at ``bits`` bits: ``mpf_add(x, y, bits, "n")``, whose result is correctly
-    rounded, as the exact integer sum normalized once (mpmath's normalize rounds correctly
-    too), without its Python-level case analysis."""
-    xm, xe, ym, ye = x[1], x[2], y[1], y[2]
-    if not ym:
-        return x  # at most ``bits`` bits and normalized: nothing to round
-    if not xm:
-        return y
-    if xe >= ye:
-        man, exp = (xm << (xe - ye)) + ym, ye
+def _radius_with_rounding(mid_: tuple[Any, ...], rad_: tuple[Any, ...],
+                          bits: int) -> tuple[Any, ...]:
+    """``rad + (|mid| 2^-bits + rad 2^(1-bits))`` of two normalized mpf tuples (``rad >= 0``,
+    both of at most ``bits`` bits), each sum rounded to nearest at ``bits`` bits: what
+    ``mpf_add(rad, mpf_add(mpf_shift(mpf_abs(mid), -bits), mpf_shift(rad, 1 - bits), bits,
+    "n"), bits, "n")`` returns. ``mpf_add`` is correctly rounded, and so is the exact integer
+    sum normalized once by mpmath's ``normalize``: the same bits, without ``mpf_add``'s
+    Python-level case analysis (this runs once per number the front door returns)."""
+    _, mm, me, _ = mid_
+    _, rm, re_, rbc = rad_
+    # the inner sum |mid| 2^-bits + rad 2^(1-bits), exact, then rounded
+    if mm and rm:
+        xe, ye = me - bits, re_ + 1 - bits
+        if xe >= ye:
+            man, exp = (mm << (xe - ye)) + rm, ye
+        else:
+            man, exp = mm + (rm << (ye - xe)), xe
+        _, im, ie, _ = _normalize(0, man, exp, man.bit_length(), bits, "n")
+    elif mm:
+        im, ie = mm, me - bits  # a single term of at most ``bits`` bits: exact
+    elif rm:
+        im, ie = rm, re_ + 1 - bits
     else:
-        man, exp = xm + (ym << (ye - xe)), xe
+        return rad_
+    if not rm:
+        return (0, im, ie, im.bit_length())
+    # the outer sum rad + inner, exact, then rounded
+    if re_ >= ie:
+        man, exp = (rm << (re_ - ie)) + im, ie
+    else:
+        man, exp = rm + (im << (ie - re_)), re_
     return _normalize(0, man, exp, man.bit_length(), bits, "n")
 
 
