@@ -85,3 +85,22 @@ def test_the_rotating_and_oscillating_charts_bound_with_their_own_i(claim, rot, 
     want = float(_i_by_quadrature(1, rho) / _i_by_quadrature(-1, rho))
     assert want < 1 - 1e-3  # i_+ < i_-: the two charts' bounds differ
     assert got == pytest.approx(want, rel=1e-9)
+
+
+def test_the_far_charts_refuse_a_body_without_g_ge_1():
+    """flip.py ``if not (1 - 2 * b - b / a) > 0: return arb(0, "inf")``: the far charts of
+    ``monster_htilde_full`` bound h~ by its monotonicity in u, which needs Q = (G - 1)/x >= 0,
+    i.e. G'(0) = 1/2 - b - b/(2a) > 0. For a = 10, b = 3/5 (1 - 2b - b/a = -0.26 < 0 <
+    2 - 2b - b/a) Q < 0 near x = 0, checked here from G's definition in mpmath; the bound has
+    no ground there and ``upper`` must be infinite (``2 - 2 * b`` gave a finite bound)."""
+    a, b = Q(10), Q(3, 5)
+    A, B = MP.mpf(a.numerator) / a.denominator, MP.mpf(b.numerator) / b.denominator
+
+    def q_def(x):  # (G(x) - 1)/x, G = (1 - bx)/sqrt((1 - x)(1 + eta x)), eta = b/a
+        return ((1 - B * x) / MP.sqrt((1 - x) * (1 + B / A * x)) - 1) / x
+
+    assert q_def(MP.mpf("0.001")) < 0
+    ineq = flip.FLIP_BUILDERS["monster_htilde_full"]({"a": a, "b": b})
+    box = {"a": (a, a), "b": (b, b), "u": (Q(1, 2), Q(3, 4)), "beta": (Q(0), Q(1, 8))}
+    for chart in ("far_rot", "far_osc"):
+        assert not ineq.upper(chart, box).is_finite()
