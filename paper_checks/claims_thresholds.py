@@ -3,7 +3,9 @@ r"""'For ab large enough' made explicit: certified thresholds T(b) (issue 22, pa
 Theorem 1, Proposition 1 and Sup. Sec. III state their bounds "for ab large enough". The
 campaign ``riemann-tre thresholds`` (:mod:`riemann_tre.sweep.thresholds`) proves, for each such
 statement, a threshold :math:`T(b)`, piecewise constant on a partition of
-:math:`b \in [1/1000, 999/1000]` with exact rational breakpoints: for every :math:`b` in a cell
+:math:`b \in [0, 1]` with exact rational breakpoints (16 cells of :math:`[1/1000, 999/1000]`
+and the edge cells :math:`[0, 1/1000]`, :math:`[999/1000, 1]`, boxes that contain the limits
+:math:`b \to 0`, :math:`b \to 1`): for every :math:`0 < b < 1` in a cell
 :math:`[b_i, b_{i+1}]` and every :math:`ab \ge T_i` (:math:`a = \infty` included) the statement
 holds on Theorem 1's whole c range (:math:`|c| \le b e^{-2\pi\sqrt{ab} - M(1/2)}`,
 :math:`u_0 = 1/2`). Each cell :math:`[b_i, b_{i+1}] \times [p_k, p_{k+1}]` of the ladder of ab
@@ -16,6 +18,7 @@ its claim and region are the cell's, and the checker's statement, hash and chart
 :func:`riemann_tre.judge.check` with ``leaves=False``) and re-judges a few in full
 (``riemann-tre verify atlas/thresholds/certs`` judges them all). Without the folder each claim
 says "not computed" and how to compute it; ``riemann-tre check`` never runs the campaign.
+:func:`markdown_tables` writes the tables of ``docs/thresholds.md`` from the folder.
 """
 
 from __future__ import annotations
@@ -140,10 +143,93 @@ def h2_lemma_threshold(b_hi: str, ladder: list[str]) -> str | None:
     return None
 
 
+def b_text(b: tuple[str, str] | list[str]) -> str:
+    """A b cell in words: ``0 < b <= 1/1000`` (the limit b -> 0), ``1/10 <= b <= 1/5``,
+    ``999/1000 <= b < 1`` (the limit b -> 1)."""
+    lo, hi = Fraction(b[0]), Fraction(b[1])
+    left = "0 < b" if lo == 0 else f"{_q(lo)} <= b"
+    return f"{left} < 1" if hi == 1 else f"{left} <= {_q(hi)}"
+
+
+def _q(x: Fraction | str) -> str:
+    x = Fraction(x)
+    return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
+
+
+def statement_rows(statement: str, folder: Path) -> tuple[Any, list[Any], list[Any]]:
+    """The table of the folder, the statement's rows (one per b cell) and those decided by
+    lemma L-h2 (``sup3.h2_bound`` only, where the lemma gives a lower ladder point than the
+    certificates; such a row has ``below == "lemma"``)."""
+    from riemann_tre.sweep.thresholds import read_table
+
+    table = read_table(folder, [statement])
+    rows = table.rows.get(statement, [])
+    lemma_rows = []
+    if statement == "sup3.h2_bound" and h2_lemma():
+        for r in rows:
+            t = h2_lemma_threshold(r.b[1], list(table.plan["ladder"]))
+            if t is not None and (r.threshold is None or Fraction(t) < Fraction(r.threshold)):
+                r.cert_threshold = r.threshold  # type: ignore[attr-defined]
+                r.threshold, r.below, r.lemma = t, "lemma", True  # type: ignore[attr-defined]
+                lemma_rows.append(r)
+    return table, rows, lemma_rows
+
+
+def _why(r: Any) -> str:
+    """What ends the row's ladder below T, in words."""
+    if r.below == "fails":
+        return (f"below it {r.below_claim} fails (certified point "
+                + ", ".join(f"{k} = {v}" for k, v in (r.counterexample or {}).items())
+                + "): T(b) is sharp up to one ladder step there")
+    if r.below == "lemma":
+        alone = getattr(r, "cert_threshold", None)
+        return ("by lemma L-h2 (b + b^2/(2 ab) <= 2 ln 2 there; the certificates alone "
+                + ("give no threshold)" if alone is None else f"give T = {alone})"))
+    return {"undecided": f"below it {r.below_claim} is undecided",
+            "bottom": "T is the ladder's lowest point (nothing is claimed below it)",
+            "not run": "the ladder below was not run"}[r.below]
+
+
+def at_threshold(r: Any, cells: tuple[str, ...], ladder: list[str]) -> str:
+    """The file name of the certificate that starts the row's proved run at T: the ladder
+    interval [T, next] of the inequality that sets T (the tail's when T is the top)."""
+    from riemann_tre.sweep.thresholds import _cert_name
+
+    names = {Path(c).name for c in r.certificates}
+    if r.threshold == ladder[-1]:
+        hit = [n for n in names if n.endswith("_tail.cert.json")]
+        return hit[0] if hit else "-"
+    nxt = ladder[ladder.index(r.threshold) + 1]
+    for cid in ([r.below_claim] if r.below_claim in cells else []) + list(cells):
+        name = _cert_name(cid, tuple(r.b), (r.threshold, nxt))
+        if name in names:
+            return name
+    return "-"
+
+
+def not_covered(rows: list[Any]) -> str:
+    """Where the statement is not proved: ab below T(b) on each cell (why), and the cells
+    without a threshold."""
+    none = [b_text(r.b) for r in rows if r.threshold is None]
+    by: dict[str, list[str]] = {}
+    for r in rows:
+        if r.threshold is not None:
+            by.setdefault(r.below, []).append(f"{b_text(r.b)}: ab < {r.threshold}")
+    words = {"fails": "false just below T (a certified counterexample in the ladder step "
+                      "below T)", "undecided": "undecided below T",
+             "bottom": "not studied below the ladder's lowest point",
+             "lemma": "below the ladder point where lemma L-h2 applies",
+             "not run": "not run below T"}
+    out = [f"{words[k]}: " + "; ".join(v) for k, v in by.items()]
+    if none:
+        out.append("no threshold (the tail ab >= 1000 is not proved) on " + "; ".join(none))
+    return ". ".join(out)
+
+
 def threshold_verdict(statement: str, folder: Path | None = None) -> Verdict:
     """The verdict of one statement's thresholds (module docstring)."""
     from riemann_tre.judge import check
-    from riemann_tre.sweep.thresholds import STATEMENTS, read_table
+    from riemann_tre.sweep.thresholds import STATEMENTS
 
     folder = folder if folder is not None else thresholds_dir()
     st = STATEMENTS[statement]
@@ -151,19 +237,11 @@ def threshold_verdict(statement: str, folder: Path | None = None) -> Verdict:
         return Verdict("undecided", computed=f"not computed; run `{RUN.format(folder=folder)}`",
                        tolerance="certified thresholds (riemann_tre.sweep.thresholds)",
                        details=f"No thresholds campaign in {folder} ({ATLAS_ENV}/{SUBFOLDER}).")
-    table = read_table(folder, [statement])
-    rows = table.rows.get(statement, [])
+    table, rows, lemma_rows = statement_rows(statement, folder)
     if not rows:
         return Verdict("undecided", computed=f"the campaign in {folder} does not cover "
                        f"{statement}; run `{RUN.format(folder=folder)} --claim {statement}`",
                        tolerance="certified thresholds")
-    lemma_rows = []
-    if statement == "sup3.h2_bound" and h2_lemma():  # L-h2 where it gives a lower threshold
-        for r in rows:
-            t = h2_lemma_threshold(r.b[1], list(table.plan["ladder"]))
-            if t is not None and (r.threshold is None or Fraction(t) < Fraction(r.threshold)):
-                r.threshold, r.below, r.lemma = t, "lemma", True  # type: ignore[attr-defined]
-                lemma_rows.append(r)
     problems, n_bound, files = bind(folder, statement, rows)
     # the first and the last certificate of the table, in full
     judged = [] if problems else [
@@ -175,25 +253,18 @@ def threshold_verdict(statement: str, folder: Path | None = None) -> Verdict:
                        + "; ".join(problems[:3] + [f"{k}: the checker refuses it" for k in bad]),
                        tolerance="certificate check")
     done = [r for r in rows if r.threshold is not None]
+    plan = table.plan
     lines, cex = [], []
     for r in rows:
         if r.threshold is None:
-            lines.append(f"b in [{r.b[0]}, {r.b[1]}]: no threshold (tail {r.tail})")
+            lines.append(f"{b_text(r.b)}: no threshold (tail {r.tail})")
             continue
-        why = {"fails": f"below it {r.below_claim} fails (certified point "
-                        + ", ".join(f"{k} = {v}" for k, v in (r.counterexample or {}).items())
-                        + "): T(b) is sharp up to one ladder step there",
-               "undecided": f"below it {r.below_claim} is undecided",
-               "bottom": "the whole ladder is proved (T is its lowest point)",
-               "lemma": "by lemma L-h2 (b + b^2/(2 ab) <= 2 ln 2 there; the certificates "
-                        "give no lower threshold)",
-               "not run": "the ladder below was not run"}[r.below]
-        lines.append(f"for every b in [{r.b[0]}, {r.b[1]}] and every ab >= {r.threshold}: "
-                     f"proved ({len(r.certificates)} certificates, e.g. "
-                     f"{Path(r.certificates[-1]).name if r.certificates else '-'}); {why}")
+        proof = ("" if r.below == "lemma" else f" ({len(r.certificates)} certificates; at T: "
+                 f"{at_threshold(r, st.cells, plan['ladder'])})")
+        lines.append(f"for every {b_text(r.b)} and every ab >= {r.threshold}: proved{proof}; "
+                     f"{_why(r)}")
         if r.below == "fails":
             cex.append({"b": list(r.b), "claim": r.below_claim, "point": r.counterexample})
-    plan = table.plan
     b_all = (plan["b_cuts"][0], plan["b_cuts"][-1])
     common: dict[str, Any] = dict(
         tolerance="certified: every ladder cell [b_i, b_{i+1}] x [p_k, p_{k+1}] of ab and the "
@@ -205,26 +276,106 @@ def threshold_verdict(statement: str, folder: Path | None = None) -> Verdict:
         leaves=sum(r.leaves for r in rows), certificate=str(folder / "certs"),
         evidence={"thresholds": {f"[{r.b[0]}, {r.b[1]}]": r.threshold for r in rows},
                   "counterexamples": cex, "rejudged": judged, "folder": str(folder),
-                  "ladder": plan["ladder"]})
+                  "ladder": plan["ladder"], "not_covered": not_covered(rows)})
     tail_txt = (" In the tail, |h| < M(1/2) on [|c/b|, 1/2] (h_bound_tail) and "
                 "e^(-2 pi sqrt(1000) + M(1/2)) < 1/2 give F(|c/b|) > 2 pi > F(1/2) and "
                 "F(e^(-2 pi sqrt(ab) + M)) < 2 pi; uniqueness from F' < 0 (prop1.uniqueness)."
                 if st.via_h else "")
     if not done:
         return Verdict("undecided", computed="; ".join(lines), **common)
-    scope = (f"b in [{b_all[0]}, {b_all[1]}] (cells with a threshold: {len(done)} of "
-             f"{len(rows)}), ab >= T(b) of the table, u0 = 1/2; not b outside "
-             f"[{b_all[0]}, {b_all[1]}]")
+    edges = (" (the cells ending at b = 0 or b = 1 are boxes that contain the limits b -> 0, "
+             "b -> 1: they prove the statement for every body with b in the cell, 0 < b < 1)"
+             if Fraction(b_all[0]) == 0 or Fraction(b_all[1]) == 1 else "")
+    lo_txt = "0 <" if Fraction(b_all[0]) == 0 else f"{b_all[0]} <="
+    hi_txt = "< 1" if Fraction(b_all[1]) == 1 else f"<= {b_all[1]}"
+    scope = (f"{lo_txt} b {hi_txt}{edges}, ab >= T(b) of the table ({len(done)} of "
+             f"{len(rows)} b cells with a threshold), u0 = 1/2. Not covered: "
+             f"{not_covered(rows)}")
     if lemma_rows:
         common["evidence"]["lemma"] = H2_LEMMA
+    top = max(Fraction(r.threshold) for r in done)
+    reach = (f"The largest T(b) is {_q(top)}" + (
+        " < 1, so the statement reaches real bodies (ab < 1 for all of them, b <= 1/(a + 2)) "
+        "where ab >= T(b)." if top < 1 and len(done) == len(rows) else
+        "; no real body has ab >= 1 (b <= 1/(a + 2))."))
     return Verdict("proved", computed="; ".join(lines),
                    assumptions=("L-h2",) if lemma_rows else (),
                    details=f"Theorem (certified thresholds). {st.text}, for every (a, b) with "
                            f"b and ab as in the table. T(b) is the lowest point of the ladder "
                            f"{', '.join(plan['ladder'])} from which every ladder cell up to "
-                           f"1000 and the tail are proved.{tail_txt} No real body has ab >= 1 "
-                           f"(b <= 1/(a + 2)).",
+                           f"1000 and the tail are proved.{tail_txt} {reach}",
                    scope=scope, **common)
+
+
+# ----------------------------------------------------------------------------------------
+# The tables of docs/thresholds.md, generated from the folder
+# ----------------------------------------------------------------------------------------
+#: One letter per reason what stops T(b) lower (the tables' legend).
+CODES = {"fails": "F", "undecided": "U", "bottom": "B", "lemma": "L", "not run": "N"}
+
+
+def markdown_tables(folder: Path | None = None) -> dict[str, str]:
+    """The tables of ``docs/thresholds.md`` from a campaign folder: ``SUMMARY`` (per
+    statement: b covered, the range of T(b), certificates, leaves), ``TABLE`` (T(b) per b cell
+    and statement, with what stops it lower) and ``COUNTEREXAMPLES`` (the certified points
+    just below T). Only what the folder holds; nothing is typed."""
+    from riemann_tre.sweep.thresholds import STATEMENTS
+
+    folder = folder if folder is not None else thresholds_dir()
+    rows = {st: statement_rows(st, folder)[1] for st in STATEMENTS}
+    summary = ["| statement | b cells with a threshold | T(b): min, max | certificates "
+               "| leaves | below T (cells) |", "|---|---|---|---:|---:|---|"]
+    for st, rs in rows.items():
+        ts = [Fraction(r.threshold) for r in rs if r.threshold is not None]
+        why: dict[str, int] = {}
+        for r in rs:
+            if r.threshold is not None:
+                why[r.below] = why.get(r.below, 0) + 1
+        span = f"{_q(min(ts))}, {_q(max(ts))}" if ts else "-"
+        summary.append(f"| `thr.{st}` | {len(ts)} of {len(rs)} | {span} | "
+                       f"{sum(len(r.certificates) for r in rs)} | {sum(r.leaves for r in rs)} | "
+                       + ", ".join(f"{CODES[k]} {v}" for k, v in sorted(why.items())) + " |")
+    names = list(rows)
+    first = rows[names[0]]
+    table = ["| b | " + " | ".join(f"`{n}`" for n in names) + " |",
+             "|---|" + "---|" * len(names)]
+    for i, r0 in enumerate(first):
+        cells = []
+        for n in names:
+            r = rows[n][i]
+            cells.append("none" if r.threshold is None else f"{r.threshold} {CODES[r.below]}")
+        table.append(f"| {b_text(r0.b)} | " + " | ".join(cells) + " |")
+    cex = []
+    for n, rs in rows.items():
+        for r in rs:
+            if r.below == "fails" and r.counterexample:
+                pt = ", ".join(f"{k} = {v}" for k, v in r.counterexample.items())
+                cex.append(f"| `{n}` | {b_text(r.b)} | {r.threshold} | `{r.below_claim}` | {pt} |")
+    cex_md = (["| statement | b cell | T(b) | fails below T | certified point |",
+               "|---|---|---|---|---|", *cex] if cex else ["No certified counterexample."])
+    return {"HEADLINE": headline(rows), "SUMMARY": "\n".join(summary),
+            "TABLE": "\n".join(table), "COUNTEREXAMPLES": "\n".join(cex_md)}
+
+
+def headline(rows: dict[str, list[Any]]) -> str:
+    """One sentence from the rows: the largest T(b) of each statement and over all of them,
+    when every b cell of every statement has a threshold."""
+    worst = {st: max((Fraction(r.threshold) for r in rs if r.threshold is not None),
+                     default=None) for st, rs in rows.items()}
+    missing = [st for st, rs in rows.items() if any(r.threshold is None for r in rs)]
+    if missing or not worst:
+        return ("Not every b cell has a threshold (" + ", ".join(f"`thr.{m}`" for m in missing)
+                + "): no uniform threshold.")
+    top = max(v for v in worst.values() if v is not None)
+    each = ", ".join(f"`thr.{st}` {_q(v)}" for st, v in worst.items() if v is not None)
+    lemma = [f"`thr.{st}` on " + ", ".join(b_text(r.b) for r in rs if r.below == "lemma")
+             for st, rs in rows.items() if any(r.below == "lemma" for r in rs)]
+    return (f"**Uniform thresholds.** Every statement holds for every 0 < b < 1 and every "
+            f"ab >= {_q(top)} (max T(b) of each: {each}"
+            + ("; by lemma L-h2: " + "; ".join(lemma) if lemma else "") + "). " + (
+                f"As {_q(top)} < 1, this reaches real bodies (ab < 1 for every body, "
+                f"b <= 1/(a + 2)): every body with ab >= {_q(top)} satisfies all of them."
+                if top < 1 else "No real body has ab >= 1 (b <= 1/(a + 2))."))
 
 
 def _claim(statement: str, text: str) -> None:
@@ -235,21 +386,19 @@ def _claim(statement: str, text: str) -> None:
     claim(f"thr.{statement}", "Issue 22.1: 'for ab large enough' made explicit", text)(check_)
 
 
+#: "every b of the campaign": the cells of B_CUTS cover 0 < b < 1 (the edge cells are the
+#: limits b -> 0 and b -> 1); each verdict's scope names what its folder covers.
+_EVERY = "for every 0 < b < 1 and every ab >= T(b)"
 for _st, _text in (
-        ("sup3.h_bound_M", "|h| <= M(1/2) on (|c/b|, 1/2] for every b in [1/1000, 999/1000] "
-                           "and every ab >= T(b), T certified and piecewise constant in b."),
+        ("sup3.h_bound_M", f"|h| <= M(1/2) on (|c/b|, 1/2] {_EVERY}, T certified and piecewise "
+                           "constant in b."),
         ("prop1.fixed_point_inequality", "exp(-2 pi sqrt(ab) - M) < f(u) < exp(-2 pi sqrt(ab) "
-                                         "+ M) on (|c/b|, 1/2] for every b in [1/1000, "
-                                         "999/1000] and every ab >= T(b)."),
-        ("sup3.h1_bound", "|h1| <= 2 ln(1 + sqrt 2)/sqrt(1 - 1/2) on (|c/b|, 1/2] for every b "
-                          "in [1/1000, 999/1000] and every ab >= T(b)."),
-        ("sup3.h2_bound", "|h2| <= 2 ln 2 on (0, 1/2] for every b in [1/1000, 999/1000] and "
-                          "every ab >= T(b)."),
-        ("thm1.existence_uniqueness", "eps_S exists and is unique, u_S in (|c/b|, 1/2), for "
-                                      "every b in [1/1000, 999/1000] and every ab >= T(b)."),
-        ("thm1.lower_bound", "arcsin sqrt|c/b| < eps_S for every b in [1/1000, 999/1000] and "
-                             "every ab >= T(b)."),
-        ("prop1.bounds", "|c/b| < u_S < exp(-2 pi sqrt(ab) + M(1/2)) for every b in [1/1000, "
-                         "999/1000] and every ab >= T(b)."),
+                                         f"+ M) on (|c/b|, 1/2] {_EVERY}."),
+        ("sup3.h1_bound", f"|h1| <= 2 ln(1 + sqrt 2)/sqrt(1 - 1/2) on (|c/b|, 1/2] {_EVERY}."),
+        ("sup3.h2_bound", f"|h2| <= 2 ln 2 on (0, 1/2] {_EVERY}."),
+        ("thm1.existence_uniqueness", "eps_S exists and is unique, u_S in (|c/b|, 1/2), "
+                                      f"{_EVERY}."),
+        ("thm1.lower_bound", f"arcsin sqrt|c/b| < eps_S {_EVERY}."),
+        ("prop1.bounds", f"|c/b| < u_S < exp(-2 pi sqrt(ab) + M(1/2)) {_EVERY}."),
 ):
     _claim(_st, _text)

@@ -273,8 +273,11 @@ def test_the_claims_with_and_without_the_folder(folder, tmp_path, monkeypatch):
 
     d, _, _ = folder
     v = ct.threshold_verdict("thm1.lower_bound", d)
-    assert v.verdict == "proved" and v.scope and "[1/10, 3/10]" in v.scope
-    assert "for every b in [1/10, 1/5] and every ab >= 30: proved" in v.computed
+    assert v.verdict == "proved" and v.scope and "1/10 <= b <= 3/10" in v.scope
+    assert "for every 1/10 <= b <= 1/5 and every ab >= 30: proved" in v.computed
+    # what is not covered: below the ladder's lowest point 30, on both cells
+    assert "not studied below the ladder's lowest point: 1/10 <= b <= 1/5: ab < 30; " \
+           "1/5 <= b <= 3/10: ab < 30" in v.scope
     assert all(code == 0 for _, code in v.evidence["rejudged"])
     none = ct.threshold_verdict("thm1.lower_bound", tmp_path / "nothing")
     assert none.verdict == "undecided" and "not computed; run `riemann-tre thresholds" in (
@@ -312,3 +315,45 @@ def test_cells_refuse_bad_regions():
                                       "u0": (Q(1, 2),) * 2, "X": (Q(1, 10),) * 2})
     with pytest.raises(ValueError):
         BUILDERS["h2_bound_tail_edge"]({"b": ("1/2", "3/2")})
+
+
+def test_b_cells_in_words():
+    from paper_checks.claims_thresholds import b_text
+
+    assert b_text(("0", "1/1000")) == "0 < b <= 1/1000"  # the limit b -> 0, not b = 0
+    assert b_text(("999/1000", "1")) == "999/1000 <= b < 1"
+    assert b_text(["1/10", "1/5"]) == "1/10 <= b <= 1/5"
+
+
+def test_the_page_tables_come_from_the_folder(tmp_path):
+    """markdown_tables from hand-made records: T(b) per cell with the letter of what stops it
+    (F with the certified point, U, B, N; lemma L-h2 on an edge cell whose tail is undecided),
+    and the summary's counts, all from the records."""
+    from paper_checks.claims_thresholds import markdown_tables, not_covered, statement_rows
+
+    plan = {"format": th.FORMAT, "claims": ["sup3.h2_bound"], "b_cuts": ["0", "1/1000", "999/1000"],
+            "ladder": ["1", "10", "1000"], "max_leaves": 5}
+
+    def rec(cid, b, ab, status, **kw):
+        return {"claim": cid, "b": b, "ab": ab, "status": status, "leaves": 3, "seconds": 0.0,
+                "file": None, **kw}
+
+    e, m = ["0", "1/1000"], ["1/1000", "999/1000"]
+    _records(tmp_path, plan, [
+        rec("h2_bound_tail_edge", e, None, "undecided"), rec("h2_bound_tail", m, None, "proved"),
+        rec("h2_bound_ab", m, ["10", "1000"], "proved"),
+        rec("h2_bound_ab", m, ["1", "10"], "fails",
+            counterexample={"ab": "11/10", "b": "99/100", "u": "1/8"})])
+    _, rows, lemma = statement_rows("sup3.h2_bound", tmp_path)
+    # L-h2 at b = 1/1000: b + b^2/(2 ab) <= 2 ln 2 from ab = 1 on (the ladder's lowest point);
+    # at b = 999/1000 only from ab = 1.29 on: the ladder point 10, not below the certificates
+    assert [r.b for r in lemma] == [("0", "1/1000")] and lemma[0].threshold == "1"
+    assert (rows[1].threshold, rows[1].below) == ("10", "fails")
+    t = markdown_tables(tmp_path)
+    table = t["TABLE"].replace(" | none", "")
+    assert "| 0 < b <= 1/1000 | 1 L |" in table and "| 1/1000 <= b <= 999/1000 | 10 F |" in table
+    assert "| `thr.sup3.h2_bound` | 2 of 2 | 1, 10 | 0 | 12 | F 1, L 1 |" in t["SUMMARY"]
+    assert "ab = 11/10, b = 99/100, u = 1/8" in t["COUNTEREXAMPLES"]
+    assert "false just below T" in not_covered(rows) and "ab < 10" in not_covered(rows)
+    # the other statements have no records: no threshold anywhere
+    assert "| `thr.thm1.lower_bound` | 0 of 2 | - |" in t["SUMMARY"]
