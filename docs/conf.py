@@ -150,8 +150,11 @@ def _report(app: object) -> None:
         return
     res = subprocess.run([sys.executable, "-m", "riemann_tre", "check", "--format", "md"],
                          capture_output=True, text=True, cwd=ROOT, check=False)
-    if res.returncode not in (0, 1):
-        raise RuntimeError(f"riemann-tre check failed: {res.stderr.strip()}")
+    # Exit status 1 means "a claim fails", which the report shows; but a crash exits with 1
+    # as well, with nothing on stdout, and then the page came out empty without a warning.
+    if res.returncode not in (0, 1) or not res.stdout.strip():
+        raise RuntimeError(f"riemann-tre check failed (exit {res.returncode}, "
+                           f"{len(res.stdout)} characters of report): {res.stderr.strip()[-3000:]}")
     text = res.stdout
     if not text.lstrip().startswith("#"):
         text = "# Verification report\n\n" + text

@@ -13,6 +13,7 @@ from __future__ import annotations
 import ast
 import importlib.util
 import json
+import os
 import re
 import subprocess
 import sys
@@ -144,3 +145,36 @@ def test_a_notebook_with_widget_state_builds_offline_and_as_typed(tmp_path):
     assert "--dps 30" in html and "--certify DIR" in html and "'proved'" in html
     assert "\u2013" not in html and "\u2018" not in html  # no en dash, no curly quote
     assert "widget-state+json" in html  # the page holds the state, and loads nothing for it
+
+
+@pytest.mark.skipif(importlib.util.find_spec("sphinx") is None,
+                    reason="the docs extra (Sphinx) is not installed")
+@pytest.mark.parametrize(("code", "stdout", "written"), [
+    (1, "# Verification report\n\n| id | verdict |\n", True),  # a claim fails: shown
+    (0, "| id | verdict |\n", True),
+    (1, "", False),  # a crash (a traceback, exit 1): the build must fail, not show nothing
+    (2, "| id |\n", False),
+])
+def test_the_report_page_is_never_silently_empty(tmp_path, monkeypatch, code, stdout, written):
+    """``riemann-tre check`` exits with 1 when a claim fails and when it crashes; the site's
+    report page came out empty (the title only) after a crash in ``claims._region_md``."""
+    import types
+
+    spec = importlib.util.spec_from_file_location("site_conf", DOCS / "conf.py")
+    assert spec is not None and spec.loader is not None
+    conf = importlib.util.module_from_spec(spec)
+    monkeypatch.setattr(sys, "path", list(sys.path))  # conf.py puts the checkout on it
+    monkeypatch.setenv("MPLBACKEND", os.environ.get("MPLBACKEND", "Agg"))  # and sets this
+    spec.loader.exec_module(conf)
+    monkeypatch.setattr(conf, "HERE", tmp_path)
+    done = subprocess.CompletedProcess([], code, stdout=stdout, stderr="Traceback ...")
+    monkeypatch.setattr(conf.subprocess, "run", lambda *a, **k: done)
+    app = types.SimpleNamespace(builder=types.SimpleNamespace(name="html"))
+    report = tmp_path / "_generated" / "report.md"
+    if written:
+        conf._report(app)
+        assert "| id |" in report.read_text()
+    else:
+        with pytest.raises(RuntimeError, match="riemann-tre check failed"):
+            conf._report(app)
+        assert not report.exists()
