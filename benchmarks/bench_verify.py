@@ -8,7 +8,9 @@ unless DIR is given and already holds them), then judges every file with the ind
 checker (:mod:`riemann_tre.judge`) and, as the baseline of the same run, with the prover's own
 enclosures (``verify --fast``, :mod:`riemann_tre.certify.checker`). Target (issue 19): all of
 them in under 5 minutes on 2 cores. Prints per certificate the checker's time and the
-bisections it needed, and the totals with their ratio to the fast re-evaluation.
+bisections it needed, and the totals with their ratio to the fast re-evaluation,
+in wall-clock and in CPU time of the process (on a shared machine the wall time is mostly
+the wait for a core).
 
 ``--trusted-base`` prints instead the checker's trusted base as ``docs/certify.md`` tabulates
 it: every module of ``riemann_tre/judge/`` and each ``riemann_tre`` module outside it that the
@@ -101,25 +103,31 @@ def main(argv: list[str]) -> int:
                         str(folder), "--format", "json"], check=True, stdout=subprocess.DEVNULL)
         print(f"check --certify {folder}: {time.perf_counter() - t0:.1f} s")
     files = sorted(folder.glob("*.json"))
-    total = fast_total = 0.0
+    total = fast_total = cpu = fast_cpu = 0.0
     rows, bad = [], []
     for f in files:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         v = check_file(str(f))
-        t1 = time.perf_counter()
+        t1, c1 = time.perf_counter(), time.process_time()
         fast = fast_check(str(f)).code if "certificate/1" in f.read_text()[:200] else None
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.process_time()
         total += t1 - t0
         fast_total += t2 - t1
-        rows.append((f.name, v.code, t1 - t0, v.lines[-1] if v.lines else ""))
+        cpu += c1 - c0
+        fast_cpu += c2 - c1
+        rows.append((f.name, v.code, t1 - t0, c1 - c0, v.lines[-1] if v.lines else ""))
         if v.code != 0 or fast not in (0, None):
             bad.append(f.name)
-    for name, code, sec, line in sorted(rows, key=lambda r: -r[2]):
-        print(f"{sec:8.2f} s  code {code}  {name}  {line[:70]}")
-    print(f"\n{len(files)} certificates: independent checker {total:.1f} s (target < 300 s), "
-          f"prover's re-evaluation {fast_total:.1f} s, ratio {total / max(fast_total, 1e-9):.1f}x")
+    for name, code, sec, csec, line in sorted(rows, key=lambda r: -r[3]):
+        print(f"{sec:8.2f} s wall {csec:8.2f} s cpu  code {code}  {name}  {line[:60]}")
+    # wall time on a shared machine is mostly waiting for a core: the CPU time of this
+    # process is the cost of the check itself
+    print(f"\n{len(files)} certificates: independent checker {total:.1f} s wall, {cpu:.1f} s cpu "
+          f"(target < 300 s), prover's re-evaluation {fast_total:.1f} s wall, {fast_cpu:.1f} s "
+          f"cpu, ratio {cpu / max(fast_cpu, 1e-9):.1f}x in cpu")
     print(json.dumps({"certificates": len(files), "judge_seconds": round(total, 2),
-                      "fast_seconds": round(fast_total, 2), "not_standing": bad}))
+                      "judge_cpu_seconds": round(cpu, 2), "fast_seconds": round(fast_total, 2),
+                      "fast_cpu_seconds": round(fast_cpu, 2), "not_standing": bad}))
     return 1 if bad else 0
 
 
