@@ -69,7 +69,11 @@ viewcode_follow_imported_members = False
 nb_execution_mode = "force"
 nb_execution_timeout = 900
 nb_execution_raise_on_error = True
-os.environ.setdefault("MPLBACKEND", "Agg")
+# The kernels draw with the inline backend (ipykernel's choice when MPLBACKEND is unset), set
+# here so that an MPLBACKEND=Agg of the calling shell cannot reach them: under Agg, plt.show()
+# shows nothing and a Figure as a cell's value prints as "<Figure size ...>" (notebooks 07 and
+# 08 came out without their plots). Only the kernels draw; this process makes no figure.
+os.environ["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
 # The site works offline: MathJax is served from _static (sphinx-mathjax-offline), and no
 # widget manager is loaded (myst-nb's default takes require.js and @jupyter-widgets from two
 # CDNs). The interactive cells show the figure of their default values; their sliders need a

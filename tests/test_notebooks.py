@@ -124,16 +124,17 @@ def test_the_notebooks_extra_installs_what_they_import():
 
 @pytest.fixture
 def kernel_env(monkeypatch):
-    """The kernel inherits the environment: small settings, Agg, and the checkout on the path."""
+    """The kernel inherits the environment: small settings, the inline backend (as in Jupyter
+    and the docs build, docs/conf.py), and the checkout on the path."""
     monkeypatch.setenv("RIEMANN_TRE_FAST", "1")
-    monkeypatch.setenv("MPLBACKEND", "Agg")
+    monkeypatch.setenv("MPLBACKEND", "module://matplotlib_inline.backend_inline")
     path = os.environ.get("PYTHONPATH", "")
     parts = [str(ROOT)] + [str(Path(p).resolve()) for p in path.split(os.pathsep) if p]
     monkeypatch.setenv("PYTHONPATH", os.pathsep.join(dict.fromkeys(parts)))
 
 
 _RUNNER = """
-import sys, nbformat, nbclient
+import re, sys, nbformat, nbclient
 path = sys.argv[1]
 nb = nbformat.read(path, as_version=4)
 client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
@@ -143,6 +144,18 @@ errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs",
           if o.get("output_type") == "error"]
 if errors:
     raise SystemExit("error outputs: %r" % errors)
+# Every plot is shown as an image: a cell with plt.show() has a PNG output, and no output is
+# the text of a Figure (what a non-interactive backend such as Agg shows instead).
+for i, c in enumerate(nb.cells):
+    if c.cell_type != "code":
+        continue
+    outs = c.get("outputs", [])
+    texts = [o.get("text", "") + o.get("data", {}).get("text/plain", "") for o in outs
+             if "image/png" not in o.get("data", {})]
+    if any(re.match(r"<\\w*Figure size", t) for t in texts):  # Figure, PaperFigure
+        raise SystemExit("cell %d shows a Figure as text only: %r" % (i, texts))
+    if "plt.show()" in c.source and not any("image/png" in o.get("data", {}) for o in outs):
+        raise SystemExit("cell %d: plt.show() showed no image" % i)
 """
 
 
