@@ -24,22 +24,48 @@ load of the shared machine falls on all alike) and reports the median of the per
                          parameters read from their decimal text at every call;
 * ``Surface.period``  -- the closed form 2iS against R_F + R_J of Eq. S-carlson;
 * ``Surface.twist``   -- eps_S against Newton's method on F(u) = 2 pi in raw Arb (R_F + R_J
-                         and the density of omega) from the double-precision root, then
-                         ``asin(sqrt(u))``: what a user with python-flint writes, without the
-                         certificate of existence and uniqueness that the front door adds.
+                         and the density of omega), then ``asin(sqrt(u))``: what a user with
+                         python-flint writes, without the certificate of existence and
+                         uniqueness that the front door adds. Two raw baselines:
 
-Next to the 1000- and 10,000-digit ratios of ``benchmarks/bench_agm.py`` (which the front door
-must not change), these are the 15- and 50-digit ones. No number here is asserted by the test
-suite.
+                         ``eps_S`` (the ratio to meet): raw Newton in ``ln u`` from the front
+                         door's own first guess ``1.386 - 2 pi sqrt(ab)`` (Eq. 5's asymptote),
+                         steps at 53 bits until one is below 10^-12, then at ``dps + 10``
+                         digits until one is below 10^-(dps + 5). This is the fair baseline:
+                         the same start, the same precision ladder a user would write, and the
+                         raw code pays for its own evaluations as the front door does (the
+                         front door: three 53-bit F in its double-precision Halley start, one
+                         F at the working precision in its certificate; the raw Newton at 15
+                         and 50 digits: three or four 53-bit F and two at ``dps + 10``; the
+                         counts are printed).
+
+                         ``eps_S=`` (a cost reference): exactly the front door's
+                         evaluations in raw Arb, three Newton steps at 53 bits and one at
+                         ``dps + 10`` digits (the answer to about 30 digits: converged at
+                         15, not at 50).
+
+                         ``eps_S*`` (the earlier baseline, kept for comparison): the same raw
+                         Newton started at the front door's certified root rounded to a double,
+                         a start it did not pay for (two evaluations at ``dps + 10`` digits
+                         against the front door's four): it measures the certificate and the
+                         double-precision start together, which no raw code of the same
+                         answer can skip.
+
+At 1000 and 10,000 digits (``--dps 1000 10000``; F and the delta period only) the same
+comparison gives the front door against raw Carlson, where the front door's Landen route
+(``benchmarks/bench_agm.py``) must stay 3.65x (1000 digits) and 18.6x (10,000) faster. No
+number here is asserted by the test suite.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import statistics
 import sys
 import time
 from collections.abc import Callable
+from functools import partial
 from typing import Any
 
 import flint
@@ -176,6 +202,56 @@ def raw_twist(dps: int, start: float, a: str = "20", b: str = "0.5", c: str = "-
         flint.ctx.prec = old
 
 
+RAW_EVALUATIONS: dict[int, int] = {}
+
+
+def raw_twist_own_start(dps: int, a: str = "20", b: str = "0.5", c: str = "-1e-12",
+                        steps: tuple[int, int] | None = None) -> Any:
+    """eps_S by raw Newton in ``t = ln u`` (G' = -u x density, no elliptic integral) from the
+    front door's own first guess ``t = 1.386 - 2 pi sqrt(ab)``: at 53 bits while the steps
+    exceed 10^-12, then at ``dps + 10`` digits until one is below 10^-(dps + 5); records the
+    number of F evaluations in :data:`RAW_EVALUATIONS`. ``steps = (n53, nwork)``: exactly so
+    many steps at each precision instead (a cost baseline, not a converged answer)."""
+    old = flint.ctx.prec
+    n = 0
+    try:
+        t: Any = 1.386 - 2 * math.pi * math.sqrt(float(a) * float(b))
+        for stage, (prec, tol) in enumerate(((53, 1e-12), (None, None))):
+            if prec is None:
+                flint.ctx.dps = dps + 10
+                tol_b = flint.arb(10) ** (-dps - 5)
+            else:
+                flint.ctx.prec = prec
+                tol_b = flint.arb(tol)
+            _, B, _, al, be = _raw_constants(a, b, c)
+            two_pi = 2 * flint.arb.pi()
+            t = flint.arb(t)
+            for _ in range(50 if steps is None else steps[stage]):
+                u = t.exp()
+                f = raw_F_here(a, b, c, u) - two_pi
+                n += 1
+                dG = -u * (1 - B * u) / (B * (u * (u - be) * (1 - u) * (u - al)).sqrt())
+                step = f / dG
+                t = (t - step).mid()
+                if steps is None and abs(step) < tol_b * abs(t):
+                    break
+        if steps is None:
+            RAW_EVALUATIONS[dps] = n
+        return t.exp().sqrt().asin()
+    finally:
+        flint.ctx.prec = old
+
+
+def raw_F_here(a: str, b: str, c: str, U: Any) -> Any:
+    """F(U) of Eq. F-carlson in python-flint at the current precision (as :func:`raw_F`)."""
+    acb = flint.acb
+    _, B, _, al, be = _raw_constants(a, b, c)
+    qa, qb = (U - al) / (1 - al), (U - be) / (1 - be)
+    C = ((1 - U) / ((1 - be) * (1 - al))).sqrt()
+    return C * (2 * (1 - B) / B * acb.elliptic_rf(acb(U), acb(qb), acb(qa)).real
+                + 2 * (1 - U) / 3 * acb.elliptic_rj(acb(U), acb(qb), acb(qa), acb(1)).real)
+
+
 def front_door(dps_list: list[int], rounds: int = 9, budget: float = 0.05) -> dict[str, Any]:
     """Median per-round ratios front door / raw Arb (CPU time), with the digits each gives."""
     from riemann_tre import Surface
@@ -186,14 +262,19 @@ def front_door(dps_list: list[int], rounds: int = 9, budget: float = 0.05) -> di
     pairs = {
         "F": (lambda d: s.F("0.3", dps=d), lambda d: raw_F(d)),
         "delta period": (lambda d: s.period("delta", dps=d), lambda d: raw_delta(d)),
-        "eps_S": (lambda d: q.twist(dps=d), lambda d: raw_twist(d, start)),
+        "eps_S": (lambda d: q.twist(dps=d), lambda d: raw_twist_own_start(d)),
+        "eps_S=": (lambda d: q.twist(dps=d), lambda d: raw_twist_own_start(d, steps=(3, 1))),
+        "eps_S*": (lambda d: q.twist(dps=d), lambda d: raw_twist(d, start)),
     }
     out: dict[str, Any] = {}
     print(f"\n## the front door against raw Arb (CPU time, median of {rounds} interleaved "
-          "rounds)\n")
+          "rounds; eps_S=: the front door's 3 + 1 evaluations in raw Arb; eps_S*: raw Newton "
+          "from the certified root, a start it did not pay for)\n")
     print(f"{'dps':>5} {'quantity':<14} {'front door':>11} {'raw Arb':>11} {'ratio':>7}")
     for dps in dps_list:
         for name, (front, raw) in pairs.items():
+            if (dps > 1000 and name.startswith("eps_S")) or (dps > 50 and name == "eps_S="):
+                continue  # raw Newton at 10^4 digits: minutes; eps_S=: the 15/50-digit count
             front(dps), raw(dps)  # warm the caches of both (constants, conversions)
             n = 1
             t0 = time.process_time()
@@ -214,8 +295,13 @@ def front_door(dps_list: list[int], rounds: int = 9, budget: float = 0.05) -> di
                 ratios.append((t1 - t0) / max(t2 - t1, 1e-9))
             ratio = statistics.median(ratios)
             out[f"{name}@{dps}"] = ratio
+            note = ""
+            if name == "eps_S":
+                front_n = q.twist(dps=dps).evidence["iterations"]
+                note = f"  (F evaluations: front door {front_n}, raw {RAW_EVALUATIONS[dps]})"
             print(f"{dps:>5} {name:<14} {statistics.median(tf) * 1e3:>9.3f}ms "
-                  f"{statistics.median(tr) * 1e3:>9.3f}ms {ratio:>7.2f}")
+                  f"{statistics.median(tr) * 1e3:>9.3f}ms {ratio:>7.3g}"
+                  f"{f' (raw / front door {1 / ratio:.3g}x)' if ratio < 1 else ''}{note}")
     return out
 
 
@@ -235,14 +321,14 @@ def main(argv: list[str] | None = None) -> int:
     section("F(u)")
     for dps in ns.dps:
         ref = F(P, U, dps=dps + 60).value
-        t_raw = median_time(lambda dps=dps: raw_flint_F(dps))
-        t_lib = median_time(lambda dps=dps: F(P, U, dps=dps))
+        t_raw = median_time(partial(raw_flint_F, dps))
+        t_lib = median_time(partial(F, P, U, dps=dps))
         row(dps, "raw python-flint closed form", t_raw, t_raw, digits(
             raw_flint_F(dps).mid().str(dps + 5, radius=False), ref))
         row(dps, "riemann_tre.integrals.carlson.F", t_lib, t_raw,
             digits(F(P, U, dps=dps).value, ref))
         if not (ns.quick and dps > 100):
-            t_q = median_time(lambda dps=dps: plain_quad_F(dps), budget=0.2, max_runs=3)
+            t_q = median_time(partial(plain_quad_F, dps), budget=0.2, max_runs=3)
             row(dps, "plain mpmath.quad (raw integrand)", t_q, t_raw,
                 digits(plain_quad_F(dps), ref))
             print(f"{'':>5} -> F is {t_q / t_lib:.0f}x faster than plain mpmath.quad")
@@ -252,16 +338,16 @@ def main(argv: list[str] | None = None) -> int:
     section(f"period over delta (circle of radius {radius})")
     for dps in ns.dps:
         ref = delta_period(P, dps=dps + 60).value
-        t_c = median_time(lambda dps=dps: delta_period(P, dps=dps))
+        t_c = median_time(partial(delta_period, P, dps=dps))
         row(dps, "closed form 2iS (Carlson/Arb)", t_c, t_c, digits(delta_period(P, dps=dps).value,
                                                                    ref))
         if dps <= 300 or not ns.quick:
-            t_t = median_time(lambda dps=dps: circle_period_trapezoid(P, radius, dps=dps),
+            t_t = median_time(partial(circle_period_trapezoid, P, radius, dps=dps),
                               budget=0.3, max_runs=5)
             row(dps, "path integral, periodic trapezoid", t_t, t_c,
                 digits(circle_period_trapezoid(P, radius, dps=dps).value, ref))
         if not (ns.quick and dps > 100):
-            t_q = median_time(lambda dps=dps: plain_quad_period(dps, radius), budget=0.2,
+            t_q = median_time(partial(plain_quad_period, dps, radius), budget=0.2,
                               max_runs=3)
             got = plain_quad_period(dps, radius)
             row(dps, "plain mpmath.quad on the circle", t_q, t_c, digits(got, ref))
@@ -270,7 +356,7 @@ def main(argv: list[str] | None = None) -> int:
     q = Parameters("20", "0.5", "-1e-12")
     for dps in ns.dps:
         ref = twist_defect(q, dps=dps + 60).epsilon.value
-        t_e = median_time(lambda dps=dps: twist_defect(q, dps=dps))
+        t_e = median_time(partial(twist_defect, q, dps=dps))
         row(dps, "riemann_tre.effects.tre.twist_defect", t_e, t_e,
             digits(twist_defect(q, dps=dps).epsilon.value, ref))
     return 0

@@ -213,3 +213,65 @@ def test_result_is_still_a_frozen_dataclass():
     assert [f.name for f in dataclasses.fields(Result)] == [
         "value", "error", "dps", "method", "rigorous", "extra"]
     assert Result(1, 0, 5, "x").rigorous is False
+
+
+def _raw_F_above(a: str, b: str, c: str, u: Any, bits: int) -> flint.arb:
+    """F at the exact dyadic ``u`` (an mpf) in raw python-flint, as :func:`_raw_F_ball`."""
+    man, exp = u.man_exp
+    acb = flint.acb
+    old = flint.ctx.prec
+    flint.ctx.prec = bits
+    try:
+        A, B, C = flint.arb(a), flint.arb(b), flint.arb(c)
+        alpha, beta = -A / B, -C / B
+        U = flint.arb((int(man), int(exp))) * (-1 if u < 0 else 1)
+        qa, qb = (U - alpha) / (1 - alpha), (U - beta) / (1 - beta)
+        Cf = ((1 - U) / ((1 - beta) * (1 - alpha))).sqrt()
+        return Cf * (2 * (1 - B) / B * acb.elliptic_rf(acb(U), acb(qb), acb(qa)).real
+                     + 2 * (1 - U) / 3 * acb.elliptic_rj(acb(U), acb(qb), acb(qa), acb(1)).real)
+    finally:
+        flint.ctx.prec = old
+
+
+@pytest.mark.parametrize("dps", [15, 50])
+def test_twist_encloses_the_root_by_raw_arb(dps):
+    """Surface.twist over 40 random bodies of the three regimes: raw python-flint, at twice
+    the working precision, finds F(u - e) > 2 pi > F(u + e) at the ends of the returned
+    enclosure of u_S (F decreases: the root lies inside), and asin(sqrt(u)) in Arb lies within
+    the returned error of eps_S."""
+    from riemann_tre.core.errors import NoSolutionError
+
+    rng = random.Random(9100 + dps)
+    bits = 2 * _bits(dps)
+    checked: dict[str, int] = {"osc": 0, "rot": 0, "sep": 0}
+    for _ in range(40):
+        a, b = _decimal(rng, 0.5, 30, 4), _decimal(rng, 0.05, 0.9, 4)
+        kind = rng.choice(["osc", "rot", "sep"])
+        r = f"{10 ** rng.uniform(-12, -5 if kind == 'osc' else -0.5):.3e}"
+        c = {"osc": f"-{float(b) * float(r):.4e}", "rot": f"{float(b) * float(r):.4e}",
+             "sep": "0"}[kind]
+        try:
+            tw = Surface(a, b, c).twist(dps=dps)
+        except NoSolutionError:
+            continue
+        u, e = tw.u.value, tw.u.error
+        with mpmath.workprec(4 * bits):
+            lo, hi = u - e, u + e  # exact at this precision
+        old = flint.ctx.prec
+        flint.ctx.prec = bits
+        try:
+            two_pi = 2 * flint.arb.pi()
+            assert _raw_F_above(a, b, c, lo, bits) - two_pi > 0, (a, b, c)
+            assert _raw_F_above(a, b, c, hi, bits) - two_pi < 0, (a, b, c)
+            eps = _raw_ball(u).sqrt().asin()
+            err = _raw_ball(tw.epsilon.error)
+            assert abs(eps - _raw_ball(tw.epsilon.value)) + eps.rad() < err
+        finally:
+            flint.ctx.prec = old
+        checked[kind] += 1
+    assert min(checked.values()) >= 3 and sum(checked.values()) >= 20, checked
+
+
+def _raw_ball(x: Any) -> flint.arb:
+    man, exp = x.man_exp
+    return flint.arb((int(man), int(exp))) * (-1 if x < 0 else 1)

@@ -289,7 +289,7 @@ def ball_result(ball: flint.arb | flint.acb, dps: int, method: str,
         mid, rad = _new(_mpf_type), _new(_mpf_type)
         mid._mpf_, rad._mpf_ = mid_, rad_
         if _below_tolerance(m, e, rm, re_, dps, bits):
-            return Result(mid, rad, dps, method, True, {} if extra is None else extra)
+            return Result(mid, rad, dps, method, True, extra or {})
     else:
         with working_prec(bits):  # a complex ball: |error| <= radius(re) + radius(im)
             (mre, rre), (mim, rim) = arb_to_mpf(ball.real), arb_to_mpf(ball.imag)

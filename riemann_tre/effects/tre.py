@@ -251,18 +251,19 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
     :math:`F(\max(0, \beta)) > 2\pi`.
     """
     reg = regime(p)
-    try:
-        G = DoubleG(p, 2 * math.pi, "log")
-        above = True
-        if reg == "rotating" and abs(G.beta) >= 1:
-            above = False  # c >= b: the whole interval (0, 1) lies below |beta|
-        elif reg == "rotating":
-            Fb = G.F(abs(G.beta))
-            if not (math.isfinite(Fb) and abs(Fb - 2 * math.pi) > 1e-6):
-                return None
-            above = Fb > 2 * math.pi
-    except (FastPathDeferred, ValueError, ZeroDivisionError, OverflowError):
-        return None
+    above = True
+    if reg == "rotating":  # the region needs F(|beta|) in double; else the root finder's own
+        try:               # DoubleG (which defers as this one would) is the only one built
+            G = DoubleG(p, 2 * math.pi, "log")
+            if abs(G.beta) >= 1:
+                above = False  # c >= b: the whole interval (0, 1) lies below |beta|
+            else:
+                Fb = G.F(abs(G.beta))
+                if not (math.isfinite(Fb) and abs(Fb - 2 * math.pi) > 1e-6):
+                    return None
+                above = Fb > 2 * math.pi
+        except (FastPathDeferred, ValueError, ZeroDivisionError, OverflowError):
+            return None
     with working_prec(64):
         k = carlson_constants(p)
         if reg == "separatrix":
