@@ -457,3 +457,54 @@ if __name__ == "__main__":
     for line in tally.bad[:20]:
         print(" ", line)
     sys.exit(1 if tally.bad else 0)
+
+
+# --------------------------------------------------------------------------------------------
+# Against an independent reference: benchmarks/decimal_contract_sample.py
+# --------------------------------------------------------------------------------------------
+def _sample_module() -> Any:
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).parents[1] / "benchmarks" / "decimal_contract_sample.py"
+    spec = importlib.util.spec_from_file_location("decimal_contract_sample", path)
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault("decimal_contract_sample", mod)  # its dataclasses look it up
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_result_rows_print_the_digits_their_error_supports():
+    """core.display.result_rows printed every one of the ``dps`` digits beside the ball's
+    radius: F(1/2) of the racket at 20 digits as 1.9520448444610298782 with an error of
+    2.72e-30, 7.9e-21 from the value (the old rows failed on 30 of 30 inputs of the sample).
+    The reference is Arb's acb.integral of the integrand of F as the paper defines it
+    (riemann_tre.judge.omega.S, the independent checker), at 80 digits."""
+    from riemann_tre import Surface
+    from riemann_tre.core.display import result_rows
+    from riemann_tre.judge.verify import precision
+
+    S = _sample_module()
+    for a, b, c, u in (("12.54", "0.06", "-0.001", "0.5"), ("12.54", "0.06", "-0.001", "0.9"),
+                       ("8.82", "0.078", "0.0001", "0.3")):
+        r = Surface(a, b, c).F(u, dps=20)
+        (_, v), (_, e) = result_rows("F", r)
+        with precision(300):
+            ref = S.Body(Fraction(a), Fraction(b), Fraction(c)).F(Fraction(u))
+            assert S.verdict(v, e.split()[0], ref) == "in", (v, e, ref.str(40))
+
+
+def test_sample_of_every_writer_against_an_independent_reference():
+    """About 200 inputs of benchmarks/decimal_contract_sample.py (derandomized, at most 20
+    digits; the script itself runs 10^4 and more with a fresh seed): the CLI's JSON and
+    text, the Result's str/repr/LaTeX/JSON, the display helpers, the notebook tables and the
+    sweep stores' text and value columns, each printed value against Arb's enclosure of the
+    quantity from its definition at 3 dps + 20 digits: none outside its printed error, none
+    printed without one."""
+    S = _sample_module()
+    t = S.run(150, None, sweep_share=0.3, quick=True)
+    assert sum(t.inputs.values()) >= 150 and sum(t.pairs.values()) >= 150
+    assert {"cli-json", "cli-text", "sweep-text", "sweep-value"} <= set(t.pairs)
+    assert sum(t.outside.values()) == 0 and sum(t.unpaired.values()) == 0, \
+        "\n".join(t.examples[:10])

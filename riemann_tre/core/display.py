@@ -196,9 +196,21 @@ def html_table(rows: Iterable[tuple[str, Any]], caption: str | None = None) -> s
 
 
 def result_rows(label: str, r: Result) -> list[tuple[str, Any]]:
-    """Table rows for one :class:`~riemann_tre.core.result.Result`: the value at its ``dps``
-    digits, and its error
-    (bound or estimate) with the method."""
+    """Table rows for one :class:`~riemann_tre.core.result.Result` under the decimal contract
+    (:func:`~riemann_tre.core.result.enclosing_string`): the value with the digits its error
+    supports (at most its ``dps``) and an error that bounds the distance from that decimal to
+    the true value, its rounding included, with the kind of error and the method.
+
+    The value used to be printed with all ``dps`` digits beside the ball's radius (issue 20):
+    ``F(1/2)`` of the racket at 20 digits showed ``1.9520448444610298782`` with an error of
+    ``2.72e-30``, 7.9e-21 from the true value.
+
+    >>> from riemann_tre.core.precision import working_dps
+    >>> with working_dps(20):
+    ...     r = Result(mpmath.mpf(2) / 3, mpmath.mpf("1e-25"), 20, "example", True)
+    >>> result_rows("x", r)
+    [('x', '0.66666666666666666667'), ('x error', '3.4e-21 (rigorous bound, example)')]
+    """
     kind = "rigorous bound" if r.rigorous else "estimate"
-    return [(label, mpmath.nstr(r.value, r.dps)),
-            (f"{label} error", f"{mpmath.nstr(r.error, 3)} ({kind}, {r.method})")]
+    v, e = enclosing_string(r.value, r.error, r.dps)
+    return [(label, v), (f"{label} error", f"{e} ({kind}, {r.method})")]
