@@ -144,10 +144,14 @@ def exact_float(x: Any) -> float | None:
     >>> exact_float("1e-3"), exact_float("pi"), exact_float(True)
     (0.001, None, None)
     """
+    if isinstance(x, str):
+        got = _FLOAT_OF_STR.get(x, _MISSING)  # read once: the domain check runs at every call
+        if got is _MISSING:
+            got = remember(_FLOAT_OF_STR, x,
+                           float(x) if _DECIMAL.fullmatch(x) is not None else None)
+        return got  # type: ignore[return-value]
     if isinstance(x, bool):
         return None
-    if isinstance(x, str):
-        return float(x) if _DECIMAL.fullmatch(x) is not None else None
     if isinstance(x, int | float | Fraction | mpmath.mpf):
         try:
             return float(x)
@@ -155,6 +159,10 @@ def exact_float(x: Any) -> float | None:
             return None
     return None
 
+
+_MISSING = object()
+#: ``exact_float`` of the strings seen (by :func:`remember`).
+_FLOAT_OF_STR: dict[str, float | None] = {}
 
 #: The most entries a :func:`remember` cache keeps before it starts afresh.
 CACHE_MAX = 512
