@@ -183,11 +183,15 @@ def gap(body: Body) -> flint.arb:
     m1 = arb(0) if not body.rotating else body.beta
     m2 = body.beta if not body.rotating else arb(0)
     pi = arb.pi()
+    # 1 - x = (1 - m2) + (m2 - m1) cos^2: no cancellation as beta -> 1 (c -> -b)
+    one_m2 = (ball(1 + body.c / body.b) if isinstance(body.c, Fraction) else 1 - body.beta) \
+        if not body.rotating else arb(1)
 
     def f(t: flint.acb, analytic: bool) -> flint.acb:
-        s = (pi * t / 2).sin()
+        s, co = (pi * t / 2).sin(), (pi * t / 2).cos()
         x = m1 + (m2 - m1) * s * s
-        return pi * (1 - body.B * x) / ((1 - x) * (1 + body.eta * x)).sqrt(analytic=analytic)
+        one_x = one_m2 + (m2 - m1) * co * co
+        return pi * (1 - body.B * x) / (one_x * (1 + body.eta * x)).sqrt(analytic=analytic)
 
     return omega.integral01(f) / body.sab
 
@@ -227,6 +231,8 @@ def verdict(printed: Any, err: str, ref: Any) -> str:
     "im"}``) against the ball ``ref`` (an arb, or an acb for a complex) with the printed
     error ``err``; a complex by the modulus of its difference."""
     e = Fraction(err)
+    if not ref.is_finite():
+        return "undecided"
     if isinstance(ref, acb):
         re_, im_ = (printed["re"], printed["im"]) if isinstance(printed, dict) else (printed,
                                                                                      "0")
@@ -236,8 +242,6 @@ def verdict(printed: Any, err: str, ref: Any) -> str:
         lo2 = max(dr - rr, zero) ** 2 + max(di - ri, zero) ** 2
         hi2 = (dr + rr) ** 2 + (di + ri) ** 2
         return "out" if lo2 > e * e else ("in" if hi2 <= e * e else "undecided")
-    if not ref.is_finite():
-        return "undecided"
     m, r = frac(ref)
     d = abs(Fraction(printed) - m)
     return "out" if d - r > e else ("in" if d + r <= e else "undecided")
@@ -585,11 +589,12 @@ class Tally:
     undecided: Counter[str] = field(default_factory=Counter)
     outside: Counter[str] = field(default_factory=Counter)
     unpaired: Counter[str] = field(default_factory=Counter)
+    crashed: Counter[str] = field(default_factory=Counter)  # this script's own failures
     examples: list[str] = field(default_factory=list)
     undecided_examples: list[str] = field(default_factory=list)
 
     def judge(self, writer: str, where: str, printed: Any, err: str, ref: Any) -> None:
-        if ref is None:
+        if ref is None or not ref.is_finite():  # Arb could not enclose it: no reference
             self.no_reference[writer] += 1
             return
         self.pairs[writer] += 1
@@ -610,7 +615,7 @@ class Tally:
 
     def merge(self, other: Tally) -> None:
         for k in ("inputs", "pairs", "refused", "no_reference", "undecided", "outside",
-                  "unpaired"):
+                  "unpaired", "crashed"):
             getattr(self, k).update(getattr(other, k))
         self.examples += other.examples
         self.undecided_examples += other.undecided_examples
@@ -628,6 +633,8 @@ class Tally:
                                                          "unpaired", "outside")]
         lines.append(f"{'all':<12} {tot[0]:>7} {tot[1]:>7} {tot[2]:>7} {tot[3]:>7} "
                      f"{tot[4]:>7} {tot[5]:>8} {tot[6]:>8}")
+        lines.append(f"checks that crashed (this script's failures, not the writers'): "
+                     f"{sum(self.crashed.values())}")
         return "\n".join(lines)
 
 
@@ -888,11 +895,20 @@ def run(n: int, rnd: int | None, sweep_share: float = 0.25, tally: Tally | None 
 
         (body if rnd is None else seed(rnd)(body))()
 
+    def guarded(writer: str, what: str, fn: Any, *args: Any) -> None:
+        try:
+            fn(*args)
+        except Exception as exc:  # noqa: BLE001 - a crash of this script is counted, not raised
+            t.crashed[writer] += 1
+            t.inputs[writer] += 1
+            t.examples.append(f"[{writer}] {what}: the check crashed: "
+                              f"{type(exc).__name__}: {exc}")
+
     def one_cmd(inp: Input) -> None:
-        check_command(inp, t)
+        guarded("check-crash", " ".join(argv_of(inp)), check_command, inp, t)
 
     def one_sweep(x: tuple[str, list[str], int]) -> None:
-        check_sweep(*x, t, tmp)
+        guarded("check-crash", f"sweep {x}", check_sweep, *x, t, tmp)
 
     sampled(inputs(quick), n_cmd, one_cmd)
     sampled(sweeps(quick), n_sweep, one_sweep)
@@ -917,7 +933,7 @@ def main(argv: list[str] | None = None) -> int:
         print("undecided (the reference ball straddles the printed error) and refused grids:")
     for line in t.undecided_examples[:20]:
         print(" ", line)
-    return 1 if sum(t.outside.values()) else 0
+    return 1 if sum(t.outside.values()) or sum(t.crashed.values()) else 0
 
 
 if __name__ == "__main__":
