@@ -304,17 +304,20 @@ def _dyadic(q: Fraction | int, r: Fraction | int = 0) -> arb:
     # term M rho carries r_alpha r_b (line `M = (Fm.upper() + E_b + E_u) / (1 - rho)`;
     # with -E_b the ball ends 0.28 of the range below F(alpha_hi, b_lo))
     dict(alpha=-50, ra=25, b=Fraction(1, 4), rb=Fraction(7, 64), u=1 - Fraction(1, 2**10),
-         ru=0),
+         ru=0, width=8),
     # J_sup = (J_m + E_uJ)/(1 - rho) bounds J = int dx/y at u_m: with b near 1 and wide b and
     # u, E_b = r_b J_sup/b_lo^2 must not lose r_b E_uJ/b^2 (line `J_sup = (Jm.upper() +
-    # E_uJ) / (1 - rho)`; with -E_uJ the ball ends 0.08 of the range below F(u_lo, b_lo))
+    # E_uJ) / (1 - rho)`; with -E_uJ the ball ends 0.08 of the range below F(u_lo, b_lo)).
+    # E_uJ = r_u sup(1/y) = r_u omega b/(1 - bu) (`E_uJ = (u.rad() * w * k.b ...`): with
+    # u.rad() / w (omega < 1 here) the ball is 131 times the range, not 1.6
     dict(alpha=-50, ra=0, b=Fraction(31, 32), rb=Fraction(3, 128), u=Fraction(61, 64),
-         ru=Fraction(3, 256)),
+         ru=Fraction(3, 256), width=3),
 ])
 def test_F_ball_cross_terms_of_two_radii(case):
     """agm.py ``F_ball`` (midpoint mode, mean-value bound): a box with two wide radii must
     contain F at both ends of its range (monotonicity; ends by quadrature). The enclosure is
-    wide (1.2-3.5 times the range) but every first- and second-order term is needed."""
+    wide (6.6 and 1.6 times the range, measured) but every first- and second-order term is
+    needed, and no term may be inflated: its width is at most ``width`` times the range."""
     beta = Fraction(-1, 64)
     lo, hi = _box_range(case["alpha"], case["ra"], beta, case["b"], case["rb"], case["u"],
                         case["ru"])
@@ -324,6 +327,7 @@ def test_F_ball_cross_terms_of_two_radii(case):
         ball = agm.F_ball(k, _dyadic(case["u"], case["ru"]))
         assert ball is not None
         assert ball.contains(lo) and ball.contains(hi)
+        assert 2 * ball.rad() < case["width"] * (hi - lo).lower()
 
 
 def test_F_ball_declines_a_wide_u_ball_at_the_lower_end():
