@@ -307,8 +307,9 @@ def configure_thresholds(p: argparse.ArgumentParser) -> None:
                    help="leaves of one proof (one b cell, one ladder interval) before it is "
                         "undecided")
     p.add_argument("--b-cuts", default=None, metavar="B0,B1,...",
-                   help="the b partition, exact rationals in ]0, 1[ (default: 16 cells of "
-                        "[1/1000, 999/1000], finer towards both ends)")
+                   help="the b partition, exact rationals in [0, 1] (default: 18 cells: 16 of "
+                        "[1/1000, 999/1000], finer towards both ends, and the edge cells "
+                        "[0, 1/1000], [999/1000, 1])")
     p.add_argument("--ladder", default=None, metavar="P0,P1,...,1000",
                    help="the ladder of ab, exact rationals ending at 1000 (default: 0.001, "
                         "0.003, 0.01, ..., 300, 1000)")

@@ -148,13 +148,14 @@ def prove_one(cid: str, b: tuple[str, str], ab: tuple[str, str] | None,
     independent checker on the certificate.
 
     Returns the record: ``status`` (``proved`` / ``fails`` / ``undecided``; a verdict the
-    checker does not confirm is ``undecided``), ``leaves``, ``seconds``, ``X``, the
+    checker does not confirm is ``undecided``), ``leaves``, ``seconds`` (wall) and
+    ``cpu_seconds`` (this process's CPU time: the cost on a loaded machine), ``X``, the
     counterexample point, and ``certificate`` (the JSON dictionary, or ``None``)."""
     from riemann_tre.certify.bnb import prove
     from riemann_tre.certify.thresholds import BUILDERS
     from riemann_tre.judge import check
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     splits: tuple[str | None, ...] = CORNER_SPLITS if cid in CHARTED else (None,)
     rec: dict[str, Any] = {"claim": cid, "b": list(b), "ab": list(ab) if ab else None}
     leaves = 0
@@ -186,7 +187,8 @@ def prove_one(cid: str, b: tuple[str, str], ab: tuple[str, str] | None,
                         str(proof.counterexample.bound.upper())]
         if status != "undecided":
             break
-    rec.update(leaves=leaves, seconds=round(time.perf_counter() - t0, 3), certificate=cert)
+    rec.update(leaves=leaves, seconds=round(time.perf_counter() - t0, 3),
+               cpu_seconds=round(time.process_time() - c0, 3), certificate=cert)
     return rec
 
 
