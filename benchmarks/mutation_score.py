@@ -17,14 +17,14 @@ Usage, from the scratch clone, with the venv's python::
     python benchmarks/mutation_score.py table before after
 
 ``run`` makes every mutant of the sampler (default modules: :data:`MODULES`) and runs the
-module's test glob on it; ``--first GLOB`` runs the matching test files before the others (the
-same tests kill the same mutants, sooner: ``--first 'tests/test_certify_[fm]*.py'`` for
-``flip.py``), ``--resume`` continues an interrupted run from its results file. ``recheck``
-re-applies only the mutants that survived the ``--from`` run (the sampler's own candidate rule,
-read from its source) and runs
-``tests/test_certify_mutants.py`` on each (``--tests`` to change): since a survivor passed every
-other test, a mutant killed by the new file is exactly a mutant the re-run sampler kills; the
-killed mutants of the ``--from`` run are carried over. ``table`` prints, per module, the
+module's test globs on it (a module with two globs runs the sampler's loop here);
+``--first GLOB`` runs the matching test files before the others (the same tests kill the same
+mutants, sooner: ``--first 'tests/test_certify_[fm]*.py'`` for ``flip.py``), ``--resume``
+continues an interrupted run from its results file. ``recheck`` re-applies only the mutants
+that survived the ``--from`` run (the sampler's own candidate rule, read from its source) and
+runs ``tests/test_certify_mutants.py`` on each (``--tests`` to change): since a survivor
+passed every other test, a mutant killed by the new file is exactly a mutant the re-run sampler
+kills; the killed mutants of the ``--from`` run are carried over. ``table`` prints, per module, the
 mutants made / killed / surviving of each tag, then the survivors of the last tag.
 """
 
@@ -52,7 +52,8 @@ MODULES = {
     "riemann_tre/certify/krawczyk.py": CERT_TESTS,
     "riemann_tre/certify/inequalities.py": CERT_TESTS,
     "riemann_tre/certify/steps.py": CERT_TESTS,
-    "riemann_tre/certify/flip.py": CERT_TESTS,
+    # test_flip_mutants.py holds the tests that kill flip's survivors (not in the glob)
+    "riemann_tre/certify/flip.py": (CERT_TESTS, "tests/test_flip_mutants.py"),
     "riemann_tre/integrals/carlson.py": INTEGRAL_TESTS,
     "riemann_tre/integrals/agm.py": INTEGRAL_TESTS,
 }
@@ -90,13 +91,15 @@ def run(tag: str, modules: list[str], first: str | None = None, resume: bool = F
     _check_clone()
     for mod in modules:
         tests = MODULES.get(mod, CERT_TESTS)
-        if first is None and not resume:
+        globs = (tests,) if isinstance(tests, str) else tests
+        if first is None and not resume and len(globs) == 1:
             with _results(tag, mod).open("w") as out:
                 subprocess.run([sys.executable, str(SAMPLER), sys.executable, "--tests",
-                                tests, mod], stdout=out, env=_env(), check=True)
+                                globs[0], mod], stdout=out, env=_env(), check=True)
             continue
         head = sorted(glob.glob(first)) if first else []
-        files = head + [f for f in sorted(glob.glob(tests)) if f not in head]
+        files = head + [f for f in sorted({f for g in globs for f in glob.glob(g)})
+                        if f not in head]
         f = _results(tag, mod)
         done = {json.loads(x)["line"] for x in f.read_text().splitlines() if x} \
             if resume and f.exists() else set()
