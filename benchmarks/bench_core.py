@@ -36,8 +36,11 @@ load of the shared machine falls on all alike) and reports the median of the per
                          raw code pays for its own evaluations as the front door does (the
                          front door: three 53-bit F in its double-precision Halley start, one
                          F at the working precision in its certificate; the raw Newton at 15
-                         and 50 digits: three or four 53-bit F and two at ``dps + 10``; the
-                         counts are printed).
+                         and 50 digits: three 53-bit F, then two (15) or three (50) at
+                         ``dps + 10``; the counts are printed). Measured (CPU time, one
+                         interleaved run): the three 53-bit F of the front door's start cost
+                         about a third of its time at 15 digits (with scipy loaded, which
+                         replaces them, the front door took 340 us instead of 500 us).
 
                          ``eps_S=`` (a cost reference): exactly the front door's
                          evaluations in raw Arb, three Newton steps at 53 bits and one at
@@ -51,10 +54,12 @@ load of the shared machine falls on all alike) and reports the median of the per
                          double-precision start together, which no raw code of the same
                          answer can skip.
 
-At 1000 and 10,000 digits (``--dps 1000 10000``; F and the delta period only) the same
+At 1000 and 10,000 digits (``--dps 1000 10000``; eps_S up to 1000 digits) the same
 comparison gives the front door against raw Carlson, where the front door's Landen route
-(``benchmarks/bench_agm.py``) must stay 3.65x (1000 digits) and 18.6x (10,000) faster. No
-number here is asserted by the test suite.
+must keep its lead (``benchmarks/bench_agm.py`` measures the balls alone: 3.65x at 1000
+digits, 18.6x at 10,000; this comparison, conversions and all, gave 3.2x and 19x before
+issue 23's front-door changes and 3.4x and 18.9x after, in one run each). No number here is
+asserted by the test suite.
 """
 
 from __future__ import annotations
