@@ -371,3 +371,54 @@ def test_landen_angle_when_Z_straddles_the_positive_real_axis():
         G, rhoH = got
         rho = _dyadic(p).sqrt() * _dyadic(pz).sqrt() * _dyadic(p - y).sqrt() / 2
         assert G.contains(arb(rf)) and rhoH.contains(arb(rj) * rho / 3)
+
+
+def _no_agm_step(*args):
+    """Stands for ``carlson.complete_rf_rj`` declining (its ``None``), to reach the routes
+    taken then."""
+    return None
+
+
+def test_F_at_beta_when_the_complete_agm_declines(monkeypatch):
+    """carlson.py ``F_ball`` at u = beta (``q0, qb = acb(u), acb(0) if at_beta ...``): when
+    the one-AGM complete integrals decline (``None``: an argument not certainly positive),
+    Carlson's R_F, R_J with q_beta = 0 must give F(beta) = int_beta^1 omega (Eq. 5), here for
+    OSC (beta = 1/60) against quadrature of the definition by x = beta + (1 - beta)
+    sin^2(theta) (dx / sqrt((x - beta)(1 - x)) = 2 dtheta: both ends analytic) (``acb(1)``
+    for q_beta missed it)."""
+    monkeypatch.setattr(carlson, "complete_rf_rj", _no_agm_step)
+    with mpmath.workdps(DPS):
+        a, b = mpmath.mpf("12.54"), mpmath.mpf("0.06")
+        alpha, beta = -a / b, mpmath.mpf("0.001") / b
+
+        def f(t):
+            x = beta + (1 - beta) * mpmath.sin(t) ** 2
+            return 2 * (1 - b * x) / (b * mpmath.sqrt(x * (x - alpha)))
+
+        ref = mpmath.nstr(mpmath.quad(f, [0, mpmath.pi / 2]), DPS)
+    with working_dps(30):
+        ball = carlson.F_arb(OSC, Fraction(1, 60))
+        assert ball.contains(arb(ref)) or abs(ball - arb(ref)) < arb("1e-25")
+        assert ball.rad() < 1e-20
+
+
+def test_gap_half_period_when_the_complete_agm_declines(monkeypatch):
+    """carlson.py ``gap_half_period_arb`` (``rf_real(zero, pa, p1), rj_real(zero, pa, p1,
+    arb(1))``, the route taken when the one-AGM complete integrals decline): S = int_0^beta
+    omega over the gap of OSC, against quadrature by x = beta sin^2(theta) (``arb(2)`` for R_J's
+    fourth argument missed it)."""
+    monkeypatch.setattr(carlson, "complete_rf_rj", _no_agm_step)
+    with mpmath.workdps(DPS):
+        a, b = mpmath.mpf("12.54"), mpmath.mpf("0.06")
+        alpha, beta = -a / b, mpmath.mpf("0.001") / b
+
+        def f(t):
+            x = beta * mpmath.sin(t) ** 2
+            return 2 * (1 - b * x) / (b * mpmath.sqrt((1 - x) * (x - alpha)))
+
+        ref = mpmath.quad(f, [0, mpmath.pi / 2])
+    with working_dps(30):
+        ball = carlson.gap_half_period_arb(OSC)
+        assert ball.contains(arb(mpmath.nstr(ref, DPS))) \
+            or abs(ball - arb(mpmath.nstr(ref, DPS))) < arb("1e-25")
+        assert ball.rad() < 1e-20
