@@ -275,3 +275,40 @@ def test_twist_encloses_the_root_by_raw_arb(dps):
 def _raw_ball(x: Any) -> flint.arb:
     man, exp = x.man_exp
     return flint.arb((int(man), int(exp))) * (-1 if x < 0 else 1)
+
+
+def test_twist_bits_with_the_cached_bracket_and_the_exponent_test():
+    """The twist's bracket end is cached per parameters and its tolerance decided from the
+    binary exponents first: over 30 random bodies (twice each: cold and cached), value and
+    error are those of the root finder started from a bracket end computed afresh at 64 bits
+    and of twist_angle, bit for bit."""
+    from riemann_tre.core.errors import NoSolutionError
+    from riemann_tre.effects.tre import _two_pi, twist_defect
+    from riemann_tre.integrals.carlson import carlson_constants
+    from riemann_tre.integrals.roots import solve_F_fast, twist_angle
+
+    rng = random.Random(77)
+    compared = 0
+    for _ in range(30):
+        a, b = _decimal(rng, 0.5, 30, 4), _decimal(rng, 0.05, 0.9, 4)
+        c = rng.choice(["0", f"-{float(b) * 10 ** rng.uniform(-12, -6):.4e}"])
+        p = Parameters(a, b, c)
+        try:
+            first = twist_defect(p, dps=15)
+        except NoSolutionError:
+            continue
+        again = twist_defect(Parameters(a, b, c), dps=15)
+        with working_prec(64):
+            k = carlson_constants(p)
+            lo = ((-4 * flint.arb.pi() * (k.a * k.b).sqrt() - 50).exp() if c == "0"
+                  else abs(k.beta) * (1 + flint.arb(2) ** -50))
+        root = solve_F_fast(p, _two_pi, lo, 1, "log", 15)
+        if root is None:  # deferred to the reference iteration: not this path
+            continue
+        eps = twist_angle(root, 15)
+        for got in (first, again):
+            assert got.epsilon.value._mpf_ == eps.value._mpf_
+            assert got.epsilon.error._mpf_ == eps.error._mpf_
+            assert got.u.value._mpf_ == root.u.value._mpf_ and got.region == "above |beta|"
+        compared += 1
+    assert compared >= 15

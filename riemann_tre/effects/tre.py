@@ -28,6 +28,7 @@ from riemann_tre.core.precision import VALIDATION_DPS, resolve_dps, working_dps,
 from riemann_tre.core.result import Result
 from riemann_tre.geometry.params import Parameters, alpha_beta
 from riemann_tre.integrals.carlson import BETA, F_arb, carlson_constants, regime
+from riemann_tre.integrals.constants import _cached
 from riemann_tre.integrals.gfunction import DoubleG, FastPathDeferred
 from riemann_tre.integrals.kernel import M_arb as _M_arb
 from riemann_tre.integrals.roots import Root, solve_F, solve_F_fast, twist_angle
@@ -145,6 +146,8 @@ def _solve_to_dps(p: Parameters, dps: int) -> tuple[Root, str, Result]:
             last: PrecisionError | None = exc
         else:
             last = None
+            if extra == 0 and _clearly_within(eps_r.error, eps_r.value, dps):
+                return root, region, eps_r
             with working_dps(dps):
                 tol = pow10_neg(dps) * abs(eps_r.value)
                 if eps_r.error <= tol:
@@ -163,6 +166,20 @@ def _solve_to_dps(p: Parameters, dps: int) -> tuple[Root, str, Result]:
                 f"{TWIST_MAX_EXTRA_DIGITS} extra working digits (c next to -b puts u_S next "
                 f"to 1): {why}")
         extra = min(TWIST_MAX_EXTRA_DIGITS, max(extra + short, 2 * extra, 20))
+
+
+def _clearly_within(error: Any, value: Any, dps: int) -> bool:
+    r"""Whether ``error <= 10^-dps |value|`` holds with a factor 4 to spare, from the binary
+    exponents of the two mpf numbers alone (the certified root's error is about
+    :math:`10^{-(\mathrm{dps}+2)}` relative); ``False`` means "compare at mpmath's precision"."""
+    _, em, ee, ebc = error._mpf_
+    if not em:
+        return True
+    _, vm, ve, vbc = value._mpf_
+    if not vm:
+        return False
+    # error < 2^(ee + ebc), |value| >= 2^(ve + vbc - 1), 10^-dps >= 2^(floor(-3.3219281 dps) - 1)
+    return ee + ebc + 2 <= ve + vbc - 1 + math.floor(-3.3219281 * dps) - 1
 
 
 def _twist_reference(p: Parameters, dps: int, extra: int = 0) -> tuple[Root, str]:
@@ -240,6 +257,21 @@ def _above_abs_beta(p: Parameters) -> bool:
     return False
 
 
+def _bracket_end(p: Parameters, above: bool) -> flint.arb:
+    r"""The end of the fast path's bracket at :math:`|\beta|` (just above it when the root
+    lies above), or :math:`e^{-4\pi\sqrt{ab} - 50}` on the separatrix, a ball at 64 bits."""
+    with working_prec(64):
+        k = carlson_constants(p)
+        if regime(p) == "separatrix":
+            return (-4 * flint.arb.pi() * (k.a * k.b).sqrt() - 50).exp()
+        lo = abs(k.beta)
+        return lo * (1 + flint.arb(2) ** -50) if above else lo  # as the reference
+
+
+#: :func:`_bracket_end` per exact parameters and region (Arb balls are immutable).
+_BRACKET_ENDS: dict[Any, flint.arb] = {}
+
+
 def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
     r"""The region from double precision and a certified root (:func:`roots.solve_F_fast`).
 
@@ -264,14 +296,7 @@ def _twist_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
                 above = Fb > 2 * math.pi
         except (FastPathDeferred, ValueError, ZeroDivisionError, OverflowError):
             return None
-    with working_prec(64):
-        k = carlson_constants(p)
-        if reg == "separatrix":
-            lo = (-4 * flint.arb.pi() * (k.a * k.b).sqrt() - 50).exp()
-        else:
-            lo = abs(k.beta)
-            if above:  # as the reference: just above |beta|
-                lo = lo * (1 + flint.arb(2) ** -50)
+    lo = _cached(_BRACKET_ENDS, p, lambda q: _bracket_end(q, above), above)
     if above:
         root = solve_F_fast(p, _two_pi, lo, 1, "log", dps)
         return None if root is None else (root, "above |beta|")
