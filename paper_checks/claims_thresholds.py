@@ -15,7 +15,7 @@ another; the independent checker confirmed every one when it was written.
 This module **reads** the campaign's folder: ``$RIEMANN_TRE_ATLAS_DIR/thresholds`` (default
 ``atlas/thresholds``). It binds each certificate of the table to its cell (the file exists,
 its claim and region are the cell's, and the checker's statement, hash and charts match;
-:func:`riemann_tre.judge.check` with ``leaves=False``) and re-judges a few in full
+:func:`riemann_tre.judge.verify.check` with ``leaves=False``) and re-judges a few in full
 (``riemann-tre verify atlas/thresholds/certs`` judges them all). Without the folder each claim
 says "not computed" and how to compute it; ``riemann-tre check`` never runs the campaign.
 :func:`markdown_tables` writes the tables of ``docs/thresholds.md`` from the folder.

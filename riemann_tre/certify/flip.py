@@ -1,11 +1,12 @@
-r"""The Monster flip (main text Eq. (8), Sup. Sec. V) and Fig. 8 as certified inequalities.
+r"""The Monster flip (main text Eq. (7), Sup. Sec. V) and Fig. 8 as certified inequalities.
 
-The builders below are added to ``BUILDERS`` (merged by :mod:`.registry`) (so that
-``prove``, ``verify`` and the checker know them). Notation: :math:`\omega = g(x)\,dx /
-(\sqrt{ab}\sqrt{x(x-\beta)})` (Eq. 3 with :math:`x - \alpha = (a/b)(1 + bx/a)`),
-:math:`g(x) = (1-bx)/\sqrt{(1-x)(1+bx/a)}`, :math:`Q(x) = (g(x) - 1)/x`
-(:func:`.boxes.g_minus_1_over_x`), :math:`\tilde F(u) = \int_{x_i}^u\omega`, :math:`x_i = 0`
-(:math:`c > 0`) or :math:`\beta` (:math:`c < 0`).
+The builders below are added to ``BUILDERS`` (merged by
+:mod:`~riemann_tre.certify.registry`, so that ``prove``, ``verify`` and the checker know them).
+Notation: :math:`\omega = g(x)\,dx / (\sqrt{ab}\sqrt{x(x-\beta)})` (Eq. 3 with
+:math:`x - \alpha = (a/b)(1 + bx/a)`), :math:`g(x) = (1-bx)/\sqrt{(1-x)(1+bx/a)}`,
+:math:`Q(x) = (g(x) - 1)/x` (:func:`.boxes.g_minus_1_over_x`),
+:math:`\tilde F(u) = \int_{x_i}^u\omega`, :math:`x_i = 0` (:math:`c > 0`) or :math:`\beta`
+(:math:`c < 0`).
 
 Lemmas used by the enclosures (each proved here; the enclosures check their hypotheses in Arb)
 ----------------------------------------------------------------------------------------------

@@ -4,7 +4,7 @@ r"""Interval Newton for :math:`u_S` (Proposition 1).
 Newton operator :math:`N(U) = m - \Phi(m)/\Phi'(U)`: :math:`N(U) \subset \mathrm{int}\,U`
 proves that :math:`U` holds exactly one root; since :math:`F` is strictly decreasing on its
 whole domain (:math:`F' < 0`, Eq. 3), that root is the only one. (Krawczyk's operator, with
-certificates, is :mod:`.krawczyk`; it takes its starting guess from here.)
+certificates, is :mod:`~riemann_tre.certify.krawczyk`; it takes its starting guess from here.)
 """
 
 from __future__ import annotations

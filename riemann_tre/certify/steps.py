@@ -1,5 +1,5 @@
 r"""The inequalities of the supplement's proof steps for :func:`riemann_tre.certify.bnb.prove`,
-added to ``BUILDERS`` (merged by :mod:`.registry`): the tail :math:`ab \ge T`
+added to ``BUILDERS`` (merged by :mod:`~riemann_tre.certify.registry`): the tail :math:`ab \ge T`
 (:math:`a = \infty` included) in :math:`\eta = b/a` (enclosures of :mod:`.tail`), the
 :math:`c > 0` maximum :math:`u_m` (:mod:`.um`), the step bounding :math:`h_1` and the majorant
 of :math:`h_2` (Sup. Sec. III).

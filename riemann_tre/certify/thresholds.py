@@ -32,7 +32,7 @@ corner chart, a region key, default 1/10; the covering as in :mod:`.inequalities
 
 ``h_bound_tail_edge``, ``h1_bound_tail_edge``, ``h2_bound_tail_edge``
     The tails :math:`ab \ge T` of :mod:`.steps` (:math:`a = \infty` included) on b
-    intervals that may end at 0 or 1 (:func:`_tail`).
+    intervals that may end at 0 or 1 (``_tail``).
 
 **The limits b -> 0 and b -> 1.** A b interval may end at 0 or at 1 (never a point there).
 Every enclosure used is continuous in :math:`b \in [0, 1]` at fixed :math:`(p, s, u)`
@@ -363,17 +363,17 @@ def _tail(region: Mapping[str, Any] | None, part: str) -> Inequality:
 
 
 def _h_bound_tail_edge(region: Mapping[str, Any] | None) -> Inequality:
-    """``h_bound_tail`` on a b interval that may end at 0 or 1 (:func:`_tail`)."""
+    """``h_bound_tail`` on a b interval that may end at 0 or 1 (``_tail``)."""
     return _tail(region, "h")
 
 
 def _h1_bound_tail_edge(region: Mapping[str, Any] | None) -> Inequality:
-    """``h1_bound_tail`` on a b interval that may end at 0 or 1 (:func:`_tail`)."""
+    """``h1_bound_tail`` on a b interval that may end at 0 or 1 (``_tail``)."""
     return _tail(region, "h1")
 
 
 def _h2_bound_tail_edge(region: Mapping[str, Any] | None) -> Inequality:
-    """``h2_bound_tail`` on a b interval that may end at 0 or 1 (:func:`_tail`)."""
+    """``h2_bound_tail`` on a b interval that may end at 0 or 1 (``_tail``)."""
     return _tail(region, "h2")
 
 
