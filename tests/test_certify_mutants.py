@@ -216,6 +216,22 @@ def test_monotone_carlson_enclosures_take_both_corners():
         assert meets(ef, rf_in, 1e-12)
 
 
+
+def test_carlson_enclosures_at_a_box_starting_at_zero():
+    """boxes.py ``_ends`` (``arb(0) if lo < 0 else arb(lo)``): the ball of [0, 1e-5] reaches
+    below 0 by the rounding of its radius, and its lower end must be clamped to 0, not moved:
+    the enclosures' top is R_F(0, y, z), R_J(0, y, z, 1) (DLMF 19.16.1-2 by mpmath; with
+    ``arb(1)`` the top was the value at x = 1 and missed them)."""
+    with mpmath.workdps(30):
+        rf0 = rf_ref(mp(0), mp("0.5"), mp("0.75"))
+        rj0 = rj_ref(mp(0), mp("0.5"), mp("0.75"), 1)
+    with working_dps(20):
+        x = bx.ball((Q(0), Q(1, 100000)))
+        assert x.lower() < 0  # the case of the clamp
+        y, z = bx.ball((Q(1, 2), Q(1, 2))), bx.ball((Q(3, 4), Q(3, 4)))
+        assert meets(bx.rf_enclosure(x, y, z), rf0, 1e-12)
+        assert meets(bx.rj_enclosure(x, y, z, arb(1)), rj0, 1e-12)
+
 # ------------------------------------------------------------------------------ F, h, h'
 @pytest.mark.parametrize("a, b, c, u", [("12.54", "0.06", "1e-6", "1/8"),
                                         ("12.54", "0.06", "-1e-6", "1/8"),
