@@ -189,17 +189,19 @@ _EXACT_EXPONENT_MAX = 4000
 def exact_fraction(x: Any) -> Fraction | None:
     """``x`` as an exact ``Fraction`` when it is an int, a ``Fraction``, a float or a plain
     decimal string of moderate exponent; ``None`` otherwise (mpmath numbers, ``"pi"``, ...)."""
-    if isinstance(x, bool):
-        return None
-    if isinstance(x, int | Fraction | float):
-        return Fraction(x) if not isinstance(x, float) or math.isfinite(x) else None
+    # text first: the parameters and u are read at every call, and the test against the
+    # union below is slow for a str (Fraction is an abstract base class: __instancecheck__)
     if isinstance(x, str):
-        if x in _FRACTION_OF_STR:  # parsed once: the parameters are read at every call
+        if x in _FRACTION_OF_STR:  # parsed once
             return _FRACTION_OF_STR[x]
         m = _DECIMAL_EXP.fullmatch(x.strip())
         q = (None if m is None or abs(int(m.group(2) or 0)) > _EXACT_EXPONENT_MAX
              else Fraction(x.strip()))
         return remember(_FRACTION_OF_STR, x, q)
+    if isinstance(x, bool):
+        return None
+    if isinstance(x, int | Fraction | float):
+        return Fraction(x) if not isinstance(x, float) or math.isfinite(x) else None
     return None
 
 
