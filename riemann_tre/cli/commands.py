@@ -14,9 +14,8 @@ Each handler parses, calls :mod:`riemann_tre.api` and renders what it returns
 from __future__ import annotations
 
 import argparse
+from types import ModuleType
 
-from riemann_tre.api.surface import SCAN_GRID
-from riemann_tre.cli import render as r
 from riemann_tre.cli.options import (
     LIMITS,
     abc,
@@ -28,7 +27,15 @@ from riemann_tre.cli.options import (
 )
 from riemann_tre.cli.registry import Output, command
 
-RAD = r.RAD
+RAD = "rad"  # the unit of angles (riemann_tre.cli.render.RAD)
+
+
+def renderers() -> ModuleType:
+    """:mod:`riemann_tre.cli.render`, imported when a command runs: it imports the API and the
+    mathematics, which ``riemann-tre verify`` (the independent checker alone) must not load."""
+    from riemann_tre.cli import render
+
+    return render
 
 
 # --- F, dphi --------------------------------------------------------------------------------
@@ -40,8 +47,9 @@ def _args_F(sp: argparse.ArgumentParser) -> None:
 
 @command("F", "F(u) = int_u^1 omega (Eq. 5), by Carlson/Arb", args=_args_F)
 def run_F(ns: argparse.Namespace) -> Output:
-    return r.render(surface(ns).F(ns.u, dps=ns.dps), {"quantity": "F(u)", **abc(ns), "u": ns.u},
-                    units={"value": RAD, "error": RAD})
+    return renderers().render(surface(ns).F(ns.u, dps=ns.dps),
+                              {"quantity": "F(u)", **abc(ns), "u": ns.u},
+                              units={"value": RAD, "error": RAD})
 
 
 def _args_dphi(sp: argparse.ArgumentParser) -> None:
@@ -52,9 +60,9 @@ def _args_dphi(sp: argparse.ArgumentParser) -> None:
 
 @command("dphi", "Delta phi(eps) = F(sin^2 eps) (Eq. 2 = Eq. 3)", args=_args_dphi)
 def run_dphi(ns: argparse.Namespace) -> Output:
-    return r.render(surface(ns).delta_phi(ns.eps, dps=ns.dps),
-                    {"quantity": "Delta phi(eps)", **abc(ns), "eps": ns.eps},
-                    units={"eps": RAD, "value": RAD, "error": RAD})
+    return renderers().render(surface(ns).delta_phi(ns.eps, dps=ns.dps),
+                              {"quantity": "Delta phi(eps)", **abc(ns), "eps": ns.eps},
+                              units={"eps": RAD, "value": RAD, "error": RAD})
 
 
 # --- body -----------------------------------------------------------------------------------
@@ -86,7 +94,7 @@ def run_body(ns: argparse.Namespace) -> Output:
     b = (Body.named(ns.name) if ns.name else
          Body(ns.inertia, ns.momentum, omega=ns.omega))
     motion = b.period(dps=ns.dps) if b.c is not None else None
-    return r.render(b, {}, dps=ns.dps, axes=ns.inertia is not None, motion=motion)
+    return renderers().render(b, {}, dps=ns.dps, axes=ns.inertia is not None, motion=motion)
 
 
 # --- twist / flip / monster -----------------------------------------------------------------
@@ -96,22 +104,24 @@ def run_body(ns: argparse.Namespace) -> Output:
 @command("twist", "the tennis racket effect: eps_S with Delta phi(eps_S) = 2 pi (Theorem 1)",
          args=add_abc)
 def run_twist(ns: argparse.Namespace) -> Output:
-    return r.render(surface(ns).twist(dps=ns.dps), abc(ns))
+    return renderers().render(surface(ns).twist(dps=ns.dps), abc(ns))
 
 
 @command("flip", "the Dzhanibekov effect: Delta phi(c) = int_0^1 omega for c > 0", args=add_abc)
 def run_flip(ns: argparse.Namespace) -> Output:
-    return r.render(surface(ns).flip(dps=ns.dps), abc(ns))
+    return renderers().render(surface(ns).flip(dps=ns.dps), abc(ns))
 
 
 @command("monster", "the Monster flip: eps with tilde Delta phi(eps) = 2 pi (Eq. 8)",
          args=add_abc)
 def run_monster(ns: argparse.Namespace) -> Output:
-    return r.render(surface(ns).monster(dps=ns.dps), abc(ns))
+    return renderers().render(surface(ns).monster(dps=ns.dps), abc(ns))
 
 
 # --- hbound ---------------------------------------------------------------------------------
 def _args_hbound(sp: argparse.ArgumentParser) -> None:
+    from riemann_tre.api.surface import SCAN_GRID
+
     add_abc(sp)
     sp.add_argument("--u0", type=number, default="0.5", metavar="U0",
                     help="right end of the interval (|beta|, u0), 0 < u0 < 1 (default 1/2)")
@@ -124,7 +134,7 @@ def _args_hbound(sp: argparse.ArgumentParser) -> None:
          args=_args_hbound)
 def run_hbound(ns: argparse.Namespace) -> Output:
     hb = surface(ns).hbound(ns.u0, grid=ns.grid, dps=ns.dps)
-    return r.render(hb, {**abc(ns), "u0": ns.u0})
+    return renderers().render(hb, {**abc(ns), "u0": ns.u0})
 
 
 # The commands on the cycles and loops of the surface register on import.

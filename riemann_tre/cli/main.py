@@ -68,8 +68,12 @@ def commands() -> CommandRegistry:
     return REGISTRY
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The parser of ``riemann-tre`` with one sub-parser per registered command."""
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The parser of ``riemann-tre`` with one sub-parser per registered command.
+
+    With ``only``, the options of that command alone are configured (the others keep their
+    names and help): configuring a command may import what it computes with, and
+    ``riemann-tre verify`` runs the independent checker without loading the mathematics."""
     limits = ", ".join(f"{k} in [{lo}, {hi}]" for k, (lo, hi) in options.LIMITS.items())
     parser = _Parser(
         prog="riemann-tre",
@@ -92,14 +96,17 @@ def build_parser() -> argparse.ArgumentParser:
         fmt.add_argument("--json", action="store_true", help="print one JSON object on stdout")
         fmt.add_argument("--markdown", action="store_true",
                          help="print the table as Markdown (the commands that print tables)")
-        cmd.configure(sp)
+        if only is None or cmd.name == only:
+            cmd.configure(sp)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run ``riemann-tre`` with ``argv`` (default ``sys.argv[1:]``); return the exit status."""
-    parser = build_parser()
     args = list(sys.argv[1:] if argv is None else argv)
+    # the command is the first word (the options before it are the top level's: --help,
+    # --version); configure only it
+    parser = build_parser(args[0] if args and args[0] in commands().names() else None)
     name = ""
     try:
         try:

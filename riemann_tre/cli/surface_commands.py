@@ -10,8 +10,7 @@ from __future__ import annotations
 
 import argparse
 
-from riemann_tre.api.surface import C_LOOP_STEPS
-from riemann_tre.cli import render as r
+from riemann_tre.cli.commands import renderers
 from riemann_tre.cli.options import abc, add_abc, bounded_int, limit_help, number, surface
 from riemann_tre.cli.registry import Output, command
 
@@ -33,8 +32,8 @@ def _args_period(sp: argparse.ArgumentParser) -> None:
 def run_period(ns: argparse.Namespace) -> Output:
     s = surface(ns)
     if ns.cycle == "basis":
-        return r.render(s.basis(dps=ns.dps), abc(ns))
-    return r.render(s.checked_period(ns.cycle, radius=ns.radius, dps=ns.dps), abc(ns))
+        return renderers().render(s.basis(dps=ns.dps), abc(ns))
+    return renderers().render(s.checked_period(ns.cycle, radius=ns.radius, dps=ns.dps), abc(ns))
 
 
 # --- residue --------------------------------------------------------------------------------
@@ -48,11 +47,13 @@ def _args_residue(sp: argparse.ArgumentParser) -> None:
 @command("residue", "residues of omega at the pole x = 0 (c = 0) or at infinity",
          args=_args_residue)
 def run_residue(ns: argparse.Namespace) -> Output:
-    return r.render(surface(ns).residue(ns.at, dps=ns.dps), abc(ns))
+    return renderers().render(surface(ns).residue(ns.at, dps=ns.dps), abc(ns))
 
 
 # --- monodromy ------------------------------------------------------------------------------
 def _args_monodromy(sp: argparse.ArgumentParser) -> None:
+    from riemann_tre.api.surface import C_LOOP_STEPS
+
     add_abc(sp)
     sp.add_argument("--loop", choices=["u", "c"], default="u",
                     help="u: continue F(u) round |u| = R (default); c: continue the periods "
@@ -76,6 +77,6 @@ def run_monodromy(ns: argparse.Namespace) -> Output:
     if ns.loop == "u":
         if ns.radius is None:
             raise ParameterError("--loop u needs --radius R (0 < R < min(1, |alpha|))")
-        return r.render(s.continuation(ns.radius, ns.turns, dps=ns.dps), abc(ns))
+        return renderers().render(s.continuation(ns.radius, ns.turns, dps=ns.dps), abc(ns))
     cl = s.c_loop(ns.steps, radius=ns.radius, dps=ns.dps)
-    return r.c_loop(cl, abc(ns), ns.dps)
+    return renderers().c_loop(cl, abc(ns), ns.dps)
