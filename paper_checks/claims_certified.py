@@ -310,11 +310,11 @@ def unique(dps: int) -> Verdict:
                    region=ex.region, leaves=ex.leaves, certificate=ex.certificate)
 
 
-#: The bodies of ``sup4.h_bound`` (and of the composition in ``eq7.dzhanibekov_form``).
+#: The bodies of ``sup4.h_bound`` (and of the composition in ``eq6.dzhanibekov_form``).
 SUP4_BODIES = (("2.92", "0.097"), ("12.54", "0.06"), ("2.97", "0.198"), ("1.11", "0.31"),
                ("200", "0.5"), ("2000", "0.9"))
 _DZH: list[tuple[str, str, str, int, str]] = []
-#: What the proofs of sup4.h_bound and eq7.dzhanibekov_form cover ("ab large enough" names no
+#: What the proofs of sup4.h_bound and eq6.dzhanibekov_form cover ("ab large enough" names no
 #: body; the proofs are per body).
 SUP4_SCOPE = ("the six listed (a, b), of which (200, 0.5) and (2000, 0.9) are not real bodies, "
               "and c in [0, 1/10]")
@@ -323,7 +323,7 @@ SUP4_SCOPE = ("the six listed (a, b), of which (200, 0.5) and (2000, 0.9) are no
 def dzh_h_proofs() -> list[tuple[str, str, str, int, str]]:
     r"""``(a, b, status, leaves, where)`` of the certified :math:`|h_{IV}(c)| \le 2\ln 2` on
     :math:`c \in [0, 1/10]` for each body of :data:`SUP4_BODIES` (certificates re-checked;
-    once per session: ``sup4.h_bound`` and ``eq7.dzhanibekov_form`` share them)."""
+    once per session: ``sup4.h_bound`` and ``eq6.dzhanibekov_form`` share them)."""
     if not _DZH:
         for a, b in SUP4_BODIES:
             p = prove(build("dzh_h_bound", {"a": a, "b": b}), max_leaves=2000)
@@ -355,10 +355,10 @@ def sup4_h_bound(dps: int) -> Verdict:
 
 
 def eq7_bounded() -> tuple[bool, list[str], int]:
-    r"""Eq. (7)'s :math:`h_7(c) = \sqrt{ab}\,\Delta\phi + \ln c` is bounded on
-    :math:`(0, 1/10]`, per body: :math:`h_7 = h_{IV} + g(c) + \ln c` (the definitions) and
+    r"""Eq. (6)'s :math:`h_6(c) = \sqrt{ab}\,\Delta\phi + \ln c` is bounded on
+    :math:`(0, 1/10]`, per body: :math:`h_6 = h_{IV} + g(c) + \ln c` (the definitions) and
     :math:`g(c) + \ln c = 2\ln(\sqrt b + \sqrt{b + c})` (``sup4.g_closed_form``), so
-    :math:`|h_7| \le 2\ln 2 + \sup_{[0, 1/10]} |2\ln(\sqrt b + \sqrt{b+c})|` with the
+    :math:`|h_6| \le 2\ln 2 + \sup_{[0, 1/10]} |2\ln(\sqrt b + \sqrt{b+c})|` with the
     certified :math:`|h_{IV}| \le 2\ln 2` of :func:`dzh_h_proofs` and the second term an Arb
     enclosure over the whole ball :math:`c \in [0, 1/10]`. Returns (all proved, rows, leaves)."""
     rows, ok, leaves = [], True, 0
@@ -373,7 +373,7 @@ def eq7_bounded() -> tuple[bool, list[str], int]:
             E = 2 * (B.sqrt() + (B + bx.ball((Fraction(0), Fraction(1, 10)))).sqrt()).log()
             K = 2 * flint.arb(2).log() + abs(E)
         k_up = up(K, 7)  # the upper end, rounded up (7 digits: 6 decimals, 1 <= K < 10)
-        rows.append(f"({a}, {b}): |h_7| <= 2 ln 2 + sup |2 ln(sqrt b + sqrt(b + c))| "
+        rows.append(f"({a}, {b}): |h_6| <= 2 ln 2 + sup |2 ln(sqrt b + sqrt(b + c))| "
                     f"<= {k_up}")
     return ok, rows, leaves
 

@@ -1,4 +1,4 @@
-r"""Certified verdicts for the Monster flip (main text Eq. (8), Sup. Sec. V), Figs. 7 and 8 and
+r"""Certified verdicts for the Monster flip (main text Eq. (7), Sup. Sec. V), Figs. 7 and 8 and
 the Dzhanibekov solutions (:mod:`riemann_tre.certify.flip`, :mod:`riemann_tre.certify.krawczyk`).
 
 Each claim proves its inequality by branch and bound over the whole region it states (or
@@ -85,7 +85,7 @@ KRAW_TOL = ("certified: Krawczyk's operator K(X) lies in the interior of X (Arb)
 # ----------------------------------------------------------------------------------------
 # Item 1: the F~ decomposition and its bounded h~
 # ----------------------------------------------------------------------------------------
-@claim("cert.sup5_htilde_bound", "Sup. Sec. V; main text after Eq. (8)",
+@claim("cert.sup5_htilde_bound", "Sup. Sec. V; main text after Eq. (7)",
        "tilde F(u) = (1/sqrt(ab)) [T(u) + h~(u)], T(u) = int_{x_i}^u dx/sqrt(x(x - beta)) the "
        "two-branch integral, with h~ bounded on the stated interval |beta| < u < 1: for the skate "
        "board |h~(u)| <= 2 on |c/b| <= u <= 1 for every c with 0 < |c/b| <= 1/4 (certified).")
@@ -118,7 +118,7 @@ def htilde_bound(dps: int) -> Verdict:
                   "h~ + T(u) - ln u = h~ + ln(4/|beta|) + O(|beta|/u) (c > 0): bounded in u for "
                   "each c, but not uniformly as c -> 0; the uniformly bounded part is this h~. "
                   "|c/b| <= 1/4 is a choice of the proof (the Monster flip needs |c/b| < 0.07 "
-                  "for the skate board anyway: cert.monster_no_below_skateboard, Eq. (8)).")
+                  "for the skate board anyway: cert.monster_no_below_skateboard, Eq. (7)).")
     return v
 
 
@@ -341,7 +341,7 @@ def fig8_decrease(dps: int) -> Verdict:
 # ----------------------------------------------------------------------------------------
 # Item 5: Krawczyk for the Monster-flip and Dzhanibekov solutions
 # ----------------------------------------------------------------------------------------
-@claim("cert.monster_flip_solutions", "Main text Eq. (8); Sup. Sec. V, Figs. 9 and 10",
+@claim("cert.monster_flip_solutions", "Main text Eq. (7); Sup. Sec. V, Figs. 9 and 10",
        "The Monster-flip equation tilde F(sin^2 eps) = 2 pi has a unique solution eps (certified "
        "at the skate board's c = +-1e-3 and the captions' bodies of Figs. 9 and 10).")
 def monster_solutions(dps: int) -> Verdict:
@@ -370,7 +370,7 @@ def monster_solutions(dps: int) -> Verdict:
                    leaves=len(cases), certificate=_paths(*paths))
 
 
-@claim("cert.dzhanibekov_turns", "Main text Eq. (7), Sup. Sec. IV (wing nut)",
+@claim("cert.dzhanibekov_turns", "Main text Eq. (6), Sup. Sec. IV (wing nut)",
        "DE with many rotations about the intermediate axis is observed for a sufficiently small "
        "c > 0: Delta phi(c) = 2 pi N has a unique solution c_N for every N (certified for the "
        "wing nut, N = 1, 2, 5, 10), and N turns need c < c_N.")
@@ -434,7 +434,7 @@ def _edge(inside: Any, b: Fraction, sign: int) -> tuple[Fraction, Fraction] | No
 
 
 def band(a: Fraction, b: Fraction, twist: float) -> dict[str, Any]:
-    r"""Edges of the c-bands where the Monster flip of Eq. (8) has
+    r"""Edges of the c-bands where the Monster flip of Eq. (7) has
     :math:`|\Delta\psi| = 2\epsilon \le` ``twist`` (:math:`\tilde F(U) \ge 2\pi`,
     :math:`U = \sin^2(\mathrm{twist}/2)`), where a Monster flip / TRE solution exists
     (:math:`F(x_i) > 2\pi`), and where the TRE twist is within ``twist`` of :math:`\pi`
@@ -488,7 +488,7 @@ def fig7_band(dps: int) -> Verdict:
                 r60 = r
     sol, code, _ = _kraw("dzhanibekov", {"a": str(a), "b": str(b), "N": 1}, "fig7_c_plus")
     w60, ex = r60["mfe"], r60["exists"]
-    assert w60 is not None and ex is not None  # both bands contain c -> 0 (Eq. (8) diverges)
+    assert w60 is not None and ex is not None  # both bands contain c -> 0 (Eq. (7) diverges)
     with working_dps(15):  # Fig. 7's coordinates in Arb
         A, B = bx.exact(a), bx.exact(b)
         vsep = ((A + B) * B).sqrt() / (1 - B)
@@ -497,7 +497,7 @@ def fig7_band(dps: int) -> Verdict:
         "undecided",
         computed="Fig. 7 body (racket a = 12.54, b = 0.06; c ranges over (-0.06, 12.54)). "
                  + "; ".join(rows)
-                 + f". A solution of Eq. (8) (or of Theorem 1) exists for c in "
+                 + f". A solution of Eq. (7) (or of Theorem 1) exists for c in "
                    f"({frac(ex[0], 4)}, {frac(ex[1], 4)}); the "
                    f"upper end is c_+ = {ball(sol.ball, 8)} (Krawczyk: F_c(0) = 2 pi). In Fig. "
                    f"7's coordinates at psi0 = 0 the 60-degree MFE band is dpsi/dphi|0 in "
@@ -505,7 +505,7 @@ def fig7_band(dps: int) -> Verdict:
         tolerance="none: 'very small' has no scale in the paper; the measured widths are "
                   "reported, with the TRE band for comparison",
         details="MFE read as in the main text: a complete turn (Delta phi = 2 pi) with a small "
-                "change of psi: the solution eps of Eq. (8) with eps <= twist/2 (c > 0: psi goes "
+                "change of psi: the solution eps of Eq. (7) with eps <= twist/2 (c > 0: psi goes "
                 "from pi/2 - eps to pi/2 + eps, |Delta psi| = 2 eps; c < 0: psi stays within "
                 "eps of pi/2 and returns), iff tilde F(U) >= 2 pi with U = sin^2(twist/2) "
                 "(tilde F increasing); TRE with eps_S <= twist/2 iff "

@@ -1,4 +1,4 @@
-"""The Dzhanibekov effect: main text Eq. (7) (the paper's own numbering), Sup. Sec. IV and VI."""
+"""The Dzhanibekov effect: main text Eq. (6) (label eqdzh), Sup. Sec. IV and VI."""
 
 from __future__ import annotations
 
@@ -31,7 +31,7 @@ def g_closed(dps: int) -> Verdict:
     return brief(sym.check_dzhanibekov_g())
 
 
-@claim("eq7.dzhanibekov_form", "Main text, Eq. (7); Sup. Sec. IV",
+@claim("eq6.dzhanibekov_form", "Main text, Eq. (6); Sup. Sec. IV",
        "Delta phi = (1/sqrt(ab)) [h_{a,b}(c) - ln c] with h_{a,b} bounded as c -> 0.")
 def form(dps: int) -> Verdict:
     rows, hs = [], []
@@ -65,16 +65,16 @@ def form(dps: int) -> Verdict:
                              "[0, 1/10] (c = 0 as the limit, certificates re-checked), "
                              "2 ln(sqrt b + sqrt(b + c)) enclosed in Arb over the whole "
                              "interval, the identities by sympy",
-                   details="h_7(c) = sqrt(ab) Delta phi + ln c (Eq. 7) and h_IV(c) = sqrt(ab) "
+                   details="h_6(c) = sqrt(ab) Delta phi + ln c (Eq. 6) and h_IV(c) = sqrt(ab) "
                            "Delta phi - g(c) (Sup. Sec. IV, as corrected in sup4.h_definition), "
-                           "so h_7 = h_IV + g(c) + ln c = h_IV + 2 ln(sqrt b + sqrt(b + c)) "
+                           "so h_6 = h_IV + g(c) + ln c = h_IV + 2 ln(sqrt b + sqrt(b + c)) "
                            f"(sup4.g_closed_form: {'proven' if g_ok else 'NOT proven'}; the "
                            f"last step by sympy: {'proven' if id_ok else 'NOT proven'}); with "
-                           "the certified |h_IV| <= 2 ln 2 of sup4.h_bound this bounds h_7 on "
+                           "the certified |h_IV| <= 2 ln 2 of sup4.h_bound this bounds h_6 on "
                            "(0, 1/10], i.e. 'bounded as c -> 0'. Proved for the bodies of "
                            "sup4.h_bound (the wing nut a = 2.92, b = 0.097 first); other bodies "
                            "are not covered. The ladder c = " + ", ".join(C_LADDER) + " shows "
-                           "h_7 converging to the exact constant L (dzhanibekov.log_constant, "
+                           "h_6 converging to the exact constant L (dzhanibekov.log_constant, "
                            "from the separatrix): a numerical cross-check, not part of the "
                            "proof.",
                    region={"c": ["0", "1/10"], "bodies": [f"{a},{b}" for a, b in SUP4_BODIES]},

@@ -1,4 +1,4 @@
-"""The Monster flip: main text Eq. (8) (label monstereq) and Sup. Sec. V and VI."""
+"""The Monster flip: main text Eq. (7) (label monstereq) and Sup. Sec. V and VI."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ SKATE = ("8.82", "0.078")
 
 
 def _eq8_psi(p: Parameters, eps: str, dps: int) -> mpmath.mpf:
-    """Eq. (8) as printed: 2 int_{psi_i}^{pi/2 + eps} g(psi) dpsi, by quadrature in psi."""
+    """Eq. (7) as printed: 2 int_{psi_i}^{pi/2 + eps} g(psi) dpsi, by quadrature in psi."""
     with working_dps(dps, guard=15):
         a, b, c = p.a, p.b, p.c
         psi_i = mpmath.pi / 2 + (mpmath.asin(mpmath.sqrt(-c / b)) if c < 0 else 0)
@@ -41,7 +41,7 @@ def _eq8_psi(p: Parameters, eps: str, dps: int) -> mpmath.mpf:
         return 2 * mpmath.quad(g, [0, mpmath.mpf(1) / 2, 1])
 
 
-@claim("eq8.monster_integral", "Main text, Eq. (8)",
+@claim("eq7.monster_integral", "Main text, Eq. (7)",
        "tilde Delta phi(eps) = 2 int_{psi_i}^{pi/2 + eps} (1 - b cos^2)/sqrt((a + b cos^2)"
        "(c + b cos^2)) dpsi equals int_{cos^2 psi_i}^{sin^2 eps} omega.")
 def eq8(dps: int) -> Verdict:

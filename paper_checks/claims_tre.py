@@ -373,7 +373,7 @@ def symmetry(dps: int) -> Verdict:
                    details="Proof, racket (a = 12.54, b = 0.06): on a rotating trajectory "
                            "(c > 0) dphi/dpsi = f(psi) > 0 (Eq. 1), so a half-turn from any psi0 "
                            "takes Delta phi = int_{psi0}^{psi0 + pi} f = int_{-pi/2}^{pi/2} f "
-                           "(f is pi-periodic), the Dzhanibekov Delta phi(c) of Eq. (7). At the "
+                           "(f is pi-periodic), the Dzhanibekov Delta phi(c) of Eq. (6). At the "
                            "c* where that is 2 pi (Krawczyk: exists and is unique, Delta phi "
                            "decreasing in c) the trajectory from every psi0 with initial rate "
                            "dpsi/dphi = 1/f(psi0) turns psi by exactly pi in Delta phi = 2 pi: "

@@ -12,7 +12,7 @@ Provenance of the expected values:
   delta-tilde); Picard-Lefschetz for the u-loop; ``|<sigma, delta>| = 1`` for a basis of the
   first homology of a torus;
 * the defining equations of the effects (``Delta phi(eps_S) = 2 pi``, Eq. 2-3; ``F(x_i) -
-  F(sin^2 eps) = 2 pi``, Eq. 8), evaluated by a different function than the solver's;
+  F(sin^2 eps) = 2 pi``, Eq. 7), evaluated by a different function than the solver's;
 * the period of the free rigid body in Jacobi's form, Landau & Lifshitz, Mechanics, Sec. 37:
   ``T = 4 K(k) sqrt(I1 I2 I3 / ((I3 - I2)(M^2 - 2 E I1)))``, evaluated with ``mpmath.ellipk``.
 """

@@ -60,11 +60,11 @@ PINNED = {
     "sup3.h1_proof_step": "fails",
     "sup3.h2_majorant": "proved",
     "sup4.g_closed_form": "proved",
-    "eq7.dzhanibekov_form": "proved",
+    "eq6.dzhanibekov_form": "proved",
     "sup4.h_bound": "proved",
     "sup4.h_definition": "fails",
     "sup6.dzhanibekov_approximation": "undecided",
-    "eq8.monster_integral": "proved",
+    "eq7.monster_integral": "proved",
     "sup5.two_branch_integral": "proved",
     "sup5.ab_bound_value": "proved",
     "sup5.region_below_needs_small_ab": "fails",
@@ -101,7 +101,7 @@ PINNED = {
 #: ladders of ab, a range of b), and those that rest on a hand-proved lemma (docs/certify.md).
 SCOPED = {"thm1.existence_uniqueness", "thm1.lower_bound", "prop1.bounds",
           "prop1.fixed_point_inequality", "thm1.limit", "thm1.general_u0", "sup3.h_bound_M",
-          "sup3.h2_bound", "sup3.h1_bound", "sup3.h2_majorant", "eq7.dzhanibekov_form",
+          "sup3.h2_bound", "sup3.h1_bound", "sup3.h2_majorant", "eq6.dzhanibekov_form",
           "sup4.h_bound", "sup6.symmetry_not_restrictive", "cert.monster_flip_solutions",
           "cert.dzhanibekov_turns"}
 ASSUMING = {"main.monster_eps_ge_sqrt_beta": ("L4",), "cert.monster_below_universal": ("L4",),
@@ -275,9 +275,9 @@ def test_verdict_levels_and_synonym():
 
 
 def test_eq7_bound_is_the_closed_form_rounded_up():
-    """eq7.dzhanibekov_form's bound per body, 2 ln 2 + sup |2 ln(sqrt b + sqrt(b + c))| over
+    """eq6.dzhanibekov_form's bound per body, 2 ln 2 + sup |2 ln(sqrt b + sqrt(b + c))| over
     c in [0, 1/10], against the closed form (the function increases in c: its sup of |.| is at
-    an end point), and above |h_7| = |sqrt(ab) Delta phi + ln c| at sample c."""
+    an end point), and above |h_6| = |sqrt(ab) Delta phi + ln c| at sample c."""
     import re
 
     import mpmath

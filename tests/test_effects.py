@@ -1,5 +1,5 @@
 """The three effects against independent methods: the psi-quadrature reference values, the time
-integration of Euler's equations, and a bisection on the psi integral of Eq. (8)."""
+integration of Euler's equations, and a bisection on the psi integral of Eq. (7)."""
 
 from __future__ import annotations
 
@@ -92,7 +92,7 @@ def test_flip_needs_rotation():
 
 
 def _eq8_bisection(a: str, b: str, c: str) -> mpmath.mpf:
-    """Independent: bisection in eps on the psi quadrature of Eq. (8) (rotating case)."""
+    """Independent: bisection in eps on the psi quadrature of Eq. (7) (rotating case)."""
     with mpmath.workdps(25):
         A, B, C = mpmath.mpf(a), mpmath.mpf(b), mpmath.mpf(c)
 

@@ -218,9 +218,9 @@ def check_change_of_variables(factor: sp.Expr | None = None) -> Verdict:
 
 
 def check_monster_change_of_variables() -> Verdict:
-    r"""Eq. (8) by :math:`x = \cos^2\psi` on :math:`\psi \in (\pi/2, \pi)` (main text).
+    r"""Eq. (7) by :math:`x = \cos^2\psi` on :math:`\psi \in (\pi/2, \pi)` (main text).
 
-    Eq. (8) integrates from :math:`\psi_i = \pi/2` (:math:`c > 0`) or :math:`\psi_i = \pi/2 +
+    Eq. (7) integrates from :math:`\psi_i = \pi/2` (:math:`c > 0`) or :math:`\psi_i = \pi/2 +
     \arcsin\sqrt{-c/b}` (:math:`c < 0`, the turning point) to :math:`\pi/2 + \epsilon`, all in
     :math:`(\pi/2, \pi)`, where :math:`x = \cos^2\psi` increases (:math:`dx/d\psi = 2\sqrt{x(1-x)}
     > 0`). With :math:`\psi = \pi/2 + \arctan t`, :math:`t > 0` (so :math:`x = t^2/(1+t^2)`) and
@@ -255,12 +255,12 @@ def check_monster_change_of_variables() -> Verdict:
                       label="cos^2(pi/2 + eps) == sin^2 eps")
     return conclude(
         "monster_change_of_variables",
-        "Main text, Eq. (8): 2 int_{psi_i}^{pi/2+eps} (1 - b cos^2)/sqrt((a + b cos^2)(c + b "
+        "Main text, Eq. (7): 2 int_{psi_i}^{pi/2+eps} (1 - b cos^2)/sqrt((a + b cos^2)(c + b "
         "cos^2)) dpsi = int_{cos^2 psi_i}^{sin^2 eps} omega",
         [st1, st2, st3, st4, st5],
         notes="psi_i = pi/2 (rotating, c > 0: x_i = 0) and pi/2 + arcsin(sqrt|beta|) "
               "(oscillating, c < 0: x_i = |beta| = beta, the turning point), as printed after "
-              "Eq. (8); cos^2(pi/2) = 0 is exact.")
+              "Eq. (7); cos^2(pi/2) = 0 is exact.")
 
 
 # ---------------------------------------------------------------------------------------

@@ -192,7 +192,7 @@ def htilde_value(a: flint.arb, b: flint.arb, sign: int, u: Fraction, beta_abs: F
 
 def _monster_htilde(region: Mapping[str, Any] | None) -> Inequality:
     r""":math:`|\tilde h(u)| \le K` for :math:`|\beta| \le u \le u_0` and every :math:`c \ne 0`
-    (Sup. Sec. V; main text after Eq. (8)), :math:`\tilde h = \sqrt{ab}\tilde F - T` (L1).
+    (Sup. Sec. V; main text after Eq. (7)), :math:`\tilde h = \sqrt{ab}\tilde F - T` (L1).
 
     Charts ``rot`` (:math:`c > 0`) and ``osc`` (:math:`c < 0`): :math:`(u, \rho)` with
     :math:`u \in [0, u_0]`, :math:`\rho = |\beta|/u \in [0, 1]` (:math:`|\beta| = \rho u`, so

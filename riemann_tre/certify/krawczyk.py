@@ -17,7 +17,7 @@ Problems (:data:`PROBLEMS`; :math:`\omega` is Eq. (3), :math:`F(u) = \int_u^1\om
 :math:`g(x) = (1-bx)/\sqrt{(1-x)(1+bx/a)}`, :math:`\beta = -c/b`):
 
 ``monster`` (variable :math:`u = \sin^2\epsilon`)
-    The Monster flip, main text Eq. (8) / Sup. Eq. (monster), (monster2):
+    The Monster flip, main text Eq. (7) / Sup. Eq. (monster), (monster2):
     :math:`\Phi(u) = \tilde F(u) - 2\pi = F(x_i) - F(u) - 2\pi`, :math:`x_i = 0` (c > 0) or
     :math:`\beta` (c < 0). :math:`\Phi'(u) = g(u)/(\sqrt{ab}\sqrt{u(u-\beta)}) > 0`.
 ``twist`` (variable :math:`u = \sin^2\epsilon_S`)
@@ -25,7 +25,7 @@ Problems (:data:`PROBLEMS`; :math:`\omega` is Eq. (3), :math:`F(u) = \int_u^1\om
     < 0` (the interval-Newton version is :func:`~riemann_tre.certify.newton.newton_u_s`).
 ``dzhanibekov`` (variable :math:`c > 0`; parameter ``N``)
     The wing nut that turns ``N`` times about its intermediate axis before the flip
-    (main text Eq. (7), Sup. Sec. IV): :math:`\Phi(c) = \Delta\phi(c) - 2\pi N`,
+    (main text Eq. (6), Sup. Sec. IV): :math:`\Phi(c) = \Delta\phi(c) - 2\pi N`,
     :math:`\Delta\phi(c) = F_c(0) = \int_{-\pi/2}^{\pi/2}\frac{w(\psi)\,d\psi}{\sqrt{c +
     b\cos^2\psi}}`, :math:`w = (1 - b\cos^2\psi)/\sqrt{a + b\cos^2\psi}`. Then
     :math:`\Phi'(c) = -\frac12\int w\,(c + b\cos^2\psi)^{-3/2}d\psi \in -\tfrac12[w_-, w_+]
@@ -161,7 +161,7 @@ def _monster(raw: Mapping[str, Any]) -> Problem:
         sol = monster_flip(Parameters(*(_mid(P[k]) for k in "abc")), dps=20)
         return math.log(float(sol.u.value))
 
-    return Problem("monster", "u", "tilde F(u) = F(x_i) - F(u) = 2 pi (main text Eq. (8), Sup. "
+    return Problem("monster", "u", "tilde F(u) = F(x_i) - F(u) = 2 pi (main text Eq. (7), Sup. "
                    "Eq. (monster)/(monster2)), u = sin^2 eps",
                    "tilde F' = omega/du > 0 on (x_i, 1): tilde F is strictly increasing",
                    phi, lambda U: _dF_du(a, b, c, U), guess, max(Fraction(0), _beta_max(P)),
@@ -212,7 +212,7 @@ def _dzhanibekov(raw: Mapping[str, Any]) -> Problem:
         return math.log(16 * B) - 2 * math.pi * N * math.sqrt(A * B)
 
     return Problem("dzhanibekov", "c", f"Delta phi(c) = F_c(0) = 2 pi N, N = {N} (turns about "
-                   "the intermediate axis before the flip; main text Eq. (7))",
+                   "the intermediate axis before the flip; main text Eq. (6))",
                    "d Delta phi/dc = -(1/2) int w (c + b cos^2)^(-3/2) dpsi < 0: Delta phi is "
                    "strictly decreasing in c > 0", phi, dphi, guess, Fraction(0), None)
 

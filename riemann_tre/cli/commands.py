@@ -112,7 +112,7 @@ def run_flip(ns: argparse.Namespace) -> Output:
     return renderers().render(surface(ns).flip(dps=ns.dps), abc(ns))
 
 
-@command("monster", "the Monster flip: eps with tilde Delta phi(eps) = 2 pi (Eq. 8)",
+@command("monster", "the Monster flip: eps with tilde Delta phi(eps) = 2 pi (Eq. 7)",
          args=add_abc)
 def run_monster(ns: argparse.Namespace) -> Output:
     return renderers().render(surface(ns).monster(dps=ns.dps), abc(ns))

@@ -1,4 +1,4 @@
-r"""The Dzhanibekov effect (Eq. 7, Sup. Sec. IV): the precession before a flip.
+r"""The Dzhanibekov effect (Eq. 6, Sup. Sec. IV): the precession before a flip.
 
 For a rotating trajectory (``c > 0``) started next to the unstable axis, the flip of
 :math:`\psi` from :math:`-\pi/2` to :math:`\pi/2` takes

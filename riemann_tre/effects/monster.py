@@ -1,4 +1,4 @@
-r"""The Monster flip (Eq. 8, Sup. Sec. V): the twist :math:`\epsilon` of a skateboard turned
+r"""The Monster flip (Eq. 7, Sup. Sec. V): the twist :math:`\epsilon` of a skateboard turned
 once about its transverse axis.
 
 .. math::
@@ -121,7 +121,7 @@ def _monster_fast(p: Parameters, dps: int) -> tuple[Root, str] | None:
 
 
 def monster_flip(p: Parameters, *, dps: int | None = None) -> MonsterSolution:
-    r"""Solve :math:`\tilde F(\sin^2\epsilon) = 2\pi` (Eq. 8).
+    r"""Solve :math:`\tilde F(\sin^2\epsilon) = 2\pi` (Eq. 7).
 
     Raises
     ------

@@ -7,9 +7,9 @@ dataclass that the renderers of :mod:`riemann_tre.figures.effects` only draw:
 * :func:`twist_curve` -> :class:`TwistCurve`, the symmetric twist defect
   :math:`\epsilon_S(a)` at fixed ``b``, ``c`` (Theorem 1, Fig. 8);
 * :func:`flip_curve` -> :class:`FlipCurve`, the Dzhanibekov precession :math:`\Delta\phi(c)`
-  (Eq. 7);
+  (Eq. 6);
 * :func:`monster_curve` -> :class:`MonsterCurve`, the Monster-flip twist :math:`\epsilon(c)`
-  (Eq. 8, Figs. 9 and 10).
+  (Eq. 7, Figs. 9 and 10).
 
 The parameters are arguments (decimal strings, kept exact by
 :class:`~riemann_tre.geometry.params.Parameters`), and so is an :class:`Approximation` to
@@ -342,7 +342,7 @@ def twist_curve(
 # --- the Dzhanibekov precession against c -------------------------------------------------
 @dataclass(frozen=True)
 class FlipCurve:
-    r"""Samples of the Dzhanibekov precession :math:`\Delta\phi(c) = F(0)` (Eq. 7) with the
+    r"""Samples of the Dzhanibekov precession :math:`\Delta\phi(c) = F(0)` (Eq. 6) with the
     exact asymptote and, when one was given, an approximation.
 
     Attributes
@@ -434,7 +434,7 @@ def flip_curve(a: str, b: str,
 # --- the Monster flip against c ---------------------------------------------------------
 @dataclass(frozen=True)
 class MonsterCurve:
-    r"""Samples of the Monster-flip twist :math:`\epsilon(c)` (Eq. 8) with
+    r"""Samples of the Monster-flip twist :math:`\epsilon(c)` (Eq. 7) with
     :math:`\epsilon_0 = \arcsin\sqrt{|c/b|}` and, when one was given, an approximation.
 
     Attributes

@@ -1,4 +1,4 @@
-r"""The checker's statements of the Monster flip (main text Eq. (8), Sup. Sec. V) and Fig. 8.
+r"""The checker's statements of the Monster flip (main text Eq. (7), Sup. Sec. V) and Fig. 8.
 
 From the definitions with :mod:`.omega`: :math:`\sqrt{ab}\,\omega = G\,dx/\sqrt{x(x-\beta)}`,
 :math:`S(u) = \sqrt{ab}\int_u^1\omega`, :math:`x_i = 0` (c > 0) or :math:`\beta` (c < 0),
@@ -152,10 +152,10 @@ def _ht_q(R: Region, ch: str, box: Box, at_point: bool) -> flint.arb:
 
 _HT = ("|h~(u)| <= K for {dom}, h~ = sqrt(ab) F~(u) - T(u), F~(u) = int_{{x_i}}^u omega, x_i = 0 "
        "(c > 0) or |c/b| (c < 0), T(u) = int_{{x_i}}^u dx/sqrt(x(x - beta)) the two-branch "
-       "integral (main text after Eq. (8); Sup. Sec. V); ")
+       "integral (main text after Eq. (7); Sup. Sec. V); ")
 
 register(Spec(
-    "monster_htilde", "Sup. Sec. V; main text after Eq. (8)",
+    "monster_htilde", "Sup. Sec. V; main text after Eq. (7)",
     lambda R: _HT.format(dom="|c/b| <= u <= u0 and every c != 0") + where(R, ("a", "b", "u0", "K")),
     _ht_charts, lambda R, ch, box: _ht_q(R, ch, box, False),
     lambda R, ch, pt: _ht_q(R, ch, pt, True), points=("u0", "K")))

@@ -9,11 +9,11 @@ parameter balls, for every parameter. :math:`\Phi, \Phi'` are written from the d
 y and the params (its K is compared). Uniqueness on the whole domain (hand proofs; the checker
 checks a > 0, 0 < b < 1 and the sign of c on the parameter box):
 
-* ``monster``: :math:`\Phi(u) = \tilde F(u) - 2\pi = (S(x_i) - S(u))/\sqrt{ab} - 2\pi` (Eq. (8),
+* ``monster``: :math:`\Phi(u) = \tilde F(u) - 2\pi = (S(x_i) - S(u))/\sqrt{ab} - 2\pi` (Eq. (7),
   Sup. Sec. V), :math:`\Phi' = G(u)/(\sqrt{ab}\sqrt{u(u-\beta)}) > 0` (:math:`1 - bu > 0`).
 * ``twist``: :math:`\Phi(u) = F(u) - 2\pi = S(u)/\sqrt{ab} - 2\pi` (Theorem 1), :math:`\Phi' =
   -G(u)/(\sqrt{ab}\sqrt{u(u-\beta)}) < 0`.
-* ``dzhanibekov``: :math:`\Phi(c) = F_c(0) - 2\pi N = S(0)/\sqrt{ab} - 2\pi N` (Eq. (7), Sup.
+* ``dzhanibekov``: :math:`\Phi(c) = F_c(0) - 2\pi N = S(0)/\sqrt{ab} - 2\pi N` (Eq. (6), Sup.
   Sec. IV). Differentiating :math:`(x + c/b)^{-1/2}` under the integral (dominated for
   :math:`c \ge c_- > 0`), :math:`x = \sin^2(\pi t/2)`: :math:`\Phi'(c) = -\frac{\pi}{2b\sqrt{ab}}
   \int_0^1 \frac{(1-bx)\,dt}{\sqrt{1+\eta x}\,(x + c/b)^{3/2}}` (Arb, over the ball X). The
@@ -110,7 +110,7 @@ def problem_of(problem: str, raw: dict[str, Any]) -> tuple[str, str, Fraction, F
                                       * (x + d) * (x + d).sqrt(analytic=an))
             return -pi * om.integral01(f) / (2 * b * sab)
 
-        return (f"Delta phi(c) = F_c(0) = int_0^1 omega = 2 pi N (main text Eq. (7); Sup. Sec. "
+        return (f"Delta phi(c) = F_c(0) = int_0^1 omega = 2 pi N (main text Eq. (6); Sup. Sec. "
                 f"IV) has exactly one solution c > 0 for every {txt}",
                 "the integrand of Delta phi decreases strictly in c: Delta phi strictly "
                 "decreases in c > 0",
@@ -140,7 +140,7 @@ def problem_of(problem: str, raw: dict[str, Any]) -> tuple[str, str, Fraction, F
 
     if sign > 0:
         head = ("tilde F(u) = int_{x_i}^u omega = 2 pi, x_i = 0 (c > 0) or |c/b| (c < 0), u = "
-                "sin^2 eps (main text Eq. (8); Sup. Sec. V, Eqs. (monster), (monster2)), has "
+                "sin^2 eps (main text Eq. (7); Sup. Sec. V, Eqs. (monster), (monster2)), has "
                 "exactly one solution u in (x_i, 1)")
         uniq = "tilde F' = omega/du > 0: tilde F strictly increases on (x_i, 1)"
     else:

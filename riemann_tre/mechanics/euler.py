@@ -124,7 +124,7 @@ def _check_periodic(body: Body, c: Fraction, J0: Sequence[Any]) -> None:
         raise DomainError(
             f"J0 = {tuple(J0)!r} lies on the separatrix c = 2 I_y H/J^2 - 1 = 0: the motion "
             "tends to the unstable rotation about the y-axis and the period is infinite "
-            "(logarithmic divergence, Eq. 7)"
+            "(logarithmic divergence, Eq. 6)"
         )
     if c == -body.b or c == body.a:
         axis = "x (largest moment)" if c == -body.b else "z (smallest moment)"
