@@ -77,7 +77,8 @@ def throughput(statement: str, base: int, rounds: int) -> dict[str, Any]:
 def tasks_cost(folder: Path, statement: str) -> dict[str, Any]:
     """What a statement's campaign cost: every task of ``records.jsonl`` (the final cells, the
     cells refined since, and the earlier runs of cells decided again), as counts, CPU seconds
-    (prover and checker, ``time.thread_time`` in the task) and leaves."""
+    (prover and checker, ``time.thread_time`` in the task) and leaves (the boundary's: those
+    of the certificates it kept, not of the proofs it tried and dropped)."""
     p = folder / statement / "records.jsonl"
     tasks, cpu, leaves = 0, 0.0, 0
     for line in p.read_text().splitlines() if p.exists() else []:
@@ -88,6 +89,12 @@ def tasks_cost(folder: Path, statement: str) -> dict[str, Any]:
         tasks += 1
         cpu += float(r.get("seconds", 0.0))
         leaves += int(r.get("leaves", 0))
+        for name in ("c<0", "c>0"):  # the boundary's records: the leaves of its certificates
+            for tag in ("lo", "hi"):
+                fn = (r.get(name) or {}).get(f"certificate_{tag}")
+                if fn and (folder / statement / fn).is_file():
+                    data = json.loads((folder / statement / fn).read_text())
+                    leaves += int(data.get("stats", {}).get("leaves", 0))
     return {"tasks": tasks, "cpu_seconds": round(cpu, 2), "leaves": leaves}
 
 
@@ -99,9 +106,13 @@ def atlas_cost(folder: Path, efficiency2: float) -> list[dict[str, Any]]:
     out = []
     for st in [*STATEMENTS, BOUNDARY]:
         ix = load_index(folder, st)
-        if ix is None:
+        if ix is None and not (folder / st / "records.jsonl").exists():
             continue
-        sm = ix.get("summary", {"cells": len(ix["cells"]), "area": None})
+        if ix is None:  # stopped before its index: its cost so far
+            ix = {"cells": [], "wall_seconds_this_run": "partial"}
+            sm: dict[str, Any] = {"cells": "partial", "area": None}
+        else:
+            sm = ix.get("summary", {"cells": len(ix["cells"]), "area": None})
         cost = tasks_cost(folder, st)
         cpu = cost["cpu_seconds"]
         row = {"statement": st, "cells": sm["cells"], **cost, "area": sm["area"],
@@ -123,6 +134,29 @@ def _qs(q: Fraction) -> str:
     return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
 
 
+def partial(folder: Path, statement: str) -> dict[str, Any] | None:
+    """A campaign stopped before its index was written: from ``records.jsonl``, the proved
+    cells (never refined, so they do not overlap: their area is a lower bound of the final
+    one) and the fails records with their certified counterexamples; ``None`` without
+    records."""
+    p = folder / statement / "records.jsonl"
+    if not p.exists():
+        return None
+    recs: dict[str, dict[str, Any]] = {}
+    for line in p.read_text().splitlines():
+        try:
+            r = json.loads(line)
+        except ValueError:
+            continue
+        recs[r["key"]] = r
+    proved = [r for r in recs.values() if r["verdict"] == "proved"]
+    area = sum(((Fraction(r["x"][1]) - Fraction(r["x"][0]))
+                * (Fraction(r["y"][1]) - Fraction(r["y"][0])) for r in proved), Fraction(0))
+    return {"tasks": len(recs), "proved": len(proved), "proved_area": area,
+            "fails": [r for r in recs.values() if r["verdict"] == "fails"],
+            "undecided": sum(1 for r in recs.values() if r["verdict"] == "undecided")}
+
+
 def results_table(folder: Path) -> str:
     """Per statement: final cells, and the area proved / fails / undecided, exact and in %."""
     from riemann_tre.sweep.verdicts import STATEMENTS, load_index, summary
@@ -133,7 +167,13 @@ def results_table(folder: Path) -> str:
     for st in STATEMENTS:
         ix = load_index(folder, st)
         if ix is None:
-            lines.append(f"| `{st}` | not computed | | | | |")
+            pa = partial(folder, st)
+            lines.append(f"| `{st}` | not computed | | | | |" if pa is None else
+                         f"| `{st}` | partial: {pa['tasks']} cells decided, no index (stopped) "
+                         f"| at least {_pct(pa['proved_area'])} ({pa['proved']} cells, "
+                         f"{_qs(pa['proved_area'])}) | {len(pa['fails'])} cells with a "
+                         f"certified counterexample | {pa['undecided']} undecided records "
+                         "(refined cells included) | |")
             continue
         sm = summary(ix)
         ex = {k: Fraction(v) for k, v in sm["area_exact"].items()}
@@ -158,6 +198,14 @@ def false_part(folder: Path, k: int = 3) -> str:
     out = []
     for st in STATEMENTS:
         ix = load_index(folder, st)
+        pa = partial(folder, st) if ix is None else None
+        if pa is not None and pa["fails"]:
+            pts = [", ".join(f"{n} = {v}" for n, v in r.get("point", {}).items())
+                   + f" (cell `{r['key']}`, `{st}/{r['certificate']}`; checker: "
+                   f"{r.get('judge_says', '')})" for r in pa["fails"][:k]]
+            out.append(f"* `{st}` (partial campaign, {pa['tasks']} cells decided): "
+                       f"{len(pa['fails'])} cells fail so far. Certified counterexamples: "
+                       + "; ".join(pts) + ".")
         if ix is None:
             continue
         fails = [r for r in ix["cells"] if r["verdict"] == "fails"]
@@ -245,12 +293,51 @@ def ratios_table() -> str:
     return "\n".join(lines)
 
 
+#: The report's claims of the atlas (paper_checks.claims_realbodies), by statement.
+CLAIMS = {"thm1_lower": "real.tre_exists", "thm1_upper_corrected": "real.tre_upper_corrected",
+          "thm1_upper": "real.tre_upper_printed", "h_bound": "real.h_bound",
+          "f_u0": "real.f_u0", "dzh_h_bound": "real.dzh_h_bound"}
+
+
+def theorems(folder: Path) -> str:
+    """What the report states from the folder: each claim's verdict as ``riemann-tre check``
+    gives it (binding every certificate and re-judging a few), its theorem or counterexample,
+    and the cells it leaves undecided."""
+    import os
+
+    import paper_checks
+
+    old = os.environ.get("RIEMANN_TRE_ATLAS_DIR")
+    os.environ["RIEMANN_TRE_ATLAS_DIR"] = str(folder)
+    out = []
+    try:
+        for st, cid in CLAIMS.items():
+            v = paper_checks.REGISTRY[cid].check(15)
+            head = f"* **`{cid}`**, {v.verdict} (certificates `{folder.name}/{st}/cells/`)"
+            if v.verdict == "proved":
+                out.append(f"{head}. {v.details}" + (f" Assuming: {', '.join(v.assumptions)}."
+                                                     if v.assumptions else ""))
+                und = v.evidence.get("undecided_in_the_theorem's_range", [])
+                if und:
+                    out.append(f"  Undecided inside its range: {', '.join(f'`{k}`' for k in und)}.")
+            elif v.verdict == "fails":
+                out.append(f"{head}. {v.details} {v.computed}. Corrected: {v.corrected}")
+            else:
+                out.append(f"{head}. {v.computed}")
+    finally:
+        if old is None:
+            os.environ.pop("RIEMANN_TRE_ATLAS_DIR", None)
+        else:
+            os.environ["RIEMANN_TRE_ATLAS_DIR"] = old
+    return "\n".join(out)
+
+
 def cost_table(folder: Path, tp: dict[str, Any] | None) -> str:
     """Every task's CPU seconds and leaves per statement, the measured throughput, and the
     wall time extrapolated to 1, 8, 128 workers from the efficiency measured on 2."""
     eff2 = tp["2 workers"]["speedup_vs_serial"] / 2 if tp else 1.0
     rows = atlas_cost(folder, eff2)
-    lines = ["| statement | tasks run | final cells | CPU s | leaves | wall of the last run "
+    lines = ["| statement | tasks run | final cells | CPU s | leaves | wall of the last run, s "
              "| 1 worker | 8 workers | 128 workers |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     tot = {"tasks": 0, "cpu_seconds": 0.0, "leaves": 0}
@@ -258,7 +345,7 @@ def cost_table(folder: Path, tp: dict[str, Any] | None) -> str:
         for k in tot:
             tot[k] += r[k]
         lines.append(f"| `{r['statement']}` | {r['tasks']} | {r['cells']} | "
-                     f"{r['cpu_seconds']:.1f} | {r['leaves']} | {r['wall_this_run']} s | "
+                     f"{r['cpu_seconds']:.1f} | {r['leaves']} | {r['wall_this_run']} | "
                      f"{r['extrapolated_wall_1']} s | "
                      f"{r['extrapolated_wall_8']} s | {r['extrapolated_wall_128']} s |")
     cpu = tot["cpu_seconds"]
@@ -302,9 +389,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--json", type=Path, default=None)
     p.add_argument("--reuse", type=Path, default=None,
                    help="the --json of an earlier run: its throughput, not measured again")
-    p.add_argument("--fill", type=Path, default=None,
-                   help="write the tables of the atlas (--atlas) into this page "
-                        "(docs/realbodies.md)")
+    p.add_argument("--fill", type=Path, nargs="+", default=None,
+                   help="write the tables of the atlas (--atlas) into these pages "
+                        "(docs/realbodies.md, docs/performance.md: each part whose "
+                        "placeholder or markers the page has)")
     ns = p.parse_args(argv)
     if ns.reuse is not None:
         res: dict[str, Any] = {"throughput": json.loads(ns.reuse.read_text())["throughput"]}
@@ -324,11 +412,13 @@ def main(argv: list[str] | None = None) -> int:
         res["atlas"] = atlas_cost(ns.atlas, eff2)
         for row in res["atlas"]:
             print(json.dumps(row))
-        if ns.fill is not None:
-            fill(ns.fill, {"RESULTS_TABLE": results_table(ns.atlas),
-                           "FALSE_PART": false_part(ns.atlas),
-                           "BOUNDARY": boundary_table(ns.atlas),
-                           "COST": cost_table(ns.atlas, tp), "RATIOS": ratios_table()})
+        if ns.fill:
+            parts = {"RESULTS_TABLE": results_table(ns.atlas),
+                     "FALSE_PART": false_part(ns.atlas), "BOUNDARY": boundary_table(ns.atlas),
+                     "COST": cost_table(ns.atlas, tp), "RATIOS": ratios_table(),
+                     "THEOREMS": theorems(ns.atlas)}
+            for page in ns.fill:
+                fill(page, parts)
     if ns.json is not None:
         ns.json.write_text(json.dumps(res, indent=1))
     return 0
