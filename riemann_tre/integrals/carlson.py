@@ -130,13 +130,13 @@ def u_balls(u: Any) -> tuple[flint.arb, flint.arb]:
 def _exactly_beta(p: Parameters, u: Any) -> bool:
     r"""Whether an exact ``u`` (``Fraction``, int, decimal string) equals
     :math:`\beta = -c/b` exactly, for exact ``b, c`` (the oscillating lower end)."""
-    if not isinstance(u, Fraction | str | int) or regime(p) != "oscillating":
+    if not isinstance(u, Fraction | str | int):
+        return False
+    info = domain_info(p)
+    if info.beta_exact is None:  # not oscillating, or b, c not exact
         return False
     fu = exact_fraction(u)
-    if fu is None or fu <= 0:
-        return False
-    fb, fc = exact_fraction(p.b_in), exact_fraction(p.c_in)
-    return fb is not None and fc is not None and fu == -fc / fb
+    return fu is not None and fu == info.beta_exact
 
 
 _ONE = acb(1)
@@ -244,7 +244,7 @@ class DomainInfo:
     :data:`~riemann_tre.core.precision.VALIDATION_DPS` digits: its regime, the lower end
     ``lo = max(0, beta)`` of the real domain of F, and a float just above ``lo``."""
 
-    __slots__ = ("regime", "lo", "lo_float")
+    __slots__ = ("regime", "lo", "lo_float", "beta_exact")
 
     def __init__(self, p: Parameters) -> None:
         with working_dps(VALIDATION_DPS, guard=0):
@@ -253,6 +253,11 @@ class DomainInfo:
         # a float strictly above the lower end (0.0 when the lower end is 0; kept away from
         # the subnormal range, where float() loses its relative accuracy)
         self.lo_float = max(float(self.lo) * (1 + 1e-9), 1e-290) if self.lo > 0 else 0.0
+        # beta = -c/b as an exact Fraction for the oscillating regime with exact b, c (else
+        # None): the exact test u == beta of F, once per parameters, not per call
+        fb, fc = exact_fraction(p.b_in), exact_fraction(p.c_in)
+        self.beta_exact = (-fc / fb if self.regime == "oscillating" and fb is not None
+                           and fc is not None else None)
 
 
 _INFO: dict[Any, DomainInfo] = {}

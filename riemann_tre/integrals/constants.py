@@ -35,7 +35,7 @@ class CarlsonConstants:
     one precision. Built once per (parameters, precision) by :func:`carlson_constants`:
     parsing three decimal strings and the five operations below cost as much as an elliptic
     integral at low precision. Each ball is the result of exactly the operations
-    :func:`F_arb` used to repeat at every call, so the values are bit for bit the same."""
+    ``F_arb`` used to repeat at every call, so the values are bit for bit the same."""
 
     __slots__ = ("a", "b", "c", "alpha", "beta", "one_alpha", "one_beta", "prod", "k1")
 
