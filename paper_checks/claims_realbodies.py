@@ -13,7 +13,7 @@ statement it
 * binds every certificate to its cell: the file exists, its claim is the statement's, its
   region's :math:`(a, b)` box is exactly the box of the cell (which holds every body of the
   cell), and the checker confirms that the certificate states the claim on that region
-  (statement, hash and charts; :func:`riemann_tre.judge.check` with ``leaves=False``);
+  (statement, hash and charts; :func:`riemann_tre.judge.verify.check` with ``leaves=False``);
 * re-judges a few certificates in full with the independent checker (all of them:
   ``riemann-tre verify FOLDER/STATEMENT/cells/*.json``);
 * states the theorem for the proved cells, with the undecided part measured (its area and
@@ -100,7 +100,7 @@ def atlas_verdict(statement: str, theorem: str, *, corrected: str | None = None,
         tolerance="certified: each cell's certificate (Arb branch and bound on the cell's exact "
                   "(a, b) box) confirmed by the independent checker when decided; here bound to "
                   f"its cell ({n_bound} certificates) and {len(judged)} re-judged in full",
-        region={"x = a/(1+a)": ["0", "1"], "y = b(a+2)": ["0", "1"], "c": [st.c_range]},
+        region={"x = a/(1+a)": ["0", "1"], "y = b(a+2)": ["0", "1"], "c": st.c_range},
         leaves=sm["leaves"], certificate=str(folder / statement / "index.json"),
         evidence=evidence)
     words = _domain_words(cfg)
@@ -186,7 +186,7 @@ def f_u0_all(dps: int) -> Verdict:
                          "(real.tre_exists); below u0 = 1/2 only on the proved cells")
 
 
-@claim("real.dzh_h_bound", "Sup. Sec. IV, Eq. (7) (every real body)",
+@claim("real.dzh_h_bound", "Sup. Sec. IV, Eq. (6) (every real body)",
        "For every real body and every 0 < c <= 1/10: |h(c)| <= 2 ln 2, h(c) = sqrt(ab) Delta "
        "phi(c) - 2 ln((sqrt b + sqrt(b + c))/sqrt c).")
 def dzh_all(dps: int) -> Verdict:
@@ -194,7 +194,7 @@ def dzh_all(dps: int) -> Verdict:
                          "ab large enough'.")
 
 
-#: The sample of :func:`_with_ratios`: Table 1's bodies (printed a, b) at c = s c_T.
+#: The sample of ``_with_ratios``: Table 1's bodies (printed a, b) at c = s c_T.
 RATIO_S = ("-99/100", "-1/10", "1/10", "99/100")
 
 

@@ -354,8 +354,9 @@ class Report:
 def _region_md(region: dict[str, Any] | None) -> str | None:
     if not region:
         return None
-    return ", ".join(f"{k} in [{v[0]}, {v[1]}]" if isinstance(v, list | tuple) else f"{k} = {v}"
-                     for k, v in region.items())
+    # an interval [lo, hi]; anything else (a point, a condition such as |c| <= c_T) as given
+    return ", ".join(f"{k} in [{v[0]}, {v[1]}]" if isinstance(v, list | tuple) and len(v) == 2
+                     else f"{k} = {v}" for k, v in region.items())
 
 
 def _short(s: str, n: int) -> str:

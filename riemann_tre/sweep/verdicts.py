@@ -34,7 +34,7 @@ undecided cell whose siblings were all undecided too is not refined again, nor a
 whose last interior strip was undecided). Every cell
 is one task on the campaign engine's Dask cluster (:mod:`.workers`; ``engine="serial"`` runs
 the same tasks here): the branch and bound of :func:`riemann_tre.certify.bnb.prove` with at
-most ``max_leaves`` leaves, then the independent checker :func:`riemann_tre.judge.check` on
+most ``max_leaves`` leaves, then the independent checker :func:`riemann_tre.judge.verify.check` on
 the certificate; a verdict the checker does not confirm is undecided. The client writes each
 certificate to ``FOLDER/STATEMENT/cells/`` and appends its record to ``records.jsonl``, so an
 interrupted campaign resumes where it stopped, on any number of workers; ``index.json`` holds
@@ -82,7 +82,7 @@ class Statement:
     #: of the charted claims: any ``X`` gives a complete proof of the same statement)
     retries: tuple[Mapping[str, str], ...] = ()
     #: when the claim is not proved: prove it through :data:`VIA_BETA` and lemma RB (the
-    #: existence statement only, see :func:`_via_boundary`)
+    #: existence statement only, see ``_via_boundary``)
     via_boundary: bool = False
 
 
@@ -106,9 +106,9 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
     Statement("f_u0", "f_u0", {}, "Proposition 1 (existence: f(u0) < u0)",
               "F(1/2) < 2 pi: the solution u_S = sin^2 eps_S lies below u0 = 1/2 "
               "(Proposition 1's interval ]|c/b|, u0[)", _CT),
-    Statement("dzh_h_bound", "dzh_h_bound", {"c_max": "1/10"}, "Sup. Sec. IV, Eq. (7)",
+    Statement("dzh_h_bound", "dzh_h_bound", {"c_max": "1/10"}, "Sup. Sec. IV, Eq. (6)",
               "|h(c)| <= 2 ln 2 with h(c) = sqrt(ab) Delta phi(c) - 2 ln((sqrt b + sqrt(b + c))"
-              "/sqrt c) (Eq. (7), the Dzhanibekov flip)", "0 < c <= 1/10"),
+              "/sqrt c) (Eq. (6), the Dzhanibekov flip)", "0 < c <= 1/10"),
 )}
 
 
@@ -623,7 +623,7 @@ def bind(folder: str | os.PathLike[str], index: dict[str, Any], statement: str
     the number of certificates bound: each proved or fails cell's certificate file exists,
     states the statement's claim with the cell's verdict on exactly the cell's box
     (:func:`cell_box`), and the independent checker binds it to that statement
-    (:func:`riemann_tre.judge.check` with ``leaves=False``: statement, hash, charts)."""
+    (:func:`riemann_tre.judge.verify.check` with ``leaves=False``: statement, hash, charts)."""
     from riemann_tre.judge import check
 
     st = STATEMENTS[statement]
@@ -920,7 +920,7 @@ def twist_bounds(a: Any, b: Any, c: Any, *, dps: int = 20) -> TwistBounds:
 # ----------------------------------------------------------------------------------------
 #: The id of the boundary's atlas (``run_boundary``; not one of :data:`STATEMENTS`).
 BOUNDARY = "tre_boundary"
-#: The values of t = |c/b| tried first, ascending: 2^-20 .. 1/2 .. 1 - 2^-10.
+#: The values of ``t = |c/b|`` tried first, ascending: 2^-20 .. 1/2 .. 1 - 2^-10.
 T_GRID: tuple[Fraction, ...] = tuple(
     [Fraction(1, 2**k) for k in range(20, 0, -1)] + [1 - Fraction(1, 2**k) for k in range(2, 11)])
 SIGNS = {"c<0": 1, "c>0": -1}  # the sign of beta = -c/b
