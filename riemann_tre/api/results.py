@@ -180,12 +180,12 @@ class MonsterFlip(_Wrapped):
                                        ("u = sin\u00b2 \u03b5", _shown(s.u, 15, 15)),
                                        ("region", s.region),
                                        *_annotation_rows(self.annotation, s.epsilon.dps)]
-        return html_table(rows, caption="Monster flip (Eq. 8)")
+        return html_table(rows, caption="Monster flip (Eq. 7)")
 
 
 @dataclass(frozen=True)
 class Flip:
-    r"""The Dzhanibekov effect on a rotating trajectory (Eq. 7, Sup. Sec. IV).
+    r"""The Dzhanibekov effect on a rotating trajectory (Eq. 6, Sup. Sec. IV).
 
     Attributes
     ----------
@@ -229,7 +229,7 @@ class Flip:
 
 
 def turns_of(precession: Result) -> Result:
-    r""":math:`\Delta\phi/2\pi` from the precession :math:`\Delta\phi` (Eq. 7): the value at
+    r""":math:`\Delta\phi/2\pi` from the precession :math:`\Delta\phi` (Eq. 6): the value at
     ``dps + 10`` working digits, its error the precession's scaled by :math:`1/6 > 1/2\pi`
     plus the rounding of the division (relative :math:`10^{-(dps + 15)}`), so that the error
     bounds the distance to the true number of turns."""
@@ -331,7 +331,7 @@ class Period:
 class PeriodBasis:
     r"""The periods over the homology basis :math:`(\delta, \sigma)`
     (:meth:`~riemann_tre.api.surface.Surface.basis`): both closed forms, and the
-    :math:`\sigma` period by an independent route (:attr:`sigma`, a :class:`Period`)."""
+    :math:`\sigma` period by an independent route (its ``sigma``, a :class:`Period`)."""
 
     delta: Result
     sigma: Period
@@ -377,8 +377,9 @@ class Residue:
 @dataclass(frozen=True)
 class Continuation:
     r"""The continuation of :math:`F` round :math:`|u| = r` with every number a
-    :class:`~riemann_tre.core.result.Result` (:meth:`~riemann_tre.api.surface.Surface.
-    continuation`, from :class:`~riemann_tre.integrals.monodromy.ULoop`).
+    :class:`~riemann_tre.core.result.Result`
+    (:meth:`~riemann_tre.api.surface.Surface.continuation`, from
+    :class:`~riemann_tre.integrals.monodromy.ULoop`).
 
     Outside :math:`|\beta|`: :attr:`period` (the closed form :math:`2iS`), :attr:`difference`
     (jump + turns * period, 0 by Picard-Lefschetz) and :attr:`log_return`; inside:

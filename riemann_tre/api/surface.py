@@ -409,7 +409,8 @@ class Surface:
     def checked_period(self, cycle: Literal["delta", "delta-tilde", "sigma"] = "delta", *,
                        radius: Any = None, dps: int | None = None) -> Period:
         r"""The period over ``cycle`` by one route and by an independent one, and how well they
-        agree (the routes: :data:`PERIOD_ROUTES`, each a method of :meth:`period`).
+        agree (the routes: :data:`~riemann_tre.api.surface.PERIOD_ROUTES`, each a method of
+        :meth:`period`).
 
         :math:`\delta`: the periodic trapezoid on the circle of ``radius`` against the
         closed form :math:`2iS`; :math:`\tilde\delta`: tanh-sinh along the lifted
@@ -641,8 +642,8 @@ class Surface:
         zero, ``.certificate().verify()`` re-checks it, ``riemann-tre verify`` reads it).
 
         ``problem`` (its unknown in brackets): ``"twist"`` (:math:`u_S`, :math:`F(u_S) =
-        2\pi`, Theorem 1), ``"monster"`` (:math:`u`, :math:`\tilde F(u) = 2\pi`, Eq. (8)),
-        ``"dzhanibekov"`` (:math:`c_N` with :math:`\Delta\phi(c_N) = 2\pi N`, Eq. (7): give
+        2\pi`, Theorem 1), ``"monster"`` (:math:`u`, :math:`\tilde F(u) = 2\pi`, Eq. (7)),
+        ``"dzhanibekov"`` (:math:`c_N` with :math:`\Delta\phi(c_N) = 2\pi N`, Eq. (6): give
         ``N``), ``"twist_a"`` (:math:`a` where Fig. 8's curve ends, ``at="0"``, or meets
         :math:`\epsilon_0`, ``at="beta"``). This surface's exact ``a, b, c`` are the parameters,
         but for the problem's unknown; a keyword overrides one, also by an exact interval
@@ -693,7 +694,7 @@ class Surface:
         return Flip(self, r, turns_of(r), L)
 
     def monster(self, *, dps: int | None = None) -> MonsterFlip:
-        r"""The Monster flip (Eq. 8): the twist :math:`\epsilon` of one turn about the
+        r"""The Monster flip (Eq. 7): the twist :math:`\epsilon` of one turn about the
         transverse axis (:func:`riemann_tre.effects.monster.monster_flip`)."""
         from riemann_tre.effects.monster import monster_flip
 
