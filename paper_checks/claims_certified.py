@@ -161,7 +161,8 @@ def _tail_txt() -> str:
 
 
 REAL_AB = ("No real body has ab >= 1 (b <= 1/(2+a) gives ab < 1); b = 1/2 is never a real "
-           "body, b = 0.06 only for ab <= 0.88: 'ab large enough' concerns no real body.")
+           "body, b = 0.06 only for ab <= 0.88: 'ab large enough' by itself says nothing about a "
+           "real body (the thresholds T(b) of the thr.* claims do).")
 
 def _ladder(cids: tuple[str, ...], tail_kind: str, what: str) -> Verdict:
     r"""The ladder of ``cids`` and its tail: ``tail_kind`` ``"h"`` (|h| < M(1/2), from

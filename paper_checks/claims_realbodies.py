@@ -1,9 +1,11 @@
 r"""For every rigid body: the paper's statements on the whole real-body domain (issue 22).
 
 Every real body has :math:`0 < b \le 1/(a + 2)` (the triangle inequality
-:math:`I_x \le I_y + I_z`), so :math:`ab < 1`: Theorem 1's "for ab large enough" concerns no
-real body. The certified atlas (:mod:`riemann_tre.sweep.verdicts`, ``riemann-tre atlas
-verdicts``) cuts the domain, in the normalised coordinates :math:`x = a/(1 + a)`,
+:math:`I_x \le I_y + I_z`), so :math:`ab < 1`: Theorem 1's "for ab large enough", an asymptotic
+statement, says by itself nothing about any real body (the explicit thresholds of
+:mod:`paper_checks.claims_thresholds`, T(b) <= 3/10, cover the real bodies with ab >= T(b)).
+The certified atlas (:mod:`riemann_tre.sweep.verdicts`, ``riemann-tre atlas verdicts``) cuts
+the domain, in the normalised coordinates :math:`x = a/(1 + a)`,
 :math:`y = b(a + 2)` (the unit square), into cells with exact corners and gives each a verdict
 with a certificate that the independent checker (:mod:`riemann_tre.judge`) confirmed when the
 cell was decided. This module **reads** that atlas (the folder ``RIEMANN_TRE_ATLAS_DIR``,

@@ -3,8 +3,9 @@ r"""The certified atlas of real bodies: every cell of the physical domain gets a
 **The physical domain.** With :math:`I_z < I_y < I_x`, :math:`a = I_y/I_z - 1`,
 :math:`b = 1 - I_y/I_x` (Eq. 1), the only triangle inequality that can fail is
 :math:`I_x \le I_y + I_z`, i.e. :math:`b \le 1/(a + 2)`: the real bodies are
-:math:`\{a > 0,\ 0 < b \le 1/(a + 2)\}` (so :math:`ab < 1`: Theorem 1's "ab large enough"
-concerns no real body). In the **normalised coordinates**
+:math:`\{a > 0,\ 0 < b \le 1/(a + 2)\}` (so :math:`ab < 1`: Theorem 1's "ab large enough", an
+asymptotic statement, says by itself nothing about any real body; the explicit thresholds of
+:mod:`riemann_tre.certify.thresholds` do). In the **normalised coordinates**
 
 .. math:: x = \frac{a}{1 + a} \in (0, 1), \qquad y = b\,(a + 2) \in (0, 1]
 
