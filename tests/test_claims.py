@@ -7,6 +7,7 @@ import json
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -94,6 +95,21 @@ PINNED = {
     "cert.dzhanibekov_turns": "proved",
     "fig7.monster_band": "undecided",
     "sup5.eq_M": "fails",
+    # "for ab large enough" for every b (issue 22.1), read from atlas/thresholds/
+    "thr.sup3.h_bound_M": "proved",
+    "thr.prop1.fixed_point_inequality": "proved",
+    "thr.sup3.h1_bound": "proved",
+    "thr.sup3.h2_bound": "proved",
+    "thr.thm1.existence_uniqueness": "proved",
+    "thr.thm1.lower_bound": "proved",
+    "thr.prop1.bounds": "proved",
+    # the real-body atlas (issue 22.2), read from atlas/STATEMENT/
+    "real.tre_exists": "proved",
+    "real.tre_upper_corrected": "proved",
+    "real.tre_upper_printed": "fails",
+    "real.h_bound": "proved",
+    "real.f_u0": "fails",
+    "real.dzh_h_bound": "undecided",
 }
 
 
@@ -103,10 +119,15 @@ SCOPED = {"thm1.existence_uniqueness", "thm1.lower_bound", "prop1.bounds",
           "prop1.fixed_point_inequality", "thm1.limit", "thm1.general_u0", "sup3.h_bound_M",
           "sup3.h2_bound", "sup3.h1_bound", "sup3.h2_majorant", "eq6.dzhanibekov_form",
           "sup4.h_bound", "sup6.symmetry_not_restrictive", "cert.monster_flip_solutions",
-          "cert.dzhanibekov_turns"}
+          "cert.dzhanibekov_turns", "thr.sup3.h_bound_M", "thr.prop1.fixed_point_inequality",
+          "thr.sup3.h1_bound", "thr.sup3.h2_bound", "thr.thm1.existence_uniqueness",
+          "thr.thm1.lower_bound", "thr.prop1.bounds", "real.tre_exists",
+          "real.tre_upper_corrected", "real.h_bound"}
 ASSUMING = {"main.monster_eps_ge_sqrt_beta": ("L4",), "cert.monster_below_universal": ("L4",),
-            "cert.monster_no_below_skateboard": ("L3",)}
+            "cert.monster_no_below_skateboard": ("L3",), "thr.sup3.h2_bound": ("L-h2",),
+            "real.tre_exists": ("RB",)}
 CERT_DIR = "RIEMANN_TRE_CERT_DIR"
+ATLAS_DIR = "RIEMANN_TRE_ATLAS_DIR"
 
 
 @pytest.fixture(scope="module")
@@ -114,6 +135,9 @@ def report(tmp_path_factory):
     """The whole report at 30 digits, its certificates written to a fresh folder
     (``report.cert_dir``), as ``riemann-tre check --certify DIR`` does."""
     folder = tmp_path_factory.mktemp("certificates")
+    # the computed atlas of the repository (the thr.* and real.* claims read it), wherever
+    # pytest runs from
+    os.environ.setdefault(ATLAS_DIR, str(Path(__file__).resolve().parents[1] / "atlas"))
     old = os.environ.get(CERT_DIR)
     os.environ[CERT_DIR] = str(folder)
     try:
