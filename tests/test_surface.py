@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import mpmath
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from riemann_tre import BranchPointError, DomainError, Parameters
@@ -88,8 +88,10 @@ def test_continuation_agrees_with_stepwise_root_chasing(a, b, cfrac, r_in, start
     c = cfrac * b if cfrac < 0 else cfrac * min(a, b)
     p = Parameters(a, b, c)
     beta = abs(float(p.beta))
-    if beta < 1e-3:
-        return
+    # the circles below enclose {0} or {0, beta} only when beta is the branch point nearest 0
+    # after it (|alpha| = a/b may be smaller: a = 1/2, b = 3/4, c = -0.66 has |alpha| = 0.67 <
+    # beta = 0.875, and the "inner" circle of radius 0.77 encloses alpha too)
+    assume(1e-3 <= beta < min(1, abs(float(p.alpha))))
     # Circle centred on 0 enclosing {0} only, or {0, beta}
     outer = beta + (min(1, abs(float(p.alpha))) - beta) * r_in
     for radius, inside in ((beta * r_in, 1), (outer, 2)):

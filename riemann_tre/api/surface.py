@@ -522,7 +522,6 @@ class Surface:
         the jump against minus ``turns`` periods over :math:`\delta` (Picard-Lefschetz),
         inside it against :math:`2(F(0) - F(r))` (one turn) or 0 (an even number)."""
         from riemann_tre.core.precision import resolve_dps
-        from riemann_tre.core.result import with_relative
         from riemann_tre.integrals.periods import delta_period
 
         dps = resolve_dps(dps)
@@ -532,13 +531,12 @@ class Surface:
         jump = Result(out.jump, out.error, dps, method, False)
         period = difference = log_return = closed_form = None
         if out.period is not None:
-            per = delta_period(self.params, dps=dps)
-            period = Result(out.period, per.error, dps, per.method, per.rigorous)
-            with working_dps(dps + 10):
-                size = abs(out.jump) + turns * abs(out.period)
-                err = with_relative(out.error + turns * per.error, size, dps + 8)
-            difference = Result(out.difference, err, 5, "jump + turns * period", False)
-            log_return = Result(out.log_return, err, 5, "F + k ln u, end - start", False)
+            per = delta_period(self.params, dps=dps)  # cached: the route of u_loop's period
+            period = Result(out.period, out.period_error, dps, per.method, per.rigorous)
+            difference = Result(out.difference, out.difference_error, 5,
+                                "jump + turns * period", False)
+            log_return = Result(out.log_return, out.log_return_error, 5,
+                                "F + k ln u, end - start", False)
         elif out.closed_form is not None:
             closed_form = Result(out.closed_form, out.closed_form_error, dps,
                                  "2 int_0^r omega in Arb" if turns == 1 else "exact: delta-tilde",

@@ -63,7 +63,7 @@ from riemann_tre.core.display import SHOWN_DIGITS, html_table, number, with_erro
 from riemann_tre.core.errors import DomainError, PrecisionError
 from riemann_tre.core.numbers import arb_to_mpf, ball_result, pow10_neg, to_arb
 from riemann_tre.core.precision import loop_clearance, resolve_dps, working_dps
-from riemann_tre.core.result import Result
+from riemann_tre.core.result import Result, with_relative
 from riemann_tre.geometry.cycles import default_delta_radius, delta, intersection_number, sigma
 from riemann_tre.geometry.params import Parameters, alpha_beta
 from riemann_tre.geometry.paths import Arc, Path, Segment
@@ -99,6 +99,8 @@ class ULoop:
     closed_form: Any = None
     closed_form_error: Any = None
     difference_error: Any = None
+    period_error: Any = None
+    log_return_error: Any = None
 
     def _repr_html_(self) -> str:
         rows: list[tuple[str, Any]] = [
@@ -106,7 +108,8 @@ class ULoop:
             ("jump of F", with_error(self.jump, self.error)),
             ("end sheet", f"{self.end_sheet:+d}"),
         ]
-        errors = {"closed_form": self.closed_form_error, "difference": self.difference_error}
+        errors = {"closed_form": self.closed_form_error, "difference": self.difference_error,
+                  "period": self.period_error, "log_return": self.log_return_error}
         for name in ("period", "log_return", "closed_form", "difference"):
             v = getattr(self, name)
             if v is not None:  # with its error where the loop has one (the decimal contract)
@@ -174,9 +177,14 @@ def u_loop(p: Parameters, radius: Any, turns: int = 1, *, dps: int | None = None
         if r > abs(p.beta):
             per = delta_period(p, dps=dps)
             k = per.value / (2j * mpmath.pi)
-            out["period"] = per.value
+            out["period"], out["period_error"] = per.value, per.error
             out["difference"] = jump + turns * per.value
             out["log_return"] = jump + k * 2j * mpmath.pi * turns
+            # both sums: the errors of their terms and the rounding of the sum at this precision
+            with working_dps(dps + 10):
+                size = abs(jump) + turns * abs(per.value)
+                err = with_relative(along.error + turns * per.error, size, dps + 8)
+            out["difference_error"] = out["log_return_error"] = err
         else:
             # One turn collapses onto [0, r] travelled on both sheets: jump = 2 (F(0) - F(r)),
             # formed as 2 int_0^r omega in closed form (no cancellation of F(0) and F(r));

@@ -42,7 +42,7 @@ import mpmath
 from riemann_tre.core.display import html_table, number, with_error
 from riemann_tre.core.errors import DomainError
 from riemann_tre.core.precision import resolve_dps, working_dps
-from riemann_tre.core.result import Result
+from riemann_tre.core.result import Result, with_relative
 from riemann_tre.geometry.curve import LOWER, UPPER
 from riemann_tre.geometry.params import Parameters
 from riemann_tre.geometry.paths import Circle
@@ -143,5 +143,8 @@ def residue_sum(p: Parameters, *, dps: int | None = None) -> ResidueSum:
         res["0-"] = residue_at_pole(p, LOWER, dps=dps)
     with working_dps(resolve_dps(dps)):
         total = mpmath.fsum(r.value for r in res.values())
-        err = mpmath.fsum(r.error for r in res.values())
+        # the residues' errors and the rounding of the sum at this precision (dps + guard
+        # digits; bounded by the sum of the terms' sizes, whatever fsum's order)
+        err = with_relative(mpmath.fsum(r.error for r in res.values()),
+                            mpmath.fsum(abs(r.value) for r in res.values()), resolve_dps(dps) + 8)
     return ResidueSum(res, total, err)
