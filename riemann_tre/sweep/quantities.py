@@ -110,6 +110,11 @@ def c_max(a: Any, b: Any, dps: int) -> mpmath.mpf:
 
 
 def _c_of(pt: dict[str, Any], dps: int) -> Any:
+    """The point's ``c``: exact from ``c``; from ``c_norm`` the product ``c_norm * c_T(a, b)``,
+    which is transcendental and is rounded to ``dps + 10`` digits (a relative change of at most
+    ``10^-(dps + 10)`` of ``c``; the stored error is that of the quantity at this ``c``: the
+    closing sample of issue 20, which formed ``c_norm * c_T`` in Arb, found no value outside
+    it)."""
     if "c" in pt:
         return pt["c"]
     if "c_norm" in pt:
