@@ -109,7 +109,7 @@ PINNED = {
     "real.tre_upper_printed": "fails",
     "real.h_bound": "proved",
     "real.f_u0": "fails",
-    "real.dzh_h_bound": "undecided",
+    "real.dzh_h_bound": "fails",
 }
 
 
