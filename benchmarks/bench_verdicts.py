@@ -273,8 +273,8 @@ def ratios_table() -> str:
     interval Newton, printed by the decimal contract."""
     import math
 
-    from paper_checks.claims_realbodies import RATIO_S
-    from riemann_tre.sweep.verdicts import table1_bodies, twist_bounds
+    from paper_checks.claims_realbodies import RATIO_S, twist_bounds
+    from riemann_tre.sweep.verdicts import table1_bodies
 
     m = 2 * math.log(1 + math.sqrt(2)) / math.sqrt(1 / 2) + 2 * math.log(2)
     lines = ["| body | a | b | s = c/c_T | eps_S | eps_S/L | U/eps_S |",

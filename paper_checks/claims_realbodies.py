@@ -28,6 +28,7 @@ Without the folder a claim says "not computed" and how to compute it.
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -196,6 +197,80 @@ def dzh_all(dps: int) -> Verdict:
                          "ab large enough'.")
 
 
+# ----------------------------------------------------------------------------------------
+# How far the bounds of Theorem 1 are from eps_S (evidence: at sample points). The bounds are
+# the paper's (the corrected upper bound), so they live here, not in the library.
+# ----------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class TwistBounds:
+    r"""At one body and one exact :math:`c`: Arb balls of :math:`\epsilon_S` (interval Newton,
+    :func:`riemann_tre.certify.newton.newton_u_s`), of Theorem 1's lower bound
+    :math:`L = \arcsin\sqrt{|c/b|}`, of the corrected upper bound
+    :math:`U = \arcsin\min(1, e^{-\pi\sqrt{ab} + m/2})`, and of the ratios
+    :math:`\epsilon_S/L` and :math:`U/\epsilon_S` (each ball contains its true value)."""
+
+    a: Fraction
+    b: Fraction
+    c: Fraction
+    eps_S: Any
+    lower: Any
+    upper: Any
+    ratio_lower: Any
+    ratio_upper: Any
+
+    def text(self, key: str, dps: int = 15) -> tuple[str, str]:
+        """The ball ``key`` printed by the decimal contract
+        (:func:`riemann_tre.core.result.enclosing`): the decimal and an error bounding its
+        distance to the true value."""
+        import mpmath
+
+        from riemann_tre.certify.boxes import to_fraction
+        from riemann_tre.core.precision import working_dps
+        from riemann_tre.core.result import enclosing
+
+        x = getattr(self, key)
+        lo, hi = to_fraction(x.lower()), to_fraction(x.upper())
+        with working_dps(dps + 10):
+            mid = mpmath.mpmathify((lo + hi) / 2)
+            err = mpmath.mpmathify((hi - lo) / 2) + mpmath.mpf(10) ** (-(dps + 5)) * (
+                1 + abs(mid))
+            printed, e = enclosing(mid, err, dps)
+        return str(printed), e
+
+
+def twist_bounds(a: Any, b: Any, c: Any, *, dps: int = 20) -> TwistBounds:
+    r""":class:`TwistBounds` at the exact body :math:`(a, b)` and :math:`c` (:math:`c \ne 0`,
+    :math:`u_S` from interval Newton, certified unique since :math:`F` decreases).
+
+    >>> t = twist_bounds("12.54", "0.06", "-1e-6")
+    >>> bool(t.ratio_lower > 1) and bool(t.ratio_upper > 1)
+    True
+    """
+    import flint
+
+    from riemann_tre.certify.boxes import exact, frac
+    from riemann_tre.certify.newton import newton_u_s
+    from riemann_tre.core.precision import working_dps
+    from riemann_tre.sweep.verdicts import U0
+
+    A, B, C = frac(a), frac(b), frac(c)
+    enc = newton_u_s(A, B, C, dps=dps)
+    with working_dps(dps):
+        arb = flint.arb
+        u = exact(enc.lo).union(exact(enc.hi))
+        eps = u.sqrt().asin()
+        low = abs(exact(C) / exact(B)).sqrt().asin()
+        m = 2 * (1 + arb(2).sqrt()).log() / (1 - exact(U0)).sqrt() + 2 * arb(2).log()
+        e = (-arb.pi() * (exact(A) * exact(B)).sqrt() + m / 2).exp()
+        if e > 1:
+            up = arb(1).asin()
+        elif e < 1:
+            up = e.asin()
+        else:  # the ball of e reaches 1: U lies between arcsin of its lower end and pi/2
+            up = arb(e.lower()).asin().union(arb(1).asin())
+        return TwistBounds(A, B, C, eps, low, up, eps / low, up / eps)
+
+
 #: The sample of ``_with_ratios``: Table 1's bodies (printed a, b) at c = s c_T.
 RATIO_S = ("-99/100", "-1/10", "1/10", "99/100")
 
@@ -205,7 +280,7 @@ def _with_ratios(v: Verdict) -> Verdict:
     each ratio an Arb enclosure printed by the decimal contract)."""
     import math
 
-    from riemann_tre.sweep.verdicts import table1_bodies, twist_bounds
+    from riemann_tre.sweep.verdicts import table1_bodies
 
     rows: list[dict[str, Any]] = []
     lo, hi = math.inf, 0.0

@@ -22,9 +22,11 @@ NAMES = ["01_surface_and_cycles", "02_periods_residues_monodromy",
 #: The physics notebook presents the mechanics layer itself (Euler's equations, Eq. 1, the
 #: phase space and the twist map), whose functions have no front-door wrapper.
 #: The real-body atlas notebook reads the atlas's verdicts and draws their maps, which have no
-#: front-door wrapper either (riemann_tre.sweep.verdicts, riemann_tre.figures.verdicts).
+#: front-door wrapper either (riemann_tre.sweep.verdicts, riemann_tre.figures.verdicts), and
+#: compares eps_S with the paper's bounds (paper_checks.claims_realbodies.twist_bounds).
 LAYER_IMPORTS = {"06_physics_from_euler_to_twist": {"riemann_tre.mechanics"},
-                 "08_every_rigid_body": {"riemann_tre.sweep", "riemann_tre.figures.verdicts"}}
+                 "08_every_rigid_body": {"riemann_tre.sweep", "riemann_tre.figures.verdicts",
+                                         "paper_checks.claims_realbodies"}}
 
 
 def test_the_notebooks_exist():

@@ -93,8 +93,10 @@ SIGNATURES = {
                        "'Sequence[Any] | None' = None) -> 'Body'",
     "Body.angular_momentum": "(self) -> 'tuple[Fraction, Fraction, Fraction]'",
     "Parameters": "(a_in: 'Any', b_in: 'Any', c_in: 'Any' = 0) -> None",
+    # extra=None is a new empty dict, as the dataclass's default factory made it (issue 23:
+    # Result is built straight into its dict)
     "Result": "(value: 'Any', error: 'Any', dps: 'int', method: 'str', rigorous: 'bool' = "
-              "False, extra: 'dict[str, Any]' = <factory>) -> None",
+              "False, extra: 'dict[str, Any] | None' = None) -> 'None'",
 }
 
 PROPERTIES = {

@@ -216,7 +216,9 @@ def test_claims_with_and_without_the_folder(tiny: Path, tmp_path: Path) -> None:
 def test_twist_bounds_against_the_definition() -> None:
     """eps_S of interval Newton against F(sin^2 eps_S) = 2 pi by quadrature of omega."""
     a, b, c = Q("1.11"), Q("0.31"), Q("1e-4")
-    t = V.twist_bounds(a, b, c)
+    from paper_checks.claims_realbodies import twist_bounds
+
+    t = twist_bounds(a, b, c)
     assert t.ratio_lower > 1 and t.ratio_upper > 1
     e, err = t.text("eps_S", 12)
     u = Q(mpmath.nstr(mpmath.sin(mpmath.mpf(e)) ** 2, 25))
