@@ -125,11 +125,13 @@ def canonical_hash(claim: str, region: Region) -> str:
 
 
 def trusted_base() -> str:
-    """The checker's modules with their line counts, and Arb's version."""
+    """The checker's modules with their line counts (the one module outside the subpackage it
+    imports, the precision lock, included), and Arb's version."""
     here = Path(__file__).parent
-    files = sorted(here.glob("*.py"))
+    files = sorted(here.glob("*.py")) + [here.parent / "lock.py"]
     n = sum(len(f.read_text().splitlines()) for f in files)
-    return (f"riemann_tre.judge ({len(files)} modules, {n} lines) + python-flint "
+    return (f"riemann_tre.judge ({len(files) - 1} modules) + riemann_tre.lock, {n} lines; "
+            "python-flint "
             f"{getattr(flint, '__version__', '?')} (Arb/FLINT "
             f"{getattr(flint, '__FLINT_VERSION__', '?')}) + the Python standard library")
 
