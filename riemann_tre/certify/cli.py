@@ -19,12 +19,12 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 PROVED, FALSE, UNDECIDED, NOT_CONFIRMED = 0, 1, 4, 3
 
-__all__ = ["configure_prove", "main", "prove_report", "run_prove"]
+__all__ = ["configure_prove", "leaf_bar", "main", "prove_report", "run_prove"]
 
 
 def configure_prove(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
@@ -60,37 +60,26 @@ def _region(items: Sequence[str] | dict[str, Any] | None) -> dict[str, Any]:
 
 
 def prove_report(claim_id: str, region: Sequence[str] | dict[str, Any] | None = None,
-                 out: str | None = None, max_leaves: int = 20000, progress: bool = True
-                 ) -> tuple[dict[str, Any], str, int]:
+                 out: str | None = None, max_leaves: int = 20000, progress: bool = True,
+                 *, run: Callable[..., Any] | None = None, where: str | None = None,
+                 extra: dict[str, Any] | None = None) -> tuple[dict[str, Any], str, int]:
     """Prove ``claim_id`` on ``region`` and write the certificate.
 
-    Returns the JSON summary, the text summary and the exit code (0 proved, 1 fails, 4
-    undecided)."""
-    from riemann_tre.certify.bnb import prove
-    from riemann_tre.certify.registry import build
+    ``run(claim_id, region, max_leaves, progress)`` searches (default: the serial branch and
+    bound :func:`riemann_tre.certify.bnb.prove`; ``riemann_tre.sweep.cli`` passes the Dask
+    campaign, with ``where`` it ran and ``extra`` for the JSON summary). Returns the JSON
+    summary, the text summary and the exit code (0 proved, 1 fails, 4 undecided, 3 when the
+    independent checker does not confirm a proof or a disproof)."""
+    from riemann_tre.certify.registry import ids
     from riemann_tre.core.errors import ParameterError
 
     if not 1 <= max_leaves <= 10_000_000:
         raise ParameterError(f"--max-leaves must be in 1..10000000, got {max_leaves}")
-    from riemann_tre.certify.registry import ids
-
     if claim_id not in ids():
         raise ParameterError(f"unknown claim {claim_id!r}; known: {', '.join(ids())}")
-    ineq = build(claim_id, _region(region))
-    bar: Any = None
-    update = None
-    if progress:
-        from tqdm.auto import tqdm
-
-        bar = tqdm(total=None, unit="leaf", desc=claim_id, file=sys.stderr)
-
-        def update(done: int, pending: int) -> None:
-            if done != bar.n:  # redraw when a leaf is decided (tqdm rate-limits the drawing)
-                bar.set_postfix(pending=pending, refresh=False)
-                bar.update(done - bar.n)
-
+    bar, update = leaf_bar(claim_id, progress)
     try:
-        proof = prove(ineq, max_leaves=max_leaves, progress=update)
+        proof = (run or _serial)(claim_id, _region(region), max_leaves, update)
     finally:
         if bar is not None:
             bar.close()
@@ -99,14 +88,16 @@ def prove_report(claim_id: str, region: Sequence[str] | dict[str, Any] | None = 
         path = cert.save(out or f"{claim_id}.cert.json")
     except OSError as exc:
         raise ParameterError(f"cannot write the certificate {out}: {exc.strerror}") from None
-    statement = cert.data.get("statement", ineq.statement)
+    statement = cert.data.get("statement", proof.inequality.statement)
+    on = f" on {where}" if where else ""
     lines = [f"{claim_id}: {proof.status} ({proof.n_leaves} leaves, {proof.evaluations} "
-             f"evaluations, {proof.seconds:.2f} s); certificate: {path}",
+             f"evaluations, {proof.seconds:.2f} s{on}); certificate: {path}",
              f"  {statement}"]
     data: dict[str, Any] = {"claim": claim_id, "status": proof.status,
                             "statement": statement, "leaves": proof.n_leaves,
-                            "evaluations": proof.evaluations, "certificate": str(path)}
-    judged = None
+                            "evaluations": proof.evaluations, "certificate": str(path),
+                            **(extra or {})}
+    code = {"proved": PROVED, "fails": FALSE}.get(proof.status, UNDECIDED)
     if proof.status in ("proved", "fails"):  # the independent checker's verdict on it
         from riemann_tre.judge import check
 
@@ -114,16 +105,39 @@ def prove_report(claim_id: str, region: Sequence[str] | dict[str, Any] | None = 
         data["checker"] = {"code": judged.code, "lines": judged.lines}
         lines.append(f"  independent checker: {str(judged).splitlines()[0]}"
                      + ("" if judged.code == 0 else f" ({'; '.join(judged.lines)})"))
+        if judged.code != 0:
+            code = NOT_CONFIRMED
     if proof.counterexample is not None:
         c = cert.data["counterexample"]
         data["counterexample"] = c
         lines.append(f"  counterexample ({c['chart']}): {c['point']}; q in [{c['lower']}, "
                      f"{c['upper']}]" + (f"; physical {c['physical']}" if c.get("physical")
                                          else ""))
-    code = {"proved": PROVED, "fails": FALSE}.get(proof.status, UNDECIDED)
-    if judged is not None and judged.code != 0:
-        code = NOT_CONFIRMED
     return data, "\n".join(lines), code
+
+
+def _serial(claim_id: str, region: dict[str, Any], max_leaves: int, progress: Any) -> Any:
+    from riemann_tre.certify.bnb import prove
+    from riemann_tre.certify.registry import build
+
+    return prove(build(claim_id, region), max_leaves=max_leaves, progress=progress)
+
+
+def leaf_bar(desc: str, enabled: bool) -> tuple[Any, Any]:
+    """A progress bar of decided leaves on stderr and its ``progress(done, pending)`` updater
+    (``(None, None)`` when not ``enabled``)."""
+    if not enabled:
+        return None, None
+    from tqdm.auto import tqdm
+
+    bar = tqdm(total=None, unit="leaf", desc=desc, file=sys.stderr)
+
+    def update(done: int, pending: int) -> None:
+        if done != bar.n:  # redraw when a leaf is decided (tqdm rate-limits the drawing)
+            bar.set_postfix(pending=pending, refresh=False)
+            bar.update(done - bar.n)
+
+    return bar, update
 
 
 def run_prove(claim_id: str, region: Sequence[str] | dict[str, Any] | None = None,

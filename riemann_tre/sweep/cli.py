@@ -100,86 +100,23 @@ def campaign_report(claim_id: str, region: list[str] | dict[str, Any] | None = N
                     client: Any = None) -> tuple[dict[str, Any], str, int]:
     """Prove ``claim_id`` on ``region`` as a proof campaign on Dask, write the certificate and
     have the independent checker (:mod:`riemann_tre.judge`) judge every proof and disproof;
-    the summary and exit code of :func:`riemann_tre.certify.cli.prove_report`."""
-    from riemann_tre.certify.cli import FALSE, NOT_CONFIRMED, PROVED, UNDECIDED
-    from riemann_tre.certify.registry import ids
-    from riemann_tre.judge import check
+    the summary and exit code of :func:`riemann_tre.certify.cli.prove_report`, which runs it
+    with the campaign as its search."""
+    from riemann_tre.certify.cli import prove_report
     from riemann_tre.sweep.campaign import prove_campaign
 
-    if not 1 <= max_leaves <= 10_000_000:
-        raise ParameterError(f"--max-leaves must be in 1..10000000, got {max_leaves}")
     if workers is not None and not 1 <= workers <= 1024:
         raise ParameterError(f"--workers must be in 1..1024, got {workers}")
-    if claim_id not in ids():
-        raise ParameterError(f"unknown claim {claim_id!r}; known: {', '.join(ids())}")
-    bar, update = _leaf_bar(claim_id, progress)
-    try:
-        proof = prove_campaign(claim_id, _region(region), client=client, scheduler=scheduler,
-                               workers=workers, max_leaves=max_leaves, progress=update)
-    finally:
-        if bar is not None:
-            bar.close()
-    cert = proof.certificate()
-    try:
-        path = cert.save(out or f"{claim_id}.cert.json")
-    except OSError as exc:
-        raise ParameterError(f"cannot write the certificate {out}: {exc.strerror}") from None
-    statement = cert.data.get("statement", proof.inequality.statement)
+
+    def run(cid: str, reg: dict[str, Any], leaves: int, update: Any) -> Any:
+        return prove_campaign(cid, reg, client=client, scheduler=scheduler, workers=workers,
+                              max_leaves=leaves, progress=update)
+
     n = workers or os.cpu_count() or 1
     where = (f"the workers of {scheduler}" if scheduler else "a client's workers" if client
              else f"{n} local worker process{'es' if n != 1 else ''}")
-    lines = [f"{claim_id}: {proof.status} ({proof.n_leaves} leaves, {proof.evaluations} "
-             f"evaluations, {proof.seconds:.2f} s on {where}); certificate: {path}",
-             f"  {statement}"]
-    data: dict[str, Any] = {"claim": claim_id, "status": proof.status, "statement": statement,
-                            "leaves": proof.n_leaves, "evaluations": proof.evaluations,
-                            "certificate": str(path),
-                            "campaign": {"workers": workers, "scheduler": scheduler}}
-    code = {"proved": PROVED, "fails": FALSE}.get(proof.status, UNDECIDED)
-    if proof.status in ("proved", "fails"):  # the independent checker's verdict on it
-        judged = check(cert.data)
-        data["checker"] = {"code": judged.code, "lines": judged.lines}
-        lines.append(f"  independent checker: {str(judged).splitlines()[0]}"
-                     + ("" if judged.code == 0 else f" ({'; '.join(judged.lines)})"))
-        if judged.code != 0:
-            code = NOT_CONFIRMED
-    if proof.counterexample is not None:
-        c = cert.data["counterexample"]
-        data["counterexample"] = c
-        lines.append(f"  counterexample ({c['chart']}): {c['point']}; q in [{c['lower']}, "
-                     f"{c['upper']}]" + (f"; physical {c['physical']}" if c.get("physical")
-                                         else ""))
-    return data, "\n".join(lines), code
-
-
-def _region(items: list[str] | dict[str, Any] | None) -> dict[str, Any]:
-    """``--region KEY=LO:HI`` items as the region dict (the keys and values are checked by the
-    inequality's builder)."""
-    if isinstance(items, dict):
-        return dict(items)
-    out: dict[str, Any] = {}
-    for it in items or []:
-        key, sep, val = it.partition("=")
-        if not sep:
-            raise ParameterError(f"--region expects KEY=LO:HI or KEY=VALUE, got {it!r}")
-        out[key.strip()] = val.strip()
-    return out
-
-
-def _leaf_bar(desc: str, enabled: bool) -> tuple[Any, Any]:
-    """A progress bar of decided leaves and its ``progress(done, pending)`` updater."""
-    if not enabled:
-        return None, None
-    from tqdm.auto import tqdm
-
-    bar = tqdm(total=None, unit="leaf", desc=desc, file=sys.stderr)
-
-    def update(done: int, pending: int) -> None:
-        if done != bar.n:
-            bar.set_postfix(pending=pending, refresh=False)
-            bar.update(done - bar.n)
-
-    return bar, update
+    return prove_report(claim_id, region, out, max_leaves, progress, run=run, where=where,
+                        extra={"campaign": {"workers": workers, "scheduler": scheduler}})
 
 
 def configure_atlas(p: argparse.ArgumentParser) -> None:
