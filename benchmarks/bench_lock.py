@@ -32,11 +32,7 @@ no-ops (``--no-control`` skips it).
 from __future__ import annotations
 
 import argparse
-import os
-import socket
 import statistics
-import subprocess
-import sys
 import tempfile
 import threading
 import time
@@ -172,12 +168,6 @@ def differing(d1: Any, d2: Any) -> int:
     return int(bad.sum())
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 def threads(points: int, dps: int, control: bool) -> dict[str, Any]:
     """The threaded sweeps against the serial one (see the module's docstring)."""
     from distributed import Client, LocalCluster
@@ -231,44 +221,15 @@ def threads(points: int, dps: int, control: bool) -> dict[str, Any]:
 
 def _external(job: Any) -> Any:
     """Run ``job(address)`` against a ``dask scheduler`` and one ``dask worker --nthreads 2``
-    started on free localhost ports (profiler off, as the engine's own clusters), both stopped
-    by their pids afterwards."""
+    on localhost (:func:`riemann_tre.sweep.workers.external_cluster`)."""
     from distributed import Client
 
-    dask_cli = Path(sys.executable).with_name("dask")
-    port = _free_port()
-    addr = f"tcp://127.0.0.1:{port}"
-    env = {**os.environ, "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False"}
-    procs: list[subprocess.Popen[bytes]] = []
-    try:
-        procs.append(subprocess.Popen(
-            [str(dask_cli), "scheduler", "--host", "127.0.0.1", "--port", str(port),
-             "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env))
-        procs.append(subprocess.Popen(
-            [str(dask_cli), "worker", addr, "--nthreads", "2", "--nworkers", "1", "--no-nanny",
-             "--host", "127.0.0.1", "--no-dashboard", "--death-timeout", "60"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env))
-        deadline = time.monotonic() + 90
-        while True:
-            try:
-                with Client(addr, timeout=5) as c:
-                    c.wait_for_workers(1, timeout=max(1.0, deadline - time.monotonic()))
-                    assert list(c.nthreads().values()) == [2]
-                break
-            except OSError:
-                if time.monotonic() > deadline or any(p.poll() is not None for p in procs):
-                    raise
-                time.sleep(0.5)
+    from riemann_tre.sweep.workers import external_cluster
+
+    with external_cluster(2) as addr:
+        with Client(addr, timeout=5) as c:
+            assert list(c.nthreads().values()) == [2]
         return job(addr)
-    finally:
-        for p in reversed(procs):
-            p.terminate()
-        for p in reversed(procs):
-            try:
-                p.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait(timeout=15)
 
 
 if __name__ == "__main__":

@@ -9,11 +9,8 @@ values), each against the serial store, in text, error and every other column.
 
 from __future__ import annotations
 
-import os
-import socket
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -108,57 +105,19 @@ def test_failing_point_on_a_threaded_worker(tmp_path):
     assert ds["message"].values.ravel()[1] == "KeyError: 'a bug'"
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @pytest.fixture(scope="module")
 def external(tmp_path_factory):
     """``dask scheduler`` (no dashboard) and one ``dask worker --nthreads 2`` on 127.0.0.1,
-    as subprocesses on free ports; stopped (by their own pids) at the end."""
-    dask_cli = Path(sys.executable).with_name("dask")
-    if not dask_cli.exists():
+    as subprocesses on free ports (:func:`riemann_tre.sweep.workers.external_cluster`);
+    stopped (by their own pids) at the end."""
+    from riemann_tre.sweep.workers import external_cluster
+
+    if not Path(sys.executable).with_name("dask").exists():
         pytest.skip("the dask command is not installed")
-    port = _free_port()
-    addr = f"tcp://127.0.0.1:{port}"
-    logs = tmp_path_factory.mktemp("dask")
-    env = {**os.environ, "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False"}
-    procs: list[subprocess.Popen] = []
-    files = [open(logs / "scheduler.log", "w"), open(logs / "worker.log", "w")]
-    try:
-        procs.append(subprocess.Popen(
-            [str(dask_cli), "scheduler", "--host", "127.0.0.1", "--port", str(port),
-             "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=files[0], env=env))
-        procs.append(subprocess.Popen(
-            [str(dask_cli), "worker", addr, "--nthreads", "2", "--nworkers", "1",
-             "--no-nanny", "--host", "127.0.0.1", "--no-dashboard",
-             "--death-timeout", "60"], stdout=subprocess.DEVNULL, stderr=files[1], env=env))
-        deadline = time.monotonic() + 60
-        while True:
-            try:
-                with distributed.Client(addr, timeout=5) as c:
-                    c.wait_for_workers(1, timeout=max(1.0, deadline - time.monotonic()))
-                    nthreads = list(c.nthreads().values())
-                break
-            except OSError:
-                if time.monotonic() > deadline or any(p.poll() is not None for p in procs):
-                    raise
-                time.sleep(0.5)
-        assert nthreads == [2]
+    with external_cluster(2, logs=tmp_path_factory.mktemp("dask"), timeout=60) as addr:
+        with distributed.Client(addr, timeout=5) as c:
+            assert list(c.nthreads().values()) == [2]
         yield addr
-    finally:
-        for p in reversed(procs):
-            p.terminate()
-        for p in reversed(procs):
-            try:
-                p.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait(timeout=15)
-        for f in files:
-            f.close()
 
 
 def test_external_threaded_worker_equals_serial(tmp_path, serial, external, bars):

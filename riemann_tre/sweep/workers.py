@@ -19,8 +19,13 @@ from __future__ import annotations
 
 import contextlib
 import os
+import socket
+import subprocess
+import sys
+import time
 import types
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import dask.config
@@ -193,3 +198,55 @@ def warm(client: Client, name: str, fn: Any, *args: Any) -> None:
     """Register :class:`WarmUp` ``(fn, *args)`` under ``name`` (waits until every current
     worker has run it)."""
     client.register_plugin(WarmUp(fn, *args), name=name)
+
+
+@contextlib.contextmanager
+def external_cluster(nthreads: int = 2, *, logs: str | os.PathLike[str] | None = None,
+                     timeout: float = 90) -> Iterator[str]:
+    """A ``dask scheduler`` and one ``dask worker --nthreads N`` started as subprocesses on a
+    free localhost port (no dashboard, the statistical profiler off as in the engine's own
+    clusters); yields the scheduler's address once the worker has joined, and stops both by
+    their pids afterwards. What ``--scheduler ADDR`` meets on a real deployment, for the
+    thread-safety tests and benchmarks (issue 20). ``logs``: a folder for their stderr."""
+    dask_cli = Path(sys.executable).with_name("dask")
+    if not dask_cli.exists():
+        raise ParameterError(f"the dask command is not installed beside {sys.executable}")
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = int(sock.getsockname()[1])
+    addr = f"tcp://127.0.0.1:{port}"
+    env = {**os.environ, "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False"}
+    files = ([open(Path(logs) / "scheduler.log", "w"), open(Path(logs) / "worker.log", "w")]
+             if logs is not None else [])
+    err: list[Any] = files or [subprocess.DEVNULL, subprocess.DEVNULL]
+    procs: list[subprocess.Popen[bytes]] = []
+    try:
+        procs.append(subprocess.Popen(
+            [str(dask_cli), "scheduler", "--host", "127.0.0.1", "--port", str(port),
+             "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=err[0], env=env))
+        procs.append(subprocess.Popen(
+            [str(dask_cli), "worker", addr, "--nthreads", str(nthreads), "--nworkers", "1",
+             "--no-nanny", "--host", "127.0.0.1", "--no-dashboard", "--death-timeout", "60"],
+            stdout=subprocess.DEVNULL, stderr=err[1], env=env))
+        deadline = time.monotonic() + timeout
+        while True:
+            try:
+                with Client(addr, timeout=5) as c:
+                    c.wait_for_workers(1, timeout=max(1.0, deadline - time.monotonic()))
+                break
+            except OSError:
+                if time.monotonic() > deadline or any(p.poll() is not None for p in procs):
+                    raise
+                time.sleep(0.5)
+        yield addr
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+        for p in reversed(procs):
+            try:
+                p.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait(timeout=15)
+        for f in files:
+            f.close()
