@@ -312,3 +312,63 @@ def test_twist_bits_with_the_cached_bracket_and_the_exponent_test():
             assert got.u.value._mpf_ == root.u.value._mpf_ and got.region == "above |beta|"
         compared += 1
     assert compared >= 15
+
+
+# ------------------------------------------------------------------------------------------
+# The exponent-only tolerance tests of the fast paths, against their definitions in exact
+# rationals (a one-token mutant of either, a looser spare factor, survived the other tests:
+# they change which balls take the fast path, not any value)
+# ------------------------------------------------------------------------------------------
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from riemann_tre.core.numbers import _below_tolerance  # noqa: E402
+from riemann_tre.effects.tre import _clearly_within  # noqa: E402
+
+
+@settings(max_examples=3000, deadline=None)
+@given(m=st.integers(-2**60, 2**60) | st.integers(0, 60).map(lambda j: 2**j),
+       e=st.integers(-300, 60), k=st.integers(-8, 4),
+       rm=st.sampled_from([0, 1]) | st.integers(1, 30).map(lambda j: 2**j - 1)
+       | st.integers(0, 2**30),
+       dps=st.integers(1, 3) | st.integers(1, 60), bits=st.sampled_from([0, 8, 40, 120]),
+       ulp=st.booleans())
+def test_below_tolerance_is_what_it_says(m, e, k, rm, dps, bits, ulp):
+    """True only if twice the radius ball_result forms, 2 r + |mid| 2^(1 - bits) (the second
+    term with ``bits``), is within 10^-dps max(1, |mid|): the factor 2 to spare it promises.
+    Radii are drawn about the tolerance (2^k times it), midpoints and radius mantissas near
+    powers of two, where a looser test would err."""
+    mid = Fraction(m) * Fraction(2) ** e
+    tol = Fraction(1, 10**dps) * max(1, abs(mid))
+    re_ = (tol * Fraction(2) ** k / max(rm, 1)).numerator.bit_length() - (
+        tol * Fraction(2) ** k / max(rm, 1)).denominator.bit_length()
+    rad = Fraction(rm) * Fraction(2) ** re_
+    formed = 2 * rad + (abs(mid) * Fraction(2) ** (1 - bits) if bits else 0)
+    if _below_tolerance(m, e, rm, re_, dps, bits if ulp else 0):
+        assert 2 * (formed if ulp else 2 * rad) <= tol
+
+
+def test_below_tolerance_takes_the_fast_path_on_a_small_ball():
+    assert _below_tolerance(3, 0, 1, -200, 30, 200)  # 3 +/- 2^-200 at 30 digits
+    assert not _below_tolerance(3, 0, 1, -90, 30, 200)  # 2^-90 = 8e-28 is not 1e-30 * 3
+    with working_prec(200):
+        assert _clearly_within(mpmath.ldexp(1, -140), mpmath.mpf(1), 30)  # 7e-43 vs 1e-30
+        assert not _clearly_within(mpmath.ldexp(1, -90), mpmath.mpf(1), 30)
+
+
+@settings(max_examples=3000, deadline=None)
+@given(vm=st.integers(1, 2**60), ve=st.integers(-300, 60), k=st.integers(-10, 4),
+       dps=st.integers(1, 60), em=st.integers(1, 2**30))
+def test_clearly_within_is_what_it_says(vm, ve, k, dps, em):
+    """True only if 4 error <= 10^-dps |value| (its factor 4 to spare), for errors drawn
+    about the tolerance."""
+    value = Fraction(vm) * Fraction(2) ** ve
+    target = Fraction(1, 10**dps) * value * Fraction(2) ** k / em
+    ee = target.numerator.bit_length() - target.denominator.bit_length()
+    error = Fraction(em) * Fraction(2) ** ee
+    with working_prec(200):  # both exact: em 2^ee and vm 2^ve
+        err_mpf, value_mpf = mpmath.ldexp(em, ee), mpmath.ldexp(vm, ve)
+        ok = _clearly_within(err_mpf, value_mpf, dps)
+        assert _clearly_within(mpmath.mpf(0), value_mpf, dps)
+    if ok:
+        assert 4 * error <= Fraction(1, 10**dps) * value
