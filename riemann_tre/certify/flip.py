@@ -56,6 +56,24 @@ every :math:`c > 0` and :math:`u \le \min(|\beta|, 1)`: :math:`\sqrt{ab}\,\tilde
 >>> p.status, p.counterexample.box["beta"][0]
 ('fails', Fraction(1, 2))
 
+**(L6) below |beta|, over boxes of bodies (no monotonicity in |beta| assumed).** For
+:math:`c = bp > 0`: (i) :math:`\omega > 0` on :math:`(0, 1)`, so :math:`\tilde F` increases
+strictly and a flip with :math:`u < p \le 1` exists iff :math:`K(p) = \sqrt{ab}\tilde F(p) >
+2\pi\sqrt{ab}`; (ii) :math:`x = pt`: :math:`K(p) = \int_0^1 g(pt)\,w(t)\,dt`,
+:math:`w = 1/\sqrt{t(1+t)}`, :math:`\int_0^1 w = 2\,\mathrm{asinh}\,1`,
+:math:`\int_0^1 t\,w = \sqrt2 - \mathrm{asinh}\,1`; (iii) :math:`\partial_a \ln g =
+\frac{bx}{2a(a+bx)} \ge 0`, :math:`\partial_b \ln g = -\frac{x}{1-bx} - \frac{x}{2(a+bx)}
+\le 0`: over a box of bodies :math:`g \le g|_{(a_{hi}, b_{lo})}` pointwise, so
+:math:`K \le K|_{(a_{hi}, b_{lo})}`; (iv) at one body, for :math:`p \in [p_1, p_2]`:
+:math:`K(p) \le 2\,\mathrm{asinh}(1)\max_{[0, p_2]} g` and :math:`K(p) \le K(p_2) +
+(p_2 - p_1)(\sqrt2 - \mathrm{asinh}\,1)\max(0, -\inf_{[0, p_2]} g')` (:math:`g(p_2t) -
+g(pt) \ge (p_2 - p)\,t\,\inf g'`), with :math:`(\ln g)' = -\frac{b}{1-bx} +
+\frac{1}{2(1-x)} - \frac{b}{2(a+bx)}` bounded below on a piece term by term; (v) for
+:math:`p \ge 1` (:math:`c \ge b`) the whole :math:`(0, 1)` lies below p and
+:math:`\sqrt{ab}\tilde F_c(u) < \int_0^1 g(x)\,dx/\sqrt{x(x+p)} \le K(1)`
+(:math:`1/\sqrt{x(x+p)}` decreases in p): the point p = 1 covers them. Every step is an
+identity or a sign that sympy checks (``tests/test_monster_atlas.py``); none is assumed.
+
 **(L5) monotone in a.** :math:`\partial\omega/\partial a = -\omega/(2(a + bx)) < 0`: F decreases
 in a (and in u), so :math:`u_S(a)` decreases strictly and :math:`u_S > |\beta| \iff
 F_a(|\beta|) > 2\pi`.
@@ -79,7 +97,8 @@ from riemann_tre.certify.inequalities import (
 
 arb = flint.arb
 
-__all__ = ["BUILDERS", "C_STAR", "FLIP_BUILDERS", "K_below", "SKATEBOARD", "c_star", "q_sup"]
+__all__ = ["AB_PRINTED", "BUILDERS", "C_STAR", "FLIP_BUILDERS", "K_below", "K_upper", "SKATEBOARD",
+           "c_star", "g_prime_inf", "q_sup"]
 
 #: The skate board of Sup. Sec. I (Table 1): a = 8.82, b = 0.078.
 SKATEBOARD = (Fraction("8.82"), Fraction("0.078"))
@@ -117,6 +136,60 @@ def K_below(a: flint.arb, b: flint.arb, beta: Fraction) -> flint.arb:
     u = bx.exact(beta)
     Fu = bx.F(a, b, c, u, u_minus_beta=bx.exact(2 * beta))
     return (a * b).sqrt() * (bx.F(a, b, c, arb(0)) - Fu)
+
+
+#: The printed bound of Sup. Sec. V, :math:`ab \le [\ln(1+\sqrt2)/\pi]^2 = 0.0787`, as text
+#: (irrational: the builders compare :math:`2\pi\sqrt{ab}` with :math:`2\ln(1+\sqrt2)`).
+AB_PRINTED = "[ln(1 + sqrt 2)/pi]^2"
+
+
+def g_prime_inf(a: Fraction, b: Fraction, x_hi: Fraction, pieces: int = 16) -> flint.arb:
+    r"""A lower bound of :math:`\min(0, \inf_{[0, x_{hi}]} g')` at one body (L6 iv),
+    :math:`0 \le x_{hi} \le 1`; an infinite ball when none is found.
+
+    On each of ``pieces`` equal pieces :math:`[x_1, x_2]`, :math:`(\ln g)' \ge L =
+    -\frac{b}{1 - bx_2} + \frac{1}{2(1 - x_1)} - \frac{b}{2(a + bx_1)}` (each term monotone
+    in x; exact rationals); where :math:`L < 0`, :math:`g' = g\,(\ln g)' \ge g_{hi} L` with
+    :math:`g_{hi} = (1 - bx_1)/\sqrt{(1 - x_2)(1 + bx_1/a)} \ge g` on the piece."""
+    best = arb(0)
+    for k in range(pieces):
+        x1, x2 = x_hi * k / pieces, x_hi * (k + 1) / pieces
+        L = -b / (1 - b * x2) + Fraction(1) / (2 * (1 - x1)) - b / (2 * (a + b * x1))
+        if L >= 0:
+            continue
+        if x2 >= 1:
+            return arb(0, "inf")
+        g_hi = bx.exact(1 - b * x1) / (bx.exact((1 - x2) * (1 + b * x1 / a))).sqrt()
+        best = best.min(g_hi * bx.exact(L))
+    return best
+
+
+def K_upper(a: tuple[Fraction, Fraction], b: tuple[Fraction, Fraction],
+            p: tuple[Fraction, Fraction], pieces: int = 16) -> flint.arb:
+    r"""An upper bound of :math:`K(p') = \sqrt{ab}\,\tilde F_c(p')`, :math:`c = bp'`, for
+    every body with :math:`a \in [a_1, a_2]`, :math:`b \in [b_1, b_2]` and every
+    :math:`p' \in [p_1, p_2] \subset [0, 1]` (L6): at the corner :math:`(a_2, b_1)` (iii), the
+    smaller of :math:`2\,\mathrm{asinh}(1)\max_{[0,p_2]} g` (:math:`p_2 < 1`) and
+    :math:`K(p_2) + (p_2 - p_1)(\sqrt2 - \mathrm{asinh}\,1)\max(0, -\inf g')` (iv), K by
+    Carlson (:func:`K_below`). A ball whose upper end is the bound."""
+    A, B = a[1], b[0]
+    p1, p2 = p
+    Ab, Bb = bx.exact(A), bx.exact(B)
+    s = arb(1).asinh()
+    cands = []
+    if p2 < 1:
+        gmax = arb(0)
+        P2 = bx.exact(p2)
+        for k in range(pieces):
+            piece = (P2 * k / pieces).union(P2 * (k + 1) / pieces)
+            gmax = gmax.max(arb(bx.g(piece, Ab, Bb).upper()))
+        cands.append(2 * s * gmax)
+    m = g_prime_inf(A, B, p2, pieces)
+    if m.is_finite():
+        slope = arb(0).max(-m)
+        cands.append(K_below(Ab, Bb, p2) + bx.exact(p2 - p1) * (arb(2).sqrt() - s) * slope)
+    ups = [c.upper() for c in cands if c.is_finite()]
+    return arb(min(ups)) if ups else arb(0, "inf")
 
 
 def _balls(box: BoxT) -> dict[str, flint.arb]:
@@ -322,31 +395,34 @@ def _monster_htilde_full(region: Mapping[str, Any] | None) -> Inequality:
 # ----------------------------------------------------------------------------------------
 # (L3) no Monster flip below |beta|
 # ----------------------------------------------------------------------------------------
-def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
-    r"""No Monster flip with :math:`u < |\beta|` for any :math:`c > 0`: :math:`K(|\beta|) <
-    2\pi\sqrt{ab}` for :math:`|\beta| \in [0, 1]` (L3; :math:`c \ge b` by the point 1).
+def _sqrt_ab_lo(box: BoxT) -> flint.arb:
+    return (bx.exact(box["a"][0]) * bx.exact(box["b"][0])).sqrt()
 
-    Chart ``beta``: :math:`|\beta| = c/b \in [0, 1]`. Upper bound on :math:`[\beta_1, \beta_2]`:
-    :math:`K(\beta_2) - 2\pi\sqrt{ab}` (needs :math:`\kappa_g > 0`, certified, else infinite);
-    at a point the exact :math:`K(\beta) - 2\pi\sqrt{ab}` (Carlson). Default: the skate board.
+
+def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
+    r"""No Monster flip with :math:`u < |\beta|` for any :math:`c > 0`, for every body of a box
+    of :math:`(a, b)`: :math:`K(p) < 2\pi\sqrt{ab}` for :math:`p = c/b \in (0, 1]` (L6; the
+    point :math:`p = 1` covers :math:`c \ge b`, L6 v).
+
+    Chart ``beta``: :math:`(a, b, p)`, :math:`p = |\beta| = c/b \in [0, 1]`. Upper bound:
+    :func:`K_upper` :math:`- 2\pi\sqrt{a_1 b_1}`; at a point the exact
+    :math:`K(p) - 2\pi\sqrt{ab}` (Carlson; :math:`p = 0`, c = 0, is no point of the statement).
+    Default: the skate board.
     """
     R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1]})
+    if not (R["a"][0] > 0 and 0 < R["b"][0] <= R["b"][1] < 1):
+        raise ValueError("need a > 0 and 0 < b < 1")
     chart = Chart("beta", {"a": R["a"], "b": R["b"], "beta": (Fraction(0), Fraction(1))},
                   "c = b*beta > 0 (|c/b| = beta); beta = 1 also covers c >= b")
 
-    def q_at(box: BoxT, beta: Fraction) -> flint.arb:
-        B = _balls(box)
-        a, b = B["a"], B["b"]
-        return K_below(a, b, beta) - 2 * arb.pi() * (a * b).sqrt()
-
     def upper(name: str, box: BoxT) -> flint.arb:
-        B = _balls(box)
-        if not kappa_g(B["a"], B["b"]) > 0:
-            return arb(0, "inf")
-        return q_at(box, box["beta"][1])
+        return K_upper(box["a"], box["b"], box["beta"]) - 2 * arb.pi() * _sqrt_ab_lo(box)
 
     def at_point(name: str, pt: BoxT) -> flint.arb:
-        return q_at(pt, pt["beta"][0])
+        if pt["beta"][0] == 0:
+            return arb(0, "inf")
+        B = _balls(pt)
+        return K_below(B["a"], B["b"], pt["beta"][0]) - 2 * arb.pi() * (B["a"] * B["b"]).sqrt()
 
     def phys(name: str, pt: BoxT) -> dict[str, flint.arb]:
         B = _balls(pt)
@@ -355,9 +431,60 @@ def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
 
     return Inequality("monster_no_below", "no Monster flip with u < |c/b| for any c > 0: "
                       "sqrt(ab) F~(|c/b|) < 2 pi sqrt(ab) for 0 < c/b <= 1 (c >= b included) "
-                      "(main text, last sentence on the Monster flip; Sup. Sec. V)",
+                      "for every body of the box (main text, last sentence on the Monster "
+                      "flip; Sup. Sec. V)",
                       "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab)", R, (chart,), upper, at_point,
                       physical=phys)
+
+
+def _monster_below_small_ab(region: Mapping[str, Any] | None) -> Inequality:
+    r"""Sup. Sec. V's necessary condition over a box of bodies: a Monster flip with
+    :math:`u < |\beta|` requires :math:`ab \le [\ln(1+\sqrt2)/\pi]^2`; i.e. for every body
+    of the box with :math:`2\pi\sqrt{ab} > 2\ln(1+\sqrt2)` and every :math:`c > 0`,
+    :math:`K(c/b) < 2\pi\sqrt{ab}` (vacuous for the other bodies).
+
+    Chart ``beta`` as :func:`_monster_no_below`; :math:`q = K(p) - 2\pi\sqrt{ab}` at a body
+    above the bound, :math:`q = -1` at one below it or on it. Upper bound: -1 when
+    :math:`2\pi\sqrt{a_2b_2} \le 2\ln(1+\sqrt2)` (no body of the box is concerned), else
+    :func:`K_upper` :math:`- \max(2\pi\sqrt{a_1b_1}, 2\ln(1+\sqrt2))` (the bodies concerned
+    have :math:`2\pi\sqrt{ab} > 2\ln(1+\sqrt2)`), at least -1.
+    """
+    R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1]})
+    if not (R["a"][0] > 0 and 0 < R["b"][0] <= R["b"][1] < 1):
+        raise ValueError("need a > 0 and 0 < b < 1")
+    chart = Chart("beta", {"a": R["a"], "b": R["b"], "beta": (Fraction(0), Fraction(1))},
+                  "c = b*beta > 0 (|c/b| = beta); beta = 1 also covers c >= b")
+
+    def bound() -> flint.arb:
+        return 2 * (1 + arb(2).sqrt()).log()
+
+    def upper(name: str, box: BoxT) -> flint.arb:
+        top = 2 * arb.pi() * (bx.exact(box["a"][1]) * bx.exact(box["b"][1])).sqrt()
+        if top < bound() or top == bound():
+            return arb(-1)
+        floor = arb((2 * arb.pi() * _sqrt_ab_lo(box)).lower()).max(arb(bound().lower()))
+        return (K_upper(box["a"], box["b"], box["beta"]) - floor).max(arb(-1))
+
+    def at_point(name: str, pt: BoxT) -> flint.arb:
+        B = _balls(pt)
+        two_pi_sab = 2 * arb.pi() * (B["a"] * B["b"]).sqrt()
+        if two_pi_sab < bound():
+            return arb(-1)
+        if pt["beta"][0] == 0 or not two_pi_sab > bound():
+            return arb(0, "inf")
+        return K_below(B["a"], B["b"], pt["beta"][0]) - two_pi_sab
+
+    def phys(name: str, pt: BoxT) -> dict[str, flint.arb]:
+        B = _balls(pt)
+        return {"c": B["b"] * B["beta"], "ab": B["a"] * B["b"],
+                "K(|beta|)": K_below(B["a"], B["b"], pt["beta"][0]),
+                "2 pi sqrt(ab)": 2 * arb.pi() * (B["a"] * B["b"]).sqrt()}
+
+    return Inequality("monster_below_small_ab", "a Monster flip with u < |c/b| requires ab <= "
+                      f"{AB_PRINTED} = 0.0787 (Sup. Sec. V): for every body of the box with ab "
+                      "above it and every c > 0, sqrt(ab) F~(|c/b|) < 2 pi sqrt(ab)",
+                      "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab) (ab above the bound; -1 below it)",
+                      R, (chart,), upper, at_point, physical=phys)
 
 
 def _monster_below_needs_small_ab(region: Mapping[str, Any] | None) -> Inequality:
@@ -479,6 +606,7 @@ FLIP_BUILDERS = {
     "monster_htilde_full": _monster_htilde_full,
     "monster_no_below": _monster_no_below,
     "monster_below_needs_small_ab": _monster_below_needs_small_ab,
+    "monster_below_small_ab": _monster_below_small_ab,
     "monster_below_universal": _monster_below_universal,
     "fig8_above_eps0": _fig8_above_eps0,
     "fig8_eps0": _printed("fig8_eps0", "eps0 = arcsin sqrt|c/b| = 1.26e-4 to the printed digits "

@@ -201,9 +201,56 @@ def _below_q(a: flint.arb, b: flint.arb, sab: flint.arb, p: tuple[Fraction, Frac
     return k_below(a, b, p[1]) - 2 * arb.pi() * sab
 
 
+def k_bound(a2: Fraction, b1: Fraction, p1: Fraction, p2: Fraction) -> flint.arb:
+    r"""An upper bound of :math:`\sqrt{ab}\,\tilde F(p)` for every body with :math:`a \le a_2`,
+    :math:`b \ge b_1` and every :math:`p \in [p_1, p_2] \subset [0, 1]`, :math:`c = bp` (L6).
+
+    L6 (checked here; signs and identities by sympy in ``tests/test_monster_atlas.py``): with
+    :math:`x = pt`, :math:`\sqrt{ab}\,\tilde F(p) = \int_0^1 G(pt)\,dt/\sqrt{t(1+t)}`; G
+    increases in a and decreases in b, so the corner :math:`(a_2, b_1)` bounds it. Then the
+    smaller of :math:`2\,\mathrm{asinh}(1)\sup_{[0,p_2]}G` (:math:`\int_0^1 dt/\sqrt{t(1+t)}
+    = 2\,\mathrm{asinh}\,1`; :math:`p_2 < 1`) and :math:`S(0) - S(p_2) + (p_2 - p_1)(\sqrt2 -
+    \mathrm{asinh}\,1)\max(0, -\inf_{[0,p_2]}G')` (:math:`G(p_2t) - G(pt) \ge (p_2 - p)t\inf
+    G'`, :math:`\int_0^1 t\,dt/\sqrt{t(1+t)} = \sqrt2 - \mathrm{asinh}\,1`). :math:`\inf G'`:
+    Arb's derivative on [0, min(p_2, 7/8)]; on [7/8, p_2] :math:`(\ln G)' \ge 4 - b/(1-b) -
+    \eta/2` (the terms of :math:`(\ln G)' = -b/(1-bx) + 1/(2(1-x)) - \eta/(2(1+\eta x))` at
+    their worst), so :math:`G' \ge 0` there when that is positive."""
+    A, B = om.exact(a2), om.exact(b1)
+    eta = B / A
+    s = arb(1).asinh()
+    out = _inf()
+    if p2 < 1:
+        gmax = arb(0)
+        for k in range(8):
+            gmax = gmax.max(arb(om.G(om.hull(p2 * k / 8, p2 * (k + 1) / 8), B, eta).upper()))
+        out = 2 * s * gmax
+    top = min(p2, Fraction(7, 8))
+    dmin = arb(0)
+    if top > 0:
+        for k in range(16):
+            d = om.G_prime(top * k / 16, top * (k + 1) / 16, B, eta, pieces=1)
+            dmin = dmin.min(arb(d.lower()))
+    if p2 > Fraction(7, 8) and not (4 - B / (1 - B) - eta / 2) > 0:
+        return out
+    if not dmin.is_finite():
+        return out
+    other = (k_below(A, B, p2) if p2 > 0 else 2 * (1 + arb(2).sqrt()).log()) \
+        + om.exact(p2 - p1) * (arb(2).sqrt() - s) * (-dmin)
+    if not out.is_finite() or other.upper() < out.upper():
+        return other
+    return out
+
+
 def _nb_q(R: Region, box: Box, at_point: bool) -> flint.arb:
-    B = balls(box)
-    return _below_q(B["a"], B["b"], (B["a"] * B["b"]).sqrt(), box["beta"], at_point)
+    r"""q = :math:`\sqrt{ab}\tilde F(p) - 2\pi\sqrt{ab}`; over a box :func:`k_bound` minus
+    its smallest :math:`2\pi\sqrt{ab}`."""
+    if at_point:
+        B = balls(box)
+        p = box["beta"][0]
+        return _inf() if p == 0 else k_below(B["a"], B["b"], p) - 2 * arb.pi() * (
+            B["a"] * B["b"]).sqrt()
+    lo = (om.exact(box["a"][0]) * om.exact(box["b"][0])).sqrt()
+    return k_bound(box["a"][1], box["b"][0], *box["beta"]) - 2 * arb.pi() * lo
 
 
 def _nb_charts(R: Region) -> Charts:
@@ -216,9 +263,43 @@ _NB = ("no Monster flip with u < |c/b| for {what}: sqrt(ab) F~(c/b) < 2 pi sqrt(
 
 register(Spec(
     "monster_no_below", "Main text (Monster flip); Sup. Sec. V",
-    lambda R: _NB.format(what="any c > 0 (0 < c/b <= 1; c >= b by Lemma L3)") + where(
-        R, ("a", "b")),
+    lambda R: _NB.format(what="any c > 0 and every body of the box (0 < c/b <= 1; c >= b by "
+                              "Lemma L6 v)") + where(R, ("a", "b")),
     _nb_charts, lambda R, ch, box: _nb_q(R, box, False), lambda R, ch, pt: _nb_q(R, pt, True)))
+
+
+def _two_ln() -> flint.arb:
+    return 2 * (1 + arb(2).sqrt()).log()  # 2 pi sqrt(ab) at ab = [ln(1 + sqrt 2)/pi]^2
+
+
+def _ps_q(R: Region, box: Box, at_point: bool) -> flint.arb:
+    r"""q = :math:`\sqrt{ab}\tilde F(p) - 2\pi\sqrt{ab}` for a body with :math:`2\pi\sqrt{ab}
+    > 2\ln(1+\sqrt2)`, -1 for the others (the statement says nothing of them)."""
+    two_pi = 2 * arb.pi()
+    if at_point:
+        B = balls(box)
+        sab = two_pi * (B["a"] * B["b"]).sqrt()
+        if sab < _two_ln():
+            return arb(-1)
+        if not sab > _two_ln() or box["beta"][0] == 0:
+            return _inf()
+        return k_below(B["a"], B["b"], box["beta"][0]) - sab
+    hi = two_pi * (om.exact(box["a"][1]) * om.exact(box["b"][1])).sqrt()
+    if not hi > _two_ln():
+        return arb(-1)
+    lo = two_pi * (om.exact(box["a"][0]) * om.exact(box["b"][0])).sqrt()
+    floor = lo if lo > _two_ln() else _two_ln()
+    v = k_bound(box["a"][1], box["b"][0], *box["beta"]) - floor
+    return v.max(arb(-1))
+
+
+register(Spec(
+    "monster_below_small_ab", "Sup. Sec. V (ab <= [ln(1 + sqrt 2)]^2/pi^2), every body of a box",
+    lambda R: ("a Monster flip with u < |c/b| requires ab <= [ln(1 + sqrt 2)]^2/pi^2 (Sup. Sec. "
+               "V), i.e. " + _NB.format(what="any c > 0 and every body of the box with 2 pi "
+                                        "sqrt(ab) > 2 ln(1 + sqrt 2) (0 < c/b <= 1; c >= b by "
+                                        "Lemma L6 v)") + where(R, ("a", "b"))),
+    _nb_charts, lambda R, ch, box: _ps_q(R, box, False), lambda R, ch, pt: _ps_q(R, pt, True)))
 
 
 def _sa_charts(R: Region) -> Charts:

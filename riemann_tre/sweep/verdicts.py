@@ -89,6 +89,8 @@ class Statement:
 
 _CT = "|c| <= c_T = b exp(-2 pi sqrt(ab) - m), m = M(1/2) = 3.879 (Theorem 1's hypothesis)"
 
+_MF = "every c > 0 (c >= b included)"
+
 #: The statements of the atlas, by id (the id is the claim's, except where said).
 STATEMENTS: dict[str, Statement] = {s.id: s for s in (
     Statement("thm1_lower", "thm1_lower", {}, "Theorem 1, Eq. (4); Proposition 1 (existence)",
@@ -110,6 +112,17 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
     Statement("dzh_h_bound", "dzh_h_bound", {"c_max": "1/10"}, "Sup. Sec. IV, Eq. (6)",
               "|h(c)| <= 2 ln 2 with h(c) = sqrt(ab) Delta phi(c) - 2 ln((sqrt b + sqrt(b + c))"
               "/sqrt c) (Eq. (6), the Dzhanibekov flip)", "0 < c <= 1/10"),
+    Statement("monster_no_below", "monster_no_below", {},
+              "Main text, Monster flip (last sentence); Sup. Sec. V",
+              "no Monster flip lies in the region u = sin^2 eps < |c/b|: sqrt(ab) F~(u) < 2 pi "
+              "for every u < |c/b|, so every Monster flip has eps >= arcsin sqrt|c/b| > "
+              "sqrt|c/b| (the main text's 'constrained by eps >= sqrt|beta|'); for c < 0 "
+              "u >= |c/b| by definition", _MF, has_c=False),
+    Statement("monster_below_small_ab", "monster_below_small_ab", {},
+              "Sup. Sec. V (ab <= [ln(1 + sqrt 2)]^2/pi^2 = 0.0787)",
+              "a Monster flip below |c/b| requires ab <= [ln(1 + sqrt 2)/pi]^2 = 0.0787: every "
+              "body with ab above it has no Monster flip with u = sin^2 eps < |c/b| (vacuous for "
+              "the bodies with ab <= 0.0787)", _MF, has_c=False),
 )}
 
 
