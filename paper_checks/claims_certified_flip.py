@@ -195,9 +195,9 @@ def rejudge_no_region_below(dps: int) -> Verdict:
     v = _certified("monster_no_below", {"a": str(FIG9[0]), "b": str(FIG9[1])},
                    "monster_no_below_fig9",
                    note="Region: every c > 0 (c/b in (0, 1]; c >= b covered by c/b = 1, lemma "
-                        "L3 of certify.flip). " + _real(*FIG9) + ".",
+                        "L6 of certify.flip). " + _real(*FIG9) + ".",
                    corrected="MFE cannot be realized below |c/b| when 2 pi sqrt(ab) >= "
-                             "K(min(|c/b|, 1)) (lemma L3): for every body with ab >= 0.17416 "
+                             "K(min(|c/b|, 1)) (lemma L6): for every body with ab >= 0.17416 "
                              "(cert.monster_below_universal) and for the skate board "
                              "(cert.monster_no_below_skateboard); Sup. Sec. V itself uses such "
                              "solutions (Fig. 9, ab < 0.079).")
@@ -282,9 +282,9 @@ def below_universal(dps: int) -> Verdict:
        "for any c > 0.")
 def no_below_skate(dps: int) -> Verdict:
     v = _certified("monster_no_below", None, "monster_no_below_skateboard",
-                   note="Lemma L3 of certify.flip; c/b in (0, 1], c >= b by c/b = 1. "
-                        + _real(*SKATEBOARD) + ".")
-    v.assumptions = ("L3",)  # the hand proof in docs/certify.md (Lemmas)
+                   note="Lemma L6 of certify.flip (machine-checked: every step an identity or a "
+                        "sign sympy proves, tests/test_monster_atlas.py); c/b in (0, 1], c >= b "
+                        "by c/b = 1. " + _real(*SKATEBOARD) + ".")
     return v
 
 

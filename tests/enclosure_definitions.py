@@ -1183,6 +1183,46 @@ register(Definition(
              lambda B: enclosure(FL + "K_below")(*_balls(B, "a", "b"), B["beta"][0]), 80),)))
 
 
+def _K_upper_box(d: Any) -> Box:
+    p = d(interval(Fraction(0), F1, (Fraction(0), TINY, F1, 1 - Fraction(1, 10**6)), log=True))
+    return {"a": a_iv(d), "b": b_iv(d), "beta": p}
+
+
+def _K_upper_point(d: Any, B: Box) -> Point | None:
+    pt = {**_pt(d, B, "a", "b"), "beta": pick(d, B["beta"])}
+    return pt if pt["beta"] > 0 else None  # c = b beta > 0: p = 0 is no point of K
+
+
+register(Definition(
+    FL + "K_upper", "(L6) an upper bound of K(p) = sqrt(ab) F~_c(p), c = bp, over a box of "
+    "(a, b, p)", _K_below_val,
+    (Adaptor("ab_beta_box", _K_upper_box, _K_upper_point,
+             lambda B: enclosure(FL + "K_upper")(B["a"], B["b"], B["beta"]), 60),),
+    side="upper"))
+
+
+def _gpi_val(p: Point) -> Value:
+    """(L6 iv): min(0, g'(x)) at the point x of [0, x_hi] (numerical derivative of g)."""
+    v = mpmath.diff(lambda t: g_def(t, p["b"], _eta(p)), mp(p["x"]))
+    v = min(v, mpmath.mpf(0))
+    return [(v, REL * 100 * (1 + abs(v)))]
+
+
+def _gpi_box(d: Any) -> Box:
+    a, b = a_iv(d), b_iv(d)
+    return {"a": (a[0], a[0]), "b": (b[0], b[0]),
+            "xhi": d(interval(Fraction(0), 1 - Fraction(1, 10**6), X_EDGES, point=True))}
+
+
+register(Definition(
+    FL + "g_prime_inf", "(L6 iv) a lower bound of min(0, g') on [0, x_hi] at one body", _gpi_val,
+    (Adaptor("ab_x", _gpi_box,
+             lambda d, B: {"a": B["a"][0], "b": B["b"][0], "x": pick(d, (Fraction(0),
+                                                                          B["xhi"][1]))},
+             lambda B: enclosure(FL + "g_prime_inf")(B["a"][0], B["b"][0], B["xhi"][1]), 200),),
+    side="lower"))
+
+
 def _htilde_val(p: Point) -> Value:
     """h~(u) = sqrt(ab)(F(x_i) - F(u)) - T(u) = int_{x_i}^u (g - 1) dx/sqrt(x(x - beta))
     (T = int_{x_i}^u dx/sqrt(x(x - beta)), L1), x_i = 0 (c > 0) or beta (c < 0)."""
