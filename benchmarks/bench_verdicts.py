@@ -296,7 +296,9 @@ def ratios_table() -> str:
 #: The report's claims of the atlas (paper_checks.claims_realbodies), by statement.
 CLAIMS = {"thm1_lower": "real.tre_exists", "thm1_upper_corrected": "real.tre_upper_corrected",
           "thm1_upper": "real.tre_upper_printed", "h_bound": "real.h_bound",
-          "f_u0": "real.f_u0", "dzh_h_bound": "real.dzh_h_bound"}
+          "f_u0": "real.f_u0", "dzh_h_bound": "real.dzh_h_bound",
+          "monster_no_below": "real.monster_no_below",
+          "monster_below_small_ab": "real.monster_below_small_ab"}
 
 
 def theorems(folder: Path) -> str:

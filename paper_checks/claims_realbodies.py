@@ -197,6 +197,81 @@ def dzh_all(dps: int) -> Verdict:
                          "ab large enough'.")
 
 
+def _ab_of(r: dict[str, Any], corner: int) -> Fraction:
+    """ab = x y/(2 - x) at the lower (0) or upper (1) corner of a cell (increasing in x, y)."""
+    x, y = Fraction(r["x"][corner]), Fraction(r["y"][corner])
+    return x * y / (2 - x)
+
+
+def _ab_boundary(v: Verdict, statement: str, folder: Path | None = None) -> Verdict:
+    """Where the proved / fails boundary lies in ab (the printed bound 0.0787 and lemma L4's
+    (C*/2 pi)^2 = 0.17416 for comparison): the largest ab of a certified counterexample body,
+    the smallest ab of a proved cell (not a vacuous one), the ab range of the undecided cells
+    inside the domain."""
+    from riemann_tre.sweep.verdicts import load_index
+
+    index = load_index(folder if folder is not None else atlas_dir(), statement)
+    if index is None:
+        return v
+    cells = index["cells"]
+    cex = [Fraction(r["point"]["a"]) * Fraction(r["point"]["b"]) for r in cells
+           if r["verdict"] == "fails" and r.get("point")]
+    low = Fraction(1, 10**9) if statement == "monster_no_below" else Fraction(
+        "0.0787")  # a proved cell of the printed condition below its bound is vacuous
+    proved = [_ab_of(r, 0) for r in cells if r["verdict"] == "proved" and _ab_of(r, 1) > low]
+    und = [r for r in cells if r["verdict"] == "undecided"
+           and not str(r.get("reason", "")).startswith("edge")]
+    parts = []
+    if cex:
+        parts.append(f"the largest ab of a certified counterexample body: {float(max(cex)):.5f}")
+    if proved:
+        parts.append(f"the smallest ab of a body of a proved cell: {float(min(proved)):.5f}")
+    if und:
+        parts.append(f"undecided cells inside the domain span ab in "
+                     f"[{float(min(_ab_of(r, 0) for r in und)):.4f}, "
+                     f"{float(max(_ab_of(r, 1) for r in und)):.4f}]")
+    if parts:
+        v.computed = (f"{v.computed}. The boundary in ab = xy/(2 - x): " + "; ".join(parts)
+                      + " (the printed bound [ln(1 + sqrt 2)/pi]^2 = 0.07871, lemma L4's (C*/2 "
+                      "pi)^2 = 0.17416: no body with ab above it has a flip below |c/b|)")
+        v.evidence["ab_boundary"] = {"max_counterexample_ab": float(max(cex)) if cex else None,
+                                     "min_proved_ab": float(min(proved)) if proved else None}
+    return v
+
+
+@claim("real.monster_no_below", "Main text, Monster flip (last sentence); Sup. Sec. V "
+       "(every real body)",
+       "For every real body and every c > 0 there is no Monster flip with u = sin^2 eps < |c/b| "
+       "('MFE cannot be realized in the second region u < |beta|'), so every Monster flip has "
+       "eps >= arcsin sqrt|c/b| > sqrt|c/b|.")
+def monster_no_below_all(dps: int) -> Verdict:
+    v = atlas_verdict("monster_no_below", "Each proved cell: sqrt(ab) F~(p) < 2 pi sqrt(ab) for "
+                      "every p = c/b in (0, 1] and every body of the cell's box (lemma L6 of "
+                      "certify.flip, machine-checked; p = 1 covers c >= b), so F~(u) < 2 pi for "
+                      "every u < |c/b|.",
+                      corrected="no Monster flip below |c/b| (hence eps >= arcsin sqrt|c/b| > "
+                                "sqrt|c/b|) for the bodies of the proved cells, i.e. roughly above "
+                                "the ab boundary given; for every body with ab >= 0.17416 "
+                                "(cert.monster_below_universal, lemma L4); below the boundary "
+                                "small c gives flips with u < |c/b| (Sup. Sec. V's own Fig. 9)")
+    return _ab_boundary(v, "monster_no_below")
+
+
+@claim("real.monster_below_small_ab", "Sup. Sec. V, 'ab <= [ln(1 + sqrt 2)]^2/pi^2' "
+       "(every real body)",
+       "A Monster flip below |c/b| requires ab <= [ln(1 + sqrt 2)]^2/pi^2 = 0.0787: every real "
+       "body with ab above it has no Monster flip with u < |c/b|, for any c > 0.")
+def monster_below_small_ab_all(dps: int) -> Verdict:
+    v = atlas_verdict("monster_below_small_ab", "The printed necessary condition, over real "
+                      "bodies (vacuous on the cells whose bodies all have ab <= 0.0787).",
+                      corrected="a flip below |c/b| requires ab < the boundary of "
+                                "real.monster_no_below (certified cell by cell), and ab < "
+                                "(C*/2 pi)^2 = 0.17416 for every body (lemma L4); the printed "
+                                "0.0787 is where the approximation g = 1 puts it (Sup. Sec. V's "
+                                "step 5 is valid for that approximation only)")
+    return _ab_boundary(v, "monster_below_small_ab")
+
+
 # ----------------------------------------------------------------------------------------
 # How far the bounds of Theorem 1 are from eps_S (evidence: at sample points). The bounds are
 # the paper's (the corrected upper bound), so they live here, not in the library.

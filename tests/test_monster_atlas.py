@@ -228,4 +228,4 @@ def test_atlas_cells_with_known_verdicts() -> None:
     assert in_cell(Cell(F(5, 8), F(11, 16), F(1, 8), F(3, 16)), F(r["point"]["a"]),
                    F(r["point"]["b"]))
     r = run_cell("monster_below_small_ab", cell("1/16", "1/8", "1/2", "9/16"), 300)
-    assert r["verdict"] == "proved" and r["leaves"] == 1
+    assert r["verdict"] == "proved" and r["leaves"] == 2  # one leaf per chart: vacuous

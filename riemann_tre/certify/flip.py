@@ -399,12 +399,25 @@ def _sqrt_ab_lo(box: BoxT) -> flint.arb:
     return (bx.exact(box["a"][0]) * bx.exact(box["b"][0])).sqrt()
 
 
+def _below_charts(R: Mapping[str, tuple[Fraction, Fraction]]) -> tuple[Chart, Chart]:
+    r"""Chart ``beta`` (:math:`p = c/b \in [0, 1]`) and chart ``c_ge_b``, the point p = 1 that
+    covers every :math:`c \ge b` (L6 v). ``c_ge_b`` repeats a face of ``beta`` (a chart may
+    overlap another): its midpoint, p = 1, is where K is largest when g increases, so the
+    search tests it at once."""
+    one = Fraction(1)
+    return (Chart("beta", {"a": R["a"], "b": R["b"], "beta": (Fraction(0), one)},
+                  "c = b*beta > 0 (|c/b| = beta), 0 < c <= b"),
+            Chart("c_ge_b", {"a": R["a"], "b": R["b"], "beta": (one, one)},
+                  "every c >= b, bounded by c = b (L6 v)"))
+
+
 def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
     r"""No Monster flip with :math:`u < |\beta|` for any :math:`c > 0`, for every body of a box
     of :math:`(a, b)`: :math:`K(p) < 2\pi\sqrt{ab}` for :math:`p = c/b \in (0, 1]` (L6; the
     point :math:`p = 1` covers :math:`c \ge b`, L6 v).
 
-    Chart ``beta``: :math:`(a, b, p)`, :math:`p = |\beta| = c/b \in [0, 1]`. Upper bound:
+    Charts ``beta``: :math:`(a, b, p)`, :math:`p = |\beta| = c/b \in [0, 1]`, and ``c_ge_b``
+    (:math:`p = 1`, every :math:`c \ge b`; :func:`_below_charts`). Upper bound:
     :func:`K_upper` :math:`- 2\pi\sqrt{a_1 b_1}`; at a point the exact
     :math:`K(p) - 2\pi\sqrt{ab}` (Carlson; :math:`p = 0`, c = 0, is no point of the statement).
     Default: the skate board.
@@ -412,8 +425,7 @@ def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
     R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1]})
     if not (R["a"][0] > 0 and 0 < R["b"][0] <= R["b"][1] < 1):
         raise ValueError("need a > 0 and 0 < b < 1")
-    chart = Chart("beta", {"a": R["a"], "b": R["b"], "beta": (Fraction(0), Fraction(1))},
-                  "c = b*beta > 0 (|c/b| = beta); beta = 1 also covers c >= b")
+    charts = _below_charts(R)
 
     def upper(name: str, box: BoxT) -> flint.arb:
         return K_upper(box["a"], box["b"], box["beta"]) - 2 * arb.pi() * _sqrt_ab_lo(box)
@@ -433,7 +445,7 @@ def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
                       "sqrt(ab) F~(|c/b|) < 2 pi sqrt(ab) for 0 < c/b <= 1 (c >= b included) "
                       "for every body of the box (main text, last sentence on the Monster "
                       "flip; Sup. Sec. V)",
-                      "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab)", R, (chart,), upper, at_point,
+                      "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab)", R, charts, upper, at_point,
                       physical=phys)
 
 
@@ -443,7 +455,7 @@ def _monster_below_small_ab(region: Mapping[str, Any] | None) -> Inequality:
     of the box with :math:`2\pi\sqrt{ab} > 2\ln(1+\sqrt2)` and every :math:`c > 0`,
     :math:`K(c/b) < 2\pi\sqrt{ab}` (vacuous for the other bodies).
 
-    Chart ``beta`` as :func:`_monster_no_below`; :math:`q = K(p) - 2\pi\sqrt{ab}` at a body
+    Charts as :func:`_monster_no_below`; :math:`q = K(p) - 2\pi\sqrt{ab}` at a body
     above the bound, :math:`q = -1` at one below it or on it. Upper bound: -1 when
     :math:`2\pi\sqrt{a_2b_2} \le 2\ln(1+\sqrt2)` (no body of the box is concerned), else
     :func:`K_upper` :math:`- \max(2\pi\sqrt{a_1b_1}, 2\ln(1+\sqrt2))` (the bodies concerned
@@ -452,8 +464,7 @@ def _monster_below_small_ab(region: Mapping[str, Any] | None) -> Inequality:
     R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1]})
     if not (R["a"][0] > 0 and 0 < R["b"][0] <= R["b"][1] < 1):
         raise ValueError("need a > 0 and 0 < b < 1")
-    chart = Chart("beta", {"a": R["a"], "b": R["b"], "beta": (Fraction(0), Fraction(1))},
-                  "c = b*beta > 0 (|c/b| = beta); beta = 1 also covers c >= b")
+    charts = _below_charts(R)
 
     def bound() -> flint.arb:
         return 2 * (1 + arb(2).sqrt()).log()
@@ -484,7 +495,7 @@ def _monster_below_small_ab(region: Mapping[str, Any] | None) -> Inequality:
                       f"{AB_PRINTED} = 0.0787 (Sup. Sec. V): for every body of the box with ab "
                       "above it and every c > 0, sqrt(ab) F~(|c/b|) < 2 pi sqrt(ab)",
                       "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab) (ab above the bound; -1 below it)",
-                      R, (chart,), upper, at_point, physical=phys)
+                      R, charts, upper, at_point, physical=phys)
 
 
 def _monster_below_needs_small_ab(region: Mapping[str, Any] | None) -> Inequality:

@@ -254,8 +254,12 @@ def _nb_q(R: Region, box: Box, at_point: bool) -> flint.arb:
 
 
 def _nb_charts(R: Region) -> Charts:
+    r"""``beta``: :math:`p = c/b \in [0, 1]`; ``c_ge_b``: the point p = 1, which bounds every
+    :math:`c \ge b` (L6 v: for :math:`p \ge 1` and :math:`u < 1`, :math:`\sqrt{ab}\tilde F(u)
+    < \int_0^1 G\,dx/\sqrt{x(x+p)} \le \int_0^1 G\,dx/\sqrt{x(x+1)}`)."""
     _body(R, "a", "b")
-    return {"beta": {"a": R["a"], "b": R["b"], "beta": (ZERO, ONE)}}
+    return {"beta": {"a": R["a"], "b": R["b"], "beta": (ZERO, ONE)},
+            "c_ge_b": {"a": R["a"], "b": R["b"], "beta": (ONE, ONE)}}
 
 
 _NB = ("no Monster flip with u < |c/b| for {what}: sqrt(ab) F~(c/b) < 2 pi sqrt(ab), F~(u) = "

@@ -89,7 +89,7 @@ class Statement:
 
 _CT = "|c| <= c_T = b exp(-2 pi sqrt(ab) - m), m = M(1/2) = 3.879 (Theorem 1's hypothesis)"
 
-_MF = "every c > 0 (c >= b included)"
+_MF = "c > 0 (c >= b included; for c < 0, u >= |c/b| by definition)"
 
 #: The statements of the atlas, by id (the id is the claim's, except where said).
 STATEMENTS: dict[str, Statement] = {s.id: s for s in (
@@ -116,8 +116,8 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
               "Main text, Monster flip (last sentence); Sup. Sec. V",
               "no Monster flip lies in the region u = sin^2 eps < |c/b|: sqrt(ab) F~(u) < 2 pi "
               "for every u < |c/b|, so every Monster flip has eps >= arcsin sqrt|c/b| > "
-              "sqrt|c/b| (the main text's 'constrained by eps >= sqrt|beta|'); for c < 0 "
-              "u >= |c/b| by definition", _MF, has_c=False),
+              "sqrt|c/b| (the main text's 'constrained by eps >= sqrt|beta|')", _MF,
+              has_c=False),
     Statement("monster_below_small_ab", "monster_below_small_ab", {},
               "Sup. Sec. V (ab <= [ln(1 + sqrt 2)]^2/pi^2 = 0.0787)",
               "a Monster flip below |c/b| requires ab <= [ln(1 + sqrt 2)/pi]^2 = 0.0787: every "
@@ -802,6 +802,19 @@ def draw_verdicts(index: Mapping[str, Any], *, axes: Any = None, bodies: Any = N
         for ax, (px, py) in ((ax_xy, (float(x), float(y))), (ax_ab, (float(a), float(b)))):
             ax.plot([px], [py], marker="o", ms=4, mfc="white", mec="k", mew=1.0, ls="none")
             ax.annotate(name, (px, py), xytext=(3, 3), textcoords="offset points", fontsize=7)
+    if st.claim.startswith("monster"):
+        # the curves ab = const of Sec. V: the printed bound and lemma L4's (C*/2 pi)^2
+        import math
+
+        xs = np.linspace(0.02, 0.999, 300)
+        printed = (math.log(1 + math.sqrt(2)) / math.pi) ** 2
+        c_star = math.gamma(0.25) * math.gamma(0.5) / math.gamma(0.75) / 2
+        for k, ls, lab in ((printed, "--", f"$ab = {printed:.4f}$ (printed)"),
+                           ((c_star / (2 * math.pi)) ** 2, ":",
+                            f"$ab = {(c_star / (2 * math.pi)) ** 2:.4f}$ ($(C_*/2\\pi)^2$)")):
+            ax_xy.plot(xs, k * (2 - xs) / xs, color="k", lw=0.9, ls=ls, label=lab)
+            ax_ab.plot(aa, k / aa, color="k", lw=0.9, ls=ls)
+        ax_xy.legend(fontsize=6, loc="lower right")
     handles = [Patch(facecolor=LOOK[k]["facecolor"], hatch=LOOK[k]["hatch"], edgecolor="0.3",
                      label=k) for k in ("proved", "fails", "undecided")]
     ax_ab.legend(handles=handles + ax_ab.get_lines()[:1], fontsize=7, loc="lower left")
