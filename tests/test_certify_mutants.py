@@ -962,7 +962,8 @@ def test_chart_domains_are_the_stated_domains():
     far = {**sk, "u": (Q(1, 2), ONE), "beta": (ZERO, Q(1, 4))}
     assert _dom("monster_htilde_full") == {"near_rot": ht, "near_osc": ht, "far_rot": far,
                                            "far_osc": far}
-    assert _dom("monster_no_below") == {"beta": {**sk, "beta": (ZERO, ONE)}}
+    nb = {"beta": {**sk, "beta": (ZERO, ONE)}, "c_ge_b": {**sk, "beta": (ONE, ONE)}}
+    assert _dom("monster_no_below") == nb and _dom("monster_below_small_ab") == nb
     assert _dom("monster_below_needs_small_ab") == {
         "ab_beta": {"ab": (Q("0.0788"), Q(1, 5)), "beta": (ZERO, ONE)}}
     assert _dom("monster_below_universal") == {"ab": {"ab_min": (ONE, ONE)}}

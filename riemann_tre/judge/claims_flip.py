@@ -29,6 +29,15 @@ forms are proved by sympy in ``tests/test_judge_flip.py``.
 For :math:`c \ge b`, :math:`u < 1 \le p`: :math:`\tilde F_c(u) < F_c(0) \le F_b(0) =
 \tilde F_b(1)` (:math:`1/\sqrt{x + c/b}` decreases in c): the point p = 1 covers them.
 
+L2 and L3 serve ``monster_below_needs_small_ab`` (fixed b) only; ``monster_no_below`` and
+``monster_below_small_ab`` use L6 instead, which assumes no monotonicity in p.
+
+**L6 (checked here; the identities and signs by sympy in ``tests/test_monster_atlas.py``).**
+:math:`\sqrt{ab}\,\tilde F(p) = \int_0^1 G(pt)\,dt/\sqrt{t(1+t)}`, G increasing in a and
+decreasing in b, the bounds of :func:`k_bound`; for :math:`p \ge 1` (:math:`c \ge b`),
+:math:`u < 1`: :math:`\sqrt{ab}\,\tilde F(u) < \int_0^1 G\,dx/\sqrt{x(x+p)} \le
+\int_0^1 G\,dx/\sqrt{x(x+1)}` (chart ``c_ge_b``).
+
 **L4 (hand).** :math:`G \le (1-x)^{-1/2}`, so for :math:`u < p \le 1`: :math:`\sqrt{ab}\,\tilde F(u)
 \le \int_0^1 dt/\sqrt{t(1+t)(1-pt)} \le C_*`, and for p > 1, u < 1: :math:`\le \int_0^1
 dx/\sqrt{x(x+1)(1-x)} = C_* = \int_0^1 dt/\sqrt{t(1-t^2)} = \pi\int_0^1 ds/\sqrt{1 +
