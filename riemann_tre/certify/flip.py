@@ -395,8 +395,26 @@ def _monster_htilde_full(region: Mapping[str, Any] | None) -> Inequality:
 # ----------------------------------------------------------------------------------------
 # (L3) no Monster flip below |beta|
 # ----------------------------------------------------------------------------------------
-def _sqrt_ab_lo(box: BoxT) -> flint.arb:
-    return (bx.exact(box["a"][0]) * bx.exact(box["b"][0])).sqrt()
+def _b_eff(box: BoxT, y_min: Fraction) -> Fraction | None:
+    r"""The smallest b of a body of the box with :math:`b(a + 2) \ge y_{min}`
+    (:math:`b \ge y_{min}/(a_2 + 2)` there), ``None`` when the box has no such body. The claims'
+    q decreases in b (K does, L6 iii; :math:`2\pi\sqrt{ab}` increases), so that b bounds them."""
+    b_lo = max(box["b"][0], y_min / (box["a"][1] + 2))
+    return None if b_lo > box["b"][1] else b_lo
+
+
+def _concerned(pt: BoxT, y_min: Fraction) -> bool:
+    """Whether the exact body of a point satisfies b (a + 2) >= y_min."""
+    return pt["b"][0] * (pt["a"][0] + 2) >= y_min
+
+
+def _below_region(region: Mapping[str, Any] | None) -> dict[str, tuple[Fraction, Fraction]]:
+    R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1], "y_min": Fraction(0)})
+    if not (R["a"][0] > 0 and 0 < R["b"][0] <= R["b"][1] < 1):
+        raise ValueError("need a > 0 and 0 < b < 1")
+    if not 0 <= _point(R["y_min"]) <= 1:
+        raise ValueError("need 0 <= y_min <= 1")
+    return R
 
 
 def _below_charts(R: Mapping[str, tuple[Fraction, Fraction]]) -> tuple[Chart, Chart]:
@@ -417,20 +435,27 @@ def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
     point :math:`p = 1` covers :math:`c \ge b`, L6 v).
 
     Charts ``beta``: :math:`(a, b, p)`, :math:`p = |\beta| = c/b \in [0, 1]`, and ``c_ge_b``
-    (:math:`p = 1`, every :math:`c \ge b`; :func:`_below_charts`). Upper bound:
-    :func:`K_upper` :math:`- 2\pi\sqrt{a_1 b_1}`; at a point the exact
-    :math:`K(p) - 2\pi\sqrt{ab}` (Carlson; :math:`p = 0`, c = 0, is no point of the statement).
-    Default: the skate board.
+    (:math:`p = 1`, every :math:`c \ge b`; :func:`_below_charts`). Region key ``y_min``
+    (default 0): only the bodies with :math:`b(a + 2) \ge y_{min}` are claimed (the atlas gives
+    a cell's :math:`y_0`, so that a box that holds the cell claims no body below it; q = -1 at
+    the others). Upper bound: :func:`K_upper` :math:`- 2\pi\sqrt{a_1 b_1}` with
+    :math:`b_1` raised to :func:`_b_eff`; at a point the exact :math:`K(p) - 2\pi\sqrt{ab}`
+    (Carlson; :math:`p = 0`, c = 0, is no point of the statement). Default: the skate board.
     """
-    R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1]})
-    if not (R["a"][0] > 0 and 0 < R["b"][0] <= R["b"][1] < 1):
-        raise ValueError("need a > 0 and 0 < b < 1")
+    R = _below_region(region)
+    y_min = _point(R["y_min"])
     charts = _below_charts(R)
 
     def upper(name: str, box: BoxT) -> flint.arb:
-        return K_upper(box["a"], box["b"], box["beta"]) - 2 * arb.pi() * _sqrt_ab_lo(box)
+        b_lo = _b_eff(box, y_min)
+        if b_lo is None:
+            return arb(-1)  # no body of the box is concerned
+        sab = (bx.exact(box["a"][0]) * bx.exact(b_lo)).sqrt()
+        return K_upper(box["a"], (b_lo, box["b"][1]), box["beta"]) - 2 * arb.pi() * sab
 
     def at_point(name: str, pt: BoxT) -> flint.arb:
+        if not _concerned(pt, y_min):
+            return arb(-1)
         if pt["beta"][0] == 0:
             return arb(0, "inf")
         B = _balls(pt)
@@ -443,8 +468,8 @@ def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
 
     return Inequality("monster_no_below", "no Monster flip with u < |c/b| for any c > 0: "
                       "sqrt(ab) F~(|c/b|) < 2 pi sqrt(ab) for 0 < c/b <= 1 (c >= b included) "
-                      "for every body of the box (main text, last sentence on the Monster "
-                      "flip; Sup. Sec. V)",
+                      f"for every body of the box with b (a + 2) >= {y_min} (main text, last "
+                      "sentence on the Monster flip; Sup. Sec. V)",
                       "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab)", R, charts, upper, at_point,
                       physical=phys)
 
@@ -461,9 +486,8 @@ def _monster_below_small_ab(region: Mapping[str, Any] | None) -> Inequality:
     :func:`K_upper` :math:`- \max(2\pi\sqrt{a_1b_1}, 2\ln(1+\sqrt2))` (the bodies concerned
     have :math:`2\pi\sqrt{ab} > 2\ln(1+\sqrt2)`), at least -1.
     """
-    R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1]})
-    if not (R["a"][0] > 0 and 0 < R["b"][0] <= R["b"][1] < 1):
-        raise ValueError("need a > 0 and 0 < b < 1")
+    R = _below_region(region)
+    y_min = _point(R["y_min"])
     charts = _below_charts(R)
 
     def bound() -> flint.arb:
@@ -471,12 +495,16 @@ def _monster_below_small_ab(region: Mapping[str, Any] | None) -> Inequality:
 
     def upper(name: str, box: BoxT) -> flint.arb:
         top = 2 * arb.pi() * (bx.exact(box["a"][1]) * bx.exact(box["b"][1])).sqrt()
-        if top < bound() or top == bound():
+        b_lo = _b_eff(box, y_min)
+        if top < bound() or top == bound() or b_lo is None:
             return arb(-1)
-        floor = arb((2 * arb.pi() * _sqrt_ab_lo(box)).lower()).max(arb(bound().lower()))
-        return (K_upper(box["a"], box["b"], box["beta"]) - floor).max(arb(-1))
+        sab = (bx.exact(box["a"][0]) * bx.exact(b_lo)).sqrt()
+        floor = arb((2 * arb.pi() * sab).lower()).max(arb(bound().lower()))
+        return (K_upper(box["a"], (b_lo, box["b"][1]), box["beta"]) - floor).max(arb(-1))
 
     def at_point(name: str, pt: BoxT) -> flint.arb:
+        if not _concerned(pt, y_min):
+            return arb(-1)
         B = _balls(pt)
         two_pi_sab = 2 * arb.pi() * (B["a"] * B["b"]).sqrt()
         if two_pi_sab < bound():
@@ -493,7 +521,8 @@ def _monster_below_small_ab(region: Mapping[str, Any] | None) -> Inequality:
 
     return Inequality("monster_below_small_ab", "a Monster flip with u < |c/b| requires ab <= "
                       f"{AB_PRINTED} = 0.0787 (Sup. Sec. V): for every body of the box with ab "
-                      "above it and every c > 0, sqrt(ab) F~(|c/b|) < 2 pi sqrt(ab)",
+                      f"above it and b (a + 2) >= {y_min} and every c > 0, sqrt(ab) F~(|c/b|) "
+                      "< 2 pi sqrt(ab)",
                       "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab) (ab above the bound; -1 below it)",
                       R, charts, upper, at_point, physical=phys)
 

@@ -85,6 +85,10 @@ class Statement:
     #: when the claim is not proved: prove it through :data:`VIA_BETA` and lemma RB (the
     #: existence statement only, see ``_via_boundary``)
     via_boundary: bool = False
+    #: the claim takes the region key ``y_min`` = the cell's lower side :math:`y_0`: it claims
+    #: only the bodies of the box with :math:`b(a + 2) \ge y_0`, not those of the box below
+    #: the cell (near :math:`a \to \infty` the box reaches down to about :math:`y_0/2`)
+    cell_y_min: bool = False
 
 
 _CT = "|c| <= c_T = b exp(-2 pi sqrt(ab) - m), m = M(1/2) = 3.879 (Theorem 1's hypothesis)"
@@ -117,12 +121,12 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
               "no Monster flip lies in the region u = sin^2 eps < |c/b|: sqrt(ab) F~(u) < 2 pi "
               "for every u < |c/b|, so every Monster flip has eps >= arcsin sqrt|c/b| > "
               "sqrt|c/b| (the main text's 'constrained by eps >= sqrt|beta|')", _MF,
-              has_c=False),
+              has_c=False, cell_y_min=True),
     Statement("monster_below_small_ab", "monster_below_small_ab", {},
               "Sup. Sec. V (ab <= [ln(1 + sqrt 2)]^2/pi^2 = 0.0787)",
               "a Monster flip below |c/b| requires ab <= [ln(1 + sqrt 2)/pi]^2 = 0.0787: every "
               "body with ab above it has no Monster flip with u = sin^2 eps < |c/b| (vacuous for "
-              "the bodies with ab <= 0.0787)", _MF, has_c=False),
+              "the bodies with ab <= 0.0787)", _MF, has_c=False, cell_y_min=True),
 )}
 
 
@@ -247,8 +251,10 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
     box = cell_box(cell)
     rec["a"], rec["b"] = [_q(v) for v in box["a"]], [_q(v) for v in box["b"]]
     t0 = time.thread_time()
+    own = {"y_min": _q(cell.y0)} if st.cell_y_min else {}
     for extra in ({}, *st.retries):
-        proof = prove(build(st.claim, {**box, **st.extra, **extra}), max_leaves=max_leaves)
+        proof = prove(build(st.claim, {**box, **st.extra, **own, **extra}),
+                      max_leaves=max_leaves)
         if proof.status != "undecided":
             break
     rec["leaves"] = proof.n_leaves
@@ -514,6 +520,8 @@ def run_verdicts(statement: str, folder: str | os.PathLike[str] | None = None, *
               "extra": dict(st.extra), "retries": [dict(r) for r in st.retries],
               "u0": _q(U0), "base": base, "min_side": _q(min_side),
               "edge_min": _q(edge_min), "max_leaves": max_leaves}
+    if st.cell_y_min:
+        config["cell_y_min"] = True
     fold = _Folder(root, statement)
     fold.open(config, retry=retry_undecided)
     t0 = time.perf_counter()
@@ -658,8 +666,10 @@ def bind(folder: str | os.PathLike[str], index: dict[str, Any], statement: str
         data = json.loads(path.read_text())
         box = cell_box(cell)
         reg = data.get("region", {})
+        if st.cell_y_min:
+            box = {**box, "y_min": (cell.y0, cell.y0)}
         if data.get("claim") != st.claim or data.get("verdict") != r["verdict"] or any(
-                [Fraction(v) for v in reg.get(k, ["0", "0"])] != list(box[k]) for k in "ab"):
+                [Fraction(v) for v in reg.get(k, ["0", "0"])] != list(box[k]) for k in box):
             problems.append(f"cell {cell.key}: the certificate is not the statement's on the "
                             "cell's box")
             continue
