@@ -229,3 +229,32 @@ def test_atlas_cells_with_known_verdicts() -> None:
                    F(r["point"]["b"]))
     r = run_cell("monster_below_small_ab", cell("1/16", "1/8", "1/2", "9/16"), 300)
     assert r["verdict"] == "proved" and r["leaves"] == 2  # one leaf per chart: vacuous
+
+
+def test_y_min_claims_the_cell_not_the_box_below_it(tmp_path) -> None:
+    """Near a -> infinity the cell's (a, b) box reaches below the cell (to y about y0/2 here),
+    where bodies with a flip below |c/b| live: the claim on the whole box fails (its
+    counterexample is no body of the cell); with y_min = y0 the cell is proved, and the report
+    binds the certificate only with y_min equal to the cell's y0."""
+    import json
+
+    from riemann_tre.sweep.verdicts import Cell, bind, cell_box, in_cell, run_cell
+
+    cell = Cell(F(7, 8), F(15, 16), F(3, 8), F(7, 16))
+    whole = prove(build("monster_no_below", cell_box(cell)), max_leaves=300)
+    assert whole.status != "proved"
+    if whole.status == "fails":
+        pt = whole.counterexample.box
+        assert not in_cell(cell, pt["a"][0], pt["b"][0])
+    rec = run_cell("monster_no_below", cell.to_json(), 300)
+    assert rec["verdict"] == "proved" and rec["judge"] == 0
+    data = rec.pop("certificate_data")
+    assert data["region"]["y_min"] == ["3/8", "3/8"]
+    d = tmp_path / "monster_no_below"
+    (d / "cells").mkdir(parents=True)
+    (d / rec["certificate"]).write_text(json.dumps(data))
+    assert bind(tmp_path, {"cells": [rec]}, "monster_no_below") == ([], 1)
+    data["region"]["y_min"] = ["7/16", "7/16"]  # a weaker claim: the cell's upper side only
+    (d / rec["certificate"]).write_text(json.dumps(data))
+    problems, _ = bind(tmp_path, {"cells": [rec]}, "monster_no_below")
+    assert problems and "not the statement's on the cell's box" in problems[0]
