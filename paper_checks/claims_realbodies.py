@@ -231,9 +231,19 @@ def _ab_boundary(v: Verdict, statement: str, folder: Path | None = None) -> Verd
                      f"[{float(min(_ab_of(r, 0) for r in und)):.4f}, "
                      f"{float(max(_ab_of(r, 1) for r in und)):.4f}]")
     if parts:
+        import flint
+
+        from riemann_tre.certify.flip import c_star
+        from riemann_tre.core.precision import working_dps
+
+        with working_dps(15):
+            pi = flint.arb.pi()
+            printed = float((((1 + flint.arb(2).sqrt()).log()) / pi) ** 2)
+            l4 = float((c_star() / (2 * pi)) ** 2)
         v.computed = (f"{v.computed}. The boundary in ab = xy/(2 - x): " + "; ".join(parts)
-                      + " (the printed bound [ln(1 + sqrt 2)/pi]^2 = 0.07871, lemma L4's (C*/2 "
-                      "pi)^2 = 0.17416: no body with ab above it has a flip below |c/b|)")
+                      + f" (the printed bound [ln(1 + sqrt 2)/pi]^2 = {printed:.5f}; lemma L4's "
+                      f"(C*/2 pi)^2 = {l4:.5f}: no body with ab above it has a flip below "
+                      "|c/b|)")
         v.evidence["ab_boundary"] = {"max_counterexample_ab": float(max(cex)) if cex else None,
                                      "min_proved_ab": float(min(proved)) if proved else None}
     return v
@@ -246,13 +256,15 @@ def _ab_boundary(v: Verdict, statement: str, folder: Path | None = None) -> Verd
        "eps >= arcsin sqrt|c/b| > sqrt|c/b|.")
 def monster_no_below_all(dps: int) -> Verdict:
     v = atlas_verdict("monster_no_below", "Each proved cell: sqrt(ab) F~(p) < 2 pi sqrt(ab) for "
-                      "every p = c/b in (0, 1] and every body of the cell's box (lemma L6 of "
+                      "every p = c/b in (0, 1] and every body of the cell (of its (a, b) box, "
+                      "those with b (a + 2) >= the cell's y0; lemma L6 of "
                       "certify.flip, machine-checked; p = 1 covers c >= b), so F~(u) < 2 pi for "
                       "every u < |c/b|.",
                       corrected="no Monster flip below |c/b| (hence eps >= arcsin sqrt|c/b| > "
                                 "sqrt|c/b|) for the bodies of the proved cells, i.e. roughly above "
-                                "the ab boundary given; for every body with ab >= 0.17416 "
-                                "(cert.monster_below_universal, lemma L4); below the boundary "
+                                "the ab boundary given; for every body with ab >= 0.17416 > "
+                                "(C*/2 pi)^2 (cert.monster_below_universal, lemma L4); below the "
+                                "boundary "
                                 "small c gives flips with u < |c/b| (Sup. Sec. V's own Fig. 9)")
     return _ab_boundary(v, "monster_no_below")
 
@@ -266,7 +278,7 @@ def monster_below_small_ab_all(dps: int) -> Verdict:
                       "bodies (vacuous on the cells whose bodies all have ab <= 0.0787).",
                       corrected="a flip below |c/b| requires ab < the boundary of "
                                 "real.monster_no_below (certified cell by cell), and ab < "
-                                "(C*/2 pi)^2 = 0.17416 for every body (lemma L4); the printed "
+                                "(C*/2 pi)^2 = 0.17415 for every body (lemma L4); the printed "
                                 "0.0787 is where the approximation g = 1 puts it (Sup. Sec. V's "
                                 "step 5 is valid for that approximation only)")
     return _ab_boundary(v, "monster_below_small_ab")

@@ -110,6 +110,8 @@ PINNED = {
     "real.h_bound": "proved",
     "real.f_u0": "fails",
     "real.dzh_h_bound": "fails",
+    "real.monster_no_below": "fails",
+    "real.monster_below_small_ab": "fails",
 }
 
 
