@@ -249,12 +249,12 @@ def test_y_min_claims_the_cell_not_the_box_below_it(tmp_path) -> None:
     rec = run_cell("monster_no_below", cell.to_json(), 300)
     assert rec["verdict"] == "proved" and rec["judge"] == 0
     data = rec.pop("certificate_data")
-    assert data["region"]["y_min"] == ["3/8", "3/8"]
+    assert data["region"]["y_min"] == ["3/8", "3/8"] and data["region"]["y_max"] == ["7/16", "7/16"]
     d = tmp_path / "monster_no_below"
     (d / "cells").mkdir(parents=True)
     (d / rec["certificate"]).write_text(json.dumps(data))
     assert bind(tmp_path, {"cells": [rec]}, "monster_no_below") == ([], 1)
-    data["region"]["y_min"] = ["7/16", "7/16"]  # a weaker claim: the cell's upper side only
+    data["region"]["y_min"] = ["7/16", "7/16"]  # a weaker claim: the top side of the cell only
     (d / rec["certificate"]).write_text(json.dumps(data))
     problems, _ = bind(tmp_path, {"cells": [rec]}, "monster_no_below")
     assert problems and "not the statement's on the cell's box" in problems[0]

@@ -395,26 +395,36 @@ def _monster_htilde_full(region: Mapping[str, Any] | None) -> Inequality:
 # ----------------------------------------------------------------------------------------
 # (L3) no Monster flip below |beta|
 # ----------------------------------------------------------------------------------------
-def _b_eff(box: BoxT, y_min: Fraction) -> Fraction | None:
-    r"""The smallest b of a body of the box with :math:`b(a + 2) \ge y_{min}`
-    (:math:`b \ge y_{min}/(a_2 + 2)` there), ``None`` when the box has no such body. The claims'
-    q decreases in b (K does, L6 iii; :math:`2\pi\sqrt{ab}` increases), so that b bounds them."""
-    b_lo = max(box["b"][0], y_min / (box["a"][1] + 2))
-    return None if b_lo > box["b"][1] else b_lo
+def _b_eff(box: BoxT, y: tuple[Fraction, Fraction]) -> tuple[Fraction, Fraction] | None:
+    r"""The b range of the claimed bodies of the box, :math:`y_{min} \le b(a + 2) \le
+    y_{max}`: :math:`b \ge y_{min}/(a_2 + 2)` and :math:`b \le y_{max}/(a_1 + 2)` there;
+    ``None`` when the box has no such body. The claims' q decreases in b (K does, L6 iii;
+    :math:`2\pi\sqrt{ab}` increases), so the lower end bounds them."""
+    b_lo = max(box["b"][0], y[0] / (box["a"][1] + 2))
+    b_hi = min(box["b"][1], y[1] / (box["a"][0] + 2))
+    return None if b_lo > b_hi else (b_lo, b_hi)
 
 
-def _concerned(pt: BoxT, y_min: Fraction) -> bool:
-    """Whether the exact body of a point satisfies b (a + 2) >= y_min."""
-    return pt["b"][0] * (pt["a"][0] + 2) >= y_min
+def _concerned(pt: BoxT, y: tuple[Fraction, Fraction]) -> bool:
+    """Whether the exact body of a point has y_min <= b (a + 2) <= y_max."""
+    return y[0] <= pt["b"][0] * (pt["a"][0] + 2) <= y[1]
 
 
-def _below_region(region: Mapping[str, Any] | None) -> dict[str, tuple[Fraction, Fraction]]:
-    R = parse_region(region, {"a": SKATEBOARD[0], "b": SKATEBOARD[1], "y_min": Fraction(0)})
+def _below_region(region: Mapping[str, Any] | None
+                  ) -> tuple[dict[str, tuple[Fraction, Fraction]], tuple[Fraction, Fraction]]:
+    """The region and the claimed range of y = b (a + 2): ``y_min`` (default 0) and ``y_max``
+    (default the box's largest, b_hi (a_hi + 2): no restriction)."""
+    given = dict(region or {})
+    y_max = given.pop("y_max", None)
+    R = parse_region(given, {"a": SKATEBOARD[0], "b": SKATEBOARD[1], "y_min": Fraction(0)})
     if not (R["a"][0] > 0 and 0 < R["b"][0] <= R["b"][1] < 1):
         raise ValueError("need a > 0 and 0 < b < 1")
-    if not 0 <= _point(R["y_min"]) <= 1:
-        raise ValueError("need 0 <= y_min <= 1")
-    return R
+    R.update(parse_region({"y_max": y_max} if y_max is not None else None,
+                          {"y_max": R["b"][1] * (R["a"][1] + 2)}))
+    y = (_point(R["y_min"]), _point(R["y_max"]))
+    if not 0 <= y[0] <= y[1]:
+        raise ValueError("need 0 <= y_min <= y_max")
+    return R, y
 
 
 def _below_charts(R: Mapping[str, tuple[Fraction, Fraction]]) -> tuple[Chart, Chart]:
@@ -440,21 +450,23 @@ def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
     a cell's :math:`y_0`, so that a box that holds the cell claims no body below it; q = -1 at
     the others). Upper bound: :func:`K_upper` :math:`- 2\pi\sqrt{a_1 b_1}` with
     :math:`b_1` raised to :func:`_b_eff`; at a point the exact :math:`K(p) - 2\pi\sqrt{ab}`
-    (Carlson; :math:`p = 0`, c = 0, is no point of the statement). Default: the skate board.
+    (Carlson; :math:`p = 0`, c = 0, is no point of the statement). Region key ``y_max``
+    likewise (default: the box's largest :math:`b(a + 2)`, no restriction); the atlas gives
+    the cell's :math:`y_1`, so that the claim is about the cell exactly. Default: the skate
+    board.
     """
-    R = _below_region(region)
-    y_min = _point(R["y_min"])
+    R, yr = _below_region(region)
     charts = _below_charts(R)
 
     def upper(name: str, box: BoxT) -> flint.arb:
-        b_lo = _b_eff(box, y_min)
-        if b_lo is None:
-            return arb(-1)  # no body of the box is concerned
-        sab = (bx.exact(box["a"][0]) * bx.exact(b_lo)).sqrt()
-        return K_upper(box["a"], (b_lo, box["b"][1]), box["beta"]) - 2 * arb.pi() * sab
+        bb = _b_eff(box, yr)
+        if bb is None:
+            return arb(-1)  # no body of the box is claimed
+        sab = (bx.exact(box["a"][0]) * bx.exact(bb[0])).sqrt()
+        return K_upper(box["a"], bb, box["beta"]) - 2 * arb.pi() * sab
 
     def at_point(name: str, pt: BoxT) -> flint.arb:
-        if not _concerned(pt, y_min):
+        if not _concerned(pt, yr):
             return arb(-1)
         if pt["beta"][0] == 0:
             return arb(0, "inf")
@@ -468,7 +480,8 @@ def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
 
     return Inequality("monster_no_below", "no Monster flip with u < |c/b| for any c > 0: "
                       "sqrt(ab) F~(|c/b|) < 2 pi sqrt(ab) for 0 < c/b <= 1 (c >= b included) "
-                      f"for every body of the box with b (a + 2) >= {y_min} (main text, last "
+                      f"for every body of the box with {yr[0]} <= b (a + 2) <= {yr[1]} (main "
+                      "text, last "
                       "sentence on the Monster flip; Sup. Sec. V)",
                       "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab)", R, charts, upper, at_point,
                       physical=phys)
@@ -486,24 +499,25 @@ def _monster_below_small_ab(region: Mapping[str, Any] | None) -> Inequality:
     :func:`K_upper` :math:`- \max(2\pi\sqrt{a_1b_1}, 2\ln(1+\sqrt2))` (the bodies concerned
     have :math:`2\pi\sqrt{ab} > 2\ln(1+\sqrt2)`), at least -1.
     """
-    R = _below_region(region)
-    y_min = _point(R["y_min"])
+    R, yr = _below_region(region)
     charts = _below_charts(R)
 
     def bound() -> flint.arb:
         return 2 * (1 + arb(2).sqrt()).log()
 
     def upper(name: str, box: BoxT) -> flint.arb:
-        top = 2 * arb.pi() * (bx.exact(box["a"][1]) * bx.exact(box["b"][1])).sqrt()
-        b_lo = _b_eff(box, y_min)
-        if top < bound() or top == bound() or b_lo is None:
+        bb = _b_eff(box, yr)
+        if bb is None:
             return arb(-1)
-        sab = (bx.exact(box["a"][0]) * bx.exact(b_lo)).sqrt()
+        top = 2 * arb.pi() * (bx.exact(box["a"][1]) * bx.exact(bb[1])).sqrt()
+        if top < bound() or top == bound():
+            return arb(-1)  # every claimed body of the box has ab <= the bound
+        sab = (bx.exact(box["a"][0]) * bx.exact(bb[0])).sqrt()
         floor = arb((2 * arb.pi() * sab).lower()).max(arb(bound().lower()))
-        return (K_upper(box["a"], (b_lo, box["b"][1]), box["beta"]) - floor).max(arb(-1))
+        return (K_upper(box["a"], bb, box["beta"]) - floor).max(arb(-1))
 
     def at_point(name: str, pt: BoxT) -> flint.arb:
-        if not _concerned(pt, y_min):
+        if not _concerned(pt, yr):
             return arb(-1)
         B = _balls(pt)
         two_pi_sab = 2 * arb.pi() * (B["a"] * B["b"]).sqrt()
@@ -521,7 +535,8 @@ def _monster_below_small_ab(region: Mapping[str, Any] | None) -> Inequality:
 
     return Inequality("monster_below_small_ab", "a Monster flip with u < |c/b| requires ab <= "
                       f"{AB_PRINTED} = 0.0787 (Sup. Sec. V): for every body of the box with ab "
-                      f"above it and b (a + 2) >= {y_min} and every c > 0, sqrt(ab) F~(|c/b|) "
+                      f"above it and {yr[0]} <= b (a + 2) <= {yr[1]} and every c > 0, sqrt(ab) "
+                      "F~(|c/b|) "
                       "< 2 pi sqrt(ab)",
                       "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab) (ab above the bound; -1 below it)",
                       R, charts, upper, at_point, physical=phys)

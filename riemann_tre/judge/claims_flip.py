@@ -250,41 +250,52 @@ def k_bound(a2: Fraction, b1: Fraction, p1: Fraction, p2: Fraction) -> flint.arb
     return out
 
 
-def _y_min(R: Region) -> Fraction:
-    """Only bodies with b (a + 2) >= y_min are claimed (0: all; the atlas gives a cell's y0)."""
-    y = point_of(R, "y_min") if "y_min" in R else ZERO
-    if not 0 <= y <= 1:
-        raise ValueError("need 0 <= y_min <= 1")
-    return y
+def _y_range(R: Region) -> tuple[Fraction, Fraction | None]:
+    """Only bodies with y_min <= b (a + 2) <= y_max are claimed (absent keys: no bound; the
+    atlas gives a cell's y0 and y1)."""
+    lo = point_of(R, "y_min") if "y_min" in R else ZERO
+    hi = point_of(R, "y_max") if "y_max" in R else None
+    if not (0 <= lo and (hi is None or lo <= hi)):
+        raise ValueError("need 0 <= y_min <= y_max")
+    return lo, hi
 
 
-def _b_low(R: Region, box: Box) -> Fraction | None:
-    r"""The least b of a claimed body of the box: :math:`b(a+2) \ge y_{min}` gives
-    :math:`b \ge y_{min}/(a_2 + 2)`; ``None`` if no body of the box is claimed. q decreases in
-    b (G decreases in b, :math:`\sqrt{ab}` increases), so the bound is taken there."""
-    lo = max(box["b"][0], _y_min(R) / (box["a"][1] + 2))
-    return lo if lo <= box["b"][1] else None
+def _claimed(R: Region, pt: Box) -> bool:
+    lo, hi = _y_range(R)
+    y = pt["b"][0] * (pt["a"][0] + 2)
+    return lo <= y and (hi is None or y <= hi)
+
+
+def _b_range(R: Region, box: Box) -> tuple[Fraction, Fraction] | None:
+    r"""The b range of the claimed bodies of the box: :math:`b(a+2) \ge y_{min}` gives
+    :math:`b \ge y_{min}/(a_2 + 2)`, :math:`b(a+2) \le y_{max}` gives :math:`b \le
+    y_{max}/(a_1 + 2)`; ``None`` if no body of the box is claimed. q decreases in b (G
+    decreases in b, :math:`\sqrt{ab}` increases), so the bound is taken at the lower end."""
+    lo, hi = _y_range(R)
+    b1 = max(box["b"][0], lo / (box["a"][1] + 2))
+    b2 = box["b"][1] if hi is None else min(box["b"][1], hi / (box["a"][0] + 2))
+    return (b1, b2) if b1 <= b2 else None
 
 
 def _nb_q(R: Region, box: Box, at_point: bool) -> flint.arb:
     r"""q = :math:`\sqrt{ab}\tilde F(p) - 2\pi\sqrt{ab}` at a claimed body (-1 at the
     others); over a box :func:`k_bound` minus its smallest :math:`2\pi\sqrt{ab}`."""
     if at_point:
-        if box["b"][0] * (box["a"][0] + 2) < _y_min(R):
+        if not _claimed(R, box):
             return arb(-1)
         B = balls(box)
         p = box["beta"][0]
         return _inf() if p == 0 else k_below(B["a"], B["b"], p) - 2 * arb.pi() * (
             B["a"] * B["b"]).sqrt()
-    b1 = _b_low(R, box)
-    if b1 is None:
+    br = _b_range(R, box)
+    if br is None:
         return arb(-1)
-    lo = (om.exact(box["a"][0]) * om.exact(b1)).sqrt()
-    return k_bound(box["a"][1], b1, *box["beta"]) - 2 * arb.pi() * lo
+    lo = (om.exact(box["a"][0]) * om.exact(br[0])).sqrt()
+    return k_bound(box["a"][1], br[0], *box["beta"]) - 2 * arb.pi() * lo
 
 
 def _nb_charts(R: Region) -> Charts:
-    _y_min(R)
+    _y_range(R)
     return _below_charts(R)
 
 
@@ -302,8 +313,9 @@ _NB = ("no Monster flip with u < |c/b| for {what}: sqrt(ab) F~(c/b) < 2 pi sqrt(
 
 register(Spec(
     "monster_no_below", "Main text (Monster flip); Sup. Sec. V",
-    lambda R: _NB.format(what="any c > 0 and every body of the box with b (a + 2) >= y_min (0 < "
-                              "c/b <= 1; c >= b by Lemma L6 v)") + where(R, ("a", "b", "y_min")),
+    lambda R: _NB.format(what="any c > 0 and every body of the box with y_min <= b (a + 2) <= "
+                              "y_max (0 < c/b <= 1; c >= b by Lemma L6 v)")
+    + where(R, ("a", "b", "y_min", "y_max")),
     _nb_charts, lambda R, ch, box: _nb_q(R, box, False), lambda R, ch, pt: _nb_q(R, pt, True)))
 
 
@@ -316,7 +328,7 @@ def _ps_q(R: Region, box: Box, at_point: bool) -> flint.arb:
     > 2\ln(1+\sqrt2)`, -1 for the others (the statement says nothing of them)."""
     two_pi = 2 * arb.pi()
     if at_point:
-        if box["b"][0] * (box["a"][0] + 2) < _y_min(R):
+        if not _claimed(R, box):
             return arb(-1)
         B = balls(box)
         sab = two_pi * (B["a"] * B["b"]).sqrt()
@@ -325,13 +337,15 @@ def _ps_q(R: Region, box: Box, at_point: bool) -> flint.arb:
         if not sab > _two_ln() or box["beta"][0] == 0:
             return _inf()
         return k_below(B["a"], B["b"], box["beta"][0]) - sab
-    hi = two_pi * (om.exact(box["a"][1]) * om.exact(box["b"][1])).sqrt()
-    b1 = _b_low(R, box)
-    if not hi > _two_ln() or b1 is None:
+    br = _b_range(R, box)
+    if br is None:
         return arb(-1)
-    lo = two_pi * (om.exact(box["a"][0]) * om.exact(b1)).sqrt()
+    hi = two_pi * (om.exact(box["a"][1]) * om.exact(br[1])).sqrt()
+    if not hi > _two_ln():
+        return arb(-1)
+    lo = two_pi * (om.exact(box["a"][0]) * om.exact(br[0])).sqrt()
     floor = lo if lo > _two_ln() else _two_ln()
-    v = k_bound(box["a"][1], b1, *box["beta"]) - floor
+    v = k_bound(box["a"][1], br[0], *box["beta"]) - floor
     return v.max(arb(-1))
 
 
@@ -339,9 +353,9 @@ register(Spec(
     "monster_below_small_ab", "Sup. Sec. V (ab <= [ln(1 + sqrt 2)]^2/pi^2), every body of a box",
     lambda R: ("a Monster flip with u < |c/b| requires ab <= [ln(1 + sqrt 2)]^2/pi^2 (Sup. Sec. "
                "V), i.e. " + _NB.format(what="any c > 0 and every body of the box with 2 pi "
-                                        "sqrt(ab) > 2 ln(1 + sqrt 2) and b (a + 2) >= y_min (0 "
-                                        "< c/b <= 1; c >= b by Lemma L6 v)")
-               + where(R, ("a", "b", "y_min"))),
+                                        "sqrt(ab) > 2 ln(1 + sqrt 2) and y_min <= b (a + 2) <= "
+                                        "y_max (0 < c/b <= 1; c >= b by Lemma L6 v)")
+               + where(R, ("a", "b", "y_min", "y_max"))),
     _nb_charts, lambda R, ch, box: _ps_q(R, box, False), lambda R, ch, pt: _ps_q(R, pt, True)))
 
 

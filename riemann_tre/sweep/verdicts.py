@@ -85,9 +85,10 @@ class Statement:
     #: when the claim is not proved: prove it through :data:`VIA_BETA` and lemma RB (the
     #: existence statement only, see ``_via_boundary``)
     via_boundary: bool = False
-    #: the claim takes the region key ``y_min`` = the cell's lower side :math:`y_0`: it claims
-    #: only the bodies of the box with :math:`b(a + 2) \ge y_0`, not those of the box below
-    #: the cell (near :math:`a \to \infty` the box reaches down to about :math:`y_0/2`)
+    #: the claim takes the region keys ``y_min``, ``y_max`` = the cell's sides :math:`y_0, y_1`:
+    #: it claims only the bodies of the box with :math:`y_0 \le b(a + 2) \le y_1`, the cell,
+    #: not those of the box below or above it (near :math:`a \to \infty` the box reaches
+    #: from about :math:`y_0/2` to :math:`2 y_1`)
     cell_y_min: bool = False
 
 
@@ -251,7 +252,7 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
     box = cell_box(cell)
     rec["a"], rec["b"] = [_q(v) for v in box["a"]], [_q(v) for v in box["b"]]
     t0 = time.thread_time()
-    own = {"y_min": _q(cell.y0)} if st.cell_y_min else {}
+    own = {"y_min": _q(cell.y0), "y_max": _q(cell.y1)} if st.cell_y_min else {}
     for extra in ({}, *st.retries):
         proof = prove(build(st.claim, {**box, **st.extra, **own, **extra}),
                       max_leaves=max_leaves)
@@ -667,7 +668,7 @@ def bind(folder: str | os.PathLike[str], index: dict[str, Any], statement: str
         box = cell_box(cell)
         reg = data.get("region", {})
         if st.cell_y_min:
-            box = {**box, "y_min": (cell.y0, cell.y0)}
+            box = {**box, "y_min": (cell.y0, cell.y0), "y_max": (cell.y1, cell.y1)}
         if data.get("claim") != st.claim or data.get("verdict") != r["verdict"] or any(
                 [Fraction(v) for v in reg.get(k, ["0", "0"])] != list(box[k]) for k in box):
             problems.append(f"cell {cell.key}: the certificate is not the statement's on the "
