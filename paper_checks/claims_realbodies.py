@@ -256,16 +256,18 @@ def _ab_boundary(v: Verdict, statement: str, folder: Path | None = None) -> Verd
        "eps >= arcsin sqrt|c/b| > sqrt|c/b|.")
 def monster_no_below_all(dps: int) -> Verdict:
     v = atlas_verdict("monster_no_below", "Each proved cell: sqrt(ab) F~(p) < 2 pi sqrt(ab) for "
-                      "every p = c/b in (0, 1] and every body of the cell (of its (a, b) box, "
-                      "those with b (a + 2) >= the cell's y0; lemma L6 of "
+                      "every p = c/b in (0, 1] and every body of the cell (the bodies of its "
+                      "(a, b) box with y0 <= b (a + 2) <= y1; lemma L6 of "
                       "certify.flip, machine-checked; p = 1 covers c >= b), so F~(u) < 2 pi for "
                       "every u < |c/b|.",
-                      corrected="no Monster flip below |c/b| (hence eps >= arcsin sqrt|c/b| > "
-                                "sqrt|c/b|) for the bodies of the proved cells, i.e. roughly above "
-                                "the ab boundary given; for every body with ab >= 0.17416 > "
-                                "(C*/2 pi)^2 (cert.monster_below_universal, lemma L4); below the "
-                                "boundary "
-                                "small c gives flips with u < |c/b| (Sup. Sec. V's own Fig. 9)")
+                      corrected="for every rigid body of the proved cells (roughly: above the "
+                                "ab boundary given; all of Table 1's bodies) and every c > 0, no "
+                                "Monster flip has u = sin^2 eps < |c/b|, so every Monster flip "
+                                "has eps >= arcsin sqrt|c/b| > sqrt|c/b| (and for c >= b there "
+                                "is none at all); the same for every body with ab >= 0.17416 > "
+                                "(C*/2 pi)^2 (cert.monster_below_universal, lemma L4). Below the "
+                                "boundary some c > 0 gives a flip with u < |c/b| (certified "
+                                "bodies; Sup. Sec. V's own Fig. 9)")
     return _ab_boundary(v, "monster_no_below")
 
 
