@@ -174,9 +174,9 @@ def rejudge_region_below(dps: int, thresholds: str = "") -> Verdict:
     v = _certified("monster_below_needs_small_ab", None, "monster_below_needs_small_ab",
                    note="Region: b = 0.0012 (Fig. 9), ab in [0.0788, 0.2] (above the bound "
                         f"[ln(1 + sqrt 2)/pi]^2 = {res(ab_bound_below(dps=20), 7)}), c/b in "
-                        "(0, 1]. Enclosure by lemmas L2-L3 of "
-                        "certify.flip (K increases in |c/b| and in a when 1/2 - b/(1-b) - b/(2a) "
-                        "> 0); the counterexample is an exact Carlson evaluation. "
+                        "(0, 1]. Enclosure by lemma L6 of certify.flip (machine-checked; no "
+                        "monotonicity of K in |c/b| assumed); the counterexample is an exact "
+                        "Carlson evaluation. "
                         + _real(*FIG9) + ". " + STEPS_BELOW, corrected=corrected_below())
     small = prove(build("monster_below_needs_small_ab",
                         {"ab": ("0.07871", "0.07873"), "beta_hi": "1/500"}), max_leaves=500)

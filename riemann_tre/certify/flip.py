@@ -36,7 +36,7 @@ c but not uniformly as :math:`c \to 0`.
 \ge \kappa_g = \frac12 - \frac{b}{1-b} - \frac{b}{2a}`: g increases on :math:`[0, 1)` when
 :math:`\kappa_g > 0`; g also increases with a.
 
-**(L3) below |beta|.** For :math:`c > 0` and :math:`|\beta| \le 1`, :math:`x = |\beta|t`:
+**(L3) below |beta|** (no claim uses L2 or L3 any more; L6 below replaced them). For :math:`c > 0` and :math:`|\beta| \le 1`, :math:`x = |\beta|t`:
 :math:`K(|\beta|) := \sqrt{ab}\,\tilde F(|\beta|) = \int_0^1\frac{g(|\beta|t)\,dt}{\sqrt{t(t+1)}}`,
 increasing in :math:`|\beta|` and in a under (L2), with :math:`K(0^+) = 2\ln(1+\sqrt2)`.
 :math:`\tilde F` increases, so a Monster flip with :math:`u < |\beta|` exists iff
@@ -123,12 +123,12 @@ def q_sup(u_hi: flint.arb, a: flint.arb, b: flint.arb, pieces: int = 16) -> flin
 
 
 def kappa_g(a: flint.arb, b: flint.arb) -> flint.arb:
-    """:math:`\\kappa_g = 1/2 - b/(1-b) - b/(2a)` of (L2)."""
+    """:math:`\\kappa_g = 1/2 - b/(1-b) - b/(2a)` of (L2; no claim uses it since L6)."""
     return arb(1) / 2 - b / (1 - b) - b / (2 * a)
 
 
 def K_below(a: flint.arb, b: flint.arb, beta: Fraction) -> flint.arb:
-    r""":math:`K(|\beta|) = \sqrt{ab}\,(F_c(0) - F_c(|\beta|))`, :math:`c = b|\beta|` (L3), at one
+    r""":math:`K(|\beta|) = \sqrt{ab}\,(F_c(0) - F_c(|\beta|))`, :math:`c = b|\beta|` (L6 ii), at one
     exact :math:`|\beta| \in [0, 1]` (:math:`K(0) = 2\ln(1 + \sqrt2)`, the limit)."""
     if beta == 0:
         return 2 * (1 + arb(2).sqrt()).log()
@@ -393,7 +393,7 @@ def _monster_htilde_full(region: Mapping[str, Any] | None) -> Inequality:
 
 
 # ----------------------------------------------------------------------------------------
-# (L3) no Monster flip below |beta|
+# (L6) no Monster flip below |beta|
 # ----------------------------------------------------------------------------------------
 def _b_eff(box: BoxT, y: tuple[Fraction, Fraction]) -> tuple[Fraction, Fraction] | None:
     r"""The b range of the claimed bodies of the box, :math:`y_{min} \le b(a + 2) \le
@@ -548,8 +548,9 @@ def _monster_below_needs_small_ab(region: Mapping[str, Any] | None) -> Inequalit
     < 2\pi\sqrt{ab}` for every :math:`c > 0`.
 
     Chart ``ab_beta``: :math:`(ab, |\beta|) \in [ab_{lo}, ab_{hi}] \times [0, \beta_{hi}]`, b
-    fixed, :math:`a = ab/b`. Upper bound: :math:`K(\beta_2; a_2) - 2\pi\sqrt{ab_1}` (L2, L3: K
-    increases in :math:`|\beta|` and in a); at a point the exact value. Defaults: b of Fig. 9,
+    fixed, :math:`a = ab/b`. Upper bound: :func:`K_upper` over :math:`a \in [ab_1/b, ab_2/b]`
+    minus :math:`2\pi\sqrt{ab_1}` (L6; it replaced L2-L3's "K increases in :math:`|\beta|` and
+    in a"); at a point the exact value. Defaults: b of Fig. 9,
     :math:`ab \in [0.0788, 0.2]` (just above the bound 0.078708), :math:`\beta_{hi} = 1`.
     """
     R = parse_region(region, {"b": FIG9[1], "ab": (Fraction("0.0788"), Fraction(1, 5)),
@@ -564,10 +565,9 @@ def _monster_below_needs_small_ab(region: Mapping[str, Any] | None) -> Inequalit
         return K_below(a, b, beta) - 2 * arb.pi() * bx.exact(ab).sqrt()
 
     def upper(name: str, box: BoxT) -> flint.arb:
-        (ab1, ab2), (_, be2) = box["ab"], box["beta"]
-        if not kappa_g(bx.exact(ab1 / b_q), bx.exact(b_q)) > 0:
-            return arb(0, "inf")
-        return q_at(ab1, ab2, be2)
+        ab1, ab2 = box["ab"]
+        return (K_upper((ab1 / b_q, ab2 / b_q), (b_q, b_q), box["beta"])
+                - 2 * arb.pi() * bx.exact(ab1).sqrt())
 
     def at_point(name: str, pt: BoxT) -> flint.arb:
         return q_at(pt["ab"][0], pt["ab"][0], pt["beta"][0])

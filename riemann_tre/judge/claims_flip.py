@@ -29,8 +29,9 @@ forms are proved by sympy in ``tests/test_judge_flip.py``.
 For :math:`c \ge b`, :math:`u < 1 \le p`: :math:`\tilde F_c(u) < F_c(0) \le F_b(0) =
 \tilde F_b(1)` (:math:`1/\sqrt{x + c/b}` decreases in c): the point p = 1 covers them.
 
-L2 and L3 serve ``monster_below_needs_small_ab`` (fixed b) only; ``monster_no_below`` and
-``monster_below_small_ab`` use L6 instead, which assumes no monotonicity in p.
+L2 and L3 are no longer used: every claim below |beta| (``monster_no_below``,
+``monster_below_small_ab``, ``monster_below_needs_small_ab``) uses L6 instead, which assumes no
+monotonicity in p.
 
 **L6 (checked here; the identities and signs by sympy in ``tests/test_monster_atlas.py``).**
 :math:`\sqrt{ab}\,\tilde F(p) = \int_0^1 G(pt)\,dt/\sqrt{t(1+t)}`, G increasing in a and
@@ -199,17 +200,6 @@ def k_below(a: flint.arb, b: flint.arb, p: Fraction) -> flint.arb:
             - om.S(P, b, eta, -P, u_minus_beta=om.exact(2 * p)))
 
 
-def _below_q(a: flint.arb, b: flint.arb, sab: flint.arb, p: tuple[Fraction, Fraction],
-             at_point: bool) -> flint.arb:
-    r"""q = :math:`\sqrt{ab}\tilde F(p) - 2\pi\sqrt{ab}`; over a box its value at the largest
-    p (L2, L3: :math:`\kappa > 0` checked)."""
-    if at_point:
-        return _inf() if p[0] == 0 else k_below(a, b, p[0]) - 2 * arb.pi() * sab
-    if not (arb(1) / 2 - b / (1 - b) - b / a / 2) > 0:
-        return _inf()
-    return k_below(a, b, p[1]) - 2 * arb.pi() * sab
-
-
 def k_bound(a2: Fraction, b1: Fraction, p1: Fraction, p2: Fraction) -> flint.arb:
     r"""An upper bound of :math:`\sqrt{ab}\,\tilde F(p)` for every body with :math:`a \le a_2`,
     :math:`b \ge b_1` and every :math:`p \in [p_1, p_2] \subset [0, 1]`, :math:`c = bp` (L6).
@@ -367,9 +357,16 @@ def _sa_charts(R: Region) -> Charts:
 
 
 def _sa_q(R: Region, box: Box, at_point: bool) -> flint.arb:
-    b = om.exact(point_of(R, "b"))
-    ab = balls(box)["ab"]
-    return _below_q(ab / b, b, ab.sqrt(), box["beta"], at_point)
+    r"""q at a point of :math:`(ab, p)`, :math:`a = ab/b`; over a box :func:`k_bound` at
+    :math:`a_2 = ab_2/b` minus :math:`2\pi\sqrt{ab_1}` (L6)."""
+    bq = point_of(R, "b")
+    b = om.exact(bq)
+    if at_point:
+        ab = balls(box)["ab"]
+        p = box["beta"][0]
+        return _inf() if p == 0 else k_below(ab / b, b, p) - 2 * arb.pi() * ab.sqrt()
+    ab1, ab2 = box["ab"]
+    return k_bound(ab2 / bq, bq, *box["beta"]) - 2 * arb.pi() * om.exact(ab1).sqrt()
 
 
 register(Spec(
