@@ -36,7 +36,8 @@ c but not uniformly as :math:`c \to 0`.
 \ge \kappa_g = \frac12 - \frac{b}{1-b} - \frac{b}{2a}`: g increases on :math:`[0, 1)` when
 :math:`\kappa_g > 0`; g also increases with a.
 
-**(L3) below |beta|** (no claim uses L2 or L3 any more; L6 below replaced them). For :math:`c > 0` and :math:`|\beta| \le 1`, :math:`x = |\beta|t`:
+**(L3) below |beta|** (no claim uses L2 or L3 any more; L6 below replaced them). For
+:math:`c > 0` and :math:`|\beta| \le 1`, :math:`x = |\beta|t`:
 :math:`K(|\beta|) := \sqrt{ab}\,\tilde F(|\beta|) = \int_0^1\frac{g(|\beta|t)\,dt}{\sqrt{t(t+1)}}`,
 increasing in :math:`|\beta|` and in a under (L2), with :math:`K(0^+) = 2\ln(1+\sqrt2)`.
 :math:`\tilde F` increases, so a Monster flip with :math:`u < |\beta|` exists iff
@@ -128,7 +129,7 @@ def kappa_g(a: flint.arb, b: flint.arb) -> flint.arb:
 
 
 def K_below(a: flint.arb, b: flint.arb, beta: Fraction) -> flint.arb:
-    r""":math:`K(|\beta|) = \sqrt{ab}\,(F_c(0) - F_c(|\beta|))`, :math:`c = b|\beta|` (L6 ii), at one
+    r""":math:`K(|\beta|) = \sqrt{ab}\,(F_c(0) - F_c(|\beta|))`, :math:`c = b|\beta|` (L6), at one
     exact :math:`|\beta| \in [0, 1]` (:math:`K(0) = 2\ln(1 + \sqrt2)`, the limit)."""
     if beta == 0:
         return 2 * (1 + arb(2).sqrt()).log()
