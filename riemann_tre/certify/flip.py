@@ -413,19 +413,25 @@ def _concerned(pt: BoxT, y: tuple[Fraction, Fraction]) -> bool:
 
 def _below_region(region: Mapping[str, Any] | None
                   ) -> tuple[dict[str, tuple[Fraction, Fraction]], tuple[Fraction, Fraction]]:
-    """The region and the claimed range of y = b (a + 2): ``y_min`` (default 0) and ``y_max``
-    (default the box's largest, b_hi (a_hi + 2): no restriction)."""
+    """The region and the claimed range of y = b (a + 2): the keys ``y_min``, ``y_max`` when
+    given (the atlas gives both), else no restriction (then they are not in the region)."""
     given = dict(region or {})
-    y_max = given.pop("y_max", None)
-    R = parse_region(given, {"a": SKATEBOARD[0], "b": SKATEBOARD[1], "y_min": Fraction(0)})
+    ys: dict[str, Any] = {k: given.pop(k) for k in ("y_min", "y_max") if k in given}
+    R = parse_region(given, {"a": SKATEBOARD[0], "b": SKATEBOARD[1]})
     if not (R["a"][0] > 0 and 0 < R["b"][0] <= R["b"][1] < 1):
         raise ValueError("need a > 0 and 0 < b < 1")
-    R.update(parse_region({"y_max": y_max} if y_max is not None else None,
-                          {"y_max": R["b"][1] * (R["a"][1] + 2)}))
-    y = (_point(R["y_min"]), _point(R["y_max"]))
+    if ys:
+        R.update(parse_region(ys, {"y_min": Fraction(0),
+                                   "y_max": R["b"][1] * (R["a"][1] + 2)}))
+    y = (_point(R.get("y_min", (Fraction(0), Fraction(0)))),
+         _point(R.get("y_max", (R["b"][1] * (R["a"][1] + 2),) * 2)))
     if not 0 <= y[0] <= y[1]:
         raise ValueError("need 0 <= y_min <= y_max")
     return R, y
+
+
+def _y_words(R: Mapping[str, tuple[Fraction, Fraction]], y: tuple[Fraction, Fraction]) -> str:
+    return (f" with {y[0]} <= b (a + 2) <= {y[1]}" if "y_min" in R or "y_max" in R else "")
 
 
 def _below_charts(R: Mapping[str, tuple[Fraction, Fraction]]) -> tuple[Chart, Chart]:
@@ -481,8 +487,7 @@ def _monster_no_below(region: Mapping[str, Any] | None) -> Inequality:
 
     return Inequality("monster_no_below", "no Monster flip with u < |c/b| for any c > 0: "
                       "sqrt(ab) F~(|c/b|) < 2 pi sqrt(ab) for 0 < c/b <= 1 (c >= b included) "
-                      f"for every body of the box with {yr[0]} <= b (a + 2) <= {yr[1]} (main "
-                      "text, last "
+                      f"for every body of the box{_y_words(R, yr)} (main text, last "
                       "sentence on the Monster flip; Sup. Sec. V)",
                       "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab)", R, charts, upper, at_point,
                       physical=phys)
@@ -536,8 +541,7 @@ def _monster_below_small_ab(region: Mapping[str, Any] | None) -> Inequality:
 
     return Inequality("monster_below_small_ab", "a Monster flip with u < |c/b| requires ab <= "
                       f"{AB_PRINTED} = 0.0787 (Sup. Sec. V): for every body of the box with ab "
-                      f"above it and {yr[0]} <= b (a + 2) <= {yr[1]} and every c > 0, sqrt(ab) "
-                      "F~(|c/b|) "
+                      f"above it{_y_words(R, yr)} and every c > 0, sqrt(ab) F~(|c/b|) "
                       "< 2 pi sqrt(ab)",
                       "sqrt(ab) F~(|c/b|) - 2 pi sqrt(ab) (ab above the bound; -1 below it)",
                       R, charts, upper, at_point, physical=phys)

@@ -250,6 +250,11 @@ def _y_range(R: Region) -> tuple[Fraction, Fraction | None]:
     return lo, hi
 
 
+def _with_y(R: Region) -> str:
+    """The words of the y restriction, when the region has one."""
+    return " with y_min <= b (a + 2) <= y_max" if "y_min" in R or "y_max" in R else ""
+
+
 def _claimed(R: Region, pt: Box) -> bool:
     lo, hi = _y_range(R)
     y = pt["b"][0] * (pt["a"][0] + 2)
@@ -303,8 +308,8 @@ _NB = ("no Monster flip with u < |c/b| for {what}: sqrt(ab) F~(c/b) < 2 pi sqrt(
 
 register(Spec(
     "monster_no_below", "Main text (Monster flip); Sup. Sec. V",
-    lambda R: _NB.format(what="any c > 0 and every body of the box with y_min <= b (a + 2) <= "
-                              "y_max (0 < c/b <= 1; c >= b by Lemma L6 v)")
+    lambda R: _NB.format(what="any c > 0 and every body of the box" + _with_y(R) + " (0 < c/b "
+                              "<= 1; c >= b by Lemma L6 v)")
     + where(R, ("a", "b", "y_min", "y_max")),
     _nb_charts, lambda R, ch, box: _nb_q(R, box, False), lambda R, ch, pt: _nb_q(R, pt, True)))
 
@@ -343,8 +348,9 @@ register(Spec(
     "monster_below_small_ab", "Sup. Sec. V (ab <= [ln(1 + sqrt 2)]^2/pi^2), every body of a box",
     lambda R: ("a Monster flip with u < |c/b| requires ab <= [ln(1 + sqrt 2)]^2/pi^2 (Sup. Sec. "
                "V), i.e. " + _NB.format(what="any c > 0 and every body of the box with 2 pi "
-                                        "sqrt(ab) > 2 ln(1 + sqrt 2) and y_min <= b (a + 2) <= "
-                                        "y_max (0 < c/b <= 1; c >= b by Lemma L6 v)")
+                                        "sqrt(ab) > 2 ln(1 + sqrt 2)"
+                                        + (" and" + _with_y(R)[5:] if _with_y(R) else "")
+                                        + " (0 < c/b <= 1; c >= b by Lemma L6 v)")
                + where(R, ("a", "b", "y_min", "y_max"))),
     _nb_charts, lambda R, ch, box: _ps_q(R, box, False), lambda R, ch, pt: _ps_q(R, pt, True)))
 
