@@ -129,10 +129,9 @@ def atlas_verdict(statement: str, theorem: str, *, corrected: str | None = None,
                        corrected=(corrected or f"{st.says} holds for the bodies of the "
                                   f"{sm['count']['proved']} proved cells") + ".", **common)
     via = [r for r in index["cells"] if r.get("via")]
-    if via:
-        assumptions = (*assumptions, "RB")
+    if via:  # lemma RB is machine-checked (tests/test_lemma_rb.py): no assumption to name
         measured += (f"; {len(via)} of the proved cells through the boundary: {via[0]['via']} "
-                     "(docs/realbodies.md)")
+                     "(lemma RB, machine-checked by sympy: docs/realbodies.md)")
     if sm["count"]["proved"] == 0:
         return Verdict("undecided", computed=measured, **common)
     scope = (f"{words}{except_txt}: {100 * area['proved']:.3f} % of the normalised real-body "

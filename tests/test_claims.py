@@ -124,8 +124,7 @@ SCOPED = {"thm1.existence_uniqueness", "thm1.lower_bound", "prop1.bounds",
           "thr.thm1.lower_bound", "thr.prop1.bounds", "real.tre_exists",
           "real.tre_upper_corrected", "real.h_bound"}
 ASSUMING = {"main.monster_eps_ge_sqrt_beta": ("L4",), "cert.monster_below_universal": ("L4",),
-            "cert.monster_no_below_skateboard": ("L3",), "thr.sup3.h2_bound": ("L-h2",),
-            "real.tre_exists": ("RB",)}
+            "cert.monster_no_below_skateboard": ("L3",), "thr.sup3.h2_bound": ("L-h2",)}
 CERT_DIR = "RIEMANN_TRE_CERT_DIR"
 ATLAS_DIR = "RIEMANN_TRE_ATLAS_DIR"
 
