@@ -225,7 +225,6 @@ def rejudge_eps_ge_sqrt_beta(dps: int) -> Verdict:
                         "solution. No real body has ab >= 1 (b <= 1/(2 + a)); the same proof "
                         "covers ab >= 0.17416 (cert.monster_below_universal), and the skate "
                         f"board (ab = {exact(SKATEBOARD[0] * SKATEBOARD[1])}).")
-    v.assumptions = ("L4",)  # the hand proof in docs/certify.md (Lemmas)
     if v.verdict == "proved":
         v.computed = ("no Monster flip below |c/b| for any body with ab >= 1 and any c > 0, so "
                       "u = sin^2 eps >= |c/b| and eps >= arcsin sqrt|c/b| > sqrt|c/b| (c < 0: "
@@ -273,7 +272,6 @@ def below_universal(dps: int) -> Verdict:
         C = c_star()
         v.computed = f"C* = {ball(C)}, (C*/2 pi)^2 = {ball((C / (2 * arb.pi())) ** 2, 8)}; " \
                      f"{v.computed}"
-    v.assumptions = ("L4",)  # the hand proof in docs/certify.md (Lemmas)
     return v
 
 
