@@ -103,7 +103,8 @@ def bind(folder: Path, statement: str, rows: list[Any]) -> tuple[list[str], int,
     return problems, n, files
 
 
-#: Lemma L-h2 (hand proof; its two non-trivial steps checked by sympy in :func:`h2_lemma`).
+#: Lemma L-h2 (machine-checked: every pointwise step by sympy in tests/test_lemma_h2.py, which
+#: also re-checks its condition on each b cell it decides; the two steps below in :func:`h2_lemma`).
 H2_LEMMA = ("L-h2: for 0 < b < 1, a > 0 and 0 < u < 1, -(b + eta/2) < h2(u) < 2 ln 2 (eta = "
             "b/a), so |h2| < 2 ln 2 on (0, 1) whenever b + b/(2a) <= 2 ln 2, i.e. ab >= "
             "b^2/(2 (2 ln 2 - b)). Proof: 1 - bx < 1 <= sqrt(1 + eta x) gives g < (1 - x)^(-1/2) "
@@ -299,7 +300,6 @@ def threshold_verdict(statement: str, folder: Path | None = None) -> Verdict:
         "where ab >= T(b)." if top < 1 and len(done) == len(rows) else
         "; no real body has ab >= 1 (b <= 1/(a + 2))."))
     return Verdict("proved", computed="; ".join(lines),
-                   assumptions=("L-h2",) if lemma_rows else (),
                    details=f"Theorem (certified thresholds). {st.text}, for every (a, b) with "
                            f"b and ab as in the table. T(b) is the lowest point of the ladder "
                            f"{', '.join(plan['ladder'])} from which every ladder cell up to "

@@ -123,7 +123,7 @@ SCOPED = {"thm1.existence_uniqueness", "thm1.lower_bound", "prop1.bounds",
           "thr.sup3.h1_bound", "thr.sup3.h2_bound", "thr.thm1.existence_uniqueness",
           "thr.thm1.lower_bound", "thr.prop1.bounds", "real.tre_exists",
           "real.tre_upper_corrected", "real.h_bound"}
-ASSUMING = {"cert.monster_no_below_skateboard": ("L3",), "thr.sup3.h2_bound": ("L-h2",)}
+ASSUMING = {"cert.monster_no_below_skateboard": ("L3",)}
 CERT_DIR = "RIEMANN_TRE_CERT_DIR"
 ATLAS_DIR = "RIEMANN_TRE_ATLAS_DIR"
 
@@ -157,7 +157,8 @@ def test_scopes_and_assumptions_are_pinned(report):
     assert counts == {"full": len(proved) - len(SCOPED | set(ASSUMING)), "scoped": len(SCOPED),
                       "assuming": len(ASSUMING)}
     assert "[scope: " in proved["sup4.h_bound"].label
-    assert proved["thr.sup3.h2_bound"].label.startswith("proved, assuming L-h2 [scope: ")
+    for k, lemmas in ASSUMING.items():
+        assert proved[k].label.startswith("proved, assuming " + ", ".join(lemmas))
 
 
 # A prover module set to None in sys.modules cannot be imported: the checker must not need it.
