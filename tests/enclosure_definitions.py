@@ -880,13 +880,27 @@ def _dzh_box(d: Any, zero: bool = False) -> Box:
     return {"a": a, "b": b, "c": (Fraction(0), Fraction(0)) if zero else c}
 
 
+def _dzh_atlas_box(d: Any) -> Box:
+    """The atlas's boxes: small a too (a >= 1/50, where g - 1 changes sign: 1 - 2b - b/a < 0;
+    below, eta = b/a > 50 and the quadrature of the definition does not converge), b up to
+    999/1000, c in [0, 1/10] (the statement's range, p = c/b up to 100)."""
+    a = d(interval(Fraction(1, 50), Fraction(20), (Fraction(1, 50), Fraction(1, 30)),
+                   log=True))
+    b = d(interval(Fraction(1, 1000), Fraction(999, 1000), (Fraction(1, 1000),
+                                                             Fraction(1, 2)), log=True))
+    c = d(interval(Fraction(0), Fraction(1, 10), (Fraction(0), Fraction(1, 10)), log=True))
+    return {"a": a, "b": b, "c": c}
+
+
 register(Definition(
     BX + "dzh_h", "Dzhanibekov h(c) = sqrt(ab) F_c(0) - 2 ln((sqrt b + sqrt(b + c))/sqrt c)",
     _dzh_val,
     (Adaptor("ab_c", _dzh_box, lambda d, B: _pt(d, B, "a", "b", "c"),
              lambda B: enclosure(BX + "dzh_h")(*_balls(B, "a", "b"), *B["c"]), 60),
      Adaptor("ab_c_zero", lambda d: _dzh_box(d, True), lambda d, B: _pt(d, B, "a", "b", "c"),
-             lambda B: enclosure(BX + "dzh_h")(*_balls(B, "a", "b"), *B["c"]), 5))))
+             lambda B: enclosure(BX + "dzh_h")(*_balls(B, "a", "b"), *B["c"]), 5),
+     Adaptor("atlas", _dzh_atlas_box, lambda d, B: _pt(d, B, "a", "b", "c"),
+             lambda B: enclosure(BX + "dzh_h")(*_balls(B, "a", "b"), *B["c"]), 60))))
 
 
 # ---- tail bounds (one-sided) ---------------------------------------------------------------

@@ -393,6 +393,49 @@ def test_dzhanibekov_h_enclosure_contains_the_library_value(lo, hi, c):
     assert _contains(enc, ref, rel=1e-12)
 
 
+def _dzh_piece(a: Q, b: Q, u: Q, p: Q) -> mpmath.mpf:
+    """int_u^1 (g(x) - 1) dx / sqrt(x (x + p)) by mpmath quadrature of the definition (g of
+    Sup. Sec. III; at x -> 0 the cancellation-free (g - 1)/x, at p = 0 the weight 1/x)."""
+    A, B, P = _mp(a), _mp(b), _mp(p)
+    eta = B / A
+
+    def f(x):
+        D = mpmath.sqrt((1 - x) * (1 + eta * x))
+        q = ((1 - 2 * B - eta) + x * (B * B + eta)) / (D * (1 - B * x + D))  # (g - 1)/x
+        return q if P == 0 else q * mpmath.sqrt(x / (x + P))
+
+    pts = sorted({_mp(u), *([P] if 0 < P < 1 and P > _mp(u) else []), mpmath.mpf(1)})
+    return mpmath.quad(f, pts)
+
+
+@pytest.mark.parametrize("a, b, c", [
+    ((Q(7, 2), Q(4)), (Q(1, 100), Q(1, 80)), (Q(0), Q(1, 10))),  # g >= 1 on the whole box
+    ((Q(1, 30), Q(1, 28)), (Q(2, 5), Q(41, 100)), (Q(1, 1000), Q(1, 500))),  # g - 1 changes sign
+])
+def test_dzhanibekov_h_enclosure_ends_are_its_corner_integrals(a, b, c):
+    # reference: quadrature of int (g - 1) w_p at the corner bodies (a_hi, b_lo) (upper end)
+    # and (a_lo, b_hi) (lower end), with p = c/b at c_lo/b_hi or c_hi/b_lo on the side where
+    # g - 1 > 0 or < 0; s = max(0, -(1 - 2b - b/a)/(b^2 + b/a)) the sign change of g - 1. A
+    # wrong corner, a wrong end of p or of s moves an end by far more than the tolerance.
+    def J(a_, b_, p_pos, p_neg):
+        A = 1 - 2 * b_ - b_ / a_
+        s = Q(0) if A >= 0 else -A / (b_ * b_ + b_ / a_)
+        if s == 0:
+            return _dzh_piece(a_, b_, Q(0), p_pos)
+        return (_dzh_piece(a_, b_, s, p_pos) + _dzh_piece(a_, b_, Q(0), p_neg)
+                - _dzh_piece(a_, b_, s, p_neg))
+
+    with mpmath.workdps(30):
+        top = J(a[1], b[0], c[0] / b[1], c[1] / b[0])
+        bot = J(a[0], b[1], c[1] / b[0], c[0] / b[1])
+    with working_dps(15):
+        e = bx.dzh_h(bx.ball(a), bx.ball(b), *c)
+    # the balls of the box reach beyond its rational ends by ~1e-9 relatively (30-bit radii)
+    assert abs(float(e.upper()) - float(top)) < 1e-7
+    assert abs(float(e.lower()) - float(bot)) < 1e-7
+    assert float(bot) < float(top)
+
+
 def test_dzhanibekov_bound_is_proved_for_the_wing_nut():
     p = prove(build("dzh_h_bound"))
     assert p.status == "proved" and p.certificate().verify() == 0

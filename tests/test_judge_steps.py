@@ -248,6 +248,45 @@ def test_known_dzh_h() -> None:
                  abs(h20) - 2 * mpmath.log(2), 1e-10)
 
 
+def _dzh_piece(a: F, b: F, u: F, p: F) -> Any:
+    """int_u^1 (g - 1) dx/sqrt(x (x + p)) by mpmath quadrature (g_def; p = 0: weight 1/x)."""
+    A, B, P = mp(a), mp(b), mp(p)
+
+    def f(z: Any) -> Any:
+        return (g_def(z, B, B / A) - 1) * (1 / z if P == 0 else 1 / mpmath.sqrt(z * (z + P)))
+
+    return mpmath.quad(f, sorted({mp(u), *([P] if mp(u) < P < 1 else []), mpmath.mpf(1)}))
+
+
+@pytest.mark.parametrize("box", [
+    {"a": (F(7, 2), F(4)), "b": (F(1, 100), F(1, 80)), "c": (F(0), F(1, 10))},
+    {"a": (F(1, 30), F(1, 28)), "b": (F(2, 5), F(41, 100)), "c": (F(1, 1000), F(1, 500))},
+])
+def test_known_dzh_h_over_a_box(box: dict[str, tuple[F, F]]) -> None:
+    # reference: quadrature at the corner bodies (the checker's bound is attained there: the
+    # upper end at (a_hi, b_lo), the lower at (a_lo, b_hi), p = c/b at its ends by the sign
+    # of g - 1, which changes at s = -(1 - 2b - b/a)/(b^2 + b/a) when that is > 0)
+    from riemann_tre.judge.claims_steps import _dzh_h
+
+    def J(a: F, b: F, p_pos: F, p_neg: F) -> Any:
+        A = 1 - 2 * b - b / a
+        if A >= 0:
+            return _dzh_piece(a, b, F(0), p_pos)
+        s = -A / (b * b + b / a)
+        return (_dzh_piece(a, b, s, p_pos) + _dzh_piece(a, b, F(0), p_neg)
+                - _dzh_piece(a, b, s, p_neg))
+
+    (a0, a1), (b0, b1), (c0, c1) = box["a"], box["b"], box["c"]
+    with mpmath.workdps(30):
+        top, bot = J(a1, b0, c0 / b1, c1 / b0), J(a0, b1, c1 / b0, c0 / b1)
+    with V.precision(V.POINT_PREC):
+        e = _dzh_h(box)
+    # the ball [bot, top] keeps its radius to 30 bits: its ends move outwards by ~1e-9 of it
+    assert abs(float(e.upper()) - float(top)) < 1e-8
+    assert abs(float(e.lower()) - float(bot)) < 1e-8
+    assert float(bot) < float(top)
+
+
 def test_known_Gprime_at_beta_and_h1_step() -> None:
     a, bb = mp("12.54"), mp("0.06")
     with mpmath.workdps(30):

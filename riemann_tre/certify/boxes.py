@@ -264,33 +264,73 @@ def h2_enclosure(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flin
 
 def dzh_h(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
     r"""An enclosure of the Dzhanibekov :math:`h(c) = \sqrt{ab}\,\Delta\phi(c) - g(c)`,
-    :math:`g(c) = 2\ln\frac{\sqrt b + \sqrt{b + c}}{\sqrt c}`, for :math:`c \in [lo, hi]`,
-    :math:`0 \le lo`, :math:`0 < b < 1` (Sup. Sec. IV, with :math:`\Delta\phi = F(0)`).
+    :math:`g(c) = 2\ln\frac{\sqrt b + \sqrt{b + c}}{\sqrt c}`, for every body of the balls
+    ``a``, ``b`` and every :math:`c \in [lo, hi]`, :math:`0 \le lo` (Sup. Sec. IV, with
+    :math:`\Delta\phi = F(0)`; :math:`c = 0` is the limit :math:`h_2(0)`), :math:`a > 0`,
+    :math:`0 < b < 1`.
 
-    For :math:`lo > 0`: the Carlson form at :math:`u = 0` minus :math:`g`. For :math:`lo = 0`:
-    :math:`h(c) = \int_0^1 \frac{g_x - 1}{\sqrt{x(x+\beta')}}dx` (:math:`\beta' = c/b`,
-    :math:`g_x` = :func:`g`), so :math:`h(c) - h_2(0) = \int_0^1 (g_x - 1)\,d`,
-    :math:`d = (x(x+\beta'))^{-1/2} - 1/x`, with :math:`x|d| \le 1` and
-    :math:`|d| \le \beta'/(2x^2)`: :math:`|h(c) - h_2(0)| \le X\sup_{[0,X]}|Q| +
-    \frac{\beta'}{2}` :func:`tail_bound` :math:`(X)`, here with :math:`X` a power of 2 near
-    :math:`\sqrt{\beta'_{max}}` in :math:`[2^{-40}, 1/2]`, and :math:`h_2(0)` from
-    :func:`h2_enclosure`.
+    **Form.** :math:`g(c) = \int_0^1 dx/\sqrt{x(x+p)}`, :math:`p = c/b`, so
+    :math:`h(c) = \int_0^1 (g_x - 1)\,w_p`, :math:`w_p = (x(x+p))^{-1/2}`, :math:`g_x` =
+    :func:`g`. Two monotonicities make the range over a box a few point values, with no
+    dependency between the two logarithmic terms (whose difference the old enclosure
+    formed over the whole box, a width of about :math:`2\ln(hi/lo)`):
+
+    * :math:`g_x = (1 - bx)(1-x)^{-1/2}(1 + bx/a)^{-1/2}` increases in :math:`a` and decreases
+      in :math:`b` at every :math:`x`, so :math:`g^- \le g_x \le g^+`, :math:`g^\pm` the
+      :math:`g` of the corner bodies :math:`(a_{hi}, b_{lo})` and :math:`(a_{lo}, b_{hi})`;
+    * :math:`g^\pm - 1 = x Q` has the sign of :math:`A + Bx` (:func:`g_minus_1_over_x`,
+      :math:`A = 1 - 2b - b/a`, :math:`B = b^2 + b/a > 0`): negative on :math:`[0, s)` and
+      positive on :math:`(s, 1)`, :math:`s = \max(0, -A/B) < 1` (:math:`A + B = (1-b)^2`);
+      and :math:`w_p` decreases in :math:`p \in [p_{lo}, p_{hi}] = [lo/b_{hi}, hi/b_{lo}]`.
+
+    Hence :math:`h \le I^+(s^+, p_{lo}) + I^+(0, p_{hi}) - I^+(s^+, p_{hi})` and
+    :math:`h \ge I^-(s^-, p_{hi}) + I^-(0, p_{lo}) - I^-(s^-, p_{lo})`, with
+    :math:`I(u, p) = \int_u^1 (g - 1)w_p` of a corner body: the Carlson form of :func:`F`
+    minus :math:`2\ln\frac{1 + \sqrt{1+p}}{\sqrt u + \sqrt{u+p}}` (:math:`p > 0`),
+    :func:`h` at :math:`c = 0` (:math:`p = 0 < u`), :func:`h2_enclosure` at :math:`u = 0`
+    (:math:`p = u = 0`: :math:`h_2(0)`). At a point box the two bounds are the value.
+    Where :math:`s^+ = 0` (:math:`A \ge 0`: :math:`g \ge 1`) the upper bound is
+    :math:`I^+(0, p_{lo}) \le h_2^+(0)`, the limit :math:`c \to 0` at one body.
     """
-    if lo > 0:
-        C = ball((lo, hi))
-        Fz = F(a, b, C, arb(0))
-        gc = 2 * ((b.sqrt() + (b + C).sqrt()) / C.sqrt()).log()
-        return (a * b).sqrt() * Fz - gc
-    bp = arb((exact(hi) / b).upper())
-    # X = a power of 2 near sqrt(beta'_max) in [2^-40, 1/2] (any 0 < X <= 1/2 is valid)
-    k = 40 if not bp.upper() > 0 else min(  # c = 0 exactly: any X works, take 2^-40
-        40, max(1, -int(float(bp.upper().log()) / (2 * 0.6931471805599453))))
-    Xf = Fraction(1, 2**k)
-    X = exact(Xf)
+    if not (a > 0 and b > 0 and b < 1):
+        return arb(0, "inf")
+    a_lo, a_hi = arb(a.lower()), arb(a.upper())
+    b_lo, b_hi = arb(b.lower()), arb(b.upper())
+    L, H = exact(lo), exact(hi)
+    p_lo = arb(0) if lo == 0 else arb((L / b_hi).lower())
+    p_hi = arb((H / b_lo).upper())
+    up = _dzh_side(a_hi, b_lo, p_lo, p_hi)
+    dn = _dzh_side(a_lo, b_hi, p_hi, p_lo)
+    if not (up.is_finite() and dn.is_finite()):
+        return arb(0, "inf")
+    return arb(dn.lower()).union(arb(up.upper()))
+
+
+def _dzh_side(a: flint.arb, b: flint.arb, p_pos: flint.arb, p_neg: flint.arb) -> flint.arb:
+    r""":math:`I(s, p_{pos}) + I(0, p_{neg}) - I(s, p_{neg})` of :func:`dzh_h` at the exact
+    body ``(a, b)``: the integral of :math:`(g - 1)w_p` with :math:`p = p_{pos}` where
+    :math:`g > 1` (:math:`x > s`) and :math:`p = p_{neg}` where :math:`g < 1`."""
+    A_, B_ = to_fraction(a), to_fraction(b)
+    A = 1 - 2 * B_ - B_ / A_
+    s = Fraction(0) if A >= 0 else -A / (B_ * B_ + B_ / A_)
+    if s == 0:
+        return _dzh_I(a, b, Fraction(0), p_pos)
+    return (_dzh_I(a, b, s, p_pos) + _dzh_I(a, b, Fraction(0), p_neg)
+            - _dzh_I(a, b, s, p_neg))
+
+
+def _dzh_I(a: flint.arb, b: flint.arb, u: Fraction, p: flint.arb) -> flint.arb:
+    r""":math:`I(u, p) = \int_u^1 (g(x) - 1)\,dx/\sqrt{x(x+p)}` at one body, :math:`p \ge 0`
+    exact, :math:`0 \le u < 1` (see :func:`dzh_h`)."""
     zero = arb(0)
-    Q = g_minus_1_over_x(zero.union(X), a, b)
-    E = X * arb(abs(Q).upper()) + bp / 2 * tail_bound(a, b, X)
-    return h2_enclosure(a, b, Fraction(0), Xf) + arb(0, E.upper())
+    U = exact(u)
+    if p.is_zero():
+        if u == 0:  # h2(0) = h2(X) + int_0^X Q, X = 2^-40 (mean value; a width ~ 1e-12)
+            return h2_enclosure(a, b, Fraction(0), Fraction(1, 2**40))
+        return h(a, b, zero, U)
+    c = p * b
+    S = (a * b).sqrt() * F(a, b, c, U, u_minus_beta=U + p)
+    return S - 2 * ((1 + (1 + p).sqrt()) / (U.sqrt() + (U + p).sqrt())).log()
 
 
 def tail_bound(a: flint.arb, b: flint.arb, X: flint.arb) -> flint.arb:

@@ -21,7 +21,6 @@ continuous at :math:`x = 0`, where it is :math:`G'(0)`.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from fractions import Fraction
 
@@ -295,42 +294,63 @@ _reg("h2_majorant", "Sup. Sec. III, majorant of h2",
 # Sup. Sec. IV: the Dzhanibekov h(c)
 def _dzh_h(box: Box) -> flint.arb:
     r""":math:`h(c) = \sqrt{ab}F_c(0) - 2\ln\frac{\sqrt b + \sqrt{b + c}}{\sqrt c}` for every
-    :math:`c` of the box, :math:`\sqrt{ab}F_c(0) = S(0)` (:math:`\beta = -c/b < 0`).
+    body and every :math:`c` of the box, :math:`\sqrt{ab}F_c(0) = S(0)` (:math:`\beta = -c/b
+    < 0`).
 
     By L2 the logarithm is :math:`\int_0^1 dx/\sqrt{x(x+p)}`, :math:`p = c/b`, so
-    :math:`h(c) = \int_0^1 (G - 1)/\sqrt{x(x+p)}\,dx`. For :math:`lo > 0`: :math:`S(0)` and the
-    logarithm both decrease in :math:`c` (integrands decreasing in :math:`p`; :math:`0 < b < 1`),
-    so :math:`h \in [S(hi) - \ln(lo), S(lo) - \ln(hi)]`. At the end :math:`c \to 0`
-    (:math:`p \in [0, p_{max}]`, :math:`X \le 1/4` a power of 2 near :math:`\sqrt{p_{max}}`),
-    split at :math:`X`:
+    :math:`h(c) = \int_0^1 (G - 1)\,w_p\,dx`, :math:`w_p = (x(x+p))^{-1/2} > 0`. Over the box:
 
-    * :math:`\int_0^X (G-1)/\sqrt{x(x+p)} = \int_0^X Q\,w`, :math:`w = \sqrt{x/(x+p)} \in
-      [0, 1]`: it lies in :math:`G'([0, X])\cdot[0, X]` (mean value of :math:`Q` for the
-      weight :math:`w \ge 0`, :math:`Q(\xi) = G'(\zeta)`, and :math:`\int_0^X w \in [0, X]`);
-    * :math:`\int_X^1 = S(X) - 2\ln(1 + \sqrt{1+p}) + 2\ln(\sqrt X + \sqrt{X + p})` (L2),
-      :math:`S(X)` an Arb integral with the ball :math:`\beta \in [-p_{max}, 0]`;
+    * :math:`G = (1 - bx)(1-x)^{-1/2}(1 + bx/a)^{-1/2}` decreases in :math:`b` and increases
+      in :math:`a` at each :math:`x` (each factor is positive and monotone): between the
+      :math:`G` of the corners :math:`(a_{lo}, b_{hi})` and :math:`(a_{hi}, b_{lo})`;
+    * for one body, :math:`G - 1 = xQ` has the sign of :math:`A + Bx` (L1:
+      :math:`A = 1 - 2b - \eta`, :math:`B = b^2 + \eta > 0`), so it is :math:`\le 0` on
+      :math:`[0, s]` and :math:`\ge 0` on :math:`[s, 1)`, :math:`s = \max(0, -A/B)` (and
+      :math:`s < 1`: :math:`A + B = (1 - b)^2 > 0`);
+    * :math:`w_p` decreases in :math:`p`, and :math:`p \in [lo/b_{hi}, hi/b_{lo}]`.
 
-    :math:`c = 0` stands for the limit :math:`h_2(0) = \int_0^1 (G-1)/x` (dominated
-    convergence; the same formula at :math:`p = 0`)."""
-    B, a, b, eta = _ab(box)
+    So :math:`h \le J(a_{hi}, b_{lo}; p_{lo}, p_{hi})` and
+    :math:`h \ge J(a_{lo}, b_{hi}; p_{hi}, p_{lo})`, where :math:`J(a, b; p_+, p_-) =
+    \int_s^1 (G-1)w_{p_+} + \int_0^s (G-1)w_{p_-}` for the body :math:`(a, b)` (its
+    :math:`s`). Each piece :math:`\int_u^1 (G - 1)w_p` is :math:`S(u) - 2\ln(1 + \sqrt{1+p})
+    + 2\ln(\sqrt u + \sqrt{u + p})` (L2; :math:`S` an Arb integral at one body) for
+    :math:`p > 0`, :math:`S|_{\beta=0}(u) + \ln u` for :math:`p = 0 < u`, and the limit
+    :math:`h_2(0) = \int_0^1 (G - 1)/x` (:func:`.omega.corner_h2` at :math:`X = 2^{-40}`,
+    whose ball holds every :math:`h_2(u)`, :math:`0 \le u \le X`) for :math:`p = u = 0`
+    (:math:`c = 0` stands for :math:`c \to 0`, dominated convergence). At a point box both
+    bounds are :math:`h(c)` itself."""
     lo, hi = box["c"]
-    if not (b > 0 and b < 1):  # the monotonicity in c
+    (a0, a1), (b0, b1) = box["a"], box["b"]
+    if not (a0 > 0 and 0 < b0 and b1 < 1):
         return arb(0, "inf")
+    p_lo, p_hi = lo / b1, hi / b0  # exact rationals
 
-    def h(c: Fraction, d: Fraction) -> flint.arb:  # S(0) at c minus the logarithm at d
-        C, D = om.exact(c), om.exact(d)
-        S0 = om.S(arb(0), b, eta, -C / b, lower="zero")
-        return S0 - 2 * ((b.sqrt() + (b + D).sqrt()) / D.sqrt()).log()
+    def piece(a: Fraction, b: Fraction, u: Fraction, p: Fraction) -> flint.arb:
+        B, eta = om.exact(b), om.exact(b / a)
+        if p == 0:
+            if u == 0:
+                return om.corner_h2(Fraction(1, 2**40), B, eta)
+            U = om.exact(u)
+            return om.S(U, B, eta, arb(0)) + U.log()
+        P = om.exact(p)
+        if u == 0:
+            S0 = om.S(arb(0), B, eta, -P, lower="zero")
+            return S0 - 2 * (1 + (1 + P).sqrt()).log() + P.log()
+        U = om.exact(u)
+        return (om.S(U, B, eta, -P, u_minus_beta=U + P) - 2 * (1 + (1 + P).sqrt()).log()
+                + 2 * (U.sqrt() + (U + P).sqrt()).log())
 
-    if lo > 0:
-        return h(lo, lo) if lo == hi else h(hi, lo).union(h(lo, hi))
-    p_max = hi / box["b"][0]
-    k = 60 if p_max < Fraction(1, 2**120) else min(60, max(2, int(-math.log2(p_max) / 2)))
-    Xb = om.exact(Fraction(1, 2**k))
-    p = arb(0).union(om.exact(hi) / b) if hi > 0 else arb(0)
-    near = om.G_prime(ZERO, Fraction(1, 2**k), b, eta) * arb(0).union(Xb)
-    return near + (om.S(Xb, b, eta, -p) - 2 * (1 + (1 + p).sqrt()).log()
-                   + 2 * (Xb.sqrt() + (Xb + p).sqrt()).log())
+    def J(a: Fraction, b: Fraction, p_pos: Fraction, p_neg: Fraction) -> flint.arb:
+        A = 1 - 2 * b - b / a
+        if A >= 0:
+            return piece(a, b, ZERO, p_pos)
+        s = -A / (b * b + b / a)
+        return piece(a, b, s, p_pos) + piece(a, b, ZERO, p_neg) - piece(a, b, s, p_neg)
+
+    top, bot = J(a1, b0, p_lo, p_hi), J(a0, b1, p_hi, p_lo)
+    if not (top.is_finite() and bot.is_finite()):
+        return arb(0, "inf")
+    return arb(bot.lower()).union(arb(top.upper()))
 
 
 _reg("dzh_h_bound", "Sup. Sec. IV",
