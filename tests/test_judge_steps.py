@@ -172,6 +172,20 @@ def test_L2_L3_and_the_logarithms() -> None:
     assert zero(sp.exp(F_(u)) - (1 + t)**2)
 
 
+def test_dzh_box_monotonicities() -> None:
+    # the facts _dzh_h's bound over a box rests on (with a > 0, 0 < b < 1, 0 < x < 1):
+    # d ln G/db = -x/(1 - bx) - x/(2a(1 + bx/a)) < 0, d ln G/da = bx/(2a^2(1 + bx/a)) > 0 (each
+    # term of one sign), d w_p/dp = -w_p/(2(x + p)) < 0, and A + B = (1 - b)^2 > 0 (so the sign
+    # change s = -A/B of G - 1 lies below 1)
+    a = sp.Symbol("a", positive=True)
+    G = (1 - b * x) / sp.sqrt((1 - x) * (1 + b * x / a))
+    assert zero(sp.diff(sp.log(G), b) - (-x / (1 - b * x) - x / (2 * a * (1 + b * x / a))))
+    assert zero(sp.diff(sp.log(G), a) - b * x / (2 * a**2 * (1 + b * x / a)))
+    w = 1 / sp.sqrt(x * (x + p))
+    assert zero(sp.diff(w, p) + w / (2 * (x + p)))
+    assert sp.expand((1 - 2 * b - eta) + (b**2 + eta) - (1 - b)**2) == 0
+
+
 def test_Gprime_at_beta_form() -> None:
     eps = s * sp.exp(-2 * sp.pi * sp.sqrt(P) - m)
     f = sp.exp(-2 * sp.pi * sp.sqrt(P) + h)

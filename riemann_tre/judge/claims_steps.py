@@ -309,6 +309,9 @@ def _dzh_h(box: Box) -> flint.arb:
       :math:`s < 1`: :math:`A + B = (1 - b)^2 > 0`);
     * :math:`w_p` decreases in :math:`p`, and :math:`p \in [lo/b_{hi}, hi/b_{lo}]`.
 
+    (The three monotonicities and :math:`A + B = (1 - b)^2`: sympy in
+    ``tests/test_judge_steps.py``, ``test_dzh_box_monotonicities``.)
+
     So :math:`h \le J(a_{hi}, b_{lo}; p_{lo}, p_{hi})` and
     :math:`h \ge J(a_{lo}, b_{hi}; p_{hi}, p_{lo})`, where :math:`J(a, b; p_+, p_-) =
     \int_s^1 (G-1)w_{p_+} + \int_0^s (G-1)w_{p_-}` for the body :math:`(a, b)` (its
