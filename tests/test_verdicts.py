@@ -294,6 +294,32 @@ def test_a_cell_near_a_0_is_proved_through_the_boundary(tmp_path: Path) -> None:
     assert V.bind(tmp_path, {"cells": [rec2]}, "thm1_lower")[0]
 
 
+def _dzh_h_quad(a: Q, b: Q, c: Q) -> mpmath.mpf:
+    """The Dzhanibekov h(c) = sqrt(ab) F_c(0) - 2 ln((sqrt b + sqrt(b + c))/sqrt c) (Sup. Sec.
+    IV), F by :func:`F_quad` (quadrature of the definition) at u = 0."""
+    with working_dps(30):
+        B, C = mpmath.mpf(b.numerator) / b.denominator, mpmath.mpf(c.numerator) / c.denominator
+        return (mpmath.sqrt(mpmath.mpf(a.numerator) / a.denominator * B) * F_quad(a, b, c, Q(0))
+                - 2 * mpmath.log((mpmath.sqrt(B) + mpmath.sqrt(B + C)) / mpmath.sqrt(C)))
+
+
+def test_dzh_cells_fail_at_their_corner_and_hold_where_g_exceeds_1() -> None:
+    """dzh_h_bound: a cell near the border of the false region (a ~ 1/60) fails at its corner
+    (x0, y1) (the probe; the search's midpoints miss it), the point a body of the cell where
+    quadrature gives |h(c)| > 2 ln 2; a cell with g >= 1 (1 - 2b - b/a >= 0) is proved in one
+    leaf, its box bound being the corner values."""
+    cell = V.Cell(Q(1, 64), Q(1, 32), Q(13, 32), Q(7, 16))
+    rec = V.run_cell("dzh_h_bound", cell.to_json(), 60)
+    assert rec["verdict"] == "fails" and rec["judge"] == 0
+    a, b, c = (Q(rec["point"][k]) for k in "abc")
+    assert V.in_cell(cell, a, b) and (a, b) == (Q(1, 63), Q(7, 16) / (Q(1, 63) + 2))
+    assert 0 < c <= Q(1, 10) and abs(_dzh_h_quad(a, b, c)) > 2 * mpmath.log(2)
+    assert check(rec["certificate_data"]).code == 0
+    ok = V.Cell(Q(7, 16), Q(15, 32), Q(9, 32), Q(5, 16))  # a in [7/9, 15/17]: 1 - 2b - b/a > 0
+    rec = V.run_cell("dzh_h_bound", ok.to_json(), 60)
+    assert rec["verdict"] == "proved" and rec["leaves"] == 1
+
+
 # -- the page's tables, generated from the folder (benchmarks/bench_verdicts.py --fill) -------
 def test_the_page_tables_come_from_the_folder(tiny: Path, tmp_path: Path) -> None:
     import importlib.util

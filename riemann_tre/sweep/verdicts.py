@@ -85,6 +85,9 @@ class Statement:
     #: when the claim is not proved: prove it through :data:`VIA_BETA` and lemma RB (the
     #: existence statement only, see ``_via_boundary``)
     via_boundary: bool = False
+    #: when the search is undecided: look for a counterexample at the cell's corners, with
+    #: this chart coordinate at ``hi / 2^k`` (see ``_probe_corners``)
+    probe: str | None = None
 
 
 _CT = "|c| <= c_T = b exp(-2 pi sqrt(ab) - m), m = M(1/2) = 3.879 (Theorem 1's hypothesis)"
@@ -109,7 +112,7 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
               "(Proposition 1's interval ]|c/b|, u0[)", _CT),
     Statement("dzh_h_bound", "dzh_h_bound", {"c_max": "1/10"}, "Sup. Sec. IV, Eq. (6)",
               "|h(c)| <= 2 ln 2 with h(c) = sqrt(ab) Delta phi(c) - 2 ln((sqrt b + sqrt(b + c))"
-              "/sqrt c) (Eq. (6), the Dzhanibekov flip)", "0 < c <= 1/10"),
+              "/sqrt c) (Eq. (6), the Dzhanibekov flip)", "0 < c <= 1/10", probe="c"),
 )}
 
 
@@ -234,10 +237,17 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
     box = cell_box(cell)
     rec["a"], rec["b"] = [_q(v) for v in box["a"]], [_q(v) for v in box["b"]]
     t0 = time.thread_time()
-    for extra in ({}, *st.retries):
+    proof = None
+    if st.probe is not None:  # the first corner before the search: a failing cell is cheap
+        proof = _probe_corners(build(st.claim, {**box, **st.extra}), cell, st.probe,
+                               corners=1)
+    for extra in ({}, *st.retries) if proof is None else ():
         proof = prove(build(st.claim, {**box, **st.extra, **extra}), max_leaves=max_leaves)
         if proof.status != "undecided":
             break
+    assert proof is not None
+    if proof.status == "undecided" and st.probe is not None:
+        proof = _probe_corners(proof.inequality, cell, st.probe) or proof
     rec["leaves"] = proof.n_leaves
     if proof.status == "undecided" and st.via_boundary:
         via = _via_boundary(box, max_leaves, cell.key)
@@ -331,6 +341,43 @@ def _into_cell(proof: Any, cell: Cell) -> None:
         if val > 0:
             proof.counterexample = Leaf(cex.chart, pt, val, "counterexample")
             return
+
+
+def _probe_corners(ineq: Any, cell: Cell, var: str, corners: int = 4) -> Any:
+    r"""A counterexample at a corner of the cell, or ``None``: the first ``corners`` of the
+    corner bodies :math:`(x_0, y_1), (x_0, y_0), (x_1, y_1), (x_1, y_0)`, the chart
+    coordinate ``var`` at :math:`hi/2^k`, :math:`k = 1..60` (the other coordinates at their
+    lower ends), the first point where the claim's ball of q is certainly positive, as a
+    ``fails`` :class:`~riemann_tre.certify.bnb.Proof` (judged by the checker as any other).
+    For ``dzh_h_bound`` the corner :math:`(x_0, y_1)`, i.e. :math:`(a_{lo}, b_{hi})`, has the
+    smallest :math:`g` of the cell at every x (:func:`riemann_tre.certify.boxes.dzh_h`) and
+    :math:`|h(c)|` is largest as :math:`c \to 0`: where the bound fails in a cell it fails
+    there first, while the midpoints of the search's boxes reach small c only after many
+    bisections."""
+    from riemann_tre.certify.bnb import Leaf, Proof
+    from riemann_tre.core.precision import working_dps
+
+    t0 = time.perf_counter()
+    n = 0
+    for ch in ineq.charts:
+        if var not in ch.domain or not {"a", "b"} <= set(ch.domain):
+            continue
+        hi = ch.domain[var][1]
+        for x, y in ((cell.x0, cell.y1), (cell.x0, cell.y0), (cell.x1, cell.y1),
+                     (cell.x1, cell.y0))[:corners]:
+            a = x / (1 - x)
+            b = y / (a + 2)
+            for k in range(1, 61):
+                v = hi / 2**k
+                pt = {**{d: (lo, lo) for d, (lo, _) in ch.domain.items()}, "a": (a, a),
+                      "b": (b, b), var: (v, v)}
+                with working_dps(ineq.dps):
+                    val = ineq.at_point(ch.name, pt)
+                n += 1
+                if val > 0:
+                    return Proof(ineq, "fails", [], Leaf(ch.name, pt, val, "counterexample"),
+                                 time.perf_counter() - t0, n, 0)
+    return None
 
 
 def _run_cell_blob(statement: str, cell_json: dict[str, Any], max_leaves: int) -> bytes:
