@@ -194,7 +194,29 @@ def f_u0_all(dps: int) -> Verdict:
        "phi(c) - 2 ln((sqrt b + sqrt(b + c))/sqrt c).")
 def dzh_all(dps: int) -> Verdict:
     return atlas_verdict("dzh_h_bound", "The Dzhanibekov bound, proved in the supplement 'for "
-                         "ab large enough'.")
+                         "ab large enough'.", corrected=_dzh_corrected(atlas_dir()))
+
+
+def _dzh_corrected(folder: Path) -> str | None:
+    """Where the Dzhanibekov bound holds, read from the folder: the smallest ``X`` such that
+    every cell at ``x >= X`` (besides the edge strips) is proved; ``None`` without one."""
+    from riemann_tre.sweep.verdicts import load_index
+
+    index = load_index(folder, "dzh_h_bound")
+    if index is None:
+        return None
+    cells = index["cells"]
+    bad = [Fraction(r["x"][1]) for r in cells if r["verdict"] != "proved"
+           and not str(r.get("reason", "")).startswith("edge")]
+    if not bad:
+        return None
+    X = max(bad)
+    a_X = X / (1 - X)
+    below = sum(1 for r in cells if r["verdict"] == "proved" and Fraction(r["x"][1]) <= X)
+    return (f"|h(c)| <= 2 ln 2 for 0 < c <= 1/10 holds for every body of the atlas's range "
+            f"({_domain_words(index['config'])}) with a >= {_q(a_X)} = {float(a_X):.4g} "
+            f"(x = a/(1 + a) >= {_q(X)}), and on {below} proved cells below it; every failing "
+            f"cell lies in a <= {_q(a_X)}")
 
 
 # ----------------------------------------------------------------------------------------
