@@ -14,8 +14,12 @@ For a sample of the atlas's undecided cells, two numbers side by side:
   :math:`q = |h| - 2\ln 2` and the true :math:`q` at the leaf's midpoint (the excess is the
   enclosure's overestimate).
 
-``python benchmarks/dzh_margins.py [--sample N] [--seed S] [--leaves L]``; evidence only (the
-quadrature is not an enclosure). Writes a Markdown table to stdout.
+``python benchmarks/dzh_margins.py [--atlas DIR] [--sample N] [--seed S] [--leaves L]``;
+evidence only (the quadrature is not an enclosure). Writes a Markdown table to stdout. The
+table of docs/realbodies.md ("The Dzhanibekov bound") is ``--sample 16`` on the first
+campaign's folder and the code of 564b8a7 (``git show 564b8a7:atlas/dzh_h_bound/index.json``
+into ``DIR/dzh_h_bound/index.json``: the rerun left no cell undecided for want of a proof);
+with today's corner-body enclosure the search proves those cells in one leaf.
 """
 
 from __future__ import annotations
@@ -98,7 +102,7 @@ def main() -> None:
             und_l = [lf for lf in pr.leaves if lf.status == "undecided"]
             ws = sorted(float(lf.box["c"][1] - lf.box["c"][0]) for lf in und_l)
             lv = (f"{pr.status}, {pr.n_leaves} proved, {len(und_l)} pending; c widths "
-                  f"{ws[0]:.1e}..{ws[-1]:.1e}" if ws else pr.status)
+                  f"{ws[0]:.1e}..{ws[-1]:.1e}" if ws else f"{pr.status}, {pr.n_leaves} leaves")
             exs = []
             for lf in und_l[:6]:
                 mid = {k: (lo + hi) / 2 for k, (lo, hi) in lf.box.items()}
