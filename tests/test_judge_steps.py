@@ -172,6 +172,20 @@ def test_L2_L3_and_the_logarithms() -> None:
     assert zero(sp.exp(F_(u)) - (1 + t)**2)
 
 
+def test_dzh_box_monotonicities() -> None:
+    # the facts _dzh_h's bound over a box rests on (with a > 0, 0 < b < 1, 0 < x < 1):
+    # d ln G/db = -x/(1 - bx) - x/(2a(1 + bx/a)) < 0, d ln G/da = bx/(2a^2(1 + bx/a)) > 0 (each
+    # term of one sign), d w_p/dp = -w_p/(2(x + p)) < 0, and A + B = (1 - b)^2 > 0 (so the sign
+    # change s = -A/B of G - 1 lies below 1)
+    a = sp.Symbol("a", positive=True)
+    G = (1 - b * x) / sp.sqrt((1 - x) * (1 + b * x / a))
+    assert zero(sp.diff(sp.log(G), b) - (-x / (1 - b * x) - x / (2 * a * (1 + b * x / a))))
+    assert zero(sp.diff(sp.log(G), a) - b * x / (2 * a**2 * (1 + b * x / a)))
+    w = 1 / sp.sqrt(x * (x + p))
+    assert zero(sp.diff(w, p) + w / (2 * (x + p)))
+    assert sp.expand((1 - 2 * b - eta) + (b**2 + eta) - (1 - b)**2) == 0
+
+
 def test_Gprime_at_beta_form() -> None:
     eps = s * sp.exp(-2 * sp.pi * sp.sqrt(P) - m)
     f = sp.exp(-2 * sp.pi * sp.sqrt(P) + h)
@@ -246,6 +260,45 @@ def test_known_dzh_h() -> None:
         h20 = mpmath.quad(lambda z: (g_def(z, bb, bb / a) - 1) / z, [0, 1])
     assert close(point("dzh_h_bound", d, "c", {"a": "73/25", "b": "97/1000", "c": "0"}),
                  abs(h20) - 2 * mpmath.log(2), 1e-10)
+
+
+def _dzh_piece(a: F, b: F, u: F, p: F) -> Any:
+    """int_u^1 (g - 1) dx/sqrt(x (x + p)) by mpmath quadrature (g_def; p = 0: weight 1/x)."""
+    A, B, P = mp(a), mp(b), mp(p)
+
+    def f(z: Any) -> Any:
+        return (g_def(z, B, B / A) - 1) * (1 / z if P == 0 else 1 / mpmath.sqrt(z * (z + P)))
+
+    return mpmath.quad(f, sorted({mp(u), *([P] if mp(u) < P < 1 else []), mpmath.mpf(1)}))
+
+
+@pytest.mark.parametrize("box", [
+    {"a": (F(7, 2), F(4)), "b": (F(1, 100), F(1, 80)), "c": (F(0), F(1, 10))},
+    {"a": (F(1, 30), F(1, 28)), "b": (F(2, 5), F(41, 100)), "c": (F(1, 1000), F(1, 500))},
+])
+def test_known_dzh_h_over_a_box(box: dict[str, tuple[F, F]]) -> None:
+    # reference: quadrature at the corner bodies (the checker's bound is attained there: the
+    # upper end at (a_hi, b_lo), the lower at (a_lo, b_hi), p = c/b at its ends by the sign
+    # of g - 1, which changes at s = -(1 - 2b - b/a)/(b^2 + b/a) when that is > 0)
+    from riemann_tre.judge.claims_steps import _dzh_h
+
+    def J(a: F, b: F, p_pos: F, p_neg: F) -> Any:
+        A = 1 - 2 * b - b / a
+        if A >= 0:
+            return _dzh_piece(a, b, F(0), p_pos)
+        s = -A / (b * b + b / a)
+        return (_dzh_piece(a, b, s, p_pos) + _dzh_piece(a, b, F(0), p_neg)
+                - _dzh_piece(a, b, s, p_neg))
+
+    (a0, a1), (b0, b1), (c0, c1) = box["a"], box["b"], box["c"]
+    with mpmath.workdps(30):
+        top, bot = J(a1, b0, c0 / b1, c1 / b0), J(a0, b1, c1 / b0, c0 / b1)
+    with V.precision(V.POINT_PREC):
+        e = _dzh_h(box)
+    # the ball [bot, top] keeps its radius to 30 bits: its ends move outwards by ~1e-9 of it
+    assert abs(float(e.upper()) - float(top)) < 1e-8
+    assert abs(float(e.lower()) - float(bot)) < 1e-8
+    assert float(bot) < float(top)
 
 
 def test_known_Gprime_at_beta_and_h1_step() -> None:
