@@ -1030,6 +1030,32 @@ def _corner_sum_call(B: Box) -> Any:
     return enclosure(BX + "corner_sum")(beta, rho, X, Q, h2X, tail, B["part"])
 
 
+def _mono_box(d: Any) -> Box:
+    """The corner at small a (large eta = b/a, where g <= 1 on [0, X] and the monotone form
+    applies): a in [1e-5, 1/10], b up to 1/2 (real bodies near a -> 0), beta of either or no
+    known sign (``sign``: the sign the chart's exact box tells)."""
+    X = d(st.sampled_from([Fraction(1, 10), Fraction(1, 40), Fraction(1, 4)]))
+    cap = X * Fraction(9, 10)
+    beta = d(interval(-cap, cap, (Fraction(0), TINY, -TINY, cap, -cap), log=True))
+    r0 = d(st.sampled_from([Fraction(0), Fraction(1, 10), Fraction(1, 2), Fraction(9, 10)]))
+    rho = d(interval(r0, F1, (r0, F1, 1 - TINY)))
+    if beta == (0, 0):
+        rho = (Fraction(0), rho[1])
+    sign = 1 if beta[0] >= 0 else (-1 if beta[1] <= 0 else 0)
+    a = d(interval(Fraction(1, 10**5), Fraction(1, 10), (Fraction(1, 10**5), Fraction(1, 500)),
+                   log=True))
+    b = d(interval(Fraction(1, 100), HALF, (HALF, Fraction(1, 4)), log=True))
+    return {"a": a, "b": b, "beta": beta, "rho": rho, "X": X, "sign": sign, "part": "h"}
+
+
+def _mono_call(B: Box) -> Any:
+    a, b, beta, rho = _balls(B, "a", "b", "beta", "rho")
+    return enclosure(BX + "h_corner_mono")(a, b, beta, rho, B["X"], sign=B["sign"])
+
+
+register(Definition(
+    BX + "h_corner_mono", "h(u) at u = |beta|/rho <= X where g <= 1 on [0, X]", _corner_value,
+    (Adaptor("small_a", _mono_box, _corner_beta_point, _mono_call, 80),)))
 register(Definition(
     BX + "h_corner", "h(u) (or h1 = h - h2) at u = |beta|/rho <= X", _corner_value,
     (Adaptor("s_rho", _hcorner_box, _hcorner_point, _hcorner_call, 80),

@@ -167,6 +167,84 @@ def test_the_corner_encloses_h_near_the_coalescence(beta):
             assert enc.lower() <= arb(mpmath.nstr(val, 25)) <= enc.upper(), (u, val, enc)
 
 
+@pytest.mark.parametrize("a, b", [("1/500", "2/5"), ("1/100", "1/4"), ("1/300", "1/3")])
+def test_the_monotone_corner_encloses_h_at_small_a(a, b):
+    """claims_h.corner_h_mono (bodies near a -> 0, G <= 1 on [0, X]) contains h at points
+    u = |beta|/rho of its boxes (quadrature of the definition, _h_mpmath), and its lower end
+    is the infimum h2(0+) + 2 ln(2/(1 + sqrt 2)) of lemma A0 up to the box's own spread: the
+    sharpness that decides the cells near a -> 0."""
+    from riemann_tre.judge.claims_h import corner_h_mono
+
+    X = Fraction(1, 10)
+    A, B = Fraction(a), Fraction(b)
+    eta = B / A
+    cT = float(B) * mpmath.exp(-2 * mpmath.pi * mpmath.sqrt(float(A * B)) - float(
+        om.M(om.exact(Fraction(1, 2))).mid()))
+    boxes = [((0, 2**-20), (Fraction(1, 2), Fraction(1))),      # c >= 0 tiny: the infimum
+             ((-1, 0), (Fraction(0), Fraction(1))),             # c <= 0: h1 >= 0
+             ((2**-10, 2**-9), (Fraction(1, 2), Fraction(3, 4)))]
+    for (s0, s1), rho in boxes:
+        s_lo, s_hi = Fraction(s0), Fraction(s1)
+        with working_prec(64):
+            cT_ball = om.c_T(om.exact(A), om.exact(B), om.exact(Fraction(1, 2)))
+            beta = -om.hull(s_lo, s_hi) * cT_ball / om.exact(B)
+            sign = -1 if s_lo >= 0 else (1 if s_hi <= 0 else 0)
+            enc = corner_h_mono(X, om.exact(B), om.exact(eta), beta, om.hull(*rho), sign)
+        assert enc.is_finite()
+        with mpmath.workdps(30):
+            Bm = mpmath.mpf(B.numerator) / B.denominator
+            Em = mpmath.mpf(eta.numerator) / eta.denominator
+            for s in (s_lo, (s_lo + s_hi) / 2, s_hi):
+                for r in (rho[0], (rho[0] + rho[1]) / 2, rho[1]):
+                    if s == 0 or r in (0, 1):  # u = |beta|/rho > |beta|: rho < 1
+                        continue
+                    be = -mpmath.mpf(s.numerator) / s.denominator * cT / Bm
+                    u = abs(be) / (mpmath.mpf(r.numerator) / r.denominator)
+                    if not u <= mpmath.mpf(X.numerator) / X.denominator:
+                        continue
+                    val = _h_mpmath(u, Bm, Em, be)
+                    assert enc.lower() <= arb(mpmath.nstr(val, 25)) <= enc.upper(), (s, r, val)
+            if s_hi == Fraction(2**-20):
+                h2_0 = 2 * mpmath.log(2) - mpmath.log(1 + Em) - 2 * Bm * mpmath.atan(
+                    mpmath.sqrt(Em)) / mpmath.sqrt(Em)
+                inf_h = h2_0 + 2 * mpmath.log(2 / (1 + mpmath.sqrt(2)))
+                assert abs(float(enc.lower()) - float(inf_h)) < 1e-3, (enc, inf_h)
+
+
+def test_lemma_A0_h2_at_zero_by_sympy():
+    """Lemma A0 (docs/realbodies.md): h2(0+) = int_0^1 (G - 1)/x dx = 2 ln 2 - ln(1 + eta)
+    - 2 b arctan(sqrt eta)/sqrt eta. The two antiderivatives, differentiated by sympy, and
+    the closed form against quadrature of the definition."""
+    import sympy as sp
+
+    x, e, b = sp.symbols("x eta b", positive=True)
+    R = (1 - x) * (1 + e * x)
+    A1 = -sp.log(2 + (e - 1) * x + 2 * sp.sqrt(R))  # of (1/sqrt(R) - 1)/x
+    A2 = sp.asin((2 * e * x - e + 1) / (e + 1)) / sp.sqrt(e)  # of 1/sqrt(R)
+    for anti, integrand in ((A1, (1 / sp.sqrt(R) - 1) / x), (A2, 1 / sp.sqrt(R))):
+        for pt in (sp.Rational(1, 3), sp.Rational(7, 10)):
+            for ev in (sp.Rational(1, 2), 7, 300):
+                d = (sp.diff(anti, x) - integrand).subs({x: pt, e: ev})
+                assert abs(sp.N(d, 30)) < 1e-25
+        d = sp.simplify(sp.diff(anti, x) - integrand)
+        assert d == 0 or abs(sp.N(d.subs({x: sp.Rational(1, 5), e: 3}), 30)) < 1e-25
+    # the ends: A1(1) - A1(0) = ln 4 - ln(1 + eta); A2(1) - A2(0) = 2 arctan(sqrt eta)/sqrt eta
+    assert sp.simplify(A1.subs(x, 1) - A1.subs(x, 0) - (sp.log(4) - sp.log(1 + e))) == 0
+    for ev in (sp.Rational(1, 7), 3, 250):
+        diff2 = (A2.subs(x, 1) - A2.subs(x, 0) - 2 * sp.atan(sp.sqrt(e)) / sp.sqrt(e)).subs(e, ev)
+        assert abs(sp.N(diff2, 30)) < 1e-25
+    with mpmath.workdps(30):
+        for bb, ee in (("0.25", "250"), ("0.3", "1"), ("0.49", "49")):
+            B, E = mpmath.mpf(bb), mpmath.mpf(ee)
+            def q(t, B=B, E=E):
+                return ((1 - B * t) / mpmath.sqrt((1 - t) * (1 + E * t)) - 1) / t
+
+            quad = mpmath.quad(q, [0, 1e-6, 1e-3, 0.5, 1])
+            closed = 2 * mpmath.log(2) - mpmath.log(1 + E) - 2 * B * mpmath.atan(
+                mpmath.sqrt(E)) / mpmath.sqrt(E)
+            assert abs(quad - closed) < 1e-15
+
+
 def test_G_prime_is_the_derivative():
     # G'(x) by the quotient rule written out by hand, at points, in mpmath
     b, eta = mpmath.mpf("0.3"), mpmath.mpf("0.01")

@@ -73,6 +73,7 @@ __all__ = [
     "h",
     "h2_enclosure",
     "h_corner",
+    "h_corner_mono",
     "h_prime",
     "rf_enclosure",
     "rj_enclosure",
@@ -385,3 +386,90 @@ def corner_sum(beta: flint.arb, rho: flint.arb, X: flint.arb, Q: flint.arb, h2_X
     E = 2 * arb(2).log() * X * qmax + bmax / (1 - bmax / X) * tail
     h1 = K + arb(0, E.upper())
     return h1 if part == "h1" else h2 + h1
+
+
+#: The point below which :func:`h_corner_mono` bounds :math:`h_2(0^+)` by the mean value form.
+MONO_DELTA = Fraction(1, 2**24)
+
+
+def h_corner_mono(a: flint.arb, b: flint.arb, beta: flint.arb, rho: flint.arb,
+                  X: Fraction, sign: int = 0) -> flint.arb:
+    r"""An enclosure of :math:`h(u)` over the corner chart :math:`|\beta| < u \le X` where
+    :math:`g \le 1` on :math:`[0, X]` (large :math:`\eta = b/a`: the bodies near
+    :math:`a \to 0`, where :func:`h_corner`'s remainder :math:`2\ln 2\,X\sup|Q|` grows like
+    :math:`\eta X`).
+
+    With :math:`u = |\beta|/\rho`, the box gives :math:`u \in [u_{lo}, u_{hi}]`,
+    :math:`u_{lo} = |\beta|_{min}/\rho_{max}`, :math:`u_{hi} = \min(X, |\beta|_{max}/\rho_{min})`.
+    Write :math:`h = h_2 + \int_u^X g\,d + \int_X^1 g\,d`, :math:`d = 1/\sqrt{x(x-\beta)} - 1/x`
+    (Sup. Sec. III):
+
+    * :math:`g \le 1` on :math:`[0, X]` iff the numerator :math:`N(x) = (1 - 2b - b/a)
+      + x(b^2 + b/a)` of :math:`(g-1)/x` (:func:`g_minus_1_over_x`) is :math:`\le 0` there;
+      :math:`N` is linear, so :math:`N(0) \le 0` and :math:`N(X) \le 0` are checked. Then
+      :math:`h_2' = (1 - g)/u \ge 0`: :math:`h_2(u) \in [h_2(u_{lo}), h_2(u_{hi})]`, each end
+      :func:`h` at :math:`c = 0` at one point; for :math:`u_{lo} < \delta` =
+      :data:`MONO_DELTA`, :math:`h_2(u) \ge h_2(0^+) = h_2(\delta) + \int_0^\delta Q \ge
+      h_2(\delta) + \delta\min_{[0,\delta]} Q`;
+    * :math:`0 < g \le 1` on :math:`[0, X]` (:math:`0 < b < 1`) and :math:`d` has the sign of
+      :math:`\beta`: :math:`\int_u^X g\,d` lies between 0 and :math:`\int_u^X d =
+      2\ln\frac{1+\sqrt{1-\beta/X}}{1+\sqrt{1-r}}`, :math:`r = \beta/u = \mathrm{sign}(\beta)\rho`;
+    * :math:`\int_X^1 g\,d = h_{a,b,c}(X) - h_{a,b,0}(X)` (:func:`h` twice, :math:`c = -b\beta`),
+      of the sign of :math:`\beta` (:math:`g > 0`).
+
+    At :math:`c \to 0^+`, :math:`u \downarrow |\beta|` the lower end tends to the infimum
+    :math:`h_2(0^+) + 2\ln(2/(1+\sqrt2))` of :math:`h` itself (docs/realbodies.md, lemma A0): the
+    enclosure is sharp where the statement is decided. ``sign`` (1, -1, or 0 for unknown) is
+    a sign of :math:`\beta` known from the chart's exact box (a ball of :math:`\beta` from
+    :math:`s \in [0, s_1]` reaches below 0 by a rounding); the end values of
+    :math:`\int_u^X d`, increasing in :math:`r` and decreasing in :math:`\beta`, are taken
+    at the corners of the box. Infinite when a hypothesis
+    (:math:`0 < b < 1`, :math:`a > 0`, :math:`|\beta| < X`, :math:`g \le 1` on :math:`[0, X]`)
+    is not certain.
+    """
+    Xb = exact(X)
+    if not (b > 0 and b < 1 and a > 0 and X > 0):
+        return arb(0, "inf")
+    if sign > 0:
+        beta = beta.nonnegative_part()
+    elif sign < 0:
+        beta = -((-beta).nonnegative_part())
+    babs = abs(beta)
+    bmax = arb(babs.upper())
+    if not (bmax < Xb):
+        return arb(0, "inf")
+    eta = b / a
+    n0 = 1 - 2 * b - eta
+    if not (n0 <= 0 and n0 + Xb * (b * b + eta) <= 0):
+        return arb(0, "inf")
+    zero, one = arb(0), arb(1)
+    bmin = babs.lower()
+    rmax = min(arb(rho.upper()), one)  # rho <= 1 on the chart
+    rmin = arb(rho.lower()) if rho.lower() > 0 else zero
+    u_lo = zero if (bmin <= 0 or not rmax > 0) else arb((arb(bmin) / rmax).lower())
+    u_hi = Xb if not rmin > 0 else arb((bmax / rmin).upper())
+    if not u_hi < Xb:
+        u_hi = Xb
+    if u_lo < exact(MONO_DELTA):
+        D = exact(MONO_DELTA)
+        low = h(a, b, zero, D) + D * arb(g_minus_1_over_x(zero.union(D), a, b).lower())
+    else:
+        low = h(a, b, zero, u_lo)
+    h2 = arb(low.lower()).union(arb(h(a, b, zero, u_hi).upper()))
+    # r = beta/u = sign(beta) rho: its range from the signs beta can take
+    r_lo = -rmax if beta.lower() < 0 else rmin
+    r_hi = rmax if beta.upper() > 0 else -rmin
+
+    def K(be: flint.arb, r: flint.arb) -> flint.arb:  # int_u^X d at one corner
+        return 2 * ((1 + (1 - be / Xb).sqrt()) / (1 + (1 - r).nonnegative_part().sqrt())).log()
+
+    k_lo = K(arb(beta.upper()), r_lo)
+    k_hi = K(arb(beta.lower()), r_hi)
+    lo_end, hi_end = k_lo.lower(), k_hi.upper()
+    near = (lo_end if lo_end < 0 else zero).union(hi_end if hi_end > 0 else zero)
+    far = h(a, b, -b * beta, Xb) - h(a, b, zero, Xb)
+    if beta.lower() >= 0:
+        far = far.nonnegative_part()
+    elif beta.upper() <= 0:
+        far = -((-far).nonnegative_part())
+    return h2 + near + far

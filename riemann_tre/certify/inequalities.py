@@ -154,7 +154,9 @@ def _h_bound(region: Mapping[str, Any] | None) -> Inequality:
     * ``far``: :math:`(a, b, s, u)`, :math:`s = c/c_T \in [-1, 1]`, :math:`u \in [X, u_0]`;
       enclosure :func:`.boxes.h` (Carlson form with monotone :math:`R_F, R_J`).
     * ``corner``: :math:`(a, b, s, \rho)`, :math:`\rho = |\beta|/u \in [0, 1]`, for the points
-      with :math:`u \le X`; enclosure :func:`.boxes.h_corner`.
+      with :math:`u \le X`; enclosure :func:`.boxes.h_corner`, intersected with
+      :func:`.boxes.h_corner_mono` where :math:`g \le 1` on :math:`[0, X]` (large
+      :math:`\eta = b/a`, the bodies near :math:`a \to 0`).
 
     Every physical point :math:`(a, b, c, u)` of the domain has :math:`u \ge X` (far) or
     :math:`u \le X` with :math:`\rho = |\beta|/u \in [0, 1)` (corner): the charts cover it.
@@ -216,7 +218,16 @@ def _h_bound(region: Mapping[str, Any] | None) -> Inequality:
         elif chart == "far":
             hv = bx.h(a, b, c, B["u"])
         else:
-            hv = bx.h_corner(a, b, None, B["rho"], u0, bx.exact(X), beta=-c / b)
+            beta = -c / b
+            hv = bx.h_corner(a, b, None, B["rho"], u0, bx.exact(X), beta=beta)
+            # where g <= 1 on [0, X] (large eta = b/a, a -> 0) the monotone form is sharp
+            clo, chi = box["c" if use_c else "s"]
+            mono = bx.h_corner_mono(a, b, beta, B["rho"], X,
+                                    sign=-1 if clo >= 0 else (1 if chi <= 0 else 0))
+            if mono.is_finite():
+                # two enclosures of the same values: disjoint would mean one is wrong
+                hv = (mono.intersection(hv) if mono.overlaps(hv) else arb(0, "inf")) \
+                    if hv.is_finite() else mono
         return abs(hv) - bound(u0)
 
     def phys(chart: str, pt: BoxT) -> dict[str, flint.arb]:

@@ -111,6 +111,80 @@ def corner_h(X: Fraction, b: flint.arb, eta: flint.arb, beta: flint.arb, rho: fl
     return h1 if part == "h1" else h1 + om.corner_h2(X, b, eta)
 
 
+#: Below this point :func:`corner_h_mono` bounds :math:`h_2(0^+)` by the mean value form.
+MONO_DELTA = Fraction(1, 2**24)
+
+
+def corner_h_mono(X: Fraction, b: flint.arb, eta: flint.arb, beta: flint.arb,
+                  rho: flint.arb, sign: int = 0) -> flint.arb:
+    r""":math:`h(u)` on the corner :math:`|\beta| < u \le X`, :math:`u = |\beta|/\rho`, where
+    :math:`G \le 1` on :math:`[0, X]` (large :math:`\eta`, bodies near :math:`a \to 0`); a
+    non-finite ball where that, :math:`|\beta|_{max} < X \le 1/2` or :math:`0 < b < 1` is not
+    certain. ``sign``: a sign of :math:`\beta` known from the chart's exact box (0: none).
+
+    The sign of :math:`G - 1` is the sign of the numerator :math:`(1 - 2b - \eta) +
+    x(b^2 + \eta)` of :func:`.omega.Q`, linear in :math:`x`: :math:`\le 0` at :math:`x = 0`
+    and :math:`x = X` gives :math:`0 < G \le 1` on :math:`[0, X]`. Then, with
+    :math:`h = h_2 + \int_u^X G\,d + \int_X^1 G\,d`, :math:`d = 1/\sqrt{x(x-\beta)} - 1/x`:
+
+    * :math:`h_2' = (1 - G)/u \ge 0`: :math:`h_2(u)` lies between its values at the least and
+      the largest :math:`u` of the box, :math:`S|_{\beta=0}(u) + \ln u`; below
+      :math:`\delta` = :data:`MONO_DELTA`, :math:`h_2(u) \ge h_2(0^+) = h_2(\delta) +
+      \int_0^\delta Q \ge h_2(\delta) + \delta\,\min G'([0, \delta])` (mean value theorem);
+    * :math:`d` has the sign of :math:`\beta` and :math:`0 < G \le 1`: :math:`\int_u^X G\,d`
+      lies between 0 and :math:`\int_u^X d = 2\ln(1 + \sqrt{1-\beta/X}) - 2\ln(1 +
+      \sqrt{1 - r})`, :math:`r = \beta/u` (as in :func:`.omega.corner_h1`), increasing in
+      :math:`r`, decreasing in :math:`\beta`: its range from the corners of the box;
+    * :math:`\int_X^1 G\,d = S(X) - S|_{\beta=0}(X)`, of the sign of :math:`\beta`.
+    """
+    Xb = om.exact(X)
+    if not (b > 0 and b < 1 and eta >= 0 and X <= Fraction(1, 2)):
+        return arb(0, "inf")
+    if sign > 0:
+        beta = beta.nonnegative_part()
+    elif sign < 0:
+        beta = -((-beta).nonnegative_part())
+    bmax = arb(abs(beta).upper())
+    if not bmax < Xb:
+        return arb(0, "inf")
+    n0 = 1 - 2 * b - eta
+    if not (n0 <= 0 and n0 + Xb * (b * b + eta) <= 0):
+        return arb(0, "inf")
+    zero, one = arb(0), arb(1)
+    bmin = abs(beta).lower()
+    rmax = one if rho.upper() > 1 else arb(rho.upper())
+    rmin = arb(rho.lower()) if rho.lower() > 0 else zero
+    u_lo = zero if (bmin <= 0 or not rmax > 0) else arb((arb(bmin) / rmax).lower())
+    u_hi = arb((bmax / rmin).upper()) if rmin > 0 else Xb
+    u_hi = Xb if not u_hi < Xb else u_hi
+
+    def h2_at(u: flint.arb) -> flint.arb:
+        return om.S(u, b, eta, zero) + u.log()
+
+    if u_lo < om.exact(MONO_DELTA):
+        D = om.exact(MONO_DELTA)
+        low = h2_at(D) + D * arb(om.G_prime(ZERO, MONO_DELTA, b, eta).lower())
+    else:
+        low = h2_at(u_lo)
+    h2 = arb(low.lower()).union(arb(h2_at(u_hi).upper()))
+    r_lo = -rmax if beta.lower() < 0 else rmin
+    r_hi = rmax if beta.upper() > 0 else -rmin
+
+    def near(be: flint.arb, r: flint.arb) -> flint.arb:
+        one_r = (1 - r).nonnegative_part()  # |r| <= 1
+        return 2 * (1 + (1 - be / Xb).sqrt()).log() - 2 * (1 + one_r.sqrt()).log()
+
+    k_lo, k_hi = near(arb(beta.upper()), r_lo), near(arb(beta.lower()), r_hi)
+    lo_end, hi_end = k_lo.lower(), k_hi.upper()
+    mid = (lo_end if lo_end < 0 else zero).union(hi_end if hi_end > 0 else zero)
+    far = om.S(Xb, b, eta, beta) - om.S(Xb, b, eta, zero)
+    if beta.lower() >= 0:
+        far = far.nonnegative_part()
+    elif beta.upper() <= 0:
+        far = -((-far).nonnegative_part())
+    return h2 + mid + far
+
+
 def h_at(u: flint.arb, b: flint.arb, eta: flint.arb, beta: flint.arb,
          u_minus_beta: flint.arb) -> flint.arb:
     """:math:`h(u)` at one point (tight), :math:`u - \\beta` given without cancellation."""
@@ -173,7 +247,16 @@ def _h_value(R: Region, chart: str, box: Box, part: str, at_point: bool) -> flin
         if part == "h1":
             return h_at(u, b, eta, beta, umb) - (om.S(u, b, eta, arb(0)) + u.log())
         return h_at(u, b, eta, beta, umb)
-    return corner_h(X, b, eta, beta, B["rho"], part)
+    v = corner_h(X, b, eta, beta, B["rho"], part)
+    if part == "h":
+        clo, chi = box["c" if "c" in box else "s"]
+        mono = corner_h_mono(X, b, eta, beta, B["rho"],
+                             sign=-1 if clo >= 0 else (1 if chi <= 0 else 0))
+        if mono.is_finite():
+            # two enclosures of the same values: disjoint would mean one is wrong
+            v = (mono.intersection(v) if mono.overlaps(v) else arb(0, "inf")) \
+                if v.is_finite() else mono
+    return v
 
 
 def _h_bound_of(R: Region) -> flint.arb:
