@@ -341,3 +341,27 @@ def test_the_theorem_excepts_the_wide_edge_cells(tiny: Path, tmp_path: Path) -> 
     n = index["summary"]["count"]["undecided"]
     assert f"except the {n} undecided cells listed ({n} of them edge cells wider than 1/8)" in (
         v.details)
+
+
+def test_h_bound_near_a_zero_is_decided_both_ways():
+    """Near a -> 0 (eta = b/a large) the monotone corner decides h_bound: a true cell
+    (eta <= 55, margin >= 0.69 by benchmarks/h_bound_margins.py) is proved, a cell with
+    eta ~ 1000 fails with a counterexample body of the cell, both confirmed by the
+    independent checker in the task; lemma A0's closed form says the same about that body:
+    -(h2(0+) + 2 ln(2/(1 + sqrt 2))) > M(1/2) there."""
+    true_cell = V.Cell(Q(1, 128), Q(1, 64), Q(27, 32), Q(7, 8))
+    rec = V.run_cell("h_bound", true_cell.to_json(), 300)
+    assert rec["verdict"] == "proved" and rec["judge"] == 0, rec.get("reason")
+    false_cell = V.Cell(Q(1, 2048), Q(1, 1024), Q(15, 16), Q(1))
+    rec = V.run_cell("h_bound", false_cell.to_json(), 300)
+    assert rec["verdict"] == "fails" and rec["judge"] == 0, rec.get("reason")
+    a, b = Q(rec["point"]["a"]), Q(rec["point"]["b"])
+    assert V.in_cell(false_cell, a, b)
+    assert check(rec["certificate_data"]).code == 0
+    with mpmath.workdps(30):
+        eta = mpmath.mpf(b.numerator * a.denominator) / (b.denominator * a.numerator)
+        bb = mpmath.mpf(b.numerator) / b.denominator
+        h2_0 = (2 * mpmath.log(2) - mpmath.log(1 + eta)
+                - 2 * bb * mpmath.atan(mpmath.sqrt(eta)) / mpmath.sqrt(eta))
+        m = 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(mpmath.mpf(1) / 2) + 2 * mpmath.log(2)
+        assert -(h2_0 + 2 * mpmath.log(2 / (1 + mpmath.sqrt(2)))) > m
