@@ -85,6 +85,11 @@ class Statement:
     #: when the claim is not proved: prove it through :data:`VIA_BETA` and lemma RB (the
     #: existence statement only, see ``_via_boundary``)
     via_boundary: bool = False
+    #: chart points (besides ``a``, ``b``) tried as counterexamples at two bodies of each cell
+    #: before the search (:func:`_probe`): where the statement fails only in a thin part of
+    #: the chart (``h_bound`` at a -> 0: c -> 0+, u just above |c/b|), which the midpoints of
+    #: a breadth-first search within ``max_leaves`` do not reach
+    probes: tuple[Mapping[str, Any], ...] = ()
 
 
 _CT = "|c| <= c_T = b exp(-2 pi sqrt(ab) - m), m = M(1/2) = 3.879 (Theorem 1's hypothesis)"
@@ -103,7 +108,13 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
               "eps_S < arcsin exp(-pi sqrt(ab) - m/2) (the upper bound as printed)", _CT),
     Statement("h_bound", "h_bound", {}, "Sup. Sec. III, Eq. (5)",
               "|h_{a,b,c}(u)| <= M(1/2) = 3.879 for every u in ]|c/b|, 1/2]", _CT,
-              retries=({"X": "1/40"},)),
+              retries=({"X": "1/40"},),
+              # lemma A0 (docs/realbodies.md): near a -> 0 the infimum of h is approached as
+              # c -> 0+ with u -> |c/b|+ (rho -> 1), so that is where to look
+              probes=tuple({"chart": "corner", "s": Fraction(sg, 2**k), "rho": r}
+                           for sg, k, r in ((1, 16, Fraction(15, 16)),
+                                            (1, 12, Fraction(15, 16)),
+                                            (-1, 2, Fraction(1, 2))))),
     Statement("f_u0", "f_u0", {}, "Proposition 1 (existence: f(u0) < u0)",
               "F(1/2) < 2 pi: the solution u_S = sin^2 eps_S lies below u0 = 1/2 "
               "(Proposition 1's interval ]|c/b|, u0[)", _CT),
@@ -234,10 +245,14 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
     box = cell_box(cell)
     rec["a"], rec["b"] = [_q(v) for v in box["a"]], [_q(v) for v in box["b"]]
     t0 = time.thread_time()
-    for extra in ({}, *st.retries):
+    proof = _probe(st, box, cell)
+    if proof is not None:
+        rec["probe"] = True
+    for extra in ({}, *st.retries) if proof is None else ():
         proof = prove(build(st.claim, {**box, **st.extra, **extra}), max_leaves=max_leaves)
         if proof.status != "undecided":
             break
+    assert proof is not None
     rec["leaves"] = proof.n_leaves
     if proof.status == "undecided" and st.via_boundary:
         via = _via_boundary(box, max_leaves, cell.key)
@@ -276,6 +291,35 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
     rec["certificate"] = f"cells/{cell.key}.json"
     rec["certificate_data"] = cert
     return rec
+
+
+def _probe(st: Statement, box: Mapping[str, tuple[Fraction, Fraction]], cell: Cell) -> Any:
+    """A ``fails`` proof from the statement's :attr:`Statement.probes`: the first chart point,
+    at the body of the cell's corner ``(x0, y1)`` (its smallest a, largest b/a) or at its
+    centre, where the claim's ``at_point`` ball of q is certainly positive (``None``: none).
+    The certificate then holds only that counterexample, which the checker judges alone."""
+    if not st.probes:
+        return None
+    from riemann_tre.certify.bnb import Leaf, Proof
+    from riemann_tre.certify.registry import build
+    from riemann_tre.core.precision import working_dps
+
+    ineq = build(st.claim, {**box, **st.extra})
+    t0 = time.perf_counter()
+    n = 0
+    for x, y in ((cell.x0, cell.y1), ((cell.x0 + cell.x1) / 2, (cell.y0 + cell.y1) / 2)):
+        a = x / (1 - x)
+        b = y / (a + 2)
+        for p in st.probes:
+            pt = {"a": (a, a), "b": (b, b),
+                  **{k: (Fraction(v), Fraction(v)) for k, v in p.items() if k != "chart"}}
+            with working_dps(ineq.dps):
+                val = ineq.at_point(str(p["chart"]), pt)
+            n += 1
+            if val > 0:
+                return Proof(ineq, "fails", [], Leaf(str(p["chart"]), pt, val, "counterexample"),
+                             time.perf_counter() - t0, n, 0)
+    return None
 
 
 #: :math:`|\beta| \le e^{-M(1/2)} = 0.02067 < 1/48` on Theorem 1's range, for every body.
