@@ -177,7 +177,13 @@ def tre_upper_printed(dps: int) -> Verdict:
        "|h_{a,b,c}(u)| <= M(1/2) = 3.879.")
 def h_bound_all(dps: int) -> Verdict:
     return atlas_verdict("h_bound", "The bound of Sup. Sec. III with u0 = 1/2, for real bodies "
-                         "(the supplement proves it only 'for ab large enough').")
+                         "(the supplement proves it only 'for ab large enough'). Near a -> 0 "
+                         "it cannot hold: sup |h| >= ln(1 + eta) + 2b arctan(sqrt eta)/sqrt eta "
+                         "- 4 ln 2 + 2 ln(1 + sqrt 2), eta = b/a (lemma A0, docs/realbodies.md), "
+                         "above M(1/2) once that sum exceeds 4.889 (eta >~ 115 to 132).",
+                         corrected="|h_{a,b,c}(u)| <= M(1/2) holds for the bodies of the proved "
+                                   "cells (atlas/h_bound/index.json); it fails near a -> 0, "
+                                   "where eta = b/a is large (lemma A0)")
 
 
 @claim("real.f_u0", "Proposition 1, existence: f(u0) < u0 (every real body)",

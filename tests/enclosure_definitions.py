@@ -1053,6 +1053,22 @@ def _mono_call(B: Box) -> Any:
     return enclosure(BX + "h_corner_mono")(a, b, beta, rho, B["X"], sign=B["sign"])
 
 
+def _h2_zero_box(d: Any) -> Box:
+    a = d(interval(Fraction(1, 10**5), Fraction(10), (Fraction(1, 10**5), Fraction(1, 500)),
+                   log=True))
+    return {"a": a, "b": b_iv(d)}
+
+
+def _h2_zero_point(d: Any, B: Box) -> Point:
+    p = _pt(d, B, "a", "b")
+    p["eta"] = _eta(p)
+    return p
+
+
+register(Definition(
+    BX + "h2_at_zero", "h2(0+) = int_0^1 (g - 1)/x dx", lambda p: [h2_def(0, p["b"], p["eta"])],
+    (Adaptor("ab", _h2_zero_box, _h2_zero_point,
+             lambda B: enclosure(BX + "h2_at_zero")(*_balls(B, "a", "b")), 60),)))
 register(Definition(
     BX + "h_corner_mono", "h(u) at u = |beta|/rho <= X where g <= 1 on [0, X]", _corner_value,
     (Adaptor("small_a", _mono_box, _corner_beta_point, _mono_call, 80),)))

@@ -233,6 +233,12 @@ def test_lemma_A0_h2_at_zero_by_sympy():
     for ev in (sp.Rational(1, 7), 3, 250):
         diff2 = (A2.subs(x, 1) - A2.subs(x, 0) - 2 * sp.atan(sp.sqrt(e)) / sp.sqrt(e)).subs(e, ev)
         assert abs(sp.N(diff2, 30)) < 1e-25
+    # the prover's cap on int_X^1 g d in boxes.h_corner_mono: int x^(-5/2) (1 - x)^(-1/2)
+    X = sp.symbols("X", positive=True)
+    A3 = -2 * sp.sqrt(1 - x) * (1 + 2 * x) / (3 * x ** sp.Rational(3, 2))
+    assert sp.simplify(sp.diff(A3, x) - x ** sp.Rational(-5, 2) / sp.sqrt(1 - x)) == 0
+    assert sp.simplify(A3.subs(x, 1) - A3.subs(x, X)
+                       - 2 * sp.sqrt(1 - X) * (1 + 2 * X) / (3 * X ** sp.Rational(3, 2))) == 0
     with mpmath.workdps(30):
         for bb, ee in (("0.25", "250"), ("0.3", "1"), ("0.49", "49")):
             B, E = mpmath.mpf(bb), mpmath.mpf(ee)

@@ -71,6 +71,7 @@ __all__ = [
     "g",
     "g_minus_1_over_x",
     "h",
+    "h2_at_zero",
     "h2_enclosure",
     "h_corner",
     "h_corner_mono",
@@ -450,11 +451,12 @@ def h_corner_mono(a: flint.arb, b: flint.arb, beta: flint.arb, rho: flint.arb,
     u_hi = Xb if not rmin > 0 else arb((bmax / rmin).upper())
     if not u_hi < Xb:
         u_hi = Xb
-    if u_lo < exact(MONO_DELTA):
-        D = exact(MONO_DELTA)
-        low = h(a, b, zero, D) + D * arb(g_minus_1_over_x(zero.union(D), a, b).lower())
-    else:
-        low = h(a, b, zero, u_lo)
+    # the least h2 on the box: h2(0+) in closed form (lemma A0; its width is the true spread
+    # over the box, where the Carlson form at a tiny u multiplies it by about ln(1/u)/2)
+    low = h2_at_zero(a, b)
+    if not u_lo < exact(MONO_DELTA):
+        at_lo = h(a, b, zero, u_lo)
+        low = at_lo if at_lo.lower() > low.lower() else low
     h2 = arb(low.lower()).union(arb(h(a, b, zero, u_hi).upper()))
     # r = beta/u = sign(beta) rho: its range from the signs beta can take
     r_lo = -rmax if beta.lower() < 0 else rmin
@@ -468,8 +470,29 @@ def h_corner_mono(a: flint.arb, b: flint.arb, beta: flint.arb, rho: flint.arb,
     lo_end, hi_end = k_lo.lower(), k_hi.upper()
     near = (lo_end if lo_end < 0 else zero).union(hi_end if hi_end > 0 else zero)
     far = h(a, b, -b * beta, Xb) - h(a, b, zero, Xb)
+    # |d| <= |beta|/(x^2 (1 - |beta|/X)) on [X, 1] and g <= 1/sqrt((1 - x) eta x):
+    # |far| <= |beta| / (1 - |beta|/X) / sqrt(eta) * int_X^1 x^(-5/2) (1 - x)^(-1/2) dx, the
+    # integral 2 sqrt(1 - X) (1 + 2X) / (3 X^(3/2)) (sympy in the tests); no dependency on a
+    cap = bmax / (1 - bmax / Xb) / arb(eta.lower()).sqrt() * (
+        2 * (1 - Xb).sqrt() * (1 + 2 * Xb) / (3 * Xb * Xb.sqrt()))
+    cap = arb(cap.upper())
+    far = far.intersection((-cap).union(cap)) if far.overlaps((-cap).union(cap)) else arb(0, "inf")
     if beta.lower() >= 0:
         far = far.nonnegative_part()
     elif beta.upper() <= 0:
         far = -((-far).nonnegative_part())
     return h2 + near + far
+
+
+def h2_at_zero(a: flint.arb, b: flint.arb) -> flint.arb:
+    r""":math:`h_2(0^+) = \int_0^1 \frac{g(x) - 1}{x}dx = 2\ln 2 - \ln(1 + \eta) -
+    \frac{2b\arctan\sqrt\eta}{\sqrt\eta}`, :math:`\eta = b/a > 0` (lemma A0 of
+    docs/realbodies.md: the antiderivatives :math:`-\ln(2 + (\eta - 1)x + 2\sqrt R)` of
+    :math:`(R^{-1/2} - 1)/x` and :math:`\arcsin((2\eta x - \eta + 1)/(\eta + 1))/\sqrt\eta` of
+    :math:`R^{-1/2}`, :math:`R = (1 - x)(1 + \eta x)`, checked by sympy). Infinite unless
+    :math:`a > 0` and :math:`0 < b < 1` are certain."""
+    if not (a > 0 and b > 0 and b < 1):
+        return arb(0, "inf")
+    eta = b / a
+    se = eta.sqrt()
+    return 2 * arb(2).log() - (1 + eta).log() - 2 * b * se.atan() / se
