@@ -180,7 +180,8 @@ def h_bound_all(dps: int) -> Verdict:
                          "(the supplement proves it only 'for ab large enough'). Near a -> 0 "
                          "it cannot hold: sup |h| >= ln(1 + eta) + 2b arctan(sqrt eta)/sqrt eta "
                          "- 4 ln 2 + 2 ln(1 + sqrt 2), eta = b/a (lemma A0, docs/realbodies.md), "
-                         "above M(1/2) once that sum exceeds 4.889 (eta >~ 115 to 132).",
+                         "which exceeds M(1/2) once ln(1 + eta) + 2b arctan(sqrt eta)/sqrt eta "
+                         "> 4.889 (eta >~ 115 to 132).",
                          corrected="|h_{a,b,c}(u)| <= M(1/2) holds for the bodies of the proved "
                                    "cells (atlas/h_bound/index.json); it fails near a -> 0, "
                                    "where eta = b/a is large (lemma A0)")

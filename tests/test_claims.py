@@ -107,7 +107,7 @@ PINNED = {
     "real.tre_exists": "proved",
     "real.tre_upper_corrected": "proved",
     "real.tre_upper_printed": "fails",
-    "real.h_bound": "proved",
+    "real.h_bound": "fails",  # near a -> 0, b/a large (lemma A0, docs/realbodies.md)
     "real.f_u0": "fails",
     "real.dzh_h_bound": "fails",
 }
@@ -122,7 +122,7 @@ SCOPED = {"thm1.existence_uniqueness", "thm1.lower_bound", "prop1.bounds",
           "cert.dzhanibekov_turns", "thr.sup3.h_bound_M", "thr.prop1.fixed_point_inequality",
           "thr.sup3.h1_bound", "thr.sup3.h2_bound", "thr.thm1.existence_uniqueness",
           "thr.thm1.lower_bound", "thr.prop1.bounds", "real.tre_exists",
-          "real.tre_upper_corrected", "real.h_bound"}
+          "real.tre_upper_corrected"}
 ASSUMING = {"main.monster_eps_ge_sqrt_beta": ("L4",), "cert.monster_below_universal": ("L4",),
             "cert.monster_no_below_skateboard": ("L3",), "thr.sup3.h2_bound": ("L-h2",),
             "real.tre_exists": ("RB",)}

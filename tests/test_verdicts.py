@@ -355,6 +355,7 @@ def test_h_bound_near_a_zero_is_decided_both_ways():
     false_cell = V.Cell(Q(1, 2048), Q(1, 1024), Q(15, 16), Q(1))
     rec = V.run_cell("h_bound", false_cell.to_json(), 300)
     assert rec["verdict"] == "fails" and rec["judge"] == 0, rec.get("reason")
+    assert rec.get("probe") is True  # found by the statement's probes (c -> 0+, rho -> 1)
     a, b = Q(rec["point"]["a"]), Q(rec["point"]["b"])
     assert V.in_cell(false_cell, a, b)
     assert check(rec["certificate_data"]).code == 0
