@@ -114,7 +114,9 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
               probes=tuple({"chart": "corner", "s": Fraction(sg, 2**k), "rho": r}
                            for sg, k, r in ((1, 16, Fraction(15, 16)),
                                             (1, 12, Fraction(15, 16)),
-                                            (-1, 2, Fraction(1, 2))))),
+                                            (-1, 2, Fraction(1, 2)),
+                                            # nearer the limit: for margins ~ -1e-3 at the border
+                                            (1, 30, 1 - Fraction(1, 2**12))))),
     Statement("f_u0", "f_u0", {}, "Proposition 1 (existence: f(u0) < u0)",
               "F(1/2) < 2 pi: the solution u_S = sin^2 eps_S lies below u0 = 1/2 "
               "(Proposition 1's interval ]|c/b|, u0[)", _CT),
