@@ -129,10 +129,9 @@ def atlas_verdict(statement: str, theorem: str, *, corrected: str | None = None,
                        corrected=(corrected or f"{st.says} holds for the bodies of the "
                                   f"{sm['count']['proved']} proved cells") + ".", **common)
     via = [r for r in index["cells"] if r.get("via")]
-    if via:
-        assumptions = (*assumptions, "RB")
+    if via:  # lemma RB is machine-checked (tests/test_lemma_rb.py): no assumption to name
         measured += (f"; {len(via)} of the proved cells through the boundary: {via[0]['via']} "
-                     "(docs/realbodies.md)")
+                     "(lemma RB, machine-checked by sympy: docs/realbodies.md)")
     if sm["count"]["proved"] == 0:
         return Verdict("undecided", computed=measured, **common)
     scope = (f"{words}{except_txt}: {100 * area['proved']:.3f} % of the normalised real-body "
@@ -177,7 +176,14 @@ def tre_upper_printed(dps: int) -> Verdict:
        "|h_{a,b,c}(u)| <= M(1/2) = 3.879.")
 def h_bound_all(dps: int) -> Verdict:
     return atlas_verdict("h_bound", "The bound of Sup. Sec. III with u0 = 1/2, for real bodies "
-                         "(the supplement proves it only 'for ab large enough').")
+                         "(the supplement proves it only 'for ab large enough'). Near a -> 0 "
+                         "it cannot hold: sup |h| >= ln(1 + eta) + 2b arctan(sqrt eta)/sqrt eta "
+                         "- 4 ln 2 + 2 ln(1 + sqrt 2), eta = b/a (lemma A0, docs/realbodies.md), "
+                         "which exceeds M(1/2) once ln(1 + eta) + 2b arctan(sqrt eta)/sqrt eta "
+                         "> 4.889 (eta >~ 115 to 132).",
+                         corrected="|h_{a,b,c}(u)| <= M(1/2) holds for the bodies of the proved "
+                                   "cells (atlas/h_bound/index.json); it fails near a -> 0, "
+                                   "where eta = b/a is large (lemma A0)")
 
 
 @claim("real.f_u0", "Proposition 1, existence: f(u0) < u0 (every real body)",
@@ -194,7 +200,29 @@ def f_u0_all(dps: int) -> Verdict:
        "phi(c) - 2 ln((sqrt b + sqrt(b + c))/sqrt c).")
 def dzh_all(dps: int) -> Verdict:
     return atlas_verdict("dzh_h_bound", "The Dzhanibekov bound, proved in the supplement 'for "
-                         "ab large enough'.")
+                         "ab large enough'.", corrected=_dzh_corrected(atlas_dir()))
+
+
+def _dzh_corrected(folder: Path) -> str | None:
+    """Where the Dzhanibekov bound holds, read from the folder: the smallest ``X`` such that
+    every cell at ``x >= X`` (besides the edge strips) is proved; ``None`` without one."""
+    from riemann_tre.sweep.verdicts import load_index
+
+    index = load_index(folder, "dzh_h_bound")
+    if index is None:
+        return None
+    cells = index["cells"]
+    bad = [Fraction(r["x"][1]) for r in cells if r["verdict"] != "proved"
+           and not str(r.get("reason", "")).startswith("edge")]
+    if not bad:
+        return None
+    X = max(bad)
+    a_X = X / (1 - X)
+    below = sum(1 for r in cells if r["verdict"] == "proved" and Fraction(r["x"][1]) <= X)
+    return (f"|h(c)| <= 2 ln 2 for 0 < c <= 1/10 holds for every body of the atlas's range "
+            f"({_domain_words(index['config'])}) with a >= {_q(a_X)} = {float(a_X):.4g} "
+            f"(x = a/(1 + a) >= {_q(X)}), and on {below} proved cells below it; every failing "
+            f"cell lies in a <= {_q(a_X)}")
 
 
 def _ab_of(r: dict[str, Any], corner: int) -> Fraction:

@@ -107,7 +107,7 @@ PINNED = {
     "real.tre_exists": "proved",
     "real.tre_upper_corrected": "proved",
     "real.tre_upper_printed": "fails",
-    "real.h_bound": "proved",
+    "real.h_bound": "fails",  # near a -> 0, b/a large (lemma A0, docs/realbodies.md)
     "real.f_u0": "fails",
     "real.dzh_h_bound": "fails",
     "real.monster_no_below": "fails",
@@ -124,10 +124,8 @@ SCOPED = {"thm1.existence_uniqueness", "thm1.lower_bound", "prop1.bounds",
           "cert.dzhanibekov_turns", "thr.sup3.h_bound_M", "thr.prop1.fixed_point_inequality",
           "thr.sup3.h1_bound", "thr.sup3.h2_bound", "thr.thm1.existence_uniqueness",
           "thr.thm1.lower_bound", "thr.prop1.bounds", "real.tre_exists",
-          "real.tre_upper_corrected", "real.h_bound"}
-ASSUMING = {"main.monster_eps_ge_sqrt_beta": ("L4",), "cert.monster_below_universal": ("L4",),
-            "thr.sup3.h2_bound": ("L-h2",),
-            "real.tre_exists": ("RB",)}
+          "real.tre_upper_corrected"}
+ASSUMING: dict[str, tuple[str, ...]] = {}  # every lemma is machine-checked (L6 replaced L3)
 CERT_DIR = "RIEMANN_TRE_CERT_DIR"
 ATLAS_DIR = "RIEMANN_TRE_ATLAS_DIR"
 
@@ -161,7 +159,8 @@ def test_scopes_and_assumptions_are_pinned(report):
     assert counts == {"full": len(proved) - len(SCOPED | set(ASSUMING)), "scoped": len(SCOPED),
                       "assuming": len(ASSUMING)}
     assert "[scope: " in proved["sup4.h_bound"].label
-    assert proved["cert.monster_below_universal"].label.startswith("proved, assuming L4")
+    for k, lemmas in ASSUMING.items():
+        assert proved[k].label.startswith("proved, assuming " + ", ".join(lemmas))
 
 
 # A prover module set to None in sys.modules cannot be imported: the checker must not need it.

@@ -294,6 +294,32 @@ def test_a_cell_near_a_0_is_proved_through_the_boundary(tmp_path: Path) -> None:
     assert V.bind(tmp_path, {"cells": [rec2]}, "thm1_lower")[0]
 
 
+def _dzh_h_quad(a: Q, b: Q, c: Q) -> mpmath.mpf:
+    """The Dzhanibekov h(c) = sqrt(ab) F_c(0) - 2 ln((sqrt b + sqrt(b + c))/sqrt c) (Sup. Sec.
+    IV), F by :func:`F_quad` (quadrature of the definition) at u = 0."""
+    with working_dps(30):
+        B, C = mpmath.mpf(b.numerator) / b.denominator, mpmath.mpf(c.numerator) / c.denominator
+        return (mpmath.sqrt(mpmath.mpf(a.numerator) / a.denominator * B) * F_quad(a, b, c, Q(0))
+                - 2 * mpmath.log((mpmath.sqrt(B) + mpmath.sqrt(B + C)) / mpmath.sqrt(C)))
+
+
+def test_dzh_cells_fail_at_their_corner_and_hold_where_g_exceeds_1() -> None:
+    """dzh_h_bound: a cell near the border of the false region (a ~ 1/60) fails at its corner
+    (x0, y1) (the probe; the search's midpoints miss it), the point a body of the cell where
+    quadrature gives |h(c)| > 2 ln 2; a cell with g >= 1 (1 - 2b - b/a >= 0) is proved in one
+    leaf, its box bound being the corner values."""
+    cell = V.Cell(Q(1, 64), Q(1, 32), Q(13, 32), Q(7, 16))
+    rec = V.run_cell("dzh_h_bound", cell.to_json(), 60)
+    assert rec["verdict"] == "fails" and rec["judge"] == 0
+    a, b, c = (Q(rec["point"][k]) for k in "abc")
+    assert V.in_cell(cell, a, b) and (a, b) == (Q(1, 63), Q(7, 16) / (Q(1, 63) + 2))
+    assert 0 < c <= Q(1, 10) and abs(_dzh_h_quad(a, b, c)) > 2 * mpmath.log(2)
+    assert check(rec["certificate_data"]).code == 0
+    ok = V.Cell(Q(7, 16), Q(15, 32), Q(9, 32), Q(5, 16))  # a in [7/9, 15/17]: 1 - 2b - b/a > 0
+    rec = V.run_cell("dzh_h_bound", ok.to_json(), 60)
+    assert rec["verdict"] == "proved" and rec["leaves"] == 1
+
+
 # -- the page's tables, generated from the folder (benchmarks/bench_verdicts.py --fill) -------
 def test_the_page_tables_come_from_the_folder(tiny: Path, tmp_path: Path) -> None:
     import importlib.util
@@ -341,3 +367,28 @@ def test_the_theorem_excepts_the_wide_edge_cells(tiny: Path, tmp_path: Path) -> 
     n = index["summary"]["count"]["undecided"]
     assert f"except the {n} undecided cells listed ({n} of them edge cells wider than 1/8)" in (
         v.details)
+
+
+def test_h_bound_near_a_zero_is_decided_both_ways():
+    """Near a -> 0 (eta = b/a large) the monotone corner decides h_bound: a true cell
+    (eta <= 55, margin >= 0.69 by benchmarks/h_bound_margins.py) is proved, a cell with
+    eta ~ 1000 fails with a counterexample body of the cell, both confirmed by the
+    independent checker in the task; lemma A0's closed form says the same about that body:
+    -(h2(0+) + 2 ln(2/(1 + sqrt 2))) > M(1/2) there."""
+    true_cell = V.Cell(Q(1, 128), Q(1, 64), Q(27, 32), Q(7, 8))
+    rec = V.run_cell("h_bound", true_cell.to_json(), 300)
+    assert rec["verdict"] == "proved" and rec["judge"] == 0, rec.get("reason")
+    false_cell = V.Cell(Q(1, 2048), Q(1, 1024), Q(15, 16), Q(1))
+    rec = V.run_cell("h_bound", false_cell.to_json(), 300)
+    assert rec["verdict"] == "fails" and rec["judge"] == 0, rec.get("reason")
+    assert rec.get("probe") is True  # found by the statement's probes (c -> 0+, rho -> 1)
+    a, b = Q(rec["point"]["a"]), Q(rec["point"]["b"])
+    assert V.in_cell(false_cell, a, b)
+    assert check(rec["certificate_data"]).code == 0
+    with mpmath.workdps(30):
+        eta = mpmath.mpf(b.numerator * a.denominator) / (b.denominator * a.numerator)
+        bb = mpmath.mpf(b.numerator) / b.denominator
+        h2_0 = (2 * mpmath.log(2) - mpmath.log(1 + eta)
+                - 2 * bb * mpmath.atan(mpmath.sqrt(eta)) / mpmath.sqrt(eta))
+        m = 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(mpmath.mpf(1) / 2) + 2 * mpmath.log(2)
+        assert -(h2_0 + 2 * mpmath.log(2 / (1 + mpmath.sqrt(2)))) > m

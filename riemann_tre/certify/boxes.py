@@ -71,8 +71,10 @@ __all__ = [
     "g",
     "g_minus_1_over_x",
     "h",
+    "h2_at_zero",
     "h2_enclosure",
     "h_corner",
+    "h_corner_mono",
     "h_prime",
     "rf_enclosure",
     "rj_enclosure",
@@ -264,33 +266,73 @@ def h2_enclosure(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flin
 
 def dzh_h(a: flint.arb, b: flint.arb, lo: Fraction, hi: Fraction) -> flint.arb:
     r"""An enclosure of the Dzhanibekov :math:`h(c) = \sqrt{ab}\,\Delta\phi(c) - g(c)`,
-    :math:`g(c) = 2\ln\frac{\sqrt b + \sqrt{b + c}}{\sqrt c}`, for :math:`c \in [lo, hi]`,
-    :math:`0 \le lo`, :math:`0 < b < 1` (Sup. Sec. IV, with :math:`\Delta\phi = F(0)`).
+    :math:`g(c) = 2\ln\frac{\sqrt b + \sqrt{b + c}}{\sqrt c}`, for every body of the balls
+    ``a``, ``b`` and every :math:`c \in [lo, hi]`, :math:`0 \le lo` (Sup. Sec. IV, with
+    :math:`\Delta\phi = F(0)`; :math:`c = 0` is the limit :math:`h_2(0)`), :math:`a > 0`,
+    :math:`0 < b < 1`.
 
-    For :math:`lo > 0`: the Carlson form at :math:`u = 0` minus :math:`g`. For :math:`lo = 0`:
-    :math:`h(c) = \int_0^1 \frac{g_x - 1}{\sqrt{x(x+\beta')}}dx` (:math:`\beta' = c/b`,
-    :math:`g_x` = :func:`g`), so :math:`h(c) - h_2(0) = \int_0^1 (g_x - 1)\,d`,
-    :math:`d = (x(x+\beta'))^{-1/2} - 1/x`, with :math:`x|d| \le 1` and
-    :math:`|d| \le \beta'/(2x^2)`: :math:`|h(c) - h_2(0)| \le X\sup_{[0,X]}|Q| +
-    \frac{\beta'}{2}` :func:`tail_bound` :math:`(X)`, here with :math:`X` a power of 2 near
-    :math:`\sqrt{\beta'_{max}}` in :math:`[2^{-40}, 1/2]`, and :math:`h_2(0)` from
-    :func:`h2_enclosure`.
+    **Form.** :math:`g(c) = \int_0^1 dx/\sqrt{x(x+p)}`, :math:`p = c/b`, so
+    :math:`h(c) = \int_0^1 (g_x - 1)\,w_p`, :math:`w_p = (x(x+p))^{-1/2}`, :math:`g_x` =
+    :func:`g`. Two monotonicities make the range over a box a few point values, with no
+    dependency between the two logarithmic terms (whose difference the old enclosure
+    formed over the whole box, a width of about :math:`2\ln(hi/lo)`):
+
+    * :math:`g_x = (1 - bx)(1-x)^{-1/2}(1 + bx/a)^{-1/2}` increases in :math:`a` and decreases
+      in :math:`b` at every :math:`x`, so :math:`g^- \le g_x \le g^+`, :math:`g^\pm` the
+      :math:`g` of the corner bodies :math:`(a_{hi}, b_{lo})` and :math:`(a_{lo}, b_{hi})`;
+    * :math:`g^\pm - 1 = x Q` has the sign of :math:`A + Bx` (:func:`g_minus_1_over_x`,
+      :math:`A = 1 - 2b - b/a`, :math:`B = b^2 + b/a > 0`): negative on :math:`[0, s)` and
+      positive on :math:`(s, 1)`, :math:`s = \max(0, -A/B) < 1` (:math:`A + B = (1-b)^2`);
+      and :math:`w_p` decreases in :math:`p \in [p_{lo}, p_{hi}] = [lo/b_{hi}, hi/b_{lo}]`.
+
+    Hence :math:`h \le I^+(s^+, p_{lo}) + I^+(0, p_{hi}) - I^+(s^+, p_{hi})` and
+    :math:`h \ge I^-(s^-, p_{hi}) + I^-(0, p_{lo}) - I^-(s^-, p_{lo})`, with
+    :math:`I(u, p) = \int_u^1 (g - 1)w_p` of a corner body: the Carlson form of :func:`F`
+    minus :math:`2\ln\frac{1 + \sqrt{1+p}}{\sqrt u + \sqrt{u+p}}` (:math:`p > 0`),
+    :func:`h` at :math:`c = 0` (:math:`p = 0 < u`), :func:`h2_enclosure` at :math:`u = 0`
+    (:math:`p = u = 0`: :math:`h_2(0)`). At a point box the two bounds are the value.
+    Where :math:`s^+ = 0` (:math:`A \ge 0`: :math:`g \ge 1`) the upper bound is
+    :math:`I^+(0, p_{lo}) \le h_2^+(0)`, the limit :math:`c \to 0` at one body.
     """
-    if lo > 0:
-        C = ball((lo, hi))
-        Fz = F(a, b, C, arb(0))
-        gc = 2 * ((b.sqrt() + (b + C).sqrt()) / C.sqrt()).log()
-        return (a * b).sqrt() * Fz - gc
-    bp = arb((exact(hi) / b).upper())
-    # X = a power of 2 near sqrt(beta'_max) in [2^-40, 1/2] (any 0 < X <= 1/2 is valid)
-    k = 40 if not bp.upper() > 0 else min(  # c = 0 exactly: any X works, take 2^-40
-        40, max(1, -int(float(bp.upper().log()) / (2 * 0.6931471805599453))))
-    Xf = Fraction(1, 2**k)
-    X = exact(Xf)
+    if not (a > 0 and b > 0 and b < 1):
+        return arb(0, "inf")
+    a_lo, a_hi = arb(a.lower()), arb(a.upper())
+    b_lo, b_hi = arb(b.lower()), arb(b.upper())
+    L, H = exact(lo), exact(hi)
+    p_lo = arb(0) if lo == 0 else arb((L / b_hi).lower())
+    p_hi = arb((H / b_lo).upper())
+    up = _dzh_side(a_hi, b_lo, p_lo, p_hi)
+    dn = _dzh_side(a_lo, b_hi, p_hi, p_lo)
+    if not (up.is_finite() and dn.is_finite()):
+        return arb(0, "inf")
+    return arb(dn.lower()).union(arb(up.upper()))
+
+
+def _dzh_side(a: flint.arb, b: flint.arb, p_pos: flint.arb, p_neg: flint.arb) -> flint.arb:
+    r""":math:`I(s, p_{pos}) + I(0, p_{neg}) - I(s, p_{neg})` of :func:`dzh_h` at the exact
+    body ``(a, b)``: the integral of :math:`(g - 1)w_p` with :math:`p = p_{pos}` where
+    :math:`g > 1` (:math:`x > s`) and :math:`p = p_{neg}` where :math:`g < 1`."""
+    A_, B_ = to_fraction(a), to_fraction(b)
+    A = 1 - 2 * B_ - B_ / A_
+    s = Fraction(0) if A >= 0 else -A / (B_ * B_ + B_ / A_)
+    if s == 0:
+        return _dzh_I(a, b, Fraction(0), p_pos)
+    return (_dzh_I(a, b, s, p_pos) + _dzh_I(a, b, Fraction(0), p_neg)
+            - _dzh_I(a, b, s, p_neg))
+
+
+def _dzh_I(a: flint.arb, b: flint.arb, u: Fraction, p: flint.arb) -> flint.arb:
+    r""":math:`I(u, p) = \int_u^1 (g(x) - 1)\,dx/\sqrt{x(x+p)}` at one body, :math:`p \ge 0`
+    exact, :math:`0 \le u < 1` (see :func:`dzh_h`)."""
     zero = arb(0)
-    Q = g_minus_1_over_x(zero.union(X), a, b)
-    E = X * arb(abs(Q).upper()) + bp / 2 * tail_bound(a, b, X)
-    return h2_enclosure(a, b, Fraction(0), Xf) + arb(0, E.upper())
+    U = exact(u)
+    if p.is_zero():
+        if u == 0:  # h2(0) = h2(X) + int_0^X Q, X = 2^-40 (mean value; a width ~ 1e-12)
+            return h2_enclosure(a, b, Fraction(0), Fraction(1, 2**40))
+        return h(a, b, zero, U)
+    c = p * b
+    S = (a * b).sqrt() * F(a, b, c, U, u_minus_beta=U + p)
+    return S - 2 * ((1 + (1 + p).sqrt()) / (U.sqrt() + (U + p).sqrt())).log()
 
 
 def tail_bound(a: flint.arb, b: flint.arb, X: flint.arb) -> flint.arb:
@@ -385,3 +427,112 @@ def corner_sum(beta: flint.arb, rho: flint.arb, X: flint.arb, Q: flint.arb, h2_X
     E = 2 * arb(2).log() * X * qmax + bmax / (1 - bmax / X) * tail
     h1 = K + arb(0, E.upper())
     return h1 if part == "h1" else h2 + h1
+
+
+#: The point below which :func:`h_corner_mono` bounds :math:`h_2(0^+)` by the mean value form.
+MONO_DELTA = Fraction(1, 2**24)
+
+
+def h_corner_mono(a: flint.arb, b: flint.arb, beta: flint.arb, rho: flint.arb,
+                  X: Fraction, sign: int = 0) -> flint.arb:
+    r"""An enclosure of :math:`h(u)` over the corner chart :math:`|\beta| < u \le X` where
+    :math:`g \le 1` on :math:`[0, X]` (large :math:`\eta = b/a`: the bodies near
+    :math:`a \to 0`, where :func:`h_corner`'s remainder :math:`2\ln 2\,X\sup|Q|` grows like
+    :math:`\eta X`).
+
+    With :math:`u = |\beta|/\rho`, the box gives :math:`u \in [u_{lo}, u_{hi}]`,
+    :math:`u_{lo} = |\beta|_{min}/\rho_{max}`, :math:`u_{hi} = \min(X, |\beta|_{max}/\rho_{min})`.
+    Write :math:`h = h_2 + \int_u^X g\,d + \int_X^1 g\,d`, :math:`d = 1/\sqrt{x(x-\beta)} - 1/x`
+    (Sup. Sec. III):
+
+    * :math:`g \le 1` on :math:`[0, X]` iff the numerator :math:`N(x) = (1 - 2b - b/a)
+      + x(b^2 + b/a)` of :math:`(g-1)/x` (:func:`g_minus_1_over_x`) is :math:`\le 0` there;
+      :math:`N` is linear, so :math:`N(0) \le 0` and :math:`N(X) \le 0` are checked. Then
+      :math:`h_2' = (1 - g)/u \ge 0`: :math:`h_2(u) \in [h_2(u_{lo}), h_2(u_{hi})]`, each end
+      :func:`h` at :math:`c = 0` at one point; for :math:`u_{lo} < \delta` =
+      :data:`MONO_DELTA`, :math:`h_2(u) \ge h_2(0^+) = h_2(\delta) + \int_0^\delta Q \ge
+      h_2(\delta) + \delta\min_{[0,\delta]} Q`;
+    * :math:`0 < g \le 1` on :math:`[0, X]` (:math:`0 < b < 1`) and :math:`d` has the sign of
+      :math:`\beta`: :math:`\int_u^X g\,d` lies between 0 and :math:`\int_u^X d =
+      2\ln\frac{1+\sqrt{1-\beta/X}}{1+\sqrt{1-r}}`, :math:`r = \beta/u = \mathrm{sign}(\beta)\rho`;
+    * :math:`\int_X^1 g\,d = h_{a,b,c}(X) - h_{a,b,0}(X)` (:func:`h` twice, :math:`c = -b\beta`),
+      of the sign of :math:`\beta` (:math:`g > 0`).
+
+    At :math:`c \to 0^+`, :math:`u \downarrow |\beta|` the lower end tends to the infimum
+    :math:`h_2(0^+) + 2\ln(2/(1+\sqrt2))` of :math:`h` itself (docs/realbodies.md, lemma A0): the
+    enclosure is sharp where the statement is decided. ``sign`` (1, -1, or 0 for unknown) is
+    a sign of :math:`\beta` known from the chart's exact box (a ball of :math:`\beta` from
+    :math:`s \in [0, s_1]` reaches below 0 by a rounding); the end values of
+    :math:`\int_u^X d`, increasing in :math:`r` and decreasing in :math:`\beta`, are taken
+    at the corners of the box. Infinite when a hypothesis
+    (:math:`0 < b < 1`, :math:`a > 0`, :math:`|\beta| < X`, :math:`g \le 1` on :math:`[0, X]`)
+    is not certain.
+    """
+    Xb = exact(X)
+    if not (b > 0 and b < 1 and a > 0 and X > 0):
+        return arb(0, "inf")
+    if sign > 0:
+        beta = beta.nonnegative_part()
+    elif sign < 0:
+        beta = -((-beta).nonnegative_part())
+    babs = abs(beta)
+    bmax = arb(babs.upper())
+    if not (bmax < Xb):
+        return arb(0, "inf")
+    eta = b / a
+    n0 = 1 - 2 * b - eta
+    if not (n0 <= 0 and n0 + Xb * (b * b + eta) <= 0):
+        return arb(0, "inf")
+    zero, one = arb(0), arb(1)
+    bmin = babs.lower()
+    rmax = min(arb(rho.upper()), one)  # rho <= 1 on the chart
+    rmin = arb(rho.lower()) if rho.lower() > 0 else zero
+    u_lo = zero if (bmin <= 0 or not rmax > 0) else arb((arb(bmin) / rmax).lower())
+    u_hi = Xb if not rmin > 0 else arb((bmax / rmin).upper())
+    if not u_hi < Xb:
+        u_hi = Xb
+    # the least h2 on the box: h2(0+) in closed form (lemma A0; its width is the true spread
+    # over the box, where the Carlson form at a tiny u multiplies it by about ln(1/u)/2)
+    low = h2_at_zero(a, b)
+    if not u_lo < exact(MONO_DELTA):
+        at_lo = h(a, b, zero, u_lo)
+        low = at_lo if at_lo.lower() > low.lower() else low
+    h2 = arb(low.lower()).union(arb(h(a, b, zero, u_hi).upper()))
+    # r = beta/u = sign(beta) rho: its range from the signs beta can take
+    r_lo = -rmax if beta.lower() < 0 else rmin
+    r_hi = rmax if beta.upper() > 0 else -rmin
+
+    def K(be: flint.arb, r: flint.arb) -> flint.arb:  # int_u^X d at one corner
+        return 2 * ((1 + (1 - be / Xb).sqrt()) / (1 + (1 - r).nonnegative_part().sqrt())).log()
+
+    k_lo = K(arb(beta.upper()), r_lo)
+    k_hi = K(arb(beta.lower()), r_hi)
+    lo_end, hi_end = k_lo.lower(), k_hi.upper()
+    near = (lo_end if lo_end < 0 else zero).union(hi_end if hi_end > 0 else zero)
+    far = h(a, b, -b * beta, Xb) - h(a, b, zero, Xb)
+    # |d| <= |beta|/(x^2 (1 - |beta|/X)) on [X, 1] and g <= 1/sqrt((1 - x) eta x):
+    # |far| <= |beta| / (1 - |beta|/X) / sqrt(eta) * int_X^1 x^(-5/2) (1 - x)^(-1/2) dx, the
+    # integral 2 sqrt(1 - X) (1 + 2X) / (3 X^(3/2)) (sympy in the tests); no dependency on a
+    cap = bmax / (1 - bmax / Xb) / arb(eta.lower()).sqrt() * (
+        2 * (1 - Xb).sqrt() * (1 + 2 * Xb) / (3 * Xb * Xb.sqrt()))
+    cap = arb(cap.upper())
+    far = far.intersection((-cap).union(cap)) if far.overlaps((-cap).union(cap)) else arb(0, "inf")
+    if beta.lower() >= 0:
+        far = far.nonnegative_part()
+    elif beta.upper() <= 0:
+        far = -((-far).nonnegative_part())
+    return h2 + near + far
+
+
+def h2_at_zero(a: flint.arb, b: flint.arb) -> flint.arb:
+    r""":math:`h_2(0^+) = \int_0^1 \frac{g(x) - 1}{x}dx = 2\ln 2 - \ln(1 + \eta) -
+    \frac{2b\arctan\sqrt\eta}{\sqrt\eta}`, :math:`\eta = b/a > 0` (lemma A0 of
+    docs/realbodies.md: the antiderivatives :math:`-\ln(2 + (\eta - 1)x + 2\sqrt R)` of
+    :math:`(R^{-1/2} - 1)/x` and :math:`\arcsin((2\eta x - \eta + 1)/(\eta + 1))/\sqrt\eta` of
+    :math:`R^{-1/2}`, :math:`R = (1 - x)(1 + \eta x)`, checked by sympy). Infinite unless
+    :math:`a > 0` and :math:`0 < b < 1` are certain."""
+    if not (a > 0 and b > 0 and b < 1):
+        return arb(0, "inf")
+    eta = b / a
+    se = eta.sqrt()
+    return 2 * arb(2).log() - (1 + eta).log() - 2 * b * se.atan() / se
