@@ -29,7 +29,7 @@ forms are proved by sympy in ``tests/test_judge_flip.py``.
 For :math:`c \ge b`, :math:`u < 1 \le p`: :math:`\tilde F_c(u) < F_c(0) \le F_b(0) =
 \tilde F_b(1)` (:math:`1/\sqrt{x + c/b}` decreases in c): the point p = 1 covers them.
 
-L2 and L3 are no longer used: every claim below |beta| (``monster_no_below``,
+L2 and L3 are no longer used: every claim below :math:`|\beta|` (``monster_no_below``,
 ``monster_below_small_ab``, ``monster_below_needs_small_ab``) uses L6 instead, which assumes no
 monotonicity in p.
 
