@@ -101,7 +101,8 @@ def tasks_cost(folder: Path, statement: str) -> dict[str, Any]:
 def atlas_cost(folder: Path, efficiency2: float) -> list[dict[str, Any]]:
     """The cost of each statement of a computed atlas (:func:`tasks_cost`: every task run, not
     only the final cells), extrapolated to 1, 8, 128 workers."""
-    from riemann_tre.sweep.verdicts import BOUNDARY, STATEMENTS, load_index
+    from riemann_tre.sweep.boundary import BOUNDARY
+    from riemann_tre.sweep.verdicts import STATEMENTS, load_index
 
     out = []
     for st in [*STATEMENTS, BOUNDARY]:
@@ -229,7 +230,8 @@ def boundary_table(folder: Path, y_slice: Fraction = Fraction(1, 2)) -> str:
     cells of the slice y = ``y_slice``."""
     import math
 
-    from riemann_tre.sweep.verdicts import BOUNDARY, SIGNS, Cell, load_index
+    from riemann_tre.sweep.boundary import BOUNDARY, SIGNS
+    from riemann_tre.sweep.verdicts import Cell, load_index
 
     ix = load_index(folder, BOUNDARY)
     if ix is None:
@@ -274,7 +276,7 @@ def ratios_table() -> str:
     import math
 
     from paper_checks.claims_realbodies import RATIO_S, twist_bounds
-    from riemann_tre.sweep.verdicts import table1_bodies
+    from riemann_tre.sweep.verdict_maps import table1_bodies
 
     m = 2 * math.log(1 + math.sqrt(2)) / math.sqrt(1 / 2) + 2 * math.log(2)
     lines = ["| body | a | b | s = c/c_T | eps_S | eps_S/L | U/eps_S |",

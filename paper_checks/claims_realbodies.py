@@ -397,7 +397,7 @@ def _with_ratios(v: Verdict) -> Verdict:
     each ratio an Arb enclosure printed by the decimal contract)."""
     import math
 
-    from riemann_tre.sweep.verdicts import table1_bodies
+    from riemann_tre.sweep.verdict_maps import table1_bodies
 
     rows: list[dict[str, Any]] = []
     lo, hi = math.inf, 0.0

@@ -21,6 +21,8 @@ import pytest
 from riemann_tre.core.errors import ParameterError
 from riemann_tre.core.precision import working_dps
 from riemann_tre.judge import check
+from riemann_tre.sweep import boundary as VB
+from riemann_tre.sweep import verdict_maps as VM
 from riemann_tre.sweep import verdicts as V
 
 TINY: dict[str, Any] = dict(base=4, min_side=Q(1, 4), edge_min=Q(1, 4), max_leaves=60,
@@ -167,7 +169,7 @@ def test_the_map_draws_with_the_boundary_and_the_bodies(tiny: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig = V.draw_folder(tiny, "f_u0", str(tiny / "map.png"), dpi=50)
+    fig = VM.draw_folder(tiny, "f_u0", str(tiny / "map.png"), dpi=50)
     ax_xy, ax_ab, ax_c = fig.axes[:3]
     assert any(ln.get_label() == "$b = 1/(a + 2)$" for ln in ax_ab.get_lines())
     names = {t.get_text() for t in ax_ab.texts}
@@ -182,7 +184,28 @@ def test_the_map_draws_with_the_boundary_and_the_bodies(tiny: Path) -> None:
     assert len(fig.axes) == 3
     plt.close(fig)
     with pytest.raises(ParameterError, match="no atlas"):
-        V.draw_folder(tiny, "h_bound")
+        VM.draw_folder(tiny, "h_bound")
+
+
+def test_a_statement_without_a_c_range_draws_two_panels_and_its_whole_title() -> None:
+    """The Monster flip's every c > 0 has no c slice: two panels, not a blank third; the
+    statement is the title in full (wrapped), not cut at a fixed length."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cell = V.Cell(Q(1, 2), Q(3, 4), Q(1, 2), Q(3, 4))
+    index = {"config": {"statement": "monster_no_below"},
+             "cells": [{**cell.to_json(), "key": cell.key, "verdict": "proved"}]}
+    fig = VM.draw_verdicts(index, bodies=[])
+    assert len(fig.axes) == 2
+    title = fig._suptitle.get_text().replace("\n", " ")
+    assert title == "monster_no_below: " + V.STATEMENTS["monster_no_below"].says
+    plt.close(fig)
+    fig = VM.draw_verdicts({**index, "config": {"statement": "f_u0"}}, bodies=[])
+    assert len(fig.axes) == 3
+    plt.close(fig)
 
 
 def test_cli_refuses_bad_input(tiny: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -260,11 +283,11 @@ def test_tre_boundary_certificates_and_the_cell_enclosure() -> None:
         flipped["region"]["side"] = ["-1", "-1"] if data["region"]["side"][0] == "1" else [
             "1", "1"]
         assert check(flipped).code == 2  # another statement than the certificate's
-    rec = V.boundary_cell(cell.to_json(), max_leaves=60, refine=1)
+    rec = VB.boundary_cell(cell.to_json(), max_leaves=60, refine=1)
     xm, ym = (cell.x0 + cell.x1) / 2, (cell.y0 + cell.y1) / 2
     a = xm / (1 - xm)
     b = ym / (a + 2)
-    for name, sgn in V.SIGNS.items():
+    for name, sgn in VB.SIGNS.items():
         lo, hi = rec[name]["t_lo"], rec[name]["t_hi"]
         assert lo is not None
         assert F_quad(a, b, sgn * b * Q(lo) * -1, Q(lo)) > 2 * mpmath.pi

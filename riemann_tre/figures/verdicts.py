@@ -40,14 +40,16 @@ def verdict_map(folder: str | os.PathLike[str] | None, statement: str, *,
     from fractions import Fraction
 
     from riemann_tre.core.errors import ParameterError
-    from riemann_tre.sweep.verdicts import DEFAULT_DIR, draw_verdicts, load_index
+    from riemann_tre.sweep.verdict_maps import draw_verdicts
+    from riemann_tre.sweep.verdicts import DEFAULT_DIR, STATEMENTS, load_index
 
     index = load_index(folder, statement)
     if index is None:
         raise ParameterError(f"no atlas of {statement!r} in {folder or DEFAULT_DIR}")
+    n = 3 if STATEMENTS[statement].has_c else 2  # the Monster flip's c > 0: no c slice
     with paper_style():
         fig = new_figure((FULL, 2.6))
-        axes = [fig.add_subplot(1, 3, k) for k in (1, 2, 3)]
+        axes = [fig.add_subplot(1, n, k) for k in range(1, n + 1)]
         draw_verdicts(index, axes=axes, bodies=bodies, c_slice=Fraction(c_slice))
     return fig
 

@@ -121,7 +121,8 @@ def campaign_report(claim_id: str, region: list[str] | dict[str, Any] | None = N
 
 def configure_atlas(p: argparse.ArgumentParser) -> None:
     from riemann_tre.sweep.atlas import ATLASES
-    from riemann_tre.sweep.verdicts import BOUNDARY, STATEMENTS
+    from riemann_tre.sweep.boundary import BOUNDARY
+    from riemann_tre.sweep.verdicts import STATEMENTS
 
     p.add_argument("name", choices=sorted([*ATLASES, "verdicts"]),
                    help="which atlas (verdicts: the certified atlas of real bodies, "
@@ -191,7 +192,9 @@ def _exact_option(name: str, text: str) -> Any:
 
 
 def _run_verdicts_command(ns: argparse.Namespace) -> dict[str, Any]:
-    from riemann_tre.sweep.verdicts import BOUNDARY, draw_folder, run_boundary, run_verdicts
+    from riemann_tre.sweep.boundary import BOUNDARY, run_boundary
+    from riemann_tre.sweep.verdict_maps import draw_folder
+    from riemann_tre.sweep.verdicts import run_verdicts
 
     if ns.statement is None:
         raise ParameterError("atlas verdicts needs --statement ID (see --help for the ids)")
