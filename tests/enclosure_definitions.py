@@ -640,21 +640,6 @@ register(Definition(
              lambda B: enclosure(UM + "s2_hpp_hp2")(*_balls(B, "a", "b", "eps", "u")), 500),)))
 
 
-def _kappa_val(p: Point) -> Value:
-    """(L2): kappa_g is a lower bound of (ln g)'(x) on [0, 1): the value compared is
-    (ln g)'(x) at the point x."""
-    eta = _eta(p)
-    v = mpmath.diff(lambda t: mpmath.log(g_def(t, p["b"], eta)), mp(p["x"]))
-    return [(v, REL * 100 * (1 + abs(v)))]
-
-
-register(Definition(
-    FL + "kappa_g", "(L2) a lower bound of (ln g)'(x) over x in [0, 1)", _kappa_val,
-    (Adaptor("ab_x", _xab_box, lambda d, B: _pt(d, B, "x", "a", "b"),
-             lambda B: enclosure(FL + "kappa_g")(*_balls(B, "a", "b")), 400),),
-    side="lower"))
-
-
 # ---- h' ------------------------------------------------------------------------------------
 @st.composite
 def _c_box(draw: Any, b: tuple[Fraction, Fraction], sign: int | None = None

@@ -689,7 +689,6 @@ def test_flip_constants_and_lemma_pieces():
     with mpmath.workdps(30):
         A, B = mp(a), mp(b)
         cstar = mpmath.beta(mpmath.mpf(1) / 4, mpmath.mpf(1) / 2) / 2
-        kap = mpmath.mpf(1) / 2 - B / (1 - B) - B / (2 * A)
         kb = mpmath.sqrt(A * B) * (F_ref(A, B, B / 2, 0) - F_ref(A, B, B / 2, mpmath.mpf(1) / 2))
         qs = [abs((g_ref(x, B, B / A) - 1) / x) for x in mpmath.linspace(mpmath.mpf(1) / 100,
                                                                        mpmath.mpf(1) / 4, 25)]
@@ -697,7 +696,6 @@ def test_flip_constants_and_lemma_pieces():
         im = {r: i_ref(-1, mp(r)) for r in ("1/10", "3/10", "1/2", "9/10")}
     with working_dps(20):
         assert meets(flip.c_star(), cstar, 1e-15)
-        assert meets(flip.kappa_g(E(a), E(b)), kap, 1e-15)
         assert meets(flip.K_below(E(a), E(b), Q(1, 2)), kb, 1e-15)
         assert meets(flip.K_below(E(a), E(b), Q(0)), 2 * mpmath.log(1 + mpmath.sqrt(2)), 1e-15)
         qsup = flip.q_sup(E("1/4"), E(a), E(b))

@@ -123,11 +123,6 @@ def q_sup(u_hi: flint.arb, a: flint.arb, b: flint.arb, pieces: int = 16) -> flin
     return best
 
 
-def kappa_g(a: flint.arb, b: flint.arb) -> flint.arb:
-    """:math:`\\kappa_g = 1/2 - b/(1-b) - b/(2a)` of (L2; no claim uses it since L6)."""
-    return arb(1) / 2 - b / (1 - b) - b / (2 * a)
-
-
 def K_below(a: flint.arb, b: flint.arb, beta: Fraction) -> flint.arb:
     r""":math:`K(|\beta|) = \sqrt{ab}\,(F_c(0) - F_c(|\beta|))`, :math:`c = b|\beta|` (L6), at one
     exact :math:`|\beta| \in [0, 1]` (:math:`K(0) = 2\ln(1 + \sqrt2)`, the limit)."""
