@@ -214,7 +214,9 @@ def test_cli_refuses_bad_input(tiny: Path, capsys: pytest.CaptureFixture[str]) -
     for argv, msg in ((["atlas", "verdicts", "--store", str(tiny)], "--statement"),
                       (["atlas", "verdicts", "--statement", "f_u0", "--min-side", "2"],
                        "--min-side"),
-                      (["atlas", "twist-defect", "--out", "x.png"], "--store")):
+                      (["atlas", "twist-defect", "--out", "x.png"], "--store"),
+                      (["atlas", "verdicts", "--statement", "tre_boundary", "--store",
+                        str(tiny / "tb"), "--refine", "31", "--serial"], "refine")):
         assert main(argv) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and msg in err[0]

@@ -117,25 +117,29 @@ def boundary_cell(cell_json: Mapping[str, Any], max_leaves: int = 200, refine: i
     return rec
 
 
-def _boundary_blob(cell_json: dict[str, Any], max_leaves: int) -> bytes:
+def _boundary_blob(cell_json: dict[str, Any], max_leaves: int, refine: int) -> bytes:
     import pickle
 
-    return pickle.dumps(boundary_cell(cell_json, max_leaves), protocol=pickle.HIGHEST_PROTOCOL)
+    return pickle.dumps(boundary_cell(cell_json, max_leaves, refine),
+                        protocol=pickle.HIGHEST_PROTOCOL)
 
 
 def run_boundary(folder: str | os.PathLike[str] | None = None, *, base: int = 8,
-                 max_leaves: int = 200, engine: str = "dask", client: Any = None,
-                 scheduler: str | None = None, workers: int | None = None,
+                 max_leaves: int = 200, refine: int = 3, engine: str = "dask",
+                 client: Any = None, scheduler: str | None = None, workers: int | None = None,
                  progress: bool = True) -> dict[str, Any]:
     r"""Enclose the boundary :math:`F(|c/b|) = 2\pi` on every interior cell of the
-    ``base`` x ``base`` grid (:func:`boundary_cell`), into ``folder/tre_boundary/`` (one task
-    per cell; resumable as :func:`run_verdicts`). Returns the index."""
+    ``base`` x ``base`` grid (:func:`boundary_cell`, with ``refine`` bisections of each band),
+    into ``folder/tre_boundary/`` (one task per cell; resumable as :func:`run_verdicts`).
+    Returns the index."""
     if not 2 <= base <= 256:
         raise ParameterError(f"base must be in 2..256, got {base}")
+    if not 0 <= refine <= 30:
+        raise ParameterError(f"refine must be in 0..30, got {refine}")
     root = Path(folder if folder is not None else
                 os.environ.get("RIEMANN_TRE_ATLAS_DIR", DEFAULT_DIR))
     config = {"format": FORMAT, "statement": "tre_boundary", "claim": "tre_boundary",
-              "base": base, "max_leaves": max_leaves,
+              "base": base, "max_leaves": max_leaves, "refine": refine,
               "t_grid": [_q(t) for t in T_GRID]}
     fold = _Folder(root, "tre_boundary")
     fold.open(config)
@@ -156,7 +160,7 @@ def run_boundary(folder: str | os.PathLike[str] | None = None, *, base: int = 8,
     try:
         if engine == "serial":
             for c in todo:
-                record(boundary_cell(c.to_json(), max_leaves))
+                record(boundary_cell(c.to_json(), max_leaves, refine))
         else:
             import pickle
 
@@ -165,7 +169,7 @@ def run_boundary(folder: str | os.PathLike[str] | None = None, *, base: int = 8,
             from riemann_tre.sweep.workers import connect
 
             with connect(client, scheduler, workers) as cl:
-                futs = [cl.submit(_boundary_blob, c.to_json(), max_leaves, pure=False)
+                futs = [cl.submit(_boundary_blob, c.to_json(), max_leaves, refine, pure=False)
                         for c in todo]
                 for fut in as_completed(futs):
                     record(pickle.loads(fut.result()))

@@ -152,6 +152,8 @@ def configure_atlas(p: argparse.ArgumentParser) -> None:
     g.add_argument("--retry-undecided", action="store_true",
                    help="decide again the cells a resumed folder left undecided for want of a "
                         "proof")
+    g.add_argument("--refine", type=int, default=3,
+                   help=f"{BOUNDARY}: bisections of each cell's band [t_lo, t_hi] (0..30)")
     g.add_argument("--c-slice", default="1/2", metavar="Y",
                    help="the slice y = b(a + 2) = Y of the c panel (exact, in (0, 1])")
     _engine_options(p)
@@ -200,7 +202,8 @@ def _run_verdicts_command(ns: argparse.Namespace) -> dict[str, Any]:
         raise ParameterError("atlas verdicts needs --statement ID (see --help for the ids)")
     kw = _run_kwargs(ns)
     if ns.statement == BOUNDARY:
-        ix = run_boundary(ns.store, base=ns.base, max_leaves=ns.max_leaves, engine=kw["engine"],
+        ix = run_boundary(ns.store, base=ns.base, max_leaves=ns.max_leaves, refine=ns.refine,
+                          engine=kw["engine"],
                           scheduler=kw["scheduler"], workers=kw["workers"],
                           progress=kw["progress"])
         out = {"atlas": "verdicts", "statement": BOUNDARY, "cells": len(ix["cells"]),
