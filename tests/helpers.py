@@ -1,4 +1,5 @@
-"""Comparisons done at high precision (values carry more digits than mpmath's default 15)."""
+"""Comparisons done at high precision (values carry more digits than mpmath's default 15), and
+the sign test of the sympy lemma proofs."""
 
 from __future__ import annotations
 
@@ -30,3 +31,18 @@ def same_store(d1: Any, d2: Any) -> None:
         np.testing.assert_array_equal(d1[v].values, d2[v].values)
     for name in d1.dims:
         assert (d1[f"{name}_exact"].values == d2[f"{name}_exact"].values).all()
+
+
+def sympy_sign(expr: Any) -> int:
+    """+1 or -1 when sympy proves the sign of ``expr`` (its numerator and denominator expanded,
+    so that a sum of positive terms is seen as positive), 0 when it cannot: the lemma tests
+    (``test_lemma_*.py``) substitute positive symbols for the domain and require +1 or -1."""
+    import sympy as sp
+
+    num, den = sp.fraction(sp.together(sp.simplify(expr)))
+    num, den = sp.expand(num), sp.expand(den)
+    if num.is_positive and den.is_positive or num.is_negative and den.is_negative:
+        return 1
+    if num.is_negative and den.is_positive or num.is_positive and den.is_negative:
+        return -1
+    return 0

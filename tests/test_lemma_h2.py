@@ -19,30 +19,20 @@ import random
 import mpmath
 import sympy as sp
 
+from tests.helpers import sympy_sign
+
 b, x, eta, t = sp.symbols("b x eta t", positive=True)
 P, Q, T = sp.symbols("P Q T", positive=True)
 ON_UNIT = {x: 1 / (1 + P), b: 1 / (1 + Q)}  # 0 < x < 1, 0 < b < 1
 G = (1 - b * x) / sp.sqrt((1 - x) * (1 + eta * x))
 
 
-def _sign(expr: sp.Expr) -> int:
-    """+1 or -1 when sympy proves the sign of ``expr`` (numerator and denominator expanded),
-    0 when it cannot."""
-    num, den = sp.fraction(sp.together(sp.simplify(expr)))
-    num, den = sp.expand(num), sp.expand(den)
-    if num.is_positive and den.is_positive or num.is_negative and den.is_negative:
-        return 1
-    if num.is_negative and den.is_positive or num.is_positive and den.is_negative:
-        return -1
-    return 0
-
-
 def test_lh2_upper_by_sympy():
     """g sqrt(1 - x) = (1 - bx)/sqrt(1 + eta x), and 1 - (1 - bx)^2/(1 + eta x) > 0 on the
     unit interval (so the ratio is below 1); the majorant's integral is 2 ln 2."""
     assert sp.simplify(G * sp.sqrt(1 - x) - (1 - b * x) / sp.sqrt(1 + eta * x)) == 0
-    assert _sign((1 - (1 - b * x) ** 2 / (1 + eta * x)).subs(ON_UNIT)) == 1
-    assert _sign((1 - b * x).subs(ON_UNIT)) == 1
+    assert sympy_sign((1 - (1 - b * x) ** 2 / (1 + eta * x)).subs(ON_UNIT)) == 1
+    assert sympy_sign((1 - b * x).subs(ON_UNIT)) == 1
     integral = sp.integrate(((1 - x) ** sp.Rational(-1, 2) - 1) / x, (x, 0, 1))
     assert sp.simplify(integral - 2 * sp.log(2)) == 0
 
@@ -52,13 +42,13 @@ def test_lh2_lower_by_sympy():
     above 2; (1 - bx)(1 - eta x/2) - (1 - (b + eta/2) x) = b eta x^2/2 >= 0."""
     sq = 1 - (1 + t) * (1 - t / 2) ** 2
     assert sp.expand(sq - t**2 * (3 - t) / 4) == 0
-    assert _sign(sq.subs(t, 2 / (1 + T))) == 1
-    assert _sign((1 - t / 2).subs(t, 2 + T)) == -1
+    assert sympy_sign(sq.subs(t, 2 / (1 + T))) == 1
+    assert sympy_sign((1 - t / 2).subs(t, 2 + T)) == -1
     prod = (1 - b * x) * (1 - eta * x / 2)
     assert sp.expand(prod - (1 - (b + eta / 2) * x) - b * eta * x**2 / 2) == 0
     # g >= (1 - bx)(1 + eta x)^(-1/2) because (1 - x)^(-1/2) >= 1 (its square 1/(1 - x)
     # exceeds 1) and 1 - bx > 0
-    assert _sign((1 / (1 - x) - 1).subs(ON_UNIT)) == 1
+    assert sympy_sign((1 / (1 - x) - 1).subs(ON_UNIT)) == 1
 
 
 def test_lh2_conclusion_by_quadrature_at_random_bodies():

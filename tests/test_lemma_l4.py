@@ -19,21 +19,11 @@ import random
 import mpmath
 import sympy as sp
 
+from tests.helpers import sympy_sign
+
 a, b, x, t, p = sp.symbols("a b x t p", positive=True)
 P, Q, R = sp.symbols("P Q R", positive=True)  # x = 1/(1 + P), b = 1/(1 + Q) in (0, 1); R >= 0
 ON_UNIT = {x: 1 / (1 + P), b: 1 / (1 + Q)}
-
-
-def _sign(expr: sp.Expr) -> int:
-    """+1 or -1 when sympy proves the sign of ``expr`` (numerator and denominator expanded:
-    a sum of positive terms is seen as positive), 0 when it cannot."""
-    num, den = sp.fraction(sp.together(sp.simplify(expr)))
-    num, den = sp.expand(num), sp.expand(den)
-    if num.is_positive and den.is_positive or num.is_negative and den.is_negative:
-        return 1
-    if num.is_negative and den.is_positive or num.is_positive and den.is_negative:
-        return -1
-    return 0
 
 
 def test_l4_step1_the_form_by_sympy():
@@ -50,8 +40,8 @@ def test_l4_step2_g_below_the_majorant_by_sympy():
     bx (1/a + 2 - bx), positive on 0 < x < 1, 0 < b < 1."""
     diff = (1 + b * x / a) - (1 - b * x) ** 2
     assert sp.expand(diff - b * x * (1 / a + 2 - b * x)) == 0
-    assert _sign(diff.subs(ON_UNIT)) == 1
-    assert _sign((1 - b * x).subs(ON_UNIT)) == 1  # so 1 - bx is the positive square root
+    assert sympy_sign(diff.subs(ON_UNIT)) == 1
+    assert sympy_sign((1 - b * x).subs(ON_UNIT)) == 1  # so 1 - bx is the positive square root
 
 
 def test_l4_step3_p_at_most_1_by_sympy():
@@ -62,7 +52,7 @@ def test_l4_step3_p_at_most_1_by_sympy():
     lhs = p / sp.sqrt(xt * (xt + p) * (1 - xt))
     assert sp.simplify(sp.factor(lhs**2 * (t * (t + 1) * (1 - p * t)))) == 1
     on = {p: 1 / (1 + R), t: 1 / (1 + P)}
-    assert _sign(((1 - p * t) - (1 - t)).subs(on)) == 1
+    assert sympy_sign(((1 - p * t) - (1 - t)).subs(on)) == 1
     assert sp.expand((t + 1) * (1 - t) - (1 - t**2)) == 0
 
 
@@ -70,7 +60,7 @@ def test_l4_step4_p_above_1_by_sympy():
     """p > 1 (p = 1 + R): x (x + p)(1 - x) - x (1 - x^2) = x (1 - x)(p - 1) > 0 on 0 < x < 1."""
     d = x * (x + p) * (1 - x) - x * (1 - x**2)
     assert sp.expand(d - x * (1 - x) * (p - 1)) == 0
-    assert _sign(d.subs({p: 1 + R, x: 1 / (1 + P)})) == 1
+    assert sympy_sign(d.subs({p: 1 + R, x: 1 / (1 + P)})) == 1
 
 
 def test_l4_conclusion_by_quadrature_at_random_bodies():

@@ -16,6 +16,8 @@ import random
 
 import sympy as sp
 
+from tests.helpers import sympy_sign
+
 # t = |c/b| in (0, 1) written t = 1 - r (r = 1 - t > 0), tau in (0, 1) written tau = 1/(1 + s)
 a, b, r, s, x, t = sp.symbols("a b r s x t", positive=True)
 alpha = -a / b  # the branch point alpha = -a/b < 0 (Eq. 3)
@@ -24,18 +26,6 @@ alpha = -a / b  # the branch point alpha = -a/b < 0 (Eq. 3)
 def _omega(x: sp.Expr, beta: sp.Expr) -> sp.Expr:
     """omega/dx of Eq. 3, the integrand of F(u) = int_u^1 omega."""
     return (1 - b * x) / (b * sp.sqrt(x * (x - beta) * (1 - x) * (x - alpha)))
-
-
-def _sign(expr: sp.Expr) -> int:
-    """+1 or -1 when sympy proves the sign of ``expr`` (numerator expanded: a sum of positive
-    terms is seen as positive), 0 when it cannot."""
-    num, den = sp.fraction(sp.together(sp.simplify(expr)))
-    num, den = sp.expand(num), sp.expand(den)
-    if num.is_positive and den.is_positive or num.is_negative and den.is_negative:
-        return 1
-    if num.is_negative and den.is_positive or num.is_positive and den.is_negative:
-        return -1
-    return 0
 
 
 def test_rb_c_negative_substitution_by_sympy():
@@ -64,7 +54,7 @@ def test_rb_c_negative_substitution_by_sympy():
     p, q = sp.symbols("p q", positive=True)
     on = {x: 1 / (1 + p), b: 1 / (1 + q)}
     for term in (-b / (1 - b * x), -1 / (2 * x), -1 / (2 * (x - alpha))):
-        assert _sign(term.subs(on)) == -1
+        assert sympy_sign(term.subs(on)) == -1
 
 
 def test_rb_c_positive_by_sympy():
@@ -75,8 +65,8 @@ def test_rb_c_positive_by_sympy():
     assert sp.simplify(sp.diff(I, t) + I / (2 * (x + t))) == 0
     p, q = sp.symbols("p q", positive=True)
     on = {x: 1 / (1 + p), b: 1 / (1 + q)}
-    assert _sign(I.subs(on)) == 1
-    assert _sign((-I / (2 * (x + t))).subs(on)) == -1
+    assert sympy_sign(I.subs(on)) == 1
+    assert sympy_sign((-I / (2 * (x + t))).subs(on)) == -1
 
 
 def test_rb_holds_for_the_library_F_at_random_bodies():
