@@ -1,14 +1,15 @@
 r"""The boundary :math:`F(|c/b|) = 2\pi` of the real-body atlas: where the TRE twist exists.
 
 For each sign of :math:`c` and each interior cell of a ``base`` x ``base`` grid of the
-normalised square (:mod:`.verdicts`), :func:`boundary_cell` brackets the threshold
-:math:`t_*(a, b)` of :math:`t = |c/b|` (the twist exists for :math:`t < t_*`, not above, by
-lemma RB: :mod:`riemann_tre.certify.realbodies`) between the largest :math:`t_{lo}` of
-:data:`T_GRID` where claim ``tre_boundary`` proves :math:`F(t) > 2\pi` for every body of the
-cell and the smallest :math:`t_{hi}` where it proves :math:`F(t) < 2\pi`, each certificate
-confirmed by the independent checker; :func:`run_boundary` runs the cells as tasks on the
-campaign engine, resumable, into ``FOLDER/tre_boundary/`` (the atlas's folder layout).
-:mod:`.verdicts` uses :func:`_side_proof` for the existence statement near :math:`a \to 0`.
+normalised square (:mod:`riemann_tre.sweep.verdicts`), :func:`boundary_cell` brackets the
+threshold :math:`t_*(a, b)` of :math:`t = |c/b|` (the twist exists for :math:`t < t_*`, not
+above, by lemma RB: :mod:`riemann_tre.certify.realbodies`) between the largest :math:`t_{lo}`
+of :data:`T_GRID` where claim ``tre_boundary`` proves :math:`F(t) > 2\pi` for every body of
+the cell and the smallest :math:`t_{hi}` where it proves :math:`F(t) < 2\pi`, each
+certificate confirmed by the independent checker; :func:`run_boundary` runs the cells as tasks
+on the campaign engine, resumable, into ``FOLDER/tre_boundary/`` (the atlas's folder layout).
+:mod:`riemann_tre.sweep.verdicts` uses ``_side_proof`` for the existence statement near
+:math:`a \to 0`.
 """
 
 from __future__ import annotations
@@ -34,7 +35,8 @@ from riemann_tre.sweep.verdicts import (
 
 __all__ = ["BOUNDARY", "SIGNS", "T_GRID", "boundary_cell", "run_boundary"]
 
-#: The id of the boundary's atlas (``run_boundary``; not one of :data:`STATEMENTS`).
+#: The id of the boundary's atlas (``run_boundary``; not one of
+#: :data:`riemann_tre.sweep.verdicts.STATEMENTS`).
 BOUNDARY = "tre_boundary"
 #: The values of ``t = |c/b|`` tried first, ascending: 2^-20 .. 1/2 .. 1 - 2^-10.
 T_GRID: tuple[Fraction, ...] = tuple(
@@ -130,8 +132,8 @@ def run_boundary(folder: str | os.PathLike[str] | None = None, *, base: int = 8,
                  progress: bool = True) -> dict[str, Any]:
     r"""Enclose the boundary :math:`F(|c/b|) = 2\pi` on every interior cell of the
     ``base`` x ``base`` grid (:func:`boundary_cell`, with ``refine`` bisections of each band),
-    into ``folder/tre_boundary/`` (one task per cell; resumable as :func:`run_verdicts`).
-    Returns the index."""
+    into ``folder/tre_boundary/`` (one task per cell; resumable as
+    :func:`~riemann_tre.sweep.verdicts.run_verdicts`). Returns the index."""
     if not 2 <= base <= 256:
         raise ParameterError(f"base must be in 2..256, got {base}")
     if not 0 <= refine <= 30:

@@ -87,8 +87,8 @@ class Statement:
     #: this chart coordinate at ``hi / 2^k`` (see ``_probe_corners``)
     corner_probe: str | None = None
     #: chart points (besides ``a``, ``b``) tried as counterexamples at two bodies of each cell
-    #: before the search (:func:`_probe`): where the statement fails only in a thin part of
-    #: the chart (``h_bound`` at a -> 0: c -> 0+, u just above |c/b|), which the midpoints of
+    #: before the search (``_probe``): where the statement fails only in a thin part of
+    #: the chart (``h_bound`` at a -> 0: c -> 0+, u just above ``|c/b|``), which the midpoints of
     #: a breadth-first search within ``max_leaves`` do not reach
     probes: tuple[Mapping[str, Any], ...] = ()
     #: the claim takes the region keys ``y_min``, ``y_max`` = the cell's sides :math:`y_0, y_1`:
