@@ -417,3 +417,41 @@ def test_h_bound_near_a_zero_is_decided_both_ways():
                 - 2 * bb * mpmath.atan(mpmath.sqrt(eta)) / mpmath.sqrt(eta))
         m = 2 * mpmath.log(1 + mpmath.sqrt(2)) / mpmath.sqrt(mpmath.mpf(1) / 2) + 2 * mpmath.log(2)
         assert -(h2_0 + 2 * mpmath.log(2 / (1 + mpmath.sqrt(2)))) > m
+
+
+# -- counterexamples are motions: -b < c < a (Eq. 1) ------------------------------------------
+def test_a_counterexample_must_be_a_motion_of_its_body() -> None:
+    """c = 2 I_y H/J^2 - 1 lies in (-b, a) for every state of the body (Eq. 1, claim
+    sup2.c_range): a point with c >= a is no motion. The charts give c as ``c``, as
+    ``beta`` = c/b, or as ``s`` = c/c_T with c_T = b exp(-2 pi sqrt(ab) - M(1/2))."""
+    assert V.is_motion({"a": "1/10", "b": "1/3", "c": "1/20"})
+    assert not V.is_motion({"a": "1/10", "b": "1/3", "c": "1/10"})  # c = a: the stable axis
+    assert V.c_of_point({"a": "1/4", "b": "1/3", "beta": "1/2"}) == Q(1, 6)
+    assert not V.is_motion({"a": "1/4", "b": "1/3", "beta": "1"})  # c = b > a
+    # s = 1 at a = 1e-6, b = 1/2: c_T = b e^{-M} ~ 0.0103 > a; at a = 1: c_T ~ 3e-4 < a
+    assert not V.is_motion({"a": "1/1000000", "b": "1/2", "s": "1", "rho": "1/2"})
+    assert V.is_motion({"a": "1", "b": "1/3", "s": "1", "rho": "1/2"})
+    assert V.is_motion({"a": "1/1000000", "b": "1/2", "s": "-1", "rho": "1/2"})
+
+
+def test_a_dzhanibekov_counterexample_is_moved_below_c_equal_a() -> None:
+    """At a = 1/4095 the Dzhanibekov bound fails as c -> 0 (h(c) < -2 ln 2), while the c-chart
+    reaches 1/10 > a: the cell's counterexample is a motion (c < a), confirmed by the checker,
+    and h < -2 ln 2 there by quadrature of the definition (Sup. Sec. IV)."""
+    cell = V.Cell(Q(1, 4096), Q(1, 2048), Q(1, 128), Q(1, 64))
+    rec = V.run_cell("dzh_h_bound", cell.to_json(), 300)
+    assert rec["verdict"] == "fails" and rec["judge"] == 0
+    a, b, c = (Q(rec["point"][k]) for k in ("a", "b", "c"))
+    assert 0 < c < a and V.in_cell(cell, a, b)
+    with mpmath.workdps(30):
+        A, B, C = mpmath.mpf(a.numerator) / a.denominator, mpmath.mpf(b.numerator) / \
+            b.denominator, mpmath.mpf(c.numerator) / c.denominator
+        p = C / B
+
+        def integrand(t):  # x = t^2: (g - 1) w_p dx, g = (1 - bx)/sqrt((1 - x)(1 + bx/a))
+            x = t * t
+            g = (1 - B * x) / mpmath.sqrt((1 - x) * (1 + B * x / A))
+            return 2 * t * (g - 1) / mpmath.sqrt(x * (x + p))
+
+        h = mpmath.quad(integrand, [0, mpmath.sqrt(p), 0.5, 0.9, 0.99, 1])
+    assert h < -2 * mpmath.log(2)

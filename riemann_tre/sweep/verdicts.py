@@ -100,7 +100,8 @@ class Statement:
 
 _CT = "|c| <= c_T = b exp(-2 pi sqrt(ab) - m), m = M(1/2) = 3.879 (Theorem 1's hypothesis)"
 
-_MF = "c > 0 (c >= b included; for c < 0, u >= |c/b| by definition)"
+_MF = ("c > 0 (c >= b included; for c < 0, u >= |c/b| by definition; a counterexample is a "
+       "motion: c < a)")
 
 #: The statements of the atlas, by id (the id is the claim's, except where said).
 STATEMENTS: dict[str, Statement] = {s.id: s for s in (
@@ -130,7 +131,8 @@ STATEMENTS: dict[str, Statement] = {s.id: s for s in (
               "(Proposition 1's interval ]|c/b|, u0[)", _CT),
     Statement("dzh_h_bound", "dzh_h_bound", {"c_max": "1/10"}, "Sup. Sec. IV, Eq. (6)",
               "|h(c)| <= 2 ln 2 with h(c) = sqrt(ab) Delta phi(c) - 2 ln((sqrt b + sqrt(b + c))"
-              "/sqrt c) (Eq. (6), the Dzhanibekov flip)", "0 < c <= 1/10", corner_probe="c"),
+              "/sqrt c) (Eq. (6), the Dzhanibekov flip)",
+              "0 < c <= 1/10 (a counterexample is a motion: c < a)", corner_probe="c"),
     Statement("monster_no_below", "monster_no_below", {},
               "Main text, Monster flip (last sentence); Sup. Sec. V",
               "no Monster flip lies in the region u = sin^2 eps < |c/b|: sqrt(ab) F~(u) < 2 pi "
@@ -296,6 +298,7 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
         return rec
     if proof.status == "fails" and proof.counterexample is not None:
         _into_cell(proof, cell)
+        _into_motion(proof)
     cert = proof.certificate().data
     if proof.status == "fails":
         pt = cert["counterexample"]["point"]
@@ -303,6 +306,11 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
         if not in_cell(cell, a, b):
             rec["reason"] = (f"the counterexample (a = {_q(a)}, b = {_q(b)}) lies in the "
                              "cell's box, not in the cell")
+            rec["seconds"] = round(time.thread_time() - t0, 4)
+            return rec
+        if not is_motion(pt):
+            rec["reason"] = ("the only counterexample found has c >= a: no motion of the body "
+                             "(-b < c < a, Eq. 1); none found with c < a")
             rec["seconds"] = round(time.thread_time() - t0, 4)
             return rec
         rec["point"] = {k: str(v) for k, v in pt.items()}
@@ -404,6 +412,79 @@ def _into_cell(proof: Any, cell: Cell) -> None:
         if val > 0:
             proof.counterexample = Leaf(cex.chart, pt, val, "counterexample")
             return
+
+
+def _first(v: Any) -> Fraction:
+    """A point coordinate as stored (an exact pair ``(v, v)``, or its text) as a Fraction."""
+    return Fraction(v[0] if isinstance(v, (list, tuple)) else v)
+
+
+def c_of_point(pt: Mapping[str, Any]) -> Fraction | None:
+    r"""The exact c of a claim's point whose chart gives it: ``c`` itself, or ``beta`` =
+    :math:`p = c/b > 0` (the Monster-flip charts); ``None`` for the other charts (Theorem 1's
+    :math:`s = c/c_T`, whose :math:`|c| \le c_T` is checked by :func:`is_motion`)."""
+    if "c" in pt:
+        return _first(pt["c"])
+    if "beta" in pt:
+        return _first(pt["b"]) * _first(pt["beta"])
+    return None
+
+
+def is_motion(pt: Mapping[str, Any]) -> bool:
+    r"""Whether a counterexample point is a motion of its body: :math:`-b < c < a` (Eq. 1;
+    :math:`c = a` and :math:`c = -b` are the rotations about the stable axes, :math:`c > a` is
+    no state at all). For Theorem 1's charts (:math:`c = s\,c_T`, :math:`c_T = b\,e^{-2\pi
+    \sqrt{ab} - M(1/2)} < b`) only :math:`s\,c_T < a` needs a check, in Arb."""
+    a, b = _first(pt["a"]), _first(pt["b"])
+    c = c_of_point(pt)
+    if c is not None:
+        return -b < c < a
+    if "s" not in pt or _first(pt["s"]) <= 0:
+        return True  # c = s c_T in [-c_T, 0], and c_T < b
+    import flint
+
+    from riemann_tre.certify.boxes import M, exact
+    from riemann_tre.core.precision import working_dps
+
+    with working_dps(30):
+        A, B = exact(a), exact(b)
+        cT = B * (-2 * flint.arb.pi() * (A * B).sqrt() - M(exact(U0))).exp()
+        return bool(exact(_first(pt["s"])) * cT < A)
+
+
+def _into_motion(proof: Any) -> None:
+    r"""A counterexample with :math:`c \ge a` (no motion of its body, :func:`is_motion`) is
+    moved, if it can be, to :math:`c = c_{max}/2^k`, :math:`k = 1, \dots, 60`, with
+    :math:`c_{max} = a` (the chart coordinate ``c``, or ``beta`` = c/b up to a/b), the body and
+    the other coordinates kept, in the first chart that holds that point: the first where the
+    claim's ball of q is certainly positive. (Where the statement fails near c -> 0, as the
+    Dzhanibekov h does, this finds it; where it fails only at c >= a it does not, and the cell
+    stays undecided.)"""
+    from riemann_tre.certify.bnb import Leaf
+    from riemann_tre.core.precision import working_dps
+
+    cex = proof.counterexample
+    if is_motion(cex.box):
+        return
+    pt = cex.box
+    var = "c" if "c" in pt else "beta" if "beta" in pt else None
+    if var is None:
+        return
+    a, b = pt["a"][0], pt["b"][0]
+    top = a if var == "c" else a / b
+    ineq = proof.inequality
+    for k in range(1, 61):
+        v = top / 2**k
+        for ch in ineq.charts:
+            lo, hi = ch.domain.get(var, (None, None))
+            if lo is None or not lo <= v <= hi or not {"a", "b"} <= set(ch.domain):
+                continue
+            new = {**pt, var: (v, v)}
+            with working_dps(ineq.dps):
+                val = ineq.at_point(ch.name, new)
+            if val > 0:
+                proof.counterexample = Leaf(ch.name, new, val, "counterexample")
+                return
 
 
 def _probe_corners(ineq: Any, cell: Cell, var: str, corners: int = 4) -> Any:
@@ -767,6 +848,10 @@ def bind(folder: str | os.PathLike[str], index: dict[str, Any], statement: str
         if check(data, leaves=False).code != 0:
             problems.append(f"cell {cell.key}: the checker does not bind the certificate to "
                             "its statement")
+            continue
+        if r["verdict"] == "fails" and not is_motion(data["counterexample"]["point"]):
+            problems.append(f"cell {cell.key}: the counterexample has c >= a, no motion of the "
+                            "body")
             continue
         n += 1
     return problems, n
