@@ -22,6 +22,7 @@ from riemann_tre.core.errors import ParameterError
 from riemann_tre.core.precision import working_dps
 from riemann_tre.judge import check
 from riemann_tre.sweep import boundary as VB
+from riemann_tre.sweep import counterexamples as CX
 from riemann_tre.sweep import verdict_maps as VM
 from riemann_tre.sweep import verdicts as V
 
@@ -424,14 +425,14 @@ def test_a_counterexample_must_be_a_motion_of_its_body() -> None:
     """c = 2 I_y H/J^2 - 1 lies in (-b, a) for every state of the body (Eq. 1, claim
     sup2.c_range): a point with c >= a is no motion. The charts give c as ``c``, as
     ``beta`` = c/b, or as ``s`` = c/c_T with c_T = b exp(-2 pi sqrt(ab) - M(1/2))."""
-    assert V.is_motion({"a": "1/10", "b": "1/3", "c": "1/20"})
-    assert not V.is_motion({"a": "1/10", "b": "1/3", "c": "1/10"})  # c = a: the stable axis
-    assert V.c_of_point({"a": "1/4", "b": "1/3", "beta": "1/2"}) == Q(1, 6)
-    assert not V.is_motion({"a": "1/4", "b": "1/3", "beta": "1"})  # c = b > a
+    assert CX.is_motion({"a": "1/10", "b": "1/3", "c": "1/20"})
+    assert not CX.is_motion({"a": "1/10", "b": "1/3", "c": "1/10"})  # c = a: the stable axis
+    assert CX.c_of_point({"a": "1/4", "b": "1/3", "beta": "1/2"}) == Q(1, 6)
+    assert not CX.is_motion({"a": "1/4", "b": "1/3", "beta": "1"})  # c = b > a
     # s = 1 at a = 1e-6, b = 1/2: c_T = b e^{-M} ~ 0.0103 > a; at a = 1: c_T ~ 3e-4 < a
-    assert not V.is_motion({"a": "1/1000000", "b": "1/2", "s": "1", "rho": "1/2"})
-    assert V.is_motion({"a": "1", "b": "1/3", "s": "1", "rho": "1/2"})
-    assert V.is_motion({"a": "1/1000000", "b": "1/2", "s": "-1", "rho": "1/2"})
+    assert not CX.is_motion({"a": "1/1000000", "b": "1/2", "s": "1", "rho": "1/2"})
+    assert CX.is_motion({"a": "1", "b": "1/3", "s": "1", "rho": "1/2"})
+    assert CX.is_motion({"a": "1/1000000", "b": "1/2", "s": "-1", "rho": "1/2"})
 
 
 def test_a_dzhanibekov_counterexample_is_moved_below_c_equal_a() -> None:

@@ -84,12 +84,12 @@ class Statement:
     #: existence statement only, see ``_via_boundary``)
     via_boundary: bool = False
     #: when the search is undecided: look for a counterexample at the cell's corners, with
-    #: this chart coordinate at ``hi / 2^k`` (see ``_probe_corners``)
+    #: this chart coordinate at ``hi / 2^k`` (see ``counterexamples.probe_corners``)
     corner_probe: str | None = None
     #: chart points (besides ``a``, ``b``) tried as counterexamples at two bodies of each cell
-    #: before the search (``_probe``): where the statement fails only in a thin part of
-    #: the chart (``h_bound`` at a -> 0: c -> 0+, u just above ``|c/b|``), which the midpoints of
-    #: a breadth-first search within ``max_leaves`` do not reach
+    #: before the search (``counterexamples.probe_points``): where the statement fails only in
+    #: a thin part of the chart (``h_bound`` at a -> 0: c -> 0+, u just above ``|c/b|``),
+    #: which the midpoints of a breadth-first search within ``max_leaves`` do not reach
     probes: tuple[Mapping[str, Any], ...] = ()
     #: the claim takes the region keys ``y_min``, ``y_max`` = the cell's sides :math:`y_0, y_1`:
     #: it claims only the bodies of the box with :math:`y_0 \le b(a + 2) \le y_1`, the cell,
@@ -257,6 +257,13 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
     from riemann_tre.certify.bnb import prove
     from riemann_tre.certify.registry import build
     from riemann_tre.judge import check
+    from riemann_tre.sweep.counterexamples import (
+        into_cell,
+        into_motion,
+        is_motion,
+        probe_corners,
+        probe_points,
+    )
 
     st = STATEMENTS[statement]
     cell = Cell.from_json(cell_json)
@@ -269,12 +276,12 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
     rec["a"], rec["b"] = [_q(v) for v in box["a"]], [_q(v) for v in box["b"]]
     t0 = time.thread_time()
     own = {"y_min": _q(cell.y0), "y_max": _q(cell.y1)} if st.cell_y_min else {}
-    proof = _probe(st, box, cell)
+    proof = probe_points(st, box, cell)
     if proof is not None:
         rec["probe"] = True
     elif st.corner_probe is not None:  # the first corner before the search: a failing cell
-        proof = _probe_corners(build(st.claim, {**box, **st.extra}), cell, st.corner_probe,
-                               corners=1)  # is cheap
+        proof = probe_corners(build(st.claim, {**box, **st.extra}), cell, st.corner_probe,
+                              corners=1)  # is cheap
     for extra in ({}, *st.retries) if proof is None else ():
         proof = prove(build(st.claim, {**box, **st.extra, **own, **extra}),
                       max_leaves=max_leaves)
@@ -282,7 +289,7 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
             break
     assert proof is not None
     if proof.status == "undecided" and st.corner_probe is not None:
-        proof = _probe_corners(proof.inequality, cell, st.corner_probe) or proof
+        proof = probe_corners(proof.inequality, cell, st.corner_probe) or proof
     rec["leaves"] = proof.n_leaves
     if proof.status == "undecided" and st.via_boundary:
         via = _via_boundary(box, max_leaves, cell.key)
@@ -297,8 +304,8 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
         rec["seconds"] = round(time.thread_time() - t0, 4)
         return rec
     if proof.status == "fails" and proof.counterexample is not None:
-        _into_cell(proof, cell)
-        _into_motion(proof)
+        into_cell(proof, cell)
+        into_motion(proof)
     cert = proof.certificate().data
     if proof.status == "fails":
         pt = cert["counterexample"]["point"]
@@ -327,35 +334,6 @@ def run_cell(statement: str, cell_json: Mapping[str, Any], max_leaves: int
     rec["certificate"] = f"cells/{cell.key}.json"
     rec["certificate_data"] = cert
     return rec
-
-
-def _probe(st: Statement, box: Mapping[str, tuple[Fraction, Fraction]], cell: Cell) -> Any:
-    """A ``fails`` proof from the statement's :attr:`Statement.probes`: the first chart point,
-    at the body of the cell's corner ``(x0, y1)`` (its smallest a, largest b/a) or at its
-    centre, where the claim's ``at_point`` ball of q is certainly positive (``None``: none).
-    The certificate then holds only that counterexample, which the checker judges alone."""
-    if not st.probes:
-        return None
-    from riemann_tre.certify.bnb import Leaf, Proof
-    from riemann_tre.certify.registry import build
-    from riemann_tre.core.precision import working_dps
-
-    ineq = build(st.claim, {**box, **st.extra})
-    t0 = time.perf_counter()
-    n = 0
-    for x, y in ((cell.x0, cell.y1), ((cell.x0 + cell.x1) / 2, (cell.y0 + cell.y1) / 2)):
-        a = x / (1 - x)
-        b = y / (a + 2)
-        for p in st.probes:
-            pt = {"a": (a, a), "b": (b, b),
-                  **{k: (Fraction(v), Fraction(v)) for k, v in p.items() if k != "chart"}}
-            with working_dps(ineq.dps):
-                val = ineq.at_point(str(p["chart"]), pt)
-            n += 1
-            if val > 0:
-                return Proof(ineq, "fails", [], Leaf(str(p["chart"]), pt, val, "counterexample"),
-                             time.perf_counter() - t0, n, 0)
-    return None
 
 
 #: :math:`|\beta| \le e^{-M(1/2)} = 0.02067 < 1/48` on Theorem 1's range, for every body.
@@ -388,140 +366,6 @@ def _via_boundary(box: Mapping[str, tuple[Fraction, Fraction]], max_leaves: int,
         leaves += int(got["stats"]["leaves"])
         certs[f"cells/via_{key}_{tag}.json"] = got
     return leaves, certs
-
-
-def _into_cell(proof: Any, cell: Cell) -> None:
-    """A counterexample of the box that is no body of the cell is moved, if it can be, to a
-    body of the cell: the centre of the cell or of one of its quarters, with the other chart
-    coordinates kept, where the claim's ball of q is certainly positive."""
-    from riemann_tre.certify.bnb import Leaf
-    from riemann_tre.core.precision import working_dps
-
-    cex = proof.counterexample
-    a, b = cex.box["a"][0], cex.box["b"][0]
-    if in_cell(cell, a, b):
-        return
-    ineq = proof.inequality
-    for c in [cell, *_quarters(cell)]:
-        xc, yc = (c.x0 + c.x1) / 2, (c.y0 + c.y1) / 2
-        ac = xc / (1 - xc)
-        bc = yc / (ac + 2)
-        pt = {**cex.box, "a": (ac, ac), "b": (bc, bc)}
-        with working_dps(ineq.dps):
-            val = ineq.at_point(cex.chart, pt)
-        if val > 0:
-            proof.counterexample = Leaf(cex.chart, pt, val, "counterexample")
-            return
-
-
-def _first(v: Any) -> Fraction:
-    """A point coordinate as stored (an exact pair ``(v, v)``, or its text) as a Fraction."""
-    return Fraction(v[0] if isinstance(v, (list, tuple)) else v)
-
-
-def c_of_point(pt: Mapping[str, Any]) -> Fraction | None:
-    r"""The exact c of a claim's point whose chart gives it: ``c`` itself, or ``beta`` =
-    :math:`p = c/b > 0` (the Monster-flip charts); ``None`` for the other charts (Theorem 1's
-    :math:`s = c/c_T`, whose :math:`|c| \le c_T` is checked by :func:`is_motion`)."""
-    if "c" in pt:
-        return _first(pt["c"])
-    if "beta" in pt:
-        return _first(pt["b"]) * _first(pt["beta"])
-    return None
-
-
-def is_motion(pt: Mapping[str, Any]) -> bool:
-    r"""Whether a counterexample point is a motion of its body: :math:`-b < c < a` (Eq. 1;
-    :math:`c = a` and :math:`c = -b` are the rotations about the stable axes, :math:`c > a` is
-    no state at all). For Theorem 1's charts (:math:`c = s\,c_T`, :math:`c_T = b\,e^{-2\pi
-    \sqrt{ab} - M(1/2)} < b`) only :math:`s\,c_T < a` needs a check, in Arb."""
-    a, b = _first(pt["a"]), _first(pt["b"])
-    c = c_of_point(pt)
-    if c is not None:
-        return -b < c < a
-    if "s" not in pt or _first(pt["s"]) <= 0:
-        return True  # c = s c_T in [-c_T, 0], and c_T < b
-    import flint
-
-    from riemann_tre.certify.boxes import M, exact
-    from riemann_tre.core.precision import working_dps
-
-    with working_dps(30):
-        A, B = exact(a), exact(b)
-        cT = B * (-2 * flint.arb.pi() * (A * B).sqrt() - M(exact(U0))).exp()
-        return bool(exact(_first(pt["s"])) * cT < A)
-
-
-def _into_motion(proof: Any) -> None:
-    r"""A counterexample with :math:`c \ge a` (no motion of its body, :func:`is_motion`) is
-    moved, if it can be, to :math:`c = c_{max}/2^k`, :math:`k = 1, \dots, 60`, with
-    :math:`c_{max} = a` (the chart coordinate ``c``, or ``beta`` = c/b up to a/b), the body and
-    the other coordinates kept, in the first chart that holds that point: the first where the
-    claim's ball of q is certainly positive. (Where the statement fails near c -> 0, as the
-    Dzhanibekov h does, this finds it; where it fails only at c >= a it does not, and the cell
-    stays undecided.)"""
-    from riemann_tre.certify.bnb import Leaf
-    from riemann_tre.core.precision import working_dps
-
-    cex = proof.counterexample
-    if is_motion(cex.box):
-        return
-    pt = cex.box
-    var = "c" if "c" in pt else "beta" if "beta" in pt else None
-    if var is None:
-        return
-    a, b = pt["a"][0], pt["b"][0]
-    top = a if var == "c" else a / b
-    ineq = proof.inequality
-    for k in range(1, 61):
-        v = top / 2**k
-        for ch in ineq.charts:
-            lo, hi = ch.domain.get(var, (None, None))
-            if lo is None or not lo <= v <= hi or not {"a", "b"} <= set(ch.domain):
-                continue
-            new = {**pt, var: (v, v)}
-            with working_dps(ineq.dps):
-                val = ineq.at_point(ch.name, new)
-            if val > 0:
-                proof.counterexample = Leaf(ch.name, new, val, "counterexample")
-                return
-
-
-def _probe_corners(ineq: Any, cell: Cell, var: str, corners: int = 4) -> Any:
-    r"""A counterexample at a corner of the cell, or ``None``: the first ``corners`` of the
-    corner bodies :math:`(x_0, y_1), (x_0, y_0), (x_1, y_1), (x_1, y_0)`, the chart
-    coordinate ``var`` at :math:`hi/2^k`, :math:`k = 1..60` (the other coordinates at their
-    lower ends), the first point where the claim's ball of q is certainly positive, as a
-    ``fails`` :class:`~riemann_tre.certify.bnb.Proof` (judged by the checker as any other).
-    For ``dzh_h_bound`` the corner :math:`(x_0, y_1)`, i.e. :math:`(a_{lo}, b_{hi})`, has the
-    smallest :math:`g` of the cell at every x (:func:`riemann_tre.certify.boxes.dzh_h`) and
-    :math:`|h(c)|` is largest as :math:`c \to 0`: where the bound fails in a cell it fails
-    there first, while the midpoints of the search's boxes reach small c only after many
-    bisections."""
-    from riemann_tre.certify.bnb import Leaf, Proof
-    from riemann_tre.core.precision import working_dps
-
-    t0 = time.perf_counter()
-    n = 0
-    for ch in ineq.charts:
-        if var not in ch.domain or not {"a", "b"} <= set(ch.domain):
-            continue
-        hi = ch.domain[var][1]
-        for x, y in ((cell.x0, cell.y1), (cell.x0, cell.y0), (cell.x1, cell.y1),
-                     (cell.x1, cell.y0))[:corners]:
-            a = x / (1 - x)
-            b = y / (a + 2)
-            for k in range(1, 61):
-                v = hi / 2**k
-                pt = {**{d: (lo, lo) for d, (lo, _) in ch.domain.items()}, "a": (a, a),
-                      "b": (b, b), var: (v, v)}
-                with working_dps(ineq.dps):
-                    val = ineq.at_point(ch.name, pt)
-                n += 1
-                if val > 0:
-                    return Proof(ineq, "fails", [], Leaf(ch.name, pt, val, "counterexample"),
-                                 time.perf_counter() - t0, n, 0)
-    return None
 
 
 def _run_cell_blob(statement: str, cell_json: dict[str, Any], max_leaves: int) -> bytes:
@@ -819,6 +663,7 @@ def bind(folder: str | os.PathLike[str], index: dict[str, Any], statement: str
     (:func:`cell_box`), and the independent checker binds it to that statement
     (:func:`riemann_tre.judge.verify.check` with ``leaves=False``: statement, hash, charts)."""
     from riemann_tre.judge import check
+    from riemann_tre.sweep.counterexamples import is_motion
 
     st = STATEMENTS[statement]
     problems: list[str] = []
